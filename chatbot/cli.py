@@ -1,0 +1,54 @@
+"""The `semplan` command: one sub-command module per job under chatbot/commands/."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+# Each module defines register(subparsers) and sets a `run(args) -> int` default.
+# They are imported lazily so that `semplan --help` stays fast and a missing heavy
+# dependency of one command does not break the others.
+COMMAND_MODULES = (
+    "chatbot.commands.chat",
+    "chatbot.commands.parse",
+    "chatbot.commands.plan",
+    "chatbot.commands.run",
+    "chatbot.commands.replay",
+    "chatbot.commands.kb",
+    "chatbot.commands.export_pddl",
+    "chatbot.commands.sim",
+    "chatbot.commands.models",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="semplan",
+        description="Semantic task planning for a service robot in an open world.",
+    )
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as error:
+            if error.name != name:
+                raise
+            continue  # not built yet
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "run", None):
+        parser.print_help()
+        return 0 if args.command is None else 2
+    status: int = args.run(args)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
