@@ -29,11 +29,36 @@ class SkillStatus(StrEnum):
 
 
 @dataclass(frozen=True)
+class ObjectRef:
+    """How the robot recognises the object a KB id stands for.
+
+    Objects the robot only assumed, or similar objects sharing a label, have KB ids the
+    perception system has never heard of; the executive says what to look for instead:
+    the perception label (a type name for similar objects) and, where known, size and
+    colour, so the robot picks the right one of several at a place.
+    """
+
+    id: str
+    label: str
+    size: str | None = None
+    colour: str | None = None
+
+
+@dataclass(frozen=True)
 class Step:
-    """One ground plan action, e.g. Step("pickup", ("coke1", "cupboard", "left_hand"))."""
+    """One ground plan action, e.g. Step("pickup", ("coke1", "cupboard", "hand")).
+
+    ``refs`` describe the object ids among ``args`` (see ObjectRef); rooms, doors,
+    furniture and people are named by their world ids, which the robot shares.
+    """
 
     action: str
     args: tuple[str, ...]
+    refs: tuple[ObjectRef, ...] = ()
+
+    def ref(self, object_id: str) -> ObjectRef | None:
+        """Return the ObjectRef for an object argument, or None if there is none."""
+        return next((r for r in self.refs if r.id == object_id), None)
 
 
 @dataclass(frozen=True)
