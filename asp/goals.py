@@ -1,0 +1,336 @@
+"""Goal generation from action frames (paper section IV-C, Table II).
+
+    get(A,O,F,T)   -> in(O,A)   assuming in(O,F)   (with a goal T: in(O,T))
+    give(A,O,F,T)  -> in(O,T)                      (T defaults to the speaker)
+    bring(A,O,F,T) -> get + give: in(O,T)   assuming in(O,F)
+    move(A,O,F,T)  -> in(A,T)
+    find(A,O,F,T)  -> in(O,F)   assuming in(O,F)
+    put(A,O,F,T)   -> in(O,T) on furniture T
+
+``in`` becomes isHeld / isPlaced / isNear / inRoom by the categories of its arguments.
+An object word stands for ``count`` instances of its type that meet its modifiers
+(colour, size, owner): "give Mary two apples" is at least 2 of { isHeld(X,mary) :
+apple(X) }. Several frames make one goal; a later frame about the same word refines an
+earlier get or find ("grasp a cup ... give it to Mary").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from asp.places import likely_places
+from asp.view import ROBOT, KnowledgeView
+from kb.facts import Pred
+from kb.frames import SPEAKER, Action, Attr, Frame
+from kb.snapshot import KnowledgeSnapshot
+
+MAX_COUNT = 20
+"""More than this many things in one command is a mistake, not a task."""
+
+
+class GoalError(ValueError):
+    """A command that cannot become a goal; the message is for a person.
+
+    ``candidates`` lists the ids to choose from when the command is ambiguous.
+    """
+
+    def __init__(self, message: str, candidates: Iterable[str] = ()) -> None:
+        super().__init__(message)
+        self.candidates = tuple(candidates)
+
+
+@dataclass(frozen=True)
+class Wanted:
+    """What an object word stands for: ``count`` instances of ``type`` that meet
+    ``constraints`` (pred, value) such as (colour, red), or the one ``entity``."""
+
+    key: str
+    type: str
+    count: int = 1
+    entity: str | None = None
+    constraints: tuple[tuple[Pred, str], ...] = ()
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.count <= MAX_COUNT:
+            raise GoalError(f"a count of {self.count} is not one I can plan for")
+        if self.entity is not None and self.count != 1:
+            raise GoalError(f"there is only one {self.entity.replace('_', ' ')}")
+
+    @property
+    def word(self) -> str:
+        return (self.entity or self.type).replace("_", " ")
+
+
+@dataclass(frozen=True)
+class Condition:
+    """pred(X, target) for the instances X of the Wanted ``subject``; a None target
+    means any furniture ("find the remote": it is somewhere the robot has seen it)."""
+
+    pred: Pred
+    subject: str
+    target: str | None
+
+
+@dataclass(frozen=True)
+class PlaceHint:
+    """The assumption of a frame: the subject is at one of ``places``, best first."""
+
+    subject: str
+    places: tuple[str, ...]
+    room: str | None = None
+    """The room a vague source named ("from the kitchen"), for explanations."""
+
+
+@dataclass(frozen=True)
+class Goal:
+    """A conjunctive goal: the things wanted, what must hold of them, and hints."""
+
+    wanted: tuple[Wanted, ...]
+    conditions: tuple[Condition, ...]
+    assumptions: tuple[PlaceHint, ...] = ()
+    speaker: str | None = field(default=None, compare=False)
+
+    def __post_init__(self) -> None:
+        keys = [w.key for w in self.wanted]
+        if len(set(keys)) != len(keys):
+            raise GoalError("the same thing is wanted twice")
+        for item in (*self.conditions, *self.assumptions):
+            if item.subject not in keys:
+                raise GoalError(f"nothing is wanted under the name {item.subject!r}")
+        if not self.conditions:
+            raise GoalError("there is nothing to do")
+
+    def wanted_by_key(self, key: str) -> Wanted:
+        return next(w for w in self.wanted if w.key == key)
+
+
+def make_goal(frames: Iterable[Frame], snapshot: KnowledgeSnapshot) -> Goal:
+    """Return the goal of ``frames``; GoalError says what is wrong with them."""
+    builder = _GoalBuilder(KnowledgeView(snapshot))
+    frames = tuple(frames)
+    if not frames:
+        raise GoalError("there is nothing to do: the command has no action")
+    for frame in frames:
+        builder.add(frame)
+    return builder.goal()
+
+
+class _GoalBuilder:
+    def __init__(self, view: KnowledgeView) -> None:
+        self.view = view
+        self.wanted: dict[str, Wanted] = {}
+        self.conditions: dict[str, Condition] = {}
+        self.hints: dict[str, PlaceHint] = {}
+        self.refinable: dict[str, str] = {}  # frame word -> key of an open get/find
+        self.robot_room: str | None = None  # last move target, hint for later gets
+
+    def goal(self) -> Goal:
+        wanted = [w for k, w in self.wanted.items() if k in self.conditions]
+        return Goal(
+            wanted=tuple(wanted),
+            conditions=tuple(self.conditions.values()),
+            assumptions=tuple(h for k, h in self.hints.items() if k in self.conditions),
+            speaker=self.view.snapshot.speaker,
+        )
+
+    def add(self, frame: Frame) -> None:
+        if self.resolve(frame.actor) != ROBOT:
+            raise GoalError("I can only plan what I do myself, not what others do")
+        if frame.action is Action.MOVE:
+            self.add_move(frame)
+            return
+        if frame.object is None:
+            raise GoalError(f"what should I {frame.action.value}? The command names nothing")
+        if frame.action is Action.FIND and self._is_person(frame.object):
+            self.add_find_person(frame)
+            return
+        key, fresh = self.key_for(frame)
+        if fresh:
+            self.wanted[key] = self.make_wanted(frame, key)
+        self.add_condition(frame, key)
+        if frame.source is not None:
+            self.hints[key] = self.hint(key, frame.source)
+        elif fresh and frame.action in (Action.GET, Action.BRING) and self.robot_room:
+            # "go to the kitchen and bring me a coke": look in the kitchen first.
+            self.hints[key] = self.hint(key, self.robot_room, vague_only=True)
+
+    def add_condition(self, frame: Frame, key: str) -> None:
+        action = frame.action
+        if action is Action.FIND:
+            place = self.place(frame.source) if frame.source else None
+            self.conditions[key] = Condition(Pred.IS_PLACED, key, place)
+            self.refinable[self._word(frame)] = key
+            return
+        if action is Action.GET and frame.goal is None:
+            self.conditions[key] = Condition(Pred.IS_HELD, key, ROBOT)
+            self.refinable[self._word(frame)] = key
+            return
+        if action is Action.PUT and frame.goal is None:
+            raise GoalError(f"where should I put the {self.wanted[key].word}?")
+        target = self.resolve(frame.goal or SPEAKER)
+        self.conditions[key] = self.delivery(key, target)
+        self.refinable.pop(self._word(frame), None)
+
+    def delivery(self, key: str, target: str) -> Condition:
+        """Return in(O, T) for an object O, by the category of T."""
+        if target == ROBOT:
+            return Condition(Pred.IS_HELD, key, ROBOT)
+        if self.view.is_a(target, "human"):
+            return Condition(Pred.IS_HELD, key, target)
+        if self.view.is_a(target, "room"):
+            return Condition(Pred.IN_ROOM, key, target)
+        if self.view.is_a(target, "furniture") and not self.view.is_a(target, "door"):
+            if not self.view.is_placement(target):
+                raise GoalError(f"I cannot put things on {self.view.label(target)}")
+            return Condition(Pred.IS_PLACED, key, target)
+        raise GoalError(f"I cannot take anything to {self.view.label(target)}")
+
+    def add_move(self, frame: Frame) -> None:
+        if frame.goal is None:
+            raise GoalError("where should I go? The command names no place")
+        target = self.resolve(frame.goal)
+        if self.view.is_a(target, "room"):
+            pred = Pred.IN_ROOM
+            self.robot_room = target
+        elif self.view.is_a(target, "human") or (
+            self.view.is_a(target, "furniture") and not self.view.is_a(target, "door")
+        ):
+            pred = Pred.IS_NEAR
+            self.robot_room = self.view.room_of(target)
+        else:
+            raise GoalError(f"I cannot go to {self.view.label(target)}")
+        self.wanted[ROBOT] = Wanted(ROBOT, "robot", entity=ROBOT)
+        # A later move replaces an earlier one: only where the robot ends up counts.
+        self.conditions.pop(ROBOT, None)
+        self.conditions[ROBOT] = Condition(pred, ROBOT, target)
+
+    def add_find_person(self, frame: Frame) -> None:
+        person = self.entity(frame.object or "", "human")
+        key = person
+        self.wanted[key] = Wanted(key, self._type_of(person), entity=person)
+        place = self.place(frame.source) if frame.source else None
+        self.conditions[key] = Condition(Pred.IS_NEAR, key, place)
+        if place is not None:
+            self.hints[key] = PlaceHint(key, (place,))
+
+    def key_for(self, frame: Frame) -> tuple[str, bool]:
+        """Return (key, fresh): the key of an open get/find of the same word, or a new one."""
+        word = self._word(frame)
+        if word in self.refinable:
+            return self.refinable[word], False
+        key, n = word, 1
+        while key in self.wanted:
+            n += 1
+            key = f"{word}_{n}"
+        return key, True
+
+    def make_wanted(self, frame: Frame, key: str) -> Wanted:
+        word = frame.object or ""
+        name = self.resolve(word)
+        mods = frame.modifiers_of(word)
+        if any(m.attr is Attr.NEGATION and m.value is True for m in mods):
+            raise GoalError(f"you asked for no {word.replace('_', ' ')}: there is nothing to do")
+        counts = {m.value for m in mods if m.attr is Attr.NUMBER}
+        if len(counts) > 1:
+            raise GoalError(f"the command asks for {' and '.join(map(str, sorted(counts, key=str)))} of {word}")
+        count = int(counts.pop()) if counts else 1
+        if count == 0:
+            raise GoalError(f"you asked for zero {word.replace('_', ' ')}: there is nothing to do")
+        if count > MAX_COUNT:
+            raise GoalError(f"{count} is more {word.replace('_', ' ')} than I can fetch in one task (at most {MAX_COUNT})")
+        if count < 0:
+            raise GoalError(f"{count} is not a number of things")
+        if name in self.view.snapshot.entities:
+            if not self.view.is_a(name, "object"):
+                raise GoalError(f"I cannot carry {self.view.label(name)}")
+            if count != 1:
+                raise GoalError(f"there is only one {self.view.label(name)[4:]}")
+            return Wanted(key, self._type_of(name), entity=name)
+        if self.view.snapshot.types.top(name) != "object":
+            raise GoalError(f"I cannot carry a {word.replace('_', ' ')}")
+        return Wanted(key, name, count=count, constraints=self.constraints(frame, word))
+
+    def constraints(self, frame: Frame, word: str) -> tuple[tuple[Pred, str], ...]:
+        found: dict[Pred, str] = {}
+        for modifier in frame.modifiers_of(word):
+            pred = {Attr.COLOUR: Pred.COLOUR, Attr.SIZE: Pred.SIZE, Attr.OWNER: Pred.OWNER}.get(
+                modifier.attr
+            )
+            if pred is None:
+                continue
+            value = str(modifier.value)
+            if pred is Pred.OWNER:
+                value = self.entity(value, "human")
+            if found.get(pred, value) != value:
+                raise GoalError(f"the {word} cannot be both {found[pred]} and {value}")
+            found[pred] = value
+        for modifier in frame.modifiers:
+            if modifier.of not in self._words(frame):
+                raise GoalError(f"'{modifier.value}' is about {modifier.of}, which the command does not mention")
+        return tuple(sorted(found.items()))
+
+    def hint(self, key: str, source: str, vague_only: bool = False) -> PlaceHint:
+        """Return where to look for ``key``: the furniture named, or those of a room."""
+        place = self.resolve(source)
+        wanted = self.wanted[key]
+        if self.view.is_a(place, "room"):
+            return PlaceHint(key, likely_places(self.view, wanted.type, room=place), room=place)
+        if vague_only:
+            return PlaceHint(key, ())
+        return PlaceHint(key, (self.place(source),))
+
+    def place(self, name: str) -> str:
+        """Return the furniture id a source slot names."""
+        resolved = self.resolve(name)
+        if resolved in self.view.snapshot.entities and self.view.is_a(resolved, "furniture"):
+            return resolved
+        if resolved not in self.view.snapshot.entities and resolved in self.view.snapshot.types:
+            options = [e.id for e in self.view.snapshot.of_type(resolved)]
+            if self.view.snapshot.types.top(resolved) == "furniture" and options:
+                if len(options) == 1:
+                    return options[0]
+                raise GoalError(f"which {resolved.replace('_', ' ')}: {self.view.labels(options)}?", options)
+        raise GoalError(f"{self.view.label(resolved)} is not a place where things can be")
+
+    def resolve(self, name: str) -> str:
+        """Return the entity id or type a slot names; GoalError for unknown words."""
+        if name == SPEAKER:
+            if self.view.snapshot.speaker is None:
+                raise GoalError("I don't know who is speaking")
+            return self.view.snapshot.speaker
+        if name == ROBOT or name in self.view.snapshot.entities:
+            return name
+        if name in self.view.snapshot.types:
+            options = [e.id for e in self.view.snapshot.of_type(name)]
+            top = self.view.snapshot.types.top(name)
+            if top in ("room", "furniture", "human"):
+                # A place or person named by its kind must be one thing: ask if several.
+                if len(options) == 1:
+                    return options[0]
+                if options:
+                    raise GoalError(f"which {name.replace('_', ' ')}: {self.view.labels(options)}?", options)
+            return name
+        raise GoalError(f"I don't know what '{name.replace('_', ' ')}' is")
+
+    def entity(self, name: str, top: str) -> str:
+        resolved = self.resolve(name)
+        if resolved not in self.view.snapshot.entities or not self.view.is_a(resolved, top):
+            raise GoalError(f"I don't know a {top} called '{name.replace('_', ' ')}'")
+        return resolved
+
+    def _is_person(self, name: str) -> bool:
+        resolved = self.resolve(name)
+        return resolved in self.view.snapshot.entities and self.view.is_a(resolved, "human")
+
+    def _type_of(self, entity_id: str) -> str:
+        entity = self.view.entity(entity_id)
+        return entity.type if entity is not None else "robot"
+
+    @staticmethod
+    def _word(frame: Frame) -> str:
+        return frame.object or ""
+
+    @staticmethod
+    def _words(frame: Frame) -> set[str]:
+        return {w for w in (frame.object, frame.source, frame.goal, frame.actor) if w}

@@ -1,0 +1,300 @@
+"""`semplan chat`: the Textual app. Thin: layout, bindings, and routing to the widgets.
+
+The robot's session lives behind a ``ChatBackend`` (chatbot/session.py) that runs in
+its own thread; its events arrive through an ``EventBridge`` as messages, and the
+person's lines and commands go to it as method calls that return at once.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import ClassVar
+
+from textual import on
+from textual.app import App, ComposeResult, SystemCommand
+from textual.binding import Binding, BindingType
+from textual.containers import Horizontal, Vertical
+from textual.screen import Screen
+from textual.widgets import Footer, Input
+
+from chatbot import slash
+from chatbot.session import (
+    BackendError,
+    Busy,
+    ChatBackend,
+    KnowledgeShown,
+    PlanShown,
+    RobotSaid,
+    RobotStatus,
+    SessionEvent,
+    StepStateChanged,
+    TaskEnded,
+    describe_error,
+)
+from chatbot.tui.bridge import EventBridge
+from chatbot.tui.chat_input import ChatInput
+from chatbot.tui.choices import ChoiceBar
+from chatbot.tui.conversation import Conversation, Speaker
+from chatbot.tui.history import InputHistory
+from chatbot.tui.knowledge_panel import KnowledgePanel
+from chatbot.tui.messages import ChoicePicked, SessionEventsWaiting
+from chatbot.tui.plan_panel import PlanPanel
+from chatbot.tui.status_line import StatusLine
+
+KB_LISTING_LIMIT = 12
+"""/kb lists this many beliefs and assumptions in the chat; the panel shows them all."""
+
+
+class SemplanApp(App[None]):
+    """The chat with the robot: conversation and input, plan and knowledge panels."""
+
+    TITLE = "semplan"
+    CSS_PATH = "tui/semplan.tcss"
+    BINDINGS: ClassVar[list[BindingType]] = [
+        Binding("escape", "stop_task", "Stop task"),
+        Binding("f1", "help", "Help"),
+        Binding("f2", "toggle_plan", "Plan"),
+        Binding("f3", "toggle_knowledge", "Knowledge"),
+        Binding("ctrl+q", "quit", "Quit", priority=True),
+    ]
+
+    def __init__(self, backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> None:
+        super().__init__()
+        self.backend = backend
+        self.shutdown_timeout_s = shutdown_timeout_s
+        self.history = InputHistory()
+        self.bridge = EventBridge(self)
+        self._busy: list[str] = []
+        self._shutdown_lock = threading.Lock()
+        self._shut_down = False
+        self._quitting = False
+
+    def compose(self) -> ComposeResult:
+        with Horizontal(id="main"):
+            with Vertical(id="chat"):
+                yield Conversation(id="conversation")
+                yield ChoiceBar(id="choices")
+                yield ChatInput(self.history, id="input", placeholder="Tell the robot…")
+            with Vertical(id="side"):
+                yield PlanPanel(id="plan")
+                yield KnowledgePanel(id="knowledge")
+        yield StatusLine(id="status")
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.query_one(ChatInput).focus()
+        # Paint the first screen before the backend starts loading anything.
+        self.call_after_refresh(self._call, "start the robot", self.backend.start, self.bridge.emit)
+
+    # -- from the backend ------------------------------------------------------------
+
+    def on_session_events_waiting(self, message: SessionEventsWaiting) -> None:
+        for event in message.bridge.take():
+            self.apply_event(event)
+
+    def apply_event(self, event: SessionEvent) -> None:
+        """Show one backend event in the widget it belongs to."""
+        conversation = self.query_one(Conversation)
+        match event:
+            case RobotSaid(text=text, choices=()):
+                conversation.add(Speaker.ROBOT, text)
+            case RobotSaid(text=text, choices=choices):
+                conversation.add_question(text, choices)
+                self.query_one(ChoiceBar).offer(choices)
+            case PlanShown(steps=steps):
+                self.query_one(PlanPanel).show_plan(steps)
+            case StepStateChanged(index=index, status=status):
+                if not self.query_one(PlanPanel).set_state(index, status):
+                    self.log.warning(f"no step {index} in the plan shown")
+            case KnowledgeShown(beliefs=beliefs, assumptions=assumptions):
+                self.query_one(KnowledgePanel).show(beliefs, assumptions)
+            case RobotStatus():
+                self.query_one(StatusLine).show_robot(event)
+            case BackendError(text=text):
+                conversation.add(Speaker.ERROR, text)
+            case Busy(is_busy=is_busy, what=what):
+                self._show_busy(is_busy, what)
+            case TaskEnded(success=success, text=text):
+                conversation.add(Speaker.ROBOT, text).add_class("success" if success else "failure")
+                self.query_one(ChoiceBar).clear()
+
+    def _show_busy(self, is_busy: bool, what: str) -> None:
+        if is_busy:
+            self._busy.append(what)
+        elif what in self._busy:
+            self._busy.remove(what)
+        elif not what:
+            self._busy.clear()
+        self.query_one(StatusLine).show_busy(", ".join(self._busy) or None)
+
+    # -- from the person -------------------------------------------------------------
+
+    @on(Input.Submitted, "#input")
+    def read_input(self, event: Input.Submitted) -> None:
+        event.input.clear()
+        line = slash.read_line(event.value)
+        conversation = self.query_one(Conversation)
+        match line:
+            case slash.Rejected(reply=reply):
+                conversation.add(Speaker.NOTE, reply)
+            case slash.Utterance(text=text, note=note):
+                self.history.add(text)
+                choices = self.query_one(ChoiceBar).choices
+                self.say(slash.resolve_answer(text, choices))
+                if note:
+                    conversation.add(Speaker.NOTE, note)
+            case slash.SlashCommand():
+                self.history.add(event.value.strip())
+                conversation.add(Speaker.USER, _command_text(line))
+                self.run_command(line)
+
+    @on(ChoicePicked)
+    def pick_choice(self, event: ChoicePicked) -> None:
+        self.say(event.text)
+        self.query_one(ChatInput).focus()
+
+    def say(self, text: str) -> None:
+        """Show the person's line and hand it to the backend; a question is then answered."""
+        self.query_one(Conversation).add(Speaker.USER, text)
+        self.query_one(ChoiceBar).clear()
+        self._call("pass that on", self.backend.submit, text)
+
+    def run_command(self, line: slash.SlashCommand) -> None:
+        """Carry out a /command."""
+        match line.command:
+            case slash.Command.HELP:
+                self.action_help()
+            case slash.Command.STOP:
+                self.action_stop_task()
+            case slash.Command.WHY:
+                self._call("ask why", self.backend.explain)
+            case slash.Command.KB:
+                self._show_knowledge()
+            case slash.Command.SAVE:
+                path = Path(line.argument or "").expanduser()
+                self._call(f"save {path}", self.backend.save_transcript, path)
+            case slash.Command.RESET:
+                self._start_over()
+                self._call("reset", self.backend.reset)
+            case slash.Command.WORLD:
+                self._load_world(Path(line.argument or "").expanduser())
+            case slash.Command.QUIT:
+                self.run_worker(self.action_quit(), exclusive=True, group="quit")
+
+    def _load_world(self, path: Path) -> None:
+        if not path.is_file():
+            self.query_one(Conversation).add(Speaker.NOTE, f"There is no world file at {path}.")
+            return
+        self._start_over()
+        self._call(f"load {path}", self.backend.load_world, path.resolve())
+
+    def _start_over(self) -> None:
+        self.query_one(ChoiceBar).clear()
+        self.query_one(PlanPanel).show_plan(())
+        self.query_one(Conversation).add(Speaker.NOTE, "Starting over.")
+
+    def _show_knowledge(self) -> None:
+        panel = self.query_one(KnowledgePanel)
+        panel.display = True
+        self._sync_side()
+        conversation = self.query_one(Conversation)
+        conversation.add(Speaker.ROBOT, _listing("I believe", panel.beliefs))
+        conversation.add(Speaker.ROBOT, _listing("I assume", panel.assumptions))
+
+    def _call(self, what: str, method: Callable[..., None], *args: object) -> None:
+        # A backend that raises instead of emitting BackendError costs a line, not the app.
+        try:
+            method(*args)
+        except Exception as error:
+            self.query_one(Conversation).add(
+                Speaker.ERROR, f"Could not {what}: {describe_error(error)}"
+            )
+
+    # -- actions ---------------------------------------------------------------------
+
+    def action_stop_task(self) -> None:
+        self.query_one(Conversation).add(Speaker.NOTE, "Stopping the task.")
+        self._call("stop the task", self.backend.stop_task)
+
+    def action_help(self) -> None:
+        keys = tuple(
+            (self.get_key_display(b), b.description)
+            for b in self.BINDINGS
+            if isinstance(b, Binding)
+        ) + (("ctrl+p", "command palette"), ("up/down", "earlier lines"))
+        self.query_one(Conversation).add(Speaker.NOTE, "\n".join(slash.help_lines(keys)))
+
+    def action_toggle_plan(self) -> None:
+        self._toggle(self.query_one(PlanPanel))
+
+    def action_toggle_knowledge(self) -> None:
+        self._toggle(self.query_one(KnowledgePanel))
+
+    def _toggle(self, panel: PlanPanel | KnowledgePanel) -> None:
+        panel.display = not panel.display
+        self._sync_side()
+
+    def _sync_side(self) -> None:
+        side = self.query_one("#side", Vertical)
+        side.display = self.query_one(PlanPanel).display or self.query_one(KnowledgePanel).display
+
+    async def action_quit(self) -> None:
+        """Stop the robot (off the UI thread, so the screen says so), then leave."""
+        if self._quitting:
+            return
+        self._quitting = True
+        self.query_one(Conversation).add(Speaker.NOTE, "Stopping the robot and leaving…")
+        await asyncio.to_thread(self.shutdown_backend)
+        self.exit()
+
+    def shutdown_backend(self) -> None:
+        """Shut the backend down once, whichever way the app ends; any thread."""
+        with self._shutdown_lock:
+            if self._shut_down:
+                return
+            self._shut_down = True
+        try:
+            self.backend.shutdown(self.shutdown_timeout_s)
+        except Exception as error:
+            self.log.error(f"backend shutdown failed: {describe_error(error)}")
+
+    def on_unmount(self) -> None:
+        self.shutdown_backend()
+
+    def get_system_commands(self, screen: Screen[object]) -> Iterable[SystemCommand]:
+        yield from super().get_system_commands(screen)
+        yield SystemCommand("Stop task", "Stop what the robot is doing", self.action_stop_task)
+        yield SystemCommand(
+            "Why",
+            "Ask the robot what it is doing and why",
+            lambda: self._call("ask why", self.backend.explain),
+        )
+        yield SystemCommand(
+            "Knowledge", "List what the robot believes and assumes", self._show_knowledge
+        )
+        yield SystemCommand("Toggle plan panel", "Show or hide the plan", self.action_toggle_plan)
+        yield SystemCommand(
+            "Toggle knowledge panel", "Show or hide the knowledge", self.action_toggle_knowledge
+        )
+        yield SystemCommand("Help", "List the chat commands and keys", self.action_help)
+
+
+def _command_text(line: slash.SlashCommand) -> str:
+    return f"/{line.command}" + (f" {line.argument}" if line.argument else "")
+
+
+def _listing(lead: str, lines: tuple[str, ...]) -> str:
+    if not lines:
+        return f"{lead} nothing yet."
+    shown = "; ".join(lines[:KB_LISTING_LIMIT])
+    more = len(lines) - KB_LISTING_LIMIT
+    tail = f"; and {more} more (see the Knowledge panel)." if more > 0 else "."
+    return f"{lead}: {shown}{tail}"
+
+
+def make_app(backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> SemplanApp:
+    """Return the chat app driving ``backend`` (it is started once the screen shows)."""
+    return SemplanApp(backend, shutdown_timeout_s=shutdown_timeout_s)

@@ -1,0 +1,305 @@
+"""UD sentences -> clauses: one action verb each, with its nominal arguments.
+
+Every word that names an action counts as a clause head wherever the parser hung it
+(conj, but also dep, parataxis, xcomp, or under a vocative taken as the root), so a
+verb attached wrongly still gets its own frame. Polite wrappers ("could you", "I want
+you to") are looked through; "I need a coke" is a clause of its own (a request).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from chatbot.nlu.mentions import Mention, MentionKind, mention_at
+from chatbot.nlu.parse import Sentence, Word
+from kb.frames import Action
+from kb.lexicon import Lexicon, verb_action
+
+CLAUSE_RELATIONS = frozenset(
+    {"root", "conj", "parataxis", "dep", "xcomp", "ccomp", "advcl", "appos", "list", "vocative"}
+)
+# Verbs that only wrap the request ("I want you to ...", "please ...").
+WRAPPERS = frozenset(
+    {"want", "need", "like", "love", "wish", "mind", "try", "ask", "request", "require",
+     "please", "let", "help", "have", "would", "prefer", "be", "do", "can", "could", "will",
+     "may", "must", "shall", "should", "thank", "thanks", "excuse", "hey", "hello"}
+)
+# Requests with no action verb: "I need a coke", "can I have the remote".
+REQUEST_VERBS = frozenset({"want", "need", "like", "love", "wish", "have", "prefer"})
+NEGATIONS = frozenset({"not", "n't", "never", "dont", "don't", "nt"})
+PLACE_ADVERBS = frozenset({"here", "there", "back", "home", "inside", "upstairs", "downstairs"})
+_NOMINAL_UPOS = frozenset({"NOUN", "PROPN", "PRON", "NUM", "X", "ADJ", "SYM"})
+_ARGUMENT_RELATIONS = frozenset(
+    {"obj", "iobj", "obl", "nmod", "dep", "appos", "xcomp", "nsubj", "ccomp", "advcl",
+     "parataxis", "acl", "compound", "conj", "list", "orphan"}
+)
+# Nouns that stand for a relation inside a preposition: "on top of", "in front of".
+_RELATIONAL_NOUNS = frozenset({"top", "front", "side", "inside", "middle", "back", "bottom"})
+
+
+@dataclass(frozen=True)
+class Argument:
+    """A nominal dependent of a clause verb: the mention and its preposition."""
+
+    mention: Mention
+    case: str | None
+    """The preposition(s), lower case ("to", "out of", "on top of"); None for a core one."""
+    relation: str
+    """The UD relation without its subtype ("obj", "iobj", "obl", ...)."""
+    conjuncts: tuple[Mention, ...] = ()
+    """Coordinated mentions ("a coke and a beer") that share the role."""
+    relative: bool = False
+    """A place said in a relative clause ("that is in the fridge")."""
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One action verb of a sentence and what hangs on it."""
+
+    sentence: int
+    verb: Word
+    lemma: str
+    action: Action | None
+    """None for a verb that is not one of the robot's actions (reported, never guessed)."""
+    particle: str | None
+    negated: bool
+    arguments: tuple[Argument, ...]
+    adverbs: tuple[str, ...] = ()
+    """Place adverbs: here, there, back."""
+    speaker_subject: bool = False
+    """True when the speaker is the subject ("can I get a coke"): a request."""
+    request: bool = False
+    """True for "I need / want / would like X" with no action verb."""
+
+
+def lemma_of(word: Word) -> str:
+    """Return the lower-case lemma, falling back on the text when the lemma is missing."""
+    lemma = word.lemma.lower() if word.lemma and word.lemma != "_" else word.text.lower()
+    return lemma
+
+
+def particle_of(sentence: Sentence, verb: Word) -> str | None:
+    """Return the verb particle ("up" in "pick up") or the "for" of "look for"."""
+    for child in sentence.children(verb.id):
+        if child.deprel == "compound:prt" or (child.upos == "ADP" and child.xpos == "RP"):
+            return child.text.lower()
+    for child in sentence.children(verb.id):
+        if child.deprel.startswith("obl") and _case_words(sentence, child) == "for":
+            if verb_action(lemma_of(verb), "for") is not None:
+                return "for"
+    return None
+
+
+def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
+    """Return True if ``word`` heads a clause the robot could act on."""
+    lemma = lemma_of(word)
+    if verb_action(lemma) is None and verb_action(word.text.lower()) is None:
+        return False
+    if _starts_known_phrase(sentence, word, lexicon):
+        return False  # "living" of "living room" tagged VERB
+    base = word.deprel.split(":")[0]
+    if word.upos == "VERB":
+        return base not in ("amod", "compound", "acl") or _has_core_child(sentence, word)
+    if base in CLAUSE_RELATIONS and word.upos not in ("DET", "ADP", "PRON", "NUM"):
+        # an imperative tagged as a noun ("Place the cup ..."): it needs an argument
+        return _has_core_child(sentence, word) or base == "root"
+    return False
+
+
+def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]:
+    """Return verbs heading a clause that are neither actions nor polite wrappers."""
+    found = []
+    for word in sentence.words:
+        base = word.deprel.split(":")[0]
+        if word.upos != "VERB" or base not in CLAUSE_RELATIONS:
+            continue
+        lemma = lemma_of(word)
+        if verb_action(lemma) is not None or lemma in WRAPPERS or word.text.lower() in WRAPPERS:
+            continue
+        if _starts_known_phrase(sentence, word, lexicon) or _inside_relative(sentence, word):
+            continue
+        found.append(word)
+    return tuple(found)
+
+
+def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause, ...]:
+    """Return the clauses of one sentence in word order."""
+    verbs = [w for w in sentence.words if is_action_verb(sentence, w, lexicon)]
+    verb_ids = {v.id for v in verbs}
+    clauses = [_clause(sentence, index, verb, verb_ids, lexicon) for verb in verbs]
+    if not clauses:
+        request = _request(sentence, index, lexicon) or _where_question(sentence, index, lexicon)
+        if request is not None:
+            clauses.append(request)
+    return tuple(clauses)
+
+
+def _clause(
+    sentence: Sentence, index: int, verb: Word, verb_ids: set[int], lexicon: Lexicon
+) -> Clause:
+    particle = particle_of(sentence, verb)
+    lemma = lemma_of(verb)
+    action = verb_action(lemma, particle) or verb_action(verb.text.lower(), particle)
+    arguments: list[Argument] = []
+    adverbs: list[str] = []
+    negated = False
+    speaker_subject = False
+    for child in sentence.children(verb.id):
+        base = child.deprel.split(":")[0]
+        text = child.text.lower()
+        if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse", "vocative"):
+            continue
+        if text in NEGATIONS or (base == "advmod" and lemma_of(child) in NEGATIONS):
+            negated = True
+            continue
+        if base == "aux":
+            negated = negated or any(
+                lemma_of(g) in NEGATIONS for g in sentence.children(child.id)
+            )
+            continue
+        if text in PLACE_ADVERBS and child.upos in ("ADV", "ADP", "PRON", "NOUN"):
+            adverbs.append(text)
+            continue
+        if base == "nsubj":
+            speaker_subject = speaker_subject or text in ("i", "we")
+            continue
+        if base not in _ARGUMENT_RELATIONS or child.upos not in _NOMINAL_UPOS:
+            continue
+        if _is_vocative(child, verb):
+            continue
+        argument = _argument(sentence, index, child, base, lexicon, verb_ids)
+        if argument is not None:
+            arguments.append(argument)
+    return Clause(
+        sentence=index,
+        verb=verb,
+        lemma=lemma,
+        action=action,
+        particle=particle,
+        negated=negated,
+        arguments=tuple(arguments),
+        adverbs=tuple(adverbs),
+        speaker_subject=speaker_subject,
+    )
+
+
+def _argument(
+    sentence: Sentence, index: int, word: Word, relation: str, lexicon: Lexicon,
+    verb_ids: set[int],
+) -> Argument | None:
+    case = _case_words(sentence, word)
+    relative = _is_relative_place(sentence, word)
+    if relation in ("ccomp", "advcl", "parataxis", "acl") and not relative and case is None:
+        return None
+    if word.lemma.lower() in _RELATIONAL_NOUNS:
+        inner = _of_nominal(sentence, word)
+        if inner is not None:
+            case = f"{case} {word.lemma.lower()} of" if case else f"{word.lemma.lower()} of"
+            word = inner
+    if case == "of" and relation == "obl":
+        case = None  # "move the can of pepsi" with "can" read as an auxiliary
+    mention = mention_at(sentence, word, lexicon, index)
+    conjuncts = tuple(
+        mention_at(sentence, c, lexicon, index)
+        for c in sentence.children(word.id)
+        if c.deprel.startswith("conj") and c.upos in _NOMINAL_UPOS and c.id not in verb_ids
+    )
+    return Argument(mention, case, relation, conjuncts, relative)
+
+
+def _case_words(sentence: Sentence, word: Word) -> str | None:
+    """Return the prepositions of a nominal, multiword ones joined ("out of", "next to")."""
+    words: list[str] = []
+    for child in sentence.children(word.id):
+        if child.deprel == "case" or (child.deprel == "mark" and child.upos == "ADP"):
+            words.append(child.text.lower())
+            words.extend(g.text.lower() for g in sentence.children(child.id) if g.deprel == "fixed")
+    return " ".join(words) if words else None
+
+
+def _of_nominal(sentence: Sentence, word: Word) -> Word | None:
+    for child in sentence.children(word.id):
+        if child.deprel.startswith("nmod") and _case_words(sentence, child) == "of":
+            return child
+    return None
+
+
+def _is_relative_place(sentence: Sentence, word: Word) -> bool:
+    """Return True for "(that is) in the fridge" hung on the verb instead of the noun."""
+    children = sentence.children(word.id)
+    has_subject = any(
+        c.deprel.startswith("nsubj") and c.text.lower() in ("that", "which", "who")
+        for c in children
+    )
+    return has_subject and _case_words(sentence, word) is not None
+
+
+def _is_vocative(word: Word, verb: Word) -> bool:
+    """Return True for "Robot, ..." hung on the verb as obj/dep/nsubj."""
+    return word.text.lower() in ("robot", "you") and word.id < verb.id
+
+
+def _has_core_child(sentence: Sentence, word: Word) -> bool:
+    return any(
+        c.deprel.split(":")[0] in ("obj", "iobj", "obl", "compound", "advmod", "xcomp")
+        for c in sentence.children(word.id)
+    )
+
+
+def _starts_known_phrase(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
+    if word.id >= len(sentence.words):
+        return False
+    following = sentence.word(word.id + 1)
+    sense = lexicon.sense(f"{word.text} {following.text}")
+    return sense is not None
+
+
+def _inside_relative(sentence: Sentence, word: Word) -> bool:
+    return word.deprel.startswith(("acl", "advcl")) or any(
+        c.text.lower() in ("that", "which", "who") and c.deprel.startswith("nsubj")
+        for c in sentence.children(word.id)
+    )
+
+
+def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+    """Return "I need a coke" / "can I have the remote" as a clause with no action yet."""
+    root = sentence.root()
+    if root is None or lemma_of(root) not in REQUEST_VERBS:
+        return None
+    subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
+    if not any(c.text.lower() in ("i", "we") for c in subjects):
+        return None
+    clause = _clause(sentence, index, root, {root.id}, lexicon)
+    objects = [a for a in clause.arguments if a.case is None and a.relation == "obj"]
+    if not objects or objects[0].mention.kind is MentionKind.SPEAKER:
+        return None
+    return Clause(
+        sentence=index,
+        verb=root,
+        lemma=clause.lemma,
+        action=Action.BRING,
+        particle=None,
+        negated=clause.negated,
+        arguments=clause.arguments,
+        adverbs=clause.adverbs,
+        speaker_subject=True,
+        request=True,
+    )
+
+
+def _where_question(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+    """Return "where is Mary?" as a find clause."""
+    where = next((w for w in sentence.words if w.text.lower() == "where"), None)
+    subject = next((w for w in sentence.words if w.deprel.startswith("nsubj")), None)
+    if where is None or subject is None or subject.text.lower() in ("i", "you", "we"):
+        return None
+    mention = mention_at(sentence, subject, lexicon, index)
+    return Clause(
+        sentence=index,
+        verb=where,
+        lemma="where",
+        action=Action.FIND,
+        particle=None,
+        negated=False,
+        arguments=(Argument(mention, None, "obj"),),
+    )

@@ -1,0 +1,50 @@
+"""CoNLL-U text -> Parse, for hand-made parses in tests and labelled data.
+
+Multiword token lines ("3-4 Mary's") and empty nodes ("8.1") are skipped: a Parse
+holds syntactic words only, as the pipeline produces them.
+"""
+
+from __future__ import annotations
+
+from chatbot.nlu.parse import Parse, Sentence, Word
+
+
+class ConlluError(ValueError):
+    """CoNLL-U text that cannot be read; the message names the line."""
+
+
+def parse_from_conllu(conllu: str, text: str | None = None) -> Parse:
+    """Return the Parse of one or more CoNLL-U sentences; ``text`` defaults to their words."""
+    sentences: list[Sentence] = []
+    words: list[Word] = []
+    texts: list[str] = []
+    for number, raw in enumerate([*conllu.splitlines(), ""], start=1):
+        line = raw.strip()
+        if not line:
+            if words:
+                sentences.append(Sentence(tuple(words)))
+                words = []
+            continue
+        if line.startswith("#"):
+            if line.startswith("# text = "):
+                texts.append(line.removeprefix("# text = "))
+            continue
+        words.extend(_word(line, number, len(words)))
+    if text is None:
+        text = " ".join(texts) or " ".join(w.text for s in sentences for w in s.words)
+    return Parse(text=text, sentences=tuple(sentences))
+
+
+def _word(line: str, number: int, seen: int) -> list[Word]:
+    cols = line.split("\t") if "\t" in line else line.split()
+    if len(cols) < 8:
+        raise ConlluError(f"line {number}: expected 10 columns, got {len(cols)}: {line!r}")
+    if "-" in cols[0] or "." in cols[0]:
+        return []
+    try:
+        word_id, head = int(cols[0]), int(cols[6])
+    except ValueError:
+        raise ConlluError(f"line {number}: id and head must be numbers: {line!r}") from None
+    if word_id != seen + 1:
+        raise ConlluError(f"line {number}: word ids must count up from 1, got {word_id}")
+    return [Word(word_id, cols[1], cols[2], cols[3], cols[4], cols[5], head, cols[7])]

@@ -1,0 +1,97 @@
+"""Pronouns: the closest earlier mention that fits, across sentences and turns.
+
+After the paper (section IV-B3): every actor, object and place mentioned is saved; a
+pronoun takes the most recent saved mention that its meaning and its role allow
+("it" must be movable when it is carried, "her" is a female person, "there" is a place).
+A Discourse is one conversation's memory: the caller owns it and passes it in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+from chatbot.nlu.mentions import Mention, MentionKind
+from kb.frames import ROBOT, SPEAKER
+
+
+class Role(StrEnum):
+    """What a pronoun does in its clause, which limits what it may stand for."""
+
+    THING = "thing"
+    """Carried, given, put or found: a movable object."""
+    PLACE = "place"
+    """A goal or source: a room or a piece of furniture."""
+    PERSON = "person"
+    """A recipient or an owner."""
+    ANY = "any"
+
+
+_FEMALE = frozenset({"her", "she", "hers", "herself"})
+_MALE = frozenset({"him", "he", "his", "himself"})
+_THING = frozenset({"it", "its", "this", "that", "itself"})
+_PLURAL = frozenset({"them", "they", "their", "these", "those", "themselves"})
+_PLACE = frozenset({"there"})
+_ONE = frozenset({"one", "ones"})
+MAX_HISTORY = 50
+
+
+@dataclass
+class Discourse:
+    """The mentions of one conversation, oldest first (kept to the last MAX_HISTORY)."""
+
+    mentions: list[Mention] = field(default_factory=list)
+
+    def remember(self, mention: Mention) -> None:
+        """Save a resolved mention as a possible antecedent."""
+        if mention.name is None or mention.name in (SPEAKER, ROBOT):
+            return
+        self.mentions.append(mention)
+        del self.mentions[:-MAX_HISTORY]
+
+    def forget(self) -> None:
+        """Drop every mention (a new conversation)."""
+        self.mentions.clear()
+
+    def resolve(self, pronoun: Mention, role: Role) -> Mention | None:
+        """Return the pronoun bound to its closest fitting antecedent, or None if none fits."""
+        word = (pronoun.text or "").lower()
+        for candidate in reversed(self.mentions):
+            if _fits(word, role, candidate):
+                return pronoun.resolved(_name_for(word, candidate), candidate.top, candidate.gender)
+        return None
+
+
+def _fits(word: str, role: Role, candidate: Mention) -> bool:
+    top = candidate.top
+    if word in _FEMALE or word in _MALE:
+        if top != "human":
+            return False
+        wanted = "female" if word in _FEMALE else "male"
+        return candidate.gender in (None, wanted)
+    if word in _PLACE:
+        return top in ("room", "furniture")
+    if word in _ONE:
+        return candidate.kind is MentionKind.TYPE and top in ("object", "furniture")
+    if word in _PLURAL:
+        if role is Role.PERSON:
+            return top == "human"
+        if role is Role.PLACE:
+            return top in ("room", "furniture")
+        return top in ("object", "human") and (candidate.plural or top == "object")
+    if word in _THING:
+        if role is Role.PLACE:
+            return top in ("furniture", "object")
+        return top == "object"
+    return False
+
+
+def _name_for(word: str, candidate: Mention) -> str:
+    assert candidate.name is not None  # remember() keeps only named mentions
+    return candidate.name
+
+
+def is_pronoun_word(word: str) -> bool:
+    """Return True for a word this module can resolve."""
+    lower = word.lower()
+    return any(lower in group for group in (_FEMALE, _MALE, _THING, _PLURAL, _PLACE, _ONE))

@@ -1,0 +1,357 @@
+"""Noun phrases of a UD parse -> mentions: what a phrase names plus its modifiers.
+
+The rules read the surface words around a head as well as its dependents, because the
+parser often gets noun phrases wrong ("living" as a verb in "living room", "red" as a
+compound noun in "big red cup"): the longest run of words the lexicon knows wins, and
+the words left over become colour, size and number modifiers.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+from enum import StrEnum
+
+from chatbot.nlu.parse import Sentence, Word
+from kb.frames import ROBOT, SPEAKER
+from kb.lexicon import (
+    CONTAINER_WORDS,
+    NUMBER_WORDS,
+    QUANTITY_WORDS,
+    Lexicon,
+    colour_of,
+    number_value,
+    size_of,
+)
+
+
+class MentionKind(StrEnum):
+    """What kind of phrase a mention is."""
+
+    ENTITY = "entity"
+    """A known entity: a room, a piece of furniture, a person, the robot."""
+    TYPE = "type"
+    """A kind of thing ("a cup", "apples")."""
+    SPEAKER = "speaker"
+    """me / I / my / us: the person talking."""
+    PRONOUN = "pronoun"
+    """it / them / her / him / there / one: resolved against earlier mentions."""
+    UNKNOWN_NAME = "unknown_name"
+    """A proper name the KB does not know ("Lisa")."""
+    UNKNOWN = "unknown"
+    """A word the lexicon does not know ("unicorn")."""
+
+
+class Determiner(StrEnum):
+    DEFINITE = "definite"
+    INDEFINITE = "indefinite"
+    ALL = "all"
+
+
+DETERMINERS = {
+    "the": Determiner.DEFINITE,
+    "this": Determiner.DEFINITE,
+    "that": Determiner.DEFINITE,
+    "these": Determiner.DEFINITE,
+    "those": Determiner.DEFINITE,
+    "a": Determiner.INDEFINITE,
+    "an": Determiner.INDEFINITE,
+    "any": Determiner.INDEFINITE,
+    "some": Determiner.INDEFINITE,
+    "another": Determiner.INDEFINITE,
+    "all": Determiner.ALL,
+    "every": Determiner.ALL,
+    "each": Determiner.ALL,
+    "both": Determiner.ALL,
+}
+SPEAKER_WORDS = frozenset({"me", "i", "my", "us", "we", "our", "myself", "mine", "ourselves"})
+ROBOT_WORDS = frozenset({"you", "your", "yourself", "robot"})
+PRONOUNS = frozenset(
+    {"it", "them", "they", "her", "him", "she", "he", "his", "their", "its", "there",
+     "one", "ones", "this", "that", "these", "those"}
+)
+# Parts of speech that end a noun phrase when scanning the surface words.
+_STOP_UPOS = frozenset({"DET", "ADP", "PUNCT", "CCONJ", "SCONJ", "PRON", "AUX", "PART", "INTJ"})
+_NAME_TEXT = re.compile(r"^[A-Za-z][a-z]{0,30}$")
+_POSSESSIVE_SUFFIXES = ("'s", "\u2019s", "s'")
+
+
+@dataclass(frozen=True)
+class Mention:
+    """One noun phrase: what it names and the modifiers said with it."""
+
+    kind: MentionKind
+    text: str
+    sentence: int
+    head: int
+    name: str | None = None
+    """KB name (entity id, type name, "speaker", "robot"); None until a pronoun is resolved."""
+    top: str | None = None
+    plural: bool = False
+    gender: str | None = None
+    number: int | None = None
+    colour: str | None = None
+    size: str | None = None
+    determiner: Determiner | None = None
+    negated: bool = False
+    owner: Mention | None = None
+    place_words: tuple[int, ...] = ()
+    """Word ids of nominal dependents that say where it is ("the cup on the table")."""
+
+    @property
+    def pronoun(self) -> str | None:
+        return self.text.lower() if self.kind is MentionKind.PRONOUN else None
+
+    def resolved(self, name: str, top: str | None, gender: str | None = None) -> Mention:
+        """Return this pronoun bound to an antecedent."""
+        return replace(self, name=name, top=top, gender=gender or self.gender)
+
+
+def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> Mention:
+    """Return the mention headed by ``word`` (sentence number ``index``)."""
+    lower = word.text.lower()
+    inner = _of_complement(sentence, word)
+    if inner is not None and (
+        word.lemma.lower() in CONTAINER_WORDS or word.lemma.lower() in QUANTITY_WORDS
+    ):
+        # "a can of coke", "a couple of apples": the noun after "of" is what is meant
+        carried = mention_at(sentence, inner, lexicon, index)
+        number = _number_of(sentence, word)
+        if number is None:
+            number = QUANTITY_WORDS.get(word.lemma.lower())
+        determiner = _determiner_of(sentence, word)
+        return replace(
+            carried,
+            number=number if number is not None else carried.number,
+            determiner=determiner or carried.determiner,
+            negated=carried.negated or _has_no(sentence, word),
+        )
+    if _is_possessive_token(word):
+        return _owner_mention(sentence, word, lexicon, index)
+    if lower in SPEAKER_WORDS:
+        return Mention(MentionKind.SPEAKER, word.text, index, word.id, SPEAKER, "human")
+    if lower in ROBOT_WORDS and word.upos in ("PRON", "PROPN", "NOUN"):
+        return Mention(MentionKind.ENTITY, word.text, index, word.id, ROBOT, "robot")
+    if lower in PRONOUNS and (word.upos in ("PRON", "ADV", "DET") or lower in ("it", "them")):
+        return _with_attributes(
+            Mention(MentionKind.PRONOUN, word.text, index, word.id, plural=lower in _PLURAL),
+            sentence, word, (), lexicon,
+        )
+    chunk = _chunk(sentence, word)
+    found = _longest_known(sentence, chunk, word, lexicon)
+    if found is None:
+        return _unknown(sentence, word, chunk, lexicon, index)
+    span, sense = found
+    kind = MentionKind.ENTITY if sense.is_entity else MentionKind.TYPE
+    text = " ".join(sentence.word(i).text for i in span)
+    mention = Mention(
+        kind, text, index, word.id, sense.name, sense.top,
+        plural=sense.plural or "Number=Plur" in word.feats,
+        gender=lexicon.gender_of(sense.name),
+    )
+    if lower == "one" or (word.lemma.lower() == "one" and not sense.is_entity):
+        mention = replace(mention, kind=MentionKind.PRONOUN, name=None, top=None)
+    leftovers = tuple(i for i in chunk if i not in span)
+    return _with_attributes(mention, sentence, word, leftovers, lexicon)
+
+
+_PLURAL = frozenset({"them", "they", "these", "those", "ones", "their"})
+
+
+def _of_complement(sentence: Sentence, word: Word) -> Word | None:
+    for child in sentence.children(word.id):
+        if child.deprel.startswith("nmod") and _case_of(sentence, child) == "of":
+            return child
+    return None
+
+
+def _case_of(sentence: Sentence, word: Word) -> str | None:
+    cases = [c.text.lower() for c in sentence.children(word.id) if c.deprel in ("case", "mark")]
+    return " ".join(cases) if cases else None
+
+
+def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
+    """Return the ids of the contiguous content words that make up the head's phrase."""
+    ids = [head.id]
+    left = head.id - 1
+    while left >= 1:
+        word = sentence.word(left)
+        if word.upos in _STOP_UPOS or word.deprel.startswith("nmod:poss"):
+            break
+        if _is_possessive_token(word) or not _inside(sentence, word, head):
+            break
+        ids.insert(0, left)
+        left -= 1
+    right = head.id + 1
+    while right <= len(sentence.words):
+        word = sentence.word(right)
+        if word.upos not in ("NOUN", "PROPN") or word.head != head.id:
+            break
+        if word.deprel not in ("compound", "flat", "flat:name", "obj", "dep", "appos"):
+            break
+        ids.append(right)
+        right += 1
+    return tuple(ids)
+
+
+def _inside(sentence: Sentence, word: Word, head: Word) -> bool:
+    """Return True if ``word`` hangs (directly or through its chain) below ``head``."""
+    seen = 0
+    current = word
+    while current.head != 0 and seen < len(sentence.words):
+        if current.head == head.id:
+            return True
+        current = sentence.word(current.head)
+        seen += 1
+    # "living" parsed as the head of "room": a left neighbour that governs the head
+    return head.head == word.id and word.upos in ("VERB", "ADJ", "NOUN", "PROPN")
+
+
+def _longest_known(
+    sentence: Sentence, chunk: tuple[int, ...], head: Word, lexicon: Lexicon
+) -> tuple[tuple[int, ...], object] | None:
+    """Return the longest span of the chunk the lexicon names, preferring the head's."""
+    limit = min(len(chunk), lexicon.max_phrase_words)
+    for length in range(limit, 0, -1):
+        spans = [chunk[i : i + length] for i in range(len(chunk) - length + 1)]
+        spans.sort(key=lambda span: (head.id not in span, -span[-1]))
+        for span in spans:
+            if _is_attribute_only(sentence, span):
+                continue
+            sense = lexicon.sense(" ".join(_form(sentence.word(i)) for i in span))
+            if sense is not None:
+                return span, sense
+    return None
+
+
+def _is_attribute_only(sentence: Sentence, span: tuple[int, ...]) -> bool:
+    """Return True for a span of colour/size/number words only (never a noun on its own)."""
+    if len(span) != 1:
+        return False
+    word = sentence.word(span[0])
+    text = word.text.lower()
+    if word.upos == "NUM" or text in NUMBER_WORDS:
+        return True
+    # "orange" is a fruit when it heads the phrase, a colour before a noun
+    return word.upos == "ADJ" and (colour_of(text) is not None or size_of(text) is not None)
+
+
+def _form(word: Word) -> str:
+    text = word.text.lower()
+    return text if word.upos == "PROPN" or not word.lemma or word.lemma == "_" else text
+
+
+def _unknown(
+    sentence: Sentence, word: Word, chunk: tuple[int, ...], lexicon: Lexicon, index: int
+) -> Mention:
+    text = " ".join(sentence.word(i).text for i in chunk)
+    looks_like_name = word.upos == "PROPN" or (word.id > 1 and word.text[:1].isupper())
+    if looks_like_name and _NAME_TEXT.match(word.text):
+        name = word.text.lower()
+        return _with_attributes(
+            Mention(MentionKind.UNKNOWN_NAME, word.text, index, word.id, name, "human"),
+            sentence, word, (), lexicon,
+        )
+    return _with_attributes(
+        Mention(MentionKind.UNKNOWN, text, index, word.id), sentence, word, (), lexicon
+    )
+
+
+def _with_attributes(
+    mention: Mention, sentence: Sentence, head: Word, leftovers: tuple[int, ...], lexicon: Lexicon
+) -> Mention:
+    colour = size = None
+    number_words: list[str] = []
+    for i in leftovers:
+        text = sentence.word(i).text.lower()
+        if colour_of(text) is not None:
+            colour = colour_of(text)
+        elif size_of(text) is not None:
+            size = size_of(text)
+        elif sentence.word(i).upos == "NUM" or number_value([text]) is not None:
+            number_words.append(text)
+    for child in sentence.children(head.id):
+        text = child.text.lower()
+        if child.id in leftovers:
+            continue
+        if child.deprel in ("amod", "compound", "nmod", "dep") and colour is None:
+            colour = colour_of(text) if child.upos in ("ADJ", "NOUN", "PROPN") else None
+        if child.deprel in ("amod", "compound") and size is None:
+            size = size_of(text)
+    number = number_value(number_words) if number_words else _number_of(sentence, head)
+    owner = None
+    for child in sentence.children(head.id):
+        if child.deprel.startswith("nmod:poss") or _is_possessive_token(child):
+            owner = _owner_mention(sentence, child, lexicon, mention.sentence)
+    return replace(
+        mention,
+        colour=colour,
+        size=size,
+        number=number,
+        determiner=_determiner_of(sentence, head),
+        negated=_has_no(sentence, head),
+        owner=owner,
+        place_words=tuple(
+            c.id for c in sentence.children(head.id)
+            if c.deprel.split(":")[0] in ("nmod", "acl") and c.id not in leftovers
+        ),
+    )
+
+
+def _number_of(sentence: Sentence, head: Word) -> int | None:
+    """Return the number a nummod child gives the head ("two hundred" included)."""
+    for child in sentence.children(head.id):
+        if not child.deprel.startswith("nummod"):
+            continue
+        parts = [c for c in sentence.children(child.id) if c.deprel != "punct"]
+        words = sorted([child, *parts], key=lambda w: w.id)
+        value = number_value(w.text for w in words)
+        if value is None:
+            value = number_value([child.text])
+        if value is not None:
+            return value
+    return None
+
+
+def _determiner_of(sentence: Sentence, head: Word) -> Determiner | None:
+    for child in sentence.children(head.id):
+        if child.deprel.startswith("det") and child.text.lower() in DETERMINERS:
+            return DETERMINERS[child.text.lower()]
+    return None
+
+
+def _has_no(sentence: Sentence, head: Word) -> bool:
+    return any(
+        c.text.lower() in ("no", "none", "zero")
+        and c.deprel.startswith(("det", "nummod", "advmod"))
+        for c in sentence.children(head.id)
+    )
+
+
+def _is_possessive_token(word: Word) -> bool:
+    """Return True for a name the tokenizer left with its clitic: "Mary's" as one token."""
+    return word.text.endswith(_POSSESSIVE_SUFFIXES) and len(word.text) > 2
+
+
+def _owner_mention(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> Mention:
+    text = word.text
+    for suffix in _POSSESSIVE_SUFFIXES:
+        if text.endswith(suffix) and len(text) > len(suffix):
+            text = text[: -len(suffix)]
+            break
+    lower = text.lower()
+    if lower in SPEAKER_WORDS:
+        return Mention(MentionKind.SPEAKER, text, index, word.id, SPEAKER, "human")
+    if lower in ROBOT_WORDS:
+        return Mention(MentionKind.ENTITY, text, index, word.id, ROBOT, "robot")
+    if lower in ("his", "her", "their", "its"):
+        return Mention(MentionKind.PRONOUN, text, index, word.id, plural=lower == "their")
+    sense = lexicon.sense(lower)
+    if sense is not None and sense.top == "human":
+        return Mention(
+            MentionKind.ENTITY, text, index, word.id, sense.name, sense.top,
+            gender=lexicon.gender_of(sense.name),
+        )
+    if _NAME_TEXT.match(text):
+        return Mention(MentionKind.UNKNOWN_NAME, text, index, word.id, lower, "human")
+    return Mention(MentionKind.UNKNOWN, text, index, word.id)

@@ -1,0 +1,50 @@
+"""The input line: Enter sends, up/down walk the history, a paste keeps all its lines."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from textual import events
+from textual.binding import Binding, BindingType
+from textual.widgets import Input
+
+from chatbot.tui.history import InputHistory
+
+# The widget's own cap keeps a pasted novel from slowing every keystroke; the chat
+# cuts lines far shorter (chatbot.slash.MAX_INPUT_CHARS) and says so.
+WIDGET_MAX_CHARS = 20_000
+
+
+class ChatInput(Input):
+    """An Input with history; a multi-line paste arrives as one line."""
+
+    BINDINGS: ClassVar[list[BindingType]] = [
+        Binding("up", "history_previous", "Previous line", show=False),
+        Binding("down", "history_next", "Next line", show=False),
+    ]
+
+    def __init__(self, history: InputHistory, *, id: str | None = None, placeholder: str = ""):
+        super().__init__(max_length=WIDGET_MAX_CHARS, id=id, placeholder=placeholder)
+        self.history = history
+
+    def action_history_previous(self) -> None:
+        self._show(self.history.previous(self.value))
+
+    def action_history_next(self) -> None:
+        self._show(self.history.next())
+
+    def _show(self, line: str) -> None:
+        self.value = line
+        self.cursor_position = len(line)
+
+    def _on_paste(self, event: events.Paste) -> None:
+        # Input keeps only the first line of a paste; a command pasted from a note
+        # often spans lines, and the chat would act on half of it.
+        text = " ".join(event.text.splitlines())
+        if text:
+            selection = self.selection
+            if selection.is_empty:
+                self.insert_text_at_cursor(text)
+            else:
+                self.replace(text, *selection)
+        event.stop()

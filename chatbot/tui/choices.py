@@ -1,0 +1,50 @@
+"""The choices the robot offers with a question: click one, or press its number."""
+
+from __future__ import annotations
+
+from typing import ClassVar
+
+from textual.binding import Binding, BindingType
+from textual.containers import HorizontalGroup
+from textual.content import Content
+from textual.widgets import Button
+
+from chatbot.tui.messages import ChoicePicked
+
+MAX_KEYED_CHOICES = 9
+
+
+class ChoiceBar(HorizontalGroup):
+    """A row of buttons, one per choice; hidden while there is no question."""
+
+    BINDINGS: ClassVar[list[BindingType]] = [
+        Binding(str(n), f"pick({n})", show=False) for n in range(1, MAX_KEYED_CHOICES + 1)
+    ]
+
+    def __init__(self, *, id: str | None = None, classes: str | None = None) -> None:
+        super().__init__(id=id, classes=classes)
+        self.choices: tuple[str, ...] = ()
+        self.display = False
+
+    def offer(self, choices: tuple[str, ...]) -> None:
+        """Show ``choices`` as buttons, replacing any shown; none hides the bar."""
+        self.choices = choices
+        self.remove_children()
+        self.mount_all(
+            Button(Content(f"{n} {choice}"), id=f"choice-{n}", compact=True)
+            for n, choice in enumerate(choices, 1)
+        )
+        self.display = bool(choices)
+
+    def clear(self) -> None:
+        if self.choices:
+            self.offer(())
+
+    def action_pick(self, number: int) -> None:
+        if 1 <= number <= len(self.choices):
+            self.post_message(ChoicePicked(self.choices[number - 1]))
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        event.stop()
+        number = int((event.button.id or "choice-0").removeprefix("choice-"))
+        self.action_pick(number)

@@ -1,0 +1,41 @@
+"""The status line: where the robot is, what it holds, its step, and what is loading."""
+
+from __future__ import annotations
+
+from textual.content import Content
+from textual.widgets import Static
+
+from chatbot.session import RobotStatus
+
+
+def describe_status(status: RobotStatus | None, busy: str | None) -> str:
+    """Return the status line's text; before any RobotStatus the robot's place is unknown."""
+    if status is None:
+        parts = ["robot: starting"]
+    else:
+        holding = ", ".join(status.holding) if status.holding else "nothing"
+        step = status.step if status.step else "idle"
+        parts = [f"robot: {status.place}", f"holding: {holding}", f"step: {step}"]
+    if busy:
+        parts.append(f"⟳ {busy}…")
+    return "  │  ".join(parts)
+
+
+class StatusLine(Static):
+    """One line under the panels, updated from RobotStatus and Busy events."""
+
+    def __init__(self, *, id: str | None = None, classes: str | None = None) -> None:
+        super().__init__(Content(describe_status(None, None)), id=id, classes=classes)
+        self.robot: RobotStatus | None = None
+        self.busy: str | None = None
+
+    def show_robot(self, status: RobotStatus) -> None:
+        self.robot = status
+        self._refresh_text()
+
+    def show_busy(self, what: str | None) -> None:
+        self.busy = what
+        self._refresh_text()
+
+    def _refresh_text(self) -> None:
+        self.update(Content(describe_status(self.robot, self.busy)))

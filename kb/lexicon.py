@@ -1,0 +1,386 @@
+"""Words -> KB names: types, entities, action primitives, numbers, colours and sizes.
+
+A lexicon is built from a type hierarchy plus the entities a world or KB knows, so a
+new world's furniture, rooms and people are understood without code changes. Lookups
+return None for words it does not know: unknown words are reported by the caller,
+never turned into names here.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from kb.frames import Action
+from kb.snapshot import Entity
+from kb.types import TypeHierarchy
+
+# Synonyms of type names (singular); plurals are derived.
+TYPE_SYNONYMS: Mapping[str, str] = MappingProxyType(
+    {
+        "refrigerator": "fridge",
+        "icebox": "fridge",
+        "couch": "sofa",
+        "settee": "sofa",
+        "soda": "coke",
+        "cola": "coke",
+        "coca cola": "coke",
+        "coca-cola": "coke",
+        "bookcase": "bookshelf",
+        "book shelf": "bookshelf",
+        "night stand": "nightstand",
+        "bedside table": "nightstand",
+        "closet": "wardrobe",
+        "cabinet": "cupboard",
+        "kitchen cabinet": "cupboard",
+        "worktop": "counter",
+        "remote control": "remote",
+        "tv remote": "remote",
+        "controller": "remote",
+        "crisps": "chips",
+        "biscuit": "cookie",
+        "glass": "cup",
+        "beverage": "drink",
+        "soft drink": "drink",
+        "something to drink": "drink",
+        "something to eat": "food",
+        "fruits": "fruit",
+        "person": "human",
+        "people": "human",
+        "somebody": "human",
+        "someone": "human",
+        "woman": "female",
+        "girl": "female",
+        "lady": "female",
+        "man": "male",
+        "guy": "male",
+        "boy": "male",
+        "gentleman": "male",
+        "thing": "object",
+        "item": "object",
+        "stuff": "object",
+        "piece of furniture": "furniture",
+    }
+)
+
+# Nouns that only wrap the noun after "of": "a can of coke", "a couple of apples".
+CONTAINER_WORDS = frozenset(
+    {"can", "bottle", "bag", "box", "packet", "pack", "carton", "tin", "piece", "jar", "bar"}
+)
+QUANTITY_WORDS: Mapping[str, int | None] = MappingProxyType(
+    {"couple": 2, "pair": 2, "dozen": 12, "few": None, "lot": None, "bunch": None}
+)
+
+# verb lemma -> primitive; (verb, particle) pairs override the plain verb.
+VERBS: Mapping[str, Action] = MappingProxyType(
+    {
+        "get": Action.GET,
+        "take": Action.GET,
+        "grasp": Action.GET,
+        "grab": Action.GET,
+        "pick": Action.GET,
+        "collect": Action.GET,
+        "retrieve": Action.GET,
+        "obtain": Action.GET,
+        "seize": Action.GET,
+        "hold": Action.GET,
+        "give": Action.GIVE,
+        "hand": Action.GIVE,
+        "deliver": Action.GIVE,
+        "pass": Action.GIVE,
+        "offer": Action.GIVE,
+        "serve": Action.GIVE,
+        "bring": Action.BRING,
+        "fetch": Action.BRING,
+        "carry": Action.BRING,
+        "transport": Action.BRING,
+        "go": Action.MOVE,
+        "move": Action.MOVE,
+        "navigate": Action.MOVE,
+        "enter": Action.MOVE,
+        "come": Action.MOVE,
+        "walk": Action.MOVE,
+        "drive": Action.MOVE,
+        "head": Action.MOVE,
+        "proceed": Action.MOVE,
+        "visit": Action.MOVE,
+        "approach": Action.MOVE,
+        "reach": Action.MOVE,
+        "return": Action.MOVE,
+        "find": Action.FIND,
+        "locate": Action.FIND,
+        "search": Action.FIND,
+        "seek": Action.FIND,
+        "spot": Action.FIND,
+        "detect": Action.FIND,
+        "look": Action.FIND,
+        "put": Action.PUT,
+        "place": Action.PUT,
+        "leave": Action.PUT,
+        "set": Action.PUT,
+        "drop": Action.PUT,
+        "deposit": Action.PUT,
+        "lay": Action.PUT,
+        "store": Action.PUT,
+    }
+)
+PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(
+    {
+        ("pick", "up"): Action.GET,
+        ("take", "out"): Action.GET,
+        ("hand", "over"): Action.GIVE,
+        ("look", "for"): Action.FIND,
+        ("search", "for"): Action.FIND,
+        ("put", "down"): Action.PUT,
+        ("set", "down"): Action.PUT,
+        ("go", "back"): Action.MOVE,
+        ("come", "back"): Action.MOVE,
+        ("put", "away"): Action.PUT,
+    }
+)
+
+NUMBER_WORDS: Mapping[str, int] = MappingProxyType(
+    {
+        "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+        "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12,
+        "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17,
+        "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40,
+        "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
+        "dozen": 12, "couple": 2, "pair": 2, "single": 1, "both": 2,
+    }
+)
+MULTIPLIERS: Mapping[str, int] = MappingProxyType(
+    {"hundred": 100, "thousand": 1_000, "million": 1_000_000, "billion": 1_000_000_000,
+     "trillion": 1_000_000_000_000}
+)
+COLOURS: Mapping[str, str] = MappingProxyType(
+    {
+        "red": "red", "green": "green", "blue": "blue", "yellow": "yellow",
+        "white": "white", "black": "black", "brown": "brown", "orange": "orange",
+        "purple": "purple", "pink": "pink", "grey": "grey", "gray": "grey",
+        "violet": "purple", "silver": "grey",
+    }
+)
+SIZES: Mapping[str, str] = MappingProxyType(
+    {
+        "big": "big", "large": "big", "huge": "big", "bigger": "big", "biggest": "big",
+        "largest": "big", "larger": "big", "great": "big",
+        "small": "small", "little": "small", "tiny": "small", "smaller": "small",
+        "smallest": "small", "mini": "small",
+        "medium": "medium", "mid-sized": "medium", "medium-sized": "medium",
+    }
+)
+
+_DIGITS = re.compile(r"^\d{1,15}$")
+_IRREGULAR_PLURALS: Mapping[str, str] = MappingProxyType(
+    {"knives": "knife", "shelves": "shelf", "people": "person", "women": "woman",
+     "men": "man", "children": "child", "loaves": "loaf"}
+)
+
+
+def phrase_of(name: str) -> str:
+    """Return the words of a KB id ("kitchen_table" -> "kitchen table")."""
+    return name.replace("_", " ")
+
+
+def normalise(text: str) -> str:
+    """Return lower case words separated by single spaces."""
+    return " ".join(text.lower().replace("_", " ").split())
+
+
+def plural_of(word: str) -> str:
+    """Return the regular English plural of one noun."""
+    if word.endswith(("s", "x", "z", "ch", "sh")):
+        return word + "es"
+    if word.endswith("y") and len(word) > 1 and word[-2] not in "aeiou":
+        return word[:-1] + "ies"
+    if word.endswith("f") and not word.endswith("ff"):
+        return word[:-1] + "ves"
+    return word + "s"
+
+
+def singulars_of(word: str) -> tuple[str, ...]:
+    """Return the candidate singular forms of a possibly plural noun, the word first."""
+    out = [word]
+    if word in _IRREGULAR_PLURALS:
+        out.append(_IRREGULAR_PLURALS[word])
+    if word.endswith("ies") and len(word) > 3:
+        out.append(word[:-3] + "y")
+    if word.endswith("ves"):
+        out.extend((word[:-3] + "f", word[:-3] + "fe"))
+    if word.endswith("es"):
+        out.append(word[:-2])
+    if word.endswith("s") and not word.endswith("ss"):
+        out.append(word[:-1])
+    return tuple(dict.fromkeys(out))
+
+
+@dataclass(frozen=True)
+class Sense:
+    """What a noun phrase names: an entity id or a type name, with its top type."""
+
+    name: str
+    top: str
+    is_entity: bool
+    plural: bool = False
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    """Phrase tables from one type hierarchy and one set of known entities."""
+
+    types: TypeHierarchy
+    type_words: Mapping[str, str]
+    """Singular phrase -> type name."""
+    entity_words: Mapping[str, str]
+    """Phrase -> entity id (rooms, furniture, people, the robot)."""
+    entity_tops: Mapping[str, str]
+    """Entity id -> top type."""
+    genders: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    """Person id -> "female" / "male" where known."""
+    max_phrase_words: int = 4
+
+    @staticmethod
+    def build(
+        types: TypeHierarchy,
+        entities: Iterable[Entity] = (),
+        genders: Mapping[str, str] | None = None,
+    ) -> Lexicon:
+        """Return the lexicon of a hierarchy plus the named entities (objects excluded)."""
+        type_words: dict[str, str] = {}
+        for name in types:
+            type_words[phrase_of(name)] = name
+        for word, name in TYPE_SYNONYMS.items():
+            if name in types:
+                type_words.setdefault(normalise(word), name)
+        entity_words: dict[str, str] = {}
+        entity_tops: dict[str, str] = {}
+        people_genders = dict(genders or {})
+        for entity in entities:
+            top = types.top(entity.type)
+            if top == "object":
+                continue  # objects are named by their type and modifiers
+            entity_tops[entity.id] = top
+            entity_words.setdefault(phrase_of(entity.id), entity.id)
+            if entity.name:
+                entity_words.setdefault(normalise(entity.name), entity.id)
+            if top == "human" and entity.type in ("female", "male"):
+                people_genders.setdefault(entity.id, entity.type)
+        return Lexicon(
+            types=types,
+            type_words=MappingProxyType(type_words),
+            entity_words=MappingProxyType(entity_words),
+            entity_tops=MappingProxyType(entity_tops),
+            genders=MappingProxyType(people_genders),
+            max_phrase_words=max(
+                [len(p.split()) for p in [*type_words, *entity_words]] or [1]
+            ),
+        )
+
+    def sense(self, phrase: str) -> Sense | None:
+        """Return what a noun phrase names, entity before type; None if unknown.
+
+        The last word may be plural ("apples", "kitchen tables").
+        """
+        words = normalise(phrase).split()
+        if not words:
+            return None
+        *rest, last = words
+        for index, singular in enumerate(singulars_of(last)):
+            key = " ".join([*rest, singular])
+            plural = index > 0 and key != " ".join(words)
+            if key in self.entity_words:
+                entity_id = self.entity_words[key]
+                return Sense(entity_id, self.entity_tops[entity_id], True, plural)
+            if key in self.type_words:
+                name = self.type_words[key]
+                return Sense(name, self.types.top(name), False, plural)
+        return None
+
+    def top_of(self, name: str) -> str | None:
+        """Return the top type of an entity id or type name, None if unknown."""
+        if name in self.entity_tops:
+            return self.entity_tops[name]
+        if name in self.types:
+            return self.types.top(name)
+        return None
+
+    def gender_of(self, name: str) -> str | None:
+        """Return "female"/"male" for a person id or gendered type, else None."""
+        if name in self.genders:
+            return self.genders[name]
+        if name in self.types and self.types.top(name) == "human":
+            ancestry = self.types.ancestors(name)
+            return next((g for g in ("female", "male") if g in ancestry), None)
+        return None
+
+    def with_entity(self, entity: Entity, gender: str | None = None) -> Lexicon:
+        """Return a copy that also knows one more entity (a person the user introduced)."""
+        top = self.types.top(entity.type)
+        words = dict(self.entity_words)
+        words.setdefault(phrase_of(entity.id), entity.id)
+        if entity.name:
+            words.setdefault(normalise(entity.name), entity.id)
+        tops = {**self.entity_tops, entity.id: top}
+        genders = dict(self.genders)
+        if gender in ("female", "male"):
+            genders[entity.id] = gender
+        elif entity.type in ("female", "male"):
+            genders[entity.id] = entity.type
+        return Lexicon(
+            types=self.types,
+            type_words=self.type_words,
+            entity_words=MappingProxyType(words),
+            entity_tops=MappingProxyType(tops),
+            genders=MappingProxyType(genders),
+            max_phrase_words=max(self.max_phrase_words, len(phrase_of(entity.id).split())),
+        )
+
+
+def verb_action(lemma: str, particle: str | None = None) -> Action | None:
+    """Return the primitive of a verb lemma (with its particle), None if not an action."""
+    lemma = lemma.lower()
+    if particle is not None:
+        found = PHRASAL_VERBS.get((lemma, particle.lower()))
+        if found is not None:
+            return found
+    return VERBS.get(lemma)
+
+
+def number_value(words: Iterable[str]) -> int | None:
+    """Return the number a run of number words spells ("two hundred" -> 200), or None.
+
+    Digits ("12", "1,000") count; "a"/"an" before a multiplier is one ("a dozen").
+    """
+    total, current, seen = 0, 0, False
+    for raw in words:
+        word = raw.lower().replace(",", "")
+        if word in ("a", "an", "and") and not seen:
+            current = max(current, 1) if word != "and" else current
+            continue
+        if word == "and":
+            continue
+        if _DIGITS.match(word):
+            current += int(word)
+        elif word in NUMBER_WORDS:
+            current += NUMBER_WORDS[word]
+        elif word in MULTIPLIERS:
+            current = max(current, 1) * MULTIPLIERS[word]
+            if MULTIPLIERS[word] >= 1000:
+                total, current = total + current, 0
+        else:
+            return None
+        seen = True
+    return total + current if seen else None
+
+
+def colour_of(word: str) -> str | None:
+    """Return the KB colour name of an adjective, None if it is not a colour."""
+    return COLOURS.get(word.lower())
+
+
+def size_of(word: str) -> str | None:
+    """Return the KB size name of an adjective, None if it is not a size."""
+    return SIZES.get(word.lower())
