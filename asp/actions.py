@@ -307,7 +307,9 @@ class Operator:
         return (state - delete) | add
 
 
-def _model(name: str, params: str, doc: str, **parts: tuple[Pattern, ...] | tuple[When, ...]) -> ActionModel:
+def _model(
+    name: str, params: str, doc: str, **parts: tuple[Pattern, ...] | tuple[When, ...]
+) -> ActionModel:
     def param(text: str) -> Param:
         var, kind = text.split(":")
         return Param(var, Kind(kind))
@@ -397,8 +399,7 @@ OPEN_DOOR = _model(
 )
 
 ACTIONS: Mapping[str, ActionModel] = {
-    m.name: m
-    for m in (MOVE_TO, MOVE_IN, PICKUP, PUTDOWN, FIND_PERSON, FIND_OBJ, GIVE, OPEN_DOOR)
+    m.name: m for m in (MOVE_TO, MOVE_IN, PICKUP, PUTDOWN, FIND_PERSON, FIND_OBJ, GIVE, OPEN_DOOR)
 }
 """Every action the planner knows, by name, in Table III order (openDoor added)."""
 

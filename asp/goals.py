@@ -233,12 +233,16 @@ class _GoalBuilder:
             raise GoalError(f"you asked for no {word.replace('_', ' ')}: there is nothing to do")
         counts = {m.value for m in mods if m.attr is Attr.NUMBER}
         if len(counts) > 1:
-            raise GoalError(f"the command asks for {' and '.join(map(str, sorted(counts, key=str)))} of {word}")
+            raise GoalError(
+                f"the command asks for {' and '.join(map(str, sorted(counts, key=str)))} of {word}"
+            )
         count = int(counts.pop()) if counts else 1
         if count == 0:
             raise GoalError(f"you asked for zero {word.replace('_', ' ')}: there is nothing to do")
         if count > MAX_COUNT:
-            raise GoalError(f"{count} is more {word.replace('_', ' ')} than I can fetch in one task (at most {MAX_COUNT})")
+            raise GoalError(
+                f"{count} is more {word.replace('_', ' ')} than I can fetch in one task (at most {MAX_COUNT})"
+            )
         if count < 0:
             raise GoalError(f"{count} is not a number of things")
         if name in self.view.snapshot.entities:
@@ -267,7 +271,9 @@ class _GoalBuilder:
             found[pred] = value
         for modifier in frame.modifiers:
             if modifier.of not in self._words(frame):
-                raise GoalError(f"'{modifier.value}' is about {modifier.of}, which the command does not mention")
+                raise GoalError(
+                    f"'{modifier.value}' is about {modifier.of}, which the command does not mention"
+                )
         return tuple(sorted(found.items()))
 
     def hint(self, key: str, source: str, vague_only: bool = False) -> PlaceHint:
@@ -290,7 +296,9 @@ class _GoalBuilder:
             if self.view.snapshot.types.top(resolved) == "furniture" and options:
                 if len(options) == 1:
                     return options[0]
-                raise GoalError(f"which {resolved.replace('_', ' ')}: {self.view.labels(options)}?", options)
+                raise GoalError(
+                    f"which {resolved.replace('_', ' ')}: {self.view.labels(options)}?", options
+                )
         raise GoalError(f"{self.view.label(resolved)} is not a place where things can be")
 
     def resolve(self, name: str) -> str:
@@ -309,7 +317,9 @@ class _GoalBuilder:
                 if len(options) == 1:
                     return options[0]
                 if options:
-                    raise GoalError(f"which {name.replace('_', ' ')}: {self.view.labels(options)}?", options)
+                    raise GoalError(
+                        f"which {name.replace('_', ' ')}: {self.view.labels(options)}?", options
+                    )
             return name
         raise GoalError(f"I don't know what '{name.replace('_', ' ')}' is")
 

@@ -67,6 +67,9 @@ class Problem:
     """Assumptions made for this problem (from the frames or guessed)."""
     types: Mapping[str, str] = field(default_factory=dict)
     """id -> type for every id in the problem."""
+    labels: Mapping[str, str] = field(default_factory=dict)
+    """id -> how to name it to a person ("Mary", "the kitchen table")."""
+    searched: frozenset[str] = frozenset()
 
     def __post_init__(self) -> None:
         if not self.requirements:
@@ -79,9 +82,7 @@ class Problem:
         return tuple(sorted({i for ids in self.domains.values() for i in ids}))
 
 
-def build_problem(
-    goal: Goal, snapshot: KnowledgeSnapshot, *, everything: bool = False
-) -> Problem:
+def build_problem(goal: Goal, snapshot: KnowledgeSnapshot, *, everything: bool = False) -> Problem:
     """Return the problem of reaching ``goal`` from ``snapshot`` (Algorithm 1).
 
     With ``everything`` all objects and people go in, not only those the goal needs:
@@ -118,7 +119,9 @@ class _Builder:
         self.add_held_objects()
         if everything:
             self.add_everything()
-        requirements = tuple(self.requirement(c, instances[c.subject]) for c in self.goal.conditions)
+        requirements = tuple(
+            self.requirement(c, instances[c.subject]) for c in self.goal.conditions
+        )
         return Problem(
             domains=MappingProxyType(self.domains()),
             init=frozenset(self.init),
@@ -128,6 +131,8 @@ class _Builder:
             assumed=tuple(self.assumed),
             new_assumptions=tuple(self.new_assumptions),
             types=MappingProxyType(self.types),
+            labels=MappingProxyType({i: self.view.label(i) for i in self.types}),
+            searched=self.view.snapshot.searched,
         )
 
     # -- the house: rooms, doors, furniture, the robot -------------------------------
@@ -217,7 +222,9 @@ class _Builder:
         return tuple(usable + minted)
 
     def fits(self, thing: str, wanted: Wanted) -> bool:
-        return all(self.view.known(Fact(pred, (thing, value))) for pred, value in wanted.constraints)
+        return all(
+            self.view.known(Fact(pred, (thing, value))) for pred, value in wanted.constraints
+        )
 
     def place_of(self, thing: str) -> str | None:
         places = self.view.believed(Pred.IS_PLACED, thing) or self.view.assumed(
@@ -245,7 +252,10 @@ class _Builder:
     def mint(self, wanted: Wanted, place: str) -> str:
         """Add an assumed instance of ``wanted`` at ``place`` (Algorithm 1, 9-16)."""
         n = 1
-        while f"{wanted.type}_a{n}" in self.view.snapshot.entities or f"{wanted.type}_a{n}" in self.types:
+        while (
+            f"{wanted.type}_a{n}" in self.view.snapshot.entities
+            or f"{wanted.type}_a{n}" in self.types
+        ):
             n += 1
         thing = f"{wanted.type}_a{n}"
         self.assumed.append(Entity(thing, wanted.type, assumed=True))
@@ -253,7 +263,10 @@ class _Builder:
         self.objects[thing] = None
         self.init.update(self.type_facts(wanted.type, thing))
         self.init.update(Fact(pred, (thing, value)) for pred, value in wanted.constraints)
-        self.assume(Fact(Pred.IS_PLACED, (thing, place)), Source.GOAL if self.hint_places(wanted.key) else Source.GUESSED)
+        self.assume(
+            Fact(Pred.IS_PLACED, (thing, place)),
+            Source.GOAL if self.hint_places(wanted.key) else Source.GUESSED,
+        )
         return thing
 
     def type_facts(self, type_name: str, thing: str) -> Iterable[Fact]:
@@ -303,7 +316,11 @@ class _Builder:
         self.init.update(self.view.believed(Pred.IN_ROOM, person))
         for fact in near:
             self.add_room_of(person, str(fact.args[1]))
-        told_near = [f for f in self.view.assumed(Pred.IS_NEAR, person) if f.args[1] not in self.view.snapshot.searched]
+        told_near = [
+            f
+            for f in self.view.assumed(Pred.IS_NEAR, person)
+            if f.args[1] not in self.view.snapshot.searched
+        ]
         self.init.update(Assumed(f) for f in told_near)
         if near or told_near:
             return

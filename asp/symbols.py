@@ -7,10 +7,14 @@ into program text on the way to clingo.
 
 from __future__ import annotations
 
+import re
+
 from clingo import Function, Number, Symbol, SymbolType
 
 from asp.actions import Assumed, Atom
 from kb.facts import Fact, FactArg, FactError, Pred, check_arg
+
+_NAME = re.compile(r"^[a-z][A-Za-z0-9]*$")
 
 
 class SymbolError(ValueError):
@@ -21,6 +25,13 @@ def constant(value: FactArg) -> Symbol:
     """Return the Symbol of one id or number, validated again on the way in."""
     value = check_arg(value)
     return Number(value) if isinstance(value, int) else Function(value)
+
+
+def name(value: str) -> Symbol:
+    """Return the Symbol of one of our own names: an action or a predicate (camelCase)."""
+    if not _NAME.match(value):
+        raise SymbolError(f"{value!r} is not an action or predicate name")
+    return Function(value)
 
 
 def fact_symbol(fact: Fact) -> Symbol:
@@ -45,8 +56,8 @@ def predicate(name: str, *args: Symbol | FactArg) -> Symbol:
     return Function(name, [a if isinstance(a, Symbol) else constant(a) for a in args])
 
 
-def action_symbol(name: str, args: tuple[str, ...]) -> Symbol:
-    return Function(name, [constant(a) for a in args])
+def action_symbol(action: str, args: tuple[str, ...]) -> Symbol:
+    return Function(name(action).name, [constant(a) for a in args])
 
 
 def symbol_arg(symbol: Symbol) -> FactArg:

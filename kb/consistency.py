@@ -15,7 +15,9 @@ from collections.abc import Iterable
 from kb.facts import Fact, Pred
 
 _LOCATION = frozenset({Pred.IS_PLACED, Pred.IS_HELD, Pred.IN_HAND})
-_FUNCTIONAL = frozenset({Pred.IN_ROOM, Pred.IS_NEAR, Pred.COLOUR, Pred.SIZE, Pred.OWNER, Pred.GENDER})
+_FUNCTIONAL = frozenset(
+    {Pred.IN_ROOM, Pred.IS_NEAR, Pred.COLOUR, Pred.SIZE, Pred.OWNER, Pred.GENDER}
+)
 
 
 def conflicts(new: Fact, old: Fact, robots: frozenset[str]) -> bool:

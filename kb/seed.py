@@ -34,7 +34,7 @@ def seed_of(world: WorldSpec) -> Seed:
         + [Entity(f.id, f.type) for f in world.furniture]
         + [Entity(known.robot.id, "robot")]
         + [Entity(p.id, p.gender or "human", p.name) for p in known.people]
-        + [Entity(o.id, o.type, _object_name(o)) for o in known.objects]
+        + [Entity(o.id, o.type) for o in known.objects]
     )
     facts: list[Fact] = []
     for door in world.doors:
@@ -59,10 +59,6 @@ def seed_of(world: WorldSpec) -> Seed:
         robot=known.robot.id,
         grippers=known.robot.grippers,
     )
-
-
-def _object_name(thing: ObjectSpec) -> str:
-    return thing.label.replace("_", " ") if thing.label else ""
 
 
 def _robot_facts(robot: RobotSpec, held: list[str]) -> list[Fact]:

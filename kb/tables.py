@@ -99,9 +99,7 @@ class Tables:
 
     def delete(self, table: str, fact: Fact) -> bool:
         """Delete a fact; return True if it was there."""
-        cursor = self.connection.execute(
-            f"DELETE FROM {_table(table)} WHERE key = ?", (str(fact),)
-        )
+        cursor = self.connection.execute(f"DELETE FROM {_table(table)} WHERE key = ?", (str(fact),))
         return cursor.rowcount > 0
 
     def insert_belief(self, fact: Fact, time: float) -> bool:

@@ -9,6 +9,7 @@ pybullet: obstacles the robot does not know of (a blocked doorway) it meets on t
 
 from __future__ import annotations
 
+import copy
 import heapq
 import math
 from collections.abc import Iterable
@@ -27,30 +28,37 @@ CLEARANCE = layout.ROBOT_RADIUS + 0.03
 class NavGrid:
     """Blocked cells of the house for a robot of radius CLEARANCE."""
 
-    def __init__(self, world: WorldSpec, closed_doors: Iterable[str] = (),
-                 people: Iterable[Point] = ()) -> None:
+    def __init__(self, world: WorldSpec) -> None:
         self.world = world
         self.x0 = min(r.x[0] for r in world.rooms)
         self.y0 = min(r.y[0] for r in world.rooms)
         self.nx = math.ceil((max(r.x[1] for r in world.rooms) - self.x0) / RESOLUTION)
         self.ny = math.ceil((max(r.y[1] for r in world.rooms) - self.y0) / RESOLUTION)
         self.blocked = [[False] * self.ny for _ in range(self.nx)]
-        t = layout.WALL_THICKNESS / 2
         for wall in layout.walls_of(world):
             self._block_rect(((wall.centre[0] - wall.half[0], wall.centre[0] + wall.half[0]),
                               (wall.centre[1] - wall.half[1], wall.centre[1] + wall.half[1])))
         for item in world.furniture:
             self._block_rect(item.footprint)
+
+    def with_obstacles(self, closed_doors: Iterable[str] = (),
+                       people: Iterable[Point] = ()) -> NavGrid:
+        """Return a copy with closed doors and people blocked as well."""
+        grid = copy.copy(self)
+        grid.blocked = [column[:] for column in self.blocked]
+        t, w = layout.WALL_THICKNESS / 2, layout.DOOR_WIDTH / 2
         for door_id in closed_doors:
-            door = world.door(door_id)
+            door = self.world.door(door_id)
             assert door is not None
-            w = layout.DOOR_WIDTH / 2
-            self._block_rect(((door.at[0] - w, door.at[0] + w), (door.at[1] - t, door.at[1] + t))
-                             if layout.door_axis(world, door) == 1 else
-                             ((door.at[0] - t, door.at[0] + t), (door.at[1] - w, door.at[1] + w)))
+            x, y = door.at
+            if layout.door_axis(self.world, door) == 1:
+                grid._block_rect(((x - w, x + w), (y - t, y + t)))
+            else:
+                grid._block_rect(((x - t, x + t), (y - w, y + w)))
         for x, y in people:
             r = layout.PERSON_RADIUS
-            self._block_rect(((x - r, x + r), (y - r, y + r)))
+            grid._block_rect(((x - r, x + r), (y - r, y + r)))
+        return grid
 
     def _block_rect(self, rect: geometry.Rect) -> None:
         (x0, x1), (y0, y1) = rect

@@ -8,7 +8,7 @@ you to") are looked through; "I need a coke" is a clause of its own (a request).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Sentence, Word
@@ -50,6 +50,8 @@ class Argument:
     """Coordinated mentions ("a coke and a beer") that share the role."""
     relative: bool = False
     """A place said in a relative clause ("that is in the fridge")."""
+    places: tuple[Argument, ...] = ()
+    """Places hung on this noun: "the cup *on the table*", "the table *to the shelf*"."""
 
 
 @dataclass(frozen=True)
@@ -84,9 +86,9 @@ def particle_of(sentence: Sentence, verb: Word) -> str | None:
         if child.deprel == "compound:prt" or (child.upos == "ADP" and child.xpos == "RP"):
             return child.text.lower()
     for child in sentence.children(verb.id):
-        if child.deprel.startswith("obl") and _case_words(sentence, child) == "for":
-            if verb_action(lemma_of(verb), "for") is not None:
-                return "for"
+        looks_for = child.deprel.startswith("obl") and _case_words(sentence, child) == "for"
+        if looks_for and verb_action(lemma_of(verb), "for") is not None:
+            return "for"
     return None
 
 
@@ -97,9 +99,11 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
         return False
     if _starts_known_phrase(sentence, word, lexicon):
         return False  # "living" of "living room" tagged VERB
+    if _inside_relative(sentence, word):
+        return False  # "the cup that I left on the table"
     base = word.deprel.split(":")[0]
     if word.upos == "VERB":
-        return base not in ("amod", "compound", "acl") or _has_core_child(sentence, word)
+        return base not in ("amod", "compound") or _has_core_child(sentence, word)
     if base in CLAUSE_RELATIONS and word.upos not in ("DET", "ADP", "PRON", "NUM"):
         # an imperative tagged as a noun ("Place the cup ..."): it needs an argument
         return _has_core_child(sentence, word) or base == "root"
@@ -157,6 +161,10 @@ def _clause(
                 lemma_of(g) in NEGATIONS for g in sentence.children(child.id)
             )
             continue
+        if text == "there" and child.upos in ("ADV", "PRON"):
+            there = Mention(MentionKind.PRONOUN, child.text, index, child.id)
+            arguments.append(Argument(there, "there", "advmod"))
+            continue
         if text in PLACE_ADVERBS and child.upos in ("ADV", "ADP", "PRON", "NOUN"):
             adverbs.append(text)
             continue
@@ -204,7 +212,60 @@ def _argument(
         for c in sentence.children(word.id)
         if c.deprel.startswith("conj") and c.upos in _NOMINAL_UPOS and c.id not in verb_ids
     )
-    return Argument(mention, case, relation, conjuncts, relative)
+    if relative:
+        mention = replace(mention, place_words=())
+    return Argument(
+        mention, case, relation, conjuncts, relative,
+        _places(sentence, index, word, lexicon, verb_ids, depth=0),
+    )
+
+
+def _places(
+    sentence: Sentence, index: int, word: Word, lexicon: Lexicon, verb_ids: set[int],
+    depth: int,
+) -> tuple[Argument, ...]:
+    """Return the places said on a noun: nmod with a preposition, or in a relative clause."""
+    if depth > 2:
+        return ()
+    found: list[Argument] = []
+    for child in sentence.children(word.id):
+        if child.id in verb_ids or child.upos not in _NOMINAL_UPOS | {"VERB", "AUX"}:
+            continue
+        base = child.deprel.split(":")[0]
+        case = _case_words(sentence, child)
+        if base == "nmod" and case is not None and case != "of":
+            inner = _relational(sentence, child, case)
+            target, case = inner if inner is not None else (child, case)
+            found.append(
+                Argument(
+                    mention_at(sentence, target, lexicon, index), case, "nmod",
+                    places=_places(sentence, index, target, lexicon, verb_ids, depth + 1),
+                )
+            )
+        elif base == "acl":
+            found.extend(_relative_places(sentence, index, child, lexicon))
+    return tuple(found)
+
+
+def _relative_places(
+    sentence: Sentence, index: int, clause_head: Word, lexicon: Lexicon
+) -> list[Argument]:
+    """Return the place of "that is in the fridge" / "that I left on the table"."""
+    candidates = [clause_head, *sentence.children(clause_head.id)]
+    for word in candidates:
+        case = _case_words(sentence, word)
+        if case is not None and case != "of" and word.upos in _NOMINAL_UPOS:
+            mention = mention_at(sentence, word, lexicon, index)
+            return [Argument(replace(mention, place_words=()), case, "acl", relative=True)]
+    return []
+
+
+def _relational(sentence: Sentence, word: Word, case: str) -> tuple[Word, str] | None:
+    """Return (the real place, "on top of") for "on top of the table"."""
+    if word.lemma.lower() not in _RELATIONAL_NOUNS:
+        return None
+    inner = _of_nominal(sentence, word)
+    return None if inner is None else (inner, f"{case} {word.lemma.lower()} of")
 
 
 def _case_words(sentence: Sentence, word: Word) -> str | None:
@@ -255,8 +316,11 @@ def _starts_known_phrase(sentence: Sentence, word: Word, lexicon: Lexicon) -> bo
 
 
 def _inside_relative(sentence: Sentence, word: Word) -> bool:
-    return word.deprel.startswith(("acl", "advcl")) or any(
-        c.text.lower() in ("that", "which", "who") and c.deprel.startswith("nsubj")
+    """Return True for the verb of a relative clause ("that I left", "which is")."""
+    return word.deprel.startswith("acl") or any(
+        c.text.lower() in ("that", "which", "who", "where")
+        and c.deprel.split(":")[0] in ("nsubj", "obj", "mark", "advmod")
+        and c.id < word.id
         for c in sentence.children(word.id)
     )
 

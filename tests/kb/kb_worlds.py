@@ -31,8 +31,9 @@ knowledge:
     - {id: ann, name: Ann, gender: female, room: hall}
   objects:
     - {id: cup1, type: cup, on: table, colour: red}
+    - {id: coke1, type: coke}
   assumptions:
-    - {fact: [isPlaced, cup1, shelf], source: told}
+    - {fact: [isPlaced, coke1, shelf], source: told}
 """
 
 

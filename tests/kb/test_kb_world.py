@@ -52,7 +52,7 @@ def test_a_persons_room_comes_from_the_furniture_they_are_near() -> None:
 def test_assumptions_are_read_as_facts_with_their_source() -> None:
     world = parse_world(TINY)
     assumption = world.assumptions[0]
-    assert assumption.fact == Fact(Pred.IS_PLACED, ("cup1", "shelf"))
+    assert assumption.fact == Fact(Pred.IS_PLACED, ("coke1", "shelf"))
     assert assumption.source is Source.TOLD
 
 
@@ -132,12 +132,12 @@ def test_a_hostile_type_is_refused() -> None:
 
 
 def test_a_hostile_assumption_argument_is_refused() -> None:
-    text = tiny("[isPlaced, cup1, shelf]", f'[isPlaced, "{HOSTILE}", shelf]')
+    text = tiny("[isPlaced, coke1, shelf]", f'[isPlaced, "{HOSTILE}", shelf]')
     assert "not a valid id" in refusal(text).reason
 
 
 def test_a_hostile_predicate_is_refused() -> None:
-    text = tiny("[isPlaced, cup1, shelf]", f'["{HOSTILE}", cup1, shelf]')
+    text = tiny("[isPlaced, coke1, shelf]", f'["{HOSTILE}", coke1, shelf]')
     assert "unknown predicate" in refusal(text).reason
 
 
@@ -244,13 +244,13 @@ def test_a_speaker_who_is_not_a_person_is_refused() -> None:
 
 def test_an_assumption_with_the_wrong_arity_is_refused() -> None:
     assert (
-        "takes 2 arguments" in refusal(tiny("[isPlaced, cup1, shelf]", "[isPlaced, cup1]")).reason
+        "takes 2 arguments" in refusal(tiny("[isPlaced, coke1, shelf]", "[isPlaced, cup1]")).reason
     )
 
 
 def test_an_assumption_about_an_unknown_thing_is_refused() -> None:
-    text = tiny("[isPlaced, cup1, shelf]", "[isPlaced, coke1, shelf]")
-    assert "unknown thing 'coke1'" in refusal(text).reason
+    text = tiny("[isPlaced, coke1, shelf]", "[isPlaced, bowl1, shelf]")
+    assert "unknown thing 'bowl1'" in refusal(text).reason
 
 
 def test_an_assumption_with_an_unknown_source_is_refused() -> None:

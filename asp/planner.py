@@ -1,0 +1,253 @@
+"""Multi-shot incremental planning with clingo (paper section VI).
+
+The encoding (asp/encodings/domain.lp) is added once; instance data goes in as
+Symbols through the backend. Horizons are grounded one at a time (``step(t)``,
+``check(t)`` with the external ``query(t)``) until the goal holds, so the first plan
+found is a shortest one. A wall-clock limit and ``interrupt()`` (from any thread) stop
+a long search; relaxed reachability, computed while grounding the base program, tells
+at once when a goal can never hold, and what is missing.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterable, Sequence
+
+import clingo
+
+from asp import symbols
+from asp.actions import ACTIONS, ActionModel, Atom, is_rigid
+from asp.encoding import load_domain_program
+from asp.explain import explain_unreachable
+from asp.initial_state import Problem
+from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
+
+ControlFactory = Callable[[Sequence[str]], clingo.Control]
+
+
+def _make_control(arguments: Sequence[str]) -> clingo.Control:
+    # clingo's informational messages ("atom does not occur in any rule head") would
+    # go to stderr of a JSON command; they say nothing about a user's request.
+    return clingo.Control(list(arguments), logger=lambda _code, _message: None)
+
+
+class Planner:
+    """Plans for Problems; one planner may serve many requests, one at a time."""
+
+    def __init__(
+        self,
+        actions: Iterable[ActionModel] = ACTIONS.values(),
+        *,
+        time_limit_s: float = 10.0,
+        max_horizon: int = 80,
+        control_factory: ControlFactory = _make_control,
+        program: str | None = None,
+    ) -> None:
+        self.actions = {a.name: a for a in actions}
+        self.time_limit_s = time_limit_s
+        self.max_horizon = max_horizon
+        self._factory = control_factory
+        self._program = program if program is not None else load_domain_program()
+        self._lock = threading.Lock()
+        self._control: clingo.Control | None = None
+        self._interrupted = threading.Event()
+
+    def interrupt(self) -> None:
+        """Stop the running search soon; thread-safe. The result is TIMEOUT."""
+        self._interrupted.set()
+        with self._lock:
+            if self._control is not None:
+                self._control.interrupt()
+
+    def plan(self, problem: Problem) -> PlanResult:
+        """Return a shortest plan for ``problem``, or why there is none."""
+        self._interrupted.clear()
+        search = _Search(self, problem)
+        with self._lock:
+            self._control = search.ctl
+        try:
+            return search.run()
+        finally:
+            with self._lock:
+                self._control = None
+
+
+class _Search:
+    def __init__(self, planner: Planner, problem: Problem) -> None:
+        self.planner = planner
+        self.problem = problem
+        self.start = time.perf_counter()
+        self.deadline = self.start + planner.time_limit_s
+        self.ground_s = 0.0
+        self.solve_s = 0.0
+        self.horizon = 0
+        self.ctl = planner._factory(["--warn=none", "--models=1"])
+
+    # -- the loop -------------------------------------------------------------------
+
+    def run(self) -> PlanResult:
+        self.ctl.add("base", [], self.planner._program)
+        self.add_instance()
+        self.ground([("base", [])])
+        unmet = self.unmet()
+        if unmet:
+            message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
+            return self.result(PlanStatus.UNSOLVABLE, explanation=message)
+        self.ground([("check", [clingo.Number(0)])])
+        while True:
+            query = clingo.Function("query", [clingo.Number(self.horizon)])
+            self.ctl.assign_external(query, True)
+            outcome = self.solve()
+            if outcome is None:
+                return self.stopped()
+            if outcome:
+                return self.solved(outcome)
+            self.ctl.release_external(query)
+            if self.horizon >= self.planner.max_horizon:
+                return self.result(
+                    PlanStatus.UNSOLVABLE,
+                    explanation=f"I found no plan of up to {self.horizon} steps",
+                )
+            if self.out_of_time():
+                return self.stopped()
+            self.horizon += 1
+            t = clingo.Number(self.horizon)
+            self.ground([("step", [t]), ("check", [t])])
+
+    def out_of_time(self) -> bool:
+        return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline
+
+    def ground(self, parts: list[tuple[str, Sequence[clingo.Symbol]]]) -> None:
+        began = time.perf_counter()
+        self.ctl.ground(parts)
+        self.ground_s += time.perf_counter() - began
+
+    def solve(self) -> list[clingo.Symbol] | bool | None:
+        """Return the shown atoms of a model, False if there is none, None if stopped."""
+        found: list[clingo.Symbol] = []
+
+        def on_model(model: clingo.Model) -> None:
+            found.extend(model.symbols(shown=True))
+
+        began = time.perf_counter()
+        with self.ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[union-attr]
+            finished = handle.wait(max(0.0, self.deadline - time.perf_counter()))
+            if not finished or self.planner._interrupted.is_set():
+                handle.cancel()
+                self.solve_s += time.perf_counter() - began
+                return None
+            result = handle.get()
+        self.solve_s += time.perf_counter() - began
+        if result.interrupted:
+            return None
+        return found if result.satisfiable else False
+
+    # -- input and output -------------------------------------------------------------
+
+    def add_instance(self) -> None:
+        """Pass the problem to clingo as Symbols, never as program text."""
+        problem = self.problem
+        with self.ctl.backend() as backend:
+
+            def fact(symbol: clingo.Symbol) -> None:
+                backend.add_rule([backend.add_atom(symbol)])
+
+            for name in self.planner.actions:
+                fact(symbols.predicate("can", symbols.name(name)))
+            for kind, ids in problem.domains.items():
+                for thing in ids:
+                    fact(symbols.predicate("dom", kind.value, thing))
+            for atom in problem.init:
+                symbol = symbols.atom_symbol(atom)
+                if is_rigid(atom):
+                    fact(symbols.predicate("fact", symbol))
+                else:
+                    fact(symbols.predicate("holds", symbol, 0))
+            for k, requirement in enumerate(problem.requirements):
+                fact(symbols.predicate("goal", k, requirement.count))
+                for candidate in requirement.candidates:
+                    fact(symbols.predicate("cand", k, symbols.atom_symbol(candidate)))
+
+    def unmet(self) -> tuple[int, ...]:
+        atoms = self.ctl.symbolic_atoms.by_signature("unmet", 1)
+        return tuple(sorted(a.symbol.arguments[0].number for a in atoms if a.is_fact))
+
+    def reached(self) -> frozenset[Atom]:
+        return frozenset(
+            symbols.symbol_atom(a.symbol.arguments[0])
+            for a in self.ctl.symbolic_atoms.by_signature("reach", 1)
+        )
+
+    def solved(self, shown: list[clingo.Symbol]) -> PlanResult:
+        occurs = sorted(
+            (s.arguments[1].number, symbols.symbol_action(s.arguments[0]))
+            for s in shown
+            if s.name == "occurs"
+        )
+        rigid = frozenset(a for a in self.problem.init if is_rigid(a))
+        state = self.problem.init
+        steps = []
+        for t, (name, args) in occurs:
+            operator = self.planner.actions[name].ground(args, rigid)
+            if not operator.applicable(state):
+                missing = ", ".join(sorted(map(str, operator.missing(state))))
+                return self.result(
+                    PlanStatus.ERROR, explanation=f"internal error: {operator} lacks {missing}"
+                )
+            add, delete = operator.effects(state)
+            state = operator.apply(state)
+            steps.append(
+                PlanStep(
+                    t=t,
+                    action=name,
+                    args=args,
+                    preconditions=operator.preconditions,
+                    absent=operator.absent,
+                    add=add - delete,
+                    delete=delete - add,
+                    expected_state_after=state,
+                )
+            )
+        if not self.problem.goal_met(state):
+            return self.result(
+                PlanStatus.ERROR, explanation="internal error: the plan misses the goal"
+            )
+        return self.result(PlanStatus.SOLVED, steps=tuple(steps))
+
+    def stopped(self) -> PlanResult:
+        interrupted = self.planner._interrupted.is_set()
+        if interrupted:
+            message = "planning was interrupted"
+        else:
+            limit = self.planner.time_limit_s
+            message = f"I found no plan of up to {self.horizon} steps within {limit:g} s"
+        return self.result(PlanStatus.TIMEOUT, explanation=message, interrupted=interrupted)
+
+    def result(
+        self,
+        status: PlanStatus,
+        steps: tuple[PlanStep, ...] = (),
+        explanation: str = "",
+        interrupted: bool = False,
+    ) -> PlanResult:
+        try:
+            lp = self.ctl.statistics["problem"]["lp"]
+        except (KeyError, RuntimeError):
+            lp = {}
+        stats = PlanStats(
+            time_s=time.perf_counter() - self.start,
+            ground_s=self.ground_s,
+            solve_s=self.solve_s,
+            horizon=self.horizon,
+            atoms=int(lp.get("atoms", 0)),
+            rules=int(lp.get("rules", 0)),
+            interrupted=interrupted,
+        )
+        return PlanResult(
+            status=status,
+            steps=steps,
+            assumptions=self.problem.new_assumptions,
+            explanation=explanation,
+            stats=stats,
+        )

@@ -1,0 +1,398 @@
+"""Clauses -> action frames (paper section IV-B): roles, pronouns, modifiers, defaults.
+
+How verbs and prepositions become frames:
+- bring/give put the recipient (iobj, "to"/"for" a person) in Goal; with no recipient
+  the goal is the speaker ("bring a coke").
+- get-verbs (take, grab, pick up, get) hold the object; with a recipient or a room as
+  goal they become bring, with furniture as goal they become put: "take this book from
+  the table to the bookshelf" -> put(book, source table, goal bookshelf). "move X" with
+  a movable X follows the same rule.
+- move/go/enter: the place or person reached is the Goal ("come here" -> speaker).
+- find/look for/search: the thing sought is the Object, where to look the Source.
+- put/place: "on/in/into/onto X" is the Goal.
+- from/off/out of X is the Source; on/in/at X said of the object ("the cup on the
+  table") is its Source too.
+Determiners are kept for kinds ("a cup", "the table"), not for named entities.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
+
+from chatbot.nlu.clauses import Argument, Clause, clauses_of, unknown_predicates
+from chatbot.nlu.coref import Discourse, Role
+from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.parse import Parse
+from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame, Modifier
+from kb.lexicon import Lexicon
+
+FROM_CASES = frozenset({"from", "off", "out of", "off of", "away from", "from off", "out"})
+TO_CASES = frozenset({"to", "into", "onto", "towards", "toward", "in to", "on to", "up to"})
+LOCATION_CASES = frozenset(
+    {"on", "in", "at", "inside", "under", "near", "by", "beside", "next to", "in front of",
+     "behind", "on top of", "inside of", "within", "above", "over", "underneath", "beneath",
+     "close to", "around", "in the middle of", "upon"}
+)
+MAX_COUNT = 20
+"""The most things one command may ask for: more is a mistake or a joke."""
+
+
+class ProblemKind(StrEnum):
+    """Why a reading cannot be planned as it stands."""
+
+    UNKNOWN_WORD = "unknown_word"
+    UNKNOWN_NAME = "unknown_name"
+    UNRESOLVED_PRONOUN = "unresolved_pronoun"
+    UNSUPPORTED_VERB = "unsupported_verb"
+    NO_ACTION = "no_action"
+    MISSING_OBJECT = "missing_object"
+    MISSING_GOAL = "missing_goal"
+    ABSURD_COUNT = "absurd_count"
+    IMPOSSIBLE = "impossible"
+
+
+@dataclass(frozen=True)
+class Problem:
+    kind: ProblemKind
+    words: str
+    """The words concerned, as said."""
+    frame: int | None = None
+    slot: str | None = None
+    detail: str = ""
+
+
+@dataclass(frozen=True)
+class SlotMentions:
+    """The mentions a frame's object, source and goal came from."""
+
+    object: Mention | None = None
+    source: Mention | None = None
+    goal: Mention | None = None
+
+
+@dataclass(frozen=True)
+class Reading:
+    """The frames of an utterance, the mentions behind each, and what is wrong with it."""
+
+    frames: tuple[Frame, ...] = ()
+    mentions: tuple[SlotMentions, ...] = ()
+    problems: tuple[Problem, ...] = ()
+
+
+@dataclass
+class _Draft:
+    clause: Clause
+    action: Action
+    objects: list[Argument] = field(default_factory=list)
+    source: Argument | None = None
+    goal: Argument | None = None
+    adverb_goal: str | None = None
+
+
+def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
+    """Return the frames of a parse, resolving pronouns against ``discourse`` (updated)."""
+    problems: list[Problem] = []
+    clauses: list[Clause] = []
+    for index, sentence in enumerate(parse.sentences):
+        for verb in unknown_predicates(sentence, lexicon):
+            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, verb.text, detail=verb.lemma))
+        clauses.extend(clauses_of(sentence, index, lexicon))
+    frames: list[Frame] = []
+    mentions: list[SlotMentions] = []
+    for clause in clauses:
+        if clause.action is None:
+            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, clause.verb.text))
+            continue
+        draft = _roles(clause)
+        for slots in _expand(draft):
+            resolved = _resolve(slots, draft.action, discourse)
+            frame_index = len(frames)
+            frame, slot_problems = _frame(draft, resolved, frame_index)
+            frames.append(frame)
+            mentions.append(resolved)
+            problems.extend(slot_problems)
+    if not frames and not problems:
+        problems.append(Problem(ProblemKind.NO_ACTION, parse.text))
+    return Reading(tuple(frames), tuple(mentions), tuple(problems))
+
+
+def _roles(clause: Clause) -> _Draft:
+    """Return the clause's arguments sorted into object, source and goal."""
+    action = clause.action
+    assert action is not None
+    draft = _Draft(clause, action)
+    core = [a for a in clause.arguments if a.case is None and not a.relative]
+    cased = [a for a in clause.arguments if a.case is not None or a.relative]
+    recipient: Argument | None = None
+    if action in (Action.GIVE, Action.BRING, Action.GET):
+        indirect = [a for a in core if a.relation == "iobj"]
+        if indirect:
+            recipient = indirect[0]
+        elif len(core) >= 2 and _personal(core[0].mention):
+            recipient = core[0]  # "give Mary two apples" with Mary parsed as obj
+        draft.objects = [a for a in core if a is not recipient][:1]
+    elif action is Action.MOVE:
+        for argument in core:
+            if argument.mention.top == "object" and not draft.objects:
+                draft.objects = [argument]
+            elif draft.goal is None:
+                draft.goal = argument
+    elif action is Action.FIND:
+        draft.objects = core[:1]
+        sought = [a for a in cased if a.case == "for"]
+        if sought and (not draft.objects or draft.objects[0].mention.top in ("room", "furniture")):
+            draft.source = draft.objects[0] if draft.objects else None
+            draft.objects = sought[:1]
+            cased = [a for a in cased if a is not sought[0]]
+    else:
+        draft.objects = core[:1]
+    for argument in cased:
+        kind = _case_kind(argument)
+        if kind == "from":
+            draft.source = draft.source or argument
+        elif kind == "to" or (kind == "for" and action is not Action.FIND):
+            if _personal(argument.mention) and action in (Action.GIVE, Action.BRING, Action.GET):
+                recipient = recipient or argument
+            elif kind == "to":
+                draft.goal = draft.goal or argument
+        elif kind == "there":
+            if action is Action.FIND:
+                draft.source = draft.source or argument
+            else:
+                draft.goal = draft.goal or argument
+        elif kind == "location":
+            if action in (Action.PUT, Action.MOVE):
+                draft.goal = draft.goal or argument
+            else:
+                draft.source = draft.source or argument
+    _nested_places(draft, action)
+    if recipient is not None and draft.goal is None:
+        draft.goal = recipient
+    elif recipient is not None and action in (Action.GIVE, Action.BRING, Action.GET):
+        draft.goal = recipient  # the person wins over a place: "bring Mary a cup to the sofa"
+    draft.adverb_goal = _adverb_goal(clause, action)
+    draft.action = _final_action(draft, clause)
+    return draft
+
+
+def _nested_places(draft: _Draft, action: Action) -> None:
+    """Use places said on the object or source: "the cup on the table", "from X to Y"."""
+    holders = [*draft.objects, *([draft.source] if draft.source else [])]
+    for holder in holders:
+        for place in holder.places:
+            kind = _case_kind(place)
+            if kind == "to" and holder is draft.source:
+                draft.goal = draft.goal or place
+            elif kind in ("from", "location") and holder is not draft.source:
+                if action is Action.MOVE:
+                    continue
+                draft.source = draft.source or place
+
+
+def _case_kind(argument: Argument) -> str | None:
+    if argument.relative:
+        return "location"
+    case = argument.case or ""
+    if case == "there":
+        return "there"
+    if case in FROM_CASES or case.startswith("from "):
+        return "from"
+    if case in TO_CASES:
+        return "to"
+    if case == "for":
+        return "for"
+    if case in LOCATION_CASES or case.split(" ")[0] in ("on", "in", "at", "inside"):
+        return "location"
+    return None
+
+
+def _personal(mention: Mention) -> bool:
+    if mention.kind is MentionKind.SPEAKER or mention.top == "human":
+        return True
+    return (mention.pronoun or "") in ("her", "him", "them", "us")
+
+
+def _adverb_goal(clause: Clause, action: Action) -> str | None:
+    """Return "speaker" for "here" and "back" when they say where to."""
+    for adverb in clause.adverbs:
+        if adverb in ("here", "back") and action in (
+            Action.MOVE, Action.BRING, Action.GIVE, Action.GET
+        ):
+            return SPEAKER
+    return None
+
+
+def _final_action(draft: _Draft, clause: Clause) -> Action:
+    action = draft.action
+    goal_top = draft.goal.mention.top if draft.goal else None
+    moves_thing = action is Action.MOVE and bool(draft.objects)
+    if action is Action.GET or moves_thing:
+        has_goal = draft.goal is not None or draft.adverb_goal is not None
+        if goal_top == "furniture":
+            return Action.PUT
+        if has_goal or clause.speaker_subject:
+            return Action.BRING
+        return Action.PUT if moves_thing else Action.GET
+    return action
+
+
+def _expand(draft: _Draft) -> Iterator[SlotMentions]:
+    """Yield one set of slot mentions per coordinated object ("a coke and a beer")."""
+    source = draft.source.mention if draft.source else None
+    goal = draft.goal.mention if draft.goal else None
+    if draft.objects:
+        first = draft.objects[0]
+        for mention in (first.mention, *first.conjuncts):
+            yield SlotMentions(mention, source, goal)
+    else:
+        goals = (goal, *draft.goal.conjuncts) if draft.goal is not None else (None,)
+        for each in goals:
+            yield SlotMentions(None, source, each)
+
+
+def _resolve(slots: SlotMentions, action: Action, discourse: Discourse) -> SlotMentions:
+    """Return the slots with pronouns bound, remembering mentions in word order."""
+    roles = {
+        "object": Role.PERSON if action is Action.FIND else Role.THING,
+        "source": Role.PLACE,
+        "goal": Role.PERSON if action in (Action.GIVE, Action.BRING) else Role.PLACE,
+    }
+    ordered = sorted(
+        ((name, m) for name, m in vars(slots).items() if m is not None), key=lambda x: x[1].head
+    )
+    bound: dict[str, Mention | None] = {"object": None, "source": None, "goal": None}
+    for slot, mention in ordered:
+        owner = mention.owner
+        if owner is not None and owner.kind is MentionKind.PRONOUN:
+            owner = discourse.resolve(owner, Role.PERSON) or owner
+        elif owner is not None:
+            discourse.remember(owner)
+        if mention.kind is MentionKind.PRONOUN:
+            role = roles[slot] if mention.text.lower() in ("them", "they") else Role.THING
+            if slot != "object" and role is Role.THING:
+                role = Role.PLACE
+            found = discourse.resolve(mention, role)
+            mention = found if found is not None else mention
+        else:
+            discourse.remember(mention)
+        if owner is not mention.owner:
+            mention = _with_owner(mention, owner)
+        bound[slot] = mention
+    return SlotMentions(bound["object"], bound["source"], bound["goal"])
+
+
+def _with_owner(mention: Mention, owner: Mention | None) -> Mention:
+    return replace(mention, owner=owner)
+
+
+def _frame(draft: _Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[Problem]]:
+    problems: list[Problem] = []
+    names: dict[str, str | None] = {}
+    for slot in ("object", "source", "goal"):
+        mention = getattr(slots, slot)
+        names[slot] = _slot_name(mention, slot, index, problems)
+    if names["goal"] is None and draft.adverb_goal == SPEAKER:
+        names["goal"] = SPEAKER
+    action = draft.action
+    if action in (Action.BRING, Action.GIVE) and names["goal"] is None and slots.goal is None:
+        names["goal"] = SPEAKER
+    if action is Action.MOVE and names["goal"] is None and draft.clause.lemma == "come":
+        names["goal"] = SPEAKER
+    _check(draft, slots, names, index, problems)
+    modifiers = _modifiers(draft, slots, names, problems, index)
+    frame = Frame(
+        action=action,
+        actor=ROBOT,
+        object=names["object"],
+        source=names["source"],
+        goal=names["goal"],
+        modifiers=tuple(modifiers),
+    )
+    return frame, problems
+
+
+def _slot_name(
+    mention: Mention | None, slot: str, index: int, problems: list[Problem]
+) -> str | None:
+    if mention is None:
+        return None
+    if mention.kind is MentionKind.UNKNOWN:
+        problems.append(Problem(ProblemKind.UNKNOWN_WORD, mention.text, index, slot))
+        return None
+    if mention.kind is MentionKind.UNKNOWN_NAME:
+        problems.append(Problem(ProblemKind.UNKNOWN_NAME, mention.text, index, slot))
+    if mention.name is None:
+        problems.append(Problem(ProblemKind.UNRESOLVED_PRONOUN, mention.text, index, slot))
+    return mention.name
+
+
+def _check(
+    draft: _Draft, slots: SlotMentions, names: dict[str, str | None], index: int,
+    problems: list[Problem],
+) -> None:
+    """Add the problems that make a frame impossible or incomplete."""
+    action = draft.action
+    thing = slots.object
+    if action in (Action.GET, Action.GIVE, Action.BRING, Action.PUT, Action.FIND):
+        if thing is None:
+            problems.append(Problem(ProblemKind.MISSING_OBJECT, draft.clause.verb.text, index))
+        elif thing.top in ("room", "furniture") or (
+            thing.top == "human" and action is not Action.BRING and action is not Action.FIND
+        ):
+            problems.append(
+                Problem(ProblemKind.IMPOSSIBLE, thing.text, index, "object", f"cannot {action}")
+            )
+    if action is Action.PUT and names["goal"] is None and slots.goal is None:
+        problems.append(Problem(ProblemKind.MISSING_GOAL, thing.text if thing else "", index))
+    goal = slots.goal
+    if action is Action.PUT and goal is not None and goal.top in ("object", "human"):
+        problems.append(Problem(ProblemKind.IMPOSSIBLE, goal.text, index, "goal", "not a place"))
+    if action is Action.MOVE and goal is not None and goal.top == "object":
+        problems.append(Problem(ProblemKind.IMPOSSIBLE, goal.text, index, "goal", "not a place"))
+    for mention in (slots.object, slots.source, slots.goal):
+        if mention is not None and mention.number is not None and mention.number > MAX_COUNT:
+            problems.append(
+                Problem(ProblemKind.ABSURD_COUNT, mention.text, index, detail=str(mention.number))
+            )
+
+
+def _modifiers(
+    draft: _Draft, slots: SlotMentions, names: dict[str, str | None],
+    problems: list[Problem], index: int,
+) -> list[Modifier]:
+    modifiers: list[Modifier] = []
+    for slot in ("object", "source", "goal"):
+        mention, name = getattr(slots, slot), names[slot]
+        if mention is None or name is None or name in (SPEAKER, ROBOT):
+            continue
+        modifiers.extend(_attribute_modifiers(mention, name, problems, index))
+    negated = draft.clause.negated or bool(slots.object and slots.object.negated)
+    target = names["object"] or names["goal"]
+    if negated and target is not None:
+        modifiers.append(Modifier(Attr.NEGATION, target, True))
+    return list(dict.fromkeys(modifiers))
+
+
+def _attribute_modifiers(
+    mention: Mention, name: str, problems: list[Problem], index: int
+) -> list[Modifier]:
+    out: list[Modifier] = []
+    if mention.number is not None and 0 < mention.number <= MAX_COUNT:
+        out.append(Modifier(Attr.NUMBER, name, mention.number))
+    if mention.size is not None:
+        out.append(Modifier(Attr.SIZE, name, mention.size))
+    if mention.colour is not None:
+        out.append(Modifier(Attr.COLOUR, name, mention.colour))
+    owner = mention.owner
+    if owner is not None:
+        if owner.name is None:
+            problems.append(Problem(ProblemKind.UNRESOLVED_PRONOUN, owner.text, index, "owner"))
+        else:
+            if owner.kind is MentionKind.UNKNOWN_NAME:
+                problems.append(Problem(ProblemKind.UNKNOWN_NAME, owner.text, index, "owner"))
+            out.append(Modifier(Attr.OWNER, name, owner.name))
+    if mention.kind is MentionKind.TYPE and mention.determiner is not None:
+        out.append(Modifier(Attr.DETERMINER, name, mention.determiner.value))
+    return out

@@ -1,0 +1,15 @@
+name: scenario 1, vague information
+description: >
+  Jamie asks for a coke; the robot knows no coke. Told "in the kitchen", it assumes
+  the coke is on the kitchen table, finds a cup, a bottle and a bowl there but no coke,
+  assumes the cupboard next, finds two cokes and a beer, and brings Jamie one coke.
+world: default
+turns:
+  - user: bring me a coke
+    robot: "(?i)where"
+  - user: in the kitchen
+expect:
+  held: [{by: jamie, type: coke}]
+  searched: [kitchen_table, cupboard]
+  actions: ["findObj(_, kitchen_table)", "findObj(_, cupboard)", "pickup(_, cupboard, _)", "give(_, jamie, _)"]
+  outcome: reached
