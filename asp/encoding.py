@@ -65,6 +65,7 @@ def relaxed_rules(model: ActionModel) -> list[str]:
     body += [f"dom({p.kind.value},{p.name})" for p in model.params]
     body += [f"fact({term(p)})" if p.rigid else f"reach({term(p)})" for p in model.pre]
     rules = [f"raction({act}) :- {', '.join(body)}."]
+    rules += [f"pre({act},{term(p)}) :- raction({act})." for p in model.pre if not p.rigid]
     rules += [f"reach({term(p)}) :- raction({act})." for p in model.add]
     rules += [
         f"reach({term(w.effect)}) :- raction({act}), reach({term(w.condition)})."
@@ -108,8 +109,11 @@ def encoding_path() -> Path:
 
 
 def load_domain_program() -> str:
-    """Return the committed encoding text (package data)."""
-    return encoding_path().read_text(encoding="utf-8")
+    """Return the committed encodings (package data): the domain, then control.lp."""
+    folder = encoding_path().parent
+    return "\n".join(
+        (folder / name).read_text(encoding="utf-8") for name in ("domain.lp", "control.lp")
+    )
 
 
 def main() -> int:

@@ -70,6 +70,8 @@ class Problem:
     labels: Mapping[str, str] = field(default_factory=dict)
     """id -> how to name it to a person ("Mary", "the kitchen table")."""
     searched: frozenset[str] = frozenset()
+    twins: tuple[tuple[str, str], ...] = ()
+    """Pairs of assumed instances no one can tell apart (same batch, same place)."""
 
     def __post_init__(self) -> None:
         if not self.requirements:
@@ -101,6 +103,7 @@ class _Builder:
         self.assumed: list[Entity] = []
         self.new_assumptions: list[Assumption] = []
         self.types: dict[str, str] = {ROBOT: "robot"}
+        self.twins: list[tuple[str, str]] = []
 
     def build(self, everything: bool) -> Problem:
         self.add_house()
@@ -133,6 +136,7 @@ class _Builder:
             types=MappingProxyType(self.types),
             labels=MappingProxyType({i: self.view.label(i) for i in self.types}),
             searched=self.view.snapshot.searched,
+            twins=tuple(self.twins),
         )
 
     # -- the house: rooms, doors, furniture, the robot -------------------------------
@@ -219,6 +223,7 @@ class _Builder:
         needed = sum(w.count for w in group)
         place = (hint or self.guesses(first.type))[:1]
         minted = [self.mint(first, place[0]) for _ in range(needed - len(usable)) if place]
+        self.twins += zip(minted, minted[1:], strict=False)
         return tuple(usable + minted)
 
     def fits(self, thing: str, wanted: Wanted) -> bool:

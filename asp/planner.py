@@ -13,6 +13,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
+from typing import Literal
 
 import clingo
 
@@ -101,7 +102,7 @@ class _Search:
             outcome = self.solve()
             if outcome is None:
                 return self.stopped()
-            if outcome:
+            if outcome is not False:
                 return self.solved(outcome)
             self.ctl.release_external(query)
             if self.horizon >= self.planner.max_horizon:
@@ -123,7 +124,7 @@ class _Search:
         self.ctl.ground(parts)
         self.ground_s += time.perf_counter() - began
 
-    def solve(self) -> list[clingo.Symbol] | bool | None:
+    def solve(self) -> list[clingo.Symbol] | Literal[False] | None:
         """Return the shown atoms of a model, False if there is none, None if stopped."""
         found: list[clingo.Symbol] = []
 
@@ -164,6 +165,8 @@ class _Search:
                     fact(symbols.predicate("fact", symbol))
                 else:
                     fact(symbols.predicate("holds", symbol, 0))
+            for first, second in problem.twins:
+                fact(symbols.predicate("twin", first, second))
             for k, requirement in enumerate(problem.requirements):
                 fact(symbols.predicate("goal", k, requirement.count))
                 for candidate in requirement.candidates:

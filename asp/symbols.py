@@ -45,7 +45,7 @@ def atom_symbol(atom: Atom) -> Symbol:
     return fact_symbol(atom)
 
 
-INPUTS = frozenset({"fact", "holds", "dom", "can", "goal", "cand"})
+INPUTS = frozenset({"fact", "holds", "dom", "can", "goal", "cand", "twin"})
 """The encoding's input predicates (see asp/encoding.py)."""
 
 

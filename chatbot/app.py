@@ -71,6 +71,7 @@ class SemplanApp(App[None]):
         self._shutdown_lock = threading.Lock()
         self._shut_down = False
         self._quitting = False
+        self._leaving = False
 
     def compose(self) -> ComposeResult:
         with Horizontal(id="main"):
@@ -92,7 +93,10 @@ class SemplanApp(App[None]):
     # -- from the backend ------------------------------------------------------------
 
     def on_session_events_waiting(self, message: SessionEventsWaiting) -> None:
-        for event in message.bridge.take():
+        events = message.bridge.take()
+        if self._leaving:
+            return  # the widgets are going away; the backend's last words go with them
+        for event in events:
             self.apply_event(event)
 
     def apply_event(self, event: SessionEvent) -> None:
@@ -248,6 +252,7 @@ class SemplanApp(App[None]):
         self._quitting = True
         self.query_one(Conversation).add(Speaker.NOTE, "Stopping the robot and leaving…")
         await asyncio.to_thread(self.shutdown_backend)
+        self._leaving = True
         self.exit()
 
     def shutdown_backend(self) -> None:
@@ -262,6 +267,7 @@ class SemplanApp(App[None]):
             self.log.error(f"backend shutdown failed: {describe_error(error)}")
 
     def on_unmount(self) -> None:
+        self._leaving = True
         self.shutdown_backend()
 
     def get_system_commands(self, screen: Screen[object]) -> Iterable[SystemCommand]:

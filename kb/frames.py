@@ -81,7 +81,7 @@ class Modifier:
         if not isinstance(data, dict):
             raise FrameError("a modifier must be an object with attr, of and value")
         try:
-            attr = Attr(data.get("attr"))
+            attr = Attr(str(data.get("attr")))
         except ValueError:
             known = ", ".join(a.value for a in Attr)
             raise FrameError(f"unknown modifier attribute {data.get('attr')!r} ({known})") from None
@@ -128,7 +128,7 @@ class Frame:
         if not isinstance(data, dict):
             raise FrameError("a frame must be a JSON object")
         try:
-            action = Action(data.get("action"))
+            action = Action(str(data.get("action")))
         except ValueError:
             known = ", ".join(a.value for a in Action)
             raise FrameError(f"unknown action {data.get('action')!r} (one of {known})") from None

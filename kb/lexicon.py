@@ -13,8 +13,9 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
+from kb.facts import Pred
 from kb.frames import Action
-from kb.snapshot import Entity
+from kb.snapshot import Entity, KnowledgeSnapshot
 from kb.types import TypeHierarchy
 
 # Synonyms of type names (singular); plurals are derived.
@@ -143,40 +144,101 @@ PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(
 
 NUMBER_WORDS: Mapping[str, int] = MappingProxyType(
     {
-        "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
-        "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12,
-        "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17,
-        "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40,
-        "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
-        "dozen": 12, "couple": 2, "pair": 2, "single": 1, "both": 2,
+        "zero": 0,
+        "one": 1,
+        "two": 2,
+        "three": 3,
+        "four": 4,
+        "five": 5,
+        "six": 6,
+        "seven": 7,
+        "eight": 8,
+        "nine": 9,
+        "ten": 10,
+        "eleven": 11,
+        "twelve": 12,
+        "thirteen": 13,
+        "fourteen": 14,
+        "fifteen": 15,
+        "sixteen": 16,
+        "seventeen": 17,
+        "eighteen": 18,
+        "nineteen": 19,
+        "twenty": 20,
+        "thirty": 30,
+        "forty": 40,
+        "fifty": 50,
+        "sixty": 60,
+        "seventy": 70,
+        "eighty": 80,
+        "ninety": 90,
+        "couple": 2,
+        "pair": 2,
+        "single": 1,
+        "both": 2,
     }
 )
 MULTIPLIERS: Mapping[str, int] = MappingProxyType(
-    {"hundred": 100, "thousand": 1_000, "million": 1_000_000, "billion": 1_000_000_000,
-     "trillion": 1_000_000_000_000}
+    {
+        "dozen": 12,
+        "hundred": 100,
+        "thousand": 1_000,
+        "million": 1_000_000,
+        "billion": 1_000_000_000,
+        "trillion": 1_000_000_000_000,
+    }
 )
 COLOURS: Mapping[str, str] = MappingProxyType(
     {
-        "red": "red", "green": "green", "blue": "blue", "yellow": "yellow",
-        "white": "white", "black": "black", "brown": "brown", "orange": "orange",
-        "purple": "purple", "pink": "pink", "grey": "grey", "gray": "grey",
-        "violet": "purple", "silver": "grey",
+        "red": "red",
+        "green": "green",
+        "blue": "blue",
+        "yellow": "yellow",
+        "white": "white",
+        "black": "black",
+        "brown": "brown",
+        "orange": "orange",
+        "purple": "purple",
+        "pink": "pink",
+        "grey": "grey",
+        "gray": "grey",
+        "violet": "purple",
+        "silver": "grey",
     }
 )
 SIZES: Mapping[str, str] = MappingProxyType(
     {
-        "big": "big", "large": "big", "huge": "big", "bigger": "big", "biggest": "big",
-        "largest": "big", "larger": "big", "great": "big",
-        "small": "small", "little": "small", "tiny": "small", "smaller": "small",
-        "smallest": "small", "mini": "small",
-        "medium": "medium", "mid-sized": "medium", "medium-sized": "medium",
+        "big": "big",
+        "large": "big",
+        "huge": "big",
+        "bigger": "big",
+        "biggest": "big",
+        "largest": "big",
+        "larger": "big",
+        "great": "big",
+        "small": "small",
+        "little": "small",
+        "tiny": "small",
+        "smaller": "small",
+        "smallest": "small",
+        "mini": "small",
+        "medium": "medium",
+        "mid-sized": "medium",
+        "medium-sized": "medium",
     }
 )
 
 _DIGITS = re.compile(r"^\d{1,15}$")
 _IRREGULAR_PLURALS: Mapping[str, str] = MappingProxyType(
-    {"knives": "knife", "shelves": "shelf", "people": "person", "women": "woman",
-     "men": "man", "children": "child", "loaves": "loaf"}
+    {
+        "knives": "knife",
+        "shelves": "shelf",
+        "people": "person",
+        "women": "woman",
+        "men": "man",
+        "children": "child",
+        "loaves": "loaf",
+    }
 )
 
 
@@ -274,10 +336,18 @@ class Lexicon:
             entity_words=MappingProxyType(entity_words),
             entity_tops=MappingProxyType(entity_tops),
             genders=MappingProxyType(people_genders),
-            max_phrase_words=max(
-                [len(p.split()) for p in [*type_words, *entity_words]] or [1]
-            ),
+            max_phrase_words=max([len(p.split()) for p in [*type_words, *entity_words]] or [1]),
         )
+
+    @staticmethod
+    def from_snapshot(snapshot: KnowledgeSnapshot) -> Lexicon:
+        """Return the lexicon of what a KB snapshot knows (genders from gender facts)."""
+        genders = {
+            str(fact.args[0]): str(fact.args[1])
+            for fact in (*snapshot.believed_facts(), *snapshot.assumed_facts())
+            if fact.pred is Pred.GENDER
+        }
+        return Lexicon.build(snapshot.types, snapshot.entities.values(), genders)
 
     def sense(self, phrase: str) -> Sense | None:
         """Return what a noun phrase names, entity before type; None if unknown.
@@ -357,11 +427,8 @@ def number_value(words: Iterable[str]) -> int | None:
     total, current, seen = 0, 0, False
     for raw in words:
         word = raw.lower().replace(",", "")
-        if word in ("a", "an", "and") and not seen:
-            current = max(current, 1) if word != "and" else current
-            continue
-        if word == "and":
-            continue
+        if word in ("a", "an", "and"):
+            continue  # "a dozen", "a hundred and two": the multiplier counts the one
         if _DIGITS.match(word):
             current += int(word)
         elif word in NUMBER_WORDS:

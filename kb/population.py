@@ -43,12 +43,15 @@ class PopulationReader:
         rooms: Iterable[RoomSpec],
         furniture: Iterable[FurnitureSpec],
         types: TypeHierarchy,
+        doors: Iterable[str] = (),
     ) -> None:
         self.part = part
         self.part_name = part_name
         self.rooms = {r.id: r for r in rooms}
         self.furniture = {f.id: f for f in furniture}
         self.types = types
+        self.doors = set(doors)
+        self.grippers: set[str] = set()
         self.entries: dict[str, Mapping_] = {}
         """The mapping each person and object id was read from (for error lines)."""
 
@@ -59,15 +62,24 @@ class PopulationReader:
 
     def read(self, default_robot: RobotSpec | None) -> Population:
         """Return the population; without a ``robot`` entry, ``default_robot`` (if any)."""
-        robot_map = self.part.sub("robot", _ROBOT_KEYS, required=default_robot is None)
+        if default_robot is None:
+            robot_map: Mapping_ | None = self.part.section("robot", _ROBOT_KEYS)
+        else:
+            robot_map = self.part.optional_section("robot", _ROBOT_KEYS)
+        robot_entry = robot_map or self.part
+        robot = self._robot(robot_map, default_robot) if robot_map else default_robot
+        if robot is None:
+            raise self.part.error(f"{self.part_name} needs 'robot'")
+        self._claim(robot.id, robot_entry)
+        self.grippers = set(robot.grippers)
         raw_people = [self._person(node) for node in self.part.items("people")]
         people = tuple(self._place_person(p, raw_people) for p in raw_people)
-        robot = default_robot if robot_map is None else self._robot(robot_map, default_robot)
-        assert robot is not None  # required when there is no default
-        self._claim(robot.id, robot_map or self.part)
         for gripper in robot.grippers:
-            if gripper in self.entries or gripper in self.furniture or gripper in self.rooms:
-                raise (robot_map or self.part).error(f"gripper {gripper!r} reuses an id")
+            if (
+                gripper
+                in self.entries.keys() | self.furniture.keys() | self.rooms.keys() | self.doors
+            ):
+                raise robot_entry.error(f"gripper {gripper!r} reuses an id", "grippers")
         by_person = {p.id: p for p in people}
         objects = tuple(self._object(node, robot, by_person) for node in self.part.items("objects"))
         held = [o.id for o in objects if o.held_by == robot.id]
@@ -78,7 +90,9 @@ class PopulationReader:
         return Population(robot=robot, people=people, objects=objects)
 
     def _claim(self, entity_id: str, entry: Mapping_) -> None:
-        if entity_id in self.entries or entity_id in self.furniture or entity_id in self.rooms:
+        taken = self.entries.keys() | self.furniture.keys() | self.rooms.keys()
+        taken |= self.doors | self.grippers
+        if entity_id in taken:
             raise entry.error(f"duplicate id {entity_id!r} in {self.part_name}", "id")
         self.entries[entity_id] = entry
 

@@ -18,36 +18,15 @@ from types import MappingProxyType
 
 from kb import schema, upkeep
 from kb.describe import describe
-from kb.facts import Fact, Pred
+from kb.facts import Fact
 from kb.history import Event, HistoryEntry
 from kb.ids import mint_base
+from kb.roles import ENTITY_ARGS, GRIPPER_ARG
 from kb.seed import seed_of
 from kb.snapshot import Assumption, Belief, Entity, KnowledgeSnapshot, Source
 from kb.tables import ASSUMPTIONS, BELIEFS, Tables
 from kb.types import TypeHierarchy
 from kb.worldspec import WorldSpec
-
-# Which argument positions of each predicate must be known entities (the others are
-# grippers or attribute values such as colours).
-ENTITY_ARGS: Mapping[Pred, tuple[int, ...]] = MappingProxyType(
-    {
-        Pred.IN_ROOM: (0, 1),
-        Pred.IS_NEAR: (0, 1),
-        Pred.IS_PLACED: (0, 1),
-        Pred.IS_HELD: (0, 1),
-        Pred.IN_HAND: (0,),
-        Pred.EMPTY: (),
-        Pred.DOOR: (0, 1, 2),
-        Pred.OPEN: (0,),
-        Pred.GRASPABLE: (0,),
-        Pred.PLACEMENT: (0,),
-        Pred.COLOUR: (0,),
-        Pred.SIZE: (0,),
-        Pred.OWNER: (0, 1),
-        Pred.GENDER: (0,),
-    }
-)
-GRIPPER_ARG: Mapping[Pred, int] = MappingProxyType({Pred.IN_HAND: 1, Pred.EMPTY: 0})
 
 
 class KnowledgeBaseError(ValueError):
@@ -68,12 +47,18 @@ class KnowledgeBase:
 
     def __init__(self, path: str | Path = ":memory:", types: TypeHierarchy | None = None):
         self.types = types or TypeHierarchy()
+        self._robot_types = self.types.descendants("robot")
         self.path = str(path)
         self._lock = threading.RLock()
         self._depth = 0
         self._connection = _connect(self.path)
         self._rows = Tables(self._connection)
         try:
+            if self.path != ":memory:":
+                # WAL lets `semplan kb show` read while a session writes; NORMAL sync
+                # survives a crash of the program, which is what a KB needs.
+                self._connection.execute("PRAGMA journal_mode = WAL")
+                self._connection.execute("PRAGMA synchronous = NORMAL")
             with self.transaction():
                 version = schema.stored_version(self._connection)
                 if version is None:
@@ -85,7 +70,9 @@ class KnowledgeBase:
                     )
         except sqlite3.DatabaseError as error:
             self._connection.close()
-            raise KnowledgeBaseError(f"{self.path}: not a knowledge base ({error})") from None
+            raise KnowledgeBaseError(
+                f"{self.path}: cannot open it as a knowledge base ({error})"
+            ) from None
         except KnowledgeBaseError:
             self._connection.close()
             raise
@@ -370,11 +357,7 @@ class KnowledgeBase:
             raise KnowledgeBaseError(f"unknown type {type_name!r}")
 
     def _robots(self) -> frozenset[str]:
-        return frozenset(
-            e.id
-            for e in self._rows.entities()
-            if e.type in self.types and self.types.is_a(e.type, "robot")
-        )
+        return self._rows.ids_of_types(self._robot_types)
 
     def _clock(self, time: float | None) -> float:
         """Return ``time`` (None: the latest known) and advance the KB's clock to it."""

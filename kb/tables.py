@@ -18,6 +18,8 @@ from kb.snapshot import Assumption, Belief, Entity, Source
 HISTORY_KEPT = 10_000
 """The history keeps this many latest entries; older ones are deleted."""
 
+_PRUNE_EVERY = 100
+
 BELIEFS = "beliefs"
 ASSUMPTIONS = "assumptions"
 _FACT_TABLES = (BELIEFS, ASSUMPTIONS)
@@ -65,6 +67,12 @@ class Tables:
             _entity(row)
             for row in self.sql("SELECT id, type, name, assumed FROM entities ORDER BY rowid")
         ]
+
+    def ids_of_types(self, types: tuple[str, ...]) -> frozenset[str]:
+        """Return the ids of the entities whose type is one of ``types``."""
+        marks = ", ".join("?" * len(types))
+        rows = self.sql(f"SELECT id FROM entities WHERE type IN ({marks})", types)
+        return frozenset(str(row[0]) for row in rows)
 
     def insert_entity(self, entity: Entity) -> None:
         self.sql(
@@ -167,15 +175,14 @@ class Tables:
         detail: str = "",
     ) -> None:
         columns = schema.fact_columns(fact) if fact is not None else (None, None, None, None)
-        self.sql(
+        cursor = self.connection.execute(
             f"INSERT INTO history (time, event, {schema.FACT_COLUMNS}, entity, source, detail)"
             " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
             (time, event.value, *columns, entity, source.value if source else None, detail),
         )
-        self.sql(
-            "DELETE FROM history WHERE seq <= (SELECT MAX(seq) FROM history) - ?",
-            (HISTORY_KEPT,),
-        )
+        seq = cursor.lastrowid or 0
+        if seq % _PRUNE_EVERY == 0:
+            self.sql("DELETE FROM history WHERE seq <= ?", (seq - HISTORY_KEPT,))
 
     def history(self, limit: int) -> list[HistoryEntry]:
         """Return the latest ``limit`` entries, oldest first."""

@@ -90,23 +90,22 @@ def parse_world(
     name = root.optional_text("name") or default_name
     seed = root.integer("seed", 0)
 
-    house = root.sub("house", _HOUSE_KEYS)
-    assert house is not None  # required
+    house = root.section("house", _HOUSE_KEYS)
     rooms = _read_rooms(house)
     doors = _read_doors(house, rooms)
-    furniture = _read_furniture(house, rooms, hierarchy)
-    house_ids = {r.id for r in rooms} | {d.id for d in doors} | {f.id for f in furniture}
+    furniture = _read_furniture(house, rooms, doors, hierarchy)
+    door_ids = {d.id for d in doors}
+    house_ids = {r.id for r in rooms} | door_ids | {f.id for f in furniture}
 
-    truth_map = root.sub("truth", _TRUTH_KEYS)
-    assert truth_map is not None  # required
-    truth = PopulationReader(truth_map, "truth", rooms, furniture, hierarchy).read(None)
-    knowledge_map = root.sub("knowledge", _KNOWLEDGE_KEYS, required=False)
+    truth_map = root.section("truth", _TRUTH_KEYS)
+    truth = PopulationReader(truth_map, "truth", rooms, furniture, hierarchy, door_ids).read(None)
+    knowledge_map = root.optional_section("knowledge", _KNOWLEDGE_KEYS)
     if knowledge_map is None:
         # The robot always knows where it is; of the rest, nothing.
         knowledge = Population(robot=truth.robot)
         assumptions: tuple[AssumptionSpec, ...] = ()
     else:
-        parts = PopulationReader(knowledge_map, "knowledge", rooms, furniture, hierarchy)
+        parts = PopulationReader(knowledge_map, "knowledge", rooms, furniture, hierarchy, door_ids)
         knowledge = parts.read(truth.robot)
         known = house_ids | parts.ids | set(knowledge.robot.grippers)
         assumptions = read_assumptions(knowledge_map, known)
@@ -186,11 +185,14 @@ def _read_doors(house: Mapping_, rooms: tuple[RoomSpec, ...]) -> tuple[DoorSpec,
 
 
 def _read_furniture(
-    house: Mapping_, rooms: tuple[RoomSpec, ...], types: TypeHierarchy
+    house: Mapping_,
+    rooms: tuple[RoomSpec, ...],
+    doors: tuple[DoorSpec, ...],
+    types: TypeHierarchy,
 ) -> tuple[FurnitureSpec, ...]:
     reader = house.reader
     by_id = {r.id: r for r in rooms}
-    taken = set(by_id) | _ids_of_doors(house)
+    taken = set(by_id) | {d.id for d in doors}
     furniture: list[FurnitureSpec] = []
     for node in house.items("furniture"):
         entry = reader.mapping(node, "a piece of furniture", _FURNITURE_KEYS)
@@ -219,14 +221,6 @@ def _read_furniture(
         taken.add(item_id)
         furniture.append(item)
     return tuple(furniture)
-
-
-def _ids_of_doors(house: Mapping_) -> set[str]:
-    reader = house.reader
-    ids: set[str] = set()
-    for node in house.items("doors"):
-        ids.add(reader.mapping(node, "a door", _DOOR_KEYS).ident("id"))
-    return ids
 
 
 def _check_same_things(

@@ -15,6 +15,9 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from kb.facts import FactError, check_id
 from kb.worldspec import WorldError
 
+# libyaml's parser where it is built in (ten times faster); both keep line marks.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 _NULL = "tag:yaml.org,2002:null"
 _BOOL = "tag:yaml.org,2002:bool"
 _INT = "tag:yaml.org,2002:int"
@@ -41,7 +44,7 @@ class Reader:
     def compose(self, text: str) -> Node | None:
         """Return the root node of the text, or None for an empty document."""
         try:
-            return yaml.compose(text, Loader=yaml.SafeLoader)
+            return yaml.compose(text, Loader=_LOADER)
         except yaml.MarkedYAMLError as error:
             mark = error.problem_mark or error.context_mark
             line = None if mark is None else int(mark.line) + 1
@@ -181,9 +184,11 @@ class Mapping_:
         if node is not None:
             yield from self.reader.sequence(node, f"{key} of {self.what}")
 
-    def sub(self, key: str, allowed: frozenset[str], required: bool = True) -> Mapping_ | None:
-        """Return a reader for a nested mapping, or None if optional and absent."""
-        node = self.require(key) if required else self.node_of(key)
-        if node is None:
-            return None
-        return self.reader.mapping(node, f"{key!r}", allowed)
+    def section(self, key: str, allowed: frozenset[str]) -> Mapping_:
+        """Return a reader for a required nested mapping."""
+        return self.reader.mapping(self.require(key), repr(key), allowed)
+
+    def optional_section(self, key: str, allowed: frozenset[str]) -> Mapping_ | None:
+        """Return a reader for a nested mapping, or None if it is absent."""
+        node = self.node_of(key)
+        return None if node is None else self.reader.mapping(node, repr(key), allowed)

@@ -9,9 +9,9 @@ hands scene frames to the sink and cuts a skill off when it is stopped or times 
 from __future__ import annotations
 
 import math
-import threading
+from collections import deque
 from collections.abc import Callable
-from typing import Any
+from typing import Any, Protocol
 
 import pybullet as pb
 from pybullet_utils import bullet_client
@@ -27,14 +27,21 @@ from sim.perception import Camera, Look
 from sim.scene import HouseScene, SceneFrame
 from sim.script import Do, Event, Script, When
 
-TIME_STEP = 1.0 / 240.0
+TIME_STEP = 1.0 / 120.0
 OBSERVE_PERIOD = 0.5
 """Sim seconds between glances of the head camera while the robot moves."""
 FRAME_PERIOD = 0.1
 """Sim seconds between scene frames handed to the sink."""
 
 FrameSink = Callable[[SceneFrame], None]
+ObservationSink = Callable[[Observation], None]
 Skill = Callable[["Sim", Step], tuple[SkillStatus, str]]
+
+
+class StopFlag(Protocol):
+    """A threading.Event or a multiprocessing one: set to stop the running step."""
+
+    def is_set(self) -> bool: ...
 
 
 class Interrupted(Exception):
@@ -50,10 +57,13 @@ class Sim:
     """A simulated house with one robot in it, driven one step at a time."""
 
     def __init__(self, world: WorldSpec, script: Script | None = None, *,
-                 frame_sink: FrameSink | None = None, gui: bool = False) -> None:
+                 frame_sink: FrameSink | None = None,
+                 observation_sink: ObservationSink | None = None, gui: bool = False) -> None:
+        """Build the house; ``observation_sink`` (if given) gets observations instead of observe()."""
         self.world = world
         self.script = script or Script()
         self.frame_sink = frame_sink
+        self.observation_sink = observation_sink
         self.client: Any = bullet_client.BulletClient(
             connection_mode=pb.GUI if gui else pb.DIRECT
         )
@@ -85,9 +95,9 @@ class Sim:
         self.action = ""
         self.grasp_slips = {o.id: self.script.grasp_failures(o.id) for o in world.truth.objects}
         self.fired: set[int] = set()
-        self.pending: list[Observation] = []
+        self.pending: deque[Observation] = deque()
         self._step_observations: list[Observation] = []
-        self._stop: threading.Event | None = None
+        self._stop: StopFlag | None = None
         self._deadline = math.inf
         self._next_frame = 0.0
         self._next_glance = 0.0
@@ -133,8 +143,7 @@ class Sim:
 
     # -- running steps ----------------------------------------------------------------
 
-    def execute(self, step: Step, timeout_s: float,
-                stop: threading.Event | None = None) -> SkillOutcome:
+    def execute(self, step: Step, timeout_s: float, stop: StopFlag | None = None) -> SkillOutcome:
         """Run one step; never raises for a bad step (it is REFUSED with the reason)."""
         from sim.skills import SKILLS  # the skills import this module
 
@@ -164,8 +173,11 @@ class Sim:
 
     def observe(self) -> tuple[Observation, ...]:
         """Return the observations made since the last call."""
-        out, self.pending = tuple(self.pending), []
-        return out
+        out = []
+        # popleft is atomic, so another thread may drain while this one records.
+        while self.pending:
+            out.append(self.pending.popleft())
+        return tuple(out)
 
     def tick(self, n: int = 1) -> None:
         """Step the physics n times; raise Interrupted when stopped or out of time."""
@@ -194,7 +206,7 @@ class Sim:
         x, y, yaw = self.body.pose
         target = (x + 2.0 * math.cos(yaw), y + 2.0 * math.sin(yaw), 0.6)
         eye = self.body.point_head(target)
-        self.record(self.camera.look(eye, target, self.room, self.robot_id), searched=False)
+        self.record(self.camera.look(eye, target, self.room), searched=False)
 
     def record(self, look: Look, *, searched: bool = True,
                searched_places: tuple[str, ...] | None = None) -> Observation:
@@ -210,7 +222,10 @@ class Sim:
             searched=places if searched else (),
             doors=look.doors,
         )
-        self.pending.append(observation)
+        if self.observation_sink is not None:
+            self.observation_sink(observation)
+        else:
+            self.pending.append(observation)
         self._step_observations.append(observation)
         self.emit_frame(look)
         return observation

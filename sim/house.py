@@ -165,8 +165,10 @@ class House:
                                       rgbaColor=colour)
         body: int = c.createMultiBody(shape.mass, col, vis, position)
         # Rolling fruit would leave its furniture; friction keeps the house still.
+        # Sleeping lets resting objects cost nothing per step; touching wakes them.
         c.changeDynamics(body, -1, lateralFriction=1.0, rollingFriction=0.01,
-                         spinningFriction=0.01)
+                         spinningFriction=0.01,
+                         activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING)
         return body
 
     # -- changes (robot actions and scripted events) -----------------------------------

@@ -37,6 +37,8 @@ class Look:
     detections: tuple[Detection, ...]
     searched: tuple[str, ...]
     doors: tuple[tuple[str, bool], ...]
+    corners: frozenset[int] = frozenset()
+    """Which corners (0-3) of the top of the place looked at were in the image."""
 
 
 class Camera:
@@ -47,15 +49,18 @@ class Camera:
         self.house = house
         self.projection = client.computeProjectionMatrixFOV(FOV, WIDTH / HEIGHT, NEAR, FAR)
 
-    def look(self, eye: Vec3, target: Vec3, robot_room: str, robot_id: str) -> Look:
-        """Return what the camera sees from ``eye`` looking at ``target``."""
+    def look(self, eye: Vec3, target: Vec3, robot_room: str, place: str | None = None) -> Look:
+        """Return what the camera sees from ``eye`` looking at ``target``.
+
+        ``place`` names the furniture looked at, whose visible corners the Look reports.
+        """
         view = self.client.computeViewMatrix(eye, target, (0, 0, 1))
         _, _, rgba, _, seg = self.client.getCameraImage(
             WIDTH, HEIGHT, view, self.projection, renderer=pb.ER_TINY_RENDERER
         )
         rgb = np.asarray(rgba, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3]
         mask = np.asarray(seg, dtype=np.int32).reshape(HEIGHT, WIDTH)
-        detections = self._detections(mask, rgb, robot_room, robot_id)
+        detections = self._detections(mask, rgb, robot_room)
         clip = np.asarray(self.projection).reshape(4, 4).T @ np.asarray(view).reshape(4, 4).T
         searched = tuple(
             item.id for item in self.house.world.furniture
@@ -70,10 +75,10 @@ class Camera:
         names = tuple((b, self.house.body_of.get(b, "")) for b in ids)
         shot = CameraShot(WIDTH, HEIGHT, rgb.tobytes(), mask.astype("<i4").tobytes(), eye,
                           target, detections, names)
-        return Look(shot, detections, searched, doors)
+        corners = frozenset() if place is None else self._corners(clip, place, eye)
+        return Look(shot, detections, searched, doors, corners)
 
-    def _detections(self, mask: np.ndarray, rgb: np.ndarray, room: str,
-                    robot_id: str) -> tuple[Detection, ...]:
+    def _detections(self, mask: np.ndarray, rgb: np.ndarray, room: str) -> tuple[Detection, ...]:
         bodies, counts = np.unique(mask[mask >= 0], return_counts=True)
         by_body = {t.body: t for t in self.house.things.values()}
         found = []
@@ -117,13 +122,17 @@ class Camera:
         return None if best is None else best[1]
 
     def _top_in_view(self, clip: np.ndarray, furniture_id: str, eye: Vec3) -> bool:
+        return len(self._corners(clip, furniture_id, eye)) == 4
+
+    def _corners(self, clip: np.ndarray, furniture_id: str, eye: Vec3) -> frozenset[int]:
+        """Return which corners of a top are in the image (none from over 3 m away)."""
         item = self.house.world.furniture_by_id(furniture_id)
-        assert item is not None
+        if item is None or math.dist(eye[:2], item.at) > 3.0:
+            return frozenset()
         (x0, x1), (y0, y1) = item.footprint
-        if math.dist(eye[:2], item.at) > 3.0:
-            return False
         z = item.size[2]
-        return all(_in_view(clip, (x, y, z)) for x in (x0, x1) for y in (y0, y1))
+        corners = [(x0, y0, z), (x1, y0, z), (x0, y1, z), (x1, y1, z)]
+        return frozenset(i for i, c in enumerate(corners) if _in_view(clip, c))
 
 
 def _in_view(clip: np.ndarray, point: Vec3) -> bool:

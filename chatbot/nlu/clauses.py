@@ -171,7 +171,10 @@ def _clause(
         if base == "nsubj":
             speaker_subject = speaker_subject or text in ("i", "we")
             continue
-        if base not in _ARGUMENT_RELATIONS or child.upos not in _NOMINAL_UPOS:
+        misread_noun = child.upos == "VERB" and _starts_known_phrase(sentence, child, lexicon)
+        if base not in _ARGUMENT_RELATIONS or (
+            child.upos not in _NOMINAL_UPOS and not misread_noun
+        ):
             continue
         if _is_vocative(child, verb):
             continue

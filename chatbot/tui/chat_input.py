@@ -38,13 +38,14 @@ class ChatInput(Input):
         self.cursor_position = len(line)
 
     def _on_paste(self, event: events.Paste) -> None:
-        # Input keeps only the first line of a paste; a command pasted from a note
-        # often spans lines, and the chat would act on half of it.
-        text = " ".join(event.text.splitlines())
+        # Input keeps only the first line of a paste, and drops a paste that would pass
+        # max_length whole; a command pasted from a note often spans lines, and a long
+        # paste should arrive cut (the chat says so), not vanish.
+        selection = self.selection
+        start, end = sorted((selection.start, selection.end))
+        room = WIDGET_MAX_CHARS - (len(self.value) - (end - start))
+        text = " ".join(event.text.splitlines())[: max(room, 0)]
         if text:
-            selection = self.selection
-            if selection.is_empty:
-                self.insert_text_at_cursor(text)
-            else:
-                self.replace(text, *selection)
+            self.replace(text, start, end)
         event.stop()
+        event.prevent_default()  # Input's own handler would paste the first line again

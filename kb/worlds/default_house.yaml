@@ -9,6 +9,22 @@
 # Ids are lower case names (^[a-z][a-z0-9_]*$). An object is "similar" unless it has a
 # `label`: similar objects share their type as perception label and are told apart by
 # place and size; an object with a label is specific and perception names it.
+#
+# Keys (kb/world.py checks them all and names the file and line of any problem):
+#   name (default: the file name), speaker (a person in truth and in knowledge), seed (0)
+#   house.rooms:     {id, x: [low, high], y: [low, high]}; rooms may touch, not overlap
+#   house.doors:     {id, rooms: [r1, r2], at: [x, y] on their shared wall, open (true)}
+#   house.furniture: {id, type, room, at: centre [x, y], size: [x, y, height],
+#                     placement (true: things can be put on it)}; inside its room, not
+#                     overlapping other furniture
+#   robot:   {id (robot), room, near: furniture, grippers: [ids] (default [hand])};
+#            room may be left out when near is given; knowledge.robot defaults to truth's
+#   people:  {id, name, gender (female | male), room, near: furniture or person}
+#   objects: {id, type, on: furniture with placement | held_by: person or robot,
+#             at: [x, y] on that furniture, colour, size, owner: person, label,
+#             graspable (true)}; in knowledge, leave out on/held_by if the place is unknown
+#   knowledge.assumptions: {fact: [predicate, arg, ...], source: told | guessed |
+#             history | goal}, every arg a known id (or a whole number)
 name: default_house
 speaker: jamie
 seed: 7

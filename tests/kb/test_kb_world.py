@@ -127,6 +127,23 @@ def test_a_hostile_id_is_refused(old: str) -> None:
     assert "not a valid id" in error.reason and error.line == line_of(text, HOSTILE)
 
 
+@pytest.mark.parametrize(
+    ("old", "new"),
+    [
+        ("colour: red, size", f'colour: "{HOSTILE}", size'),
+        ("size: small}", f'size: "{HOSTILE}"}}'),
+        ("type: coke, on: shelf", f'type: coke, on: "{HOSTILE}"'),
+        ("gender: female, near: table", f'gender: female, near: "{HOSTILE}"'),
+        ("speaker: ann", f'speaker: "{HOSTILE}"'),
+    ],
+    ids=["colour", "size", "on", "near", "speaker"],
+)
+def test_a_hostile_reference_is_refused(old: str, new: str) -> None:
+    text = tiny(old, new)
+    error = refusal(text)
+    assert "not a valid id" in error.reason and error.line == line_of(text, HOSTILE)
+
+
 def test_a_hostile_type_is_refused() -> None:
     assert "not a valid id" in refusal(tiny("type: cup,", f'type: "{HOSTILE}",')).reason
 
@@ -265,3 +282,22 @@ def test_an_object_known_with_another_type_than_in_truth_is_refused() -> None:
 def test_a_knowledge_robot_with_another_id_is_refused() -> None:
     text = tiny("knowledge:\n  robot: {room: hall", "knowledge:\n  robot: {id: kejia, room: hall")
     assert "not 'kejia'" in refusal(text).reason
+
+
+def test_an_object_may_not_share_an_id_with_a_gripper() -> None:
+    assert (
+        "duplicate id 'hand'"
+        in refusal(tiny("{id: coke1, type: coke, on", "{id: hand, type: coke, on")).reason
+    )
+
+
+def test_a_person_may_not_share_an_id_with_a_door() -> None:
+    assert (
+        "duplicate id 'hall_den'"
+        in refusal(
+            tiny(
+                "{id: ann, name: Ann, gender: female, near",
+                "{id: hall_den, name: Ann, gender: female, near",
+            ).replace("speaker: ann", "speaker: hall_den")
+        ).reason
+    )

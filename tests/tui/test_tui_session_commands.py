@@ -47,6 +47,7 @@ async def test_a_saved_transcript_replays_to_the_same_robot_lines(
     await wait_until(pilot, target.exists)
 
     turns = yaml.safe_load(target.read_text())["turns"]
+    expected = [turn["robot"] for turn in turns if "robot" in turn]
     replay_backend = ScriptedBackend()
     replay = make_app(replay_backend)
     async with replay.run_test(size=SIZE) as replay_pilot:
@@ -54,12 +55,11 @@ async def test_a_saved_transcript_replays_to_the_same_robot_lines(
         for turn in turns:
             if "user" in turn:
                 await type_line(replay_pilot, turn["user"])
-                await wait_until(
-                    replay_pilot, lambda: not replay_backend.calls.submitted[-1:] != [turn["user"]]
-                )
-        expected = [turn["robot"] for turn in turns if "robot" in turn]
-        await wait_until(replay_pilot, lambda: len(replay_backend.transcript) >= len(turns))
+        await wait_until(
+            replay_pilot, lambda: len(lines_from(replay, Speaker.ROBOT)) >= len(expected)
+        )
     assert [t["robot"] for t in replay_backend.transcript if "robot" in t] == expected
+    assert len(expected) == 2
 
 
 async def test_slash_why_asks_the_backend(started: App, backend: ScriptedBackend) -> None:
@@ -131,5 +131,5 @@ async def test_slash_quit_shuts_the_backend_down_and_exits(
 ) -> None:
     app, pilot = started
     await type_line(pilot, "/quit")
-    await wait_until(pilot, lambda: app._exit_renderables is not None or not app.is_running)
+    await wait_until(pilot, lambda: app.return_code is not None)
     assert len(backend.calls.shutdowns) == 1

@@ -67,6 +67,7 @@ class ScriptedBackend:
         self._worker: SessionWorker | None = None
         self._emit_to_app: Emit | None = None
         self.transcript: list[dict[str, str]] = []
+        self.closed_cleanly: bool | None = None
 
     # -- ChatBackend -------------------------------------------------------------------
 
@@ -107,7 +108,7 @@ class ScriptedBackend:
         self.calls.shutdowns.append(timeout_s)
         self._stop.set()
         if self._worker is not None:
-            self._worker.close(timeout_s)
+            self.closed_cleanly = self._worker.close(timeout_s)
 
     # -- the script --------------------------------------------------------------------
 

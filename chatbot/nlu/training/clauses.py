@@ -15,13 +15,17 @@ from chatbot.nlu.training.words import (
     Node,
     Phrase,
     Verb,
+    adj,
     adp,
     adv,
+    aux,
     det,
     noun,
     particle,
     pron,
     to_part,
+    wh_adv,
+    wh_pron,
 )
 
 Rng = random.Random
@@ -249,6 +253,10 @@ def tell_me(rng: Rng, finite: bool) -> Phrase:
         return Phrase([v, hello, *oblique(rng, v, "to", phrases.person(rng))], v)
     listener = phrases.person(rng)
     listener.attach(v, "iobj")
+    if chance(rng, 0.45):
+        question = embedded_question(rng)
+        question.attach(v, "ccomp")
+        return Phrase([v, *listener.words, *question.words], v)
     topic = noun(rng.choice(("name", "time", "color", "colour", "size", "number")))
     topic.attach(v, "obj")
     words = [v, *listener.words, det("the").attach(topic, "det"), topic]
@@ -258,6 +266,30 @@ def tell_me(rng: Rng, finite: bool) -> Phrase:
         of_what.attach(topic, "nmod")
         words += [adp("of").attach(of_what.head, "case"), *of_what.words]
     return Phrase(words, v)
+
+
+def embedded_question(rng: Rng) -> Phrase:
+    """Return "how many apples are in the kitchen", "what is on the table", "where X is"."""
+    roll = rng.random()
+    if roll < 0.35:
+        where = wh_adv("where")
+        subject = phrases.thing(rng) if chance(rng, 0.6) else phrases.person_name(rng)
+        subject.attach(where, "nsubj")
+        copula = aux("are" if subject.number == "Plur" else "is").attach(where, "cop")
+        return Phrase([where, *subject.words, copula], where)
+    place = phrases.place(rng)
+    case = adp(rng.choice(("in", "on", "at"))).attach(place.head, "case")
+    if roll < 0.7:
+        name, plural = rng.choice([t for t in vocab.THINGS if t[1]] + list(vocab.PERSON_NOUNS[:6]))
+        counted = noun(plural or name, plural=True, lemma=name)
+        many = adj("many").attach(counted, "amod")
+        how = wh_adv("how").attach(many, "advmod")
+        counted.attach(place.head, "nsubj")
+        copula = aux("are").attach(place.head, "cop")
+        return Phrase([how, many, counted, copula, case, *place.words], place.head)
+    what = wh_pron("what").attach(place.head, "nsubj")
+    copula = aux("is").attach(place.head, "cop")
+    return Phrase([what, copula, case, *place.words], place.head)
 
 
 def wait(rng: Rng, finite: bool) -> Phrase:

@@ -139,12 +139,12 @@ def trainer_command(model: str, files: DataFiles, tok: dict[str, Path] | None,
         return [*_module("mwt_expander"), "--train_file", str(files.train),
                 "--eval_file", str(files.dev), "--gold_file", str(files.dev),
                 "--output_file", str(settings.work_dir / "models" / "mwt-dev-pred.conllu"),
-                "--num_epoch", "15", *common]
+                "--num_epoch", "4", *common]
     if model == "lemma":
         return [*_module("lemmatizer"), "--train_file", str(files.train),
                 "--eval_file", str(files.dev), "--dict_only",
                 "--output_file", str(settings.work_dir / "models" / "lemma-dev-pred.conllu"),
-                *common]
+                "--shorthand", "en_semplan", *save]
     if model == "pos":
         return [*_module("tagger"), "--train_file", str(files.train),
                 "--eval_file", str(files.dev),

@@ -207,19 +207,54 @@ def person(rng: Rng, allow_pronoun: bool = True) -> Phrase:
         phrase.words += wearing(rng, head)
     elif roll < 0.42:
         phrase.words += relative_location(rng, head, "who")
+    elif roll < 0.52:
+        phrase.words += relative_activity(rng, head)
     return phrase
+
+
+def relative_activity(rng: Rng, head: Node) -> list[Node]:
+    """Return "who is waving" / "who is sitting on the sofa" / "that is wearing a hat"."""
+    relative = wh_pron(rng.choice(("who", "who", "that")), relative=True)
+    gesture = rng.choice((*vocab.PERSON_GESTURES, "wearing", "raising", "holding"))
+    lemma = {"wearing": "wear", "raising": "raise", "holding": "hold"}.get(
+        gesture, GESTURE_LEMMAS.get(gesture, gesture))
+    verb_node = Node(gesture, lemma, "VERB", "VBG", "Tense=Pres|VerbForm=Part")
+    verb_node.attach(head, "acl:relcl")
+    words = [relative.attach(verb_node, "nsubj"), aux("is").attach(verb_node, "aux"), verb_node]
+    if gesture == "wearing":
+        words += clothing(rng, verb_node)
+    elif gesture in ("raising", "holding"):
+        limb = noun(rng.choice(("arm", "hand")) if gesture == "raising" else
+                    rng.choice(("cup", "book", "bottle", "bag", "phone")))
+        limb.attach(verb_node, "obj")
+        words.append(pron(rng.choice(("their", "her_gen", "his"))).attach(limb, "nmod:poss")
+                     if gesture == "raising" else det("a").attach(limb, "det"))
+        if gesture == "raising" and chance(rng, 0.6):
+            words.append(adj(rng.choice(("left", "right"))).attach(limb, "amod"))
+        words.append(limb)
+    elif chance(rng, 0.5) and gesture in ("sitting", "standing", "lying"):
+        where = place(rng, "furniture")
+        where.attach(verb_node, "obl")
+        words += [adp(rng.choice(("on", "near", "at", "by"))).attach(where.head, "case"),
+                  *where.words]
+    return words
 
 
 def wearing(rng: Rng, head: Node) -> list[Node]:
     """Return "wearing a red shirt" as an acl of the person."""
     verb_node = Node("wearing", "wear", "VERB", "VBG", "Tense=Pres|VerbForm=Part")
     verb_node.attach(head, "acl")
+    return [verb_node, *clothing(rng, verb_node)]
+
+
+def clothing(rng: Rng, verb_node: Node) -> list[Node]:
+    """Return "a red shirt" as the object of ``verb_node``."""
     cloth = noun(rng.choice(vocab.CLOTHES))
     cloth.attach(verb_node, "obj")
     words = [det("a").attach(cloth, "det")]
     if chance(rng, 0.8):
         words.append(adj(rng.choice(vocab.COLOURS)).attach(cloth, "amod"))
-    return [verb_node, *words, cloth]
+    return [*words, cloth]
 
 
 def located_modifier(rng: Rng, head: Node) -> list[Node]:

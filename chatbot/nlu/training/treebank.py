@@ -33,7 +33,6 @@ def to_sentence(words: list[Node], root: Node, end: str, sent_id: str,
     text = ""
     index = 0
     while index < len(words):
-        word = words[index]
         last = index
         while words[last].joined:
             last += 1

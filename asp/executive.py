@@ -1,0 +1,468 @@
+"""The executive: plan, execute, monitor, replan (paper section VI-B).
+
+Each step runs on the robot (with a watchdog); everything observed goes into the KB in
+one transaction per step; before each step the monitor checks the preconditions of the
+current step and of every later one against what is now believed, and after it the
+step's expected effects. A conflict means a new plan from the fresh state; a newly
+seen thing that serves the goal (scenario 4) means a new plan if it is shorter. When
+an object is missing the planner (Algorithm 1) reaches for another known instance or
+assumes one at the likeliest place not searched yet, so each place is assumed at most
+once per task. A failed grasp is tried again once, then reported to the speaker.
+
+Events go to the listeners passed in; ``request_stop`` and ``explain`` may be called
+from any thread while ``run`` works.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from asp import events as ev
+from asp.actions import Assumed, Atom
+from asp.bookkeeping import adopt, forget, record_step
+from asp.goals import Goal, GoalError, make_goal
+from asp.initial_state import Problem, build_problem
+from asp.monitor import (
+    Violation,
+    believed_state,
+    chances,
+    effect_violation,
+    violations,
+)
+from asp.planner import Planner
+from asp.report import Labels, explain_step, goal_text, nothing_found_text, step_text
+from asp.result import PlanResult, PlanStatus, PlanStep
+from asp.steps import execute_with_watchdog, robot_step
+from asp.task import Task
+from kb.facts import Fact
+from kb.frames import SPEAKER, Action, Frame
+from kb.robot import Robot, SkillOutcome, SkillStatus
+from kb.snapshot import KnowledgeSnapshot
+from kb.store import KnowledgeBase, KnowledgeBaseError
+
+log = logging.getLogger(__name__)
+
+MAX_ATTEMPTS = 2
+"""Tries of one step before it counts as failed for good (scenario 5: grasp twice)."""
+
+OutcomeStatus = ev.OutcomeStatus
+Outcome = ev.Outcome
+
+
+@dataclass(frozen=True)
+class Limits:
+    """How long a skill and a task may take, and how often the robot may replan."""
+
+    step_timeout_s: float = 60.0
+    task_timeout_s: float = 600.0
+    watchdog_grace_s: float = 5.0
+    max_replans: int = 25
+
+    def __post_init__(self) -> None:
+        if min(self.step_timeout_s, self.task_timeout_s) <= 0 or self.watchdog_grace_s < 0:
+            raise ValueError("time limits must be positive")
+        if self.max_replans < 0:
+            raise ValueError("max_replans is a count, at least 0")
+
+
+@dataclass(frozen=True)
+class _Now:
+    """What the executive is doing, for explain() from another thread."""
+
+    step: str | None = None
+    position: tuple[int, int] = (0, 0)
+    goal: str = ""
+    assumptions: tuple[str, ...] = field(default_factory=tuple)
+
+
+class _End(Exception):
+    """Raised inside a task to end it with ``outcome``."""
+
+    def __init__(self, outcome: Outcome) -> None:
+        super().__init__(outcome.reason)
+        self.outcome = outcome
+
+
+class Executive:
+    """Runs tasks on one robot against one KB; one task at a time."""
+
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        robot: Robot,
+        planner: Planner,
+        listeners: Sequence[ev.Listener] = (),
+        limits: Limits | None = None,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
+        self.kb = kb
+        self.robot = robot
+        self.planner = planner
+        self.listeners = list(listeners)
+        self.limits = limits or Limits()
+        self.clock = clock
+        self._stop = threading.Event()
+        self._lock = threading.Lock()
+        self._now = _Now()
+        self.last_planning_s: list[float] = []
+        """Time of every (re)planning call of the last task, for benchmarks."""
+
+    # -- from any thread ------------------------------------------------------------
+
+    def request_stop(self) -> None:
+        """Stop the task at the next step boundary, interrupting the running skill."""
+        self._stop.set()
+        self.planner.interrupt()
+        self.robot.stop()
+
+    def explain(self) -> str:
+        """Return the current step, the goal it serves and the assumptions it rests on."""
+        with self._lock:
+            now = self._now
+        return explain_step(now.step, now.position, now.goal, now.assumptions)
+
+    # -- the task -------------------------------------------------------------------
+
+    def run(self, task: Goal | Sequence[Frame]) -> Outcome:
+        """Execute a goal (or the frames of a command) and return how it ended."""
+        self._stop.clear()
+        self.last_planning_s = []
+        began = self.clock()
+        try:
+            self.kb.clear_searched()
+            goal = task if isinstance(task, Goal) else make_goal(task, self.kb.snapshot())
+        except GoalError as error:
+            return Outcome(OutcomeStatus.REJECTED, str(error), candidates=error.candidates)
+        state = Task(goal=goal, deadline=began + self.limits.task_timeout_s)
+        try:
+            outcome = self._run(state)
+        except _End as end:
+            outcome = end.outcome
+        finally:
+            self._forget_task(state)
+            with self._lock:
+                self._now = _Now()
+        return Outcome(
+            outcome.status,
+            outcome.reason,
+            steps_taken=state.steps_taken,
+            replans=state.replans,
+            searched=tuple(state.searched),
+            wall_s=self.clock() - began,
+            candidates=outcome.candidates,
+        )
+
+    def _run(self, task: Task) -> Outcome:
+        self._plan(task, reason=None)
+        while True:
+            self._check_limits(task)
+            if not task.steps:
+                if self._goal_holds(task):
+                    return self._end(task, OutcomeStatus.REACHED, f"done: {task.goal_words}")
+                self._plan(task, reason="the plan is done but the goal does not hold yet")
+                continue
+            found = violations(believed_state(self.kb.snapshot()), task.steps)
+            if found:
+                self._report_conflicts(task, found)
+                self._plan(task, reason=_conflict_reason(found[0]))
+                continue
+            self._do_step(task)
+
+    def _check_limits(self, task: Task) -> None:
+        if self._stop.is_set():
+            self._emit(ev.Stopped("stopped by the user"))
+            raise _End(Outcome(OutcomeStatus.STOPPED, "stopped by the user"))
+        if self.clock() > task.deadline:
+            reason = (
+                f"I ran out of time ({self.limits.task_timeout_s:g} s) before {task.goal_words}"
+            )
+            self._emit(ev.GoalFailed(reason))
+            raise _End(Outcome(OutcomeStatus.TIMEOUT, reason))
+
+    def _end(self, task: Task, status: OutcomeStatus, reason: str) -> Outcome:
+        if status is OutcomeStatus.REACHED:
+            self._emit(ev.GoalReached(reason))
+        else:
+            self._emit(ev.GoalFailed(reason))
+        return Outcome(status, reason)
+
+    # -- planning ---------------------------------------------------------------------
+
+    def _plan(self, task: Task, reason: str | None) -> None:
+        """Plan from the KB as it is now and adopt the plan, or end the task."""
+        if reason is not None and task.replans >= self.limits.max_replans:
+            raise _End(
+                self._end(
+                    task,
+                    OutcomeStatus.FAILED,
+                    f"I gave up after {task.replans} new plans without reaching the goal",
+                )
+            )
+        problem, result, seconds = self._solve(task)
+        if not result.solved:
+            raise _End(self._no_plan(task, result))
+        self._adopt(task, problem, result)
+        refs = task.refs(self._labels())
+        if reason is None:
+            premises = tuple(str(a.fact) for a in result.assumptions)
+            self._emit(ev.Planned(refs, premises, seconds))
+        else:
+            task.replans += 1
+            self._emit(ev.Replanned(reason, refs, seconds))
+
+    def _solve(self, task: Task) -> tuple[Problem, PlanResult, float]:
+        began = time.perf_counter()
+        snapshot = self.kb.snapshot()
+        problem = build_problem(task.goal, snapshot)
+        result = self.planner.plan(problem)
+        seconds = time.perf_counter() - began
+        self.last_planning_s.append(seconds)
+        return problem, result, seconds
+
+    def _no_plan(self, task: Task, result: PlanResult) -> Outcome:
+        if self._stop.is_set():
+            self._emit(ev.Stopped("stopped by the user"))
+            return Outcome(OutcomeStatus.STOPPED, "stopped by the user")
+        if result.status is PlanStatus.TIMEOUT:
+            return self._end(task, OutcomeStatus.TIMEOUT, result.explanation)
+        if task.searched:
+            return self._end(task, OutcomeStatus.FAILED, self._nothing_found(task))
+        return self._end(task, OutcomeStatus.FAILED, result.explanation)
+
+    def _nothing_found(self, task: Task) -> str:
+        """Return the false premise: what was not where the robot looked."""
+        label = self._labels()
+        wanted = next((w for w in task.goal.wanted if w.key in task.missing), None)
+        wanted = wanted or next((w for w in task.goal.wanted if w.entity != "robot"), None)
+        thing = wanted.word if wanted is not None else "thing"
+        hint = next((h for h in task.goal.assumptions if wanted and h.subject == wanted.key), None)
+        room = hint.room if hint is not None else None
+        return nothing_found_text(thing, room, task.searched, label)
+
+    def _adopt(self, task: Task, problem: Problem, result: PlanResult) -> None:
+        """Register the plan's assumed instances and assumptions in the KB, then use it."""
+        adopted = adopt(self.kb, problem, result)
+        task.minted.extend(adopted.names.values())
+        task.assumed.extend(fact for fact, _ in adopted.premises)
+        task.problem = problem
+        task.instances = adopted.instance_ids(problem)
+        task.set_plan(list(adopted.steps))
+        for fact, source in adopted.premises:
+            place = str(fact.args[1]) if len(fact.args) > 1 else None
+            self._emit(ev.Assumed(fact, place, source.value))
+        self._update_now(task)
+
+    def _goal_holds(self, task: Task) -> bool:
+        snapshot = self.kb.snapshot()
+        return build_problem(task.goal, snapshot).goal_met(believed_state(snapshot))
+
+    # -- one step ---------------------------------------------------------------------
+
+    def _do_step(self, task: Task) -> None:
+        step = task.steps[0]
+        label = self._labels()
+        ref = task.ref_at(0, label)
+        attempt = task.failures.get(str(step), 0) + 1
+        self._update_now(task)
+        self._emit(ev.StepStarted(ref, attempt))
+        snapshot = self.kb.snapshot()
+        outcome = self._execute(step, snapshot)
+        task.steps_taken += 1
+        if outcome.status in (SkillStatus.TIMEOUT, SkillStatus.STOPPED):
+            self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
+            self._record(task, step, outcome, snapshot)
+            raise _End(self._cut_off(ref, outcome))
+        new_things = self._record(task, step, outcome, snapshot)
+        flaw = effect_violation(believed_state(self.kb.snapshot()), step)
+        if outcome.ok and flaw is None:
+            self._emit(ev.StepDone(ref, outcome.duration_s))
+            task.advance()
+            if not violations(believed_state(self.kb.snapshot()), task.steps):
+                self._look_for_chances(task, new_things)
+            return
+        task.failures[str(step)] = attempt
+        if not outcome.ok:
+            self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
+        if flaw is not None:
+            reason = "expected effects did not happen"
+            self._emit(ev.Conflict(ref, flaw.atoms, False, ev.ConflictKind.EFFECT, reason))
+        self._after_failure(task, step, outcome, attempt)
+
+    def _execute(self, step: PlanStep, snapshot: KnowledgeSnapshot) -> SkillOutcome:
+        return execute_with_watchdog(
+            self.robot,
+            robot_step(step, snapshot),
+            self.limits.step_timeout_s,
+            self.limits.watchdog_grace_s,
+        )
+
+    def _record(
+        self, task: Task, step: PlanStep, outcome: SkillOutcome, before: KnowledgeSnapshot
+    ) -> tuple[str, ...]:
+        """Fold the step into the KB, all or nothing; return the things newly placed."""
+        observations = (*outcome.observations, *self.robot.observe())
+        try:
+            recorded = record_step(self.kb, step, outcome, observations, before)
+        except KnowledgeBaseError as error:
+            reason = f"I could not record what I saw, so I stopped: {error}"
+            raise _End(self._end(task, OutcomeStatus.FAILED, reason)) from None
+        folded = recorded.folded
+        task.searched.extend(p for p in recorded.searched if p not in task.searched)
+        for fact in folded.gone:
+            task.missing.update(task.keys_of(str(fact.args[0])))
+        gone = tuple(str(f) for f in folded.gone)
+        ref = task.current_ref(self._labels())
+        self._emit(ev.Observed(ref, folded.seen, folded.new, gone, recorded.searched))
+        return recorded.fresh
+
+    def _after_failure(
+        self, task: Task, step: PlanStep, outcome: SkillOutcome, attempt: int
+    ) -> None:
+        label = self._labels()
+        if step.action == "pickup" and not outcome.ok:
+            still_fits = not violations(believed_state(self.kb.snapshot()), [step])
+            if attempt < MAX_ATTEMPTS and still_fits:
+                return  # the same step again: the next loop turn retries it
+            if attempt >= MAX_ATTEMPTS:
+                why = outcome.reason or "the grasp failed"
+                reason = (
+                    f"I could not {step_text(step.action, step.args, label)}: {why} "
+                    f"({attempt} attempts)"
+                )
+                self._go_to_speaker(task)
+                raise _End(self._end(task, OutcomeStatus.FAILED, reason))
+        if attempt >= MAX_ATTEMPTS and not outcome.ok:
+            why = outcome.reason or outcome.status.value
+            reason = f"I could not {step_text(step.action, step.args, label)}: {why}"
+            raise _End(self._end(task, OutcomeStatus.FAILED, reason))
+        why = outcome.reason or "the step did not have its expected effect"
+        self._plan(task, reason=f"{step_text(step.action, step.args, label)} failed: {why}")
+
+    def _cut_off(self, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:
+        if outcome.status is SkillStatus.STOPPED or self._stop.is_set():
+            self._emit(ev.Stopped("stopped by the user"))
+            return Outcome(OutcomeStatus.STOPPED, "stopped by the user")
+        reason = f"the robot stopped answering while trying to {ref.text}: {outcome.reason}"
+        self._emit(ev.Stopped(reason))
+        return Outcome(OutcomeStatus.TIMEOUT, reason)
+
+    # -- opportunities ------------------------------------------------------------------
+
+    def _look_for_chances(self, task: Task, new_things: tuple[str, ...]) -> None:
+        if not new_things or not task.steps:
+            return
+        snapshot = self.kb.snapshot()
+        type_of = {e.id: e.type for e in snapshot.entities.values()}
+        found = chances(
+            new_things,
+            task.steps,
+            task.goal,
+            task.instances,
+            snapshot.types,
+            type_of,
+            believed_state(snapshot),
+        )
+        if not found:
+            return
+        problem, result, seconds = self._solve(task)
+        better = result.solved and len(result.steps) < len(task.steps)
+        chance = found[0]
+        self._emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, better))
+        if not better:
+            return
+        self._adopt(task, problem, result)
+        task.replans += 1
+        label = self._labels()
+        reason = (
+            f"opportunity: {label(chance.thing)} on the way serves {chance.key.replace('_', ' ')}"
+            f" better than {label(chance.instead_of)}"
+        )
+        self._emit(ev.Replanned(reason, task.refs(label), seconds))
+
+    # -- reporting ----------------------------------------------------------------------
+
+    def _go_to_speaker(self, task: Task) -> None:
+        """Go back to the person speaking to report a failure; give up quietly if stuck."""
+        snapshot = self.kb.snapshot()
+        if snapshot.speaker is None:
+            return
+        try:
+            goal = make_goal([Frame(Action.MOVE, goal=SPEAKER)], snapshot)
+        except GoalError:
+            return
+        result = self.planner.plan(build_problem(goal, snapshot))
+        label = self._labels()
+        for index, step in enumerate(result.steps):
+            if self._stop.is_set():
+                return
+            ref = ev.StepRef(
+                index, step.action, step.args, step_text(step.action, step.args, label)
+            )
+            self._emit(ev.StepStarted(ref))
+            outcome = self._execute(step, self.kb.snapshot())
+            task.steps_taken += 1
+            self._record(task, step, outcome, self.kb.snapshot())
+            if not outcome.ok:
+                self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason))
+                return
+            self._emit(ev.StepDone(ref, outcome.duration_s))
+
+    def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> None:
+        label = self._labels()
+        for violation in found:
+            ref = task.ref_at(violation.index, label)
+            facts = ", ".join(str(a) for a in violation.atoms)
+            why = f"{facts} no longer hold{'s' if len(violation.atoms) == 1 else ''}"
+            self._emit(ev.Conflict(ref, violation.atoms, violation.later, reason=why))
+            for atom in violation.atoms:
+                task.missing.update(task.keys_of(str(_fact(atom).args[0])))
+
+    def _update_now(self, task: Task) -> None:
+        label = self._labels()
+        snapshot = self.kb.snapshot()
+        now = _Now()
+        if task.steps:
+            step = task.steps[0]
+            premises = task.premises(snapshot, label)
+            now = _Now(
+                step=step_text(step.action, step.args, label),
+                position=(task.offset + 1, task.plan_length),
+                goal=task.goal_words or goal_text(task.goal, label),
+                assumptions=premises,
+            )
+        if not task.goal_words:
+            task.goal_words = goal_text(task.goal, label)
+            now = _Now(now.step, now.position, task.goal_words, now.assumptions)
+        with self._lock:
+            self._now = now
+
+    def _forget_task(self, task: Task) -> None:
+        """Drop what this task assumed and never saw; the beliefs stay for the next one."""
+        try:
+            forget(self.kb, task.assumed, task.minted)
+        except KnowledgeBaseError as error:
+            log.warning("could not tidy up the task's assumptions: %s", error)
+
+    def _labels(self) -> Labels:
+        return Labels(self.kb.snapshot())
+
+    def _emit(self, event: ev.ExecutiveEvent) -> None:
+        for listener in self.listeners:
+            try:
+                listener(event)
+            except Exception:  # a broken display must not stop the robot
+                log.exception("an event listener failed on %s", event.kind)
+
+
+def _fact(atom: Atom) -> Fact:
+    return atom.fact if isinstance(atom, Assumed) else atom
+
+
+def _conflict_reason(first: Violation) -> str:
+    where = "a later step" if first.later else "the next step"
+    facts = ", ".join(str(a) for a in first.atoms)
+    return f"{where} needs {facts}, which no longer holds"

@@ -1,0 +1,188 @@
+"""The monitor: does the rest of the plan still fit what the robot believes?
+
+Pure functions over facts (paper section VI-B): no clingo, no robot, no KB. A state is
+the believed facts plus ``Assumed`` atoms for the assumptions, as in a plan. Rigid facts
+(doors, graspable, colours) were checked when the plan was grounded and are not
+checked again. Three findings: a precondition of the current or of a later step that no
+longer holds and that no earlier remaining step brings about; an expected effect of a
+step that did not happen; and an opportunity, a newly seen thing that could serve the
+goal instead of the instance the plan will fetch.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from asp.actions import Assumed, Atom, State, fact_of, is_rigid
+from asp.events import ConflictKind
+from asp.goals import Goal, Wanted
+from kb.facts import Fact, Pred
+from kb.snapshot import KnowledgeSnapshot
+from kb.types import TypeHierarchy
+
+SENSING_ACTIONS = frozenset({"findObj", "findPerson"})
+"""Actions whose effects only perception can establish."""
+
+PICKUP = "pickup"
+
+
+class StepFacts(Protocol):
+    """What the monitor needs of a plan step (asp.result.PlanStep has it)."""
+
+    @property
+    def action(self) -> str: ...
+    @property
+    def args(self) -> tuple[str, ...]: ...
+    @property
+    def preconditions(self) -> frozenset[Atom]: ...
+    @property
+    def absent(self) -> frozenset[Atom]: ...
+    @property
+    def add(self) -> frozenset[Atom]: ...
+    @property
+    def delete(self) -> frozenset[Atom]: ...
+
+
+@dataclass(frozen=True)
+class Violation:
+    """Step ``index`` of the remaining steps (0: the next one) no longer fits."""
+
+    index: int
+    kind: ConflictKind
+    atoms: tuple[Atom, ...]
+
+    def __post_init__(self) -> None:
+        if self.index < 0:
+            raise ValueError("a step index is at least 0")
+        if not self.atoms:
+            raise ValueError("a violation names at least one atom")
+
+    @property
+    def later(self) -> bool:
+        """Return True if the step is not the next one: caught before the robot gets there."""
+        return self.index > 0
+
+
+@dataclass(frozen=True)
+class Chance:
+    """``thing`` could serve the wanted ``key`` that the plan serves with ``instead_of``."""
+
+    thing: str
+    key: str
+    instead_of: str
+
+
+def believed_state(snapshot: KnowledgeSnapshot) -> State:
+    """Return the snapshot as a plan state: beliefs, and assumptions as Assumed atoms."""
+    atoms: set[Atom] = set(snapshot.believed_facts())
+    atoms.update(Assumed(fact) for fact in snapshot.assumed_facts())
+    return frozenset(atoms)
+
+
+def _sorted(atoms: Iterable[Atom]) -> tuple[Atom, ...]:
+    return tuple(sorted(atoms, key=str))
+
+
+def unmet(state: State, step: StepFacts) -> tuple[Atom, ...]:
+    """Return the fluent preconditions missing in ``state`` and the absent facts present."""
+    missing = {a for a in step.preconditions if not is_rigid(a) and a not in state}
+    missing |= step.absent & state
+    return _sorted(missing)
+
+
+def violations(state: State, steps: Sequence[StepFacts]) -> tuple[Violation, ...]:
+    """Return every remaining step whose preconditions fail, given the steps before it.
+
+    The steps are applied in order as planned, even past a failing one, so a later
+    step is blamed only for what no earlier remaining step brings about. Empty when
+    the plan still fits.
+    """
+    found: list[Violation] = []
+    current = state
+    for index, step in enumerate(steps):
+        missing = unmet(current, step)
+        if missing:
+            found.append(Violation(index, ConflictKind.PRECONDITION, missing))
+        current = (current - step.delete) | step.add
+    return tuple(found)
+
+
+def missing_effects(state: State, step: StepFacts) -> tuple[Atom, ...]:
+    """Return the effects of ``step`` not seen in ``state``: adds missing, deletes present."""
+    missing = {a for a in step.add if not is_rigid(a) and a not in state}
+    missing |= {a for a in step.delete if a in state}
+    return _sorted(missing)
+
+
+def effect_violation(state: State, step: StepFacts) -> Violation | None:
+    """Return the effect violation of the step just executed, or None if all happened."""
+    missing = missing_effects(state, step)
+    return Violation(0, ConflictKind.EFFECT, missing) if missing else None
+
+
+def chances(
+    new_things: Iterable[str],
+    steps: Sequence[StepFacts],
+    goal: Goal,
+    instances: Mapping[str, tuple[str, ...]],
+    types: TypeHierarchy,
+    type_of: Mapping[str, str],
+    state: State,
+) -> tuple[Chance, ...]:
+    """Return the newly seen things that could replace an instance the plan will pick up.
+
+    A thing qualifies when its type is the wanted type or below it, it meets the
+    wanted constraints in ``state``, nobody holds it, the plan does not already use it,
+    and the plan's instance is not believed at the same place (no gain there). Empty
+    when the plan picks nothing up or nothing new fits.
+    """
+    planned = [s.args[0] for s in steps if s.action == PICKUP and s.args]
+    used = set(planned)
+    found: list[Chance] = []
+    for thing in sorted(set(new_things) - used):
+        if thing not in type_of or _held(thing, state):
+            continue
+        for instead_of in planned:
+            key = _key_of(instead_of, instances)
+            if key is None or _same_place(thing, instead_of, state):
+                continue
+            wanted = goal.wanted_by_key(key)
+            if _serves(thing, wanted, types, type_of, state):
+                found.append(Chance(thing, key, instead_of))
+                break
+    return tuple(found)
+
+
+def _key_of(thing: str, instances: Mapping[str, tuple[str, ...]]) -> str | None:
+    return next((key for key, ids in sorted(instances.items()) if thing in ids), None)
+
+
+def _same_place(thing: str, other: str, state: State) -> bool:
+    """Return True if both are believed (not assumed) on the same furniture."""
+    places = {
+        a.args[1]
+        for a in state
+        if isinstance(a, Fact) and a.pred is Pred.IS_PLACED and a.args[0] == other
+    }
+    return any(Fact(Pred.IS_PLACED, (thing, p)) in state for p in places)
+
+
+def _held(thing: str, state: State) -> bool:
+    return any(fact_of(a).pred is Pred.IS_HELD and fact_of(a).args[0] == thing for a in state)
+
+
+def _serves(
+    thing: str,
+    wanted: Wanted,
+    types: TypeHierarchy,
+    type_of: Mapping[str, str],
+    state: State,
+) -> bool:
+    if wanted.entity is not None:
+        return False
+    kind = type_of[thing]
+    if kind not in types or wanted.type not in types or not types.is_a(kind, wanted.type):
+        return False
+    return all(Fact(pred, (thing, value)) in state for pred, value in wanted.constraints)

@@ -1,0 +1,292 @@
+"""Fold what the robot observed into the KB: beliefs with time, new entities, absences.
+
+Detections name things in the robot's words. A specific object (its own perception
+label) is the KB entity with that label; similar objects share their type as label and
+are told apart by type, place and size (paper section VII), preferring the object the
+current step is about, then those believed at that place, then those assumed there.
+Anything unmatched gets a freshly minted id. A place in ``searched`` was seen whole, so
+what the KB puts there and perception did not see is not there: the fact is retracted
+(belief or assumption), and an assumed or similar thing left with no place is removed.
+All of one fold runs in one KB transaction: a fault leaves the KB as it was.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import TypeVar
+
+from kb.facts import ID_PATTERN, Fact, FactError, Pred
+from kb.robot import Detection, Observation
+from kb.snapshot import Entity, KnowledgeSnapshot
+from kb.store import KnowledgeBase, KnowledgeBaseError
+
+ROBOT = "robot"
+_WHERE = (Pred.IS_PLACED, Pred.IS_HELD, Pred.IN_HAND)
+
+
+def perception_label(entity: Entity) -> str:
+    """Return what perception calls ``entity``: its own label if specific, else its type."""
+    if entity.name and not entity.assumed:
+        return entity.name.replace(" ", "_")
+    return entity.type
+
+
+@dataclass(frozen=True)
+class Folded:
+    """What one fold changed: ids seen and minted, facts shown false, places searched."""
+
+    seen: tuple[str, ...] = ()
+    new: tuple[str, ...] = ()
+    gone: tuple[Fact, ...] = ()
+    searched: tuple[str, ...] = ()
+    removed: tuple[str, ...] = ()
+    """Entities forgotten: assumed or similar things found missing with no place left."""
+
+    def merge(self, other: Folded) -> Folded:
+        return Folded(
+            seen=_unique(self.seen + other.seen),
+            new=_unique(self.new + other.new),
+            gone=_unique(self.gone + other.gone),
+            searched=_unique(self.searched + other.searched),
+            removed=_unique(self.removed + other.removed),
+        )
+
+
+T = TypeVar("T")
+
+
+def _unique(items: tuple[T, ...]) -> tuple[T, ...]:
+    return tuple(dict.fromkeys(items))
+
+
+@dataclass
+class _Fold:
+    kb: KnowledgeBase
+    snapshot: KnowledgeSnapshot
+    focus: tuple[str, ...]
+    matched: set[str] = field(default_factory=set)
+    seen: list[str] = field(default_factory=list)
+    new: list[str] = field(default_factory=list)
+    gone: list[Fact] = field(default_factory=list)
+    searched: list[str] = field(default_factory=list)
+    removed: list[str] = field(default_factory=list)
+
+    def result(self) -> Folded:
+        return Folded(
+            tuple(self.seen),
+            tuple(self.new),
+            tuple(self.gone),
+            _unique(tuple(self.searched)),
+            tuple(self.removed),
+        )
+
+
+def fold(
+    kb: KnowledgeBase, observations: Iterable[Observation], focus: Sequence[str] = ()
+) -> Folded:
+    """Record ``observations`` in ``kb`` in one transaction and return what changed.
+
+    ``focus`` names the objects the current step is about: a similar detection at
+    their place is taken to be them. Raises KnowledgeBaseError only for a fault of the
+    KB itself, and then nothing of this fold is kept.
+    """
+    total = Folded()
+    with kb.transaction():
+        for observation in sorted(observations, key=lambda o: o.time):
+            state = _Fold(kb, kb.snapshot(), tuple(focus))
+            _fold_one(state, observation)
+            total = total.merge(state.result())
+    return total
+
+
+def _fold_one(state: _Fold, obs: Observation) -> None:
+    kb, time = state.kb, obs.time
+    if _known(state, obs.robot_room):
+        kb.believe(Fact(Pred.IN_ROOM, (ROBOT, obs.robot_room)), time)
+    if obs.robot_near is not None and _known(state, obs.robot_near):
+        kb.believe(Fact(Pred.IS_NEAR, (ROBOT, obs.robot_near)), time)
+    elif obs.robot_near is None:
+        for fact in _believed(state.snapshot, Pred.IS_NEAR, ROBOT):
+            kb.retract(fact, time)
+    for door, is_open in obs.doors:
+        if _known(state, door):
+            if is_open:
+                kb.believe(Fact(Pred.OPEN, (door,)), time)
+            else:
+                kb.retract(Fact(Pred.OPEN, (door,)), time)
+    for detection in obs.detections:
+        _fold_detection(state, detection, time)
+    _fold_holding(state, obs)
+    for place in obs.searched:
+        if _known(state, place):
+            _fold_absence(state, place, time)
+
+
+def _known(state: _Fold, thing: str | None) -> bool:
+    return thing is not None and (thing == ROBOT or thing in state.snapshot.entities)
+
+
+def _believed(snapshot: KnowledgeSnapshot, pred: Pred, subject: str) -> list[Fact]:
+    return sorted(f for f in snapshot.believed_facts() if f.pred is pred and f.args[0] == subject)
+
+
+def _fold_detection(state: _Fold, det: Detection, time: float) -> None:
+    types = state.snapshot.types
+    if det.type not in types or not ID_PATTERN.match(det.label):
+        return  # perception's word for something the KB has no type for
+    if types.is_a(det.type, "human"):
+        _fold_person(state, det, time)
+    elif types.is_a(det.type, "object"):
+        _fold_object(state, det, time)
+
+
+def _fold_person(state: _Fold, det: Detection, time: float) -> None:
+    kb = state.kb
+    person = det.label
+    if person not in state.snapshot.entities:
+        entity = kb.add_entity(det.type, id_hint=det.label, time=time)
+        state.new.append(entity.id)
+        person = entity.id
+    state.seen.append(person)
+    state.matched.add(person)
+    if det.near is not None and _known(state, det.near):
+        kb.believe(Fact(Pred.IS_NEAR, (person, det.near)), time)
+    if _known(state, det.room):
+        kb.believe(Fact(Pred.IN_ROOM, (person, det.room)), time)
+
+
+def _fold_object(state: _Fold, det: Detection, time: float) -> None:
+    kb = state.kb
+    thing = _match(state, det)
+    if thing is None:
+        specific = det.label != det.type
+        name = det.label.replace("_", " ") if specific else ""
+        entity = kb.add_entity(det.type, id_hint=det.label, name=name, time=time)
+        thing = entity.id
+        state.new.append(thing)
+        if _type_is_graspable(state.snapshot, det.type):
+            kb.believe(Fact(Pred.GRASPABLE, (thing,)), time)
+    elif state.snapshot.entities[thing].assumed:
+        kb.confirm_entity(thing, time)
+    state.seen.append(thing)
+    state.matched.add(thing)
+    for fact in _object_facts(state, thing, det):
+        try:
+            kb.believe(fact, time)
+        except KnowledgeBaseError:
+            continue  # a place or person the KB does not know: the rest still counts
+
+
+def _type_is_graspable(snapshot: KnowledgeSnapshot, type_name: str) -> bool:
+    """Return True unless the known things of this type are all not graspable."""
+    peers = [e.id for e in snapshot.of_type(type_name) if not e.assumed]
+    believed = snapshot.believed_facts()
+    return not peers or any(Fact(Pred.GRASPABLE, (p,)) in believed for p in peers)
+
+
+def _object_facts(state: _Fold, thing: str, det: Detection) -> list[Fact]:
+    facts: list[Fact] = []
+    try:
+        if det.on is not None and _known(state, det.on):
+            facts.append(Fact(Pred.IS_PLACED, (thing, det.on)))
+        elif det.held_by is not None and det.held_by != ROBOT and _known(state, det.held_by):
+            facts.append(Fact(Pred.IS_HELD, (thing, det.held_by)))
+        elif det.held_by is None and _known(state, det.room):
+            facts.append(Fact(Pred.IN_ROOM, (thing, det.room)))
+        if det.size is not None:
+            facts.append(Fact(Pred.SIZE, (thing, det.size)))
+        if det.colour is not None:
+            facts.append(Fact(Pred.COLOUR, (thing, det.colour)))
+    except FactError:
+        pass  # a colour or size word that is not an id: keep what was valid
+    return facts
+
+
+def _match(state: _Fold, det: Detection) -> str | None:
+    """Return the KB id of the detected object, or None for a thing never seen."""
+    snapshot = state.snapshot
+    if det.label != det.type:
+        for entity_id, entity in snapshot.entities.items():
+            if entity_id not in state.matched and (
+                entity_id == det.label or perception_label(entity) == det.label
+            ):
+                return entity_id
+        return None
+    candidates = [
+        e.id
+        for e in snapshot.entities.values()
+        if e.id not in state.matched
+        and perception_label(e) == e.type
+        and snapshot.types.is_a(det.type, e.type)
+        and _size_fits(snapshot, e.id, det.size)
+    ]
+    at_place = [c for c in candidates if _is_at(snapshot, c, det)]
+
+    def rank(thing: str) -> tuple[int, int, str]:
+        believed = Fact(Pred.IS_PLACED, (thing, det.on or "")) in snapshot.believed_facts()
+        return (0 if thing in state.focus else 1, 0 if believed else 1, thing)
+
+    return min(at_place, key=rank) if at_place else None
+
+
+def _size_fits(snapshot: KnowledgeSnapshot, thing: str, size: str | None) -> bool:
+    if size is None:
+        return True
+    known = _believed(snapshot, Pred.SIZE, thing)
+    return not known or known[0].args[1] == size
+
+
+def _is_at(snapshot: KnowledgeSnapshot, thing: str, det: Detection) -> bool:
+    """Return True if the KB puts ``thing`` where ``det`` was seen (believed or assumed)."""
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+    if det.on is not None:
+        return Fact(Pred.IS_PLACED, (thing, det.on)) in facts
+    if det.held_by is not None:
+        return Fact(Pred.IS_HELD, (thing, det.held_by)) in facts
+    return False
+
+
+def _fold_holding(state: _Fold, obs: Observation) -> None:
+    """The gripper reports what it holds: a believed grasp it does not report is gone."""
+    kb = state.kb
+    snapshot = kb.snapshot()
+    held = list(obs.holding)
+    for fact in sorted(f for f in snapshot.believed_facts() if f.pred is Pred.IN_HAND):
+        thing, gripper = str(fact.args[0]), str(fact.args[1])
+        entity = snapshot.entities.get(thing)
+        label = perception_label(entity) if entity is not None else thing
+        if label in held:
+            held.remove(label)
+        else:
+            kb.believe(Fact(Pred.EMPTY, (gripper,)), obs.time)
+            state.gone.append(fact)
+
+
+def _fold_absence(state: _Fold, place: str, time: float) -> None:
+    kb = state.kb
+    snapshot = kb.snapshot()
+    facts = sorted(
+        f
+        for f in snapshot.believed_facts() | snapshot.assumed_facts()
+        if f.pred is Pred.IS_PLACED and f.args[1] == place and f.args[0] not in state.matched
+    )
+    for fact in facts:
+        kb.retract(fact, time)
+        state.gone.append(fact)
+    kb.mark_searched(place)
+    state.searched.append(place)
+    after = kb.snapshot()
+    for fact in facts:
+        thing = str(fact.args[0])
+        entity = after.entities.get(thing)
+        if entity is None or perception_label(entity) != entity.type:
+            continue  # specific things exist somewhere: keep them, without a place
+        if not _has_place(after, thing):
+            kb.remove_entity(thing, time)
+            state.removed.append(thing)
+
+
+def _has_place(snapshot: KnowledgeSnapshot, thing: str) -> bool:
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+    return any(f.pred in _WHERE and f.args[0] == thing for f in facts)

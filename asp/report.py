@@ -1,0 +1,168 @@
+"""What the executive says to a person: steps, goals, assumptions and failures in words.
+
+"why?" and "what are you doing?" get the current step, the goal it serves and the
+assumptions it rests on; a failure report names the premise that turned out false
+("there was no coke in the kitchen: I searched the kitchen table and the cupboard").
+Pure functions over a snapshot: nothing here touches the robot or the KB.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from asp.actions import ROBOT, Assumed, Atom, fact_of
+from asp.goals import Condition, Goal
+from kb.facts import Pred
+from kb.snapshot import KnowledgeSnapshot
+
+Label = Callable[[str], str]
+_MINTED = re.compile(r"_a?[0-9]+$")
+
+
+@dataclass(frozen=True)
+class Labels:
+    """Names things for a person: "Jamie", "the kitchen table", "the coke"."""
+
+    snapshot: KnowledgeSnapshot
+
+    def __call__(self, thing: str) -> str:
+        if thing == ROBOT:
+            return "me"
+        entity = self.snapshot.entities.get(thing)
+        if entity is None:
+            # a thing forgotten since (coke_2): its kind is the best name left
+            base = _MINTED.sub("", thing)
+            return "the " + _words(base if base in self.snapshot.types else thing)
+        if self.snapshot.types.is_a(entity.type, "human"):
+            return entity.name or _words(thing)
+        if self.snapshot.types.is_a(entity.type, "object") and (entity.assumed or not entity.name):
+            return "the " + _words(entity.type)
+        return "the " + entity.label
+
+    def kind(self, thing: str) -> str:
+        """Return "a coke" for an object id, else its label."""
+        entity = self.snapshot.entities.get(thing)
+        types = self.snapshot.types
+        if entity is not None and types.is_a(entity.type, "object") and not entity.name:
+            return _a(_words(entity.type))
+        return self(thing)
+
+
+def _words(name: str) -> str:
+    return name.replace("_", " ")
+
+
+def _a(words: str) -> str:
+    return ("an " if words[:1] in "aeiou" else "a ") + words
+
+
+def join(names: Sequence[str]) -> str:
+    """Return "a, b and c" ("" for nothing)."""
+    names = list(dict.fromkeys(names))
+    if len(names) <= 1:
+        return "".join(names)
+    return ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def step_text(action: str, args: Sequence[str], label: Label) -> str:
+    """Return a step as a person says it; unknown actions read as name(args)."""
+    a = list(args)
+    if action == "moveTo" and a:
+        return f"go to {label(a[0])}"
+    if action == "moveIn" and len(a) >= 1:
+        return f"go into {label(a[0])}"
+    if action == "pickup" and len(a) >= 2:
+        return f"pick up {label(a[0])} from {label(a[1])}"
+    if action == "putdown" and len(a) >= 2:
+        return f"put {label(a[0])} on {label(a[1])}"
+    if action == "findObj" and len(a) >= 2:
+        return f"look for {label(a[0])} on {label(a[1])}"
+    if action == "findPerson" and len(a) >= 2:
+        return f"look for {label(a[0])} near {label(a[1])}"
+    if action == "give" and len(a) >= 2:
+        return f"give {label(a[0])} to {label(a[1])}"
+    if action == "openDoor" and a:
+        return f"open {label(a[0])}"
+    return f"{action}({', '.join(a)})"
+
+
+def condition_text(condition: Condition, goal: Goal, label: Label) -> str:
+    """Return what one goal condition asks for ("bring a coke to Jamie")."""
+    wanted = goal.wanted_by_key(condition.subject)
+    if wanted.entity is not None:
+        thing = label(wanted.entity)
+    elif wanted.count > 1:
+        thing = f"{wanted.count} {_words(wanted.type)}s"
+    else:
+        thing = _a(_words(wanted.type))
+    target = condition.target
+    if condition.subject == ROBOT or wanted.entity == ROBOT:
+        return f"go to {label(target)}" if target else "move"
+    if condition.pred is Pred.IS_HELD:
+        return f"get {thing}" if target == ROBOT else f"bring {thing} to {label(target or '')}"
+    if condition.pred is Pred.IS_PLACED:
+        return f"put {thing} on {label(target)}" if target else f"find {thing}"
+    if condition.pred is Pred.IS_NEAR:
+        return f"find {thing} near {label(target)}" if target else f"find {thing}"
+    if condition.pred is Pred.IN_ROOM:
+        return f"take {thing} to {label(target or '')}"
+    return f"{condition.pred.value} {thing}"
+
+
+def goal_text(goal: Goal, label: Label) -> str:
+    """Return the whole goal in words ("bring a coke and a beer to Jamie")."""
+    return join([condition_text(c, goal, label) for c in goal.conditions])
+
+
+def assumption_text(atom: Atom, label: Label) -> str:
+    """Return an assumption in words ("the coke is on the kitchen table")."""
+    fact = fact_of(atom)
+    if len(fact.args) == 2:
+        thing, place = (str(a) for a in fact.args)
+        verb = {
+            Pred.IS_PLACED: "is on",
+            Pred.IS_NEAR: "is near",
+            Pred.IN_ROOM: "is in",
+            Pred.IS_HELD: "is held by",
+        }.get(fact.pred)
+        if verb is not None:
+            return f"{label(thing)} {verb} {label(place)}"
+    return str(fact)
+
+
+def explain_step(
+    step: str | None,
+    position: tuple[int, int],
+    goal: str,
+    assumptions: Iterable[str],
+) -> str:
+    """Return the answer to "why?": the step, the goal it serves, what it rests on.
+
+    ``position`` is (step number from 1, steps in the plan); no step means idle.
+    """
+    if step is None:
+        return "I am not doing anything at the moment."
+    number, total = position
+    text = f"I am about to {step} (step {number} of {total}) to {goal}."
+    premises = list(dict.fromkeys(assumptions))
+    if premises:
+        text += f" I am assuming that {join(premises)}."
+    else:
+        text += " I am not assuming anything I have not seen."
+    return text
+
+
+def nothing_found_text(thing: str, room: str | None, searched: Sequence[str], label: Label) -> str:
+    """Return the failure report for a search: the premise and where the robot looked."""
+    where = f" in {label(room)}" if room is not None else " where I looked"
+    text = f"there was no {_words(thing)}{where}"
+    if searched:
+        text += f": I searched {join([label(s) for s in searched])}"
+    return text
+
+
+def premises_of(atoms: Iterable[Atom]) -> tuple[Atom, ...]:
+    """Return the assumptions among plan atoms, sorted."""
+    return tuple(sorted({a for a in atoms if isinstance(a, Assumed)}, key=str))

@@ -1,0 +1,92 @@
+"""The executive's working state for one task: the plan, where it is, what it cost.
+
+Mutable on purpose and private to one ``Executive.run``: nothing here crosses a thread
+or module boundary except through the frozen events and the Outcome built from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from asp.actions import Assumed, fact_of
+from asp.events import StepRef
+from asp.goals import Goal
+from asp.initial_state import Problem
+from asp.report import Label, assumption_text, step_text
+from asp.result import PlanStep
+from kb.facts import Fact, Pred
+from kb.snapshot import KnowledgeSnapshot
+
+
+@dataclass
+class Task:
+    """One task in progress."""
+
+    goal: Goal
+    deadline: float
+    plan: list[PlanStep] = field(default_factory=list)
+    offset: int = 0
+    """Index in ``plan`` of the next step."""
+    steps_taken: int = 0
+    replans: int = 0
+    searched: list[str] = field(default_factory=list)
+    failures: dict[str, int] = field(default_factory=dict)
+    """Failed tries of each ground step (by its text) in this task."""
+    minted: list[str] = field(default_factory=list)
+    """Assumed instances this task put in the KB."""
+    assumed: list[Fact] = field(default_factory=list)
+    """Assumptions this task put in the KB."""
+    missing: set[str] = field(default_factory=set)
+    """Wanted keys whose instance turned out not to be where it was believed."""
+    problem: Problem | None = None
+    instances: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    goal_words: str = ""
+
+    @property
+    def steps(self) -> list[PlanStep]:
+        """Return the steps still to do, the next one first."""
+        return self.plan[self.offset :]
+
+    @property
+    def plan_length(self) -> int:
+        return len(self.plan)
+
+    def set_plan(self, steps: list[PlanStep]) -> None:
+        self.plan = list(steps)
+        self.offset = 0
+
+    def advance(self) -> None:
+        self.offset += 1
+
+    def ref_at(self, index: int, label: Label) -> StepRef:
+        """Return the StepRef of remaining step ``index`` (0: the next one)."""
+        step = self.plan[self.offset + index]
+        return StepRef(
+            self.offset + index, step.action, step.args, step_text(step.action, step.args, label)
+        )
+
+    def current_ref(self, label: Label) -> StepRef | None:
+        return self.ref_at(0, label) if self.steps else None
+
+    def refs(self, label: Label) -> tuple[StepRef, ...]:
+        return tuple(
+            StepRef(i, s.action, s.args, step_text(s.action, s.args, label))
+            for i, s in enumerate(self.plan)
+        )
+
+    def keys_of(self, thing: str) -> set[str]:
+        """Return the wanted keys ``thing`` may serve in the current plan."""
+        return {key for key, ids in self.instances.items() if thing in ids}
+
+    def premises(self, snapshot: KnowledgeSnapshot, label: Label) -> tuple[str, ...]:
+        """Return, in words, the assumptions the rest of the plan rests on."""
+        atoms: dict[str, Fact] = {}
+        things = {a for s in self.steps for a in s.args}
+        for step in self.steps:
+            for atom in sorted(step.preconditions, key=str):
+                if isinstance(atom, Assumed):
+                    atoms[str(atom.fact)] = atom.fact
+        for fact in sorted(snapshot.assumed_facts()):
+            if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR) and fact.args[0] in things:
+                atoms[str(fact)] = fact
+        return tuple(assumption_text(fact_of(f), label) for f in atoms.values())

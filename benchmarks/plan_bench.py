@@ -1,0 +1,166 @@
+"""Planning benchmark: plan time, grounding vs solving, plan length, memory; JSON out.
+
+    python benchmarks/plan_bench.py [--quick] [--fd] [--fd-timeout S] [--repeat N]
+
+Prints one JSON object per line: the default house tasks (median of --repeat runs),
+then generated houses (rooms 5 to 40, objects 10 to 5,000, 1 to 4 deliveries, with
+and without assumptions). With --fd, Fast Downward (up-fast-downward, LAMA first)
+runs on the exported PDDL of the same problem, once with every object (what a planner
+without Algorithm 1 gets) and once with the relevant ones, and the ratio is printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import re
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from asp.goals import make_goal  # noqa: E402
+from asp.initial_state import Problem, build_problem  # noqa: E402
+from asp.pddl import domain_pddl, problem_pddl  # noqa: E402
+from asp.planner import Planner  # noqa: E402
+from asp.request import plan_frames  # noqa: E402
+from benchmarks.houses import deliveries, make_house  # noqa: E402
+from kb.frames import Action, Frame, Modifier, Attr  # noqa: E402
+from kb.snapshot import KnowledgeSnapshot  # noqa: E402
+
+DEFAULT_TASKS = {
+    "bring me a coke": [Frame(Action.BRING, object="coke", source="kitchen")],
+    "give mary her book": [Frame(Action.GIVE, object="marys_book", goal="mary")],
+    "bring me book1 and give mary her book": [
+        Frame(Action.BRING, object="book1"),
+        Frame(Action.GIVE, object="marys_book", goal="mary"),
+    ],
+    "bring me a coke and give mary her book": [
+        Frame(Action.BRING, object="coke", source="kitchen"),
+        Frame(Action.GIVE, object="marys_book", goal="mary"),
+    ],
+    "give mary two apples": [
+        Frame(Action.GIVE, object="apple", goal="mary", modifiers=(Modifier(Attr.NUMBER, "apple", 2),))
+    ],
+}
+
+GENERATED = [(5, 10), (10, 1000), (20, 2000), (40, 5000)]
+
+
+def peak_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def run_ours(frames: list[Frame], snapshot: KnowledgeSnapshot, limit: float, repeat: int) -> dict[str, object]:
+    times, results = [], []
+    for _ in range(repeat):
+        result = plan_frames(frames, snapshot, Planner(time_limit_s=limit))
+        times.append(result.stats.time_s)
+        results.append(result)
+    last = results[-1]
+    return {
+        "status": last.status.value,
+        "plan_length": len(last.steps),
+        "median_time_s": round(statistics.median(times), 4),
+        "prepare_s": round(last.stats.prepare_s, 4),
+        "ground_s": round(last.stats.ground_s, 4),
+        "solve_s": round(last.stats.solve_s, 4),
+        "atoms": last.stats.atoms,
+        "peak_rss_mb": round(peak_rss_mb(), 1),
+    }
+
+
+def fast_downward_script() -> Path | None:
+    spec = importlib.util.find_spec("up_fast_downward")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    script = Path(spec.submodule_search_locations[0]) / "downward" / "fast-downward.py"
+    return script if script.is_file() else None
+
+
+def run_fd(problem: Problem, timeout: float) -> dict[str, object]:
+    script = fast_downward_script()
+    if script is None:
+        return {"status": "not installed (pip install up-fast-downward==1.0.0)"}
+    with tempfile.TemporaryDirectory() as folder:
+        (Path(folder) / "domain.pddl").write_text(domain_pddl())
+        (Path(folder) / "problem.pddl").write_text(problem_pddl(problem))
+        began = time.perf_counter()
+        try:
+            done = subprocess.run(
+                [sys.executable, str(script), "--alias", "lama-first", "domain.pddl", "problem.pddl"],
+                cwd=folder,
+                capture_output=True,
+                text=True,
+                timeout=timeout,
+            )
+        except subprocess.TimeoutExpired:
+            return {"status": "timeout", "time_s": timeout}
+        elapsed = time.perf_counter() - began
+        length = re.search(r"Plan length: (\d+) step", done.stdout)
+        translate = re.search(r"Done! \[([\d.]+)s CPU", done.stdout)
+        return {
+            "status": "solved" if length else f"failed (exit {done.returncode})",
+            "time_s": round(elapsed, 3),
+            "translate_s": float(translate.group(1)) if translate else None,
+            "plan_length": int(length.group(1)) if length else None,
+            "objects": len(problem.ids()),
+        }
+
+
+def emit(record: dict[str, object]) -> None:
+    print(json.dumps(record), flush=True)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="small houses and one delivery only")
+    parser.add_argument("--fd", action="store_true", help="also run Fast Downward side by side")
+    parser.add_argument("--fd-timeout", type=float, default=120.0, metavar="S")
+    parser.add_argument("--time-limit", type=float, default=30.0, metavar="S")
+    parser.add_argument("--repeat", type=int, default=5, metavar="N")
+    args = parser.parse_args()
+
+    from kb.store import KnowledgeBase
+    from kb.world import load_world
+
+    with KnowledgeBase.from_world(load_world()) as kb:
+        house = kb.snapshot()
+    for name, frames in DEFAULT_TASKS.items():
+        emit({"house": "default", "task": name, **run_ours(frames, house, args.time_limit, args.repeat)})
+
+    sizes = GENERATED[:2] if args.quick else GENERATED
+    counts = (1,) if args.quick else (1, 2, 4)
+    for rooms, objects in sizes:
+        base = make_house(rooms, objects)
+        for count in counts:
+            for assumed in (False, True):
+                generated, frames = deliveries(base, count, assumed)
+                record: dict[str, object] = {
+                    "house": f"{rooms} rooms / {objects} objects",
+                    "deliveries": count,
+                    "assumptions": assumed,
+                }
+                record.update(run_ours(frames, generated.snapshot, args.time_limit, 1 if objects > 100 else args.repeat))
+                if args.fd and count == 1:
+                    goal = make_goal(frames, generated.snapshot)
+                    full = run_fd(build_problem(goal, generated.snapshot, everything=True), args.fd_timeout)
+                    relevant = run_fd(build_problem(goal, generated.snapshot), args.fd_timeout)
+                    record["fd_full"] = full
+                    record["fd_relevant"] = relevant
+                    ours = float(str(record["median_time_s"]))
+                    fd_time = full.get("time_s")
+                    if isinstance(fd_time, float) and ours > 0:
+                        record["fd_full_over_ours"] = round(fd_time / ours, 1)
+                emit(record)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

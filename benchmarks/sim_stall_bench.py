@@ -1,0 +1,106 @@
+"""How long does an asyncio loop stall while the simulated robot works beside it?
+
+The chat's event loop must stay responsive (< 50 ms) while the robot runs a task. An
+asyncio loop ticks every 5 ms; the executive (a plain thread, as in the app) drives a
+scenario-sized task through the robot; each tick's lateness is a stall. Prints JSON:
+worst and p99 stall in ms, per robot host (thread, process).
+
+    python benchmarks/sim_stall_bench.py [--host thread|process|both] [--world FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import statistics
+import sys
+import threading
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from kb.robot import Robot, Step  # noqa: E402
+from kb.world import load_world  # noqa: E402
+
+TICK_S = 0.005
+TASK = (  # paper scenario 1 (bring Jamie a coke) as the planner would ground it
+    Step("moveIn", ("kitchen", "study", "door_study_kitchen")),
+    Step("moveTo", ("kitchen_table", "kitchen")),
+    Step("findObj", ("coke1", "kitchen_table")),
+    Step("moveTo", ("cupboard", "kitchen")),
+    Step("findObj", ("coke1", "cupboard")),
+    Step("pickup", ("coke1", "cupboard", "hand")),
+    Step("moveIn", ("study", "kitchen", "door_study_kitchen")),
+    Step("moveTo", ("jamie", "study")),
+    Step("give", ("coke1", "jamie", "hand")),
+)
+
+
+def make_robot(host: str, world_path: str | None) -> Robot:
+    world = load_world(world_path)
+    if host == "process":
+        from sim.process import SimProcessRobot
+
+        return SimProcessRobot(world)
+    from sim.robot import SimRobot
+
+    return SimRobot(world)
+
+
+async def measure(robot: Robot) -> dict[str, float]:
+    """Return stall figures while the task runs in an executive thread."""
+    done = threading.Event()
+    outcomes: list[str] = []
+
+    def executive() -> None:
+        for step in TASK:
+            outcomes.append(robot.execute(step, timeout_s=120).status.value)
+            robot.observe()
+        done.set()
+
+    worker = threading.Thread(target=executive, name="executive")
+    stalls: list[float] = []
+    started = time.perf_counter()
+    worker.start()
+    expected = time.perf_counter()
+    while not done.is_set():
+        expected += TICK_S
+        await asyncio.sleep(max(0.0, expected - time.perf_counter()))
+        late = time.perf_counter() - expected
+        stalls.append(max(0.0, late))
+        expected = max(expected, time.perf_counter())
+    worker.join()
+    stalls.sort()
+    return {
+        "worst_stall_ms": round(stalls[-1] * 1000, 2),
+        "p99_stall_ms": round(stalls[int(0.99 * (len(stalls) - 1))] * 1000, 2),
+        "median_stall_ms": round(statistics.median(stalls) * 1000, 2),
+        "ticks": len(stalls),
+        "task_wall_s": round(time.perf_counter() - started, 2),
+        "outcomes": outcomes,
+    }
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--host", choices=("thread", "process", "both"), default="both")
+    parser.add_argument("--world", default=None)
+    args = parser.parse_args()
+    hosts = ("thread", "process") if args.host == "both" else (args.host,)
+    results = {}
+    for host in hosts:
+        robot = make_robot(host, args.world)
+        try:
+            results[host] = asyncio.run(measure(robot))
+        finally:
+            robot.close()
+    print(json.dumps({"benchmark": "sim_stall", "tick_ms": TICK_S * 1000,
+                      "cpus": os.cpu_count(), "hosts": results}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

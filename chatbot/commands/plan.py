@@ -1,0 +1,164 @@
+"""`semplan plan`: plan for a command given as frames (or text), print the plan JSON.
+
+By default the plan is made from a fresh in-memory KB seeded from the world file, so
+the command is pure; with --kb it reads that store (and never writes to it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sqlite3
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from asp.actions import ACTIONS, ActionModelError, select_actions
+from asp.goals import GoalError
+from asp.planner import Planner
+from asp.request import plan_frames
+from kb.facts import FactError
+from kb.frames import Frame, FrameError, frames_from_json
+from kb.snapshot import KnowledgeSnapshot
+
+FramesForText = Callable[[str], tuple[Frame, ...]]
+
+EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+class CommandError(Exception):
+    """Bad input to a command; the message is for a person."""
+
+    def __init__(self, message: str, status: str = "error", **extra: Any) -> None:
+        super().__init__(message)
+        self.status = status
+        self.extra = extra
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "plan",
+        help="plan for a command and print the plan as JSON",
+        description="Plan for a command (frames as JSON, or text) and print the plan JSON.",
+    )
+    parser.add_argument("text", nargs="?", help="the command in English (needs the parser)")
+    add_input_arguments(parser)
+    parser.add_argument(
+        "--time-limit",
+        type=float,
+        default=10.0,
+        metavar="S",
+        help="give up after S seconds (default 10)",
+    )
+    parser.add_argument(
+        "--max-horizon",
+        type=int,
+        default=80,
+        metavar="N",
+        help="longest plan to look for (default 80)",
+    )
+    parser.add_argument(
+        "--without",
+        action="append",
+        default=[],
+        metavar="ACTION",
+        choices=sorted(ACTIONS),
+        help="plan as if the robot lacked ACTION",
+    )
+    parser.set_defaults(run=run)
+
+
+def add_input_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add --world, --kb and --frames (shared with export-pddl)."""
+    parser.add_argument("--world", metavar="FILE", help="world file (default: the default house)")
+    parser.add_argument("--kb", metavar="PATH", help="plan from this knowledge base instead")
+    parser.add_argument("--frames", metavar="JSON", help="frames as JSON text, or @FILE")
+
+
+def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) -> int:
+    try:
+        frames = read_frames(args, frames_for_text)
+        snapshot = read_snapshot(args)
+        if args.time_limit <= 0 or args.max_horizon < 0:
+            raise CommandError("--time-limit must be positive and --max-horizon at least 0")
+        names = [name for name in ACTIONS if name not in args.without]
+        planner = Planner(
+            select_actions(names), time_limit_s=args.time_limit, max_horizon=args.max_horizon
+        )
+        result = plan_frames(frames, snapshot, planner)
+    except CommandError as error:
+        return print_error(str(error), error.status, **error.extra)
+    except GoalError as error:
+        if error.candidates:
+            return print_error(str(error), "clarify", candidates=list(error.candidates))
+        return print_error(str(error))
+    except (FrameError, FactError, ActionModelError) as error:
+        return print_error(str(error))
+    print(json.dumps(result.to_json()))
+    return EXIT_SOLVED if result.solved else EXIT_NOT_SOLVED
+
+
+def print_error(message: str, status: str = "error", **extra: Any) -> int:
+    """Print the plan JSON of a request that could not be planned; return the exit code."""
+    data = {"status": status, "steps": [], "assumptions": [], "stats": {}, "message": message}
+    print(json.dumps({**data, **extra}))
+    return EXIT_BAD_INPUT
+
+
+def read_frames(
+    args: argparse.Namespace, frames_for_text: FramesForText | None = None
+) -> tuple[Frame, ...]:
+    """Return the frames of --frames, or of TEXT through the parser."""
+    if args.frames is not None and getattr(args, "text", None):
+        raise CommandError("give either TEXT or --frames, not both")
+    if args.frames is None:
+        text = getattr(args, "text", None)
+        if not text:
+            raise CommandError("give the command as --frames JSON (or as TEXT)")
+        parser = frames_for_text or find_text_parser()
+        if parser is None:
+            raise CommandError("the English parser is not available yet: give --frames JSON")
+        return tuple(parser(text))
+    source = args.frames
+    if source.startswith("@"):
+        try:
+            source = Path(source[1:]).read_text(encoding="utf-8")
+        except OSError as error:
+            raise CommandError(f"cannot read frames from {source[1:]}: {error.strerror}") from None
+    try:
+        data = json.loads(source)
+    except json.JSONDecodeError as error:
+        raise CommandError(
+            f"--frames is not valid JSON: {error.msg} at character {error.pos}"
+        ) from None
+    return frames_from_json(data)
+
+
+def find_text_parser() -> FramesForText | None:
+    """Return chatbot.nlu's frames_for_text, or None until the parser provides one."""
+    try:
+        module = importlib.import_module("chatbot.nlu")
+    except ImportError:
+        return None
+    parser = getattr(module, "frames_for_text", None)
+    return parser if callable(parser) else None
+
+
+def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
+    """Return the snapshot to plan from: --kb if given, else a fresh KB of the world."""
+    from kb.store import KnowledgeBase, KnowledgeBaseError
+    from kb.world import WorldError, load_world
+
+    try:
+        if args.kb is not None:
+            if args.world is not None:
+                raise CommandError("give either --world or --kb, not both")
+            if not Path(args.kb).is_file():
+                raise CommandError(f"there is no knowledge base at {args.kb}")
+            with KnowledgeBase(args.kb) as kb:
+                return kb.snapshot()
+        with KnowledgeBase.from_world(load_world(args.world)) as kb:
+            return kb.snapshot()
+    except (WorldError, KnowledgeBaseError, sqlite3.Error, OSError) as error:
+        raise CommandError(str(error)) from None

@@ -1,0 +1,188 @@
+"""Short replies in a dialogue: yes/no, cancel, corrections, answers, statements of fact.
+
+Answers are fragments ("the dining table", "in the kitchen", "she's my sister") that a
+parser trained on commands reads badly, so they are matched word by word against the
+lexicon instead: the longest known phrase wins. User words are only looked up here,
+never passed on.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from enum import StrEnum
+
+from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
+
+_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
+YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "ok", "okay", "right", "correct",
+                 "exactly", "please", "affirmative", "fine", "alright", "go ahead", "do it",
+                 "that's right", "yes please", "of course", "sounds good"})
+NO = frozenset({"no", "nope", "nah", "negative", "no thanks", "wrong", "not really"})
+CANCEL = (
+    "never mind", "nevermind", "cancel", "forget it", "forget about it", "stop", "abort",
+    "don't bother", "no need", "halt", "quit it",
+)
+DONT_KNOW = ("i don't know", "i dont know", "no idea", "not sure", "don't know", "dunno",
+             "anywhere", "i have no idea", "no clue", "somewhere")
+CORRECTION_STARTS = ("no,", "no ", "not ", "i meant ", "i mean ", "actually", "sorry,",
+                     "sorry ", "rather ", "instead ")
+STATEMENT_PREPOSITIONS = ("next to", "in", "on", "at", "inside", "near", "by", "under")
+_STATEMENT = re.compile(
+    r"^(?:i think |i believe |fyi |by the way |so )?"
+    r"(?:there (?:is|are) (?P<thing1>[a-z0-9' ]+?)|"
+    r"(?P<thing2>[a-z0-9' ]+?)\s+(?:is|are|'s|sits|stands|lies|can be found|should be))\s+"
+    r"(?:now |usually |still |probably |always |often |right )?"
+    r"(?P<prep>next to|in|on|at|inside|near|by|under)\s+(?P<place>[a-z0-9' ]+?)$"
+)
+_PERSON_WORDS = {"she": "female", "her": "female", "he": "male", "him": "male",
+                 "woman": "female", "girl": "female", "man": "male", "boy": "male",
+                 "sister": "female", "mother": "female", "daughter": "female",
+                 "wife": "female", "aunt": "female", "brother": "male", "father": "male",
+                 "son": "male", "husband": "male", "uncle": "male"}
+
+
+class Gist(StrEnum):
+    """What a short reply does."""
+
+    YES = "yes"
+    NO = "no"
+    CANCEL = "cancel"
+    DONT_KNOW = "dont_know"
+    OTHER = "other"
+
+
+def words_of(text: str) -> list[str]:
+    """Return the lower-case words of a text (apostrophes kept inside words)."""
+    return _WORD.findall(text.lower().replace("\u2019", "'"))
+
+
+def gist(text: str) -> Gist:
+    """Return whether a reply is a yes, a no, a cancel, an "I don't know" or anything else."""
+    phrase = " ".join(words_of(text))
+    if phrase in YES:
+        return Gist.YES
+    if phrase in NO:
+        return Gist.NO
+    if any(phrase == c or phrase.startswith(c + " ") for c in CANCEL) or phrase in (
+        "no never mind", "no cancel", "no stop", "no forget it"
+    ):
+        return Gist.CANCEL
+    if any(phrase.startswith(d) for d in DONT_KNOW):
+        return Gist.DONT_KNOW
+    return Gist.OTHER
+
+
+def is_correction(text: str) -> bool:
+    """Return True for "no, the other cup", "I meant the red one", "not that one"."""
+    lower = " ".join(text.lower().split())
+    return lower.startswith(CORRECTION_STARTS) and gist(text) is Gist.OTHER
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A known phrase found in a reply, with the adjectives and numbers said before it."""
+
+    sense: Sense
+    start: int
+    colour: str | None = None
+    size: str | None = None
+    number: int | None = None
+    other: bool = False
+    """"the other one": the caller picks a different one."""
+
+
+def known_phrases(text: str, lexicon: Lexicon) -> list[Phrase]:
+    """Return the known phrases of a reply in order, longest match first at each word."""
+    words = words_of(text)
+    found: list[Phrase] = []
+    index = 0
+    while index < len(words):
+        match = _longest_at(words, index, lexicon)
+        if match is None:
+            index += 1
+            continue
+        length, sense = match
+        found.append(_with_adjectives(words, index, sense))
+        index += length
+    return found
+
+
+def _longest_at(words: list[str], index: int, lexicon: Lexicon) -> tuple[int, Sense] | None:
+    for length in range(min(lexicon.max_phrase_words, len(words) - index), 0, -1):
+        phrase = " ".join(words[index : index + length])
+        if length == 1 and (colour_of(phrase) or size_of(phrase) or phrase in _FILLER):
+            continue
+        sense = lexicon.sense(phrase)
+        if sense is not None:
+            return length, sense
+    return None
+
+
+_RELATIVE = frozenset({"that", "which", "who", "where", "me", "you", "please"})
+_FILLER = frozenset({"it", "one", "the", "a", "an", "is", "in", "on", "other", "thing"})
+
+
+def _with_adjectives(words: list[str], index: int, sense: Sense) -> Phrase:
+    colour = size = None
+    numbers: list[str] = []
+    other = False
+    back = index - 1
+    while back >= 0 and words[back] not in ("in", "on", "at", "from", "to", "is", "and"):
+        word = words[back]
+        colour = colour or colour_of(word)
+        size = size or size_of(word)
+        if number_value([word]) is not None and word not in ("a", "an"):
+            numbers.insert(0, word)
+        other = other or word in ("other", "another", "different")
+        back -= 1
+    return Phrase(sense, index, colour, size, number_value(numbers) if numbers else None, other)
+
+
+def adjectives_only(text: str) -> tuple[str | None, str | None, bool]:
+    """Return (colour, size, other) of a reply that names no thing: "the red one"."""
+    words = words_of(text)
+    colour = next((colour_of(w) for w in words if colour_of(w)), None)
+    size = next((size_of(w) for w in words if size_of(w)), None)
+    return colour, size, any(w in ("other", "another", "different") for w in words)
+
+
+def first_place(text: str, lexicon: Lexicon) -> Sense | None:
+    """Return the first room or piece of furniture a reply names ("in the kitchen")."""
+    return next(
+        (p.sense for p in known_phrases(text, lexicon) if p.sense.top in ("room", "furniture")),
+        None,
+    )
+
+
+def gender_in(text: str) -> str | None:
+    """Return "female"/"male" if a reply about a person says which ("she is my sister")."""
+    return next((_PERSON_WORDS[w] for w in words_of(text) if w in _PERSON_WORDS), None)
+
+
+@dataclass(frozen=True)
+class Statement:
+    """"the coke is in the kitchen": a thing (or person), a preposition and a place."""
+
+    thing: Phrase
+    preposition: str
+    place: Sense
+
+
+def statement_of(text: str, lexicon: Lexicon) -> Statement | None:
+    """Return the fact a sentence states about where something is, or None."""
+    phrase = " ".join(words_of(text))
+    match = _STATEMENT.match(phrase)
+    if match is None:
+        return None
+    thing_words = match.group("thing1") or match.group("thing2") or ""
+    if any(verb_action(w) is not None or w in _RELATIVE for w in thing_words.split()):
+        return None  # a command or a relative clause, not a statement
+    things = known_phrases(thing_words, lexicon)
+    places = known_phrases(match.group("place"), lexicon)
+    if len(things) != 1 or not places:
+        return None
+    place = places[-1].sense
+    if place.top not in ("room", "furniture") or things[0].sense.top in ("room", "furniture"):
+        return None
+    return Statement(things[0], match.group("prep"), place)

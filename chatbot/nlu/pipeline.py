@@ -1,0 +1,124 @@
+"""The only place that builds a stanza Pipeline: text in, a UD Parse out.
+
+By default the project's own English models in chatbot/nlu/models/ are loaded, offline:
+no download is ever attempted (download_method=None) and no network is touched.
+``official=True`` instead loads stanza's official English models, downloading them from
+stanza's hub on first use; it needs network access and is meant for users who have it.
+
+Sentence splitting: the shipped tokenizer was trained on EWT plus chat-sized paragraphs
+of commands, so "Grasp a cup. Go to the kitchen." gives two sentences while "Bring me a
+coke" stays one even with its verb capitalised; a line break always ends a sentence.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from chatbot.nlu.parse import Parse, Sentence, Word
+
+MODELS_DIR = Path(__file__).resolve().parent / "models"
+PROCESSORS = "tokenize,mwt,pos,lemma,depparse"
+MODEL_FILES = {
+    "tokenize": "en_tokenizer.pt",
+    "mwt": "en_mwt.pt",
+    "pos": "en_tagger.pt",
+    "lemma": "en_lemmatizer.pt",
+    "depparse": "en_parser.pt",
+}
+
+
+class ModelsMissingError(FileNotFoundError):
+    """The shipped model files are not where the loader looks for them."""
+
+
+@contextlib.contextmanager
+def stdout_to_stderr() -> Iterator[None]:
+    """Send everything written to stdout, by Python or C code, to stderr meanwhile.
+
+    JSON commands must print only JSON on stdout; torch and stanza may print on load.
+    """
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        with contextlib.redirect_stdout(sys.stderr):
+            yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+@dataclass(frozen=True)
+class Parser:
+    """A loaded pipeline; ``parse`` is safe to call repeatedly (one call at a time)."""
+
+    pipeline: Any
+    load_seconds: float
+    source: str
+
+    def parse(self, text: str) -> Parse:
+        """Return the UD parse of one utterance; empty text gives no sentences."""
+        if not text.strip():
+            return Parse(text=text, sentences=())
+        # a line break ends a sentence: stanza reads a blank line as a paragraph break
+        document = self.pipeline("\n\n".join(line for line in text.splitlines() if line.strip()))
+        return Parse(text=text, sentences=tuple(_sentence(s) for s in document.sentences))
+
+
+def _sentence(sentence: Any) -> Sentence:
+    return Sentence(words=tuple(
+        Word(id=int(w.id), text=w.text, lemma=w.lemma or w.text, upos=w.upos or "X",
+             xpos=w.xpos or "_", feats=w.feats or "_", head=int(w.head or 0),
+             deprel=w.deprel or "dep")
+        for w in sentence.words
+    ))
+
+
+def model_paths(models_dir: Path) -> dict[str, Path]:
+    """Return the file of each processor's model, raising if one is missing."""
+    paths = {name: models_dir / file for name, file in MODEL_FILES.items()}
+    missing = [str(p) for p in paths.values() if not p.is_file()]
+    if missing or not (models_dir / "resources.json").is_file():
+        raise ModelsMissingError(
+            f"stanza models missing in {models_dir}: {missing or ['resources.json']}; "
+            "rebuild them with `semplan models train`")
+    return paths
+
+
+def load_parser(models_dir: Path | None = None, official: bool = False) -> Parser:
+    """Return a Parser on the shipped models (offline), or on stanza's official ones.
+
+    ``models_dir`` defaults to chatbot/nlu/models; it must hold the five model files and
+    a resources.json (stanza requires one even offline; ours holds ``{}``).
+    ``official=True`` ignores ``models_dir`` and uses stanza.Pipeline("en"), which
+    downloads the official models into stanza's own folder when they are missing.
+    """
+    started = time.perf_counter()
+    with stdout_to_stderr():
+        import stanza
+
+        logging.getLogger("stanza").setLevel(logging.WARNING)
+        if official:
+            pipeline = stanza.Pipeline("en", processors=PROCESSORS, use_gpu=False,
+                                       logging_level="WARN")
+            source = "stanza official English models"
+        else:
+            directory = models_dir or MODELS_DIR
+            paths = model_paths(directory)
+            pipeline = stanza.Pipeline(
+                lang="en", processors=PROCESSORS, dir=str(directory),
+                allow_unknown_language=True, download_method=None, use_gpu=False,
+                logging_level="WARN",
+                **{f"{name}_model_path": str(path) for name, path in paths.items()},
+            )
+            source = str(directory)
+    return Parser(pipeline, time.perf_counter() - started, source)

@@ -1,0 +1,233 @@
+"""Text -> Understanding: frames, or a question to ask, or a reason it cannot be done.
+
+The parser is injected (anything with ``parse(text) -> Parse``) so tests use hand-made
+parses and the application the stanza pipeline. User text goes nowhere but the parser:
+it is cleaned (control and format characters out, length capped) first, and what comes
+back is KB names the lexicon minted or checked.
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import Any, Protocol
+
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.frames import MAX_COUNT, Problem, ProblemKind, Reading, SlotMentions, read_parse
+from chatbot.nlu.parse import Parse
+from kb.frames import Frame
+from kb.lexicon import Lexicon
+
+MAX_CHARS = 500
+MAX_WORDS = 80
+CAPABILITIES = (
+    "I can get, give, bring and put things, find things and people, and go places."
+)
+
+
+class Parser(Protocol):
+    def parse(self, text: str) -> Parse: ...
+
+
+class ClarifyKind(StrEnum):
+    """What a clarifying question asks for."""
+
+    WHICH = "which"
+    """Several known things fit: pick one."""
+    WHO = "who"
+    """A person the robot does not know, or a pronoun for a person."""
+    WHAT = "what"
+    """A pronoun for a thing, or a missing object."""
+    WHERE = "where"
+    """A place: where to put it, where to look."""
+
+
+@dataclass(frozen=True)
+class Clarify:
+    """A question for the user, with the choices where there are a few."""
+
+    question: str
+    kind: ClarifyKind
+    about: str | None = None
+    """The name or words the question is about."""
+    candidates: tuple[str, ...] = ()
+    frame: int | None = None
+    slot: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "question": self.question,
+            "kind": self.kind.value,
+            "about": self.about,
+            "candidates": list(self.candidates),
+            "frame": self.frame,
+            "slot": self.slot,
+        }
+
+
+@dataclass(frozen=True)
+class Understanding:
+    """What one utterance means; at most one of clarify and error is set."""
+
+    text: str
+    frames: tuple[Frame, ...] = ()
+    clarify: Clarify | None = None
+    error: str | None = None
+    mentions: tuple[SlotMentions, ...] = field(default=(), compare=False)
+
+    def __post_init__(self) -> None:
+        if self.clarify is not None and self.error is not None:
+            raise ValueError("an understanding either asks or fails, not both")
+        if self.error is not None and self.frames:
+            raise ValueError("an understanding that failed has no frames")
+
+    @property
+    def ok(self) -> bool:
+        return self.clarify is None and self.error is None and bool(self.frames)
+
+    def to_json(self) -> dict[str, Any]:
+        """Return the DESIGN.md parse shape: text, frames, clarify, error."""
+        return {
+            "text": self.text,
+            "frames": [f.to_json() for f in self.frames],
+            "clarify": None if self.clarify is None else self.clarify.to_json(),
+            "error": self.error,
+        }
+
+
+def clean_text(text: str) -> str:
+    """Return the text in NFKC form with control/format characters as spaces, trimmed."""
+    normal = unicodedata.normalize("NFKC", text)
+    kept = (" " if unicodedata.category(ch)[0] == "C" else ch for ch in normal)
+    return " ".join("".join(kept).split())
+
+
+class Understander:
+    """Parses utterances with an injected parser and reads them with one lexicon."""
+
+    def __init__(self, parser: Parser, lexicon: Lexicon) -> None:
+        self.parser = parser
+        self.lexicon = lexicon
+
+    def understand(self, text: str, discourse: Discourse | None = None) -> Understanding:
+        """Return what ``text`` asks for; ``discourse`` (updated) links pronouns to turns."""
+        discourse = discourse if discourse is not None else Discourse()
+        cleaned = clean_text(text) if isinstance(text, str) else ""
+        refusal = _refusal(cleaned, text if isinstance(text, str) else "")
+        if refusal is not None:
+            return Understanding(cleaned, error=refusal)
+        try:
+            parse = self.parser.parse(cleaned)
+        except Exception as error:  # a parser bug must not end the conversation
+            return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
+        saved = list(discourse.mentions)
+        reading = read_parse(parse, self.lexicon, discourse)
+        understanding = judge(cleaned, reading)
+        if understanding.error is not None:
+            discourse.mentions[:] = saved  # a refused command leaves no antecedents
+        return understanding
+
+
+def _refusal(cleaned: str, raw: str) -> str | None:
+    if len(raw) > MAX_CHARS * 4 or len(cleaned) > MAX_CHARS:
+        return (
+            f"That is too long for me ({len(raw)} characters): "
+            f"please say it in under {MAX_CHARS}."
+        )
+    if not cleaned:
+        return "I didn't get a command. Tell me what to do, for example 'bring me a coke'."
+    if not any(ch.isalpha() for ch in cleaned):
+        return f"I didn't understand that. {CAPABILITIES}"
+    if len(cleaned.split()) > MAX_WORDS:
+        return f"That is too long for me: please use fewer than {MAX_WORDS} words."
+    return None
+
+
+_ERRORS = (
+    ProblemKind.UNSUPPORTED_VERB,
+    ProblemKind.UNKNOWN_WORD,
+    ProblemKind.IMPOSSIBLE,
+    ProblemKind.ABSURD_COUNT,
+    ProblemKind.NO_ACTION,
+)
+_QUESTIONS = (
+    ProblemKind.UNKNOWN_NAME,
+    ProblemKind.UNRESOLVED_PRONOUN,
+    ProblemKind.MISSING_OBJECT,
+    ProblemKind.MISSING_GOAL,
+)
+
+
+def judge(text: str, reading: Reading) -> Understanding:
+    """Return the understanding of a reading: an error first, then a question, else frames."""
+    for kind in _ERRORS:
+        problem = next((p for p in reading.problems if p.kind is kind), None)
+        if problem is not None:
+            return Understanding(text, error=error_message(problem))
+    for kind in _QUESTIONS:
+        problem = next((p for p in reading.problems if p.kind is kind), None)
+        if problem is not None:
+            return Understanding(
+                text, reading.frames, clarify=question_for(problem, reading),
+                mentions=reading.mentions,
+            )
+    return Understanding(text, reading.frames, mentions=reading.mentions)
+
+
+def error_message(problem: Problem) -> str:
+    """Return the sentence that tells a person why a command cannot be done."""
+    words = _quote(problem.words)
+    if problem.kind is ProblemKind.UNSUPPORTED_VERB:
+        return f"Sorry, I can't {words} yet. {CAPABILITIES}"
+    if problem.kind is ProblemKind.UNKNOWN_WORD:
+        return f"I don't know what '{words}' is, so I can't help with that."
+    if problem.kind is ProblemKind.IMPOSSIBLE:
+        if problem.slot == "goal":
+            return f"I can't do that: the {words} is not a place to put or go to."
+        return f"I can't do that: I can't pick up or carry the {words}."
+    if problem.kind is ProblemKind.ABSURD_COUNT:
+        return (
+            f"{problem.detail} is more than I can handle: "
+            f"I can fetch at most {MAX_COUNT} things for one command."
+        )
+    return f"I didn't understand what you want me to do. {CAPABILITIES}"
+
+
+def question_for(problem: Problem, reading: Reading) -> Clarify:
+    """Return the clarifying question for a problem that the user can settle."""
+    words = _quote(problem.words)
+    if problem.kind is ProblemKind.UNKNOWN_NAME:
+        return Clarify(
+            f"Who is {words}?", ClarifyKind.WHO, words.lower(), (), problem.frame, problem.slot
+        )
+    if problem.kind is ProblemKind.UNRESOLVED_PRONOUN:
+        lower = words.lower()
+        if lower in ("her", "him", "his", "she", "he"):
+            return Clarify(
+                f"Who do you mean by '{lower}'?", ClarifyKind.WHO, lower, (),
+                problem.frame, problem.slot,
+            )
+        if lower == "there":
+            return Clarify(
+                "Where do you mean by 'there'?", ClarifyKind.WHERE, lower, (),
+                problem.frame, problem.slot,
+            )
+        return Clarify(
+            f"What do you mean by '{lower}'?", ClarifyKind.WHAT, lower, (),
+            problem.frame, problem.slot,
+        )
+    if problem.kind is ProblemKind.MISSING_GOAL:
+        thing = f"the {words}" if words else "it"
+        return Clarify(
+            f"Where should I put {thing}?", ClarifyKind.WHERE, None, (), problem.frame, "goal"
+        )
+    frame = reading.frames[problem.frame] if problem.frame is not None else None
+    action = frame.action.value if frame is not None else "do"
+    return Clarify(f"What should I {action}?", ClarifyKind.WHAT, None, (), problem.frame, "object")
+
+
+def _quote(words: str) -> str:
+    """Return user words fit to echo in a reply: printable, short."""
+    printable = "".join(ch for ch in words if ch.isprintable())
+    return printable if len(printable) <= 40 else printable[:37] + "..."

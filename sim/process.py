@@ -1,0 +1,160 @@
+"""The sim in a child process, behind the same Robot interface.
+
+pybullet holds the GIL while it steps and renders, so a Sim in a thread stalls the
+chat's event loop past 50 ms (benchmarks/sim_stall_bench.py measures it). In a child
+process it cannot. The parent never imports pybullet: it sends commands down one pipe
+and a reader thread takes what comes back up the other (observations as they are made,
+scene frames, outcomes), so observe() works while a step is still running.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import threading
+from collections import deque
+from collections.abc import Callable
+from concurrent.futures import Future
+from multiprocessing.connection import Connection
+from typing import Any
+
+from kb.robot import Observation, SkillOutcome, SkillStatus, Step
+from kb.worldspec import WorldSpec
+from sim.scene import HouseScene, SceneFrame
+from sim.script import Script
+
+FrameSink = Callable[[SceneFrame], None]
+
+
+def _child(world: WorldSpec, script: Script | None, send_frames: bool,
+           commands: Connection, replies: Connection, stop: Any) -> None:
+    """Run the Sim: build it, then execute commands until told to close."""
+    os.dup2(2, 1)  # pybullet prints to C stdout; the parent's JSON owns stdout
+    from sim.engine import Sim  # imported here: only the child loads pybullet
+
+    def send(kind: str, payload: object) -> None:
+        replies.send((kind, payload))
+
+    try:
+        sim = Sim(world, script, frame_sink=(lambda f: send("frame", f)) if send_frames else None,
+                  observation_sink=lambda o: send("observation", o))
+    except Exception as error:  # the parent re-raises it from its constructor
+        send("error", error)
+        return
+    send("ready", sim.scene())
+    try:
+        while True:
+            message = commands.recv()
+            if message[0] == "close":
+                break
+            _, step, timeout_s = message
+            try:
+                send("outcome", sim.execute(step, timeout_s, stop))
+            except Exception as error:
+                send("outcome", SkillOutcome(step, SkillStatus.FAILED, f"the sim failed: {error}"))
+    except EOFError:
+        pass  # the parent went away
+    finally:
+        sim.close()
+        send("closed", None)
+
+
+class SimProcessRobot:
+    """A simulated robot whose physics runs in a child process."""
+
+    def __init__(self, world: WorldSpec, script: Script | None = None, *,
+                 frame_sink: FrameSink | None = None) -> None:
+        context = mp.get_context("spawn")  # fork would copy the parent's threads' locks
+        self._commands_out, commands_in = context.Pipe(duplex=False)
+        replies_in, self._replies_out = context.Pipe(duplex=False)
+        self._replies = replies_in
+        self._stop = context.Event()
+        self._frame_sink = frame_sink
+        self._observations: deque[Observation] = deque()
+        self._pending: Future[SkillOutcome] | None = None
+        self._lock = threading.Lock()
+        self._closed = False
+        self._process = context.Process(
+            target=_child, name="semplan-sim", daemon=True,
+            args=(world, script, frame_sink is not None, commands_in, self._replies_out,
+                  self._stop),
+        )
+        self._process.start()
+        commands_in.close()
+        kind, payload = self._receive_start()
+        if kind == "error":
+            self._process.join(timeout=5)
+            raise payload
+        self.house_scene: HouseScene = payload
+        self._reader = threading.Thread(target=self._read, name="sim-reader", daemon=True)
+        self._reader.start()
+
+    def _receive_start(self) -> tuple[str, Any]:
+        while True:
+            if not self._replies.poll(60):
+                raise RuntimeError("the sim process did not start within 60 s")
+            kind, payload = self._replies.recv()
+            if kind in ("ready", "error"):
+                return kind, payload
+            if kind == "frame" and self._frame_sink is not None:
+                self._frame_sink(payload)
+            elif kind == "observation":
+                self._observations.append(payload)
+
+    def _read(self) -> None:
+        while True:
+            try:
+                kind, payload = self._replies.recv()
+            except (EOFError, OSError):
+                break
+            if kind == "observation":
+                self._observations.append(payload)
+            elif kind == "frame" and self._frame_sink is not None:
+                self._frame_sink(payload)
+            elif kind == "outcome" and self._pending is not None:
+                self._pending.set_result(payload)
+            elif kind == "closed":
+                break
+        if self._pending is not None and not self._pending.done():
+            self._pending.set_exception(RuntimeError("the sim process ended"))
+
+    def execute(self, step: Step, timeout_s: float) -> SkillOutcome:
+        with self._lock:  # one step at a time, like the thread host
+            if self._closed or not self._process.is_alive():
+                return SkillOutcome(step, SkillStatus.REFUSED, "the simulated robot is closed")
+            self._stop.clear()
+            self._pending = Future()
+            self._commands_out.send(("execute", step, timeout_s))
+            try:
+                return self._pending.result()
+            except RuntimeError as error:
+                return SkillOutcome(step, SkillStatus.FAILED, str(error))
+
+    def observe(self) -> tuple[Observation, ...]:
+        out = []
+        while self._observations:
+            out.append(self._observations.popleft())
+        return tuple(out)
+
+    def stop(self) -> None:
+        self._stop.set()
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        self._stop.set()
+        try:
+            self._commands_out.send(("close",))
+        except (BrokenPipeError, OSError):
+            pass
+        self._reader.join(timeout=10)
+        self._process.join(timeout=10)
+        if self._process.is_alive():
+            self._process.terminate()
+
+    def __enter__(self) -> SimProcessRobot:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,0 +1,96 @@
+"""SimRobot: the kb.robot.Robot protocol over a Sim that runs in its own worker thread.
+
+The physics connection is made, used and closed in the worker thread only. execute()
+hands a step to the worker and waits for its outcome (the executive calls it from its
+own thread); observe() drains what perception recorded, even while a step runs; stop()
+sets a flag the physics loop checks every tick.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from collections.abc import Callable
+from concurrent.futures import Future
+from typing import Any
+
+from kb.robot import Observation, SkillOutcome, SkillStatus, Step
+from kb.worldspec import WorldSpec
+from sim.engine import FrameSink, Sim
+from sim.scene import HouseScene
+from sim.script import Script
+
+Job = Callable[[Sim], Any]
+
+
+class SimRobot:
+    """A simulated robot in a background thread; build errors are raised here, at once."""
+
+    def __init__(self, world: WorldSpec, script: Script | None = None, *,
+                 frame_sink: FrameSink | None = None) -> None:
+        self._jobs: queue.Queue[tuple[Job, Future[Any]] | None] = queue.Queue()
+        self._stop = threading.Event()
+        self._sim: Sim | None = None
+        self._closed = False
+        ready: Future[HouseScene] = Future()
+        self._thread = threading.Thread(
+            target=self._run, args=(world, script, frame_sink, ready), name="sim", daemon=True
+        )
+        self._thread.start()
+        self.house_scene = ready.result()  # re-raises a SimError from the worker
+
+    def _run(self, world: WorldSpec, script: Script | None, frame_sink: FrameSink | None,
+             ready: Future[HouseScene]) -> None:
+        try:
+            sim = Sim(world, script, frame_sink=frame_sink)
+        except BaseException as error:  # handed to the constructor, which re-raises it
+            ready.set_exception(error)
+            return
+        self._sim = sim
+        ready.set_result(sim.scene())
+        try:
+            while (item := self._jobs.get()) is not None:
+                job, future = item
+                if future.set_running_or_notify_cancel():
+                    try:
+                        future.set_result(job(sim))
+                    except BaseException as error:
+                        future.set_exception(error)
+        finally:
+            sim.close()
+
+    def call(self, job: Job) -> Any:
+        """Run a function on the Sim in the worker thread and return its result."""
+        if self._closed:
+            raise RuntimeError("the simulated robot is closed")
+        future: Future[Any] = Future()
+        self._jobs.put((job, future))
+        return future.result()
+
+    def execute(self, step: Step, timeout_s: float) -> SkillOutcome:
+        if self._closed:
+            return SkillOutcome(step, SkillStatus.REFUSED, "the simulated robot is closed")
+        self._stop.clear()
+        outcome: SkillOutcome = self.call(lambda sim: sim.execute(step, timeout_s, self._stop))
+        return outcome
+
+    def observe(self) -> tuple[Observation, ...]:
+        sim = self._sim
+        return () if sim is None else sim.observe()
+
+    def stop(self) -> None:
+        self._stop.set()
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        self._stop.set()
+        self._jobs.put(None)
+        self._thread.join(timeout=10)
+
+    def __enter__(self) -> SimRobot:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
