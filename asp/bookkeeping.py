@@ -9,17 +9,21 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from asp.actions import Assumed
 from asp.initial_state import Problem
 from asp.monitor import SENSING_ACTIONS
-from asp.observations import Folded, fold
+from asp.observations import Folded, fold, reconcile_holding
 from asp.result import PlanResult, PlanStep
 from asp.steps import rename_step
 from kb.facts import Fact, Pred
 from kb.robot import Observation, SkillOutcome
 from kb.snapshot import KnowledgeSnapshot, Source
 from kb.store import KnowledgeBase
+
+GRIPPER_ACTIONS = frozenset({"pickup", "putdown", "give"})
+"""Actions that change what the gripper holds."""
 
 
 @dataclass(frozen=True)
@@ -82,7 +86,7 @@ def record_step(
     observations: Sequence[Observation],
     before: KnowledgeSnapshot,
 ) -> Recorded:
-    """Record a step's own effects (if it succeeded) and what was observed, in one go.
+    """Record what was observed during a step and its own effects (if it succeeded).
 
     A sensing step's effects come only from perception; a findObj that failed makes
     its place searched and its assumption false. Raises KnowledgeBaseError, with
@@ -90,9 +94,16 @@ def record_step(
     """
     focus = tuple(a for a in step.args if a in before.entities and before.is_a(a, "object"))
     with kb.transaction():
-        if outcome.ok and step.action not in SENSING_ACTIONS:
-            believe_effects(kb, step, observations[-1].time if observations else kb.now)
+        # What was seen during the step first, then what the action did at its end.
         folded = fold(kb, observations, focus=focus)
+        latest = max(observations, key=lambda o: o.time) if observations else None
+        if outcome.ok and step.action not in SENSING_ACTIONS:
+            believe_effects(kb, step, latest.time if latest is not None else kb.now)
+        # A grasp or hand-over that succeeded ends after the last look: trust the skill.
+        trust_skill = outcome.ok and step.action in GRIPPER_ACTIONS
+        if latest is not None and not trust_skill:
+            gone = reconcile_holding(kb, latest)
+            folded = folded.merge(Folded(gone=gone))
         searched = list(folded.searched)
         if step.action == "findObj" and not outcome.ok:
             give_up_place(kb, step.args[0], step.args[1])
@@ -133,3 +144,57 @@ def forget(kb: KnowledgeBase, assumptions: Iterable[Fact], minted: Iterable[str]
             entity = kb.entity(thing)
             if entity is not None and entity.assumed:
                 kb.remove_entity(thing)
+
+
+def age_beliefs(kb: KnowledgeBase, time: float | None = None) -> tuple[Fact, ...]:
+    """Turn where objects were seen in earlier tasks into HISTORY assumptions.
+
+    Things move between tasks: the robot looks again before it relies on an old
+    sighting (paper: assumptions come from speech or from historical observations).
+    Only objects on furniture age; people, the house and the robot's own grip do not.
+    Return the facts aged.
+    """
+    snapshot = kb.snapshot()
+    aged = tuple(
+        sorted(
+            f
+            for f in snapshot.believed_facts()
+            if f.pred is Pred.IS_PLACED and snapshot.is_a(str(f.args[0]), "object")
+        )
+    )
+    with kb.transaction():
+        when = kb.now if time is None else time
+        for fact in aged:
+            kb.retract(fact, when)
+            kb.assume(fact, Source.HISTORY, when)
+    return aged
+
+
+def without(snapshot: KnowledgeSnapshot, *things: str) -> KnowledgeSnapshot:
+    """Return ``snapshot`` as if ``things`` were unknown (to plan around them)."""
+    if not things:
+        return snapshot
+    gone = set(things)
+    return KnowledgeSnapshot(
+        types=snapshot.types,
+        entities=MappingProxyType({k: e for k, e in snapshot.entities.items() if k not in gone}),
+        beliefs=frozenset(b for b in snapshot.beliefs if not gone & set(map(str, b.fact.args))),
+        assumptions=frozenset(
+            a for a in snapshot.assumptions if not gone & set(map(str, a.fact.args))
+        ),
+        speaker=snapshot.speaker,
+        searched=snapshot.searched,
+    )
+
+
+def premise_count(steps: Iterable[PlanStep], snapshot: KnowledgeSnapshot) -> int:
+    """Return how many distinct assumptions the steps rest on that are not yet seen."""
+    believed = snapshot.believed_facts()
+    return len(
+        {
+            a
+            for s in steps
+            for a in s.preconditions
+            if isinstance(a, Assumed) and a.fact not in believed
+        }
+    )

@@ -82,13 +82,26 @@ def step_rules(model: ActionModel) -> list[str]:
     rules += [f":- {occ}, holds({term(p)},t-1)." for p in model.absent]
     rules += [f"holds({term(p)},t) :- {occ}." for p in model.add]
     rules += [f"del({term(p)},t) :- {occ}." for p in model.delete]
-    rules += [_conditional(occ, w) for w in model.when]
+    for i, when in enumerate(model.when):
+        rules += _conditional(model, i, when)
     return rules
 
 
-def _conditional(occ: str, when: When) -> str:
+def _conditional(model: ActionModel, index: int, when: When) -> list[str]:
+    """Return the rules of one conditional effect, through the action's projection.
+
+    ``fire(moveTo,0,p,t)`` says the effect fires at t, with only the parameters the
+    effect uses: grounding "not isNear(robot,L1) if isNear(robot,L1)" per moveTo
+    action would cost places x places rules a step; projected it costs places.
+    """
+    names = {p.name for p in model.params}
+    used = [v for v in dict.fromkeys((*when.condition.args, *when.effect.args)) if v in names]
+    fire = f"fire({model.name},{index},p{'(' + ','.join(used) + ')' if used else ''},t)"
     head = f"del({term(when.effect)},t)" if when.delete else f"holds({term(when.effect)},t)"
-    return f"{head} :- {occ}, holds({term(when.condition)},t-1)."
+    return [
+        f"{fire} :- occurs({action_term(model)},t).",
+        f"{head} :- {fire}, holds({term(when.condition)},t-1).",
+    ]
 
 
 def domain_program(models: Iterable[ActionModel] = ACTIONS.values()) -> str:

@@ -4,7 +4,8 @@ Each step runs on the robot (with a watchdog); everything observed goes into the
 one transaction per step; before each step the monitor checks the preconditions of the
 current step and of every later one against what is now believed, and after it the
 step's expected effects. A conflict means a new plan from the fresh state; a newly
-seen thing that serves the goal (scenario 4) means a new plan if it is shorter. When
+seen thing that serves the goal (scenario 4) means a new plan if that rests on fewer
+assumptions or is shorter. When
 an object is missing the planner (Algorithm 1) reaches for another known instance or
 assumes one at the likeliest place not searched yet, so each place is assumed at most
 once per task. A failed grasp is tried again once, then reported to the speaker.
@@ -19,27 +20,29 @@ import logging
 import threading
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
 
 from asp import events as ev
-from asp.actions import Assumed, Atom
-from asp.bookkeeping import adopt, forget, record_step
+from asp.actions import fact_of
+from asp.bookkeeping import adopt, age_beliefs, forget, premise_count, record_step, without
+from asp.briefing import Now, conflict_reason, false_premise, now_of
 from asp.goals import Goal, GoalError, make_goal
 from asp.initial_state import Problem, build_problem
 from asp.monitor import (
     Violation,
+    already_done,
     believed_state,
     chances,
     effect_violation,
+    goal_holds,
     violations,
 )
 from asp.planner import Planner
-from asp.report import Labels, explain_step, goal_text, nothing_found_text, step_text
+from asp.report import Labels, explain_step, step_text
 from asp.result import PlanResult, PlanStatus, PlanStep
-from asp.steps import execute_with_watchdog, robot_step
-from asp.task import Task
-from kb.facts import Fact
-from kb.frames import SPEAKER, Action, Frame
+from asp.steps import execute_with_watchdog, plan_to_speaker, robot_step
+from asp.task import Limits, Task
+from kb.facts import FactError
+from kb.frames import Frame
 from kb.robot import Robot, SkillOutcome, SkillStatus
 from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase, KnowledgeBaseError
@@ -51,32 +54,6 @@ MAX_ATTEMPTS = 2
 
 OutcomeStatus = ev.OutcomeStatus
 Outcome = ev.Outcome
-
-
-@dataclass(frozen=True)
-class Limits:
-    """How long a skill and a task may take, and how often the robot may replan."""
-
-    step_timeout_s: float = 60.0
-    task_timeout_s: float = 600.0
-    watchdog_grace_s: float = 5.0
-    max_replans: int = 25
-
-    def __post_init__(self) -> None:
-        if min(self.step_timeout_s, self.task_timeout_s) <= 0 or self.watchdog_grace_s < 0:
-            raise ValueError("time limits must be positive")
-        if self.max_replans < 0:
-            raise ValueError("max_replans is a count, at least 0")
-
-
-@dataclass(frozen=True)
-class _Now:
-    """What the executive is doing, for explain() from another thread."""
-
-    step: str | None = None
-    position: tuple[int, int] = (0, 0)
-    goal: str = ""
-    assumptions: tuple[str, ...] = field(default_factory=tuple)
 
 
 class _End(Exception):
@@ -98,6 +75,7 @@ class Executive:
         listeners: Sequence[ev.Listener] = (),
         limits: Limits | None = None,
         clock: Callable[[], float] = time.monotonic,
+        age: bool = True,
     ) -> None:
         self.kb = kb
         self.robot = robot
@@ -105,9 +83,11 @@ class Executive:
         self.listeners = list(listeners)
         self.limits = limits or Limits()
         self.clock = clock
+        self.age = age
+        """Whether object sightings of earlier tasks become assumptions at a task's start."""
         self._stop = threading.Event()
         self._lock = threading.Lock()
-        self._now = _Now()
+        self._now = Now()
         self.last_planning_s: list[float] = []
         """Time of every (re)planning call of the last task, for benchmarks."""
 
@@ -134,10 +114,13 @@ class Executive:
         began = self.clock()
         try:
             self.kb.clear_searched()
+            if self.age:
+                age_beliefs(self.kb)
             goal = task if isinstance(task, Goal) else make_goal(task, self.kb.snapshot())
         except GoalError as error:
             return Outcome(OutcomeStatus.REJECTED, str(error), candidates=error.candidates)
         state = Task(goal=goal, deadline=began + self.limits.task_timeout_s)
+        state.excluded = already_done(goal, self.kb.snapshot())
         try:
             outcome = self._run(state)
         except _End as end:
@@ -145,7 +128,7 @@ class Executive:
         finally:
             self._forget_task(state)
             with self._lock:
-                self._now = _Now()
+                self._now = Now()
         return Outcome(
             outcome.status,
             outcome.reason,
@@ -167,8 +150,7 @@ class Executive:
                 continue
             found = violations(believed_state(self.kb.snapshot()), task.steps)
             if found:
-                self._report_conflicts(task, found)
-                self._plan(task, reason=_conflict_reason(found[0]))
+                self._plan(task, reason=self._report_conflicts(task, found))
                 continue
             self._do_step(task)
 
@@ -214,9 +196,11 @@ class Executive:
             task.replans += 1
             self._emit(ev.Replanned(reason, refs, seconds))
 
-    def _solve(self, task: Task) -> tuple[Problem, PlanResult, float]:
+    def _solve(
+        self, task: Task, snapshot: KnowledgeSnapshot | None = None
+    ) -> tuple[Problem, PlanResult, float]:
         began = time.perf_counter()
-        snapshot = self.kb.snapshot()
+        snapshot = without(snapshot or self.kb.snapshot(), *sorted(task.excluded))
         problem = build_problem(task.goal, snapshot)
         result = self.planner.plan(problem)
         seconds = time.perf_counter() - began
@@ -229,26 +213,16 @@ class Executive:
             return Outcome(OutcomeStatus.STOPPED, "stopped by the user")
         if result.status is PlanStatus.TIMEOUT:
             return self._end(task, OutcomeStatus.TIMEOUT, result.explanation)
-        if task.searched:
-            return self._end(task, OutcomeStatus.FAILED, self._nothing_found(task))
+        if task.missing:
+            reason = false_premise(task, self.kb.snapshot())
+            return self._end(task, OutcomeStatus.FAILED, reason)
         return self._end(task, OutcomeStatus.FAILED, result.explanation)
-
-    def _nothing_found(self, task: Task) -> str:
-        """Return the false premise: what was not where the robot looked."""
-        label = self._labels()
-        wanted = next((w for w in task.goal.wanted if w.key in task.missing), None)
-        wanted = wanted or next((w for w in task.goal.wanted if w.entity != "robot"), None)
-        thing = wanted.word if wanted is not None else "thing"
-        hint = next((h for h in task.goal.assumptions if wanted and h.subject == wanted.key), None)
-        room = hint.room if hint is not None else None
-        return nothing_found_text(thing, room, task.searched, label)
 
     def _adopt(self, task: Task, problem: Problem, result: PlanResult) -> None:
         """Register the plan's assumed instances and assumptions in the KB, then use it."""
         adopted = adopt(self.kb, problem, result)
         task.minted.extend(adopted.names.values())
         task.assumed.extend(fact for fact, _ in adopted.premises)
-        task.problem = problem
         task.instances = adopted.instance_ids(problem)
         task.set_plan(list(adopted.steps))
         for fact, source in adopted.premises:
@@ -257,8 +231,7 @@ class Executive:
         self._update_now(task)
 
     def _goal_holds(self, task: Task) -> bool:
-        snapshot = self.kb.snapshot()
-        return build_problem(task.goal, snapshot).goal_met(believed_state(snapshot))
+        return goal_holds(task.goal, self.kb.snapshot(), task.excluded)
 
     # -- one step ---------------------------------------------------------------------
 
@@ -270,13 +243,13 @@ class Executive:
         self._update_now(task)
         self._emit(ev.StepStarted(ref, attempt))
         snapshot = self.kb.snapshot()
-        outcome = self._execute(step, snapshot)
+        outcome = self._execute(task, step, snapshot)
         task.steps_taken += 1
         if outcome.status in (SkillStatus.TIMEOUT, SkillStatus.STOPPED):
             self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
-            self._record(task, step, outcome, snapshot)
+            self._record(task, ref, step, outcome, snapshot)
             raise _End(self._cut_off(ref, outcome))
-        new_things = self._record(task, step, outcome, snapshot)
+        new_things = self._record(task, ref, step, outcome, snapshot)
         flaw = effect_violation(believed_state(self.kb.snapshot()), step)
         if outcome.ok and flaw is None:
             self._emit(ev.StepDone(ref, outcome.duration_s))
@@ -292,22 +265,28 @@ class Executive:
             self._emit(ev.Conflict(ref, flaw.atoms, False, ev.ConflictKind.EFFECT, reason))
         self._after_failure(task, step, outcome, attempt)
 
-    def _execute(self, step: PlanStep, snapshot: KnowledgeSnapshot) -> SkillOutcome:
+    def _execute(self, task: Task, step: PlanStep, snapshot: KnowledgeSnapshot) -> SkillOutcome:
         return execute_with_watchdog(
             self.robot,
-            robot_step(step, snapshot),
+            robot_step(step, snapshot, task.constraints()),
             self.limits.step_timeout_s,
             self.limits.watchdog_grace_s,
         )
 
     def _record(
-        self, task: Task, step: PlanStep, outcome: SkillOutcome, before: KnowledgeSnapshot
+        self,
+        task: Task,
+        ref: ev.StepRef,
+        step: PlanStep,
+        outcome: SkillOutcome,
+        before: KnowledgeSnapshot,
     ) -> tuple[str, ...]:
         """Fold the step into the KB, all or nothing; return the things newly placed."""
-        observations = (*outcome.observations, *self.robot.observe())
+        # A robot may report the same observation in the outcome and from observe().
+        observations = tuple(dict.fromkeys((*outcome.observations, *self.robot.observe())))
         try:
             recorded = record_step(self.kb, step, outcome, observations, before)
-        except KnowledgeBaseError as error:
+        except (KnowledgeBaseError, FactError) as error:
             reason = f"I could not record what I saw, so I stopped: {error}"
             raise _End(self._end(task, OutcomeStatus.FAILED, reason)) from None
         folded = recorded.folded
@@ -315,32 +294,25 @@ class Executive:
         for fact in folded.gone:
             task.missing.update(task.keys_of(str(fact.args[0])))
         gone = tuple(str(f) for f in folded.gone)
-        ref = task.current_ref(self._labels())
         self._emit(ev.Observed(ref, folded.seen, folded.new, gone, recorded.searched))
         return recorded.fresh
 
     def _after_failure(
         self, task: Task, step: PlanStep, outcome: SkillOutcome, attempt: int
     ) -> None:
-        label = self._labels()
-        if step.action == "pickup" and not outcome.ok:
-            still_fits = not violations(believed_state(self.kb.snapshot()), [step])
-            if attempt < MAX_ATTEMPTS and still_fits:
-                return  # the same step again: the next loop turn retries it
-            if attempt >= MAX_ATTEMPTS:
-                why = outcome.reason or "the grasp failed"
-                reason = (
-                    f"I could not {step_text(step.action, step.args, label)}: {why} "
-                    f"({attempt} attempts)"
-                )
-                self._go_to_speaker(task)
-                raise _End(self._end(task, OutcomeStatus.FAILED, reason))
-        if attempt >= MAX_ATTEMPTS and not outcome.ok:
+        words = step_text(step.action, step.args, self._labels())
+        grasp = step.action == "pickup" and not outcome.ok
+        fits = not violations(believed_state(self.kb.snapshot()), [step])
+        if grasp and attempt < MAX_ATTEMPTS and fits:
+            return  # the next turn of the loop tries the same grasp again
+        if not outcome.ok and attempt >= MAX_ATTEMPTS:
             why = outcome.reason or outcome.status.value
-            reason = f"I could not {step_text(step.action, step.args, label)}: {why}"
+            reason = f"I could not {words}: {why} ({attempt} attempts)"
+            if grasp:
+                self._go_to_speaker(task)  # scenario 5: report to the person, in person
             raise _End(self._end(task, OutcomeStatus.FAILED, reason))
         why = outcome.reason or "the step did not have its expected effect"
-        self._plan(task, reason=f"{step_text(step.action, step.args, label)} failed: {why}")
+        self._plan(task, reason=f"{words} failed: {why}")
 
     def _cut_off(self, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:
         if outcome.status is SkillStatus.STOPPED or self._stop.is_set():
@@ -368,9 +340,13 @@ class Executive:
         )
         if not found:
             return
-        problem, result, seconds = self._solve(task)
-        better = result.solved and len(result.steps) < len(task.steps)
         chance = found[0]
+        # Plan as if the instance the plan would fetch were unknown: the new plan uses
+        # what was just seen, and wins if it rests on fewer assumptions or is shorter.
+        problem, result, seconds = self._solve(task, without(snapshot, chance.instead_of))
+        old = (premise_count(task.steps, snapshot), len(task.steps))
+        new = (premise_count(result.steps, snapshot), len(result.steps))
+        better = result.solved and new < old
         self._emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, better))
         if not better:
             return
@@ -378,8 +354,9 @@ class Executive:
         task.replans += 1
         label = self._labels()
         reason = (
-            f"opportunity: {label(chance.thing)} on the way serves {chance.key.replace('_', ' ')}"
-            f" better than {label(chance.instead_of)}"
+            f"opportunity: {label.kind(chance.thing)} I just saw makes a better plan than"
+            f" {label(chance.instead_of)} ({new[1]} steps resting on {new[0]} assumptions,"
+            f" instead of {old[1]} on {old[0]})"
         )
         self._emit(ev.Replanned(reason, task.refs(label), seconds))
 
@@ -387,56 +364,37 @@ class Executive:
 
     def _go_to_speaker(self, task: Task) -> None:
         """Go back to the person speaking to report a failure; give up quietly if stuck."""
-        snapshot = self.kb.snapshot()
-        if snapshot.speaker is None:
-            return
-        try:
-            goal = make_goal([Frame(Action.MOVE, goal=SPEAKER)], snapshot)
-        except GoalError:
-            return
-        result = self.planner.plan(build_problem(goal, snapshot))
         label = self._labels()
-        for index, step in enumerate(result.steps):
+        for index, step in enumerate(plan_to_speaker(self.kb.snapshot(), self.planner)):
             if self._stop.is_set():
                 return
             ref = ev.StepRef(
                 index, step.action, step.args, step_text(step.action, step.args, label)
             )
             self._emit(ev.StepStarted(ref))
-            outcome = self._execute(step, self.kb.snapshot())
+            outcome = self._execute(task, step, self.kb.snapshot())
             task.steps_taken += 1
-            self._record(task, step, outcome, self.kb.snapshot())
+            self._record(task, ref, step, outcome, self.kb.snapshot())
             if not outcome.ok:
                 self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason))
                 return
             self._emit(ev.StepDone(ref, outcome.duration_s))
 
-    def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> None:
+    def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> str:
+        """Emit a Conflict per step that no longer fits; return the reason to replan."""
         label = self._labels()
+        reasons = []
         for violation in found:
             ref = task.ref_at(violation.index, label)
-            facts = ", ".join(str(a) for a in violation.atoms)
-            why = f"{facts} no longer hold{'s' if len(violation.atoms) == 1 else ''}"
+            why = conflict_reason(violation, ref.text, label)
+            reasons.append(why)
             self._emit(ev.Conflict(ref, violation.atoms, violation.later, reason=why))
             for atom in violation.atoms:
-                task.missing.update(task.keys_of(str(_fact(atom).args[0])))
+                task.missing.update(task.keys_of(str(fact_of(atom).args[0])))
+        return reasons[0]
 
     def _update_now(self, task: Task) -> None:
-        label = self._labels()
-        snapshot = self.kb.snapshot()
-        now = _Now()
-        if task.steps:
-            step = task.steps[0]
-            premises = task.premises(snapshot, label)
-            now = _Now(
-                step=step_text(step.action, step.args, label),
-                position=(task.offset + 1, task.plan_length),
-                goal=task.goal_words or goal_text(task.goal, label),
-                assumptions=premises,
-            )
-        if not task.goal_words:
-            task.goal_words = goal_text(task.goal, label)
-            now = _Now(now.step, now.position, task.goal_words, now.assumptions)
+        now = now_of(task, self.kb.snapshot())
         with self._lock:
             self._now = now
 
@@ -456,13 +414,3 @@ class Executive:
                 listener(event)
             except Exception:  # a broken display must not stop the robot
                 log.exception("an event listener failed on %s", event.kind)
-
-
-def _fact(atom: Atom) -> Fact:
-    return atom.fact if isinstance(atom, Assumed) else atom
-
-
-def _conflict_reason(first: Violation) -> str:
-    where = "a later step" if first.later else "the next step"
-    facts = ", ".join(str(a) for a in first.atoms)
-    return f"{where} needs {facts}, which no longer holds"

@@ -105,9 +105,11 @@ class Goal:
         return next(w for w in self.wanted if w.key == key)
 
 
-def make_goal(frames: Iterable[Frame], snapshot: KnowledgeSnapshot) -> Goal:
+def make_goal(
+    frames: Iterable[Frame], snapshot: KnowledgeSnapshot, view: KnowledgeView | None = None
+) -> Goal:
     """Return the goal of ``frames``; GoalError says what is wrong with them."""
-    builder = _GoalBuilder(KnowledgeView(snapshot))
+    builder = _GoalBuilder(view if view is not None else KnowledgeView(snapshot))
     frames = tuple(frames)
     if not frames:
         raise GoalError("there is nothing to do: the command has no action")
@@ -292,7 +294,7 @@ class _GoalBuilder:
         if resolved in self.view.snapshot.entities and self.view.is_a(resolved, "furniture"):
             return resolved
         if resolved not in self.view.snapshot.entities and resolved in self.view.snapshot.types:
-            options = [e.id for e in self.view.snapshot.of_type(resolved)]
+            options = [e.id for e in self.view.of_type(resolved)]
             if self.view.snapshot.types.top(resolved) == "furniture" and options:
                 if len(options) == 1:
                     return options[0]
@@ -310,7 +312,7 @@ class _GoalBuilder:
         if name == ROBOT or name in self.view.snapshot.entities:
             return name
         if name in self.view.snapshot.types:
-            options = [e.id for e in self.view.snapshot.of_type(name)]
+            options = [e.id for e in self.view.of_type(name)]
             top = self.view.snapshot.types.top(name)
             if top in ("room", "furniture", "human"):
                 # A place or person named by its kind must be one thing: ask if several.

@@ -18,6 +18,7 @@ from types import MappingProxyType
 from asp.actions import ROBOT, Assumed, Atom, Kind
 from asp.goals import Condition, Goal, PlaceHint, Wanted
 from asp.places import likely_places
+from asp.prune import prune
 from asp.view import KnowledgeView
 from kb.facts import Fact, Pred
 from kb.snapshot import Assumption, Entity, KnowledgeSnapshot, Source
@@ -84,13 +85,19 @@ class Problem:
         return tuple(sorted({i for ids in self.domains.values() for i in ids}))
 
 
-def build_problem(goal: Goal, snapshot: KnowledgeSnapshot, *, everything: bool = False) -> Problem:
+def build_problem(
+    goal: Goal,
+    snapshot: KnowledgeSnapshot,
+    *,
+    everything: bool = False,
+    view: KnowledgeView | None = None,
+) -> Problem:
     """Return the problem of reaching ``goal`` from ``snapshot`` (Algorithm 1).
 
     With ``everything`` all objects and people go in, not only those the goal needs:
     the problem a planner without Algorithm 1 would get (benchmarks, PDDL export).
     """
-    return _Builder(KnowledgeView(snapshot), goal).build(everything)
+    return _Builder(view if view is not None else KnowledgeView(snapshot), goal).build(everything)
 
 
 class _Builder:
@@ -125,9 +132,13 @@ class _Builder:
         requirements = tuple(
             self.requirement(c, instances[c.subject]) for c in self.goal.conditions
         )
+        init, domains = frozenset(self.init), self.domains()
+        if not everything:
+            goal_atoms = [a for r in requirements for a in r.candidates]
+            init, domains = prune(init, domains, goal_atoms)
         return Problem(
-            domains=MappingProxyType(self.domains()),
-            init=frozenset(self.init),
+            domains=MappingProxyType(domains),
+            init=init,
             requirements=requirements,
             goal=self.goal,
             instances=MappingProxyType(instances),
@@ -154,7 +165,7 @@ class _Builder:
         for pred in (Pred.IN_ROOM, Pred.IS_NEAR):
             self.init.update(view.believed(pred, ROBOT))
         self.init.update(view.believed_of(Pred.EMPTY))
-        for entity in (*view.snapshot.of_type("room"), *view.snapshot.of_type("furniture")):
+        for entity in (*view.of_type("room"), *view.of_type("furniture")):
             self.types[entity.id] = entity.type
 
     def add_held_objects(self) -> None:
@@ -162,9 +173,9 @@ class _Builder:
             self.add_object(str(fact.args[0]))
 
     def add_everything(self) -> None:
-        for entity in self.view.snapshot.of_type("object"):
+        for entity in self.view.of_type("object"):
             self.add_object(entity.id)
-        for entity in self.view.snapshot.of_type("human"):
+        for entity in self.view.of_type("human"):
             self.add_person(entity.id)
 
     def domains(self) -> dict[Kind, tuple[str, ...]]:
@@ -173,7 +184,7 @@ class _Builder:
         people = tuple(self.people)
         return {
             Kind.ROOM: view.rooms(),
-            Kind.DOOR: tuple(e.id for e in view.snapshot.of_type("door")),
+            Kind.DOOR: tuple(e.id for e in view.of_type("door")),
             Kind.FURNITURE: furniture,
             Kind.PLACE: furniture + people,
             Kind.HUMAN: people,
@@ -212,7 +223,7 @@ class _Builder:
             self.add_object(first.entity, self.hint_places(first.key))
             return (first.entity,)
         hint = self.hint_places(first.key)
-        known = [e.id for e in self.view.snapshot.of_type(first.type) if self.fits(e.id, first)]
+        known = [e.id for e in self.view.of_type(first.type) if self.fits(e.id, first)]
         if hint:
             # The user said where to look: known instances elsewhere wait until the
             # hinted places are searched (scenario 2).
@@ -276,7 +287,7 @@ class _Builder:
 
     def type_facts(self, type_name: str, thing: str) -> Iterable[Fact]:
         """Return the facts instances of the type have (graspable unless none is)."""
-        peers = [e.id for e in self.view.snapshot.of_type(type_name) if not e.assumed]
+        peers = [e.id for e in self.view.of_type(type_name) if not e.assumed]
         if not peers or any(self.view.believed(Pred.GRASPABLE, p) for p in peers):
             yield Fact(Pred.GRASPABLE, (thing,))
 

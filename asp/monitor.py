@@ -17,7 +17,7 @@ from typing import Protocol
 
 from asp.actions import Assumed, Atom, State, fact_of, is_rigid
 from asp.events import ConflictKind
-from asp.goals import Goal, Wanted
+from asp.goals import Condition, Goal, Wanted
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
 from kb.types import TypeHierarchy
@@ -86,10 +86,23 @@ def _sorted(atoms: Iterable[Atom]) -> tuple[Atom, ...]:
 
 
 def unmet(state: State, step: StepFacts) -> tuple[Atom, ...]:
-    """Return the fluent preconditions missing in ``state`` and the absent facts present."""
-    missing = {a for a in step.preconditions if not is_rigid(a) and a not in state}
+    """Return the fluent preconditions missing in ``state`` and the absent facts present.
+
+    An assumption that was seen to be true meanwhile counts as met: looking for a thing
+    already seen is redundant, not wrong.
+    """
+    missing = {
+        a
+        for a in step.preconditions
+        if not is_rigid(a) and a not in state and not _seen_already(a, state)
+    }
     missing |= step.absent & state
     return _sorted(missing)
+
+
+def _seen_already(atom: Atom, state: State) -> bool:
+    """Return True for an assumption that has since been seen to be true."""
+    return isinstance(atom, Assumed) and atom.fact in state
 
 
 def violations(state: State, steps: Sequence[StepFacts]) -> tuple[Violation, ...]:
@@ -186,3 +199,55 @@ def _serves(
     if kind not in types or wanted.type not in types or not types.is_a(kind, wanted.type):
         return False
     return all(Fact(pred, (thing, value)) in state for pred, value in wanted.constraints)
+
+
+def goal_holds(goal: Goal, snapshot: KnowledgeSnapshot, excluded: Iterable[str] = ()) -> bool:
+    """Return True if every goal condition holds of enough things the robot believes.
+
+    Things in ``excluded`` do not count (they met the condition before the task began).
+    """
+    believed = snapshot.believed_facts()
+    skip = frozenset(excluded)
+    return all(
+        len(_meeting(goal, c, snapshot, believed) - skip) >= goal.wanted_by_key(c.subject).count
+        for c in goal.conditions
+    )
+
+
+def already_done(goal: Goal, snapshot: KnowledgeSnapshot) -> frozenset[str]:
+    """Return the things that meet a condition on "a coke" before any step is taken.
+
+    "Bring me a coke" asks for one more coke, whatever Jamie holds already; a named
+    thing ("bring me Mary's book") is not counted here.
+    """
+    believed = snapshot.believed_facts()
+    found: set[str] = set()
+    for condition in goal.conditions:
+        if goal.wanted_by_key(condition.subject).entity is None:
+            found |= _meeting(goal, condition, snapshot, believed)
+    return frozenset(found)
+
+
+def _meeting(
+    goal: Goal, condition: Condition, snapshot: KnowledgeSnapshot, believed: frozenset[Fact]
+) -> set[str]:
+    """Return the things of the condition's subject for which it holds."""
+    wanted = goal.wanted_by_key(condition.subject)
+    if wanted.entity is not None:
+        things: list[str] = [wanted.entity]
+    else:
+        things = [
+            e.id
+            for e in snapshot.of_type(wanted.type)
+            if all(Fact(p, (e.id, v)) in believed for p, v in wanted.constraints)
+        ]
+    return {
+        thing
+        for thing in things
+        if any(
+            f.pred is condition.pred
+            and f.args[0] == thing
+            and (condition.target is None or f.args[1] == condition.target)
+            for f in believed
+        )
+    }

@@ -65,6 +65,8 @@ class _Fold:
     kb: KnowledgeBase
     snapshot: KnowledgeSnapshot
     focus: tuple[str, ...]
+    seen_at: dict[str, set[str]]
+    """Place -> ids seen on it in any observation of this fold (not only this one)."""
     matched: set[str] = field(default_factory=set)
     seen: list[str] = field(default_factory=list)
     new: list[str] = field(default_factory=list)
@@ -85,19 +87,44 @@ class _Fold:
 def fold(
     kb: KnowledgeBase, observations: Iterable[Observation], focus: Sequence[str] = ()
 ) -> Folded:
-    """Record ``observations`` in ``kb`` in one transaction and return what changed.
+    """Record ``observations`` (one step's, in any order) in ``kb`` in one transaction.
 
     ``focus`` names the objects the current step is about: a similar detection at
-    their place is taken to be them. Raises KnowledgeBaseError only for a fault of the
-    KB itself, and then nothing of this fold is kept.
+    their place is taken to be them. A thing seen on a place in any of the
+    observations is not taken for missing when a later look at the place misses it
+    (something in front hid it). What the gripper holds is left to
+    ``reconcile_holding``. Raises KnowledgeBaseError only for a fault of the KB
+    itself, and then nothing of this fold is kept.
     """
     total = Folded()
+    seen_at: dict[str, set[str]] = {}
     with kb.transaction():
         for observation in sorted(observations, key=lambda o: o.time):
-            state = _Fold(kb, kb.snapshot(), tuple(focus))
+            state = _Fold(kb, kb.snapshot(), tuple(focus), seen_at)
             _fold_one(state, observation)
             total = total.merge(state.result())
     return total
+
+
+def reconcile_holding(kb: KnowledgeBase, observation: Observation) -> tuple[Fact, ...]:
+    """The gripper reports what it holds: forget a believed grasp it does not report.
+
+    Return the inHand facts forgotten (none when the report agrees with the KB).
+    """
+    gone: list[Fact] = []
+    with kb.transaction():
+        snapshot = kb.snapshot()
+        held = list(observation.holding)
+        for fact in sorted(f for f in snapshot.believed_facts() if f.pred is Pred.IN_HAND):
+            thing, gripper = str(fact.args[0]), str(fact.args[1])
+            entity = snapshot.entities.get(thing)
+            label = perception_label(entity) if entity is not None else thing
+            if label in held:
+                held.remove(label)
+            else:
+                kb.believe(Fact(Pred.EMPTY, (gripper,)), observation.time)
+                gone.append(fact)
+    return tuple(gone)
 
 
 def _fold_one(state: _Fold, obs: Observation) -> None:
@@ -117,7 +144,6 @@ def _fold_one(state: _Fold, obs: Observation) -> None:
                 kb.retract(Fact(Pred.OPEN, (door,)), time)
     for detection in obs.detections:
         _fold_detection(state, detection, time)
-    _fold_holding(state, obs)
     for place in obs.searched:
         if _known(state, place):
             _fold_absence(state, place, time)
@@ -143,11 +169,22 @@ def _fold_detection(state: _Fold, det: Detection, time: float) -> None:
 
 def _fold_person(state: _Fold, det: Detection, time: float) -> None:
     kb = state.kb
-    person = det.label
-    if person not in state.snapshot.entities:
-        entity = kb.add_entity(det.type, id_hint=det.label, time=time)
+    person = next(
+        (
+            e.id
+            for e in state.snapshot.entities.values()
+            if state.snapshot.types.is_a(e.type, "human")
+            and (e.id == det.label or e.name.lower().replace(" ", "_") == det.label)
+        ),
+        None,
+    )
+    if person is None:
+        # Someone the robot never met: known from now on by what perception calls them.
+        entity = kb.add_entity(det.type, id_hint=det.label, name=det.label, time=time)
         state.new.append(entity.id)
         person = entity.id
+    if person in state.matched:
+        return
     state.seen.append(person)
     state.matched.add(person)
     if det.near is not None and _known(state, det.near):
@@ -171,6 +208,8 @@ def _fold_object(state: _Fold, det: Detection, time: float) -> None:
         kb.confirm_entity(thing, time)
     state.seen.append(thing)
     state.matched.add(thing)
+    if det.on is not None:
+        state.seen_at.setdefault(det.on, set()).add(thing)
     for fact in _object_facts(state, thing, det):
         try:
             kb.believe(fact, time)
@@ -222,9 +261,10 @@ def _match(state: _Fold, det: Detection) -> str | None:
         and _size_fits(snapshot, e.id, det.size)
     ]
     at_place = [c for c in candidates if _is_at(snapshot, c, det)]
+    believed_facts = snapshot.believed_facts()
 
     def rank(thing: str) -> tuple[int, int, str]:
-        believed = Fact(Pred.IS_PLACED, (thing, det.on or "")) in snapshot.believed_facts()
+        believed = det.on is not None and Fact(Pred.IS_PLACED, (thing, det.on)) in believed_facts
         return (0 if thing in state.focus else 1, 0 if believed else 1, thing)
 
     return min(at_place, key=rank) if at_place else None
@@ -247,29 +287,16 @@ def _is_at(snapshot: KnowledgeSnapshot, thing: str, det: Detection) -> bool:
     return False
 
 
-def _fold_holding(state: _Fold, obs: Observation) -> None:
-    """The gripper reports what it holds: a believed grasp it does not report is gone."""
-    kb = state.kb
-    snapshot = kb.snapshot()
-    held = list(obs.holding)
-    for fact in sorted(f for f in snapshot.believed_facts() if f.pred is Pred.IN_HAND):
-        thing, gripper = str(fact.args[0]), str(fact.args[1])
-        entity = snapshot.entities.get(thing)
-        label = perception_label(entity) if entity is not None else thing
-        if label in held:
-            held.remove(label)
-        else:
-            kb.believe(Fact(Pred.EMPTY, (gripper,)), obs.time)
-            state.gone.append(fact)
-
-
 def _fold_absence(state: _Fold, place: str, time: float) -> None:
     kb = state.kb
     snapshot = kb.snapshot()
     facts = sorted(
         f
         for f in snapshot.believed_facts() | snapshot.assumed_facts()
-        if f.pred is Pred.IS_PLACED and f.args[1] == place and f.args[0] not in state.matched
+        if f.pred is Pred.IS_PLACED
+        and f.args[1] == place
+        and f.args[0] not in state.matched
+        and f.args[0] not in state.seen_at.get(place, set())
     )
     for fact in facts:
         kb.retract(fact, time)
@@ -280,8 +307,10 @@ def _fold_absence(state: _Fold, place: str, time: float) -> None:
     for fact in facts:
         thing = str(fact.args[0])
         entity = after.entities.get(thing)
-        if entity is None or perception_label(entity) != entity.type:
-            continue  # specific things exist somewhere: keep them, without a place
+        if entity is None or perception_label(entity) != entity.type or thing in state.focus:
+            # Specific things exist somewhere: keep them, without a place. What the step
+            # is about (the coke just picked up) is the step's business.
+            continue
         if not _has_place(after, thing):
             kb.remove_entity(thing, time)
             state.removed.append(thing)

@@ -18,11 +18,12 @@ from typing import Literal
 import clingo
 
 from asp import symbols
-from asp.actions import ACTIONS, ActionModel, Atom, is_rigid
+from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
+from kb.facts import Fact, Pred
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
 
@@ -31,6 +32,60 @@ def _make_control(arguments: Sequence[str]) -> clingo.Control:
     # clingo's informational messages ("atom does not occur in any rule head") would
     # go to stderr of a JSON command; they say nothing about a user's request.
     return clingo.Control(list(arguments), logger=lambda _code, _message: None)
+
+
+def door_distances(problem: Problem) -> list[tuple[str, str, int]]:
+    """Return (room, room, doors between them), counting closed doors as open."""
+    return [(a, b, d) for a, row in _distances(problem, open_only=False).items() for b, d in row.items()]
+
+
+def _distances(problem: Problem, open_only: bool) -> dict[str, dict[str, int]]:
+    links: dict[str, set[str]] = {}
+    for atom in problem.init:
+        if isinstance(atom, Fact) and atom.pred is Pred.DOOR:
+            if not open_only or Fact(Pred.OPEN, (atom.args[0],)) in problem.init:
+                links.setdefault(str(atom.args[1]), set()).add(str(atom.args[2]))
+    table = {}
+    for start in problem.domains.get(Kind.ROOM, ()):
+        distance, frontier = {start: 0}, [start]
+        while frontier:
+            following = []
+            for room in frontier:
+                for nxt in sorted(links.get(room, ())):
+                    if nxt not in distance:
+                        distance[nxt] = distance[room] + 1
+                        following.append(nxt)
+            frontier = following
+        table[start] = distance
+    return table
+
+
+def shortest_hops(problem: Problem) -> list[tuple[str, str, str]]:
+    """Return (room, target, next room): one fixed shortest way through open doors.
+
+    The next room is the first by id among those one door nearer to the target.
+    """
+    links: dict[str, set[str]] = {}
+    for atom in problem.init:
+        if isinstance(atom, Fact) and atom.pred is Pred.DOOR:
+            if Fact(Pred.OPEN, (atom.args[0],)) in problem.init:
+                links.setdefault(str(atom.args[1]), set()).add(str(atom.args[2]))
+    hops = []
+    for target in problem.domains.get(Kind.ROOM, ()):
+        distance, frontier = {target: 0}, [target]
+        while frontier:
+            following = []
+            for room in frontier:
+                for nxt in sorted(links.get(room, ())):
+                    if nxt not in distance:
+                        distance[nxt] = distance[room] + 1
+                        following.append(nxt)
+            frontier = following
+        for room, d in distance.items():
+            if d > 0:
+                nearer = min(n for n in links[room] if distance.get(n) == d - 1)
+                hops.append((room, target, nearer))
+    return hops
 
 
 class Planner:
@@ -95,7 +150,7 @@ class _Search:
         if unmet:
             message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
             return self.result(PlanStatus.UNSOLVABLE, explanation=message)
-        self.ground([("check", [clingo.Number(0)])])
+        self.ground([("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])])
         while True:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
@@ -114,7 +169,7 @@ class _Search:
                 return self.stopped()
             self.horizon += 1
             t = clingo.Number(self.horizon)
-            self.ground([("step", [t]), ("check", [t])])
+            self.ground([("step", [t]), ("state", [t]), ("check", [t])])
 
     def out_of_time(self) -> bool:
         return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline
@@ -165,6 +220,10 @@ class _Search:
                     fact(symbols.predicate("fact", symbol))
                 else:
                     fact(symbols.predicate("holds", symbol, 0))
+            for room, target, following in shortest_hops(problem):
+                fact(symbols.predicate("hop", room, target, following))
+            for start, room, hops in door_distances(problem):
+                fact(symbols.predicate("dist", start, room, hops))
             for first, second in problem.twins:
                 fact(symbols.predicate("twin", first, second))
             for k, requirement in enumerate(problem.requirements):

@@ -18,7 +18,7 @@ from kb.facts import Pred
 from kb.snapshot import KnowledgeSnapshot
 
 Label = Callable[[str], str]
-_MINTED = re.compile(r"_a?[0-9]+$")
+_MINTED = re.compile(r"_?a?[0-9]+$")
 
 
 @dataclass(frozen=True)
@@ -154,10 +154,24 @@ def explain_step(
     return text
 
 
-def nothing_found_text(thing: str, room: str | None, searched: Sequence[str], label: Label) -> str:
-    """Return the failure report for a search: the premise and where the robot looked."""
-    where = f" in {label(room)}" if room is not None else " where I looked"
-    text = f"there was no {_words(thing)}{where}"
+def nothing_found_text(
+    thing: str,
+    room: str | None,
+    searched: Sequence[str],
+    label: Label,
+    room_of: Callable[[str], str | None] = lambda _place: None,
+) -> str:
+    """Return the failure report for a search: the premise and where the robot looked.
+
+    With a ``room`` the premise is about it ("no coke in the kitchen"), and says so
+    when the search went on outside it.
+    """
+    if room is None:
+        text = f"there was no {_words(thing)} where I looked"
+    elif any(room_of(place) not in (room, None) for place in searched):
+        text = f"there was no {_words(thing)} in {label(room)}, nor anywhere else I looked"
+    else:
+        text = f"there was no {_words(thing)} in {label(room)}"
     if searched:
         text += f": I searched {join([label(s) for s in searched])}"
     return text

@@ -9,6 +9,7 @@ from collections.abc import Iterable
 from asp.goals import make_goal
 from asp.initial_state import Problem, build_problem
 from asp.planner import Planner
+from asp.view import KnowledgeView
 from asp.result import PlanResult
 from kb.frames import Frame
 from kb.snapshot import KnowledgeSnapshot
@@ -16,7 +17,8 @@ from kb.snapshot import KnowledgeSnapshot
 
 def problem_for(frames: Iterable[Frame], snapshot: KnowledgeSnapshot) -> Problem:
     """Return the planning problem of ``frames``; GoalError says what is wrong."""
-    return build_problem(make_goal(frames, snapshot), snapshot)
+    view = KnowledgeView(snapshot)
+    return build_problem(make_goal(frames, snapshot, view), snapshot, view=view)
 
 
 def plan_frames(

@@ -4,7 +4,8 @@ A plan may use instances that exist only in its problem (Algorithm 1 mints
 ``coke_a1``); when the executive adopts the plan it registers them in the KB as assumed
 entities and renames the steps to the KB's ids. A robot step carries an ObjectRef for
 every object argument, so perception knows what to look for. ``execute_with_watchdog``
-runs a skill on its own thread and cuts it off if the robot stops answering.
+runs a skill on its own thread and cuts it off if the robot stops answering;
+``plan_to_speaker`` is the way back to report a failure.
 """
 
 from __future__ import annotations
@@ -14,9 +15,13 @@ import threading
 from collections.abc import Mapping
 
 from asp.actions import Assumed, Atom
+from asp.goals import GoalError, make_goal
+from asp.initial_state import build_problem
 from asp.observations import perception_label
+from asp.planner import Planner
 from asp.result import PlanStep
 from kb.facts import Fact, FactArg, Pred
+from kb.frames import SPEAKER, Action, Frame
 from kb.robot import ObjectRef, Robot, SkillOutcome, SkillStatus, Step
 from kb.snapshot import KnowledgeSnapshot
 
@@ -55,23 +60,37 @@ def rename_step(step: PlanStep, names: Mapping[str, str]) -> PlanStep:
     )
 
 
-def object_ref(thing: str, snapshot: KnowledgeSnapshot) -> ObjectRef | None:
-    """Return how perception recognises object ``thing``, or None if it is no object."""
+def object_ref(
+    thing: str, snapshot: KnowledgeSnapshot, wanted: Mapping[Pred, str] | None = None
+) -> ObjectRef | None:
+    """Return how perception recognises object ``thing``, or None if it is no object.
+
+    Size and colour go in only where the task asks for them (``wanted``): what
+    perception once reported of them may be off, and a similar object of the wanted
+    kind is as good as another.
+    """
     entity = snapshot.entities.get(thing)
     if entity is None or not snapshot.types.is_a(entity.type, "object"):
         return None
-    facts = snapshot.believed_facts() | snapshot.assumed_facts()
-
-    def value(pred: Pred) -> str | None:
-        found = sorted(str(f.args[1]) for f in facts if f.pred is pred and f.args[0] == thing)
-        return found[0] if found else None
-
-    return ObjectRef(thing, perception_label(entity), value(Pred.SIZE), value(Pred.COLOUR))
+    wanted = wanted or {}
+    return ObjectRef(
+        thing, perception_label(entity), wanted.get(Pred.SIZE), wanted.get(Pred.COLOUR)
+    )
 
 
-def robot_step(step: PlanStep, snapshot: KnowledgeSnapshot) -> Step:
-    """Return the robot's Step for a plan step, with refs for its object arguments."""
-    refs = tuple(r for r in (object_ref(a, snapshot) for a in step.args) if r is not None)
+def robot_step(
+    step: PlanStep,
+    snapshot: KnowledgeSnapshot,
+    wanted: Mapping[str, Mapping[Pred, str]] | None = None,
+) -> Step:
+    """Return the robot's Step for a plan step, with refs for its object arguments.
+
+    ``wanted`` maps object ids to the constraints the task puts on them.
+    """
+    wanted = wanted or {}
+    refs = tuple(
+        r for r in (object_ref(a, snapshot, wanted.get(a)) for a in step.args) if r is not None
+    )
     return Step(step.action, step.args, refs)
 
 
@@ -114,3 +133,14 @@ def execute_with_watchdog(
     if isinstance(result, SkillOutcome):
         return result
     return SkillOutcome(step, SkillStatus.FAILED, f"the robot reported an error: {result}")
+
+
+def plan_to_speaker(snapshot: KnowledgeSnapshot, planner: Planner) -> tuple[PlanStep, ...]:
+    """Return the steps back to the person speaking (none if unknown or unreachable)."""
+    if snapshot.speaker is None:
+        return ()
+    try:
+        goal = make_goal([Frame(Action.MOVE, goal=SPEAKER)], snapshot)
+    except GoalError:
+        return ()
+    return planner.plan(build_problem(goal, snapshot)).steps

@@ -45,7 +45,7 @@ def atom_symbol(atom: Atom) -> Symbol:
     return fact_symbol(atom)
 
 
-INPUTS = frozenset({"fact", "holds", "dom", "can", "goal", "cand", "twin"})
+INPUTS = frozenset({"fact", "holds", "dom", "can", "goal", "cand", "twin", "hop", "dist"})
 """The encoding's input predicates (see asp/encoding.py)."""
 
 

@@ -11,11 +11,26 @@ from dataclasses import dataclass, field
 from asp.actions import Assumed, fact_of
 from asp.events import StepRef
 from asp.goals import Goal
-from asp.initial_state import Problem
 from asp.report import Label, assumption_text, step_text
 from asp.result import PlanStep
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
+
+
+@dataclass(frozen=True)
+class Limits:
+    """How long a skill and a task may take, and how often the robot may replan."""
+
+    step_timeout_s: float = 60.0
+    task_timeout_s: float = 600.0
+    watchdog_grace_s: float = 5.0
+    max_replans: int = 25
+
+    def __post_init__(self) -> None:
+        if min(self.step_timeout_s, self.task_timeout_s) <= 0 or self.watchdog_grace_s < 0:
+            raise ValueError("time limits must be positive")
+        if self.max_replans < 0:
+            raise ValueError("max_replans is a count, at least 0")
 
 
 @dataclass
@@ -38,7 +53,8 @@ class Task:
     """Assumptions this task put in the KB."""
     missing: set[str] = field(default_factory=set)
     """Wanted keys whose instance turned out not to be where it was believed."""
-    problem: Problem | None = None
+    excluded: frozenset[str] = frozenset()
+    """Things that met the goal before the task began: they do not count for it."""
     instances: dict[str, tuple[str, ...]] = field(default_factory=dict)
     goal_words: str = ""
 
@@ -73,6 +89,16 @@ class Task:
             StepRef(i, s.action, s.args, step_text(s.action, s.args, label))
             for i, s in enumerate(self.plan)
         )
+
+    def constraints(self) -> dict[str, dict[Pred, str]]:
+        """Return, for each instance the plan may use, what the goal asks of it."""
+        found: dict[str, dict[Pred, str]] = {}
+        for key, ids in self.instances.items():
+            wanted = next((w for w in self.goal.wanted if w.key == key), None)
+            if wanted is not None and wanted.constraints:
+                for thing in ids:
+                    found[thing] = dict(wanted.constraints)
+        return found
 
     def keys_of(self, thing: str) -> set[str]:
         """Return the wanted keys ``thing`` may serve in the current plan."""

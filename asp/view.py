@@ -38,10 +38,12 @@ class KnowledgeView:
         for assumption in self.snapshot.assumptions:
             fact = assumption.fact
             assumed[(fact.pred, str(fact.args[0]))].append(fact)
-        # Sorted so that every choice made from these lists is the same on every run.
-        for index in (believed, assumed, by_pred):
+        # Sorted so that every choice made from these lists is the same on every run
+        # (by_pred is sorted when read: most of its lists are never looked at).
+        for index in (believed, assumed):
             for facts in index.values():
-                facts.sort()
+                if len(facts) > 1:
+                    facts.sort()
         object.__setattr__(self, "_believed", dict(believed))
         object.__setattr__(self, "_assumed", dict(assumed))
         object.__setattr__(self, "_by_pred", dict(by_pred))
@@ -70,16 +72,31 @@ class KnowledgeView:
         return self._assumed.get((pred, subject), [])
 
     def believed_of(self, pred: Pred) -> list[Fact]:
-        return self._by_pred.get(pred, [])
+        """Return every believed fact of ``pred``, sorted."""
+        return sorted(self._by_pred.get(pred, []))
+
+    @cached_property
+    def _by_type(self) -> dict[str, list[Entity]]:
+        index: dict[str, list[Entity]] = defaultdict(list)
+        for entity in self.snapshot.entities.values():
+            index[entity.type].append(entity)
+        return dict(index)
+
+    def of_type(self, type_name: str) -> tuple[Entity, ...]:
+        """Return the entities of ``type_name`` or below it, sorted by id."""
+        found = [
+            e for t in self.snapshot.types.descendants(type_name) for e in self._by_type.get(t, [])
+        ]
+        return tuple(sorted(found, key=lambda e: e.id))
 
     @cached_property
     def _rooms(self) -> tuple[str, ...]:
-        return tuple(e.id for e in self.snapshot.of_type("room"))
+        return tuple(e.id for e in self.of_type("room"))
 
     @cached_property
     def _furniture(self) -> tuple[str, ...]:
         return tuple(
-            e.id for e in self.snapshot.of_type("furniture") if not self.is_a(e.id, "door")
+            e.id for e in self.of_type("furniture") if not self.is_a(e.id, "door")
         )
 
     def rooms(self) -> tuple[str, ...]:

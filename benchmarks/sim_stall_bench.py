@@ -5,7 +5,7 @@ asyncio loop ticks every 5 ms; the executive (a plain thread, as in the app) dri
 scenario-sized task through the robot; each tick's lateness is a stall. Prints JSON:
 worst and p99 stall in ms, per robot host (thread, process).
 
-    python benchmarks/sim_stall_bench.py [--host thread|process|both] [--world FILE]
+    python benchmarks/sim_stall_bench.py [--host thread|process|both] [--runs N] [--world FILE]
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import sys
 import threading
 import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
@@ -40,26 +41,23 @@ TASK = (  # paper scenario 1 (bring Jamie a coke) as the planner would ground it
 
 
 def make_robot(host: str, world_path: str | None) -> Robot:
-    world = load_world(world_path)
-    if host == "process":
-        from sim.process import SimProcessRobot
-
-        return SimProcessRobot(world)
     from sim.robot import SimRobot
 
-    return SimRobot(world)
+    return SimRobot(load_world(world_path), host=host)
 
 
-async def measure(robot: Robot) -> dict[str, float]:
+async def measure(robot: Robot) -> dict[str, Any]:
     """Return stall figures while the task runs in an executive thread."""
     done = threading.Event()
     outcomes: list[str] = []
 
     def executive() -> None:
-        for step in TASK:
-            outcomes.append(robot.execute(step, timeout_s=120).status.value)
-            robot.observe()
-        done.set()
+        try:
+            for step in TASK:
+                outcomes.append(robot.execute(step, timeout_s=120).status.value)
+                robot.observe()
+        finally:
+            done.set()
 
     worker = threading.Thread(target=executive, name="executive")
     stalls: list[float] = []
@@ -88,17 +86,38 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--host", choices=("thread", "process", "both"), default="both")
     parser.add_argument("--world", default=None)
+    parser.add_argument("--runs", type=int, default=3, help="runs per host (worst is kept)")
     args = parser.parse_args()
     hosts = ("thread", "process") if args.host == "both" else (args.host,)
     results = {}
-    for host in hosts:
-        robot = make_robot(host, args.world)
-        try:
-            results[host] = asyncio.run(measure(robot))
-        finally:
-            robot.close()
-    print(json.dumps({"benchmark": "sim_stall", "tick_ms": TICK_S * 1000,
-                      "cpus": os.cpu_count(), "hosts": results}))
+    saved = os.dup(1)
+    os.dup2(2, 1)  # pybullet prints at C level; stdout carries only the JSON
+    try:
+        for host in hosts:
+            runs = []
+            for _ in range(args.runs):
+                robot = make_robot(host, args.world)
+                try:
+                    runs.append(asyncio.run(measure(robot)))
+                finally:
+                    robot.close()
+            results[host] = {
+                "worst_stall_ms": max(r["worst_stall_ms"] for r in runs),
+                "p99_stall_ms": max(r["p99_stall_ms"] for r in runs),
+                "runs": runs,
+            }
+    finally:
+        os.dup2(saved, 1)
+    print(
+        json.dumps(
+            {
+                "benchmark": "sim_stall",
+                "tick_ms": TICK_S * 1000,
+                "cpus": os.cpu_count(),
+                "hosts": results,
+            }
+        )
+    )
     return 0
 
 

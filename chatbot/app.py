@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import asyncio
 import threading
+import time
 from collections.abc import Callable, Iterable
+from functools import partial
 from pathlib import Path
 from typing import ClassVar
 
@@ -34,16 +36,21 @@ from chatbot.session import (
     TaskEnded,
     describe_error,
 )
-from chatbot.tui.bridge import EventBridge
+from chatbot.tui.bridge import EventBridge, coalesce
 from chatbot.tui.chat_input import ChatInput
 from chatbot.tui.choices import ChoiceBar
-from chatbot.tui.conversation import Conversation, Speaker
+from chatbot.tui.conversation import Conversation, Speaker, Tone
 from chatbot.tui.history import InputHistory
 from chatbot.tui.knowledge_panel import KnowledgePanel
 from chatbot.tui.messages import ChoicePicked, SessionEventsWaiting
 from chatbot.tui.plan_panel import PlanPanel
 from chatbot.tui.status_line import StatusLine
 
+WELCOME = 'Tell the robot what to do, for example "bring me a coke". /help lists the commands.'
+UPDATE_INTERVAL_S = 0.05
+"""The screen shows the backend's news at most this often (20 times a second)."""
+SHUTDOWN_GRACE_S = 1.0
+"""How long past its own timeout a backend's shutdown may take before the app leaves."""
 KB_LISTING_LIMIT = 12
 """/kb lists this many beliefs and assumptions in the chat; the panel shows them all."""
 
@@ -68,10 +75,13 @@ class SemplanApp(App[None]):
         self.history = InputHistory()
         self.bridge = EventBridge(self)
         self._busy: list[str] = []
+        self._next_update = 0.0
         self._shutdown_lock = threading.Lock()
         self._shut_down = False
         self._quitting = False
         self._leaving = False
+        self.shutdown_clean = True
+        """False once the backend failed to shut down, or overran its time."""
 
     def compose(self) -> ComposeResult:
         with Horizontal(id="main"):
@@ -86,6 +96,7 @@ class SemplanApp(App[None]):
         yield Footer()
 
     def on_mount(self) -> None:
+        self.query_one(Conversation).add(Speaker.NOTE, WELCOME)
         self.query_one(ChatInput).focus()
         # Paint the first screen before the backend starts loading anything.
         self.call_after_refresh(self._call, "start the robot", self.backend.start, self.bridge.emit)
@@ -93,7 +104,17 @@ class SemplanApp(App[None]):
     # -- from the backend ------------------------------------------------------------
 
     def on_session_events_waiting(self, message: SessionEventsWaiting) -> None:
-        events = message.bridge.take()
+        # At most one update per UPDATE_INTERVAL_S: a robot reporting a thousand times a
+        # second then costs a few frames, and coalesce() drops what a frame would hide.
+        wait_s = self._next_update - time.monotonic()
+        if wait_s > 0:
+            self.set_timer(wait_s, partial(self._show_waiting_events, message.bridge))
+        else:
+            self._show_waiting_events(message.bridge)
+
+    def _show_waiting_events(self, bridge: EventBridge) -> None:
+        self._next_update = time.monotonic() + UPDATE_INTERVAL_S
+        events = coalesce(bridge.take())
         if self._leaving:
             return  # the widgets are going away; the backend's last words go with them
         for event in events:
@@ -122,7 +143,7 @@ class SemplanApp(App[None]):
             case Busy(is_busy=is_busy, what=what):
                 self._show_busy(is_busy, what)
             case TaskEnded(success=success, text=text):
-                conversation.add(Speaker.ROBOT, text).add_class("success" if success else "failure")
+                conversation.add(Speaker.ROBOT, text, Tone.SUCCESS if success else Tone.FAILURE)
                 self.query_one(ChoiceBar).clear()
 
     def _show_busy(self, is_busy: bool, what: str) -> None:
@@ -151,7 +172,7 @@ class SemplanApp(App[None]):
                 if note:
                     conversation.add(Speaker.NOTE, note)
             case slash.SlashCommand():
-                self.history.add(event.value.strip())
+                self.history.add(_command_text(line))
                 conversation.add(Speaker.USER, _command_text(line))
                 self.run_command(line)
 
@@ -251,7 +272,21 @@ class SemplanApp(App[None]):
             return
         self._quitting = True
         self.query_one(Conversation).add(Speaker.NOTE, "Stopping the robot and leaving…")
-        await asyncio.to_thread(self.shutdown_backend)
+        finished = asyncio.Event()
+        loop = asyncio.get_running_loop()
+
+        def shut_down() -> None:
+            try:
+                self.shutdown_backend()
+            finally:
+                loop.call_soon_threadsafe(finished.set)
+
+        # A daemon thread: a backend that never returns must not keep the process alive.
+        threading.Thread(target=shut_down, name="semplan-shutdown", daemon=True).start()
+        try:
+            await asyncio.wait_for(finished.wait(), self.shutdown_timeout_s + SHUTDOWN_GRACE_S)
+        except TimeoutError:
+            self.shutdown_clean = False
         self._leaving = True
         self.exit()
 
@@ -264,6 +299,7 @@ class SemplanApp(App[None]):
         try:
             self.backend.shutdown(self.shutdown_timeout_s)
         except Exception as error:
+            self.shutdown_clean = False
             self.log.error(f"backend shutdown failed: {describe_error(error)}")
 
     def on_unmount(self) -> None:

@@ -116,6 +116,8 @@ def read_line(raw: str, limit: int = MAX_INPUT_CHARS) -> ChatInput:
     if not text:
         return Rejected(EMPTY_REPLY)
     if text.startswith("/"):
+        if len(text) > limit:
+            return Rejected(f"That command is over {limit} characters long; nothing was done.")
         return _read_command(text)
     if len(text) <= limit:
         return Utterance(text)

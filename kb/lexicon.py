@@ -8,7 +8,6 @@ never turned into names here.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -17,228 +16,16 @@ from kb.facts import Pred
 from kb.frames import Action
 from kb.snapshot import Entity, KnowledgeSnapshot
 from kb.types import TypeHierarchy
-
-# Synonyms of type names (singular); plurals are derived.
-TYPE_SYNONYMS: Mapping[str, str] = MappingProxyType(
-    {
-        "refrigerator": "fridge",
-        "icebox": "fridge",
-        "couch": "sofa",
-        "settee": "sofa",
-        "soda": "coke",
-        "cola": "coke",
-        "coca cola": "coke",
-        "coca-cola": "coke",
-        "bookcase": "bookshelf",
-        "book shelf": "bookshelf",
-        "night stand": "nightstand",
-        "bedside table": "nightstand",
-        "closet": "wardrobe",
-        "cabinet": "cupboard",
-        "kitchen cabinet": "cupboard",
-        "worktop": "counter",
-        "remote control": "remote",
-        "tv remote": "remote",
-        "controller": "remote",
-        "crisps": "chips",
-        "biscuit": "cookie",
-        "glass": "cup",
-        "beverage": "drink",
-        "soft drink": "drink",
-        "something to drink": "drink",
-        "something to eat": "food",
-        "fruits": "fruit",
-        "person": "human",
-        "people": "human",
-        "somebody": "human",
-        "someone": "human",
-        "woman": "female",
-        "girl": "female",
-        "lady": "female",
-        "man": "male",
-        "guy": "male",
-        "boy": "male",
-        "gentleman": "male",
-        "thing": "object",
-        "item": "object",
-        "stuff": "object",
-        "piece of furniture": "furniture",
-    }
-)
-
-# Nouns that only wrap the noun after "of": "a can of coke", "a couple of apples".
-CONTAINER_WORDS = frozenset(
-    {"can", "bottle", "bag", "box", "packet", "pack", "carton", "tin", "piece", "jar", "bar"}
-)
-QUANTITY_WORDS: Mapping[str, int | None] = MappingProxyType(
-    {"couple": 2, "pair": 2, "dozen": 12, "few": None, "lot": None, "bunch": None}
-)
-
-# verb lemma -> primitive; (verb, particle) pairs override the plain verb.
-VERBS: Mapping[str, Action] = MappingProxyType(
-    {
-        "get": Action.GET,
-        "take": Action.GET,
-        "grasp": Action.GET,
-        "grab": Action.GET,
-        "pick": Action.GET,
-        "collect": Action.GET,
-        "retrieve": Action.GET,
-        "obtain": Action.GET,
-        "seize": Action.GET,
-        "hold": Action.GET,
-        "give": Action.GIVE,
-        "hand": Action.GIVE,
-        "deliver": Action.GIVE,
-        "pass": Action.GIVE,
-        "offer": Action.GIVE,
-        "serve": Action.GIVE,
-        "bring": Action.BRING,
-        "fetch": Action.BRING,
-        "carry": Action.BRING,
-        "transport": Action.BRING,
-        "go": Action.MOVE,
-        "move": Action.MOVE,
-        "navigate": Action.MOVE,
-        "enter": Action.MOVE,
-        "come": Action.MOVE,
-        "walk": Action.MOVE,
-        "drive": Action.MOVE,
-        "head": Action.MOVE,
-        "proceed": Action.MOVE,
-        "visit": Action.MOVE,
-        "approach": Action.MOVE,
-        "reach": Action.MOVE,
-        "return": Action.MOVE,
-        "find": Action.FIND,
-        "locate": Action.FIND,
-        "search": Action.FIND,
-        "seek": Action.FIND,
-        "spot": Action.FIND,
-        "detect": Action.FIND,
-        "look": Action.FIND,
-        "put": Action.PUT,
-        "place": Action.PUT,
-        "leave": Action.PUT,
-        "set": Action.PUT,
-        "drop": Action.PUT,
-        "deposit": Action.PUT,
-        "lay": Action.PUT,
-        "store": Action.PUT,
-    }
-)
-PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(
-    {
-        ("pick", "up"): Action.GET,
-        ("take", "out"): Action.GET,
-        ("hand", "over"): Action.GIVE,
-        ("look", "for"): Action.FIND,
-        ("search", "for"): Action.FIND,
-        ("put", "down"): Action.PUT,
-        ("set", "down"): Action.PUT,
-        ("go", "back"): Action.MOVE,
-        ("come", "back"): Action.MOVE,
-        ("put", "away"): Action.PUT,
-    }
-)
-
-NUMBER_WORDS: Mapping[str, int] = MappingProxyType(
-    {
-        "zero": 0,
-        "one": 1,
-        "two": 2,
-        "three": 3,
-        "four": 4,
-        "five": 5,
-        "six": 6,
-        "seven": 7,
-        "eight": 8,
-        "nine": 9,
-        "ten": 10,
-        "eleven": 11,
-        "twelve": 12,
-        "thirteen": 13,
-        "fourteen": 14,
-        "fifteen": 15,
-        "sixteen": 16,
-        "seventeen": 17,
-        "eighteen": 18,
-        "nineteen": 19,
-        "twenty": 20,
-        "thirty": 30,
-        "forty": 40,
-        "fifty": 50,
-        "sixty": 60,
-        "seventy": 70,
-        "eighty": 80,
-        "ninety": 90,
-        "couple": 2,
-        "pair": 2,
-        "single": 1,
-        "both": 2,
-    }
-)
-MULTIPLIERS: Mapping[str, int] = MappingProxyType(
-    {
-        "dozen": 12,
-        "hundred": 100,
-        "thousand": 1_000,
-        "million": 1_000_000,
-        "billion": 1_000_000_000,
-        "trillion": 1_000_000_000_000,
-    }
-)
-COLOURS: Mapping[str, str] = MappingProxyType(
-    {
-        "red": "red",
-        "green": "green",
-        "blue": "blue",
-        "yellow": "yellow",
-        "white": "white",
-        "black": "black",
-        "brown": "brown",
-        "orange": "orange",
-        "purple": "purple",
-        "pink": "pink",
-        "grey": "grey",
-        "gray": "grey",
-        "violet": "purple",
-        "silver": "grey",
-    }
-)
-SIZES: Mapping[str, str] = MappingProxyType(
-    {
-        "big": "big",
-        "large": "big",
-        "huge": "big",
-        "bigger": "big",
-        "biggest": "big",
-        "largest": "big",
-        "larger": "big",
-        "great": "big",
-        "small": "small",
-        "little": "small",
-        "tiny": "small",
-        "smaller": "small",
-        "smallest": "small",
-        "mini": "small",
-        "medium": "medium",
-        "mid-sized": "medium",
-        "medium-sized": "medium",
-    }
-)
-
-_DIGITS = re.compile(r"^\d{1,15}$")
-_IRREGULAR_PLURALS: Mapping[str, str] = MappingProxyType(
-    {
-        "knives": "knife",
-        "shelves": "shelf",
-        "people": "person",
-        "women": "woman",
-        "men": "man",
-        "children": "child",
-        "loaves": "loaf",
-    }
+from kb.words import (
+    COLOURS,
+    DIGITS,
+    IRREGULAR_PLURALS,
+    MULTIPLIERS,
+    NUMBER_WORDS,
+    PHRASAL_VERBS,
+    SIZES,
+    TYPE_SYNONYMS,
+    VERBS,
 )
 
 
@@ -266,8 +53,8 @@ def plural_of(word: str) -> str:
 def singulars_of(word: str) -> tuple[str, ...]:
     """Return the candidate singular forms of a possibly plural noun, the word first."""
     out = [word]
-    if word in _IRREGULAR_PLURALS:
-        out.append(_IRREGULAR_PLURALS[word])
+    if word in IRREGULAR_PLURALS:
+        out.append(IRREGULAR_PLURALS[word])
     if word.endswith("ies") and len(word) > 3:
         out.append(word[:-3] + "y")
     if word.endswith("ves"):
@@ -429,7 +216,7 @@ def number_value(words: Iterable[str]) -> int | None:
         word = raw.lower().replace(",", "")
         if word in ("a", "an", "and"):
             continue  # "a dozen", "a hundred and two": the multiplier counts the one
-        if _DIGITS.match(word):
+        if DIGITS.match(word):
             current += int(word)
         elif word in NUMBER_WORDS:
             current += NUMBER_WORDS[word]

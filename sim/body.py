@@ -40,8 +40,7 @@ class RobotBody:
 
     def __init__(self, client: Any, pose: tuple[float, float, float]) -> None:
         self.client = client
-        self.body: int = client.loadURDF(urdf_path(), (pose[0], pose[1], 0.0),
-                                         useFixedBase=True)
+        self.body: int = client.loadURDF(urdf_path(), (pose[0], pose[1], 0.0), useFixedBase=True)
         self.joint: dict[str, int] = {}
         self.link: dict[str, int] = {}
         for index in range(client.getNumJoints(self.body)):
@@ -95,10 +94,13 @@ class RobotBody:
         return (yaw, a1, a2 - a1, math.pi / 2 - a2, roll)
 
     def tuck_pose(self) -> ArmPose:
-        """Return the carrying pose: the tool above the front of the base."""
-        pose = self.solve(self.to_world((0.3, 0.0, 1.1)))
-        assert pose is not None, "the tuck point is within reach by construction"
-        return pose
+        """Return the carrying pose: folded down behind the mast, out of the camera's view.
+
+        The shoulder points down (1.2 rad) and the forearm back up (-1.0 rad) toward the
+        rear left, the tool pointing down, so a held object hangs inside the base outline.
+        """
+        upper, fore = 1.2, -1.0
+        return (math.pi - 0.5, upper, fore - upper, math.pi / 2 - fore, 0.0)
 
     def set_arm(self, pose: ArmPose) -> None:
         self.arm = pose
@@ -117,8 +119,13 @@ class RobotBody:
         for index, value in zip(indices, values, strict=True):
             c.resetJointState(self.body, index, value)
         # Motors hold the pose while gravity and contacts act during the step.
-        c.setJointMotorControlArray(self.body, indices, pb.POSITION_CONTROL,
-                                    targetPositions=list(values), forces=[500.0] * len(indices))
+        c.setJointMotorControlArray(
+            self.body,
+            indices,
+            pb.POSITION_CONTROL,
+            targetPositions=list(values),
+            forces=[500.0] * len(indices),
+        )
 
     def tool_link(self) -> int:
         return self.link["tool_link"]
@@ -127,22 +134,23 @@ class RobotBody:
         return (self.link["finger_left_link"], self.link["finger_right_link"])
 
     def tool_position(self) -> Vec3:
-        state = self.client.getLinkState(self.body, self.tool_link(),
-                                         computeForwardKinematics=True)
+        state = self.client.getLinkState(self.body, self.tool_link(), computeForwardKinematics=True)
         return (float(state[4][0]), float(state[4][1]), float(state[4][2]))
 
     def arm_points(self) -> tuple[Vec3, ...]:
         """Return the world positions of shoulder, elbow, wrist, palm and tool point."""
         points = [self.to_world(SHOULDER)]
         for name in ("forearm", "wrist", "palm", "tool_link"):
-            state = self.client.getLinkState(self.body, self.link[name],
-                                             computeForwardKinematics=True)
+            state = self.client.getLinkState(
+                self.body, self.link[name], computeForwardKinematics=True
+            )
             points.append((float(state[4][0]), float(state[4][1]), float(state[4][2])))
         return tuple(points)
 
     def camera_eye(self) -> Vec3:
-        state = self.client.getLinkState(self.body, self.link["camera_link"],
-                                         computeForwardKinematics=True)
+        state = self.client.getLinkState(
+            self.body, self.link["camera_link"], computeForwardKinematics=True
+        )
         return (float(state[4][0]), float(state[4][1]), float(state[4][2]))
 
     def point_head(self, target: Vec3) -> Vec3:

@@ -9,6 +9,8 @@ hands scene frames to the sink and cuts a skill off when it is stopped or times 
 from __future__ import annotations
 
 import math
+import sys
+import traceback
 from collections import deque
 from collections.abc import Callable
 from typing import Any, Protocol
@@ -24,7 +26,7 @@ from sim.house import House
 from sim.layout import Side, SimError
 from sim.navgrid import NavGrid
 from sim.perception import Camera, Look
-from sim.scene import HouseScene, SceneFrame
+from sim.scene import FrameSink, HouseScene, SceneFrame
 from sim.script import Do, Event, Script, When
 
 TIME_STEP = 1.0 / 120.0
@@ -33,7 +35,6 @@ OBSERVE_PERIOD = 0.5
 FRAME_PERIOD = 0.1
 """Sim seconds between scene frames handed to the sink."""
 
-FrameSink = Callable[[SceneFrame], None]
 ObservationSink = Callable[[Observation], None]
 Skill = Callable[["Sim", Step], tuple[SkillStatus, str]]
 
@@ -56,17 +57,21 @@ class Interrupted(Exception):
 class Sim:
     """A simulated house with one robot in it, driven one step at a time."""
 
-    def __init__(self, world: WorldSpec, script: Script | None = None, *,
-                 frame_sink: FrameSink | None = None,
-                 observation_sink: ObservationSink | None = None, gui: bool = False) -> None:
-        """Build the house; ``observation_sink`` (if given) gets observations instead of observe()."""
+    def __init__(
+        self,
+        world: WorldSpec,
+        script: Script | None = None,
+        *,
+        frame_sink: FrameSink | None = None,
+        observation_sink: ObservationSink | None = None,
+        gui: bool = False,
+    ) -> None:
+        """Build the house; an ``observation_sink`` gets observations instead of observe()."""
         self.world = world
         self.script = script or Script()
         self.frame_sink = frame_sink
         self.observation_sink = observation_sink
-        self.client: Any = bullet_client.BulletClient(
-            connection_mode=pb.GUI if gui else pb.DIRECT
-        )
+        self.client: Any = bullet_client.BulletClient(connection_mode=pb.GUI if gui else pb.DIRECT)
         try:
             self._setup()
         except Exception:
@@ -95,6 +100,8 @@ class Sim:
         self.action = ""
         self.grasp_slips = {o.id: self.script.grasp_failures(o.id) for o in world.truth.objects}
         self.fired: set[int] = set()
+        self.object_specs = {o.id: o for o in world.truth.objects}
+        """Every object the world ever had, by world id, so a step may name a gone one."""
         self.pending: deque[Observation] = deque()
         self._step_observations: list[Observation] = []
         self._stop: StopFlag | None = None
@@ -136,8 +143,9 @@ class Sim:
 
     def nav_grid(self) -> NavGrid:
         """Return the grid with today's closed doors and people (blocks stay unknown)."""
-        people = [self.house.position(t.id)[:2] for t in self.house.things.values()
-                  if t.kind == "person"]
+        people = [
+            self.house.position(t.id)[:2] for t in self.house.things.values() if t.kind == "person"
+        ]
         closed = [d for d, is_open in self.house.door_open.items() if not is_open]
         return self.grid.with_obstacles(closed, people)
 
@@ -164,12 +172,15 @@ class Sim:
         except Interrupted as cut:
             status, reason = cut.status, cut.reason
             self.moving = False
+        except Exception as error:  # a bug in a skill must not take the executive down
+            traceback.print_exc(file=sys.stderr)
+            status, reason = SkillStatus.FAILED, f"the simulator failed: {error!r}"
+            self.moving = False
         finally:
             self._stop, self._deadline = None, math.inf
         self.action = ""
         self.emit_frame()
-        return SkillOutcome(step, status, reason, tuple(self._step_observations),
-                            self.time - start)
+        return SkillOutcome(step, status, reason, tuple(self._step_observations), self.time - start)
 
     def observe(self) -> tuple[Observation, ...]:
         """Return the observations made since the last call."""
@@ -208,16 +219,20 @@ class Sim:
         eye = self.body.point_head(target)
         self.record(self.camera.look(eye, target, self.room), searched=False)
 
-    def record(self, look: Look, *, searched: bool = True,
-               searched_places: tuple[str, ...] | None = None) -> Observation:
+    def record(
+        self, look: Look, *, searched: bool = True, searched_places: tuple[str, ...] | None = None
+    ) -> Observation:
         """Turn a look into an Observation, keep it for observe() and the step's outcome."""
         places = look.searched if searched_places is None else searched_places
         observation = Observation(
             time=round(self.time, 4),
             robot_room=self.room,
             robot_near=self.near,
-            holding=tuple(self.house.things[o].label for _, o in sorted(self.holding.items())
-                          if o in self.house.things),
+            holding=tuple(
+                self.house.things[o].label
+                for _, o in sorted(self.holding.items())
+                if o in self.house.things
+            ),
             detections=look.detections,
             searched=places if searched else (),
             doors=look.doors,
@@ -234,12 +249,22 @@ class Sim:
         self._next_frame = self.time + FRAME_PERIOD
         if self.frame_sink is None:
             return
-        self.frame_sink(SceneFrame(
-            time=round(self.time, 4), step=self.steps, action=self.action,
-            robot_pose=self.body.pose, arm_points=self.body.arm_points(),
-            things=self.house.poses(), doors=self.house.door_boxes(),
+        frame = SceneFrame(
+            time=round(self.time, 4),
+            step=self.steps,
+            action=self.action,
+            robot_pose=self.body.pose,
+            arm_points=self.body.arm_points(),
+            things=self.house.poses(),
+            doors=self.house.door_boxes(),
             shot=None if look is None else look.shot,
-        ))
+        )
+        try:
+            self.frame_sink(frame)
+        except Exception:  # a broken viewer must not stop the robot: drop it, say so
+            traceback.print_exc(file=sys.stderr)
+            print("semplan sim: the frame sink failed; no more frames", file=sys.stderr)
+            self.frame_sink = None
 
     def scene(self) -> HouseScene:
         return self.house.scene()
@@ -262,6 +287,7 @@ class Sim:
                 house.add_person(event.new_person)
             elif event.new_object is not None:
                 house.add_object(event.new_object)
+                self.object_specs[event.target] = event.new_object
                 self.grasp_slips.setdefault(event.target, self.script.grasp_failures(event.target))
         elif event.target not in house.things:
             return  # gone already (removed by an earlier event): nothing left to change

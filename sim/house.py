@@ -38,6 +38,7 @@ class Thing:
     spec: ObjectSpec | PersonSpec
     held_by: str | None = None
     constraint: int | None = None
+    holder_body: int | None = None
 
 
 class House:
@@ -64,8 +65,13 @@ class House:
 
     # -- building -------------------------------------------------------------------
 
-    def _box(self, centre: tuple[float, float, float], half: tuple[float, float, float],
-             colour: shapes.Rgba, mass: float = 0.0) -> int:
+    def _box(
+        self,
+        centre: tuple[float, float, float],
+        half: tuple[float, float, float],
+        colour: shapes.Rgba,
+        mass: float = 0.0,
+    ) -> int:
         c = self.client
         col = c.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
         vis = c.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=colour)
@@ -75,7 +81,10 @@ class House:
     def _build_static(self) -> None:
         for room in self.world.rooms:
             (x0, x1), (y0, y1) = room.x, room.y
-            centre, half = ((x0 + x1) / 2, (y0 + y1) / 2, -0.05), ((x1 - x0) / 2, (y1 - y0) / 2, 0.05)
+            centre, half = (
+                ((x0 + x1) / 2, (y0 + y1) / 2, -0.05),
+                ((x1 - x0) / 2, (y1 - y0) / 2, 0.05),
+            )
             self._box(centre, half, shapes.FLOOR_COLOUR)
             self.boxes.append(BoxGeom(room.id, "floor", centre, half, shapes.FLOOR_COLOUR, room.id))
         for i, wall in enumerate(layout.walls_of(self.world)):
@@ -98,7 +107,7 @@ class House:
     def _door_half(self, door: DoorSpec) -> tuple[float, float, float]:
         axis = layout.door_axis(self.world, door)
         t, w = DOOR_THICKNESS / 2, layout.DOOR_WIDTH / 2
-        return ((t, w, 1.0) if axis == 0 else (w, t, 1.0))
+        return (t, w, 1.0) if axis == 0 else (w, t, 1.0)
 
     def _door_pose(self, door: DoorSpec) -> tuple[tuple[float, float, float], float]:
         """Return the panel's centre and yaw: in the gap when closed, swung aside when open."""
@@ -149,8 +158,9 @@ class House:
         )
         self.body_of[body] = obj.id
 
-    def _object_body(self, shape: Shape, colour: shapes.Rgba,
-                     position: tuple[float, float, float]) -> int:
+    def _object_body(
+        self, shape: Shape, colour: shapes.Rgba, position: tuple[float, float, float]
+    ) -> int:
         c = self.client
         hx, _, hz = shape.half_extents
         if shape.kind is ShapeKind.CYLINDER:
@@ -161,14 +171,18 @@ class House:
             vis = c.createVisualShape(pb.GEOM_SPHERE, radius=hx, rgbaColor=colour)
         else:
             col = c.createCollisionShape(pb.GEOM_BOX, halfExtents=shape.half_extents)
-            vis = c.createVisualShape(pb.GEOM_BOX, halfExtents=shape.half_extents,
-                                      rgbaColor=colour)
+            vis = c.createVisualShape(pb.GEOM_BOX, halfExtents=shape.half_extents, rgbaColor=colour)
         body: int = c.createMultiBody(shape.mass, col, vis, position)
         # Rolling fruit would leave its furniture; friction keeps the house still.
         # Sleeping lets resting objects cost nothing per step; touching wakes them.
-        c.changeDynamics(body, -1, lateralFriction=1.0, rollingFriction=0.01,
-                         spinningFriction=0.01,
-                         activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING)
+        c.changeDynamics(
+            body,
+            -1,
+            lateralFriction=1.0,
+            rollingFriction=0.01,
+            spinningFriction=0.01,
+            activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+        )
         return body
 
     # -- changes (robot actions and scripted events) -----------------------------------
@@ -181,11 +195,20 @@ class House:
         r = layout.PERSON_RADIUS
         c = self.client
         col = c.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=PERSON_HEIGHT)
-        vis = c.createVisualShape(pb.GEOM_CYLINDER, radius=r, length=PERSON_HEIGHT,
-                                  rgbaColor=shapes.PERSON_COLOUR)
+        vis = c.createVisualShape(
+            pb.GEOM_CYLINDER, radius=r, length=PERSON_HEIGHT, rgbaColor=shapes.PERSON_COLOUR
+        )
         body: int = c.createMultiBody(0, col, vis, (x, y, PERSON_HEIGHT / 2))
-        self.things[person.id] = Thing(person.id, "person", body, person.id, "human",
-                                       (r, r, PERSON_HEIGHT / 2), shapes.PERSON_COLOUR, person)
+        self.things[person.id] = Thing(
+            person.id,
+            "person",
+            body,
+            person.id,
+            "human",
+            (r, r, PERSON_HEIGHT / 2),
+            shapes.PERSON_COLOUR,
+            person,
+        )
         self.body_of[body] = person.id
 
     def add_object(self, obj: ObjectSpec) -> None:
@@ -224,8 +247,9 @@ class House:
         taken = [self.position(t.id)[:2] for t in self.things.values() if t.kind == "person"]
         self.things[person_id] = thing
         x, y = layout.person_spot(self.world, near, taken)
-        self.client.resetBasePositionAndOrientation(thing.body, (x, y, PERSON_HEIGHT / 2),
-                                                    (0, 0, 0, 1))
+        self.client.resetBasePositionAndOrientation(
+            thing.body, (x, y, PERSON_HEIGHT / 2), (0, 0, 0, 1)
+        )
         assert isinstance(thing.spec, PersonSpec)
         room = self.world.room_of(near)
         thing.spec = PersonSpec(thing.id, thing.spec.name, thing.spec.gender, room, near)
@@ -257,22 +281,40 @@ class House:
         inv_p, inv_q = c.invertTransform(hp, hq)
         rel_p, rel_q = c.multiplyTransforms(inv_p, inv_q, op, oq)
         thing.constraint = c.createConstraint(
-            holder_body, link, thing.body, -1, pb.JOINT_FIXED, (0, 0, 0), rel_p, (0, 0, 0),
-            rel_q, (0, 0, 0, 1),
+            holder_body,
+            link,
+            thing.body,
+            -1,
+            pb.JOINT_FIXED,
+            (0, 0, 0),
+            rel_p,
+            (0, 0, 0),
+            rel_q,
+            (0, 0, 0, 1),
         )
         c.changeConstraint(thing.constraint, maxForce=2000)
+        self._collide(thing.body, holder_body, enable=False)  # it moves with its holder
         thing.held_by = holder
+        thing.holder_body = holder_body
 
     def release(self, thing_id: str) -> None:
         thing = self.things[thing_id]
         if thing.constraint is not None:
             self.client.removeConstraint(thing.constraint)
+        if thing.holder_body is not None:
+            self._collide(thing.body, thing.holder_body, enable=True)
         thing.constraint = None
         thing.held_by = None
+        thing.holder_body = None
+
+    def _collide(self, body: int, other: int, *, enable: bool) -> None:
+        for link in range(-1, self.client.getNumJoints(other)):
+            self.client.setCollisionFilterPair(body, other, -1, link, int(enable))
 
     def _link_pose(self, body: int, link: int) -> tuple[Any, Any]:
         if link < 0:
-            return self.client.getBasePositionAndOrientation(body)
+            pos, quat = self.client.getBasePositionAndOrientation(body)
+            return pos, quat
         state = self.client.getLinkState(body, link, computeForwardKinematics=True)
         return state[4], state[5]
 
@@ -297,8 +339,11 @@ class House:
 
     def on(self, place: str) -> list[str]:
         """Return the ids of the objects standing on a piece of furniture, sorted."""
-        return sorted(t for t, th in self.things.items()
-                      if th.kind == "object" and self.resting_on(t) == place)
+        return sorted(
+            t
+            for t, th in self.things.items()
+            if th.kind == "object" and self.resting_on(t) == place
+        )
 
     def scene(self) -> HouseScene:
         return HouseScene(self.world.name, tuple(self.boxes))
@@ -308,8 +353,17 @@ class House:
         out = []
         for thing in sorted(self.things.values(), key=lambda t: t.id):
             pos, quat = c.getBasePositionAndOrientation(thing.body)
-            out.append(ThingPose(thing.id, thing.kind, thing.label, tuple(pos), tuple(quat),
-                                 thing.half_size, thing.colour))
+            out.append(
+                ThingPose(
+                    thing.id,
+                    thing.kind,
+                    thing.label,
+                    tuple(pos),
+                    tuple(quat),
+                    thing.half_size,
+                    thing.colour,
+                )
+            )
         return tuple(out)
 
     def door_boxes(self) -> tuple[BoxGeom, ...]:
@@ -320,10 +374,21 @@ class House:
             if self.door_open[door.id]:
                 half = (half[1], half[0], half[2])
             state = "open" if self.door_open[door.id] else "closed"
-            out.append(BoxGeom(door.id, "door", tuple(pos), half, shapes.DOOR_COLOUR,
-                               f"{door.id} ({state})"))
+            out.append(
+                BoxGeom(
+                    door.id, "door", tuple(pos), half, shapes.DOOR_COLOUR, f"{door.id} ({state})"
+                )
+            )
         for door_id, body in sorted(self.blocks.items()):
             pos, _ = self.client.getBasePositionAndOrientation(body)
-            out.append(BoxGeom(f"block_{door_id}", "block", tuple(pos), (0.25, 0.25, 0.3),
-                               shapes.BLOCK_COLOUR, "obstacle"))
+            out.append(
+                BoxGeom(
+                    f"block_{door_id}",
+                    "block",
+                    tuple(pos),
+                    (0.25, 0.25, 0.3),
+                    shapes.BLOCK_COLOUR,
+                    "obstacle",
+                )
+            )
         return tuple(out)

@@ -184,9 +184,7 @@ def sides_of(world: WorldSpec, item: FurnitureSpec) -> tuple[Side, ...]:
     ]
     free = [side for side in candidates if _front_is_free(world, room, item, side)]
     centre = _room(world, item.room).centre
-    return tuple(
-        sorted(free, key=lambda s: math.dist(s.point(s.middle, APPROACH_DEPTH), centre))
-    )
+    return tuple(sorted(free, key=lambda s: math.dist(s.point(s.middle, APPROACH_DEPTH), centre)))
 
 
 def _front_is_free(world: WorldSpec, room: Rect, item: FurnitureSpec, side: Side) -> bool:
@@ -284,9 +282,23 @@ def person_spot(world: WorldSpec, near: str, taken: list[Point]) -> Point:
         for along in (high - 0.25, low + 0.25, side.middle):
             for out in (0.95, 0.75, 0.55):
                 spot = side.point(along, out)
-                if _person_fits(world, room, spot, taken):
+                if (
+                    _person_fits(world, room, spot, taken)
+                    and nearest_furniture(world, spot) == near
+                ):
                     return spot
     raise SimError(f"no free floor near {near!r} for a person to stand")
+
+
+def nearest_furniture(world: WorldSpec, spot: Point, within: float = 1.5) -> str | None:
+    """Return the furniture whose edge is nearest a floor point (within some metres)."""
+    best: tuple[float, str] | None = None
+    for item in world.furniture:
+        (x0, x1), (y0, y1) = item.footprint
+        d = math.hypot(max(x0 - spot[0], 0.0, spot[0] - x1), max(y0 - spot[1], 0.0, spot[1] - y1))
+        if d <= within and (best is None or d < best[0]):
+            best = (d, item.id)
+    return None if best is None else best[1]
 
 
 def _person_fits(world: WorldSpec, room: Rect, spot: Point, taken: list[Point]) -> bool:

@@ -36,13 +36,18 @@ class NavGrid:
         self.ny = math.ceil((max(r.y[1] for r in world.rooms) - self.y0) / RESOLUTION)
         self.blocked = [[False] * self.ny for _ in range(self.nx)]
         for wall in layout.walls_of(world):
-            self._block_rect(((wall.centre[0] - wall.half[0], wall.centre[0] + wall.half[0]),
-                              (wall.centre[1] - wall.half[1], wall.centre[1] + wall.half[1])))
+            self._block_rect(
+                (
+                    (wall.centre[0] - wall.half[0], wall.centre[0] + wall.half[0]),
+                    (wall.centre[1] - wall.half[1], wall.centre[1] + wall.half[1]),
+                )
+            )
         for item in world.furniture:
             self._block_rect(item.footprint)
 
-    def with_obstacles(self, closed_doors: Iterable[str] = (),
-                       people: Iterable[Point] = ()) -> NavGrid:
+    def with_obstacles(
+        self, closed_doors: Iterable[str] = (), people: Iterable[Point] = ()
+    ) -> NavGrid:
         """Return a copy with closed doors and people blocked as well."""
         grid = copy.copy(self)
         grid.blocked = [column[:] for column in self.blocked]
@@ -102,7 +107,9 @@ class NavGrid:
         centre = self.centre(cell)
         return any(geometry.contains(rect, centre) for rect in rects)
 
-    def nearest_free(self, point: Point, rooms: tuple[str, ...], within: float = 0.6) -> Point | None:
+    def nearest_free(
+        self, point: Point, rooms: tuple[str, ...], within: float = 0.6
+    ) -> Point | None:
         """Return the free cell centre nearest the point (up to ``within`` metres), or None."""
         rects = self._rects(rooms)
         ci, cj = self.cell(point)
@@ -173,6 +180,13 @@ class NavGrid:
         return True
 
 
-_MOVES = [(1, 0, 1.0), (-1, 0, 1.0), (0, 1, 1.0), (0, -1, 1.0),
-          (1, 1, math.sqrt(2)), (1, -1, math.sqrt(2)), (-1, 1, math.sqrt(2)),
-          (-1, -1, math.sqrt(2))]
+_MOVES = [
+    (1, 0, 1.0),
+    (-1, 0, 1.0),
+    (0, 1, 1.0),
+    (0, -1, 1.0),
+    (1, 1, math.sqrt(2)),
+    (1, -1, math.sqrt(2)),
+    (-1, 1, math.sqrt(2)),
+    (-1, -1, math.sqrt(2)),
+]

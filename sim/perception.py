@@ -19,6 +19,7 @@ import pybullet as pb
 
 from kb.robot import Detection
 from sim.house import House
+from sim.layout import nearest_furniture
 from sim.scene import CameraShot, Vec3
 from sim.shapes import nearest_colour, size_class
 
@@ -27,6 +28,8 @@ FOV = 70.0
 NEAR, FAR = 0.05, 8.0
 MIN_PIXELS = 4
 """Fewer pixels than this is noise, not a detection."""
+MIN_COLOUR_PIXELS = 30
+"""Below this a far, small object's few edge pixels would name the wrong colour."""
 
 
 @dataclass(frozen=True)
@@ -63,18 +66,27 @@ class Camera:
         detections = self._detections(mask, rgb, robot_room)
         clip = np.asarray(self.projection).reshape(4, 4).T @ np.asarray(view).reshape(4, 4).T
         searched = tuple(
-            item.id for item in self.house.world.furniture
-            if item.placement and item.room == robot_room
-            and self._top_in_view(clip, item.id, eye)
+            item.id
+            for item in self.house.world.furniture
+            if item.placement and item.room == robot_room and self._top_in_view(clip, item.id, eye)
         )
         doors = tuple(
-            (door.id, self.house.door_open[door.id]) for door in self.house.world.doors
+            (door.id, self.house.door_open[door.id])
+            for door in self.house.world.doors
             if robot_room in door.rooms and _in_view(clip, (door.at[0], door.at[1], 1.0))
         )
         ids = sorted({int(b) for b in np.unique(mask) if b >= 0})
         names = tuple((b, self.house.body_of.get(b, "")) for b in ids)
-        shot = CameraShot(WIDTH, HEIGHT, rgb.tobytes(), mask.astype("<i4").tobytes(), eye,
-                          target, detections, names)
+        shot = CameraShot(
+            WIDTH,
+            HEIGHT,
+            rgb.tobytes(),
+            mask.astype("<i4").tobytes(),
+            eye,
+            target,
+            detections,
+            names,
+        )
         corners = frozenset() if place is None else self._corners(clip, place, eye)
         return Look(shot, detections, searched, doors, corners)
 
@@ -86,23 +98,35 @@ class Camera:
             thing = by_body.get(body)
             if thing is None or count < MIN_PIXELS:
                 continue
-            pixels = rgb[mask == body].astype(np.float64) / 255.0
-            mean = pixels.mean(axis=0)
+            mean = _lit_colour(rgb[mask == body])
             position = self.house.position(thing.id)
             if thing.kind == "person":
-                found.append(Detection(
-                    thing.id, "human", self.house.world.room_at(position[:2]) or room,
-                    near=self._near(position), position=position,
-                ))
+                found.append(
+                    Detection(
+                        thing.id,
+                        "human",
+                        self.house.world.room_at(position[:2]) or room,
+                        near=self._near(position),
+                        position=position,
+                    )
+                )
                 continue
-            found.append(Detection(
-                thing.label, thing.type, self.house.world.room_at(position[:2]) or room,
-                on=self.house.resting_on(thing.id),
-                held_by=thing.held_by,
-                position=position,
-                size=size_class(thing.type, self._height(thing.body)),
-                colour=nearest_colour((float(mean[0]), float(mean[1]), float(mean[2]))),
-            ))
+            found.append(
+                Detection(
+                    thing.label,
+                    thing.type,
+                    self.house.world.room_at(position[:2]) or room,
+                    on=self.house.resting_on(thing.id),
+                    held_by=thing.held_by,
+                    position=position,
+                    size=size_class(thing.type, self._height(thing.body)),
+                    colour=(
+                        nearest_colour((float(mean[0]), float(mean[1]), float(mean[2])))
+                        if count >= MIN_COLOUR_PIXELS
+                        else None
+                    ),
+                )
+            )
         return tuple(sorted(found, key=lambda d: (d.label, d.position)))
 
     def _height(self, body: int) -> float:
@@ -111,15 +135,7 @@ class Camera:
 
     def _near(self, position: Vec3) -> str | None:
         """Return the furniture nearest a person (within 1.5 m of its edge), or None."""
-        best: tuple[float, str] | None = None
-        for item in self.house.world.furniture:
-            (x0, x1), (y0, y1) = item.footprint
-            dx = max(x0 - position[0], 0.0, position[0] - x1)
-            dy = max(y0 - position[1], 0.0, position[1] - y1)
-            d = math.hypot(dx, dy)
-            if d <= 1.5 and (best is None or d < best[0]):
-                best = (d, item.id)
-        return None if best is None else best[1]
+        return nearest_furniture(self.house.world, (position[0], position[1]))
 
     def _top_in_view(self, clip: np.ndarray, furniture_id: str, eye: Vec3) -> bool:
         return len(self._corners(clip, furniture_id, eye)) == 4
@@ -133,6 +149,19 @@ class Camera:
         z = item.size[2]
         corners = [(x0, y0, z), (x1, y0, z), (x0, y1, z), (x1, y1, z)]
         return frozenset(i for i, c in enumerate(corners) if _in_view(clip, c))
+
+
+def _lit_colour(pixels: np.ndarray) -> np.ndarray:
+    """Return the colour of the best-lit pixels (0..1): shading darkens the rest.
+
+    The brightest 10% face the light almost square on, so they show the surface's own
+    colour; the mean of all pixels would call a white cup grey.
+    """
+    values = pixels.astype(np.float64) / 255.0
+    brightness = values.sum(axis=1)
+    keep = max(1, len(values) // 10)
+    lit: np.ndarray = values[np.argsort(brightness)[-keep:]].mean(axis=0)
+    return lit
 
 
 def _in_view(clip: np.ndarray, point: Vec3) -> bool:

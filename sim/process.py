@@ -9,35 +9,52 @@ scene frames, outcomes), so observe() works while a step is still running.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
+import sys
 import threading
+import traceback
 from collections import deque
-from collections.abc import Callable
 from concurrent.futures import Future
 from multiprocessing.connection import Connection
 from typing import Any
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 from kb.worldspec import WorldSpec
-from sim.scene import HouseScene, SceneFrame
+from sim.layout import SimError
+from sim.scene import FrameSink, HouseScene, SceneFrame
 from sim.script import Script
 
-FrameSink = Callable[[SceneFrame], None]
+SIM_NICENESS = 5
+"""How much lower the child's CPU priority is than the parent's."""
 
 
-def _child(world: WorldSpec, script: Script | None, send_frames: bool,
-           commands: Connection, replies: Connection, stop: Any) -> None:
+def _child(
+    world: WorldSpec,
+    script: Script | None,
+    send_frames: bool,
+    commands: Connection,
+    replies: Connection,
+    stop: Any,
+) -> None:
     """Run the Sim: build it, then execute commands until told to close."""
     os.dup2(2, 1)  # pybullet prints to C stdout; the parent's JSON owns stdout
+    # On a busy machine the chat's event loop must win the CPU, not the physics.
+    with contextlib.suppress(OSError):
+        os.nice(SIM_NICENESS)
     from sim.engine import Sim  # imported here: only the child loads pybullet
 
     def send(kind: str, payload: object) -> None:
         replies.send((kind, payload))
 
     try:
-        sim = Sim(world, script, frame_sink=(lambda f: send("frame", f)) if send_frames else None,
-                  observation_sink=lambda o: send("observation", o))
+        sim = Sim(
+            world,
+            script,
+            frame_sink=(lambda f: send("frame", f)) if send_frames else None,
+            observation_sink=lambda o: send("observation", o),
+        )
     except Exception as error:  # the parent re-raises it from its constructor
         send("error", error)
         return
@@ -62,12 +79,12 @@ def _child(world: WorldSpec, script: Script | None, send_frames: bool,
 class SimProcessRobot:
     """A simulated robot whose physics runs in a child process."""
 
-    def __init__(self, world: WorldSpec, script: Script | None = None, *,
-                 frame_sink: FrameSink | None = None) -> None:
+    def __init__(
+        self, world: WorldSpec, script: Script | None = None, *, frame_sink: FrameSink | None = None
+    ) -> None:
         context = mp.get_context("spawn")  # fork would copy the parent's threads' locks
-        self._commands_out, commands_in = context.Pipe(duplex=False)
-        replies_in, self._replies_out = context.Pipe(duplex=False)
-        self._replies = replies_in
+        commands_in, self._commands_out = context.Pipe(duplex=False)  # (reader, writer)
+        self._replies, replies_out = context.Pipe(duplex=False)
         self._stop = context.Event()
         self._frame_sink = frame_sink
         self._observations: deque[Observation] = deque()
@@ -75,12 +92,14 @@ class SimProcessRobot:
         self._lock = threading.Lock()
         self._closed = False
         self._process = context.Process(
-            target=_child, name="semplan-sim", daemon=True,
-            args=(world, script, frame_sink is not None, commands_in, self._replies_out,
-                  self._stop),
+            target=_child,
+            name="semplan-sim",
+            daemon=True,
+            args=(world, script, frame_sink is not None, commands_in, replies_out, self._stop),
         )
         self._process.start()
         commands_in.close()
+        replies_out.close()  # so recv() sees EOF when the child dies
         kind, payload = self._receive_start()
         if kind == "error":
             self._process.join(timeout=5)
@@ -91,13 +110,19 @@ class SimProcessRobot:
 
     def _receive_start(self) -> tuple[str, Any]:
         while True:
-            if not self._replies.poll(60):
-                raise RuntimeError("the sim process did not start within 60 s")
-            kind, payload = self._replies.recv()
+            try:
+                if not self._replies.poll(60):
+                    raise SimError("the simulator process did not start within 60 s")
+                kind, payload = self._replies.recv()
+            except EOFError:
+                raise SimError(
+                    "the simulator process ended before the house was built "
+                    "(its error is on stderr)"
+                ) from None
             if kind in ("ready", "error"):
                 return kind, payload
             if kind == "frame" and self._frame_sink is not None:
-                self._frame_sink(payload)
+                self._deliver(payload)
             elif kind == "observation":
                 self._observations.append(payload)
 
@@ -110,13 +135,23 @@ class SimProcessRobot:
             if kind == "observation":
                 self._observations.append(payload)
             elif kind == "frame" and self._frame_sink is not None:
-                self._frame_sink(payload)
+                self._deliver(payload)
             elif kind == "outcome" and self._pending is not None:
                 self._pending.set_result(payload)
             elif kind == "closed":
                 break
         if self._pending is not None and not self._pending.done():
             self._pending.set_exception(RuntimeError("the sim process ended"))
+
+    def _deliver(self, frame: SceneFrame) -> None:
+        """Hand a frame to the sink; a sink that fails is dropped, the robot goes on."""
+        assert self._frame_sink is not None
+        try:
+            self._frame_sink(frame)
+        except Exception:
+            traceback.print_exc(file=sys.stderr)
+            print("semplan sim: the frame sink failed; no more frames", file=sys.stderr)
+            self._frame_sink = None
 
     def execute(self, step: Step, timeout_s: float) -> SkillOutcome:
         with self._lock:  # one step at a time, like the thread host
@@ -144,10 +179,8 @@ class SimProcessRobot:
             return
         self._closed = True
         self._stop.set()
-        try:
+        with contextlib.suppress(BrokenPipeError, OSError):
             self._commands_out.send(("close",))
-        except (BrokenPipeError, OSError):
-            pass
         self._reader.join(timeout=10)
         self._process.join(timeout=10)
         if self._process.is_alive():

@@ -1,9 +1,11 @@
-"""SimRobot: the kb.robot.Robot protocol over a Sim that runs in its own worker thread.
+"""SimRobot: the kb.robot.Robot protocol over a Sim in a child process or a thread.
 
-The physics connection is made, used and closed in the worker thread only. execute()
-hands a step to the worker and waits for its outcome (the executive calls it from its
-own thread); observe() drains what perception recorded, even while a step runs; stop()
-sets a flag the physics loop checks every tick.
+The default host is a child process (sim/process.py): pybullet holds the GIL while it
+steps and renders, and in a thread beside the chat's event loop it stalled that loop
+past 50 ms (benchmarks/sim_stall_bench.py). ThreadSimRobot stays for tests and tools
+that need the Sim in-process. In both, execute() blocks until the step ends (the
+executive calls it from its own thread), observe() drains what perception recorded,
+even while a step runs, and stop() sets a flag the physics loop checks every tick.
 """
 
 from __future__ import annotations
@@ -12,22 +14,70 @@ import queue
 import threading
 from collections.abc import Callable
 from concurrent.futures import Future
-from typing import Any
+from enum import StrEnum
+from typing import TYPE_CHECKING, Any
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 from kb.worldspec import WorldSpec
-from sim.engine import FrameSink, Sim
-from sim.scene import HouseScene
+from sim.process import SimProcessRobot
+from sim.scene import FrameSink, HouseScene
 from sim.script import Script
 
-Job = Callable[[Sim], Any]
+if TYPE_CHECKING:
+    from sim.engine import Sim
+
+Job = Callable[["Sim"], Any]
+
+
+class Host(StrEnum):
+    PROCESS = "process"
+    THREAD = "thread"
 
 
 class SimRobot:
+    """The simulated robot, hosted in a child process (default) or a worker thread."""
+
+    def __init__(
+        self,
+        world: WorldSpec,
+        script: Script | None = None,
+        *,
+        frame_sink: FrameSink | None = None,
+        host: Host | str = Host.PROCESS,
+    ) -> None:
+        """Build the house; raise SimError (naming the problem) if it cannot be built."""
+        self._impl: SimProcessRobot | ThreadSimRobot
+        if Host(host) is Host.PROCESS:
+            self._impl = SimProcessRobot(world, script, frame_sink=frame_sink)
+        else:
+            self._impl = ThreadSimRobot(world, script, frame_sink=frame_sink)
+        self.house_scene: HouseScene = self._impl.house_scene
+
+    def execute(self, step: Step, timeout_s: float) -> SkillOutcome:
+        return self._impl.execute(step, timeout_s)
+
+    def observe(self) -> tuple[Observation, ...]:
+        return self._impl.observe()
+
+    def stop(self) -> None:
+        self._impl.stop()
+
+    def close(self) -> None:
+        self._impl.close()
+
+    def __enter__(self) -> SimRobot:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class ThreadSimRobot:
     """A simulated robot in a background thread; build errors are raised here, at once."""
 
-    def __init__(self, world: WorldSpec, script: Script | None = None, *,
-                 frame_sink: FrameSink | None = None) -> None:
+    def __init__(
+        self, world: WorldSpec, script: Script | None = None, *, frame_sink: FrameSink | None = None
+    ) -> None:
         self._jobs: queue.Queue[tuple[Job, Future[Any]] | None] = queue.Queue()
         self._stop = threading.Event()
         self._sim: Sim | None = None
@@ -39,8 +89,15 @@ class SimRobot:
         self._thread.start()
         self.house_scene = ready.result()  # re-raises a SimError from the worker
 
-    def _run(self, world: WorldSpec, script: Script | None, frame_sink: FrameSink | None,
-             ready: Future[HouseScene]) -> None:
+    def _run(
+        self,
+        world: WorldSpec,
+        script: Script | None,
+        frame_sink: FrameSink | None,
+        ready: Future[HouseScene],
+    ) -> None:
+        from sim.engine import Sim  # pybullet loads only where the physics runs
+
         try:
             sim = Sim(world, script, frame_sink=frame_sink)
         except BaseException as error:  # handed to the constructor, which re-raises it
@@ -89,7 +146,7 @@ class SimRobot:
         self._jobs.put(None)
         self._thread.join(timeout=10)
 
-    def __enter__(self) -> SimRobot:
+    def __enter__(self) -> ThreadSimRobot:
         return self
 
     def __exit__(self, *exc: object) -> None:

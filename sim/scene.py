@@ -6,6 +6,7 @@ what to do with them. Positions are metres in the house frame, quaternions (x, y
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from kb.robot import Detection
@@ -83,3 +84,7 @@ class SceneFrame:
     things: tuple[ThingPose, ...]
     doors: tuple[BoxGeom, ...]
     shot: CameraShot | None = None
+
+
+FrameSink = Callable[[SceneFrame], None]
+"""Where the sim hands its frames (called in the sim's thread or reader thread)."""

@@ -205,8 +205,11 @@ def _read_add(
         _furniture(world, near, needs_placement=False)
         gender = spec.get("gender")
         person = PersonSpec(
-            new_id, str(spec.get("name", new_id)), None if gender is None else str(gender),
-            world.room_of(near), near,
+            new_id,
+            str(spec.get("name", new_id)),
+            None if gender is None else str(gender),
+            world.room_of(near),
+            near,
         )
         return Event(Do.ADD, new_id, trigger, new_person=person, is_person=True)
     return Event(Do.ADD, new_id, trigger, new_object=_new_object(spec, world, new_id))
@@ -227,9 +230,13 @@ def _new_object(spec: Mapping[str, object], world: WorldSpec, new_id: str) -> Ob
     label = spec.get("label")
     owner = spec.get("owner")
     return ObjectSpec(
-        new_id, type_name, on,
-        None if colour is None else str(colour), None if size is None else str(size),
-        None if owner is None else str(owner), None if label is None else str(label),
+        new_id,
+        type_name,
+        on,
+        None if colour is None else str(colour),
+        None if size is None else str(size),
+        None if owner is None else str(owner),
+        None if label is None else str(label),
     )
 
 

@@ -9,17 +9,13 @@ object to the tool, lifts, and checks that the object really rose with the gripp
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 from kb.robot import SkillStatus, Step
 from sim import layout
 from sim.body import FINGER_OPEN, JOINT_SPEED, ArmPose
-from sim.engine import TIME_STEP
+from sim.engine import TIME_STEP, Sim
 from sim.skills_look import describe, survey
 from sim.skills_nav import drive
-
-if TYPE_CHECKING:
-    from sim.engine import Sim
 
 Result = tuple[SkillStatus, str]
 PRE_GRASP = 0.12
@@ -51,8 +47,9 @@ def pickup(sim: Sim, step: Step) -> Result:
     return _grasp(sim, target, gripper, place)
 
 
-def _choose(sim: Sim, place: str, label: str, size: str | None, colour: str | None,
-            object_id: str) -> str | None:
+def _choose(
+    sim: Sim, place: str, label: str, size: str | None, colour: str | None, object_id: str
+) -> str | None:
     """Return the world object at the place that fits the description, nearest first.
 
     The object named by ``object_id`` itself wins if it is there (a KB id the sim shares).
@@ -97,8 +94,7 @@ def _face(sim: Sim, target: str) -> Result:
     spot = sim.nav_grid().nearest_free((gx, gy), (sim.room,), within=0.3)
     if spot is None:
         return SkillStatus.SUCCEEDED, "cannot move closer"
-    status, reason = drive(sim, (spot[0], spot[1], yaw), (sim.room,))
-    return status, reason
+    return drive(sim, (spot[0], spot[1], yaw), (sim.room,), stay_near=True)
 
 
 def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
@@ -146,8 +142,11 @@ def putdown(sim: Sim, step: Step) -> Result:
     if len(step.args) != 3:
         return SkillStatus.REFUSED, "putdown takes an object, a place and a gripper"
     object_id, place, gripper = step.args
-    refused = (_check_gripper(sim, gripper, want_empty=False) or _check_held(sim, step, gripper)
-               or _check_near(sim, place))
+    refused = (
+        _check_gripper(sim, gripper, want_empty=False)
+        or _check_held(sim, step, gripper)
+        or _check_near(sim, place)
+    )
     if refused:
         return SkillStatus.REFUSED, refused
     item = sim.world.furniture_by_id(place)
@@ -185,8 +184,10 @@ def _free_spot_in_reach(sim: Sim, place: str, radius: float) -> tuple[float, flo
         return None
     rx, ry, _ = sim.body.pose
     here = ry if side.axis == 0 else rx
-    occupied = [(sim.house.position(t)[:2], max(sim.house.things[t].half_size[:2]))
-                for t in sim.house.on(place)]
+    occupied = [
+        (sim.house.position(t)[:2], max(sim.house.things[t].half_size[:2]))
+        for t in sim.house.on(place)
+    ]
     low, high = side.span
     for offset in (0.0, 0.12, -0.12, 0.24, -0.24, 0.36, -0.36):
         along = here + offset
@@ -241,7 +242,8 @@ def move_arm(sim: Sim, pose: ArmPose) -> None:
     ticks = max(1, math.ceil(delta / (JOINT_SPEED * TIME_STEP)))
     for k in range(1, ticks + 1):
         t = k / ticks
-        sim.body.set_arm(tuple(a + (b - a) * t for a, b in zip(start, pose, strict=True)))
+        s0, s1, s2, s3, s4 = (a + (b - a) * t for a, b in zip(start, pose, strict=True))
+        sim.body.set_arm((s0, s1, s2, s3, s4))
         sim.tick()
 
 

@@ -8,13 +8,9 @@ monitor can drop what is no longer there and add what turned up.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 from kb.robot import Detection, ObjectRef, SkillStatus, Step
-from kb.worldspec import ObjectSpec
-
-if TYPE_CHECKING:
-    from sim.engine import Sim
+from sim.engine import Sim
 
 Result = tuple[SkillStatus, str]
 PAN_MARGIN = 0.3
@@ -58,10 +54,10 @@ def describe(sim: Sim, step: Step, object_id: str) -> ObjectRef | None:
     ref = step.ref(object_id)
     if ref is not None:
         return ref
-    thing = sim.house.things.get(object_id)
-    if thing is not None and isinstance(thing.spec, ObjectSpec):
-        return ObjectRef(object_id, thing.label, thing.spec.size, thing.spec.colour)
-    return None
+    spec = sim.object_specs.get(object_id)  # removed objects are still described
+    if spec is None:
+        return None
+    return ObjectRef(object_id, spec.perception_label, spec.size, spec.colour)
 
 
 def matches(ref: ObjectRef, detection: Detection) -> bool:
@@ -114,8 +110,11 @@ def find_person(sim: Sim, step: Step) -> Result:
     heading = math.atan2(centre[1] - ry, centre[0] - rx)
     distance = max(math.dist((rx, ry), centre[:2]), 1.0)
     for turn in (0.0, -0.9, 0.9):
-        target = (rx + distance * math.cos(heading + turn),
-                  ry + distance * math.sin(heading + turn), 1.0)
+        target = (
+            rx + distance * math.cos(heading + turn),
+            ry + distance * math.sin(heading + turn),
+            1.0,
+        )
         look = sim.camera.look(sim.body.point_head(target), target, sim.room)
         sim.record(look)
         seen.extend(d for d in look.detections if d.label == person)

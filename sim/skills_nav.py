@@ -8,15 +8,11 @@ a person who stepped in the way): the robot finds a blocked door by driving into
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 from kb.robot import SkillStatus, Step
 from sim import layout
-from sim.engine import TIME_STEP
+from sim.engine import TIME_STEP, Sim
 from sim.skills_look import survey
-
-if TYPE_CHECKING:
-    from sim.engine import Sim
 
 SPEED = 0.8
 """m/s along the path."""
@@ -77,8 +73,10 @@ def _go_to_person(sim: Sim, person: str, room: str) -> Result:
         return SkillStatus.FAILED, f"{person} is not in {room}"
     grid = sim.nav_grid()
     rx, ry, _ = sim.body.pose
-    around = [(px + 0.75 * math.cos(a), py + 0.75 * math.sin(a))
-              for a in (k * math.pi / 8 for k in range(16))]
+    around = [
+        (px + 0.75 * math.cos(a), py + 0.75 * math.sin(a))
+        for a in (k * math.pi / 8 for k in range(16))
+    ]
     around.sort(key=lambda p: math.dist(p, (rx, ry)))
     for spot in around:
         if grid.free(spot, (room,)):
@@ -159,14 +157,26 @@ def _beyond(sim: Sim, door_id: str, room: str, distance: float) -> tuple[float, 
     return (door.at[0], door.at[1] + sign * distance, sign * math.pi / 2)
 
 
-def drive(sim: Sim, goal: tuple[float, float, float], rooms: tuple[str, ...],
-          door: str | None = None) -> Result:
-    """Drive the base along a free path to a pose; FAILED if the way is blocked."""
+def drive(
+    sim: Sim,
+    goal: tuple[float, float, float],
+    rooms: tuple[str, ...],
+    door: str | None = None,
+    *,
+    stay_near: bool = False,
+) -> Result:
+    """Drive the base along a free path to a pose; FAILED if the way is blocked.
+
+    The robot is near nothing once it sets off, unless ``stay_near`` (moving along the
+    furniture it stands at).
+    """
     x, y, _ = sim.body.pose
     path = sim.nav_grid().path((x, y), goal[:2], rooms)
     if path is None:
         where = f"through {door}" if door else f"in {' and '.join(rooms)}"
         return SkillStatus.FAILED, f"no free path {where} to ({goal[0]:.1f}, {goal[1]:.1f})"
+    if not stay_near:
+        sim.near, sim.side = None, None
     sim.moving = True
     try:
         for waypoint in path[1:]:

@@ -7,8 +7,9 @@
 % A move to a place is only worth making for what is done there: the next action
 % must need the robot next to that place. (Any other next action either wipes the
 % move out, as moveTo and moveIn do, or does not care, and can go first.)
+acted(t) :- occurs(_,t).
 near_used(L,t) :- occurs(A,t), pre(A,isNear(robot,L)).
-:- occurs(moveTo(L,_),t-1), not near_used(L,t), occurs(_,t).
+:- occurs(moveTo(L,_),t-1), acted(t), not near_used(L,t).
 
 % Going through a door and straight back changes nothing a later step could need.
 :- occurs(moveIn(R2,R1,_),t-1), occurs(moveIn(R1,R2,_),t).
@@ -20,6 +21,91 @@ near_used(L,t) :- occurs(A,t), pre(A,isNear(robot,L)).
 
 % Invariants of every action (they hold after any step if they held before): the
 % robot is in one room and next to one place, and a gripper holds one thing.
-:- holds(inRoom(robot,R1),t), holds(inRoom(robot,R2),t), R1 < R2.
-:- holds(isNear(robot,L1),t), holds(isNear(robot,L2),t), L1 < L2.
-:- holds(inHand(O1,G),t), holds(inHand(O2,G),t), O1 < O2.
+:- #count { R : holds(inRoom(robot,R),t) } > 1.
+:- #count { L : holds(isNear(robot,L),t) } > 1.
+:- dom(gripper,G), #count { O : holds(inHand(O,G),t) } > 1.
+
+% Until a door is opened, the doors are as the problem says, so the robot goes from
+% room to room along one fixed shortest path: a run of moveIns picks where it is
+% heading (T) and then follows hop(R,T,Next), the planner's choice of next room on a
+% shortest path from R to T through the doors open at the start. Any other way to T
+% is longer or just as long: trying them all would only repeat the same proof.
+opened(t) :- occurs(openDoor(_,_),t).
+opened(t) :- opened(t-1).
+moved_in(t) :- occurs(moveIn(_,_,_),t).
+run_start(t) :- moved_in(t), not moved_in(t-1).
+1 { heading(T,t) : hop(R1,T,_) } 1 :- occurs(moveIn(_,R1,_),t), run_start(t), not opened(t).
+heading(T,t) :- heading(T,t-1), moved_in(t).
+:- occurs(moveIn(R2,R1,_),t), heading(T,t), not hop(R1,T,R2).
+:- heading(T,t-1), acted(t), not moved_in(t), not opened(t), not holds(inRoom(robot,T),t-1).
+
+% Looking for an object is only worth doing right before picking it up (or when
+% seeing it is the goal): it can always wait until then, as nothing else needs it.
+:- occurs(findObj(O,L),t-1), acted(t), not occurs(pickup(O,L,_),t), not goal_fluent(isPlaced(O,L)).
+
+% Twins found at the same place are picked up in order too.
+:- twin(I,J), occurs(pickup(J,L,_),t), holds(isPlaced(I,L),t-1).
+
+#program base.
+goal_fluent(F) :- cand(_,F).
+
+% A lower bound on the steps still needed at t, for deliveries to people where every
+% candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
+% not after trying every order of the deliveries). Each term counts one kind of
+% action the rest of any plan must contain, so the sum never overestimates:
+% a give per item still to deliver, a pickup per item not in hand, a findObj per
+% item not seen, a moveTo per place still to stand at, and as many moveIns as the
+% rooms still to enter, or as the longest trip an item still needs (from here to
+% where it is, then on to its person), whichever is more. dist/3 counts doors open
+% or not, so opening one never makes a trip shorter than it says.
+#program base.
+fixed_room(L,R) :- dom(furniture,L), holds(inRoom(L,R),0).
+all_needed(K) :- goal(K,N), N = #count { F : cand(K,F) }.
+needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
+grippers(G) :- G = #count { X : dom(gripper,X) }, G > 0.
+
+#program state(t).
+todo(X,H,t) :- needed(X,H), not holds(isHeld(X,H),t).
+carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
+seen_at(X,L,t) :- todo(X,_,t), not carried(X,t), holds(isPlaced(X,L),t).
+unseen(X,t) :- todo(X,_,t), not carried(X,t), not seen_at(X,_,t).
+stand(L,t) :- seen_at(X,L,t).
+stand(H,t) :- todo(_,H,t).
+enter(R,t) :- seen_at(_,L,t), fixed_room(L,R).
+enter(R,t) :- todo(_,H,t), holds(inRoom(H,R),t).
+lower(t).
+lb(t,give,X) :- todo(X,_,t).
+lb(t,pickup,X) :- todo(X,_,t), not carried(X,t).
+lb(t,find,X) :- unseen(X,t).
+lb(t,moveTo,L) :- stand(L,t), not holds(isNear(robot,L),t).
+person_room(H,R,t) :- todo(_,H,t), holds(inRoom(H,R),t).
+person_room(H,R,t) :- todo(_,H,t), not holds(inRoom(H,_),t), holds(assume(isNear(H,L)),t), fixed_room(L,R).
+item_room(X,R,t) :- seen_at(X,L,t), fixed_room(L,R).
+item_room(X,R,t) :- unseen(X,t), holds(assume(isPlaced(X,L)),t), fixed_room(L,R).
+trip(X,D1+D2,t) :- item_room(X,R1,t), todo(X,H,t), person_room(H,R2,t),
+    holds(inRoom(robot,R0),t), dist(R0,R1,D1), dist(R1,R2,D2).
+trip(X,D,t) :- carried(X,t), todo(X,H,t), person_room(H,R,t), holds(inRoom(robot,R0),t), dist(R0,R,D).
+shortest_trip(X,D,t) :- todo(X,_,t), D = #min { E : trip(X,E,t) }, D < #sup.
+rooms_left(C,t) :- C = #count { R : enter(R,t), not holds(inRoom(robot,R),t) }.
+% An item moves only in a gripper, so every door it still has to pass is a moveIn
+% with it in hand; with G grippers one moveIn carries at most G items.
+carry(X,D,t) :- todo(X,H,t), not carried(X,t),
+    D = #min { E,R1,R2 : item_room(X,R1,t), person_room(H,R2,t), dist(R1,R2,E) }, D < #sup.
+carry(X,D,t) :- carried(X,t), todo(X,H,t),
+    D = #min { E,R : person_room(H,R,t), holds(inRoom(robot,R0),t), dist(R0,R,E) }, D < #sup.
+carrying(S,t) :- S = #sum { D,X : carry(X,D,t) }.
+% With one gripper the robot also goes empty-handed to each item it has still to
+% fetch: from where it is, or from a room it still has to deliver to.
+from_room(R,t) :- holds(inRoom(robot,R),t).
+from_room(R,t) :- todo(_,H,t), person_room(H,R,t).
+arrive(X,D,t) :- todo(X,_,t), not carried(X,t),
+    D = #min { E,R,R1 : from_room(R,t), item_room(X,R1,t), dist(R,R1,E) }, D < #sup.
+fetching(F,t) :- grippers(1), F = #sum { D,carry,X : carry(X,D,t); D,arrive,X : arrive(X,D,t) }.
+moves_left(M,t) :- grippers(G),
+    M = #max { C : rooms_left(C,t); D : shortest_trip(_,D,t); (S+G-1)/G : carrying(S,t);
+               F : fetching(F,t) },
+    M > 0, M < #sup.
+lb(t,moveIn,M) :- moves_left(M,t).
+
+#program check(t).
+:- query(t), lower(T), T < t, #sum { 1,A,Y : lb(T,A,Y), A != moveIn; M,moveIn : lb(T,moveIn,M) } > t - T.

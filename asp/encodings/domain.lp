@@ -60,13 +60,15 @@ holds(F,t) :- holds(F,t-1), not del(F,t).
 :- occurs(moveTo(L,R),t), not holds(inRoom(L,R),t-1).
 :- occurs(moveTo(L,R),t), holds(isNear(robot,L),t-1).
 holds(isNear(robot,L),t) :- occurs(moveTo(L,R),t).
-del(isNear(robot,L1),t) :- occurs(moveTo(L,R),t), holds(isNear(robot,L1),t-1).
+fire(moveTo,0,p,t) :- occurs(moveTo(L,R),t).
+del(isNear(robot,L1),t) :- fire(moveTo,0,p,t), holds(isNear(robot,L1),t-1).
 % moveIn(R2,R1,D)
 :- occurs(moveIn(R2,R1,D),t), not holds(open(D),t-1).
 :- occurs(moveIn(R2,R1,D),t), not holds(inRoom(robot,R1),t-1).
 holds(inRoom(robot,R2),t) :- occurs(moveIn(R2,R1,D),t).
 del(inRoom(robot,R1),t) :- occurs(moveIn(R2,R1,D),t).
-del(isNear(robot,L),t) :- occurs(moveIn(R2,R1,D),t), holds(isNear(robot,L),t-1).
+fire(moveIn,0,p,t) :- occurs(moveIn(R2,R1,D),t).
+del(isNear(robot,L),t) :- fire(moveIn,0,p,t), holds(isNear(robot,L),t-1).
 % pickup(O,L,G)
 :- occurs(pickup(O,L,G),t), not holds(empty(G),t-1).
 :- occurs(pickup(O,L,G),t), not holds(isNear(robot,L),t-1).
@@ -75,7 +77,8 @@ holds(isHeld(O,robot),t) :- occurs(pickup(O,L,G),t).
 holds(inHand(O,G),t) :- occurs(pickup(O,L,G),t).
 del(empty(G),t) :- occurs(pickup(O,L,G),t).
 del(isPlaced(O,L),t) :- occurs(pickup(O,L,G),t).
-del(inRoom(O,R),t) :- occurs(pickup(O,L,G),t), holds(inRoom(robot,R),t-1).
+fire(pickup,0,p(O),t) :- occurs(pickup(O,L,G),t).
+del(inRoom(O,R),t) :- fire(pickup,0,p(O),t), holds(inRoom(robot,R),t-1).
 % putdown(O,L,G)
 :- occurs(putdown(O,L,G),t), not holds(inHand(O,G),t-1).
 :- occurs(putdown(O,L,G),t), not holds(isNear(robot,L),t-1).
@@ -83,19 +86,22 @@ holds(isPlaced(O,L),t) :- occurs(putdown(O,L,G),t).
 holds(empty(G),t) :- occurs(putdown(O,L,G),t).
 del(inHand(O,G),t) :- occurs(putdown(O,L,G),t).
 del(isHeld(O,robot),t) :- occurs(putdown(O,L,G),t).
-holds(inRoom(O,R),t) :- occurs(putdown(O,L,G),t), holds(inRoom(robot,R),t-1).
+fire(putdown,0,p(O),t) :- occurs(putdown(O,L,G),t).
+holds(inRoom(O,R),t) :- fire(putdown,0,p(O),t), holds(inRoom(robot,R),t-1).
 % findPerson(H,L)
 :- occurs(findPerson(H,L),t), not holds(assume(isNear(H,L)),t-1).
 :- occurs(findPerson(H,L),t), not holds(isNear(robot,L),t-1).
 holds(isNear(H,L),t) :- occurs(findPerson(H,L),t).
 del(assume(isNear(H,L)),t) :- occurs(findPerson(H,L),t).
-holds(inRoom(H,R),t) :- occurs(findPerson(H,L),t), holds(inRoom(robot,R),t-1).
+fire(findPerson,0,p(H),t) :- occurs(findPerson(H,L),t).
+holds(inRoom(H,R),t) :- fire(findPerson,0,p(H),t), holds(inRoom(robot,R),t-1).
 % findObj(O,L)
 :- occurs(findObj(O,L),t), not holds(assume(isPlaced(O,L)),t-1).
 :- occurs(findObj(O,L),t), not holds(isNear(robot,L),t-1).
 holds(isPlaced(O,L),t) :- occurs(findObj(O,L),t).
 del(assume(isPlaced(O,L)),t) :- occurs(findObj(O,L),t).
-holds(inRoom(O,R),t) :- occurs(findObj(O,L),t), holds(inRoom(robot,R),t-1).
+fire(findObj,0,p(O),t) :- occurs(findObj(O,L),t).
+holds(inRoom(O,R),t) :- fire(findObj,0,p(O),t), holds(inRoom(robot,R),t-1).
 % give(O,H,G)
 :- occurs(give(O,H,G),t), not holds(inHand(O,G),t-1).
 :- occurs(give(O,H,G),t), not holds(isNear(robot,H),t-1).

@@ -9,11 +9,13 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
 from pathlib import Path
 
 from chatbot.nlu.pipeline import MODEL_FILES, MODELS_DIR
 
-DEFAULT_WORK_DIR = Path("work/train")
+# git-ignored scratch space for data, logs and checkpoints, at the repository root
+DEFAULT_WORK_DIR = Path(__file__).resolve().parents[2] / "work" / "train"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -92,11 +94,12 @@ def run_check(args: argparse.Namespace) -> int:
     from chatbot.nlu.training import driver, evaluate, treebank
 
     try:
-        dev_sets = {
-            "ewt-dev": driver.ewt_dir() / "en_ewt-ud-dev.conllu",
-            "commands-dev": treebank.write_splits(args.work_dir / "data")["dev"],
-        }
-        results = evaluate.evaluate(args.models_dir, dev_sets, args.limit)
+        with tempfile.TemporaryDirectory() as tmp:
+            dev_sets = {
+                "ewt-dev": driver.ewt_dir() / "en_ewt-ud-dev.conllu",
+                "commands-dev": treebank.write_splits(Path(tmp))["dev"],
+            }
+            results = evaluate.evaluate(args.models_dir, dev_sets, args.limit)
     except (ModelsMissingError, FileNotFoundError) as error:
         if args.json:
             print(json.dumps({"error": str(error)}))

@@ -59,7 +59,7 @@ def run(args: argparse.Namespace, load: ParserLoader | None = None) -> int:
         lexicon = load_lexicon(args.world)
         parser = (load or load_stanza)(args)
     except ParseCommandError as error:
-        print(json.dumps({"text": args.text, "frames": [], "clarify": None, "error": str(error)}))
+        _print_failure(args, str(error))
         return EXIT_BAD_INPUT
     understander = Understander(_Quiet(parser), lexicon)
     if args.text is not None:
@@ -78,6 +78,21 @@ def run(args: argparse.Namespace, load: ParserLoader | None = None) -> int:
     if not args.jsonl:
         print(json.dumps(results, indent=2))
     return EXIT_OK
+
+
+def _print_failure(args: argparse.Namespace, message: str) -> None:
+    """Print the error for TEXT, or for each stdin line (one line out per line in)."""
+    if args.text is not None:
+        print(json.dumps({"text": args.text, "frames": [], "clarify": None, "error": message}))
+        return
+    results = [
+        {"text": line, "frames": [], "clarify": None, "error": message} for line in _stdin_lines()
+    ]
+    if args.jsonl:
+        for result in results:
+            print(json.dumps(result))
+    else:
+        print(json.dumps(results, indent=2))
 
 
 def understand_line(understander: Understander, line: str, discourse: Discourse) -> dict[str, Any]:

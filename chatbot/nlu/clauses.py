@@ -10,8 +10,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from chatbot.nlu.mentions import Mention, MentionKind, mention_at
+from chatbot.nlu.mentions import Mention, MentionKind, is_possessive_token, mention_at
 from chatbot.nlu.parse import Sentence, Word
+from chatbot.nlu.places import (
+    NOMINAL_UPOS,
+    RELATIONAL_NOUNS,
+    Argument,
+    case_words,
+    is_relative_place,
+    of_nominal,
+    places_of,
+)
 from kb.frames import Action
 from kb.lexicon import Lexicon, verb_action
 
@@ -28,30 +37,11 @@ WRAPPERS = frozenset(
 REQUEST_VERBS = frozenset({"want", "need", "like", "love", "wish", "have", "prefer"})
 NEGATIONS = frozenset({"not", "n't", "never", "dont", "don't", "nt"})
 PLACE_ADVERBS = frozenset({"here", "there", "back", "home", "inside", "upstairs", "downstairs"})
-_NOMINAL_UPOS = frozenset({"NOUN", "PROPN", "PRON", "NUM", "X", "ADJ", "SYM"})
 _ARGUMENT_RELATIONS = frozenset(
     {"obj", "iobj", "obl", "nmod", "dep", "appos", "xcomp", "nsubj", "ccomp", "advcl",
      "parataxis", "acl", "compound", "conj", "list", "orphan"}
 )
-# Nouns that stand for a relation inside a preposition: "on top of", "in front of".
-_RELATIONAL_NOUNS = frozenset({"top", "front", "side", "inside", "middle", "back", "bottom"})
 
-
-@dataclass(frozen=True)
-class Argument:
-    """A nominal dependent of a clause verb: the mention and its preposition."""
-
-    mention: Mention
-    case: str | None
-    """The preposition(s), lower case ("to", "out of", "on top of"); None for a core one."""
-    relation: str
-    """The UD relation without its subtype ("obj", "iobj", "obl", ...)."""
-    conjuncts: tuple[Mention, ...] = ()
-    """Coordinated mentions ("a coke and a beer") that share the role."""
-    relative: bool = False
-    """A place said in a relative clause ("that is in the fridge")."""
-    places: tuple[Argument, ...] = ()
-    """Places hung on this noun: "the cup *on the table*", "the table *to the shelf*"."""
 
 
 @dataclass(frozen=True)
@@ -86,7 +76,7 @@ def particle_of(sentence: Sentence, verb: Word) -> str | None:
         if child.deprel == "compound:prt" or (child.upos == "ADP" and child.xpos == "RP"):
             return child.text.lower()
     for child in sentence.children(verb.id):
-        looks_for = child.deprel.startswith("obl") and _case_words(sentence, child) == "for"
+        looks_for = child.deprel.startswith("obl") and case_words(sentence, child) == "for"
         if looks_for and verb_action(lemma_of(verb), "for") is not None:
             return "for"
     return None
@@ -173,14 +163,14 @@ def _clause(
             continue
         misread_noun = child.upos == "VERB" and _starts_known_phrase(sentence, child, lexicon)
         if base not in _ARGUMENT_RELATIONS or (
-            child.upos not in _NOMINAL_UPOS and not misread_noun
+            child.upos not in NOMINAL_UPOS and not misread_noun
         ):
             continue
         if _is_vocative(child, verb):
             continue
         argument = _argument(sentence, index, child, base, lexicon, verb_ids)
         if argument is not None:
-            arguments.append(argument)
+            arguments.extend(_split_recipient(sentence, index, argument, lexicon, verb_ids))
     return Clause(
         sentence=index,
         verb=verb,
@@ -188,7 +178,7 @@ def _clause(
         action=action,
         particle=particle,
         negated=negated,
-        arguments=tuple(arguments),
+        arguments=_of_phrases(arguments),
         adverbs=tuple(adverbs),
         speaker_subject=speaker_subject,
     )
@@ -198,104 +188,76 @@ def _argument(
     sentence: Sentence, index: int, word: Word, relation: str, lexicon: Lexicon,
     verb_ids: set[int],
 ) -> Argument | None:
-    case = _case_words(sentence, word)
-    relative = _is_relative_place(sentence, word)
+    case = case_words(sentence, word)
+    relative = is_relative_place(sentence, word)
     if relation in ("ccomp", "advcl", "parataxis", "acl") and not relative and case is None:
         return None
-    if word.lemma.lower() in _RELATIONAL_NOUNS:
-        inner = _of_nominal(sentence, word)
+    if word.lemma.lower() in RELATIONAL_NOUNS:
+        inner = of_nominal(sentence, word)
         if inner is not None:
             case = f"{case} {word.lemma.lower()} of" if case else f"{word.lemma.lower()} of"
             word = inner
-    if case == "of" and relation == "obl":
-        case = None  # "move the can of pepsi" with "can" read as an auxiliary
     mention = mention_at(sentence, word, lexicon, index)
     conjuncts = tuple(
         mention_at(sentence, c, lexicon, index)
         for c in sentence.children(word.id)
-        if c.deprel.startswith("conj") and c.upos in _NOMINAL_UPOS and c.id not in verb_ids
+        if c.deprel.startswith("conj") and c.upos in NOMINAL_UPOS and c.id not in verb_ids
     )
-    if relative:
-        mention = replace(mention, place_words=())
-    return Argument(
-        mention, case, relation, conjuncts, relative,
-        _places(sentence, index, word, lexicon, verb_ids, depth=0),
-    )
-
-
-def _places(
-    sentence: Sentence, index: int, word: Word, lexicon: Lexicon, verb_ids: set[int],
-    depth: int,
-) -> tuple[Argument, ...]:
-    """Return the places said on a noun: nmod with a preposition, or in a relative clause."""
-    if depth > 2:
-        return ()
-    found: list[Argument] = []
+    places = places_of(sentence, index, word, lexicon, verb_ids, depth=0)
     for child in sentence.children(word.id):
-        if child.id in verb_ids or child.upos not in _NOMINAL_UPOS | {"VERB", "AUX"}:
-            continue
-        base = child.deprel.split(":")[0]
-        case = _case_words(sentence, child)
-        if base == "nmod" and case is not None and case != "of":
-            inner = _relational(sentence, child, case)
-            target, case = inner if inner is not None else (child, case)
-            found.append(
-                Argument(
-                    mention_at(sentence, target, lexicon, index), case, "nmod",
-                    places=_places(sentence, index, target, lexicon, verb_ids, depth + 1),
-                )
-            )
-        elif base == "acl":
-            found.extend(_relative_places(sentence, index, child, lexicon))
-    return tuple(found)
+        if child.deprel.startswith("conj") and child.upos in NOMINAL_UPOS:
+            # "a coke and a beer from the cupboard": the place may hang on the last one
+            places += places_of(sentence, index, child, lexicon, verb_ids, depth=0)
+    return Argument(mention, case, relation, conjuncts, relative, places)
 
 
-def _relative_places(
-    sentence: Sentence, index: int, clause_head: Word, lexicon: Lexicon
+def _of_phrases(arguments: list[Argument]) -> tuple[Argument, ...]:
+    """Return the arguments with "of X" on the verb read as the object or the source.
+
+    "move the can of pepsi" with "can" taken for an auxiliary leaves "of pepsi" on the
+    verb: with no other object it is the object; "grab a water out of the fridge" with
+    "out" taken for an adverb leaves "of the fridge": with an object it is the source.
+    """
+    has_object = any(a.case is None and a.relation in ("obj", "iobj") for a in arguments)
+    out = []
+    for argument in arguments:
+        if argument.case == "of":
+            argument = replace(argument, case="out of" if has_object else None)
+            has_object = True
+        out.append(argument)
+    return tuple(out)
+
+
+def _split_recipient(
+    sentence: Sentence, index: int, argument: Argument, lexicon: Lexicon, verb_ids: set[int]
 ) -> list[Argument]:
-    """Return the place of "that is in the fridge" / "that I left on the table"."""
-    candidates = [clause_head, *sentence.children(clause_head.id)]
-    for word in candidates:
-        case = _case_words(sentence, word)
-        if case is not None and case != "of" and word.upos in _NOMINAL_UPOS:
-            mention = mention_at(sentence, word, lexicon, index)
-            return [Argument(replace(mention, place_words=()), case, "acl", relative=True)]
-    return []
+    """Return [recipient, thing] when the parser hung one on the other.
 
-
-def _relational(sentence: Sentence, word: Word, case: str) -> tuple[Word, str] | None:
-    """Return (the real place, "on top of") for "on top of the table"."""
-    if word.lemma.lower() not in _RELATIONAL_NOUNS:
-        return None
-    inner = _of_nominal(sentence, word)
-    return None if inner is None else (inner, f"{case} {word.lemma.lower()} of")
-
-
-def _case_words(sentence: Sentence, word: Word) -> str | None:
-    """Return the prepositions of a nominal, multiword ones joined ("out of", "next to")."""
-    words: list[str] = []
-    for child in sentence.children(word.id):
-        if child.deprel == "case" or (child.deprel == "mark" and child.upos == "ADP"):
-            words.append(child.text.lower())
-            words.extend(g.text.lower() for g in sentence.children(child.id) if g.deprel == "fixed")
-    return " ".join(words) if words else None
-
-
-def _of_nominal(sentence: Sentence, word: Word) -> Word | None:
-    for child in sentence.children(word.id):
-        if child.deprel.startswith("nmod") and _case_words(sentence, child) == "of":
-            return child
-    return None
-
-
-def _is_relative_place(sentence: Sentence, word: Word) -> bool:
-    """Return True for "(that is) in the fridge" hung on the verb instead of the noun."""
-    children = sentence.children(word.id)
-    has_subject = any(
-        c.deprel.startswith("nsubj") and c.text.lower() in ("that", "which", "who")
-        for c in children
-    )
-    return has_subject and _case_words(sentence, word) is not None
+    "bring me a coke" with "coke" under "me" (appos, dep), or "give Mary apples" with
+    "Mary" a compound of "apples": two core arguments, the person first.
+    """
+    if argument.case is not None:
+        return [argument]
+    mention = argument.mention
+    head = sentence.word(mention.head)
+    personal = mention.kind is MentionKind.SPEAKER or mention.top == "human"
+    for child in sentence.children(head.id):
+        base = child.deprel.split(":")[0]
+        if child.id in verb_ids or child.upos not in ("NOUN", "PROPN", "PRON"):
+            continue
+        if case_words(sentence, child) is not None:
+            continue
+        if personal and base in ("appos", "dep", "obj", "nmod", "compound") and child.id > head.id:
+            thing = _argument(sentence, index, child, "obj", lexicon, verb_ids)
+            person = replace(argument, relation="iobj")
+            return [person, thing] if thing is not None else [argument]
+        if not personal and base in ("compound", "flat") and child.id < head.id:
+            if is_possessive_token(child):
+                continue
+            person_mention = mention_at(sentence, child, lexicon, index)
+            if person_mention.top == "human" and person_mention.kind is not MentionKind.TYPE:
+                return [Argument(person_mention, None, "iobj"), argument]
+    return [argument]
 
 
 def _is_vocative(word: Word, verb: Word) -> bool:

@@ -48,3 +48,26 @@ def _word(line: str, number: int, seen: int) -> list[Word]:
     if word_id != seen + 1:
         raise ConlluError(f"line {number}: word ids must count up from 1, got {word_id}")
     return [Word(word_id, cols[1], cols[2], cols[3], cols[4], cols[5], head, cols[7])]
+
+
+class ParseTable:
+    """A parser that knows a fixed set of sentences: gold parses keyed by their text."""
+
+    def __init__(self, parses: dict[str, Parse]) -> None:
+        self.parses = parses
+
+    @staticmethod
+    def from_conllu(conllu: str) -> ParseTable:
+        """Return the table of a CoNLL-U text; each sentence is keyed by its "# text"."""
+        table: dict[str, Parse] = {}
+        for block in conllu.strip().split("\n\n"):
+            parse = parse_from_conllu(block)
+            if parse.sentences:
+                table[parse.text] = parse
+        return ParseTable(table)
+
+    def parse(self, text: str) -> Parse:
+        """Return the gold parse of ``text``; KeyError names a sentence the table lacks."""
+        if text not in self.parses:
+            raise KeyError(f"no gold parse for {text!r}")
+        return self.parses[text]

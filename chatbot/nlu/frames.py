@@ -19,59 +19,50 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
-from enum import StrEnum
 
-from chatbot.nlu.clauses import Argument, Clause, clauses_of, unknown_predicates
+from chatbot.nlu.clauses import Argument, Clause, clauses_of, lemma_of, unknown_predicates
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.parse import Parse
-from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame, Modifier
+from chatbot.nlu.slots import (
+    Problem,
+    ProblemKind,
+    SlotMentions,
+    check_frame,
+    frame_modifiers,
+    slot_name,
+)
+from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
 
 FROM_CASES = frozenset({"from", "off", "out of", "off of", "away from", "from off", "out"})
 TO_CASES = frozenset({"to", "into", "onto", "towards", "toward", "in to", "on to", "up to"})
 LOCATION_CASES = frozenset(
-    {"on", "in", "at", "inside", "under", "near", "by", "beside", "next to", "in front of",
-     "behind", "on top of", "inside of", "within", "above", "over", "underneath", "beneath",
-     "close to", "around", "in the middle of", "upon"}
+    {
+        "on",
+        "in",
+        "at",
+        "inside",
+        "under",
+        "near",
+        "by",
+        "beside",
+        "next to",
+        "in front of",
+        "behind",
+        "on top of",
+        "inside of",
+        "within",
+        "above",
+        "over",
+        "underneath",
+        "beneath",
+        "close to",
+        "around",
+        "in the middle of",
+        "upon",
+    }
 )
-MAX_COUNT = 20
-"""The most things one command may ask for: more is a mistake or a joke."""
-
-
-class ProblemKind(StrEnum):
-    """Why a reading cannot be planned as it stands."""
-
-    UNKNOWN_WORD = "unknown_word"
-    UNKNOWN_NAME = "unknown_name"
-    UNRESOLVED_PRONOUN = "unresolved_pronoun"
-    UNSUPPORTED_VERB = "unsupported_verb"
-    NO_ACTION = "no_action"
-    MISSING_OBJECT = "missing_object"
-    MISSING_GOAL = "missing_goal"
-    ABSURD_COUNT = "absurd_count"
-    IMPOSSIBLE = "impossible"
-
-
-@dataclass(frozen=True)
-class Problem:
-    kind: ProblemKind
-    words: str
-    """The words concerned, as said."""
-    frame: int | None = None
-    slot: str | None = None
-    detail: str = ""
-
-
-@dataclass(frozen=True)
-class SlotMentions:
-    """The mentions a frame's object, source and goal came from."""
-
-    object: Mention | None = None
-    source: Mention | None = None
-    goal: Mention | None = None
-
-
 @dataclass(frozen=True)
 class Reading:
     """The frames of an utterance, the mentions behind each, and what is wrong with it."""
@@ -97,25 +88,56 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     clauses: list[Clause] = []
     for index, sentence in enumerate(parse.sentences):
         for verb in unknown_predicates(sentence, lexicon):
-            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, verb.text, detail=verb.lemma))
+            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, lemma_of(verb), detail=verb.text))
         clauses.extend(clauses_of(sentence, index, lexicon))
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
-    for clause in clauses:
+    defaulted: set[int] = set()
+    for position, clause in enumerate(clauses):
+        if _only_leads_in(clause, clauses[position + 1 :]):
+            continue
         if clause.action is None:
-            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, clause.verb.text))
+            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, clause.lemma))
             continue
         draft = _roles(clause)
         for slots in _expand(draft):
             resolved = _resolve(slots, draft.action, discourse)
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
+            if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER:
+                defaulted.add(frame_index)
             frames.append(frame)
             mentions.append(resolved)
             problems.extend(slot_problems)
     if not frames and not problems:
         problems.append(Problem(ProblemKind.NO_ACTION, parse.text))
+    frames = _fetch_before_delivery(frames, defaulted)
     return Reading(tuple(frames), tuple(mentions), tuple(problems))
+
+
+def _only_leads_in(clause: Clause, later: list[Clause]) -> bool:
+    """Return True for the bare "go" of "go and get me a coke" / "go find Mary"."""
+    return (
+        clause.lemma in ("go", "come")
+        and not clause.arguments
+        and not clause.adverbs
+        and any(c.sentence == clause.sentence and c.action is not None for c in later)
+    )
+
+
+def _fetch_before_delivery(frames: list[Frame], defaulted: set[int]) -> list[Frame]:
+    """Return the frames with "fetch X and give it to Mary" as get + give, not two deliveries.
+
+    A bring whose goal was only the default (the speaker) is a get when a later frame of
+    the same utterance does something else with the same object.
+    """
+    out = list(frames)
+    for index in sorted(defaulted):
+        frame = out[index]
+        later = any(f.object == frame.object for f in out[index + 1 :])
+        if frame.action is Action.BRING and frame.object is not None and later:
+            out[index] = replace(frame, action=Action.GET, goal=None)
+    return out
 
 
 def _roles(clause: Clause) -> _Draft:
@@ -158,11 +180,17 @@ def _roles(clause: Clause) -> _Draft:
             elif kind == "to":
                 draft.goal = draft.goal or argument
         elif kind == "there":
-            if action is Action.FIND:
-                draft.source = draft.source or argument
-            else:
+            # "go there", "bring it there": the goal; "bring me the cup there": its place
+            to_there = action in (Action.MOVE, Action.PUT) or (
+                action in (Action.BRING, Action.GIVE) and recipient is None and not draft.goal
+            )
+            if to_there:
                 draft.goal = draft.goal or argument
+            else:
+                draft.source = draft.source or argument
         elif kind == "location":
+            if _says_where_the_person_is(argument, recipient):
+                continue  # "give the chips to Alex in the bedroom"
             if action in (Action.PUT, Action.MOVE):
                 draft.goal = draft.goal or argument
             else:
@@ -175,6 +203,15 @@ def _roles(clause: Clause) -> _Draft:
     draft.adverb_goal = _adverb_goal(clause, action)
     draft.action = _final_action(draft, clause)
     return draft
+
+
+def _says_where_the_person_is(argument: Argument, recipient: Argument | None) -> bool:
+    return (
+        recipient is not None
+        and recipient.case is not None
+        and argument.mention.head > recipient.mention.head
+        and argument.mention.top == "room"
+    )
 
 
 def _nested_places(draft: _Draft, action: Action) -> None:
@@ -218,7 +255,10 @@ def _adverb_goal(clause: Clause, action: Action) -> str | None:
     """Return "speaker" for "here" and "back" when they say where to."""
     for adverb in clause.adverbs:
         if adverb in ("here", "back") and action in (
-            Action.MOVE, Action.BRING, Action.GIVE, Action.GET
+            Action.MOVE,
+            Action.BRING,
+            Action.GIVE,
+            Action.GET,
         ):
             return SPEAKER
     return None
@@ -292,7 +332,7 @@ def _frame(draft: _Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[
     names: dict[str, str | None] = {}
     for slot in ("object", "source", "goal"):
         mention = getattr(slots, slot)
-        names[slot] = _slot_name(mention, slot, index, problems)
+        names[slot] = slot_name(mention, slot, index, problems)
     if names["goal"] is None and draft.adverb_goal == SPEAKER:
         names["goal"] = SPEAKER
     action = draft.action
@@ -300,8 +340,8 @@ def _frame(draft: _Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[
         names["goal"] = SPEAKER
     if action is Action.MOVE and names["goal"] is None and draft.clause.lemma == "come":
         names["goal"] = SPEAKER
-    _check(draft, slots, names, index, problems)
-    modifiers = _modifiers(draft, slots, names, problems, index)
+    check_frame(draft.action, draft.clause.verb.text, slots, names, index, problems)
+    modifiers = frame_modifiers(draft.clause.negated, slots, names, problems, index)
     frame = Frame(
         action=action,
         actor=ROBOT,
@@ -313,86 +353,3 @@ def _frame(draft: _Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[
     return frame, problems
 
 
-def _slot_name(
-    mention: Mention | None, slot: str, index: int, problems: list[Problem]
-) -> str | None:
-    if mention is None:
-        return None
-    if mention.kind is MentionKind.UNKNOWN:
-        problems.append(Problem(ProblemKind.UNKNOWN_WORD, mention.text, index, slot))
-        return None
-    if mention.kind is MentionKind.UNKNOWN_NAME:
-        problems.append(Problem(ProblemKind.UNKNOWN_NAME, mention.text, index, slot))
-    if mention.name is None:
-        problems.append(Problem(ProblemKind.UNRESOLVED_PRONOUN, mention.text, index, slot))
-    return mention.name
-
-
-def _check(
-    draft: _Draft, slots: SlotMentions, names: dict[str, str | None], index: int,
-    problems: list[Problem],
-) -> None:
-    """Add the problems that make a frame impossible or incomplete."""
-    action = draft.action
-    thing = slots.object
-    if action in (Action.GET, Action.GIVE, Action.BRING, Action.PUT, Action.FIND):
-        if thing is None:
-            problems.append(Problem(ProblemKind.MISSING_OBJECT, draft.clause.verb.text, index))
-        elif thing.top in ("room", "furniture") or (
-            thing.top == "human" and action is not Action.BRING and action is not Action.FIND
-        ):
-            problems.append(
-                Problem(ProblemKind.IMPOSSIBLE, thing.text, index, "object", f"cannot {action}")
-            )
-    if action is Action.PUT and names["goal"] is None and slots.goal is None:
-        problems.append(Problem(ProblemKind.MISSING_GOAL, thing.text if thing else "", index))
-    goal = slots.goal
-    if action is Action.PUT and goal is not None and goal.top in ("object", "human"):
-        problems.append(Problem(ProblemKind.IMPOSSIBLE, goal.text, index, "goal", "not a place"))
-    if action is Action.MOVE and goal is not None and goal.top == "object":
-        problems.append(Problem(ProblemKind.IMPOSSIBLE, goal.text, index, "goal", "not a place"))
-    for mention in (slots.object, slots.source, slots.goal):
-        if mention is not None and mention.number is not None and mention.number > MAX_COUNT:
-            problems.append(
-                Problem(ProblemKind.ABSURD_COUNT, mention.text, index, detail=str(mention.number))
-            )
-
-
-def _modifiers(
-    draft: _Draft, slots: SlotMentions, names: dict[str, str | None],
-    problems: list[Problem], index: int,
-) -> list[Modifier]:
-    modifiers: list[Modifier] = []
-    for slot in ("object", "source", "goal"):
-        mention, name = getattr(slots, slot), names[slot]
-        if mention is None or name is None or name in (SPEAKER, ROBOT):
-            continue
-        modifiers.extend(_attribute_modifiers(mention, name, problems, index))
-    negated = draft.clause.negated or bool(slots.object and slots.object.negated)
-    target = names["object"] or names["goal"]
-    if negated and target is not None:
-        modifiers.append(Modifier(Attr.NEGATION, target, True))
-    return list(dict.fromkeys(modifiers))
-
-
-def _attribute_modifiers(
-    mention: Mention, name: str, problems: list[Problem], index: int
-) -> list[Modifier]:
-    out: list[Modifier] = []
-    if mention.number is not None and 0 < mention.number <= MAX_COUNT:
-        out.append(Modifier(Attr.NUMBER, name, mention.number))
-    if mention.size is not None:
-        out.append(Modifier(Attr.SIZE, name, mention.size))
-    if mention.colour is not None:
-        out.append(Modifier(Attr.COLOUR, name, mention.colour))
-    owner = mention.owner
-    if owner is not None:
-        if owner.name is None:
-            problems.append(Problem(ProblemKind.UNRESOLVED_PRONOUN, owner.text, index, "owner"))
-        else:
-            if owner.kind is MentionKind.UNKNOWN_NAME:
-                problems.append(Problem(ProblemKind.UNKNOWN_NAME, owner.text, index, "owner"))
-            out.append(Modifier(Attr.OWNER, name, owner.name))
-    if mention.kind is MentionKind.TYPE and mention.determiner is not None:
-        out.append(Modifier(Attr.DETERMINER, name, mention.determiner.value))
-    return out

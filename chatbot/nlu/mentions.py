@@ -14,15 +14,8 @@ from enum import StrEnum
 
 from chatbot.nlu.parse import Sentence, Word
 from kb.frames import ROBOT, SPEAKER
-from kb.lexicon import (
-    CONTAINER_WORDS,
-    NUMBER_WORDS,
-    QUANTITY_WORDS,
-    Lexicon,
-    colour_of,
-    number_value,
-    size_of,
-)
+from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of
+from kb.words import CONTAINER_WORDS, NUMBER_WORDS, QUANTITY_WORDS
 
 
 class MentionKind(StrEnum):
@@ -95,8 +88,6 @@ class Mention:
     determiner: Determiner | None = None
     negated: bool = False
     owner: Mention | None = None
-    place_words: tuple[int, ...] = ()
-    """Word ids of nominal dependents that say where it is ("the cup on the table")."""
 
     @property
     def pronoun(self) -> str | None:
@@ -111,11 +102,17 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
     """Return the mention headed by ``word`` (sentence number ``index``)."""
     lower = word.text.lower()
     inner = _of_complement(sentence, word)
+    carried = None
     if inner is not None and (
         word.lemma.lower() in CONTAINER_WORDS or word.lemma.lower() in QUANTITY_WORDS
     ):
-        # "a can of coke", "a couple of apples": the noun after "of" is what is meant
+        # "a can of coke", "a glass of water": the noun after "of" is what is meant,
+        # unless it is a word we do not know ("a cup of tea" is still a cup)
         carried = mention_at(sentence, inner, lexicon, index)
+        kept = carried.top == "object" or carried.kind is MentionKind.PRONOUN
+        if not kept and word.lemma.lower() not in QUANTITY_WORDS:
+            carried = None  # "the cup of Mary" is Mary's cup, not Mary
+    if carried is not None:
         number = _number_of(sentence, word)
         if number is None:
             number = QUANTITY_WORDS.get(word.lemma.lower())
@@ -126,7 +123,7 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
             determiner=determiner or carried.determiner,
             negated=carried.negated or _has_no(sentence, word),
         )
-    if _is_possessive_token(word):
+    if is_possessive_token(word):
         return _owner_mention(sentence, word, lexicon, index)
     if lower in SPEAKER_WORDS:
         return Mention(MentionKind.SPEAKER, word.text, index, word.id, SPEAKER, "human")
@@ -178,7 +175,7 @@ def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
         word = sentence.word(left)
         if word.upos in _STOP_UPOS or word.deprel.startswith("nmod:poss"):
             break
-        if _is_possessive_token(word) or not _inside(sentence, word, head):
+        if is_possessive_token(word) or not _inside(sentence, word, head):
             break
         ids.insert(0, left)
         left -= 1
@@ -209,7 +206,7 @@ def _inside(sentence: Sentence, word: Word, head: Word) -> bool:
 
 def _longest_known(
     sentence: Sentence, chunk: tuple[int, ...], head: Word, lexicon: Lexicon
-) -> tuple[tuple[int, ...], object] | None:
+) -> tuple[tuple[int, ...], Sense] | None:
     """Return the longest span of the chunk the lexicon names, preferring the head's."""
     limit = min(len(chunk), lexicon.max_phrase_words)
     for length in range(limit, 0, -1):
@@ -218,7 +215,9 @@ def _longest_known(
         for span in spans:
             if _is_attribute_only(sentence, span):
                 continue
-            sense = lexicon.sense(" ".join(_form(sentence.word(i)) for i in span))
+            # surface forms, not lemmas: the lexicon handles plurals, and lemmas of
+            # names and compounds are the tagger's weakest guesses
+            sense = lexicon.sense(" ".join(sentence.word(i).text for i in span))
             if sense is not None:
                 return span, sense
     return None
@@ -234,11 +233,6 @@ def _is_attribute_only(sentence: Sentence, span: tuple[int, ...]) -> bool:
         return True
     # "orange" is a fruit when it heads the phrase, a colour before a noun
     return word.upos == "ADJ" and (colour_of(text) is not None or size_of(text) is not None)
-
-
-def _form(word: Word) -> str:
-    text = word.text.lower()
-    return text if word.upos == "PROPN" or not word.lemma or word.lemma == "_" else text
 
 
 def _unknown(
@@ -279,10 +273,18 @@ def _with_attributes(
         if child.deprel in ("amod", "compound") and size is None:
             size = size_of(text)
     number = number_value(number_words) if number_words else _number_of(sentence, head)
+    if number is None and any(
+        c.text.lower() == "both" and c.deprel.startswith("det") for c in sentence.children(head.id)
+    ):
+        number = 2
     owner = None
     for child in sentence.children(head.id):
-        if child.deprel.startswith("nmod:poss") or _is_possessive_token(child):
+        if child.deprel.startswith("nmod:poss") or is_possessive_token(child):
             owner = _owner_mention(sentence, child, lexicon, mention.sentence)
+        elif child.deprel.startswith("nmod") and _case_of(sentence, child) == "of":
+            of_whom = _owner_mention(sentence, child, lexicon, mention.sentence)
+            if of_whom.top == "human" and of_whom.kind is not MentionKind.UNKNOWN:
+                owner = of_whom  # "the book of Mary"
     return replace(
         mention,
         colour=colour,
@@ -291,10 +293,6 @@ def _with_attributes(
         determiner=_determiner_of(sentence, head),
         negated=_has_no(sentence, head),
         owner=owner,
-        place_words=tuple(
-            c.id for c in sentence.children(head.id)
-            if c.deprel.split(":")[0] in ("nmod", "acl") and c.id not in leftovers
-        ),
     )
 
 
@@ -328,7 +326,7 @@ def _has_no(sentence: Sentence, head: Word) -> bool:
     )
 
 
-def _is_possessive_token(word: Word) -> bool:
+def is_possessive_token(word: Word) -> bool:
     """Return True for a name the tokenizer left with its clitic: "Mary's" as one token."""
     return word.text.endswith(_POSSESSIVE_SUFFIXES) and len(word.text) > 2
 

@@ -14,16 +14,15 @@ from enum import StrEnum
 from typing import Any, Protocol
 
 from chatbot.nlu.coref import Discourse
-from chatbot.nlu.frames import MAX_COUNT, Problem, ProblemKind, Reading, SlotMentions, read_parse
+from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.parse import Parse
+from chatbot.nlu.slots import MAX_COUNT, Problem, ProblemKind, SlotMentions
 from kb.frames import Frame
 from kb.lexicon import Lexicon
 
 MAX_CHARS = 500
 MAX_WORDS = 80
-CAPABILITIES = (
-    "I can get, give, bring and put things, find things and people, and go places."
-)
+CAPABILITIES = "I can get, give, bring and put things, find things and people, and go places."
 
 
 class Parser(Protocol):
@@ -41,6 +40,8 @@ class ClarifyKind(StrEnum):
     """A pronoun for a thing, or a missing object."""
     WHERE = "where"
     """A place: where to put it, where to look."""
+    CONFIRM = "confirm"
+    """Yes or no: shall I do this?"""
 
 
 @dataclass(frozen=True)
@@ -132,8 +133,7 @@ class Understander:
 def _refusal(cleaned: str, raw: str) -> str | None:
     if len(raw) > MAX_CHARS * 4 or len(cleaned) > MAX_CHARS:
         return (
-            f"That is too long for me ({len(raw)} characters): "
-            f"please say it in under {MAX_CHARS}."
+            f"That is too long for me ({len(raw)} characters): please say it in under {MAX_CHARS}."
         )
     if not cleaned:
         return "I didn't get a command. Tell me what to do, for example 'bring me a coke'."
@@ -169,7 +169,9 @@ def judge(text: str, reading: Reading) -> Understanding:
         problem = next((p for p in reading.problems if p.kind is kind), None)
         if problem is not None:
             return Understanding(
-                text, reading.frames, clarify=question_for(problem, reading),
+                text,
+                reading.frames,
+                clarify=question_for(problem, reading),
                 mentions=reading.mentions,
             )
     return Understanding(text, reading.frames, mentions=reading.mentions)
@@ -205,18 +207,32 @@ def question_for(problem: Problem, reading: Reading) -> Clarify:
         lower = words.lower()
         if lower in ("her", "him", "his", "she", "he"):
             return Clarify(
-                f"Who do you mean by '{lower}'?", ClarifyKind.WHO, lower, (),
-                problem.frame, problem.slot,
+                f"Who do you mean by '{lower}'?",
+                ClarifyKind.WHO,
+                lower,
+                (),
+                problem.frame,
+                problem.slot,
             )
         if lower == "there":
             return Clarify(
-                "Where do you mean by 'there'?", ClarifyKind.WHERE, lower, (),
-                problem.frame, problem.slot,
+                "Where do you mean by 'there'?",
+                ClarifyKind.WHERE,
+                lower,
+                (),
+                problem.frame,
+                problem.slot,
             )
         return Clarify(
-            f"What do you mean by '{lower}'?", ClarifyKind.WHAT, lower, (),
-            problem.frame, problem.slot,
+            f"What do you mean by '{lower}'?",
+            ClarifyKind.WHAT,
+            lower,
+            (),
+            problem.frame,
+            problem.slot,
         )
+    if problem.kind is ProblemKind.MISSING_GOAL and problem.detail == "move":
+        return Clarify("Where should I go?", ClarifyKind.WHERE, None, (), problem.frame, "goal")
     if problem.kind is ProblemKind.MISSING_GOAL:
         thing = f"the {words}" if words else "it"
         return Clarify(

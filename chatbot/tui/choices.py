@@ -14,6 +14,15 @@ from chatbot.tui.messages import ChoicePicked
 MAX_KEYED_CHOICES = 9
 
 
+class ChoiceButton(Button):
+    """One choice; ``number`` is what the person presses for it (1 for the first)."""
+
+    def __init__(self, number: int, choice: str) -> None:
+        # No id: a bar offered new choices mounts their buttons before the old ones go.
+        super().__init__(Content(f"{number} {choice}"), compact=True)
+        self.number = number
+
+
 class ChoiceBar(HorizontalGroup):
     """A row of buttons, one per choice; hidden while there is no question."""
 
@@ -30,10 +39,7 @@ class ChoiceBar(HorizontalGroup):
         """Show ``choices`` as buttons, replacing any shown; none hides the bar."""
         self.choices = choices
         self.remove_children()
-        self.mount_all(
-            Button(Content(f"{n} {choice}"), id=f"choice-{n}", compact=True)
-            for n, choice in enumerate(choices, 1)
-        )
+        self.mount_all(ChoiceButton(n, choice) for n, choice in enumerate(choices, 1))
         self.display = bool(choices)
 
     def clear(self) -> None:
@@ -46,5 +52,5 @@ class ChoiceBar(HorizontalGroup):
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
         event.stop()
-        number = int((event.button.id or "choice-0").removeprefix("choice-"))
-        self.action_pick(number)
+        if isinstance(event.button, ChoiceButton):
+            self.action_pick(event.button.number)

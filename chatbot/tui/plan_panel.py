@@ -26,10 +26,14 @@ class StepRow(Static):
         self.show(step.status)
 
     def show(self, status: StepState) -> None:
+        if status is self.step.status and self.has_class(f"-{status}"):
+            return  # a restyle costs milliseconds; a burst repeats states
         self.remove_class(*(f"-{state}" for state in StepState))
         self.add_class(f"-{status}")
         self.step = StepView(self.step.index, self.step.text, status)
-        self.update(Content(f"{GLYPHS[status]} {self.step.index + 1}. {self.step.text}"))
+        # Only the glyph changes, so the row keeps its size: no relayout needed.
+        text = Content(f"{GLYPHS[status]} {self.step.index + 1}. {self.step.text}")
+        self.update(text, layout=not self.is_mounted)
 
 
 class PlanPanel(VerticalScroll, can_focus=False):

@@ -28,6 +28,7 @@ class StatusLine(Static):
         super().__init__(Content(describe_status(None, None)), id=id, classes=classes)
         self.robot: RobotStatus | None = None
         self.busy: str | None = None
+        self._text = describe_status(None, None)
 
     def show_robot(self, status: RobotStatus) -> None:
         self.robot = status
@@ -38,4 +39,7 @@ class StatusLine(Static):
         self._refresh_text()
 
     def _refresh_text(self) -> None:
-        self.update(Content(describe_status(self.robot, self.busy)))
+        text = describe_status(self.robot, self.busy)
+        if text != self._text:
+            self._text = text
+            self.update(Content(text), layout=False)  # one row, always

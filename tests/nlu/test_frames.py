@@ -556,3 +556,113 @@ def test_search_a_room_for_a_thing_finds_the_thing_there() -> None:
 def test_where_is_a_person_is_a_find() -> None:
     (frame,) = frames(WHERE_IS_MARY)
     assert short(frame) == ("find", "mary", None, None)
+
+
+BRING_ME_A_COKE_COKE_UNDER_ME = """
+# text = bring me a coke
+1 bring bring VERB VB _ 0 root
+2 me I PRON PRP _ 1 obj
+3 a a DET DT _ 4 det
+4 coke coke NOUN NN _ 2 appos
+"""
+
+GIVE_MARY_APPLES_MARY_AS_COMPOUND = """
+# text = give Mary apples
+1 give give VERB VB _ 0 root
+2 Mary Mary PROPN NNP _ 3 compound
+3 apples apple NOUN NNS _ 1 obj
+"""
+
+
+def test_a_thing_hung_under_the_recipient_is_still_the_object() -> None:
+    (frame,) = frames(BRING_ME_A_COKE_COKE_UNDER_ME)
+    assert short(frame) == ("bring", "coke", None, "speaker")
+
+
+def test_a_recipient_parsed_as_a_compound_of_the_object_is_still_the_recipient() -> None:
+    (frame,) = frames(GIVE_MARY_APPLES_MARY_AS_COMPOUND)
+    assert short(frame) == ("give", "apple", None, "mary")
+
+
+I_WOULD_LIKE_A_GLASS_OF_WATER = """
+# text = I would like a glass of water
+1 I I PRON PRP _ 3 nsubj
+2 would would AUX MD _ 3 aux
+3 like like VERB VB _ 0 root
+4 a a DET DT _ 5 det
+5 glass glass NOUN NN _ 3 obj
+6 of of ADP IN _ 7 case
+7 water water NOUN NN _ 5 nmod
+"""
+
+BRING_ME_THE_CUP_OF_MARY = """
+# text = bring me the cup of Mary
+1 bring bring VERB VB _ 0 root
+2 me I PRON PRP _ 1 iobj
+3 the the DET DT _ 4 det
+4 cup cup NOUN NN _ 1 obj
+5 of of ADP IN _ 6 case
+6 Mary Mary PROPN NNP _ 4 nmod
+"""
+
+
+def test_a_container_of_a_known_thing_means_the_thing() -> None:
+    (frame,) = frames(I_WOULD_LIKE_A_GLASS_OF_WATER)
+    assert short(frame) == ("bring", "water", None, "speaker")
+
+
+def test_a_container_of_a_person_is_the_persons_container() -> None:
+    (frame,) = frames(BRING_ME_THE_CUP_OF_MARY)
+    assert frame.object == "cup" and ("owner", "cup", "mary") in mods(frame)
+
+
+GO_AND_GET_ME_A_COKE = """
+# text = go and get me a coke
+1 go go VERB VB _ 0 root
+2 and and CCONJ CC _ 3 cc
+3 get get VERB VB _ 1 conj
+4 me I PRON PRP _ 3 iobj
+5 a a DET DT _ 6 det
+6 coke coke NOUN NN _ 3 obj
+"""
+
+
+def test_a_bare_go_before_another_action_adds_no_frame() -> None:
+    (frame,) = frames(GO_AND_GET_ME_A_COKE)
+    assert short(frame) == ("bring", "coke", None, "speaker")
+
+
+GRAB_A_WATER_OUT_OF_THE_FRIDGE_OUT_AS_ADVERB = """
+# text = grab a water out of the fridge
+1 grab grab VERB VB _ 0 root
+2 a a DET DT _ 3 det
+3 water water NOUN NN _ 1 obj
+4 out out ADV RB _ 1 advmod
+5 of of ADP IN _ 7 case
+6 the the DET DT _ 7 det
+7 fridge fridge NOUN NN _ 1 obl
+"""
+
+GRAB_A_COKE_AND_A_BEER_FROM_THE_CUPBOARD_ON_THE_BEER = """
+# text = grab a coke and a beer from the cupboard
+1 grab grab VERB VB _ 0 root
+2 a a DET DT _ 3 det
+3 coke coke NOUN NN _ 1 obj
+4 and and CCONJ CC _ 6 cc
+5 a a DET DT _ 6 det
+6 beer beer NOUN NN _ 3 conj
+7 from from ADP IN _ 9 case
+8 the the DET DT _ 9 det
+9 cupboard cupboard NOUN NN _ 6 nmod
+"""
+
+
+def test_of_the_fridge_after_an_object_is_the_source() -> None:
+    (frame,) = frames(GRAB_A_WATER_OUT_OF_THE_FRIDGE_OUT_AS_ADVERB)
+    assert short(frame) == ("get", "water", "fridge", None)
+
+
+def test_a_place_on_the_last_conjunct_is_the_source_of_each() -> None:
+    found = frames(GRAB_A_COKE_AND_A_BEER_FROM_THE_CUPBOARD_ON_THE_BEER)
+    assert [short(f) for f in found] == [("get", "coke", "cupboard", None),
+                                         ("get", "beer", "cupboard", None)]

@@ -120,3 +120,13 @@ def test_a_bad_world_file_prints_a_json_error_and_exit_2(
     status = main(["parse", "--world", "/nonexistent/world.yaml", "bring me a coke"])
     data = json.loads(capsys.readouterr().out)
     assert status == 2 and data["error"]
+
+
+def test_a_parser_that_cannot_load_still_answers_each_stdin_line(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], tmp_path: object
+) -> None:
+    _stdin(monkeypatch, b"bring me a coke\nfind Mary\n")
+    status = main(["parse", "--jsonl", "--models", str(tmp_path)])
+    lines = capsys.readouterr().out.splitlines()
+    texts = [json.loads(x)["text"] for x in lines]
+    assert status == 2 and texts == ["bring me a coke", "find Mary"]

@@ -228,3 +228,15 @@ def test_input_of_exactly_max_chars_is_still_parsed() -> None:
     text = "bring me a " + "c" * (MAX_CHARS - 11)
     understander.understand(text)
     assert len(text) == MAX_CHARS and fake.calls == [text]
+
+
+GO_AWAY = """
+# text = go away
+1 go go VERB VB _ 0 root
+2 away away ADV RB _ 1 advmod
+"""
+
+
+def test_a_move_without_a_place_asks_where_to_go() -> None:
+    result = understand(GO_AWAY)
+    assert result.clarify is not None and result.clarify.question == "Where should I go?"

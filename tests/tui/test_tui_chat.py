@@ -8,7 +8,7 @@ from tui_scripted_backend import CUP_CHOICES, CUP_QUESTION, ScriptedBackend
 
 from chatbot.app import SemplanApp
 from chatbot.session import StepState
-from chatbot.tui.choices import ChoiceBar
+from chatbot.tui.choices import ChoiceBar, ChoiceButton
 from chatbot.tui.conversation import Speaker
 from chatbot.tui.plan_panel import PlanPanel
 
@@ -62,7 +62,7 @@ async def test_clicking_a_choice_answers_with_it(started: App, backend: Scripted
     await type_line(pilot, "bring me a cup")
     await wait_until(pilot, lambda: app.query_one(ChoiceBar).choices == CUP_CHOICES)
     await pilot.pause()
-    assert await pilot.click("#choice-1")
+    assert await pilot.click(app.query(ChoiceButton).first())
     await wait_until(pilot, lambda: backend.calls.submitted[-1:] == ["the white cup"])
 
 
@@ -73,7 +73,7 @@ async def test_pressing_a_number_on_the_choices_answers_with_it(
     await type_line(pilot, "bring me a cup")
     await wait_until(pilot, lambda: app.query_one(ChoiceBar).choices == CUP_CHOICES)
     await pilot.pause()
-    app.query_one("#choice-1").focus()
+    app.query(ChoiceButton).first().focus()
     await pilot.press("2")
     await wait_until(pilot, lambda: backend.calls.submitted[-1:] == ["the red cup"])
     assert app.focused is not None and app.focused.id == "input"
@@ -106,3 +106,13 @@ async def test_escape_stops_the_task(started: App, backend: ScriptedBackend) -> 
     _, pilot = started
     await pilot.press("escape")
     assert backend.calls.stops == 1
+
+
+async def test_a_new_question_replaces_the_choices_shown(started: App) -> None:
+    app, pilot = started
+    bar = app.query_one(ChoiceBar)
+    bar.offer(("a", "b"))
+    bar.offer(("c", "d"))
+    await pilot.pause()
+    assert [button.number for button in bar.query(ChoiceButton)] == [1, 2]
+    assert bar.choices == ("c", "d")

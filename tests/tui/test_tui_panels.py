@@ -6,10 +6,10 @@ import threading
 
 from textual.containers import Vertical
 from textual.pilot import Pilot
-from tui_helpers import lines_from, wait_until
+from tui_helpers import SIZE, lines_from, wait_until
 from tui_scripted_backend import ASSUMPTIONS, BELIEFS, ScriptedBackend
 
-from chatbot.app import SemplanApp
+from chatbot.app import SemplanApp, make_app
 from chatbot.session import Busy, PlanShown, StepState, StepStateChanged, StepView
 from chatbot.tui.chat_input import ChatInput
 from chatbot.tui.conversation import Speaker
@@ -114,3 +114,17 @@ async def test_the_command_palette_can_stop_the_task(
     await pilot.pause(0.3)
     await pilot.press("enter")
     await wait_until(pilot, lambda: backend.calls.stops == 1)
+
+
+async def test_the_chat_takes_lines_while_the_models_are_still_loading() -> None:
+    backend = ScriptedBackend(hold=True)
+    app = make_app(backend)
+    async with app.run_test(size=SIZE) as pilot:
+        status = app.query_one(StatusLine)
+        await wait_until(pilot, lambda: "loading language models" in str(status.render()))
+        await type_line(pilot, "go to the kitchen")
+        assert lines_from(app, Speaker.USER) == ["go to the kitchen"]
+        backend.finish_loading.set()
+        plan = app.query_one(PlanPanel)
+        await wait_until(pilot, lambda: [s.status for s in plan.steps] == [StepState.DONE])
+        assert "loading" not in str(status.render())

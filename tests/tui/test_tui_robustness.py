@@ -113,3 +113,19 @@ async def test_the_backend_is_shut_down_once_however_the_app_ends(backend: Scrip
         await wait_until(pilot, lambda: app.return_code is not None)
     app.shutdown_backend()
     assert len(backend.calls.shutdowns) == 1
+
+
+class HangingBackend(ScriptedBackend):
+    def shutdown(self, timeout_s: float) -> None:
+        self.calls.shutdowns.append(timeout_s)
+        threading.Event().wait(30.0)  # ignores its timeout
+
+
+async def test_a_backend_that_hangs_on_shutdown_does_not_keep_the_app_open() -> None:
+    backend = HangingBackend()
+    app = make_app(backend, shutdown_timeout_s=0.05)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, backend.started.is_set)
+        await pilot.press("ctrl+q")
+        await wait_until(pilot, lambda: app.return_code is not None)
+    assert app.shutdown_clean is False

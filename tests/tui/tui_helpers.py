@@ -26,7 +26,7 @@ async def wait_until(pilot: Pilot[None], condition: Callable[[], bool]) -> None:
 
 
 def lines_from(app: SemplanApp, speaker: Speaker) -> list[str]:
-    return [text for who, text in app.query_one(Conversation).lines() if who is speaker]
+    return [text for who, text in app.query_one(Conversation).entries() if who is speaker]
 
 
 def screen_text(app: SemplanApp) -> str:

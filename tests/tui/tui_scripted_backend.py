@@ -57,9 +57,13 @@ class Calls:
 class ScriptedBackend:
     """See the module docstring; ``release_step`` lets a "patrol" step finish."""
 
-    def __init__(self, *, loading: str = "loading language models") -> None:
+    def __init__(self, *, loading: str = "loading language models", hold: bool = False) -> None:
         self.calls = Calls()
         self.loading = loading
+        self.finish_loading = threading.Event()
+        """Loading waits for this when ``hold`` is set, as slow models would."""
+        if not hold:
+            self.finish_loading.set()
         self.release_step = threading.Semaphore(0)
         self.started = threading.Event()
         self._stop = threading.Event()
@@ -126,6 +130,7 @@ class ScriptedBackend:
 
     def _load(self) -> None:
         self._emit(Busy(True, self.loading))
+        self.finish_loading.wait(STEP_WAIT_S)
         self._emit(KnowledgeShown(BELIEFS, ASSUMPTIONS))
         self._emit(RobotStatus("study"))
         self._emit(PlanShown(()))

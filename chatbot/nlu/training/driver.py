@@ -29,6 +29,7 @@ MODEL_FILES = {
 }
 # the command treebank is small next to EWT; listing it twice weights it up
 COMMAND_WEIGHT = 2
+SELECTION_EWT_SENTENCES = 700
 STEP_LINE = re.compile(r"step (\d+)(?:/(\d+))?")
 
 
@@ -40,7 +41,7 @@ class Settings:
     tagger_steps: int = 3000
     parser_steps: int = 3000
     tokenizer_steps: int = 1500
-    eval_interval: int = 200
+    eval_interval: int = 100
     seed: int = 1234
 
 
@@ -71,10 +72,17 @@ def prepare_data(work_dir: Path) -> DataFiles:
     commands_train = read_conllu(splits["train"])
     commands_dev = read_conllu(splits["dev"])
     write_conllu(data / "train.conllu", ewt_train + commands_train * COMMAND_WEIGHT)
-    write_conllu(data / "dev.conllu", ewt_dev + commands_dev)
-    return DataFiles(data / "train.conllu", data / "dev.conllu", splits["train"],
-                     splits["dev"], ewt / "en_ewt-ud-train.conllu",
-                     ewt / "en_ewt-ud-dev.conllu")
+    # the trainers pick their best checkpoint on this set; a part of EWT dev keeps each
+    # evaluation short on a busy 2-core machine (the full dev sets are scored afterwards)
+    write_conllu(data / "dev.conllu", ewt_dev[:SELECTION_EWT_SENTENCES] + commands_dev)
+    return DataFiles(
+        data / "train.conllu",
+        data / "dev.conllu",
+        splits["train"],
+        splits["dev"],
+        ewt / "en_ewt-ud-train.conllu",
+        ewt / "en_ewt-ud-dev.conllu",
+    )
 
 
 def prepare_tokenizer_data(files: DataFiles, work_dir: Path) -> dict[str, Path]:
@@ -92,8 +100,11 @@ def prepare_tokenizer_data(files: DataFiles, work_dir: Path) -> dict[str, Path]:
         mwt = work_dir / "data" / f"tokenize-{split}-mwt.json"
         # the original EWT file keeps its newdoc / newpar marks, which make paragraphs
         grouped = work_dir / "data" / f"tokenize-{split}.conllu"
-        grouped.write_text(ewt[split].read_text(encoding="utf-8") + "".join(
-            _paragraphs(path) for path in commands[split]), encoding="utf-8")
+        grouped.write_text(
+            ewt[split].read_text(encoding="utf-8")
+            + "".join(_paragraphs(path) for path in commands[split]),
+            encoding="utf-8",
+        )
         convert_text(str(grouped), str(txt))
         labels.main([str(txt), str(grouped), "-o", str(label), "-m", str(mwt)])
         out[f"{split}_txt"], out[f"{split}_labels"], out[f"{split}_conllu"] = txt, label, grouped
@@ -111,8 +122,14 @@ def _paragraphs(conllu: Path) -> str:
     previous_text = ""
     blocks = conllu.read_text(encoding="utf-8").strip().split("\n\n")
     for count, block in enumerate(blocks):
-        text = next((line.removeprefix("# text = ") for line in block.splitlines()
-                     if line.startswith("# text = ")), "")
+        text = next(
+            (
+                line.removeprefix("# text = ")
+                for line in block.splitlines()
+                if line.startswith("# text = ")
+            ),
+            "",
+        )
         # a sentence joins the one before only after a full stop, never run-on
         joins = count % 3 == 1 and previous_text.endswith((".", "!", "?"))
         result.append(block + "\n\n" if joins else "# newpar\n" + block + "\n\n")
@@ -120,51 +137,139 @@ def _paragraphs(conllu: Path) -> str:
     return "".join(result)
 
 
-def trainer_command(model: str, files: DataFiles, tok: dict[str, Path] | None,
-                    settings: Settings) -> list[str]:
+def trainer_command(
+    model: str, files: DataFiles, tok: dict[str, Path] | None, settings: Settings
+) -> list[str]:
     """Return the argument list that trains ``model`` into ``work_dir/models``."""
-    save = ["--save_dir", str(settings.work_dir / "models"), "--save_name", MODEL_FILES[model],
-            "--seed", str(settings.seed)]
+    save = [
+        "--save_dir",
+        str(settings.work_dir / "models"),
+        "--save_name",
+        MODEL_FILES[model],
+        "--seed",
+        str(settings.seed),
+    ]
     common = ["--lang", "en", "--shorthand", "en_semplan", *save]
     if model == "tokenize":
         assert tok is not None
-        return [*_module("tokenizer"), "--txt_file", str(tok["train_txt"]),
-                "--label_file", str(tok["train_labels"]),
-                "--dev_txt_file", str(tok["dev_txt"]), "--dev_label_file", str(tok["dev_labels"]),
-                "--dev_conll_gold", str(tok["dev_conllu"]),
-                "--mwt_json_file", str(tok["dev_mwt"]),
-                "--conll_file", str(settings.work_dir / "models" / "tokenize-dev-pred.conllu"),
-                "--steps", str(settings.tokenizer_steps), "--eval_steps", "250", *common]
+        return [
+            *_module("tokenizer"),
+            "--txt_file",
+            str(tok["train_txt"]),
+            "--label_file",
+            str(tok["train_labels"]),
+            "--dev_txt_file",
+            str(tok["dev_txt"]),
+            "--dev_label_file",
+            str(tok["dev_labels"]),
+            "--dev_conll_gold",
+            str(tok["dev_conllu"]),
+            "--mwt_json_file",
+            str(tok["dev_mwt"]),
+            "--conll_file",
+            str(settings.work_dir / "models" / "tokenize-dev-pred.conllu"),
+            "--steps",
+            str(settings.tokenizer_steps),
+            "--eval_steps",
+            "250",
+            *common,
+        ]
     if model == "mwt":
-        return [*_module("mwt_expander"), "--train_file", str(files.train),
-                "--eval_file", str(files.dev), "--gold_file", str(files.dev),
-                "--output_file", str(settings.work_dir / "models" / "mwt-dev-pred.conllu"),
-                "--num_epoch", "4", *common]
+        return [
+            *_module("mwt_expander"),
+            "--train_file",
+            str(files.train),
+            "--eval_file",
+            str(files.dev),
+            "--gold_file",
+            str(files.dev),
+            "--output_file",
+            str(settings.work_dir / "models" / "mwt-dev-pred.conllu"),
+            "--num_epoch",
+            "4",
+            *common,
+        ]
     if model == "lemma":
-        return [*_module("lemmatizer"), "--train_file", str(files.train),
-                "--eval_file", str(files.dev), "--dict_only",
-                "--output_file", str(settings.work_dir / "models" / "lemma-dev-pred.conllu"),
-                "--shorthand", "en_semplan", *save]
+        return [
+            *_module("lemmatizer"),
+            "--train_file",
+            str(files.train),
+            "--eval_file",
+            str(files.dev),
+            "--dict_only",
+            "--output_file",
+            str(settings.work_dir / "models" / "lemma-dev-pred.conllu"),
+            "--shorthand",
+            "en_semplan",
+            *save,
+        ]
     if model == "pos":
-        return [*_module("tagger"), "--train_file", str(files.train),
-                "--eval_file", str(files.dev),
-                "--output_file", str(settings.work_dir / "models" / "pos-dev-pred.conllu"),
-                "--no_pretrain", "--word_cutoff", "2", "--hidden_dim", "128",
-                "--char_hidden_dim", "100", "--deep_biaff_hidden_dim", "200",
-                "--batch_size", "50", "--max_steps", str(settings.tagger_steps),
-                "--eval_interval", str(settings.eval_interval), "--fix_eval_interval",
-                "--max_steps_before_stop", "1500", *common]
+        return [
+            *_module("tagger"),
+            "--train_file",
+            str(files.train),
+            "--eval_file",
+            str(files.dev),
+            "--output_file",
+            str(settings.work_dir / "models" / "pos-dev-pred.conllu"),
+            "--no_pretrain",
+            "--word_cutoff",
+            "2",
+            "--hidden_dim",
+            "128",
+            "--char_hidden_dim",
+            "100",
+            "--deep_biaff_hidden_dim",
+            "200",
+            "--batch_size",
+            "50",
+            "--max_steps",
+            str(settings.tagger_steps),
+            "--eval_interval",
+            str(settings.eval_interval),
+            "--fix_eval_interval",
+            "--max_steps_before_stop",
+            "1500",
+            *common,
+        ]
     if model == "depparse":
-        return [*_module("parser"), "--train_file", str(files.train),
-                "--eval_file", str(files.dev),
-                "--output_file", str(settings.work_dir / "models" / "depparse-dev-pred.conllu"),
-                "--no_pretrain", "--word_cutoff", "2", "--hidden_dim", "128",
-                "--num_layers", "2", "--char_hidden_dim", "64",
-                "--deep_biaff_hidden_dim", "128", "--deep_biaff_output_dim", "64",
-                "--optim", "adam", "--lr", "3e-3", "--no_second_optim",
-                "--batch_size", "1500", "--max_steps", str(settings.parser_steps),
-                "--eval_interval", str(settings.eval_interval),
-                "--max_steps_before_stop", "1500", "--no_checkpoint", *common]
+        return [
+            *_module("parser"),
+            "--train_file",
+            str(files.train),
+            "--eval_file",
+            str(files.dev),
+            "--output_file",
+            str(settings.work_dir / "models" / "depparse-dev-pred.conllu"),
+            "--no_pretrain",
+            "--word_cutoff",
+            "2",
+            "--hidden_dim",
+            "128",
+            "--num_layers",
+            "2",
+            "--char_hidden_dim",
+            "64",
+            "--deep_biaff_hidden_dim",
+            "128",
+            "--deep_biaff_output_dim",
+            "64",
+            "--optim",
+            "adam",
+            "--lr",
+            "3e-3",
+            "--no_second_optim",
+            "--batch_size",
+            "1500",
+            "--max_steps",
+            str(settings.parser_steps),
+            "--eval_interval",
+            str(settings.eval_interval),
+            "--max_steps_before_stop",
+            "1500",
+            "--no_checkpoint",
+            *common,
+        ]
     raise ValueError(f"unknown model {model}")
 
 
@@ -172,15 +277,17 @@ def _module(name: str) -> list[str]:
     return [sys.executable, "-m", f"stanza.models.{name}"]
 
 
-def run_trainer(command: list[str], log: Path,
-                progress: Callable[[str], None] = lambda _: None) -> int:
+def run_trainer(
+    command: list[str], log: Path, progress: Callable[[str], None] = lambda _: None
+) -> int:
     """Run one trainer with one thread, writing its output to ``log``; return its status."""
     env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
     log.parent.mkdir(parents=True, exist_ok=True)
     started = time.monotonic()
     with log.open("w", encoding="utf-8") as sink:
-        process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                   env=env, text=True)
+        process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True
+        )
         assert process.stdout is not None
         for line in process.stdout:
             sink.write(line)

@@ -1,0 +1,71 @@
+"""The executive's words: what it is doing now, why it replanned, what proved false.
+
+Pure functions from the task state and a snapshot to text and to the frozen ``Now``
+that ``Executive.explain`` reads from another thread.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from asp.actions import Assumed, Atom, fact_of
+from asp.monitor import Violation
+from asp.report import Label, Labels, assumption_text, goal_text, join, nothing_found_text
+from asp.report import step_text as _step_text
+from asp.task import Task
+from kb.facts import Pred
+from kb.snapshot import KnowledgeSnapshot
+
+
+@dataclass(frozen=True)
+class Now:
+    """What the executive is doing: the step, its place in the plan, goal, premises."""
+
+    step: str | None = None
+    position: tuple[int, int] = (0, 0)
+    goal: str = ""
+    assumptions: tuple[str, ...] = field(default_factory=tuple)
+
+
+def now_of(task: Task, snapshot: KnowledgeSnapshot) -> Now:
+    """Return what the task is about to do next, in words (no step: idle)."""
+    label = Labels(snapshot)
+    if not task.goal_words:
+        task.goal_words = goal_text(task.goal, label)
+    if not task.steps:
+        return Now(goal=task.goal_words)
+    step = task.steps[0]
+    return Now(
+        step=_step_text(step.action, step.args, label),
+        position=(task.offset + 1, task.plan_length),
+        goal=task.goal_words,
+        assumptions=task.premises(snapshot, label),
+    )
+
+
+def not_so(atom: Atom, label: Label) -> str:
+    """Return a fact or assumption denied in words ("the coke is not on the table")."""
+    text = assumption_text(fact_of(atom), label)
+    return text.replace(" is ", " is not ", 1) if " is " in text else f"not {text}"
+
+
+def conflict_reason(violation: Violation, step_words: str, label: Label) -> str:
+    """Return why a step no longer fits, naming what proved false."""
+    where = "a later step" if violation.later else "the next step"
+    parts = [not_so(a, label) for a in violation.atoms]
+    kind = "turned out false" if all(isinstance(a, Assumed) for a in violation.atoms) else "changed"
+    return f"{where} ({step_words}) cannot work: {join(parts)} ({kind})"
+
+
+def false_premise(task: Task, snapshot: KnowledgeSnapshot) -> str:
+    """Return the failure report of a search: the premise and where the robot looked."""
+    label = Labels(snapshot)
+    wanted = next((w for w in task.goal.wanted if w.key in task.missing), None)
+    wanted = wanted or next((w for w in task.goal.wanted if w.entity != "robot"), None)
+    thing = wanted.word if wanted is not None else "thing"
+    hint = next((h for h in task.goal.assumptions if wanted and h.subject == wanted.key), None)
+    room = hint.room if hint is not None else None
+    rooms = {
+        str(f.args[0]): str(f.args[1]) for f in snapshot.believed_facts() if f.pred is Pred.IN_ROOM
+    }
+    return nothing_found_text(thing, room, task.searched, label, rooms.get)

@@ -1,0 +1,217 @@
+"""The five scenarios of the paper (section VII) with the real planner and SimRobot.
+
+Prints one JSON object per scenario: wall time, actions taken, replans, places
+searched, and the shortest plan in hindsight (planned with the whole truth known and
+no faults), then one object with the planning latency (median and max over every
+plan and replan made). Scenarios 2-4 follow scenario 1 and 5 follows 1 on the same KB,
+as in the paper: the KB persists between tasks; each scenario gets a fresh simulated
+house whose truth is what earlier scenarios left, set up with scripted events.
+
+    python benchmarks/scenario_bench.py [--only N ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import shutil
+import statistics
+import sys
+import tempfile
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from asp.events import Conflict, ExecutiveEvent, Opportunity, Replanned
+from asp.executive import Executive, Limits
+from asp.goals import make_goal
+from asp.initial_state import build_problem
+from asp.planner import Planner
+from kb.frames import Action, Frame
+from kb.store import KnowledgeBase
+from kb.world import load_world
+from kb.worldspec import ObjectSpec, WorldSpec
+from sim.robot import SimRobot
+from sim.script import load_script
+
+
+@dataclasses.dataclass(frozen=True)
+class Scenario:
+    number: int
+    name: str
+    frames: tuple[Frame, ...]
+    events: tuple[dict[str, Any], ...] = ()
+    after: int | None = None
+    """The scenario whose KB this one starts from."""
+
+
+def _bring(thing: str, source: str | None = None) -> Frame:
+    return Frame(Action.BRING, object=thing, source=source, goal="speaker")
+
+
+def _add(thing: str, kind: str, on: str, colour: str, size: str) -> dict[str, Any]:
+    return {
+        "do": "add",
+        "object": {"id": thing, "type": kind, "on": on, "colour": colour, "size": size},
+    }
+
+
+SCENARIOS = (
+    Scenario(1, "vague information", (_bring("coke", "kitchen"),)),
+    Scenario(2, "wrong information", (_bring("cup", "living_table"),), after=1),
+    Scenario(
+        3,
+        "disappearing target",
+        (_bring("coke"),),
+        # Scenario 1 took one coke; the other is gone too; two wait on the dining table.
+        events=(
+            {"do": "remove", "object": "coke1"},
+            {"do": "remove", "object": "coke2"},
+            _add("coke3", "coke", "dining_table", "red", "small"),
+            _add("coke4", "coke", "dining_table", "red", "small"),
+        ),
+        after=2,
+    ),
+    Scenario(
+        4,
+        "unexpected target",
+        (_bring("coke"), _bring("beer")),
+        events=(
+            {"do": "remove", "object": "coke1"},
+            {"do": "remove", "object": "coke2"},
+            _add("coke4", "coke", "dining_table", "red", "small"),
+            _add("beer2", "beer", "dining_table", "brown", "medium"),
+        ),
+        after=3,
+    ),
+    Scenario(
+        5,
+        "failed grasp",
+        (_bring("bowl"),),
+        events=({"do": "fail_grasp", "object": "bowl1", "times": 2},),
+        after=1,
+    ),
+)
+
+
+def truth_after(world: WorldSpec, events: Sequence[dict[str, Any]]) -> WorldSpec:
+    """Return the world with its knowledge replaced by the truth after the start events."""
+    objects = {o.id: o for o in world.truth.objects}
+    for event in events:
+        if event["do"] == "remove":
+            objects.pop(event["object"], None)
+        elif event["do"] == "add":
+            spec = event["object"]
+            objects[spec["id"]] = ObjectSpec(
+                spec["id"], spec["type"], spec["on"], spec["colour"], spec["size"], None, None
+            )
+    truth = dataclasses.replace(world.truth, objects=tuple(objects.values()))
+    return dataclasses.replace(world, knowledge=truth, assumptions=())
+
+
+def hindsight_steps(world: WorldSpec, scenario: Scenario, planner: Planner) -> int | None:
+    """Return the length of the shortest plan had the robot known the whole truth."""
+    with KnowledgeBase.from_world(truth_after(world, scenario.events)) as kb:
+        snapshot = kb.snapshot()
+        result = planner.plan(build_problem(make_goal(scenario.frames, snapshot), snapshot))
+    return len(result.steps) if result.solved else None
+
+
+def run_scenario(
+    world: WorldSpec, kb: KnowledgeBase, scenario: Scenario, planner: Planner
+) -> tuple[dict[str, Any], list[float], list[float]]:
+    events: list[ExecutiveEvent] = []
+    robot = SimRobot(world, load_script(list(scenario.events), world))
+    try:
+        executive = Executive(kb, robot, planner, [events.append], Limits(task_timeout_s=120.0))
+        began = time.perf_counter()
+        outcome = executive.run(scenario.frames)
+        wall = time.perf_counter() - began
+    finally:
+        robot.close()
+    replans = [e.planning_s for e in events if isinstance(e, Replanned)]
+    actions = [
+        f"{e.step.action}({','.join(e.step.args)})"
+        for e in events
+        if e.kind == "step_started" and hasattr(e, "step")
+    ]
+    row = {
+        "scenario": scenario.number,
+        "name": scenario.name,
+        "outcome": outcome.status.value,
+        "reason": outcome.reason,
+        "wall_s": round(wall, 2),
+        "actions_taken": outcome.steps_taken,
+        "replans": outcome.replans,
+        "places_searched": list(outcome.searched),
+        "shortest_in_hindsight": hindsight_steps(world, scenario, planner),
+        "conflicts": sum(isinstance(e, Conflict) for e in events),
+        "conflicts_on_later_steps": sum(isinstance(e, Conflict) and e.later for e in events),
+        "opportunities": [
+            {"thing": e.thing, "instead_of": e.instead_of, "adopted": e.adopted}
+            for e in events
+            if isinstance(e, Opportunity)
+        ],
+        "actions": actions,
+    }
+    return row, list(executive.last_planning_s), replans
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", type=int, nargs="*", help="scenario numbers to run")
+    args = parser.parse_args(argv)
+    world = load_world()
+    planner = Planner(time_limit_s=20.0)
+    wanted = set(args.only or [s.number for s in SCENARIOS])
+    needed = _with_predecessors(wanted)
+    planning: list[float] = []
+    replanning: list[float] = []
+    with tempfile.TemporaryDirectory() as folder:
+        for scenario in SCENARIOS:
+            if scenario.number not in needed:
+                continue
+            path = Path(folder) / f"after{scenario.number}.sqlite"
+            if scenario.after is not None:
+                # Each scenario starts from a copy of the KB its predecessor left, so
+                # branches (5 after 1, 2 after 1) do not see each other's tasks.
+                shutil.copyfile(Path(folder) / f"after{scenario.after}.sqlite", path)
+            with KnowledgeBase(path) as kb:
+                if scenario.after is None:
+                    kb.reset(world)
+                row, plans, replans = run_scenario(world, kb, scenario, planner)
+            planning += plans
+            replanning += replans
+            if scenario.number in wanted:
+                print(json.dumps(row), flush=True)
+    print(json.dumps(_latency(planning, replanning)), flush=True)
+    return 0
+
+
+def _with_predecessors(wanted: set[int]) -> set[int]:
+    by_number = {s.number: s for s in SCENARIOS}
+    needed = set()
+    for number in wanted:
+        while number is not None and number in by_number:
+            needed.add(number)
+            number = by_number[number].after  # type: ignore[assignment]
+    return needed
+
+
+def _latency(planning: list[float], replanning: list[float]) -> dict[str, Any]:
+    def stats(values: list[float]) -> dict[str, float | int]:
+        if not values:
+            return {"n": 0}
+        return {
+            "n": len(values),
+            "median_ms": round(statistics.median(values) * 1000, 1),
+            "max_ms": round(max(values) * 1000, 1),
+        }
+
+    return {"planning": stats(planning), "replanning": stats(replanning), "house": "default"}
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,279 @@
+"""`semplan run`: execute a command with the simulated robot, headless, printing events.
+
+Every executive event is one JSON line on stdout as it happens, then one line with the
+outcome. Whatever pybullet and the parser print at C level goes to stderr, so stdout is
+only JSON. Exit status: 0 when the goal was reached, 1 when the task failed, stopped
+or timed out, 2 for bad input (a world, events file or command that cannot be used).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import os
+import sqlite3
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, TextIO
+
+from asp.events import ExecutiveEvent, Listener, Outcome
+from kb.frames import Frame, FrameError
+
+EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+class RunError(Exception):
+    """Bad input to `semplan run`; the message is for a person."""
+
+    def __init__(self, message: str, status: str = "error", **extra: Any) -> None:
+        super().__init__(message)
+        self.status = status
+        self.extra = extra
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "run",
+        help="execute a command with the simulated robot and print the events as JSON",
+        description=(
+            "Execute a command (text, or frames as JSON) with the simulated robot, headless;"
+            " print every event as a JSON line, then the outcome."
+        ),
+    )
+    parser.add_argument("text", nargs="?", help="the command in English (needs the parser)")
+    parser.add_argument("--world", metavar="FILE", help="world file (default: the default house)")
+    parser.add_argument(
+        "--kb",
+        metavar="PATH",
+        help="use (and update) this knowledge base; seeded from the world if it is new",
+    )
+    parser.add_argument("--frames", metavar="JSON", help="frames as JSON text, or @FILE")
+    parser.add_argument(
+        "--events", metavar="FILE", help="scripted sim events: a YAML list (sim/script.py)"
+    )
+    parser.add_argument(
+        "--rerun",
+        metavar="MODE",
+        default="off",
+        help="save:PATH to record an .rrd file, spawn for a live viewer, off (default)",
+    )
+    form = parser.add_mutually_exclusive_group()
+    form.add_argument("--json", action="store_true", help="JSON lines (the default)")
+    form.add_argument(
+        "--plain", action="store_true", help="print the events as short lines of text instead"
+    )
+    parser.add_argument(
+        "--step-timeout", type=float, default=60.0, metavar="S", help="per-skill limit (60)"
+    )
+    parser.add_argument(
+        "--task-timeout", type=float, default=300.0, metavar="S", help="whole-task limit (300)"
+    )
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    out = _json_stdout()
+    try:
+        with _c_stdout_to_stderr():
+            outcome = _execute(args, out)
+    except RunError as error:
+        _print(out, {"outcome": error.status, "reason": str(error), **error.extra})
+        return EXIT_BAD_INPUT
+    finally:
+        out.close()
+    return EXIT_REACHED if outcome.ok else EXIT_NOT_REACHED
+
+
+def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
+    from asp.executive import Executive, Limits
+    from asp.planner import Planner
+
+    if args.step_timeout <= 0 or args.task_timeout <= 0:
+        raise RunError("--step-timeout and --task-timeout must be positive")
+    world = _load_world(args.world)
+    frames = _read_frames(args, world.path)
+    script = _load_events(args.events, world)
+    listeners: list[Listener] = [_printer(out, text=args.plain)]
+    recorder = _rerun_listener(args.rerun)
+    kb = _open_kb(args.kb, world)
+    try:
+        robot = _start_robot(world, script, recorder)
+    except RunError:
+        kb.close()
+        raise
+    if recorder is not None:
+        listeners.append(recorder)
+        recorder.recorder.log_house(robot.house_scene)
+    try:
+        limits = Limits(step_timeout_s=args.step_timeout, task_timeout_s=args.task_timeout)
+        executive = Executive(kb, robot, Planner(), listeners, limits)
+        outcome = executive.run(frames)
+    finally:
+        robot.close()
+        kb.close()
+        if recorder is not None:
+            recorder.close()
+    if args.plain:
+        _say(out, f"[{outcome.status.value}] {outcome.reason}")
+    else:
+        _print(out, outcome.to_json())
+    return outcome
+
+
+# -- inputs ---------------------------------------------------------------------------
+
+
+def _load_world(path: str | None) -> Any:
+    from kb.world import WorldError, load_world
+
+    try:
+        return load_world(path)
+    except WorldError as error:
+        raise RunError(str(error)) from None
+
+
+def _read_frames(args: argparse.Namespace, world_path: Path | None) -> tuple[Frame, ...]:
+    from chatbot.commands.plan import CommandError, read_frames
+
+    if args.frames is None and args.text:
+        return _frames_for_text(args.text, args.world)
+    try:
+        return read_frames(args)
+    except CommandError as error:
+        raise RunError(str(error)) from None
+    except FrameError as error:
+        raise RunError(str(error)) from None
+
+
+def _frames_for_text(text: str, world: str | None) -> tuple[Frame, ...]:
+    try:
+        nlu = importlib.import_module("chatbot.nlu")
+        frames_for_text = nlu.frames_for_text
+    except (ImportError, AttributeError):
+        raise RunError("the English parser is not available: give --frames JSON") from None
+    try:
+        frames: tuple[Frame, ...] = frames_for_text(text, world)
+    except FrameError as error:
+        # The parser's question or error: a headless run cannot answer it.
+        raise RunError(str(error), status="clarify") from None
+    return frames
+
+
+def _load_events(path: str | None, world: Any) -> Any:
+    from sim.script import ScriptError, load_script
+
+    if path is None:
+        return None
+    import yaml
+
+    try:
+        items = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except OSError as error:
+        raise RunError(f"cannot read events from {path}: {error.strerror}") from None
+    except yaml.YAMLError as error:
+        raise RunError(f"{path} is not valid YAML: {error}") from None
+    if items is not None and not isinstance(items, list):
+        raise RunError(f"{path}: the events must be a YAML list")
+    try:
+        return load_script(items, world)
+    except ScriptError as error:
+        raise RunError(f"{path}: {error}") from None
+
+
+def _open_kb(path: str | None, world: Any) -> Any:
+    from kb.store import KnowledgeBase, KnowledgeBaseError
+
+    try:
+        if path is None:
+            return KnowledgeBase.from_world(world)
+        kb = KnowledgeBase(path)
+        if kb.world_name is None:
+            kb.reset(world)
+        return kb
+    except (KnowledgeBaseError, sqlite3.Error, OSError) as error:
+        raise RunError(str(error)) from None
+
+
+def _start_robot(world: Any, script: Any, recorder: Any) -> Any:
+    from sim.layout import SimError
+    from sim.robot import SimRobot
+
+    sink = recorder.recorder.log_frame if recorder is not None else None
+    try:
+        return SimRobot(world, script, frame_sink=sink)
+    except SimError as error:
+        raise RunError(f"the simulator cannot build this world: {error}") from None
+
+
+def _rerun_listener(mode: str) -> Any:
+    """Return a rerun ExecutiveRecorder for save:PATH or spawn, None for off.
+
+    Raise RunError for a bad mode; rerun missing is said on stderr and the run goes on.
+    """
+    if mode == "off":
+        return None
+    if mode != "spawn" and not mode.startswith("save:"):
+        raise RunError(f"--rerun is save:PATH, spawn or off, not {mode!r}")
+    try:
+        telemetry = importlib.import_module("chatbot.telemetry")
+    except ImportError as error:
+        print(f"semplan run: rerun recording is not available ({error})", file=sys.stderr)
+        return None
+    try:
+        return telemetry.executive_listener(mode)
+    except telemetry.RecorderError as error:
+        raise RunError(str(error)) from None
+
+
+# -- output ---------------------------------------------------------------------------
+
+
+def _json_stdout() -> TextIO:
+    """Return a text stream on the real stdout, kept while fd 1 points at stderr."""
+    sys.stdout.flush()
+    return os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding="utf-8", closefd=True)
+
+
+@contextmanager
+def _c_stdout_to_stderr() -> Iterator[None]:
+    """Send what C libraries (pybullet) print on fd 1 to stderr meanwhile."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+def _print(out: TextIO, data: dict[str, Any]) -> None:
+    out.write(json.dumps(data) + "\n")
+    out.flush()
+
+
+def _say(out: TextIO, text: str) -> None:
+    out.write(text + "\n")
+    out.flush()
+
+
+def _printer(out: TextIO, text: bool) -> Listener:
+    def listen(event: ExecutiveEvent) -> None:
+        if text:
+            _say(out, _sentence(event))
+        else:
+            _print(out, event.to_json())
+
+    return listen
+
+
+def _sentence(event: ExecutiveEvent) -> str:
+    data = event.to_json()
+    step = data.get("step")
+    what = step["text"] if isinstance(step, dict) else ""
+    reason = data.get("reason", "")
+    return " ".join(p for p in (f"[{data['event']}]", what, str(reason)) if p)

@@ -1,0 +1,42 @@
+"""What the dialogue manager answers: a Reply and its kind."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+
+from asp.result import PlanResult
+from chatbot.nlu.understand import Clarify
+from kb.frames import Frame
+
+
+class ReplyKind(StrEnum):
+    """What a reply is for the caller."""
+
+    PLAN = "plan"
+    """The frames were planned: ``plan`` is what the robot would run."""
+    QUESTION = "question"
+    """The robot asks; the next line answers ``question``."""
+    ACK = "ack"
+    """Knowledge taken, a "don't" noted, or nothing to do."""
+    CANCELLED = "cancelled"
+    """The task being discussed was dropped."""
+    CANNOT = "cannot"
+    """The robot cannot help with this; ``text`` says why."""
+
+
+@dataclass(frozen=True)
+class Reply:
+    text: str
+    kind: ReplyKind
+    question: Clarify | None = None
+    choices: tuple[str, ...] = ()
+    """Entity ids to choose from, for a "which" question."""
+    frames: tuple[Frame, ...] = ()
+    plan: PlanResult | None = None
+
+    def __post_init__(self) -> None:
+        if (self.kind is ReplyKind.QUESTION) != (self.question is not None):
+            raise ValueError("a question reply, and only it, carries a question")
+        if (self.kind is ReplyKind.PLAN) != (self.plan is not None):
+            raise ValueError("a plan reply, and only it, carries a plan")

@@ -1,0 +1,67 @@
+"""What the executive says: steps, goals, assumptions, explanations, failure reports."""
+
+from __future__ import annotations
+
+from exec_worlds import kb_of, world
+
+from asp.actions import Assumed
+from asp.goals import Condition, Goal, Wanted
+from asp.report import (
+    Labels,
+    assumption_text,
+    explain_step,
+    goal_text,
+    nothing_found_text,
+    step_text,
+)
+from kb.facts import Fact, Pred
+
+LABELS = Labels(kb_of(world(known="    - {id: coke1, type: coke, on: cupboard}")).snapshot())
+
+
+def test_a_step_reads_as_a_person_would_say_it() -> None:
+    assert (
+        step_text("pickup", ("coke1", "cupboard", "hand"), LABELS)
+        == "pick up the coke from the cupboard"
+    )
+
+
+def test_a_move_into_a_room_names_the_room() -> None:
+    assert step_text("moveIn", ("kitchen", "study", "door_sk"), LABELS) == "go into the kitchen"
+
+
+def test_a_goal_to_bring_reads_with_the_person() -> None:
+    goal = Goal((Wanted("coke", "coke"),), (Condition(Pred.IS_HELD, "coke", "jamie"),))
+    assert goal_text(goal, LABELS) == "bring a coke to Jamie"
+
+
+def test_an_assumption_reads_as_a_sentence() -> None:
+    atom = Assumed(Fact.of("isPlaced", "coke1", "cupboard"))
+    assert assumption_text(atom, LABELS) == "the coke is on the cupboard"
+
+
+def test_the_explanation_names_step_goal_and_assumptions() -> None:
+    text = explain_step(
+        "go to the cupboard", (2, 7), "bring a coke to Jamie", ["the coke is on the cupboard"]
+    )
+    assert text == (
+        "I am about to go to the cupboard (step 2 of 7) to bring a coke to Jamie."
+        " I am assuming that the coke is on the cupboard."
+    )
+
+
+def test_a_failed_search_names_the_room_and_the_places() -> None:
+    text = nothing_found_text("coke", "kitchen", ["kitchen_table", "cupboard"], LABELS)
+    assert text == "there was no coke in the kitchen: I searched the kitchen table and the cupboard"
+
+
+def test_a_search_that_left_the_room_says_so() -> None:
+    rooms = {"kitchen_table": "kitchen", "dining_table": "dining_room"}
+    text = nothing_found_text(
+        "coke", "kitchen", ["kitchen_table", "dining_table"], LABELS, rooms.get
+    )
+    assert text.startswith("there was no coke in the kitchen, nor anywhere else I looked")
+
+
+def test_a_forgotten_similar_object_is_still_named_by_its_kind() -> None:
+    assert LABELS("coke_7") == "the coke"
