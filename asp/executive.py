@@ -23,7 +23,7 @@ from collections.abc import Callable, Sequence
 
 from asp import events as ev
 from asp.actions import fact_of
-from asp.bookkeeping import adopt, age_beliefs, forget, premise_count, record_step, without
+from asp.bookkeeping import Adopted, adopt, age_beliefs, forget, record_step, without
 from asp.briefing import Now, conflict_reason, false_premise, now_of
 from asp.goals import Goal, GoalError, make_goal
 from asp.initial_state import Problem, build_problem
@@ -31,11 +31,11 @@ from asp.monitor import (
     Violation,
     already_done,
     believed_state,
-    chances,
     effect_violation,
     goal_holds,
     violations,
 )
+from asp.opportunity import first_chance, weigh
 from asp.planner import Planner
 from asp.report import Labels, explain_step, step_text
 from asp.result import PlanResult, PlanStatus, PlanStep
@@ -125,6 +125,10 @@ class Executive:
             outcome = self._run(state)
         except _End as end:
             outcome = end.outcome
+        except KnowledgeBaseError as error:
+            reason = f"I stopped: the knowledge base failed ({error})"
+            self._emit(ev.GoalFailed(reason))
+            outcome = Outcome(OutcomeStatus.FAILED, reason)
         finally:
             self._forget_task(state)
             with self._lock:
@@ -187,10 +191,10 @@ class Executive:
         problem, result, seconds = self._solve(task)
         if not result.solved:
             raise _End(self._no_plan(task, result))
-        self._adopt(task, problem, result)
+        adopted = self._adopt(task, problem, result)
         refs = task.refs(self._labels())
         if reason is None:
-            premises = tuple(str(a.fact) for a in result.assumptions)
+            premises = tuple(str(fact) for fact, _ in adopted.premises)
             self._emit(ev.Planned(refs, premises, seconds))
         else:
             task.replans += 1
@@ -218,7 +222,7 @@ class Executive:
             return self._end(task, OutcomeStatus.FAILED, reason)
         return self._end(task, OutcomeStatus.FAILED, result.explanation)
 
-    def _adopt(self, task: Task, problem: Problem, result: PlanResult) -> None:
+    def _adopt(self, task: Task, problem: Problem, result: PlanResult) -> Adopted:
         """Register the plan's assumed instances and assumptions in the KB, then use it."""
         adopted = adopt(self.kb, problem, result)
         task.minted.extend(adopted.names.values())
@@ -229,6 +233,7 @@ class Executive:
             place = str(fact.args[1]) if len(fact.args) > 1 else None
             self._emit(ev.Assumed(fact, place, source.value))
         self._update_now(task)
+        return adopted
 
     def _goal_holds(self, task: Task) -> bool:
         return goal_holds(task.goal, self.kb.snapshot(), task.excluded)
@@ -282,8 +287,13 @@ class Executive:
         before: KnowledgeSnapshot,
     ) -> tuple[str, ...]:
         """Fold the step into the KB, all or nothing; return the things newly placed."""
+        try:
+            later = self.robot.observe()
+        except Exception as error:  # the robot's fault: what the outcome carries still counts
+            log.warning("the robot could not report its observations: %s", error)
+            later = ()
         # A robot may report the same observation in the outcome and from observe().
-        observations = tuple(dict.fromkeys((*outcome.observations, *self.robot.observe())))
+        observations = tuple(dict.fromkeys((*outcome.observations, *later)))
         try:
             recorded = record_step(self.kb, step, outcome, observations, before)
         except (KnowledgeBaseError, FactError) as error:
@@ -325,40 +335,17 @@ class Executive:
     # -- opportunities ------------------------------------------------------------------
 
     def _look_for_chances(self, task: Task, new_things: tuple[str, ...]) -> None:
-        if not new_things or not task.steps:
-            return
         snapshot = self.kb.snapshot()
-        type_of = {e.id: e.type for e in snapshot.entities.values()}
-        found = chances(
-            new_things,
-            task.steps,
-            task.goal,
-            task.instances,
-            snapshot.types,
-            type_of,
-            believed_state(snapshot),
-        )
-        if not found:
+        chance = first_chance(task, snapshot, new_things)
+        if chance is None:
             return
-        chance = found[0]
-        # Plan as if the instance the plan would fetch were unknown: the new plan uses
-        # what was just seen, and wins if it rests on fewer assumptions or is shorter.
-        problem, result, seconds = self._solve(task, without(snapshot, chance.instead_of))
-        old = (premise_count(task.steps, snapshot), len(task.steps))
-        new = (premise_count(result.steps, snapshot), len(result.steps))
-        better = result.solved and new < old
-        self._emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, better))
-        if not better:
-            return
-        self._adopt(task, problem, result)
-        task.replans += 1
-        label = self._labels()
-        reason = (
-            f"opportunity: {label.kind(chance.thing)} I just saw makes a better plan than"
-            f" {label(chance.instead_of)} ({new[1]} steps resting on {new[0]} assumptions,"
-            f" instead of {old[1]} on {old[0]})"
-        )
-        self._emit(ev.Replanned(reason, task.refs(label), seconds))
+        weighed = weigh(chance, task, snapshot, self._solve)
+        self._emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, weighed.better))
+        if weighed.better:
+            self._adopt(task, weighed.problem, weighed.result)
+            task.replans += 1
+            label = self._labels()
+            self._emit(ev.Replanned(weighed.reason(label), task.refs(label), weighed.seconds))
 
     # -- reporting ----------------------------------------------------------------------
 

@@ -95,9 +95,10 @@ class Goal:
         keys = [w.key for w in self.wanted]
         if len(set(keys)) != len(keys):
             raise GoalError("the same thing is wanted twice")
-        for item in (*self.conditions, *self.assumptions):
-            if item.subject not in keys:
-                raise GoalError(f"nothing is wanted under the name {item.subject!r}")
+        subjects = [c.subject for c in self.conditions] + [h.subject for h in self.assumptions]
+        for subject in subjects:
+            if subject not in keys:
+                raise GoalError(f"nothing is wanted under the name {subject!r}")
         if not self.conditions:
             raise GoalError("there is nothing to do")
 
@@ -242,8 +243,9 @@ class _GoalBuilder:
         if count == 0:
             raise GoalError(f"you asked for zero {word.replace('_', ' ')}: there is nothing to do")
         if count > MAX_COUNT:
+            what = word.replace("_", " ")
             raise GoalError(
-                f"{count} is more {word.replace('_', ' ')} than I can fetch in one task (at most {MAX_COUNT})"
+                f"{count} is more {what} than I can fetch in one task (at most {MAX_COUNT})"
             )
         if count < 0:
             raise GoalError(f"{count} is not a number of things")

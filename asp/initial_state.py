@@ -119,7 +119,7 @@ class _Builder:
             ids = self.instances_for(group)
             for wanted in group:
                 instances[wanted.key] = ids
-        for key, ids in instances.items():
+        for ids in instances.values():
             for thing in ids:
                 if self.view.is_a(thing, "human"):
                     self.add_person(thing)
@@ -301,12 +301,12 @@ class _Builder:
         for pred in _OWN_FACTS:
             self.init.update(self.view.believed(pred, thing))
             self.init.update(Assumed(f) for f in self.view.assumed(pred, thing))
-        if not any(self.view.believed(p, thing) for p in _WHERE):
-            if not self.view.assumed(Pred.IS_PLACED, thing):
-                places = hint or self.guesses(self.types.get(thing, "object"))
-                if places:
-                    source = Source.GOAL if hint else Source.GUESSED
-                    self.assume(Fact(Pred.IS_PLACED, (thing, places[0])), source)
+        somewhere = any(self.view.believed(p, thing) for p in _WHERE)
+        if not somewhere and not self.view.assumed(Pred.IS_PLACED, thing):
+            places = hint or self.guesses(self.types.get(thing, "object"))
+            if places:
+                source = Source.GOAL if hint else Source.GUESSED
+                self.assume(Fact(Pred.IS_PLACED, (thing, places[0])), source)
         for fact in self.view.believed(Pred.IS_PLACED, thing):
             self.add_room_of(thing, str(fact.args[1]))
 

@@ -18,12 +18,12 @@ from typing import Literal
 import clingo
 
 from asp import symbols
-from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
+from asp.actions import ACTIONS, ActionModel, Atom, is_rigid
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
-from kb.facts import Fact, Pred
+from asp.routes import door_distances, shortest_hops
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
 
@@ -32,60 +32,6 @@ def _make_control(arguments: Sequence[str]) -> clingo.Control:
     # clingo's informational messages ("atom does not occur in any rule head") would
     # go to stderr of a JSON command; they say nothing about a user's request.
     return clingo.Control(list(arguments), logger=lambda _code, _message: None)
-
-
-def door_distances(problem: Problem) -> list[tuple[str, str, int]]:
-    """Return (room, room, doors between them), counting closed doors as open."""
-    return [(a, b, d) for a, row in _distances(problem, open_only=False).items() for b, d in row.items()]
-
-
-def _distances(problem: Problem, open_only: bool) -> dict[str, dict[str, int]]:
-    links: dict[str, set[str]] = {}
-    for atom in problem.init:
-        if isinstance(atom, Fact) and atom.pred is Pred.DOOR:
-            if not open_only or Fact(Pred.OPEN, (atom.args[0],)) in problem.init:
-                links.setdefault(str(atom.args[1]), set()).add(str(atom.args[2]))
-    table = {}
-    for start in problem.domains.get(Kind.ROOM, ()):
-        distance, frontier = {start: 0}, [start]
-        while frontier:
-            following = []
-            for room in frontier:
-                for nxt in sorted(links.get(room, ())):
-                    if nxt not in distance:
-                        distance[nxt] = distance[room] + 1
-                        following.append(nxt)
-            frontier = following
-        table[start] = distance
-    return table
-
-
-def shortest_hops(problem: Problem) -> list[tuple[str, str, str]]:
-    """Return (room, target, next room): one fixed shortest way through open doors.
-
-    The next room is the first by id among those one door nearer to the target.
-    """
-    links: dict[str, set[str]] = {}
-    for atom in problem.init:
-        if isinstance(atom, Fact) and atom.pred is Pred.DOOR:
-            if Fact(Pred.OPEN, (atom.args[0],)) in problem.init:
-                links.setdefault(str(atom.args[1]), set()).add(str(atom.args[2]))
-    hops = []
-    for target in problem.domains.get(Kind.ROOM, ()):
-        distance, frontier = {target: 0}, [target]
-        while frontier:
-            following = []
-            for room in frontier:
-                for nxt in sorted(links.get(room, ())):
-                    if nxt not in distance:
-                        distance[nxt] = distance[room] + 1
-                        following.append(nxt)
-            frontier = following
-        for room, d in distance.items():
-            if d > 0:
-                nearer = min(n for n in links[room] if distance.get(n) == d - 1)
-                hops.append((room, target, nearer))
-    return hops
 
 
 class Planner:
@@ -187,7 +133,7 @@ class _Search:
             found.extend(model.symbols(shown=True))
 
         began = time.perf_counter()
-        with self.ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[union-attr]
+        with self.ctl.solve(on_model=on_model, async_=True) as handle:
             finished = handle.wait(max(0.0, self.deadline - time.perf_counter()))
             if not finished or self.planner._interrupted.is_set():
                 handle.cancel()

@@ -9,8 +9,8 @@ from collections.abc import Iterable
 from asp.goals import make_goal
 from asp.initial_state import Problem, build_problem
 from asp.planner import Planner
-from asp.view import KnowledgeView
 from asp.result import PlanResult
+from asp.view import KnowledgeView
 from kb.frames import Frame
 from kb.snapshot import KnowledgeSnapshot
 

@@ -95,9 +95,7 @@ class KnowledgeView:
 
     @cached_property
     def _furniture(self) -> tuple[str, ...]:
-        return tuple(
-            e.id for e in self.of_type("furniture") if not self.is_a(e.id, "door")
-        )
+        return tuple(e.id for e in self.of_type("furniture") if not self.is_a(e.id, "door"))
 
     def rooms(self) -> tuple[str, ...]:
         return self._rooms

@@ -57,7 +57,10 @@ def make_house(rooms: int, objects: int, seed: int = 1) -> House:
     for i, person in enumerate(PEOPLE):
         entities[person] = Entity(person, "female" if i % 2 else "male", person.title())
         room = 0 if i == 0 else (i * 7) % rooms
-        beliefs += [Fact.of("inRoom", person, f"r{room}"), Fact.of("isNear", person, f"sofa_{room}")]
+        beliefs += [
+            Fact.of("inRoom", person, f"r{room}"),
+            Fact.of("isNear", person, f"sofa_{room}"),
+        ]
     for i in range(objects):
         oid = f"o{i}"
         entities[oid] = Entity(oid, rng.choice(FILLER_TYPES))

@@ -31,7 +31,7 @@ from asp.pddl import domain_pddl, problem_pddl  # noqa: E402
 from asp.planner import Planner  # noqa: E402
 from asp.request import plan_frames  # noqa: E402
 from benchmarks.houses import deliveries, make_house  # noqa: E402
-from kb.frames import Action, Frame, Modifier, Attr  # noqa: E402
+from kb.frames import Action, Attr, Frame, Modifier  # noqa: E402
 from kb.snapshot import KnowledgeSnapshot  # noqa: E402
 
 DEFAULT_TASKS = {
@@ -46,7 +46,9 @@ DEFAULT_TASKS = {
         Frame(Action.GIVE, object="marys_book", goal="mary"),
     ],
     "give mary two apples": [
-        Frame(Action.GIVE, object="apple", goal="mary", modifiers=(Modifier(Attr.NUMBER, "apple", 2),))
+        Frame(
+            Action.GIVE, object="apple", goal="mary", modifiers=(Modifier(Attr.NUMBER, "apple", 2),)
+        )
     ],
 }
 
@@ -57,7 +59,9 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def run_ours(frames: list[Frame], snapshot: KnowledgeSnapshot, limit: float, repeat: int) -> dict[str, object]:
+def run_ours(
+    frames: list[Frame], snapshot: KnowledgeSnapshot, limit: float, repeat: int
+) -> dict[str, object]:
     times, results = [], []
     for _ in range(repeat):
         result = plan_frames(frames, snapshot, Planner(time_limit_s=limit))
@@ -94,7 +98,14 @@ def run_fd(problem: Problem, timeout: float) -> dict[str, object]:
         began = time.perf_counter()
         try:
             done = subprocess.run(
-                [sys.executable, str(script), "--alias", "lama-first", "domain.pddl", "problem.pddl"],
+                [
+                    sys.executable,
+                    str(script),
+                    "--alias",
+                    "lama-first",
+                    "domain.pddl",
+                    "problem.pddl",
+                ],
                 cwd=folder,
                 capture_output=True,
                 text=True,
@@ -119,7 +130,9 @@ def emit(record: dict[str, object]) -> None:
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--quick", action="store_true", help="small houses and one delivery only")
     parser.add_argument("--fd", action="store_true", help="also run Fast Downward side by side")
     parser.add_argument("--fd-timeout", type=float, default=120.0, metavar="S")
@@ -133,7 +146,13 @@ def main() -> int:
     with KnowledgeBase.from_world(load_world()) as kb:
         house = kb.snapshot()
     for name, frames in DEFAULT_TASKS.items():
-        emit({"house": "default", "task": name, **run_ours(frames, house, args.time_limit, args.repeat)})
+        emit(
+            {
+                "house": "default",
+                "task": name,
+                **run_ours(frames, house, args.time_limit, args.repeat),
+            }
+        )
 
     sizes = GENERATED[:2] if args.quick else GENERATED
     counts = (1,) if args.quick else (1, 2, 4)
@@ -147,10 +166,19 @@ def main() -> int:
                     "deliveries": count,
                     "assumptions": assumed,
                 }
-                record.update(run_ours(frames, generated.snapshot, args.time_limit, 1 if objects > 100 else args.repeat))
+                record.update(
+                    run_ours(
+                        frames,
+                        generated.snapshot,
+                        args.time_limit,
+                        1 if objects > 100 else args.repeat,
+                    )
+                )
                 if args.fd and count == 1:
                     goal = make_goal(frames, generated.snapshot)
-                    full = run_fd(build_problem(goal, generated.snapshot, everything=True), args.fd_timeout)
+                    full = run_fd(
+                        build_problem(goal, generated.snapshot, everything=True), args.fd_timeout
+                    )
                     relevant = run_fd(build_problem(goal, generated.snapshot), args.fd_timeout)
                     record["fd_full"] = full
                     record["fd_relevant"] = relevant

@@ -29,6 +29,7 @@ from asp.executive import Executive, Limits
 from asp.goals import make_goal
 from asp.initial_state import build_problem
 from asp.planner import Planner
+from kb.facts import Fact, Pred
 from kb.frames import Action, Frame
 from kb.store import KnowledgeBase
 from kb.world import load_world
@@ -186,8 +187,40 @@ def main(argv: Sequence[str] | None = None) -> int:
             replanning += replans
             if scenario.number in wanted:
                 print(json.dumps(row), flush=True)
-    print(json.dumps(_latency(planning, replanning)), flush=True)
+    latency = _latency(planning, replanning)
+    latency["mid_task_replan"] = replan_latency(world, planner)
+    print(json.dumps(latency), flush=True)
     return 0
+
+
+def replan_latency(world: WorldSpec, planner: Planner, repeats: int = 20) -> dict[str, Any]:
+    """Return the time of a replan in the default house, mid-task, as in scenario 1.
+
+    The robot stands at the kitchen table, found no coke there, and plans again: KB
+    snapshot, goal, Algorithm 1 and clingo, as the executive does after a conflict.
+    """
+    frames = (_bring("coke", "kitchen"),)
+    with KnowledgeBase.from_world(world) as kb:
+        kb.believe(Fact(Pred.IN_ROOM, ("robot", "kitchen")), 1.0)
+        kb.believe(Fact(Pred.IS_NEAR, ("robot", "kitchen_table")), 1.0)
+        kb.mark_searched("kitchen_table")
+        goal = make_goal(frames, kb.snapshot())
+        times, prepare = [], []
+        for _ in range(repeats):
+            began = time.perf_counter()
+            problem = build_problem(goal, kb.snapshot())
+            prepared = time.perf_counter()
+            result = planner.plan(problem)
+            times.append(time.perf_counter() - began)
+            prepare.append(prepared - began)
+    return {
+        "replan_ms_median": round(statistics.median(times) * 1000, 1),
+        "replan_ms_max": round(max(times) * 1000, 1),
+        "of_which_snapshot_and_algorithm1_ms_median": round(statistics.median(prepare) * 1000, 1),
+        "plan_steps": len(result.steps),
+        "repeats": repeats,
+        "target_ms": 100,
+    }
 
 
 def _with_predecessors(wanted: set[int]) -> set[int]:

@@ -29,8 +29,10 @@ wait_for() {
     local deadline=$(( $(date +%s%N) + ${2} * 1000000000 ))
     until screen | grep -qF -- "$1"; do
         [ "$(date +%s%N)" -gt "$deadline" ] && return 1
-        # the chat ended early: no point waiting for anything but its end
-        screen | grep -qF "[chat exited with status" && return 1
+        # the chat ended: what is not on the screen now never will be
+        if screen | grep -qF "[chat exited with status"; then
+            screen | grep -qF -- "$1"; return
+        fi
         sleep 0.05
     done
 }
@@ -73,7 +75,7 @@ tmux send-keys -t "$SESSION" F2
 check "F2 shows the plan panel again" "─ Plan ─" 5
 
 tmux send-keys -t "$SESSION" C-q
-check "ctrl+q stops the robot and leaves" "[chat exited with status 0]" 15
+check "ctrl+q stops the robot and leaves" "[chat exited with status 0]" 20
 
 echo "--- last screen ---"; screen | sed 's/^/    | /'
 [ "$failures" -eq 0 ] && echo "tmux check: all passed" || echo "tmux check: $failures failed"

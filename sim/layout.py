@@ -32,6 +32,10 @@ REACH_BAND = 0.32
 """How far in from an approachable edge the sim puts objects, so the arm reaches them."""
 
 
+OBJECT_GAP = 0.06
+"""Free space between objects on a surface: room for the gripper's fingers."""
+
+
 class SimError(ValueError):
     """A world, a script or a request the simulator cannot build or do."""
 
@@ -263,7 +267,7 @@ def _free_spot(
         if high < low or depth < margin:
             continue
         spot = side.point(rng.uniform(low, high), -rng.uniform(margin, max(margin, depth)))
-        if all(math.dist(spot, p) >= radius + r + 0.03 for p, r in placed):
+        if all(math.dist(spot, p) >= radius + r + OBJECT_GAP for p, r in placed):
             return spot
     raise SimError(f"{object_id} does not fit on {item.id}: its surface is full")
 

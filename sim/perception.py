@@ -28,7 +28,7 @@ FOV = 70.0
 NEAR, FAR = 0.05, 8.0
 MIN_PIXELS = 4
 """Fewer pixels than this is noise, not a detection."""
-MIN_COLOUR_PIXELS = 30
+MIN_COLOUR_PIXELS = 12
 """Below this a far, small object's few edge pixels would name the wrong colour."""
 
 

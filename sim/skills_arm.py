@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import math
 
-from kb.robot import SkillStatus, Step
+from kb.robot import ObjectRef, SkillStatus, Step
 from sim import layout
 from sim.body import FINGER_OPEN, JOINT_SPEED, ArmPose
 from sim.engine import TIME_STEP, Sim
-from sim.skills_look import describe, survey
+from sim.skills_look import describe, matches, survey
 from sim.skills_nav import drive
 
 Result = tuple[SkillStatus, str]
@@ -24,6 +24,10 @@ LIFT = 0.12
 LIFT_CHECK = 0.07
 """How much the object must rise with a LIFT for the grasp to count."""
 FACING_TOLERANCE = 0.12
+SAFE_HEIGHT = 0.35
+"""How high over a surface the tool travels, above whatever stands on it."""
+RAISED = (0.2, 0.0, 1.3)
+"""The tool's waypoint over the front of the base (base frame) between tuck and reach."""
 
 
 def pickup(sim: Sim, step: Step) -> Result:
@@ -37,7 +41,7 @@ def pickup(sim: Sim, step: Step) -> Result:
     ref = describe(sim, step, object_id)
     if ref is None:
         return SkillStatus.REFUSED, f"no description of {object_id!r} to pick"
-    target = _choose(sim, place, ref.label, ref.size, ref.colour, object_id)
+    target = _choose(sim, place, ref)
     if target is None:
         what = " ".join(w for w in (ref.size, ref.colour, ref.label) if w)
         return SkillStatus.REFUSED, f"there is no {what} on {place}"
@@ -47,34 +51,27 @@ def pickup(sim: Sim, step: Step) -> Result:
     return _grasp(sim, target, gripper, place)
 
 
-def _choose(
-    sim: Sim, place: str, label: str, size: str | None, colour: str | None, object_id: str
-) -> str | None:
-    """Return the world object at the place that fits the description, nearest first.
+def _choose(sim: Sim, place: str, ref: ObjectRef) -> str | None:
+    """Return the world object at the place that perception sees fitting the description.
 
-    The object named by ``object_id`` itself wins if it is there (a KB id the sim shares).
+    Of several, the one whose world id is the step's own id wins (a KB id the sim
+    shares), then the nearest; None if the robot sees none.
     """
-    on = sim.house.on(place)
-    if object_id in on:
-        return object_id
     _, detections = survey(sim, place)
-    seen = {(d.label, d.size, d.colour) for d in detections if d.on == place}
+    by_position = {_key(sim.house.position(t)): t for t in sim.house.on(place)}
     rx, ry, _ = sim.body.pose
     fits = []
-    for thing_id in on:
-        thing = sim.house.things[thing_id]
-        spec = thing.spec
-        if thing.label != label:
+    for d in detections:
+        thing_id = by_position.get(_key(d.position))
+        if d.on != place or thing_id is None or not matches(ref, d):
             continue
-        if size is not None and getattr(spec, "size", None) != size:
-            continue
-        if colour is not None and getattr(spec, "colour", None) != colour:
-            continue
-        if (thing.label, getattr(spec, "size", None), getattr(spec, "colour", None)) not in seen:
-            continue  # the robot only picks what it can see
-        x, y, _ = sim.house.position(thing_id)
-        fits.append((round(math.dist((rx, ry), (x, y)), 3), thing_id))
-    return min(fits)[1] if fits else None
+        distance = round(math.dist((rx, ry), d.position[:2]), 3)
+        fits.append((thing_id != ref.id, distance, thing_id))
+    return min(fits)[2] if fits else None
+
+
+def _key(position: tuple[float, float, float]) -> tuple[float, float, float]:
+    return (round(position[0], 3), round(position[1], 3), round(position[2], 3))
 
 
 def _face(sim: Sim, target: str) -> Result:
@@ -104,17 +101,19 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     top = z - thing.half_size[2]
     tool_z = max(z, top + 0.025)
     finger_yaw = 0.0 if thing.half_size[0] <= thing.half_size[1] else math.pi / 2
+    safe = _safe_pose(sim, (x, y), top, finger_yaw)
     above = body.solve((x, y, tool_z + PRE_GRASP), finger_yaw)
     at = body.solve((x, y, tool_z), finger_yaw)
     lifted = body.solve((x, y, tool_z + LIFT), finger_yaw)
-    if above is None or at is None or lifted is None:
+    if safe is None or above is None or at is None or lifted is None:
         return SkillStatus.FAILED, f"{thing.label} on {place} is out of the arm's reach"
     _fingers(sim, min(FINGER_OPEN, max(thing.half_size[:2]) + 0.03))
+    _arm_out(sim, safe)
     move_arm(sim, above)
     move_arm(sim, at)
     if not _close_on(sim, thing.body):
         _fingers(sim, FINGER_OPEN)
-        move_arm(sim, body.tuck_pose())
+        _arm_back(sim, safe)
         return SkillStatus.FAILED, f"the gripper closed on nothing where {thing.label} was"
     if sim.grasp_slips.get(target, 0) > 0:
         sim.grasp_slips[target] -= 1  # the scripted fault: the fingers do not hold
@@ -126,15 +125,47 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     if risen < LIFT_CHECK:
         house.release(target)
         _fingers(sim, FINGER_OPEN)
-        move_arm(sim, body.tuck_pose())
+        _arm_back(sim, safe)
         sim.tick(60)
         return SkillStatus.FAILED, (
             f"{thing.label} slipped out of the gripper: it rose {risen * 100:.0f} cm "
             f"of the {LIFT * 100:.0f} cm lift"
         )
-    move_arm(sim, body.tuck_pose())
+    _arm_back(sim, safe)
     sim.holding[gripper] = target
     return SkillStatus.SUCCEEDED, f"picked up {_name(sim, target)} from {place}"
+
+
+def _safe_pose(
+    sim: Sim, xy: tuple[float, float], top: float, finger_yaw: float | None = None
+) -> ArmPose | None:
+    """Return the pose with the tool high over a spot, clear of what stands around it.
+
+    As high as SAFE_HEIGHT above the surface if the arm reaches, else lower; None if
+    the arm cannot get over the spot at all.
+    """
+    for clearance in (SAFE_HEIGHT, 0.3, 0.25, 0.2):
+        pose = sim.body.solve((xy[0], xy[1], top + clearance), finger_yaw)
+        if pose is not None:
+            return pose
+    return None
+
+
+def _arm_out(sim: Sim, safe: ArmPose) -> None:
+    """Raise the arm over the base, then swing it over the spot: nothing is swept."""
+    up = sim.body.solve(sim.body.to_world(RAISED))
+    if up is not None:
+        move_arm(sim, up)
+    move_arm(sim, safe)
+
+
+def _arm_back(sim: Sim, safe: ArmPose) -> None:
+    """Lift the tool over the spot, raise it over the base and fold the arm away."""
+    move_arm(sim, safe)
+    up = sim.body.solve(sim.body.to_world(RAISED))
+    if up is not None:
+        move_arm(sim, up)
+    move_arm(sim, sim.body.tuck_pose())
 
 
 def putdown(sim: Sim, step: Step) -> Result:
@@ -162,15 +193,17 @@ def putdown(sim: Sim, step: Step) -> Result:
     drop = sim.house.position(held)[2] - tool_now[2]  # the object's centre below the tool
     tool_z = item.size[2] + thing.half_size[2] + 0.005 - drop
     above, at = body.solve((spot[0], spot[1], tool_z + PRE_GRASP)), body.solve((*spot, tool_z))
-    if above is None or at is None:
+    safe = _safe_pose(sim, spot, item.size[2] + 2 * thing.half_size[2] - drop)
+    if above is None or at is None or safe is None:
         return SkillStatus.FAILED, f"the free space on {place} is out of the arm's reach"
+    _arm_out(sim, safe)
     move_arm(sim, above)
     move_arm(sim, at)
     sim.house.release(held)
     _fingers(sim, FINGER_OPEN)
     sim.tick(60)
     move_arm(sim, above)
-    move_arm(sim, body.tuck_pose())
+    _arm_back(sim, safe)
     del sim.holding[gripper]
     if sim.house.resting_on(held) != place:
         return SkillStatus.FAILED, f"{thing.label} did not stay on {place}"

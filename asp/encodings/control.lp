@@ -39,15 +39,16 @@ heading(T,t) :- heading(T,t-1), moved_in(t).
 :- occurs(moveIn(R2,R1,_),t), heading(T,t), not hop(R1,T,R2).
 :- heading(T,t-1), acted(t), not moved_in(t), not opened(t), not holds(inRoom(robot,T),t-1).
 
-% Looking for an object is only worth doing right before picking it up (or when
-% seeing it is the goal): it can always wait until then, as nothing else needs it.
-:- occurs(findObj(O,L),t-1), acted(t), not occurs(pickup(O,L,_),t), not goal_fluent(isPlaced(O,L)).
+% Looking for an object is only worth doing right before picking it up (unless where
+% it is makes part of the goal): it can always wait until then, nothing else needs it.
+:- occurs(findObj(O,L),t-1), acted(t), not occurs(pickup(O,L,_),t), not place_goal(O).
 
 % Twins found at the same place are picked up in order too.
 :- twin(I,J), occurs(pickup(J,L,_),t), holds(isPlaced(I,L),t-1).
 
 #program base.
-goal_fluent(F) :- cand(_,F).
+place_goal(O) :- cand(_,isPlaced(O,_)).
+place_goal(O) :- cand(_,inRoom(O,_)).
 
 % A lower bound on the steps still needed at t, for deliveries to people where every
 % candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
@@ -62,7 +63,6 @@ goal_fluent(F) :- cand(_,F).
 fixed_room(L,R) :- dom(furniture,L), holds(inRoom(L,R),0).
 all_needed(K) :- goal(K,N), N = #count { F : cand(K,F) }.
 needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
-grippers(G) :- G = #count { X : dom(gripper,X) }, G > 0.
 
 #program state(t).
 todo(X,H,t) :- needed(X,H), not holds(isHeld(X,H),t).
@@ -87,23 +87,8 @@ trip(X,D1+D2,t) :- item_room(X,R1,t), todo(X,H,t), person_room(H,R2,t),
 trip(X,D,t) :- carried(X,t), todo(X,H,t), person_room(H,R,t), holds(inRoom(robot,R0),t), dist(R0,R,D).
 shortest_trip(X,D,t) :- todo(X,_,t), D = #min { E : trip(X,E,t) }, D < #sup.
 rooms_left(C,t) :- C = #count { R : enter(R,t), not holds(inRoom(robot,R),t) }.
-% An item moves only in a gripper, so every door it still has to pass is a moveIn
-% with it in hand; with G grippers one moveIn carries at most G items.
-carry(X,D,t) :- todo(X,H,t), not carried(X,t),
-    D = #min { E,R1,R2 : item_room(X,R1,t), person_room(H,R2,t), dist(R1,R2,E) }, D < #sup.
-carry(X,D,t) :- carried(X,t), todo(X,H,t),
-    D = #min { E,R : person_room(H,R,t), holds(inRoom(robot,R0),t), dist(R0,R,E) }, D < #sup.
-carrying(S,t) :- S = #sum { D,X : carry(X,D,t) }.
-% With one gripper the robot also goes empty-handed to each item it has still to
-% fetch: from where it is, or from a room it still has to deliver to.
-from_room(R,t) :- holds(inRoom(robot,R),t).
-from_room(R,t) :- todo(_,H,t), person_room(H,R,t).
-arrive(X,D,t) :- todo(X,_,t), not carried(X,t),
-    D = #min { E,R,R1 : from_room(R,t), item_room(X,R1,t), dist(R,R1,E) }, D < #sup.
-fetching(F,t) :- grippers(1), F = #sum { D,carry,X : carry(X,D,t); D,arrive,X : arrive(X,D,t) }.
-moves_left(M,t) :- grippers(G),
-    M = #max { C : rooms_left(C,t); D : shortest_trip(_,D,t); (S+G-1)/G : carrying(S,t);
-               F : fetching(F,t) },
+moves_left(M,t) :-
+    M = #max { C : rooms_left(C,t); D : shortest_trip(_,D,t) },
     M > 0, M < #sup.
 lb(t,moveIn,M) :- moves_left(M,t).
 

@@ -25,7 +25,6 @@ from chatbot.session import (
     session_recording_target,
 )
 from kb.facts import check_id
-from kb.world import default_world_path
 
 SHUTDOWN_TIMEOUT_S = 5.0
 
@@ -67,6 +66,8 @@ def resolve_options(
     args: argparse.Namespace, environ: Mapping[str, str], now: datetime
 ) -> argparse.Namespace:
     """Return ``args`` with world, rerun and speaker made concrete; ChatOptionError if bad."""
+    from kb.world import default_world_path  # loaded on use: `semplan --help` stays light
+
     world = default_world_path() if args.world is None else args.world.expanduser()
     if not world.is_file():
         raise ChatOptionError(f"there is no world file at {world}")

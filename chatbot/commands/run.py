@@ -14,6 +14,7 @@ import json
 import os
 import sqlite3
 import sys
+import traceback
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -81,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
             outcome = _execute(args, out)
     except RunError as error:
         _print(out, {"outcome": error.status, "reason": str(error), **error.extra})
-        return EXIT_BAD_INPUT
+        return EXIT_NOT_REACHED if error.status == "failed" else EXIT_BAD_INPUT
     finally:
         out.close()
     return EXIT_REACHED if outcome.ok else EXIT_NOT_REACHED
@@ -110,7 +111,11 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     try:
         limits = Limits(step_timeout_s=args.step_timeout, task_timeout_s=args.task_timeout)
         executive = Executive(kb, robot, Planner(), listeners, limits)
-        outcome = executive.run(frames)
+        try:
+            outcome = executive.run(frames)
+        except Exception as error:  # a bug: the traceback goes to stderr, JSON to stdout
+            traceback.print_exc(file=sys.stderr)
+            raise RunError(f"internal error: {error}", status="failed") from None
     finally:
         robot.close()
         kb.close()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from asp.actions import ACTIONS, ActionModel, ActionModelError, Assumed, Param, Kind, pat
+from asp.actions import ACTIONS, ActionModel, ActionModelError, Assumed, Kind, Param, pat
 from asp.encoding import domain_program, encoding_path
 from kb.facts import Fact
 
@@ -15,12 +15,17 @@ def f(pred: str, *args: str) -> Fact:
 
 def test_move_to_needs_the_place_in_the_robots_room_and_not_being_there_already() -> None:
     op = ACTIONS["moveTo"].ground(("sofa", "living_room"))
-    assert op.preconditions == {f("inRoom", "robot", "living_room"), f("inRoom", "sofa", "living_room")}
+    assert op.preconditions == {
+        f("inRoom", "robot", "living_room"),
+        f("inRoom", "sofa", "living_room"),
+    }
     assert op.absent == {f("isNear", "robot", "sofa")}
 
 
 def test_move_to_leaves_the_place_the_robot_was_near() -> None:
-    state = frozenset({f("inRoom", "robot", "r"), f("inRoom", "sofa", "r"), f("isNear", "robot", "bed")})
+    state = frozenset(
+        {f("inRoom", "robot", "r"), f("inRoom", "sofa", "r"), f("isNear", "robot", "bed")}
+    )
     after = ACTIONS["moveTo"].ground(("sofa", "r")).apply(state)
     assert f("isNear", "robot", "sofa") in after
     assert f("isNear", "robot", "bed") not in after
@@ -28,7 +33,12 @@ def test_move_to_leaves_the_place_the_robot_was_near() -> None:
 
 def test_move_in_changes_the_robots_room_and_forgets_what_it_was_near() -> None:
     state = frozenset(
-        {f("door", "d", "a", "b"), f("open", "d"), f("inRoom", "robot", "a"), f("isNear", "robot", "desk")}
+        {
+            f("door", "d", "a", "b"),
+            f("open", "d"),
+            f("inRoom", "robot", "a"),
+            f("isNear", "robot", "desk"),
+        }
     )
     op = ACTIONS["moveIn"].ground(("b", "a", "d"))
     assert op.applicable(state)
@@ -57,7 +67,11 @@ def test_pickup_puts_the_object_in_the_hand_and_out_of_the_room() -> None:
     assert op.applicable(state)
     added, deleted = op.effects(state)
     assert added == {f("isHeld", "coke1", "robot"), f("inHand", "coke1", "hand")}
-    assert deleted == {f("empty", "hand"), f("isPlaced", "coke1", "fridge"), f("inRoom", "coke1", "kitchen")}
+    assert deleted == {
+        f("empty", "hand"),
+        f("isPlaced", "coke1", "fridge"),
+        f("inRoom", "coke1", "kitchen"),
+    }
 
 
 def test_pickup_refuses_an_object_that_is_not_graspable() -> None:
@@ -67,8 +81,13 @@ def test_pickup_refuses_an_object_that_is_not_graspable() -> None:
 
 def test_putdown_places_the_object_in_the_robots_room() -> None:
     state = frozenset(
-        {f("inHand", "cup1", "hand"), f("isHeld", "cup1", "robot"), f("isNear", "robot", "t"),
-         f("placement", "t"), f("inRoom", "robot", "k")}
+        {
+            f("inHand", "cup1", "hand"),
+            f("isHeld", "cup1", "robot"),
+            f("isNear", "robot", "t"),
+            f("placement", "t"),
+            f("inRoom", "robot", "k"),
+        }
     )
     after = ACTIONS["putdown"].ground(("cup1", "t", "hand")).apply(state)
     assert {f("isPlaced", "cup1", "t"), f("empty", "hand"), f("inRoom", "cup1", "k")} <= after
@@ -84,7 +103,11 @@ def test_putdown_needs_a_placement() -> None:
 
 def test_find_person_turns_the_assumption_into_a_belief() -> None:
     state = frozenset(
-        {Assumed(f("isNear", "mary", "sofa")), f("isNear", "robot", "sofa"), f("inRoom", "robot", "lr")}
+        {
+            Assumed(f("isNear", "mary", "sofa")),
+            f("isNear", "robot", "sofa"),
+            f("inRoom", "robot", "lr"),
+        }
     )
     after = ACTIONS["findPerson"].ground(("mary", "sofa")).apply(state)
     assert {f("isNear", "mary", "sofa"), f("inRoom", "mary", "lr")} <= after
@@ -93,17 +116,26 @@ def test_find_person_turns_the_assumption_into_a_belief() -> None:
 
 def test_find_obj_needs_an_assumption_where_the_robot_stands() -> None:
     op = ACTIONS["findObj"].ground(("coke_a1", "table"))
-    assert op.preconditions == {Assumed(f("isPlaced", "coke_a1", "table")), f("isNear", "robot", "table")}
+    assert op.preconditions == {
+        Assumed(f("isPlaced", "coke_a1", "table")),
+        f("isNear", "robot", "table"),
+    }
     state = frozenset(op.preconditions | {f("inRoom", "robot", "k")})
     after = op.apply(state)
     assert {f("isPlaced", "coke_a1", "table"), f("inRoom", "coke_a1", "k")} <= after
 
 
 def test_give_hands_the_object_over_and_empties_the_hand() -> None:
-    state = frozenset({f("inHand", "o", "hand"), f("isHeld", "o", "robot"), f("isNear", "robot", "mary")})
+    state = frozenset(
+        {f("inHand", "o", "hand"), f("isHeld", "o", "robot"), f("isNear", "robot", "mary")}
+    )
     op = ACTIONS["give"].ground(("o", "mary", "hand"))
     assert op.applicable(state)
-    assert op.apply(state) == {f("isHeld", "o", "mary"), f("empty", "hand"), f("isNear", "robot", "mary")}
+    assert op.apply(state) == {
+        f("isHeld", "o", "mary"),
+        f("empty", "hand"),
+        f("isNear", "robot", "mary"),
+    }
 
 
 def test_open_door_binds_the_other_room_from_the_door_fact() -> None:

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
+from asp_worlds import coke_on, fact, two_rooms
 
 from asp.goals import Condition, GoalError, make_goal
-from asp_worlds import coke_on, fact, two_rooms
 from kb.facts import Pred
 from kb.frames import Action, Attr, Frame, Modifier
 
@@ -56,7 +56,9 @@ def test_a_vague_room_source_lists_its_furniture_tables_first_for_drinks() -> No
 
 
 def test_a_number_becomes_the_count_of_the_wanted_things() -> None:
-    frame = Frame(Action.GIVE, object="apple", goal="mary", modifiers=(Modifier(Attr.NUMBER, "apple", 2),))
+    frame = Frame(
+        Action.GIVE, object="apple", goal="mary", modifiers=(Modifier(Attr.NUMBER, "apple", 2),)
+    )
     assert make_goal([frame], two_rooms(MARY)).wanted[0].count == 2
 
 
@@ -84,7 +86,10 @@ def test_a_chained_command_gives_the_cup_it_grasped() -> None:
 
 
 def test_two_deliveries_of_the_same_kind_want_different_things() -> None:
-    frames = [Frame(Action.GIVE, object="apple", goal="mary"), Frame(Action.GIVE, object="apple", goal="jamie")]
+    frames = [
+        Frame(Action.GIVE, object="apple", goal="mary"),
+        Frame(Action.GIVE, object="apple", goal="jamie"),
+    ]
     goal = make_goal(frames, two_rooms(MARY))
     assert [w.key for w in goal.wanted] == ["apple", "apple_2"]
 

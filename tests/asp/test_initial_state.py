@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from asp_worlds import coke_on, fact, two_rooms
+
 from asp.actions import Assumed, Kind
 from asp.goals import make_goal
 from asp.initial_state import build_problem
-from asp_worlds import coke_on, fact, two_rooms
 from kb.frames import Action, Attr, Frame, Modifier
 from kb.snapshot import Source
 
@@ -89,8 +90,13 @@ def test_a_person_known_only_by_room_is_guessed_near_furniture_there() -> None:
 
 
 def test_the_goal_row_counts_the_candidates() -> None:
-    frame = Frame(Action.GIVE, object="coke", goal="jamie", modifiers=(Modifier(Attr.NUMBER, "coke", 2),))
+    frame = Frame(
+        Action.GIVE, object="coke", goal="jamie", modifiers=(Modifier(Attr.NUMBER, "coke", 2),)
+    )
     p = problem([frame])
     (row,) = p.requirements
     assert row.count == 2
-    assert row.candidates == {fact("isHeld", "coke_a1", "jamie"), fact("isHeld", "coke_a2", "jamie")}
+    assert row.candidates == {
+        fact("isHeld", "coke_a1", "jamie"),
+        fact("isHeld", "coke_a2", "jamie"),
+    }

@@ -7,13 +7,13 @@ from collections.abc import Sequence
 
 import clingo
 import pytest
+from asp_worlds import coke_on, fact, two_rooms
 
 from asp.actions import ACTIONS, select_actions
 from asp.encoding import load_domain_program
 from asp.planner import Planner
 from asp.request import plan_frames, problem_for
 from asp.result import PlanStatus
-from asp_worlds import coke_on, fact, two_rooms
 from kb.frames import Action, Attr, Frame, FrameError, Modifier, frames_from_json
 from kb.snapshot import Entity, KnowledgeSnapshot
 
@@ -78,7 +78,9 @@ def test_plans_are_no_longer_than_the_shortest_plan() -> None:
 def test_a_closed_door_the_robot_cannot_open_is_explained() -> None:
     entities, facts = coke_on("fridge", "kitchen")
     planner = Planner(select_actions(n for n in ACTIONS if n != "openDoor"))
-    result = plan_frames([Frame(Action.BRING, object="coke")], two_rooms(entities, facts, door_open=False), planner)
+    result = plan_frames(
+        [Frame(Action.BRING, object="coke")], two_rooms(entities, facts, door_open=False), planner
+    )
     assert result.status is PlanStatus.UNSOLVABLE
     assert "door to the kitchen from the study is closed and I cannot open it" in result.explanation
 
@@ -98,7 +100,9 @@ def test_nothing_left_to_search_is_explained() -> None:
 
 def test_a_person_nobody_knows_the_place_of_is_explained() -> None:
     entities, facts = coke_on("fridge", "kitchen")
-    world = two_rooms(entities + [("mary", "female", "Mary")], facts, searched=["desk", "kitchen_table", "fridge"])
+    world = two_rooms(
+        entities + [("mary", "female", "Mary")], facts, searched=["desk", "kitchen_table", "fridge"]
+    )
     frame = Frame(Action.GIVE, object="coke1", goal="mary")
     result = plan_frames([frame], world, Planner())
     assert result.explanation == "I don't know where Mary is."

@@ -1,0 +1,73 @@
+"""Opportunities (paper section VI-B, scenario 4): is what was just seen a better way?
+
+A newly seen thing that could serve the goal instead of the instance the plan will
+fetch is weighed by planning as if that instance were unknown: the new plan wins if it
+rests on fewer unconfirmed assumptions, or on as many and is shorter.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from asp.bookkeeping import premise_count, without
+from asp.initial_state import Problem
+from asp.monitor import Chance, believed_state, chances
+from asp.report import Labels
+from asp.result import PlanResult
+from asp.task import Task
+from kb.snapshot import KnowledgeSnapshot
+
+Solve = Callable[[Task, KnowledgeSnapshot], tuple[Problem, PlanResult, float]]
+
+
+@dataclass(frozen=True)
+class Weighed:
+    """A chance and the plan it would give, against the rest of the current plan."""
+
+    chance: Chance
+    problem: Problem
+    result: PlanResult
+    seconds: float
+    old: tuple[int, int]
+    """(unconfirmed assumptions, steps) of the rest of the current plan."""
+    new: tuple[int, int]
+
+    @property
+    def better(self) -> bool:
+        return self.result.solved and self.new < self.old
+
+    def reason(self, label: Labels) -> str:
+        """Return why the new plan was taken, for the Replanned event."""
+        return (
+            f"opportunity: {label.kind(self.chance.thing)} I just saw makes a better plan than"
+            f" {label(self.chance.instead_of)} ({self.new[1]} steps resting on"
+            f" {self.new[0]} assumptions, instead of {self.old[1]} on {self.old[0]})"
+        )
+
+
+def first_chance(
+    task: Task, snapshot: KnowledgeSnapshot, new_things: tuple[str, ...]
+) -> Chance | None:
+    """Return the first newly seen thing that could replace one the plan fetches."""
+    if not new_things or not task.steps:
+        return None
+    type_of = {e.id: e.type for e in snapshot.entities.values()}
+    found = chances(
+        new_things,
+        task.steps,
+        task.goal,
+        task.instances,
+        snapshot.types,
+        type_of,
+        believed_state(snapshot),
+    )
+    return found[0] if found else None
+
+
+def weigh(chance: Chance, task: Task, snapshot: KnowledgeSnapshot, solve: Solve) -> Weighed:
+    """Plan around the instance the chance would replace and compare the plans."""
+    problem, result, seconds = solve(task, without(snapshot, chance.instead_of))
+    old = (premise_count(task.steps, snapshot), len(task.steps))
+    new = (premise_count(result.steps, snapshot), len(result.steps))
+    return Weighed(chance, problem, result, seconds, old, new)

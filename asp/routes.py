@@ -1,0 +1,59 @@
+"""Door distances between the rooms of a problem, for the search-control rules.
+
+``dist(A,B,D)`` (doors closed or open: a lower bound whatever is opened later) feeds
+the lower bound on the steps left; ``hop(R,T,Next)`` (open doors only) fixes one
+shortest way from each room to each other, so the solver never tries the others.
+"""
+
+from __future__ import annotations
+
+from asp.actions import Kind
+from asp.initial_state import Problem
+from kb.facts import Fact, Pred
+
+
+def distances(problem: Problem, open_only: bool) -> dict[str, dict[str, int]]:
+    """Return door hops from every room to every room it can reach."""
+    links: dict[str, set[str]] = {}
+    for atom in problem.init:
+        if not isinstance(atom, Fact) or atom.pred is not Pred.DOOR:
+            continue
+        if not open_only or Fact(Pred.OPEN, (atom.args[0],)) in problem.init:
+            links.setdefault(str(atom.args[1]), set()).add(str(atom.args[2]))
+    table = {}
+    for start in problem.domains.get(Kind.ROOM, ()):
+        distance, frontier = {start: 0}, [start]
+        while frontier:
+            following = []
+            for room in frontier:
+                for nxt in sorted(links.get(room, ())):
+                    if nxt not in distance:
+                        distance[nxt] = distance[room] + 1
+                        following.append(nxt)
+            frontier = following
+        table[start] = distance
+    return table
+
+
+def door_distances(problem: Problem) -> list[tuple[str, str, int]]:
+    """Return (room, room, doors between them), counting closed doors as open."""
+    table = distances(problem, open_only=False)
+    return [(a, b, d) for a, row in table.items() for b, d in row.items()]
+
+
+def shortest_hops(problem: Problem) -> list[tuple[str, str, str]]:
+    """Return (room, target, next room): one fixed shortest way through open doors.
+
+    The next room is the first by id among those one door nearer to the target.
+    """
+    table = distances(problem, open_only=True)
+    hops = []
+    for target, distance in table.items():
+        for room, d in distance.items():
+            if d == 0:
+                continue
+            nearer = sorted(
+                n for n in table.get(room, {}) if table[room][n] == 1 and distance.get(n) == d - 1
+            )
+            hops.append((room, target, nearer[0]))
+    return hops
