@@ -146,6 +146,14 @@ def forget(kb: KnowledgeBase, assumptions: Iterable[Fact], minted: Iterable[str]
                 kb.remove_entity(thing)
 
 
+def start_task(kb: KnowledgeBase, age: bool) -> None:
+    """Start a task: no place searched yet; with ``age``, old sightings become assumptions."""
+    with kb.transaction():
+        kb.clear_searched()
+        if age:
+            age_beliefs(kb)
+
+
 def age_beliefs(kb: KnowledgeBase, time: float | None = None) -> tuple[Fact, ...]:
     """Turn where objects were seen in earlier tasks into HISTORY assumptions.
 

@@ -23,7 +23,7 @@ from collections.abc import Callable, Sequence
 
 from asp import events as ev
 from asp.actions import fact_of
-from asp.bookkeeping import Adopted, adopt, age_beliefs, forget, record_step, without
+from asp.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
 from asp.briefing import Now, conflict_reason, false_premise, now_of
 from asp.goals import Goal, GoalError, make_goal
 from asp.initial_state import Problem, build_problem
@@ -87,6 +87,7 @@ class Executive:
         """Whether object sightings of earlier tasks become assumptions at a task's start."""
         self._stop = threading.Event()
         self._lock = threading.Lock()
+        self._running = threading.Lock()
         self._now = Now()
         self.last_planning_s: list[float] = []
         """Time of every (re)planning call of the last task, for benchmarks."""
@@ -108,17 +109,28 @@ class Executive:
     # -- the task -------------------------------------------------------------------
 
     def run(self, task: Goal | Sequence[Frame]) -> Outcome:
-        """Execute a goal (or the frames of a command) and return how it ended."""
+        """Execute a goal (or the frames of a command) and return how it ended.
+
+        A second call while one runs is rejected: stop the first task, then start.
+        """
+        if not self._running.acquire(blocking=False):
+            return Outcome(OutcomeStatus.REJECTED, "I am busy with another task: stop it first")
+        try:
+            return self._run_task(task)
+        finally:
+            self._running.release()
+
+    def _run_task(self, task: Goal | Sequence[Frame]) -> Outcome:
         self._stop.clear()
         self.last_planning_s = []
         began = self.clock()
         try:
-            self.kb.clear_searched()
-            if self.age:
-                age_beliefs(self.kb)
+            start_task(self.kb, self.age)
             goal = task if isinstance(task, Goal) else make_goal(task, self.kb.snapshot())
         except GoalError as error:
             return Outcome(OutcomeStatus.REJECTED, str(error), candidates=error.candidates)
+        except KnowledgeBaseError as error:
+            return Outcome(OutcomeStatus.FAILED, f"the knowledge base failed ({error})")
         state = Task(goal=goal, deadline=began + self.limits.task_timeout_s)
         state.excluded = already_done(goal, self.kb.snapshot())
         try:
@@ -133,15 +145,7 @@ class Executive:
             self._forget_task(state)
             with self._lock:
                 self._now = Now()
-        return Outcome(
-            outcome.status,
-            outcome.reason,
-            steps_taken=state.steps_taken,
-            replans=state.replans,
-            searched=tuple(state.searched),
-            wall_s=self.clock() - began,
-            candidates=outcome.candidates,
-        )
+        return state.costed(outcome, self.clock() - began)
 
     def _run(self, task: Task) -> Outcome:
         self._plan(task, reason=None)
@@ -204,7 +208,8 @@ class Executive:
         self, task: Task, snapshot: KnowledgeSnapshot | None = None
     ) -> tuple[Problem, PlanResult, float]:
         began = time.perf_counter()
-        snapshot = without(snapshot or self.kb.snapshot(), *sorted(task.excluded))
+        hidden = sorted(task.excluded | task.avoided)
+        snapshot = without(snapshot or self.kb.snapshot(), *hidden)
         problem = build_problem(task.goal, snapshot)
         result = self.planner.plan(problem)
         seconds = time.perf_counter() - began
@@ -276,6 +281,7 @@ class Executive:
             robot_step(step, snapshot, task.constraints()),
             self.limits.step_timeout_s,
             self.limits.watchdog_grace_s,
+            self._stop,
         )
 
     def _record(
@@ -311,6 +317,11 @@ class Executive:
         self, task: Task, step: PlanStep, outcome: SkillOutcome, attempt: int
     ) -> None:
         words = step_text(step.action, step.args, self._labels())
+        if step.action == "moveIn" and not outcome.ok and len(step.args) == 3:
+            # A door the robot could not pass: find a way round it for this task.
+            task.avoided.add(step.args[2])
+            self._plan(task, reason=f"{words} failed: {outcome.reason}; going another way")
+            return
         grasp = step.action == "pickup" and not outcome.ok
         fits = not violations(believed_state(self.kb.snapshot()), [step])
         if grasp and attempt < MAX_ATTEMPTS and fits:

@@ -130,12 +130,26 @@ class _GoalBuilder:
 
     def goal(self) -> Goal:
         wanted = [w for k, w in self.wanted.items() if k in self.conditions]
+        self.check_one_end_per_thing(wanted)
         return Goal(
             wanted=tuple(wanted),
             conditions=tuple(self.conditions.values()),
             assumptions=tuple(h for k, h in self.hints.items() if k in self.conditions),
             speaker=self.view.snapshot.speaker,
         )
+
+    def check_one_end_per_thing(self, wanted: list[Wanted]) -> None:
+        """Raise GoalError when frames want one named thing in two places at the end."""
+        ends: dict[str, Condition] = {}
+        for item in wanted:
+            if item.entity is None or item.entity == ROBOT:
+                continue
+            condition = self.conditions[item.key]
+            other = ends.setdefault(item.entity, condition)
+            if (other.pred, other.target) != (condition.pred, condition.target):
+                places = self.view.labels(t for t in (other.target, condition.target) if t)
+                name = self.view.label(item.entity)
+                raise GoalError(f"{name} cannot end up with both {places}")
 
     def add(self, frame: Frame) -> None:
         if self.resolve(frame.actor) != ROBOT:
@@ -145,6 +159,10 @@ class _GoalBuilder:
             return
         if frame.object is None:
             raise GoalError(f"what should I {frame.action.value}? The command names nothing")
+        if frame.action is not Action.GET or frame.goal is not None:
+            # "Go to the kitchen and bring me a coke": the robot ends up elsewhere, so
+            # the earlier move only says where to look (kept in robot_room).
+            self.conditions.pop(ROBOT, None)
         if frame.action is Action.FIND and self._is_person(frame.object):
             self.add_find_person(frame)
             return
@@ -253,7 +271,7 @@ class _GoalBuilder:
             if not self.view.is_a(name, "object"):
                 raise GoalError(f"I cannot carry {self.view.label(name)}")
             if count != 1:
-                raise GoalError(f"there is only one {self.view.label(name)[4:]}")
+                raise GoalError(f"there is only one {name.replace('_', ' ')}")
             return Wanted(key, self._type_of(name), entity=name)
         if self.view.snapshot.types.top(name) != "object":
             raise GoalError(f"I cannot carry a {word.replace('_', ' ')}")
@@ -301,7 +319,8 @@ class _GoalBuilder:
                 if len(options) == 1:
                     return options[0]
                 raise GoalError(
-                    f"which {resolved.replace('_', ' ')}: {self.view.labels(options)}?", options
+                    f"which {resolved.replace('_', ' ')}: {self.view.labels(options, 'or')}?",
+                    options,
                 )
         raise GoalError(f"{self.view.label(resolved)} is not a place where things can be")
 
@@ -322,7 +341,8 @@ class _GoalBuilder:
                     return options[0]
                 if options:
                     raise GoalError(
-                        f"which {name.replace('_', ' ')}: {self.view.labels(options)}?", options
+                        f"which {name.replace('_', ' ')}: {self.view.labels(options, 'or')}?",
+                        options,
                     )
             return name
         raise GoalError(f"I don't know what '{name.replace('_', ' ')}' is")

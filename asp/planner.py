@@ -24,6 +24,7 @@ from asp.explain import explain_unreachable
 from asp.initial_state import Problem
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.routes import door_distances, shortest_hops
+from kb.facts import Fact, Pred
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
 
@@ -32,6 +33,26 @@ def _make_control(arguments: Sequence[str]) -> clingo.Control:
     # clingo's informational messages ("atom does not occur in any rule head") would
     # go to stderr of a JSON command; they say nothing about a user's request.
     return clingo.Control(list(arguments), logger=lambda _code, _message: None)
+
+
+WATCH_S = 0.02
+"""How often the watchdog looks at the clock: the time limit is kept to about this."""
+
+ESTIMATE_FROM = 3
+"""Deliveries from which the lower bound on steps left pays for its grounding."""
+
+
+def deliveries(problem: Problem) -> int:
+    """Return how many things must end up held by people (every candidate needed)."""
+    return sum(
+        r.count
+        for r in problem.requirements
+        if r.count == len(r.candidates)
+        and all(
+            isinstance(c, Fact) and c.pred is Pred.IS_HELD and c.args[1] != "robot"
+            for c in r.candidates
+        )
+    )
 
 
 class Planner:
@@ -66,13 +87,27 @@ class Planner:
         """Return a shortest plan for ``problem``, or why there is none."""
         self._interrupted.clear()
         search = _Search(self, problem)
+        done = threading.Event()
+        watchdog = threading.Thread(target=self._watch, args=(search, done), daemon=True)
         with self._lock:
             self._control = search.ctl
+        watchdog.start()
         try:
             return search.run()
         finally:
+            done.set()
+            watchdog.join()
             with self._lock:
                 self._control = None
+
+    def _watch(self, search: _Search, done: threading.Event) -> None:
+        """Interrupt the search at its deadline or on interrupt(), until it ends."""
+        while not done.wait(WATCH_S):
+            if search.out_of_time():
+                # Again and again: an interrupt between two solve calls is lost.
+                with self._lock:
+                    if self._control is not None:
+                        self._control.interrupt()
 
 
 class _Search:
@@ -133,15 +168,11 @@ class _Search:
             found.extend(model.symbols(shown=True))
 
         began = time.perf_counter()
-        with self.ctl.solve(on_model=on_model, async_=True) as handle:
-            finished = handle.wait(max(0.0, self.deadline - time.perf_counter()))
-            if not finished or self.planner._interrupted.is_set():
-                handle.cancel()
-                self.solve_s += time.perf_counter() - began
-                return None
-            result = handle.get()
+        # Synchronous: a solve thread per horizon costs more than most solves; the
+        # watchdog (see Planner.plan) interrupts this call at the deadline.
+        result = self.ctl.solve(on_model=on_model)
         self.solve_s += time.perf_counter() - began
-        if result.interrupted:
+        if result.interrupted or self.out_of_time():
             return None
         return found if result.satisfiable else False
 
@@ -168,8 +199,10 @@ class _Search:
                     fact(symbols.predicate("holds", symbol, 0))
             for room, target, following in shortest_hops(problem):
                 fact(symbols.predicate("hop", room, target, following))
-            for start, room, hops in door_distances(problem):
-                fact(symbols.predicate("dist", start, room, hops))
+            if deliveries(problem) >= ESTIMATE_FROM:
+                fact(symbols.predicate("estimate"))
+                for start, room, hops in door_distances(problem):
+                    fact(symbols.predicate("dist", start, room, hops))
             for first, second in problem.twins:
                 fact(symbols.predicate("twin", first, second))
             for k, requirement in enumerate(problem.requirements):

@@ -12,7 +12,7 @@ import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
-from asp.actions import ROBOT, Assumed, Atom, fact_of
+from asp.actions import ROBOT, Atom, fact_of
 from asp.goals import Condition, Goal
 from kb.facts import Pred
 from kb.snapshot import KnowledgeSnapshot
@@ -175,8 +175,3 @@ def nothing_found_text(
     if searched:
         text += f": I searched {join([label(s) for s in searched])}"
     return text
-
-
-def premises_of(atoms: Iterable[Atom]) -> tuple[Atom, ...]:
-    """Return the assumptions among plan atoms, sorted."""
-    return tuple(sorted({a for a in atoms if isinstance(a, Assumed)}, key=str))

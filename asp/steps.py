@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import threading
+import time
 from collections.abc import Mapping
 
 from asp.actions import Assumed, Atom
@@ -24,6 +25,9 @@ from kb.facts import Fact, FactArg, Pred
 from kb.frames import SPEAKER, Action, Frame
 from kb.robot import ObjectRef, Robot, SkillOutcome, SkillStatus, Step
 from kb.snapshot import KnowledgeSnapshot
+
+POLL_S = 0.05
+"""How often the watchdog checks for a stop request while a skill runs."""
 
 STOP_GRACE_S = 2.0
 """How long a robot told to stop after a hang gets before it is given up on."""
@@ -94,19 +98,20 @@ def robot_step(
     return Step(step.action, step.args, refs)
 
 
-def objects_of(step: PlanStep, snapshot: KnowledgeSnapshot) -> tuple[str, ...]:
-    """Return the arguments of ``step`` that are objects in the KB."""
-    return tuple(a for a in step.args if a in snapshot.entities and snapshot.is_a(a, "object"))
-
-
 def execute_with_watchdog(
-    robot: Robot, step: Step, timeout_s: float, grace_s: float
+    robot: Robot,
+    step: Step,
+    timeout_s: float,
+    grace_s: float,
+    stop: threading.Event | None = None,
 ) -> SkillOutcome:
     """Return the robot's outcome, or TIMEOUT if it does not answer within the limits.
 
     The robot gets ``timeout_s`` (its own limit) plus ``grace_s``; then it is told to
     stop and gets STOP_GRACE_S more. A skill that still hangs is abandoned on its
-    daemon thread. An exception from the robot is a FAILED outcome naming it.
+    daemon thread. While ``stop`` is set the robot is told to stop again and again (a
+    stop that came just before the skill started is not lost). An exception from the
+    robot is a FAILED outcome naming it.
     """
     box: dict[str, SkillOutcome | BaseException] = {}
 
@@ -118,7 +123,11 @@ def execute_with_watchdog(
 
     worker = threading.Thread(target=work, name=f"skill-{step.action}", daemon=True)
     worker.start()
-    worker.join(timeout_s + grace_s)
+    deadline = time.monotonic() + timeout_s + grace_s
+    while worker.is_alive() and time.monotonic() < deadline:
+        if stop is not None and stop.is_set():
+            robot.stop()
+        worker.join(min(POLL_S, max(0.0, deadline - time.monotonic())))
     if worker.is_alive():
         robot.stop()
         worker.join(STOP_GRACE_S)

@@ -45,7 +45,9 @@ def atom_symbol(atom: Atom) -> Symbol:
     return fact_symbol(atom)
 
 
-INPUTS = frozenset({"fact", "holds", "dom", "can", "goal", "cand", "twin", "hop", "dist"})
+INPUTS = frozenset(
+    {"fact", "holds", "dom", "can", "goal", "cand", "twin", "hop", "dist", "estimate"}
+)
 """The encoding's input predicates (see asp/encoding.py)."""
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from asp.actions import Assumed, fact_of
-from asp.events import StepRef
+from asp.events import Outcome, StepRef
 from asp.goals import Goal
 from asp.report import Label, assumption_text, step_text
 from asp.result import PlanStep
@@ -55,8 +55,22 @@ class Task:
     """Wanted keys whose instance turned out not to be where it was believed."""
     excluded: frozenset[str] = frozenset()
     """Things that met the goal before the task began: they do not count for it."""
+    avoided: set[str] = field(default_factory=set)
+    """Doors the robot could not pass in this task: plans go round them."""
     instances: dict[str, tuple[str, ...]] = field(default_factory=dict)
     goal_words: str = ""
+
+    def costed(self, ended: Outcome, wall_s: float) -> Outcome:
+        """Return ``ended`` with what the task cost: steps, replans, places searched."""
+        return Outcome(
+            ended.status,
+            ended.reason,
+            self.steps_taken,
+            self.replans,
+            tuple(self.searched),
+            wall_s,
+            ended.candidates,
+        )
 
     @property
     def steps(self) -> list[PlanStep]:

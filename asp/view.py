@@ -144,12 +144,12 @@ class KnowledgeView:
                     queue.append(nxt)
         return distance
 
-    def labels(self, ids: Iterable[str]) -> str:
-        """Return 'the kitchen table and the fridge' for a person to read."""
+    def labels(self, ids: Iterable[str], last: str = "and") -> str:
+        """Return 'the kitchen table and the fridge' (or ``last`` instead of 'and')."""
         names = [self.label(i) for i in ids]
         if len(names) <= 1:
             return "".join(names)
-        return ", ".join(names[:-1]) + " and " + names[-1]
+        return ", ".join(names[:-1]) + f" {last} " + names[-1]
 
     def label(self, entity_id: str) -> str:
         entity = self.entity(entity_id)

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from kb.facts import Fact
-from kb.frames import Action, Attr, Frame, Modifier
-from kb.snapshot import Assumption, Belief, Entity, KnowledgeSnapshot, Source
+from kb.frames import Action, Frame
+from kb.snapshot import Belief, Entity, KnowledgeSnapshot
 
 FURNITURE = (("table", "table"), ("cupboard", "cupboard"), ("shelf", "shelf"), ("sofa", "sofa"))
 FILLER_TYPES = ("book", "cup", "toy", "bowl", "remote", "sponge", "plate", "mug")
@@ -96,7 +96,7 @@ def with_known(house: House, things: list[tuple[str, str, str]]) -> House:
     new = KnowledgeSnapshot(
         entities=MappingProxyType(entities),
         beliefs=frozenset(beliefs),
-        assumptions=snapshot.assumptions | frozenset(),
+        assumptions=snapshot.assumptions,
         speaker=snapshot.speaker,
     )
     return House(new, house.rooms, house.objects)
@@ -121,18 +121,3 @@ def deliveries(house: House, count: int, assumed: bool) -> tuple[House, list[Fra
     if known:
         house = with_known(house, known)
     return house, frames
-
-
-def two_of(kind: str, person: str) -> Frame:
-    return Frame(Action.GIVE, object=kind, goal=person, modifiers=(Modifier(Attr.NUMBER, kind, 2),))
-
-
-def told(house: House, fact: Fact) -> House:
-    snapshot = house.snapshot
-    new = KnowledgeSnapshot(
-        entities=snapshot.entities,
-        beliefs=snapshot.beliefs,
-        assumptions=snapshot.assumptions | {Assumption(fact, Source.TOLD)},
-        speaker=snapshot.speaker,
-    )
-    return House(new, house.rooms, house.objects)

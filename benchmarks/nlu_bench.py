@@ -194,7 +194,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     options.add_argument("--gold-limit", type=int, default=500)
     options.add_argument("--failures", action="store_true", help="list what went wrong")
     options.add_argument(
-        "--gold-parses", type=Path,
+        "--gold-parses", type=Path, nargs="+",
         help="use these gold CoNLL-U parses (keyed by '# text') instead of the parser",
     )
     args = options.parse_args(argv)
@@ -203,8 +203,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     loaded: Any
     if args.gold_parses is not None:
-        loaded = ParseTable.from_conllu(args.gold_parses.read_text(encoding="utf-8"))
-        source, load_s = f"gold parses {args.gold_parses}", 0.0
+        loaded = ParseTable.from_conllu(
+            "\n\n".join(path.read_text(encoding="utf-8") for path in args.gold_parses)
+        )
+        source, load_s = "gold parses " + ", ".join(map(str, args.gold_parses)), 0.0
     else:
         try:
             loaded = load_parser(args.models, official=args.official)

@@ -14,8 +14,10 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import os
 import re
 import resource
+import signal
 import statistics
 import subprocess
 import sys
@@ -23,14 +25,16 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+HERE = Path(__file__).resolve().parent
+sys.path[:0] = [str(HERE.parent), str(HERE)]
+
+from houses import deliveries, make_house  # noqa: E402
 
 from asp.goals import make_goal  # noqa: E402
 from asp.initial_state import Problem, build_problem  # noqa: E402
 from asp.pddl import domain_pddl, problem_pddl  # noqa: E402
 from asp.planner import Planner  # noqa: E402
 from asp.request import plan_frames  # noqa: E402
-from benchmarks.houses import deliveries, make_house  # noqa: E402
 from kb.frames import Action, Attr, Frame, Modifier  # noqa: E402
 from kb.snapshot import KnowledgeSnapshot  # noqa: E402
 
@@ -59,12 +63,19 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def cpu_s() -> float:
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    return usage.ru_utime + usage.ru_stime
+
+
 def run_ours(
     frames: list[Frame], snapshot: KnowledgeSnapshot, limit: float, repeat: int
 ) -> dict[str, object]:
-    times, results = [], []
+    times, cpu, results = [], [], []
     for _ in range(repeat):
+        began = cpu_s()
         result = plan_frames(frames, snapshot, Planner(time_limit_s=limit))
+        cpu.append(cpu_s() - began)
         times.append(result.stats.time_s)
         results.append(result)
     last = results[-1]
@@ -72,6 +83,7 @@ def run_ours(
         "status": last.status.value,
         "plan_length": len(last.steps),
         "median_time_s": round(statistics.median(times), 4),
+        "median_cpu_s": round(statistics.median(cpu), 4),
         "prepare_s": round(last.stats.prepare_s, 4),
         "ground_s": round(last.stats.ground_s, 4),
         "solve_s": round(last.stats.solve_s, 4),
@@ -95,25 +107,26 @@ def run_fd(problem: Problem, timeout: float) -> dict[str, object]:
     with tempfile.TemporaryDirectory() as folder:
         (Path(folder) / "domain.pddl").write_text(domain_pddl())
         (Path(folder) / "problem.pddl").write_text(problem_pddl(problem))
+        command = [sys.executable, str(script), "--alias", "lama-first"]
+        command += ["domain.pddl", "problem.pddl"]
         began = time.perf_counter()
-        try:
-            done = subprocess.run(
-                [
-                    sys.executable,
-                    str(script),
-                    "--alias",
-                    "lama-first",
-                    "domain.pddl",
-                    "problem.pddl",
-                ],
-                cwd=folder,
-                capture_output=True,
-                text=True,
-                timeout=timeout,
-            )
-        except subprocess.TimeoutExpired:
-            return {"status": "timeout", "time_s": timeout}
+        # A session of its own, so that a timeout stops the translator and search too.
+        with subprocess.Popen(
+            command,
+            cwd=folder,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            start_new_session=True,
+        ) as process:
+            try:
+                stdout, _ = process.communicate(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.communicate()
+                return {"status": "timeout", "time_s": timeout}
         elapsed = time.perf_counter() - began
+        done = subprocess.CompletedProcess(command, process.returncode, stdout, "")
         length = re.search(r"Plan length: (\d+) step", done.stdout)
         translate = re.search(r"Done! \[([\d.]+)s CPU", done.stdout)
         return {
@@ -174,7 +187,7 @@ def main() -> int:
                         1 if objects > 100 else args.repeat,
                     )
                 )
-                if args.fd and count == 1:
+                if args.fd and count == 1 and not assumed:
                     goal = make_goal(frames, generated.snapshot)
                     full = run_fd(
                         build_problem(goal, generated.snapshot, everything=True), args.fd_timeout

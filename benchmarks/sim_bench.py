@@ -77,26 +77,36 @@ SCENARIOS: dict[str, tuple[list[dict[str, object]], tuple[Step, ...]]] = {
 }
 
 
-def look_latency(world_path: str | None, looks: int) -> dict[str, float]:
-    """Return ms per findObj look (render, mask, detections) at the kitchen table."""
+def look_latency(world_path: str | None, looks: int) -> dict[str, dict[str, float]]:
+    """Return ms per findObj (one to three renders) and per single render + detection."""
     world = load_world(world_path)
     sim = Sim(world)
     try:
         sim.execute(Step("moveIn", ("kitchen", "study", "door_study_kitchen")), 60)
         sim.execute(Step("moveTo", ("kitchen_table", "kitchen")), 60)
-        times = []
+        times, renders = [], []
+        table = world.furniture_by_id("kitchen_table")
+        assert table is not None
+        target = (table.at[0], table.at[1], table.size[2])
         for _ in range(looks):
             started = time.perf_counter()
             sim.execute(Step("findObj", ("cup1", "kitchen_table")), 60)
             times.append((time.perf_counter() - started) * 1000)
+            started = time.perf_counter()
+            sim.camera.look(sim.body.point_head(target), target, sim.room, "kitchen_table")
+            renders.append((time.perf_counter() - started) * 1000)
     finally:
         sim.close()
-    times.sort()
+    return {"find_obj": _spread(times), "one_render_and_detect": _spread(renders)}
+
+
+def _spread(times_ms: list[float]) -> dict[str, float]:
+    ordered = sorted(times_ms)
     return {
-        "median_ms": round(statistics.median(times), 2),
-        "p95_ms": round(times[int(0.95 * (len(times) - 1))], 2),
-        "max_ms": round(times[-1], 2),
-        "looks": looks,
+        "median_ms": round(statistics.median(ordered), 2),
+        "p95_ms": round(ordered[int(0.95 * (len(ordered) - 1))], 2),
+        "max_ms": round(ordered[-1], 2),
+        "n": len(ordered),
     }
 
 

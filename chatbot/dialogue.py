@@ -31,13 +31,14 @@ from chatbot.nlu.checks import (
     vague_referent,
 )
 from chatbot.nlu.coref import Discourse
+from chatbot.nlu.corrections import correct
 from chatbot.nlu.describe import choice_labels, describe_frames, name_phrase, or_and_list
 from chatbot.nlu.reply import Reply, ReplyKind
-from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_attributes
+from chatbot.nlu.rewrite import fill_slot, is_negated, rename
 from chatbot.nlu.teach import assume_place, introduce_person, learn_statement
 from chatbot.nlu.understand import Clarify, ClarifyKind, Parser, Understander, clean_text
 from kb.facts import FactError
-from kb.frames import SPEAKER, Attr, Frame, FrameError
+from kb.frames import Attr, Frame, FrameError
 from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase
@@ -87,6 +88,8 @@ class Dialogue:
             if answers.words_of(cleaned)[:1] in (["stop"], ["halt"], ["abort"]):
                 return Reply("OK, I'll stop.", ReplyKind.CANCELLED)
             return Reply("OK, I won't do it." if had_task else "OK.", ReplyKind.CANCELLED)
+        if gist is Gist.WHY:
+            return Reply("Let me explain what I am doing.", ReplyKind.EXPLAIN)
         lexicon = self.lexicon()
         if self.pending is not None:
             reply = self._answer(cleaned, gist, lexicon)
@@ -348,48 +351,23 @@ class Dialogue:
 
     def _correct(self, text: str, lexicon: Lexicon) -> Reply | None:
         """Return the replanned task after "no, the other cup" / "no, the dining table"."""
-        frames = self.last_frames
-        phrases = answers.known_phrases(text, lexicon)
-        colour, size, other = answers.adjectives_only(text)
-        if other and self._last_choice is not None:
-            chosen, choices = self._last_choice
-            rest = tuple(c for c in choices if c != chosen)
-            if len(rest) == 1:
-                self._last_choice = (rest[0], choices)
-                return self.check_and_plan(rename(frames, chosen, rest[0]), asked_where=True)
-            return self._ask_again_without(frames, chosen, rest)
-        for phrase in phrases:
-            sense = phrase.sense
-            for frame in frames:
-                for slot in ("object", "source", "goal"):
-                    old = getattr(frame, slot)
-                    if old is None or old == SPEAKER or lexicon.top_of(old) != sense.top:
-                        continue
-                    if phrase.other and old == sense.name:
-                        return Reply(
-                            f"I can't tell the {old.replace('_', ' ')}s apart like that: "
-                            "tell me its colour, its size or where it is.",
-                            ReplyKind.CANNOT,
-                        )
-                    fixed = rename(frames, old, sense.name)
-                    fixed = with_attributes(fixed, sense.name, phrase.colour, phrase.size)
-                    return self.check_and_plan(fixed, asked_where=True)
-        things = [f.object for f in frames if f.object and lexicon.top_of(f.object) == "object"]
-        thing = things[0] if things else None
-        if thing is not None and (colour or size):
-            return self.check_and_plan(with_attributes(frames, thing, colour, size), True)
-        return None
-
-    def _ask_again_without(
-        self, frames: tuple[Frame, ...], chosen: str, rest: tuple[str, ...]
-    ) -> Reply | None:
-        """Return "Which table: <the ones not chosen>?" after "no, the other one"."""
+        fix = correct(text, self.last_frames, lexicon, self._last_choice)
+        if fix is None:
+            return None
+        if fix.refused is not None:
+            return Reply(fix.refused, ReplyKind.CANNOT)
+        if fix.frames is not None:
+            if fix.chosen is not None and self._last_choice is not None:
+                self._last_choice = (fix.chosen, self._last_choice[1])
+            return self.check_and_plan(fix.frames, asked_where=True)
         snapshot = self.kb.snapshot()
-        entity = snapshot.entities.get(chosen)
-        for index, frame in enumerate(frames):
+        entity = snapshot.entities.get(fix.chosen or "")
+        for index, frame in enumerate(self.last_frames):
             for slot in ("object", "source", "goal"):
-                if getattr(frame, slot) == chosen and entity is not None:
-                    return self._ask_which(frames, index, slot, entity.type, rest, snapshot, True)
+                if entity is not None and getattr(frame, slot) == entity.id:
+                    return self._ask_which(
+                        self.last_frames, index, slot, entity.type, fix.remaining, snapshot, True
+                    )
         return None
 
     def _learn(self, statement: Statement) -> Reply:

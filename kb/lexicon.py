@@ -153,6 +153,9 @@ class Lexicon:
                 return Sense(entity_id, self.entity_tops[entity_id], True, plural)
             if key in self.type_words:
                 name = self.type_words[key]
+                if name in self.entity_tops and not plural:
+                    # "refrigerator" -> fridge, and the house has one thing called fridge
+                    return Sense(name, self.entity_tops[name], True, plural)
                 return Sense(name, self.types.top(name), False, plural)
         return None
 

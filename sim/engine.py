@@ -80,6 +80,9 @@ class Sim:
 
     def _setup(self) -> None:
         world = self.world
+        for obj in world.truth.objects:
+            if obj.held_by == world.truth.robot.id:
+                raise SimError(f"{obj.id}: a robot that starts holding something is not supported")
         self.client.setGravity(0, 0, -9.81)
         self.client.setTimeStep(TIME_STEP)
         self.house = House(self.client, world)
@@ -115,9 +118,6 @@ class Sim:
         self.client.stepSimulation()
         self.settle(0.3)
         self.near = spec.near
-        for obj in world.truth.objects:
-            if obj.held_by == spec.id:
-                raise SimError(f"{obj.id}: a robot that starts holding something is not supported")
         self.emit_frame()
 
     def _start_pose(self) -> tuple[float, float, float]:
@@ -125,14 +125,20 @@ class Sim:
         room = self.world.room(spec.room)
         if room is None:
             raise SimError(f"the robot starts in {spec.room!r}, which is no room")
-        if spec.near is not None:
-            item = self.world.furniture_by_id(spec.near)
-            if item is not None:
-                for side in layout.sides_of(self.world, item):
-                    x, y, yaw = layout.approach_pose(side)
-                    if self.free_here((x, y), (spec.room,)):
-                        self.side = side
-                        return (x, y, yaw)
+        item = None if spec.near is None else self.world.furniture_by_id(spec.near)
+        if item is not None:
+            for side in layout.sides_of(self.world, item):
+                x, y, yaw = layout.approach_pose(side)
+                if self.free_here((x, y), (spec.room,)):
+                    self.side = side
+                    return (x, y, yaw)
+        if spec.near in self.house.things:
+            px, py, _ = self.house.position(spec.near)
+            for k in range(16):
+                angle = k * math.pi / 8
+                x, y = px + 0.75 * math.cos(angle), py + 0.75 * math.sin(angle)
+                if self.free_here((x, y), (spec.room,)):
+                    return (x, y, angle + math.pi)
         spot = self.grid.nearest_free(room.centre, (spec.room,), within=3.0)
         if spot is None:
             raise SimError(f"no free floor in {spec.room} for the robot to start on")

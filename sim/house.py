@@ -15,7 +15,7 @@ from typing import Any
 import pybullet as pb
 
 from kb.worldspec import DoorSpec, FurnitureSpec, ObjectSpec, PersonSpec, WorldSpec
-from sim import layout, shapes
+from sim import bodies, layout, shapes
 from sim.scene import BoxGeom, HouseScene, ThingPose
 from sim.shapes import Shape, ShapeKind
 
@@ -45,7 +45,7 @@ class House:
     """Owns the house's bodies in one physics connection (passed in, never global)."""
 
     def __init__(self, client: Any, world: WorldSpec) -> None:
-        layout.check_doors(world)
+        layout.check_world(world)
         self.client = client
         self.world = world
         self.boxes: list[BoxGeom] = []
@@ -57,26 +57,16 @@ class House:
         self.body_of: dict[int, str] = {}
         self._build_static()
         for door in world.doors:
-            self.door_body[door.id] = self._box(
-                self._door_pose(door)[0], self._door_half(door), shapes.DOOR_COLOUR
+            self.door_body[door.id] = bodies.box(
+                self.client, self._door_pose(door)[0], self._door_half(door), shapes.DOOR_COLOUR
             )
         self._place_people(world.truth.people)
         self._place_objects([o for o in world.truth.objects if o.held_by is None])
+        for obj in world.truth.objects:
+            if obj.held_by is not None and obj.held_by != world.truth.robot.id:
+                self._give_to(obj, obj.held_by)
 
     # -- building -------------------------------------------------------------------
-
-    def _box(
-        self,
-        centre: tuple[float, float, float],
-        half: tuple[float, float, float],
-        colour: shapes.Rgba,
-        mass: float = 0.0,
-    ) -> int:
-        c = self.client
-        col = c.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
-        vis = c.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=colour)
-        body: int = c.createMultiBody(mass, col, vis, centre)
-        return body
 
     def _build_static(self) -> None:
         for room in self.world.rooms:
@@ -85,12 +75,12 @@ class House:
                 ((x0 + x1) / 2, (y0 + y1) / 2, -0.05),
                 ((x1 - x0) / 2, (y1 - y0) / 2, 0.05),
             )
-            self._box(centre, half, shapes.FLOOR_COLOUR)
+            bodies.box(self.client, centre, half, shapes.FLOOR_COLOUR)
             self.boxes.append(BoxGeom(room.id, "floor", centre, half, shapes.FLOOR_COLOUR, room.id))
         for i, wall in enumerate(layout.walls_of(self.world)):
             centre = (wall.centre[0], wall.centre[1], layout.WALL_HEIGHT / 2)
             half = (wall.half[0], wall.half[1], layout.WALL_HEIGHT / 2)
-            self._box(centre, half, shapes.WALL_COLOUR)
+            bodies.box(self.client, centre, half, shapes.WALL_COLOUR)
             self.boxes.append(BoxGeom(f"wall{i}", "wall", centre, half, shapes.WALL_COLOUR))
         for item in self.world.furniture:
             self._add_furniture(item)
@@ -99,7 +89,7 @@ class House:
         colour = shapes.FURNITURE_COLOURS.get(item.type, shapes.DEFAULT_FURNITURE_COLOUR)
         centre = (item.at[0], item.at[1], item.size[2] / 2)
         half = (item.size[0] / 2, item.size[1] / 2, item.size[2] / 2)
-        body = self._box(centre, half, colour)
+        body = bodies.box(self.client, centre, half, colour)
         self.furniture_body[item.id] = body
         self.body_of[body] = item.id
         self.boxes.append(BoxGeom(item.id, "furniture", centre, half, colour, item.id))
@@ -152,38 +142,32 @@ class House:
         shape = shapes.object_shape(obj.type, obj.size)
         colour = shapes.colour_rgba(obj.colour)
         z = item.size[2] + shape.half_extents[2] + 0.001
-        body = self._object_body(shape, colour, (spot[0], spot[1], z))
+        body = bodies.primitive(self.client, shape, colour, (spot[0], spot[1], z))
         self.things[obj.id] = Thing(
             obj.id, "object", body, obj.perception_label, obj.type, shape.half_extents, colour, obj
         )
         self.body_of[body] = obj.id
 
-    def _object_body(
-        self, shape: Shape, colour: shapes.Rgba, position: tuple[float, float, float]
-    ) -> int:
-        c = self.client
-        hx, _, hz = shape.half_extents
-        if shape.kind is ShapeKind.CYLINDER:
-            col = c.createCollisionShape(pb.GEOM_CYLINDER, radius=hx, height=2 * hz)
-            vis = c.createVisualShape(pb.GEOM_CYLINDER, radius=hx, length=2 * hz, rgbaColor=colour)
-        elif shape.kind is ShapeKind.SPHERE:
-            col = c.createCollisionShape(pb.GEOM_SPHERE, radius=hx)
-            vis = c.createVisualShape(pb.GEOM_SPHERE, radius=hx, rgbaColor=colour)
-        else:
-            col = c.createCollisionShape(pb.GEOM_BOX, halfExtents=shape.half_extents)
-            vis = c.createVisualShape(pb.GEOM_BOX, halfExtents=shape.half_extents, rgbaColor=colour)
-        body: int = c.createMultiBody(shape.mass, col, vis, position)
-        # Rolling fruit would leave its furniture; friction keeps the house still.
-        # Sleeping lets resting objects cost nothing per step; touching wakes them.
-        c.changeDynamics(
-            body,
-            -1,
-            lateralFriction=1.0,
-            rollingFriction=0.01,
-            spinningFriction=0.01,
-            activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+    def _give_to(self, obj: ObjectSpec, person: str) -> None:
+        """Put an object in a person's hand (a world may start that way)."""
+        holder = self.things.get(person)
+        if holder is None or holder.kind != "person":
+            raise layout.SimError(f"{obj.id} is held by {person!r}, who is not in the house")
+        shape = shapes.object_shape(obj.type, obj.size)
+        colour = shapes.colour_rgba(obj.colour)
+        x, y, _ = self.position(person)
+        # People face into their room, so what they hold is on that side of them.
+        room = self.world.room(self.world.room_at((x, y)) or "")
+        cx, cy = room.centre if room is not None else (x + 1.0, y)
+        heading = math.atan2(cy - y, cx - x)
+        reach = layout.PERSON_RADIUS + shape.radius + 0.01
+        hand = (x + reach * math.cos(heading), y + reach * math.sin(heading), HAND_HEIGHT)
+        body = bodies.primitive(self.client, shape, colour, hand)
+        self.things[obj.id] = Thing(
+            obj.id, "object", body, obj.perception_label, obj.type, shape.half_extents, colour, obj
         )
-        return body
+        self.body_of[body] = obj.id
+        self.hold(obj.id, person, holder.body, -1)
 
     # -- changes (robot actions and scripted events) -----------------------------------
 
@@ -193,12 +177,10 @@ class House:
         taken = [self.position(t.id)[:2] for t in self.things.values() if t.kind == "person"]
         x, y = layout.person_spot(self.world, person.near, taken)
         r = layout.PERSON_RADIUS
-        c = self.client
-        col = c.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=PERSON_HEIGHT)
-        vis = c.createVisualShape(
-            pb.GEOM_CYLINDER, radius=r, length=PERSON_HEIGHT, rgbaColor=shapes.PERSON_COLOUR
+        standing = Shape(ShapeKind.CYLINDER, (r, r, PERSON_HEIGHT / 2), mass=0.0)
+        body = bodies.primitive(
+            self.client, standing, shapes.PERSON_COLOUR, (x, y, PERSON_HEIGHT / 2)
         )
-        body: int = c.createMultiBody(0, col, vis, (x, y, PERSON_HEIGHT / 2))
         self.things[person.id] = Thing(
             person.id,
             "person",
@@ -267,7 +249,7 @@ class House:
         door = self.world.door(door_id)
         assert door is not None
         half = (0.25, 0.25, 0.3)
-        body = self._box((door.at[0], door.at[1], 0.3), half, shapes.BLOCK_COLOUR)
+        body = bodies.box(self.client, (door.at[0], door.at[1], 0.3), half, shapes.BLOCK_COLOUR)
         self.blocks[door_id] = body
         self.body_of[body] = f"block_{door_id}"
 
@@ -330,10 +312,11 @@ class House:
         if thing.held_by is not None or thing.kind != "object":
             return None
         x, y, z = self.position(thing_id)
-        bottom = z - thing.half_size[2]
+        # Fallen over is still on it: allow for the longest half extent, not just height.
+        reach = max(thing.half_size) + 0.04
         for item in self.world.furniture:
             (x0, x1), (y0, y1) = item.footprint
-            if x0 <= x <= x1 and y0 <= y <= y1 and abs(bottom - item.size[2]) < 0.04:
+            if x0 <= x <= x1 and y0 <= y <= y1 and 0.0 <= z - item.size[2] <= reach:
                 return item.id
         return None
 

@@ -143,6 +143,22 @@ def door_axis(world: WorldSpec, door: DoorSpec) -> int:
     return 0 if wall[0][0] == wall[1][0] else 1
 
 
+def check_world(world: WorldSpec) -> None:
+    """Raise SimError for a house the sim cannot build (the loader checks most of it too).
+
+    A hand-made WorldSpec skips the loader, so the sim checks again what would break it:
+    furniture outside its room or overlapping other furniture, and the doorways.
+    """
+    for index, item in enumerate(world.furniture):
+        room = world.room(item.room)
+        if room is None or not geometry.inside(item.footprint, (room.x, room.y)):
+            raise SimError(f"{item.id} does not fit inside its room {item.room!r}")
+        for other in world.furniture[index + 1 :]:
+            if geometry.overlaps(item.footprint, other.footprint):
+                raise SimError(f"{item.id} and {other.id} overlap")
+    check_doors(world)
+
+
 def check_doors(world: WorldSpec) -> None:
     """Raise SimError if a doorway does not fit in its wall or furniture blocks it."""
     for door in world.doors:

@@ -14,6 +14,7 @@ from kb.robot import ObjectRef, SkillStatus, Step
 from sim import layout
 from sim.body import FINGER_OPEN, JOINT_SPEED, ArmPose
 from sim.engine import TIME_STEP, Sim
+from sim.scene import Vec3
 from sim.skills_look import describe, matches, survey
 from sim.skills_nav import drive
 
@@ -24,6 +25,10 @@ LIFT = 0.12
 LIFT_CHECK = 0.07
 """How much the object must rise with a LIFT for the grasp to count."""
 FACING_TOLERANCE = 0.12
+GRIP_DEPTH = 0.05
+"""How far below an object's top the tool point holds it."""
+RELEASE_OPENING = 0.025
+"""How far the fingers open to let go: enough to free the object, not to hit others."""
 SAFE_HEIGHT = 0.35
 """How high over a surface the tool travels, above whatever stands on it."""
 RAISED = (0.2, 0.0, 1.3)
@@ -42,10 +47,17 @@ def pickup(sim: Sim, step: Step) -> Result:
     if ref is None:
         return SkillStatus.REFUSED, f"no description of {object_id!r} to pick"
     target = _choose(sim, place, ref)
+    unclear = _unclear(sim, place, ref) if target is None else None
+    if unclear is not None:
+        # Too far to tell its colour or size: go and look closer (control knowledge).
+        status, reason = _face(sim, unclear)
+        if status is not SkillStatus.SUCCEEDED:
+            return status, reason
+        target = _choose(sim, place, ref)
     if target is None:
         what = " ".join(w for w in (ref.size, ref.colour, ref.label) if w)
         return SkillStatus.REFUSED, f"there is no {what} on {place}"
-    status, reason = _face(sim, target)
+    status, reason = _face(sim, sim.house.position(target))
     if status is not SkillStatus.SUCCEEDED:
         return status, reason
     return _grasp(sim, target, gripper, place)
@@ -74,10 +86,19 @@ def _key(position: tuple[float, float, float]) -> tuple[float, float, float]:
     return (round(position[0], 3), round(position[1], 3), round(position[2], 3))
 
 
-def _face(sim: Sim, target: str) -> Result:
-    """Drive along the furniture to stand in front of the target if it is off to the side."""
+def _unclear(sim: Sim, place: str, ref: ObjectRef) -> Vec3 | None:
+    """Return where a thing with the label stands whose colour the robot could not tell."""
+    _, detections = survey(sim, place)
+    for d in detections:
+        if d.on == place and d.label == ref.label and ref.colour and d.colour is None:
+            return d.position
+    return None
+
+
+def _face(sim: Sim, target: Vec3) -> Result:
+    """Drive along the furniture to stand in front of a point if it is off to the side."""
     side = sim.side
-    x, y, z = sim.house.position(target)
+    x, y, z = target
     if side is None:
         return SkillStatus.SUCCEEDED, "no side to move along"
     along = y if side.axis == 0 else x
@@ -99,7 +120,9 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     thing = house.things[target]
     x, y, z = house.position(target)
     top = z - thing.half_size[2]
-    tool_z = max(z, top + 0.025)
+    # Hold it just under its top: the palm stays clear of tall things, the fingertips
+    # clear of the surface under short ones.
+    tool_z = max(z + thing.half_size[2] - GRIP_DEPTH, top + 0.025)
     finger_yaw = 0.0 if thing.half_size[0] <= thing.half_size[1] else math.pi / 2
     safe = _safe_pose(sim, (x, y), top, finger_yaw)
     above = body.solve((x, y, tool_z + PRE_GRASP), finger_yaw)
@@ -107,12 +130,13 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     lifted = body.solve((x, y, tool_z + LIFT), finger_yaw)
     if safe is None or above is None or at is None or lifted is None:
         return SkillStatus.FAILED, f"{thing.label} on {place} is out of the arm's reach"
-    _fingers(sim, min(FINGER_OPEN, max(thing.half_size[:2]) + 0.03))
+    opening = min(FINGER_OPEN, max(thing.half_size[:2]) + 0.025)
+    _fingers(sim, opening)
     _arm_out(sim, safe)
     move_arm(sim, above)
     move_arm(sim, at)
     if not _close_on(sim, thing.body):
-        _fingers(sim, FINGER_OPEN)
+        _fingers(sim, opening)
         _arm_back(sim, safe)
         return SkillStatus.FAILED, f"the gripper closed on nothing where {thing.label} was"
     if sim.grasp_slips.get(target, 0) > 0:
@@ -124,7 +148,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     risen = house.position(target)[2] - z
     if risen < LIFT_CHECK:
         house.release(target)
-        _fingers(sim, FINGER_OPEN)
+        _fingers(sim, opening)
         _arm_back(sim, safe)
         sim.tick(60)
         return SkillStatus.FAILED, (
@@ -137,15 +161,16 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
 
 
 def _safe_pose(
-    sim: Sim, xy: tuple[float, float], top: float, finger_yaw: float | None = None
+    sim: Sim, xy: tuple[float, float], low: float, finger_yaw: float | None = None
 ) -> ArmPose | None:
     """Return the pose with the tool high over a spot, clear of what stands around it.
 
-    As high as SAFE_HEIGHT above the surface if the arm reaches, else lower; None if
-    the arm cannot get over the spot at all.
+    The tool goes SAFE_HEIGHT above ``low`` (the object's bottom, or the tool's height
+    when a held object touches down) if the arm reaches, else lower; None if the arm
+    cannot get over the spot at all.
     """
-    for clearance in (SAFE_HEIGHT, 0.3, 0.25, 0.2):
-        pose = sim.body.solve((xy[0], xy[1], top + clearance), finger_yaw)
+    for clearance in (SAFE_HEIGHT, 0.3, 0.25, 0.2, 0.15):
+        pose = sim.body.solve((xy[0], xy[1], low + clearance), finger_yaw)
         if pose is not None:
             return pose
     return None
@@ -193,14 +218,14 @@ def putdown(sim: Sim, step: Step) -> Result:
     drop = sim.house.position(held)[2] - tool_now[2]  # the object's centre below the tool
     tool_z = item.size[2] + thing.half_size[2] + 0.005 - drop
     above, at = body.solve((spot[0], spot[1], tool_z + PRE_GRASP)), body.solve((*spot, tool_z))
-    safe = _safe_pose(sim, spot, item.size[2] + 2 * thing.half_size[2] - drop)
+    safe = _safe_pose(sim, spot, tool_z)
     if above is None or at is None or safe is None:
         return SkillStatus.FAILED, f"the free space on {place} is out of the arm's reach"
     _arm_out(sim, safe)
     move_arm(sim, above)
     move_arm(sim, at)
     sim.house.release(held)
-    _fingers(sim, FINGER_OPEN)
+    _fingers(sim, sim.body.fingers + RELEASE_OPENING)  # wide open would hit neighbours
     sim.tick(60)
     move_arm(sim, above)
     _arm_back(sim, safe)
@@ -218,8 +243,7 @@ def _free_spot_in_reach(sim: Sim, place: str, radius: float) -> tuple[float, flo
     rx, ry, _ = sim.body.pose
     here = ry if side.axis == 0 else rx
     occupied = [
-        (sim.house.position(t)[:2], max(sim.house.things[t].half_size[:2]))
-        for t in sim.house.on(place)
+        (sim.house.position(t)[:2], max(sim.house.things[t].half_size)) for t in sim.house.on(place)
     ]
     low, high = side.span
     for offset in (0.0, 0.12, -0.12, 0.24, -0.24, 0.36, -0.36):

@@ -58,14 +58,15 @@ place_goal(O) :- cand(_,inRoom(O,_)).
 % item not seen, a moveTo per place still to stand at, and as many moveIns as the
 % rooms still to enter, or as the longest trip an item still needs (from here to
 % where it is, then on to its person), whichever is more. dist/3 counts doors open
-% or not, so opening one never makes a trip shorter than it says.
+% or not, so opening one never makes a trip shorter than it says. The planner asks
+% for the bound (estimate) only where it pays: with three deliveries or more.
 #program base.
 fixed_room(L,R) :- dom(furniture,L), holds(inRoom(L,R),0).
 all_needed(K) :- goal(K,N), N = #count { F : cand(K,F) }.
 needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
 
 #program state(t).
-todo(X,H,t) :- needed(X,H), not holds(isHeld(X,H),t).
+todo(X,H,t) :- estimate, needed(X,H), not holds(isHeld(X,H),t).
 carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
 seen_at(X,L,t) :- todo(X,_,t), not carried(X,t), holds(isPlaced(X,L),t).
 unseen(X,t) :- todo(X,_,t), not carried(X,t), not seen_at(X,_,t).
@@ -73,7 +74,7 @@ stand(L,t) :- seen_at(X,L,t).
 stand(H,t) :- todo(_,H,t).
 enter(R,t) :- seen_at(_,L,t), fixed_room(L,R).
 enter(R,t) :- todo(_,H,t), holds(inRoom(H,R),t).
-lower(t).
+lower(t) :- estimate.
 lb(t,give,X) :- todo(X,_,t).
 lb(t,pickup,X) :- todo(X,_,t), not carried(X,t).
 lb(t,find,X) :- unseen(X,t).

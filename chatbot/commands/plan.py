@@ -7,9 +7,11 @@ the command is pure; with --kb it reads that store (and never writes to it).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import json
 import sqlite3
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -116,10 +118,7 @@ def read_frames(
         text = getattr(args, "text", None)
         if not text:
             raise CommandError("give the command as --frames JSON (or as TEXT)")
-        parser = frames_for_text or find_text_parser()
-        if parser is None:
-            raise CommandError("the English parser is not available yet: give --frames JSON")
-        return tuple(parser(text))
+        return frames_of_text(text, frames_for_text or find_text_parser(args.world))
     source = args.frames
     if source.startswith("@"):
         try:
@@ -129,20 +128,36 @@ def read_frames(
     try:
         data = json.loads(source)
     except json.JSONDecodeError as error:
-        raise CommandError(
-            f"--frames is not valid JSON: {error.msg} at character {error.pos}"
-        ) from None
+        where = f"{error.msg} at character {error.pos}"
+        raise CommandError(f"--frames is not valid JSON: {where}") from None
     return frames_from_json(data)
 
 
-def find_text_parser() -> FramesForText | None:
-    """Return chatbot.nlu's frames_for_text, or None until the parser provides one."""
+def frames_of_text(text: str, parser: FramesForText | None) -> tuple[Frame, ...]:
+    """Return the parser's frames for ``text``; its question or error as a CommandError."""
+    if parser is None:
+        raise CommandError("the English parser is not available yet: give --frames JSON")
+    try:
+        # What the parser's libraries print must not mix with the JSON on stdout.
+        with contextlib.redirect_stdout(sys.stderr):
+            return tuple(parser(text))
+    except FrameError as error:
+        # The parser raises FrameError both for its questions and for its errors.
+        message = str(error)
+        status = "clarify" if message.rstrip().endswith("?") else "error"
+        raise CommandError(message, status=status) from None
+
+
+def find_text_parser(world: str | None = None) -> FramesForText | None:
+    """Return chatbot.nlu's frames_for_text for ``world``, or None if there is none."""
     try:
         module = importlib.import_module("chatbot.nlu")
     except ImportError:
         return None
     parser = getattr(module, "frames_for_text", None)
-    return parser if callable(parser) else None
+    if not callable(parser):
+        return None
+    return lambda text: tuple(parser(text, world))
 
 
 def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:

@@ -277,8 +277,19 @@ def _printer(out: TextIO, text: bool) -> Listener:
 
 
 def _sentence(event: ExecutiveEvent) -> str:
+    """Return one short line for a person reading along (--plain)."""
     data = event.to_json()
+    kind = data["event"]
+    if kind in ("planned", "replanned"):
+        steps = "; ".join(s["text"] for s in data["plan"]) or "nothing left to do"
+        why = f" ({data['reason']})" if kind == "replanned" else ""
+        return f"[{kind}]{why} {steps}"
+    if kind == "assumed":
+        return f"[assumed] {data['fact']} ({data['source']})"
+    if kind == "opportunity":
+        taken = "taken" if data["adopted"] else "not better"
+        return f"[opportunity] {data['thing']} instead of {data['instead_of']}: {taken}"
     step = data.get("step")
-    what = step["text"] if isinstance(step, dict) else ""
+    what = step["text"] if isinstance(step, dict) and kind != "conflict" else ""
     reason = data.get("reason", "")
-    return " ".join(p for p in (f"[{data['event']}]", what, str(reason)) if p)
+    return " ".join(p for p in (f"[{kind}]", what, str(reason)) if p)

@@ -25,6 +25,8 @@ CANCEL = (
 )
 DONT_KNOW = ("i don't know", "i dont know", "no idea", "not sure", "don't know", "dunno",
              "anywhere", "i have no idea", "no clue", "somewhere")
+WHY = frozenset({"why", "why is that", "why that", "what are you doing", "explain",
+                 "explain yourself", "what is the plan", "what's the plan", "how so"})
 CORRECTION_STARTS = ("no,", "no ", "not ", "i meant ", "i mean ", "actually", "sorry,",
                      "sorry ", "rather ", "instead ")
 STATEMENT_PREPOSITIONS = ("next to", "in", "on", "at", "inside", "near", "by", "under")
@@ -49,6 +51,7 @@ class Gist(StrEnum):
     NO = "no"
     CANCEL = "cancel"
     DONT_KNOW = "dont_know"
+    WHY = "why"
     OTHER = "other"
 
 
@@ -70,6 +73,8 @@ def gist(text: str) -> Gist:
         return Gist.CANCEL
     if any(phrase.startswith(d) for d in DONT_KNOW):
         return Gist.DONT_KNOW
+    if phrase in WHY:
+        return Gist.WHY
     return Gist.OTHER
 
 

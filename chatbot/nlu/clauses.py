@@ -10,7 +10,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from chatbot.nlu.mentions import Mention, MentionKind, is_possessive_token, mention_at
+from chatbot.nlu.mentions import (
+    SPEAKER_WORDS,
+    Mention,
+    MentionKind,
+    is_misread_recipient,
+    is_possessive_token,
+    mention_at,
+)
 from chatbot.nlu.parse import Sentence, Word
 from chatbot.nlu.places import (
     NOMINAL_UPOS,
@@ -21,8 +28,17 @@ from chatbot.nlu.places import (
     of_nominal,
     places_of,
 )
+from chatbot.nlu.repairs import (
+    NEGATIONS,
+    dependents_by_verb,
+    is_misread_word,
+    of_phrases,
+    particles_as_core,
+    starts_clause,
+    with_numbers,
+)
 from kb.frames import Action
-from kb.lexicon import Lexicon, verb_action
+from kb.lexicon import Lexicon, number_value, verb_action
 
 CLAUSE_RELATIONS = frozenset(
     {"root", "conj", "parataxis", "dep", "xcomp", "ccomp", "advcl", "appos", "list", "vocative"}
@@ -35,13 +51,11 @@ WRAPPERS = frozenset(
 )
 # Requests with no action verb: "I need a coke", "can I have the remote".
 REQUEST_VERBS = frozenset({"want", "need", "like", "love", "wish", "have", "prefer"})
-NEGATIONS = frozenset({"not", "n't", "never", "dont", "don't", "nt"})
 PLACE_ADVERBS = frozenset({"here", "there", "back", "home", "inside", "upstairs", "downstairs"})
 _ARGUMENT_RELATIONS = frozenset(
     {"obj", "iobj", "obl", "nmod", "dep", "appos", "xcomp", "nsubj", "ccomp", "advcl",
      "parataxis", "acl", "compound", "conj", "list", "orphan"}
 )
-
 
 
 @dataclass(frozen=True)
@@ -66,8 +80,7 @@ class Clause:
 
 def lemma_of(word: Word) -> str:
     """Return the lower-case lemma, falling back on the text when the lemma is missing."""
-    lemma = word.lemma.lower() if word.lemma and word.lemma != "_" else word.text.lower()
-    return lemma
+    return word.lemma.lower() if word.lemma and word.lemma != "_" else word.text.lower()
 
 
 def particle_of(sentence: Sentence, verb: Word) -> str | None:
@@ -94,10 +107,12 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
     base = word.deprel.split(":")[0]
     if word.upos == "VERB":
         return base not in ("amod", "compound") or _has_core_child(sentence, word)
-    if base in CLAUSE_RELATIONS and word.upos not in ("DET", "ADP", "PRON", "NUM"):
-        # an imperative tagged as a noun ("Place the cup ..."): it needs an argument
-        return _has_core_child(sentence, word) or base == "root"
-    return False
+    clause_like = base in CLAUSE_RELATIONS and word.upos not in ("DET", "ADP", "PRON", "NUM")
+    if clause_like and (_has_core_child(sentence, word) or base == "root"):
+        return True  # an imperative tagged as a noun ("Place the cup ...")
+    # "... and bring it to me" with "bring" tagged a noun and hung on the first verb:
+    # an action word the lexicon does not know as a thing, where a clause starts
+    return lexicon.sense(word.text) is None and starts_clause(sentence, word)
 
 
 def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]:
@@ -112,6 +127,8 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
             continue
         if _starts_known_phrase(sentence, word, lexicon) or _inside_relative(sentence, word):
             continue
+        if is_misread_word(word, lexicon):
+            continue  # "Mary", "two", "some" tagged as verbs
         found.append(word)
     return tuple(found)
 
@@ -120,7 +137,11 @@ def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause
     """Return the clauses of one sentence in word order."""
     verbs = [w for w in sentence.words if is_action_verb(sentence, w, lexicon)]
     verb_ids = {v.id for v in verbs}
-    clauses = [_clause(sentence, index, verb, verb_ids, lexicon) for verb in verbs]
+    owned = dependents_by_verb(sentence, verbs)
+    clauses = [
+        _clause(sentence, index, verb, verb_ids, lexicon, owned.get(verb.id, ()))
+        for verb in verbs
+    ]
     if not clauses:
         request = _request(sentence, index, lexicon) or _where_question(sentence, index, lexicon)
         if request is not None:
@@ -129,7 +150,8 @@ def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause
 
 
 def _clause(
-    sentence: Sentence, index: int, verb: Word, verb_ids: set[int], lexicon: Lexicon
+    sentence: Sentence, index: int, verb: Word, verb_ids: set[int], lexicon: Lexicon,
+    children: tuple[Word, ...] | None = None,
 ) -> Clause:
     particle = particle_of(sentence, verb)
     lemma = lemma_of(verb)
@@ -138,7 +160,8 @@ def _clause(
     adverbs: list[str] = []
     negated = False
     speaker_subject = False
-    for child in sentence.children(verb.id):
+    stray_numbers: list[Word] = []
+    for child in sentence.children(verb.id) if children is None else children:
         base = child.deprel.split(":")[0]
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse", "vocative"):
@@ -161,7 +184,15 @@ def _clause(
         if base == "nsubj":
             speaker_subject = speaker_subject or text in ("i", "we")
             continue
-        misread_noun = child.upos == "VERB" and _starts_known_phrase(sentence, child, lexicon)
+        if child.upos not in NOMINAL_UPOS and number_value([text]) is not None:
+            stray_numbers.append(child)  # "give Mary two apples" with "two" a verb
+            continue
+        misread_noun = child.upos not in NOMINAL_UPOS and (
+            _starts_known_phrase(sentence, child, lexicon)
+            or lexicon.sense(text) is not None
+            or text in SPEAKER_WORDS
+            or text in ("it", "them", "her", "him")
+        )
         if base not in _ARGUMENT_RELATIONS or (
             child.upos not in NOMINAL_UPOS and not misread_noun
         ):
@@ -178,7 +209,7 @@ def _clause(
         action=action,
         particle=particle,
         negated=negated,
-        arguments=_of_phrases(arguments),
+        arguments=particles_as_core(of_phrases(with_numbers(arguments, stray_numbers))),
         adverbs=tuple(adverbs),
         speaker_subject=speaker_subject,
     )
@@ -208,24 +239,10 @@ def _argument(
         if child.deprel.startswith("conj") and child.upos in NOMINAL_UPOS:
             # "a coke and a beer from the cupboard": the place may hang on the last one
             places += places_of(sentence, index, child, lexicon, verb_ids, depth=0)
-    return Argument(mention, case, relation, conjuncts, relative, places)
-
-
-def _of_phrases(arguments: list[Argument]) -> tuple[Argument, ...]:
-    """Return the arguments with "of X" on the verb read as the object or the source.
-
-    "move the can of pepsi" with "can" taken for an auxiliary leaves "of pepsi" on the
-    verb: with no other object it is the object; "grab a water out of the fridge" with
-    "out" taken for an adverb leaves "of the fridge": with an object it is the source.
-    """
-    has_object = any(a.case is None and a.relation in ("obj", "iobj") for a in arguments)
-    out = []
-    for argument in arguments:
-        if argument.case == "of":
-            argument = replace(argument, case="out of" if has_object else None)
-            has_object = True
-        out.append(argument)
-    return tuple(out)
+    coordinated = any(
+        c.deprel == "cc" and c.text.lower() in ("and", "or") for c in sentence.children(word.id)
+    )
+    return Argument(mention, case, relation, conjuncts, relative, places, coordinated)
 
 
 def _split_recipient(
@@ -242,6 +259,9 @@ def _split_recipient(
     head = sentence.word(mention.head)
     personal = mention.kind is MentionKind.SPEAKER or mention.top == "human"
     for child in sentence.children(head.id):
+        if not personal and is_misread_recipient(sentence, child):
+            recipient = mention_at(sentence, child, lexicon, index)
+            return [Argument(recipient, None, "iobj"), argument]
         base = child.deprel.split(":")[0]
         if child.id in verb_ids or child.upos not in ("NOUN", "PROPN", "PRON"):
             continue
@@ -320,6 +340,9 @@ def _where_question(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause 
     """Return "where is Mary?" as a find clause."""
     where = next((w for w in sentence.words if w.text.lower() == "where"), None)
     subject = next((w for w in sentence.words if w.deprel.startswith("nsubj")), None)
+    root = sentence.root()
+    if subject is None and root is not None and root.upos in ("NOUN", "PROPN"):
+        subject = root  # "where is Mary" with Mary as the root
     if where is None or subject is None or subject.text.lower() in ("i", "you", "we"):
         return None
     mention = mention_at(sentence, subject, lexicon, index)

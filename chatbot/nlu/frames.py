@@ -149,12 +149,14 @@ def _roles(clause: Clause) -> _Draft:
     cased = [a for a in clause.arguments if a.case is not None or a.relative]
     recipient: Argument | None = None
     if action in (Action.GIVE, Action.BRING, Action.GET):
-        indirect = [a for a in core if a.relation == "iobj"]
+        # "give it to Mary" with "it" read as iobj: a thing is never the recipient
+        indirect = [a for a in core if a.relation == "iobj" and _personal(a.mention)]
         if indirect:
             recipient = indirect[0]
         elif len(core) >= 2 and _personal(core[0].mention):
             recipient = core[0]  # "give Mary two apples" with Mary parsed as obj
-        draft.objects = [a for a in core if a is not recipient][:1]
+        rest = [a for a in core if a is not recipient]
+        draft.objects = _with_loose_conjuncts(rest)
     elif action is Action.MOVE:
         for argument in core:
             if argument.mention.top == "object" and not draft.objects:
@@ -169,7 +171,7 @@ def _roles(clause: Clause) -> _Draft:
             draft.objects = sought[:1]
             cased = [a for a in cased if a is not sought[0]]
     else:
-        draft.objects = core[:1]
+        draft.objects = _with_loose_conjuncts(core)
     for argument in cased:
         kind = _case_kind(argument)
         if kind == "from":
@@ -203,6 +205,22 @@ def _roles(clause: Clause) -> _Draft:
     draft.adverb_goal = _adverb_goal(clause, action)
     draft.action = _final_action(draft, clause)
     return draft
+
+
+def _with_loose_conjuncts(core: list[Argument]) -> list[Argument]:
+    """Return the first core argument, with later ones hung on the verb as its conjuncts.
+
+    "bring me a coke and a beer" with "beer" a second object of the verb (it keeps its
+    "and"): a coke and a beer, as if the parser had made "beer" a conj of "coke".
+    """
+    if not core:
+        return []
+    first, extra = core[0], [a for a in core[1:] if a.coordinated]
+    if not extra:
+        return [first]
+    conjuncts = (*first.conjuncts, *(m for a in extra for m in (a.mention, *a.conjuncts)))
+    places = first.places + tuple(p for a in extra for p in a.places)
+    return [replace(first, conjuncts=conjuncts, places=places)]
 
 
 def _says_where_the_person_is(argument: Argument, recipient: Argument | None) -> bool:

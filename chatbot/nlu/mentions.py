@@ -173,6 +173,11 @@ def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
     left = head.id - 1
     while left >= 1:
         word = sentence.word(left)
+        if _is_attribute_word(word):
+            # "two", "2", "red" before the noun, whatever the tagger made of them
+            ids.insert(0, left)
+            left -= 1
+            continue
         if word.upos in _STOP_UPOS or word.deprel.startswith("nmod:poss"):
             break
         if is_possessive_token(word) or not _inside(sentence, word, head):
@@ -189,6 +194,37 @@ def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
         ids.append(right)
         right += 1
     return tuple(ids)
+
+
+ACCUSATIVES = frozenset({"me", "him", "us", "them"})
+
+
+def is_misread_recipient(sentence: Sentence, word: Word) -> bool:
+    """Return True for "me" in "bring me a coke" parsed as the possessive of "coke".
+
+    An accusative pronoun is never a possessive, nor is "her" before a determiner
+    ("give her the apple").
+    """
+    text = word.text.lower()
+    if not word.deprel.startswith(("nmod:poss", "det")):
+        return False
+    if text in ACCUSATIVES:
+        return True
+    if text == "her" and word.id < len(sentence.words):
+        following = sentence.word(word.id + 1)
+        return following.upos in ("DET", "NUM") or following.text.lower() in ("a", "an", "the")
+    return False
+
+
+def _is_attribute_word(word: Word) -> bool:
+    text = word.text.lower()
+    if text in ("a", "an", "one"):
+        return False
+    return (
+        number_value([text]) is not None
+        or colour_of(text) is not None
+        or size_of(text) is not None
+    )
 
 
 def _inside(sentence: Sentence, word: Word, head: Word) -> bool:
@@ -279,6 +315,8 @@ def _with_attributes(
         number = 2
     owner = None
     for child in sentence.children(head.id):
+        if is_misread_recipient(sentence, child):
+            continue
         if child.deprel.startswith("nmod:poss") or is_possessive_token(child):
             owner = _owner_mention(sentence, child, lexicon, mention.sentence)
         elif child.deprel.startswith("nmod") and _case_of(sentence, child) == "of":

@@ -101,11 +101,17 @@ def load_parser(models_dir: Path | None = None, official: bool = False) -> Parse
     a resources.json (stanza requires one even offline; ours holds ``{}``).
     ``official=True`` ignores ``models_dir`` and uses stanza.Pipeline("en"), which
     downloads the official models into stanza's own folder when they are missing.
+    Loading sets torch to one intra-op thread for the whole process (see below).
     """
     started = time.perf_counter()
     with stdout_to_stderr():
         import stanza
+        import torch
 
+        # short utterances on small models gain nothing from intra-op threads, and on a
+        # busy machine extra threads made each parse 3-6x slower (measured: 150-320 ms
+        # with one thread, 400-2000 ms with two, on 2 loaded cores)
+        torch.set_num_threads(1)
         logging.getLogger("stanza").setLevel(logging.WARNING)
         if official:
             pipeline = stanza.Pipeline("en", processors=PROCESSORS, use_gpu=False,
@@ -121,4 +127,6 @@ def load_parser(models_dir: Path | None = None, official: bool = False) -> Parse
                 **{f"{name}_model_path": str(path) for name, path in paths.items()},
             )
             source = str(directory)
+        # the first call builds lazy state; pay for it here, not on the user's first turn
+        pipeline("Warm up.")
     return Parser(pipeline, time.perf_counter() - started, source)

@@ -15,6 +15,8 @@ from kb.lexicon import Lexicon
 
 NOMINAL_UPOS = frozenset({"NOUN", "PROPN", "PRON", "NUM", "X", "ADJ", "SYM"})
 # Nouns that stand for a relation inside a preposition: "on top of", "in front of".
+# "to" tagged PART and hung as mark: still the preposition of its noun
+_PREPOSITIONS = frozenset({"to", "from", "in", "on", "at", "into", "onto", "for", "off"})
 RELATIONAL_NOUNS = frozenset({"top", "front", "side", "inside", "middle", "back", "bottom"})
 
 
@@ -33,6 +35,8 @@ class Argument:
     """A place said in a relative clause ("that is in the fridge")."""
     places: tuple[Argument, ...] = ()
     """Places hung on this noun: "the cup *on the table*", "the table *to the shelf*"."""
+    coordinated: bool = False
+    """It has its own "and"/"or": a conjunct the parser hung on the verb."""
 
 
 def places_of(
@@ -87,7 +91,9 @@ def case_words(sentence: Sentence, word: Word) -> str | None:
     """Return the prepositions of a nominal, multiword ones joined ("out of", "next to")."""
     words: list[str] = []
     for child in sentence.children(word.id):
-        if child.deprel == "case" or (child.deprel == "mark" and child.upos == "ADP"):
+        if child.deprel == "case" or (
+            child.deprel == "mark" and (child.upos == "ADP" or child.text.lower() in _PREPOSITIONS)
+        ):
             words.append(child.text.lower())
             words.extend(g.text.lower() for g in sentence.children(child.id) if g.deprel == "fixed")
     return " ".join(words) if words else None

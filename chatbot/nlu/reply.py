@@ -23,6 +23,8 @@ class ReplyKind(StrEnum):
     """The task being discussed was dropped."""
     CANNOT = "cannot"
     """The robot cannot help with this; ``text`` says why."""
+    EXPLAIN = "explain"
+    """The user asks why or what the robot is doing: the caller explains (/why)."""
 
 
 @dataclass(frozen=True)

@@ -81,8 +81,20 @@ def test_a_chained_command_gives_the_cup_it_grasped() -> None:
         Frame(Action.GIVE, object="cup", goal="mary"),
     ]
     goal = make_goal(frames, two_rooms(MARY))
-    assert Condition(Pred.IS_HELD, "cup", "mary") in goal.conditions
-    assert len(goal.wanted) == 2
+    assert goal.conditions == (Condition(Pred.IS_HELD, "cup", "mary"),)
+
+
+def test_a_move_before_a_delivery_only_says_where_to_look() -> None:
+    frames = [Frame(Action.MOVE, goal="kitchen"), Frame(Action.BRING, object="coke")]
+    goal = make_goal(frames, two_rooms())
+    assert goal.conditions == (Condition(Pred.IS_HELD, "coke", "jamie"),)
+    assert goal.assumptions[0].room == "kitchen"
+
+
+def test_a_move_after_a_delivery_is_where_the_robot_ends() -> None:
+    frames = [Frame(Action.BRING, object="coke"), Frame(Action.MOVE, goal="kitchen")]
+    goal = make_goal(frames, two_rooms())
+    assert Condition(Pred.IN_ROOM, "robot", "kitchen") in goal.conditions
 
 
 def test_two_deliveries_of_the_same_kind_want_different_things() -> None:
@@ -122,6 +134,16 @@ def test_contradictory_colours_are_refused() -> None:
     mods = (Modifier(Attr.COLOUR, "cup", "red"), Modifier(Attr.COLOUR, "cup", "blue"))
     with pytest.raises(GoalError, match="both"):
         make_goal([Frame(Action.BRING, object="cup", modifiers=mods)], two_rooms())
+
+
+def test_one_thing_given_to_two_people_is_refused() -> None:
+    entities, facts = coke_on("fridge", "kitchen")
+    frames = [
+        Frame(Action.GIVE, object="coke1", goal="mary"),
+        Frame(Action.GIVE, object="coke1", goal="jamie"),
+    ]
+    with pytest.raises(GoalError, match="both Mary and Jamie"):
+        make_goal(frames, two_rooms(entities + MARY, facts))
 
 
 def test_an_ambiguous_place_asks_which_one() -> None:

@@ -73,7 +73,7 @@ def test_text_without_a_parser_says_so(
 ) -> None:
     from chatbot.commands import plan
 
-    monkeypatch.setattr(plan, "find_text_parser", lambda: None)
+    monkeypatch.setattr(plan, "find_text_parser", lambda _world=None: None)
     code = plan.run(plan_args("bring me a coke"))
     assert code == 2
     assert "parser" in json.loads(capsys.readouterr().out)["message"]

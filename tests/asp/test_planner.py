@@ -121,7 +121,7 @@ def test_a_tiny_time_limit_gives_timeout() -> None:
 
 
 def test_an_interrupt_from_another_thread_stops_the_search() -> None:
-    frame = Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 5),))
+    frame = Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 12),))
     planner = Planner(time_limit_s=60)
     problem = problem_for([frame], two_rooms())
     timer = threading.Timer(0.3, planner.interrupt)
@@ -137,10 +137,8 @@ def test_hostile_strings_in_frames_never_reach_clingo() -> None:
         frames_from_json([{"action": "bring", "object": "coke). #program base. :- ."}])
 
 
-def test_hostile_display_names_leave_the_program_text_unchanged() -> None:
-    added: list[str] = []
-
-    def spy(arguments: Sequence[str]) -> clingo.Control:
+def spying_factory(added: list[str], controls: list[clingo.Control]):  # type: ignore[no-untyped-def]
+    def factory(arguments: Sequence[str]) -> clingo.Control:
         control = clingo.Control(list(arguments), logger=lambda _c, _m: None)
         original = control.add
 
@@ -149,16 +147,32 @@ def test_hostile_display_names_leave_the_program_text_unchanged() -> None:
             original(name, params, program)
 
         control.add = add  # type: ignore[method-assign]
+        controls.append(control)
         return control
 
+    return factory
+
+
+def ground_atoms(world: KnowledgeSnapshot) -> tuple[list[str], list[str]]:
+    added: list[str] = []
+    controls: list[clingo.Control] = []
+    planner = Planner(control_factory=spying_factory(added, controls))
+    result = plan_frames([Frame(Action.BRING, object="coke")], world, planner)
+    assert result.status is PlanStatus.SOLVED
+    return added, sorted(str(a.symbol) for a in controls[0].symbolic_atoms)
+
+
+def test_hostile_display_names_leave_the_grounded_program_unchanged() -> None:
     entities, facts = coke_on("fridge", "kitchen")
     world = two_rooms(entities, facts)
     hostile = dict(world.entities)
     hostile["coke1"] = Entity("coke1", "coke", name="coke). #program base. :- .")
-    world = KnowledgeSnapshot(entities=hostile, beliefs=world.beliefs, speaker="jamie")
-    result = plan_frames([Frame(Action.BRING, object="coke")], world, Planner(control_factory=spy))
-    assert result.status is PlanStatus.SOLVED
-    assert added == [load_domain_program()]
+    hostile["jamie"] = Entity("jamie", "male", name='"} :- not a. #show.')
+    bad = KnowledgeSnapshot(entities=hostile, beliefs=world.beliefs, speaker="jamie")
+    plain_text, plain_atoms = ground_atoms(world)
+    bad_text, bad_atoms = ground_atoms(bad)
+    assert bad_text == plain_text == [load_domain_program()]
+    assert bad_atoms == plain_atoms
 
 
 def test_plan_json_has_the_design_shape() -> None:

@@ -34,6 +34,8 @@ class FakeRobot:
     """Place (furniture or room) -> truth ids that vanish when the robot gets there."""
     hang_on: str | None = None
     """An action that never finishes by itself."""
+    blocked: set[str] = field(default_factory=set)
+    """Doors something stands in."""
     executed: list[Step] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -75,6 +77,8 @@ class FakeRobot:
     Result = tuple[SkillStatus, str, tuple[str, ...]]
 
     def _movein(self, step: Step) -> Result:
+        if step.args[2] in self.blocked:
+            return SkillStatus.FAILED, f"{step.args[2]} is blocked", ()
         self.room, self.near = step.args[0], None
         self._arrive(self.room)
         furniture = tuple(f for f, r in self.furniture_room.items() if r == self.room)

@@ -18,7 +18,7 @@ house:
   doors:
     - {id: door_sk, rooms: [study, kitchen], at: [4, 2], open: true}
     - {id: door_kd, rooms: [kitchen, dining_room], at: [8, 2], open: true}
-  furniture:
+DOORS  furniture:
     - {id: desk, type: desk, room: study, at: [1, 1], size: [1, 0.6, 0.7]}
     - {id: kitchen_table, type: table, room: kitchen, at: [6, 3], size: [1, 0.6, 0.7]}
     - {id: cupboard, type: cupboard, room: kitchen, at: [6, 0.5], size: [0.8, 0.5, 0.9]}
@@ -40,9 +40,13 @@ KNOWN
 NOTHING = "    []"
 
 
-def world(truth: str = NOTHING, known: str = NOTHING) -> WorldSpec:
+SIDE_DOOR = "    - {id: door_sk2, rooms: [study, kitchen], at: [4, 0.5], open: true}\n"
+"""A second door between the study and the kitchen."""
+
+
+def world(truth: str = NOTHING, known: str = NOTHING, doors: str = "") -> WorldSpec:
     """Return the row house with these object lines in truth and in knowledge."""
-    text = HOUSE.replace("TRUTH", truth).replace("KNOWN", known)
+    text = HOUSE.replace("TRUTH", truth).replace("KNOWN", known).replace("DOORS", doors)
     return parse_world(text, source="row.yaml")
 
 

@@ -60,3 +60,17 @@ def test_every_kind_of_event_is_plain_json() -> None:
 def test_an_outcome_reads_back_its_counts() -> None:
     outcome = ev.Outcome(ev.OutcomeStatus.REACHED, "done", 7, 1, ("kitchen_table",), 4.2)
     assert outcome.to_json()["steps_taken"] == 7 and outcome.ok
+
+
+def test_limits_refuse_a_time_limit_that_is_not_positive() -> None:
+    from asp.task import Limits
+
+    with pytest.raises(ValueError):
+        Limits(step_timeout_s=0)
+
+
+def test_a_violation_names_at_least_one_fact() -> None:
+    from asp.monitor import Violation
+
+    with pytest.raises(ValueError):
+        Violation(0, ev.ConflictKind.PRECONDITION, ())

@@ -6,7 +6,7 @@ from collections.abc import Iterator
 
 import pytest
 from exec_fake_robot import FakeRobot
-from exec_worlds import kb_of, world
+from exec_worlds import SIDE_DOOR, kb_of, world
 
 from asp import events as ev
 from asp.executive import Executive, Limits
@@ -272,3 +272,27 @@ def test_no_place_is_assumed_twice_in_one_task(planner: Planner) -> None:
     run.executive.run(BRING_COKE)
     places = [e.place for e in run.of(ev.Assumed) if isinstance(e, ev.Assumed)]
     assert places and len(places) == len(set(places))
+
+
+def test_a_blocked_door_makes_the_robot_go_another_way(planner: Planner) -> None:
+    spec = world(truth="    - {id: coke1, type: coke, on: kitchen_table}", doors=SIDE_DOOR)
+    free = Run(spec, planner)
+    free.executive.run(BRING_COKE_FROM_KITCHEN)
+    taken = free.robot.executed[0].args[2]  # the door the plan goes through first
+    run = Run(spec, planner, blocked={taken})
+    outcome = run.executive.run(BRING_COKE_FROM_KITCHEN)
+    other = ({"door_sk", "door_sk2"} - {taken}).pop()
+    assert outcome.ok and f"moveIn(kitchen,study,{other})" in run.actions()
+
+
+def test_a_second_task_while_one_runs_is_rejected(planner: Planner) -> None:
+    spec = world(truth="    - {id: coke1, type: coke, on: cupboard}")
+    run = Run(spec, planner)
+    second: list[ev.Outcome] = []
+    run.executive.listeners.append(
+        lambda e: (
+            second.append(run.executive.run(BRING_COKE)) if isinstance(e, ev.Planned) else None
+        )
+    )
+    run.executive.run(BRING_COKE_FROM_KITCHEN)
+    assert second[0].status is ev.OutcomeStatus.REJECTED and "busy" in second[0].reason

@@ -19,7 +19,8 @@ BRING_COKE = json.dumps(
 def world_file(tmp_path: Path) -> Path:
     path = tmp_path / "row.yaml"
     path.write_text(
-        HOUSE.replace("TRUTH", COKE_ON_TABLE).replace("KNOWN", "    []"), encoding="utf-8"
+        HOUSE.replace("TRUTH", COKE_ON_TABLE).replace("KNOWN", "    []").replace("DOORS", ""),
+        encoding="utf-8",
     )
     return path
 

@@ -25,12 +25,13 @@ PICK = PlanStep(
 
 
 class Hanging:
-    """A robot whose skills never end by themselves."""
+    """A robot whose skills never end by themselves; a stop before one starts is lost."""
 
     def __init__(self) -> None:
         self.stopped = threading.Event()
 
     def execute(self, step: Step, timeout_s: float) -> SkillOutcome:
+        self.stopped.clear()
         self.stopped.wait(10.0)
         return SkillOutcome(step, SkillStatus.STOPPED, "stopped")
 
@@ -80,3 +81,11 @@ def test_a_hanging_skill_is_cut_off_with_a_timeout() -> None:
 def test_a_robot_that_raises_gives_a_failed_outcome_naming_the_error() -> None:
     outcome = execute_with_watchdog(Broken(), Step("moveTo", ("desk", "study")), 1.0, 0.1)
     assert outcome.status is SkillStatus.FAILED and "crashed" in outcome.reason
+
+
+def test_a_stop_requested_before_the_skill_starts_still_stops_it() -> None:
+    stop = threading.Event()
+    stop.set()
+    robot = Hanging()
+    outcome = execute_with_watchdog(robot, Step("moveTo", ("desk", "study")), 5.0, 1.0, stop)
+    assert outcome.status is SkillStatus.STOPPED

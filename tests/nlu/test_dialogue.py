@@ -320,3 +320,7 @@ def test_a_person_known_nowhere_is_asked_about_and_the_answer_is_assumed(
 def test_stop_says_it_stops(dialogue: Dialogue) -> None:
     reply = _say(dialogue, "bring me the cup from the table", "stop")
     assert reply.kind is ReplyKind.CANCELLED and "stop" in reply.text
+
+
+def test_why_asks_the_caller_to_explain(dialogue: Dialogue) -> None:
+    assert _say(dialogue, "why?").kind is ReplyKind.EXPLAIN

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from nlu_helpers import frames, mods, short
 
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.mentions import Mention, MentionKind
+
 BRING_ME_A_COKE = """
 # text = bring me a coke
 1 bring bring VERB VB Mood=Imp 0 root
@@ -666,3 +669,142 @@ def test_a_place_on_the_last_conjunct_is_the_source_of_each() -> None:
     found = frames(GRAB_A_COKE_AND_A_BEER_FROM_THE_CUPBOARD_ON_THE_BEER)
     assert [short(f) for f in found] == [("get", "coke", "cupboard", None),
                                          ("get", "beer", "cupboard", None)]
+
+
+# Parses below are what an under-trained tagger and parser really produced.
+GIVE_MARY_TWO_APPLES_NAME_AND_NUMBER_AS_VERBS = """
+# text = give Mary two apples
+1 give give VERB VB _ 0 root
+2 Mary Mary VERB VB _ 1 xcomp
+3 two two VERB VB _ 1 xcomp
+4 apples apple NOUN NNS _ 1 obj
+"""
+
+GIVE_IT_TO_MARY_IT_AS_IOBJ_TO_AS_MARK = """
+# text = give it to Mary
+1 give give VERB VB _ 0 root
+2 it it PRON PRP _ 1 iobj
+3 to to PART TO _ 4 mark
+4 Mary mary NOUN NN _ 1 obj
+"""
+
+PICK_UP_THE_RED_CUP_UP_AS_CASE = """
+# text = pick up the red cup
+1 pick pick VERB VB _ 0 root
+2 up up ADP IN _ 5 case
+3 the the DET DT _ 5 det
+4 red red NOUN NN _ 5 compound
+5 cup cup NOUN NN _ 1 obl
+"""
+
+I_WOULD_LIKE_A_GLASS_OF_WATER_WATER_ON_THE_VERB = """
+# text = I would like a glass of water
+1 I I PRON PRP _ 3 nsubj
+2 would would AUX MD _ 3 aux
+3 like like VERB VB _ 0 root
+4 a a DET DT _ 5 det
+5 glass glass NOUN NN _ 3 obj
+6 of of ADP IN _ 7 case
+7 water water NOUN NN _ 3 obl
+"""
+
+GO_TO_THE_KITCHEN_AND_BRING_ME_A_COKE_FLAT = """
+# text = go to the kitchen and bring me a coke
+1 go go VERB VB _ 0 root
+2 to to PART TO _ 4 mark
+3 the the DET DT _ 4 det
+4 kitchen kitchen NOUN NN _ 1 obj
+5 and and CCONJ CC _ 6 cc
+6 bring bring NOUN NN _ 1 obj
+7 me I PRON PRP _ 1 obj
+8 a a DET DT _ 9 det
+9 coke coke NOUN NN _ 1 obl
+"""
+
+
+def test_a_name_and_a_number_tagged_as_verbs_are_still_the_recipient_and_count() -> None:
+    (frame,) = frames(GIVE_MARY_TWO_APPLES_NAME_AND_NUMBER_AS_VERBS)
+    assert short(frame) == ("give", "apple", None, "mary")
+    assert mods(frame) == {("number", "apple", 2)}
+
+
+def test_it_read_as_iobj_with_to_as_a_mark_is_still_the_thing_given() -> None:
+    (frame,) = frames(GIVE_IT_TO_MARY_IT_AS_IOBJ_TO_AS_MARK, _with_a_cup())
+    assert short(frame) == ("give", "cup", None, "mary")
+
+
+def test_a_particle_read_as_a_preposition_leaves_the_object() -> None:
+    (frame,) = frames(PICK_UP_THE_RED_CUP_UP_AS_CASE)
+    assert short(frame) == ("get", "cup", None, None) and ("colour", "cup", "red") in mods(frame)
+
+
+def test_of_water_hung_on_the_verb_still_means_water() -> None:
+    (frame,) = frames(I_WOULD_LIKE_A_GLASS_OF_WATER_WATER_ON_THE_VERB)
+    assert short(frame) == ("bring", "water", None, "speaker")
+
+
+def test_a_flat_tree_is_split_at_the_second_verb() -> None:
+    found = frames(GO_TO_THE_KITCHEN_AND_BRING_ME_A_COKE_FLAT)
+    assert [short(f) for f in found] == [("move", None, None, "kitchen"),
+                                         ("bring", "coke", None, "speaker")]
+
+
+def _with_a_cup() -> Discourse:
+    discourse = Discourse()
+    discourse.remember(Mention(MentionKind.TYPE, "cup", 0, 1, "cup", "object"))
+    return discourse
+
+
+GET_2_CUPS_2_AS_CCONJ = """
+# text = get 2 cups
+1 get get VERB VB _ 0 root
+2 2 2 CCONJ CC _ 3 cc
+3 cups cup NOUN NNS _ 1 obj
+"""
+
+BRING_ME_A_COKE_ME_AS_POSSESSIVE = """
+# text = bring me a coke
+1 bring bring VERB VB _ 0 root
+2 me I PRON PRP _ 4 nmod:poss
+3 a a DET DT _ 4 det
+4 coke coke NOUN NN _ 1 obj
+"""
+
+BRING_ME_A_COKE_AND_A_BEER_BEER_ON_THE_VERB = """
+# text = bring me a coke and a beer
+1 bring bring VERB VB _ 0 root
+2 me I PRON PRP _ 1 obj
+3 a a DET DT _ 4 det
+4 coke coke NOUN NN _ 1 obj
+5 and and CCONJ CC _ 7 cc
+6 a a DET DT _ 7 det
+7 beer beer NOUN NN _ 1 obl
+"""
+
+WHERE_IS_MARY_MARY_AS_ROOT = """
+# text = where is Mary
+1 where where AUX MD _ 3 aux
+2 is be AUX VBZ _ 3 cop
+3 Mary mary NOUN NN _ 0 root
+"""
+
+
+def test_a_number_tagged_as_a_conjunction_still_counts() -> None:
+    (frame,) = frames(GET_2_CUPS_2_AS_CCONJ)
+    assert mods(frame) == {("number", "cup", 2)}
+
+
+def test_me_parsed_as_a_possessive_is_the_recipient_not_the_owner() -> None:
+    (frame,) = frames(BRING_ME_A_COKE_ME_AS_POSSESSIVE)
+    assert short(frame) == ("bring", "coke", None, "speaker")
+    assert mods(frame) == {("determiner", "coke", "indefinite")}
+
+
+def test_a_second_object_with_its_own_and_is_a_conjunct() -> None:
+    found = frames(BRING_ME_A_COKE_AND_A_BEER_BEER_ON_THE_VERB)
+    assert [f.object for f in found] == ["coke", "beer"]
+
+
+def test_where_is_with_the_name_as_root_finds_the_person() -> None:
+    (frame,) = frames(WHERE_IS_MARY_MARY_AS_ROOT)
+    assert short(frame) == ("find", "mary", None, None)

@@ -6,9 +6,9 @@ import dataclasses
 import math
 
 import pytest
-from sim_worlds import APPLES, BOOK, BOWL, CUP, world
+from sim_worlds import APPLES, BOOK, BOWL, CUP, MakeSim, world
 
-from kb.worldspec import FurnitureSpec, ObjectSpec
+from kb.worldspec import DoorSpec, FurnitureSpec, ObjectSpec, RoomSpec
 from sim import layout
 from sim.layout import SimError
 
@@ -85,3 +85,33 @@ def test_a_person_stands_clear_of_the_middle_of_the_robots_side() -> None:
     robot = layout.approach_pose(best)
     spot = layout.person_spot(w, "desk", [])
     assert math.dist(spot, robot[:2]) > layout.ROBOT_RADIUS + layout.PERSON_RADIUS
+
+
+def test_an_object_on_a_place_that_is_not_furniture_is_refused(make_sim: MakeSim) -> None:
+    base = world()
+    ghost = ObjectSpec("cup9", "cup", "attic", None, None, None, None)
+    with pytest.raises(SimError, match="cup9 is on 'attic', which is no furniture"):
+        make_sim(dataclasses.replace(base, truth=dataclasses.replace(base.truth, objects=(ghost,))))
+
+
+def test_a_door_between_rooms_that_do_not_touch_is_refused() -> None:
+    base = world()
+    far = RoomSpec("attic", (10.0, 12.0), (10.0, 12.0))
+    door = DoorSpec("door_x", ("study", "attic"), (4.0, 2.0), True)
+    bad = dataclasses.replace(base, rooms=(*base.rooms, far), doors=(*base.doors, door))
+    with pytest.raises(SimError, match="do not touch"):
+        layout.check_doors(bad)
+
+
+def test_overlapping_furniture_is_refused() -> None:
+    base = world()
+    chair = FurnitureSpec("chair", "chair", "study", (1.2, 0.6), (0.5, 0.5, 0.5))
+    with pytest.raises(SimError, match="desk and chair overlap"):
+        layout.check_world(dataclasses.replace(base, furniture=(*base.furniture, chair)))
+
+
+def test_furniture_sticking_out_of_its_room_is_refused() -> None:
+    base = world()
+    bench = FurnitureSpec("bench", "sofa", "study", (3.9, 3.0), (0.6, 0.6, 0.5))
+    with pytest.raises(SimError, match="bench does not fit inside its room"):
+        layout.check_world(dataclasses.replace(base, furniture=(*base.furniture, bench)))

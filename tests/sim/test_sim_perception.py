@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from sim_worlds import APPLES, BOOK, COKE, CUP, MARY, MakeSim, world
 
 from kb.robot import Observation, SkillStatus, Step
+from kb.worldspec import ObjectSpec
 from sim.engine import Sim
 from sim.scene import SceneFrame
 
@@ -135,3 +138,38 @@ def test_while_driving_away_the_robot_is_near_nothing(make_sim: MakeSim) -> None
     sim = make_sim(world())
     outcome = sim.execute(TO_KITCHEN, 60)
     assert {o.robot_near for o in outcome.observations} == {None}
+
+
+def test_a_person_moved_by_the_script_is_found_at_the_new_place(make_sim: MakeSim) -> None:
+    events = [{"when": {"step": 1}, "do": "move", "person": "jamie", "to": "kitchen_table"}]
+    sim = make_sim(world(), events)
+    sim.execute(TO_KITCHEN, 60)
+    sim.execute(TO_TABLE, 60)
+    assert sim.execute(Step("findPerson", ("jamie", "kitchen_table")), 60).ok
+
+
+def test_a_person_added_by_the_script_is_seen(make_sim: MakeSim) -> None:
+    events = [
+        {"when": {"arrive": "kitchen"}, "do": "add", "person": {"id": "lisa", "near": "cupboard"}}
+    ]
+    sim = make_sim(world(), events)
+    sim.execute(TO_KITCHEN, 60)
+    sim.execute(TO_CUPBOARD, 60)
+    assert sim.execute(Step("findPerson", ("lisa", "cupboard")), 60).ok
+
+
+def test_an_object_a_person_starts_holding_is_seen_in_their_hand(make_sim: MakeSim) -> None:
+    base = world()
+    cup = ObjectSpec("cup7", "cup", None, "red", "medium", None, None, held_by="jamie")
+    sim = make_sim(dataclasses.replace(base, truth=dataclasses.replace(base.truth, objects=(cup,))))
+    outcome = sim.execute(Step("moveTo", ("jamie", "study")), 60)
+    assert outcome.ok
+    look = sim.execute(Step("findPerson", ("jamie", "jamie")), 60).observations[-1]
+    (seen,) = [d for d in look.detections if d.label == "cup"]
+    assert seen.held_by == "jamie"
+
+
+def test_a_door_in_view_is_reported_with_its_state(make_sim: MakeSim) -> None:
+    sim = make_sim(world(door_open=False))
+    outcome = sim.execute(Step("openDoor", ("door_sk", "study")), 60)
+    assert ("door_sk", True) in outcome.observations[-1].doors

@@ -145,3 +145,14 @@ def test_an_unknown_action_is_refused_with_its_name(make_sim: MakeSim) -> None:
     outcome = make_sim(world()).execute(Step("fly", ("kitchen",)), timeout_s=60)
     assert outcome.status is SkillStatus.REFUSED
     assert "fly" in outcome.reason
+
+
+def test_picking_one_object_leaves_its_neighbours_where_they_were(make_sim: MakeSim) -> None:
+    sim = make_sim(world(CUP, APPLES))
+    sim.execute(TO_KITCHEN, 60)
+    sim.execute(TO_TABLE, 60)
+    before = {t: sim.house.position(t) for t in ("apple1", "apple2")}
+    assert sim.execute(Step("pickup", ("cup1", "kitchen_table", "hand")), 60).ok
+    assert sim.execute(Step("putdown", ("cup1", "kitchen_table", "hand")), 60).ok
+    after = {t: sim.house.position(t) for t in ("apple1", "apple2")}
+    assert all(math.dist(before[t], after[t]) < 0.01 for t in before)

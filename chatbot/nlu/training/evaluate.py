@@ -38,7 +38,9 @@ def build_pipeline(models_dir: Path, gold_words: bool) -> Any:
     """Return a stanza pipeline on the given models; with gold words it skips tokenizing."""
     with stdout_to_stderr():
         import stanza
+        import torch
 
+        torch.set_num_threads(1)  # as in load_parser: faster on a small busy machine
         paths = model_paths(models_dir)
         options: dict[str, Any] = {f"{n}_model_path": str(p) for n, p in paths.items()}
         processors = "tokenize,mwt,pos,lemma,depparse"
