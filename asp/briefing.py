@@ -1,14 +1,16 @@
 """The executive's words: what it is doing now, why it replanned, what proved false.
 
-Pure functions from the task state and a snapshot to text and to the frozen ``Now``
-that ``Executive.explain`` reads from another thread.
+Functions from the task state and a snapshot to text, Conflict events and the frozen
+``Now`` that ``Executive.explain`` reads from another thread.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from asp.actions import Assumed, Atom, fact_of
+from asp.events import Conflict
 from asp.monitor import Violation
 from asp.report import Label, Labels, assumption_text, goal_text, join, nothing_found_text
 from asp.report import step_text as _step_text
@@ -69,3 +71,15 @@ def false_premise(task: Task, snapshot: KnowledgeSnapshot) -> str:
         str(f.args[0]): str(f.args[1]) for f in snapshot.believed_facts() if f.pred is Pred.IN_ROOM
     }
     return nothing_found_text(thing, room, task.searched, label, rooms.get)
+
+
+def conflicts_of(task: Task, found: Sequence[Violation], label: Label) -> list[Conflict]:
+    """Return a Conflict event per violation, noting which wanted things went missing."""
+    conflicts = []
+    for violation in found:
+        ref = task.ref_at(violation.index, label)
+        why = conflict_reason(violation, ref.text, label)
+        conflicts.append(Conflict(ref, violation.atoms, violation.later, reason=why))
+        for atom in violation.atoms:
+            task.missing.update(task.keys_of(str(fact_of(atom).args[0])))
+    return conflicts

@@ -22,9 +22,8 @@ import time
 from collections.abc import Callable, Sequence
 
 from asp import events as ev
-from asp.actions import fact_of
 from asp.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
-from asp.briefing import Now, conflict_reason, false_premise, now_of
+from asp.briefing import Now, conflicts_of, false_premise, now_of
 from asp.goals import Goal, GoalError, make_goal
 from asp.initial_state import Problem, build_problem
 from asp.monitor import (
@@ -380,16 +379,10 @@ class Executive:
 
     def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> str:
         """Emit a Conflict per step that no longer fits; return the reason to replan."""
-        label = self._labels()
-        reasons = []
-        for violation in found:
-            ref = task.ref_at(violation.index, label)
-            why = conflict_reason(violation, ref.text, label)
-            reasons.append(why)
-            self._emit(ev.Conflict(ref, violation.atoms, violation.later, reason=why))
-            for atom in violation.atoms:
-                task.missing.update(task.keys_of(str(fact_of(atom).args[0])))
-        return reasons[0]
+        conflicts = conflicts_of(task, found, self._labels())
+        for conflict in conflicts:
+            self._emit(conflict)
+        return conflicts[0].reason
 
     def _update_now(self, task: Task) -> None:
         now = now_of(task, self.kb.snapshot())

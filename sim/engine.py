@@ -28,6 +28,7 @@ from sim.navgrid import NavGrid
 from sim.perception import Camera, Look
 from sim.scene import FrameSink, HouseScene, SceneFrame
 from sim.script import Do, Event, Script, When
+from sim.truth import TrueThing, Truth
 
 TIME_STEP = 1.0 / 120.0
 OBSERVE_PERIOD = 0.5
@@ -311,6 +312,15 @@ class Sim:
                         del self.holding[gripper]
                 house.move_object(event.target, event.to, salt=f"event{index}")
         self.settle(0.1)
+
+    def truth(self) -> Truth:
+        """Return what is really where (for transcript checks, not for the robot)."""
+        things = []
+        for thing in sorted(self.house.things.values(), key=lambda t: t.id):
+            resting = thing.kind == "object" and thing.held_by is None
+            on = self.house.resting_on(thing.id) if resting else None
+            things.append(TrueThing(thing.id, thing.type, thing.kind, on, thing.held_by))
+        return Truth(tuple(things), self.room, self.near)
 
     def close(self) -> None:
         if self.client is not None:

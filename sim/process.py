@@ -25,6 +25,7 @@ from kb.worldspec import WorldSpec
 from sim.layout import SimError
 from sim.scene import FrameSink, HouseScene, SceneFrame
 from sim.script import Script
+from sim.truth import Truth
 
 SIM_NICENESS = 5
 """How much lower the child's CPU priority is than the parent's."""
@@ -64,6 +65,9 @@ def _child(
             message = commands.recv()
             if message[0] == "close":
                 break
+            if message[0] == "truth":
+                send("truth", sim.truth())
+                continue
             _, step, timeout_s = message
             try:
                 send("outcome", sim.execute(step, timeout_s, stop))
@@ -89,6 +93,7 @@ class SimProcessRobot:
         self._frame_sink = frame_sink
         self._observations: deque[Observation] = deque()
         self._pending: Future[SkillOutcome] | None = None
+        self._truth: Future[Truth] | None = None
         self._lock = threading.Lock()
         self._closed = False
         self._process = context.Process(
@@ -138,10 +143,13 @@ class SimProcessRobot:
                 self._deliver(payload)
             elif kind == "outcome" and self._pending is not None:
                 self._pending.set_result(payload)
+            elif kind == "truth" and self._truth is not None:
+                self._truth.set_result(payload)
             elif kind == "closed":
                 break
-        if self._pending is not None and not self._pending.done():
-            self._pending.set_exception(RuntimeError("the sim process ended"))
+        for pending in (self._pending, self._truth):
+            if pending is not None and not pending.done():
+                pending.set_exception(RuntimeError("the sim process ended"))
 
     def _deliver(self, frame: SceneFrame) -> None:
         """Hand a frame to the sink; a sink that fails is dropped, the robot goes on."""
@@ -164,6 +172,15 @@ class SimProcessRobot:
                 return self._pending.result()
             except RuntimeError as error:
                 return SkillOutcome(step, SkillStatus.FAILED, str(error))
+
+    def truth(self) -> Truth:
+        """Return what is really where; waits for a running step to end first."""
+        with self._lock:
+            if self._closed or not self._process.is_alive():
+                raise RuntimeError("the simulated robot is closed")
+            self._truth = Future()
+            self._commands_out.send(("truth",))
+            return self._truth.result(timeout=30)
 
     def observe(self) -> tuple[Observation, ...]:
         out = []

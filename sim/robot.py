@@ -22,6 +22,7 @@ from kb.worldspec import WorldSpec
 from sim.process import SimProcessRobot
 from sim.scene import FrameSink, HouseScene
 from sim.script import Script
+from sim.truth import Truth
 
 if TYPE_CHECKING:
     from sim.engine import Sim
@@ -58,6 +59,10 @@ class SimRobot:
 
     def observe(self) -> tuple[Observation, ...]:
         return self._impl.observe()
+
+    def truth(self) -> Truth:
+        """Return what is really in the house (for checking transcripts, not for planning)."""
+        return self._impl.truth()
 
     def stop(self) -> None:
         self._impl.stop()
@@ -130,6 +135,10 @@ class ThreadSimRobot:
         self._stop.clear()
         outcome: SkillOutcome = self.call(lambda sim: sim.execute(step, timeout_s, self._stop))
         return outcome
+
+    def truth(self) -> Truth:
+        result: Truth = self.call(lambda sim: sim.truth())
+        return result
 
     def observe(self) -> tuple[Observation, ...]:
         sim = self._sim

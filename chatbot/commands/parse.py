@@ -11,12 +11,12 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
-import sqlite3
 import sys
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
+from chatbot.nlu import LexiconError, lexicon_for_world
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.understand import Parser, Understander
 from kb.lexicon import Lexicon
@@ -105,13 +105,9 @@ def understand_line(understander: Understander, line: str, discourse: Discourse)
 
 def load_lexicon(world: str | None) -> Lexicon:
     """Return the lexicon of what the robot knows at the start of ``world``."""
-    from kb.store import KnowledgeBase, KnowledgeBaseError
-    from kb.world import WorldError, load_world
-
     try:
-        with KnowledgeBase.from_world(load_world(world)) as kb:
-            return Lexicon.from_snapshot(kb.snapshot())
-    except (WorldError, KnowledgeBaseError, sqlite3.Error, OSError) as error:
+        return lexicon_for_world(world)
+    except LexiconError as error:
         raise ParseCommandError(str(error)) from None
 
 

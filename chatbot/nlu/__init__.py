@@ -1,12 +1,32 @@
 """Natural language understanding: UD parses -> action frames, pronouns, questions.
 
 ``frames_for_text`` is the one-shot entry point other commands use (``semplan plan
-"..."``); a conversation uses chatbot.nlu.understand.Understander with a Discourse.
+"..."``); a conversation uses chatbot.nlu.understand.Understander with a Discourse,
+or chatbot.dialogue.Dialogue on top of it.
 """
 
 from __future__ import annotations
 
-from kb.frames import Frame
+from kb.frames import Frame, FrameError
+from kb.lexicon import Lexicon
+
+
+class LexiconError(ValueError):
+    """The world file could not be read into a lexicon; the message is for a person."""
+
+
+def lexicon_for_world(world: str | None = None) -> Lexicon:
+    """Return the lexicon of what the robot knows at the start of ``world`` (default house)."""
+    import sqlite3
+
+    from kb.store import KnowledgeBase, KnowledgeBaseError
+    from kb.world import WorldError, load_world
+
+    try:
+        with KnowledgeBase.from_world(load_world(world)) as kb:
+            return Lexicon.from_snapshot(kb.snapshot())
+    except (WorldError, KnowledgeBaseError, sqlite3.Error, OSError) as error:
+        raise LexiconError(str(error)) from None
 
 
 def frames_for_text(text: str, world: str | None = None) -> tuple[Frame, ...]:
@@ -14,15 +34,13 @@ def frames_for_text(text: str, world: str | None = None) -> tuple[Frame, ...]:
 
     Loads the shipped parser and the lexicon of ``world`` (default house) on each call.
     """
-    from chatbot.commands.parse import ParseCommandError, load_lexicon
     from chatbot.nlu.pipeline import load_parser
     from chatbot.nlu.understand import Understander
-    from kb.frames import FrameError
 
     try:
-        lexicon = load_lexicon(world)
+        lexicon = lexicon_for_world(world)
         parser = load_parser()
-    except (ParseCommandError, FileNotFoundError) as error:
+    except (LexiconError, FileNotFoundError) as error:
         raise FrameError(str(error)) from None
     result = Understander(parser, lexicon).understand(text)
     if result.error is not None:

@@ -137,139 +137,60 @@ def _paragraphs(conllu: Path) -> str:
     return "".join(result)
 
 
-def trainer_command(
-    model: str, files: DataFiles, tok: dict[str, Path] | None, settings: Settings
-) -> list[str]:
+# Sizes are compact so that the five models stay well under 60 MB together.
+TAGGER_OPTIONS = {
+    "word_cutoff": 2, "hidden_dim": 128, "char_hidden_dim": 100, "batch_size": 50,
+    # small biaffine classifiers: their backward pass dominated the step time
+    # (py-spy: 86% of it in backward); 100/50/32 ran 2-3x faster than 200/100/50
+    "deep_biaff_hidden_dim": 100, "composite_deep_biaff_hidden_dim": 50, "tag_emb_dim": 32,
+    "max_steps_before_stop": 1500,
+}
+PARSER_OPTIONS = {
+    "word_cutoff": 2, "hidden_dim": 128, "num_layers": 2, "char_hidden_dim": 64,
+    "deep_biaff_hidden_dim": 128, "deep_biaff_output_dim": 64, "optim": "adam", "lr": 3e-3,
+    "batch_size": 1500, "max_steps_before_stop": 1500,
+}
+
+
+def options(values: dict[str, object]) -> list[str]:
+    """Return ``{"hidden_dim": 128}`` as ``["--hidden_dim", "128"]``."""
+    return [item for key, value in values.items() for item in (f"--{key}", str(value))]
+
+
+def trainer_command(model: str, files: DataFiles, tok: dict[str, Path] | None,
+                    settings: Settings) -> list[str]:
     """Return the argument list that trains ``model`` into ``work_dir/models``."""
-    save = [
-        "--save_dir",
-        str(settings.work_dir / "models"),
-        "--save_name",
-        MODEL_FILES[model],
-        "--seed",
-        str(settings.seed),
-    ]
-    common = ["--lang", "en", "--shorthand", "en_semplan", *save]
+    models = settings.work_dir / "models"
+    save = options({"save_dir": models, "save_name": MODEL_FILES[model], "seed": settings.seed})
+    common = [*options({"lang": "en", "shorthand": "en_semplan"}), *save]
+    data = options({"train_file": files.train, "eval_file": files.dev,
+                    "output_file": models / f"{model}-dev-pred.conllu"})
     if model == "tokenize":
-        assert tok is not None
-        return [
-            *_module("tokenizer"),
-            "--txt_file",
-            str(tok["train_txt"]),
-            "--label_file",
-            str(tok["train_labels"]),
-            "--dev_txt_file",
-            str(tok["dev_txt"]),
-            "--dev_label_file",
-            str(tok["dev_labels"]),
-            "--dev_conll_gold",
-            str(tok["dev_conllu"]),
-            "--mwt_json_file",
-            str(tok["dev_mwt"]),
-            "--conll_file",
-            str(settings.work_dir / "models" / "tokenize-dev-pred.conllu"),
-            "--steps",
-            str(settings.tokenizer_steps),
-            "--eval_steps",
-            "250",
-            *common,
-        ]
+        if tok is None:
+            raise ValueError("the tokenizer needs its prepared text and label files")
+        return [*_module("tokenizer"), *options({
+            "txt_file": tok["train_txt"], "label_file": tok["train_labels"],
+            "dev_txt_file": tok["dev_txt"], "dev_label_file": tok["dev_labels"],
+            "dev_conll_gold": tok["dev_conllu"], "mwt_json_file": tok["dev_mwt"],
+            "conll_file": models / "tokenize-dev-pred.conllu",
+            "steps": settings.tokenizer_steps, "eval_steps": 250}), *common]
     if model == "mwt":
-        return [
-            *_module("mwt_expander"),
-            "--train_file",
-            str(files.train),
-            "--eval_file",
-            str(files.dev),
-            "--gold_file",
-            str(files.dev),
-            "--output_file",
-            str(settings.work_dir / "models" / "mwt-dev-pred.conllu"),
-            "--num_epoch",
-            "4",
-            *common,
-        ]
+        # two epochs already reach 99.9 F1 on dev; more only costs time
+        return [*_module("mwt_expander"), *data, *options({"gold_file": files.dev,
+                                                           "num_epoch": 4}), *common]
     if model == "lemma":
-        return [
-            *_module("lemmatizer"),
-            "--train_file",
-            str(files.train),
-            "--eval_file",
-            str(files.dev),
-            "--dict_only",
-            "--output_file",
-            str(settings.work_dir / "models" / "lemma-dev-pred.conllu"),
-            "--shorthand",
-            "en_semplan",
-            *save,
-        ]
+        # the lemmatizer takes no --lang
+        return [*_module("lemmatizer"), *data, "--dict_only",
+                *options({"shorthand": "en_semplan"}), *save]
     if model == "pos":
-        return [
-            *_module("tagger"),
-            "--train_file",
-            str(files.train),
-            "--eval_file",
-            str(files.dev),
-            "--output_file",
-            str(settings.work_dir / "models" / "pos-dev-pred.conllu"),
-            "--no_pretrain",
-            "--word_cutoff",
-            "2",
-            "--hidden_dim",
-            "128",
-            "--char_hidden_dim",
-            "100",
-            "--deep_biaff_hidden_dim",
-            "200",
-            "--batch_size",
-            "50",
-            "--max_steps",
-            str(settings.tagger_steps),
-            "--eval_interval",
-            str(settings.eval_interval),
-            "--fix_eval_interval",
-            "--max_steps_before_stop",
-            "1500",
-            *common,
-        ]
+        return [*_module("tagger"), *data, "--no_pretrain", "--fix_eval_interval",
+                *options({**TAGGER_OPTIONS, "max_steps": settings.tagger_steps,
+                          "eval_interval": settings.eval_interval}), *common]
     if model == "depparse":
-        return [
-            *_module("parser"),
-            "--train_file",
-            str(files.train),
-            "--eval_file",
-            str(files.dev),
-            "--output_file",
-            str(settings.work_dir / "models" / "depparse-dev-pred.conllu"),
-            "--no_pretrain",
-            "--word_cutoff",
-            "2",
-            "--hidden_dim",
-            "128",
-            "--num_layers",
-            "2",
-            "--char_hidden_dim",
-            "64",
-            "--deep_biaff_hidden_dim",
-            "128",
-            "--deep_biaff_output_dim",
-            "64",
-            "--optim",
-            "adam",
-            "--lr",
-            "3e-3",
-            "--no_second_optim",
-            "--batch_size",
-            "1500",
-            "--max_steps",
-            str(settings.parser_steps),
-            "--eval_interval",
-            str(settings.eval_interval),
-            "--max_steps_before_stop",
-            "1500",
-            "--no_checkpoint",
-            *common,
-        ]
+        return [*_module("parser"), *data, "--no_pretrain", "--no_second_optim",
+                "--no_checkpoint",
+                *options({**PARSER_OPTIONS, "max_steps": settings.parser_steps,
+                          "eval_interval": settings.eval_interval}), *common]
     raise ValueError(f"unknown model {model}")
 
 
