@@ -42,11 +42,13 @@ from yaml.nodes import MappingNode, Node, SequenceNode
 from kb.worldspec import WorldError
 from kb.yamlnodes import Mapping_, Reader
 
-TOP_KEYS = frozenset({"name", "description", "world", "speaker", "before", "events", "turns",
-                      "expect"})
+TOP_KEYS = frozenset(
+    {"name", "description", "world", "speaker", "before", "events", "turns", "expect"}
+)
 TURN_KEYS = frozenset({"user", "robot", "after_steps", "note"})
-EXPECT_KEYS = frozenset({"held", "placed", "robot", "actions", "no_actions", "searched",
-                         "said", "outcome"})
+EXPECT_KEYS = frozenset(
+    {"held", "placed", "robot", "actions", "no_actions", "searched", "said", "outcome"}
+)
 MAX_TURN_CHARS = 5000
 
 
@@ -177,7 +179,7 @@ def _parse(text: str, path: Path) -> Transcript:
         events=events,
         events_line=0 if events_node is None else events_node.start_mark.line + 1,
         turns=turns,
-        expect=_expectations(reader, top.sub("expect", EXPECT_KEYS, required=False)),
+        expect=_expectations(reader, top.optional_section("expect", EXPECT_KEYS)),
     )
 
 
@@ -212,7 +214,7 @@ def _patterns(reader: Reader, mapping: Mapping_, key: str) -> tuple[str, ...]:
 def _expectations(reader: Reader, expect: Mapping_ | None) -> Expectations:
     if expect is None:
         return Expectations()
-    robot = expect.sub("robot", frozenset({"room", "near"}), required=False)
+    robot = expect.optional_section("robot", frozenset({"room", "near"}))
     outcome_text = expect.optional_text("outcome")
     try:
         outcome = None if outcome_text is None else Outcome(outcome_text)

@@ -6,5 +6,7 @@ turns:
   - user: he is in the kitchen
 expect:
   held: [{by: james, type: book}]
-  actions: ["pickup(_, bookshelf, _)", "findPerson(james, _)", "give(_, james, _)"]
+  # told "in the kitchen", the robot assumes James at a place there; it sees him at
+  # the counter as it comes in, so it goes straight to him
+  actions: ["pickup(_, bookshelf, _)", "moveIn(kitchen, _, _)", "moveTo(james, kitchen)", "give(_, james, _)"]
   outcome: reached

@@ -11,5 +11,7 @@ turns:
 expect:
   held: [{by: jamie, type: coke}]
   searched: [kitchen_table, cupboard]
-  actions: ["findObj(_, kitchen_table)", "findObj(_, cupboard)", "pickup(_, cupboard, _)", "give(_, jamie, _)"]
+  # perception runs while the robot moves: it sees there is no coke on the kitchen
+  # table as it arrives, so the plan changes before the look at the table is needed
+  actions: ["moveTo(kitchen_table, kitchen)", "moveTo(cupboard, kitchen)", "pickup(_, cupboard, _)", "give(_, jamie, _)"]
   outcome: reached

@@ -8,6 +8,6 @@ turns:
   - user: bring me a cup from the living table
 expect:
   held: [{by: jamie, type: cup}]
-  actions: ["findObj(_, living_table)", "pickup(_, kitchen_table, _)", "give(_, jamie, _)"]
+  actions: ["moveTo(living_table, living_room)", "moveTo(kitchen_table, kitchen)", "pickup(_, kitchen_table, _)", "give(_, jamie, _)"]
   no_actions: ["pickup(_, living_table, _)"]
   outcome: reached

@@ -88,6 +88,18 @@ trip(X,D1+D2,t) :- item_room(X,R1,t), todo(X,H,t), person_room(H,R2,t),
 trip(X,D,t) :- carried(X,t), todo(X,H,t), person_room(H,R,t), holds(inRoom(robot,R0),t), dist(R0,R,D).
 shortest_trip(X,D,t) :- todo(X,_,t), D = #min { E : trip(X,E,t) }, D < #sup.
 rooms_left(C,t) :- C = #count { R : enter(R,t), not holds(inRoom(robot,R),t) }.
+% With one gripper every door an item still has to pass is a moveIn with that item
+% in hand, and the robot goes empty-handed to each item it has still to fetch (from
+% where it is, or from a room it still has to deliver to): those moveIns add up.
+carry(X,D,t) :- todo(X,H,t), not carried(X,t),
+    D = #min { E,R1,R2 : item_room(X,R1,t), person_room(H,R2,t), dist(R1,R2,E) }, D < #sup.
+carry(X,D,t) :- carried(X,t), todo(X,H,t),
+    D = #min { E,R : person_room(H,R,t), holds(inRoom(robot,R0),t), dist(R0,R,E) }, D < #sup.
+from_room(R,t) :- todo(_,_,t), holds(inRoom(robot,R),t).
+from_room(R,t) :- todo(_,H,t), person_room(H,R,t).
+arrive(X,D,t) :- todo(X,_,t), not carried(X,t),
+    D = #min { E,R,R1 : from_room(R,t), item_room(X,R1,t), dist(R,R1,E) }, D < #sup.
+one_gripper :- 1 = #count { G : dom(gripper,G) }.
 moves_left(M,t) :-
     M = #max { C : rooms_left(C,t); D : shortest_trip(_,D,t) },
     M > 0, M < #sup.
@@ -95,3 +107,5 @@ lb(t,moveIn,M) :- moves_left(M,t).
 
 #program check(t).
 :- query(t), lower(T), T < t, #sum { 1,A,Y : lb(T,A,Y), A != moveIn; M,moveIn : lb(T,moveIn,M) } > t - T.
+:- query(t), one_gripper, lower(T), T < t,
+   #sum { 1,A,Y : lb(T,A,Y), A != moveIn; D,carry,X : carry(X,D,T); D,arrive,X : arrive(X,D,T) } > t - T.

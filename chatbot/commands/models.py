@@ -16,6 +16,8 @@ from chatbot.nlu.pipeline import MODEL_FILES, MODELS_DIR
 
 # git-ignored scratch space for data, logs and checkpoints, at the repository root
 DEFAULT_WORK_DIR = Path(__file__).resolve().parents[2] / "work" / "train"
+HANDWRITTEN_COMMANDS = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / (
+    "commands_gold.conllu")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -50,7 +52,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     )
     train.set_defaults(run=run_train)
 
-    check = actions.add_parser("check", help="print UPOS, UAS, LAS on EWT dev and commands")
+    check = actions.add_parser(
+        "check", help="print UPOS, UAS, LAS on EWT dev, the command dev set and the "
+        "hand-written benchmark commands (benchmarks/data/commands_gold.conllu)")
     check.add_argument("--json", action="store_true", help="print the scores as JSON")
     check.add_argument(
         "--limit", type=int, default=None, help="score only the first N sentences of each dev set"
@@ -99,6 +103,9 @@ def run_check(args: argparse.Namespace) -> int:
                 "ewt-dev": driver.ewt_dir() / "en_ewt-ud-dev.conllu",
                 "commands-dev": treebank.write_splits(Path(tmp))["dev"],
             }
+            # commands written by hand for the NLU benchmark: not from our templates
+            if HANDWRITTEN_COMMANDS.is_file():
+                dev_sets["handwritten"] = HANDWRITTEN_COMMANDS
             results = evaluate.evaluate(args.models_dir, dev_sets, args.limit)
     except (ModelsMissingError, FileNotFoundError) as error:
         if args.json:

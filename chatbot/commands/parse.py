@@ -67,7 +67,7 @@ def run(args: argparse.Namespace, load: ParserLoader | None = None) -> int:
         print(json.dumps(result, indent=None if args.jsonl else 2))
         return EXIT_NOT_UNDERSTOOD if result["error"] else EXIT_OK
     discourse = Discourse()
-    results = []
+    results: list[dict[str, Any]] = []
     for line in _stdin_lines():
         context = discourse if args.context else Discourse()
         result = understand_line(understander, line, context)
@@ -85,7 +85,7 @@ def _print_failure(args: argparse.Namespace, message: str) -> None:
     if args.text is not None:
         print(json.dumps({"text": args.text, "frames": [], "clarify": None, "error": message}))
         return
-    results = [
+    results: list[dict[str, Any]] = [
         {"text": line, "frames": [], "clarify": None, "error": message} for line in _stdin_lines()
     ]
     if args.jsonl:

@@ -20,10 +20,11 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 
-from chatbot.nlu.clauses import Argument, Clause, clauses_of, lemma_of, unknown_predicates
+from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.parse import Parse
+from chatbot.nlu.places import Argument
 from chatbot.nlu.slots import (
     Problem,
     ProblemKind,

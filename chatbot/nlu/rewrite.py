@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import replace
+from typing import Any
 
 from kb.frames import Attr, Frame, Modifier
 
@@ -16,7 +17,7 @@ def rename(frames: Sequence[Frame], old: str, new: str) -> tuple[Frame, ...]:
 
 
 def _rename_one(frame: Frame, old: str, new: str) -> Frame:
-    slots = {s: new for s in SLOTS if getattr(frame, s) == old}
+    slots: dict[str, Any] = {s: new for s in SLOTS if getattr(frame, s) == old}
     modifiers = tuple(
         Modifier(
             m.attr,
@@ -39,7 +40,8 @@ def fill_slot(
     frame = out[index]
     old = getattr(frame, slot)
     kept = tuple(m for m in frame.modifiers if old is None or m.of != old)
-    out[index] = replace(frame, **{slot: name}, modifiers=(*kept, *extra))
+    changes: dict[str, Any] = {slot: name, "modifiers": (*kept, *extra)}
+    out[index] = replace(frame, **changes)
     return tuple(out)
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from chatbot.nlu.training.conllu import (
@@ -10,7 +12,9 @@ from chatbot.nlu.training.conllu import (
     format_sentence,
     parse_conllu,
     tree_problems,
+    write_conllu,
 )
+from chatbot.nlu.training.driver import tokenizer_paragraphs
 from chatbot.nlu.training.treebank import generate
 
 SAMPLE = generate(1500, seed=42)
@@ -108,3 +112,20 @@ def test_a_location_statement_is_headed_by_the_place() -> None:
 def test_the_validator_finds_broken_trees(rows: list[Row], problem: str) -> None:
     found = tree_problems(TreeSentence("t", "t", tuple(rows)))
     assert any(problem in p for p in found), found
+
+
+def test_tokenizer_paragraphs_join_sentences_only_after_a_full_stop(tmp_path: Path) -> None:
+    path = tmp_path / "commands.conllu"
+    write_conllu(path, SAMPLE[:300])
+    blocks = tokenizer_paragraphs(path).strip().split("\n\n")
+    for previous, block in zip(blocks, blocks[1:], strict=False):
+        if not block.startswith("# newpar"):
+            text = next(line for line in previous.splitlines() if line.startswith("# text = "))
+            assert text.endswith((".", "!", "?"))
+
+
+def test_tokenizer_paragraphs_hold_several_sentences_sometimes(tmp_path: Path) -> None:
+    path = tmp_path / "commands.conllu"
+    write_conllu(path, SAMPLE[:300])
+    blocks = tokenizer_paragraphs(path).strip().split("\n\n")
+    assert 0 < sum(not b.startswith("# newpar") for b in blocks) < len(blocks) / 2

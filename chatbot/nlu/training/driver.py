@@ -102,7 +102,7 @@ def prepare_tokenizer_data(files: DataFiles, work_dir: Path) -> dict[str, Path]:
         grouped = work_dir / "data" / f"tokenize-{split}.conllu"
         grouped.write_text(
             ewt[split].read_text(encoding="utf-8")
-            + "".join(_paragraphs(path) for path in commands[split]),
+            + "".join(tokenizer_paragraphs(path) for path in commands[split]),
             encoding="utf-8",
         )
         convert_text(str(grouped), str(txt))
@@ -112,7 +112,7 @@ def prepare_tokenizer_data(files: DataFiles, work_dir: Path) -> dict[str, Path]:
     return out
 
 
-def _paragraphs(conllu: Path) -> str:
+def tokenizer_paragraphs(conllu: Path) -> str:
     """Return a CoNLL-U file's text with each command a paragraph of 1-3 sentences.
 
     Chat input is short: the tokenizer must learn that "Grasp a cup. Go to the kitchen."

@@ -1,0 +1,185 @@
+"""One conversation with one robot: dialogue, executive, simulated robot, telemetry.
+
+The chat backend and the transcript replay both drive a RobotSession: ``handle(text)``
+answers a user line (questions, knowledge, a new task) from the caller's thread, while
+a task runs in a thread of its own so that "stop", "why?" and new knowledge are heard
+between its steps. Everything the session has to say goes out as SessionEvents.
+"""
+
+from __future__ import annotations
+
+import re
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from asp.events import ExecutiveEvent, Outcome, OutcomeStatus, StepStarted
+from asp.executive import Executive
+from asp.planner import Planner
+from asp.task import Limits
+from chatbot.dialogue import Dialogue, Reply, ReplyKind
+from chatbot.event_views import EventViews
+from chatbot.nlu.describe import choice_labels
+from chatbot.nlu.understand import Parser
+from chatbot.session import BackendError, Busy, RobotSaid, SessionEvent, TaskEnded
+from kb.frames import Frame
+from kb.robot import Robot
+from kb.store import KnowledgeBase
+
+Emit = Callable[[SessionEvent], None]
+WHY = re.compile(
+    r"^\s*(why|why\s+(that|this|so)|what\s+are\s+you\s+doing|what\s+is\s+the\s+plan|"
+    r"what('s| is) going on)\s*[?.!]*\s*$",
+    re.IGNORECASE,
+)
+
+
+@dataclass
+class TaskRecord:
+    """What one task did, for transcripts and expectations."""
+
+    frames: tuple[Frame, ...]
+    actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
+    outcome: Outcome | None = None
+
+
+class RobotSession:
+    """A dialogue with a robot; ``handle`` is called from one thread at a time."""
+
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        parser: Parser,
+        robot: Robot,
+        emit: Emit,
+        *,
+        listeners: tuple[Callable[[ExecutiveEvent], None], ...] = (),
+        limits: Limits | None = None,
+    ) -> None:
+        self.kb = kb
+        self.robot = robot
+        self._emit = emit
+        self.dialogue = Dialogue(kb, parser, Planner())
+        self.views = EventViews(kb, emit)
+        self.executive = Executive(
+            kb, robot, Planner(), listeners=(self._on_event, *listeners), limits=limits
+        )
+        self.tasks: list[TaskRecord] = []
+        self.said: list[str] = []
+        self._lock = threading.Condition()
+        self._task_thread: threading.Thread | None = None
+        self._steps_done = 0
+
+    # -- from the driver thread ----------------------------------------------------------
+
+    def handle(self, text: str) -> None:
+        """Answer one user line: a question, knowledge, a new task, stop or why."""
+        if WHY.match(text):
+            self.say(self.executive.explain() if self.busy else self._idle_explanation())
+            return
+        reply = self.dialogue.handle(text)
+        if reply.kind is ReplyKind.CANCELLED and self.busy:
+            self.executive.request_stop()
+        self.say(reply.text, self._choices(reply))
+        if reply.kind is ReplyKind.PLAN:
+            self._start_task(reply.frames)
+
+    def say(self, text: str, choices: tuple[str, ...] = ()) -> None:
+        """Send a robot line to the listener and keep it for the transcript."""
+        if not text:
+            return
+        with self._lock:
+            self.said.append(text)
+        self._emit(RobotSaid(text, choices))
+
+    @property
+    def busy(self) -> bool:
+        thread = self._task_thread
+        return thread is not None and thread.is_alive()
+
+    def stop(self) -> None:
+        """Stop the running task at the next step boundary (thread-safe)."""
+        if self.busy:
+            self.executive.request_stop()
+
+    def wait_idle(self, timeout_s: float) -> bool:
+        """Wait until no task runs; return False if one still runs after the timeout."""
+        thread = self._task_thread
+        if thread is not None:
+            thread.join(timeout_s)
+        return not self.busy
+
+    def wait_steps(self, count: int, timeout_s: float) -> bool:
+        """Wait until the running task finished ``count`` steps (or ended)."""
+        with self._lock:
+            return self._lock.wait_for(
+                lambda: self._steps_done >= count or not self.busy, timeout=timeout_s
+            )
+
+    def close(self, timeout_s: float = 10.0) -> None:
+        """Stop the task, wait for it, and release the robot."""
+        self.stop()
+        self.wait_idle(timeout_s)
+        self.robot.close()
+
+    # -- the task thread -----------------------------------------------------------------
+
+    def _start_task(self, frames: tuple[Frame, ...]) -> None:
+        if self.busy:  # a change of task: the old one stops between two steps
+            self.executive.request_stop()
+            self.wait_idle(60.0)
+        record = TaskRecord(frames)
+        self.tasks.append(record)
+        with self._lock:
+            self._steps_done = 0
+        self._task_thread = threading.Thread(
+            target=self._run_task, args=(record,), name="semplan-task", daemon=True
+        )
+        self._task_thread.start()
+
+    def _run_task(self, record: TaskRecord) -> None:
+        self._emit(Busy(True, "working on the task"))
+        try:
+            outcome = self.executive.run(record.frames)
+        except Exception as error:  # shown to the user; the session goes on
+            self._emit(BackendError(f"the task failed inside the robot: {error}"))
+            outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
+        record.outcome = outcome
+        self.say(_outcome_line(outcome))
+        self._emit(TaskEnded(outcome.ok, outcome.reason))
+        self.views.show_knowledge()
+        self._emit(Busy(False, ""))
+        with self._lock:
+            self._lock.notify_all()
+
+    def _on_event(self, event: ExecutiveEvent) -> None:
+        if isinstance(event, StepStarted) and self.tasks:
+            self.tasks[-1].actions.append((event.step.action, event.step.args))
+        line = self.views.show(event)
+        if line:
+            self.say(line)
+        if type(event).__name__ in ("StepDone", "StepFailed"):
+            with self._lock:
+                self._steps_done += 1
+                self._lock.notify_all()
+
+    def _choices(self, reply: Reply) -> tuple[str, ...]:
+        """Return the choices of a question as words the dialogue understands back."""
+        if reply.kind is not ReplyKind.QUESTION or not reply.choices:
+            return ()
+        return tuple(choice_labels(reply.choices, self.kb.snapshot().entities))
+
+    def _idle_explanation(self) -> str:
+        last = next((t.outcome for t in reversed(self.tasks) if t.outcome is not None), None)
+        if last is None:
+            return "I'm not doing anything right now. Tell me what to do."
+        return f"I'm not doing anything right now. Last time: {last.reason}"
+
+
+def _outcome_line(outcome: Outcome) -> str:
+    if outcome.status is OutcomeStatus.REACHED:
+        reason = outcome.reason.removeprefix("done:").strip()
+        return f"Done: {reason}." if reason else "Done."
+    if outcome.status is OutcomeStatus.STOPPED:
+        return f"I stopped. {outcome.reason}"
+    return outcome.reason

@@ -1,0 +1,126 @@
+"""The executive's events as the chat shows them: plan rows, statuses, robot lines.
+
+A replan keeps the steps already done (or failed) at the top of the plan panel, marks
+the steps it dropped as replaced, and appends the new plan below, so the user sees the
+whole story of a task. Robot lines are short: what a person would want to hear.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from asp import events as ev
+from chatbot.session import (
+    KnowledgeShown,
+    PlanShown,
+    RobotStatus,
+    SessionEvent,
+    StepState,
+    StepStateChanged,
+    StepView,
+)
+from kb.facts import Pred
+from kb.store import KnowledgeBase
+
+MAX_KNOWLEDGE_LINES = 300
+
+
+class EventViews:
+    """Turns executive events into SessionEvents; one per session, fed in order."""
+
+    def __init__(self, kb: KnowledgeBase, emit: Callable[[SessionEvent], None]) -> None:
+        self.kb = kb
+        self.emit = emit
+        self.rows: list[StepView] = []
+        self.offset = 0
+        """Row of the current plan's first step."""
+        self.current: str | None = None
+        self._last_conflict = ""
+
+    def show(self, event: ev.ExecutiveEvent) -> str | None:
+        """Update the views for one event; return a robot line to say, if any."""
+        if isinstance(event, ev.Planned):
+            self._new_plan(event.plan, keep_history=False)
+            return None
+        if isinstance(event, ev.Replanned):
+            self._new_plan(event.plan, keep_history=True)
+            if not event.reason or event.reason == self._last_conflict:
+                return "So I made a new plan."
+            return f"New plan: {event.reason}"
+        if isinstance(event, ev.StepStarted):
+            self.current = event.step.text or str(event.step)
+            self._set(event.step, StepState.RUNNING)
+            self.show_status()
+            return None
+        if isinstance(event, ev.StepDone):
+            self._set(event.step, StepState.DONE)
+            self.show_status()
+            return None
+        if isinstance(event, ev.StepFailed):
+            self._set(event.step, StepState.FAILED)
+            self.show_status()
+            return f"That didn't work: {event.reason}" if event.reason else None
+        if isinstance(event, ev.Conflict) and event.reason:
+            self._last_conflict = event.reason
+            return _sentence(event.reason)
+        if isinstance(event, ev.Opportunity) and event.adopted:
+            return f"I see {event.thing.replace('_', ' ')}: a better way to get what you want."
+        if isinstance(event, ev.Observed) and (event.new or event.gone):
+            self.show_knowledge()
+        return None
+
+    def _new_plan(self, plan: tuple[ev.StepRef, ...], *, keep_history: bool) -> None:
+        kept: list[StepView] = []
+        if keep_history:
+            for row in self.rows:
+                replaced = row.status in (StepState.PENDING, StepState.RUNNING)
+                kept.append(
+                    StepView(len(kept), row.text, StepState.REPLACED if replaced else row.status)
+                )
+        self.offset = len(kept)
+        new = [StepView(self.offset + i, s.text or str(s)) for i, s in enumerate(plan)]
+        self.rows = kept + new
+        self.emit(PlanShown(tuple(self.rows)))
+
+    def _set(self, step: ev.StepRef, status: StepState) -> None:
+        row = self.offset + step.index
+        if 0 <= row < len(self.rows):
+            old = self.rows[row]
+            self.rows[row] = StepView(old.index, old.text, status)
+            self.emit(StepStateChanged(row, status))
+
+    def show_status(self) -> None:
+        """Emit where the robot is and what it holds, as the KB believes."""
+        snapshot = self.kb.snapshot()
+        near = room = None
+        holding: list[str] = []
+        for fact in snapshot.believed_facts():
+            if fact.args[:1] != ("robot",) and fact.pred is not Pred.IN_HAND:
+                continue
+            if fact.pred is Pred.IS_NEAR:
+                near = str(fact.args[1])
+            elif fact.pred is Pred.IN_ROOM:
+                room = str(fact.args[1])
+            elif fact.pred is Pred.IN_HAND:
+                holding.append(str(fact.args[0]).replace("_", " "))
+        place = " ".join(p.replace("_", " ") for p in (near, room and f"({room})") if p)
+        self.emit(RobotStatus(place or "somewhere", tuple(sorted(holding)), self.current))
+
+    def show_knowledge(self) -> None:
+        """Emit what the robot believes and what it only assumes."""
+        snapshot = self.kb.snapshot()
+        beliefs = sorted(str(b.fact) for b in snapshot.beliefs if b.fact.pred not in _STATIC)
+        assumptions = sorted(f"{a.fact} ({a.source.value})" for a in snapshot.assumptions)
+        self.emit(
+            KnowledgeShown(
+                tuple(beliefs[:MAX_KNOWLEDGE_LINES]), tuple(assumptions[:MAX_KNOWLEDGE_LINES])
+            )
+        )
+
+
+def _sentence(text: str) -> str:
+    """Return the text with a capital first letter."""
+    return text[:1].upper() + text[1:]
+
+
+_STATIC = frozenset({Pred.DOOR, Pred.PLACEMENT, Pred.GRASPABLE, Pred.GENDER})

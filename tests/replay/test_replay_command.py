@@ -1,0 +1,34 @@
+"""`semplan replay`: one line per transcript, the closing tally, the exit status."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from chatbot.cli import main
+
+
+def test_a_failing_transcript_is_reported_and_the_exit_status_is_one(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    transcript = tmp_path / "wrong.yaml"
+    transcript.write_text(
+        "name: expects what cannot happen\n"
+        "turns:\n  - user: bring me a unicorn\n    robot: '(?i)on my way'\n",
+        encoding="utf-8",
+    )
+    status = main(["replay", str(transcript)])
+    out = capsys.readouterr().out.splitlines()
+    assert status == 1
+    assert out[0].startswith("FAIL wrong.yaml")
+    assert out[-1] == "0 passed, 1 failed"
+
+
+def test_a_transcript_that_does_not_parse_names_its_file_and_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    transcript = tmp_path / "broken.yaml"
+    transcript.write_text("turns:\n  - usr: hello\n", encoding="utf-8")
+    assert main(["replay", str(transcript)]) == 1
+    assert f"{transcript}:2: unknown key 'usr'" in capsys.readouterr().out
