@@ -7,6 +7,8 @@ description: >
   left.)
 before: [scenario3_disappearing_target.yaml]
 events:
+  - {do: remove, object: coke1}
+  - {do: remove, object: coke2}
   - {do: add, object: {id: coke5, type: coke, on: dining_table, colour: red, size: small}}
   - {do: add, object: {id: beer2, type: beer, on: dining_table, colour: brown, size: medium}}
 turns:
