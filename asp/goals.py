@@ -309,19 +309,10 @@ class _GoalBuilder:
         return PlaceHint(key, (self.place(source),))
 
     def place(self, name: str) -> str:
-        """Return the furniture id a source slot names."""
+        """Return the furniture id a source slot names (resolve asks which one)."""
         resolved = self.resolve(name)
         if resolved in self.view.snapshot.entities and self.view.is_a(resolved, "furniture"):
             return resolved
-        if resolved not in self.view.snapshot.entities and resolved in self.view.snapshot.types:
-            options = [e.id for e in self.view.of_type(resolved)]
-            if self.view.snapshot.types.top(resolved) == "furniture" and options:
-                if len(options) == 1:
-                    return options[0]
-                raise GoalError(
-                    f"which {resolved.replace('_', ' ')}: {self.view.labels(options, 'or')}?",
-                    options,
-                )
         raise GoalError(f"{self.view.label(resolved)} is not a place where things can be")
 
     def resolve(self, name: str) -> str:

@@ -5,7 +5,9 @@ up, put down, look for something or someone assumed there): furniture with nothi
 of the goal on or near it is never visited, unless the robot must put down what it
 holds. When no door can change (none is closed), a shortest plan also goes from room
 to room by shortest paths only, so a room on no shortest path between two rooms that
-matter is never entered. Both cuts keep every shortest plan; they only save grounding.
+matter is never entered; and as the encoding follows one fixed shortest way between
+two rooms (asp/routes.py), only the rooms on those ways stay. The cuts keep a shortest
+plan, and the one the encoding would find; they only save grounding.
 """
 
 from __future__ import annotations
@@ -95,16 +97,17 @@ def _rooms_on_shortest_paths(
         if isinstance(atom, Assumed) and atom.fact.pred is Pred.IN_ROOM:
             marks.add(str(atom.fact.args[1]))
     marks &= rooms
-    distance = {room: _bfs(links, room) for room in marks}
+    # The encoding sends the robot along one fixed shortest way between two rooms (the
+    # nearer neighbour first by id, see asp/routes.py); only those ways are kept.
+    to = {room: _bfs(links, room) for room in marks}
     keep = set(marks)
-    for a in marks:
-        for b in marks:
-            if b not in distance[a]:
-                continue
-            total = distance[a][b]
-            keep.update(
-                r for r, d in distance[a].items() if d + distance[b].get(r, total + 1) == total
-            )
+    for target in marks:
+        distance = to[target]
+        for start in marks:
+            room = start
+            while room in distance and distance[room] > 0:
+                room = min(n for n in links[room] if distance.get(n) == distance[room] - 1)
+                keep.add(room)
     return keep
 
 

@@ -35,6 +35,16 @@ WHY = re.compile(
 
 
 @dataclass
+class TurnRecord:
+    """One user line, the robot's immediate answer, and when it was said."""
+
+    user: str
+    reply: str = ""
+    after_steps: int | None = None
+    """Steps of the running task done when the line came (None: the robot was idle)."""
+
+
+@dataclass
 class TaskRecord:
     """What one task did, for transcripts and expectations."""
 
@@ -65,6 +75,7 @@ class RobotSession:
             kb, robot, Planner(), listeners=(self._on_event, *listeners), limits=limits
         )
         self.tasks: list[TaskRecord] = []
+        self.turns: list[TurnRecord] = []
         self.said: list[str] = []
         self._lock = threading.Condition()
         self._task_thread: threading.Thread | None = None
@@ -74,12 +85,16 @@ class RobotSession:
 
     def handle(self, text: str) -> None:
         """Answer one user line: a question, knowledge, a new task, stop or why."""
+        turn = TurnRecord(text, after_steps=self._steps_done if self.busy else None)
+        self.turns.append(turn)
         if WHY.match(text):
-            self.say(self.executive.explain() if self.busy else self._idle_explanation())
+            turn.reply = self.executive.explain() if self.busy else self._idle_explanation()
+            self.say(turn.reply)
             return
         reply = self.dialogue.handle(text)
         if reply.kind is ReplyKind.CANCELLED and self.busy:
             self.executive.request_stop()
+        turn.reply = reply.text
         self.say(reply.text, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
             self._start_task(reply.frames)

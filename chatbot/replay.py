@@ -16,7 +16,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from asp.events import OutcomeStatus
 from chatbot.engine import RobotSession, TaskRecord
 from chatbot.nlu.understand import Parser
 from chatbot.session import RobotSaid, SessionEvent
@@ -26,6 +25,7 @@ from chatbot.transcript import (
     Transcript,
     TranscriptError,
     load_transcript,
+    outcome_for,
 )
 from kb.store import KnowledgeBase
 from kb.types import TypeHierarchy
@@ -221,9 +221,4 @@ def _check_actions(expect: Expectations, actions: list[tuple[str, tuple[str, ...
 
 def _outcome_of(tasks: list[TaskRecord]) -> Outcome:
     last = next((t.outcome for t in reversed(tasks) if t.outcome is not None), None)
-    if last is None or last.status is OutcomeStatus.REJECTED:
-        return Outcome.NONE
-    return {
-        OutcomeStatus.REACHED: Outcome.REACHED,
-        OutcomeStatus.STOPPED: Outcome.STOPPED,
-    }.get(last.status, Outcome.FAILED)
+    return Outcome.NONE if last is None else outcome_for(last.status.value)

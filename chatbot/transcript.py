@@ -69,6 +69,17 @@ class Outcome(StrEnum):
     """No task ran (questions only, or a request the robot refused)."""
 
 
+def outcome_for(status: str) -> Outcome:
+    """Return the transcript outcome for an executive outcome status (reached, ...)."""
+    if status == "reached":
+        return Outcome.REACHED
+    if status == "stopped":
+        return Outcome.STOPPED
+    if status == "rejected":
+        return Outcome.NONE
+    return Outcome.FAILED
+
+
 @dataclass(frozen=True)
 class Turn:
     user: str

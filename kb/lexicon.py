@@ -14,9 +14,7 @@ from types import MappingProxyType
 
 from kb.facts import Pred
 from kb.frames import Action
-from kb.snapshot import Entity, KnowledgeSnapshot
-from kb.types import TypeHierarchy
-from kb.words import (
+from kb.lexicon_words import (
     COLOURS,
     DIGITS,
     IRREGULAR_PLURALS,
@@ -27,6 +25,8 @@ from kb.words import (
     TYPE_SYNONYMS,
     VERBS,
 )
+from kb.snapshot import Entity, KnowledgeSnapshot
+from kb.types import TypeHierarchy
 
 
 def phrase_of(name: str) -> str:

@@ -14,8 +14,7 @@ from chatbot.nlu.mentions import (
     SPEAKER_WORDS,
     Mention,
     MentionKind,
-    is_misread_recipient,
-    is_possessive_token,
+    looks_like_name,
     mention_at,
 )
 from chatbot.nlu.parse import Sentence, Word
@@ -30,6 +29,7 @@ from chatbot.nlu.places import (
 )
 from chatbot.nlu.repairs import (
     NEGATIONS,
+    PARTICLES,
     dependents_by_verb,
     is_misread_word,
     of_phrases,
@@ -37,6 +37,7 @@ from chatbot.nlu.repairs import (
     starts_clause,
     with_numbers,
 )
+from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token
 from kb.frames import Action
 from kb.lexicon import Lexicon, number_value, verb_action
 
@@ -74,6 +75,8 @@ class Clause:
     """Place adverbs: here, there, back."""
     speaker_subject: bool = False
     """True when the speaker is the subject ("can I get a coke"): a request."""
+    end: int = 10_000
+    """Word id where the next clause starts: places said after it are not this clause's."""
     request: bool = False
     """True for "I need / want / would like X" with no action verb."""
 
@@ -139,14 +142,37 @@ def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause
     verb_ids = {v.id for v in verbs}
     owned = dependents_by_verb(sentence, verbs)
     clauses = [
-        _clause(sentence, index, verb, verb_ids, lexicon, owned.get(verb.id, ()))
+        replace(
+            _clause(sentence, index, verb, verb_ids, lexicon, owned.get(verb.id, ())),
+            end=min([v.id for v in verbs if v.id > verb.id], default=10_000),
+        )
         for verb in verbs
     ]
+    clauses = _move_stray_places(clauses)
     if not clauses:
         request = _request(sentence, index, lexicon) or _where_question(sentence, index, lexicon)
         if request is not None:
             clauses.append(request)
     return tuple(clauses)
+
+
+def _move_stray_places(clauses: list[Clause]) -> list[Clause]:
+    """Return the clauses with places hung past a clause's end given to the clause there.
+
+    "pick up the apple from the counter and deliver it to Mary" with "to Mary" under
+    "counter": Mary is where the apple is delivered, not where it is picked up.
+    """
+    out = list(clauses)
+    for clause in clauses:
+        for argument in clause.arguments:
+            for place in argument.places:
+                if place.mention.head < clause.end:
+                    continue
+                for index, other in enumerate(out):
+                    if other.verb.id < place.mention.head < other.end:
+                        moved = Argument(place.mention, place.case, "obl", places=place.places)
+                        out[index] = replace(other, arguments=(*other.arguments, moved))
+    return out
 
 
 def _clause(
@@ -187,11 +213,14 @@ def _clause(
         if child.upos not in NOMINAL_UPOS and number_value([text]) is not None:
             stray_numbers.append(child)  # "give Mary two apples" with "two" a verb
             continue
+        if text in PARTICLES and not sentence.children(child.id):
+            continue  # "put it down" with "down" read as a noun
         misread_noun = child.upos not in NOMINAL_UPOS and (
             _starts_known_phrase(sentence, child, lexicon)
             or lexicon.sense(text) is not None
             or text in SPEAKER_WORDS
             or text in ("it", "them", "her", "him")
+            or (child.id > 1 and looks_like_name(child))
         )
         if base not in _ARGUMENT_RELATIONS or (
             child.upos not in NOMINAL_UPOS and not misread_noun
@@ -202,6 +231,7 @@ def _clause(
         argument = _argument(sentence, index, child, base, lexicon, verb_ids)
         if argument is not None:
             arguments.extend(_split_recipient(sentence, index, argument, lexicon, verb_ids))
+    negated = negated or _negated_before(sentence, verb)
     return Clause(
         sentence=index,
         verb=verb,
@@ -213,6 +243,12 @@ def _clause(
         adverbs=tuple(adverbs),
         speaker_subject=speaker_subject,
     )
+
+
+def _negated_before(sentence: Sentence, verb: Word) -> bool:
+    """Return True for "never give", "don't bring", "do not go" however they were hung."""
+    before = [sentence.word(i).text.lower() for i in range(max(1, verb.id - 2), verb.id)]
+    return bool(before) and (before[-1] in NEGATIONS or before[-2:] == ["do", "not"])
 
 
 def _argument(
@@ -301,8 +337,14 @@ def _starts_known_phrase(sentence: Sentence, word: Word, lexicon: Lexicon) -> bo
 
 
 def _inside_relative(sentence: Sentence, word: Word) -> bool:
-    """Return True for the verb of a relative clause ("that I left", "which is")."""
-    return word.deprel.startswith("acl") or any(
+    """Return True for the verb of a relative clause ("that I left", "which is").
+
+    An infinitive ("you *to bring* me the remote" read as acl) is not one.
+    """
+    infinitive = any(
+        c.text.lower() == "to" and c.deprel == "mark" for c in sentence.children(word.id)
+    )
+    return (word.deprel.startswith("acl") and not infinitive) or any(
         c.text.lower() in ("that", "which", "who", "where")
         and c.deprel.split(":")[0] in ("nsubj", "obj", "mark", "advmod")
         and c.id < word.id

@@ -238,6 +238,8 @@ def _nested_places(draft: _Draft, action: Action) -> None:
     holders = [*draft.objects, *([draft.source] if draft.source else [])]
     for holder in holders:
         for place in holder.places:
+            if place.mention.head >= draft.clause.end:
+                continue  # "from the counter and deliver it *to Mary*" hung on "counter"
             kind = _case_kind(place)
             if kind == "to" and holder is draft.source:
                 draft.goal = draft.goal or place

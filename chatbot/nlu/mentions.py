@@ -13,9 +13,22 @@ from dataclasses import dataclass, replace
 from enum import StrEnum
 
 from chatbot.nlu.parse import Sentence, Word
+from chatbot.nlu.wordtests import (
+    DETERMINERS,
+    POSSESSIVE_SUFFIXES,
+    Determiner,
+    case_of,
+    determiner_of,
+    has_no,
+    is_attribute_word,
+    is_misread_recipient,
+    is_possessive_token,
+    number_of,
+    of_complement,
+)
 from kb.frames import ROBOT, SPEAKER
-from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of
-from kb.words import CONTAINER_WORDS, NUMBER_WORDS, QUANTITY_WORDS
+from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
+from kb.lexicon_words import CONTAINER_WORDS, NUMBER_WORDS, QUANTITY_WORDS
 
 
 class MentionKind(StrEnum):
@@ -35,28 +48,6 @@ class MentionKind(StrEnum):
     """A word the lexicon does not know ("unicorn")."""
 
 
-class Determiner(StrEnum):
-    DEFINITE = "definite"
-    INDEFINITE = "indefinite"
-    ALL = "all"
-
-
-DETERMINERS = {
-    "the": Determiner.DEFINITE,
-    "this": Determiner.DEFINITE,
-    "that": Determiner.DEFINITE,
-    "these": Determiner.DEFINITE,
-    "those": Determiner.DEFINITE,
-    "a": Determiner.INDEFINITE,
-    "an": Determiner.INDEFINITE,
-    "any": Determiner.INDEFINITE,
-    "some": Determiner.INDEFINITE,
-    "another": Determiner.INDEFINITE,
-    "all": Determiner.ALL,
-    "every": Determiner.ALL,
-    "each": Determiner.ALL,
-    "both": Determiner.ALL,
-}
 SPEAKER_WORDS = frozenset({"me", "i", "my", "us", "we", "our", "myself", "mine", "ourselves"})
 ROBOT_WORDS = frozenset({"you", "your", "yourself", "robot"})
 PRONOUNS = frozenset(
@@ -66,7 +57,6 @@ PRONOUNS = frozenset(
 # Parts of speech that end a noun phrase when scanning the surface words.
 _STOP_UPOS = frozenset({"DET", "ADP", "PUNCT", "CCONJ", "SCONJ", "PRON", "AUX", "PART", "INTJ"})
 _NAME_TEXT = re.compile(r"^[A-Za-z][a-z]{0,30}$")
-_POSSESSIVE_SUFFIXES = ("'s", "\u2019s", "s'")
 
 
 @dataclass(frozen=True)
@@ -101,7 +91,7 @@ class Mention:
 def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> Mention:
     """Return the mention headed by ``word`` (sentence number ``index``)."""
     lower = word.text.lower()
-    inner = _of_complement(sentence, word)
+    inner = of_complement(sentence, word)
     carried = None
     if inner is not None and (
         word.lemma.lower() in CONTAINER_WORDS or word.lemma.lower() in QUANTITY_WORDS
@@ -113,15 +103,15 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
         if not kept and word.lemma.lower() not in QUANTITY_WORDS:
             carried = None  # "the cup of Mary" is Mary's cup, not Mary
     if carried is not None:
-        number = _number_of(sentence, word)
+        number = number_of(sentence, word)
         if number is None:
             number = QUANTITY_WORDS.get(word.lemma.lower())
-        determiner = _determiner_of(sentence, word)
+        determiner = determiner_of(sentence, word)
         return replace(
             carried,
             number=number if number is not None else carried.number,
             determiner=determiner or carried.determiner,
-            negated=carried.negated or _has_no(sentence, word),
+            negated=carried.negated or has_no(sentence, word),
         )
     if is_possessive_token(word):
         return _owner_mention(sentence, word, lexicon, index)
@@ -149,22 +139,32 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
     if lower == "one" or (word.lemma.lower() == "one" and not sense.is_entity):
         mention = replace(mention, kind=MentionKind.PRONOUN, name=None, top=None)
     leftovers = tuple(i for i in chunk if i not in span)
-    return _with_attributes(mention, sentence, word, leftovers, lexicon)
+    mention = _with_attributes(mention, sentence, word, leftovers, lexicon)
+    return _determiner_before(mention, sentence, chunk[0])
+
+
+def _determiner_before(mention: Mention, sentence: Sentence, start: int) -> Mention:
+    """Return the mention with "the"/"some"/"no" right before it, if the parser hung it away.
+
+    Only used when the tree gave the noun no determiner of its own.
+    """
+    if mention.determiner is not None or mention.negated or start <= 1:
+        return mention
+    before = sentence.word(start - 1)
+    text = before.text.lower()
+    if before.head == mention.head or before.upos not in ("DET", "PRON", "ADV", "ADJ", "X"):
+        return mention
+    if text == "no":
+        return replace(mention, negated=True)
+    if text not in DETERMINERS:
+        return mention
+    determiner = DETERMINERS[text]
+    if text == "the" and start > 2 and sentence.word(start - 2).text.lower() in ("all", "both"):
+        determiner = Determiner.ALL  # "all the apples" with "all" hung elsewhere
+    return replace(mention, determiner=determiner)
 
 
 _PLURAL = frozenset({"them", "they", "these", "those", "ones", "their"})
-
-
-def _of_complement(sentence: Sentence, word: Word) -> Word | None:
-    for child in sentence.children(word.id):
-        if child.deprel.startswith("nmod") and _case_of(sentence, child) == "of":
-            return child
-    return None
-
-
-def _case_of(sentence: Sentence, word: Word) -> str | None:
-    cases = [c.text.lower() for c in sentence.children(word.id) if c.deprel in ("case", "mark")]
-    return " ".join(cases) if cases else None
 
 
 def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
@@ -173,7 +173,7 @@ def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
     left = head.id - 1
     while left >= 1:
         word = sentence.word(left)
-        if _is_attribute_word(word):
+        if is_attribute_word(word):
             # "two", "2", "red" before the noun, whatever the tagger made of them
             ids.insert(0, left)
             left -= 1
@@ -194,37 +194,6 @@ def _chunk(sentence: Sentence, head: Word) -> tuple[int, ...]:
         ids.append(right)
         right += 1
     return tuple(ids)
-
-
-ACCUSATIVES = frozenset({"me", "him", "us", "them"})
-
-
-def is_misread_recipient(sentence: Sentence, word: Word) -> bool:
-    """Return True for "me" in "bring me a coke" parsed as the possessive of "coke".
-
-    An accusative pronoun is never a possessive, nor is "her" before a determiner
-    ("give her the apple").
-    """
-    text = word.text.lower()
-    if not word.deprel.startswith(("nmod:poss", "det")):
-        return False
-    if text in ACCUSATIVES:
-        return True
-    if text == "her" and word.id < len(sentence.words):
-        following = sentence.word(word.id + 1)
-        return following.upos in ("DET", "NUM") or following.text.lower() in ("a", "an", "the")
-    return False
-
-
-def _is_attribute_word(word: Word) -> bool:
-    text = word.text.lower()
-    if text in ("a", "an", "one"):
-        return False
-    return (
-        number_value([text]) is not None
-        or colour_of(text) is not None
-        or size_of(text) is not None
-    )
 
 
 def _inside(sentence: Sentence, word: Word, head: Word) -> bool:
@@ -271,6 +240,11 @@ def _is_attribute_only(sentence: Sentence, span: tuple[int, ...]) -> bool:
     return word.upos == "ADJ" and (colour_of(text) is not None or size_of(text) is not None)
 
 
+def looks_like_name(word: Word) -> bool:
+    """Return True for a capitalised word that could be a person's name ("Lisa")."""
+    return bool(_NAME_TEXT.match(word.text)) and word.text[:1].isupper()
+
+
 def _unknown(
     sentence: Sentence, word: Word, chunk: tuple[int, ...], lexicon: Lexicon, index: int
 ) -> Mention:
@@ -308,18 +282,18 @@ def _with_attributes(
             colour = colour_of(text) if child.upos in ("ADJ", "NOUN", "PROPN") else None
         if child.deprel in ("amod", "compound") and size is None:
             size = size_of(text)
-    number = number_value(number_words) if number_words else _number_of(sentence, head)
+    number = number_value(number_words) if number_words else number_of(sentence, head)
     if number is None and any(
         c.text.lower() == "both" and c.deprel.startswith("det") for c in sentence.children(head.id)
     ):
         number = 2
     owner = None
     for child in sentence.children(head.id):
-        if is_misread_recipient(sentence, child):
-            continue
+        if is_misread_recipient(sentence, child) or verb_action(child.text.lower()):
+            continue  # "me" of "bring me a coke", "find" of "and find the orange"
         if child.deprel.startswith("nmod:poss") or is_possessive_token(child):
             owner = _owner_mention(sentence, child, lexicon, mention.sentence)
-        elif child.deprel.startswith("nmod") and _case_of(sentence, child) == "of":
+        elif child.deprel.startswith("nmod") and case_of(sentence, child) == "of":
             of_whom = _owner_mention(sentence, child, lexicon, mention.sentence)
             if of_whom.top == "human" and of_whom.kind is not MentionKind.UNKNOWN:
                 owner = of_whom  # "the book of Mary"
@@ -328,50 +302,15 @@ def _with_attributes(
         colour=colour,
         size=size,
         number=number,
-        determiner=_determiner_of(sentence, head),
-        negated=_has_no(sentence, head),
+        determiner=determiner_of(sentence, head),
+        negated=has_no(sentence, head),
         owner=owner,
     )
 
 
-def _number_of(sentence: Sentence, head: Word) -> int | None:
-    """Return the number a nummod child gives the head ("two hundred" included)."""
-    for child in sentence.children(head.id):
-        if not child.deprel.startswith("nummod"):
-            continue
-        parts = [c for c in sentence.children(child.id) if c.deprel != "punct"]
-        words = sorted([child, *parts], key=lambda w: w.id)
-        value = number_value(w.text for w in words)
-        if value is None:
-            value = number_value([child.text])
-        if value is not None:
-            return value
-    return None
-
-
-def _determiner_of(sentence: Sentence, head: Word) -> Determiner | None:
-    for child in sentence.children(head.id):
-        if child.deprel.startswith("det") and child.text.lower() in DETERMINERS:
-            return DETERMINERS[child.text.lower()]
-    return None
-
-
-def _has_no(sentence: Sentence, head: Word) -> bool:
-    return any(
-        c.text.lower() in ("no", "none", "zero")
-        and c.deprel.startswith(("det", "nummod", "advmod"))
-        for c in sentence.children(head.id)
-    )
-
-
-def is_possessive_token(word: Word) -> bool:
-    """Return True for a name the tokenizer left with its clitic: "Mary's" as one token."""
-    return word.text.endswith(_POSSESSIVE_SUFFIXES) and len(word.text) > 2
-
-
 def _owner_mention(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> Mention:
     text = word.text
-    for suffix in _POSSESSIVE_SUFFIXES:
+    for suffix in POSSESSIVE_SUFFIXES:
         if text.endswith(suffix) and len(text) > len(suffix):
             text = text[: -len(suffix)]
             break

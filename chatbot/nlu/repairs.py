@@ -14,7 +14,7 @@ from chatbot.nlu.mentions import PRONOUNS, SPEAKER_WORDS, Mention
 from chatbot.nlu.parse import Sentence, Word
 from chatbot.nlu.places import Argument
 from kb.lexicon import Lexicon, colour_of, number_value, size_of
-from kb.words import CONTAINER_WORDS, QUANTITY_WORDS
+from kb.lexicon_words import CONTAINER_WORDS, QUANTITY_WORDS
 
 NEGATIONS = frozenset({"not", "n't", "never", "dont", "don't", "nt"})
 
@@ -88,13 +88,13 @@ def with_numbers(arguments: list[Argument], numbers: list[Word]) -> list[Argumen
     return out
 
 
-_PARTICLES = frozenset({"up", "down", "over", "away", "out", "back"})
+PARTICLES = frozenset({"up", "down", "over", "away", "out", "back"})
 
 
 def particles_as_core(arguments: tuple[Argument, ...]) -> tuple[Argument, ...]:
     """Return the arguments with "up" of "pick up the cup", read as its preposition, dropped."""
     return tuple(
-        replace(a, case=None) if a.case in _PARTICLES and not a.relative else a for a in arguments
+        replace(a, case=None) if a.case in PARTICLES and not a.relative else a for a in arguments
     )
 
 

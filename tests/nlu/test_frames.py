@@ -808,3 +808,63 @@ def test_a_second_object_with_its_own_and_is_a_conjunct() -> None:
 def test_where_is_with_the_name_as_root_finds_the_person() -> None:
     (frame,) = frames(WHERE_IS_MARY_MARY_AS_ROOT)
     assert short(frame) == ("find", "mary", None, None)
+
+
+ROBOT_GO_TO_THE_KITCHEN_AND_FIND_THE_ORANGE_FIND_AS_POSSESSIVE = """
+# text = Robot, go to the kitchen and find the orange
+1 Robot robot NOUN NN _ 3 vocative
+2 , , PUNCT , _ 1 punct
+3 go go VERB VB _ 0 root
+4 to to ADP IN _ 6 case
+5 the the DET DT _ 6 det
+6 kitchen kitchen NOUN NN _ 3 obl
+7 and and CCONJ CC _ 8 cc
+8 find find NOUN NN _ 10 nmod:poss
+9 the the DET DT _ 10 det
+10 orange orange NOUN NN _ 3 obl
+"""
+
+I_WANT_YOU_TO_BRING_ME_THE_REMOTE_YOU_AS_ROOT = """
+# text = I want you to bring me the remote
+1 I I PRON PRP _ 3 nsubj
+2 want want AUX VBP _ 3 aux
+3 you you PRON PRP _ 0 root
+4 to to PART TO _ 5 mark
+5 bring bring VERB VB _ 3 acl
+6 me I PRON PRP _ 5 iobj
+7 the the DET DT _ 8 det
+8 remote remote NOUN NN _ 5 obj
+"""
+
+PICK_UP_THE_APPLE_FROM_THE_COUNTER_AND_DELIVER_IT_TO_MARY_TO_MARY_ON_COUNTER = """
+# text = pick up the apple from the counter and deliver it to Mary
+1 pick pick VERB VB _ 0 root
+2 up up ADP RP _ 1 compound:prt
+3 the the DET DT _ 4 det
+4 apple apple NOUN NN _ 1 obj
+5 from from ADP IN _ 7 case
+6 the the DET DT _ 7 det
+7 counter counter NOUN NN _ 1 obl
+8 and and CCONJ CC _ 9 cc
+9 deliver deliver VERB VB _ 1 conj
+10 it it PRON PRP _ 9 obj
+11 to to ADP IN _ 12 case
+12 Mary Mary PROPN NNP _ 7 nmod
+"""
+
+
+def test_a_verb_read_as_a_possessive_is_a_verb_not_an_owner() -> None:
+    found = frames(ROBOT_GO_TO_THE_KITCHEN_AND_FIND_THE_ORANGE_FIND_AS_POSSESSIVE)
+    assert [short(f) for f in found] == [("move", None, None, "kitchen"),
+                                         ("find", "orange", None, None)]
+
+
+def test_an_infinitive_read_as_acl_is_still_the_command() -> None:
+    (frame,) = frames(I_WANT_YOU_TO_BRING_ME_THE_REMOTE_YOU_AS_ROOT)
+    assert short(frame) == ("bring", "remote", None, "speaker")
+
+
+def test_a_goal_said_after_the_next_verb_is_not_the_first_verbs() -> None:
+    found = frames(PICK_UP_THE_APPLE_FROM_THE_COUNTER_AND_DELIVER_IT_TO_MARY_TO_MARY_ON_COUNTER)
+    assert [short(f) for f in found] == [("get", "apple", "counter", None),
+                                         ("give", "apple", None, "mary")]
