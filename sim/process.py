@@ -16,6 +16,7 @@ import sys
 import threading
 import traceback
 from collections import deque
+from collections.abc import Iterator
 from concurrent.futures import Future
 from multiprocessing.connection import Connection
 from typing import Any
@@ -80,6 +81,32 @@ def _child(
         send("closed", None)
 
 
+@contextlib.contextmanager
+def _real_stdio() -> Iterator[None]:
+    """Give multiprocessing the process's real stdout and stderr while it spawns.
+
+    A TUI (Textual) replaces sys.stderr with an object whose fileno() is not a real
+    descriptor; multiprocessing's resource tracker passes that number to the child and
+    the spawn fails with "bad value(s) in fds_to_keep".
+    """
+    saved = sys.stdout, sys.stderr
+    if not _has_fd(sys.stdout) and sys.__stdout__ is not None:
+        sys.stdout = sys.__stdout__
+    if not _has_fd(sys.stderr) and sys.__stderr__ is not None:
+        sys.stderr = sys.__stderr__
+    try:
+        yield
+    finally:
+        sys.stdout, sys.stderr = saved
+
+
+def _has_fd(stream: Any) -> bool:
+    try:
+        return int(stream.fileno()) >= 0
+    except (AttributeError, OSError, ValueError):
+        return False
+
+
 class SimProcessRobot:
     """A simulated robot whose physics runs in a child process."""
 
@@ -89,7 +116,8 @@ class SimProcessRobot:
         context = mp.get_context("spawn")  # fork would copy the parent's threads' locks
         commands_in, self._commands_out = context.Pipe(duplex=False)  # (reader, writer)
         self._replies, replies_out = context.Pipe(duplex=False)
-        self._stop = context.Event()
+        with _real_stdio():  # creating the Event starts multiprocessing's resource tracker
+            self._stop = context.Event()
         self._frame_sink = frame_sink
         self._observations: deque[Observation] = deque()
         self._pending: Future[SkillOutcome] | None = None
@@ -102,7 +130,8 @@ class SimProcessRobot:
             daemon=True,
             args=(world, script, frame_sink is not None, commands_in, replies_out, self._stop),
         )
-        self._process.start()
+        with _real_stdio():
+            self._process.start()
         commands_in.close()
         replies_out.close()  # so recv() sees EOF when the child dies
         kind, payload = self._receive_start()

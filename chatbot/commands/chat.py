@@ -47,7 +47,11 @@ def register(subparsers: Any) -> None:
         "--kb",
         type=Path,
         metavar="PATH",
-        help="knowledge store kept between sessions (default: a fresh KB from the world)",
+        help="knowledge store kept between sessions (default: $SEMPLAN_KB or "
+        "$XDG_DATA_HOME/semplan/kb.sqlite; it is reset when the world changes)",
+    )
+    parser.add_argument(
+        "--models", type=Path, metavar="DIR", help="stanza models folder (default: shipped)"
     )
     parser.add_argument(
         "--rerun",
