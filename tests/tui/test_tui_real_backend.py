@@ -1,0 +1,49 @@
+"""The chat on the real stack: shipped models, dialogue, clingo, executive, pybullet."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from textual.pilot import Pilot
+
+from chatbot.app import make_app
+from chatbot.backend import SimBackend
+from chatbot.session import RerunMode, RerunTarget, StepState
+from chatbot.tui.conversation import Speaker
+from chatbot.tui.plan_panel import PlanPanel
+from tui_helpers import lines_from
+
+REAL_WAIT_S = 120.0
+
+
+async def wait_long(pilot: Pilot[None], condition: Callable[[], bool]) -> None:
+    deadline = time.monotonic() + REAL_WAIT_S
+    while not condition():
+        assert time.monotonic() < deadline, "the real robot did not get there in time"
+        await pilot.pause(0.1)
+
+
+async def test_a_question_answered_in_the_chat_runs_the_plan_on_the_robot_to_done(
+    tmp_path: Path,
+) -> None:
+    backend = SimBackend(
+        world_path=None, kb_path=tmp_path / "kb.sqlite", rerun=RerunTarget(RerunMode.OFF)
+    )
+    app = make_app(backend)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await wait_long(pilot, lambda: any("ready" in t for t in lines_from(app, Speaker.ROBOT)))
+        for key in "bring me a coke":
+            await pilot.press("space" if key == " " else key)
+        await pilot.press("enter")
+        await wait_long(pilot, lambda: any("Where" in t for t in lines_from(app, Speaker.ROBOT)))
+        for key in "in the kitchen":
+            await pilot.press("space" if key == " " else key)
+        await pilot.press("enter")
+        panel = app.query_one(PlanPanel)
+        await wait_long(
+            pilot, lambda: any(t.startswith("Done") for t in lines_from(app, Speaker.ROBOT))
+        )
+        final = [s for s in panel.steps if s.status is not StepState.REPLACED]
+        assert final and all(s.status is StepState.DONE for s in final)
