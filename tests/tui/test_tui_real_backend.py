@@ -7,13 +7,13 @@ from collections.abc import Callable
 from pathlib import Path
 
 from textual.pilot import Pilot
+from tui_helpers import lines_from
 
 from chatbot.app import make_app
 from chatbot.backend import SimBackend
 from chatbot.session import RerunMode, RerunTarget, StepState
 from chatbot.tui.conversation import Speaker
 from chatbot.tui.plan_panel import PlanPanel
-from tui_helpers import lines_from
 
 REAL_WAIT_S = 120.0
 
