@@ -20,6 +20,7 @@ from asp.actions import ACTIONS, ActionModelError, select_actions
 from asp.goals import GoalError
 from asp.planner import Planner
 from asp.request import plan_frames
+from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import Frame, FrameError, frames_from_json
 from kb.snapshot import KnowledgeSnapshot
@@ -28,14 +29,6 @@ FramesForText = Callable[[str], tuple[Frame, ...]]
 
 EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
 
-
-class CommandError(Exception):
-    """Bad input to a command; the message is for a person."""
-
-    def __init__(self, message: str, status: str = "error", **extra: Any) -> None:
-        super().__init__(message)
-        self.status = status
-        self.extra = extra
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:

@@ -11,28 +11,18 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
-import os
 import sqlite3
 import sys
 import traceback
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, TextIO
 
 from asp.events import ExecutiveEvent, Listener, Outcome
+from chatbot.commands.common import CommandError, c_stdout_to_stderr, json_stdout
 from kb.frames import Frame, FrameError
 
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
 
-
-class RunError(Exception):
-    """Bad input to `semplan run`; the message is for a person."""
-
-    def __init__(self, message: str, status: str = "error", **extra: Any) -> None:
-        super().__init__(message)
-        self.status = status
-        self.extra = extra
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -76,11 +66,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def run(args: argparse.Namespace) -> int:
-    out = _json_stdout()
+    out = json_stdout()
     try:
-        with _c_stdout_to_stderr():
+        with c_stdout_to_stderr():
             outcome = _execute(args, out)
-    except RunError as error:
+    except CommandError as error:
         _print(out, {"outcome": error.status, "reason": str(error), **error.extra})
         return EXIT_NOT_REACHED if error.status == "failed" else EXIT_BAD_INPUT
     finally:
@@ -93,7 +83,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     from asp.planner import Planner
 
     if args.step_timeout <= 0 or args.task_timeout <= 0:
-        raise RunError("--step-timeout and --task-timeout must be positive")
+        raise CommandError("--step-timeout and --task-timeout must be positive")
     world = _load_world(args.world)
     frames = _read_frames(args, world.path)
     script = _load_events(args.events, world)
@@ -102,7 +92,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     kb = _open_kb(args.kb, world)
     try:
         robot = _start_robot(world, script, recorder)
-    except RunError:
+    except CommandError:
         kb.close()
         raise
     if recorder is not None:
@@ -115,7 +105,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
             outcome = executive.run(frames)
         except Exception as error:  # a bug: the traceback goes to stderr, JSON to stdout
             traceback.print_exc(file=sys.stderr)
-            raise RunError(f"internal error: {error}", status="failed") from None
+            raise CommandError(f"internal error: {error}", status="failed") from None
     finally:
         robot.close()
         kb.close()
@@ -137,20 +127,20 @@ def _load_world(path: str | None) -> Any:
     try:
         return load_world(path)
     except WorldError as error:
-        raise RunError(str(error)) from None
+        raise CommandError(str(error)) from None
 
 
 def _read_frames(args: argparse.Namespace, world_path: Path | None) -> tuple[Frame, ...]:
-    from chatbot.commands.plan import CommandError, read_frames
+    from chatbot.commands.plan import read_frames
 
     if args.frames is None and args.text:
         return _frames_for_text(args.text, args.world)
     try:
         return read_frames(args)
     except CommandError as error:
-        raise RunError(str(error)) from None
+        raise CommandError(str(error)) from None
     except FrameError as error:
-        raise RunError(str(error)) from None
+        raise CommandError(str(error)) from None
 
 
 def _frames_for_text(text: str, world: str | None) -> tuple[Frame, ...]:
@@ -158,12 +148,12 @@ def _frames_for_text(text: str, world: str | None) -> tuple[Frame, ...]:
         nlu = importlib.import_module("chatbot.nlu")
         frames_for_text = nlu.frames_for_text
     except (ImportError, AttributeError):
-        raise RunError("the English parser is not available: give --frames JSON") from None
+        raise CommandError("the English parser is not available: give --frames JSON") from None
     try:
         frames: tuple[Frame, ...] = frames_for_text(text, world)
     except FrameError as error:
         # The parser's question or error: a headless run cannot answer it.
-        raise RunError(str(error), status="clarify") from None
+        raise CommandError(str(error), status="clarify") from None
     return frames
 
 
@@ -177,15 +167,15 @@ def _load_events(path: str | None, world: Any) -> Any:
     try:
         items = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     except OSError as error:
-        raise RunError(f"cannot read events from {path}: {error.strerror}") from None
+        raise CommandError(f"cannot read events from {path}: {error.strerror}") from None
     except yaml.YAMLError as error:
-        raise RunError(f"{path} is not valid YAML: {error}") from None
+        raise CommandError(f"{path} is not valid YAML: {error}") from None
     if items is not None and not isinstance(items, list):
-        raise RunError(f"{path}: the events must be a YAML list")
+        raise CommandError(f"{path}: the events must be a YAML list")
     try:
         return load_script(items, world)
     except ScriptError as error:
-        raise RunError(f"{path}: {error}") from None
+        raise CommandError(f"{path}: {error}") from None
 
 
 def _open_kb(path: str | None, world: Any) -> Any:
@@ -199,7 +189,7 @@ def _open_kb(path: str | None, world: Any) -> Any:
             kb.reset(world)
         return kb
     except (KnowledgeBaseError, sqlite3.Error, OSError) as error:
-        raise RunError(str(error)) from None
+        raise CommandError(str(error)) from None
 
 
 def _start_robot(world: Any, script: Any, recorder: Any) -> Any:
@@ -210,18 +200,18 @@ def _start_robot(world: Any, script: Any, recorder: Any) -> Any:
     try:
         return SimRobot(world, script, frame_sink=sink)
     except SimError as error:
-        raise RunError(f"the simulator cannot build this world: {error}") from None
+        raise CommandError(f"the simulator cannot build this world: {error}") from None
 
 
 def _rerun_listener(mode: str) -> Any:
     """Return a rerun ExecutiveRecorder for save:PATH or spawn, None for off.
 
-    Raise RunError for a bad mode; rerun missing is said on stderr and the run goes on.
+    Raise CommandError for a bad mode; rerun missing is said on stderr and the run goes on.
     """
     if mode == "off":
         return None
     if mode != "spawn" and not mode.startswith("save:"):
-        raise RunError(f"--rerun is save:PATH, spawn or off, not {mode!r}")
+        raise CommandError(f"--rerun is save:PATH, spawn or off, not {mode!r}")
     try:
         telemetry = importlib.import_module("chatbot.telemetry")
     except ImportError as error:
@@ -230,30 +220,12 @@ def _rerun_listener(mode: str) -> Any:
     try:
         return telemetry.executive_listener(mode)
     except telemetry.RecorderError as error:
-        raise RunError(str(error)) from None
+        raise CommandError(str(error)) from None
 
 
 # -- output ---------------------------------------------------------------------------
 
 
-def _json_stdout() -> TextIO:
-    """Return a text stream on the real stdout, kept while fd 1 points at stderr."""
-    sys.stdout.flush()
-    return os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding="utf-8", closefd=True)
-
-
-@contextmanager
-def _c_stdout_to_stderr() -> Iterator[None]:
-    """Send what C libraries (pybullet) print on fd 1 to stderr meanwhile."""
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        os.dup2(2, 1)
-        yield
-    finally:
-        sys.stdout.flush()
-        os.dup2(saved, 1)
-        os.close(saved)
 
 
 def _print(out: TextIO, data: dict[str, Any]) -> None:

@@ -11,16 +11,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, TextIO
+from typing import Any
 
 import yaml
 
+from chatbot.commands.common import c_stdout_to_stderr, json_stdout
 from kb.robot import Detection, Observation, SkillOutcome
 from kb.world import WorldError, load_world
 from kb.worldspec import WorldSpec
@@ -67,9 +65,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def run(args: argparse.Namespace) -> int:
-    out = _real_stdout()
+    out = json_stdout()
     try:
-        with _c_stdout_to_stderr():
+        with c_stdout_to_stderr():
             report = _simulate(args)
     except SimCommandError as error:
         if args.json:
@@ -210,21 +208,3 @@ def _seen(d: dict[str, Any]) -> str:
     return f"{words} ({where}{held})"
 
 
-def _real_stdout() -> TextIO:
-    """Return a text stream on the real stdout, kept while fd 1 points at stderr."""
-    sys.stdout.flush()
-    return os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding="utf-8", closefd=True)
-
-
-@contextmanager
-def _c_stdout_to_stderr() -> Iterator[None]:
-    """Send what C libraries (pybullet, rerun) print on fd 1 to stderr meanwhile."""
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        os.dup2(2, 1)
-        yield
-    finally:
-        sys.stdout.flush()
-        os.dup2(saved, 1)
-        os.close(saved)
