@@ -137,8 +137,6 @@ def _read_frames(args: argparse.Namespace, world_path: Path | None) -> tuple[Fra
         return _frames_for_text(args.text, args.world)
     try:
         return read_frames(args)
-    except CommandError as error:
-        raise CommandError(str(error)) from None
     except FrameError as error:
         raise CommandError(str(error)) from None
 
