@@ -23,21 +23,13 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from kb.robot import Robot, Step  # noqa: E402
+from sim_bench import SCENARIOS  # benchmarks/ is the script's folder
+
+from kb.robot import Robot  # noqa: E402
 from kb.world import load_world  # noqa: E402
 
 TICK_S = 0.005
-TASK = (  # paper scenario 1 (bring Jamie a coke) as the planner would ground it
-    Step("moveIn", ("kitchen", "study", "door_study_kitchen")),
-    Step("moveTo", ("kitchen_table", "kitchen")),
-    Step("findObj", ("coke1", "kitchen_table")),
-    Step("moveTo", ("cupboard", "kitchen")),
-    Step("findObj", ("coke1", "cupboard")),
-    Step("pickup", ("coke1", "cupboard", "hand")),
-    Step("moveIn", ("study", "kitchen", "door_study_kitchen")),
-    Step("moveTo", ("jamie", "study")),
-    Step("give", ("coke1", "jamie", "hand")),
-)
+TASK = SCENARIOS["1_vague_coke"][1]  # paper scenario 1 as the planner would ground it
 
 
 def make_robot(host: str, world_path: str | None) -> Robot:

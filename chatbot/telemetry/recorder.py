@@ -15,31 +15,32 @@ from pathlib import Path
 import numpy as np
 import rerun as rr
 
+from chatbot.telemetry.layout import default_blueprint
 from kb.robot import Detection, SkillOutcome
 from sim.scene import BoxGeom, CameraShot, HouseScene, SceneFrame
 
-APPLICATION_ID = "semplan"
-TIMELINE_SIM = "sim"
-TIMELINE_STEP = "step"
-
-# Entity paths: constants, so viewers, blueprints and tests agree on them.
-HOUSE = "house"
-FLOORS = "house/floors"
-WALLS = "house/walls"
-FURNITURE = "house/furniture"
-DOORS = "house/doors"
-OBJECTS = "house/objects"
-PEOPLE = "house/people"
-ROBOT = "robot"
-ROBOT_BASE = "robot/base"
-ROBOT_ARM = "robot/arm"
-ROBOT_PATH = "robot/path"
-CAMERA_RGB = "robot/camera/rgb"
-CAMERA_SEGMENTATION = "robot/camera/segmentation"
-DETECTIONS = "robot/detections"
-STEP_LOG = "plan/step"
-OUTCOME_LOG = "plan/outcomes"
-PLAN = "plan/steps"
+from chatbot.telemetry.paths import (
+    APPLICATION_ID,
+    CAMERA_RGB,
+    CAMERA_SEGMENTATION,
+    DETECTIONS,
+    DOORS,
+    FLOORS,
+    FURNITURE,
+    HOUSE,
+    OBJECTS,
+    OUTCOME_LOG,
+    PEOPLE,
+    PLAN,
+    ROBOT,
+    ROBOT_ARM,
+    ROBOT_BASE,
+    ROBOT_PATH,
+    STEP_LOG,
+    TIMELINE_SIM,
+    TIMELINE_STEP,
+    WALLS,
+)
 
 ROBOT_RADIUS = 0.28
 ROBOT_HEIGHT = 0.4
@@ -79,23 +80,27 @@ class Recorder:
         self._class_ids: dict[str, int] = {}
         self.last_time = 0.0
         """The sim time of the latest frame, for events that carry no time of their own."""
+        self.places: dict[str, BoxGeom] = {}
+        """Floors and furniture by KB id, once the house is logged: where knowledge goes."""
+        self._last_action = ""
 
     @classmethod
     def to_file(cls, path: str | Path) -> Recorder:
         """Return a recorder saving to an .rrd file (created or overwritten)."""
         stream = rr.RecordingStream(APPLICATION_ID)
-        stream.save(str(path))
+        stream.save(str(path), default_blueprint=default_blueprint())
         return cls(stream)
 
     @classmethod
     def spawn_viewer(cls) -> Recorder:
         """Return a recorder streaming to a freshly spawned rerun viewer."""
         stream = rr.RecordingStream(APPLICATION_ID)
-        stream.spawn()
+        stream.spawn(default_blueprint=default_blueprint())
         return cls(stream)
 
     def log_house(self, scene: HouseScene) -> None:
         """Log what never moves (floors, walls, furniture) as static boxes."""
+        self.places = {b.name: b for b in scene.boxes if b.kind in ("floor", "furniture")}
         for path, kind in ((FLOORS, "floor"), (WALLS, "wall"), (FURNITURE, "furniture")):
             boxes = [b for b in scene.boxes if b.kind == kind]
             if boxes:
@@ -155,8 +160,10 @@ class Recorder:
                 )
             if frame.doors:
                 log(DOORS, _boxes(list(frame.doors), labels=True))
-            if frame.action:
+            if frame.action and frame.action != self._last_action:
+                # Once per step, not once per frame: the log is for reading.
                 log(STEP_LOG, rr.TextLog(frame.action, level=rr.TextLogLevel.INFO))
+            self._last_action = frame.action
             if frame.shot is not None:
                 self._log_shot(frame.shot)
 
