@@ -10,9 +10,9 @@ from asp.actions import ActionModelError
 from asp.goals import GoalError, make_goal
 from asp.initial_state import build_problem
 from asp.pddl import PddlError, domain_pddl, problem_pddl
+from chatbot.commands.common import CommandError
 from chatbot.commands.plan import (
     EXIT_BAD_INPUT,
-    CommandError,
     add_input_arguments,
     read_frames,
     read_snapshot,

@@ -79,8 +79,9 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
-    from asp.executive import Executive, Limits
+    from asp.executive import Executive
     from asp.planner import Planner
+    from asp.task import Limits
 
     if args.step_timeout <= 0 or args.task_timeout <= 0:
         raise CommandError("--step-timeout and --task-timeout must be positive")
