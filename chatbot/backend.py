@@ -176,13 +176,17 @@ class SimBackend:
         sink = self._recorder.log_frame if self._recorder is not None else None
         robot = SimRobot(world, frame_sink=sink)
         listeners: tuple[Any, ...] = ()
+        knowledge = None
         if self._recorder is not None:
-            from chatbot.telemetry.executive import ExecutiveRecorder
+            from chatbot.telemetry import ExecutiveRecorder, KnowledgeRecorder
 
             self._recorder.log_house(robot.house_scene)
             listeners = (ExecutiveRecorder(self._recorder),)
+            knowledge = KnowledgeRecorder(self._recorder)
         self.world_path, self._world = world_path, world
-        self._session = RobotSession(kb, self._parser, robot, self._emit, listeners=listeners)
+        self._session = RobotSession(
+            kb, self._parser, robot, self._emit, listeners=listeners, knowledge_listener=knowledge
+        )
         self._session.views.show_knowledge()
         self._session.views.show_status()
         if forget:

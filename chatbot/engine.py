@@ -18,7 +18,7 @@ from asp.executive import Executive
 from asp.planner import Planner
 from asp.task import Limits
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
-from chatbot.event_views import EventViews
+from chatbot.event_views import EventViews, KnowledgeListener
 from chatbot.nlu.describe import choice_labels
 from chatbot.nlu.understand import Parser
 from chatbot.session import BackendError, Busy, RobotSaid, SessionEvent, TaskEnded
@@ -65,12 +65,13 @@ class RobotSession:
         *,
         listeners: tuple[Callable[[ExecutiveEvent], None], ...] = (),
         limits: Limits | None = None,
+        knowledge_listener: KnowledgeListener | None = None,
     ) -> None:
         self.kb = kb
         self.robot = robot
         self._emit = emit
         self.dialogue = Dialogue(kb, parser, Planner())
-        self.views = EventViews(kb, emit)
+        self.views = EventViews(kb, emit, knowledge_listener)
         self.executive = Executive(
             kb, robot, Planner(), listeners=(self._on_event, *listeners), limits=limits
         )

@@ -20,7 +20,11 @@ from chatbot.session import (
     StepView,
 )
 from kb.facts import Pred
+from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase
+
+KnowledgeListener = Callable[[KnowledgeSnapshot], None]
+"""Told what the robot knows whenever the views show it (telemetry draws it)."""
 
 MAX_KNOWLEDGE_LINES = 300
 
@@ -28,9 +32,15 @@ MAX_KNOWLEDGE_LINES = 300
 class EventViews:
     """Turns executive events into SessionEvents; one per session, fed in order."""
 
-    def __init__(self, kb: KnowledgeBase, emit: Callable[[SessionEvent], None]) -> None:
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        emit: Callable[[SessionEvent], None],
+        on_knowledge: KnowledgeListener | None = None,
+    ) -> None:
         self.kb = kb
         self.emit = emit
+        self.on_knowledge = on_knowledge
         self.rows: list[StepView] = []
         self.offset = 0
         """Row of the current plan's first step."""
@@ -41,9 +51,11 @@ class EventViews:
         """Update the views for one event; return a robot line to say, if any."""
         if isinstance(event, ev.Planned):
             self._new_plan(event.plan, keep_history=False)
+            self._share_knowledge()
             return None
         if isinstance(event, ev.Replanned):
             self._new_plan(event.plan, keep_history=True)
+            self._share_knowledge()
             if not event.reason or event.reason == self._last_conflict:
                 return "So I made a new plan."
             return f"New plan: {event.reason}"
@@ -55,10 +67,12 @@ class EventViews:
         if isinstance(event, ev.StepDone):
             self._set(event.step, StepState.DONE)
             self.show_status()
+            self._share_knowledge()
             return None
         if isinstance(event, ev.StepFailed):
             self._set(event.step, StepState.FAILED)
             self.show_status()
+            self._share_knowledge()
             return f"That didn't work: {event.reason}" if event.reason else None
         if isinstance(event, ev.Conflict) and event.reason:
             self._last_conflict = event.reason
@@ -109,6 +123,8 @@ class EventViews:
     def show_knowledge(self) -> None:
         """Emit what the robot believes and what it only assumes."""
         snapshot = self.kb.snapshot()
+        if self.on_knowledge is not None:
+            self.on_knowledge(snapshot)
         beliefs = sorted(str(b.fact) for b in snapshot.beliefs if b.fact.pred not in _STATIC)
         assumptions = sorted(f"{a.fact} ({a.source.value})" for a in snapshot.assumptions)
         self.emit(
@@ -116,6 +132,11 @@ class EventViews:
                 tuple(beliefs[:MAX_KNOWLEDGE_LINES]), tuple(assumptions[:MAX_KNOWLEDGE_LINES])
             )
         )
+
+    def _share_knowledge(self) -> None:
+        """Tell the knowledge listener, if any, what the robot knows after a plan or step."""
+        if self.on_knowledge is not None:
+            self.on_knowledge(self.kb.snapshot())
 
 
 def _sentence(text: str) -> str:

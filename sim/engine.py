@@ -25,7 +25,7 @@ from sim.body import RobotBody
 from sim.house import House
 from sim.layout import Side, SimError
 from sim.navgrid import NavGrid
-from sim.perception import Camera, Look
+from sim.perception import Camera, Look, within_search_range
 from sim.scene import FrameSink, HouseScene, SceneFrame
 from sim.script import Do, Event, Script, When
 from sim.truth import TrueThing, Truth
@@ -112,6 +112,8 @@ class Sim:
         self._deadline = math.inf
         self._next_frame = 0.0
         self._next_glance = 0.0
+        self._glanced: set[str] = set()
+        """Places a glance saw whole during this step: the next glances look elsewhere."""
         self.moving = False
         for index, event in self.script.changes():
             if event.trigger.when is When.START:
@@ -167,6 +169,7 @@ class Sim:
         self.action = f"{step.action}({', '.join(step.args)})"
         self._stop, self._deadline = stop, self.time + timeout_s
         self._step_observations = []
+        self._glanced = set()
         try:
             for index, event in self.script.changes():
                 if event.trigger.when is When.STEP and event.trigger.step == self.steps:
@@ -220,15 +223,37 @@ class Sim:
     # -- perception -----------------------------------------------------------------
 
     def glance(self) -> None:
-        """Look ahead while moving: a cheap render so the monitor hears of changes early."""
-        x, y, yaw = self.body.pose
-        target = (x + 2.0 * math.cos(yaw), y + 2.0 * math.sin(yaw), 0.6)
-        eye = self.body.point_head(target)
-        self.record(self.camera.look(eye, target, self.room), searched=False)
+        """Look around while moving: a cheap render so the monitor hears of changes early.
 
-    def record(
-        self, look: Look, *, searched: bool = True, searched_places: tuple[str, ...] | None = None
-    ) -> Observation:
+        Places whose whole top it sees count as searched, so the robot learns that
+        something is gone from a place it drives past before a later step goes there.
+        """
+        look = self.camera.look(
+            self.body.point_head(target := self._glance_target()), target, self.room
+        )
+        self._glanced.update(look.searched)
+        self.record(look)
+
+    def _glance_target(self) -> tuple[float, float, float]:
+        """Return the top of the nearest place in search range not yet seen whole, or ahead.
+
+        The head pans while the base drives: looking only ahead, the robot would see
+        a place's whole top in passing almost never, as it drives past beside it.
+        """
+        x, y, yaw = self.body.pose
+        head = self.body.to_world((-0.05, 0.0, 1.4))
+        near = [
+            (math.dist(head[:2], item.at), item.id)
+            for item in self.world.furniture_in(self.room)
+            if item.placement and item.id not in self._glanced and within_search_range(item, head)
+        ]
+        if near:
+            item = self.world.furniture_by_id(min(near)[1])
+            assert item is not None
+            return (item.at[0], item.at[1], item.size[2])
+        return (x + 2.0 * math.cos(yaw), y + 2.0 * math.sin(yaw), 0.6)
+
+    def record(self, look: Look, *, searched_places: tuple[str, ...] | None = None) -> Observation:
         """Turn a look into an Observation, keep it for observe() and the step's outcome."""
         places = look.searched if searched_places is None else searched_places
         observation = Observation(
@@ -241,7 +266,7 @@ class Sim:
                 if o in self.house.things
             ),
             detections=look.detections,
-            searched=places if searched else (),
+            searched=places,
             doors=look.doors,
         )
         if self.observation_sink is not None:

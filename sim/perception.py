@@ -5,7 +5,10 @@ headless). Every body with enough pixels in the mask is a detection: specific ob
 by their label, similar ones by their type, people by their id (face recognition).
 Colour is read from the pixels, size is measured from the body's extent; place (`on`,
 `near`, `held_by`) comes from where the thing is. A place is `searched` when all four
-corners of its top are inside the image, so what is not seen there is not there.
+corners of its top are inside the image, seen from above, with nothing in the way and
+near enough that the smallest object there would be detected, so what is not seen there
+is not there. Every look applies that test, the glances while driving included, so the
+robot learns what is missing from a place it passes before it gets there.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import numpy as np
 import pybullet as pb
 
 from kb.robot import Detection
+from kb.worldspec import FurnitureSpec
 from sim.house import House
 from sim.layout import nearest_furniture
 from sim.scene import CameraShot, Vec3
@@ -30,6 +34,23 @@ MIN_PIXELS = 4
 """Fewer pixels than this is noise, not a detection."""
 MIN_COLOUR_PIXELS = 12
 """Below this a far, small object's few edge pixels would name the wrong colour."""
+SEARCH_RANGE = 2.2
+"""Metres from the eye to every corner of a top for a look to search it in passing.
+
+Measured: a small coke covers 11 pixels or more up to 2.15 m and drops below
+MIN_PIXELS from 2.4 m, wherever it is in the image; past this an absence is not news.
+"""
+SURVEY_RANGE = 3.0
+"""The same for a look at the place the robot stands at (findObj's survey).
+
+Beds and sofas have far corners 2.3-2.7 m from every side the robot can stand at;
+they stay searchable from there, as before.
+"""
+CORNER_INSET = 0.03
+"""Metres in from a corner, and up from the top, that the occlusion ray aims at, so it
+does not graze the furniture's own edge."""
+RAY_START = 0.15
+"""Metres from the eye along the ray where it starts, clear of the robot's own head."""
 
 
 @dataclass(frozen=True)
@@ -68,7 +89,9 @@ class Camera:
         searched = tuple(
             item.id
             for item in self.house.world.furniture
-            if item.placement and item.room == robot_room and self._top_in_view(clip, item.id, eye)
+            if item.placement
+            and item.room == robot_room
+            and len(self._corners(clip, item.id, eye, SEARCH_RANGE)) == 4
         )
         doors = tuple(
             (door.id, self.house.door_open[door.id])
@@ -87,7 +110,7 @@ class Camera:
             detections,
             names,
         )
-        corners = frozenset() if place is None else self._corners(clip, place, eye)
+        corners = frozenset() if place is None else self._corners(clip, place, eye, SURVEY_RANGE)
         return Look(shot, detections, searched, doors, corners)
 
     def _detections(self, mask: np.ndarray, rgb: np.ndarray, room: str) -> tuple[Detection, ...]:
@@ -137,18 +160,52 @@ class Camera:
         """Return the furniture nearest a person (within 1.5 m of its edge), or None."""
         return nearest_furniture(self.house.world, (position[0], position[1]))
 
-    def _top_in_view(self, clip: np.ndarray, furniture_id: str, eye: Vec3) -> bool:
-        return len(self._corners(clip, furniture_id, eye)) == 4
+    def _corners(
+        self, clip: np.ndarray, furniture_id: str, eye: Vec3, reach: float
+    ) -> frozenset[int]:
+        """Return which corners of a top are in view: in the image, unoccluded, near.
 
-    def _corners(self, clip: np.ndarray, furniture_id: str, eye: Vec3) -> frozenset[int]:
-        """Return which corners of a top are in the image (none from over 3 m away)."""
+        None when the eye is not above the top (its surface cannot be seen from there).
+        """
         item = self.house.world.furniture_by_id(furniture_id)
-        if item is None or math.dist(eye[:2], item.at) > 3.0:
+        if item is None or eye[2] <= item.size[2]:
             return frozenset()
         (x0, x1), (y0, y1) = item.footprint
         z = item.size[2]
         corners = [(x0, y0, z), (x1, y0, z), (x0, y1, z), (x1, y1, z)]
-        return frozenset(i for i, c in enumerate(corners) if _in_view(clip, c))
+        framed = [
+            i for i, c in enumerate(corners) if math.dist(eye, c) <= reach and _in_view(clip, c)
+        ]
+        if not framed:
+            return frozenset()
+        cx, cy = item.at
+        aims = [_toward(corners[i], (cx, cy, z), CORNER_INSET) for i in framed]
+        aims = [(ax, ay, az + CORNER_INSET) for ax, ay, az in aims]
+        starts = [_toward(eye, aim, RAY_START) for aim in aims]
+        hits = self.client.rayTestBatch(starts, aims)
+        allowed = {-1, self.house.furniture_body.get(furniture_id, -1)}
+        allowed |= {self.house.things[o].body for o in self.house.on(furniture_id)}
+        return frozenset(i for i, hit in zip(framed, hits, strict=True) if hit[0] in allowed)
+
+
+def within_search_range(item: FurnitureSpec, eye: Vec3) -> bool:
+    """Return True if every corner of a top is within SEARCH_RANGE of the eye."""
+    (x0, x1), (y0, y1) = item.footprint
+    z = item.size[2]
+    return all(math.dist(eye, (x, y, z)) <= SEARCH_RANGE for x in (x0, x1) for y in (y0, y1))
+
+
+def _toward(start: Vec3, end: Vec3, distance: float) -> Vec3:
+    """Return the point ``distance`` from ``start`` toward ``end`` (``end`` if nearer)."""
+    gap = math.dist(start, end)
+    if gap <= distance:
+        return end
+    t = distance / gap
+    return (
+        start[0] + (end[0] - start[0]) * t,
+        start[1] + (end[1] - start[1]) * t,
+        start[2] + (end[2] - start[2]) * t,
+    )
 
 
 def _lit_colour(pixels: np.ndarray) -> np.ndarray:

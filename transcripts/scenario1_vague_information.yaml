@@ -10,7 +10,7 @@ turns:
   - user: in the kitchen
 expect:
   held: [{by: jamie, type: coke}]
-  searched: [kitchen_table, cupboard]
+  searched: [desk, kitchen_table, cupboard, counter]
   # perception runs while the robot moves: it sees there is no coke on the kitchen
   # table as it arrives, so the plan changes before the look at the table is needed
   actions: ["moveTo(kitchen_table, kitchen)", "moveTo(cupboard, kitchen)", "pickup(_, cupboard, _)", "give(_, jamie, _)"]

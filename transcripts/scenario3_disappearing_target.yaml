@@ -2,8 +2,8 @@ name: scenario 3, disappearing target
 description: >
   After scenario 1 the robot believes one coke is left in the cupboard, but in this run
   (a fresh house, the robot's KB kept) the cokes are gone from the cupboard and two
-  are on the dining table. The robot drops the belief, assumes the kitchen
-  table (no coke), then the dining table, where it finds the cokes.
+  are on the dining table. The robot drops the belief; it saw the kitchen table
+  (no coke) on its way to the cupboard, so it goes on to the dining table, where it finds the cokes.
 before: [scenario1_vague_information.yaml]
 events:
   - {do: remove, object: coke1}
@@ -14,6 +14,7 @@ turns:
   - user: bring me a coke
 expect:
   held: [{by: jamie, type: coke}]
-  searched: [cupboard, kitchen_table, dining_table]
-  actions: ["moveTo(cupboard, kitchen)", "moveTo(kitchen_table, kitchen)", "moveTo(dining_table, dining_room)", "pickup(_, dining_table, _)", "give(_, jamie, _)"]
+  searched: [desk, kitchen_table, cupboard, dining_table, fridge]
+  actions: ["moveTo(cupboard, kitchen)", "moveTo(dining_table, dining_room)", "pickup(_, dining_table, _)", "give(_, jamie, _)"]
+  no_actions: ["moveTo(kitchen_table, kitchen)"]
   outcome: reached

@@ -76,8 +76,8 @@ class ExecutiveRecorder:
         if kind == "step_started":
             log(CURRENT_STEP, rr.TextDocument(_step_line(data)))
         elif kind in ENDINGS:
-            reason = str(data.get("reason", ""))
-            log(CURRENT_STEP, rr.TextDocument(f"{ENDINGS[kind]}: {reason}".rstrip(": ")))
+            word, reason = ENDINGS[kind], str(data.get("reason", ""))
+            log(CURRENT_STEP, rr.TextDocument(f"{word}: {reason}" if reason else word))
 
     def _log_counters(self) -> None:
         log = self.recorder.stream.log

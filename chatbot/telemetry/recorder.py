@@ -16,9 +16,6 @@ import numpy as np
 import rerun as rr
 
 from chatbot.telemetry.layout import default_blueprint
-from kb.robot import Detection, SkillOutcome
-from sim.scene import BoxGeom, CameraShot, HouseScene, SceneFrame
-
 from chatbot.telemetry.paths import (
     APPLICATION_ID,
     CAMERA_RGB,
@@ -31,8 +28,6 @@ from chatbot.telemetry.paths import (
     OBJECTS,
     OUTCOME_LOG,
     PEOPLE,
-    PLAN,
-    ROBOT,
     ROBOT_ARM,
     ROBOT_BASE,
     ROBOT_PATH,
@@ -41,6 +36,8 @@ from chatbot.telemetry.paths import (
     TIMELINE_STEP,
     WALLS,
 )
+from kb.robot import Detection, SkillOutcome
+from sim.scene import BoxGeom, CameraShot, HouseScene, SceneFrame
 
 ROBOT_RADIUS = 0.28
 ROBOT_HEIGHT = 0.4
@@ -82,6 +79,8 @@ class Recorder:
         """The sim time of the latest frame, for events that carry no time of their own."""
         self.places: dict[str, BoxGeom] = {}
         """Floors and furniture by KB id, once the house is logged: where knowledge goes."""
+        self.last_step = 0
+        """The step count of the latest frame."""
         self._last_action = ""
 
     @classmethod
@@ -112,7 +111,7 @@ class Recorder:
     def log_frame(self, frame: SceneFrame) -> None:
         """Log one scene frame: robot pose, arm, objects, people, doors, camera."""
         with self.lock:
-            self.last_time = frame.time
+            self.last_time, self.last_step = frame.time, frame.step
             self.set_time(frame.time, frame.step)
             log = self.stream.log
             x, y, yaw = frame.robot_pose

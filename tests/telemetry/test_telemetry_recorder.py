@@ -8,8 +8,7 @@ import pyarrow as pa
 import pytest
 import rerun.chunk as rrc
 
-from chatbot.telemetry import RecorderError, executive_listener, open_recorder
-from chatbot.telemetry import recorder as paths
+from chatbot.telemetry import RecorderError, executive_listener, open_recorder, paths
 from kb.robot import Step
 from kb.world import parse_world
 from sim.engine import Sim
