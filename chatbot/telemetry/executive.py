@@ -76,8 +76,7 @@ class ExecutiveRecorder:
         if kind == "step_started":
             log(CURRENT_STEP, rr.TextDocument(_step_line(data)))
         elif kind in ENDINGS:
-            word, reason = ENDINGS[kind], str(data.get("reason", ""))
-            log(CURRENT_STEP, rr.TextDocument(f"{word}: {reason}" if reason else word))
+            log(CURRENT_STEP, rr.TextDocument(_ending(ENDINGS[kind], str(data.get("reason", "")))))
 
     def _log_counters(self) -> None:
         log = self.recorder.stream.log
@@ -91,6 +90,12 @@ class ExecutiveRecorder:
 
 def _plan_text(plan: list[dict[str, Any]]) -> str:
     return "\n".join(f"{s['index']}. {s['action']}({', '.join(s['args'])})" for s in plan)
+
+
+def _ending(word: str, reason: str) -> str:
+    """Return "done: <reason>", without saying "done:" twice when the reason does."""
+    reason = reason.removeprefix(f"{word}:").strip()
+    return f"{word}: {reason}" if reason else word
 
 
 def _step_line(data: dict[str, Any]) -> str:

@@ -80,7 +80,8 @@ def knowledge_marks(snapshot: KnowledgeSnapshot, places: frozenset[str]) -> tupl
     """Return one mark per thing and place, beliefs first; only at ``places``.
 
     A thing that has a mark on furniture gets none in its room; a belief wins over an
-    assumption of the same fact. The robot is left out: the sim draws it.
+    assumption of the same fact. The robot and the places themselves are left out: the
+    house and the sim draw them.
     """
     facts = [(b.fact, False) for b in snapshot.beliefs]
     facts += [(a.fact, True) for a in snapshot.assumptions]
@@ -91,8 +92,8 @@ def knowledge_marks(snapshot: KnowledgeSnapshot, places: frozenset[str]) -> tupl
     marks: dict[tuple[str, str], Mark] = {}
     for fact, assumed in candidates:
         thing, place = str(fact.args[0]), str(fact.args[1])
-        if place not in places or (thing, place) in marks:
-            continue
+        if place not in places or thing in places or (thing, place) in marks:
+            continue  # furniture in its room is drawn by the house already
         if fact.pred is Pred.IN_ROOM and (thing, assumed) in placed:
             continue
         entity = snapshot.entities.get(thing)

@@ -120,6 +120,11 @@ def test_a_thing_on_furniture_is_not_drawn_again_in_its_room() -> None:
     assert ("coke1", "cupboard") in things and ("coke1", "kitchen") not in things
 
 
+def test_furniture_in_its_room_is_left_to_the_house() -> None:
+    known = snapshot([fact(Pred.IN_ROOM, "cupboard", "kitchen")], [])
+    assert knowledge_marks(known, PLACES) == ()
+
+
 def test_the_robot_is_left_to_the_sim() -> None:
     assert all(m.thing != "robot" for m in knowledge_marks(KNOWN, PLACES))
 

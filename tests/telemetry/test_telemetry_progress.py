@@ -96,3 +96,10 @@ def test_a_failed_goal_shows_its_reason_as_the_current_step(tmp_path: Path) -> N
     chunks = record(tmp_path / "failed.rrd", events)
     texts = [row[0] for row in column(chunks["/" + paths.CURRENT_STEP], "TextDocument:text")]
     assert texts == ["failed: no coke"]
+
+
+def test_a_reason_that_already_says_done_is_not_prefixed_twice(tmp_path: Path) -> None:
+    events = [{"event": "planned", "plan": PLAN}, {"event": "goal_reached", "reason": "done: ok"}]
+    chunks = record(tmp_path / "done.rrd", events)
+    texts = [row[0] for row in column(chunks["/" + paths.CURRENT_STEP], "TextDocument:text")]
+    assert texts == ["done: ok"]
