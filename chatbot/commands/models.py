@@ -107,7 +107,7 @@ def run_check(args: argparse.Namespace) -> int:
             if HANDWRITTEN_COMMANDS.is_file():
                 dev_sets["handwritten"] = HANDWRITTEN_COMMANDS
             results = evaluate.evaluate(args.models_dir, dev_sets, args.limit)
-    except (ModelsMissingError, FileNotFoundError) as error:
+    except (ModelsMissingError, FileNotFoundError, ValueError) as error:
         if args.json:
             print(json.dumps({"error": str(error)}))
         else:

@@ -70,8 +70,24 @@ class Parser:
         if not text.strip():
             return Parse(text=text, sentences=())
         # a line break ends a sentence: stanza reads a blank line as a paragraph break
-        document = self.pipeline("\n\n".join(line for line in text.splitlines() if line.strip()))
+        document = restore_long_tokens(
+            self.pipeline("\n\n".join(line for line in text.splitlines() if line.strip())))
         return Parse(text=text, sentences=tuple(_sentence(s) for s in document.sentences))
+
+
+def restore_long_tokens(document: Any) -> Any:
+    """Put back the text of tokens the tokenizer wrote as "<UNK>" (very long ones, URLs).
+
+    stanza's tokenizer replaces the text of a token longer than it handles with "<UNK>";
+    the characters are still in the input at the token's offsets.
+    """
+    for sentence in document.sentences:
+        for token in sentence.tokens:
+            if token.text == "<UNK>" and len(token.words) == 1 and token.start_char is not None:
+                original = document.text[token.start_char:token.end_char]
+                token.text = original
+                token.words[0].text = original
+    return document
 
 
 def _sentence(sentence: Any) -> Sentence:

@@ -13,8 +13,12 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from chatbot.nlu.pipeline import model_paths, stdout_to_stderr
+from chatbot.nlu.pipeline import model_paths, restore_long_tokens, stdout_to_stderr
 from chatbot.nlu.training.conllu import TreeSentence, read_conllu, write_conllu
+
+
+class EvaluationError(ValueError):
+    """The pipeline's words could not be aligned with the gold text."""
 
 
 @dataclass(frozen=True)
@@ -56,19 +60,22 @@ def build_pipeline(models_dir: Path, gold_words: bool) -> Any:
 def score(pipeline: Any, gold: Sequence[TreeSentence], treebank: str,
           gold_words: bool) -> Scores:
     """Run the pipeline on the gold sentences and compare (CoNLL 2018 alignment)."""
-    from stanza.models.common.utils import ud_scores
+    from stanza.models.common.utils import UDError, ud_scores
     from stanza.utils.conll import CoNLL
 
     if gold_words:
         document = pipeline([[r.form for r in s.rows] for s in gold])
     else:
         # one paragraph per sentence, as chat input arrives one utterance at a time
-        document = pipeline("\n\n".join(s.text for s in gold))
+        document = restore_long_tokens(pipeline("\n\n".join(s.text for s in gold)))
     with tempfile.TemporaryDirectory() as tmp:
         gold_path, system_path = Path(tmp) / "gold.conllu", Path(tmp) / "system.conllu"
         write_conllu(gold_path, gold)
         CoNLL.write_doc2conll(document, str(system_path))
-        result = ud_scores(str(gold_path), str(system_path))
+        try:
+            result = ud_scores(str(gold_path), str(system_path))
+        except UDError as error:
+            raise EvaluationError(f"{treebank}: cannot align the output: {error}") from error
     return Scores(treebank, "gold words" if gold_words else "raw text", len(gold),
                   round(100 * result["UPOS"].f1, 2), round(100 * result["UAS"].f1, 2),
                   round(100 * result["LAS"].f1, 2), round(100 * result["Tokens"].f1, 2),
