@@ -36,11 +36,10 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
-import yaml
-from yaml.nodes import MappingNode, Node, SequenceNode
+from yaml.nodes import Node, SequenceNode
 
 from kb.worldspec import WorldError
-from kb.yamlnodes import Mapping_, Reader
+from kb.yamlnodes import Mapping_, Reader, plain_value
 
 TOP_KEYS = frozenset(
     {"name", "description", "world", "speaker", "before", "events", "turns", "expect"}
@@ -280,17 +279,9 @@ def _plain_list(reader: Reader, node: Node, what: str) -> tuple[dict[str, Any], 
     items = reader.sequence(node, what)
     plain = []
     for item in items:
-        value = _plain(item)
+        value = plain_value(item)
         if not isinstance(value, dict):
             raise reader.error(item, f"each entry of {what!r} must be a mapping")
         plain.append(value)
     return tuple(plain)
 
-
-def _plain(node: Node) -> Any:
-    """Return a node as plain values, keys always as the text written (`on:` stays 'on')."""
-    if isinstance(node, MappingNode):
-        return {str(key.value): _plain(value) for key, value in node.value}
-    if isinstance(node, SequenceNode):
-        return [_plain(item) for item in node.value]
-    return yaml.SafeLoader("").construct_object(node)

@@ -8,6 +8,7 @@ taken as the text written (``on:`` is a key, not YAML 1.1's boolean true).
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 
 import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
@@ -23,6 +24,15 @@ _BOOL = "tag:yaml.org,2002:bool"
 _INT = "tag:yaml.org,2002:int"
 _FLOAT = "tag:yaml.org,2002:float"
 _STR = "tag:yaml.org,2002:str"
+
+
+def plain_value(node: Node) -> Any:
+    """Return a node as plain values, keys always as the text written (`on:` stays 'on')."""
+    if isinstance(node, MappingNode):
+        return {str(key.value): plain_value(value) for key, value in node.value}
+    if isinstance(node, SequenceNode):
+        return [plain_value(item) for item in node.value]
+    return yaml.SafeLoader("").construct_object(node)
 
 
 def line_of(node: Node) -> int:

@@ -6,7 +6,12 @@ import os
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Any, TextIO
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, TextIO
+
+if TYPE_CHECKING:
+    from kb.worldspec import WorldSpec
+    from sim.script import Script
 
 
 class CommandError(Exception):
@@ -36,3 +41,30 @@ def c_stdout_to_stderr() -> Iterator[None]:
         sys.stdout.flush()
         os.dup2(saved, 1)
         os.close(saved)
+
+
+def load_events_file(path: str | None, world: WorldSpec) -> Script | None:
+    """Return the scripted events of a YAML file (None: no file), checked against the world.
+
+    Keys are read as written, so an added object's ``on:`` is not YAML 1.1's true.
+    """
+    if path is None:
+        return None
+    import yaml
+
+    from kb.yamlnodes import plain_value
+    from sim.script import ScriptError, load_script
+
+    try:
+        node = yaml.compose(Path(path).read_text(encoding="utf-8"), Loader=yaml.SafeLoader)
+    except OSError as error:
+        raise CommandError(f"cannot read events from {path}: {error.strerror}") from None
+    except yaml.YAMLError as error:
+        raise CommandError(f"{path} is not valid YAML: {error}") from None
+    items = None if node is None else plain_value(node)
+    if items is not None and not isinstance(items, list):
+        raise CommandError(f"{path}: the events must be a YAML list")
+    try:
+        return load_script(items, world)
+    except ScriptError as error:
+        raise CommandError(f"{path}: {error}") from None

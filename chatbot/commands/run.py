@@ -18,7 +18,12 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from asp.events import ExecutiveEvent, Listener, Outcome
-from chatbot.commands.common import CommandError, c_stdout_to_stderr, json_stdout
+from chatbot.commands.common import (
+    CommandError,
+    c_stdout_to_stderr,
+    json_stdout,
+    load_events_file,
+)
 from kb.frames import Frame, FrameError
 
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
@@ -87,7 +92,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
         raise CommandError("--step-timeout and --task-timeout must be positive")
     world = _load_world(args.world)
     frames = _read_frames(args, world.path)
-    script = _load_events(args.events, world)
+    script = load_events_file(args.events, world)
     listeners: list[Listener] = [_printer(out, text=args.plain)]
     recorder = _rerun_listener(args.rerun)
     kb = _open_kb(args.kb, world)
@@ -155,26 +160,6 @@ def _frames_for_text(text: str, world: str | None) -> tuple[Frame, ...]:
         raise CommandError(str(error), status="clarify") from None
     return frames
 
-
-def _load_events(path: str | None, world: Any) -> Any:
-    from sim.script import ScriptError, load_script
-
-    if path is None:
-        return None
-    import yaml
-
-    try:
-        items = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except OSError as error:
-        raise CommandError(f"cannot read events from {path}: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        raise CommandError(f"{path} is not valid YAML: {error}") from None
-    if items is not None and not isinstance(items, list):
-        raise CommandError(f"{path}: the events must be a YAML list")
-    try:
-        return load_script(items, world)
-    except ScriptError as error:
-        raise CommandError(f"{path}: {error}") from None
 
 
 def _open_kb(path: str | None, world: Any) -> Any:

@@ -13,21 +13,19 @@ import argparse
 import json
 import sys
 import time
-from pathlib import Path
 from typing import Any
 
-import yaml
-
-from chatbot.commands.common import c_stdout_to_stderr, json_stdout
+from chatbot.commands.common import (
+    CommandError,
+    c_stdout_to_stderr,
+    json_stdout,
+    load_events_file,
+)
 from kb.robot import Detection, Observation, SkillOutcome
 from kb.world import WorldError, load_world
-from kb.worldspec import WorldSpec
 
 EXIT_OK, EXIT_SOME_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
-
-class SimCommandError(Exception):
-    """Bad input to `semplan sim`; the message is for a person."""
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -69,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         with c_stdout_to_stderr():
             report = _simulate(args)
-    except SimCommandError as error:
+    except CommandError as error:
         if args.json:
             out.write(json.dumps({"ok": False, "error": str(error)}) + "\n")
         else:
@@ -89,28 +87,28 @@ def _simulate(args: argparse.Namespace) -> dict[str, Any]:
     from sim.tour import parse_steps, tour
 
     if args.step_timeout <= 0:
-        raise SimCommandError("--step-timeout must be positive")
+        raise CommandError("--step-timeout must be positive")
     try:
         world = load_world(args.world)
     except WorldError as error:
-        raise SimCommandError(str(error)) from None
+        raise CommandError(str(error)) from None
     try:
-        script = _load_events(args.events, world)
+        script = load_events_file(args.events, world)
         steps = parse_steps(args.skills) if args.skills else tour(world)
     except (ScriptError, SimError) as error:
-        raise SimCommandError(str(error)) from None
+        raise CommandError(str(error)) from None
     mode = f"save:{args.save}" if args.save else args.rerun
     try:
         recorder = open_recorder(mode)
     except RecorderError as error:
-        raise SimCommandError(str(error)) from None
+        raise CommandError(str(error)) from None
     started = time.perf_counter()
     try:
         robot = SimRobot(world, script, frame_sink=None if recorder is None else recorder.log_frame)
     except SimError as error:
         if recorder is not None:
             recorder.close()
-        raise SimCommandError(f"the simulator cannot build this world: {error}") from None
+        raise CommandError(f"the simulator cannot build this world: {error}") from None
     results = []
     sim_time = 0.0
     try:
@@ -136,21 +134,6 @@ def _simulate(args: argparse.Namespace) -> dict[str, Any]:
         "recording": args.save or (mode[5:] if mode.startswith("save:") else None),
     }
 
-
-def _load_events(path: str | None, world: WorldSpec) -> Any:
-    from sim.script import load_script
-
-    if path is None:
-        return None
-    try:
-        items = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except OSError as error:
-        raise SimCommandError(f"cannot read events from {path}: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        raise SimCommandError(f"{path} is not valid YAML: {error}") from None
-    if items is not None and not isinstance(items, list):
-        raise SimCommandError(f"{path}: the events must be a YAML list")
-    return load_script(items, world)
 
 
 def _outcome_json(outcome: SkillOutcome) -> dict[str, Any]:
