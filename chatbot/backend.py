@@ -200,5 +200,5 @@ def _believe_start(kb: KnowledgeBase, world: WorldSpec) -> None:
         kb.believe(Fact(Pred.IN_ROOM, ("robot", start.room)), kb.now)
         if start.near is not None:
             kb.believe(Fact(Pred.IS_NEAR, ("robot", start.near)), kb.now)
-        for gripper in world.knowledge.robot.grippers:
+        for gripper in start.grippers:
             kb.believe(Fact(Pred.EMPTY, (gripper,)), kb.now)

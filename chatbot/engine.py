@@ -13,7 +13,14 @@ import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from asp.events import ExecutiveEvent, Outcome, OutcomeStatus, StepStarted
+from asp.events import (
+    ExecutiveEvent,
+    Outcome,
+    OutcomeStatus,
+    StepDone,
+    StepFailed,
+    StepStarted,
+)
 from asp.executive import Executive
 from asp.planner import Planner
 from asp.task import Limits
@@ -174,7 +181,7 @@ class RobotSession:
         line = self.views.show(event)
         if line:
             self.say(line)
-        if type(event).__name__ in ("StepDone", "StepFailed"):
+        if isinstance(event, StepDone | StepFailed):
             with self._lock:
                 self._steps_done += 1
                 self._lock.notify_all()

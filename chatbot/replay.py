@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import re
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -170,7 +169,10 @@ def check(
 ) -> list[str]:
     """Return what the expectations find wrong (empty: all hold)."""
     problems: list[str] = []
-    is_a: Callable[[str, str], bool] = lambda t, want: t in types and types.is_a(t, want)  # noqa: E731
+
+    def is_a(kind: str, wanted: str) -> bool:
+        return kind in types and types.is_a(kind, wanted)
+
     for held in expect.held:
         count = sum(1 for t in truth.held_by(held.by) if is_a(t.type, held.type))
         if count < held.count:
