@@ -18,12 +18,13 @@ from typing import Literal
 import clingo
 
 from asp import symbols
-from asp.actions import ACTIONS, ActionModel, Atom, is_rigid
+from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
+from asp.atoms import Assumed, fact_of
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
-from asp.routes import door_distances, shortest_hops
+from asp.routes import door_distances, open_routes, route, shortest_hops
 from kb.facts import Fact, Pred
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
@@ -40,6 +41,15 @@ WATCH_S = 0.02
 
 ESTIMATE_FROM = 3
 """Deliveries from which the lower bound on steps left pays for its grounding."""
+
+ROOM_TRAVEL_FROM = 12
+"""Rooms from which the robot's trips are planned room to room (asp/encodings/travel.lp).
+
+Door by door, a plan across a large house is long (50 steps for four deliveries in
+40 rooms) and proving that no shorter one exists takes minutes; room to room it has
+a few steps and clingo's optimisation picks the trips that pass the fewest doors.
+Up to this size door-by-door plans are found fast and are shortest outright.
+"""
 
 
 def deliveries(problem: Problem) -> int:
@@ -64,12 +74,14 @@ class Planner:
         *,
         time_limit_s: float = 10.0,
         max_horizon: int = 80,
+        room_travel_from: int = ROOM_TRAVEL_FROM,
         control_factory: ControlFactory = _make_control,
         program: str | None = None,
     ) -> None:
         self.actions = {a.name: a for a in actions}
         self.time_limit_s = time_limit_s
         self.max_horizon = max_horizon
+        self.room_travel_from = room_travel_from
         self._factory = control_factory
         self._program = program if program is not None else load_domain_program()
         self._lock = threading.Lock()
@@ -119,7 +131,11 @@ class _Search:
         self.ground_s = 0.0
         self.solve_s = 0.0
         self.horizon = 0
-        self.ctl = planner._factory(["--warn=none", "--models=1"])
+        self.room_travel = len(problem.domains.get(Kind.ROOM, ())) >= planner.room_travel_from
+        # Room to room, the first plan found is one of fewest steps; the solver goes on
+        # to the one that passes the fewest doors (models=0: until proved optimal).
+        models = "--models=0" if self.room_travel else "--models=1"
+        self.ctl = planner._factory(["--warn=none", models])
 
     # -- the loop -------------------------------------------------------------------
 
@@ -132,6 +148,7 @@ class _Search:
             message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
             return self.result(PlanStatus.UNSOLVABLE, explanation=message)
         self.ground([("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])])
+        self.skip_to(min(self.steps_needed(), self.planner.max_horizon))
         while True:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
@@ -152,6 +169,30 @@ class _Search:
             t = clingo.Number(self.horizon)
             self.ground([("step", [t]), ("state", [t]), ("check", [t])])
 
+    def steps_needed(self) -> int:
+        """Return the lower bound on the plan length at the start (0 if none)."""
+        bounds = self.ctl.symbolic_atoms.by_signature("steps_left", 2)
+        return max(
+            (a.symbol.arguments[1].number for a in bounds
+             if a.is_fact and a.symbol.arguments[0].number == 0),
+            default=0,
+        )
+
+    def skip_to(self, horizon: int) -> None:
+        """Ground every horizon up to ``horizon`` in one call: no shorter plan exists.
+
+        One ground call per step costs more than the steps themselves (each call has a
+        fixed cost), and solving a horizon the bound rules out only proves it again.
+        """
+        if horizon <= self.horizon:
+            return
+        parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
+        for step in range(self.horizon + 1, horizon + 1):
+            t = clingo.Number(step)
+            parts += [("step", [t]), ("state", [t]), ("check", [t])]
+        self.ground(parts)
+        self.horizon = horizon
+
     def out_of_time(self) -> bool:
         return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline
 
@@ -165,7 +206,8 @@ class _Search:
         found: list[clingo.Symbol] = []
 
         def on_model(model: clingo.Model) -> None:
-            found.extend(model.symbols(shown=True))
+            # each model is better than the one before: keep the last
+            found[:] = model.symbols(shown=True)
 
         began = time.perf_counter()
         # Synchronous: a solve thread per horizon costs more than most solves; the
@@ -188,8 +230,11 @@ class _Search:
 
             for name in self.planner.actions:
                 fact(symbols.predicate("can", symbols.name(name)))
+            stops = self.stops() if self.room_travel else None
             for kind, ids in problem.domains.items():
                 for thing in ids:
+                    if kind is Kind.PLACE and stops is not None and thing not in stops:
+                        continue
                     fact(symbols.predicate("dom", kind.value, thing))
             for atom in problem.init:
                 symbol = symbols.atom_symbol(atom)
@@ -199,8 +244,15 @@ class _Search:
                     fact(symbols.predicate("holds", symbol, 0))
             for room, target, following in shortest_hops(problem):
                 fact(symbols.predicate("hop", room, target, following))
-            if deliveries(problem) >= ESTIMATE_FROM:
-                fact(symbols.predicate("estimate"))
+            if self.room_travel:
+                fact(symbols.predicate("room_travel"))
+                for start, room, hops in open_routes(problem):
+                    fact(symbols.predicate("route", start, room, hops))
+            count = deliveries(problem)
+            if count:
+                fact(symbols.predicate("start_bound"))
+                if count >= ESTIMATE_FROM:
+                    fact(symbols.predicate("estimate"))
                 for start, room, hops in door_distances(problem):
                     fact(symbols.predicate("dist", start, room, hops))
             for first, second in problem.twins:
@@ -209,6 +261,22 @@ class _Search:
                 fact(symbols.predicate("goal", k, requirement.count))
                 for candidate in requirement.candidates:
                     fact(symbols.predicate("cand", k, symbols.atom_symbol(candidate)))
+
+    def stops(self) -> frozenset[str]:
+        """Return the places worth standing at: people, where the robot stands, and
+        the furniture that the task's objects and people are on, near or headed for.
+
+        Room to room in a large house, a moveTo to any other piece of furniture is
+        never part of a useful plan; leaving them out keeps the grounding small.
+        """
+        places: set[str] = set(self.problem.domains.get(Kind.HUMAN, ()))
+        facts = [fact_of(a) for a in self.problem.init]
+        facts += [fact_of(c) for r in self.problem.requirements for c in r.candidates
+                  if isinstance(c, Fact | Assumed)]
+        for fact in facts:
+            if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
+                places.add(str(fact.args[1]))
+        return frozenset(places)
 
     def unmet(self) -> tuple[int, ...]:
         atoms = self.ctl.symbolic_atoms.by_signature("unmet", 1)
@@ -221,11 +289,11 @@ class _Search:
         )
 
     def solved(self, shown: list[clingo.Symbol]) -> PlanResult:
-        occurs = sorted(
+        occurs = self.door_by_door(sorted(
             (s.arguments[1].number, symbols.symbol_action(s.arguments[0]))
             for s in shown
             if s.name == "occurs"
-        )
+        ))
         rigid = frozenset(a for a in self.problem.init if is_rigid(a))
         state = self.problem.init
         steps = []
@@ -255,6 +323,21 @@ class _Search:
                 PlanStatus.ERROR, explanation="internal error: the plan misses the goal"
             )
         return self.result(PlanStatus.SOLVED, steps=tuple(steps))
+
+    def door_by_door(
+        self, occurs: list[tuple[int, tuple[str, tuple[str, ...]]]]
+    ) -> list[tuple[int, tuple[str, tuple[str, ...]]]]:
+        """Return the steps with every room-to-room trip (goTo) as the moveIns it
+        stands for, numbered again from 1; the executive only knows moveIn."""
+        steps: list[tuple[str, tuple[str, ...]]] = []
+        for _, (name, args) in occurs:
+            if name != "goTo":
+                steps.append((name, args))
+                continue
+            target, start = args
+            steps += [("moveIn", (into, here, door))
+                      for door, here, into in route(self.problem, start, target)]
+        return list(enumerate(steps, start=1))
 
     def stopped(self) -> PlanResult:
         interrupted = self.planner._interrupted.is_set()

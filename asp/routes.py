@@ -41,6 +41,32 @@ def door_distances(problem: Problem) -> list[tuple[str, str, int]]:
     return [(a, b, d) for a, row in table.items() for b, d in row.items()]
 
 
+def open_routes(problem: Problem) -> list[tuple[str, str, int]]:
+    """Return (room, room, doors between them) through the doors open at the start."""
+    table = distances(problem, open_only=True)
+    return [(a, b, d) for a, row in table.items() for b, d in row.items()]
+
+
+def route(problem: Problem, start: str, target: str) -> list[tuple[str, str, str]]:
+    """Return the (door, from room, into room) passes of the way ``shortest_hops``
+    fixes from ``start`` to ``target`` through open doors; [] if there is none."""
+    following = {(room, goal): nxt for room, goal, nxt in shortest_hops(problem)}
+    doors = {
+        (str(a.args[1]), str(a.args[2])): str(a.args[0])
+        for a in problem.init
+        if isinstance(a, Fact) and a.pred is Pred.DOOR
+        and Fact(Pred.OPEN, (a.args[0],)) in problem.init
+    }
+    passes, room = [], start
+    while room != target:
+        nxt = following.get((room, target))
+        if nxt is None:
+            return []
+        passes.append((doors[(room, nxt)], room, nxt))
+        room = nxt
+    return passes
+
+
 def shortest_hops(problem: Problem) -> list[tuple[str, str, str]]:
     """Return (room, target, next room): one fixed shortest way through open doors.
 

@@ -103,3 +103,29 @@ def test_with_a_closed_door_the_plan_is_still_shortest() -> None:
     problem = problem_for(TASKS["bring a known coke"], three_rooms(door_open=False))
     result = Planner().plan(problem)
     assert len(result.steps) == shortest_length(problem)
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_room_to_room_travel_finds_plans_as_short_as_door_by_door(name: str) -> None:
+    problem = problem_for(TASKS[name], three_rooms())
+    result = Planner(room_travel_from=1).plan(problem)
+    assert result.solved
+    assert len(result.steps) == shortest_length(problem)
+
+
+def test_a_trip_through_two_doors_is_one_planning_step_and_two_moveins() -> None:
+    problem = problem_for([Frame(Action.MOVE, goal="garden")], three_rooms())
+    result = Planner(room_travel_from=1).plan(problem)
+    assert result.stats.horizon == 1
+    assert [str(s) for s in result.steps] == [
+        "moveIn(kitchen,study,door1)",
+        "moveIn(garden,kitchen,door2)",
+    ]
+    assert [s.t for s in result.steps] == [1, 2]
+
+
+def test_room_to_room_travel_still_opens_a_closed_door() -> None:
+    problem = problem_for(TASKS["bring a known coke"], three_rooms(door_open=False))
+    result = Planner(room_travel_from=1).plan(problem)
+    assert "openDoor" in [s.action for s in result.steps]
+    assert len(result.steps) == shortest_length(problem)

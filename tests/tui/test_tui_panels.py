@@ -50,8 +50,25 @@ async def test_the_knowledge_panel_shows_beliefs_apart_from_assumptions(started:
     app, _ = started
     panel = app.query_one(KnowledgePanel)
     assert (panel.beliefs, panel.assumptions) == (BELIEFS, ASSUMPTIONS)
-    assert str(panel.query_one("#assumptions").render()).startswith(f"? {ASSUMPTIONS[0]}")
-    assert panel.query_one("#assumptions").has_class("assumptions")
+    lines = {strip.text.rstrip(): strip for strip in map(panel.render_line, range(20))}
+    belief, assumption = lines[f"● {BELIEFS[0]}"], lines[f"? {ASSUMPTIONS[0]}"]
+    # told apart at a glance: assumptions in another colour, and in italics
+    belief_style, assumption_style = list(belief)[0].style, list(assumption)[0].style
+    assert belief_style is not None and assumption_style is not None
+    assert assumption_style.italic and not belief_style.italic
+    assert assumption_style.color != belief_style.color
+
+
+async def test_the_knowledge_panel_renders_only_the_lines_in_sight(started: App) -> None:
+    app, pilot = started
+    panel = app.query_one(KnowledgePanel)
+    many = tuple(f"cup{i} is on the table" for i in range(500))
+    panel.show(many, ())
+    await pilot.pause()
+    assert panel.virtual_size.height == 500 + 4
+    panel.scroll_to(y=400, animate=False)
+    await pilot.pause()
+    assert panel.render_line(0).text.startswith("● cup399")
 
 
 async def test_the_status_line_shows_the_step_being_executed(started: App) -> None:
