@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from asp.events import (
+    Conflict,
     ExecutiveEvent,
     Outcome,
     OutcomeStatus,
@@ -57,6 +58,7 @@ class TaskRecord:
 
     frames: tuple[Frame, ...]
     actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
+    conflicts: list[Conflict] = field(default_factory=list)
     outcome: Outcome | None = None
 
 
@@ -178,6 +180,8 @@ class RobotSession:
     def _on_event(self, event: ExecutiveEvent) -> None:
         if isinstance(event, StepStarted) and self.tasks:
             self.tasks[-1].actions.append((event.step.action, event.step.args))
+        if isinstance(event, Conflict) and self.tasks:
+            self.tasks[-1].conflicts.append(event)
         line = self.views.show(event)
         if line:
             self.say(line)

@@ -15,6 +15,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from asp.events import Conflict
 from chatbot.engine import RobotSession, TaskRecord
 from chatbot.nlu.understand import Parser
 from chatbot.session import RobotSaid, SessionEvent
@@ -189,6 +190,7 @@ def check(
         problems.append(f"the robot is near {truth.robot_near}, expected {expect.robot_near}")
     actions = [a for task in tasks for a in task.actions]
     problems.extend(_check_actions(expect, actions))
+    problems.extend(_check_later_conflicts(expect, [c for t in tasks for c in t.conflicts]))
     if expect.searched is not None:
         searched = [p for task in tasks if task.outcome for p in task.outcome.searched]
         if searched != list(expect.searched):
@@ -218,6 +220,17 @@ def _check_actions(expect: Expectations, actions: list[tuple[str, tuple[str, ...
     for pattern in expect.no_actions:
         if any(pattern.matches(*a) for a in actions):
             problems.append(f"the robot did {pattern}, which it should not have")
+    return problems
+
+
+def _check_later_conflicts(expect: Expectations, conflicts: list[Conflict]) -> list[str]:
+    """Each pattern must name a step that was found not to fit while still ahead."""
+    ahead = [c.step for c in conflicts if c.later]
+    problems = []
+    for pattern in expect.later_conflicts:
+        if not any(pattern.matches(step.action, step.args) for step in ahead):
+            found = ", ".join(f"{s.action}({','.join(s.args)})" for s in ahead) or "none"
+            problems.append(f"no conflict caught ahead on {pattern}; caught ahead: {found}")
     return problems
 
 

@@ -24,6 +24,8 @@ expectations checked at the end against the simulated truth and the robot's acti
       actions: ["findObj(_, kitchen_table)", "findObj(_, cupboard)"]   # in this order
       no_actions: ["pickup(_, living_table, _)"]
       searched: [kitchen_table, cupboard]     # places searched, in this order
+      later_conflicts: ["pickup(_, kitchen_table, _)"]   # steps found not to fit while
+                                              # other steps still came before them
       said: ["(?i)could not"]                 # some robot line, anywhere
       outcome: reached                        # reached | failed | stopped | none
 """
@@ -46,7 +48,8 @@ TOP_KEYS = frozenset(
 )
 TURN_KEYS = frozenset({"user", "robot", "after_steps", "note"})
 EXPECT_KEYS = frozenset(
-    {"held", "placed", "robot", "actions", "no_actions", "searched", "said", "outcome"}
+    {"held", "placed", "robot", "actions", "no_actions", "later_conflicts", "searched", "said",
+     "outcome"}
 )
 MAX_TURN_CHARS = 5000
 
@@ -129,6 +132,7 @@ class Expectations:
     robot_near: str | None = None
     actions: tuple[ActionPattern, ...] = ()
     no_actions: tuple[ActionPattern, ...] = ()
+    later_conflicts: tuple[ActionPattern, ...] = ()
     searched: tuple[str, ...] | None = None
     said: tuple[str, ...] = ()
     outcome: Outcome | None = None
@@ -239,6 +243,7 @@ def _expectations(reader: Reader, expect: Mapping_ | None) -> Expectations:
         robot_near=None if robot is None else robot.optional_ident("near"),
         actions=tuple(_action(reader, n) for n in expect.items("actions")),
         no_actions=tuple(_action(reader, n) for n in expect.items("no_actions")),
+        later_conflicts=tuple(_action(reader, n) for n in expect.items("later_conflicts")),
         searched=None
         if searched_node is None
         else tuple(reader.ident(n, "a searched place") for n in expect.items("searched")),

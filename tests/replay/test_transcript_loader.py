@@ -73,3 +73,12 @@ def test_malformed_yaml_is_refused_with_its_line(tmp_path: Path) -> None:
 def test_a_missing_file_is_a_clear_error(tmp_path: Path) -> None:
     with pytest.raises(TranscriptError, match="cannot read"):
         load_transcript(tmp_path / "nope.yaml")
+
+
+def test_later_conflicts_are_read_as_action_patterns(tmp_path: Path) -> None:
+    path = write(
+        tmp_path, "turns:\n  - user: hi\nexpect:\n  later_conflicts: ['findObj(_, counter)']\n"
+    )
+    assert load_transcript(path).expect.later_conflicts == (
+        ActionPattern("findObj", ("_", "counter")),
+    )
