@@ -254,7 +254,9 @@ class _Search:
                 if count >= ESTIMATE_FROM:
                     fact(symbols.predicate("estimate"))
                 for start, room, hops in door_distances(problem):
-                    fact(symbols.predicate("dist", start, room, hops))
+                    # room to room, a trip of any length is one step
+                    steps = min(hops, 1) if self.room_travel else hops
+                    fact(symbols.predicate("dist", start, room, steps))
             for first, second in problem.twins:
                 fact(symbols.predicate("twin", first, second))
             for k, requirement in enumerate(problem.requirements):

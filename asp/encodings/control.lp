@@ -58,7 +58,9 @@ place_goal(O) :- cand(_,inRoom(O,_)).
 % item not seen, a moveTo per place still to stand at, and as many moveIns as the
 % rooms still to enter, or as the longest trip an item still needs (from here to
 % where it is, then on to its person), whichever is more. dist/3 counts doors open
-% or not, so opening one never makes a trip shorter than it says. The planner asks
+% or not, so opening one never makes a trip shorter than it says; travelling room to
+% room (travel.lp) a trip is one step however far, and dist/3 is 1 between rooms. The
+% planner asks
 % for the bound at every step (estimate) only where it pays, with three deliveries or
 % more; at the start (start_bound) always, so that it can ground the first horizon
 % worth solving in one go instead of one step at a time.
@@ -114,12 +116,8 @@ from_room(R,t) :- todo(_,H,t), person_room(H,R,t).
 arrive(X,D,t) :- todo(X,_,t), not carried(X,t),
     D = #min { E,R,R1 : from_room(R,t), item_room(X,R1,t), dist(R,R1,E) }, D < #sup.
 one_gripper :- 1 = #count { G : dom(gripper,G) }.
-moves_left(M,t) :- not room_travel,
+moves_left(M,t) :-
     M = #max { C : rooms_left(C,t); D : shortest_trip(_,D,t) },
-    M > 0, M < #sup.
-% Travelling room to room (travel.lp), a trip of any length is one step.
-moves_left(M,t) :- room_travel,
-    M = #max { C : rooms_left(C,t); 1 : shortest_trip(_,D,t), D > 0 },
     M > 0, M < #sup.
 lb(t,moveIn,M) :- moves_left(M,t).
 
@@ -145,9 +143,7 @@ extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
 steps_left(t,S) :- lower(t), one_gripper,
    S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn, A != moveTo; M,alternate : alternate(M,t);
               1,extra_stop : extra_stop(t);
-              D,carry,X : carry(X,D,t), not room_travel; D,arrive,X : arrive(X,D,t), not room_travel;
-              1,carry,X : carry(X,D,t), D > 0, room_travel;
-              1,arrive,X : arrive(X,D,t), D > 0, room_travel }.
+              D,carry,X : carry(X,D,t); D,arrive,X : arrive(X,D,t) }.
 
 #program check(t).
 :- query(t), steps_left(T,S), T < t, S > t - T.
