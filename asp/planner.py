@@ -42,7 +42,7 @@ WATCH_S = 0.02
 ESTIMATE_FROM = 3
 """Deliveries from which the lower bound on steps left pays for its grounding."""
 
-ROOM_TRAVEL_FROM = 12
+ROOM_TRAVEL_FROM = 10
 """Rooms from which the robot's trips are planned room to room (asp/encodings/travel.lp).
 
 Door by door, a plan across a large house is long (50 steps for four deliveries in
@@ -369,6 +369,7 @@ class _Search:
             atoms=int(lp.get("atoms", 0)),
             rules=int(lp.get("rules", 0)),
             interrupted=interrupted,
+            room_travel=self.room_travel,
         )
         return PlanResult(
             status=status,

@@ -51,7 +51,8 @@ class PlanStep:
 
 @dataclass(frozen=True)
 class PlanStats:
-    """Where the time went; horizon is the plan length tried last."""
+    """Where the time went; horizon is the plan length tried last (in planning steps:
+    room to room, a trip through several doors is one)."""
 
     time_s: float = 0.0
     ground_s: float = 0.0
@@ -62,6 +63,8 @@ class PlanStats:
     atoms: int = 0
     rules: int = 0
     interrupted: bool = False
+    room_travel: bool = False
+    """Trips were planned room to room (large houses), then expanded door by door."""
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -73,6 +76,7 @@ class PlanStats:
             "atoms": self.atoms,
             "rules": self.rules,
             "interrupted": self.interrupted,
+            "room_travel": self.room_travel,
         }
 
 

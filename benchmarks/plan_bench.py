@@ -88,6 +88,7 @@ def run_ours(
         "ground_s": round(last.stats.ground_s, 4),
         "solve_s": round(last.stats.solve_s, 4),
         "atoms": last.stats.atoms,
+        "travel": "room to room" if last.stats.room_travel else "door by door",
         "peak_rss_mb": round(peak_rss_mb(), 1),
     }
 
