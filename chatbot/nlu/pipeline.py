@@ -110,6 +110,29 @@ def model_paths(models_dir: Path) -> dict[str, Path]:
     return paths
 
 
+@contextlib.contextmanager
+def optimizers_without_dynamo() -> Iterator[None]:
+    """Let torch make optimizers without importing torch._dynamo, while a pipeline loads.
+
+    stanza's trainers make Adam optimizers even to parse, and the first one torch makes
+    imports torch._dynamo, to mark ``Optimizer.add_param_group`` as never compiled:
+    2-4 s of a 5 s load on this machine (cProfile). Nothing is compiled here, so while
+    the pipeline loads the method is its own "compiled-off" version (torch 2.13 caches
+    it in ``__dynamo_disable``); afterwards torch goes back to its own way.
+    """
+    import torch
+
+    method = getattr(torch.optim.Optimizer.add_param_group, "__wrapped__", None)
+    if method is None or getattr(method, "__dynamo_disable", None) is not None:
+        yield
+        return
+    method.__dynamo_disable = method
+    try:
+        yield
+    finally:
+        del method.__dynamo_disable
+
+
 def load_parser(models_dir: Path | None = None, official: bool = False) -> Parser:
     """Return a Parser on the shipped models (offline), or on stanza's official ones.
 
@@ -129,20 +152,26 @@ def load_parser(models_dir: Path | None = None, official: bool = False) -> Parse
         # with one thread, 400-2000 ms with two, on 2 loaded cores)
         torch.set_num_threads(1)
         logging.getLogger("stanza").setLevel(logging.WARNING)
-        if official:
-            pipeline = stanza.Pipeline("en", processors=PROCESSORS, use_gpu=False,
-                                       logging_level="WARN")
-            source = "stanza official English models"
-        else:
-            directory = models_dir or MODELS_DIR
-            paths = model_paths(directory)
-            pipeline = stanza.Pipeline(
-                lang="en", processors=PROCESSORS, dir=str(directory),
-                allow_unknown_language=True, download_method=None, use_gpu=False,
-                logging_level="WARN",
-                **{f"{name}_model_path": str(path) for name, path in paths.items()},
-            )
-            source = str(directory)
+        with optimizers_without_dynamo():
+            pipeline, source = _pipeline(stanza, models_dir, official)
         # the first call builds lazy state; pay for it here, not on the user's first turn
         pipeline("Warm up.")
     return Parser(pipeline, time.perf_counter() - started, source)
+
+
+def _pipeline(stanza: Any, models_dir: Path | None, official: bool) -> tuple[Any, str]:
+    """Return a stanza Pipeline and where its models come from."""
+    if official:
+        pipeline = stanza.Pipeline(
+            "en", processors=PROCESSORS, use_gpu=False, logging_level="WARN"
+        )
+        return pipeline, "stanza official English models"
+    directory = models_dir or MODELS_DIR
+    paths = model_paths(directory)
+    pipeline = stanza.Pipeline(
+        lang="en", processors=PROCESSORS, dir=str(directory),
+        allow_unknown_language=True, download_method=None, use_gpu=False,
+        logging_level="WARN",
+        **{f"{name}_model_path": str(path) for name, path in paths.items()},
+    )
+    return pipeline, str(directory)
