@@ -30,6 +30,8 @@ BASE = """\
 % goals can ever hold. Only reachable actions are grounded at each step.
 reach(F) :- holds(F,0).
 unmet(K) :- goal(K,N), #count { F : reach(F), cand(K,F) } < N.
+% skip(A): search control (control.lp, travel.lp) rules action A out before grounding.
+#defined skip/1.
 """
 
 STEP = """\
@@ -58,12 +60,32 @@ def action_term(model: ActionModel) -> str:
     return f"{model.name}({','.join(p.name for p in model.params)})"
 
 
-def relaxed_rules(model: ActionModel) -> list[str]:
-    """Return the base rules: when the action is reachable, and what it may add."""
+def never_deleted(models: Iterable[ActionModel]) -> frozenset[tuple[str, bool]]:
+    """Return the (predicate, assumed) kinds of fluent no action ever deletes."""
+    models = tuple(models)
+    deleted = {(p.pred.value, p.assumed) for m in models for p in m.delete}
+    deleted |= {(w.effect.pred.value, w.effect.assumed) for m in models for w in m.when
+                if w.delete}
+    added = {(p.pred.value, p.assumed) for m in models for p in m.add}
+    added |= {(w.effect.pred.value, w.effect.assumed) for m in models for w in m.when}
+    return frozenset(added - deleted)
+
+
+def relaxed_rules(
+    model: ActionModel, monotone: frozenset[tuple[str, bool]] = frozenset()
+) -> list[str]:
+    """Return the base rules: when the action is reachable, and what it may add.
+
+    An absent fact no action deletes (``open(D)``) that holds at the start stays true,
+    so the action can never apply: it is not even grounded.
+    """
     act = action_term(model)
     body = [f"can({model.name})"]
     body += [f"dom({p.kind.value},{p.name})" for p in model.params]
     body += [f"fact({term(p)})" if p.rigid else f"reach({term(p)})" for p in model.pre]
+    body += [f"not holds({term(p)},0)" for p in model.absent
+             if (p.pred.value, p.assumed) in monotone]
+    body.append(f"not skip({act})")
     rules = [f"raction({act}) :- {', '.join(body)}."]
     rules += [f"pre({act},{term(p)}) :- raction({act})." for p in model.pre if not p.rigid]
     rules += [f"reach({term(p)}) :- raction({act})." for p in model.add]
@@ -107,11 +129,12 @@ def _conditional(model: ActionModel, index: int, when: When) -> list[str]:
 def domain_program(models: Iterable[ActionModel] = ACTIONS.values()) -> str:
     """Return the whole encoding text for ``models``."""
     models = tuple(models)
+    monotone = never_deleted(models)
     base = [BASE]
     step = [STEP]
     for model in models:
         base.append(f"% {model.signature}: {model.doc}\n")
-        base.extend(rule + "\n" for rule in relaxed_rules(model))
+        base.extend(rule + "\n" for rule in relaxed_rules(model, monotone))
         step.append(f"% {model.signature}\n")
         step.extend(rule + "\n" for rule in step_rules(model))
     return "\n".join([HEADER + "".join(base), "".join(step), CHECK, SHOW])

@@ -5,50 +5,52 @@
 % goals can ever hold. Only reachable actions are grounded at each step.
 reach(F) :- holds(F,0).
 unmet(K) :- goal(K,N), #count { F : reach(F), cand(K,F) } < N.
+% skip(A): search control (control.lp, travel.lp) rules action A out before grounding.
+#defined skip/1.
 % moveTo(L,R): Navigate to place L (furniture or a person) in room R.
-raction(moveTo(L,R)) :- can(moveTo), dom(place,L), dom(room,R), reach(inRoom(robot,R)), reach(inRoom(L,R)).
+raction(moveTo(L,R)) :- can(moveTo), dom(place,L), dom(room,R), reach(inRoom(robot,R)), reach(inRoom(L,R)), not skip(moveTo(L,R)).
 pre(moveTo(L,R),inRoom(robot,R)) :- raction(moveTo(L,R)).
 pre(moveTo(L,R),inRoom(L,R)) :- raction(moveTo(L,R)).
 reach(isNear(robot,L)) :- raction(moveTo(L,R)).
 % moveIn(R2,R1,D): Go from room R1 into room R2 through the open door D.
-raction(moveIn(R2,R1,D)) :- can(moveIn), dom(room,R2), dom(room,R1), dom(door,D), fact(door(D,R1,R2)), reach(open(D)), reach(inRoom(robot,R1)).
+raction(moveIn(R2,R1,D)) :- can(moveIn), dom(room,R2), dom(room,R1), dom(door,D), fact(door(D,R1,R2)), reach(open(D)), reach(inRoom(robot,R1)), not skip(moveIn(R2,R1,D)).
 pre(moveIn(R2,R1,D),open(D)) :- raction(moveIn(R2,R1,D)).
 pre(moveIn(R2,R1,D),inRoom(robot,R1)) :- raction(moveIn(R2,R1,D)).
 reach(inRoom(robot,R2)) :- raction(moveIn(R2,R1,D)).
 % pickup(O,L,G): Pick up object O from furniture L with gripper G.
-raction(pickup(O,L,G)) :- can(pickup), dom(object,O), dom(furniture,L), dom(gripper,G), reach(empty(G)), fact(graspable(O)), reach(isNear(robot,L)), reach(isPlaced(O,L)).
+raction(pickup(O,L,G)) :- can(pickup), dom(object,O), dom(furniture,L), dom(gripper,G), reach(empty(G)), fact(graspable(O)), reach(isNear(robot,L)), reach(isPlaced(O,L)), not skip(pickup(O,L,G)).
 pre(pickup(O,L,G),empty(G)) :- raction(pickup(O,L,G)).
 pre(pickup(O,L,G),isNear(robot,L)) :- raction(pickup(O,L,G)).
 pre(pickup(O,L,G),isPlaced(O,L)) :- raction(pickup(O,L,G)).
 reach(isHeld(O,robot)) :- raction(pickup(O,L,G)).
 reach(inHand(O,G)) :- raction(pickup(O,L,G)).
 % putdown(O,L,G): Put object O held in gripper G down on furniture L.
-raction(putdown(O,L,G)) :- can(putdown), dom(object,O), dom(furniture,L), dom(gripper,G), reach(inHand(O,G)), reach(isNear(robot,L)), fact(placement(L)).
+raction(putdown(O,L,G)) :- can(putdown), dom(object,O), dom(furniture,L), dom(gripper,G), reach(inHand(O,G)), reach(isNear(robot,L)), fact(placement(L)), not skip(putdown(O,L,G)).
 pre(putdown(O,L,G),inHand(O,G)) :- raction(putdown(O,L,G)).
 pre(putdown(O,L,G),isNear(robot,L)) :- raction(putdown(O,L,G)).
 reach(isPlaced(O,L)) :- raction(putdown(O,L,G)).
 reach(empty(G)) :- raction(putdown(O,L,G)).
 reach(inRoom(O,R)) :- raction(putdown(O,L,G)), reach(inRoom(robot,R)).
 % findPerson(H,L): Look for person H, assumed to be near L, while standing at L.
-raction(findPerson(H,L)) :- can(findPerson), dom(human,H), dom(furniture,L), reach(assume(isNear(H,L))), reach(isNear(robot,L)).
+raction(findPerson(H,L)) :- can(findPerson), dom(human,H), dom(furniture,L), reach(assume(isNear(H,L))), reach(isNear(robot,L)), not skip(findPerson(H,L)).
 pre(findPerson(H,L),assume(isNear(H,L))) :- raction(findPerson(H,L)).
 pre(findPerson(H,L),isNear(robot,L)) :- raction(findPerson(H,L)).
 reach(isNear(H,L)) :- raction(findPerson(H,L)).
 reach(inRoom(H,R)) :- raction(findPerson(H,L)), reach(inRoom(robot,R)).
 % findObj(O,L): Look for object O, assumed to be on L, while standing at L.
-raction(findObj(O,L)) :- can(findObj), dom(object,O), dom(furniture,L), reach(assume(isPlaced(O,L))), reach(isNear(robot,L)).
+raction(findObj(O,L)) :- can(findObj), dom(object,O), dom(furniture,L), reach(assume(isPlaced(O,L))), reach(isNear(robot,L)), not skip(findObj(O,L)).
 pre(findObj(O,L),assume(isPlaced(O,L))) :- raction(findObj(O,L)).
 pre(findObj(O,L),isNear(robot,L)) :- raction(findObj(O,L)).
 reach(isPlaced(O,L)) :- raction(findObj(O,L)).
 reach(inRoom(O,R)) :- raction(findObj(O,L)), reach(inRoom(robot,R)).
 % give(O,H,G): Hand object O in gripper G to person H.
-raction(give(O,H,G)) :- can(give), dom(object,O), dom(human,H), dom(gripper,G), reach(inHand(O,G)), reach(isNear(robot,H)).
+raction(give(O,H,G)) :- can(give), dom(object,O), dom(human,H), dom(gripper,G), reach(inHand(O,G)), reach(isNear(robot,H)), not skip(give(O,H,G)).
 pre(give(O,H,G),inHand(O,G)) :- raction(give(O,H,G)).
 pre(give(O,H,G),isNear(robot,H)) :- raction(give(O,H,G)).
 reach(isHeld(O,H)) :- raction(give(O,H,G)).
 reach(empty(G)) :- raction(give(O,H,G)).
 % openDoor(D,R): Open the closed door D of room R, the room the robot is in.
-raction(openDoor(D,R)) :- can(openDoor), dom(door,D), dom(room,R), fact(door(D,R,R2)), reach(inRoom(robot,R)).
+raction(openDoor(D,R)) :- can(openDoor), dom(door,D), dom(room,R), fact(door(D,R,R2)), reach(inRoom(robot,R)), not holds(open(D),0), not skip(openDoor(D,R)).
 pre(openDoor(D,R),inRoom(robot,R)) :- raction(openDoor(D,R)).
 reach(open(D)) :- raction(openDoor(D,R)).
 

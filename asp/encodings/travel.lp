@@ -14,6 +14,8 @@ trip_end(R) :- room_travel, dom(place,L), holds(inRoom(L,R),0).
 trip_end(R) :- room_travel, cand(_,inRoom(robot,R)).
 trip_end(R) :- room_travel, fact(door(D,R,_)), not holds(open(D),0).
 raction(goTo(R2,R1)) :- trip_end(R2), route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
+% A door open from the start is passed by goTo, never by a moveIn of its own.
+skip(moveIn(R2,R1,D)) :- room_travel, fact(door(D,R1,R2)), holds(open(D),0).
 reach(inRoom(robot,R2)) :- raction(goTo(R2,R1)).
 
 #program step(t).
@@ -21,8 +23,6 @@ reach(inRoom(robot,R2)) :- raction(goTo(R2,R1)).
 holds(inRoom(robot,R2),t) :- occurs(goTo(R2,R1),t).
 del(inRoom(robot,R1),t) :- occurs(goTo(R2,R1),t).
 del(isNear(robot,L),t) :- occurs(goTo(_,_),t), holds(isNear(robot,L),t-1).
-% A door open from the start is passed by goTo, never by a moveIn of its own; and two
-% trips in a row are one trip.
-:- room_travel, occurs(moveIn(_,_,D),t), holds(open(D),0).
+% Two trips in a row are one trip.
 :- occurs(goTo(_,_),t-1), occurs(goTo(_,_),t).
 #minimize { D-1,t : occurs(goTo(R2,R1),t), route(R1,R2,D) }.
