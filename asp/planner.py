@@ -132,6 +132,7 @@ class _Search:
         self.solve_s = 0.0
         self.horizon = 0
         self.room_travel = len(problem.domains.get(Kind.ROOM, ())) >= planner.room_travel_from
+        self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
         models = "--models=0" if self.room_travel else "--models=1"
@@ -214,6 +215,10 @@ class _Search:
         # watchdog (see Planner.plan) interrupts this call at the deadline.
         result = self.ctl.solve(on_model=on_model)
         self.solve_s += time.perf_counter() - began
+        if found and self.room_travel and not self.planner._interrupted.is_set():
+            # out of time while optimising the trips: the best plan so far still serves
+            self.optimal = not (result.interrupted or self.out_of_time())
+            return found
         if result.interrupted or self.out_of_time():
             return None
         return found if result.satisfiable else False
@@ -370,6 +375,7 @@ class _Search:
             rules=int(lp.get("rules", 0)),
             interrupted=interrupted,
             room_travel=self.room_travel,
+            optimal=self.optimal,
         )
         return PlanResult(
             status=status,

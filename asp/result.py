@@ -65,6 +65,8 @@ class PlanStats:
     interrupted: bool = False
     room_travel: bool = False
     """Trips were planned room to room (large houses), then expanded door by door."""
+    optimal: bool = True
+    """False when the time limit cut the choice of trips short: the best plan found."""
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -77,6 +79,7 @@ class PlanStats:
             "rules": self.rules,
             "interrupted": self.interrupted,
             "room_travel": self.room_travel,
+            "optimal": self.optimal,
         }
 
 

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 import itertools
 from collections import deque
+from types import SimpleNamespace
+from typing import Any
 
+import clingo
 import pytest
 from asp_worlds import coke_on, fact, two_rooms
 
@@ -129,3 +132,19 @@ def test_room_to_room_travel_still_opens_a_closed_door() -> None:
     result = Planner(room_travel_from=1).plan(problem)
     assert "openDoor" in [s.action for s in result.steps]
     assert len(result.steps) == shortest_length(problem)
+
+
+class CutShort(clingo.Control):
+    """A solver whose optimisation is cut off right after the first model."""
+
+    def solve(self, *args: Any, **kwargs: Any) -> Any:
+        result = super().solve(*args, **kwargs)
+        return SimpleNamespace(interrupted=True, satisfiable=result.satisfiable)
+
+
+def test_room_to_room_the_best_plan_so_far_serves_when_time_runs_out() -> None:
+    problem = problem_for(TASKS["give mary the coke"], three_rooms())
+    planner = Planner(room_travel_from=1, control_factory=lambda args: CutShort(list(args)))
+    result = planner.plan(problem)
+    assert result.solved
+    assert not result.stats.optimal
