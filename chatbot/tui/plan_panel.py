@@ -1,10 +1,20 @@
-"""The plan panel: the steps of the current plan, each marked with how it stands."""
+"""The plan panel: the steps of the current plan, each marked with how it stands.
+
+A line-API scroll view, like the knowledge panel: a new plan is a list of lines, not
+a widget per step, so showing one mounts nothing and lays nothing out again, and only
+the lines in sight are rendered.
+"""
 
 from __future__ import annotations
 
-from textual.containers import VerticalScroll
-from textual.content import Content
-from textual.widgets import Static
+import textwrap
+from typing import ClassVar
+
+from rich.segment import Segment
+from textual import events
+from textual.geometry import Size
+from textual.scroll_view import ScrollView
+from textual.strip import Strip
 
 from chatbot.session import StepState, StepView
 
@@ -15,58 +25,88 @@ GLYPHS = {
     StepState.FAILED: "✗",
     StepState.REPLACED: "↺",
 }
+NO_PLAN = "No plan yet."
 
 
-class StepRow(Static):
-    """One step: glyph, number and text; its CSS class is its state."""
-
-    def __init__(self, step: StepView) -> None:
-        super().__init__()
-        self.step = step
-        self.show(step.status)
-
-    def show(self, status: StepState) -> None:
-        if status is self.step.status and self.has_class(f"-{status}"):
-            return  # a restyle costs milliseconds; a burst repeats states
-        self.remove_class(*(f"-{state}" for state in StepState))
-        self.add_class(f"-{status}")
-        self.step = StepView(self.step.index, self.step.text, status)
-        # Only the glyph changes, so the row keeps its size: no relayout needed.
-        text = Content(f"{GLYPHS[status]} {self.step.index + 1}. {self.step.text}")
-        self.update(text, layout=not self.is_mounted)
+def step_line(step: StepView) -> str:
+    """Return a step as the panel shows it: glyph, number and text."""
+    return f"{GLYPHS[step.status]} {step.index + 1}. {step.text}"
 
 
-class PlanPanel(VerticalScroll, can_focus=False):
+class PlanPanel(ScrollView, can_focus=False):
     """The steps of the plan shown, or a line saying there is none."""
 
     BORDER_TITLE = "Plan"
+    COMPONENT_CLASSES: ClassVar[set[str]] = {
+        *(f"plan--{state}" for state in StepState),
+        "plan--empty",
+    }
 
     def __init__(self, *, id: str | None = None, classes: str | None = None) -> None:
         super().__init__(id=id, classes=classes)
-        self._rows: list[StepRow] = []
+        self._steps: list[StepView] = []
+        self._lines: list[tuple[int, str]] = []
+        """What is drawn: (step index or -1 for no plan, text), long steps wrapped."""
+        self._first_line: list[int] = []
+        self._layout_lines()
 
     @property
     def steps(self) -> tuple[StepView, ...]:
-        return tuple(row.step for row in self._rows)
-
-    def compose_empty(self) -> Static:
-        return Static("No plan yet.", classes="empty")
-
-    def on_mount(self) -> None:
-        self.mount(self.compose_empty())
+        return tuple(self._steps)
 
     def show_plan(self, steps: tuple[StepView, ...]) -> None:
         """Replace the plan shown with ``steps`` (none: say there is no plan)."""
-        self.remove_children()
-        self._rows = [StepRow(step) for step in steps]
-        self.mount_all(self._rows or [self.compose_empty()])
+        self._steps = list(steps)
+        self._layout_lines()
+        self.scroll_to(y=0, animate=False)
+        self.refresh()
 
     def set_state(self, index: int, status: StepState) -> bool:
         """Mark step ``index``; return False if the plan shown has no such step."""
-        if not 0 <= index < len(self._rows):
+        if not 0 <= index < len(self._steps):
             return False
-        row = self._rows[index]
-        row.show(status)
-        if status is StepState.RUNNING and row.is_mounted:
-            self.scroll_to_widget(row, animate=False)
+        old = self._steps[index]
+        if old.status is status:
+            return True  # a burst of events repeats states: nothing to draw
+        self._steps[index] = StepView(old.index, old.text, status)
+        first = self._first_line[index]
+        self._lines[first] = (index, _glyphed(self._steps[index], self._lines[first][1]))
+        if status is StepState.RUNNING:
+            self._keep_in_sight(first)
+        self.refresh()
         return True
+
+    def on_resize(self, _event: events.Resize) -> None:
+        self._layout_lines()
+
+    def _keep_in_sight(self, line: int) -> None:
+        top, height = self.scroll_offset.y, self.scrollable_content_region.height
+        if height > 0 and not top <= line < top + height:
+            self.scroll_to(y=max(0, line - height + 1), animate=False)
+
+    def _layout_lines(self) -> None:
+        """Wrap each step to the panel's width, continuation lines indented."""
+        width = max(self.scrollable_content_region.width, 20)
+        lines: list[tuple[int, str]] = []
+        self._first_line = []
+        for position, step in enumerate(self._steps):
+            self._first_line.append(len(lines))
+            wrapped = textwrap.wrap(step_line(step), width, subsequent_indent="     ")
+            lines += [(position, text) for text in wrapped]
+        self._lines = lines or [(-1, NO_PLAN)]
+        self.virtual_size = Size(width, len(self._lines))
+
+    def render_line(self, y: int) -> Strip:
+        index = self.scroll_offset.y + y
+        width = self.scrollable_content_region.width
+        if not 0 <= index < len(self._lines):
+            return Strip.blank(width, self.rich_style)
+        step, text = self._lines[index]
+        component = "plan--empty" if step < 0 else f"plan--{self._steps[step].status}"
+        style = self.rich_style + self.get_component_rich_style(component)
+        return Strip([Segment(text, style)], len(text)).crop_extend(0, width, self.rich_style)
+
+
+def _glyphed(step: StepView, line: str) -> str:
+    """Return a step's first line with the glyph of its state."""
+    return GLYPHS[step.status] + line[1:]

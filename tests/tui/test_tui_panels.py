@@ -14,7 +14,7 @@ from chatbot.session import Busy, PlanShown, StepState, StepStateChanged, StepVi
 from chatbot.tui.chat_input import ChatInput
 from chatbot.tui.conversation import Speaker
 from chatbot.tui.knowledge_panel import KnowledgePanel
-from chatbot.tui.plan_panel import PlanPanel, StepRow
+from chatbot.tui.plan_panel import PlanPanel
 from chatbot.tui.status_line import StatusLine
 
 App = tuple[SemplanApp, Pilot[None]]
@@ -99,7 +99,10 @@ async def test_a_replaced_step_is_marked_as_replaced(started: App) -> None:
     await wait_until(pilot, lambda: len(plan.steps) == 2)
     await pilot.pause()
     assert plan.steps[1].status is StepState.REPLACED
-    assert list(plan.query(StepRow))[1].has_class("-replaced")
+    line = plan.render_line(1)
+    assert line.text.startswith("↺ 2. pick up the coke")
+    style = list(line)[0].style
+    assert style is not None and style.strike
 
 
 async def test_a_state_for_a_step_not_shown_changes_nothing(started: App) -> None:
@@ -145,3 +148,16 @@ async def test_the_chat_takes_lines_while_the_models_are_still_loading() -> None
         plan = app.query_one(PlanPanel)
         await wait_until(pilot, lambda: [s.status for s in plan.steps] == [StepState.DONE])
         assert "loading" not in str(status.render())
+
+
+async def test_a_long_step_wraps_onto_an_indented_line(started: App) -> None:
+    app, pilot = started
+    plan = app.query_one(PlanPanel)
+    long = "look for the small red coke on the kitchen table next to the fridge"
+    emit_from_thread(app, PlanShown((StepView(0, long), StepView(1, "go to Jamie"))))
+    await wait_until(pilot, lambda: len(plan.steps) == 2)
+    await pilot.pause()
+    lines = [plan.render_line(y).text.rstrip() for y in range(4)]
+    assert lines[0].startswith("· 1. look for")
+    assert lines[1].startswith("     ") and lines[1].strip()
+    assert any(line.startswith("· 2. go to Jamie") for line in lines)
