@@ -10,6 +10,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from chatbot.nlu.descriptions import (
+    WRAPPERS,
+    person_descriptions,
+    untagged_imperative,
+    without_descriptions,
+)
 from chatbot.nlu.mentions import (
     SPEAKER_WORDS,
     Mention,
@@ -43,12 +49,6 @@ from kb.lexicon import Lexicon, number_value, verb_action
 
 CLAUSE_RELATIONS = frozenset(
     {"root", "conj", "parataxis", "dep", "xcomp", "ccomp", "advcl", "appos", "list", "vocative"}
-)
-# Verbs that only wrap the request ("I want you to ...", "please ...").
-WRAPPERS = frozenset(
-    {"want", "need", "like", "love", "wish", "mind", "try", "ask", "request", "require",
-     "please", "let", "help", "have", "would", "prefer", "be", "do", "can", "could", "will",
-     "may", "must", "shall", "should", "thank", "thanks", "excuse", "hey", "hello"}
 )
 # Requests with no action verb: "I need a coke", "can I have the remote".
 REQUEST_VERBS = frozenset({"want", "need", "like", "love", "wish", "have", "prefer"})
@@ -121,9 +121,14 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
 def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]:
     """Return verbs heading a clause that are neither actions nor polite wrappers."""
     found = []
+    described = person_descriptions(sentence, lexicon)
     for word in sentence.words:
         base = word.deprel.split(":")[0]
+        if word.id in described:
+            continue  # "the person raising their arm": a description, not a task
         if word.upos != "VERB" or base not in CLAUSE_RELATIONS:
+            if untagged_imperative(sentence, word, lexicon):
+                found.append(word)
             continue
         lemma = lemma_of(word)
         if verb_action(lemma) is not None or lemma in WRAPPERS or word.text.lower() in WRAPPERS:
@@ -138,12 +143,19 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
 
 def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause, ...]:
     """Return the clauses of one sentence in word order."""
-    verbs = [w for w in sentence.words if is_action_verb(sentence, w, lexicon)]
+    described = person_descriptions(sentence, lexicon)
+    verbs = [
+        w for w in sentence.words
+        if w.id not in described and is_action_verb(sentence, w, lexicon)
+    ]
     verb_ids = {v.id for v in verbs}
     owned = dependents_by_verb(sentence, verbs)
     clauses = [
         replace(
-            _clause(sentence, index, verb, verb_ids, lexicon, owned.get(verb.id, ())),
+            _clause(
+                sentence, index, verb, verb_ids, lexicon,
+                without_descriptions(sentence, owned.get(verb.id, ()), described),
+            ),
             end=min([v.id for v in verbs if v.id > verb.id], default=10_000),
         )
         for verb in verbs

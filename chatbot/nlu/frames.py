@@ -81,6 +81,8 @@ class _Draft:
     source: Argument | None = None
     goal: Argument | None = None
     adverb_goal: str | None = None
+    sources: list[Argument] = field(default_factory=list)
+    """Every "from" place, for objects that each say their own."""
 
 
 def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
@@ -177,6 +179,7 @@ def _roles(clause: Clause) -> _Draft:
         kind = _case_kind(argument)
         if kind == "from":
             draft.source = draft.source or argument
+            draft.sources.append(argument)
         elif kind == "to" or (kind == "for" and action is not Action.FIND):
             if _personal(argument.mention) and action in (Action.GIVE, Action.BRING, Action.GET):
                 recipient = recipient or argument
@@ -229,7 +232,7 @@ def _says_where_the_person_is(argument: Argument, recipient: Argument | None) ->
         recipient is not None
         and recipient.case is not None
         and argument.mention.head > recipient.mention.head
-        and argument.mention.top == "room"
+        and argument.mention.top in ("room", "furniture")
     )
 
 
@@ -243,6 +246,10 @@ def _nested_places(draft: _Draft, action: Action) -> None:
             kind = _case_kind(place)
             if kind == "to" and holder is draft.source:
                 draft.goal = draft.goal or place
+            elif kind in ("for", "to") and _personal(place.mention) and action in (
+                Action.GIVE, Action.BRING, Action.GET
+            ):
+                draft.goal = draft.goal or place  # "get the cup *for Alex* from the table"
             elif kind in ("from", "location") and holder is not draft.source:
                 if action is Action.MOVE:
                     continue
@@ -305,12 +312,27 @@ def _expand(draft: _Draft) -> Iterator[SlotMentions]:
     goal = draft.goal.mention if draft.goal else None
     if draft.objects:
         first = draft.objects[0]
-        for mention in (first.mention, *first.conjuncts):
-            yield SlotMentions(mention, source, goal)
+        things = (first.mention, *first.conjuncts)
+        for position, mention in enumerate(things):
+            yield SlotMentions(mention, _own_source(draft, things, position) or source, goal)
     else:
         goals = (goal, *draft.goal.conjuncts) if draft.goal is not None else (None,)
         for each in goals:
             yield SlotMentions(None, source, each)
+
+
+def _own_source(draft: _Draft, things: tuple[Mention, ...], position: int) -> Mention | None:
+    """Return the "from" place said right after one of several objects, None if shared.
+
+    "a fruit from the fridge and a snack from the cupboard": each has its own;
+    "a coke and a beer from the cupboard": one place for both.
+    """
+    if len(draft.sources) < 2:
+        return None
+    start = things[position].head
+    end = things[position + 1].head if position + 1 < len(things) else draft.clause.end
+    own = [a.mention for a in draft.sources if start < a.mention.head < end]
+    return own[0] if own else None
 
 
 def _resolve(slots: SlotMentions, action: Action, discourse: Discourse) -> SlotMentions:

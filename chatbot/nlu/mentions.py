@@ -139,7 +139,8 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
     if lower == "one" or (word.lemma.lower() == "one" and not sense.is_entity):
         mention = replace(mention, kind=MentionKind.PRONOUN, name=None, top=None)
     leftovers = tuple(i for i in chunk if i not in span)
-    mention = _with_attributes(mention, sentence, word, leftovers, lexicon)
+    named = tuple(i for i in span if i != word.id)
+    mention = _with_attributes(mention, sentence, word, leftovers, lexicon, named)
     return _determiner_before(mention, sentence, chunk[0])
 
 
@@ -262,8 +263,18 @@ def _unknown(
 
 
 def _with_attributes(
-    mention: Mention, sentence: Sentence, head: Word, leftovers: tuple[int, ...], lexicon: Lexicon
+    mention: Mention,
+    sentence: Sentence,
+    head: Word,
+    leftovers: tuple[int, ...],
+    lexicon: Lexicon,
+    named: tuple[int, ...] = (),
 ) -> Mention:
+    """Return the mention with the colour, size, number, owner and determiner around it.
+
+    Words of the known phrase itself (``named``: "orange" of "orange juice") are no
+    attributes of it.
+    """
     colour = size = None
     number_words: list[str] = []
     for i in leftovers:
@@ -276,7 +287,7 @@ def _with_attributes(
             number_words.append(text)
     for child in sentence.children(head.id):
         text = child.text.lower()
-        if child.id in leftovers:
+        if child.id in leftovers or child.id in named:
             continue
         if child.deprel in ("amod", "compound", "nmod", "dep") and colour is None:
             colour = colour_of(text) if child.upos in ("ADJ", "NOUN", "PROPN") else None
@@ -327,6 +338,8 @@ def _owner_mention(sentence: Sentence, word: Word, lexicon: Lexicon, index: int)
             MentionKind.ENTITY, text, index, word.id, sense.name, sense.top,
             gender=lexicon.gender_of(sense.name),
         )
+    if sense is not None:
+        return Mention(MentionKind.UNKNOWN, text, index, word.id)  # "of the cupboard": no owner
     if _NAME_TEXT.match(text):
         return Mention(MentionKind.UNKNOWN_NAME, text, index, word.id, lower, "human")
     return Mention(MentionKind.UNKNOWN, text, index, word.id)

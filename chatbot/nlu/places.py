@@ -61,9 +61,20 @@ def places_of(
                     places=places_of(sentence, index, target, lexicon, verb_ids, depth + 1),
                 )
             )
-        elif base == "acl":
+        elif base == "acl" and not _about_a_person(sentence, word, child, lexicon):
             found.extend(_relativeplaces_of(sentence, index, child, lexicon))
     return tuple(found)
+
+
+def _about_a_person(sentence: Sentence, noun: Word, clause_head: Word, lexicon: Lexicon) -> bool:
+    """Return True for "who is on the sofa" hung on a thing: it says where a person is."""
+    if not any(
+        c.deprel.startswith("nsubj") and c.text.lower() in ("who", "whom")
+        for c in sentence.children(clause_head.id)
+    ):
+        return False
+    sense = lexicon.sense(noun.text)
+    return sense is None or sense.top != "human"
 
 
 def _relativeplaces_of(
@@ -96,7 +107,18 @@ def case_words(sentence: Sentence, word: Word) -> str | None:
         ):
             words.append(child.text.lower())
             words.extend(g.text.lower() for g in sentence.children(child.id) if g.deprel == "fixed")
+    if words == ["of"] and _out_before(sentence, word):
+        return "out of"  # "take the soup out of the cupboard" with "out" read as a particle
     return " ".join(words) if words else None
+
+
+def _out_before(sentence: Sentence, word: Word) -> bool:
+    """Return True if the "of" of ``word`` comes right after a particle "out"."""
+    of = next(c for c in sentence.children(word.id) if c.text.lower() == "of")
+    if of.id < 2:
+        return False
+    before = sentence.word(of.id - 1)
+    return before.text.lower() == "out" and before.deprel in ("compound:prt", "advmod")
 
 
 def of_nominal(sentence: Sentence, word: Word) -> Word | None:

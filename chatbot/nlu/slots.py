@@ -81,9 +81,11 @@ def check_frame(
         elif thing.top in ("room", "furniture") or (
             thing.top == "human" and action is not Action.BRING and action is not Action.FIND
         ):
-            problems.append(
-                Problem(ProblemKind.IMPOSSIBLE, thing.text, index, "object", f"cannot {action}")
-            )
+            detail = "person" if thing.top == "human" else f"cannot {action}"
+            problems.append(Problem(ProblemKind.IMPOSSIBLE, thing.text, index, "object", detail))
+        elif thing.top == "human" and names["goal"] not in (None, SPEAKER):
+            # "take James from the counter to the study" (bring): guiding a person
+            problems.append(Problem(ProblemKind.IMPOSSIBLE, thing.text, index, "object", "person"))
     if action is Action.MOVE and names["goal"] is None and slots.goal is None:
         problems.append(Problem(ProblemKind.MISSING_GOAL, "", index, detail="move"))
     if action is Action.PUT and names["goal"] is None and slots.goal is None:

@@ -187,6 +187,8 @@ def error_message(problem: Problem) -> str:
     if problem.kind is ProblemKind.IMPOSSIBLE:
         if problem.slot == "goal":
             return f"I can't do that: the {words} is not a place to put or go to."
+        if problem.detail == "person":
+            return f"Sorry, I can't guide or carry people, so I can't take {words} anywhere."
         return f"I can't do that: I can't pick up or carry the {words}."
     if problem.kind is ProblemKind.ABSURD_COUNT:
         return (

@@ -23,7 +23,11 @@ def test_a_regular_plural_names_the_type_and_says_plural() -> None:
 
 def test_an_es_plural_names_the_type() -> None:
     sense = lexicon().sense("peaches")
-    assert sense is None  # no peach type: an unknown word is not invented
+    assert sense is not None and sense.name == "peach" and sense.plural
+
+
+def test_an_es_plural_of_an_unknown_word_is_not_invented() -> None:
+    assert lexicon().sense("mangoes") is None
 
 
 def test_synonyms_map_to_type_names() -> None:
