@@ -170,8 +170,11 @@ class RobotSession:
             self._emit(BackendError(f"the task failed inside the robot: {error}"))
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
         record.outcome = outcome
-        self.say(_outcome_line(outcome))
-        self._emit(TaskEnded(outcome.ok, outcome.reason))
+        line = _outcome_line(outcome)
+        with self._lock:
+            self.said.append(line)
+        # one line: the chat shows it in the colour of the outcome
+        self._emit(TaskEnded(outcome.ok, line))
         self.views.show_knowledge()
         self._emit(Busy(False, ""))
         with self._lock:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from asp import events as ev
+from chatbot.knowledge_words import fact_words
 from chatbot.session import (
     KnowledgeShown,
     PlanShown,
@@ -125,8 +126,12 @@ class EventViews:
         snapshot = self.kb.snapshot()
         if self.on_knowledge is not None:
             self.on_knowledge(snapshot)
-        beliefs = sorted(str(b.fact) for b in snapshot.beliefs if b.fact.pred not in _STATIC)
-        assumptions = sorted(f"{a.fact} ({a.source.value})" for a in snapshot.assumptions)
+        beliefs = sorted(
+            fact_words(b.fact, snapshot) for b in snapshot.beliefs if b.fact.pred not in _STATIC
+        )
+        assumptions = sorted(
+            f"{fact_words(a.fact, snapshot)} ({a.source.value})" for a in snapshot.assumptions
+        )
         self.emit(
             KnowledgeShown(
                 tuple(beliefs[:MAX_KNOWLEDGE_LINES]), tuple(assumptions[:MAX_KNOWLEDGE_LINES])

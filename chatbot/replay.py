@@ -18,7 +18,7 @@ from pathlib import Path
 from asp.events import Conflict
 from chatbot.engine import RobotSession, TaskRecord
 from chatbot.nlu.understand import Parser
-from chatbot.session import RobotSaid, SessionEvent
+from chatbot.session import RobotSaid, SessionEvent, TaskEnded
 from chatbot.transcript import (
     Expectations,
     Outcome,
@@ -119,7 +119,7 @@ def _replay_one(
     lines: list[str] = []
 
     def emit(event: SessionEvent) -> None:
-        if isinstance(event, RobotSaid):
+        if isinstance(event, RobotSaid | TaskEnded):
             lines.append(event.text)
 
     session = RobotSession(kb, parser, robot, emit)
