@@ -340,4 +340,5 @@ CLAUSES: tuple[tuple[ClauseBuilder, float], ...] = (
 
 def any_clause(rng: Rng, finite: bool) -> Phrase:
     builders, weights = zip(*CLAUSES, strict=True)
-    return rng.choices(builders, weights)[0](rng, finite)
+    build: Callable[[Rng, bool], Phrase] = rng.choices(builders, weights)[0]
+    return build(rng, finite)

@@ -73,6 +73,7 @@ def with_determiner(rng: Rng, words: list[Node], plural: bool, mass: bool) -> li
         if roll < 0.9:
             return words  # bare plural
         return [det("the").attach(head, "det"), *words]
+    choices: tuple[str, ...]
     if mass:
         choices = ("the", "some", "any", "this", "that", "")
     else:

@@ -250,11 +250,11 @@ def question(rng: Rng) -> tuple[list[Node], Node, str]:
         return [word], word, rng.choice(("?", "?", ""))
     if roll < 0.7:
         who = wh_pron(rng.choice(("what", "who")))
-        where = phrases.place(rng)
-        who.attach(where.head, "nsubj")
-        words = [who, aux("is").attach(where.head, "cop"),
-                 adp(rng.choice(("on", "in", "at"))).attach(where.head, "case"), *where.words]
-        return words, where.head, "?"
+        place = phrases.place(rng)
+        who.attach(place.head, "nsubj")
+        words = [who, aux("is").attach(place.head, "cop"),
+                 adp(rng.choice(("on", "in", "at"))).attach(place.head, "case"), *place.words]
+        return words, place.head, "?"
     if roll < 0.85:
         verb = vocab.FIND[rng.choice(("see", "find", "locate", "spot"))].infinitive()
         helper = aux(rng.choice(("do", "did", "can", "could")))
@@ -263,11 +263,11 @@ def question(rng: Rng) -> tuple[list[Node], Node, str]:
         return [helper.attach(verb, "aux"), pron("you").attach(verb, "nsubj"), verb,
                 *obj.words], verb, "?"
     subject = phrases.thing(rng) if chance(rng, 0.5) else phrases.person_name(rng)
-    where = phrases.place(rng)
-    copula = aux("are" if subject.number == "Plur" else "is").attach(where.head, "cop")
-    subject.attach(where.head, "nsubj")
-    preposition = adp(rng.choice(("in", "on", "at"))).attach(where.head, "case")
-    return [copula, *subject.words, preposition, *where.words], where.head, "?"
+    place = phrases.place(rng)
+    copula = aux("are" if subject.number == "Plur" else "is").attach(place.head, "cop")
+    subject.attach(place.head, "nsubj")
+    preposition = adp(rng.choice(("in", "on", "at"))).attach(place.head, "case")
+    return [copula, *subject.words, preposition, *place.words], place.head, "?"
 
 
 def answer(rng: Rng) -> tuple[list[Node], Node, str]:
@@ -319,4 +319,5 @@ UTTERANCES: tuple[tuple[Callable[[Rng], tuple[list[Node], Node, str]], float], .
 def utterance(rng: Rng) -> tuple[list[Node], Node, str]:
     """Return a random utterance's words, root word and end mark."""
     builders, weights = zip(*UTTERANCES, strict=True)
-    return rng.choices(builders, weights)[0](rng)
+    build: Callable[[Rng], tuple[list[Node], Node, str]] = rng.choices(builders, weights)[0]
+    return build(rng)

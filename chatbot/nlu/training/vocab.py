@@ -8,7 +8,9 @@ reach past the default house on purpose.
 
 from __future__ import annotations
 
-from chatbot.nlu.training.words import Verb, verb
+# verb is re-exported: the clause builders make irregular verbs with vocab.verb(...)
+from chatbot.nlu.training.words import Verb
+from chatbot.nlu.training.words import verb as verb
 
 ROOMS = (
     "study", "kitchen", "dining room", "living room", "bedroom", "guest bedroom",
