@@ -17,6 +17,7 @@ from kb.frames import Action
 from kb.lexicon_words import (
     COLOURS,
     DIGITS,
+    ENTITY_SYNONYMS,
     IRREGULAR_PLURALS,
     MULTIPLIERS,
     NUMBER_WORDS,
@@ -117,6 +118,9 @@ class Lexicon:
                 entity_words.setdefault(normalise(entity.name), entity.id)
             if top == "human" and entity.type in ("female", "male"):
                 people_genders.setdefault(entity.id, entity.type)
+        for word, entity_id in ENTITY_SYNONYMS.items():
+            if entity_id in entity_tops:
+                entity_words.setdefault(normalise(word), entity_id)
         return Lexicon(
             types=types,
             type_words=MappingProxyType(type_words),

@@ -89,6 +89,21 @@ TYPE_SYNONYMS: Mapping[str, str] = MappingProxyType(
         "waste basket": "trash_bin",
         "wastebasket": "trash_bin",
         "bin": "trash_bin",
+        "energy drink": "drink",
+        "choco flakes": "cereal",
+        "freezer": "fridge",
+        "tea spoon": "spoon",
+        "teaspoon": "spoon",
+        "pasta": "food",
+    }
+)
+
+# Other names of furniture a house names by id ("dining_table"); used where it exists.
+ENTITY_SYNONYMS: Mapping[str, str] = MappingProxyType(
+    {
+        "dining room table": "dining_table",
+        "dinner table": "dining_table",
+        "living room table": "living_table",
     }
 )
 

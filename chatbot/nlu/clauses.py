@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 
 from chatbot.nlu.descriptions import (
     WRAPPERS,
+    helps_another,
     person_descriptions,
     untagged_imperative,
     without_descriptions,
@@ -131,6 +132,9 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
                 found.append(word)
             continue
         lemma = lemma_of(word)
+        if helps_another(sentence, word):
+            found.append(word)  # "help Michael get to bed": a task for a person
+            continue
         if verb_action(lemma) is not None or lemma in WRAPPERS or word.text.lower() in WRAPPERS:
             continue
         if _starts_known_phrase(sentence, word, lexicon) or _inside_relative(sentence, word):
@@ -320,8 +324,8 @@ def _split_recipient(
             person = replace(argument, relation="iobj")
             return [person, thing] if thing is not None else [argument]
         if not personal and base in ("compound", "flat") and child.id < head.id:
-            if is_possessive_token(child):
-                continue
+            if is_possessive_token(child) or _starts_known_phrase(sentence, child, lexicon):
+                continue  # "the Energy drink": one known phrase, not a person's drink
             person_mention = mention_at(sentence, child, lexicon, index)
             if person_mention.top == "human" and person_mention.kind is not MentionKind.TYPE:
                 return [Argument(person_mention, None, "iobj"), argument]

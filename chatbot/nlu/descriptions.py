@@ -22,6 +22,7 @@ WRAPPERS = frozenset(
      "please", "let", "help", "have", "would", "prefer", "be", "do", "can", "could", "will",
      "may", "must", "shall", "should", "thank", "thanks", "excuse", "hey", "hello"}
 )
+_HELPED_SPEAKER = frozenset({"me", "us"})
 _PLACE_TOPS = ("room", "furniture")
 _ENDS = ("PUNCT", "CCONJ", "SCONJ")
 
@@ -138,3 +139,14 @@ def _unknown_word(word: Word, lexicon: Lexicon) -> bool:
     if _is_action(word) or text in WRAPPERS or word.lemma.lower() in WRAPPERS:
         return False
     return text.isalpha() and not is_misread_word(word, lexicon)
+
+
+def helps_another(sentence: Sentence, verb: Word) -> bool:
+    """Return True for "help" with someone other than the speaker as its object.
+
+    "help me find the keys" wraps a find; "help Michael get to bed" is helping a person.
+    """
+    if verb.lemma.lower() != "help":
+        return False
+    objects = [c for c in sentence.children(verb.id) if c.deprel.split(":")[0] == "obj"]
+    return any(c.text.lower() not in _HELPED_SPEAKER for c in objects)

@@ -24,7 +24,7 @@ from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.parse import Parse
-from chatbot.nlu.places import Argument
+from chatbot.nlu.places import Argument, goes_with_someone
 from chatbot.nlu.slots import (
     Problem,
     ProblemKind,
@@ -102,6 +102,10 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         if clause.action is None:
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, clause.lemma))
             continue
+        if clause.action is Action.MOVE and goes_with_someone(clause.arguments):
+            # "go with Robin", "come with me": following or guiding, not a move
+            problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, f"{clause.lemma} with"))
+            continue
         draft = _roles(clause)
         for slots in _expand(draft):
             resolved = _resolve(slots, draft.action, discourse)
@@ -167,7 +171,9 @@ def _roles(clause: Clause) -> _Draft:
             elif draft.goal is None:
                 draft.goal = argument
     elif action is Action.FIND:
-        draft.objects = core[:1]
+        # "find me a knife": the person it is found for is not what is sought
+        things = [a for a in core if not (a.relation == "iobj" and _personal(a.mention))]
+        draft.objects = (things or core)[:1]
         sought = [a for a in cased if a.case == "for"]
         if sought and (not draft.objects or draft.objects[0].mention.top in ("room", "furniture")):
             draft.source = draft.objects[0] if draft.objects else None

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from chatbot.nlu.mentions import Mention, mention_at
+from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Sentence, Word
 from kb.lexicon import Lexicon
 
@@ -136,3 +136,17 @@ def is_relative_place(sentence: Sentence, word: Word) -> bool:
         for c in children
     )
     return has_subject and case_words(sentence, word) is not None
+
+
+def goes_with_someone(arguments: tuple[Argument, ...]) -> bool:
+    """Return True when one of a verb's arguments is a person it goes with ("with Robin")."""
+    people = (MentionKind.SPEAKER, MentionKind.UNKNOWN_NAME)
+    return any(
+        a.case == "with"
+        and (
+            a.mention.kind in people
+            or a.mention.top == "human"
+            or (a.mention.pronoun or "") in ("her", "him", "them", "us")
+        )
+        for a in arguments
+    )

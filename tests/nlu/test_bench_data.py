@@ -82,3 +82,30 @@ def test_the_gpsr_files_are_what_the_seeded_generator_writes(
     assert module.main(["--out", str(tmp_path)]) == 0
     for name in GPSR_FILES:
         assert (tmp_path / name).read_text() == (DATA / name).read_text(), name
+
+
+PUBLIC_KEYS = COMMAND_KEYS | {"source"}
+
+
+def test_the_public_gpsr_set_has_60_to_100_commands_with_a_source_each() -> None:
+    rows = _rows("gpsr_public.jsonl")
+    assert 60 <= len(rows) <= 100
+    for row in rows:
+        assert set(row) == PUBLIC_KEYS, row
+        assert str(row["source"]).strip(), row
+        assert row["outcome"] in ("frames", "error", "clarify"), row
+
+
+def test_public_gpsr_labels_are_frames_that_frames_from_json_reads() -> None:
+    for row in _rows("gpsr_public.jsonl"):
+        frames = frames_from_json(row["frames"])
+        assert bool(frames) == (row["outcome"] == "frames"), row
+
+
+def test_public_gpsr_ids_and_texts_are_unique_and_new() -> None:
+    rows = _rows("gpsr_public.jsonl")
+    texts = [str(r["text"]).lower() for r in rows]
+    assert len({r["id"] for r in rows}) == len(rows)
+    assert len(set(texts)) == len(texts)
+    generated = {str(r["text"]).lower() for name in GPSR_FILES for r in _rows(name)}
+    assert not set(texts) & generated
