@@ -51,6 +51,11 @@ a few steps and clingo's optimisation picks the trips that pass the fewest doors
 Up to this size door-by-door plans are found fast and are shortest outright.
 """
 
+ROOM_TRAVEL_DELIVERIES = 3
+"""Deliveries from which trips are planned room to room in any house: the orders to
+try grow with the count, and room to room they were 1.5-2x faster at four deliveries
+(five rooms and 40), with plans of the same lengths (benchmarks/plan_bench.py)."""
+
 
 def deliveries(problem: Problem) -> int:
     """Return how many things must end up held by people (every candidate needed)."""
@@ -131,7 +136,10 @@ class _Search:
         self.ground_s = 0.0
         self.solve_s = 0.0
         self.horizon = 0
-        self.room_travel = len(problem.domains.get(Kind.ROOM, ())) >= planner.room_travel_from
+        rooms = len(problem.domains.get(Kind.ROOM, ()))
+        self.room_travel = (
+            rooms >= planner.room_travel_from or deliveries(problem) >= ROOM_TRAVEL_DELIVERIES
+        )
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
