@@ -79,9 +79,12 @@ SCENARIOS = (
         4,
         "unexpected target",
         (_bring("coke"), _bring("beer")),
+        # As in transcripts/scenario4_unexpected_target.yaml: our robot sees the cupboard
+        # from the study through the open door, so the remembered beer is gone too.
         events=(
             {"do": "remove", "object": "coke1"},
             {"do": "remove", "object": "coke2"},
+            {"do": "remove", "object": "beer1"},
             _add("coke4", "coke", "dining_table", "red", "small"),
             _add("beer2", "beer", "dining_table", "brown", "medium"),
         ),
