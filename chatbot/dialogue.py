@@ -18,6 +18,7 @@ from asp.planner import Planner
 from asp.request import plan_frames
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist, Statement
+from chatbot.nlu.caveats import caveat_text
 from chatbot.nlu.checks import (
     is_name,
     looks_like_command,
@@ -70,10 +71,13 @@ class Dialogue:
         self.pending: _Pending | None = None
         self.last_frames: tuple[Frame, ...] = ()
         self._last_choice: tuple[str, tuple[str, ...]] | None = None
+        self.caveat = ""
+        """What the command asked that the robot cannot judge, said with its plan."""
 
     def reset(self) -> None:
         """Forget the conversation: the question asked, the task, the mentions."""
         self.pending, self.last_frames, self._last_choice = None, (), None
+        self.caveat = ""
         self.discourse.forget()
 
     def handle(self, text: str) -> Reply:
@@ -118,6 +122,7 @@ class Dialogue:
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
         if understanding.error is not None:
             return Reply(understanding.error, ReplyKind.CANNOT)
+        self.caveat = caveat_text(understanding.unjudged)
         frames = understanding.frames
         negated = tuple(f for f in frames if is_negated(f))
         if negated and len(negated) == len(frames):
@@ -184,7 +189,8 @@ class Dialogue:
             )
         what = describe_frames(frames, snapshot.entities)
         if result.solved:
-            return Reply(f"OK, I will {what}.", ReplyKind.PLAN, frames=frames, plan=result)
+            text = " ".join(filter(None, (f"OK, I will {what}.", self.caveat)))
+            return Reply(text, ReplyKind.PLAN, frames=frames, plan=result)
         reason = result.explanation or f"the planner says {result.status.value}"
         return Reply(f"I can't {what}: {reason}", ReplyKind.CANNOT, frames=frames)
 

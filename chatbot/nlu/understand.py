@@ -9,10 +9,11 @@ back is KB names the lexicon minted or checked.
 from __future__ import annotations
 
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Any, Protocol
 
+from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.parse import Parse
@@ -76,6 +77,8 @@ class Understanding:
     clarify: Clarify | None = None
     error: str | None = None
     mentions: tuple[SlotMentions, ...] = field(default=(), compare=False)
+    unjudged: tuple[str, ...] = field(default=(), compare=False)
+    """Adjectives of the objects the robot cannot judge ("heaviest"): the frames ignore them."""
 
     def __post_init__(self) -> None:
         if self.clarify is not None and self.error is not None:
@@ -127,7 +130,9 @@ class Understander:
         understanding = judge(cleaned, reading)
         if understanding.error is not None:
             discourse.mentions[:] = saved  # a refused command leaves no antecedents
-        return understanding
+            return understanding
+        unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
+        return replace(understanding, unjudged=unjudged) if unjudged else understanding
 
 
 def _refusal(cleaned: str, raw: str) -> str | None:
