@@ -65,3 +65,15 @@ def short(frame: Frame) -> tuple[str, str | None, str | None, str | None]:
 
 def mods(frame: Frame) -> set[tuple[str, str, object]]:
     return {(m.attr.value, m.of, m.value) for m in frame.modifiers}
+
+
+def read(understander: Understander, text: str) -> Understanding:
+    """Return what a fresh conversation makes of ``text``."""
+    return understander.understand(text, Discourse())
+
+
+def frames_of(understander: Understander, text: str) -> list[tuple[object, ...]]:
+    """Return the short frames of ``text``, failing the test on a question or error."""
+    result = read(understander, text)
+    assert result.ok, result.to_json()
+    return [short(f) for f in result.frames]

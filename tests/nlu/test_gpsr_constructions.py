@@ -6,32 +6,9 @@ trees, so a retrained parser that reads a sentence differently still tests the r
 
 from __future__ import annotations
 
-import pytest
-from nlu_helpers import mods, short, understand
+from nlu_helpers import frames_of, mods, read, short, understand
 
-from chatbot.nlu.coref import Discourse
-from chatbot.nlu.pipeline import load_parser
-from chatbot.nlu.understand import Understander, Understanding
-from kb.lexicon import Lexicon
-from kb.store import KnowledgeBase
-from kb.world import load_world
-
-
-@pytest.fixture(scope="module")
-def understander() -> Understander:
-    with KnowledgeBase.from_world(load_world(None)) as kb:
-        lexicon = Lexicon.from_snapshot(kb.snapshot())
-    return Understander(load_parser(), lexicon)
-
-
-def read(understander: Understander, text: str) -> Understanding:
-    return understander.understand(text, Discourse())
-
-
-def frames_of(understander: Understander, text: str) -> list[tuple[object, ...]]:
-    result = read(understander, text)
-    assert result.ok, result.to_json()
-    return [short(f) for f in result.frames]
+from chatbot.nlu.understand import Understander
 
 
 def test_gpsr_objects_and_furniture_words_name_house_types(understander: Understander) -> None:

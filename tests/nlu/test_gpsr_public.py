@@ -7,34 +7,12 @@ tests the rule.
 
 from __future__ import annotations
 
-import pytest
-from nlu_helpers import ENTITIES, lexicon, short, understand
+from nlu_helpers import ENTITIES, frames_of, lexicon, read, short, understand
 
-from chatbot.nlu.coref import Discourse
-from chatbot.nlu.pipeline import load_parser
-from chatbot.nlu.understand import Understander, Understanding
+from chatbot.nlu.understand import Understander
 from kb.lexicon import Lexicon
 from kb.snapshot import Entity
-from kb.store import KnowledgeBase
 from kb.types import TypeHierarchy
-from kb.world import load_world
-
-
-@pytest.fixture(scope="module")
-def understander() -> Understander:
-    with KnowledgeBase.from_world(load_world(None)) as kb:
-        lexicon = Lexicon.from_snapshot(kb.snapshot())
-    return Understander(load_parser(), lexicon)
-
-
-def read(understander: Understander, text: str) -> Understanding:
-    return understander.understand(text, Discourse())
-
-
-def frames_of(understander: Understander, text: str) -> list[tuple[object, ...]]:
-    result = read(understander, text)
-    assert result.ok, result.to_json()
-    return [short(f) for f in result.frames]
 
 
 def test_the_person_a_thing_is_found_for_is_not_what_is_sought(
