@@ -8,6 +8,7 @@ person's lines and commands go to it as method calls that return at once.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import threading
 import time
 from collections.abc import Callable, Iterable
@@ -279,7 +280,10 @@ class SemplanApp(App[None]):
             try:
                 self.shutdown_backend()
             finally:
-                loop.call_soon_threadsafe(finished.set)
+                # the app may have ended another way meanwhile (its loop closed): then
+                # nobody waits for this any more
+                with contextlib.suppress(RuntimeError):
+                    loop.call_soon_threadsafe(finished.set)
 
         # A daemon thread: a backend that never returns must not keep the process alive.
         threading.Thread(target=shut_down, name="semplan-shutdown", daemon=True).start()
