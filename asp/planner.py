@@ -24,7 +24,7 @@ from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
-from asp.routes import door_distances, open_routes, route, shortest_hops
+from asp.routes import door_distances, router, shortest_hops
 from kb.facts import Fact, Pred
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
@@ -259,7 +259,7 @@ class _Search:
                 fact(symbols.predicate("hop", room, target, following))
             if self.room_travel:
                 fact(symbols.predicate("room_travel"))
-                for start, room, hops in open_routes(problem):
+                for start, room, hops in door_distances(problem, open_only=True):
                     fact(symbols.predicate("route", start, room, hops))
             count = deliveries(problem)
             if count:
@@ -345,14 +345,16 @@ class _Search:
     ) -> list[tuple[int, tuple[str, tuple[str, ...]]]]:
         """Return the steps with every room-to-room trip (goTo) as the moveIns it
         stands for, numbered again from 1; the executive only knows moveIn."""
+        if not self.room_travel:
+            return occurs  # door by door already, numbered from 1
+        route = router(self.problem)
         steps: list[tuple[str, tuple[str, ...]]] = []
         for _, (name, args) in occurs:
             if name != "goTo":
                 steps.append((name, args))
                 continue
             target, start = args
-            steps += [("moveIn", (into, here, door))
-                      for door, here, into in route(self.problem, start, target)]
+            steps += [("moveIn", (into, here, door)) for door, here, into in route(start, target)]
         return list(enumerate(steps, start=1))
 
     def stopped(self) -> PlanResult:

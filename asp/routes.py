@@ -3,9 +3,13 @@
 ``dist(A,B,D)`` (doors closed or open: a lower bound whatever is opened later) feeds
 the lower bound on the steps left; ``hop(R,T,Next)`` (open doors only) fixes one
 shortest way from each room to each other, so the solver never tries the others.
+Room to room (travel.lp), ``route(A,B,D)`` gives each trip's doors through open ones,
+and ``router`` turns a trip back into the moveIns along that fixed way.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 from asp.actions import Kind
 from asp.initial_state import Problem
@@ -35,21 +39,16 @@ def distances(problem: Problem, open_only: bool) -> dict[str, dict[str, int]]:
     return table
 
 
-def door_distances(problem: Problem) -> list[tuple[str, str, int]]:
-    """Return (room, room, doors between them), counting closed doors as open."""
-    table = distances(problem, open_only=False)
+def door_distances(problem: Problem, open_only: bool = False) -> list[tuple[str, str, int]]:
+    """Return (room, room, doors between them): counting closed doors as open, or
+    (``open_only``) through the doors open at the start only."""
+    table = distances(problem, open_only)
     return [(a, b, d) for a, row in table.items() for b, d in row.items()]
 
 
-def open_routes(problem: Problem) -> list[tuple[str, str, int]]:
-    """Return (room, room, doors between them) through the doors open at the start."""
-    table = distances(problem, open_only=True)
-    return [(a, b, d) for a, row in table.items() for b, d in row.items()]
-
-
-def route(problem: Problem, start: str, target: str) -> list[tuple[str, str, str]]:
-    """Return the (door, from room, into room) passes of the way ``shortest_hops``
-    fixes from ``start`` to ``target`` through open doors; [] if there is none."""
+def router(problem: Problem) -> Callable[[str, str], list[tuple[str, str, str]]]:
+    """Return ``route(start, target)``: the (door, from room, into room) passes of the
+    way ``shortest_hops`` fixes through open doors ([] if there is none)."""
     following = {(room, goal): nxt for room, goal, nxt in shortest_hops(problem)}
     doors = {
         (str(a.args[1]), str(a.args[2])): str(a.args[0])
@@ -57,14 +56,18 @@ def route(problem: Problem, start: str, target: str) -> list[tuple[str, str, str
         if isinstance(a, Fact) and a.pred is Pred.DOOR
         and Fact(Pred.OPEN, (a.args[0],)) in problem.init
     }
-    passes, room = [], start
-    while room != target:
-        nxt = following.get((room, target))
-        if nxt is None:
-            return []
-        passes.append((doors[(room, nxt)], room, nxt))
-        room = nxt
-    return passes
+
+    def route(start: str, target: str) -> list[tuple[str, str, str]]:
+        passes, room = [], start
+        while room != target:
+            nxt = following.get((room, target))
+            if nxt is None:
+                return []
+            passes.append((doors[(room, nxt)], room, nxt))
+            room = nxt
+        return passes
+
+    return route
 
 
 def shortest_hops(problem: Problem) -> list[tuple[str, str, str]]:

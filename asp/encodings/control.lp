@@ -60,10 +60,9 @@ place_goal(O) :- cand(_,inRoom(O,_)).
 % where it is, then on to its person), whichever is more. dist/3 counts doors open
 % or not, so opening one never makes a trip shorter than it says; travelling room to
 % room (travel.lp) a trip is one step however far, and dist/3 is 1 between rooms. The
-% planner asks
-% for the bound at every step (estimate) only where it pays, with three deliveries or
-% more; at the start (start_bound) always, so that it can ground the first horizon
-% worth solving in one go instead of one step at a time.
+% planner asks for the bound at every step (estimate) only where it pays, with three
+% deliveries or more; at the start (start_bound) always, so that it can ground the
+% first horizon worth solving in one go instead of one step at a time.
 #program base.
 estimate_at(0) :- start_bound.
 fixed_room(L,R) :- dom(furniture,L), holds(inRoom(L,R),0).
