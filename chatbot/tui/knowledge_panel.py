@@ -1,24 +1,23 @@
 """The knowledge panel: what the robot believes (saw) apart from what it only assumes.
 
-A line-API scroll view: only the lines in sight are rendered. The default house alone
-has a few hundred beliefs, and as one Static each update rendered all of them on the
-event loop (230 ms at a time, measured by benchmarks/chat_stall_bench.py).
+A LinesView: only the lines in sight are rendered. The default house alone has a few
+hundred beliefs, and as one Static each update rendered all of them on the event loop
+(230 ms at a time, measured by benchmarks/chat_stall_bench.py).
 """
 
 from __future__ import annotations
 
 from typing import ClassVar
 
-from rich.segment import Segment
 from textual.geometry import Size
-from textual.scroll_view import ScrollView
-from textual.strip import Strip
+
+from chatbot.tui.lines import LinesView
 
 BELIEFS_HEADING = "Believed (seen)"
 ASSUMPTIONS_HEADING = "Assumed (told or guessed, not seen)"
 
 
-class KnowledgePanel(ScrollView, can_focus=False):
+class KnowledgePanel(LinesView, can_focus=False):
     """Beliefs first, then assumptions, each under its own heading and style."""
 
     BORDER_TITLE = "Knowledge"
@@ -51,18 +50,8 @@ class KnowledgePanel(ScrollView, can_focus=False):
         width = max(len(text) for _, text in lines)
         self.virtual_size = Size(width, len(lines))
 
-    def render_line(self, y: int) -> Strip:
-        scroll_x, scroll_y = self.scroll_offset
-        index = scroll_y + y
-        width = self.scrollable_content_region.width
-        if index >= len(self._lines):
-            return Strip.blank(width, self.rich_style)
-        component, text = self._lines[index]
-        style = self.rich_style
-        if component:
-            style += self.get_component_rich_style(component)
-        strip = Strip([Segment(text, style)], len(text))
-        return strip.crop_extend(scroll_x, scroll_x + width, self.rich_style)
+    def line_at(self, index: int) -> tuple[str, str] | None:
+        return self._lines[index] if 0 <= index < len(self._lines) else None
 
 
 def _listing(

@@ -1,8 +1,7 @@
 """The plan panel: the steps of the current plan, each marked with how it stands.
 
-A line-API scroll view, like the knowledge panel: a new plan is a list of lines, not
-a widget per step, so showing one mounts nothing and lays nothing out again, and only
-the lines in sight are rendered.
+A LinesView, like the knowledge panel: a new plan is a list of lines, not a widget per
+step, so showing one mounts nothing and lays nothing out again.
 """
 
 from __future__ import annotations
@@ -10,13 +9,11 @@ from __future__ import annotations
 import textwrap
 from typing import ClassVar
 
-from rich.segment import Segment
 from textual import events
 from textual.geometry import Size
-from textual.scroll_view import ScrollView
-from textual.strip import Strip
 
 from chatbot.session import StepState, StepView
+from chatbot.tui.lines import LinesView
 
 GLYPHS = {
     StepState.PENDING: "·",
@@ -33,7 +30,7 @@ def step_line(step: StepView) -> str:
     return f"{GLYPHS[step.status]} {step.index + 1}. {step.text}"
 
 
-class PlanPanel(ScrollView, can_focus=False):
+class PlanPanel(LinesView, can_focus=False):
     """The steps of the plan shown, or a line saying there is none."""
 
     BORDER_TITLE = "Plan"
@@ -96,15 +93,11 @@ class PlanPanel(ScrollView, can_focus=False):
         self._lines = lines or [(-1, NO_PLAN)]
         self.virtual_size = Size(width, len(self._lines))
 
-    def render_line(self, y: int) -> Strip:
-        index = self.scroll_offset.y + y
-        width = self.scrollable_content_region.width
+    def line_at(self, index: int) -> tuple[str, str] | None:
         if not 0 <= index < len(self._lines):
-            return Strip.blank(width, self.rich_style)
+            return None
         step, text = self._lines[index]
-        component = "plan--empty" if step < 0 else f"plan--{self._steps[step].status}"
-        style = self.rich_style + self.get_component_rich_style(component)
-        return Strip([Segment(text, style)], len(text)).crop_extend(0, width, self.rich_style)
+        return ("plan--empty" if step < 0 else f"plan--{self._steps[step].status}", text)
 
 
 def _glyphed(step: StepView, line: str) -> str:
