@@ -113,9 +113,13 @@ class RobotSession:
         """Send a robot line to the listener and keep it for the transcript."""
         if not text:
             return
+        self._keep(text)
+        self._emit(RobotSaid(text, choices))
+
+    def _keep(self, text: str) -> None:
+        """Keep a robot line for the transcript (any thread)."""
         with self._lock:
             self.said.append(text)
-        self._emit(RobotSaid(text, choices))
 
     @property
     def busy(self) -> bool:
@@ -171,8 +175,7 @@ class RobotSession:
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
         record.outcome = outcome
         line = _outcome_line(outcome)
-        with self._lock:
-            self.said.append(line)
+        self._keep(line)
         # one line: the chat shows it in the colour of the outcome
         self._emit(TaskEnded(outcome.ok, line))
         self.views.show_knowledge()
