@@ -13,6 +13,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
+from dataclasses import replace
 from typing import Literal
 
 import clingo
@@ -58,16 +59,18 @@ try grow with the count, and room to room they were 1.5-2x faster at four delive
 
 
 def deliveries(problem: Problem) -> int:
-    """Return how many things must end up held by people (every candidate needed)."""
-    return sum(
-        r.count
-        for r in problem.requirements
-        if r.count == len(r.candidates)
-        and all(
-            isinstance(c, Fact) and c.pred is Pred.IS_HELD and c.args[1] != "robot"
-            for c in r.candidates
-        )
-    )
+    """Return how many things must end up held by people: the requirements whose
+    candidates are all things held by one person (every candidate needed, or any N of
+    them, as in "give Alex a book"), which the lower bound of control.lp counts."""
+    count = 0
+    for requirement in problem.requirements:
+        holders = {
+            c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_HELD else None
+            for c in requirement.candidates
+        }
+        if len(holders) == 1 and None not in holders and holders != {"robot"}:
+            count += requirement.count
+    return count
 
 
 class Planner:
@@ -80,6 +83,7 @@ class Planner:
         time_limit_s: float = 10.0,
         max_horizon: int = 80,
         room_travel_from: int = ROOM_TRAVEL_FROM,
+        prove: bool = False,
         control_factory: ControlFactory = _make_control,
         program: str | None = None,
     ) -> None:
@@ -87,6 +91,8 @@ class Planner:
         self.time_limit_s = time_limit_s
         self.max_horizon = max_horizon
         self.room_travel_from = room_travel_from
+        self.prove = prove
+        """Check a room-to-room plan door by door (see _Search.prove)."""
         self._factory = control_factory
         self._program = program if program is not None else load_domain_program()
         self._lock = threading.Lock()
@@ -106,8 +112,7 @@ class Planner:
         search = _Search(self, problem)
         done = threading.Event()
         watchdog = threading.Thread(target=self._watch, args=(search, done), daemon=True)
-        with self._lock:
-            self._control = search.ctl
+        self._use(search.ctl)
         watchdog.start()
         try:
             return search.run()
@@ -116,6 +121,11 @@ class Planner:
             watchdog.join()
             with self._lock:
                 self._control = None
+
+    def _use(self, control: clingo.Control) -> None:
+        """Make ``control`` the one that interrupt() and the deadline stop."""
+        with self._lock:
+            self._control = control
 
     def _watch(self, search: _Search, done: threading.Event) -> None:
         """Interrupt the search at its deadline or on interrupt(), until it ends."""
@@ -128,7 +138,12 @@ class Planner:
 
 
 class _Search:
-    def __init__(self, planner: Planner, problem: Problem) -> None:
+    def __init__(
+        self, planner: Planner, problem: Problem, door_by_door_within: _Search | None = None
+    ) -> None:
+        """A search for ``problem``; ``door_by_door_within`` makes it the check of that
+        room-to-room search's plan: door by door, by its deadline, and only for a plan
+        shorter than it found."""
         self.planner = planner
         self.problem = problem
         self.start = time.perf_counter()
@@ -136,10 +151,14 @@ class _Search:
         self.ground_s = 0.0
         self.solve_s = 0.0
         self.horizon = 0
+        self.max_horizon = planner.max_horizon
         rooms = len(problem.domains.get(Kind.ROOM, ()))
         self.room_travel = (
             rooms >= planner.room_travel_from or deliveries(problem) >= ROOM_TRAVEL_DELIVERIES
         )
+        if door_by_door_within is not None:
+            self.room_travel = False
+            self.start, self.deadline = door_by_door_within.start, door_by_door_within.deadline
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
@@ -157,7 +176,7 @@ class _Search:
             message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
             return self.result(PlanStatus.UNSOLVABLE, explanation=message)
         self.ground([("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])])
-        self.skip_to(min(self.steps_needed(), self.planner.max_horizon))
+        self.skip_to(min(self.steps_needed(), self.max_horizon))
         while True:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
@@ -167,7 +186,7 @@ class _Search:
             if outcome is not False:
                 return self.solved(outcome)
             self.ctl.release_external(query)
-            if self.horizon >= self.planner.max_horizon:
+            if self.horizon >= self.max_horizon:
                 return self.result(
                     PlanStatus.UNSOLVABLE,
                     explanation=f"I found no plan of up to {self.horizon} steps",
@@ -266,10 +285,9 @@ class _Search:
                 fact(symbols.predicate("start_bound"))
                 if count >= ESTIMATE_FROM:
                     fact(symbols.predicate("estimate"))
-                for start, room, hops in door_distances(problem):
-                    # room to room, a trip of any length is one step
-                    steps = min(hops, 1) if self.room_travel else hops
-                    fact(symbols.predicate("dist", start, room, steps))
+                # Room to room a trip is the step of its moveTo: no moveIn to count.
+                for start, room, hops in () if self.room_travel else door_distances(problem):
+                    fact(symbols.predicate("dist", start, room, hops))
             for first, second in problem.twins:
                 fact(symbols.predicate("twin", first, second))
             for k, requirement in enumerate(problem.requirements):
@@ -338,23 +356,57 @@ class _Search:
             return self.result(
                 PlanStatus.ERROR, explanation="internal error: the plan misses the goal"
             )
-        return self.result(PlanStatus.SOLVED, steps=tuple(steps))
+        found = self.result(PlanStatus.SOLVED, steps=tuple(steps))
+        if self.room_travel and self.planner.prove and self.optimal:
+            return self.prove(found)
+        return found
+
+    def prove(self, found: PlanResult) -> PlanResult:
+        """Return ``found`` proved shortest door by door, or the shorter plan found.
+
+        Room to room, the plan has the fewest steps other than moving and, among
+        those, passes the fewest doors; a plan that does more to pass fewer doors
+        (setting a thing down on the way to carry another, opening a closed door
+        rather than going round) is only found door by door. This check looks at the
+        horizons from the lower bound up to one step short of ``found``, by the same
+        deadline; if time runs out first, ``found`` stands unproved.
+        """
+        check = _Search(self.planner, self.problem, door_by_door_within=self)
+        check.max_horizon = len(found.steps) - 1
+        self.planner._use(check.ctl)
+        shorter = check.run()
+        stats = replace(
+            found.stats,
+            time_s=time.perf_counter() - self.start,
+            ground_s=self.ground_s + check.ground_s,
+            solve_s=self.solve_s + check.solve_s,
+        )
+        if shorter.solved:
+            return replace(shorter, stats=replace(stats, proved_shortest=True))
+        proved = shorter.status is PlanStatus.UNSOLVABLE
+        return replace(found, stats=replace(stats, proved_shortest=proved))
 
     def door_by_door(
         self, occurs: list[tuple[int, tuple[str, tuple[str, ...]]]]
     ) -> list[tuple[int, tuple[str, tuple[str, ...]]]]:
-        """Return the steps with every room-to-room trip (goTo) as the moveIns it
-        stands for, numbered again from 1; the executive only knows moveIn."""
+        """Return the steps with every room-to-room trip (goTo, travel) as the moveIns
+        (and the moveTo) it stands for, numbered again from 1; the executive only knows
+        the actions of asp/actions.py."""
         if not self.room_travel:
             return occurs  # door by door already, numbered from 1
         route = router(self.problem)
         steps: list[tuple[str, tuple[str, ...]]] = []
         for _, (name, args) in occurs:
-            if name != "goTo":
+            if name == "goTo":
+                target, start = args
+            elif name == "travel":
+                place, target, start = args
+            else:
                 steps.append((name, args))
                 continue
-            target, start = args
             steps += [("moveIn", (into, here, door)) for door, here, into in route(start, target)]
+            if name == "travel":
+                steps.append(("moveTo", (place, target)))
         return list(enumerate(steps, start=1))
 
     def stopped(self) -> PlanResult:
@@ -387,6 +439,8 @@ class _Search:
             interrupted=interrupted,
             room_travel=self.room_travel,
             optimal=self.optimal,
+            # door by door, the first plan is found at the first horizon that has one
+            proved_shortest=status is PlanStatus.SOLVED and not self.room_travel,
         )
         return PlanResult(
             status=status,

@@ -67,6 +67,9 @@ class PlanStats:
     """Trips were planned room to room (large houses), then expanded door by door."""
     optimal: bool = True
     """False when the time limit cut the choice of trips short: the best plan found."""
+    proved_shortest: bool = False
+    """No shorter plan exists: always door by door; room to room only once the planner
+    was asked to prove it (Planner(prove=True), ``semplan plan --prove``) and could."""
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -80,6 +83,7 @@ class PlanStats:
             "interrupted": self.interrupted,
             "room_travel": self.room_travel,
             "optimal": self.optimal,
+            "proved_shortest": self.proved_shortest,
         }
 
 

@@ -1,12 +1,16 @@
 """Planning benchmark: plan time, grounding vs solving, plan length, memory; JSON out.
 
     python benchmarks/plan_bench.py [--quick] [--fd] [--fd-timeout S] [--repeat N]
+                                    [--prove] [--prove-limit S]
 
 Prints one JSON object per line: the default house tasks (median of --repeat runs),
 then generated houses (rooms 5 to 40, objects 10 to 5,000, 1 to 4 deliveries, with
 and without assumptions). With --fd, Fast Downward (up-fast-downward, LAMA first)
 runs on the exported PDDL of the same problem, once with every object (what a planner
 without Algorithm 1 gets) and once with the relevant ones, and the ratio is printed.
+With --prove, every plan made room to room is checked door by door for a shorter one
+("prove": how long that took, the length it proved shortest, or "unproved" when
+--prove-limit ran out first).
 """
 
 from __future__ import annotations
@@ -54,6 +58,17 @@ DEFAULT_TASKS = {
             Action.GIVE, object="apple", goal="mary", modifiers=(Modifier(Attr.NUMBER, "apple", 2),)
         )
     ],
+    "give mary a coke and james an apple, bring me a pepsi": [
+        Frame(Action.GIVE, object="coke", goal="mary"),
+        Frame(Action.GIVE, object="apple", goal="james"),
+        Frame(Action.BRING, object="pepsi"),
+    ],
+    "give mary a coke, james an apple and alex a book, bring me a pepsi": [
+        Frame(Action.GIVE, object="coke", goal="mary"),
+        Frame(Action.GIVE, object="apple", goal="james"),
+        Frame(Action.BRING, object="pepsi"),
+        Frame(Action.GIVE, object="book", goal="alex"),
+    ],
 }
 
 GENERATED = [(5, 10), (10, 1000), (20, 2000), (40, 5000)]
@@ -89,7 +104,17 @@ def run_ours(
         "solve_s": round(last.stats.solve_s, 4),
         "atoms": last.stats.atoms,
         "travel": "room to room" if last.stats.room_travel else "door by door",
+        "proved_shortest": last.stats.proved_shortest,
         "peak_rss_mb": round(peak_rss_mb(), 1),
+    }
+
+
+def prove(frames: list[Frame], snapshot: KnowledgeSnapshot, limit: float) -> dict[str, object]:
+    """Check a room-to-room plan door by door: the length proved shortest, and the time."""
+    result = plan_frames(frames, snapshot, Planner(time_limit_s=limit, prove=True))
+    return {
+        "proved_length": len(result.steps) if result.stats.proved_shortest else "unproved",
+        "time_s": round(result.stats.time_s, 2),
     }
 
 
@@ -152,6 +177,10 @@ def main() -> int:
     parser.add_argument("--fd-timeout", type=float, default=120.0, metavar="S")
     parser.add_argument("--time-limit", type=float, default=30.0, metavar="S")
     parser.add_argument("--repeat", type=int, default=5, metavar="N")
+    parser.add_argument(
+        "--prove", action="store_true", help="check room-to-room plans door by door"
+    )
+    parser.add_argument("--prove-limit", type=float, default=600.0, metavar="S")
     args = parser.parse_args()
 
     from kb.store import KnowledgeBase
@@ -160,13 +189,11 @@ def main() -> int:
     with KnowledgeBase.from_world(load_world()) as kb:
         house = kb.snapshot()
     for name, frames in DEFAULT_TASKS.items():
-        emit(
-            {
-                "house": "default",
-                "task": name,
-                **run_ours(frames, house, args.time_limit, args.repeat),
-            }
-        )
+        record = {"house": "default", "task": name}
+        record.update(run_ours(frames, house, args.time_limit, args.repeat))
+        if args.prove and record["travel"] == "room to room":
+            record["prove"] = prove(frames, house, args.prove_limit)
+        emit(record)
 
     sizes = GENERATED[:2] if args.quick else GENERATED
     counts = (1,) if args.quick else (1, 2, 4)
@@ -188,6 +215,8 @@ def main() -> int:
                         1 if objects > 100 else args.repeat,
                     )
                 )
+                if args.prove and record["travel"] == "room to room":
+                    record["prove"] = prove(frames, generated.snapshot, args.prove_limit)
                 if args.fd and count == 1 and not assumed:
                     goal = make_goal(frames, generated.snapshot)
                     full = run_fd(

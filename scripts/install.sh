@@ -7,4 +7,4 @@ python3 -m venv .venv
 python -m pip install --quiet --upgrade pip
 # torch first, pinned: the CPU build; an open requirement would pull a CUDA build.
 python -m pip install --quiet torch==2.13.0
-python -m pip install --quiet -e ".[dev]"
+python -m pip install --quiet -e ".[dev,bench]"

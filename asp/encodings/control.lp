@@ -59,7 +59,8 @@ place_goal(O) :- cand(_,inRoom(O,_)).
 % rooms still to enter, or as the longest trip an item still needs (from here to
 % where it is, then on to its person), whichever is more. dist/3 counts doors open
 % or not, so opening one never makes a trip shorter than it says; travelling room to
-% room (travel.lp) a trip is one step however far, and dist/3 is 1 between rooms. The
+% room (travel.lp) a trip to a place is one step with its moveTo, and there is no dist/3
+% (nothing but the moveTo steps is counted for moving). The
 % planner asks for the bound at every step (estimate) only where it pays, with three
 % deliveries or more; at the start (start_bound) always, so that it can ground the
 % first horizon worth solving in one go instead of one step at a time.
@@ -68,17 +69,32 @@ estimate_at(0) :- start_bound.
 fixed_room(L,R) :- dom(furniture,L), holds(inRoom(L,R),0).
 all_needed(K) :- goal(K,N), N = #count { F : cand(K,F) }.
 needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
+% A choice ("give Alex a book": any N of the candidates) for one person: N gives and
+% N pickups at least, whichever items they are.
+given_cand(K,isHeld(X,H)) :- cand(K,isHeld(X,H)), dom(human,H).
+other_cand(K) :- cand(K,F), not given_cand(K,F).
+chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), cand(K,isHeld(_,H)),
+    1 = #count { H2 : cand(K,isHeld(_,H2)) }.
 
 #program state(t).
 estimate_at(t) :- estimate.
 todo(X,H,t) :- estimate_at(t), needed(X,H), not holds(isHeld(X,H),t).
 carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
+choice_given(K,N-D,t) :- estimate_at(t), chooser(K,H), goal(K,N),
+    D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t) }, D < N.
+choice_carried(K,C,t) :- choice_given(K,_,t), chooser(K,H),
+    C = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,robot),t) }.
+% G gives and P pickups still to do
+choice_left(K,G,G-C,t) :- choice_given(K,G,t), choice_carried(K,C,t), C <= G.
+choice_left(K,G,0,t) :- choice_given(K,G,t), choice_carried(K,C,t), C > G.
+wants(H,t) :- todo(_,H,t).
+wants(H,t) :- choice_left(K,_,_,t), chooser(K,H).
 seen_at(X,L,t) :- todo(X,_,t), not carried(X,t), holds(isPlaced(X,L),t).
 unseen(X,t) :- todo(X,_,t), not carried(X,t), not seen_at(X,_,t).
 stand(L,t) :- seen_at(X,L,t).
-stand(H,t) :- todo(_,H,t).
+stand(H,t) :- wants(H,t).
 enter(R,t) :- seen_at(_,L,t), fixed_room(L,R).
-enter(R,t) :- todo(_,H,t), holds(inRoom(H,R),t).
+enter(R,t) :- wants(H,t), holds(inRoom(H,R),t).
 lower(t) :- estimate_at(t).
 lb(t,give,X) :- todo(X,_,t).
 lb(t,pickup,X) :- todo(X,_,t), not carried(X,t).
@@ -87,7 +103,7 @@ lb(t,moveTo,L) :- stand(L,t), not holds(isNear(robot,L),t).
 % A person nobody has seen yet must be found (only findPerson puts a person in a
 % room), and something must be looked for from a place it is assumed at: if none of
 % those places is already a place to stand at, that is one more moveTo at least.
-unlocated(H,t) :- todo(_,H,t), not holds(inRoom(H,_),t).
+unlocated(H,t) :- wants(H,t), not holds(inRoom(H,_),t).
 lb(t,findPerson,H) :- unlocated(H,t).
 search_at(X,L,t) :- unseen(X,t), holds(assume(isPlaced(X,L)),t).
 search_at(H,L,t) :- unlocated(H,t), holds(assume(isNear(H,L)),t).
@@ -115,32 +131,42 @@ from_room(R,t) :- todo(_,H,t), person_room(H,R,t).
 arrive(X,D,t) :- todo(X,_,t), not carried(X,t),
     D = #min { E,R,R1 : from_room(R,t), item_room(X,R1,t), dist(R,R1,E) }, D < #sup.
 one_gripper :- 1 = #count { G : dom(gripper,G) }.
-moves_left(M,t) :-
+% Room to room (travel.lp) the trips are the moveTo steps counted above: no moveIns.
+moves_left(M,t) :- not room_travel,
     M = #max { C : rooms_left(C,t); D : shortest_trip(_,D,t) },
     M > 0, M < #sup.
 lb(t,moveIn,M) :- moves_left(M,t).
 
-steps_left(t,S) :- lower(t), S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn; M,moveIn : lb(t,moveIn,M) }.
+lower(t) :- choice_left(_,_,_,t).
+steps_left(t,S) :- lower(t), S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn; M,moveIn : lb(t,moveIn,M);
+                                        G,give,K : choice_left(K,G,_,t);
+                                        P,pickup,K : choice_left(K,_,P,t) }.
 % With one gripper the robot stands at a pickup place and at a person in turn, one
 % item after another, so each pickup and each give needs a moveTo of its own, but
 % the first if the robot already stands where it can pick something up, or next to
 % a person it carries something for.
 handovers(C,t) :- lower(t), one_gripper,
-    C = #count { X,pickup : lb(t,pickup,X); X,give : lb(t,give,X) }.
+    C = #sum { 1,X,pickup : lb(t,pickup,X); 1,X,give : lb(t,give,X);
+               G,K,give : choice_left(K,G,_,t); P,K,pickup : choice_left(K,_,P,t) }.
 stands_now(t) :- holds(isNear(robot,L),t), pick_place(L,t).
 stands_now(t) :- carried(X,t), todo(X,H,t), holds(isNear(robot,H),t).
+stands_now(t) :- choice_left(K,_,_,t), chooser(K,H), cand(K,isHeld(X,H)),
+    holds(isHeld(X,robot),t), holds(isNear(robot,H),t).
 alternate(C-1,t) :- handovers(C,t), C > 0, stands_now(t).
 alternate(C,t) :- handovers(C,t), not stands_now(t).
 % Finding a person takes a stand at a place they are assumed near; unless that can be
 % a place where something is picked up, or where the robot stands now, it is one
 % more stop between the others (one at least, however many people).
 pick_place(L,t) :- seen_at(_,L,t).
+pick_place(L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), cand(K,isHeld(X,H)),
+    holds(isPlaced(X,L),t).
 pick_place(L,t) :- unseen(X,t), search_at(X,L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), pick_place(L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L),t).
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
 steps_left(t,S) :- lower(t), one_gripper,
    S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn, A != moveTo; M,alternate : alternate(M,t);
+              G,give,K : choice_left(K,G,_,t); P,pickup,K : choice_left(K,_,P,t);
               1,extra_stop : extra_stop(t);
               D,carry,X : carry(X,D,t); D,arrive,X : arrive(X,D,t) }.
 

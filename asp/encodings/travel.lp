@@ -1,28 +1,48 @@
 % Room-level travel for large houses (the planner adds room_travel where it pays).
-% One step, goTo(R2,R1), takes the robot from room R1 to room R2 along a shortest way
-% through the doors open at the start (route(R1,R2,D): D doors); the planner expands
-% it into D moveIn steps afterwards. Doors closed at the start are still opened and
-% passed with openDoor and moveIn. A plan has the fewest steps at this level, and
-% among those the fewest doors passed: #minimize counts the moveIns a goTo stands
-% for beyond the first.
+% A trip is one step: travel(L,R2,R1) takes the robot from room R1 to place L in room
+% R2, and goTo(R2,R1) into room R2 when the goal names that room or a closed door is to
+% be opened there; both go along a shortest way through the doors open at the start
+% (route(R1,R2,D): D doors), and the planner expands them into D moveIns (and the
+% moveTo) afterwards. Doors closed at the start are still opened and passed with
+% openDoor and moveIn.
+%
+% A trip to a place is one step with the moveTo it ends in, so the horizon counts the
+% actions other than moving, and every order of the same stops has the same number of
+% steps: #minimize weighs them all by the doors they pass (a moveIn each, beyond the
+% step itself), whether they change room more often or less. That keeps the plan
+% shortest door by door among plans that do no extra work to save doors.
 
 #program base.
-% Trips end where something is to be done: a room with a place to stand at (the
-% planner passes only the places the task involves), a room the goal names, or a
-% room with a door still to open.
-trip_end(R) :- room_travel, dom(place,L), holds(inRoom(L,R),0).
-trip_end(R) :- room_travel, cand(_,inRoom(robot,R)).
-trip_end(R) :- room_travel, fact(door(D,R,_)), not holds(open(D),0).
-raction(goTo(R2,R1)) :- trip_end(R2), route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
-% A door open from the start is passed by goTo, never by a moveIn of its own.
-skip(moveIn(R2,R1,D)) :- room_travel, fact(door(D,R1,R2)), holds(open(D),0).
+goto_end(R) :- room_travel, cand(_,inRoom(robot,R)).
+goto_end(R) :- room_travel, fact(door(D,R,_)), not holds(open(D),0).
+raction(goTo(R2,R1)) :- goto_end(R2), route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
 reach(inRoom(robot,R2)) :- raction(goTo(R2,R1)).
+raction(travel(L,R2,R1)) :- room_travel, dom(place,L), reach(inRoom(L,R2)),
+    route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
+reach(inRoom(robot,R2)) :- raction(travel(L,R2,R1)).
+reach(isNear(robot,L)) :- raction(travel(L,R2,R1)).
+% A door open from the start is passed by a trip, never by a moveIn of its own.
+skip(moveIn(R2,R1,D)) :- room_travel, fact(door(D,R1,R2)), holds(open(D),0).
 
 #program step(t).
 :- occurs(goTo(R2,R1),t), not holds(inRoom(robot,R1),t-1).
 holds(inRoom(robot,R2),t) :- occurs(goTo(R2,R1),t).
 del(inRoom(robot,R1),t) :- occurs(goTo(R2,R1),t).
 del(isNear(robot,L),t) :- occurs(goTo(_,_),t), holds(isNear(robot,L),t-1).
-% Two trips in a row are one trip.
+
+:- occurs(travel(L,R2,R1),t), not holds(inRoom(robot,R1),t-1).
+:- occurs(travel(L,R2,R1),t), not holds(inRoom(L,R2),t-1).
+holds(inRoom(robot,R2),t) :- occurs(travel(L,R2,R1),t).
+holds(isNear(robot,L),t) :- occurs(travel(L,R2,R1),t).
+del(inRoom(robot,R1),t) :- occurs(travel(L,R2,R1),t).
+del(isNear(robot,L1),t) :- occurs(travel(_,_,_),t), holds(isNear(robot,L1),t-1).
+
+% A trip, like a moveTo, is only worth making for what is done at its place next.
+:- occurs(travel(L,_,_),t-1), acted(t), not near_used(L,t).
+% Two trips in a row are one trip; a trip into a room and a moveTo there are one too.
 :- occurs(goTo(_,_),t-1), occurs(goTo(_,_),t).
-#minimize { D-1,t : occurs(goTo(R2,R1),t), route(R1,R2,D) }.
+:- occurs(goTo(_,_),t-1), occurs(travel(_,_,_),t).
+:- occurs(goTo(R,_),t-1), occurs(moveTo(_,R),t).
+
+#minimize { D-1,t : occurs(goTo(R2,R1),t), route(R1,R2,D);
+            D,t : occurs(travel(L,R2,R1),t), route(R1,R2,D) }.

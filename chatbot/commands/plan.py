@@ -54,6 +54,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help="longest plan to look for (default 80)",
     )
     parser.add_argument(
+        "--prove",
+        action="store_true",
+        help="where a large house is planned room to room, also search door by door for "
+        "a shorter plan within the time limit (stats.proved_shortest says if none exists)",
+    )
+    parser.add_argument(
         "--without",
         action="append",
         default=[],
@@ -79,7 +85,10 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
             raise CommandError("--time-limit must be positive and --max-horizon at least 0")
         names = [name for name in ACTIONS if name not in args.without]
         planner = Planner(
-            select_actions(names), time_limit_s=args.time_limit, max_horizon=args.max_horizon
+            select_actions(names),
+            time_limit_s=args.time_limit,
+            max_horizon=args.max_horizon,
+            prove=args.prove,
         )
         result = plan_frames(frames, snapshot, planner)
     except CommandError as error:

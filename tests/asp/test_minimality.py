@@ -13,7 +13,7 @@ from typing import Any
 
 import clingo
 import pytest
-from asp_worlds import coke_on, fact, two_rooms
+from asp_worlds import coke_on, fact, snapshot, two_rooms
 
 from asp.actions import ACTIONS, ActionModelError, Operator, is_rigid
 from asp.initial_state import Problem
@@ -94,6 +94,42 @@ TASKS = {
 }
 
 
+def cups_world() -> KnowledgeSnapshot:
+    """Return three_rooms with a cup on the kitchen table and one on the garden bench."""
+    cups = [("cup1", "kitchen_table", "kitchen"), ("cup2", "bench", "garden")]
+    entities, facts = coke_on("fridge", "kitchen")
+    entities += [("garden", "room"), ("door2", "door"), ("bench", "chair"),
+                 ("mary", "female", "Mary")] + [(cup, "cup") for cup, _, _ in cups]
+    facts += [fact("door", "door2", "kitchen", "garden"), fact("open", "door2"),
+              fact("inRoom", "bench", "garden"), fact("placement", "bench")]
+    for cup, place, room in cups:
+        facts += [fact("isPlaced", cup, place), fact("inRoom", cup, room), fact("graspable", cup)]
+    return two_rooms(entities, facts, assumptions=[fact("isNear", "mary", "bench")])  # type: ignore[arg-type]
+
+
+MARY_A_CUP = Frame(Action.GIVE, object="cup", goal="mary")
+JAMIE_A_CUP = Frame(Action.GIVE, object="cup", goal="jamie")
+CHOICES = {
+    "give mary a cup": [MARY_A_CUP],
+    "give mary a cup and bring the coke": [MARY_A_CUP, Frame(Action.BRING, object="coke")],
+    "give mary a cup and jamie a cup": [MARY_A_CUP, JAMIE_A_CUP],
+    "give mary and jamie a cup, bring the coke": [
+        MARY_A_CUP, JAMIE_A_CUP, Frame(Action.BRING, object="coke")
+    ],
+}
+"""Each "a cup" may be either cup: the lower bound counts a give and a pickup for it."""
+
+
+@pytest.mark.parametrize("room_travel_from", [1, 100])
+@pytest.mark.parametrize("name", sorted(CHOICES))
+def test_a_choice_of_things_to_deliver_still_gets_a_shortest_plan(
+    name: str, room_travel_from: int
+) -> None:
+    problem = problem_for(CHOICES[name], cups_world())
+    result = Planner(room_travel_from=room_travel_from).plan(problem)
+    assert len(result.steps) == shortest_length(problem, limit=20)
+
+
 @pytest.mark.parametrize("name", sorted(TASKS))
 def test_the_plan_is_as_short_as_breadth_first_search_finds(name: str) -> None:
     problem = problem_for(TASKS[name], three_rooms())
@@ -148,3 +184,78 @@ def test_room_to_room_the_best_plan_so_far_serves_when_time_runs_out() -> None:
     result = planner.plan(problem)
     assert result.solved
     assert not result.stats.optimal
+
+
+def corridor_world(length: int) -> KnowledgeSnapshot:
+    """Return rooms r0 .. r(2*length) in a row, and a side room off the middle one.
+
+    The coke on r0 is for Mary at the far end; the beer halfway is for James in the
+    side room. Setting the coke down halfway to carry the beer is 1 step shorter than
+    either order of the two deliveries (with length 5: 22 steps against 23).
+    """
+    rooms = [f"r{i}" for i in range(2 * length + 1)] + ["side"]
+    middle = f"r{length}"
+    entities: list[tuple[str, ...]] = [("robot", "robot"), ("mary", "female", "Mary"),
+                                       ("james", "male", "James"), ("coke1", "coke"),
+                                       ("beer1", "beer")]
+    facts = [fact("inRoom", "robot", "r0"), fact("isNear", "robot", "table_r0"),
+             fact("empty", "hand"), fact("inRoom", "mary", rooms[-2]),
+             fact("inRoom", "james", "side")]
+    for room in rooms:
+        entities += [(room, "room"), (f"table_{room}", "table")]
+        facts += [fact("inRoom", f"table_{room}", room), fact("placement", f"table_{room}")]
+    joins = [(f"r{i}", f"r{i + 1}") for i in range(2 * length)] + [(middle, "side")]
+    for first, second in joins:
+        door = f"door_{first}_{second}"
+        entities.append((door, "door"))
+        facts += [fact("door", door, first, second), fact("open", door)]
+    for thing, room in (("coke1", "r0"), ("beer1", middle)):
+        facts += [fact("isPlaced", thing, f"table_{room}"), fact("inRoom", thing, room),
+                  fact("graspable", thing)]
+    return snapshot(entities, facts, speaker="mary")  # type: ignore[arg-type]
+
+
+CORRIDOR_TASK = [Frame(Action.GIVE, object="coke1", goal="mary"),
+                 Frame(Action.GIVE, object="beer1", goal="james")]
+
+
+def test_door_by_door_the_plan_may_set_a_thing_down_on_the_way() -> None:
+    problem = problem_for(CORRIDOR_TASK, corridor_world(5))
+    result = Planner(room_travel_from=100).plan(problem)
+    assert len(result.steps) == 22
+    assert "putdown" in [s.action for s in result.steps]
+    assert result.stats.proved_shortest
+
+
+def test_room_to_room_a_plan_is_not_proved_shortest_unless_asked() -> None:
+    problem = problem_for(CORRIDOR_TASK, corridor_world(5))
+    result = Planner(room_travel_from=1).plan(problem)
+    assert result.solved and not result.stats.proved_shortest
+
+
+def test_room_to_room_the_proof_finds_the_shorter_plan_door_by_door() -> None:
+    problem = problem_for(CORRIDOR_TASK, corridor_world(5))
+    result = Planner(room_travel_from=1, prove=True).plan(problem)
+    assert len(result.steps) == 22
+    assert result.stats.room_travel and result.stats.proved_shortest
+
+
+def test_room_to_room_a_plan_no_shorter_one_beats_is_proved_shortest() -> None:
+    problem = problem_for(TASKS["give mary the coke"], three_rooms())
+    result = Planner(room_travel_from=1, prove=True).plan(problem)
+    assert len(result.steps) == shortest_length(problem)
+    assert result.stats.proved_shortest
+
+
+def test_room_to_room_a_proof_cut_short_leaves_the_plan_unproved() -> None:
+    made: list[clingo.Control] = []
+
+    def factory(args: Any) -> clingo.Control:
+        # the second solver is the check door by door: it is stopped at once
+        made.append(CutShort(list(args)) if made else clingo.Control(list(args)))
+        return made[-1]
+
+    problem = problem_for(CORRIDOR_TASK, corridor_world(5))
+    result = Planner(room_travel_from=1, prove=True, control_factory=factory).plan(problem)
+    assert len(made) == 2
+    assert len(result.steps) == 23 and not result.stats.proved_shortest

@@ -171,5 +171,28 @@ def plan_args(text: str) -> object:
     import argparse
 
     return argparse.Namespace(
-        text=text, frames=None, world=None, kb=None, time_limit=10.0, max_horizon=80, without=[]
+        text=text, frames=None, world=None, kb=None, time_limit=10.0, max_horizon=80, without=[],
+        prove=False,
     )
+
+
+def test_plan_json_says_whether_the_plan_is_proved_shortest(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    _, data = run_cli(capsys, "plan", "--frames", BRING_COKE)
+    assert data["stats"]["proved_shortest"] is True  # type: ignore[index]
+
+
+def test_plan_prove_proves_a_room_to_room_plan_shortest(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    three = json.dumps([
+        {"action": "give", "object": "coke", "goal": "mary"},
+        {"action": "give", "object": "apple", "goal": "james"},
+        {"action": "bring", "object": "pepsi"},
+    ])
+    _, plain = run_cli(capsys, "plan", "--frames", three)
+    _, proved = run_cli(capsys, "plan", "--prove", "--frames", three)
+    assert plain["stats"]["room_travel"] and not plain["stats"]["proved_shortest"]  # type: ignore[index]
+    assert proved["stats"]["proved_shortest"]  # type: ignore[index]
+    assert len(proved["steps"]) == len(plain["steps"])  # type: ignore[arg-type]
