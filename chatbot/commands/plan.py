@@ -56,8 +56,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser.add_argument(
         "--prove",
         action="store_true",
-        help="where a large house is planned room to room, also search door by door for "
-        "a shorter plan within the time limit (stats.proved_shortest says if none exists)",
+        help="when the plan is made room to room (10 rooms or 3 deliveries or more), also "
+        "search door by door for a shorter one within the time limit "
+        "(stats.proved_shortest says whether none exists)",
     )
     parser.add_argument(
         "--without",

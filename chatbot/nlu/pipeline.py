@@ -171,7 +171,9 @@ def _pipeline(stanza: Any, models_dir: Path | None, official: bool) -> tuple[Any
     pipeline = stanza.Pipeline(
         lang="en", processors=PROCESSORS, dir=str(directory),
         allow_unknown_language=True, download_method=None, use_gpu=False,
-        logging_level="WARN",
+        # ERROR: our resources.json is empty on purpose, so stanza would warn on every
+        # load that English is an "unsupported language"
+        logging_level="ERROR",
         **{f"{name}_model_path": str(path) for name, path in paths.items()},
     )
     return pipeline, str(directory)

@@ -32,7 +32,8 @@ def starts_clause(sentence: Sentence, word: Word) -> bool:
 
 _FUNCTION_WORDS = frozenset(
     {"some", "all", "any", "both", "every", "each", "up", "down", "over", "out", "away",
-     "back", "here", "there", "please", "kindly", "then", "now", "also", "just", "one"}
+     "back", "here", "there", "please", "kindly", "then", "now", "also", "just", "one",
+     "something", "anything"}
 )
 
 

@@ -16,6 +16,7 @@ from typing import Any, Protocol
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
+from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import MAX_COUNT, Problem, ProblemKind, SlotMentions
 from kb.frames import Frame
@@ -122,7 +123,7 @@ class Understander:
         if refusal is not None:
             return Understanding(cleaned, error=refusal)
         try:
-            parse = self.parser.parse(cleaned)
+            parse = self.parser.parse(in_plain_words(cleaned))
         except Exception as error:  # a parser bug must not end the conversation
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
