@@ -36,6 +36,7 @@ from chatbot.nlu.corrections import correct
 from chatbot.nlu.describe import choice_labels, describe_frames, name_phrase, or_and_list
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename
+from chatbot.nlu.spelling import correction_text
 from chatbot.nlu.teach import assume_place, introduce_person, learn_statement
 from chatbot.nlu.understand import Clarify, ClarifyKind, Parser, Understander, clean_text
 from kb.facts import FactError
@@ -122,7 +123,8 @@ class Dialogue:
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
         if understanding.error is not None:
             return Reply(understanding.error, ReplyKind.CANNOT)
-        self.caveat = caveat_text(understanding.unjudged)
+        said = (correction_text(understanding.corrections), caveat_text(understanding.unjudged))
+        self.caveat = " ".join(filter(None, said))
         frames = understanding.frames
         negated = tuple(f for f in frames if is_negated(f))
         if negated and len(negated) == len(frames):

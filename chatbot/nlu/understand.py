@@ -19,6 +19,7 @@ from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import MAX_COUNT, Problem, ProblemKind, SlotMentions
+from chatbot.nlu.spelling import corrected, correction_text, nearest_word
 from kb.frames import Frame
 from kb.lexicon import Lexicon
 
@@ -80,6 +81,8 @@ class Understanding:
     mentions: tuple[SlotMentions, ...] = field(default=(), compare=False)
     unjudged: tuple[str, ...] = field(default=(), compare=False)
     """Adjectives of the objects the robot cannot judge ("heaviest"): the frames ignore them."""
+    corrections: tuple[tuple[str, str], ...] = field(default=(), compare=False)
+    """(typed, read as): unknown words read as the known word a slip away (spelling.py)."""
 
     def __post_init__(self) -> None:
         if self.clarify is not None and self.error is not None:
@@ -98,6 +101,7 @@ class Understanding:
             "frames": [f.to_json() for f in self.frames],
             "clarify": None if self.clarify is None else self.clarify.to_json(),
             "error": self.error,
+            **({"corrections": [list(c) for c in self.corrections]} if self.corrections else {}),
         }
 
 
@@ -115,8 +119,13 @@ class Understander:
         self.parser = parser
         self.lexicon = lexicon
 
-    def understand(self, text: str, discourse: Discourse | None = None) -> Understanding:
-        """Return what ``text`` asks for; ``discourse`` (updated) links pronouns to turns."""
+    def understand(
+        self, text: str, discourse: Discourse | None = None, correcting: bool = False
+    ) -> Understanding:
+        """Return what ``text`` asks for; ``discourse`` (updated) links pronouns to turns.
+
+        ``correcting``: this is the text with slips mended already; mend no more.
+        """
         discourse = discourse if discourse is not None else Discourse()
         cleaned = clean_text(text) if isinstance(text, str) else ""
         refusal = _refusal(cleaned, text if isinstance(text, str) else "")
@@ -131,9 +140,34 @@ class Understander:
         understanding = judge(cleaned, reading)
         if understanding.error is not None:
             discourse.mentions[:] = saved  # a refused command leaves no antecedents
+            if not correcting:
+                return self._with_slips_mended(understanding, reading, discourse)
             return understanding
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
         return replace(understanding, unjudged=unjudged) if unjudged else understanding
+
+    def _with_slips_mended(
+        self, failed: Understanding, reading: Reading, discourse: Discourse
+    ) -> Understanding:
+        """Return the understanding of the text with its unknown words read as the
+        known words a slip away, or ``failed`` if that does not make it understood."""
+        text, corrections = failed.text, []
+        for problem in reading.problems:
+            if problem.kind is not ProblemKind.UNKNOWN_WORD:
+                continue
+            for typed in problem.words.split():
+                meant = nearest_word(typed, self.lexicon)
+                if meant is not None and (typed, meant) not in corrections:
+                    corrections.append((typed, meant))
+                    text = corrected(text, typed, meant)
+        if not corrections:
+            return failed
+        again = self.understand(text, discourse, correcting=True)
+        if again.error is not None:
+            # "I can't carry the refrigerator" says more than "I don't know 'refridgerater'"
+            error = f"{correction_text(tuple(corrections))} {again.error}"
+            return Understanding(failed.text, error=error)
+        return replace(again, text=failed.text, corrections=tuple(corrections))
 
 
 def _refusal(cleaned: str, raw: str) -> str | None:

@@ -1,0 +1,65 @@
+"""Unknown words a slip away from one known word are read as it, and said so."""
+
+from __future__ import annotations
+
+from nlu_helpers import lexicon
+
+from asp.planner import Planner
+from chatbot.dialogue import Dialogue, ReplyKind
+from chatbot.nlu.pipeline import Parser
+from chatbot.nlu.spelling import correction_text, nearest_word, slips_between
+from chatbot.nlu.understand import Understander
+from kb.store import KnowledgeBase
+from kb.world import load_world
+
+
+def test_a_letter_left_out_is_one_slip() -> None:
+    assert slips_between("nighstand", "nightstand", 2) == 1
+
+
+def test_two_letters_swapped_are_one_slip() -> None:
+    assert slips_between("firdge", "fridge", 2) == 1
+
+
+def test_counting_stops_past_the_most_asked_for() -> None:
+    assert slips_between("sofa", "bookshelf", 1) == 2
+
+
+def test_a_word_one_slip_from_one_known_word_is_read_as_it() -> None:
+    assert nearest_word("bookshelv", lexicon()) == "bookshelf"
+    assert nearest_word("Cupbaord", lexicon()) == "cupboard"
+
+
+def test_short_and_far_words_are_left_alone() -> None:
+    assert nearest_word("cap", lexicon()) is None  # cup? can? too short to tell
+    assert nearest_word("zorblax", lexicon()) is None
+
+
+def test_the_robot_says_how_it_read_the_words() -> None:
+    text = correction_text((("nighstand", "nightstand"),))
+    assert text == "(I read 'nighstand' as 'nightstand'.)"
+
+
+def test_the_shipped_parser_reads_a_slip_as_the_known_word(understander: Understander) -> None:
+    understanding = understander.understand("bring me the book from the nighstand")
+    assert understanding.text == "bring me the book from the nighstand"
+    [frame] = understanding.frames
+    assert frame.source == "nightstand"
+    assert understanding.corrections == (("nighstand", "nightstand"),)
+
+
+def test_a_slip_mended_into_something_impossible_says_both(understander: Understander) -> None:
+    understanding = understander.understand("bring me a refridgerater")
+    assert understanding.error is not None
+    assert understanding.error.startswith("(I read 'refridgerater' as 'refrigerator'.)")
+    assert "carry" in understanding.error
+
+
+def test_the_plan_reply_says_how_the_robot_read_a_slip(understander: Understander) -> None:
+    parser: Parser = understander.parser  # type: ignore[assignment]
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        dialogue = Dialogue(kb, parser, Planner())
+        assert dialogue.handle("bring me a cokee").kind is ReplyKind.QUESTION  # where?
+        reply = dialogue.handle("in the kitchen")
+    assert reply.kind is ReplyKind.PLAN
+    assert "(I read 'cokee' as 'coke'.)" in reply.text
