@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 from enum import StrEnum
 
 from chatbot.nlu.parse import Sentence, Word
+from chatbot.nlu.spelling import nearest_word
 from chatbot.nlu.wordtests import (
     DETERMINERS,
     POSSESSIVE_SUFFIXES,
@@ -126,7 +127,8 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
         )
     chunk = _chunk(sentence, word)
     found = _longest_known(sentence, chunk, word, lexicon)
-    if found is None:
+    if found is None or (word.id not in found[0] and nearest_word(word.text, lexicon)):
+        # "the kitchen tabel" is no kitchen: the head is a slip (spelling.py mends it)
         return _unknown(sentence, word, chunk, lexicon, index)
     span, sense = found
     kind = MentionKind.ENTITY if sense.is_entity else MentionKind.TYPE

@@ -47,7 +47,7 @@ def known_words(lexicon: Lexicon) -> frozenset[str]:
 def nearest_word(typed: str, lexicon: Lexicon) -> str | None:
     """Return the one known word a slip or two away from ``typed``, if there is one."""
     word = typed.lower()
-    if len(word) < MIN_LENGTH or not word.isalpha():
+    if len(word) < MIN_LENGTH or not word.isalpha() or lexicon.sense(word) is not None:
         return None
     most = 2 if len(word) >= TWO_SLIPS_FROM else 1
     scored = [(slips_between(word, known, most), known) for known in known_words(lexicon)]

@@ -63,3 +63,16 @@ def test_the_plan_reply_says_how_the_robot_read_a_slip(understander: Understande
         reply = dialogue.handle("in the kitchen")
     assert reply.kind is ReplyKind.PLAN
     assert "(I read 'cokee' as 'coke'.)" in reply.text
+
+
+def test_a_known_word_is_no_slip() -> None:
+    assert nearest_word("kitchen", lexicon()) is None
+
+
+def test_a_slip_in_the_head_of_a_compound_is_mended_not_dropped(
+    understander: Understander,
+) -> None:
+    understanding = understander.understand("put the cup on the kitchen tabel")
+    [frame] = understanding.frames
+    assert frame.goal == "kitchen_table"  # not "kitchen", with "tabel" left over
+    assert understanding.corrections == (("tabel", "table"),)
