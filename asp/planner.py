@@ -20,13 +20,12 @@ import clingo
 
 from asp import symbols
 from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
-from asp.atoms import Assumed, fact_of
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
+from asp.instance import deliveries, instance_facts
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
-from asp.routes import door_distances, router, shortest_hops
-from kb.facts import Fact, Pred
+from asp.routes import router
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
 
@@ -39,9 +38,6 @@ def _make_control(arguments: Sequence[str]) -> clingo.Control:
 
 WATCH_S = 0.02
 """How often the watchdog looks at the clock: the time limit is kept to about this."""
-
-ESTIMATE_FROM = 3
-"""Deliveries from which the lower bound on steps left pays for its grounding."""
 
 ROOM_TRAVEL_FROM = 10
 """Rooms from which the robot's trips are planned room to room (asp/encodings/travel.lp).
@@ -56,21 +52,6 @@ ROOM_TRAVEL_DELIVERIES = 3
 """Deliveries from which trips are planned room to room in any house: the orders to
 try grow with the count, and room to room they were 1.5-2x faster at four deliveries
 (five rooms and 40), with plans of the same lengths (benchmarks/plan_bench.py)."""
-
-
-def deliveries(problem: Problem) -> int:
-    """Return how many things must end up held by people: the requirements whose
-    candidates are all things held by one person (every candidate needed, or any N of
-    them, as in "give Alex a book"), which the lower bound of control.lp counts."""
-    count = 0
-    for requirement in problem.requirements:
-        holders = {
-            c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_HELD else None
-            for c in requirement.candidates
-        }
-        if len(holders) == 1 and None not in holders and holders != {"robot"}:
-            count += requirement.count
-    return count
 
 
 class Planner:
@@ -254,63 +235,9 @@ class _Search:
 
     def add_instance(self) -> None:
         """Pass the problem to clingo as Symbols, never as program text."""
-        problem = self.problem
         with self.ctl.backend() as backend:
-
-            def fact(symbol: clingo.Symbol) -> None:
+            for symbol in instance_facts(self.problem, self.planner.actions, self.room_travel):
                 backend.add_rule([backend.add_atom(symbol)])
-
-            for name in self.planner.actions:
-                fact(symbols.predicate("can", symbols.name(name)))
-            stops = self.stops()
-            for kind, ids in problem.domains.items():
-                for thing in ids:
-                    if kind is Kind.PLACE and thing not in stops:
-                        continue
-                    fact(symbols.predicate("dom", kind.value, thing))
-            for atom in problem.init:
-                symbol = symbols.atom_symbol(atom)
-                if is_rigid(atom):
-                    fact(symbols.predicate("fact", symbol))
-                else:
-                    fact(symbols.predicate("holds", symbol, 0))
-            for room, target, following in shortest_hops(problem):
-                fact(symbols.predicate("hop", room, target, following))
-            if self.room_travel:
-                fact(symbols.predicate("room_travel"))
-                for start, room, hops in door_distances(problem, open_only=True):
-                    fact(symbols.predicate("route", start, room, hops))
-            count = deliveries(problem)
-            if count:
-                fact(symbols.predicate("start_bound"))
-                if count >= ESTIMATE_FROM:
-                    fact(symbols.predicate("estimate"))
-                # Room to room a trip is the step of its moveTo: no moveIn to count.
-                for start, room, hops in () if self.room_travel else door_distances(problem):
-                    fact(symbols.predicate("dist", start, room, hops))
-            for first, second in problem.twins:
-                fact(symbols.predicate("twin", first, second))
-            for k, requirement in enumerate(problem.requirements):
-                fact(symbols.predicate("goal", k, requirement.count))
-                for candidate in requirement.candidates:
-                    fact(symbols.predicate("cand", k, symbols.atom_symbol(candidate)))
-
-    def stops(self) -> frozenset[str]:
-        """Return the places worth standing at: people, where the robot stands, and
-        the furniture that the task's objects and people are on, near or headed for.
-
-        A moveTo to any other piece of furniture is never part of a shortest plan (a
-        hand is freed where something is picked up); leaving them out keeps the
-        grounding small (5-15% of the default house's plan times, more in large ones).
-        """
-        places: set[str] = set(self.problem.domains.get(Kind.HUMAN, ()))
-        facts = [fact_of(a) for a in self.problem.init]
-        facts += [fact_of(c) for r in self.problem.requirements for c in r.candidates
-                  if isinstance(c, Fact | Assumed)]
-        for fact in facts:
-            if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
-                places.add(str(fact.args[1]))
-        return frozenset(places)
 
     def unmet(self) -> tuple[int, ...]:
         atoms = self.ctl.symbolic_atoms.by_signature("unmet", 1)

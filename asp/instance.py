@@ -1,0 +1,94 @@
+"""A planning Problem as the facts of the encoding's input predicates (Symbols).
+
+User words never become program text: every fact goes to clingo as a Symbol made by
+asp/symbols.py. What is left out is as much the point as what is put in: places no
+shortest plan stands at, and the distances room-to-room travel has no use for.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+
+import clingo
+
+from asp import symbols
+from asp.actions import Kind, is_rigid
+from asp.atoms import Assumed, fact_of
+from asp.initial_state import Problem
+from asp.routes import door_distances, shortest_hops
+from kb.facts import Fact, Pred
+
+ESTIMATE_FROM = 3
+"""Deliveries from which the lower bound on steps left pays for its grounding."""
+
+def deliveries(problem: Problem) -> int:
+    """Return how many things must end up held by people: the requirements whose
+    candidates are all things held by one person (every candidate needed, or any N of
+    them, as in "give Alex a book"), which the lower bound of control.lp counts."""
+    count = 0
+    for requirement in problem.requirements:
+        holders = {
+            c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_HELD else None
+            for c in requirement.candidates
+        }
+        if len(holders) == 1 and None not in holders and holders != {"robot"}:
+            count += requirement.count
+    return count
+
+
+def instance_facts(
+    problem: Problem, actions: Iterable[str], room_travel: bool
+) -> Iterator[clingo.Symbol]:
+    """Yield the facts of ``problem`` for the encoding (room to room: travel.lp's)."""
+    for name in actions:
+        yield symbols.predicate("can", symbols.name(name))
+    places = stops(problem)
+    for kind, ids in problem.domains.items():
+        for thing in ids:
+            if kind is Kind.PLACE and thing not in places:
+                continue
+            yield symbols.predicate("dom", kind.value, thing)
+    for atom in problem.init:
+        symbol = symbols.atom_symbol(atom)
+        if is_rigid(atom):
+            yield symbols.predicate("fact", symbol)
+        else:
+            yield symbols.predicate("holds", symbol, 0)
+    for room, target, following in shortest_hops(problem):
+        yield symbols.predicate("hop", room, target, following)
+    if room_travel:
+        yield symbols.predicate("room_travel")
+        for start, room, hops in door_distances(problem, open_only=True):
+            yield symbols.predicate("route", start, room, hops)
+    count = deliveries(problem)
+    if count:
+        yield symbols.predicate("start_bound")
+        if count >= ESTIMATE_FROM:
+            yield symbols.predicate("estimate")
+        # Room to room a trip is the step of its moveTo: no moveIn to count.
+        for start, room, hops in () if room_travel else door_distances(problem):
+            yield symbols.predicate("dist", start, room, hops)
+    for first, second in problem.twins:
+        yield symbols.predicate("twin", first, second)
+    for k, requirement in enumerate(problem.requirements):
+        yield symbols.predicate("goal", k, requirement.count)
+        for candidate in requirement.candidates:
+            yield symbols.predicate("cand", k, symbols.atom_symbol(candidate))
+
+
+def stops(problem: Problem) -> frozenset[str]:
+    """Return the places worth standing at: people, where the robot stands, and the
+    furniture that the task's objects and people are on, near or headed for.
+
+    A moveTo to any other piece of furniture is never part of a shortest plan (a hand
+    is freed where something is picked up); leaving them out keeps the grounding small
+    (5-15% of the default house's plan times, more in large ones).
+    """
+    places: set[str] = set(problem.domains.get(Kind.HUMAN, ()))
+    facts = [fact_of(a) for a in problem.init]
+    facts += [fact_of(c) for r in problem.requirements for c in r.candidates
+              if isinstance(c, Fact | Assumed)]
+    for fact in facts:
+        if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
+            places.add(str(fact.args[1]))
+    return frozenset(places)
