@@ -34,7 +34,8 @@ def seed_of(world: WorldSpec) -> Seed:
         + [Entity(f.id, f.type) for f in world.furniture]
         + [Entity(known.robot.id, "robot")]
         + [Entity(p.id, p.gender or "human", p.name) for p in known.people]
-        + [Entity(o.id, o.type) for o in known.objects]
+        # a label is what perception calls the thing: its name, as when it is seen
+        + [Entity(o.id, o.type, (o.label or "").replace("_", " ")) for o in known.objects]
     )
     facts: list[Fact] = []
     for door in world.doors:

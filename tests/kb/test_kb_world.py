@@ -301,3 +301,14 @@ def test_a_person_may_not_share_an_id_with_a_door() -> None:
             ).replace("speaker: ann", "speaker: hall_den")
         ).reason
     )
+
+
+def test_a_labelled_object_the_robot_knows_is_known_by_what_perception_calls_it() -> None:
+    from asp.observations import perception_label
+    from kb.seed import seed_of
+
+    entities = {e.id: e for e in seed_of(load_world()).entities}
+    # the world labels Mary's book "marys_book": perception names it so, and the robot
+    # must describe it so to find it (not as any "book")
+    assert perception_label(entities["marys_book"]) == "marys_book"
+    assert perception_label(entities["book1"]) == "book"
