@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 from asp.actions import ROBOT, Atom, fact_of
 from asp.goals import Condition, Goal
@@ -39,7 +40,21 @@ class Labels:
             return entity.name or _words(thing)
         if self.snapshot.types.is_a(entity.type, "object") and (entity.assumed or not entity.name):
             return "the " + _words(entity.type)
+        owner = self._owner(thing)
+        if owner is not None and self.snapshot.types.is_a(entity.type, "object"):
+            return f"{self(owner)}'s {_words(entity.type)}"  # "Mary's book", not "the marys book"
         return "the " + entity.label
+
+    def _owner(self, thing: str) -> str | None:
+        return self._owners.get(thing)
+
+    @cached_property
+    def _owners(self) -> dict[str, str]:
+        owners: dict[str, str] = {}
+        for fact in sorted(self.snapshot.believed_facts(), key=str):
+            if fact.pred is Pred.OWNER:
+                owners.setdefault(str(fact.args[0]), str(fact.args[1]))
+        return owners
 
     def kind(self, thing: str) -> str:
         """Return "a coke" for an object id, else its label."""

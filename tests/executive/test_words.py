@@ -65,3 +65,12 @@ def test_a_search_that_left_the_room_says_so() -> None:
 
 def test_a_forgotten_similar_object_is_still_named_by_its_kind() -> None:
     assert LABELS("coke_7") == "the coke"
+
+
+def test_a_thing_known_by_its_label_and_owner_reads_as_the_owners() -> None:
+    known = "    - {id: jamies_book, type: book, on: desk, owner: jamie, label: jamies_book}"
+    labels = Labels(kb_of(world(known=known)).snapshot())
+    assert (
+        step_text("pickup", ("jamies_book", "desk", "hand"), labels)
+        == "pick up Jamie's book from the desk"
+    )
