@@ -205,7 +205,9 @@ def _fold_object(state: _Fold, det: Detection, time: float) -> None:
         if _type_is_graspable(state.snapshot, det.type):
             kb.believe(Fact(Pred.GRASPABLE, (thing,)), time)
     elif state.snapshot.entities[thing].assumed:
-        kb.confirm_entity(thing, time)
+        # someone's thing the robot assumed, seen by its own label: called so from now on
+        named = det.label != det.type and not state.snapshot.entities[thing].name
+        kb.confirm_entity(thing, time, name=det.label.replace("_", " ") if named else None)
     state.seen.append(thing)
     state.matched.add(thing)
     if det.on is not None:
@@ -237,6 +239,8 @@ def _object_facts(state: _Fold, thing: str, det: Detection) -> list[Fact]:
             facts.append(Fact(Pred.SIZE, (thing, det.size)))
         if det.colour is not None:
             facts.append(Fact(Pred.COLOUR, (thing, det.colour)))
+        if det.owner is not None and _known(state, det.owner):
+            facts.append(Fact(Pred.OWNER, (thing, det.owner)))
     except FactError:
         pass  # a colour or size word that is not an id: keep what was valid
     return facts
@@ -251,7 +255,10 @@ def _match(state: _Fold, det: Detection) -> str | None:
                 entity_id == det.label or perception_label(entity) == det.label
             ):
                 return entity_id
-        return None
+        return _owned_assumed(state, det)
+    # someone's thing (owner believed or assumed) fits only a detection showing it
+    # theirs: any cup is not Alex's cup
+    owners = _owners(snapshot)
     candidates = [
         e.id
         for e in snapshot.entities.values()
@@ -259,6 +266,7 @@ def _match(state: _Fold, det: Detection) -> str | None:
         and perception_label(e) == e.type
         and snapshot.types.is_a(det.type, e.type)
         and _size_fits(snapshot, e.id, det.size)
+        and det.owner in owners.get(e.id, {det.owner})
     ]
     at_place = [c for c in candidates if _is_at(snapshot, c, det)]
     believed_facts = snapshot.believed_facts()
@@ -268,6 +276,32 @@ def _match(state: _Fold, det: Detection) -> str | None:
         return (0 if thing in state.focus else 1, 0 if believed else 1, thing)
 
     return min(at_place, key=rank) if at_place else None
+
+
+def _owned_assumed(state: _Fold, det: Detection) -> str | None:
+    """Return the assumed thing of the owner's a personal thing seen turns out to be
+    ("Alex's cup", assumed, and a cup with Alex's name on it), or None."""
+    if det.owner is None:
+        return None
+    snapshot = state.snapshot
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+    owned = sorted(
+        e.id
+        for e in snapshot.entities.values()
+        if e.assumed and e.id not in state.matched
+        and snapshot.types.is_a(det.type, e.type)
+        and Fact(Pred.OWNER, (e.id, det.owner)) in facts
+    )
+    return owned[0] if owned else None
+
+
+def _owners(snapshot: KnowledgeSnapshot) -> dict[str, set[str | None]]:
+    """Return thing -> the people it belongs to (believed or assumed)."""
+    owners: dict[str, set[str | None]] = {}
+    for fact in snapshot.believed_facts() | snapshot.assumed_facts():
+        if fact.pred is Pred.OWNER:
+            owners.setdefault(str(fact.args[0]), set()).add(str(fact.args[1]))
+    return owners
 
 
 def _size_fits(snapshot: KnowledgeSnapshot, thing: str, size: str | None) -> bool:

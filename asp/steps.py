@@ -78,7 +78,11 @@ def object_ref(
         return None
     wanted = wanted or {}
     return ObjectRef(
-        thing, perception_label(entity), wanted.get(Pred.SIZE), wanted.get(Pred.COLOUR)
+        thing,
+        perception_label(entity),
+        wanted.get(Pred.SIZE),
+        wanted.get(Pred.COLOUR),
+        wanted.get(Pred.OWNER),
     )
 
 

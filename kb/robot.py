@@ -42,6 +42,8 @@ class ObjectRef:
     label: str
     size: str | None = None
     colour: str | None = None
+    owner: str | None = None
+    """The person it must belong to ("Alex's cup"): a personal thing of theirs."""
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,9 @@ class Detection:
     position: tuple[float, float, float] = (0.0, 0.0, 0.0)
     size: str | None = None
     colour: str | None = None
+    owner: str | None = None
+    """Whose it is, for a personal thing perception knows by its own label (a name on
+    Alex's cup); None for anything else."""
 
 
 @dataclass(frozen=True)

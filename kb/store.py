@@ -210,14 +210,19 @@ class KnowledgeBase:
                 self._rows.set_meta("speaker", None)
             self._rows.log(Event.ENTITY_REMOVED, self._clock(time), entity=entity_id)
 
-    def confirm_entity(self, entity_id: str, time: float | None = None) -> Entity:
-        """Mark an assumed entity as seen to exist and return it."""
+    def confirm_entity(
+        self, entity_id: str, time: float | None = None, name: str | None = None
+    ) -> Entity:
+        """Mark an assumed entity as seen to exist and return it; ``name``: what it
+        turned out to be called (a personal thing seen by its own label)."""
         with self.transaction():
             entity = self._require_entity(entity_id)
             if entity.assumed:
                 self._rows.set_assumed(entity_id, False)
                 self._rows.log(Event.ENTITY_CONFIRMED, self._clock(time), entity=entity_id)
-            return Entity(entity.id, entity.type, entity.name, False)
+            if name is not None and name != entity.name:
+                self._rows.set_name(entity_id, name)
+            return Entity(entity.id, entity.type, entity.name if name is None else name, False)
 
     # -- beliefs and assumptions ------------------------------------------------
 

@@ -84,6 +84,9 @@ class Tables:
     def set_assumed(self, entity_id: str, assumed: bool) -> None:
         self.sql("UPDATE entities SET assumed = ? WHERE id = ?", (int(assumed), entity_id))
 
+    def set_name(self, entity_id: str, name: str) -> None:
+        self.sql("UPDATE entities SET name = ? WHERE id = ?", (name, entity_id))
+
     def delete_entity(self, entity_id: str) -> None:
         """Delete an entity, every fact naming it and its searched mark."""
         for table in _FACT_TABLES:

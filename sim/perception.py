@@ -21,8 +21,8 @@ import numpy as np
 import pybullet as pb
 
 from kb.robot import Detection
-from kb.worldspec import FurnitureSpec
-from sim.house import House
+from kb.worldspec import FurnitureSpec, ObjectSpec
+from sim.house import House, Thing
 from sim.layout import nearest_furniture
 from sim.scene import CameraShot, Vec3
 from sim.shapes import nearest_colour, size_class
@@ -143,6 +143,7 @@ class Camera:
                     held_by=thing.held_by,
                     position=position,
                     size=size_class(thing.type, self._height(thing.body)),
+                    owner=_owner_shown(thing),
                     colour=(
                         nearest_colour((float(mean[0]), float(mean[1]), float(mean[2])))
                         if count >= MIN_COLOUR_PIXELS
@@ -228,3 +229,10 @@ def _in_view(clip: np.ndarray, point: Vec3) -> bool:
         return False
     x, y, z = p[0] / p[3], p[1] / p[3], p[2] / p[3]
     return bool(-1.0 <= x <= 1.0 and -1.0 <= y <= 1.0 and -1.0 <= z <= 1.0)
+
+
+def _owner_shown(thing: Thing) -> str | None:
+    """Return whose a personal thing is: one with a label of its own and an owner (the
+    name on Alex's cup); perception cannot tell whose a thing of a kind is otherwise."""
+    owner = thing.spec.owner if isinstance(thing.spec, ObjectSpec) else None
+    return owner if owner and thing.label != thing.type else None

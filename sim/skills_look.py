@@ -61,8 +61,14 @@ def describe(sim: Sim, step: Step, object_id: str) -> ObjectRef | None:
 
 
 def matches(ref: ObjectRef, detection: Detection) -> bool:
+    """Return True if the detection is what ``ref`` describes: by its label, or, for
+    someone's thing ("Alex's cup"), by its kind and the owner perception reads on it."""
+    if ref.owner is not None:
+        named = detection.owner == ref.owner and ref.label in (detection.label, detection.type)
+    else:
+        named = detection.label == ref.label
     return (
-        detection.label == ref.label
+        named
         and (ref.size is None or detection.size == ref.size)
         and (ref.colour is None or detection.colour == ref.colour)
     )

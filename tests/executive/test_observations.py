@@ -125,3 +125,31 @@ def test_a_similar_object_held_by_a_person_is_believed_held() -> None:
     kb = kb_of(world())
     (thing,) = fold(kb, [look(Detection("cup", "cup", "study", held_by="jamie"), searched=())]).new
     assert kb.holds(f("isHeld", thing, "jamie"))
+
+
+def assumed_cup_of_jamie(kb: KnowledgeBase) -> str:
+    thing = kb.add_entity("cup", id_hint="cup", assumed=True).id
+    kb.assume(f("isPlaced", thing, "cupboard"), Source.GUESSED)
+    kb.assume(f("owner", thing, "jamie"), Source.TOLD)
+    return thing
+
+
+def test_any_cup_is_not_someones_cup() -> None:
+    kb = kb_of(world())
+    thing = assumed_cup_of_jamie(kb)
+    folded = fold(kb, [look(Detection("cup", "cup", "kitchen", on="cupboard"))])
+    # a cup of no one's in particular, and Jamie's is not on the searched cupboard
+    assert thing not in folded.seen and len(folded.new) == 1
+    assert thing in folded.removed
+
+
+def test_a_personal_thing_seen_is_the_owners_thing_assumed_and_called_by_its_label() -> None:
+    kb = kb_of(world())
+    thing = assumed_cup_of_jamie(kb)
+    seen = Detection("jamies_cup", "cup", "kitchen", on="cupboard", owner="jamie")
+    folded = fold(kb, [look(seen)])
+    entity = kb.entity(thing)
+    assert folded.seen == (thing,)
+    assert entity is not None and not entity.assumed
+    assert perception_label(entity) == "jamies_cup"  # what the gripper will report
+    assert kb.holds(f("owner", thing, "jamie")) and not kb.is_assumed(f("owner", thing, "jamie"))

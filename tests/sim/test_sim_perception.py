@@ -6,7 +6,7 @@ import dataclasses
 
 from sim_worlds import APPLES, BOOK, COKE, CUP, MARY, MakeSim, world
 
-from kb.robot import Observation, SkillStatus, Step
+from kb.robot import ObjectRef, Observation, SkillStatus, Step
 from kb.worldspec import ObjectSpec
 from sim.engine import Sim
 from sim.scene import SceneFrame
@@ -25,6 +25,26 @@ def test_a_specific_object_is_detected_by_its_own_label(make_sim: MakeSim) -> No
     assert outcome.status is SkillStatus.SUCCEEDED
     (book,) = [d for d in outcome.observations[-1].detections if d.type == "book"]
     assert (book.label, book.on, book.room) == ("marys_book", "desk", "study")
+
+
+OWNED_BOOK = BOOK.replace("label: marys_book", "label: marys_book, owner: mary")
+
+
+def test_a_personal_thing_shows_whose_it_is(make_sim: MakeSim) -> None:
+    sim = make_sim(world(OWNED_BOOK, people=(MARY,)))
+    outcome = sim.execute(Step("findObj", ("marys_book", "desk")), 60)
+    (book,) = [d for d in outcome.observations[-1].detections if d.type == "book"]
+    assert book.owner == "mary"
+
+
+def test_someones_thing_is_found_by_kind_and_owner(make_sim: MakeSim) -> None:
+    sim = make_sim(world(OWNED_BOOK, people=(MARY,)))
+    hers = Step("findObj", ("book_1", "desk"), (ObjectRef("book_1", "book", owner="mary"),))
+    anyones = Step("findObj", ("book_1", "desk"), (ObjectRef("book_1", "book"),))
+    jamies = Step("findObj", ("book_1", "desk"), (ObjectRef("book_1", "book", owner="jamie"),))
+    assert sim.execute(hers, 60).status is SkillStatus.SUCCEEDED
+    assert sim.execute(anyones, 60).status is SkillStatus.FAILED  # a personal thing
+    assert sim.execute(jamies, 60).status is SkillStatus.FAILED
 
 
 def test_similar_objects_share_a_label_and_differ_by_size(make_sim: MakeSim) -> None:
