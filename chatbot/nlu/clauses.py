@@ -156,7 +156,7 @@ def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause
     owned = dependents_by_verb(sentence, verbs)
     clauses = [
         replace(
-            _clause(
+            clause_at(
                 sentence, index, verb, verb_ids, lexicon,
                 without_descriptions(sentence, owned.get(verb.id, ()), described),
             ),
@@ -164,12 +164,7 @@ def clauses_of(sentence: Sentence, index: int, lexicon: Lexicon) -> tuple[Clause
         )
         for verb in verbs
     ]
-    clauses = _move_stray_places(clauses)
-    if not clauses:
-        request = _request(sentence, index, lexicon) or _where_question(sentence, index, lexicon)
-        if request is not None:
-            clauses.append(request)
-    return tuple(clauses)
+    return tuple(_move_stray_places(clauses))
 
 
 def _move_stray_places(clauses: list[Clause]) -> list[Clause]:
@@ -191,7 +186,7 @@ def _move_stray_places(clauses: list[Clause]) -> list[Clause]:
     return out
 
 
-def _clause(
+def clause_at(
     sentence: Sentence, index: int, verb: Word, verb_ids: set[int], lexicon: Lexicon,
     children: tuple[Word, ...] | None = None,
 ) -> Clause:
@@ -365,51 +360,4 @@ def _inside_relative(sentence: Sentence, word: Word) -> bool:
         and c.deprel.split(":")[0] in ("nsubj", "obj", "mark", "advmod")
         and c.id < word.id
         for c in sentence.children(word.id)
-    )
-
-
-def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
-    """Return "I need a coke" / "can I have the remote" as a clause with no action yet."""
-    root = sentence.root()
-    if root is None or lemma_of(root) not in REQUEST_VERBS:
-        return None
-    subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
-    if not any(c.text.lower() in ("i", "we") for c in subjects):
-        return None
-    clause = _clause(sentence, index, root, {root.id}, lexicon)
-    objects = [a for a in clause.arguments if a.case is None and a.relation == "obj"]
-    if not objects or objects[0].mention.kind is MentionKind.SPEAKER:
-        return None
-    return Clause(
-        sentence=index,
-        verb=root,
-        lemma=clause.lemma,
-        action=Action.BRING,
-        particle=None,
-        negated=clause.negated,
-        arguments=clause.arguments,
-        adverbs=clause.adverbs,
-        speaker_subject=True,
-        request=True,
-    )
-
-
-def _where_question(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
-    """Return "where is Mary?" as a find clause."""
-    where = next((w for w in sentence.words if w.text.lower() == "where"), None)
-    subject = next((w for w in sentence.words if w.deprel.startswith("nsubj")), None)
-    root = sentence.root()
-    if subject is None and root is not None and root.upos in ("NOUN", "PROPN"):
-        subject = root  # "where is Mary" with Mary as the root
-    if where is None or subject is None or subject.text.lower() in ("i", "you", "we"):
-        return None
-    mention = mention_at(sentence, subject, lexicon, index)
-    return Clause(
-        sentence=index,
-        verb=where,
-        lemma="where",
-        action=Action.FIND,
-        particle=None,
-        negated=False,
-        arguments=(Argument(mention, None, "obj"),),
     )

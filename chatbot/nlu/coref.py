@@ -8,11 +8,12 @@ A Discourse is one conversation's memory: the caller owns it and passes it in.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
 from chatbot.nlu.mentions import Mention, MentionKind
-from kb.frames import ROBOT, SPEAKER
+from chatbot.nlu.slots import SlotMentions
+from kb.frames import ROBOT, SPEAKER, Action
 
 
 class Role(StrEnum):
@@ -95,3 +96,34 @@ def is_pronoun_word(word: str) -> bool:
     """Return True for a word this module can resolve."""
     lower = word.lower()
     return any(lower in group for group in (_FEMALE, _MALE, _THING, _PLURAL, _PLACE, _ONE))
+
+
+def bind_slots(slots: SlotMentions, action: Action, discourse: Discourse) -> SlotMentions:
+    """Return the slots with pronouns bound, remembering mentions in word order."""
+    roles = {
+        "object": Role.PERSON if action is Action.FIND else Role.THING,
+        "source": Role.PLACE,
+        "goal": Role.PERSON if action in (Action.GIVE, Action.BRING) else Role.PLACE,
+    }
+    ordered = sorted(
+        ((name, m) for name, m in vars(slots).items() if m is not None), key=lambda x: x[1].head
+    )
+    bound: dict[str, Mention | None] = {"object": None, "source": None, "goal": None}
+    for slot, mention in ordered:
+        owner = mention.owner
+        if owner is not None and owner.kind is MentionKind.PRONOUN:
+            owner = discourse.resolve(owner, Role.PERSON) or owner
+        elif owner is not None:
+            discourse.remember(owner)
+        if mention.kind is MentionKind.PRONOUN:
+            role = roles[slot] if mention.text.lower() in ("them", "they") else Role.THING
+            if slot != "object" and role is Role.THING:
+                role = Role.PLACE
+            found = discourse.resolve(mention, role)
+            mention = found if found is not None else mention
+        else:
+            discourse.remember(mention)
+        if owner is not mention.owner:
+            mention = replace(mention, owner=owner)
+        bound[slot] = mention
+    return SlotMentions(bound["object"], bound["source"], bound["goal"])

@@ -21,7 +21,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 
 from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
-from chatbot.nlu.coref import Discourse, Role
+from chatbot.nlu.coref import Discourse, bind_slots
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.places import Argument, goes_with_someone
@@ -33,6 +33,7 @@ from chatbot.nlu.slots import (
     frame_modifiers,
     slot_name,
 )
+from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
 
@@ -92,7 +93,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     for index, sentence in enumerate(parse.sentences):
         for verb in unknown_predicates(sentence, lexicon):
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, lemma_of(verb), detail=verb.text))
-        clauses.extend(clauses_of(sentence, index, lexicon))
+        found = clauses_of(sentence, index, lexicon)
+        verbless = None if found else verbless_clause(sentence, index, lexicon)
+        clauses.extend(found if verbless is None else (verbless,))
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
     defaulted: set[int] = set()
@@ -108,7 +111,7 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             continue
         draft = _roles(clause)
         for slots in _expand(draft):
-            resolved = _resolve(slots, draft.action, discourse)
+            resolved = bind_slots(slots, draft.action, discourse)
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
             if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER:
@@ -339,41 +342,6 @@ def _own_source(draft: _Draft, things: tuple[Mention, ...], position: int) -> Me
     end = things[position + 1].head if position + 1 < len(things) else draft.clause.end
     own = [a.mention for a in draft.sources if start < a.mention.head < end]
     return own[0] if own else None
-
-
-def _resolve(slots: SlotMentions, action: Action, discourse: Discourse) -> SlotMentions:
-    """Return the slots with pronouns bound, remembering mentions in word order."""
-    roles = {
-        "object": Role.PERSON if action is Action.FIND else Role.THING,
-        "source": Role.PLACE,
-        "goal": Role.PERSON if action in (Action.GIVE, Action.BRING) else Role.PLACE,
-    }
-    ordered = sorted(
-        ((name, m) for name, m in vars(slots).items() if m is not None), key=lambda x: x[1].head
-    )
-    bound: dict[str, Mention | None] = {"object": None, "source": None, "goal": None}
-    for slot, mention in ordered:
-        owner = mention.owner
-        if owner is not None and owner.kind is MentionKind.PRONOUN:
-            owner = discourse.resolve(owner, Role.PERSON) or owner
-        elif owner is not None:
-            discourse.remember(owner)
-        if mention.kind is MentionKind.PRONOUN:
-            role = roles[slot] if mention.text.lower() in ("them", "they") else Role.THING
-            if slot != "object" and role is Role.THING:
-                role = Role.PLACE
-            found = discourse.resolve(mention, role)
-            mention = found if found is not None else mention
-        else:
-            discourse.remember(mention)
-        if owner is not mention.owner:
-            mention = _with_owner(mention, owner)
-        bound[slot] = mention
-    return SlotMentions(bound["object"], bound["source"], bound["goal"])
-
-
-def _with_owner(mention: Mention, owner: Mention | None) -> Mention:
-    return replace(mention, owner=owner)
 
 
 def _frame(draft: _Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[Problem]]:

@@ -1,0 +1,67 @@
+"""Sentences with no action verb that still ask for something.
+
+"I need a coke" and "can I have the remote" ask for a thing (bring); "where is Mary?"
+asks to find someone. The clause rules find no action verb in them, so these readings
+are tried only when a sentence gave no clause at all.
+"""
+
+from __future__ import annotations
+
+from chatbot.nlu.clauses import REQUEST_VERBS, Clause, clause_at, lemma_of
+from chatbot.nlu.mentions import MentionKind, mention_at
+from chatbot.nlu.parse import Sentence
+from chatbot.nlu.places import Argument
+from kb.frames import Action
+from kb.lexicon import Lexicon
+
+
+def verbless_clause(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+    """Return the request or where-question a verbless sentence makes, if any."""
+    return _request(sentence, index, lexicon) or _where_question(sentence, index, lexicon)
+
+
+def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+    """Return "I need a coke" / "can I have the remote" as a clause with no action yet."""
+    root = sentence.root()
+    if root is None or lemma_of(root) not in REQUEST_VERBS:
+        return None
+    subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
+    if not any(c.text.lower() in ("i", "we") for c in subjects):
+        return None
+    clause = clause_at(sentence, index, root, {root.id}, lexicon)
+    objects = [a for a in clause.arguments if a.case is None and a.relation == "obj"]
+    if not objects or objects[0].mention.kind is MentionKind.SPEAKER:
+        return None
+    return Clause(
+        sentence=index,
+        verb=root,
+        lemma=clause.lemma,
+        action=Action.BRING,
+        particle=None,
+        negated=clause.negated,
+        arguments=clause.arguments,
+        adverbs=clause.adverbs,
+        speaker_subject=True,
+        request=True,
+    )
+
+
+def _where_question(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+    """Return "where is Mary?" as a find clause."""
+    where = next((w for w in sentence.words if w.text.lower() == "where"), None)
+    subject = next((w for w in sentence.words if w.deprel.startswith("nsubj")), None)
+    root = sentence.root()
+    if subject is None and root is not None and root.upos in ("NOUN", "PROPN"):
+        subject = root  # "where is Mary" with Mary as the root
+    if where is None or subject is None or subject.text.lower() in ("i", "you", "we"):
+        return None
+    mention = mention_at(sentence, subject, lexicon, index)
+    return Clause(
+        sentence=index,
+        verb=where,
+        lemma="where",
+        action=Action.FIND,
+        particle=None,
+        negated=False,
+        arguments=(Argument(mention, None, "obj"),),
+    )
