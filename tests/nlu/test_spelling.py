@@ -76,3 +76,9 @@ def test_a_slip_in_the_head_of_a_compound_is_mended_not_dropped(
     [frame] = understanding.frames
     assert frame.goal == "kitchen_table"  # not "kitchen", with "tabel" left over
     assert understanding.corrections == (("tabel", "table"),)
+
+
+def test_the_parse_json_lists_the_words_read_as_others(understander: Understander) -> None:
+    data = understander.understand("bring me a cokee").to_json()
+    assert data["corrections"] == [["cokee", "coke"]]
+    assert "corrections" not in understander.understand("bring me a coke").to_json()
