@@ -201,8 +201,12 @@ def clause_at(
     for child in sentence.children(verb.id) if children is None else children:
         base = child.deprel.split(":")[0]
         text = child.text.lower()
-        if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse", "vocative"):
+        if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
+        if base == "vocative":
+            if not _and_after(sentence, child, verb):
+                continue
+            base = "conj"  # "to Mary and James" with "James" taken for a vocative
         if text in NEGATIONS or (base == "advmod" and lemma_of(child) in NEGATIONS):
             negated = True
             continue
@@ -325,6 +329,13 @@ def _split_recipient(
             if person_mention.top == "human" and person_mention.kind is not MentionKind.TYPE:
                 return [Argument(person_mention, None, "iobj"), argument]
     return [argument]
+
+
+def _and_after(sentence: Sentence, word: Word, verb: Word) -> bool:
+    """Return True for a word after the verb that an "and" joins on: no vocative."""
+    return word.id > verb.id and any(
+        c.deprel == "cc" and c.text.lower() == "and" for c in sentence.children(word.id)
+    )
 
 
 def _is_vocative(word: Word, verb: Word) -> bool:

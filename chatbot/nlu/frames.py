@@ -84,6 +84,8 @@ class _Draft:
     adverb_goal: str | None = None
     sources: list[Argument] = field(default_factory=list)
     """Every "from" place, for objects that each say their own."""
+    recipients: list[Mention] = field(default_factory=list)
+    """Every person a thing is for, in word order ("to Mary and to James")."""
 
 
 def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
@@ -165,8 +167,14 @@ def _roles(clause: Clause) -> _Draft:
             recipient = indirect[0]
         elif len(core) >= 2 and _personal(core[0].mention):
             recipient = core[0]  # "give Mary two apples" with Mary parsed as obj
-        rest = [a for a in core if a is not recipient]
-        draft.objects = _with_loose_conjuncts(rest)
+        # "Mary and James a coke", "a coke to Mary and James": more people, not things
+        more = [a for a in core
+                if a is not recipient and a.relation == "conj" and _personal(a.mention)]
+        people = [a for a in (recipient, *indirect[1:], *more) if a is not None]
+        draft.recipients = [m for a in people for m in (a.mention, *a.conjuncts)]
+        rest = [a for a in core if a is not recipient and a not in people]
+        # with a thing for each person ("Mary a coke and James a beer") every thing counts
+        draft.objects = _with_loose_conjuncts(rest, every=len(draft.recipients) > 1)
     elif action is Action.MOVE:
         for argument in core:
             if argument.mention.top == "object" and not draft.objects:
@@ -192,6 +200,7 @@ def _roles(clause: Clause) -> _Draft:
         elif kind == "to" or (kind == "for" and action is not Action.FIND):
             if _personal(argument.mention) and action in (Action.GIVE, Action.BRING, Action.GET):
                 recipient = recipient or argument
+                draft.recipients += [argument.mention, *argument.conjuncts]
             elif kind == "to":
                 draft.goal = draft.goal or argument
         elif kind == "there":
@@ -220,7 +229,7 @@ def _roles(clause: Clause) -> _Draft:
     return draft
 
 
-def _with_loose_conjuncts(core: list[Argument]) -> list[Argument]:
+def _with_loose_conjuncts(core: list[Argument], every: bool = False) -> list[Argument]:
     """Return the first core argument, with later ones hung on the verb as its conjuncts.
 
     "bring me a coke and a beer" with "beer" a second object of the verb (it keeps its
@@ -228,7 +237,7 @@ def _with_loose_conjuncts(core: list[Argument]) -> list[Argument]:
     """
     if not core:
         return []
-    first, extra = core[0], [a for a in core[1:] if a.coordinated]
+    first, extra = core[0], [a for a in core[1:] if a.coordinated or every]
     if not extra:
         return [first]
     conjuncts = (*first.conjuncts, *(m for a in extra for m in (a.mention, *a.conjuncts)))
@@ -322,8 +331,16 @@ def _expand(draft: _Draft) -> Iterator[SlotMentions]:
     if draft.objects:
         first = draft.objects[0]
         things = (first.mention, *first.conjuncts)
+        people = sorted(draft.recipients, key=lambda m: m.head)
+        if len(people) > 1 and len(things) == 1:
+            # "a coke to Mary and to James": one each
+            for person in people:
+                yield SlotMentions(things[0], _own_source(draft, things, 0) or source, person)
+            return
         for position, mention in enumerate(things):
-            yield SlotMentions(mention, _own_source(draft, things, position) or source, goal)
+            # "a coke to Mary and a beer to James", "Mary a coke and James a beer"
+            own = people[position] if len(people) == len(things) > 1 else goal
+            yield SlotMentions(mention, _own_source(draft, things, position) or source, own)
     else:
         goals = (goal, *draft.goal.conjuncts) if draft.goal is not None else (None,)
         for each in goals:
