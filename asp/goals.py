@@ -114,9 +114,18 @@ def make_goal(
     frames = tuple(frames)
     if not frames:
         raise GoalError("there is nothing to do: the command has no action")
-    for frame in frames:
+    # "don't bring me a coke, bring me a pepsi": the pepsi is the task
+    wanted = [f for f in frames if not _refused(f)] or frames[:1]
+    for frame in wanted:
         builder.add(frame)
     return builder.goal()
+
+
+def _refused(frame: Frame) -> bool:
+    """Return True for a frame whose thing the user asked not to have."""
+    return frame.object is not None and any(
+        m.attr is Attr.NEGATION and m.value is True for m in frame.modifiers_of(frame.object)
+    )
 
 
 class _GoalBuilder:

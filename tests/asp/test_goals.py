@@ -119,6 +119,12 @@ def test_negation_is_refused() -> None:
         make_goal([frame], two_rooms())
 
 
+def test_a_thing_refused_beside_one_asked_for_leaves_the_one_asked_for() -> None:
+    no_coke = Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NEGATION, "coke", True),))
+    goal = make_goal([no_coke, Frame(Action.BRING, object="cup")], two_rooms())
+    assert [w.type for w in goal.wanted] == ["cup"]
+
+
 def test_an_unknown_word_is_named_in_the_message() -> None:
     with pytest.raises(GoalError, match="unicorn"):
         make_goal([Frame(Action.BRING, object="unicorn")], two_rooms())
