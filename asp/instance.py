@@ -21,6 +21,7 @@ from kb.facts import Fact, Pred
 ESTIMATE_FROM = 3
 """Deliveries from which the lower bound on steps left pays for its grounding."""
 
+
 def deliveries(problem: Problem) -> int:
     """Return how many things must end up held by people: the requirements whose
     candidates are all things held by one person (every candidate needed, or any N of

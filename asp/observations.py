@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import TypeVar
 
 from kb.facts import ID_PATTERN, Fact, FactError, Pred
@@ -73,6 +74,15 @@ class _Fold:
     gone: list[Fact] = field(default_factory=list)
     searched: list[str] = field(default_factory=list)
     removed: list[str] = field(default_factory=list)
+
+    @cached_property
+    def owners(self) -> dict[str, set[str | None]]:
+        """Thing -> the people it belongs to (believed or assumed), once per fold."""
+        owners: dict[str, set[str | None]] = {}
+        for fact in self.snapshot.believed_facts() | self.snapshot.assumed_facts():
+            if fact.pred is Pred.OWNER:
+                owners.setdefault(str(fact.args[0]), set()).add(str(fact.args[1]))
+        return owners
 
     def result(self) -> Folded:
         return Folded(
@@ -258,7 +268,7 @@ def _match(state: _Fold, det: Detection) -> str | None:
         return _owned_assumed(state, det)
     # someone's thing (owner believed or assumed) fits only a detection showing it
     # theirs: any cup is not Alex's cup
-    owners = _owners(snapshot)
+    owners = state.owners
     candidates = [
         e.id
         for e in snapshot.entities.values()
@@ -284,24 +294,14 @@ def _owned_assumed(state: _Fold, det: Detection) -> str | None:
     if det.owner is None:
         return None
     snapshot = state.snapshot
-    facts = snapshot.believed_facts() | snapshot.assumed_facts()
     owned = sorted(
         e.id
         for e in snapshot.entities.values()
         if e.assumed and e.id not in state.matched
         and snapshot.types.is_a(det.type, e.type)
-        and Fact(Pred.OWNER, (e.id, det.owner)) in facts
+        and det.owner in state.owners.get(e.id, ())
     )
     return owned[0] if owned else None
-
-
-def _owners(snapshot: KnowledgeSnapshot) -> dict[str, set[str | None]]:
-    """Return thing -> the people it belongs to (believed or assumed)."""
-    owners: dict[str, set[str | None]] = {}
-    for fact in snapshot.believed_facts() | snapshot.assumed_facts():
-        if fact.pred is Pred.OWNER:
-            owners.setdefault(str(fact.args[0]), set()).add(str(fact.args[1]))
-    return owners
 
 
 def _size_fits(snapshot: KnowledgeSnapshot, thing: str, size: str | None) -> bool:

@@ -40,20 +40,18 @@ class Labels:
             return entity.name or _words(thing)
         if self.snapshot.types.is_a(entity.type, "object") and (entity.assumed or not entity.name):
             return "the " + _words(entity.type)
-        owner = self._owner(thing)
+        owner = self._owners.get(thing)
         if owner is not None and self.snapshot.types.is_a(entity.type, "object"):
             return f"{self(owner)}'s {_words(entity.type)}"  # "Mary's book", not "the marys book"
         return "the " + entity.label
 
-    def _owner(self, thing: str) -> str | None:
-        return self._owners.get(thing)
-
     @cached_property
     def _owners(self) -> dict[str, str]:
+        """Thing -> the person it is believed to belong to (the first by id)."""
         owners: dict[str, str] = {}
-        for fact in sorted(self.snapshot.believed_facts(), key=str):
-            if fact.pred is Pred.OWNER:
-                owners.setdefault(str(fact.args[0]), str(fact.args[1]))
+        facts = (f for f in self.snapshot.believed_facts() if f.pred is Pred.OWNER)
+        for fact in sorted(facts, key=str):
+            owners.setdefault(str(fact.args[0]), str(fact.args[1]))
         return owners
 
     def kind(self, thing: str) -> str:
