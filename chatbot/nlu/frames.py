@@ -21,8 +21,9 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 
 from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
+from chatbot.nlu.coordination import is_personal, joined_people, with_loose_conjuncts
 from chatbot.nlu.coref import Discourse, bind_slots
-from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.mentions import Mention
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.places import Argument, goes_with_someone
 from chatbot.nlu.slots import (
@@ -162,19 +163,18 @@ def _roles(clause: Clause) -> _Draft:
     recipient: Argument | None = None
     if action in (Action.GIVE, Action.BRING, Action.GET):
         # "give it to Mary" with "it" read as iobj: a thing is never the recipient
-        indirect = [a for a in core if a.relation == "iobj" and _personal(a.mention)]
+        indirect = [a for a in core if a.relation == "iobj" and is_personal(a.mention)]
         if indirect:
             recipient = indirect[0]
-        elif len(core) >= 2 and _personal(core[0].mention):
+        elif len(core) >= 2 and is_personal(core[0].mention):
             recipient = core[0]  # "give Mary two apples" with Mary parsed as obj
-        # "Mary and James a coke", "a coke to Mary and James": more people, not things
-        more = [a for a in core
-                if a is not recipient and a.relation == "conj" and _personal(a.mention)]
-        people = [a for a in (recipient, *indirect[1:], *more) if a is not None]
+        said_for = [a for a in cased if _case_kind(a) in ("to", "for") and is_personal(a.mention)]
+        people = [a for a in (recipient, *indirect[1:]) if a is not None]
+        people += joined_people(clause, [*people, *said_for])
         draft.recipients = [m for a in people for m in (a.mention, *a.conjuncts)]
         rest = [a for a in core if a is not recipient and a not in people]
         # with a thing for each person ("Mary a coke and James a beer") every thing counts
-        draft.objects = _with_loose_conjuncts(rest, every=len(draft.recipients) > 1)
+        draft.objects = with_loose_conjuncts(rest, every=len(draft.recipients) > 1)
     elif action is Action.MOVE:
         for argument in core:
             if argument.mention.top == "object" and not draft.objects:
@@ -183,7 +183,7 @@ def _roles(clause: Clause) -> _Draft:
                 draft.goal = argument
     elif action is Action.FIND:
         # "find me a knife": the person it is found for is not what is sought
-        things = [a for a in core if not (a.relation == "iobj" and _personal(a.mention))]
+        things = [a for a in core if not (a.relation == "iobj" and is_personal(a.mention))]
         draft.objects = (things or core)[:1]
         sought = [a for a in cased if a.case == "for"]
         if sought and (not draft.objects or draft.objects[0].mention.top in ("room", "furniture")):
@@ -191,14 +191,14 @@ def _roles(clause: Clause) -> _Draft:
             draft.objects = sought[:1]
             cased = [a for a in cased if a is not sought[0]]
     else:
-        draft.objects = _with_loose_conjuncts(core)
+        draft.objects = with_loose_conjuncts(core)
     for argument in cased:
         kind = _case_kind(argument)
         if kind == "from":
             draft.source = draft.source or argument
             draft.sources.append(argument)
         elif kind == "to" or (kind == "for" and action is not Action.FIND):
-            if _personal(argument.mention) and action in (Action.GIVE, Action.BRING, Action.GET):
+            if is_personal(argument.mention) and action in (Action.GIVE, Action.BRING, Action.GET):
                 recipient = recipient or argument
                 draft.recipients += [argument.mention, *argument.conjuncts]
             elif kind == "to":
@@ -229,22 +229,6 @@ def _roles(clause: Clause) -> _Draft:
     return draft
 
 
-def _with_loose_conjuncts(core: list[Argument], every: bool = False) -> list[Argument]:
-    """Return the first core argument, with later ones hung on the verb as its conjuncts.
-
-    "bring me a coke and a beer" with "beer" a second object of the verb (it keeps its
-    "and"): a coke and a beer, as if the parser had made "beer" a conj of "coke".
-    """
-    if not core:
-        return []
-    first, extra = core[0], [a for a in core[1:] if a.coordinated or every]
-    if not extra:
-        return [first]
-    conjuncts = (*first.conjuncts, *(m for a in extra for m in (a.mention, *a.conjuncts)))
-    places = first.places + tuple(p for a in extra for p in a.places)
-    return [replace(first, conjuncts=conjuncts, places=places)]
-
-
 def _says_where_the_person_is(argument: Argument, recipient: Argument | None) -> bool:
     return (
         recipient is not None
@@ -264,7 +248,7 @@ def _nested_places(draft: _Draft, action: Action) -> None:
             kind = _case_kind(place)
             if kind == "to" and holder is draft.source:
                 draft.goal = draft.goal or place
-            elif kind in ("for", "to") and _personal(place.mention) and action in (
+            elif kind in ("for", "to") and is_personal(place.mention) and action in (
                 Action.GIVE, Action.BRING, Action.GET
             ):
                 draft.goal = draft.goal or place  # "get the cup *for Alex* from the table"
@@ -289,12 +273,6 @@ def _case_kind(argument: Argument) -> str | None:
     if case in LOCATION_CASES or case.split(" ")[0] in ("on", "in", "at", "inside"):
         return "location"
     return None
-
-
-def _personal(mention: Mention) -> bool:
-    if mention.kind is MentionKind.SPEAKER or mention.top == "human":
-        return True
-    return (mention.pronoun or "") in ("her", "him", "them", "us")
 
 
 def _adverb_goal(clause: Clause, action: Action) -> str | None:

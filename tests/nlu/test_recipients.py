@@ -35,3 +35,8 @@ def test_one_thing_said_for_several_people_is_one_each(
 
 def test_a_name_after_a_comma_is_still_a_vocative(understander: Understander) -> None:
     assert deliveries(understander, "bring me a coke, James") == [("coke", "speaker")]
+
+
+def test_a_person_after_a_thing_is_no_second_recipient(understander: Understander) -> None:
+    understanding = understander.understand("give a cup and Mary to James")
+    assert understanding.error is not None and "Mary" in understanding.error
