@@ -25,8 +25,17 @@ from kb.facts import Pred
 from kb.frames import SPEAKER, Action, Attr, Frame
 from kb.snapshot import KnowledgeSnapshot
 
-MAX_COUNT = 20
-"""More than this many things in one command is a mistake, not a task."""
+MAX_COUNT = 10
+"""The most things one task may ask for, all counts of a command together. The robot
+carries one thing at a time, so each is a trip of its own: ten make a plan of about
+70 steps (80 is the planner's horizon), found in 1-10 s on the default house."""
+
+
+def _too_many(total: int) -> str:
+    return (
+        f"that is {total} things; I carry one at a time, so I take at most {MAX_COUNT} in"
+        " one task. Ask me for fewer, then for the rest"
+    )
 
 
 class GoalError(ValueError):
@@ -139,6 +148,9 @@ class _GoalBuilder:
 
     def goal(self) -> Goal:
         wanted = [w for k, w in self.wanted.items() if k in self.conditions]
+        total = sum(w.count for w in wanted)
+        if total > MAX_COUNT:
+            raise GoalError(_too_many(total))
         self.check_one_end_per_thing(wanted)
         return Goal(
             wanted=tuple(wanted),
@@ -270,10 +282,7 @@ class _GoalBuilder:
         if count == 0:
             raise GoalError(f"you asked for zero {word.replace('_', ' ')}: there is nothing to do")
         if count > MAX_COUNT:
-            what = word.replace("_", " ")
-            raise GoalError(
-                f"{count} is more {what} than I can fetch in one task (at most {MAX_COUNT})"
-            )
+            raise GoalError(_too_many(count))
         if count < 0:
             raise GoalError(f"{count} is not a number of things")
         if name in self.view.snapshot.entities:

@@ -20,6 +20,7 @@ import clingo
 
 from asp import symbols
 from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
+from asp.budget import MEMORY_LIMIT_MB, Exhausted, GroundBudget, resident_mb
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
@@ -65,6 +66,7 @@ class Planner:
         max_horizon: int = 80,
         room_travel_from: int = ROOM_TRAVEL_FROM,
         prove: bool = False,
+        memory_limit_mb: float = MEMORY_LIMIT_MB,
         control_factory: ControlFactory = _make_control,
         program: str | None = None,
     ) -> None:
@@ -74,6 +76,8 @@ class Planner:
         self.room_travel_from = room_travel_from
         self.prove = prove
         """Check a room-to-room plan door by door (see _Search.prove)."""
+        self.memory_limit_mb = memory_limit_mb
+        """Memory grounding may add to the process (asp/budget.py)."""
         self._factory = control_factory
         self._program = program if program is not None else load_domain_program()
         self._lock = threading.Lock()
@@ -140,6 +144,8 @@ class _Search:
         if door_by_door_within is not None:
             self.room_travel = False
             self.start, self.deadline = door_by_door_within.start, door_by_door_within.deadline
+        self.budget = GroundBudget(self.deadline, planner.memory_limit_mb)
+        self.bound = 0
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
@@ -157,7 +163,11 @@ class _Search:
             message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
             return self.result(PlanStatus.UNSOLVABLE, explanation=message)
         self.ground([("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])])
-        self.skip_to(min(self.steps_needed(), self.max_horizon))
+        self.bound = self.steps_needed()
+        if self.bound > self.max_horizon:
+            return self.result(PlanStatus.UNSOLVABLE, explanation=self.too_long())
+        if not self.skip_to(self.bound):
+            return self.stopped()
         while True:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
@@ -172,11 +182,8 @@ class _Search:
                     PlanStatus.UNSOLVABLE,
                     explanation=f"I found no plan of up to {self.horizon} steps",
                 )
-            if self.out_of_time():
+            if self.out_of_time() or not self.add_horizons(1):
                 return self.stopped()
-            self.horizon += 1
-            t = clingo.Number(self.horizon)
-            self.ground([("step", [t]), ("state", [t]), ("check", [t])])
 
     def steps_needed(self) -> int:
         """Return the lower bound on the plan length at the start (0 if none)."""
@@ -187,20 +194,37 @@ class _Search:
             default=0,
         )
 
-    def skip_to(self, horizon: int) -> None:
-        """Ground every horizon up to ``horizon`` in one call: no shorter plan exists.
+    def skip_to(self, horizon: int) -> bool:
+        """Ground every horizon up to ``horizon``: no shorter plan exists. Return False
+        when the time or memory left cannot take them (``budget.exhausted`` says which).
 
         One ground call per step costs more than the steps themselves (each call has a
-        fixed cost), and solving a horizon the bound rules out only proves it again.
+        fixed cost), and solving a horizon the bound rules out only proves it again;
+        but one call for all of them cannot be stopped. So the chunks double in size,
+        each started only if the budget, taught by the ones before, has room for it.
         """
-        if horizon <= self.horizon:
-            return
+        chunk = 1
+        while self.horizon < horizon:
+            if not self.add_horizons(min(chunk, horizon - self.horizon)):
+                return False
+            chunk *= 2
+        return True
+
+    def add_horizons(self, wanted: int) -> bool:
+        """Ground the next horizons, as many of ``wanted`` as the budget allows (at
+        least one); return False if not even one fits."""
+        count = 0 if self.out_of_time() else self.budget.allowed(wanted)
+        if count < 1:
+            return False
         parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
-        for step in range(self.horizon + 1, horizon + 1):
+        for step in range(self.horizon + 1, self.horizon + count + 1):
             t = clingo.Number(step)
             parts += [("step", [t]), ("state", [t]), ("check", [t])]
+        before_mb, began = resident_mb(), time.perf_counter()
         self.ground(parts)
-        self.horizon = horizon
+        self.budget.record(count, time.perf_counter() - began, resident_mb() - before_mb)
+        self.horizon += count
+        return True
 
     def out_of_time(self) -> bool:
         return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline
@@ -338,12 +362,28 @@ class _Search:
 
     def stopped(self) -> PlanResult:
         interrupted = self.planner._interrupted.is_set()
+        limit = self.planner.time_limit_s
         if interrupted:
             message = "planning was interrupted"
+        elif self.budget.exhausted is Exhausted.MEMORY:
+            message = (
+                f"this task is too big to plan in the memory I may use (I got to "
+                f"{self.horizon} of at least {self.bound} steps); ask for fewer things at once"
+            )
+        elif self.budget.exhausted is Exhausted.TIME and self.horizon < self.bound:
+            message = (
+                f"this task is too big to plan within {limit:g} s (I got to {self.horizon}"
+                f" of at least {self.bound} steps); ask for fewer things at once"
+            )
         else:
-            limit = self.planner.time_limit_s
             message = f"I found no plan of up to {self.horizon} steps within {limit:g} s"
         return self.result(PlanStatus.TIMEOUT, explanation=message, interrupted=interrupted)
+
+    def too_long(self) -> str:
+        return (
+            f"this task takes at least {self.bound} steps, and I plan at most "
+            f"{self.max_horizon} at a time; ask for fewer things at once"
+        )
 
     def result(
         self,

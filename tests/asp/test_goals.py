@@ -173,3 +173,13 @@ def test_a_named_entity_is_wanted_as_itself() -> None:
 def test_an_empty_command_is_refused() -> None:
     with pytest.raises(GoalError):
         make_goal([], two_rooms())
+
+
+def test_the_counts_of_one_command_are_capped_together() -> None:
+    six_apples = Modifier(Attr.NUMBER, "apple", 6)
+    frames = [
+        Frame(Action.GIVE, object="apple", goal="mary", modifiers=(six_apples,)),
+        Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 5),)),
+    ]
+    with pytest.raises(GoalError, match="that is 11 things; I carry one at a time"):
+        make_goal(frames, two_rooms(MARY))

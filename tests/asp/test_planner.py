@@ -121,7 +121,7 @@ def test_a_tiny_time_limit_gives_timeout() -> None:
 
 
 def test_an_interrupt_from_another_thread_stops_the_search() -> None:
-    frame = Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 12),))
+    frame = Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 10),))
     planner = Planner(time_limit_s=60)
     problem = problem_for([frame], two_rooms())
     timer = threading.Timer(0.3, planner.interrupt)
