@@ -61,7 +61,7 @@ class Wanted:
     constraints: tuple[tuple[Pred, str], ...] = ()
 
     def __post_init__(self) -> None:
-        if not 1 <= self.count <= MAX_COUNT:
+        if self.count < 1:
             raise GoalError(f"a count of {self.count} is not one I can plan for")
         if self.entity is not None and self.count != 1:
             raise GoalError(f"there is only one {self.entity.replace('_', ' ')}")
@@ -110,6 +110,9 @@ class Goal:
                 raise GoalError(f"nothing is wanted under the name {subject!r}")
         if not self.conditions:
             raise GoalError("there is nothing to do")
+        total = sum(w.count for w in self.wanted)
+        if total > MAX_COUNT:
+            raise GoalError(_too_many(total))
 
     def wanted_by_key(self, key: str) -> Wanted:
         return next(w for w in self.wanted if w.key == key)
@@ -148,9 +151,6 @@ class _GoalBuilder:
 
     def goal(self) -> Goal:
         wanted = [w for k, w in self.wanted.items() if k in self.conditions]
-        total = sum(w.count for w in wanted)
-        if total > MAX_COUNT:
-            raise GoalError(_too_many(total))
         self.check_one_end_per_thing(wanted)
         return Goal(
             wanted=tuple(wanted),
@@ -281,8 +281,6 @@ class _GoalBuilder:
         count = int(counts.pop()) if counts else 1
         if count == 0:
             raise GoalError(f"you asked for zero {word.replace('_', ' ')}: there is nothing to do")
-        if count > MAX_COUNT:
-            raise GoalError(_too_many(count))
         if count < 0:
             raise GoalError(f"{count} is not a number of things")
         if name in self.view.snapshot.entities:
