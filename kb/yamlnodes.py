@@ -2,7 +2,9 @@
 
 PyYAML's composed nodes carry marks; the readers here turn them into plain values and
 raise WorldError naming the file and the line of the offending value. Keys and ids are
-taken as the text written (``on:`` is a key, not YAML 1.1's boolean true).
+taken as the text written (``on:`` is a key, not YAML 1.1's boolean true). Documents are
+composed by kb.safeload, which refuses aliases, deep nesting and huge files first, so
+the recursion here stays shallow.
 """
 
 from __future__ import annotations
@@ -11,13 +13,12 @@ from collections.abc import Iterator
 from typing import Any
 
 import yaml
+from yaml.constructor import SafeConstructor
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from kb.facts import FactError, check_id
+from kb.safeload import compose_yaml
 from kb.worldspec import WorldError
-
-# libyaml's parser where it is built in (ten times faster); both keep line marks.
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 _NULL = "tag:yaml.org,2002:null"
 _BOOL = "tag:yaml.org,2002:bool"
@@ -26,13 +27,43 @@ _FLOAT = "tag:yaml.org,2002:float"
 _STR = "tag:yaml.org,2002:str"
 
 
-def plain_value(node: Node) -> Any:
-    """Return a node as plain values, keys always as the text written (`on:` stays 'on')."""
-    if isinstance(node, MappingNode):
-        return {str(key.value): plain_value(value) for key, value in node.value}
-    if isinstance(node, SequenceNode):
-        return [plain_value(item) for item in node.value]
-    return yaml.SafeLoader("").construct_object(node)
+def plain_value(node: Node, source: str = "<yaml>") -> Any:
+    """Return a node as plain values, keys always as the text written (`on:` stays 'on').
+
+    A scalar that cannot be a value (a 5,000-digit number, the date 2024-13-45) raises
+    WorldError at its line, naming ``source``.
+    """
+    constructor = SafeConstructor()
+
+    def value_of(node: Node) -> Any:
+        if isinstance(node, MappingNode):
+            return {str(key.value): value_of(value) for key, value in node.value}
+        if isinstance(node, SequenceNode):
+            return [value_of(item) for item in node.value]
+        return _construct(constructor, node, source)
+
+    return value_of(node)
+
+
+def _construct(constructor: SafeConstructor, node: Node, source: str) -> Any:
+    """Return a scalar's value; what Python cannot make of it is a WorldError at its line."""
+    try:
+        return constructor.construct_object(node)
+    except (ValueError, KeyError, yaml.YAMLError) as error:
+        # Python refuses ints of over 4,300 digits (its guard against a quadratic parse),
+        # dates like 2024-13-45 and `!!bool maybe`; none of its messages is for a person.
+        text = str(node.value)
+        shown = text if len(text) <= 20 else f"{text[:20]}... ({len(text)} characters)"
+        kind = str(node.tag).rsplit(":", 1)[-1]
+        if "digits" in str(error):
+            reason = "the number is too long"
+        elif kind == "timestamp":
+            reason = f"not a date ({error})"
+        else:
+            reason = f"not a valid {kind}"
+        raise WorldError(
+            f"cannot read the value {shown}: {reason}", source=source, line=line_of(node)
+        ) from None
 
 
 def line_of(node: Node) -> int:
@@ -45,23 +76,18 @@ class Reader:
 
     def __init__(self, source: str) -> None:
         self.source = source
-        self._constructor = yaml.constructor.SafeConstructor()
+        self._constructor = SafeConstructor()
 
     def error(self, node: Node | None, message: str) -> WorldError:
         """Return a WorldError at the node's line (or the file, if no node)."""
         return WorldError(message, source=self.source, line=None if node is None else line_of(node))
 
     def compose(self, text: str) -> Node | None:
-        """Return the root node of the text, or None for an empty document."""
-        try:
-            return yaml.compose(text, Loader=_LOADER)
-        except yaml.MarkedYAMLError as error:
-            mark = error.problem_mark or error.context_mark
-            line = None if mark is None else int(mark.line) + 1
-            problem = error.problem or error.context or "malformed YAML"
-            raise WorldError(f"not valid YAML: {problem}", source=self.source, line=line) from None
-        except yaml.YAMLError as error:
-            raise WorldError(f"not valid YAML: {error}", source=self.source) from None
+        """Return the root node of the text, or None for an empty document.
+
+        Raises DocumentError (a WorldError) for invalid YAML, aliases, deep nesting.
+        """
+        return compose_yaml(text, self.source)
 
     def mapping(self, node: Node, what: str, allowed: frozenset[str]) -> Mapping_:
         """Return a reader for a mapping whose keys must all be in ``allowed``."""
@@ -99,17 +125,17 @@ class Reader:
     def boolean(self, node: Node, what: str) -> bool:
         if not isinstance(node, ScalarNode) or node.tag != _BOOL:
             raise self.error(node, f"{what} must be true or false")
-        return bool(self._constructor.construct_object(node))
+        return bool(_construct(self._constructor, node, self.source))
 
     def integer(self, node: Node, what: str) -> int:
         if not isinstance(node, ScalarNode) or node.tag != _INT:
             raise self.error(node, f"{what} must be a whole number")
-        return int(self._constructor.construct_object(node))
+        return int(_construct(self._constructor, node, self.source))
 
     def number(self, node: Node, what: str) -> float:
         if not isinstance(node, ScalarNode) or node.tag not in (_INT, _FLOAT):
             raise self.error(node, f"{what} must be a number")
-        value = float(self._constructor.construct_object(node))
+        value = float(_construct(self._constructor, node, self.source))
         if value != value or value in (float("inf"), float("-inf")):
             raise self.error(node, f"{what} must be a finite number")
         return value
