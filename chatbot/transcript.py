@@ -40,6 +40,7 @@ from typing import Any
 
 from yaml.nodes import Node, SequenceNode
 
+from kb.safeload import read_document
 from kb.worldspec import WorldError
 from kb.yamlnodes import Mapping_, Reader, plain_value
 
@@ -160,11 +161,7 @@ def load_transcript(path: str | Path) -> Transcript:
     """Return the transcript in a YAML file; TranscriptError names file and line."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise TranscriptError(f"{path}: cannot read ({error.strerror})") from None
-    try:
-        return _parse(text, path)
+        return _parse(read_document(path), path)
     except WorldError as error:
         raise TranscriptError(str(error)) from None
 
@@ -284,7 +281,7 @@ def _plain_list(reader: Reader, node: Node, what: str) -> tuple[dict[str, Any], 
     items = reader.sequence(node, what)
     plain = []
     for item in items:
-        value = plain_value(item)
+        value = plain_value(item, reader.source)
         if not isinstance(value, dict):
             raise reader.error(item, f"each entry of {what!r} must be a mapping")
         plain.append(value)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from kb import geometry
 from kb.population import PopulationReader, read_assumptions
+from kb.safeload import read_document
 from kb.types import TypeHierarchy
 from kb.worldspec import (
     AssumptionSpec,
@@ -64,12 +65,7 @@ def load_world(path: str | Path | None = None, types: TypeHierarchy | None = Non
     Raises WorldError, naming the file and line, if it cannot be read or is invalid.
     """
     file = default_world_path() if path is None else Path(path)
-    try:
-        text = file.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise WorldError("not a UTF-8 text file", source=str(file)) from None
-    except OSError as error:
-        raise WorldError(f"cannot read it: {error.strerror or error}", source=str(file)) from None
+    text = read_document(file)
     return parse_world(text, source=str(file), path=file, types=types)
 
 

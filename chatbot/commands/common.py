@@ -6,7 +6,6 @@ import os
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
-from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 if TYPE_CHECKING:
@@ -50,18 +49,16 @@ def load_events_file(path: str | None, world: WorldSpec) -> Script | None:
     """
     if path is None:
         return None
-    import yaml
-
+    from kb.safeload import compose_yaml, read_document
+    from kb.worldspec import WorldError
     from kb.yamlnodes import plain_value
     from sim.script import ScriptError, load_script
 
     try:
-        node = yaml.compose(Path(path).read_text(encoding="utf-8"), Loader=yaml.SafeLoader)
-    except OSError as error:
-        raise CommandError(f"cannot read events from {path}: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        raise CommandError(f"{path} is not valid YAML: {error}") from None
-    items = None if node is None else plain_value(node)
+        node = compose_yaml(read_document(path), path)
+        items = None if node is None else plain_value(node, path)
+    except WorldError as error:  # unreadable, invalid or unsafe YAML, with file:line
+        raise CommandError(str(error)) from None
     if items is not None and not isinstance(items, list):
         raise CommandError(f"{path}: the events must be a YAML list")
     try:

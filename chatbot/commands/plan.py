@@ -23,6 +23,7 @@ from asp.request import plan_frames
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import Frame, FrameError, frames_from_json
+from kb.safeload import DocumentError, load_json, read_document
 from kb.snapshot import KnowledgeSnapshot
 
 FramesForText = Callable[[str], tuple[Frame, ...]]
@@ -122,17 +123,13 @@ def read_frames(
         if not text:
             raise CommandError("give the command as --frames JSON (or as TEXT)")
         return frames_of_text(text, frames_for_text or find_text_parser(args.world))
-    source = args.frames
-    if source.startswith("@"):
-        try:
-            source = Path(source[1:]).read_text(encoding="utf-8")
-        except OSError as error:
-            raise CommandError(f"cannot read frames from {source[1:]}: {error.strerror}") from None
+    named = args.frames[1:] if args.frames.startswith("@") else None
     try:
-        data = json.loads(source)
-    except json.JSONDecodeError as error:
-        where = f"{error.msg} at character {error.pos}"
-        raise CommandError(f"--frames is not valid JSON: {where}") from None
+        # Size and nesting are checked before json.loads, which recurses per level.
+        source = args.frames if named is None else read_document(named)
+        data = load_json(source, "--frames" if named is None else named)
+    except DocumentError as error:
+        raise CommandError(str(error)) from None
     return frames_from_json(data)
 
 
