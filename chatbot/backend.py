@@ -165,7 +165,8 @@ class SimBackend:
         if old is not None:
             old.close()
         if self._kb is None:
-            self._kb = KnowledgeBase(self.kb_path)
+            # Held while the chat runs: another task on this KB is told who holds it.
+            self._kb = KnowledgeBase(self.kb_path, exclusive=True)
         kb = self._kb
         if forget or kb.world_name != world.name:
             kb.reset(world)

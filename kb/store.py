@@ -2,35 +2,44 @@
 
 One KnowledgeBase owns one connection (no module-global state). Every public writer
 runs in one transaction, so a failure leaves the KB as it was; ``transaction()`` lets a
-caller group several writes (nested calls join the outer one). A lock around the
-connection makes it safe to share between the UI and one worker thread.
+caller group several writes (nested calls join the outer one), safely from the UI and
+one worker thread (kb/transactions.py). Opening a file checks it first (kb/opening.py):
+a file that is not a KB of ours is refused untouched; ``exclusive`` (or
+``hold_for_task``) holds the file for a task against other processes (kb/lock.py).
 """
 
 from __future__ import annotations
 
 import os
-import sqlite3
-import threading
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from types import MappingProxyType
 
-from kb import schema, upkeep
+from kb import opening, schema, upkeep
 from kb.describe import describe
+from kb.errors import KnowledgeBaseError, KnowledgeBaseInUse
 from kb.facts import Fact
+from kb.fileguard import FileKind
 from kb.history import Event, HistoryEntry
 from kb.ids import mint_base
+from kb.lock import HOLD_WAIT_S, TaskLock
+from kb.opening import Access
 from kb.roles import ENTITY_ARGS, GRIPPER_ARG
 from kb.seed import seed_of
 from kb.snapshot import Assumption, Belief, Entity, KnowledgeSnapshot, Source
 from kb.tables import ASSUMPTIONS, BELIEFS, Tables
+from kb.transactions import Transactions
 from kb.types import TypeHierarchy
 from kb.worldspec import WorldSpec
 
-
-class KnowledgeBaseError(ValueError):
-    """A request the KB cannot honour (unknown entity, unreadable file); for a person."""
+__all__ = [
+    "Access",
+    "KnowledgeBase",
+    "KnowledgeBaseError",
+    "KnowledgeBaseInUse",
+    "default_kb_path",
+]
 
 
 def default_kb_path() -> Path:
@@ -45,37 +54,36 @@ def default_kb_path() -> Path:
 class KnowledgeBase:
     """What the robot knows, stored in SQLite (``:memory:`` by default)."""
 
-    def __init__(self, path: str | Path = ":memory:", types: TypeHierarchy | None = None):
+    def __init__(
+        self,
+        path: str | Path = ":memory:",
+        types: TypeHierarchy | None = None,
+        *,
+        access: Access = Access.WRITE,
+        exclusive: bool = False,
+        wait_s: float = HOLD_WAIT_S,
+    ):
+        """Open the KB at ``path``; ``exclusive``: hold it for a task (see ``hold_for_task``).
+
+        A file that is not a KB of ours, or is damaged, read-only or of another
+        version, raises KnowledgeBaseError naming the file and the fix; it is left as it is.
+        """
         self.types = types or TypeHierarchy()
         self._robot_types = self.types.descendants("robot")
         self.path = str(path)
-        self._lock = threading.RLock()
-        self._depth = 0
-        self._connection = _connect(self.path)
-        self._rows = Tables(self._connection)
+        self._access = access
+        self._hold = TaskLock(Path(self.path).expanduser(), wait_s)
+        kind = opening.check_file(self.path, access) if self.path != ":memory:" else None
+        if (exclusive or access is Access.REBUILD) and kind is not None:
+            self._hold.acquire()
         try:
-            if self.path != ":memory:":
-                # WAL lets `semplan kb show` read while a session writes; NORMAL sync
-                # survives a crash of the program, which is what a KB needs.
-                self._connection.execute("PRAGMA journal_mode = WAL")
-                self._connection.execute("PRAGMA synchronous = NORMAL")
-            with self.transaction():
-                version = schema.stored_version(self._connection)
-                if version is None:
-                    schema.create(self._connection)
-                elif version != schema.SCHEMA_VERSION:
-                    raise KnowledgeBaseError(
-                        f"{self.path}: written by another version of semplan (schema "
-                        f"{version}, this one reads {schema.SCHEMA_VERSION}); move it away"
-                    )
-        except sqlite3.DatabaseError as error:
-            self._connection.close()
-            raise KnowledgeBaseError(
-                f"{self.path}: cannot open it as a knowledge base ({error})"
-            ) from None
-        except KnowledgeBaseError:
-            self._connection.close()
+            self._connection = opening.connect(self.path, kind or FileKind.NEW, access, self.types)
+        except BaseException:
+            self._hold.release()
             raise
+        self._rows = Tables(self._connection)
+        self._transactions = Transactions(self._connection, self.path)
+        self._generation = self._stored_generation()
 
     @classmethod
     def from_world(
@@ -87,8 +95,27 @@ class KnowledgeBase:
         return kb
 
     def close(self) -> None:
-        with self._lock:
+        with self._transactions.lock:
             self._connection.close()
+            self._hold.release()
+
+    @contextmanager
+    def hold_for_task(self) -> Iterator[KnowledgeBase]:
+        """Hold the KB file for a task: another process waits, then is told who holds it.
+
+        Readers (`semplan kb show`, `plan --kb`) are not held up. What the KB holds is
+        read afresh when the hold is taken, so a reset before it does not make this
+        KB stale; a reset by another process during the hold cannot happen.
+        """
+        if self.path == ":memory:" or self._hold.held:
+            yield self
+            return
+        self._hold.acquire()
+        try:
+            self._generation = self._stored_generation()
+            yield self
+        finally:
+            self._hold.release()
 
     def __enter__(self) -> KnowledgeBase:
         return self
@@ -100,46 +127,45 @@ class KnowledgeBase:
 
     @contextmanager
     def transaction(self) -> Iterator[None]:
-        """Group writes: all of them happen or, on an exception, none (nested calls join)."""
-        with self._transaction("BEGIN IMMEDIATE"):
+        """Group writes: all of them happen or, on an exception, none (nested calls join).
+
+        A write after another process reset the file is refused: nothing of a task
+        that began before the reset lands in the reset KB.
+        """
+        if self._access is Access.READ:
+            raise KnowledgeBaseError(f"the knowledge base {self.path} was opened to read only")
+        with self._transactions.run("BEGIN IMMEDIATE", self._require_generation):
             yield
 
     @contextmanager
     def _reading(self) -> Iterator[None]:
         """Read in one transaction that takes no write lock (so readers do not block)."""
-        with self._transaction("BEGIN DEFERRED"):
+        with self._transactions.run("BEGIN DEFERRED"):
             yield
 
-    @contextmanager
-    def _transaction(self, begin: str) -> Iterator[None]:
-        with self._lock:
-            if self._depth:
-                self._depth += 1
-                try:
-                    yield
-                finally:
-                    self._depth -= 1
-                return
-            self._connection.execute(begin)
-            self._depth = 1
-            try:
-                yield
-            except BaseException:
-                self._connection.execute("ROLLBACK")
-                raise
-            else:
-                self._connection.execute("COMMIT")
-            finally:
-                self._depth = 0
+    def _stored_generation(self) -> str | None:
+        with self._reading():
+            return self._rows.meta("generation")
+
+    def _require_generation(self) -> None:
+        if self._rows.meta("generation") != self._generation:
+            raise KnowledgeBaseError(
+                f"the knowledge base {self.path} was reset by another process while this"
+                " task ran: nothing more of the task is written; start it again"
+            )
 
     # -- the world --------------------------------------------------------------
 
     def reset(self, world: WorldSpec) -> None:
         """Wipe everything and seed from the house and the ``knowledge`` part of ``world``."""
+        if self._access is Access.READ:
+            raise KnowledgeBaseError(f"the knowledge base {self.path} was opened to read only")
         seed = seed_of(world)
         rows = self._rows
-        with self.transaction():
+        # A reset replaces everything, so it needs no check for an earlier reset.
+        with self._transactions.run("BEGIN IMMEDIATE"):
             rows.wipe()
+            generation = schema.new_generation(self._connection)
             for entity in seed.entities:
                 self._require_type(entity.type)
                 rows.insert_entity(entity)
@@ -152,6 +178,7 @@ class KnowledgeBase:
             rows.set_meta("world", world.name)
             rows.set_meta("world_path", str(world.path or ""))
             rows.log(Event.SEEDED, 0.0, detail=f"from world {world.name!r}")
+        self._generation = generation
 
     @property
     def world_name(self) -> str | None:
@@ -372,18 +399,3 @@ class KnowledgeBase:
         if time > latest:
             self._rows.set_meta("clock", repr(float(time)))
         return float(time)
-
-
-def _connect(path: str) -> sqlite3.Connection:
-    if path != ":memory:":
-        try:
-            Path(path).expanduser().parent.mkdir(parents=True, exist_ok=True)
-        except OSError as error:
-            raise KnowledgeBaseError(f"{path}: cannot create its folder ({error})") from None
-    try:
-        connection = sqlite3.connect(
-            path, check_same_thread=False, isolation_level=None, timeout=5.0
-        )
-    except sqlite3.Error as error:
-        raise KnowledgeBaseError(f"{path}: cannot open the knowledge base ({error})") from None
-    return connection

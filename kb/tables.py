@@ -48,11 +48,11 @@ class Tables:
             self.sql("INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)", (key, value))
 
     def wipe(self) -> None:
-        """Delete all knowledge, keeping only the schema version."""
+        """Delete all knowledge, keeping only the schema version and the format marker."""
         for table in schema.TABLES:
             if table != "meta":
                 self.sql(f"DELETE FROM {table}")
-        self.sql("DELETE FROM meta WHERE key != 'schema_version'")
+        self.sql("DELETE FROM meta WHERE key NOT IN ('schema_version', 'format')")
         self.sql("DELETE FROM sqlite_sequence WHERE name = 'history'")
 
     # -- entities ---------------------------------------------------------------

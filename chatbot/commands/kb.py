@@ -10,7 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from kb.describe import describe, snapshot_json
-from kb.store import KnowledgeBase, default_kb_path
+from kb.fileguard import is_new
+from kb.store import Access, KnowledgeBase, default_kb_path
 from kb.world import WorldSpec, load_world
 
 EXIT_ERROR = 2
@@ -40,7 +41,11 @@ def register(subparsers: Any) -> None:
     reset = actions.add_parser(
         "reset",
         help="wipe the KB and seed it from a world file",
-        description="Wipe the knowledge base and seed it from a world file's house and knowledge.",
+        description=(
+            "Wipe the knowledge base and seed it from a world file's house and knowledge."
+            " A damaged KB file of semplan's, or one of another version, is started afresh;"
+            " another program's file is refused and left as it is."
+        ),
     )
     _add_common(reset, "the world to seed from (default: the default house)")
     reset.add_argument("--json", action="store_true", help="print a JSON summary")
@@ -67,8 +72,8 @@ def run_show(args: argparse.Namespace) -> int:
     path: Path = args.kb or default_kb_path()
     try:
         # Read the world before touching the KB, so a bad world file writes nothing.
-        world = load_world(args.world) if args.world or not path.exists() else None
-        with KnowledgeBase(path) as kb:
+        world = load_world(args.world) if args.world or is_new(path) else None
+        with _open_to_show(path) as kb:
             if kb.world_name is None:
                 world = world or load_world(args.world)
                 kb.reset(world)
@@ -77,7 +82,7 @@ def run_show(args: argparse.Namespace) -> int:
                 _note(f"{path} already holds world {kb.world_name!r}; `semplan kb reset` reseeds")
             snapshot, history = kb.snapshot(), kb.history(max(args.history, 0))
             world_name, grippers = kb.world_name, kb.grippers
-    except (ValueError, sqlite3.Error) as error:  # WorldError, KnowledgeBaseError, bad rows
+    except (ValueError, sqlite3.Error, OSError) as error:  # WorldError, KnowledgeBaseError
         return _fail(error)
     if args.json:
         data = {"kb": str(path), "world": world_name, **snapshot_json(snapshot, history)}
@@ -88,14 +93,29 @@ def run_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _open_to_show(path: Path) -> KnowledgeBase:
+    """Return the KB opened to read (alongside a running task), or held to seed it."""
+    if not is_new(path):
+        kb = KnowledgeBase(path, access=Access.READ)
+        if kb.world_name is not None:
+            return kb
+        kb.close()
+    # Only a new KB (or one made but never seeded) is written: hold it, so a task that
+    # seeds it at the same moment is waited for (then the KB is seeded and shown).
+    return KnowledgeBase(path, exclusive=True)
+
+
 def run_reset(args: argparse.Namespace) -> int:
     path: Path = args.kb or default_kb_path()
     try:
         world = load_world(args.world)
-        with KnowledgeBase(path) as kb:
+        # REBUILD also starts afresh a damaged file of ours or one of another version
+        # (the person asked for it); another program's file is still refused untouched,
+        # and a KB held by a running task is waited for, then refused.
+        with KnowledgeBase(path, access=Access.REBUILD) as kb:
             kb.reset(world)
             summary = _summary(path, world, kb)
-    except (ValueError, sqlite3.Error) as error:  # WorldError, KnowledgeBaseError, bad rows
+    except (ValueError, sqlite3.Error, OSError) as error:  # WorldError, KnowledgeBaseError
         return _fail(error)
     if args.json:
         print(json.dumps(summary))

@@ -162,7 +162,7 @@ def find_text_parser(world: str | None = None) -> FramesForText | None:
 
 def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
     """Return the snapshot to plan from: --kb if given, else a fresh KB of the world."""
-    from kb.store import KnowledgeBase, KnowledgeBaseError
+    from kb.store import Access, KnowledgeBase, KnowledgeBaseError
     from kb.world import WorldError, load_world
 
     try:
@@ -171,7 +171,8 @@ def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
                 raise CommandError("give either --world or --kb, not both")
             if not Path(args.kb).is_file():
                 raise CommandError(f"there is no knowledge base at {args.kb}")
-            with KnowledgeBase(args.kb) as kb:
+            # Read only: a plan never writes the KB, and may read it while a task runs.
+            with KnowledgeBase(args.kb, access=Access.READ) as kb:
                 return kb.snapshot()
         with KnowledgeBase.from_world(load_world(args.world)) as kb:
             return kb.snapshot()

@@ -168,7 +168,8 @@ def _open_kb(path: str | None, world: Any) -> Any:
     try:
         if path is None:
             return KnowledgeBase.from_world(world)
-        kb = KnowledgeBase(path)
+        # Held for the whole task: a second run on this KB waits, then is told who holds it.
+        kb = KnowledgeBase(path, exclusive=True)
         if kb.world_name is None:
             kb.reset(world)
         return kb

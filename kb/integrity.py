@@ -1,0 +1,176 @@
+"""Check a KB file of ours when it opens: its version, its tables and every row.
+
+A row the store could never have written (an unknown predicate, a bad id, a type
+semplan does not know, a fact naming no entity) means the file was edited or damaged.
+Finding it here gives one message naming the file, the row and the fix, where reading
+it later would raise deep inside a task.
+"""
+
+from __future__ import annotations
+
+import math
+import sqlite3
+from collections.abc import Iterable
+from typing import Any
+
+from kb import schema
+from kb.errors import KnowledgeBaseError, damaged, reset_fix
+from kb.facts import ARITY, Fact, FactError, Pred, check_id
+from kb.history import Event
+from kb.roles import ENTITY_ARGS, GRIPPER_ARG
+from kb.snapshot import Source
+from kb.types import TypeHierarchy
+
+
+def check_version(connection: sqlite3.Connection, path: str) -> None:
+    """Raise unless the file is a KB of this schema version with all its tables."""
+    tables = schema.table_names(connection)
+    if "meta" not in tables:
+        raise damaged(path, "it has no meta table")
+    meta = dict(connection.execute("SELECT key, value FROM meta").fetchall())
+    raw = meta.get("schema_version")
+    if raw is None:
+        raise damaged(path, "it records no schema version")
+    try:
+        version = int(str(raw))
+    except ValueError:
+        raise damaged(path, f"its schema version is {str(raw)!r}, not a number") from None
+    if version != schema.SCHEMA_VERSION:
+        age = "an older" if version < schema.SCHEMA_VERSION else "a newer"
+        raise KnowledgeBaseError(
+            f"the knowledge base {path} was written by {age} version of semplan (schema"
+            f" {version}; this one reads schema {schema.SCHEMA_VERSION}): {reset_fix(path)}"
+        )
+    if meta.get("format") != schema.FORMAT:
+        raise damaged(path, "its format mark is missing")
+    for table, columns in schema.expected_columns().items():
+        if table not in tables:
+            raise damaged(path, f"its table {table!r} is missing")
+        if schema.columns_of(connection, table) != columns:
+            raise damaged(path, f"its table {table!r} has other columns than semplan's")
+
+
+def check_rows(connection: sqlite3.Connection, types: TypeHierarchy, path: str) -> None:
+    """Raise (naming the table and row) for the first row the store could not have written."""
+    _RowChecker(connection, types, path).check()
+
+
+class _RowChecker:
+    def __init__(self, connection: sqlite3.Connection, types: TypeHierarchy, path: str):
+        self.connection, self.types, self.path = connection, types, path
+        self.entities: set[str] = set()
+        self.grippers: set[str] = set()
+
+    def fail(self, where: str, problem: str) -> KnowledgeBaseError:
+        return damaged(self.path, f"{where} {problem}")
+
+    def rows(self, query: str) -> Iterable[Any]:
+        return self.connection.execute(query).fetchall()
+
+    def check(self) -> None:
+        self.check_entities()
+        self.check_meta()
+        for table, extra in (("beliefs", ""), ("assumptions", ", source")):
+            query = f"SELECT rowid, key, {schema.FACT_COLUMNS}, time{extra} FROM {table}"
+            for row in self.rows(query):
+                where = f"row {row[0]} of {table}"
+                fact = self.fact(where, row[2:6])
+                if row[1] != str(fact):
+                    raise self.fail(where, f"has key {row[1]!r} for the fact {fact}")
+                self.time(where, row[6])
+                self.references(where, fact)
+                if extra:
+                    self.enum(where, "source", row[7], Source)
+        for row in self.rows("SELECT rowid, place FROM searched"):
+            if row[1] not in self.entities:
+                raise self.fail(f"row {row[0]} of searched", f"names {row[1]!r}, no known entity")
+        self.check_history()
+
+    def check_entities(self) -> None:
+        for row in self.rows("SELECT rowid, id, type, name, assumed FROM entities"):
+            where = f"row {row[0]} of entities"
+            self.an_id(where, "id", row[1])
+            self.an_id(where, "type", row[2])
+            if row[2] not in self.types:
+                raise self.fail(
+                    where, f"({row[1]}) has type {row[2]!r}, which semplan does not know"
+                )
+            if not isinstance(row[3], str):
+                raise self.fail(where, f"({row[1]}) has the name {row[3]!r}, not text")
+            if row[4] not in (0, 1):
+                raise self.fail(where, f"({row[1]}) has assumed = {row[4]!r}, not 0 or 1")
+            self.entities.add(row[1])
+
+    def check_meta(self) -> None:
+        meta = dict(self.rows("SELECT key, value FROM meta"))
+        grippers = str(meta.get("grippers") or "")
+        for gripper in grippers.split(",") if grippers else ():
+            self.an_id("the meta row grippers", "gripper", gripper)
+            self.grippers.add(gripper)
+        speaker = meta.get("speaker")
+        if speaker is not None and speaker not in self.entities:
+            raise self.fail("the meta row speaker", f"names {speaker!r}, no known entity")
+        for key, value in meta.items():
+            if key == "clock" or key.startswith("next:"):
+                kind = float if key == "clock" else int
+                try:
+                    number = kind(value)
+                except (TypeError, ValueError):
+                    raise self.fail(
+                        f"the meta row {key}", f"holds {value!r}, not a number"
+                    ) from None
+                if not math.isfinite(number):
+                    raise self.fail(f"the meta row {key}", f"holds {value!r}, not a number")
+
+    def check_history(self) -> None:
+        query = f"SELECT seq, time, event, {schema.FACT_COLUMNS}, source, detail FROM history"
+        for row in self.rows(query):
+            where = f"entry {row[0]} of history"
+            self.time(where, row[1])
+            self.enum(where, "event", row[2], Event)
+            if row[3] is not None:
+                self.fact(where, row[3:7])
+            if row[7] is not None:
+                self.enum(where, "source", row[7], Source)
+            if not isinstance(row[8], str):
+                raise self.fail(where, f"has the detail {row[8]!r}, not text")
+
+    # -- one value ----------------------------------------------------------------------
+
+    def fact(self, where: str, columns: Any) -> Fact:
+        pred = columns[0]
+        if pred not in Pred._value2member_map_:
+            raise self.fail(where, f"has the predicate {pred!r}, which semplan does not know")
+        arity = ARITY[Pred(pred)]
+        if any(value is not None for value in columns[1 + arity :]):
+            raise self.fail(where, f"has more arguments than {pred} takes ({arity})")
+        try:
+            return schema.fact_of(columns)
+        except FactError as error:
+            raise self.fail(where, f"holds a fact semplan cannot read ({error})") from None
+
+    def references(self, where: str, fact: Fact) -> None:
+        for position in ENTITY_ARGS[fact.pred]:
+            if fact.args[position] not in self.entities:
+                raise self.fail(where, f"({fact}) names {fact.args[position]!r}, no known entity")
+        gripper = GRIPPER_ARG.get(fact.pred)
+        if gripper is not None and fact.args[gripper] not in self.grippers:
+            raise self.fail(where, f"({fact}) names {fact.args[gripper]!r}, which is no gripper")
+
+    def an_id(self, where: str, what: str, value: object) -> None:
+        try:
+            check_id(value)
+        except FactError:
+            raise self.fail(where, f"has the {what} {value!r}, which is not a valid id") from None
+
+    def time(self, where: str, value: object) -> None:
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, int | float)
+            or not math.isfinite(value)
+        ):
+            raise self.fail(where, f"has the time {value!r}, not a number")
+
+    def enum(self, where: str, what: str, value: object, kind: type[Event] | type[Source]) -> None:
+        if value not in kind._value2member_map_:
+            raise self.fail(where, f"has the {what} {value!r}, which semplan does not know")
