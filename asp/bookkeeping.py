@@ -18,6 +18,7 @@ from asp.observations import Folded, fold, reconcile_holding
 from asp.result import PlanResult, PlanStep
 from asp.steps import rename_step
 from kb.facts import Fact, Pred
+from kb.history import Event
 from kb.robot import Observation, SkillOutcome
 from kb.snapshot import KnowledgeSnapshot, Source
 from kb.store import KnowledgeBase
@@ -147,11 +148,55 @@ def forget(kb: KnowledgeBase, assumptions: Iterable[Fact], minted: Iterable[str]
 
 
 def start_task(kb: KnowledgeBase, age: bool) -> None:
-    """Start a task: no place searched yet; with ``age``, old sightings become assumptions."""
+    """Start a task: no place searched yet, nothing left of a task cut off before its end;
+    with ``age``, old sightings become assumptions."""
     with kb.transaction():
         kb.clear_searched()
+        drop_unfinished(kb)
         if age:
             age_beliefs(kb)
+
+
+TASK_SOURCES = frozenset({Source.GUESSED, Source.GOAL})
+"""The sources of the assumptions a task makes for itself; ``forget`` drops them at its end."""
+
+
+def drop_unfinished(kb: KnowledgeBase) -> tuple[Fact, ...]:
+    """Drop what a task that never ended (the process was killed) assumed for itself.
+
+    A task's guesses and the assumptions its command implied live for that task only;
+    one still there when a task starts was left by a task cut off before ``forget``
+    ran, and so is an assumed instance left with no assumption. The KB's history tells
+    them from a world file's own assumptions, which are seeded, never logged as made.
+    Return the assumptions dropped.
+    """
+    with kb.transaction():
+        made = _assumed_since_seed(kb)
+        stale = sorted(
+            a.fact for a in kb.assumptions() if a.source in TASK_SOURCES and a.fact in made
+        )
+        for fact in stale:
+            kb.drop_assumption(fact)
+        left = {a.fact.args[0] for a in kb.assumptions()}
+        for thing in sorted({str(f.args[0]) for f in stale}):
+            entity = kb.entity(thing)
+            if entity is not None and entity.assumed and thing not in left:
+                kb.remove_entity(thing)
+    return tuple(stale)
+
+
+def _assumed_since_seed(kb: KnowledgeBase) -> frozenset[Fact]:
+    """Return the facts the history shows assumed by a task since the KB was seeded."""
+    made: set[Fact] = set()
+    for entry in kb.history(limit=_WHOLE_HISTORY):
+        if entry.event is Event.SEEDED:
+            made.clear()
+        elif entry.event is Event.ASSUMED and entry.source in TASK_SOURCES and entry.fact:
+            made.add(entry.fact)
+    return frozenset(made)
+
+
+_WHOLE_HISTORY = 1 << 62
 
 
 def age_beliefs(kb: KnowledgeBase, time: float | None = None) -> tuple[Fact, ...]:

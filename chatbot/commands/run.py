@@ -97,6 +97,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     recorder = _rerun_listener(args.rerun)
     kb = _open_kb(args.kb, world)
     try:
+        _check_kb_world(kb, world, args.kb)
         robot = _start_robot(world, script, recorder)
     except CommandError:
         kb.close()
@@ -106,7 +107,8 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
         recorder.recorder.log_house(robot.house_scene)
     try:
         limits = Limits(step_timeout_s=args.step_timeout, task_timeout_s=args.task_timeout)
-        executive = Executive(kb, robot, Planner(), listeners, limits)
+        robot_now = _wake_up(kb, world, robot)
+        executive = Executive(kb, robot_now, Planner(), listeners, limits)
         try:
             outcome = executive.run(frames)
         except Exception as error:  # a bug: the traceback goes to stderr, JSON to stdout
@@ -175,6 +177,29 @@ def _open_kb(path: str | None, world: Any) -> Any:
         return kb
     except (KnowledgeBaseError, sqlite3.Error, OSError) as error:
         raise CommandError(str(error)) from None
+
+
+def _wake_up(kb: Any, world: Any, robot: Any) -> Any:
+    """Believe the robot's start (the simulator's truth: it builds the world file's
+    house each run); return the robot with its clock going on from the KB's."""
+    from kb.resume import ContinuedClock, wake_up
+    from kb.store import KnowledgeBaseError
+
+    try:
+        wake_up(kb, world.truth.robot)
+        return ContinuedClock(robot, kb.now)
+    except (KnowledgeBaseError, sqlite3.Error) as error:
+        raise CommandError(f"the knowledge base {kb.path} cannot be updated: {error}") from None
+
+
+def _check_kb_world(kb: Any, world: Any, path: str | None) -> None:
+    """Refuse a KB of another house: the robot would plan in one house and act in another."""
+    if kb.world_name != world.name:
+        raise CommandError(
+            f"the knowledge base {path} is of the world {kb.world_name!r}, not of"
+            f" {world.name!r}: give --world with that world's file, or start afresh"
+            f" with `semplan kb reset --kb {path} --world FILE`"
+        )
 
 
 def _start_robot(world: Any, script: Any, recorder: Any) -> Any:
