@@ -5,7 +5,9 @@ a KB that starts from the world, or, with ``before:``, the KB its predecessors l
 behind: the paper's scenarios build on what earlier ones saw. The turns are sent in
 order (a turn waits until the robot is idle, or with ``after_steps`` until that many
 steps of the running task are done); at the end the expectations are checked against
-the simulator's ground truth and the actions the robot took.
+the simulator's ground truth and the actions the robot took. A transcript whose
+simulator was made to stop (kill_sim, ...) has no ground truth left: a check that
+needs it fails, saying so.
 """
 
 from __future__ import annotations
@@ -37,6 +39,8 @@ from sim.script import ScriptError, load_script
 from sim.truth import Truth
 
 TASK_TIMEOUT_S = 120.0
+ROBOT = "robot"
+"""The robot's id in the simulated truth."""
 MAX_BEFORE_DEPTH = 8
 
 
@@ -135,7 +139,11 @@ def _replay_one(
                 time.sleep(0.05)  # let the task thread say what the stop or why produced
             _check_turn(turn.robot, lines[start:], turn.line, turn.user, result)
         _wait_idle(session, result, transcript.expect.line)
-        truth = robot.truth()
+        truth: Truth | str
+        try:
+            truth = robot.truth()
+        except RuntimeError as error:  # the simulator is gone: no ground truth to check
+            truth = str(error)
         result.failures.extend(check(transcript.expect, session.tasks, truth, lines, kb.types))
     finally:
         session.close()
@@ -164,11 +172,36 @@ def _check_turn(
 def check(
     expect: Expectations,
     tasks: list[TaskRecord],
-    truth: Truth,
+    truth: Truth | str,
     said: list[str],
     types: TypeHierarchy,
 ) -> list[str]:
-    """Return what the expectations find wrong (empty: all hold)."""
+    """Return what the expectations find wrong (empty: all hold).
+
+    ``truth`` is the simulator's ground truth, or why there is none.
+    """
+    problems: list[str] = []
+    if isinstance(truth, Truth):
+        problems.extend(_check_truth(expect, truth, types))
+    elif expect.needs_truth:
+        problems.append(f"cannot check held, placed or robot: {truth}")
+    actions = [a for task in tasks for a in task.actions]
+    problems.extend(_check_actions(expect, actions))
+    problems.extend(_check_later_conflicts(expect, [c for t in tasks for c in t.conflicts]))
+    if expect.searched is not None:
+        searched = [p for task in tasks if task.outcome for p in task.outcome.searched]
+        if searched != list(expect.searched):
+            problems.append(f"searched {searched}, expected {list(expect.searched)}")
+    problems.extend(_check_words(expect, tasks, said))
+    if expect.outcome is not None:
+        got = _outcome_of(tasks)
+        if got is not expect.outcome:
+            reason = next((t.outcome.reason for t in reversed(tasks) if t.outcome), "")
+            problems.append(f"outcome {got.value} ({reason}), expected {expect.outcome.value}")
+    return problems
+
+
+def _check_truth(expect: Expectations, truth: Truth, types: TypeHierarchy) -> list[str]:
     problems: list[str] = []
 
     def is_a(kind: str, wanted: str) -> bool:
@@ -188,21 +221,35 @@ def check(
         problems.append(f"the robot is in {truth.robot_room}, expected {expect.robot_room}")
     if expect.robot_near is not None and truth.robot_near != expect.robot_near:
         problems.append(f"the robot is near {truth.robot_near}, expected {expect.robot_near}")
-    actions = [a for task in tasks for a in task.actions]
-    problems.extend(_check_actions(expect, actions))
-    problems.extend(_check_later_conflicts(expect, [c for t in tasks for c in t.conflicts]))
-    if expect.searched is not None:
-        searched = [p for task in tasks if task.outcome for p in task.outcome.searched]
-        if searched != list(expect.searched):
-            problems.append(f"searched {searched}, expected {list(expect.searched)}")
+    if expect.robot_holding is not None:
+        holding = sorted(t.type for t in truth.held_by(ROBOT))
+        wanted = list(expect.robot_holding)
+        unmatched = [w for w in wanted if not any(is_a(h, w) for h in holding)]
+        if len(holding) != len(wanted) or unmatched:
+            problems.append(
+                f"the robot holds {holding or 'nothing'}, expected {wanted or 'nothing'}"
+            )
+    return problems
+
+
+def _check_words(expect: Expectations, tasks: list[TaskRecord], said: list[str]) -> list[str]:
+    """Check what the robot said: some line, exactly one line, no line, the last report."""
+    problems: list[str] = []
     for pattern in expect.said:
         if not any(re.search(pattern, line) for line in said):
             problems.append(f"the robot never said anything matching {pattern!r}")
-    if expect.outcome is not None:
-        got = _outcome_of(tasks)
-        if got is not expect.outcome:
-            reason = next((t.outcome.reason for t in reversed(tasks) if t.outcome), "")
-            problems.append(f"outcome {got.value} ({reason}), expected {expect.outcome.value}")
+    for pattern in expect.said_once:
+        count = sum(1 for line in said if re.search(pattern, line))
+        if count != 1:
+            problems.append(f"the robot said {count} lines matching {pattern!r}, expected one")
+    for pattern in expect.not_said:
+        lines = [line for line in said if re.search(pattern, line)]
+        if lines:
+            problems.append(f"the robot said {lines[0]!r}, which matches {pattern!r}")
+    last = next((t.outcome.reason for t in reversed(tasks) if t.outcome is not None), None)
+    for pattern in expect.report:
+        if last is None or not re.search(pattern, last):
+            problems.append(f"the last task ended with {last!r}, nothing matching {pattern!r}")
     return problems
 
 

@@ -20,14 +20,21 @@ expectations checked at the end against the simulated truth and the robot's acti
     expect:
       held: [{by: jamie, type: coke}]         # also count: N
       placed: [{type: cup, on: dining_table}]
-      robot: {room: study}                    # and/or near: desk
+      robot: {room: study}                    # and/or near: desk, and/or holding: [book]
+                                              # (what it really holds; [] for nothing)
       actions: ["findObj(_, kitchen_table)", "findObj(_, cupboard)"]   # in this order
       no_actions: ["pickup(_, living_table, _)"]
       searched: [kitchen_table, cupboard]     # places searched, in this order
       later_conflicts: ["pickup(_, kitchen_table, _)"]   # steps found not to fit while
                                               # other steps still came before them
       said: ["(?i)could not"]                 # some robot line, anywhere
+      said_once: ["(?i)simulator stopped"]    # exactly one robot line
+      not_said: ["(?i)closed"]                # no robot line
+      report: ["(?i)I looked at the sofa"]    # the last task's closing words
       outcome: reached                        # reached | failed | stopped | none
+
+The truth checks (held, placed, robot) need a live simulator: after a scripted
+kill_sim, freeze_sim or hang_sim a transcript checks words and actions only.
 """
 
 from __future__ import annotations
@@ -50,7 +57,7 @@ TOP_KEYS = frozenset(
 TURN_KEYS = frozenset({"user", "robot", "after_steps", "note"})
 EXPECT_KEYS = frozenset(
     {"held", "placed", "robot", "actions", "no_actions", "later_conflicts", "searched", "said",
-     "outcome"}
+     "said_once", "not_said", "report", "outcome"}
 )
 MAX_TURN_CHARS = 5000
 
@@ -131,13 +138,25 @@ class Expectations:
     placed: tuple[Placed, ...] = ()
     robot_room: str | None = None
     robot_near: str | None = None
+    robot_holding: tuple[str, ...] | None = None
+    """Types the robot really holds at the end, one per thing (None: not checked)."""
     actions: tuple[ActionPattern, ...] = ()
     no_actions: tuple[ActionPattern, ...] = ()
     later_conflicts: tuple[ActionPattern, ...] = ()
     searched: tuple[str, ...] | None = None
     said: tuple[str, ...] = ()
+    said_once: tuple[str, ...] = ()
+    not_said: tuple[str, ...] = ()
+    report: tuple[str, ...] = ()
+    """Patterns the closing words of the last task must each match."""
     outcome: Outcome | None = None
     line: int = 0
+
+    @property
+    def needs_truth(self) -> bool:
+        """Return True if a check reads the simulator's ground truth."""
+        robot = (self.robot_room, self.robot_near, self.robot_holding)
+        return bool(self.held or self.placed or any(r is not None for r in robot))
 
 
 @dataclass(frozen=True)
@@ -225,7 +244,7 @@ def _patterns(reader: Reader, mapping: Mapping_, key: str) -> tuple[str, ...]:
 def _expectations(reader: Reader, expect: Mapping_ | None) -> Expectations:
     if expect is None:
         return Expectations()
-    robot = expect.optional_section("robot", frozenset({"room", "near"}))
+    robot = expect.optional_section("robot", frozenset({"room", "near", "holding"}))
     outcome_text = expect.optional_text("outcome")
     try:
         outcome = None if outcome_text is None else Outcome(outcome_text)
@@ -238,6 +257,7 @@ def _expectations(reader: Reader, expect: Mapping_ | None) -> Expectations:
         placed=tuple(_placed(reader, n) for n in expect.items("placed")),
         robot_room=None if robot is None else robot.optional_ident("room"),
         robot_near=None if robot is None else robot.optional_ident("near"),
+        robot_holding=None if robot is None else _holding(reader, robot),
         actions=tuple(_action(reader, n) for n in expect.items("actions")),
         no_actions=tuple(_action(reader, n) for n in expect.items("no_actions")),
         later_conflicts=tuple(_action(reader, n) for n in expect.items("later_conflicts")),
@@ -245,9 +265,19 @@ def _expectations(reader: Reader, expect: Mapping_ | None) -> Expectations:
         if searched_node is None
         else tuple(reader.ident(n, "a searched place") for n in expect.items("searched")),
         said=_patterns(reader, expect, "said"),
+        said_once=_patterns(reader, expect, "said_once"),
+        not_said=_patterns(reader, expect, "not_said"),
+        report=_patterns(reader, expect, "report"),
         outcome=outcome,
         line=expect.line,
     )
+
+
+def _holding(reader: Reader, robot: Mapping_) -> tuple[str, ...] | None:
+    node = robot.node_of("holding")
+    if node is None:
+        return None
+    return tuple(reader.ident(n, "a type the robot holds") for n in robot.items("holding"))
 
 
 def _held(reader: Reader, node: Node) -> Held:

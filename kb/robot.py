@@ -26,6 +26,9 @@ class SkillStatus(StrEnum):
     """The skill ran past its time limit and was cut off."""
     STOPPED = "stopped"
     """The skill was interrupted by stop()."""
+    LOST = "lost"
+    """The robot itself is gone (its simulator died or froze, its connection broke):
+    no later step can run, so the task ends at once, without retries."""
 
 
 @dataclass(frozen=True)

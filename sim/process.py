@@ -5,6 +5,16 @@ chat's event loop past 50 ms (benchmarks/sim_stall_bench.py measures it). In a c
 process it cannot. The parent never imports pybullet: it sends commands down one pipe
 and a reader thread takes what comes back up the other (observations as they are made,
 scene frames, outcomes), so observe() works while a step is still running.
+
+A child that dies, stops whole or hangs must not hold the task for the executive's
+whole step limit (65 s by default). A thread in the child sends a heartbeat with the
+sim's progress (steps begun, sim clock) every BEAT_S; while the parent waits for a
+reply it gives the child up, kills it and answers LOST when the child's process ended,
+when no sign of life came for ``Watchdog.silence_s``, or when the sim clock stood
+still for ``Watchdog.stall_s`` during a step. The sim runs faster than real time and
+every skill ticks the clock, so a few seconds without a tick mean a hang, not a
+slow skill. After that every step is LOST at once: nothing is retried against a dead
+child.
 """
 
 from __future__ import annotations
@@ -12,24 +22,79 @@ from __future__ import annotations
 import contextlib
 import multiprocessing as mp
 import os
+import signal
 import sys
 import threading
+import time
 import traceback
 from collections import deque
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from concurrent.futures import Future
+from concurrent.futures import TimeoutError as FutureTimeout
+from dataclasses import dataclass
 from multiprocessing.connection import Connection
-from typing import Any
+from typing import Any, TypeVar
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 from kb.worldspec import WorldSpec
 from sim.layout import SimError
 from sim.scene import FrameSink, HouseScene, SceneFrame
-from sim.script import Script
+from sim.script import Do, Script
 from sim.truth import Truth
 
 SIM_NICENESS = 5
 """How much lower the child's CPU priority is than the parent's."""
+BEAT_S = 0.2
+"""Wall seconds between the child's heartbeats."""
+POLL_S = 0.05
+"""How often the parent checks the heartbeat while it waits for a reply."""
+STOPPED = "the simulator stopped"
+
+T = TypeVar("T")
+
+
+@dataclass(frozen=True)
+class Watchdog:
+    """How long a child may be silent, or its clock stand still in a step, before it
+    is given up for lost."""
+
+    silence_s: float = 3.0
+    stall_s: float = 4.0
+
+    def __post_init__(self) -> None:
+        if self.silence_s <= BEAT_S or self.stall_s <= 0:
+            raise ValueError(f"the watchdog's limits must be longer than a beat ({BEAT_S} s)")
+
+
+class _Heart:
+    """The child's heartbeat: a thread that sends the sim's progress until stopped."""
+
+    def __init__(self, sim: Any, send: Callable[[str, object], None]) -> None:
+        self._sim = sim
+        self._send = send
+        self._done = threading.Event()
+        self._thread = threading.Thread(target=self._beat, name="sim-heart", daemon=True)
+        self._thread.start()
+
+    def _beat(self) -> None:
+        while not self._done.wait(BEAT_S):
+            try:
+                self._send("beat", (self._sim.steps, self._sim.time))
+            except (BrokenPipeError, OSError):
+                return  # the parent went away
+
+    def stop(self) -> None:
+        self._done.set()
+
+
+def _play_fault(fault: Do) -> None:
+    """Do to this process what a scripted simulator fault says."""
+    if fault is Do.KILL_SIM:
+        os.kill(os.getpid(), signal.SIGKILL)
+    elif fault is Do.FREEZE_SIM:
+        os.kill(os.getpid(), signal.SIGSTOP)
+    elif fault is Do.HANG_SIM:
+        threading.Event().wait()  # never set: the physics loop never comes back
 
 
 def _child(
@@ -47,8 +112,11 @@ def _child(
         os.nice(SIM_NICENESS)
     from sim.engine import Sim  # imported here: only the child loads pybullet
 
+    sending = threading.Lock()  # the heartbeat thread sends too
+
     def send(kind: str, payload: object) -> None:
-        replies.send((kind, payload))
+        with sending:
+            replies.send((kind, payload))
 
     try:
         sim = Sim(
@@ -61,6 +129,8 @@ def _child(
         send("error", error)
         return
     send("ready", sim.scene())
+    heart = _Heart(sim, send)
+    steps = 0
     try:
         while True:
             message = commands.recv()
@@ -70,6 +140,10 @@ def _child(
                 send("truth", sim.truth())
                 continue
             _, step, timeout_s = message
+            steps += 1
+            fault = script.sim_fault_at(steps) if script is not None else None
+            if fault is not None:
+                _play_fault(fault)
             try:
                 send("outcome", sim.execute(step, timeout_s, stop))
             except Exception as error:
@@ -77,8 +151,10 @@ def _child(
     except EOFError:
         pass  # the parent went away
     finally:
+        heart.stop()
         sim.close()
-        send("closed", None)
+        with contextlib.suppress(BrokenPipeError, OSError):
+            send("closed", None)
 
 
 @contextlib.contextmanager
@@ -107,12 +183,30 @@ def _has_fd(stream: Any) -> bool:
         return False
 
 
+class _Lost(Exception):
+    """The child was given up; ``reason`` says why, for a person."""
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(reason)
+        self.reason = reason
+
+
 class SimProcessRobot:
     """A simulated robot whose physics runs in a child process."""
 
     def __init__(
-        self, world: WorldSpec, script: Script | None = None, *, frame_sink: FrameSink | None = None
+        self,
+        world: WorldSpec,
+        script: Script | None = None,
+        *,
+        frame_sink: FrameSink | None = None,
+        watchdog: Watchdog | None = None,
     ) -> None:
+        self._watchdog = watchdog or Watchdog()
+        self._lost: str | None = None
+        """Why the child was given up (None while it lives)."""
+        self._alive_at = time.monotonic()
+        self._progress: tuple[int, float] = (0, 0.0)
         context = mp.get_context("spawn")  # fork would copy the parent's threads' locks
         commands_in, self._commands_out = context.Pipe(duplex=False)  # (reader, writer)
         self._replies, replies_out = context.Pipe(duplex=False)
@@ -166,7 +260,10 @@ class SimProcessRobot:
                 kind, payload = self._replies.recv()
             except (EOFError, OSError):
                 break
-            if kind == "observation":
+            self._alive_at = time.monotonic()
+            if kind == "beat":
+                self._progress = payload
+            elif kind == "observation":
                 self._observations.append(payload)
             elif kind == "frame" and self._frame_sink is not None:
                 self._deliver(payload)
@@ -192,24 +289,74 @@ class SimProcessRobot:
 
     def execute(self, step: Step, timeout_s: float) -> SkillOutcome:
         with self._lock:  # one step at a time, like the thread host
-            if self._closed or not self._process.is_alive():
+            if self._closed and self._lost is None:
                 return SkillOutcome(step, SkillStatus.REFUSED, "the simulated robot is closed")
+            if self._lost is None and not self._process.is_alive():
+                self._lose("its process ended")
+            if self._lost is not None:
+                return SkillOutcome(step, SkillStatus.LOST, self._lost)
             self._stop.clear()
-            self._pending = Future()
-            self._commands_out.send(("execute", step, timeout_s))
+            pending: Future[SkillOutcome] = Future()
+            self._pending = pending
             try:
-                return self._pending.result()
-            except RuntimeError as error:
-                return SkillOutcome(step, SkillStatus.FAILED, str(error))
+                self._commands_out.send(("execute", step, timeout_s))
+                return self._wait(pending, in_step=True)
+            except _Lost as lost:
+                return SkillOutcome(step, SkillStatus.LOST, lost.reason)
 
     def truth(self) -> Truth:
         """Return what is really where; waits for a running step to end first."""
         with self._lock:
+            if self._lost is not None:
+                raise RuntimeError(self._lost)
             if self._closed or not self._process.is_alive():
                 raise RuntimeError("the simulated robot is closed")
-            self._truth = Future()
-            self._commands_out.send(("truth",))
-            return self._truth.result(timeout=30)
+            truth: Future[Truth] = Future()
+            self._truth = truth
+            try:
+                self._commands_out.send(("truth",))
+                return self._wait(truth, in_step=False)
+            except _Lost as lost:
+                raise RuntimeError(lost.reason) from None
+
+    def _wait(self, reply: Future[T], *, in_step: bool) -> T:
+        """Return the child's reply; raise _Lost (having killed the child) if it dies,
+        falls silent, or, in a step, its clock stands still too long."""
+        progress, moved_at = self._progress, time.monotonic()
+        while True:
+            try:
+                return reply.result(timeout=POLL_S)
+            except FutureTimeout:
+                pass
+            except RuntimeError:  # the reader saw the pipe close: the child is gone
+                raise _Lost(self._lose("its process ended")) from None
+            now = time.monotonic()
+            if self._progress != progress:
+                progress, moved_at = self._progress, now
+            limits = self._watchdog
+            why = None
+            if not self._process.is_alive() and not reply.done():
+                why = "its process ended"
+            elif now - self._alive_at > limits.silence_s:
+                why = f"it gave no sign of life for {limits.silence_s:g} s"
+            elif in_step and now - moved_at > limits.stall_s:
+                why = f"its clock stood still for {limits.stall_s:g} s"
+            if why is not None:
+                raise _Lost(self._lose(why))
+
+    def _lose(self, why: str) -> str:
+        """Give the child up: kill it (a stopped process too) and remember why."""
+        if self._lost is None:
+            self._lost = f"{STOPPED} ({why})"
+            with contextlib.suppress(OSError, ValueError):
+                self._process.kill()
+                self._process.join(timeout=5)
+        return self._lost
+
+    @property
+    def lost(self) -> str | None:
+        """Return why the simulator was given up, or None while it runs."""
+        return self._lost
 
     def observe(self) -> tuple[Observation, ...]:
         out = []
@@ -225,12 +372,14 @@ class SimProcessRobot:
             return
         self._closed = True
         self._stop.set()
-        with contextlib.suppress(BrokenPipeError, OSError):
-            self._commands_out.send(("close",))
-        self._reader.join(timeout=10)
-        self._process.join(timeout=10)
+        if self._lost is None:
+            with contextlib.suppress(BrokenPipeError, OSError):
+                self._commands_out.send(("close",))
+            self._process.join(timeout=10)
         if self._process.is_alive():
-            self._process.terminate()
+            self._process.kill()  # a stopped (frozen) child ignores a polite SIGTERM
+            self._process.join(timeout=5)
+        self._reader.join(timeout=10)
 
     def __enter__(self) -> SimProcessRobot:
         return self

@@ -19,7 +19,8 @@ from typing import TYPE_CHECKING, Any
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 from kb.worldspec import WorldSpec
-from sim.process import SimProcessRobot
+from sim.layout import SimError
+from sim.process import SimProcessRobot, Watchdog
 from sim.scene import FrameSink, HouseScene
 from sim.script import Script
 from sim.truth import Truth
@@ -45,12 +46,19 @@ class SimRobot:
         *,
         frame_sink: FrameSink | None = None,
         host: Host | str = Host.PROCESS,
+        watchdog: Watchdog | None = None,
     ) -> None:
-        """Build the house; raise SimError (naming the problem) if it cannot be built."""
+        """Build the house; raise SimError (naming the problem) if it cannot be built.
+
+        ``watchdog`` bounds how long a child process may be silent or stalled.
+        """
         self._impl: SimProcessRobot | ThreadSimRobot
         if Host(host) is Host.PROCESS:
-            self._impl = SimProcessRobot(world, script, frame_sink=frame_sink)
+            self._impl = SimProcessRobot(world, script, frame_sink=frame_sink, watchdog=watchdog)
         else:
+            if script is not None and script.sim_faults():
+                kinds = ", ".join(sorted({e.do.value for e in script.sim_faults()}))
+                raise SimError(f"{kinds} can only happen to a simulator in its own process")
             self._impl = ThreadSimRobot(world, script, frame_sink=frame_sink)
         self.house_scene: HouseScene = self._impl.house_scene
 

@@ -7,12 +7,17 @@ An event says what changes in the world and when::
     {when: {arrive: kitchen_table}, do: add, object: {id: beer2, type: beer, on: dining_table}}
     {do: fail_grasp, object: bowl1, times: 2}
     {do: block, door: door_study_kitchen}
+    {when: {step: 4}, do: kill_sim}
 
 ``arrive`` fires when a move ends at that place (furniture, person or room); ``step``
 fires before the n-th step the robot executes (1-based); no ``when`` means at the
-start. fail_grasp and block are standing faults and take no ``when``. Nothing but these
-events and the robot's own actions changes the simulated world. Every event is checked
-against the world at load time, so a script naming nothing real never runs.
+start. fail_grasp and block are standing faults and take no ``when``. kill_sim,
+freeze_sim and hang_sim are faults of the simulator itself, at the start of step n
+(``when: {step: N}`` only): its process dies, stops whole, or its physics loop hangs
+while the process lives on; only the child-process host (sim/process.py) plays them.
+Nothing but these events and the robot's own actions changes the simulated world.
+Every event is checked against the world at load time, so a script naming nothing
+real never runs.
 """
 
 from __future__ import annotations
@@ -45,6 +50,18 @@ class Do(StrEnum):
     """The next ``times`` grasps of an object slip."""
     BLOCK = "block"
     """Something stands in a doorway: the robot cannot pass it."""
+    KILL_SIM = "kill_sim"
+    """The simulator's process is killed (as by SIGKILL or the OOM killer)."""
+    FREEZE_SIM = "freeze_sim"
+    """The simulator's process stops whole (as by SIGSTOP): no reply, no sign of life."""
+    HANG_SIM = "hang_sim"
+    """The physics loop hangs (a skill that never returns); the process still lives."""
+
+
+SIM_FAULTS = frozenset({Do.KILL_SIM, Do.FREEZE_SIM, Do.HANG_SIM})
+"""Faults of the simulator itself rather than of the house."""
+SIMULATOR = "simulator"
+"""The target of a simulator fault."""
 
 
 class When(StrEnum):
@@ -101,6 +118,15 @@ class Script:
     def blocked_doors(self) -> frozenset[str]:
         return frozenset(e.target for e in self.events if e.do is Do.BLOCK)
 
+    def sim_fault_at(self, step: int) -> Do | None:
+        """Return the simulator fault scripted for the start of step ``step``, if any."""
+        return next(
+            (e.do for e in self.events if e.do in SIM_FAULTS and e.trigger.step == step), None
+        )
+
+    def sim_faults(self) -> tuple[Event, ...]:
+        return tuple(e for e in self.events if e.do in SIM_FAULTS)
+
     def changes(self) -> tuple[tuple[int, Event], ...]:
         """Return the (index, event) pairs that change the world when triggered."""
         return tuple(
@@ -145,6 +171,10 @@ def _read_event(
             f"`do` must be one of {', '.join(d.value for d in Do)}, got {item.get('do')!r}"
         ) from None
     trigger = _read_trigger(item.get("when"), world, people)
+    if do in SIM_FAULTS:
+        if trigger.when is not When.STEP or set(item) - {"do", "when"}:
+            raise ScriptError(f"{do} takes only `when: {{step: N}}`")
+        return Event(do, SIMULATOR, trigger)
     if do in (Do.FAIL_GRASP, Do.BLOCK):
         if trigger.when is not When.START:
             raise ScriptError(f"{do} is a standing fault and takes no `when`")
