@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Iterable
-from importlib import resources
 from pathlib import Path
 
 from asp.actions import ACTIONS, ActionModel, Pattern, When
@@ -141,7 +140,9 @@ def domain_program(models: Iterable[ActionModel] = ACTIONS.values()) -> str:
 
 
 def encoding_path() -> Path:
-    return Path(str(resources.files("asp") / "encodings" / "domain.lp"))
+    # beside this module, not by package name: a folder named asp/ in the working
+    # directory would be the package `asp` (see kb/world.py, WORLDS)
+    return Path(__file__).resolve().parent / "encodings" / "domain.lp"
 
 
 def load_domain_program() -> str:

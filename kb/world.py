@@ -8,7 +8,6 @@ furniture, a door in no shared wall) never gets that far.
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 from kb import geometry
@@ -54,9 +53,15 @@ _TRUTH_KEYS = frozenset({"robot", "people", "objects"})
 _KNOWLEDGE_KEYS = _TRUTH_KEYS | {"assumptions"}
 
 
+WORLDS = Path(__file__).resolve().parent / "worlds"
+"""The shipped world files, beside this module. Not found by the package name: run from a
+folder that holds a `kb/` folder (`python -m chatbot` puts it first on sys.path), the
+name `kb` is that folder, a namespace package, and resources.files("kb") looks there."""
+
+
 def default_world_path() -> Path:
     """Return the path of the shipped default house."""
-    return Path(str(resources.files("kb") / "worlds" / "default_house.yaml"))
+    return WORLDS / "default_house.yaml"
 
 
 def load_world(path: str | Path | None = None, types: TypeHierarchy | None = None) -> WorldSpec:

@@ -9,7 +9,7 @@ pointing down, and held there by position motors while the physics steps.
 from __future__ import annotations
 
 import math
-from importlib import resources
+from pathlib import Path
 from typing import Any
 
 import pybullet as pb
@@ -32,7 +32,9 @@ ArmPose = tuple[float, float, float, float, float]
 
 
 def urdf_path() -> str:
-    return str(resources.files("sim") / "assets" / "robot.urdf")
+    # beside this module, not by package name: a folder named sim/ in the working
+    # directory would be the package `sim` (see kb/world.py, WORLDS)
+    return str(Path(__file__).resolve().parent / "assets" / "robot.urdf")
 
 
 class RobotBody:
