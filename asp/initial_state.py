@@ -228,11 +228,11 @@ class _Builder:
             # The user said where to look: known instances elsewhere wait until the
             # hinted places are searched (scenario 2).
             known = [k for k in known if self.place_of(k) in hint]
-        usable = [k for k in known if self.usable(k)]
-        for thing in usable:
-            self.add_object(thing)
         needed = sum(w.count for w in group)
         place = (hint or self.guesses(first.type))[:1]
+        usable = self.unowned_first([k for k in known if self.usable(k)], first, needed, place)
+        for thing in usable:
+            self.add_object(thing)
         minted = [self.mint(first, place[0]) for _ in range(needed - len(usable)) if place]
         self.twins += zip(minted, minted[1:], strict=False)
         return tuple(usable + minted)
@@ -258,6 +258,22 @@ class _Builder:
             return bool(held) or bool(self.guesses(self.types.get(thing, "object")))
         believed_there = bool(self.view.believed(Pred.IS_PLACED, thing))
         return believed_there or place not in self.view.snapshot.searched
+
+    def unowned_first(
+        self, usable: list[str], wanted: Wanted, needed: int, place: tuple[str, ...]
+    ) -> list[str]:
+        """Leave out someone's own things for a request that names no owner ("bring me a
+        book" is not Mary's book), unless nothing else is known and nowhere is left to
+        look; what the recipient owns is theirs to have."""
+        if any(pred is Pred.OWNER for pred, _ in wanted.constraints):
+            return usable
+        free = [k for k in usable if not self.owned_by_another(k)]
+        return free if place or len(free) >= needed else usable
+
+    def owned_by_another(self, thing: str) -> bool:
+        """Return True if ``thing`` belongs (believed or told) to someone not receiving it."""
+        owners = self.view.believed(Pred.OWNER, thing) + self.view.assumed(Pred.OWNER, thing)
+        return any(not self.goal_holder(str(f.args[1])) for f in owners)
 
     def goal_holder(self, person: str) -> bool:
         return any(c.target == person and c.pred is Pred.IS_HELD for c in self.goal.conditions)
