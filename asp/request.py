@@ -6,7 +6,7 @@ import dataclasses
 import time
 from collections.abc import Iterable
 
-from asp.goals import make_goal
+from asp.goals import Goal, make_goal
 from asp.initial_state import Problem, build_problem
 from asp.planner import Planner
 from asp.result import PlanResult
@@ -28,6 +28,13 @@ def plan_frames(
 
     The snapshot is only read: nothing planned here reaches the KB.
     """
+    return plan_goal(frames, snapshot, planner)[1]
+
+
+def plan_goal(
+    frames: Iterable[Frame], snapshot: KnowledgeSnapshot, planner: Planner
+) -> tuple[Goal, PlanResult]:
+    """Return the goal ``frames`` stand for and its plan (see plan_frames)."""
     began = time.perf_counter()
     problem = problem_for(frames, snapshot)
     prepared = time.perf_counter() - began
@@ -35,4 +42,4 @@ def plan_frames(
     stats = dataclasses.replace(
         result.stats, prepare_s=prepared, time_s=result.stats.time_s + prepared
     )
-    return dataclasses.replace(result, stats=stats)
+    return problem.goal, dataclasses.replace(result, stats=stats)

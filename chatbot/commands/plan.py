@@ -39,6 +39,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         description="Plan for a command (frames as JSON, or text) and print the plan JSON.",
     )
     parser.add_argument("text", nargs="?", help="the command in English (needs the parser)")
+    parser.add_argument(
+        "--jsonl",
+        action="store_true",
+        help="read one command a line from stdin; print one plan JSON a line (with its "
+        "text, frames and goal); the models load once",
+    )
     add_input_arguments(parser)
     parser.add_argument(
         "--time-limit",
@@ -81,7 +87,10 @@ def add_input_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) -> int:
     try:
-        frames = read_frames(args, frames_for_text)
+        jsonl = getattr(args, "jsonl", False)
+        if jsonl and (args.text or args.frames):
+            raise CommandError("--jsonl reads commands from stdin: give no TEXT or --frames")
+        frames = () if jsonl else read_frames(args, frames_for_text)
         snapshot = read_snapshot(args)
         if args.time_limit <= 0 or args.max_horizon < 0:
             raise CommandError("--time-limit must be positive and --max-horizon at least 0")
@@ -92,6 +101,11 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
             max_horizon=args.max_horizon,
             prove=args.prove,
         )
+        if jsonl:
+            from chatbot.commands.plan_lines import run_lines
+
+            parser = frames_for_text or find_text_parser(args.world)
+            return run_lines(args, planner, snapshot, parser)
         result = plan_frames(frames, snapshot, planner)
     except CommandError as error:
         return print_error(str(error), error.status, **error.extra)
@@ -162,7 +176,7 @@ def find_text_parser(world: str | None = None) -> FramesForText | None:
 
 def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
     """Return the snapshot to plan from: --kb if given, else a fresh KB of the world."""
-    from kb.store import Access, KnowledgeBase, KnowledgeBaseError
+    from kb.store import KnowledgeBase, KnowledgeBaseError
     from kb.world import WorldError, load_world
 
     try:
@@ -172,7 +186,7 @@ def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
             if not Path(args.kb).is_file():
                 raise CommandError(f"there is no knowledge base at {args.kb}")
             # Read only: a plan never writes the KB, and may read it while a task runs.
-            with KnowledgeBase(args.kb, access=Access.READ) as kb:
+            with KnowledgeBase(args.kb) as kb:
                 return kb.snapshot()
         with KnowledgeBase.from_world(load_world(args.world)) as kb:
             return kb.snapshot()

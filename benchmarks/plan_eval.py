@@ -1,0 +1,207 @@
+"""Text to plan on an evaluation set written without the rules (issue 12).
+
+Each command of the set goes through `semplan plan --jsonl` (the path of
+`semplan plan "<text>"`, models loaded once) on the default house, and is judged by
+what a person sees: a solved plan whose goal is the expected one, a question, or a
+refusal. Prints JSON: per expected outcome and per category, right / solved wrong /
+question / refused / unsolvable / timeout, and the misses with what we did instead.
+
+    python benchmarks/plan_eval.py [benchmarks/data/plan_eval_dev.jsonl] [--misses N]
+
+The set's conditions are {"give": P, "thing": K, "n": N, "colour"...} | {"put": F,
+...} | {"robot_at": R} | {"robot_near": P} | {"find": K, "in": R} | {"hold": K}; a
+thing of a kind the set names by its category ("drink", "fruit") matches any kind of it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from collections import Counter, defaultdict
+from pathlib import Path
+from typing import Any
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from kb.types import TypeHierarchy  # noqa: E402
+from kb.world import load_world  # noqa: E402
+
+DEFAULT_SET = REPO / "benchmarks" / "data" / "plan_eval_dev.jsonl"
+QUALITIES = ("colour", "size", "owner")
+
+
+def plan_all(texts: list[str], time_limit: float) -> list[dict[str, Any]]:
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    env.setdefault("RERUN_ANALYTICS_DIR", tempfile.mkdtemp(prefix="semplan-eval-rerun-"))
+    done = subprocess.run(
+        [sys.executable, "-m", "chatbot", "plan", "--jsonl", "--time-limit", str(time_limit)],
+        input="".join(t.replace("\n", " ") + "\n" for t in texts),
+        capture_output=True,
+        text=True,
+        env=env,
+        check=False,
+    )
+    lines = [json.loads(line) for line in done.stdout.splitlines() if line.strip()]
+    if len(lines) != len(texts):
+        sys.exit(f"semplan plan --jsonl gave {len(lines)} lines for {len(texts)}:\n{done.stderr}")
+    return lines
+
+
+class Judge:
+    """Turns our goal into the set's conditions and compares."""
+
+    def __init__(self) -> None:
+        world = load_world(None)
+        self.types = TypeHierarchy()
+        self.room_of = {f.id: f.room for f in world.furniture}
+        self.rooms = {r.id for r in world.rooms}
+        self.people = {p.id for p in world.truth.people} | {p.id for p in world.knowledge.people}
+
+    def outcome(self, answer: dict[str, Any]) -> str:
+        status = answer["status"]
+        message = answer.get("message") or answer.get("explanation") or ""
+        if status == "solved":
+            return "solved"
+        if status == "clarify" or message.rstrip().endswith("?"):
+            return "question"
+        if status in ("unsolvable", "timeout"):
+            return status
+        return "refused"
+
+    def verdict(self, expect: dict[str, Any], answer: dict[str, Any]) -> str:
+        """Return right, or what we did instead: solved_wrong, question, refused, ..."""
+        got = self.outcome(answer)
+        wanted = expect["outcome"]
+        if wanted != "solved":
+            if got == wanted or (wanted == "refused" and got == "unsolvable"):
+                return "right"
+            return "solved_wrong" if got == "solved" else got
+        if got != "solved":
+            return got
+        ours = [self.condition(c) for c in (answer.get("goal") or {}).get("conditions", [])]
+        return "right" if self.same(expect["goal"], ours) else "solved_wrong"
+
+    def condition(self, ours: dict[str, Any]) -> dict[str, Any]:
+        """Our {pred, thing, target} in the set's words."""
+        pred, thing, target = ours["pred"], ours["thing"], ours["target"]
+        kind = thing["entity"] if thing["type"] == "robot" else thing["type"]
+        qualities = {k: v for k, v in thing["qualities"].items() if k in QUALITIES}
+        if thing["type"] == "robot":
+            if pred == "inRoom" or target in self.room_of and pred == "isNear":
+                return {"robot_at": target}
+            return {"robot_near": target}
+        if thing["entity"] in self.people or self.types.is_a(thing["type"], "human"):
+            return {"robot_near": thing["entity"] or kind}  # finding a person: going to them
+        base = {"thing": kind, "n": thing["count"], **qualities}
+        if pred == "isHeld":
+            return {"hold": kind, **qualities} if target == "robot" else {"give": target, **base}
+        if pred == "inRoom":
+            return {"put": target, **base}
+        if pred == "isPlaced":
+            return {"put": target, **base, "_find_room": self.room_of.get(target or "")}
+        return {"_unknown": ours}
+
+    def same(self, expected: list[dict[str, Any]], ours: list[dict[str, Any]]) -> bool:
+        # Finding a person who is then given something is implied by the give.
+        receivers = {o["give"] for o in ours if "give" in o}
+        left = [o for o in ours if o.get("robot_near") not in receivers or "give" in o]
+        for want in expected:
+            match = next((o for o in left if self.matches(want, o)), None)
+            if match is None:
+                return False
+            left.remove(match)
+        return not left
+
+    def matches(self, want: dict[str, Any], ours: dict[str, Any]) -> bool:
+        if "find" in want:
+            found = want["find"]
+            is_person = found in self.people or found not in self.types
+            if is_person and ours.get("robot_near") == found:
+                return True
+            if "put" not in ours or not self.kind_ok(found, ours.get("thing")):
+                return False
+            room = want.get("in")
+            return room is None or ours.get("_find_room") == room or ours["put"] == room
+        for key in ("give", "put", "robot_at", "robot_near", "hold"):
+            if key in want:
+                if key not in ours:
+                    return False
+                if key == "hold":
+                    kind = self.kind_ok(want["hold"], ours["hold"])
+                    return kind and self.qualities_ok(want, ours)
+                if ours[key] != want[key]:
+                    return False
+                if key in ("give", "put"):
+                    return (
+                        self.kind_ok(want.get("thing"), ours.get("thing"))
+                        and int(want.get("n", 1)) == int(ours.get("n", 1))
+                        and self.qualities_ok(want, ours)
+                    )
+                return True
+        return False
+
+    def kind_ok(self, want: str | None, ours: str | None) -> bool:
+        if want is None or ours is None:
+            return want == ours
+        return want == ours or (ours in self.types and want in self.types
+                                and self.types.is_a(ours, want))
+
+    @staticmethod
+    def qualities_ok(want: dict[str, Any], ours: dict[str, Any]) -> bool:
+        return all(want.get(q) == ours.get(q) for q in QUALITIES)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("set", nargs="?", type=Path, default=DEFAULT_SET)
+    parser.add_argument("--misses", type=int, default=40, help="list up to N misses")
+    parser.add_argument("--time-limit", type=float, default=10.0)
+    args = parser.parse_args()
+    items = [json.loads(line) for line in args.set.read_text().splitlines() if line.strip()]
+    answers = plan_all([i["text"] for i in items], args.time_limit)
+    judge = Judge()
+    overall: Counter[str] = Counter()
+    by_category: dict[str, Counter[str]] = defaultdict(Counter)
+    by_outcome: dict[str, Counter[str]] = defaultdict(Counter)
+    misses = []
+    times = sorted(float((a.get("stats") or {}).get("time_s", 0.0)) for a in answers)
+    for item, answer in zip(items, answers, strict=True):
+        verdict = judge.verdict(item["expect"], answer)
+        overall[verdict] += 1
+        by_category[item["category"]][verdict] += 1
+        by_outcome[item["expect"]["outcome"]][verdict] += 1
+        if verdict != "right":
+            got = answer.get("message") or [
+                judge.condition(c) for c in (answer.get("goal") or {}).get("conditions", [])
+            ]
+            misses.append({"id": item["id"], "text": item["text"], "verdict": verdict,
+                           "expected": item["expect"], "got": got})
+    report = {
+        "set": str(args.set.relative_to(REPO) if args.set.is_relative_to(REPO) else args.set),
+        "commands": len(items),
+        "right": overall["right"],
+        "right_pct": round(100 * overall["right"] / max(len(items), 1), 1),
+        "verdicts": dict(overall),
+        "by_expected_outcome": {k: dict(v) for k, v in sorted(by_outcome.items())},
+        "by_category": {
+            k: f"{v['right']}/{sum(v.values())}" for k, v in sorted(by_category.items())
+        },
+        "plan_time_s": {
+            "median": round(times[len(times) // 2], 3) if times else 0.0,
+            "p95": round(times[int(len(times) * 0.95)], 3) if times else 0.0,
+            "max": round(times[-1], 3) if times else 0.0,
+        },
+        "ordered_items_judged_unordered": sum(bool(i["expect"].get("ordered")) for i in items),
+        "misses": misses[: args.misses],
+    }
+    print(json.dumps(report, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
