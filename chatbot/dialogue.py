@@ -11,7 +11,7 @@ plan the robot would run. No Textual here: the app and the replay both drive thi
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from asp.goals import GoalError
 from asp.planner import Planner
@@ -38,7 +38,15 @@ from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename
 from chatbot.nlu.spelling import correction_text
 from chatbot.nlu.teach import assume_place, introduce_person, learn_statement
-from chatbot.nlu.understand import Clarify, ClarifyKind, Parser, Understander, clean_text
+from chatbot.nlu.understand import (
+    Clarify,
+    ClarifyKind,
+    Parser,
+    Understander,
+    Understanding,
+    clean_text,
+    unread_text,
+)
 from kb.facts import FactError
 from kb.frames import Attr, Frame, FrameError
 from kb.lexicon import Lexicon
@@ -121,6 +129,12 @@ class Dialogue:
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
+        reply = self._understood(understanding)
+        # what no frame used is named back with whatever the robot does about the rest
+        note = unread_text(understanding.unread)
+        return replace(reply, text=f"{note} {reply.text}") if note else reply
+
+    def _understood(self, understanding: Understanding) -> Reply:
         if understanding.error is not None:
             return Reply(understanding.error, ReplyKind.CANNOT)
         said = (correction_text(understanding.corrections), caveat_text(understanding.unjudged))

@@ -7,8 +7,13 @@ or chatbot.dialogue.Dialogue on top of it.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from kb.frames import Frame, FrameError
 from kb.lexicon import Lexicon
+
+if TYPE_CHECKING:
+    from chatbot.nlu.understand import Understanding
 
 
 class LexiconError(ValueError):
@@ -42,9 +47,24 @@ def frames_for_text(text: str, world: str | None = None) -> tuple[Frame, ...]:
         parser = load_parser()
     except (LexiconError, FileNotFoundError) as error:
         raise FrameError(str(error)) from None
-    result = Understander(parser, lexicon).understand(text)
+    return one_shot_frames(Understander(parser, lexicon).understand(text))
+
+
+def one_shot_frames(result: Understanding) -> tuple[Frame, ...]:
+    """Return the frames of a command said once, with no one to answer a question.
+
+    FrameError carries the question, the error, or the words that were not understood:
+    a one-shot command (``semplan plan``, ``semplan run``) does all of what was said or
+    nothing, never a part of it without a word.
+    """
     if result.error is not None:
         raise FrameError(result.error)
     if result.clarify is not None:
         raise FrameError(result.clarify.question)
+    if result.unread:
+        from chatbot.nlu.understand import unread_text
+
+        raise FrameError(
+            f"{unread_text(result.unread)} I did nothing: please say the command without it."
+        )
     return result.frames

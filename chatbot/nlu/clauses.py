@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from chatbot.nlu.coordination_words import is_list_item
 from chatbot.nlu.descriptions import (
     WRAPPERS,
     helps_another,
@@ -203,6 +204,10 @@ def clause_at(
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
+        if base in ("vocative", "parataxis", "appos", "list") and is_list_item(
+            sentence, child, verb, lexicon
+        ):
+            base = "conj"  # "a coke, a beer, a cup" with "beer" taken for a vocative
         if base == "vocative":
             if not _and_after(sentence, child, verb):
                 continue
@@ -281,19 +286,32 @@ def _argument(
             word = inner
     mention = mention_at(sentence, word, lexicon, index)
     conjuncts = tuple(
-        mention_at(sentence, c, lexicon, index)
-        for c in sentence.children(word.id)
-        if c.deprel.startswith("conj") and c.upos in NOMINAL_UPOS and c.id not in verb_ids
+        mention_at(sentence, c, lexicon, index) for c in _conjuncts(sentence, word, verb_ids)
     )
     places = places_of(sentence, index, word, lexicon, verb_ids, depth=0)
     for child in sentence.children(word.id):
         if child.deprel.startswith("conj") and child.upos in NOMINAL_UPOS:
             # "a coke and a beer from the cupboard": the place may hang on the last one
             places += places_of(sentence, index, child, lexicon, verb_ids, depth=0)
+    # a comma before it makes it the next item of a list ("a coke, a beer and a cup");
+    # "but no cup" is said of the same thing, to be weighed against it
     coordinated = any(
-        c.deprel == "cc" and c.text.lower() in ("and", "or") for c in sentence.children(word.id)
+        (c.deprel == "cc" and c.text.lower() in ("and", "or", "but"))
+        or (c.deprel == "punct" and c.text == "," and c.id < word.id)
+        for c in sentence.children(word.id)
     )
     return Argument(mention, case, relation, conjuncts, relative, places, coordinated)
+
+
+def _conjuncts(sentence: Sentence, word: Word, verb_ids: set[int]) -> list[Word]:
+    """Return the nominal conjuncts of a word, and theirs: "a cup, a bowl and a book"
+    with "book" a conjunct of "bowl"."""
+    found: list[Word] = []
+    for child in sentence.children(word.id):
+        nominal = child.upos in NOMINAL_UPOS and child.id not in verb_ids
+        if child.deprel.startswith("conj") and nominal:
+            found += [child, *_conjuncts(sentence, child, verb_ids)]
+    return found
 
 
 def _split_recipient(

@@ -17,13 +17,13 @@ Determiners are kept for kinds ("a cup", "the table"), not for named entities.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
+from chatbot.nlu.conflicts import contradiction, joined_places, two_goals
 from chatbot.nlu.coordination import is_personal, joined_people, with_loose_conjuncts
 from chatbot.nlu.coref import Discourse, bind_slots
-from chatbot.nlu.mentions import Mention
+from chatbot.nlu.drafts import Draft, expand, things_of
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.places import Argument, goes_with_someone
 from chatbot.nlu.slots import (
@@ -75,20 +75,6 @@ class Reading:
     problems: tuple[Problem, ...] = ()
 
 
-@dataclass
-class _Draft:
-    clause: Clause
-    action: Action
-    objects: list[Argument] = field(default_factory=list)
-    source: Argument | None = None
-    goal: Argument | None = None
-    adverb_goal: str | None = None
-    sources: list[Argument] = field(default_factory=list)
-    """Every "from" place, for objects that each say their own."""
-    recipients: list[Mention] = field(default_factory=list)
-    """Every person a thing is for, in word order ("to Mary and to James")."""
-
-
 def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     """Return the frames of a parse, resolving pronouns against ``discourse`` (updated)."""
     problems: list[Problem] = []
@@ -113,7 +99,12 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, f"{clause.lemma} with"))
             continue
         draft = _roles(clause)
-        for slots in _expand(draft):
+        things = things_of(draft)
+        people = sorted(draft.recipients, key=lambda m: m.head)
+        twice = two_goals(draft.action, things, draft.goals, people, len(frames))
+        if twice is not None:
+            problems.append(twice)
+        for slots in expand(draft, one=twice is not None):
             resolved = bind_slots(slots, draft.action, discourse)
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
@@ -125,6 +116,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     if not frames and not problems:
         problems.append(Problem(ProblemKind.NO_ACTION, parse.text))
     frames = _fetch_before_delivery(frames, defaulted)
+    contradicted = contradiction(frames)
+    if contradicted is not None:
+        problems.append(contradicted)
     return Reading(tuple(frames), tuple(mentions), tuple(problems))
 
 
@@ -153,24 +147,30 @@ def _fetch_before_delivery(frames: list[Frame], defaulted: set[int]) -> list[Fra
     return out
 
 
-def _roles(clause: Clause) -> _Draft:
+def _roles(clause: Clause) -> Draft:
     """Return the clause's arguments sorted into object, source and goal."""
     action = clause.action
     assert action is not None
-    draft = _Draft(clause, action)
-    core = [a for a in clause.arguments if a.case is None and not a.relative]
-    cased = [a for a in clause.arguments if a.case is not None or a.relative]
+    draft = Draft(clause, action)
+    arguments = joined_places(clause.arguments)
+    core = [a for a in arguments if a.case is None and not a.relative]
+    cased = [a for a in arguments if a.case is not None or a.relative]
     recipient: Argument | None = None
     if action in (Action.GIVE, Action.BRING, Action.GET):
         # "give it to Mary" with "it" read as iobj: a thing is never the recipient
         indirect = [a for a in core if a.relation == "iobj" and is_personal(a.mention)]
         if indirect:
+            # "bring Mary, James and Alex a coke" with only Alex read as iobj
+            before = [a for a in core if a.mention.head < indirect[0].mention.head]
+            if not all(is_personal(a.mention) for a in before):
+                before = []
+            indirect = [*before, *indirect]
             recipient = indirect[0]
         elif len(core) >= 2 and is_personal(core[0].mention):
             recipient = core[0]  # "give Mary two apples" with Mary parsed as obj
         said_for = [a for a in cased if _case_kind(a) in ("to", "for") and is_personal(a.mention)]
         people = [a for a in (recipient, *indirect[1:]) if a is not None]
-        people += joined_people(clause, [*people, *said_for])
+        people += [a for a in joined_people(clause, [*people, *said_for]) if a not in people]
         draft.recipients = [m for a in people for m in (a.mention, *a.conjuncts)]
         rest = [a for a in core if a is not recipient and a not in people]
         # with a thing for each person ("Mary a coke and James a beer") every thing counts
@@ -203,6 +203,7 @@ def _roles(clause: Clause) -> _Draft:
                 draft.recipients += [argument.mention, *argument.conjuncts]
             elif kind == "to":
                 draft.goal = draft.goal or argument
+                draft.goals.append(argument)
         elif kind == "there":
             # "go there", "bring it there": the goal; "bring me the cup there": its place
             to_there = action in (Action.MOVE, Action.PUT) or (
@@ -210,6 +211,7 @@ def _roles(clause: Clause) -> _Draft:
             )
             if to_there:
                 draft.goal = draft.goal or argument
+                draft.goals.append(argument)
             else:
                 draft.source = draft.source or argument
         elif kind == "location":
@@ -217,6 +219,7 @@ def _roles(clause: Clause) -> _Draft:
                 continue  # "give the chips to Alex in the bedroom"
             if action in (Action.PUT, Action.MOVE):
                 draft.goal = draft.goal or argument
+                draft.goals.append(argument)
             else:
                 draft.source = draft.source or argument
     _nested_places(draft, action)
@@ -238,7 +241,7 @@ def _says_where_the_person_is(argument: Argument, recipient: Argument | None) ->
     )
 
 
-def _nested_places(draft: _Draft, action: Action) -> None:
+def _nested_places(draft: Draft, action: Action) -> None:
     """Use places said on the object or source: "the cup on the table", "from X to Y"."""
     holders = [*draft.objects, *([draft.source] if draft.source else [])]
     for holder in holders:
@@ -252,6 +255,13 @@ def _nested_places(draft: _Draft, action: Action) -> None:
                 Action.GIVE, Action.BRING, Action.GET
             ):
                 draft.goal = draft.goal or place  # "get the cup *for Alex* from the table"
+            elif kind == "location" and holder is not draft.source and action in (
+                Action.PUT, Action.MOVE
+            ):
+                # "put the cup, the bowl and the remote on the desk" with "desk" under
+                # "remote", "... and the bowl on the bed": where it goes, not where it is
+                draft.goal = draft.goal or place
+                draft.goals.append(place)
             elif kind in ("from", "location") and holder is not draft.source:
                 if action is Action.MOVE:
                     continue
@@ -288,7 +298,7 @@ def _adverb_goal(clause: Clause, action: Action) -> str | None:
     return None
 
 
-def _final_action(draft: _Draft, clause: Clause) -> Action:
+def _final_action(draft: Draft, clause: Clause) -> Action:
     action = draft.action
     goal_top = draft.goal.mention.top if draft.goal else None
     moves_thing = action is Action.MOVE and bool(draft.objects)
@@ -302,44 +312,7 @@ def _final_action(draft: _Draft, clause: Clause) -> Action:
     return action
 
 
-def _expand(draft: _Draft) -> Iterator[SlotMentions]:
-    """Yield one set of slot mentions per coordinated object ("a coke and a beer")."""
-    source = draft.source.mention if draft.source else None
-    goal = draft.goal.mention if draft.goal else None
-    if draft.objects:
-        first = draft.objects[0]
-        things = (first.mention, *first.conjuncts)
-        people = sorted(draft.recipients, key=lambda m: m.head)
-        if len(people) > 1 and len(things) == 1:
-            # "a coke to Mary and to James": one each
-            for person in people:
-                yield SlotMentions(things[0], _own_source(draft, things, 0) or source, person)
-            return
-        for position, mention in enumerate(things):
-            # "a coke to Mary and a beer to James", "Mary a coke and James a beer"
-            own = people[position] if len(people) == len(things) > 1 else goal
-            yield SlotMentions(mention, _own_source(draft, things, position) or source, own)
-    else:
-        goals = (goal, *draft.goal.conjuncts) if draft.goal is not None else (None,)
-        for each in goals:
-            yield SlotMentions(None, source, each)
-
-
-def _own_source(draft: _Draft, things: tuple[Mention, ...], position: int) -> Mention | None:
-    """Return the "from" place said right after one of several objects, None if shared.
-
-    "a fruit from the fridge and a snack from the cupboard": each has its own;
-    "a coke and a beer from the cupboard": one place for both.
-    """
-    if len(draft.sources) < 2:
-        return None
-    start = things[position].head
-    end = things[position + 1].head if position + 1 < len(things) else draft.clause.end
-    own = [a.mention for a in draft.sources if start < a.mention.head < end]
-    return own[0] if own else None
-
-
-def _frame(draft: _Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[Problem]]:
+def _frame(draft: Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[Problem]]:
     problems: list[Problem] = []
     names: dict[str, str | None] = {}
     for slot in ("object", "source", "goal"):

@@ -9,6 +9,7 @@ the words left over become colour, size and number modifiers.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import StrEnum
 
@@ -79,6 +80,8 @@ class Mention:
     determiner: Determiner | None = None
     negated: bool = False
     owner: Mention | None = None
+    clash: tuple[str, ...] = ()
+    """Two colours or two sizes said of it, as typed ("red", "blue"): which one is meant?"""
 
     @property
     def pronoun(self) -> str | None:
@@ -277,24 +280,29 @@ def _with_attributes(
     Words of the known phrase itself (``named``: "orange" of "orange juice") are no
     attributes of it.
     """
-    colour = size = None
+    colours: list[str] = []
+    sizes: list[str] = []
     number_words: list[str] = []
     for i in leftovers:
         text = sentence.word(i).text.lower()
         if colour_of(text) is not None:
-            colour = colour_of(text)
+            colours.append(text)
         elif size_of(text) is not None:
-            size = size_of(text)
+            sizes.append(text)
         elif sentence.word(i).upos == "NUM" or number_value([text]) is not None:
             number_words.append(text)
     for child in sentence.children(head.id):
         text = child.text.lower()
         if child.id in leftovers or child.id in named:
             continue
-        if child.deprel in ("amod", "compound", "nmod", "dep") and colour is None:
-            colour = colour_of(text) if child.upos in ("ADJ", "NOUN", "PROPN") else None
-        if child.deprel in ("amod", "compound") and size is None:
-            size = size_of(text)
+        if child.deprel in ("amod", "compound", "nmod", "dep") and child.upos in (
+            "ADJ", "NOUN", "PROPN"
+        ) and colour_of(text) is not None:
+            colours.append(text)
+        if child.deprel in ("amod", "compound") and size_of(text) is not None:
+            sizes.append(text)
+    colour = colour_of(colours[0]) if colours else None
+    size = size_of(sizes[0]) if sizes else None
     number = number_value(number_words) if number_words else number_of(sentence, head)
     if number is None and any(
         c.text.lower() == "both" and c.deprel.startswith("det") for c in sentence.children(head.id)
@@ -314,11 +322,20 @@ def _with_attributes(
         mention,
         colour=colour,
         size=size,
+        clash=_clash(colours, colour_of) or _clash(sizes, size_of),
         number=number,
         determiner=determiner_of(sentence, head),
         negated=has_no(sentence, head),
         owner=owner,
     )
+
+
+def _clash(said: list[str], value_of: Callable[[str], str | None]) -> tuple[str, ...]:
+    """Return the first two words said that name different values ("red", "blue")."""
+    for word in said[1:]:
+        if value_of(word) != value_of(said[0]):
+            return (said[0], word)
+    return ()
 
 
 def _owner_mention(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> Mention:

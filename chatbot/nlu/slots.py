@@ -12,6 +12,7 @@ from enum import StrEnum
 
 from chatbot.nlu.mentions import Mention, MentionKind
 from kb.frames import ROBOT, SPEAKER, Action, Attr, Modifier
+from kb.lexicon import colour_of
 
 MAX_COUNT = 20
 """The most things one command may ask for: more is a mistake or a joke."""
@@ -29,6 +30,14 @@ class ProblemKind(StrEnum):
     MISSING_GOAL = "missing_goal"
     ABSURD_COUNT = "absurd_count"
     IMPOSSIBLE = "impossible"
+    BAD_NUMBER = "bad_number"
+    """A count that is no whole number of things: "-3", "2.5", "zero", "half"."""
+    CLASHING_QUALITY = "clashing_quality"
+    """Two colours or two sizes said of one thing: "the red blue cup"."""
+    TWO_GOALS = "two_goals"
+    """One thing sent to two places or two people: "on the desk and on the bed"."""
+    CONTRADICTION = "contradiction"
+    """A thing to do that the same utterance says not to do."""
 
 
 @dataclass(frozen=True)
@@ -129,9 +138,15 @@ def attribute_modifiers(
     out: list[Modifier] = []
     if mention.number is not None and 0 < mention.number <= MAX_COUNT:
         out.append(Modifier(Attr.NUMBER, name, mention.number))
-    if mention.size is not None:
+    # of two clashing values neither is kept: the answer to "which?" says the one meant
+    colour_clash = bool(mention.clash) and colour_of(mention.clash[0]) is not None
+    if mention.clash:
+        detail = "|".join(mention.clash)
+        clash = Problem(ProblemKind.CLASHING_QUALITY, mention.text, index, "object", detail)
+        problems.append(clash)
+    if mention.size is not None and (colour_clash or not mention.clash):
         out.append(Modifier(Attr.SIZE, name, mention.size))
-    if mention.colour is not None:
+    if mention.colour is not None and not colour_clash:
         out.append(Modifier(Attr.COLOUR, name, mention.colour))
     owner = mention.owner
     if owner is not None:

@@ -17,6 +17,8 @@ from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.idioms import in_plain_words
+from chatbot.nlu.leftovers import split_code, unread_words
+from chatbot.nlu.numbers import BadCount, bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import MAX_COUNT, Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
@@ -83,6 +85,8 @@ class Understanding:
     """Adjectives of the objects the robot cannot judge ("heaviest"): the frames ignore them."""
     corrections: tuple[tuple[str, str], ...] = field(default=(), compare=False)
     """(typed, read as): unknown words read as the known word a slip away (spelling.py)."""
+    unread: tuple[str, ...] = field(default=(), compare=False)
+    """What no frame used, as typed ("blorp", ":- not in(cup,desk)."): named back."""
 
     def __post_init__(self) -> None:
         if self.clarify is not None and self.error is not None:
@@ -102,6 +106,7 @@ class Understanding:
             "clarify": None if self.clarify is None else self.clarify.to_json(),
             "error": self.error,
             **({"corrections": [list(c) for c in self.corrections]} if self.corrections else {}),
+            **({"unread": list(self.unread)} if self.unread else {}),
         }
 
 
@@ -129,10 +134,15 @@ class Understander:
         discourse = discourse if discourse is not None else Discourse()
         cleaned = clean_text(text) if isinstance(text, str) else ""
         refusal = _refusal(cleaned, text if isinstance(text, str) else "")
+        if refusal is None:
+            refusal = count_refusal(bad_count(text))
         if refusal is not None:
             return Understanding(cleaned, error=refusal)
+        english, code = split_code(cleaned)
+        if code and not any(ch.isalpha() for ch in english):
+            return Understanding(cleaned, error=f"I didn't understand that. {CAPABILITIES}")
         try:
-            parse = self.parser.parse(in_plain_words(cleaned))
+            parse = self.parser.parse(in_plain_words(english))
         except Exception as error:  # a parser bug must not end the conversation
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
@@ -144,7 +154,9 @@ class Understander:
                 return self._with_slips_mended(understanding, reading, discourse)
             return understanding
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
-        return replace(understanding, unjudged=unjudged) if unjudged else understanding
+        unread = unread_words(parse, reading.mentions, self.lexicon, unjudged)
+        unread = (*unread, code) if code else unread
+        return replace(understanding, unjudged=unjudged, unread=unread)
 
     def _with_slips_mended(
         self, failed: Understanding, reading: Reading, discourse: Discourse
@@ -185,6 +197,7 @@ def _refusal(cleaned: str, raw: str) -> str | None:
 
 
 _ERRORS = (
+    ProblemKind.CONTRADICTION,
     ProblemKind.UNSUPPORTED_VERB,
     ProblemKind.UNKNOWN_WORD,
     ProblemKind.IMPOSSIBLE,
@@ -192,6 +205,8 @@ _ERRORS = (
     ProblemKind.NO_ACTION,
 )
 _QUESTIONS = (
+    ProblemKind.TWO_GOALS,
+    ProblemKind.CLASHING_QUALITY,
     ProblemKind.UNKNOWN_NAME,
     ProblemKind.UNRESOLVED_PRONOUN,
     ProblemKind.MISSING_OBJECT,
@@ -230,6 +245,12 @@ def error_message(problem: Problem) -> str:
         if problem.detail == "person":
             return f"Sorry, I can't guide or carry people, so I can't take {words} anywhere."
         return f"I can't do that: I can't pick up or carry the {words}."
+    if problem.kind is ProblemKind.CONTRADICTION:
+        what = f"go to the {words}" if problem.detail == "move" else f"{problem.detail} the {words}"
+        return (
+            f"You asked me to {what} and also not to, so I won't do either. "
+            "Please tell me once what you want."
+        )
     if problem.kind is ProblemKind.ABSURD_COUNT:
         return (
             f"{problem.detail} is more than I can handle: "
@@ -238,9 +259,33 @@ def error_message(problem: Problem) -> str:
     return f"I didn't understand what you want me to do. {CAPABILITIES}"
 
 
+def count_refusal(count: BadCount | None) -> str | None:
+    """Return why a count that is no whole number from 1 up cannot be fetched."""
+    if count is None:
+        return None
+    typed = _quote(count.typed)
+    if count.too_big:
+        return (
+            f"{typed} is more than I can handle: "
+            f"I can fetch at most {MAX_COUNT} things for one command."
+        )
+    return (
+        f"I can only fetch whole things, from 1 to {MAX_COUNT} at a time, so I can't "
+        f"fetch '{typed}' of anything. Please say how many you want as a whole number."
+    )
+
+
 def question_for(problem: Problem, reading: Reading) -> Clarify:
     """Return the clarifying question for a problem that the user can settle."""
     words = _quote(problem.words)
+    if problem.kind is ProblemKind.CLASHING_QUALITY:
+        first, second = problem.detail.split("|")
+        return Clarify(
+            f"Which do you mean: the {first} {words} or the {second} {words}?",
+            ClarifyKind.WHAT, words.lower(), (), problem.frame, "object",
+        )
+    if problem.kind is ProblemKind.TWO_GOALS:
+        return _two_goals_question(problem, reading, words)
     if problem.kind is ProblemKind.UNKNOWN_NAME:
         return Clarify(
             f"Who is {words}?", ClarifyKind.WHO, words.lower(), (), problem.frame, problem.slot
@@ -283,6 +328,28 @@ def question_for(problem: Problem, reading: Reading) -> Clarify:
     frame = reading.frames[problem.frame] if problem.frame is not None else None
     action = frame.action.value if frame is not None else "do"
     return Clarify(f"What should I {action}?", ClarifyKind.WHAT, None, (), problem.frame, "object")
+
+
+def _two_goals_question(problem: Problem, reading: Reading, words: str) -> Clarify:
+    frame = reading.frames[problem.frame] if problem.frame is not None else None
+    verb = "take" if frame is None or frame.action.value == "move" else frame.action.value
+    options = _quote(problem.detail) if len(problem.detail) <= 40 else problem.detail[:80]
+    if problem.slot == "person":
+        return Clarify(
+            f"There is only one {words}: should I {verb} it to {options}?",
+            ClarifyKind.WHO, None, (), problem.frame, "goal",
+        )
+    return Clarify(
+        f"Where should I {verb} the {words}: {options}? It can only go to one place.",
+        ClarifyKind.WHERE, None, (), problem.frame, "goal",
+    )
+
+
+def unread_text(unread: tuple[str, ...]) -> str:
+    """Return what the robot says about words no frame used (none: "")."""
+    if not unread:
+        return ""
+    return "I didn't understand " + " or ".join(f"'{_quote(w)}'" for w in unread) + "."
 
 
 def _quote(words: str) -> str:

@@ -98,9 +98,11 @@ def determiner_of(sentence: Sentence, head: Word) -> Determiner | None:
 
 
 def has_no(sentence: Sentence, head: Word) -> bool:
+    """Return True for "no cup", "not a pepsi" (of "a coke but not a pepsi")."""
     return any(
-        c.text.lower() in ("no", "none", "zero")
-        and c.deprel.startswith(("det", "nummod", "advmod"))
+        (c.text.lower() in ("no", "none", "zero")
+         and c.deprel.startswith(("det", "nummod", "advmod")))
+        or (c.text.lower() in ("not", "never") and c.deprel.startswith("advmod"))
         for c in sentence.children(head.id)
     )
 

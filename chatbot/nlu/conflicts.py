@@ -1,0 +1,119 @@
+"""What one utterance says twice, differently: two places for one thing, two people
+for one thing, a thing to do and not to do.
+
+Nothing of it may be dropped in silence (the robot doing half of what was said), so
+each becomes a problem the understanding asks about or refuses with the reason.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+from chatbot.nlu.mentions import Mention
+from chatbot.nlu.places import Argument
+from chatbot.nlu.slots import Problem, ProblemKind
+from chatbot.nlu.wordtests import Determiner
+from kb.frames import Action, Attr, Frame
+
+PLACE_TOPS = frozenset({"room", "furniture"})
+
+
+def joined_places(arguments: Sequence[Argument]) -> tuple[Argument, ...]:
+    """Return the arguments with a bare place after a place with a preposition joined to it.
+
+    "on the counter and the nightstand", "to the kitchen, the bedroom and the study":
+    the parser hangs the later places on the verb with no preposition, where they would
+    read as a thing to carry or be lost.
+    """
+    ordered = sorted(range(len(arguments)), key=lambda i: arguments[i].mention.head)
+    merged: dict[int, Argument] = {}
+    gone: set[int] = set()
+    last: int | None = None
+    for position in ordered:
+        argument = arguments[position]
+        before = merged.get(last, arguments[last]) if last is not None else None
+        joins = (
+            before is not None
+            and before.case is not None
+            and argument.case is None
+            and (argument.coordinated or argument.relation == "conj")
+            and before.mention.top in PLACE_TOPS
+            and argument.mention.top == before.mention.top
+        )
+        if before is not None and last is not None and joins:
+            merged[last] = replace(
+                before,
+                conjuncts=(*before.conjuncts, argument.mention, *argument.conjuncts),
+                places=before.places + argument.places,
+            )
+            gone.add(position)
+        else:
+            last = position
+    return tuple(
+        merged.get(i, a) for i, a in enumerate(arguments) if i not in gone
+    )
+
+
+def said_goals(goals: Sequence[Argument]) -> list[tuple[Mention, str | None]]:
+    """Return each place said as a goal with its preposition, conjuncts included."""
+    out: list[tuple[Mention, str | None]] = []
+    for goal in goals:
+        for mention in (goal.mention, *goal.conjuncts):
+            if all(m.name != mention.name or m.name is None for m, _ in out):
+                out.append((mention, goal.case))
+    return out
+
+
+def is_one_thing(thing: Mention) -> bool:
+    """Return True for a thing that can be in one place only: "the book", not "a coke"."""
+    return (
+        thing.determiner is Determiner.DEFINITE
+        and not thing.plural
+        and (thing.number is None or thing.number == 1)
+    )
+
+
+def two_goals(
+    action: Action, things: Sequence[Mention], goals: Sequence[Argument],
+    people: Sequence[Mention], index: int,
+) -> Problem | None:
+    """Return the problem of one thing sent to two places or two people, None if none."""
+    if len(things) != 1:
+        return None
+    thing = things[0]
+    places = said_goals(goals)
+    if action in (Action.PUT, Action.MOVE, Action.BRING, Action.GET) and len(places) > 1:
+        said = [_with_case(m, case) for m, case in places]
+        return Problem(ProblemKind.TWO_GOALS, thing.text, index, "goal", " or ".join(said))
+    if len(people) > 1 and is_one_thing(thing):
+        said = [m.text for m in people]
+        return Problem(ProblemKind.TWO_GOALS, thing.text, index, "person", " or ".join(said))
+    return None
+
+
+def _with_case(mention: Mention, case: str | None) -> str:
+    where = "the " + mention.text if mention.top in PLACE_TOPS else mention.text
+    return f"{case} {where}" if case else where
+
+
+def contradiction(frames: Sequence[Frame]) -> Problem | None:
+    """Return the problem of a frame that the same utterance also says not to do.
+
+    "give Mary two apples but don't give Mary any apples": a negated frame with the
+    action and the thing of a frame to do, and the same goal where both say one.
+    """
+    done = [f for f in frames if not _negated(f)]
+    for index, negated in enumerate(frames):
+        if not _negated(negated):
+            continue
+        for frame in done:
+            same_goal = negated.goal is None or frame.goal is None or negated.goal == frame.goal
+            if frame.action is negated.action and frame.object == negated.object and same_goal:
+                what = (frame.object or frame.goal or "it").replace("_", " ")
+                return Problem(ProblemKind.CONTRADICTION, what, index, detail=frame.action.value)
+    return None
+
+
+def _negated(frame: Frame) -> bool:
+    return any(m.attr is Attr.NEGATION and m.value is True for m in frame.modifiers)

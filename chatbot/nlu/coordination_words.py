@@ -1,0 +1,47 @@
+"""Word-level tests for lists: is this word the next item of a list said with commas?
+
+The parser hangs the items of "a coke, a beer, a cup" on the verb as vocatives,
+parataxis or appositions; these tests tell such an item from a real vocative
+("bring me a coke, James"), so no item of a list is dropped.
+"""
+
+from __future__ import annotations
+
+from chatbot.nlu.parse import Sentence, Word
+from kb.lexicon import Lexicon
+
+_NOMINAL = frozenset({"NOUN", "PROPN", "NUM", "X"})
+
+
+def is_list_item(sentence: Sentence, word: Word, verb: Word, lexicon: Lexicon) -> bool:
+    """Return True for a nominal after the verb that a comma joins to the phrase before.
+
+    A thing is never addressed, so a thing after a comma is always an item; a person
+    is an item only when more items follow ("Mary, James and Alex"), else the person
+    is spoken to ("bring me a coke, James").
+    """
+    if word.id <= verb.id or word.upos not in _NOMINAL or not _comma_before(sentence, word):
+        return False
+    sense = lexicon.sense(word.text)
+    if sense is not None and sense.top != "human":
+        return True
+    after = sentence.words[_phrase_end(sentence, word) :]
+    return bool(after) and after[0].text.lower() in (",", "and", "or")
+
+
+def _comma_before(sentence: Sentence, word: Word) -> bool:
+    """Return True when a comma comes right before the word's phrase ("..., a beer")."""
+    start = word.id - 1
+    while start >= 1 and sentence.word(start).head == word.id and sentence.word(start).text != ",":
+        start -= 1  # over "a", "two", "red" of the item
+    return start >= 1 and sentence.word(start).text == ","
+
+
+def _phrase_end(sentence: Sentence, word: Word) -> int:
+    """Return the id of the last word of the flat phrase ``word`` heads on the right."""
+    end = word.id
+    while end < len(sentence.words) and sentence.word(end + 1).head == word.id and sentence.word(
+        end + 1
+    ).upos in ("NOUN", "PROPN"):
+        end += 1
+    return end

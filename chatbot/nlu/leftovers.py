@@ -1,0 +1,116 @@
+"""Words of a command that no frame uses: named back, never dropped in silence.
+
+Two kinds: text that is code, not English ("put the cup on the desk :- not in(cup,
+desk).", "{"x": 1}", "; DROP TABLE kb;--"), cut off before parsing so the parser
+cannot read places or things into it; and unknown words the reading used for nothing
+("bring me a coke blorp zzz"). The robot says "I didn't understand '...'" about both.
+"""
+
+from __future__ import annotations
+
+import re
+
+from chatbot.nlu.descriptions import WRAPPERS, person_descriptions
+from chatbot.nlu.mentions import PRONOUNS, ROBOT_WORDS, SPEAKER_WORDS, Mention
+from chatbot.nlu.parse import Parse, Word
+from chatbot.nlu.places import RELATIONAL_NOUNS
+from chatbot.nlu.repairs import NEGATIONS, PARTICLES
+from chatbot.nlu.slots import SlotMentions
+from chatbot.nlu.wordtests import DETERMINERS
+from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
+from kb.lexicon_words import CONTAINER_WORDS, QUANTITY_WORDS
+
+# brackets are left out: "[31m" is what a terminal's colour codes leave once cleaned
+_CODE = re.compile(r"[(){}<>=#|\\^~$*+@`]|:-|--|::")
+_EMOTICONS = frozenset({":)", ":(", ":-)", ":-(", ";)", ";-)", ":D", ":-D", "<3", ":P", ":p"})
+# Open-class words a command may carry that name nothing the robot must act on.
+_HARMLESS = frozenset(
+    {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "ok", "okay", "hey", "hi",
+     "hello", "sir", "madam", "buddy", "mate", "dear", "favor", "favour", "thing", "things",
+     "something", "anything", "stuff", "time", "moment", "minute", "sec", "second", "way",
+     "today", "tonight", "morning", "evening", "asap", "yes", "yeah", "sure", "cheers",
+     "kindly", "lot", "bit", "hurry", "quick", "fast", "straight", "each", "too"}
+)
+_CANDIDATE_UPOS = frozenset({"NOUN", "PROPN", "X", "SYM", "ADJ", "INTJ", "NUM"})
+
+
+def split_code(text: str) -> tuple[str, str]:
+    """Return (the English part, the code part) of a command: code runs to the end.
+
+    A ";" counts as code only in a text with other code in it ("kb;--"), since people
+    also write "go to the kitchen; then ...".
+    """
+    tokens = list(re.finditer(r"\S+", text))
+    coded = [t for t in tokens if t.group() not in _EMOTICONS and _CODE.search(t.group())]
+    if not coded:
+        return text, ""
+    start = coded[0].start() + _CODE.search(coded[0].group()).start()  # type: ignore[union-attr]
+    semicolon = text.find(";")
+    if 0 <= semicolon < start:
+        start = semicolon
+    return text[:start].rstrip(), text[start:].strip()
+
+
+def unread_words(
+    parse: Parse, mentions: tuple[SlotMentions, ...], lexicon: Lexicon, said: tuple[str, ...]
+) -> tuple[str, ...]:
+    """Return the unknown words the frames do not use, in runs as typed ("blorp zzz").
+
+    ``said``: words already named back another way (qualities the robot cannot judge).
+    """
+    used = {w.lower() for slots in mentions for m in _mentions_of(slots) for w in m.text.split()}
+    runs: list[list[str]] = []
+    for sentence in parse.sentences:
+        last = -1
+        described = person_descriptions(sentence, lexicon).words  # "raising their right arm"
+        for word in sentence.words:
+            text = word.text.lower()
+            if not _unread(word.text, word.upos, word.lemma, lexicon) or text in used:
+                continue
+            if word.id in described:
+                continue
+            if text in said or _in_known_phrase(sentence.words, word.id, lexicon):
+                continue
+            if runs and last == word.id - 1:
+                runs[-1].append(word.text)
+            else:
+                runs.append([word.text])
+            last = word.id
+    return tuple(" ".join(run) for run in runs)
+
+
+def _mentions_of(slots: SlotMentions) -> list[Mention]:
+    found = [m for m in (slots.object, slots.source, slots.goal) if m is not None]
+    return found + [m.owner for m in found if m.owner is not None]
+
+
+def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon) -> bool:
+    lower = text.lower()
+    if upos not in _CANDIDATE_UPOS or not any(ch.isalnum() for ch in lower):
+        return False
+    known = (
+        lexicon.sense(text) is not None
+        or verb_action(lower) is not None
+        or verb_action(lemma.lower()) is not None
+        or colour_of(lower) is not None
+        or size_of(lower) is not None
+        or number_value([lower]) is not None
+    )
+    # "on top of", "a bottle of water": words the mentions read through
+    through = lemma.lower() in RELATIONAL_NOUNS or lemma.lower() in CONTAINER_WORDS
+    through = through or lemma.lower() in QUANTITY_WORDS or lower in CONTAINER_WORDS
+    closed = lower in SPEAKER_WORDS | ROBOT_WORDS | PRONOUNS | WRAPPERS | NEGATIONS | PARTICLES
+    closed = closed or through
+    return not (known or closed or lower in DETERMINERS or lower in _HARMLESS)
+
+
+def _in_known_phrase(words: tuple[Word, ...], word_id: int, lexicon: Lexicon) -> bool:
+    """Return True for "living" of "living room": a word of a phrase the lexicon knows."""
+    texts = [w.text for w in words]
+    i = word_id - 1
+    pairs = []
+    if i > 0:
+        pairs.append(f"{texts[i - 1]} {texts[i]}")
+    if i + 1 < len(texts):
+        pairs.append(f"{texts[i]} {texts[i + 1]}")
+    return any(lexicon.sense(pair) is not None for pair in pairs)

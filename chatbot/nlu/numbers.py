@@ -1,0 +1,58 @@
+"""Counts that are no whole number of things: "-3", "2.5", "0x10", "½", "zero", "1e3".
+
+Read as words, such a count used to vanish (and the robot fetched one) or became a
+person ("Who is zero?"). The robot fetches whole things, one to MAX_COUNT of them, so
+any other count is named back to the person before anything is parsed.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+from kb.lexicon_words import DIGITS
+
+_NOT_WHOLE = (
+    re.compile(r"[-+\u2212\u2013]\d[\d,]*(?:\.\d+)?"),  # -3, +2, −1
+    re.compile(r"\d*\.\d+"),  # 2.5, .5
+    re.compile(r"0[xXbBoO][0-9a-fA-F]+"),  # 0x10, 0b11
+    re.compile(r"\d+(?:\.\d+)?[eE][-+]?\d+"),  # 1e3
+    re.compile(r"\d+[/\u2044]\d+"),  # 1/2, 1⁄2
+    re.compile(r"0+"),
+)
+_NOT_WHOLE_WORDS = frozenset(
+    {"zero", "minus", "negative", "half", "halves", "quarter", "quarters", "fraction"}
+)
+_EDGES = ".,!?;:\"'()[]{}"
+# "½" reaches the reader as NFKC's "1⁄2" in the chat: named back as the glyph typed
+_GLYPHS = {
+    unicodedata.normalize("NFKC", chr(code)): chr(code)
+    for code in (*range(0xBC, 0xBF), *range(0x2150, 0x215F))
+}
+
+
+@dataclass(frozen=True)
+class BadCount:
+    """A count as typed, and whether it is too big (else it is no whole number)."""
+
+    typed: str
+    too_big: bool = False
+
+
+def bad_count(text: str) -> BadCount | None:
+    """Return the first count in ``text`` that is not a whole number from 1 up, or None.
+
+    ``text`` is what was typed (before NFKC), so "½" is named back as typed.
+    """
+    for raw in text.split():
+        token = raw.strip(_EDGES) or raw
+        lower = token.lower()
+        if any(unicodedata.name(ch, "").startswith("VULGAR FRACTION") for ch in token):
+            return BadCount(token)
+        if lower in _NOT_WHOLE_WORDS or any(p.fullmatch(token) for p in _NOT_WHOLE):
+            return BadCount(_GLYPHS.get(token, token))
+        plain = token.replace(",", "")
+        if plain.isdigit() and not DIGITS.match(plain):
+            return BadCount(token, too_big=True)  # past 15 digits the lexicon reads none
+    return None
