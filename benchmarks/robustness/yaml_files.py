@@ -138,7 +138,7 @@ def judge(
     trial: str, run: Run, reader: Reader, name: str, baseline_s: float, *, lost: bool
 ) -> Trial:
     """Return the verdict of one bad file: the right code, FILE:LINE, fast, nothing lost."""
-    crashed = run.crashed or run.rc >= 128  # the run wrapper reports a signal as 128 + N
+    crashed = _crashed(run)
     said = run.stdout + run.stderr
     # A file too big to read has no line to name; every other refusal names one.
     too_big = re.search(rf"{re.escape(name)}: the (file|text) is [\d.]+ MB", said)
@@ -164,6 +164,11 @@ def judge(
         peak_mb=run.peak_mb,
         note=_note(run, said, name, baseline_s),
     )
+
+
+def _crashed(run: Run) -> bool:
+    """A traceback or a signal; the run wrapper reports a signal as exit code 128 + N."""
+    return not run.timed_out and (run.crashed or run.rc >= 128)
 
 
 def _seconds_on_the_file(run: Run, baseline_s: float) -> float:
@@ -206,7 +211,7 @@ def _parse_lines(workdir: Path) -> Iterator[Trial]:
         answers = _json_lines(run.stdout)
         one_each = len(run.stdout.splitlines()) == len(answers) == 3
         one_each = one_each and bool(answers[1].get("error"))
-        crashed = run.crashed or run.rc >= 128
+        crashed = _crashed(run)
         handled = (
             not run.timed_out
             and not crashed
