@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import pytest
 from exec_worlds import HOUSE
 from exec_worlds import world as row_world
 
-from asp.bookkeeping import drop_unfinished, start_task
+from asp.bookkeeping import drop_unfinished, record_step, start_task
+from asp.result import PlanStep
 from kb.facts import Fact, Pred
+from kb.robot import Detection, Observation, SkillOutcome, SkillStatus, Step
 from kb.snapshot import Source
-from kb.store import KnowledgeBase
+from kb.store import KnowledgeBase, KnowledgeBaseError
 from kb.world import parse_world
 
 COKE = "    - {id: coke1, type: coke, on: cupboard, colour: red, size: small}"
@@ -50,3 +53,32 @@ def test_a_world_files_own_guess_is_not_taken_for_a_leftover() -> None:
     kb = KnowledgeBase.from_world(parse_world(text, source="row.yaml"))
     assert drop_unfinished(kb) == ()
     assert kb.is_assumed(f("isNear", "jamie", "dining_table"))
+
+
+def test_a_fault_while_recording_a_steps_effects_keeps_none_of_its_observations(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    kb = KnowledgeBase.from_world(row_world(COKE))
+    before = (kb.beliefs(), kb.history(1000))
+    go = PlanStep(
+        1,
+        "moveTo",
+        ("cupboard", "kitchen"),
+        frozenset(),
+        frozenset(),
+        frozenset({f("isNear", "robot", "cupboard")}),
+        frozenset({f("isNear", "robot", "desk")}),
+        frozenset(),
+    )
+    seen = Observation(
+        4.0, "kitchen", "cupboard", (), (Detection("coke", "coke", "kitchen", on="cupboard"),)
+    )
+
+    def broken(self: KnowledgeBase, fact: Fact, time: float | None = None) -> bool:
+        raise KnowledgeBaseError("the disk is full")
+
+    monkeypatch.setattr(KnowledgeBase, "retract", broken)  # the step's delete effect fails
+    outcome = SkillOutcome(Step("moveTo", go.args), SkillStatus.SUCCEEDED, observations=(seen,))
+    with pytest.raises(KnowledgeBaseError):
+        record_step(kb, go, outcome, (seen,), kb.snapshot())
+    assert (kb.beliefs(), kb.history(1000)) == before
