@@ -123,17 +123,35 @@ class _RowChecker:
                     raise self.fail(f"the meta row {key}", f"holds {value!r}, not a number")
 
     def check_history(self) -> None:
-        query = f"SELECT seq, time, event, {schema.FACT_COLUMNS}, source, detail FROM history"
-        for row in self.rows(query):
-            where = f"entry {row[0]} of history"
-            self.time(where, row[1])
-            self.enum(where, "event", row[2], Event)
-            if row[3] is not None:
-                self.fact(where, row[3:7])
-            if row[7] is not None:
-                self.enum(where, "source", row[7], Source)
-            if not isinstance(row[8], str):
-                raise self.fail(where, f"has the detail {row[8]!r}, not text")
+        # The history may hold 10,000 entries: SQL finds a bad time or detail, and only
+        # the distinct events, sources and facts are checked one by one.
+        bad = self.rows(
+            "SELECT seq, time, detail FROM history WHERE typeof(time) NOT IN ('integer', 'real')"
+            " OR abs(time) > 1e308 OR typeof(detail) != 'text' ORDER BY seq LIMIT 1"
+        )
+        for seq, time, detail in bad:
+            self.time(f"entry {seq} of history", time)
+            raise self.fail(f"entry {seq} of history", f"has the detail {detail!r}, not text")
+        for (event,) in self.rows("SELECT DISTINCT event FROM history"):
+            if event not in Event._value2member_map_:
+                self.enum(self.first_entry("event IS ?", (event,)), "event", event, Event)
+        for (source,) in self.rows("SELECT DISTINCT source FROM history WHERE source NOT NULL"):
+            if source not in Source._value2member_map_:
+                self.enum(self.first_entry("source IS ?", (source,)), "source", source, Source)
+        facts = f"SELECT DISTINCT {schema.FACT_COLUMNS} FROM history WHERE pred NOT NULL"
+        for columns in self.rows(facts):
+            where = "pred IS ? AND a0 IS ? AND a1 IS ? AND a2 IS ?"
+            try:
+                self.fact("a history entry", columns)
+            except KnowledgeBaseError:
+                self.fact(self.first_entry(where, tuple(columns)), columns)
+
+    def first_entry(self, condition: str, params: tuple[Any, ...]) -> str:
+        """Return 'entry N of history' for the first entry meeting ``condition``."""
+        row = self.connection.execute(
+            f"SELECT min(seq) FROM history WHERE {condition}", params
+        ).fetchone()
+        return f"entry {row[0]} of history"
 
     # -- one value ----------------------------------------------------------------------
 

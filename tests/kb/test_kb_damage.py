@@ -54,6 +54,12 @@ def refused(path: Path, match: str, access: Access = Access.WRITE) -> None:
         ("UPDATE beliefs SET key = 'other' WHERE rowid = 1", "key 'other'"),
         ("UPDATE assumptions SET source = 'rumour'", "source 'rumour'"),
         ("UPDATE history SET event = 'exploded'", "event 'exploded'"),
+        ("UPDATE history SET time = 'later' WHERE seq = 1", "entry 1 of history has the time"),
+        ("UPDATE history SET pred = 'teleport' WHERE seq = 1", "entry 1 of history .*'teleport'"),
+        (
+            "UPDATE history SET pred = 'open', a0 = 'Bad!' WHERE seq = 1",
+            "entry 1 of history holds a fact semplan cannot read",
+        ),
         ("UPDATE meta SET value = 'nobody' WHERE key = 'speaker'", "speaker names 'nobody'"),
         ("UPDATE meta SET value = 'Hand!' WHERE key = 'grippers'", "gripper 'Hand!'"),
         ("INSERT INTO meta VALUES ('clock', 'noon')", "clock holds 'noon'"),
