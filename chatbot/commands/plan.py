@@ -176,7 +176,7 @@ def find_text_parser(world: str | None = None) -> FramesForText | None:
 
 def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
     """Return the snapshot to plan from: --kb if given, else a fresh KB of the world."""
-    from kb.store import KnowledgeBase, KnowledgeBaseError
+    from kb.store import Access, KnowledgeBase, KnowledgeBaseError
     from kb.world import WorldError, load_world
 
     try:
@@ -186,7 +186,7 @@ def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:
             if not Path(args.kb).is_file():
                 raise CommandError(f"there is no knowledge base at {args.kb}")
             # Read only: a plan never writes the KB, and may read it while a task runs.
-            with KnowledgeBase(args.kb) as kb:
+            with KnowledgeBase(args.kb, access=Access.READ) as kb:
                 return kb.snapshot()
         with KnowledgeBase.from_world(load_world(args.world)) as kb:
             return kb.snapshot()
