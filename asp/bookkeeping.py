@@ -171,10 +171,8 @@ def drop_unfinished(kb: KnowledgeBase) -> tuple[Fact, ...]:
     Return the assumptions dropped.
     """
     with kb.transaction():
-        made = _assumed_since_seed(kb)
-        stale = sorted(
-            a.fact for a in kb.assumptions() if a.source in TASK_SOURCES and a.fact in made
-        )
+        candidates = {a.fact for a in kb.assumptions() if a.source in TASK_SOURCES}
+        stale = sorted(_made_by_a_task(kb, candidates)) if candidates else []
         for fact in stale:
             kb.drop_assumption(fact)
         left = {a.fact.args[0] for a in kb.assumptions()}
@@ -185,18 +183,24 @@ def drop_unfinished(kb: KnowledgeBase) -> tuple[Fact, ...]:
     return tuple(stale)
 
 
-def _assumed_since_seed(kb: KnowledgeBase) -> frozenset[Fact]:
-    """Return the facts the history shows assumed by a task since the KB was seeded."""
-    made: set[Fact] = set()
-    for entry in kb.history(limit=_WHOLE_HISTORY):
-        if entry.event is Event.SEEDED:
-            made.clear()
-        elif entry.event is Event.ASSUMED and entry.source in TASK_SOURCES and entry.fact:
-            made.add(entry.fact)
-    return frozenset(made)
+def _made_by_a_task(kb: KnowledgeBase, candidates: set[Fact]) -> set[Fact]:
+    """Return the ``candidates`` a task assumed since the KB was last seeded.
 
-
-_WHOLE_HISTORY = 1 << 62
+    The history is read from its newest end, a longer stretch each time, only as far
+    as needed: a killed task's assumptions are among the latest entries.
+    """
+    pending, made, limit = set(candidates), set[Fact](), 256
+    while True:
+        entries = kb.history(limit)
+        for entry in reversed(entries):
+            if entry.event is Event.SEEDED:
+                return made  # what is still pending came with the world file
+            if entry.event is Event.ASSUMED and entry.fact in pending:
+                made.add(entry.fact)
+                pending.discard(entry.fact)
+        if not pending or len(entries) < limit:
+            return made
+        limit *= 4
 
 
 def age_beliefs(kb: KnowledgeBase, time: float | None = None) -> tuple[Fact, ...]:
