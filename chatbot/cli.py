@@ -13,6 +13,7 @@ from collections.abc import Sequence
 COMMAND_MODULES = (
     "chatbot.commands.chat",
     "chatbot.commands.parse",
+    "chatbot.commands.dialogue",
     "chatbot.commands.plan",
     "chatbot.commands.run",
     "chatbot.commands.replay",
