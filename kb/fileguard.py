@@ -70,9 +70,23 @@ def inspect(path: Path) -> FileCheck:
     except sqlite3.DatabaseError as error:
         if "not a database" in str(error):
             return FileCheck(FileKind.NOT_SQLITE)
-        raise KnowledgeBaseError(f"cannot read the knowledge base {path} ({error})") from None
+        # SQLite cannot read past the header (a truncated file): the header still says
+        # whose the file is. Read only now, by hand: an open and close of our own could
+        # drop the SQLite locks of another connection of this process to this file.
+        if _header_application_id(path) == schema.APPLICATION_ID:
+            return FileCheck(FileKind.OURS)
+        return FileCheck(FileKind.FOREIGN)
     finally:
         connection.close()
+
+
+def _header_application_id(path: Path) -> int | None:
+    try:
+        with path.open("rb") as file:
+            header = file.read(100)
+    except OSError:
+        return None
+    return int.from_bytes(header[68:72], "big") if len(header) == 100 else None
 
 
 def refusal(path: Path, check: FileCheck) -> KnowledgeBaseError:

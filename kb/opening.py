@@ -4,12 +4,13 @@ The order matters: a file is recognised (kb/fileguard.py) and found writable bef
 the first write-mode connection, because even switching a file to WAL rewrites its
 header. Only then is a new file given our schema, or an existing one checked
 (kb/integrity.py). ``rebuild`` (for `semplan kb reset`) replaces the tables of a
-damaged or outdated file of ours instead of checking them; a foreign file is refused
-either way.
+damaged or outdated file of ours instead of checking them (or, where SQLite cannot
+read the file at all, puts a new KB in its place); a foreign file is refused either way.
 """
 
 from __future__ import annotations
 
+import os
 import sqlite3
 from collections.abc import Callable
 from enum import Enum
@@ -68,7 +69,14 @@ def connect(path: str, kind: FileKind, access: Access, types: TypeHierarchy) -> 
         connection = _sqlite(str(file))
     try:
         if access is Access.REBUILD:
-            _rebuild(connection)
+            try:
+                _rebuild(connection)
+            except sqlite3.DatabaseError as error:
+                if not _unreadable(error):
+                    raise
+                connection.close()
+                _replace_unreadable(file)
+                connection = _sqlite(str(file))
         elif kind is FileKind.NEW:
             _in_transaction(connection, "BEGIN IMMEDIATE", lambda: _create(connection, file))
         if access is not Access.REBUILD:
@@ -108,6 +116,30 @@ def _rebuild(connection: sqlite3.Connection) -> None:
     # A schema-1 file may be in WAL mode: the checkpoint puts the new header (with the
     # marker) into the file itself, where the next look reads it.
     connection.execute("PRAGMA wal_checkpoint(TRUNCATE)")
+
+
+def _unreadable(error: sqlite3.DatabaseError) -> bool:
+    """Return True if SQLite cannot read the file's pages (truncated, overwritten)."""
+    return "malformed" in str(error) or "not a database" in str(error)
+
+
+def _replace_unreadable(file: Path) -> None:
+    """Put a new KB in place of a file of ours that SQLite cannot read (for kb reset).
+
+    The caller holds the file: no task is writing it. The new KB is made beside it and
+    renamed over it, so the path holds the old file or the new one, never half of each.
+    """
+    fresh = file.with_name(f"{file.name}.new-{os.getpid()}")
+    fresh.unlink(missing_ok=True)
+    connection = _sqlite(str(fresh))
+    try:
+        _in_transaction(connection, "BEGIN IMMEDIATE", lambda: schema.create(connection))
+    finally:
+        connection.close()
+    # The old file's journals go first: SQLite would replay them onto the new file.
+    for suffix in ("-wal", "-shm", "-journal"):
+        Path(f"{file}{suffix}").unlink(missing_ok=True)
+    os.replace(fresh, file)
 
 
 def _check(connection: sqlite3.Connection, path: str, types: TypeHierarchy) -> None:

@@ -58,7 +58,9 @@ DAMAGE: dict[str, str] = {
     "table dropped": "DROP TABLE searched",
     "schema_version abc": "UPDATE meta SET value = 'abc' WHERE key = 'schema_version'",
     "schema_version 9": "UPDATE meta SET value = '9' WHERE key = 'schema_version'",
+    "truncated file": "",
 }
+"""A damaged KB of ours: one SQL statement on a clean KB ('' : the file cut to 5,000 bytes)."""
 COMMANDS: dict[str, list[str]] = {
     "kb show": ["kb", "show"],
     "kb reset": ["kb", "reset"],
@@ -130,7 +132,7 @@ def trials(workdir: Path) -> Iterator[Trial]:
     for case, statement in DAMAGE.items():
         for command in ("kb show", "plan --kb", "run --kb"):
             file = _copy(base, _fresh(workdir, f"damage-{case}-{command}") / "kb.sqlite")
-            _sql(file, statement)
+            _damage(file, statement)
             yield _refusal(f"{case}: {command}", workdir, file, command, "semplan kb reset --kb")
         yield _reset_mends(f"{case}: kb reset mends it", workdir, base, statement)
     yield from _read_only(workdir, base)
@@ -155,7 +157,7 @@ def _refusal(name: str, workdir: Path, file: Path, command: str, fix: str) -> Tr
 def _reset_mends(name: str, workdir: Path, base: Path, statement: str) -> Trial:
     """`kb reset` on a damaged KB of ours starts it afresh (asked for); then it is usable."""
     file = _copy(base, _fresh(workdir, f"mend-{name}") / "kb.sqlite")
-    _sql(file, statement)
+    _damage(file, statement)
     reset = _semplan("kb reset", file, workdir)
     show = _semplan("kb show", file, workdir)
     handled = reset.rc == 0 and show.rc == 0 and "default_house" in show.stdout
@@ -357,6 +359,13 @@ def _fresh(workdir: Path, name: str) -> Path:
 def _copy(source: Path, target: Path) -> Path:
     target.write_bytes(source.read_bytes())
     return target
+
+
+def _damage(path: Path, statement: str) -> None:
+    if statement:
+        _sql(path, statement)
+    else:
+        path.write_bytes(path.read_bytes()[:5000])
 
 
 def _sql(path: Path, *statements: str) -> None:

@@ -142,3 +142,17 @@ def test_a_new_kb_in_a_read_only_folder_is_refused(tmp_path: Path) -> None:
         assert list(tmp_path.iterdir()) == []
     finally:
         tmp_path.chmod(0o755)
+
+
+def test_a_truncated_kb_is_named_damaged_with_the_fix(kb_file: Path) -> None:
+    kb_file.write_bytes(kb_file.read_bytes()[:5000])
+    refused(kb_file, f"is damaged: SQLite cannot read it .*{FIX}")
+
+
+def test_a_reset_replaces_a_kb_sqlite_cannot_read(kb_file: Path) -> None:
+    kb_file.write_bytes(kb_file.read_bytes()[:5000])
+    with KnowledgeBase(kb_file, access=Access.REBUILD) as kb:
+        kb.reset(parse_world(TINY))
+    with KnowledgeBase(kb_file) as kb:
+        assert kb.world_name == "tiny" and kb.beliefs()
+    assert sorted(p.name for p in kb_file.parent.iterdir()) == ["kb.sqlite", "kb.sqlite.lock"]
