@@ -259,8 +259,12 @@ class _Search:
 
     def add_instance(self) -> None:
         """Pass the problem to clingo as Symbols, never as program text."""
+        # Sorted: the facts come from sets, whose order changes with PYTHONHASHSEED,
+        # and the solver's choices follow the order atoms arrive in; sorted, the same
+        # problem gives the same plan on every run.
+        facts = sorted(instance_facts(self.problem, self.planner.actions, self.room_travel))
         with self.ctl.backend() as backend:
-            for symbol in instance_facts(self.problem, self.planner.actions, self.room_travel):
+            for symbol in facts:
                 backend.add_rule([backend.add_atom(symbol)])
 
     def unmet(self) -> tuple[int, ...]:
