@@ -35,7 +35,7 @@ from chatbot.nlu.coref import Discourse
 from chatbot.nlu.corrections import correct
 from chatbot.nlu.describe import choice_labels, describe_frames, name_phrase, or_and_list
 from chatbot.nlu.reply import Reply, ReplyKind
-from chatbot.nlu.rewrite import fill_slot, is_negated, rename
+from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_quality_chosen
 from chatbot.nlu.spelling import correction_text
 from chatbot.nlu.teach import assume_place, introduce_person, learn_statement
 from chatbot.nlu.understand import (
@@ -297,6 +297,13 @@ class Dialogue:
                 return self.check_and_plan(pending.frames, asked_where=True)
             if question.slot == "person":
                 return self._answer_person_place(text, pending, lexicon)
+        if question.kind is ClarifyKind.WHAT and question.candidates:
+            # "the red cup or the blue cup?": "the red one", "blue"
+            chosen = with_quality_chosen(
+                pending.frames, question.frame or 0, question.candidates, answers.words_of(text)
+            )
+            if chosen is not None:
+                return self.check_and_plan(chosen, pending.asked_where)
         return self._answer_slot(text, pending, lexicon)
 
     def _answer_which(self, text: str, pending: _Pending, lexicon: Lexicon) -> Reply | None:

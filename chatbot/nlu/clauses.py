@@ -204,10 +204,10 @@ def clause_at(
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
-        if base in ("vocative", "parataxis", "appos", "list") and is_list_item(
+        if base in ("vocative", "parataxis", "appos", "list", "nsubj") and is_list_item(
             sentence, child, verb, lexicon
         ):
-            base = "conj"  # "a coke, a beer, a cup" with "beer" taken for a vocative
+            base = "conj"  # "a coke, a beer, a cup" with "beer" taken for a vocative or subject
         if base == "vocative":
             if not _and_after(sentence, child, verb):
                 continue

@@ -14,7 +14,7 @@ from chatbot.nlu.mentions import Mention
 from chatbot.nlu.places import Argument
 from chatbot.nlu.slots import Problem, ProblemKind
 from chatbot.nlu.wordtests import Determiner
-from kb.frames import Action, Attr, Frame
+from kb.frames import SPEAKER, Action, Attr, Frame
 
 PLACE_TOPS = frozenset({"room", "furniture"})
 
@@ -110,9 +110,24 @@ def contradiction(frames: Sequence[Frame]) -> Problem | None:
         for frame in done:
             same_goal = negated.goal is None or frame.goal is None or negated.goal == frame.goal
             if frame.action is negated.action and frame.object == negated.object and same_goal:
-                what = (frame.object or frame.goal or "it").replace("_", " ")
-                return Problem(ProblemKind.CONTRADICTION, what, index, detail=frame.action.value)
+                return Problem(ProblemKind.CONTRADICTION, _said(frame), index)
     return None
+
+
+def _said(frame: Frame) -> str:
+    """Return a frame in a few words for a reply: "give mary the apple", "go to the kitchen"."""
+    def name(slot: str | None) -> str:
+        return "you" if slot == SPEAKER else (slot or "").replace("_", " ")
+
+    if frame.object is None:
+        return f"go to the {name(frame.goal)}" if frame.goal else "go"
+    verb = "bring" if frame.action is Action.GET else frame.action.value
+    thing = f"the {name(frame.object)}"
+    if frame.goal is None:
+        return f"{verb} {thing}"
+    if frame.action in (Action.PUT, Action.MOVE):
+        return f"{verb} {thing} to the {name(frame.goal)}"
+    return f"{verb} {thing} to {name(frame.goal).title() if frame.goal != SPEAKER else 'you'}"
 
 
 def _negated(frame: Frame) -> bool:

@@ -184,7 +184,7 @@ def _roles(clause: Clause) -> Draft:
     elif action is Action.FIND:
         # "find me a knife": the person it is found for is not what is sought
         things = [a for a in core if not (a.relation == "iobj" and is_personal(a.mention))]
-        draft.objects = (things or core)[:1]
+        draft.objects = with_loose_conjuncts(things or core)  # "find the remote, the book"
         sought = [a for a in cased if a.case == "for"]
         if sought and (not draft.objects or draft.objects[0].mention.top in ("room", "furniture")):
             draft.source = draft.objects[0] if draft.objects else None

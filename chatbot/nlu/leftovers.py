@@ -21,7 +21,7 @@ from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 from kb.lexicon_words import CONTAINER_WORDS, QUANTITY_WORDS
 
 # brackets are left out: "[31m" is what a terminal's colour codes leave once cleaned
-_CODE = re.compile(r"[(){}<>=#|\\^~$*+@`]|:-|--|::")
+_CODE = re.compile(r"[(){}<>=#|\\^~$*+@`]|:-|--|::|&&")
 _EMOTICONS = frozenset({":)", ":(", ":-)", ":-(", ";)", ";-)", ":D", ":-D", "<3", ":P", ":p"})
 # Open-class words a command may carry that name nothing the robot must act on.
 _HARMLESS = frozenset(

@@ -16,13 +16,14 @@ from kb.lexicon_words import DIGITS
 _NOT_WHOLE = (
     re.compile(r"[-+\u2212\u2013]\d[\d,]*(?:\.\d+)?"),  # -3, +2, −1
     re.compile(r"\d*\.\d+"),  # 2.5, .5
+    re.compile(r"\d+,\d{1,2}"),  # 2,5 (a decimal comma; "1,000" has three digits)
     re.compile(r"0[xXbBoO][0-9a-fA-F]+"),  # 0x10, 0b11
     re.compile(r"\d+(?:\.\d+)?[eE][-+]?\d+"),  # 1e3
     re.compile(r"\d+[/\u2044]\d+"),  # 1/2, 1⁄2
     re.compile(r"0+"),
 )
 _NOT_WHOLE_WORDS = frozenset(
-    {"zero", "minus", "negative", "half", "halves", "quarter", "quarters", "fraction"}
+    {"zero", "none", "minus", "negative", "half", "halves", "quarter", "quarters", "fraction"}
 )
 _EDGES = ".,!?;:\"'()[]{}"
 # "½" reaches the reader as NFKC's "1⁄2" in the chat: named back as the glyph typed

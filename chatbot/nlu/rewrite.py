@@ -7,6 +7,7 @@ from dataclasses import replace
 from typing import Any
 
 from kb.frames import Attr, Frame, Modifier
+from kb.lexicon import colour_of, size_of
 
 SLOTS = ("object", "source", "goal")
 
@@ -75,3 +76,25 @@ def without_negation(frames: Sequence[Frame]) -> tuple[Frame, ...]:
 
 def is_negated(frame: Frame) -> bool:
     return any(m.attr is Attr.NEGATION and m.value is True for m in frame.modifiers)
+
+
+def with_quality_chosen(
+    frames: Sequence[Frame], index: int, offered: Sequence[str], words: Sequence[str]
+) -> tuple[Frame, ...] | None:
+    """Return the frames with the one quality of ``offered`` the answer names ("the red
+    one" to "the red cup or the blue cup?") set on frame ``index``'s object; None if the
+    answer names none or both."""
+    said = [w for w in offered if any(_same_quality(w, word) for word in words)]
+    if len(said) != 1 or not 0 <= index < len(frames) or frames[index].object is None:
+        return None
+    frame = frames[index]
+    assert frame.object is not None
+    chosen = with_attributes([frame], frame.object, colour_of(said[0]), size_of(said[0]))[0]
+    return (*frames[:index], chosen, *frames[index + 1 :])
+
+
+def _same_quality(offered: str, word: str) -> bool:
+    colour, size = colour_of(offered), size_of(offered)
+    return (colour is not None and colour_of(word) == colour) or (
+        size is not None and size_of(word) == size
+    )

@@ -246,9 +246,8 @@ def error_message(problem: Problem) -> str:
             return f"Sorry, I can't guide or carry people, so I can't take {words} anywhere."
         return f"I can't do that: I can't pick up or carry the {words}."
     if problem.kind is ProblemKind.CONTRADICTION:
-        what = f"go to the {words}" if problem.detail == "move" else f"{problem.detail} the {words}"
         return (
-            f"You asked me to {what} and also not to, so I won't do either. "
+            f"You asked me to {problem.words} and also not to, so I won't do either. "
             "Please tell me once what you want."
         )
     if problem.kind is ProblemKind.ABSURD_COUNT:
@@ -282,7 +281,7 @@ def question_for(problem: Problem, reading: Reading) -> Clarify:
         first, second = problem.detail.split("|")
         return Clarify(
             f"Which do you mean: the {first} {words} or the {second} {words}?",
-            ClarifyKind.WHAT, words.lower(), (), problem.frame, "object",
+            ClarifyKind.WHAT, words.lower(), (first, second), problem.frame, "object",
         )
     if problem.kind is ProblemKind.TWO_GOALS:
         return _two_goals_question(problem, reading, words)
@@ -340,7 +339,7 @@ def _two_goals_question(problem: Problem, reading: Reading, words: str) -> Clari
             ClarifyKind.WHO, None, (), problem.frame, "goal",
         )
     return Clarify(
-        f"Where should I {verb} the {words}: {options}? It can only go to one place.",
+        f"The {words} can only go to one place: should I {verb} it {options}?",
         ClarifyKind.WHERE, None, (), problem.frame, "goal",
     )
 
@@ -349,7 +348,8 @@ def unread_text(unread: tuple[str, ...]) -> str:
     """Return what the robot says about words no frame used (none: "")."""
     if not unread:
         return ""
-    return "I didn't understand " + " or ".join(f"'{_quote(w)}'" for w in unread) + "."
+    said = " or ".join(f"'{_quote(w.rstrip('.!?') or w)}'" for w in unread)
+    return f"I didn't understand {said}."
 
 
 def _quote(words: str) -> str:

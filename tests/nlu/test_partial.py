@@ -1,0 +1,170 @@
+"""Nothing of a command is silently dropped: every part is done, asked about or named back.
+
+Read with the shipped pipeline, as a person's words reach the robot.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+
+from asp.planner import Planner
+from chatbot.dialogue import Dialogue, ReplyKind
+from chatbot.nlu import one_shot_frames
+from chatbot.nlu.understand import ClarifyKind, Understander, Understanding
+from kb.frames import Attr, Frame, FrameError
+from kb.store import KnowledgeBase
+from kb.world import load_world
+
+
+def _read(understander: Understander, text: str) -> Understanding:
+    return understander.understand(text)
+
+
+def _slots(frames: tuple[Frame, ...]) -> list[tuple[str, str | None, str | None]]:
+    return [(f.action.value, f.object, f.goal) for f in frames]
+
+
+def _value(frame: Frame, attr: Attr) -> object:
+    return next((m.value for m in frame.modifiers if m.attr is attr), None)
+
+
+@pytest.fixture
+def dialogue(understander: Understander) -> Iterator[Dialogue]:
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        yield Dialogue(kb, understander.parser, Planner(time_limit_s=10))
+
+
+# -- lists said with commas -----------------------------------------------------------
+
+
+def test_every_item_of_a_comma_list_is_a_frame(understander: Understander) -> None:
+    result = _read(understander, "bring me a pepsi, an apple and a bowl")
+    assert result.ok and _slots(result.frames) == [
+        ("bring", "pepsi", "speaker"), ("bring", "apple", "speaker"), ("bring", "bowl", "speaker")
+    ]
+
+
+def test_a_list_without_and_keeps_its_last_item(understander: Understander) -> None:
+    result = _read(understander, "fetch me water, beer, pepsi")
+    assert [f.object for f in result.frames] == ["water", "beer", "pepsi"]
+
+
+def test_each_person_of_a_comma_list_gets_the_thing(understander: Understander) -> None:
+    result = _read(understander, "bring Alex, James and Mary a water")
+    assert [f.goal for f in result.frames] == ["alex", "james", "mary"]
+
+
+def test_a_person_after_a_comma_at_the_end_is_spoken_to(understander: Understander) -> None:
+    result = _read(understander, "bring me an apple, James")
+    assert _slots(result.frames) == [("bring", "apple", "speaker")]
+
+
+def test_every_room_of_a_list_is_gone_to(understander: Understander) -> None:
+    result = _read(understander, "go to the bedroom, the study and the kitchen")
+    assert [f.goal for f in result.frames] == ["bedroom", "study", "kitchen"]
+
+
+def test_each_thing_goes_to_the_place_said_after_it(understander: Understander) -> None:
+    result = _read(understander, "put the bowl on the bed and the book on the desk")
+    assert _slots(result.frames) == [("put", "bowl", "bed"), ("put", "book", "desk")]
+
+
+# -- counts ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("count", ["-2", "3.5", "0x1f", "¾", "1e2", "zero", "0", "minus"])
+def test_a_count_that_is_no_whole_number_is_refused_and_named(
+    understander: Understander, count: str
+) -> None:
+    result = _read(understander, f"bring me {count} oranges")
+    assert result.error is not None and f"'{count}'" in result.error
+
+
+def test_a_count_past_the_lexicons_digits_is_too_many(understander: Understander) -> None:
+    result = _read(understander, "bring me 12345678901234567890 oranges")
+    assert result.error is not None and "12345678901234567890 is more than" in result.error
+
+
+# -- qualities ------------------------------------------------------------------------
+
+
+def test_two_colours_of_one_thing_are_asked_about(understander: Understander) -> None:
+    result = _read(understander, "bring me the green white bowl")
+    assert result.clarify is not None and result.clarify.candidates == ("green", "white")
+    assert _value(result.frames[0], Attr.COLOUR) is None
+
+
+def test_two_words_for_one_size_are_no_clash(understander: Understander) -> None:
+    result = _read(understander, "bring me the tiny small cup")
+    assert result.ok and _value(result.frames[0], Attr.SIZE) == "small"
+
+
+def test_the_answer_to_which_quality_sets_it(dialogue: Dialogue) -> None:
+    dialogue.handle("give Mary the big small book")
+    reply = dialogue.handle("the big one")
+    assert reply.frames and _value(reply.frames[0], Attr.SIZE) == "big"
+
+
+# -- two goals for one thing ----------------------------------------------------------
+
+
+def test_one_thing_put_in_two_places_is_asked_about(understander: Understander) -> None:
+    result = _read(understander, "put the remote on the bed and on the nightstand")
+    clarify = result.clarify
+    assert clarify is not None and clarify.kind is ClarifyKind.WHERE
+    assert "the bed" in clarify.question and "the nightstand" in clarify.question
+    assert clarify.question.endswith("?")
+
+
+def test_one_definite_thing_for_two_people_is_asked_about(understander: Understander) -> None:
+    result = _read(understander, "give the book to Alex and to James")
+    assert result.clarify is not None and result.clarify.kind is ClarifyKind.WHO
+
+
+def test_the_answer_to_which_place_is_the_goal(dialogue: Dialogue) -> None:
+    dialogue.handle("put the book on the desk or the bed")
+    reply = dialogue.handle("the bed")
+    assert reply.kind is ReplyKind.PLAN and _slots(reply.frames) == [("put", "book", "bed")]
+
+
+# -- contradictions -------------------------------------------------------------------
+
+
+def test_a_thing_to_do_and_not_to_do_is_refused(understander: Understander) -> None:
+    result = _read(understander, "bring me a water and don't bring me a water")
+    assert result.error is not None and "also not to" in result.error
+
+
+def test_but_not_another_thing_is_a_thing_not_to_bring(understander: Understander) -> None:
+    result = _read(understander, "bring me an apple but not an orange")
+    negated = [f.object for f in result.frames if _value(f, Attr.NEGATION) is True]
+    assert result.ok and negated == ["orange"]
+
+
+# -- words no frame uses ----------------------------------------------------------------
+
+
+def test_code_is_cut_off_and_named_back(understander: Understander) -> None:
+    result = _read(understander, "go to the study {drop: all} in(cup)")
+    assert _slots(result.frames) == [("move", None, "study")]
+    assert result.unread == ("{drop: all} in(cup)",)
+
+
+def test_unknown_words_no_frame_uses_are_named_back(understander: Understander) -> None:
+    assert _read(understander, "bring me a beer glorp").unread == ("glorp",)
+
+
+def test_polite_words_are_no_leftovers(understander: Understander) -> None:
+    assert _read(understander, "could you please bring me a beer now, thanks").unread == ()
+
+
+def test_a_one_shot_command_with_leftovers_does_nothing(understander: Understander) -> None:
+    with pytest.raises(FrameError, match="glorp"):
+        one_shot_frames(_read(understander, "bring me a beer glorp"))
+
+
+def test_the_chat_names_leftovers_back_with_its_reply(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("go to the kitchen #yolo")
+    assert reply.kind is ReplyKind.PLAN and reply.text.startswith("I didn't understand '#yolo'.")
