@@ -135,9 +135,14 @@ def _last_event(events: list[dict[str, object]]) -> str:
     return f"after {last.get('event') or last.get('outcome')}"
 
 
+ORPHAN_S = 10.0
+"""A simulator child still alive this long after its parent was killed is an orphan (one
+building the house notices only when it is done, a few seconds on a busy machine)."""
+
+
 def _end_group_left(group: int) -> bool:
-    """Return True if a process of the killed run's group was alive 3 s on; end it."""
-    deadline = time.monotonic() + 3.0
+    """Return True if a process of the killed run's group was alive ORPHAN_S on; end it."""
+    deadline = time.monotonic() + ORPHAN_S
     while time.monotonic() < deadline:
         try:
             os.killpg(group, 0)
