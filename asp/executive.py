@@ -8,7 +8,10 @@ seen thing that serves the goal (scenario 4) means a new plan if that rests on f
 assumptions or is shorter. When
 an object is missing the planner (Algorithm 1) reaches for another known instance or
 assumes one at the likeliest place not searched yet, so each place is assumed at most
-once per task. A failed grasp is tried again once, then reported to the speaker.
+once per task. A failed grasp is tried again once; a person not found where expected
+is searched for anew (asp/whereabouts.py). Every ending that is not success goes back
+to the speaker and says why, where the robot looked and what it holds; a robot that is
+gone (its simulator stopped) ends the task at once, saying so once.
 
 Events go to the listeners passed in; ``request_stop`` and ``explain`` may be called
 from any thread while ``run`` works.
@@ -22,6 +25,7 @@ import time
 from collections.abc import Callable, Sequence
 
 from asp import events as ev
+from asp.actions import ROBOT
 from asp.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
 from asp.briefing import Now, conflicts_of, false_premise, now_of
 from asp.goals import Goal, GoalError, make_goal
@@ -36,11 +40,12 @@ from asp.monitor import (
 )
 from asp.opportunity import first_chance, weigh
 from asp.planner import Planner
-from asp.report import Labels, explain_step, step_text
+from asp.report import Labels, ending_text, explain_step, person_not_found_text, step_text
 from asp.result import PlanResult, PlanStatus, PlanStep
 from asp.steps import execute_with_watchdog, plan_to_speaker, robot_step
 from asp.task import Limits, Task
-from kb.facts import FactError
+from asp.whereabouts import lose_person, missed_person
+from kb.facts import Fact, FactError, Pred
 from kb.frames import Frame
 from kb.robot import Robot, SkillOutcome, SkillStatus
 from kb.snapshot import KnowledgeSnapshot
@@ -169,15 +174,24 @@ class Executive:
             reason = (
                 f"I ran out of time ({self.limits.task_timeout_s:g} s) before {task.goal_words}"
             )
-            self._emit(ev.GoalFailed(reason))
-            raise _End(Outcome(OutcomeStatus.TIMEOUT, reason))
+            raise _End(self._end(task, OutcomeStatus.TIMEOUT, reason))
 
-    def _end(self, task: Task, status: OutcomeStatus, reason: str) -> Outcome:
+    def _end(
+        self, task: Task, status: OutcomeStatus, reason: str, *, go_back: bool = True
+    ) -> Outcome:
+        """End the task; a failure first goes back to the speaker, then reports it."""
         if status is OutcomeStatus.REACHED:
             self._emit(ev.GoalReached(reason))
-        else:
-            self._emit(ev.GoalFailed(reason))
+            return Outcome(status, reason)
+        back = self._go_to_speaker(task) if go_back else None
+        reason = self._ending(task, reason, back)
+        self._emit(ev.GoalFailed(reason))
         return Outcome(status, reason)
+
+    def _ending(self, task: Task, reason: str, back: str | None) -> str:
+        snapshot = self.kb.snapshot()
+        held = sorted(str(f.args[0]) for f in snapshot.believed_facts() if f.pred is Pred.IN_HAND)
+        return ending_text(reason, task.searched, held, Labels(snapshot), back)
 
     # -- planning ---------------------------------------------------------------------
 
@@ -221,6 +235,10 @@ class Executive:
             return Outcome(OutcomeStatus.STOPPED, "stopped by the user")
         if result.status is PlanStatus.TIMEOUT:
             return self._end(task, OutcomeStatus.TIMEOUT, result.explanation)
+        if task.looked_for:
+            person, places = next(iter(task.looked_for.items()))
+            reason = person_not_found_text(person, places, self._labels())
+            return self._end(task, OutcomeStatus.FAILED, reason)
         if task.missing:
             reason = false_premise(task, self.kb.snapshot())
             return self._end(task, OutcomeStatus.FAILED, reason)
@@ -254,6 +272,11 @@ class Executive:
         snapshot = self.kb.snapshot()
         outcome = self._execute(task, step, snapshot)
         task.steps_taken += 1
+        if outcome.status is SkillStatus.LOST:
+            # No StepFailed reason: the ending says "the simulator stopped", once.
+            self._emit(ev.StepFailed(ref, outcome.status.value, "", attempt))
+            self._record(task, ref, step, outcome, snapshot)
+            raise _End(self._robot_gone(task, ref, outcome))
         if outcome.status in (SkillStatus.TIMEOUT, SkillStatus.STOPPED):
             self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
             self._record(task, ref, step, outcome, snapshot)
@@ -272,7 +295,7 @@ class Executive:
         if flaw is not None:
             reason = "expected effects did not happen"
             self._emit(ev.Conflict(ref, flaw.atoms, False, ev.ConflictKind.EFFECT, reason))
-        self._after_failure(task, step, outcome, attempt)
+        self._after_failure(task, step, outcome, attempt, snapshot)
 
     def _execute(self, task: Task, step: PlanStep, snapshot: KnowledgeSnapshot) -> SkillOutcome:
         return execute_with_watchdog(
@@ -303,7 +326,7 @@ class Executive:
             recorded = record_step(self.kb, step, outcome, observations, before)
         except (KnowledgeBaseError, FactError) as error:
             reason = f"I could not record what I saw, so I stopped: {error}"
-            raise _End(self._end(task, OutcomeStatus.FAILED, reason)) from None
+            raise _End(self._end(task, OutcomeStatus.FAILED, reason, go_back=False)) from None
         folded = recorded.folded
         task.searched.extend(p for p in recorded.searched if p not in task.searched)
         for fact in folded.gone:
@@ -313,9 +336,23 @@ class Executive:
         return recorded.fresh
 
     def _after_failure(
-        self, task: Task, step: PlanStep, outcome: SkillOutcome, attempt: int
+        self,
+        task: Task,
+        step: PlanStep,
+        outcome: SkillOutcome,
+        attempt: int,
+        before: KnowledgeSnapshot,
     ) -> None:
-        words = step_text(step.action, step.args, self._labels())
+        label = self._labels()
+        words = step_text(step.action, step.args, label)
+        missed = None if outcome.ok else missed_person(step.action, step.args, before)
+        if missed is not None and missed.place not in task.looked_for.get(missed.person, []):
+            # They moved: search for them as for someone never seen (Algorithm 1).
+            lose_person(self.kb, missed, before)
+            task.looked_for.setdefault(missed.person, []).append(missed.place)
+            why = f"{words} failed: {outcome.reason}; I will look for {label(missed.person)}"
+            self._plan(task, reason=why)
+            return
         if step.action == "moveIn" and not outcome.ok and len(step.args) == 3:
             # A door the robot could not pass: find a way round it for this task.
             task.avoided.add(step.args[2])
@@ -328,11 +365,18 @@ class Executive:
         if not outcome.ok and attempt >= MAX_ATTEMPTS:
             why = outcome.reason or outcome.status.value
             reason = f"I could not {words}: {why} ({attempt} attempts)"
-            if grasp:
-                self._go_to_speaker(task)  # scenario 5: report to the person, in person
             raise _End(self._end(task, OutcomeStatus.FAILED, reason))
         why = outcome.reason or "the step did not have its expected effect"
         self._plan(task, reason=f"{words} failed: {why}")
+
+    def _robot_gone(self, task: Task, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:
+        """The robot cannot go on (its simulator stopped): end now, nothing retried."""
+        why = outcome.reason or "the robot stopped"
+        reason = self._ending(
+            task, f"I had to end the task while trying to {ref.text}: {why}", None
+        )
+        self._emit(ev.GoalFailed(reason))
+        return Outcome(OutcomeStatus.FAILED, reason)
 
     def _cut_off(self, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:
         if outcome.status is SkillStatus.STOPPED or self._stop.is_set():
@@ -359,12 +403,19 @@ class Executive:
 
     # -- reporting ----------------------------------------------------------------------
 
-    def _go_to_speaker(self, task: Task) -> None:
-        """Go back to the person speaking to report a failure; give up quietly if stuck."""
-        label = self._labels()
-        for index, step in enumerate(plan_to_speaker(self.kb.snapshot(), self.planner)):
+    def _go_to_speaker(self, task: Task) -> str | None:
+        """Go back to the person speaking to report; return why not, None if there."""
+        snapshot = self.kb.snapshot()
+        speaker = snapshot.speaker
+        if speaker is None:
+            return None
+        label = Labels(snapshot)
+        steps = plan_to_speaker(snapshot, self.planner)
+        if not steps and Fact(Pred.IS_NEAR, (ROBOT, speaker)) not in snapshot.believed_facts():
+            return f"I could not find a way back to {label(speaker)}"
+        for index, step in enumerate(steps):
             if self._stop.is_set():
-                return
+                return "I stopped on my way back, as you asked"
             ref = ev.StepRef(
                 index, step.action, step.args, step_text(step.action, step.args, label)
             )
@@ -373,9 +424,11 @@ class Executive:
             task.steps_taken += 1
             self._record(task, ref, step, outcome, self.kb.snapshot())
             if not outcome.ok:
-                self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason))
-                return
+                lost = outcome.status is SkillStatus.LOST
+                self._emit(ev.StepFailed(ref, outcome.status.value, "" if lost else outcome.reason))
+                return f"I could not come back to {label(speaker)}: {outcome.reason}"
             self._emit(ev.StepDone(ref, outcome.duration_s))
+        return None
 
     def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> str:
         """Emit a Conflict per step that no longer fits; return the reason to replan."""

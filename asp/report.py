@@ -188,3 +188,40 @@ def nothing_found_text(
     if searched:
         text += f": I searched {join([label(s) for s in searched])}"
     return text
+
+
+def person_not_found_text(person: str, places: Sequence[str], label: Label) -> str:
+    """Return the report of a search for a person that ran out of places to look."""
+    text = f"I could not find {label(person)}"
+    if places:
+        text += f": I looked near {join([label(p) for p in places])}"
+    return text
+
+
+def ending_text(
+    reason: str, looked: Sequence[str], held: Sequence[str], label: Label, back: str | None
+) -> str:
+    """Return a failure as the robot tells it: why, where it looked, what it holds.
+
+    The reason comes first as it is, so it still reads as the step's own words.
+    ``back`` says why it could not come back to the person (None: it did, or stands
+    there). The places go in unless the reason already names them.
+    """
+    sentences = [reason if reason.endswith((".", "!", "?")) else reason + "."]
+    if looked and "I searched" not in reason and "I looked" not in reason:
+        sentences.append(f"I looked at {join([label(p) for p in looked])}.")
+    if held:
+        sentences.append(f"I still have {join([label(h) for h in held])}.")
+    else:
+        sentences.append("My hand is empty.")
+    if back:
+        sentences.append(_sentence(back))
+    return " ".join(sentences)
+
+
+def _sentence(text: str) -> str:
+    text = text.strip()
+    if not text:
+        return text
+    text = text[0].upper() + text[1:]
+    return text if text.endswith((".", "!", "?")) else text + "."

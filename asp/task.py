@@ -59,6 +59,8 @@ class Task:
     """Doors the robot could not pass in this task: plans go round them."""
     instances: dict[str, tuple[str, ...]] = field(default_factory=dict)
     goal_words: str = ""
+    looked_for: dict[str, list[str]] = field(default_factory=dict)
+    """Person -> the places the robot looked for them in vain (they had moved)."""
 
     def costed(self, ended: Outcome, wall_s: float) -> Outcome:
         """Return ``ended`` with what the task cost: steps, replans, places searched."""

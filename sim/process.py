@@ -247,6 +247,7 @@ class SimProcessRobot:
                     "the simulator process ended before the house was built "
                     "(its error is on stderr)"
                 ) from None
+            self._alive_at = time.monotonic()  # building the house may take seconds
             if kind in ("ready", "error"):
                 return kind, payload
             if kind == "frame" and self._frame_sink is not None:
