@@ -1,0 +1,16 @@
+name: James was in the kitchen, then moved on
+description: >
+  Told that James is in the kitchen, the robot takes him the red book; James has gone
+  to the dining room by then. The robot looks around the kitchen first (that is what
+  it was told), then beyond, and hands him the book.
+events:
+  - {when: {step: 2}, do: move, person: james, to: dining_table}
+turns:
+  - user: bring the red book to James
+    robot: "(?i)where"
+  - user: he is in the kitchen
+expect:
+  actions: ["pickup(_, bookshelf, _)", "moveIn(kitchen, _, _)", "give(_, james, _)"]
+  held: [{by: james, type: book}]
+  robot: {room: dining_room, near: james, holding: []}
+  outcome: reached
