@@ -10,7 +10,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from chatbot.nlu.coordination_words import is_list_item
+from chatbot.nlu.coordination_words import (
+    is_list_item,
+    items_under_discourse,
+    nominal_conjuncts,
+)
 from chatbot.nlu.descriptions import (
     WRAPPERS,
     helps_another,
@@ -199,8 +203,10 @@ def clause_at(
     negated = False
     speaker_subject = False
     stray_numbers: list[Word] = []
-    for child in sentence.children(verb.id) if children is None else children:
-        base = child.deprel.split(":")[0]
+    kids = sentence.children(verb.id) if children is None else children
+    lifted = items_under_discourse(sentence, kids)
+    for child in sorted((*kids, *lifted), key=lambda w: w.id):
+        base = "conj" if child in lifted else child.deprel.split(":")[0]
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
@@ -249,6 +255,8 @@ def clause_at(
         if _is_vocative(child, verb):
             continue
         argument = _argument(sentence, index, child, base, lexicon, verb_ids)
+        if argument is not None and child in lifted:
+            argument = replace(argument, coordinated=True)  # its "and" hangs on "please"
         if argument is not None:
             arguments.extend(_split_recipient(sentence, index, argument, lexicon, verb_ids))
     negated = negated or _negated_before(sentence, verb)
@@ -286,7 +294,7 @@ def _argument(
             word = inner
     mention = mention_at(sentence, word, lexicon, index)
     conjuncts = tuple(
-        mention_at(sentence, c, lexicon, index) for c in _conjuncts(sentence, word, verb_ids)
+        mention_at(sentence, c, lexicon, index) for c in nominal_conjuncts(sentence, word, verb_ids)
     )
     places = places_of(sentence, index, word, lexicon, verb_ids, depth=0)
     for child in sentence.children(word.id):
@@ -301,17 +309,6 @@ def _argument(
         for c in sentence.children(word.id)
     )
     return Argument(mention, case, relation, conjuncts, relative, places, coordinated)
-
-
-def _conjuncts(sentence: Sentence, word: Word, verb_ids: set[int]) -> list[Word]:
-    """Return the nominal conjuncts of a word, and theirs: "a cup, a bowl and a book"
-    with "book" a conjunct of "bowl"."""
-    found: list[Word] = []
-    for child in sentence.children(word.id):
-        nominal = child.upos in NOMINAL_UPOS and child.id not in verb_ids
-        if child.deprel.startswith("conj") and nominal:
-            found += [child, *_conjuncts(sentence, child, verb_ids)]
-    return found
 
 
 def _split_recipient(

@@ -8,6 +8,7 @@ parataxis or appositions; these tests tell such an item from a real vocative
 from __future__ import annotations
 
 from chatbot.nlu.parse import Sentence, Word
+from chatbot.nlu.places import NOMINAL_UPOS
 from kb.lexicon import Lexicon
 
 _NOMINAL = frozenset({"NOUN", "PROPN", "NUM", "X"})
@@ -45,3 +46,36 @@ def _phrase_end(sentence: Sentence, word: Word) -> int:
     ).upos in ("NOUN", "PROPN"):
         end += 1
     return end
+
+
+def items_under_discourse(sentence: Sentence, kids: tuple[Word, ...]) -> tuple[Word, ...]:
+    """Return the last items of a list the parser hung on a closing "please"
+    ("a cup, a bowl and an apple please" with "apple" the subject of "please")."""
+    return tuple(
+        item
+        for kid in kids
+        if kid.deprel.split(":")[0] == "discourse"
+        for item in sentence.children(kid.id)
+        if item.upos in NOMINAL_UPOS and item.id < kid.id and _joined_before(sentence, item)
+    )
+
+
+def _joined_before(sentence: Sentence, item: Word) -> bool:
+    """Return True when "and", "or" or a comma comes right before the item's phrase."""
+    start = item.id - 1
+    while start >= 1 and sentence.word(start).head == item.id:
+        if sentence.word(start).text.lower() in (",", "and", "or"):
+            return True
+        start -= 1  # over "an" of "and an orange"
+    return start >= 1 and sentence.word(start).text.lower() in (",", "and", "or")
+
+
+def nominal_conjuncts(sentence: Sentence, word: Word, verb_ids: set[int]) -> list[Word]:
+    """Return the nominal conjuncts of a word, and theirs: "a cup, a bowl and a book"
+    with "book" a conjunct of "bowl"."""
+    found: list[Word] = []
+    for child in sentence.children(word.id):
+        nominal = child.upos in NOMINAL_UPOS and child.id not in verb_ids
+        if child.deprel.startswith("conj") and nominal:
+            found += [child, *nominal_conjuncts(sentence, child, verb_ids)]
+    return found

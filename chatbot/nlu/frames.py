@@ -251,6 +251,10 @@ def _nested_places(draft: Draft, action: Action) -> None:
             kind = _case_kind(place)
             if kind == "to" and holder is draft.source:
                 draft.goal = draft.goal or place
+            elif kind == "to" and place.mention.top in ("room", "furniture"):
+                # "take a coke, a beer and a water to the living room" under "water"
+                draft.goal = draft.goal or place
+                draft.goals.append(place)
             elif kind in ("for", "to") and is_personal(place.mention) and action in (
                 Action.GIVE, Action.BRING, Action.GET
             ):

@@ -88,17 +88,22 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon) -> bool:
     lower = text.lower()
     if upos not in _CANDIDATE_UPOS or not any(ch.isalnum() for ch in lower):
         return False
+    # "on top of", "a bottle of water": words the mentions read through
+    through = lemma.lower() in RELATIONAL_NOUNS or lemma.lower() in CONTAINER_WORDS
+    through = through or lemma.lower() in QUANTITY_WORDS or lower in CONTAINER_WORDS
+    sense = lexicon.sense(text)
+    if sense is not None and upos in ("NOUN", "PROPN") and sense.top == "object":
+        # a thing said but in no frame ("a coke the beer"); places and people said
+        # around a frame narrow it ("the table in the kitchen", "Alex in the bedroom")
+        return not through
     known = (
-        lexicon.sense(text) is not None
+        sense is not None
         or verb_action(lower) is not None
         or verb_action(lemma.lower()) is not None
         or colour_of(lower) is not None
         or size_of(lower) is not None
         or number_value([lower]) is not None
     )
-    # "on top of", "a bottle of water": words the mentions read through
-    through = lemma.lower() in RELATIONAL_NOUNS or lemma.lower() in CONTAINER_WORDS
-    through = through or lemma.lower() in QUANTITY_WORDS or lower in CONTAINER_WORDS
     closed = lower in SPEAKER_WORDS | ROBOT_WORDS | PRONOUNS | WRAPPERS | NEGATIONS | PARTICLES
     closed = closed or through
     return not (known or closed or lower in DETERMINERS or lower in _HARMLESS)
@@ -113,4 +118,6 @@ def _in_known_phrase(words: tuple[Word, ...], word_id: int, lexicon: Lexicon) ->
         pairs.append(f"{texts[i - 1]} {texts[i]}")
     if i + 1 < len(texts):
         pairs.append(f"{texts[i]} {texts[i + 1]}")
-    return any(lexicon.sense(pair) is not None for pair in pairs)
+    alone = lexicon.sense(texts[i])
+    # "the bowl" names what "bowl" names: no phrase of its own
+    return any(lexicon.sense(pair) not in (None, alone) for pair in pairs)

@@ -11,7 +11,9 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
-from kb.lexicon_words import DIGITS
+from chatbot.nlu.slots import MAX_COUNT
+from kb.lexicon import number_value
+from kb.lexicon_words import DIGITS, NUMBER_WORDS
 
 _NOT_WHOLE = (
     re.compile(r"[-+\u2212\u2013]\d[\d,]*(?:\.\d+)?"),  # -3, +2, −1
@@ -53,6 +55,12 @@ def bad_count(text: str) -> BadCount | None:
             return BadCount(token)
         if lower in _NOT_WHOLE_WORDS or any(p.fullmatch(token) for p in _NOT_WHOLE):
             return BadCount(_GLYPHS.get(token, token))
+        parts = lower.split("-")
+        if len(parts) == 2 and all(p in NUMBER_WORDS for p in parts):
+            # "twenty-five": the parser keeps only "five", so the count is judged here
+            value = number_value(parts)
+            if value is not None and value > MAX_COUNT:
+                return BadCount(token, too_big=True)
         plain = token.replace(",", "")
         if plain.isdigit() and not DIGITS.match(plain):
             return BadCount(token, too_big=True)  # past 15 digits the lexicon reads none

@@ -56,6 +56,16 @@ def test_each_person_of_a_comma_list_gets_the_thing(understander: Understander) 
     assert [f.goal for f in result.frames] == ["alex", "james", "mary"]
 
 
+def test_the_last_item_before_a_closing_please_is_kept(understander: Understander) -> None:
+    result = _read(understander, "i would like a bowl, a cup and an orange please")
+    assert [f.object for f in result.frames] == ["bowl", "cup", "orange"]
+
+
+def test_a_room_said_after_the_last_item_is_where_all_go(understander: Understander) -> None:
+    result = _read(understander, "take a cup, a bowl, and an apple to the bedroom")
+    assert [f.goal for f in result.frames] == ["bedroom", "bedroom", "bedroom"]
+
+
 def test_a_person_after_a_comma_at_the_end_is_spoken_to(understander: Understander) -> None:
     result = _read(understander, "bring me an apple, James")
     assert _slots(result.frames) == [("bring", "apple", "speaker")]
@@ -80,6 +90,11 @@ def test_a_count_that_is_no_whole_number_is_refused_and_named(
 ) -> None:
     result = _read(understander, f"bring me {count} oranges")
     assert result.error is not None and f"'{count}'" in result.error
+
+
+def test_a_hyphenated_count_is_read_whole(understander: Understander) -> None:
+    result = _read(understander, "bring me thirty-two oranges")
+    assert result.error is not None and "thirty-two is more than" in result.error
 
 
 def test_a_count_past_the_lexicons_digits_is_too_many(understander: Understander) -> None:
@@ -154,6 +169,10 @@ def test_code_is_cut_off_and_named_back(understander: Understander) -> None:
 
 def test_unknown_words_no_frame_uses_are_named_back(understander: Understander) -> None:
     assert _read(understander, "bring me a beer glorp").unread == ("glorp",)
+
+
+def test_a_thing_said_in_no_frame_is_named_back(understander: Understander) -> None:
+    assert _read(understander, "bring me a pepsi the remote").unread == ("remote",)
 
 
 def test_polite_words_are_no_leftovers(understander: Understander) -> None:
