@@ -25,10 +25,17 @@ import time
 from collections.abc import Callable, Sequence
 
 from asp import events as ev
-from asp.actions import ROBOT
 from asp.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
 from asp.briefing import Now, conflicts_of, false_premise, now_of
 from asp.goals import Goal, GoalError, make_goal
+from asp.homecoming import (
+    STOPPED_ON_THE_WAY,
+    ending,
+    gone_reason,
+    not_back_text,
+    stuck_text,
+    way_back,
+)
 from asp.initial_state import Problem, build_problem
 from asp.monitor import (
     Violation,
@@ -40,21 +47,19 @@ from asp.monitor import (
 )
 from asp.opportunity import first_chance, weigh
 from asp.planner import Planner
-from asp.report import Labels, ending_text, explain_step, person_not_found_text, step_text
+from asp.recovery import Next, recover
+from asp.report import Labels, explain_step, person_not_found_text, step_text
 from asp.result import PlanResult, PlanStatus, PlanStep
-from asp.steps import execute_with_watchdog, plan_to_speaker, robot_step
+from asp.steps import execute_with_watchdog, robot_step
 from asp.task import Limits, Task
-from asp.whereabouts import lose_person, missed_person
-from kb.facts import Fact, FactError, Pred
+from asp.whereabouts import lose_person
+from kb.facts import FactError
 from kb.frames import Frame
 from kb.robot import Robot, SkillOutcome, SkillStatus
 from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase, KnowledgeBaseError
 
 log = logging.getLogger(__name__)
-
-MAX_ATTEMPTS = 2
-"""Tries of one step before it counts as failed for good (scenario 5: grasp twice)."""
 
 OutcomeStatus = ev.OutcomeStatus
 Outcome = ev.Outcome
@@ -184,14 +189,9 @@ class Executive:
             self._emit(ev.GoalReached(reason))
             return Outcome(status, reason)
         back = self._go_to_speaker(task) if go_back else None
-        reason = self._ending(task, reason, back)
+        reason = ending(reason, self.kb.snapshot(), task.searched, back)
         self._emit(ev.GoalFailed(reason))
         return Outcome(status, reason)
-
-    def _ending(self, task: Task, reason: str, back: str | None) -> str:
-        snapshot = self.kb.snapshot()
-        held = sorted(str(f.args[0]) for f in snapshot.believed_facts() if f.pred is Pred.IN_HAND)
-        return ending_text(reason, task.searched, held, Labels(snapshot), back)
 
     # -- planning ---------------------------------------------------------------------
 
@@ -343,38 +343,33 @@ class Executive:
         attempt: int,
         before: KnowledgeSnapshot,
     ) -> None:
-        label = self._labels()
-        words = step_text(step.action, step.args, label)
-        missed = None if outcome.ok else missed_person(step.action, step.args, before)
-        if missed is not None and missed.place not in task.looked_for.get(missed.person, []):
-            # They moved: search for them as for someone never seen (Algorithm 1).
-            lose_person(self.kb, missed, before)
-            task.looked_for.setdefault(missed.person, []).append(missed.place)
-            why = f"{words} failed: {outcome.reason}; I will look for {label(missed.person)}"
-            self._plan(task, reason=why)
-            return
-        if step.action == "moveIn" and not outcome.ok and len(step.args) == 3:
-            # A door the robot could not pass: find a way round it for this task.
-            task.avoided.add(step.args[2])
-            self._plan(task, reason=f"{words} failed: {outcome.reason}; going another way")
-            return
-        grasp = step.action == "pickup" and not outcome.ok
         fits = not violations(believed_state(self.kb.snapshot()), [step])
-        if grasp and attempt < MAX_ATTEMPTS and fits:
-            return  # the next turn of the loop tries the same grasp again
-        if not outcome.ok and attempt >= MAX_ATTEMPTS:
-            why = outcome.reason or outcome.status.value
-            reason = f"I could not {words}: {why} ({attempt} attempts)"
-            raise _End(self._end(task, OutcomeStatus.FAILED, reason))
-        why = outcome.reason or "the step did not have its expected effect"
-        self._plan(task, reason=f"{words} failed: {why}")
+        decision = recover(
+            step.action,
+            step.args,
+            outcome,
+            attempt,
+            fits=fits,
+            looked_for=task.looked_for,
+            before=before,
+            label=self._labels(),
+        )
+        if decision.next is Next.RETRY:
+            return  # the next turn of the loop tries the same step again
+        if decision.next is Next.GIVE_UP:
+            raise _End(self._end(task, OutcomeStatus.FAILED, decision.reason))
+        if decision.missed is not None:  # they moved: search as for someone never seen
+            lose_person(self.kb, decision.missed, before)
+            task.looked_for.setdefault(decision.missed.person, []).append(decision.missed.place)
+        if decision.door is not None:  # a door it could not pass: go round it
+            task.avoided.add(decision.door)
+        self._plan(task, reason=decision.reason)
 
     def _robot_gone(self, task: Task, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:
         """The robot cannot go on (its simulator stopped): end now, nothing retried."""
-        why = outcome.reason or "the robot stopped"
-        reason = self._ending(
-            task, f"I had to end the task while trying to {ref.text}: {why}", None
-        )
+        snapshot = self.kb.snapshot()
+        reason = gone_reason(ref.text, outcome.reason)
+        reason = ending(reason, snapshot, task.searched, stuck_text(snapshot))
         self._emit(ev.GoalFailed(reason))
         return Outcome(OutcomeStatus.FAILED, reason)
 
@@ -405,17 +400,11 @@ class Executive:
 
     def _go_to_speaker(self, task: Task) -> str | None:
         """Go back to the person speaking to report; return why not, None if there."""
-        snapshot = self.kb.snapshot()
-        speaker = snapshot.speaker
-        if speaker is None:
-            return None
-        label = Labels(snapshot)
-        steps = plan_to_speaker(snapshot, self.planner)
-        if not steps and Fact(Pred.IS_NEAR, (ROBOT, speaker)) not in snapshot.believed_facts():
-            return f"I could not find a way back to {label(speaker)}"
+        steps, why_not = way_back(self.kb.snapshot(), self.planner)
+        label = self._labels()
         for index, step in enumerate(steps):
             if self._stop.is_set():
-                return "I stopped on my way back, as you asked"
+                return STOPPED_ON_THE_WAY
             ref = ev.StepRef(
                 index, step.action, step.args, step_text(step.action, step.args, label)
             )
@@ -424,11 +413,11 @@ class Executive:
             task.steps_taken += 1
             self._record(task, ref, step, outcome, self.kb.snapshot())
             if not outcome.ok:
-                lost = outcome.status is SkillStatus.LOST
-                self._emit(ev.StepFailed(ref, outcome.status.value, "" if lost else outcome.reason))
-                return f"I could not come back to {label(speaker)}: {outcome.reason}"
+                said = "" if outcome.status is SkillStatus.LOST else outcome.reason  # said once
+                self._emit(ev.StepFailed(ref, outcome.status.value, said))
+                return not_back_text(self.kb.snapshot(), outcome.reason)
             self._emit(ev.StepDone(ref, outcome.duration_s))
-        return None
+        return why_not
 
     def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> str:
         """Emit a Conflict per step that no longer fits; return the reason to replan."""
