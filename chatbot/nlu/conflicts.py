@@ -50,15 +50,41 @@ def joined_places(arguments: Sequence[Argument]) -> tuple[Argument, ...]:
             gone.add(position)
         else:
             last = position
-    return tuple(
-        merged.get(i, a) for i, a in enumerate(arguments) if i not in gone
+    kept = [merged.get(i, a) for i, a in enumerate(arguments) if i not in gone]
+    return tuple(out for argument in kept for out in _things_split_off(argument))
+
+
+def _things_split_off(argument: Argument) -> list[Argument]:
+    """Return a place argument less the things joined to it, each its own argument.
+
+    "put the remote in the cupboard, and the cup on the bed" with "cup" a conjunct of
+    "cupboard": the cup is another thing to put, with its own place.
+    """
+    if argument.case is None or argument.mention.top not in PLACE_TOPS:
+        return [argument]
+    things = [m for m in argument.conjuncts if m.top == "object"]
+    if not things:
+        return [argument]
+    first = things[0].head
+    place = replace(
+        argument,
+        conjuncts=tuple(m for m in argument.conjuncts if m.top != "object"),
+        places=tuple(p for p in argument.places if p.mention.head < first),
     )
+    split = [
+        Argument(
+            thing, None, "conj", coordinated=True,
+            places=tuple(p for p in argument.places if p.mention.head > thing.head),
+        )
+        for thing in things
+    ]
+    return [place, *split]
 
 
 def said_goals(goals: Sequence[Argument]) -> list[tuple[Mention, str | None]]:
     """Return each place said as a goal with its preposition, conjuncts included."""
     out: list[tuple[Mention, str | None]] = []
-    for goal in goals:
+    for goal in sorted(goals, key=lambda g: g.mention.head):
         for mention in (goal.mention, *goal.conjuncts):
             if all(m.name != mention.name or m.name is None for m, _ in out):
                 out.append((mention, goal.case))
@@ -87,7 +113,7 @@ def two_goals(
         said = [_with_case(m, case) for m, case in places]
         return Problem(ProblemKind.TWO_GOALS, thing.text, index, "goal", " or ".join(said))
     if len(people) > 1 and is_one_thing(thing):
-        said = [m.text for m in people]
+        said = ["you" if m.name == SPEAKER else m.text for m in people]
         return Problem(ProblemKind.TWO_GOALS, thing.text, index, "person", " or ".join(said))
     return None
 

@@ -222,6 +222,9 @@ def _roles(clause: Clause) -> Draft:
                 draft.goals.append(argument)
             else:
                 draft.source = draft.source or argument
+    said_to = [m for m in draft.recipients if not m.negated]
+    if said_to and (recipient is None or not recipient.mention.negated):
+        draft.recipients = said_to  # "to Mary, not to James": James gets nothing
     _nested_places(draft, action)
     if recipient is not None and draft.goal is None:
         draft.goal = recipient

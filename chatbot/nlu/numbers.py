@@ -37,10 +37,12 @@ _GLYPHS = {
 
 @dataclass(frozen=True)
 class BadCount:
-    """A count as typed, and whether it is too big (else it is no whole number)."""
+    """A count as typed, and whether it is too big or a range (else no whole number)."""
 
     typed: str
     too_big: bool = False
+    range: bool = False
+    """"3 or 4", "two to three": the robot fetches an exact number."""
 
 
 def bad_count(text: str) -> BadCount | None:
@@ -48,6 +50,9 @@ def bad_count(text: str) -> BadCount | None:
 
     ``text`` is what was typed (before NFKC), so "½" is named back as typed.
     """
+    ranged = _range(text)
+    if ranged is not None:
+        return BadCount(ranged, range=True)
     for raw in text.split():
         token = raw.strip(_EDGES) or raw
         lower = token.lower()
@@ -64,4 +69,22 @@ def bad_count(text: str) -> BadCount | None:
         plain = token.replace(",", "")
         if plain.isdigit() and not DIGITS.match(plain):
             return BadCount(token, too_big=True)  # past 15 digits the lexicon reads none
+    return None
+
+
+_COUNT = r"(?:\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
+_RANGE = re.compile(rf"\b{_COUNT}\s*(?:-|\u2013|\s(?:or|to)\s)\s*{_COUNT}\b", re.IGNORECASE)
+
+
+def _range(text: str) -> str | None:
+    """Return "3 or 4" / "two to three" / "3-4" as typed, None if the text has none."""
+    found = _RANGE.search(text)
+    if found is None:
+        return None
+    words = re.split(r"\s*(?:-|\u2013|\s(?:or|to)\s)\s*", found.group().lower())
+    if len(words) == 2 and all(number_value([w]) is not None for w in words):
+        # "twenty-five" is one number: only a range when the second is not the units
+        if "-" in found.group() and not all(w.isdigit() for w in words):
+            return None
+        return found.group()
     return None

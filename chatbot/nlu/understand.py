@@ -263,6 +263,11 @@ def count_refusal(count: BadCount | None) -> str | None:
     if count is None:
         return None
     typed = _quote(count.typed)
+    if count.range:
+        return (
+            f"I fetch an exact number of things: how many do you mean by '{typed}'? "
+            "Please say the command again with one number."
+        )
     if count.too_big:
         return (
             f"{typed} is more than I can handle: "

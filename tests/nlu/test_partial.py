@@ -66,6 +66,13 @@ def test_a_room_said_after_the_last_item_is_where_all_go(understander: Understan
     assert [f.goal for f in result.frames] == ["bedroom", "bedroom", "bedroom"]
 
 
+def test_a_thing_joined_to_a_place_is_another_thing(understander: Understander) -> None:
+    result = _read(understander, "put the cup and the bowl in the cupboard, and the book on the bed")
+    assert _slots(result.frames) == [
+        ("put", "cup", "cupboard"), ("put", "bowl", "cupboard"), ("put", "book", "bed")
+    ]
+
+
 def test_a_person_after_a_comma_at_the_end_is_spoken_to(understander: Understander) -> None:
     result = _read(understander, "bring me an apple, James")
     assert _slots(result.frames) == [("bring", "apple", "speaker")]
@@ -95,6 +102,12 @@ def test_a_count_that_is_no_whole_number_is_refused_and_named(
 def test_a_hyphenated_count_is_read_whole(understander: Understander) -> None:
     result = _read(understander, "bring me thirty-two oranges")
     assert result.error is not None and "thirty-two is more than" in result.error
+
+
+@pytest.mark.parametrize("count", ["2 or 3", "two to four", "3-5"])
+def test_a_range_of_counts_is_refused_and_named(understander: Understander, count: str) -> None:
+    result = _read(understander, f"give James {count} apples")
+    assert result.error is not None and f"'{count}'" in result.error
 
 
 def test_a_count_past_the_lexicons_digits_is_too_many(understander: Understander) -> None:
@@ -136,6 +149,11 @@ def test_one_thing_put_in_two_places_is_asked_about(understander: Understander) 
 def test_one_definite_thing_for_two_people_is_asked_about(understander: Understander) -> None:
     result = _read(understander, "give the book to Alex and to James")
     assert result.clarify is not None and result.clarify.kind is ClarifyKind.WHO
+
+
+def test_a_person_said_not_to_get_it_is_no_second_goal(understander: Understander) -> None:
+    result = _read(understander, "give the remote to James, not to Alex")
+    assert result.ok and _slots(result.frames) == [("give", "remote", "james")]
 
 
 def test_the_answer_to_which_place_is_the_goal(dialogue: Dialogue) -> None:
