@@ -67,7 +67,8 @@ def test_a_room_said_after_the_last_item_is_where_all_go(understander: Understan
 
 
 def test_a_thing_joined_to_a_place_is_another_thing(understander: Understander) -> None:
-    result = _read(understander, "put the cup and the bowl in the cupboard, and the book on the bed")
+    text = "put the cup and the bowl in the cupboard, and the book on the bed"
+    result = _read(understander, text)
     assert _slots(result.frames) == [
         ("put", "cup", "cupboard"), ("put", "bowl", "cupboard"), ("put", "book", "bed")
     ]
