@@ -12,8 +12,10 @@ from dataclasses import dataclass, replace
 
 from chatbot.nlu.coordination_words import (
     is_list_item,
+    is_refinement,
     items_under_discourse,
     nominal_conjuncts,
+    refined,
 )
 from chatbot.nlu.descriptions import (
     WRAPPERS,
@@ -209,6 +211,9 @@ def clause_at(
         base = "conj" if child in lifted else child.deprel.split(":")[0]
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
+            continue
+        if arguments and is_refinement(sentence, child, verb):
+            arguments[-1] = refined(arguments[-1], sentence, index, child, lexicon, verb_ids)
             continue
         if base in ("vocative", "parataxis", "appos", "list", "nsubj") and is_list_item(
             sentence, child, verb, lexicon

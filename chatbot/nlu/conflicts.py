@@ -41,7 +41,12 @@ def joined_places(arguments: Sequence[Argument]) -> tuple[Argument, ...]:
             and before.mention.top in PLACE_TOPS
             and argument.mention.top == before.mention.top
         )
-        if before is not None and last is not None and joins:
+        said_better = joins and before is not None and _said_better(before, argument)
+        if before is not None and last is not None and said_better:
+            # "on the table, the kitchen table": the same place, named better
+            merged[last] = replace(before, mention=argument.mention, places=argument.places)
+            gone.add(position)
+        elif before is not None and last is not None and joins:
             merged[last] = replace(
                 before,
                 conjuncts=(*before.conjuncts, argument.mention, *argument.conjuncts),
@@ -52,6 +57,11 @@ def joined_places(arguments: Sequence[Argument]) -> tuple[Argument, ...]:
             last = position
     kept = [merged.get(i, a) for i, a in enumerate(arguments) if i not in gone]
     return tuple(out for argument in kept for out in _things_split_off(argument))
+
+
+def _said_better(before: Argument, after: Argument) -> bool:
+    first, then = before.mention.text.lower(), after.mention.text.lower()
+    return not before.conjuncts and then != first and then.endswith(" " + first)
 
 
 def _things_split_off(argument: Argument) -> list[Argument]:

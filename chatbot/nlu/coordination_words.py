@@ -7,8 +7,11 @@ parataxis or appositions; these tests tell such an item from a real vocative
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+from chatbot.nlu.mentions import mention_at
 from chatbot.nlu.parse import Sentence, Word
-from chatbot.nlu.places import NOMINAL_UPOS
+from chatbot.nlu.places import NOMINAL_UPOS, Argument, places_of
 from kb.lexicon import Lexicon
 
 _NOMINAL = frozenset({"NOUN", "PROPN", "NUM", "X"})
@@ -23,9 +26,13 @@ def is_list_item(sentence: Sentence, word: Word, verb: Word, lexicon: Lexicon) -
     """
     if word.id <= verb.id or word.upos not in _NOMINAL or not _comma_before(sentence, word):
         return False
+    if word.text.lower() in ("one", "ones"):
+        return False  # "the cup, the red one": the same cup, said better (refined())
     sense = lexicon.sense(word.text)
-    if sense is not None and sense.top != "human":
+    if sense is not None and sense.top in ("object", "room", "furniture"):
         return True
+    if sense is not None and sense.top != "human":
+        return False  # "bring me a coke, robot"
     after = sentence.words[_phrase_end(sentence, word) :]
     return bool(after) and after[0].text.lower() in (",", "and", "or")
 
@@ -79,3 +86,34 @@ def nominal_conjuncts(sentence: Sentence, word: Word, verb_ids: set[int]) -> lis
         if child.deprel.startswith("conj") and nominal:
             found += [child, *nominal_conjuncts(sentence, child, verb_ids)]
     return found
+
+
+def is_refinement(sentence: Sentence, word: Word, verb: Word) -> bool:
+    """Return True for "the red one" after a comma: the thing before it, said better."""
+    return (
+        word.id > verb.id
+        and word.text.lower() in ("one", "ones")
+        and _comma_before(sentence, word)
+    )
+
+
+def refined(
+    thing: Argument, sentence: Sentence, index: int, word: Word, lexicon: Lexicon,
+    verb_ids: set[int],
+) -> Argument:
+    """Return ``thing`` with the colour, size and places of "the red one (on the sofa)".
+
+    A colour or size that differs from the one said first is a clash to ask about.
+    """
+    one = mention_at(sentence, word, lexicon, index)
+    first = thing.mention
+    clash = first.clash
+    if not clash and first.colour and one.colour and first.colour != one.colour:
+        clash = (first.colour, one.colour)
+    if not clash and first.size and one.size and first.size != one.size:
+        clash = (first.size, one.size)
+    mention = replace(
+        first, colour=first.colour or one.colour, size=first.size or one.size, clash=clash
+    )
+    places = places_of(sentence, index, word, lexicon, verb_ids, depth=0)
+    return replace(thing, mention=mention, places=thing.places + places)

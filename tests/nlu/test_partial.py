@@ -74,6 +74,23 @@ def test_a_thing_joined_to_a_place_is_another_thing(understander: Understander) 
     ]
 
 
+def test_the_robot_after_a_comma_is_spoken_to(understander: Understander) -> None:
+    assert _slots(_read(understander, "fetch me a pepsi, robot").frames) == [
+        ("bring", "pepsi", "speaker")
+    ]
+
+
+def test_the_one_after_a_comma_says_the_thing_better(understander: Understander) -> None:
+    result = _read(understander, "bring me the bowl, the white one")
+    assert result.ok and len(result.frames) == 1
+    assert _value(result.frames[0], Attr.COLOUR) == "white"
+
+
+def test_a_place_said_again_more_exactly_is_one_place(understander: Understander) -> None:
+    result = _read(understander, "put the bowl on the table, the dining table")
+    assert result.ok and _slots(result.frames) == [("put", "bowl", "dining_table")]
+
+
 def test_a_person_after_a_comma_at_the_end_is_spoken_to(understander: Understander) -> None:
     result = _read(understander, "bring me an apple, James")
     assert _slots(result.frames) == [("bring", "apple", "speaker")]
