@@ -49,10 +49,14 @@ class Run:
 
     @property
     def crashed(self) -> bool:
-        """A Python traceback, a signal, or the CLI's own 'internal error'."""
+        """A Python traceback, a signal (the wrapper exits 128+N for signal N, as a
+        shell does), or the CLI's own 'internal error'; a run cut off at the timeout
+        is hung, not crashed."""
+        if self.timed_out:
+            return False
         return (
             "Traceback (most recent call last)" in self.stderr
-            or self.rc < 0
+            or self.rc > 128
             or "internal error" in self.stdout + self.stderr
         )
 
