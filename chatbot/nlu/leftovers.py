@@ -59,13 +59,17 @@ def unread_words(
     ``said``: words already named back another way (qualities the robot cannot judge).
     """
     used = {w.lower() for slots in mentions for m in _mentions_of(slots) for w in m.text.split()}
+    counts = {m.number for slots in mentions for m in _mentions_of(slots)}
     runs: list[list[str]] = []
     for sentence in parse.sentences:
         last = -1
         described = person_descriptions(sentence, lexicon).words  # "raising their right arm"
         for word in sentence.words:
             text = word.text.lower()
-            if not _unread(word.text, word.upos, word.lemma, lexicon) or text in used:
+            unread = _unread(word.text, word.upos, word.lemma, lexicon) or _stray_count(
+                text, word.upos, counts
+            )
+            if not unread or text in used:
                 continue
             if word.id in described:
                 continue
@@ -77,6 +81,12 @@ def unread_words(
                 runs.append([word.text])
             last = word.id
     return tuple(" ".join(run) for run in runs)
+
+
+def _stray_count(text: str, upos: str, counts: set[int | None]) -> bool:
+    """Return True for a number that counts none of the frames' things ("a coke 3")."""
+    value = number_value([text]) if upos == "NUM" else None
+    return value is not None and value not in counts
 
 
 def _mentions_of(slots: SlotMentions) -> list[Mention]:

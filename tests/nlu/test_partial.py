@@ -211,6 +211,10 @@ def test_a_thing_said_in_no_frame_is_named_back(understander: Understander) -> N
     assert _read(understander, "bring me a pepsi the remote").unread == ("remote",)
 
 
+def test_a_number_that_counts_nothing_is_named_back(understander: Understander) -> None:
+    assert _read(understander, "bring me a beer 4").unread == ("4",)
+
+
 def test_polite_words_are_no_leftovers(understander: Understander) -> None:
     assert _read(understander, "could you please bring me a beer now, thanks").unread == ()
 
