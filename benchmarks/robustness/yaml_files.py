@@ -6,11 +6,10 @@ Each bad file goes to the real command that reads that kind of file: a transcrip
 @FILE`, and a deeply bracketed line to `semplan parse --jsonl`. A trial is handled when
 the command answers with its bad-input exit code and a message naming the file and the
 line (the file alone for a file too big to read), within 2 s of the same command's
-answer to a one-line malformed file (its start-up: replay loads the language models
-before it reads any transcript), under 2 GB, and leaves the file as it was.
+answer to a one-line malformed file, under 2 GB, and leaves the file as it was.
 
-Exit codes: 2 for plan and run (bad input); 1 for replay, whose documented status says
-only whether every transcript passed (an unreadable one is a FAIL line); 0 for parse
+Exit codes: 2 for plan, run and replay (bad input; replay reads every transcript before
+it loads the language models, and says an unreadable one as a FAIL line); 0 for parse
 --jsonl, which answers every input line with a JSON line whose "error" says what was
 wrong, so a batch never stops.
 """
@@ -57,7 +56,7 @@ class Reader:
 
 
 READERS = (
-    Reader("transcript", "yaml", ("replay", "--json", "FILE"), 1, "turns: [\n"),
+    Reader("transcript", "yaml", ("replay", "--json", "FILE"), 2, "turns: [\n"),
     Reader(
         "events file",
         "yaml",

@@ -1,7 +1,8 @@
 """`semplan replay FILE...`: run transcripts on the real stack, one line each.
 
 Prints `PASS name (seconds)` or `FAIL name` with the reasons, then the closing line
-`N passed, N failed`; the exit status is 0 only when none failed.
+`N passed, N failed`; the exit status is 0 only when none failed, 1 when one failed,
+2 when a file could not be read as a transcript (it is said before anything runs).
 """
 
 from __future__ import annotations
@@ -41,19 +42,48 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run(args: argparse.Namespace) -> int:
     from chatbot.nlu.pipeline import ModelsMissingError, load_parser
+    from chatbot.transcript import TranscriptError, load_transcript
+    from kb.world import WorldError
 
-    try:
-        parser = load_parser(args.models)
-    except ModelsMissingError as error:
-        print(f"semplan replay: {error}", file=sys.stderr)
-        return 2
+    # Read every file before the models load (seconds): a file that cannot be read
+    # is said at once, and is bad input (exit 2), not a failed test.
+    unreadable: dict[Path, str] = {}
+    for path in args.files:
+        try:
+            load_transcript(path)
+        except (TranscriptError, WorldError, OSError) as error:
+            unreadable[path] = str(error)
+    readable = [path for path in args.files if path not in unreadable]
+    parser = None
+    if readable:
+        try:
+            parser = load_parser(args.models)
+        except ModelsMissingError as error:
+            print(f"semplan replay: {error}", file=sys.stderr)
+            return 2
     passed = failed = 0
     for path in args.files:
+        if path in unreadable:
+            _print_unreadable(path, unreadable[path], as_json=args.json)
+            failed += 1
+            continue
+        assert parser is not None  # loaded since this file is readable
         result = replay(path, parser, host=args.host)
         _print(result, as_json=args.json, verbose=args.verbose)
         passed, failed = passed + result.passed, failed + (not result.passed)
     print(f"{passed} passed, {failed} failed")
+    if unreadable:
+        return 2
     return 0 if failed == 0 else 1
+
+
+def _print_unreadable(path: Path, reason: str, *, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps({"transcript": str(path), "name": path.stem, "passed": False,
+                          "failures": [reason], "wall_s": 0.0, "said": []}))
+        return
+    print(f"FAIL {path.name}: cannot be read")
+    print(f"    - {reason}")
 
 
 def _print(result: ReplayResult, *, as_json: bool, verbose: bool) -> None:

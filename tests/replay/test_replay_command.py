@@ -30,5 +30,19 @@ def test_a_transcript_that_does_not_parse_names_its_file_and_line(
 ) -> None:
     transcript = tmp_path / "broken.yaml"
     transcript.write_text("turns:\n  - usr: hello\n", encoding="utf-8")
-    assert main(["replay", str(transcript)]) == 1
-    assert f"{transcript}:2: unknown key 'usr'" in capsys.readouterr().out
+    assert main(["replay", str(transcript)]) == 2  # bad input, said before anything runs
+    out = capsys.readouterr().out
+    assert f"{transcript}:2: unknown key 'usr'" in out
+    assert out.splitlines()[-1] == "0 passed, 1 failed"
+
+
+def test_an_unreadable_file_is_said_without_loading_the_models(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    def no_models(_folder: object = None) -> None:
+        raise AssertionError("the models were loaded for a file that cannot be read")
+
+    monkeypatch.setattr("chatbot.nlu.pipeline.load_parser", no_models)
+    missing = tmp_path / "missing.yaml"
+    assert main(["replay", str(missing)]) == 2
+    assert "FAIL missing.yaml: cannot be read" in capsys.readouterr().out
