@@ -24,7 +24,7 @@ from chatbot.session import (
     SessionWorker,
 )
 from chatbot.transcript_writer import save_transcript
-from kb.facts import Fact, Pred
+from kb.resume import wake_up
 from kb.store import KnowledgeBase, default_kb_path
 from kb.world import default_world_path, load_world
 from kb.worldspec import WorldSpec
@@ -171,7 +171,8 @@ class SimBackend:
         if forget or kb.world_name != world.name:
             kb.reset(world)
         else:
-            _believe_start(kb, world)
+            # The house is built afresh: the robot wakes at its start, empty-handed.
+            wake_up(kb, world.knowledge.robot)
         if self.speaker is not None:
             kb.set_speaker(self.speaker)
         sink = self._recorder.log_frame if self._recorder is not None else None
@@ -192,14 +193,3 @@ class SimBackend:
         self._session.views.show_status()
         if forget:
             self._session.say(f"I start afresh in {world.name.replace('_', ' ')}.")
-
-
-def _believe_start(kb: KnowledgeBase, world: WorldSpec) -> None:
-    """A robot knows where it stands when it wakes up: its start place, empty-handed."""
-    start = world.knowledge.robot
-    with kb.transaction():
-        kb.believe(Fact(Pred.IN_ROOM, ("robot", start.room)), kb.now)
-        if start.near is not None:
-            kb.believe(Fact(Pred.IS_NEAR, ("robot", start.near)), kb.now)
-        for gripper in start.grippers:
-            kb.believe(Fact(Pred.EMPTY, (gripper,)), kb.now)
