@@ -11,7 +11,8 @@ handled when what a person sees matches what was expected:
 - ``question`` / ``refusal``: the reply is one, about the words expected in it.
 
 A one-shot reading that returns frames for an input whose expected outcome is not a
-plain plan is "silent": `semplan plan` would have planned it without a word.
+plain plan is "silent" (`semplan plan` would have planned it without a word), and the
+input is not handled.
 
     python benchmarks/robustness/partial.py [--split dev|test] [--failures]
 """
@@ -150,6 +151,8 @@ def run_split(split: str, failures: bool = False) -> tuple[dict[str, Any], list[
                 reply = Dialogue(kb, parser, planner).handle(item["text"])
             handled, why = judge(item, reply)
             quiet = one_shot_silent(item, understander.understand(item["text"], Discourse()))
+            if quiet:
+                handled, why = False, why or "semplan plan would plan it without a word"
         except Exception as error:  # a crash is a verdict, not the end of the bench
             crashed, handled, quiet, why = True, False, False, f"{type(error).__name__}: {error}"
         silent += quiet
