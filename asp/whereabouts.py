@@ -1,8 +1,9 @@
 """A person who is not where the robot thought: forget where, so the search starts over.
 
-People move while the robot works. When it looks for someone near a place (findPerson)
-or goes to them in a room (moveTo) and they are not there, what it believed or was
-told of where they are is stale. Dropping it (and marking the place looked at as
+People move while the robot works. When it looks for someone near a place (findPerson),
+goes to them in a room (moveTo) or hands them something (give) and they are not
+there, what it believed or was told of where they are is stale, and so is its belief
+that it stands next to them. Dropping it (and marking the place looked at as
 searched) lets Algorithm 1 assume them at the likeliest place not searched yet, as
 for a person never seen (asp/initial_state.py): the robot searches instead of giving
 up with the thing still in its hand. What the step itself saw of them stays: that is
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from asp.actions import ROBOT
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase
@@ -31,14 +33,26 @@ class Missed:
 def missed_person(action: str, args: tuple[str, ...], snapshot: KnowledgeSnapshot) -> Missed | None:
     """Return who a failed step did not find, and where; None if it sought nobody.
 
-    findPerson(H, L) looks for H near L; moveTo(H, R) goes to H in room R.
+    findPerson(H, L) looks for H near L; moveTo(H, R) goes to H in room R; give(O, H, G)
+    hands O to H where H was believed to be (near furniture, or in a room).
     """
-    if action not in ("findPerson", "moveTo") or len(args) != 2:
+    if action in ("findPerson", "moveTo") and len(args) == 2:
+        person, place = args
+    elif action == "give" and len(args) == 3:
+        person, place = args[1], _believed_place(args[1], snapshot)
+    else:
         return None
-    person, place = args
-    if person not in snapshot.entities or not snapshot.is_a(person, "human"):
+    if not place or person not in snapshot.entities or not snapshot.is_a(person, "human"):
         return None
     return Missed(person, place)
+
+
+def _believed_place(person: str, snapshot: KnowledgeSnapshot) -> str:
+    """Return the furniture, else the room, the person is believed at ("" if none)."""
+    facts = sorted(f for f in snapshot.believed_facts() if f.args[0] == person)
+    near = [str(f.args[1]) for f in facts if f.pred is Pred.IS_NEAR]
+    rooms = [str(f.args[1]) for f in facts if f.pred is Pred.IN_ROOM]
+    return next(iter(near + rooms), "")
 
 
 def lose_person(kb: KnowledgeBase, missed: Missed, before: KnowledgeSnapshot) -> tuple[Fact, ...]:
@@ -55,7 +69,8 @@ def lose_person(kb: KnowledgeBase, missed: Missed, before: KnowledgeSnapshot) ->
     dropped: list[Fact] = []
     with kb.transaction():
         for belief in sorted(snapshot.beliefs, key=lambda b: str(b.fact)):
-            if _about(belief.fact, person) and (belief.fact, belief.time) in old:
+            beside = belief.fact == Fact(Pred.IS_NEAR, (ROBOT, person))
+            if (beside or _about(belief.fact, person)) and (belief.fact, belief.time) in old:
                 kb.retract(belief.fact, kb.now)
                 dropped.append(belief.fact)
         for fact in sorted(snapshot.assumed_facts()):

@@ -106,3 +106,16 @@ def test_the_next_plan_assumes_her_at_a_place_not_yet_searched() -> None:
     goal = make_goal([Frame(Action.MOVE, goal="mary")], snapshot)
     guesses = [a.fact for a in build_problem(goal, snapshot).new_assumptions]
     assert guesses and all(f.pred is Pred.IS_NEAR and f.args[1] != "sofa" for f in guesses)
+
+
+def test_a_failed_hand_over_misses_her_where_she_was_believed() -> None:
+    snapshot = kb_seeing_mary_at_the_sofa().snapshot()
+    assert missed_person("give", ("book1", "mary", "hand"), snapshot) == Missed("mary", "sofa")
+
+
+def test_the_robot_no_longer_takes_itself_to_be_next_to_her() -> None:
+    kb = kb_seeing_mary_at_the_sofa()
+    beside = Fact(Pred.IS_NEAR, ("robot", "mary"))
+    kb.believe(beside, 1.0)
+    lose_person(kb, Missed("mary", "sofa"), kb.snapshot())
+    assert beside not in kb.snapshot().believed_facts()
