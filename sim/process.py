@@ -300,7 +300,7 @@ class SimProcessRobot:
             pending: Future[SkillOutcome] = Future()
             self._pending = pending
             try:
-                self._commands_out.send(("execute", step, timeout_s))
+                self._send(("execute", step, timeout_s))
                 return self._wait(pending, in_step=True)
             except _Lost as lost:
                 return SkillOutcome(step, SkillStatus.LOST, lost.reason)
@@ -315,10 +315,16 @@ class SimProcessRobot:
             truth: Future[Truth] = Future()
             self._truth = truth
             try:
-                self._commands_out.send(("truth",))
+                self._send(("truth",))
                 return self._wait(truth, in_step=False)
             except _Lost as lost:
                 raise RuntimeError(lost.reason) from None
+
+    def _send(self, command: tuple[Any, ...]) -> None:
+        try:
+            self._commands_out.send(command)
+        except (BrokenPipeError, OSError):  # it died since the last look
+            raise _Lost(self._lose("its process ended")) from None
 
     def _wait(self, reply: Future[T], *, in_step: bool) -> T:
         """Return the child's reply; raise _Lost (having killed the child) if it dies,
