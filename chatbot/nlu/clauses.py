@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from chatbot.nlu.coordination_words import (
+    LIST_SEPARATORS,
     is_list_item,
     is_refinement,
     items_under_discourse,
@@ -299,7 +300,8 @@ def _argument(
             word = inner
     mention = mention_at(sentence, word, lexicon, index)
     conjuncts = tuple(
-        mention_at(sentence, c, lexicon, index) for c in nominal_conjuncts(sentence, word, verb_ids)
+        mention_at(sentence, c, lexicon, index)
+        for c in nominal_conjuncts(sentence, word, verb_ids, lexicon)
     )
     places = places_of(sentence, index, word, lexicon, verb_ids, depth=0)
     for child in sentence.children(word.id):
@@ -310,7 +312,7 @@ def _argument(
     # "but no cup" is said of the same thing, to be weighed against it
     coordinated = any(
         (c.deprel == "cc" and c.text.lower() in ("and", "or", "but"))
-        or (c.deprel == "punct" and c.text == "," and c.id < word.id)
+        or (c.deprel == "punct" and c.text in LIST_SEPARATORS and c.id < word.id)
         for c in sentence.children(word.id)
     )
     return Argument(mention, case, relation, conjuncts, relative, places, coordinated)

@@ -146,7 +146,8 @@ def contradiction(frames: Sequence[Frame]) -> Problem | None:
         for frame in done:
             same_goal = negated.goal is None or frame.goal is None or negated.goal == frame.goal
             if frame.action is negated.action and frame.object == negated.object and same_goal:
-                return Problem(ProblemKind.CONTRADICTION, _said(frame), index)
+                fuller = frame if frame.object or frame.goal else negated
+                return Problem(ProblemKind.CONTRADICTION, _said(fuller), index)
     return None
 
 

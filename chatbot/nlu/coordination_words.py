@@ -15,6 +15,7 @@ from chatbot.nlu.places import NOMINAL_UPOS, Argument, places_of
 from kb.lexicon import Lexicon
 
 _NOMINAL = frozenset({"NOUN", "PROPN", "NUM", "X"})
+LIST_SEPARATORS = frozenset({",", ";"})
 
 
 def is_list_item(sentence: Sentence, word: Word, verb: Word, lexicon: Lexicon) -> bool:
@@ -38,11 +39,15 @@ def is_list_item(sentence: Sentence, word: Word, verb: Word, lexicon: Lexicon) -
 
 
 def _comma_before(sentence: Sentence, word: Word) -> bool:
-    """Return True when a comma comes right before the word's phrase ("..., a beer")."""
+    """Return True when a comma (or ";") comes right before the word's phrase ("..., a beer")."""
     start = word.id - 1
-    while start >= 1 and sentence.word(start).head == word.id and sentence.word(start).text != ",":
+    while start >= 1 and sentence.word(start).head == word.id and not _separates(sentence, start):
         start -= 1  # over "a", "two", "red" of the item
-    return start >= 1 and sentence.word(start).text == ","
+    return start >= 1 and _separates(sentence, start)
+
+
+def _separates(sentence: Sentence, word_id: int) -> bool:
+    return sentence.word(word_id).text in LIST_SEPARATORS
 
 
 def _phrase_end(sentence: Sentence, word: Word) -> int:
@@ -77,23 +82,36 @@ def _joined_before(sentence: Sentence, item: Word) -> bool:
     return start >= 1 and sentence.word(start).text.lower() in (",", "and", "or")
 
 
-def nominal_conjuncts(sentence: Sentence, word: Word, verb_ids: set[int]) -> list[Word]:
+def nominal_conjuncts(
+    sentence: Sentence, word: Word, verb_ids: set[int], lexicon: Lexicon
+) -> list[Word]:
     """Return the nominal conjuncts of a word, and theirs: "a cup, a bowl and a book"
-    with "book" a conjunct of "bowl"."""
+    with "book" a conjunct of "bowl", or "a beer, a cup" with "cup" its apposition."""
     found: list[Word] = []
     for child in sentence.children(word.id):
         nominal = child.upos in NOMINAL_UPOS and child.id not in verb_ids
-        if child.deprel.startswith("conj") and nominal:
-            found += [child, *nominal_conjuncts(sentence, child, verb_ids)]
+        if nominal and (child.deprel.startswith("conj") or _listed_thing(sentence, child, lexicon)):
+            found += [child, *nominal_conjuncts(sentence, child, verb_ids, lexicon)]
     return found
 
 
+def _listed_thing(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
+    """Return True for a thing after a comma hung as an apposition ("a beer, a cup")."""
+    if word.deprel.split(":")[0] not in ("appos", "list") or word.text.lower() in ("one", "ones"):
+        return False
+    sense = lexicon.sense(word.text)
+    return sense is not None and sense.top == "object" and _comma_before(sentence, word)
+
+
 def is_refinement(sentence: Sentence, word: Word, verb: Word) -> bool:
-    """Return True for "the red one" after a comma: the thing before it, said better."""
+    """Return True for "(,) the red one" after a thing: the thing before it, said better.
+
+    "and the other one" is another thing, not this one said better.
+    """
     return (
         word.id > verb.id
         and word.text.lower() in ("one", "ones")
-        and _comma_before(sentence, word)
+        and not any(c.deprel == "cc" for c in sentence.children(word.id))
     )
 
 

@@ -12,6 +12,8 @@ import re
 _IDIOMS = (
     (re.compile(r"\b(?:some|any)thing\s+to\s+drink\b", re.IGNORECASE), "a drink"),
     (re.compile(r"\b(?:some|any)thing\s+to\s+eat\b", re.IGNORECASE), "some food"),
+    # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"
+    (re.compile(r"(?<=\w);"), " ;"),
 )
 
 

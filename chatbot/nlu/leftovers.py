@@ -66,7 +66,8 @@ def unread_words(
         described = person_descriptions(sentence, lexicon).words  # "raising their right arm"
         for word in sentence.words:
             text = word.text.lower()
-            unread = _unread(word.text, word.upos, word.lemma, lexicon) or _stray_count(
+            of_after = word.id < len(sentence.words) and sentence.word(word.id + 1).text == "of"
+            unread = _unread(word.text, word.upos, word.lemma, lexicon, of_after) or _stray_count(
                 text, word.upos, counts
             )
             if not unread or text in used:
@@ -94,13 +95,16 @@ def _mentions_of(slots: SlotMentions) -> list[Mention]:
     return found + [m.owner for m in found if m.owner is not None]
 
 
-def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon) -> bool:
+def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) -> bool:
+    """Return True for a word no frame may use unnoticed; ``of_after``: "of" follows it."""
     lower = text.lower()
     if upos not in _CANDIDATE_UPOS or not any(ch.isalnum() for ch in lower):
         return False
     # "on top of", "a bottle of water": words the mentions read through
-    through = lemma.lower() in RELATIONAL_NOUNS or lemma.lower() in CONTAINER_WORDS
-    through = through or lemma.lower() in QUANTITY_WORDS or lower in CONTAINER_WORDS
+    through = of_after and (
+        lemma.lower() in RELATIONAL_NOUNS or lemma.lower() in CONTAINER_WORDS
+        or lemma.lower() in QUANTITY_WORDS or lower in CONTAINER_WORDS
+    )
     sense = lexicon.sense(text)
     if sense is not None and upos in ("NOUN", "PROPN") and sense.top == "object":
         # a thing said but in no frame ("a coke the beer"); places and people said

@@ -74,6 +74,11 @@ def test_a_thing_joined_to_a_place_is_another_thing(understander: Understander) 
     ]
 
 
+def test_items_split_by_semicolons_are_all_kept(understander: Understander) -> None:
+    result = _read(understander, "fetch me an orange; a pepsi; a bowl")
+    assert [f.object for f in result.frames] == ["orange", "pepsi", "bowl"]
+
+
 def test_the_robot_after_a_comma_is_spoken_to(understander: Understander) -> None:
     assert _slots(_read(understander, "fetch me a pepsi, robot").frames) == [
         ("bring", "pepsi", "speaker")
@@ -84,6 +89,11 @@ def test_the_one_after_a_comma_says_the_thing_better(understander: Understander)
     result = _read(understander, "bring me the bowl, the white one")
     assert result.ok and len(result.frames) == 1
     assert _value(result.frames[0], Attr.COLOUR) == "white"
+
+
+def test_the_one_said_right_after_a_thing_clashing_is_asked(understander: Understander) -> None:
+    result = _read(understander, "bring me the white bowl the blue one")
+    assert result.clarify is not None and result.clarify.candidates == ("white", "blue")
 
 
 def test_a_place_said_again_more_exactly_is_one_place(understander: Understander) -> None:
@@ -209,6 +219,10 @@ def test_unknown_words_no_frame_uses_are_named_back(understander: Understander) 
 
 def test_a_thing_said_in_no_frame_is_named_back(understander: Understander) -> None:
     assert _read(understander, "bring me a pepsi the remote").unread == ("remote",)
+
+
+def test_a_container_word_without_of_is_a_thing(understander: Understander) -> None:
+    assert _read(understander, "bring me a pepsi the cup").unread == ("cup",)
 
 
 def test_a_number_that_counts_nothing_is_named_back(understander: Understander) -> None:
