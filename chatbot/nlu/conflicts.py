@@ -10,9 +10,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
-from chatbot.nlu.mentions import Mention
+from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.places import Argument
-from chatbot.nlu.slots import Problem, ProblemKind
+from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.wordtests import Determiner
 from kb.frames import SPEAKER, Action, Attr, Frame
 
@@ -169,3 +169,31 @@ def _said(frame: Frame) -> str:
 
 def _negated(frame: Frame) -> bool:
     return any(m.attr is Attr.NEGATION and m.value is True for m in frame.modifiers)
+
+
+def moved_twice(frames: Sequence[Frame], mentions: Sequence[SlotMentions]) -> Problem | None:
+    """Return the problem of one thing put in two places by two clauses, None if none.
+
+    "put the book on the desk and put it on the bed": the same book (named, "the", or
+    "it") cannot end up in both, so the robot asks where it should go.
+    """
+    placed: dict[str, tuple[int, Frame]] = {}
+    for index, (frame, said) in enumerate(zip(frames, mentions, strict=False)):
+        if frame.action is not Action.PUT or frame.object is None or frame.goal is None:
+            continue
+        if _negated(frame) or said.object is None:
+            continue
+        earlier = placed.get(frame.object)
+        same_one = said.object.kind is MentionKind.PRONOUN or is_one_thing(said.object)
+        if earlier is not None and same_one and earlier[1].goal != frame.goal:
+            where = [_place_name(earlier[1].goal), _place_name(frame.goal)]
+            thing = frame.object.replace("_", " ")
+            return Problem(ProblemKind.TWO_GOALS, thing, earlier[0], "goal", " or ".join(where))
+        single = is_one_thing(said.object) or said.object.kind is MentionKind.ENTITY
+        if earlier is None and single:
+            placed[frame.object] = (index, frame)
+    return None
+
+
+def _place_name(name: str | None) -> str:
+    return f"on the {(name or '').replace('_', ' ')}"

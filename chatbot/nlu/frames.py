@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
-from chatbot.nlu.conflicts import contradiction, joined_places, two_goals
+from chatbot.nlu.conflicts import contradiction, joined_places, moved_twice, two_goals
 from chatbot.nlu.coordination import is_personal, joined_people, with_loose_conjuncts
 from chatbot.nlu.coref import Discourse, bind_slots
 from chatbot.nlu.drafts import Draft, expand, things_of
@@ -116,9 +116,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     if not frames and not problems:
         problems.append(Problem(ProblemKind.NO_ACTION, parse.text))
     frames = _fetch_before_delivery(frames, defaulted)
-    contradicted = contradiction(frames)
-    if contradicted is not None:
-        problems.append(contradicted)
+    for conflict in (contradiction(frames), moved_twice(frames, mentions)):
+        if conflict is not None:
+            problems.append(conflict)
     return Reading(tuple(frames), tuple(mentions), tuple(problems))
 
 

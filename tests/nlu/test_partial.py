@@ -184,6 +184,11 @@ def test_a_person_said_not_to_get_it_is_no_second_goal(understander: Understande
     assert result.ok and _slots(result.frames) == [("give", "remote", "james")]
 
 
+def test_one_thing_put_in_two_places_by_two_clauses_is_asked(understander: Understander) -> None:
+    result = _read(understander, "put the remote on the sofa and put it on the nightstand")
+    assert result.clarify is not None and result.clarify.kind is ClarifyKind.WHERE
+
+
 def test_the_answer_to_which_place_is_the_goal(dialogue: Dialogue) -> None:
     dialogue.handle("put the book on the desk or the bed")
     reply = dialogue.handle("the bed")
