@@ -1,10 +1,10 @@
 name: James was in the kitchen, then moved on
 description: >
   Told that James is in the kitchen, the robot takes him the red book; James has gone
-  to the dining room by then. The robot looks around the kitchen first (that is what
-  it was told), then beyond, and hands him the book.
+  to the sofa in the living room by then. The robot looks around the kitchen first
+  (that is what it was told), then beyond, and hands him the book.
 events:
-  - {when: {step: 2}, do: move, person: james, to: dining_table}
+  - {when: {step: 2}, do: move, person: james, to: sofa}
 turns:
   - user: bring the red book to James
     robot: "(?i)where"
@@ -12,5 +12,5 @@ turns:
 expect:
   actions: ["pickup(_, bookshelf, _)", "moveIn(kitchen, _, _)", "give(_, james, _)"]
   held: [{by: james, type: book}]
-  robot: {room: dining_room, near: james, holding: []}
+  robot: {room: living_room, near: james, holding: []}
   outcome: reached
