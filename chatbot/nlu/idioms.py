@@ -12,6 +12,8 @@ import re
 _IDIOMS = (
     (re.compile(r"\b(?:some|any)thing\s+to\s+drink\b", re.IGNORECASE), "a drink"),
     (re.compile(r"\b(?:some|any)thing\s+to\s+eat\b", re.IGNORECASE), "some food"),
+    # "a beer n a cup": chat shorthand for "and"
+    (re.compile(r"(?<=\s)n(?=\s)"), "and"),
     # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"
     (re.compile(r"(?<=\w);"), " ;"),
 )

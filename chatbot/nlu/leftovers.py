@@ -58,11 +58,13 @@ def unread_words(
 
     ``said``: words already named back another way (qualities the robot cannot judge).
     """
-    used = {w.lower() for slots in mentions for m in _mentions_of(slots) for w in m.text.split()}
+    used = _used_words(parse, [m for slots in mentions for m in _mentions_of(slots)])
     counts = {m.number for slots in mentions for m in _mentions_of(slots)}
     runs: list[list[str]] = []
-    for sentence in parse.sentences:
+    framed = {m.sentence for slots in mentions for m in _mentions_of(slots)}
+    for index, sentence in enumerate(parse.sentences):
         last = -1
+        first_run = len(runs)
         described = person_descriptions(sentence, lexicon).words  # "raising their right arm"
         for word in sentence.words:
             text = word.text.lower()
@@ -70,7 +72,7 @@ def unread_words(
             unread = _unread(word.text, word.upos, word.lemma, lexicon, of_after) or _stray_count(
                 text, word.upos, counts
             )
-            if not unread or text in used:
+            if not unread or (index, word.id) in used:
                 continue
             if word.id in described:
                 continue
@@ -81,7 +83,29 @@ def unread_words(
             else:
                 runs.append([word.text])
             last = word.id
+        if len(runs) > first_run and index not in framed:
+            # a sentence no frame came from ("... . actually no apple"): all of it
+            runs[first_run:] = [[w.text for w in sentence.words if w.upos != "PUNCT"]]
     return tuple(" ".join(run) for run in runs)
+
+
+def _used_words(parse: Parse, mentions: list[Mention]) -> set[tuple[int, int]]:
+    """Return (sentence, word id) of the words of each mention's phrase, near its head
+    ("living room"; not "glorp" of "a beer glorp" that the parser made the head), and
+    not the same word said elsewhere."""
+    used: set[tuple[int, int]] = set()
+    for mention in mentions:
+        if not 0 <= mention.sentence < len(parse.sentences):
+            continue
+        words = parse.sentences[mention.sentence].words
+        said = mention.text.lower().split()
+        near = range(max(1, mention.head - len(said) - 2), mention.head + len(said) + 3)
+        used.update(
+            (mention.sentence, i)
+            for i in near
+            if i <= len(words) and words[i - 1].text.lower() in said
+        )
+    return used
 
 
 def _stray_count(text: str, upos: str, counts: set[int | None]) -> bool:

@@ -79,6 +79,12 @@ def test_items_split_by_semicolons_are_all_kept(understander: Understander) -> N
     assert [f.object for f in result.frames] == ["orange", "pepsi", "bowl"]
 
 
+def test_n_between_items_is_and(understander: Understander) -> None:
+    assert [f.object for f in _read(understander, "get me a water n an apple").frames] == [
+        "water", "apple"
+    ]
+
+
 def test_the_robot_after_a_comma_is_spoken_to(understander: Understander) -> None:
     assert _slots(_read(understander, "fetch me a pepsi, robot").frames) == [
         ("bring", "pepsi", "speaker")
@@ -232,6 +238,11 @@ def test_a_container_word_without_of_is_a_thing(understander: Understander) -> N
 
 def test_a_number_that_counts_nothing_is_named_back(understander: Understander) -> None:
     assert _read(understander, "bring me a beer 4").unread == ("4",)
+
+
+def test_a_sentence_no_frame_came_from_is_named_back_whole(understander: Understander) -> None:
+    result = _read(understander, "bring me a beer. actually no beer")
+    assert result.unread == ("actually no beer",)
 
 
 def test_polite_words_are_no_leftovers(understander: Understander) -> None:
