@@ -2,7 +2,10 @@
 for one thing, a thing to do and not to do.
 
 Nothing of it may be dropped in silence (the robot doing half of what was said), so
-each becomes a problem the understanding asks about or refuses with the reason.
+each becomes a problem the understanding asks about or refuses with the reason. To
+see every place said, the places the parser split off are first joined back to the
+place before them ("on the counter and the nightstand"), and things it joined to a
+place are split off again ("in the cupboard, and the cup on the bed").
 """
 
 from __future__ import annotations
