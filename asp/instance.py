@@ -13,7 +13,7 @@ import clingo
 
 from asp import symbols
 from asp.actions import Kind, is_rigid
-from asp.atoms import Assumed, fact_of
+from asp.atoms import Assumed, Atom, fact_of
 from asp.initial_state import Problem
 from asp.routes import door_distances, shortest_hops
 from kb.facts import Fact, Pred
@@ -87,9 +87,33 @@ def stops(problem: Problem) -> frozenset[str]:
     """
     places: set[str] = set(problem.domains.get(Kind.HUMAN, ()))
     facts = [fact_of(a) for a in problem.init]
-    facts += [fact_of(c) for r in problem.requirements for c in r.candidates
-              if isinstance(c, Fact | Assumed)]
+    facts += [fact_of(c) for r in problem.requirements for c in _ends(problem, r.candidates)]
     for fact in facts:
         if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
             places.add(str(fact.args[1]))
     return frozenset(places)
+
+
+def _ends(problem: Problem, candidates: Iterable[Atom]) -> list[Fact]:
+    """Return the goal facts whose places a shortest plan may go to.
+
+    "Find the milk" wants the milk on any placement at all ("find Mary": Mary near any
+    place): a shortest plan finds it where it is, or is assumed to be, and never
+    carries it to another placement for that goal. So where a goal puts one thing on
+    (or near) any of several places and the thing is, or is assumed to be, at some of
+    them, only those are places to go to; otherwise all.
+    """
+    facts = [fact_of(c) for c in candidates if isinstance(c, Fact | Assumed)]
+    kinds = {(f.pred, f.args[0]) for f in facts}
+    if len(facts) < 2 or len(kinds) != 1:
+        return facts
+    pred, thing = kinds.pop()
+    if pred not in (Pred.IS_PLACED, Pred.IS_NEAR):
+        return facts
+    where = {
+        fact_of(a).args[1]
+        for a in problem.init
+        if fact_of(a).pred is pred and fact_of(a).args[0] == thing
+    }
+    kept = [f for f in facts if f.args[1] in where]
+    return kept or facts

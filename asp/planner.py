@@ -19,7 +19,7 @@ from typing import Literal
 import clingo
 
 from asp import symbols
-from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
+from asp.actions import ACTIONS, ActionModel, Atom, Kind, fact_of, is_rigid
 from asp.budget import MEMORY_LIMIT_MB, Exhausted, GroundBudget, resident_mb
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
@@ -29,6 +29,13 @@ from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.routes import router
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
+
+
+class _Cut:
+    """A solve that ran out of its conflicts before it knew whether a plan exists."""
+
+
+_CUT = _Cut()
 
 
 def _make_control(arguments: Sequence[str]) -> clingo.Control:
@@ -49,10 +56,35 @@ a few steps and clingo's optimisation picks the trips that pass the fewest doors
 Up to this size door-by-door plans are found fast and are shortest outright.
 """
 
+EXACT_CONFLICTS = 2_000
+"""Conflicts the step-by-step search may take over all its horizons before the planner
+finds a plan one goal at a time instead (anytime): counted in conflicts, not seconds,
+so that the plan does not change with the machine's load. One or two goals take a
+few hundred; four deliveries with two grippers tens of thousands."""
+
+SERIAL_WINDOW = 8
+"""Steps past the fixed ones in which the next goal is reached (more if need be)."""
+
+SERIAL_CONFLICTS = 300
+"""Conflicts the search for the next goal's fewest steps may take past its first plan."""
+
 ROOM_TRAVEL_DELIVERIES = 3
 """Deliveries from which trips are planned room to room in any house: the orders to
 try grow with the count, and room to room they were 1.5-2x faster at four deliveries
 (five rooms and 40), with plans of the same lengths (benchmarks/plan_bench.py)."""
+
+
+def _configure(control: clingo.Control, **options: str) -> None:
+    """Set solve options of ``control`` for its next solve calls (models, solve_limit...)."""
+    config = control.configuration.solve
+    assert isinstance(config, clingo.Configuration)
+    for key, value in options.items():
+        setattr(config, key, value)
+
+
+def _robot_goal(candidates: Iterable[Atom]) -> bool:
+    """Return True for a goal about where the robot itself ends up."""
+    return any(str(fact_of(c).args[0]) == "robot" for c in candidates)
 
 
 class Planner:
@@ -145,6 +177,8 @@ class _Search:
             self.room_travel = False
             self.start, self.deadline = door_by_door_within.start, door_by_door_within.deadline
         self.budget = GroundBudget(self.deadline, planner.memory_limit_mb)
+        # The door-by-door check of a plan (prove) wants a proof, not a plan: no cut.
+        self.exact_conflicts = EXACT_CONFLICTS if door_by_door_within is None else None
         self.bound = 0
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
@@ -171,12 +205,16 @@ class _Search:
         while True:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
-            outcome = self.solve()
+            outcome = self.solve(self.exact_conflicts)
+            if isinstance(outcome, list):
+                return self.solved(outcome)
             if outcome is None:
                 return self.stopped()
-            if outcome is not False:
-                return self.solved(outcome)
             self.ctl.release_external(query)
+            if self.exact_conflicts is not None:
+                self.exact_conflicts -= int(self.ctl.statistics["solving"]["solvers"]["conflicts"])
+                if outcome is _CUT or self.exact_conflicts <= 0:
+                    return self.anytime()
             if self.horizon >= self.max_horizon:
                 return self.result(
                     PlanStatus.UNSOLVABLE,
@@ -184,6 +222,93 @@ class _Search:
                 )
             if self.out_of_time() or not self.add_horizons(1):
                 return self.stopped()
+
+    def anytime(self) -> PlanResult:
+        """Find a plan one goal at a time, when step by step takes too long.
+
+        Step by step, proving that a horizon has no plan can take the solver longer
+        than a person waits (with many goals, or two grippers, the orders to rule out
+        multiply). So once the horizons have taken ``EXACT_CONFLICTS`` between them,
+        the goals are reached one more at a time, each in the fewest steps from where
+        the steps for those before it end: a search about as small as one goal's.
+        The plan is marked optimal only if it is no longer than the horizon the step
+        by step search was cut at (every shorter one was proved plan-less).
+        """
+        floor = self.horizon
+        serial = self.one_goal_at_a_time()
+        if not isinstance(serial, list):
+            return serial
+        self.optimal = len(serial) <= floor
+        return self.solved(serial)
+
+    def one_goal_at_a_time(self) -> list[clingo.Symbol] | PlanResult:
+        """Return the steps of a plan that reaches the goals one more at a time (the
+        robot's own place last), or why there is none.
+
+        Each goal gets the fewest steps from where the steps for those before it end
+        (those fixed, the horizons after it waits): a search as small as one goal's,
+        however many there are.
+        """
+        order = sorted(
+            range(len(self.problem.requirements)),
+            key=lambda k: _robot_goal(self.problem.requirements[k].candidates),
+        )
+        _configure(self.ctl, models="0", opt_mode="opt")
+        serial = clingo.Function("serial")
+        self.ctl.assign_external(serial, True)
+        fixed: list[clingo.Symbol] = []
+        for reached in range(1, len(order) + 1):
+            h = len(fixed)
+            while True:
+                # The next goal's fewest steps within a window of SERIAL_WINDOW past
+                # the fixed ones (past the window, waits): one optimisation, small.
+                h = min(self.max_horizon, h + SERIAL_WINDOW)
+                more = h - self.horizon
+                if more > 0 and (self.out_of_time() or not self.add_horizons(more)):
+                    return self.stopped()
+                parts = [clingo.Function("part", [clingo.Number(k), clingo.Number(h)])
+                         for k in order[:reached]]
+                # (an external cannot be assumed true while it is false: assign it)
+                for part in parts:
+                    self.ctl.assign_external(part, True)
+                shown = self.solve_under([(s, True) for s in fixed], SERIAL_CONFLICTS)
+                if shown == []:  # out of conflicts before any plan: no limit then
+                    shown = self.solve_under([(s, True) for s in fixed])
+                for part in parts:
+                    self.ctl.assign_external(part, False)
+                if shown is None:
+                    return self.stopped()
+                if shown:
+                    fixed = sorted(
+                        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"),
+                        key=lambda s: s.arguments[1].number,
+                    )
+                    break
+                if h >= self.max_horizon:
+                    return self.result(
+                        PlanStatus.UNSOLVABLE,
+                        explanation=f"I found no plan of up to {self.max_horizon} steps",
+                    )
+        self.ctl.assign_external(serial, False)
+        return fixed
+
+    def solve_under(
+        self, assumptions: list[tuple[clingo.Symbol, bool]], conflicts: int | None = None
+    ) -> list[clingo.Symbol] | None:
+        """Return the best model's shown atoms under ``assumptions`` within
+        ``conflicts`` ([] if none; None if stopped)."""
+        found: list[clingo.Symbol] = []
+
+        def on_model(model: clingo.Model) -> None:
+            found[:] = model.symbols(shown=True)
+
+        _configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
+        began = time.perf_counter()
+        result = self.ctl.solve(assumptions=assumptions, on_model=on_model)
+        self.solve_s += time.perf_counter() - began
+        if result.interrupted or self.out_of_time():
+            return None
+        return found
 
     def steps_needed(self) -> int:
         """Return the lower bound on the plan length at the start (0 if none)."""
@@ -234,25 +359,32 @@ class _Search:
         self.ctl.ground(parts)
         self.ground_s += time.perf_counter() - began
 
-    def solve(self) -> list[clingo.Symbol] | Literal[False] | None:
-        """Return the shown atoms of a model, False if there is none, None if stopped."""
+    def solve(
+        self, conflicts: int | None = None
+    ) -> list[clingo.Symbol] | Literal[False] | None | _Cut:
+        """Return the shown atoms of a model, False if there is none, None if stopped,
+        _CUT if ``conflicts`` ran out before the solver knew."""
         found: list[clingo.Symbol] = []
 
         def on_model(model: clingo.Model) -> None:
             # each model is better than the one before: keep the last
             found[:] = model.symbols(shown=True)
 
+        _configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
         began = time.perf_counter()
         # Synchronous: a solve thread per horizon costs more than most solves; the
         # watchdog (see Planner.plan) interrupts this call at the deadline.
         result = self.ctl.solve(on_model=on_model)
         self.solve_s += time.perf_counter() - began
+        stopped = result.interrupted or self.out_of_time()
         if found and self.room_travel and not self.planner._interrupted.is_set():
-            # out of time while optimising the trips: the best plan so far still serves
-            self.optimal = not (result.interrupted or self.out_of_time())
+            # out of time or conflicts while optimising the trips: the best plan so far
+            self.optimal = not stopped and bool(result.exhausted)
             return found
-        if result.interrupted or self.out_of_time():
+        if stopped:
             return None
+        if result.unknown:
+            return _CUT
         return found if result.satisfiable else False
 
     # -- input and output -------------------------------------------------------------
@@ -281,7 +413,7 @@ class _Search:
         occurs = self.door_by_door(sorted(
             (s.arguments[1].number, symbols.symbol_action(s.arguments[0]))
             for s in shown
-            if s.name == "occurs"
+            if s.name == "occurs" and s.arguments[0].name != "wait"
         ))
         rigid = frozenset(a for a in self.problem.init if is_rigid(a))
         state = self.problem.init
@@ -411,7 +543,8 @@ class _Search:
             room_travel=self.room_travel,
             optimal=self.optimal,
             # door by door, the first plan is found at the first horizon that has one
-            proved_shortest=status is PlanStatus.SOLVED and not self.room_travel,
+            # (anytime, only once the optimisation proved that no plan has fewer steps)
+            proved_shortest=status is PlanStatus.SOLVED and not self.room_travel and self.optimal,
         )
         return PlanResult(
             status=status,

@@ -3,11 +3,32 @@
 % shortest plan, so plans stay minimal; they only spare the solver from proving the
 % same thing many times over.
 
+% Waiting: a plan shorter than the horizon ends in waits, once every goal holds, so
+% one ground program serves both searches: step by step (the first horizon that has
+% a plan has no wait in it) and anytime, where the planner grounds a horizon longer
+% than the plan and clingo's optimisation cuts the real steps down (#minimize below).
+% To find a first plan fast the planner reaches the goals one more at a time
+% (part(K,t): goal K holds at t), the steps for those before fixed; the horizons past
+% the last goal reached are waits (the external serial lets them wait early).
+#program base.
+raction(wait).
+#external serial.
+
 #program step(t).
+:- occurs(wait,t), not serial, goal(K,_), not met(K,t-1).
+:- occurs(wait,t-1), not occurs(wait,t).
+#minimize { 1@2,t : occurs(A,t), A != wait }.
+
+#program check(t).
+#external part(K,t) : goal(K,_).
+:- part(K,t), not met(K,t).
+
+#program step(t).
+
 % A move to a place is only worth making for what is done there: the next action
 % must need the robot next to that place. (Any other next action either wipes the
 % move out, as moveTo and moveIn do, or does not care, and can go first.)
-acted(t) :- occurs(_,t).
+acted(t) :- occurs(A,t), A != wait.
 near_used(L,t) :- occurs(A,t), pre(A,isNear(robot,L)).
 :- occurs(moveTo(L,_),t-1), acted(t), not near_used(L,t).
 
@@ -45,6 +66,13 @@ heading(T,t) :- heading(T,t-1), moved_in(t).
 
 % Twins found at the same place are picked up in order too.
 :- twin(I,J), occurs(pickup(J,L,_),t), holds(isPlaced(I,L),t-1).
+
+% The grippers are alike: whatever one holds, another could hold the same way from
+% then on. So a pickup takes the first empty gripper (by id), and no plan is tried
+% again with the grippers swapped; unless a goal says which gripper holds what.
+:- occurs(pickup(_,_,G),t), dom(gripper,G2), G2 < G, holds(empty(G2),t-1), not gripper_goal.
+#program base.
+gripper_goal :- cand(_,inHand(_,_)).
 
 #program base.
 place_goal(O) :- cand(_,isPlaced(O,_)).

@@ -1,0 +1,209 @@
+"""Harder planning benchmark: random house shapes and goal mixes (benchmarks/hard_houses.py).
+
+    python benchmarks/hard_plan_bench.py [--split dev|test] [--seeds N ...] [--quick]
+                                         [--time-limit S] [--fd] [--fd-timeout S]
+
+Prints one JSON object per problem: the problem (seed, rooms, objects, grippers, goals,
+closed doors, assumed or known), our status, time, plan length, stats.optimal and
+stats.proved_shortest, and the peak memory of the process that planned it (each
+problem plans in a fresh fork, so one problem's memory is not another's). Tune on
+the dev seeds (0-23), report the test seeds (1000-1023): each 24 seeds cover every
+house size (5/10/20/40 rooms) with every goal count (1-6) once.
+
+With --fd, Fast Downward plans the same problem (Algorithm 1's, through the PDDL
+export) with LAMA-first and with A* and LM-cut; where the optimal search finishes,
+"minimal" says whether our plan is as short (or, without it, proved shortest).
+A last line sums up: plans found, times, and how many are minimal.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import os
+import re
+import resource
+import signal
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+HERE = Path(__file__).resolve().parent
+sys.path[:0] = [str(HERE.parent), str(HERE)]
+
+from hard_houses import make_problem  # noqa: E402
+from plan_bench import fast_downward_script  # noqa: E402
+
+from asp.budget import resident_mb  # noqa: E402
+from asp.planner import Planner  # noqa: E402
+from asp.request import plan_frames, problem_for  # noqa: E402
+
+SPLITS = {"dev": range(0, 24), "test": range(1000, 1024)}
+QUICK_MAX_OBJECTS = 1000
+FD_SEARCHES = {
+    "lama": ["--alias", "lama-first"],
+    "optimal": ["--search", "astar(lmcut())"],
+}
+
+
+def plan_one(seed: int, limit: float, max_objects: int | None) -> dict[str, Any]:
+    """Build and plan the problem of ``seed``; run in a child process of its own."""
+    before_mb = resident_mb()
+    problem = make_problem(seed, max_objects)
+    result = plan_frames(problem.frames, problem.snapshot, Planner(time_limit_s=limit))
+    record: dict[str, Any] = problem.label()
+    record.update(
+        status=result.status.value,
+        time_s=round(result.stats.time_s, 3),
+        prepare_s=round(result.stats.prepare_s, 3),
+        ground_s=round(result.stats.ground_s, 3),
+        solve_s=round(result.stats.solve_s, 3),
+        plan_length=len(result.steps),
+        room_travel=result.stats.room_travel,
+        optimal=result.stats.optimal,
+        proved_shortest=result.stats.proved_shortest,
+        peak_rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+        grown_mb=round(resident_mb() - before_mb, 1),
+    )
+    if not result.solved:
+        record["explanation"] = result.explanation
+    return record
+
+
+def _child(seed: int, limit: float, max_objects: int | None, queue: Any) -> None:
+    try:
+        queue.put(plan_one(seed, limit, max_objects))
+    except Exception as error:  # the benchmark reports it and goes on
+        queue.put({"seed": seed, "status": "crashed", "error": f"{type(error).__name__}: {error}"})
+
+
+def plan_in_fork(seed: int, limit: float, max_objects: int | None) -> dict[str, Any]:
+    context = multiprocessing.get_context("fork")
+    queue = context.Queue()
+    child = context.Process(target=_child, args=(seed, limit, max_objects, queue))
+    child.start()
+    try:
+        record: dict[str, Any] = queue.get(timeout=limit * 3 + 60)
+    except Exception:
+        record = {"seed": seed, "status": "hung"}
+    child.join(5)
+    if child.is_alive():
+        child.kill()
+    return record
+
+
+def run_fd(seed: int, max_objects: int | None, search: list[str], timeout: float) -> dict[str, Any]:
+    """Run Fast Downward on the PDDL of the problem Algorithm 1 makes for ``seed``."""
+    from asp.pddl import domain_pddl, problem_pddl
+
+    script = fast_downward_script()
+    if script is None:
+        return {"status": "not installed (pip install up-fast-downward==1.0.0)"}
+    problem = make_problem(seed, max_objects)
+    planning = problem_for(problem.frames, problem.snapshot)
+    with tempfile.TemporaryDirectory() as folder:
+        (Path(folder) / "domain.pddl").write_text(domain_pddl())
+        (Path(folder) / "problem.pddl").write_text(problem_pddl(planning))
+        command = [sys.executable, str(script), *search[:2], "domain.pddl", "problem.pddl"]
+        if search[0] == "--search":
+            command = [sys.executable, str(script), "domain.pddl", "problem.pddl", *search]
+        began = time.perf_counter()
+        # A session of its own, so that a timeout stops the translator and search too.
+        with subprocess.Popen(
+            command, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+            start_new_session=True,
+        ) as process:
+            try:
+                stdout, _ = process.communicate(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.communicate()
+                return {"status": "timeout", "time_s": timeout}
+    elapsed = time.perf_counter() - began
+    length = re.search(r"Plan length: (\d+) step", stdout)
+    if length is None:
+        reason = re.findall(r"^.*(?:unsupported|Error|error).*$", stdout, re.MULTILINE)
+        return {"status": f"failed (exit {process.returncode})", "why": reason[-1:] or None}
+    return {"status": "solved", "time_s": round(elapsed, 3), "plan_length": int(length.group(1))}
+
+
+def compare(record: dict[str, Any], fd: dict[str, dict[str, Any]]) -> None:
+    """Add FD's figures and whether our plan is minimal to ``record``."""
+    record["fd_lama"] = fd["lama"]
+    record["fd_optimal"] = fd["optimal"]
+    ours = record.get("time_s")
+    lama = fd["lama"].get("time_s")
+    if record.get("status") == "solved" and isinstance(lama, float) and ours:
+        record["lama_over_ours"] = round(lama / ours, 1)
+    optimal = fd["optimal"].get("plan_length")
+    if record.get("status") != "solved":
+        record["minimal"] = None
+    elif optimal is not None:
+        record["minimal"] = record["plan_length"] == optimal
+    else:
+        record["minimal"] = bool(record.get("proved_shortest")) or None
+
+
+def summary(records: list[dict[str, Any]]) -> dict[str, Any]:
+    solved = [r for r in records if r.get("status") == "solved"]
+    times = sorted(r["time_s"] for r in solved)
+    many = [r for r in solved if len(r["goals"]) > 4]
+    few = [r for r in solved if len(r["goals"]) <= 4]
+    out: dict[str, Any] = {
+        "summary": True,
+        "problems": len(records),
+        "solved": len(solved),
+        "optimal": sum(1 for r in solved if r["optimal"]),
+        "proved_shortest": sum(1 for r in solved if r["proved_shortest"]),
+        "median_time_s": round(statistics.median(times), 3) if times else None,
+        "max_time_s": times[-1] if times else None,
+        "over_1s_with_4_goals_or_fewer": sum(1 for r in few if r["time_s"] > 1.0)
+        + sum(1 for r in records if r.get("status") != "solved" and len(r.get("goals", ())) <= 4),
+        "over_3s_with_5_or_6_goals": sum(1 for r in many if r["time_s"] > 3.0)
+        + sum(1 for r in records if r.get("status") != "solved" and len(r.get("goals", ())) > 4),
+        "max_peak_rss_mb": max((r.get("peak_rss_mb", 0) for r in records), default=0),
+    }
+    judged = [r for r in records if r.get("minimal") is not None]
+    if judged:
+        out["minimal"] = f"{sum(1 for r in judged if r['minimal'])}/{len(judged)}"
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--split", choices=sorted(SPLITS), default="test")
+    parser.add_argument("--seeds", type=int, nargs="+", metavar="N", help="these seeds only")
+    parser.add_argument(
+        "--quick", action="store_true",
+        help=f"every other seed, at most {QUICK_MAX_OBJECTS} objects",
+    )
+    parser.add_argument("--time-limit", type=float, default=10.0, metavar="S")
+    parser.add_argument("--fd", action="store_true", help="also run Fast Downward side by side")
+    parser.add_argument("--fd-timeout", type=float, default=60.0, metavar="S")
+    args = parser.parse_args()
+
+    seeds = list(args.seeds or SPLITS[args.split])
+    max_objects = None
+    if args.quick:
+        seeds, max_objects = seeds[::2], QUICK_MAX_OBJECTS
+    records = []
+    for seed in seeds:
+        record = plan_in_fork(seed, args.time_limit, max_objects)
+        if args.fd:
+            compare(record, {name: run_fd(seed, max_objects, search, args.fd_timeout)
+                             for name, search in FD_SEARCHES.items()})
+        records.append(record)
+        print(json.dumps(record), flush=True)
+    print(json.dumps(summary(records)), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
