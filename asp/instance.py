@@ -23,9 +23,11 @@ ESTIMATE_FROM = 3
 
 
 def deliveries(problem: Problem) -> int:
-    """Return how many things must end up held by people: the requirements whose
-    candidates are all things held by one person (every candidate needed, or any N of
-    them, as in "give Alex a book"), which the lower bound of control.lp counts."""
+    """Return how many things must end up held by people or on a given piece of
+    furniture: the requirements whose candidates are all things held by one person
+    (every candidate needed, or any N of them, as in "give Alex a book"), or one thing
+    on one place ("put the cup on the table"), which the lower bound of control.lp
+    counts."""
     count = 0
     for requirement in problem.requirements:
         holders = {
@@ -34,6 +36,10 @@ def deliveries(problem: Problem) -> int:
         }
         if len(holders) == 1 and None not in holders and holders != {"robot"}:
             count += requirement.count
+        elif len(requirement.candidates) == 1 and all(
+            isinstance(c, Fact) and c.pred is Pred.IS_PLACED for c in requirement.candidates
+        ):
+            count += 1
     return count
 
 

@@ -99,6 +99,7 @@ class Planner:
         room_travel_from: int = ROOM_TRAVEL_FROM,
         prove: bool = False,
         memory_limit_mb: float = MEMORY_LIMIT_MB,
+        exact_conflicts: int = EXACT_CONFLICTS,
         control_factory: ControlFactory = _make_control,
         program: str | None = None,
     ) -> None:
@@ -109,6 +110,8 @@ class Planner:
         self.prove = prove
         """Check a room-to-room plan door by door (see _Search.prove)."""
         self.memory_limit_mb = memory_limit_mb
+        self.exact_conflicts = exact_conflicts
+        """Conflicts step by step before the plan is found one goal at a time (anytime)."""
         """Memory grounding may add to the process (asp/budget.py)."""
         self._factory = control_factory
         self._program = program if program is not None else load_domain_program()
@@ -178,7 +181,7 @@ class _Search:
             self.start, self.deadline = door_by_door_within.start, door_by_door_within.deadline
         self.budget = GroundBudget(self.deadline, planner.memory_limit_mb)
         # The door-by-door check of a plan (prove) wants a proof, not a plan: no cut.
-        self.exact_conflicts = EXACT_CONFLICTS if door_by_door_within is None else None
+        self.exact_conflicts = planner.exact_conflicts if door_by_door_within is None else None
         self.bound = 0
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on

@@ -49,6 +49,9 @@ FD_SEARCHES = {
     "lama": ["--alias", "lama-first"],
     "optimal": ["--search", "astar(lmcut())"],
 }
+OPTIMAL_FALLBACK = ["--search", "astar(blind())"]
+"""LM-cut refuses axioms (a goal "two of these three apples" is a disjunction, which
+the translator makes axioms of); blind search takes them and is as optimal."""
 
 
 def plan_one(seed: int, limit: float, max_objects: int | None) -> dict[str, Any]:
@@ -197,8 +200,12 @@ def main() -> int:
     for seed in seeds:
         record = plan_in_fork(seed, args.time_limit, max_objects)
         if args.fd:
-            compare(record, {name: run_fd(seed, max_objects, search, args.fd_timeout)
-                             for name, search in FD_SEARCHES.items()})
+            fd = {name: run_fd(seed, max_objects, search, args.fd_timeout)
+                  for name, search in FD_SEARCHES.items()}
+            if "unsupported" in str(fd["optimal"].get("why")):
+                fd["optimal"] = run_fd(seed, max_objects, OPTIMAL_FALLBACK, args.fd_timeout)
+                fd["optimal"]["search"] = "blind"
+            compare(record, fd)
         records.append(record)
         print(json.dumps(record), flush=True)
     print(json.dumps(summary(records)), flush=True)

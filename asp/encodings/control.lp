@@ -78,8 +78,8 @@ gripper_goal :- cand(_,inHand(_,_)).
 place_goal(O) :- cand(_,isPlaced(O,_)).
 place_goal(O) :- cand(_,inRoom(O,_)).
 
-% A lower bound on the steps still needed at t, for deliveries to people where every
-% candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
+% A lower bound on the steps still needed at t, for deliveries to people (and puts on
+% furniture) where every candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
 % not after trying every order of the deliveries). Each term counts one kind of
 % action the rest of any plan must contain, so the sum never overestimates:
 % a give per item still to deliver, a pickup per item not in hand, a findObj per
@@ -97,6 +97,9 @@ estimate_at(0) :- start_bound.
 fixed_room(L,R) :- dom(furniture,L), holds(inRoom(L,R),0).
 all_needed(K) :- goal(K,N), N = #count { F : cand(K,F) }.
 needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
+% A put ("put the cup on the kitchen table") counts as a delivery to that table: a
+% pickup, a putdown (counted as the give), a stand there and a trip to its room.
+needed_on(X,L) :- all_needed(K), cand(K,isPlaced(X,L)), dom(furniture,L).
 % A choice ("give Alex a book": any N of the candidates) for one person: N gives and
 % N pickups at least, whichever items they are.
 given_cand(K,isHeld(X,H)) :- cand(K,isHeld(X,H)), dom(human,H).
@@ -107,6 +110,7 @@ chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), cand(K,isHeld(_
 #program state(t).
 estimate_at(t) :- estimate.
 todo(X,H,t) :- estimate_at(t), needed(X,H), not holds(isHeld(X,H),t).
+todo(X,L,t) :- estimate_at(t), needed_on(X,L), not holds(isPlaced(X,L),t).
 carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
 choice_given(K,N-D,t) :- estimate_at(t), chooser(K,H), goal(K,N),
     D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t) }, D < N.
