@@ -10,12 +10,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
+from asp.goals import MAX_COUNT
 from chatbot.nlu.mentions import Mention, MentionKind
 from kb.frames import ROBOT, SPEAKER, Action, Attr, Modifier
 from kb.lexicon import colour_of
 
-MAX_COUNT = 20
-"""The most things one command may ask for: more is a mistake or a joke."""
+# The most things one command may ask for: the planner's cap on a whole task (the
+# robot carries one at a time), so that a count the parser lets through is one the
+# goal can take.
 
 
 class ProblemKind(StrEnum):

@@ -252,10 +252,15 @@ def error_message(problem: Problem) -> str:
         )
     if problem.kind is ProblemKind.ABSURD_COUNT:
         return (
-            f"{problem.detail} is more than I can handle: "
-            f"I can fetch at most {MAX_COUNT} things for one command."
+            f"{problem.detail} is more than I can handle: {_ONE_AT_A_TIME}"
         )
     return f"I didn't understand what you want me to do. {CAPABILITIES}"
+
+
+_ONE_AT_A_TIME = (
+    f"I carry one thing at a time, so I take at most {MAX_COUNT} in one task. "
+    "Ask me for fewer, then for the rest."
+)
 
 
 def count_refusal(count: BadCount | None) -> str | None:
@@ -270,8 +275,7 @@ def count_refusal(count: BadCount | None) -> str | None:
         )
     if count.too_big:
         return (
-            f"{typed} is more than I can handle: "
-            f"I can fetch at most {MAX_COUNT} things for one command."
+            f"{typed} is more than I can handle: {_ONE_AT_A_TIME}"
         )
     return (
         f"I can only fetch whole things, from 1 to {MAX_COUNT} at a time, so I can't "
