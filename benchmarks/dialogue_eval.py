@@ -14,10 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import subprocess
 import sys
-import tempfile
 from collections import Counter, defaultdict
 from pathlib import Path
 from typing import Any
@@ -25,27 +22,14 @@ from typing import Any
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from benchmarks.plan_eval import Judge  # noqa: E402
+from benchmarks.plan_eval import Judge, semplan_jsonl  # noqa: E402
 from kb.world import load_world  # noqa: E402
 
 DEFAULT_SET = REPO / "benchmarks" / "data" / "dialogue_eval_dev.jsonl"
 
 
 def converse_all(dialogues: list[list[str]]) -> list[dict[str, Any]]:
-    env = dict(os.environ, PYTHONPATH=str(REPO))
-    env.setdefault("RERUN_ANALYTICS_DIR", tempfile.mkdtemp(prefix="semplan-eval-rerun-"))
-    done = subprocess.run(
-        [sys.executable, "-m", "chatbot", "dialogue", "--jsonl"],
-        input="".join(json.dumps(turns) + "\n" for turns in dialogues),
-        capture_output=True,
-        text=True,
-        env=env,
-        check=False,
-    )
-    lines = [json.loads(line) for line in done.stdout.splitlines() if line.strip()]
-    if len(lines) != len(dialogues):
-        sys.exit(f"semplan dialogue gave {len(lines)} lines for {len(dialogues)}:\n{done.stderr}")
-    return lines
+    return semplan_jsonl(["dialogue", "--jsonl"], [json.dumps(turns) for turns in dialogues])
 
 
 class Referents:

@@ -35,21 +35,30 @@ DEFAULT_SET = REPO / "benchmarks" / "data" / "plan_eval_dev.jsonl"
 QUALITIES = ("colour", "size", "owner")
 
 
-def plan_all(texts: list[str], time_limit: float) -> list[dict[str, Any]]:
+def semplan_jsonl(arguments: list[str], lines: list[str]) -> list[dict[str, Any]]:
+    """Run `semplan ARGUMENTS` with one stdin line per item; return its JSON lines."""
     env = dict(os.environ, PYTHONPATH=str(REPO))
     env.setdefault("RERUN_ANALYTICS_DIR", tempfile.mkdtemp(prefix="semplan-eval-rerun-"))
     done = subprocess.run(
-        [sys.executable, "-m", "chatbot", "plan", "--jsonl", "--time-limit", str(time_limit)],
-        input="".join(t.replace("\n", " ") + "\n" for t in texts),
+        [sys.executable, "-m", "chatbot", *arguments],
+        input="".join(line + "\n" for line in lines),
         capture_output=True,
         text=True,
         env=env,
         check=False,
     )
-    lines = [json.loads(line) for line in done.stdout.splitlines() if line.strip()]
-    if len(lines) != len(texts):
-        sys.exit(f"semplan plan --jsonl gave {len(lines)} lines for {len(texts)}:\n{done.stderr}")
-    return lines
+    answers = [json.loads(line) for line in done.stdout.splitlines() if line.strip()]
+    if len(answers) != len(lines):
+        sys.exit(f"semplan {arguments[0]} gave {len(answers)} lines for {len(lines)}:\n"
+                 f"{done.stderr}")
+    return answers
+
+
+def plan_all(texts: list[str], time_limit: float) -> list[dict[str, Any]]:
+    return semplan_jsonl(
+        ["plan", "--jsonl", "--time-limit", str(time_limit)],
+        [text.replace("\n", " ") for text in texts],
+    )
 
 
 class Judge:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import resource
 import subprocess
@@ -119,6 +120,17 @@ def run_semplan(
         seconds=time.perf_counter() - began,
         peak_mb=peak_kb / 1024,
     )
+
+
+def frames_json(action: str, thing: str | None, goal: str, count: int = 1) -> str:
+    """The frames of one command, for `--frames` (no parser to load for each trial)."""
+    modifiers: list[dict[str, object]] = []
+    if thing is not None:
+        modifiers.append({"attr": "determiner", "of": thing, "value": "indefinite"})
+    if count > 1:
+        modifiers.append({"attr": "number", "of": thing, "value": count})
+    frame = {"action": action, "actor": "robot", "object": thing, "goal": goal}
+    return json.dumps([{**frame, "source": None, "modifiers": modifiers}])
 
 
 def file_digest(path: Path) -> str:

@@ -25,7 +25,14 @@ from collections.abc import Iterator
 from dataclasses import asdict
 from pathlib import Path
 
-from benchmarks.robustness.common import SEMPLAN, Run, Trial, run_semplan, semplan_env
+from benchmarks.robustness.common import (
+    SEMPLAN,
+    Run,
+    Trial,
+    frames_json,
+    run_semplan,
+    semplan_env,
+)
 
 FAMILY = "sigkill"
 TRIALS = 50
@@ -35,24 +42,14 @@ KILL_S = (0.5, 8.0)
 RUN_TIMEOUT_S = 120.0
 
 
-def _frames(action: str, thing: str | None, goal: str, count: int = 1) -> str:
-    modifiers = []
-    if thing is not None:
-        modifiers.append({"attr": "determiner", "of": thing, "value": "indefinite"})
-    if count > 1:
-        modifiers.append({"attr": "number", "of": thing, "value": count})
-    frame = {"action": action, "actor": "robot", "object": thing, "goal": goal}
-    return json.dumps([{**frame, "source": None, "modifiers": modifiers}])
-
-
 TASKS: dict[str, str] = {
-    "bring me a coke": _frames("bring", "coke", "speaker"),
-    "give Mary a book": _frames("give", "book", "mary"),
-    "give James an apple": _frames("give", "apple", "james"),
-    "put a coke on the kitchen table": _frames("put", "coke", "kitchen_table"),
-    "go to the kitchen": _frames("move", None, "kitchen"),
-    "bring me a cup": _frames("bring", "cup", "speaker"),
-    "give Mary two apples": _frames("give", "apple", "mary", count=2),
+    "bring me a coke": frames_json("bring", "coke", "speaker"),
+    "give Mary a book": frames_json("give", "book", "mary"),
+    "give James an apple": frames_json("give", "apple", "james"),
+    "put a coke on the kitchen table": frames_json("put", "coke", "kitchen_table"),
+    "go to the kitchen": frames_json("move", None, "kitchen"),
+    "bring me a cup": frames_json("bring", "cup", "speaker"),
+    "give Mary two apples": frames_json("give", "apple", "mary", count=2),
 }
 
 

@@ -20,7 +20,7 @@ from collections.abc import Iterator
 from dataclasses import asdict
 from pathlib import Path
 
-from benchmarks.robustness.common import Trial, run_semplan
+from benchmarks.robustness.common import Trial, frames_json, run_semplan
 
 FAMILY = "sim_faults"
 FAULTS = ("kill_sim", "freeze_sim", "hang_sim")
@@ -31,16 +31,10 @@ RUN_TIMEOUT_S = 120.0
 EXIT_NOT_REACHED = 1
 
 
-def _frames(action: str, thing: str, goal: str) -> str:
-    modifiers = [{"attr": "determiner", "of": thing, "value": "indefinite"}]
-    frame = {"action": action, "actor": "robot", "object": thing, "goal": goal}
-    return json.dumps([{**frame, "source": None, "modifiers": modifiers}])
-
-
 TASKS: dict[str, str] = {
-    "bring me a book": _frames("bring", "book", "speaker"),
-    "give Mary a book": _frames("give", "book", "mary"),
-    "put a book on the desk": _frames("put", "book", "desk"),
+    "bring me a book": frames_json("bring", "book", "speaker"),
+    "give Mary a book": frames_json("give", "book", "mary"),
+    "put a book on the desk": frames_json("put", "book", "desk"),
 }
 
 

@@ -18,7 +18,7 @@ from typing import Any
 from asp.goal_json import goal_to_json
 from asp.goals import GoalError, make_goal
 from asp.planner import Planner
-from chatbot.commands.parse import ParseCommandError, load_stanza
+from chatbot.commands.parse import ParseCommandError, add_reading_arguments, load_stanza
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
 from chatbot.nlu.understand import Parser
 from kb.safeload import DocumentError, load_json
@@ -44,11 +44,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser.add_argument(
         "--jsonl", action="store_true", help="one JSON line per conversation (the default)"
     )
-    parser.add_argument("--world", metavar="FILE", help="world file (default: the default house)")
-    parser.add_argument("--models", metavar="DIR", help="stanza models folder (default: shipped)")
-    parser.add_argument(
-        "--official", action="store_true", help="use stanza's official English models"
-    )
+    add_reading_arguments(parser)
     parser.set_defaults(run=run)
 
 

@@ -41,17 +41,23 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser.add_argument(
         "--jsonl", action="store_true", help="print one JSON line per input line"
     )
-    parser.add_argument("--world", metavar="FILE", help="world file (default: the default house)")
-    parser.add_argument("--models", metavar="DIR", help="stanza models folder (default: shipped)")
-    parser.add_argument(
-        "--official", action="store_true", help="use stanza's official English models"
-    )
+    add_reading_arguments(parser)
     parser.add_argument(
         "--context",
         action="store_true",
         help="read stdin lines as one conversation (pronouns refer to earlier lines)",
     )
     parser.set_defaults(run=run)
+
+
+def add_reading_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add --world, --models and --official: the house whose words are read, and the
+    models that read them (shared by every command that parses text itself)."""
+    parser.add_argument("--world", metavar="FILE", help="world file (default: the default house)")
+    parser.add_argument("--models", metavar="DIR", help="stanza models folder (default: shipped)")
+    parser.add_argument(
+        "--official", action="store_true", help="use stanza's official English models"
+    )
 
 
 def run(args: argparse.Namespace, load: ParserLoader | None = None) -> int:
