@@ -82,6 +82,29 @@ def _configure(control: clingo.Control, **options: str) -> None:
         setattr(config, key, value)
 
 
+def _until_met(shown: list[clingo.Symbol], h: int, goals: set[int]) -> list[clingo.Symbol]:
+    """Return the steps of ``shown`` up to the first after which ``goals`` all hold.
+
+    A model the conflict limit cut short may have steps it need not have after that;
+    one of them (a move to nowhere in particular) could leave the next goal's search
+    no way on under control.lp's rules (the next step must use it), so they go.
+    """
+    met: dict[int, set[int]] = {}
+    for s in shown:
+        if s.name == "met":
+            met.setdefault(s.arguments[1].number, set()).add(s.arguments[0].number)
+    end = min((t for t, holding in met.items() if goals <= holding), default=h)
+    return sorted(
+        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"
+         and s.arguments[1].number <= end),
+        key=lambda s: s.arguments[1].number,
+    )
+
+
+def _number_atom(name: str, *numbers: int) -> clingo.Symbol:
+    return clingo.Function(name, [clingo.Number(n) for n in numbers])
+
+
 def _robot_goal(candidates: Iterable[Atom]) -> bool:
     """Return True for a goal about where the robot itself ends up."""
     return any(str(fact_of(c).args[0]) == "robot" for c in candidates)
@@ -248,9 +271,10 @@ class _Search:
         """Return the steps of a plan that reaches the goals one more at a time (the
         robot's own place last), or why there is none.
 
-        Each goal gets the fewest steps from where the steps for those before it end
-        (those fixed, the horizons after it waits): a search as small as one goal's,
-        however many there are.
+        Each goal gets the fewest steps from where the fixed steps for those before
+        it end (the horizons after it wait): a search about as small as one goal's,
+        however many there are. (Letting the solver pick the nearest goal next made
+        plans no shorter on the dev seeds, and took longer.)
         """
         order = sorted(
             range(len(self.problem.requirements)),
@@ -263,29 +287,18 @@ class _Search:
         for reached in range(1, len(order) + 1):
             h = len(fixed)
             while True:
-                # The next goal's fewest steps within a window of SERIAL_WINDOW past
-                # the fixed ones (past the window, waits): one optimisation, small.
+                # The next goal's fewest steps within SERIAL_WINDOW steps past the
+                # fixed ones (past the window, waits): one optimisation, small.
                 h = min(self.max_horizon, h + SERIAL_WINDOW)
-                more = h - self.horizon
-                if more > 0 and (self.out_of_time() or not self.add_horizons(more)):
+                # (skip_to: every horizon up to h, or none if the budget has no room)
+                if self.out_of_time() or not self.skip_to(h):
                     return self.stopped()
-                parts = [clingo.Function("part", [clingo.Number(k), clingo.Number(h)])
-                         for k in order[:reached]]
-                # (an external cannot be assumed true while it is false: assign it)
-                for part in parts:
-                    self.ctl.assign_external(part, True)
-                shown = self.solve_under([(s, True) for s in fixed], SERIAL_CONFLICTS)
-                if shown == []:  # out of conflicts before any plan: no limit then
-                    shown = self.solve_under([(s, True) for s in fixed])
-                for part in parts:
-                    self.ctl.assign_external(part, False)
+                held = [_number_atom("part", k, h) for k in order[:reached]]
+                shown = self.solve_step(held, fixed)
                 if shown is None:
                     return self.stopped()
                 if shown:
-                    fixed = sorted(
-                        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"),
-                        key=lambda s: s.arguments[1].number,
-                    )
+                    fixed = _until_met(shown, h, set(order[:reached]))
                     break
                 if h >= self.max_horizon:
                     return self.result(
@@ -295,11 +308,30 @@ class _Search:
         self.ctl.assign_external(serial, False)
         return fixed
 
+    def solve_step(
+        self, held: list[clingo.Symbol], fixed: list[clingo.Symbol]
+    ) -> list[clingo.Symbol] | None:
+        """Return the best model with the externals ``held`` true and the steps
+        ``fixed`` ([] if there is none; None if stopped): ``SERIAL_CONFLICTS`` past
+        the first model, or without a limit until there is one."""
+        # (an external cannot be assumed true while it is false: assign it)
+        for atom in held:
+            self.ctl.assign_external(atom, True)
+        try:
+            shown, unknown = self.solve_under([(s, True) for s in fixed], SERIAL_CONFLICTS)
+            if unknown and shown == []:
+                shown, _ = self.solve_under([(s, True) for s in fixed])
+            return shown
+        finally:
+            for atom in held:
+                self.ctl.assign_external(atom, False)
+
     def solve_under(
         self, assumptions: list[tuple[clingo.Symbol, bool]], conflicts: int | None = None
-    ) -> list[clingo.Symbol] | None:
+    ) -> tuple[list[clingo.Symbol] | None, bool]:
         """Return the best model's shown atoms under ``assumptions`` within
-        ``conflicts`` ([] if none; None if stopped)."""
+        ``conflicts`` ([] if none; None if stopped), and whether the conflicts ran
+        out before the solver knew there is none better."""
         found: list[clingo.Symbol] = []
 
         def on_model(model: clingo.Model) -> None:
@@ -310,8 +342,8 @@ class _Search:
         result = self.ctl.solve(assumptions=assumptions, on_model=on_model)
         self.solve_s += time.perf_counter() - began
         if result.interrupted or self.out_of_time():
-            return None
-        return found
+            return None, False
+        return found, bool(result.unknown)
 
     def steps_needed(self) -> int:
         """Return the lower bound on the plan length at the start (0 if none)."""

@@ -10,9 +10,11 @@ problem plans in a fresh fork, so one problem's memory is not another's). Tune o
 the dev seeds (0-23), report the test seeds (1000-1023): each 24 seeds cover every
 house size (5/10/20/40 rooms) with every goal count (1-6) once.
 
-With --fd, Fast Downward plans the same problem (Algorithm 1's, through the PDDL
-export) with LAMA-first and with A* and LM-cut; where the optimal search finishes,
-"minimal" says whether our plan is as short (or, without it, proved shortest).
+With --fd, Fast Downward plans the same problem through the PDDL export: LAMA-first
+on the whole house (every object: what it gets without Algorithm 1; lama_over_ours
+is its time over ours), A* with LM-cut (blind A* where LM-cut refuses the goal's
+axioms) on Algorithm 1's problem; where that finishes, "minimal" says whether our
+plan is as short (where it does not, whether ours is proved shortest).
 A last line sums up: plans found, times, and how many are minimal.
 """
 
@@ -41,13 +43,16 @@ from plan_bench import fast_downward_script  # noqa: E402
 
 from asp.budget import resident_mb  # noqa: E402
 from asp.planner import Planner  # noqa: E402
-from asp.request import plan_frames, problem_for  # noqa: E402
+from asp.request import plan_frames  # noqa: E402
 
 SPLITS = {"dev": range(0, 24), "test": range(1000, 1024)}
 QUICK_MAX_OBJECTS = 1000
 FD_SEARCHES = {
-    "lama": ["--alias", "lama-first"],
-    "optimal": ["--search", "astar(lmcut())"],
+    # (search, every object of the house or Algorithm 1's): LAMA gets the whole house,
+    # as a planner on its own would; A* gets the small problem, to finish more often
+    # (Algorithm 1 keeps every shortest plan, so the optimal length is the same).
+    "lama": (["--alias", "lama-first"], True),
+    "optimal": (["--search", "astar(lmcut())"], False),
 }
 OPTIMAL_FALLBACK = ["--search", "astar(blind())"]
 """LM-cut refuses axioms (a goal "two of these three apples" is a disjunction, which
@@ -100,15 +105,23 @@ def plan_in_fork(seed: int, limit: float, max_objects: int | None) -> dict[str, 
     return record
 
 
-def run_fd(seed: int, max_objects: int | None, search: list[str], timeout: float) -> dict[str, Any]:
-    """Run Fast Downward on the PDDL of the problem Algorithm 1 makes for ``seed``."""
+def run_fd(
+    seed: int, max_objects: int | None, search: list[str], timeout: float, everything: bool
+) -> dict[str, Any]:
+    """Run Fast Downward on the PDDL of ``seed``'s problem: with every object of the
+    house (``everything``: what a planner without Algorithm 1 gets), or only those
+    Algorithm 1 keeps (the problem our planner solves)."""
+    from asp.goals import make_goal
+    from asp.initial_state import build_problem
     from asp.pddl import domain_pddl, problem_pddl
 
     script = fast_downward_script()
     if script is None:
         return {"status": "not installed (pip install up-fast-downward==1.0.0)"}
     problem = make_problem(seed, max_objects)
-    planning = problem_for(problem.frames, problem.snapshot)
+    planning = build_problem(
+        make_goal(problem.frames, problem.snapshot), problem.snapshot, everything=everything
+    )
     with tempfile.TemporaryDirectory() as folder:
         (Path(folder) / "domain.pddl").write_text(domain_pddl())
         (Path(folder) / "problem.pddl").write_text(problem_pddl(planning))
@@ -142,7 +155,9 @@ def compare(record: dict[str, Any], fd: dict[str, dict[str, Any]]) -> None:
     ours = record.get("time_s")
     lama = fd["lama"].get("time_s")
     if record.get("status") == "solved" and isinstance(lama, float) and ours:
-        record["lama_over_ours"] = round(lama / ours, 1)
+        # a LAMA cut off at the timeout was at least that much slower
+        key = "lama_over_ours" if fd["lama"]["status"] == "solved" else "lama_over_ours_at_least"
+        record[key] = round(lama / ours, 1)
     optimal = fd["optimal"].get("plan_length")
     if record.get("status") != "solved":
         record["minimal"] = None
@@ -200,10 +215,10 @@ def main() -> int:
     for seed in seeds:
         record = plan_in_fork(seed, args.time_limit, max_objects)
         if args.fd:
-            fd = {name: run_fd(seed, max_objects, search, args.fd_timeout)
-                  for name, search in FD_SEARCHES.items()}
+            fd = {name: run_fd(seed, max_objects, search, args.fd_timeout, everything)
+                  for name, (search, everything) in FD_SEARCHES.items()}
             if "unsupported" in str(fd["optimal"].get("why")):
-                fd["optimal"] = run_fd(seed, max_objects, OPTIMAL_FALLBACK, args.fd_timeout)
+                fd["optimal"] = run_fd(seed, max_objects, OPTIMAL_FALLBACK, args.fd_timeout, False)
                 fd["optimal"]["search"] = "blind"
             compare(record, fd)
         records.append(record)

@@ -22,6 +22,14 @@ raction(wait).
 #program check(t).
 #external part(K,t) : goal(K,_).
 :- part(K,t), not met(K,t).
+% (met shown: the planner keeps the steps up to where the goals first hold)
+#show met(K,t) : met(K,t), serial.
+
+% A give cannot be undone: one that no goal wants could hand away what a later goal
+% needs, and goal by goal nothing looks that far. (Step by step it may stay: handing
+% a thing to whoever stands there can free a hand a step sooner than a putdown.)
+#program step(t).
+:- occurs(give(O,H,_),t), not cand(_,isHeld(O,H)), serial.
 
 #program step(t).
 
