@@ -17,7 +17,7 @@ from asp.goals import GoalError
 from asp.planner import Planner
 from asp.request import plan_frames
 from chatbot.nlu import answers
-from chatbot.nlu.answers import Gist, Statement
+from chatbot.nlu.answers import Gist
 from chatbot.nlu.caveats import caveat_text
 from chatbot.nlu.checks import (
     is_name,
@@ -37,7 +37,8 @@ from chatbot.nlu.describe import choice_labels, describe_frames, name_phrase, or
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_quality_chosen
 from chatbot.nlu.spelling import correction_text
-from chatbot.nlu.teach import assume_place, introduce_person, learn_statement
+from chatbot.nlu.statements import Statement, statement_of
+from chatbot.nlu.teach import assume_place, introduce_person, learn, lesson_text, remember
 from chatbot.nlu.understand import (
     Clarify,
     ClarifyKind,
@@ -116,7 +117,7 @@ class Dialogue:
             reply = self._correct(cleaned, lexicon)
             if reply is not None:
                 return reply
-        statement = answers.statement_of(cleaned, lexicon)
+        statement = statement_of(cleaned, lexicon, self.discourse)
         if statement is not None:
             return self._learn(statement)
         return self._command(cleaned, lexicon)
@@ -400,28 +401,25 @@ class Dialogue:
         return None
 
     def _learn(self, statement: Statement) -> Reply:
-        """Return the acknowledgement of "the coke is in the kitchen" (assumptions, TOLD)."""
-        snapshot = self.kb.snapshot()
-        place, thing = statement.place, statement.thing.sense
-        told = learn_statement(self.kb, statement)
-        if told is None:
-            return Reply("I can only remember where things and people are.", ReplyKind.CANNOT)
+        """Return the acknowledgement of "the coke is in the kitchen" (assumptions, TOLD);
+        a command said with the facts ("give Lisa a cup, she is in the bedroom") runs."""
+        lesson = learn(self.kb, statement)
+        remember(self.discourse, lesson, self.kb.snapshot())
+        said = lesson_text(lesson)
+        if statement.rest:
+            reply = self._command(statement.rest, self.lexicon())
+            return replace(reply, text=f"{said} {reply.text}".strip())
+        if not lesson.learned:
+            text = said or "I can only remember where things and people are."
+            return Reply(text, ReplyKind.CANNOT)
         pending = self.pending
-        if (
-            pending is not None
-            and pending.question.kind is ClarifyKind.WHERE
-            and pending.question.about == thing.name
-        ):
-            if pending.question.slot == "person":
-                return self.check_and_plan(pending.frames, asked_where=True)
-            frames = source_for_all(pending.frames, thing.name, place.name)
-            return self.check_and_plan(frames, asked_where=True)
-        what = name_phrase(thing.name, snapshot.entities, None)
-        if not thing.is_entity:
-            what = f"the {thing.name.replace('_', ' ')}"
-        where = name_phrase(place.name, snapshot.entities, None)
-        return Reply(
-            f"OK, I'll remember that {what} {'are' if len(told) > 1 else 'is'} "
-            f"{statement.preposition} {where}.",
-            ReplyKind.ACK,
-        )
+        if pending is not None and pending.question.kind is ClarifyKind.WHERE:
+            for learned in lesson.learned:
+                if pending.question.about not in (learned.about, *learned.ids):
+                    continue
+                if pending.question.slot == "person":
+                    return self.check_and_plan(pending.frames, asked_where=True)
+                if learned.place is not None:
+                    frames = source_for_all(pending.frames, learned.about, learned.place)
+                    return self.check_and_plan(frames, asked_where=True)
+        return Reply(said, ReplyKind.ACK)

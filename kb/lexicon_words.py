@@ -95,6 +95,18 @@ TYPE_SYNONYMS: Mapping[str, str] = MappingProxyType(
         "tea spoon": "spoon",
         "teaspoon": "spoon",
         "pasta": "food",
+        # furniture as people name it
+        "night table": "nightstand",
+        "bedside cabinet": "nightstand",
+        "bedside": "nightstand",
+        "book case": "bookshelf",
+        "countertop": "counter",
+        "kitchen bench": "counter",
+        "benchtop": "counter",
+        "kitchen cupboard": "cupboard",
+        "writing desk": "desk",
+        "armoire": "wardrobe",
+        "dresser": "wardrobe",
     }
 )
 
@@ -104,6 +116,26 @@ ENTITY_SYNONYMS: Mapping[str, str] = MappingProxyType(
         "dining room table": "dining_table",
         "dinner table": "dining_table",
         "living room table": "living_table",
+        # rooms as people name them; a house whose room has another id ignores the word
+        "guest room": "guest_bedroom",
+        "guestroom": "guest_bedroom",
+        "spare room": "guest_bedroom",
+        "spare bedroom": "guest_bedroom",
+        "guest bed room": "guest_bedroom",
+        "spare bed": "guest_bed",
+        "lounge": "living_room",
+        "lounge room": "living_room",
+        "sitting room": "living_room",
+        "family room": "living_room",
+        "tv room": "living_room",
+        "front room": "living_room",
+        "living area": "living_room",
+        "master bedroom": "bedroom",
+        "main bedroom": "bedroom",
+        "office": "study",
+        "home office": "study",
+        "dining area": "dining_room",
+        "tv table": "living_table",
     }
 )
 

@@ -209,11 +209,19 @@ class KnowledgeBase:
         name: str = "",
         assumed: bool = False,
         time: float | None = None,
+        exact: bool = False,
     ) -> Entity:
-        """Return a new entity with a freshly minted id (``coke_3``; never reused)."""
+        """Return a new entity with a freshly minted id (``coke_3``; never reused).
+
+        ``exact``: the hint itself is the id where no entity ever had it (a person the
+        user names is "lisa", as the house and perception call her, not "lisa_1").
+        """
         self._require_type(type)
         with self.transaction():
-            entity = Entity(self._rows.mint(mint_base(id_hint, type)), type, name, assumed)
+            base = mint_base(id_hint, type)
+            used = self._rows.sql("SELECT 1 FROM used_ids WHERE id = ?", (base,))
+            entity_id = base if exact and id_hint and not used else self._rows.mint(base)
+            entity = Entity(entity_id, type, name, assumed)
             self._rows.insert_entity(entity)
             detail = f"a {type}" + (", assumed to exist" if assumed else "")
             self._rows.log(Event.ENTITY_ADDED, self._clock(time), entity=entity.id, detail=detail)

@@ -1,4 +1,4 @@
-"""Short replies in a dialogue: yes/no, cancel, corrections, answers, statements of fact.
+"""Short replies in a dialogue: yes/no, cancel, corrections, answers to questions.
 
 Answers are fragments ("the dining table", "in the kitchen", "she's my sister") that a
 parser trained on commands reads badly, so they are matched word by word against the
@@ -12,7 +12,7 @@ import re
 from dataclasses import dataclass
 from enum import StrEnum
 
-from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
+from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of
 
 _WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
 YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "ok", "okay", "right", "correct",
@@ -29,14 +29,6 @@ WHY = frozenset({"why", "why is that", "why that", "what are you doing", "explai
                  "explain yourself", "what is the plan", "what's the plan", "how so"})
 CORRECTION_STARTS = ("no,", "no ", "not ", "i meant ", "i mean ", "actually", "sorry,",
                      "sorry ", "rather ", "instead ")
-STATEMENT_PREPOSITIONS = ("next to", "in", "on", "at", "inside", "near", "by", "under")
-_STATEMENT = re.compile(
-    r"^(?:i think |i believe |fyi |by the way |so )?"
-    r"(?:there (?:is|are) (?P<thing1>[a-z0-9' ]+?)|"
-    r"(?P<thing2>[a-z0-9' ]+?)\s+(?:is|are|'s|sits|stands|lies|can be found|should be))\s+"
-    r"(?:now |usually |still |probably |always |often |right )?"
-    r"(?P<prep>next to|in|on|at|inside|near|by|under)\s+(?P<place>[a-z0-9' ]+?)$"
-)
 _PERSON_WORDS = {"she": "female", "her": "female", "he": "male", "him": "male",
                  "woman": "female", "girl": "female", "man": "male", "boy": "male",
                  "sister": "female", "mother": "female", "daughter": "female",
@@ -103,17 +95,18 @@ def known_phrases(text: str, lexicon: Lexicon) -> list[Phrase]:
     found: list[Phrase] = []
     index = 0
     while index < len(words):
-        match = _longest_at(words, index, lexicon)
+        match = longest_at(words, index, lexicon)
         if match is None:
             index += 1
             continue
         length, sense = match
-        found.append(_with_adjectives(words, index, sense))
+        found.append(with_adjectives(words, index, sense))
         index += length
     return found
 
 
-def _longest_at(words: list[str], index: int, lexicon: Lexicon) -> tuple[int, Sense] | None:
+def longest_at(words: list[str], index: int, lexicon: Lexicon) -> tuple[int, Sense] | None:
+    """Return (words used, sense) of the longest known phrase at ``index``, or None."""
     for length in range(min(lexicon.max_phrase_words, len(words) - index), 0, -1):
         phrase = " ".join(words[index : index + length])
         if length == 1 and (colour_of(phrase) or size_of(phrase) or phrase in _FILLER):
@@ -124,11 +117,11 @@ def _longest_at(words: list[str], index: int, lexicon: Lexicon) -> tuple[int, Se
     return None
 
 
-_RELATIVE = frozenset({"that", "which", "who", "where", "me", "you", "please"})
 _FILLER = frozenset({"it", "one", "the", "a", "an", "is", "in", "on", "other", "thing"})
 
 
-def _with_adjectives(words: list[str], index: int, sense: Sense) -> Phrase:
+def with_adjectives(words: list[str], index: int, sense: Sense) -> Phrase:
+    """Return the phrase at ``index`` with the colour, size and number said before it."""
     colour = size = None
     numbers: list[str] = []
     other = False
@@ -163,31 +156,3 @@ def first_place(text: str, lexicon: Lexicon) -> Sense | None:
 def gender_in(text: str) -> str | None:
     """Return "female"/"male" if a reply about a person says which ("she is my sister")."""
     return next((_PERSON_WORDS[w] for w in words_of(text) if w in _PERSON_WORDS), None)
-
-
-@dataclass(frozen=True)
-class Statement:
-    """"the coke is in the kitchen": a thing (or person), a preposition and a place."""
-
-    thing: Phrase
-    preposition: str
-    place: Sense
-
-
-def statement_of(text: str, lexicon: Lexicon) -> Statement | None:
-    """Return the fact a sentence states about where something is, or None."""
-    phrase = " ".join(words_of(text))
-    match = _STATEMENT.match(phrase)
-    if match is None:
-        return None
-    thing_words = match.group("thing1") or match.group("thing2") or ""
-    if any(verb_action(w) is not None or w in _RELATIVE for w in thing_words.split()):
-        return None  # a command or a relative clause, not a statement
-    things = known_phrases(thing_words, lexicon)
-    places = known_phrases(match.group("place"), lexicon)
-    if len(things) != 1 or not places:
-        return None
-    place = places[-1].sense
-    if place.top not in ("room", "furniture") or things[0].sense.top in ("room", "furniture"):
-        return None
-    return Statement(things[0], match.group("prep"), place)

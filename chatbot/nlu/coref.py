@@ -59,8 +59,25 @@ class Discourse:
         word = (pronoun.text or "").lower()
         for candidate in reversed(self.mentions):
             if _fits(word, role, candidate):
-                return pronoun.resolved(_name_for(word, candidate), candidate.top, candidate.gender)
+                name = _name_for(word, candidate)
+                bound = pronoun.resolved(name, candidate.top, candidate.gender)
+                return _with_qualities(bound, candidate) if word in _THING | _PLURAL else bound
         return None
+
+
+def _with_qualities(bound: Mention, candidate: Mention) -> Mention:
+    """ "The white bowl is on the table. Put it on the desk": "it" is the white bowl, and
+    "her cup ... bring it" is her cup. ("the red one" is not: "one" names its own.)"""
+    if candidate.top != "object":
+        return bound
+    return replace(
+        bound,
+        colour=bound.colour or candidate.colour,
+        size=bound.size or candidate.size,
+        owner=bound.owner or candidate.owner,
+        number=bound.number if bound.number is not None else candidate.number,
+        plural=bound.plural or candidate.plural,
+    )
 
 
 def _fits(word: str, role: Role, candidate: Mention) -> bool:

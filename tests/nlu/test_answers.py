@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from nlu_helpers import lexicon
 
-from chatbot.nlu.answers import Gist, gist, is_correction, known_phrases, statement_of
+from chatbot.nlu.answers import Gist, gist, is_correction, known_phrases
 
 
 def test_yes_words_are_yes() -> None:
@@ -21,24 +21,6 @@ def test_i_dont_know_is_recognised() -> None:
 
 def test_a_correction_starts_with_no_and_says_more() -> None:
     assert is_correction("no, the other cup") and not is_correction("no")
-
-
-def test_a_statement_of_place_names_the_thing_and_the_place() -> None:
-    found = statement_of("the soda is in the refrigerator", lexicon())
-    assert found is not None and (found.thing.sense.name, found.place.name) == ("coke", "fridge")
-
-
-def test_a_command_is_not_a_statement() -> None:
-    assert statement_of("put the cup on the sofa", lexicon()) is None
-
-
-def test_a_relative_clause_is_not_a_statement() -> None:
-    assert statement_of("the coke that is in the kitchen", lexicon()) is None
-
-
-def test_there_is_statements_carry_the_number() -> None:
-    found = statement_of("there are three apples on the sofa", lexicon())
-    assert found is not None and found.thing.number == 3
 
 
 def test_phrases_in_an_answer_keep_their_adjectives() -> None:

@@ -1,0 +1,332 @@
+"""Statements of fact: where things and people are, whose things are, who people are.
+
+"Mary is reading in the study", "the apple is on the counter and the remote is on the
+bed", "her bowl is in the cupboard", "Lisa is my sister, she's in the guest room",
+"give Lisa a cup, she is in the bedroom". A sentence is cut into clauses; each clause
+that states a fact is read word by word against the lexicon (a parser trained on
+commands reads "Alex is sleeping in his room" as a command to sleep). The shape of a
+clause decides, never its verb: a subject, any verbs of location or state ("is",
+"went", "is waiting", "can be found"), a place preposition and a known place. What is
+left is a command said with the facts. User words are only looked up, never passed on.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from chatbot.nlu.answers import longest_at
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.statement_phrases import (
+    is_new_name,
+    only_trailing,
+    owner_of,
+    person_named,
+    place_at,
+    subject_at,
+)
+from chatbot.nlu.statement_words import (
+    ADVERBS,
+    COPULAS,
+    FILLERS,
+    LEAD_INS,
+    PLACE_PREPOSITIONS,
+    PLACING_VERBS,
+    POSSESSIVES,
+    RELATIONS,
+    STATE_VERBS,
+)
+from chatbot.nlu.told import (
+    Statement,
+    Told,
+    Word,
+    clause_words,
+    name_mention,
+    remember_told,
+    with_place,
+)
+from kb.frames import SPEAKER
+from kb.lexicon import Lexicon, verb_action
+
+_SENTENCE_END = re.compile(r"(?<=[.!?;])\s+|[.!?;]+$")
+_CLAUSE_CUT = re.compile(r",\s*|\s+(?:and|but|while|whereas)\s+", re.IGNORECASE)
+MAX_VERB_WORDS = 5
+"""More words than this between a subject and its place is no statement of place."""
+
+
+def statement_of(
+    text: str, lexicon: Lexicon, discourse: Discourse | None = None
+) -> Statement | None:
+    """Return the facts a text states (and the command said with them), or None."""
+    scratch = Discourse(list(discourse.mentions) if discourse is not None else [])
+    facts: list[Told] = []
+    rest: list[str] = []
+    stated = False
+    for clause in clauses(text):
+        words = clause_words(clause)
+        told = _read_clause(words, lexicon, scratch)
+        if not told and stated:  # "there's a beer in the fridge and two cokes on the table"
+            told = _verbless(_without_lead_in(words), lexicon, scratch)
+        stated = bool(told)
+        if told:
+            facts.extend(_linked(told, facts))
+        elif not all(w.lower in FILLERS for w in words):
+            rest.append(clause)
+            _note_mentions(words, lexicon, scratch)
+    if not facts:
+        return None
+    return Statement(tuple(facts), ", ".join(rest))
+
+
+def _linked(told: list[Told], earlier: list[Told]) -> list[Told]:
+    """ "The green cup is Alex's, it's on the nightstand": "it" is that same cup."""
+    out = []
+    for fact in told:
+        if fact.pronoun and fact.thing is not None:
+            same = [
+                i for i, e in enumerate(earlier)
+                if e.thing is not None and e.thing.sense.name == fact.thing.sense.name
+            ]
+            if same:
+                fact = replace(fact, same_as=same[-1])
+        out.append(fact)
+    return out
+
+
+def clauses(text: str) -> list[str]:
+    """Return the clauses of a text: sentences cut at commas and "and" / "but"."""
+    out: list[str] = []
+    for sentence in _SENTENCE_END.split(text.strip()):
+        pieces = [p.strip() for p in _CLAUSE_CUT.split(sentence) if p and p.strip()]
+        out.extend(_join_appositions(pieces))
+    return out
+
+
+def _join_appositions(pieces: list[str]) -> list[str]:
+    """ "Lisa, my sister, is in the guest room" -> "Lisa is my sister", "Lisa is in ..."."""
+    joined: list[str] = []
+    index = 0
+    while index < len(pieces):
+        piece = pieces[index]
+        words = piece.lower().split()
+        nxt = pieces[index + 1].lower().split() if index + 1 < len(pieces) else []
+        after = pieces[index + 2] if index + 2 < len(pieces) else ""
+        if (
+            len(words) == 1
+            and len(nxt) >= 2
+            and nxt[0] in POSSESSIVES | {"a", "an"}
+            and nxt[1] in RELATIONS
+            and after.lower().split()[:1] in ([c] for c in COPULAS)
+        ):
+            joined.extend((f"{piece} is {pieces[index + 1]}", f"{piece} {after}"))
+            index += 3
+            continue
+        joined.append(piece)
+        index += 1
+    return joined
+
+
+def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> list[Told]:
+    words = _without_lead_in(words)
+    if not words or verb_action(words[0].lower) is not None and words[0].lower != "left":
+        return []  # a command ("put the cup in the kitchen") or nothing
+    said = " ".join(w.text for w in words)
+    there = _there_is(words, lexicon, scratch, said)
+    if there is not None:
+        return there
+    subject = subject_at(words, 0, lexicon, scratch)
+    if subject is None:
+        return []
+    told, end = subject
+    if end >= len(words):
+        return []
+    intro = _introduction(words, end, told, said)
+    if intro is not None:
+        remember_told(scratch, intro)
+        return [intro]
+    owner = _owner_clause(words, end, told, lexicon, scratch, said)
+    if owner is not None:
+        remember_told(scratch, owner)
+        return [owner]
+    placed = _placed(words, end, told, lexicon, scratch, said)
+    if placed is None:
+        return []
+    for fact in placed:
+        remember_told(scratch, fact)
+    return placed
+
+
+def _without_lead_in(words: list[Word]) -> list[Word]:
+    changed = True
+    while changed and words:
+        changed = False
+        for lead in LEAD_INS:
+            size = len(lead)
+            if [w.lower for w in words[:size]] == list(lead) and len(words) > size:
+                words, changed = words[size:], True
+                break
+    return words
+
+
+def _there_is(
+    words: list[Word], lexicon: Lexicon, scratch: Discourse, said: str
+) -> list[Told] | None:
+    """ "there's a beer in the fridge", "on the dining table there is one banana"."""
+    lowers = [w.lower for w in words]
+    at = _there_at(lowers)
+    if at is None:
+        return None
+    index, start = at
+    if index > 0:  # the place came first
+        place = place_at(words, 0, lexicon)
+        if place is None or place[2] != index:
+            return None
+        thing = subject_at(words, start, lexicon, scratch)
+        if thing is None or thing[1] != len(words):
+            return None
+        told = with_place(thing[0], place[0], place[1], None, said)
+        remember_told(scratch, told)
+        return [told]
+    thing = subject_at(words, start, lexicon, scratch, named=True)
+    if thing is None:
+        return None
+    placed = place_at(words, thing[1], lexicon)
+    if placed is None or not only_trailing(words, placed[2], lexicon):
+        return None
+    told = with_place(thing[0], placed[0], placed[1], placed[3], said)
+    remember_told(scratch, told)
+    return [told]
+
+
+def _there_at(lowers: list[str]) -> tuple[int, int] | None:
+    """Return where "there is" / "there are" starts and ends; a slip ("ther") counts."""
+    for index, word in enumerate(lowers[:-1]):
+        if word in ("there", "ther", "thre") and lowers[index + 1] in COPULAS:
+            return index, index + 2
+        if word in ("theres", "therere"):
+            return index, index + 1
+    return None
+
+
+def _introduction(words: list[Word], end: int, told: Told, said: str) -> Told | None:
+    """ "Lisa is my sister", "Tom is a friend of mine", "she's my daughter"."""
+    lowers = [w.lower for w in words[end:]]
+    if len(lowers) < 3 or lowers[0] not in COPULAS:
+        return None
+    if lowers[1] not in POSSESSIVES | {"a", "an", "our"} or lowers[2] not in RELATIONS:
+        return None
+    if any(w not in ("of", "mine", "ours", "too", "actually", "now") for w in lowers[3:]):
+        return None
+    if told.thing is not None and told.thing.sense.top != "human":
+        return None
+    gender = RELATIONS[lowers[2]] or told.gender
+    return Told(told.thing, told.new_name, gender, words=said)
+
+
+def _owner_clause(
+    words: list[Word], end: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
+) -> Told | None:
+    """ "The green cup is Alex's", "that one is mine"."""
+    lowers = [w.lower for w in words[end:]]
+    if told.thing is None or told.thing.sense.top != "object" or len(lowers) < 2:
+        return None
+    if lowers[0] not in COPULAS:
+        return None
+    owner: str | None = None
+    if lowers[1:] in (["mine"], ["my", "one"]):
+        owner = SPEAKER
+    elif len(lowers) == 3 and lowers[2] == "'s":
+        owner = person_named(words[end + 1], lexicon)
+    elif lowers[1:] in (["hers"], ["his"]):
+        owner = owner_of("her" if lowers[1] == "hers" else "his", lexicon, scratch)
+    if owner is None:
+        return None
+    return Told(told.thing, owner=owner, words=said)
+
+
+def _verbless(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> list[Told]:
+    """ "and two cokes on the dining table" after a statement: its verb left out."""
+    subject = subject_at(words, 0, lexicon, scratch)
+    if subject is None or subject[0].thing is None:
+        return []
+    place = place_at(words, subject[1], lexicon)
+    if place is None or not only_trailing(words, place[2], lexicon):
+        return []
+    said = " ".join(w.text for w in words)
+    told = with_place(subject[0], place[0], place[1], place[3], said)
+    remember_told(scratch, told)
+    return [told]
+
+
+def _placed(
+    words: list[Word], end: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
+) -> list[Told] | None:
+    """ "is in the kitchen", "is reading in the study", "left her cup on the table"."""
+    lowers = [w.lower for w in words]
+    index, verbal = end, False
+    while index < len(words) and lowers[index] not in PLACE_PREPOSITIONS:
+        word = lowers[index]
+        if word in PLACING_VERBS and told.thing is not None or word in PLACING_VERBS and (
+            told.new_name is not None
+        ):
+            return _left_thing(words, index + 1, told, lexicon, scratch, said)
+        if not _is_verbal(word, lexicon):
+            return None
+        verbal = verbal or word not in ADVERBS
+        index += 1
+        if index - end > MAX_VERB_WORDS:
+            return None
+    if not verbal or index >= len(words):
+        return None
+    place = place_at(words, index, lexicon)
+    if place is None or not only_trailing(words, place[2], lexicon):
+        return None
+    return [with_place(told, place[0], place[1], place[3], said)]
+
+
+def _left_thing(
+    words: list[Word], start: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
+) -> list[Told] | None:
+    """ "Mary left her cup on the dining table": the cup is told about, Mary owns it."""
+    if told.thing is not None:
+        remember_told(scratch, told)
+    elif told.new_name is not None:
+        scratch.remember(name_mention(told.new_name, told.gender))
+    thing = subject_at(words, start, lexicon, scratch)
+    if thing is None or thing[0].thing is None or thing[0].thing.sense.top != "object":
+        return None
+    place = place_at(words, thing[1], lexicon)
+    if place is None or not only_trailing(words, place[2], lexicon):
+        return None
+    return [with_place(thing[0], place[0], place[1], place[3], said)]
+
+
+def _is_verbal(word: str, lexicon: Lexicon) -> bool:
+    """Return True for a word that may stand between a subject and its place."""
+    if word in COPULAS or word in ADVERBS or word in STATE_VERBS:
+        return True
+    if lexicon.sense(word) is not None or word in POSSESSIVES:
+        return False
+    return word.endswith(("ing", "ed", "s"))
+
+
+def _note_mentions(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> None:
+    """Remember the people and things of a command clause, for the facts after it."""
+    lowers = [w.lower for w in words]
+    index = 0
+    while index < len(words):
+        match = longest_at(lowers, index, lexicon)
+        if match is not None:
+            length, sense = match
+            kind = MentionKind.ENTITY if sense.is_entity else MentionKind.TYPE
+            gender = lexicon.gender_of(sense.name)
+            scratch.remember(Mention(kind, sense.name, 0, index, sense.name, sense.top,
+                                     sense.plural, gender))
+            index += length
+            continue
+        if index > 0 and is_new_name(words[index], lexicon):
+            scratch.remember(name_mention(words[index].text.capitalize(), None))
+        index += 1
+
+__all__ = ["Statement", "Told", "clauses", "statement_of"]

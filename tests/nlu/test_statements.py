@@ -1,0 +1,188 @@
+"""Statements of fact: any verb of place or state, several facts, owners, new people.
+
+The clause readers need no parser; the dialogue tests run the real pipeline and the
+planner on the default house, whose KB knows the people but not Lisa and few things.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+
+from asp.planner import Planner
+from chatbot.dialogue import Dialogue, ReplyKind
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.pipeline import load_parser
+from chatbot.nlu.statements import Statement, statement_of
+from chatbot.nlu.teach import introduce_person, learn
+from chatbot.nlu.understand import Parser
+from kb.facts import Fact, Pred
+from kb.lexicon import Lexicon
+from kb.snapshot import Source
+from kb.store import KnowledgeBase
+from kb.world import load_world
+
+
+@pytest.fixture
+def kb() -> Iterator[KnowledgeBase]:
+    with KnowledgeBase.from_world(load_world(None)) as store:
+        yield store
+
+
+@pytest.fixture(scope="module")
+def parser() -> Parser:
+    return load_parser()
+
+
+@pytest.fixture
+def dialogue(kb: KnowledgeBase, parser: Parser) -> Dialogue:
+    return Dialogue(kb, parser, Planner())
+
+
+def _read(text: str, kb: KnowledgeBase, discourse: Discourse | None = None) -> Statement:
+    found = statement_of(text, Lexicon.from_snapshot(kb.snapshot()), discourse)
+    assert found is not None, f"{text!r} should be a statement"
+    return found
+
+
+def _places(statement: Statement) -> list[tuple[str | None, str | None]]:
+    return [
+        (t.thing.sense.name if t.thing else t.new_name, t.place.name if t.place else None)
+        for t in statement.facts
+    ]
+
+
+def _told(kb: KnowledgeBase, fact: Fact) -> bool:
+    return any(a.fact == fact and a.source is Source.TOLD for a in kb.snapshot().assumptions)
+
+
+def test_any_verb_of_state_states_a_place(kb: KnowledgeBase) -> None:
+    assert _places(_read("Mary is reading in the study", kb)) == [("mary", "study")]
+
+
+def test_a_verb_of_going_states_where_someone_is_now(kb: KnowledgeBase) -> None:
+    assert _places(_read("james just went to the bedroom", kb)) == [("james", "bedroom")]
+
+
+def test_a_room_named_as_people_name_it_is_the_house_room(kb: KnowledgeBase) -> None:
+    assert _places(_read("James is in the guest room", kb)) == [("james", "guest_bedroom")]
+
+
+def test_furniture_synonyms_are_the_house_furniture(kb: KnowledgeBase) -> None:
+    lexicon = Lexicon.from_snapshot(kb.snapshot())
+    senses = [lexicon.sense(w) for w in ("night table", "couch", "sitting room", "bookcase")]
+    assert [s.name if s else None for s in senses] == [
+        "nightstand", "sofa", "living_room", "bookshelf"
+    ]
+
+
+def test_several_facts_in_one_sentence_are_each_kept(kb: KnowledgeBase) -> None:
+    statement = _read("the apple is on the counter and the remote is on the bed", kb)
+    assert _places(statement) == [("apple", "counter"), ("remote", "bed")]
+
+
+def test_a_fact_with_its_verb_left_out_follows_the_one_before(kb: KnowledgeBase) -> None:
+    statement = _read("There's a beer in the fridge and two cokes on the dining table", kb)
+    assert _places(statement) == [("beer", "fridge"), ("coke", "dining_table")]
+    assert statement.facts[1].thing is not None and statement.facts[1].thing.number == 2
+
+
+def test_a_possessive_pronoun_keeps_the_owner(kb: KnowledgeBase) -> None:
+    discourse = Discourse()
+    discourse.remember(Mention(MentionKind.ENTITY, "Mary", 0, 0, "mary", "human", gender="female"))
+    (fact,) = _read("her bowl is in the cupboard", kb, discourse).facts
+    assert fact.owner == "mary"
+
+
+def test_a_told_owner_becomes_a_told_owner_fact(kb: KnowledgeBase) -> None:
+    lesson = learn(kb, _read("Mary's cup is on the dining table", kb))
+    (cup,) = lesson.learned[0].ids
+    assert _told(kb, Fact(Pred.OWNER, (cup, "mary")))
+
+
+def test_the_thing_left_somewhere_is_the_fact_and_its_owner_the_subject(
+    kb: KnowledgeBase,
+) -> None:
+    (fact,) = _read("Mary left her cup on the dining table", kb).facts
+    assert fact.thing is not None and (fact.thing.sense.name, fact.owner) == ("cup", "mary")
+
+
+def test_a_command_is_no_statement(kb: KnowledgeBase) -> None:
+    lexicon = Lexicon.from_snapshot(kb.snapshot())
+    commands = ("put the cup on the sofa", "go to the kitchen", "the coke that is in the kitchen")
+    assert [statement_of(c, lexicon) for c in commands] == [None, None, None]
+
+
+def test_a_command_said_with_a_fact_is_kept_as_the_rest(kb: KnowledgeBase) -> None:
+    statement = _read("give Lisa a cup, she is in the bedroom", kb)
+    assert statement.rest == "give Lisa a cup"
+    assert _places(statement) == [("Lisa", "bedroom")]
+
+
+def test_there_is_statements_carry_the_number(kb: KnowledgeBase) -> None:
+    (fact,) = _read("there are three apples on the sofa", kb).facts
+    assert fact.thing is not None and fact.thing.number == 3
+
+
+def test_a_place_that_fits_several_is_asked_about_and_nothing_assumed(kb: KnowledgeBase) -> None:
+    before = kb.snapshot().assumptions
+    lesson = learn(kb, _read("the cup is on the table", kb))
+    assert not lesson.learned and "which table" in lesson.unclear[0]
+    assert kb.snapshot().assumptions == before
+
+
+def test_a_person_introduced_gets_her_name_as_id(kb: KnowledgeBase) -> None:
+    person = introduce_person(kb, "Lisa", "female", None)
+    assert (person.id, person.type, person.name) == ("lisa", "female", "Lisa")
+
+
+def test_a_name_taken_already_is_not_reused(kb: KnowledgeBase) -> None:
+    kb.add_entity("female", id_hint="zoe", name="Zoe", exact=True)
+    kb.remove_entity("zoe")
+    assert kb.add_entity("female", id_hint="zoe", exact=True).id == "zoe_1"
+
+
+def test_told_whereabouts_replace_an_older_sighting(kb: KnowledgeBase) -> None:
+    assert kb.holds(Fact(Pred.IS_NEAR, ("jamie", "desk")))
+    learn(kb, _read("Jamie is in the kitchen", kb))
+    snapshot = kb.snapshot()
+    assert Fact(Pred.IS_NEAR, ("jamie", "desk")) not in snapshot.believed_facts()
+    assert _told(kb, Fact(Pred.IN_ROOM, ("jamie", "kitchen")))
+
+
+def test_a_person_introduced_by_statement_can_be_served_by_name(dialogue: Dialogue) -> None:
+    ack = dialogue.handle("Lisa is my sister. She's in the guest room.")
+    reply = dialogue.handle("give Lisa the blue book")
+    assert ack.kind is ReplyKind.ACK
+    assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == "lisa"
+
+
+def test_a_person_introduced_by_statement_is_a_pronoun_referent(dialogue: Dialogue) -> None:
+    dialogue.handle("There's a guy called Peter in the dining room.")
+    reply = dialogue.handle("give him the blue book")
+    assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == "peter"
+
+
+def test_a_statement_inside_a_command_is_learned_and_the_command_run(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
+    reply = dialogue.handle("give Lisa the blue book, she is in the bedroom")
+    assert reply.frames and reply.frames[0].goal == "lisa"
+    assert _told(kb, Fact(Pred.IN_ROOM, ("lisa", "bedroom")))
+
+
+def test_a_told_thing_and_its_place_are_referents(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("The sponge is in the kitchen. Go there and get it.")
+    assert reply.kind is ReplyKind.PLAN
+    assert [(f.action.value, f.object or f.goal) for f in reply.frames] == [
+        ("move", "kitchen"), ("get", "sponge")
+    ]
+
+
+def test_a_pronoun_for_a_told_thing_keeps_its_colour(dialogue: Dialogue) -> None:
+    dialogue.handle("The white bowl is on the kitchen table.")
+    reply = dialogue.handle("Put it on the dining table.")
+    colours = [m.value for m in reply.frames[0].modifiers if m.attr.value == "colour"]
+    assert reply.kind is ReplyKind.PLAN and colours == ["white"]
