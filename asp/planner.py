@@ -5,7 +5,9 @@ Symbols through the backend. Horizons are grounded one at a time (``step(t)``,
 ``check(t)`` with the external ``query(t)``) until the goal holds, so the first plan
 found is a shortest one. A wall-clock limit and ``interrupt()`` (from any thread) stop
 a long search; relaxed reachability, computed while grounding the base program, tells
-at once when a goal can never hold, and what is missing.
+at once when a goal can never hold, and what is missing. When step by step spends
+``EXACT_CONFLICTS`` without a plan, the goals are reached one more at a time instead
+(asp/serial.py), so a plan comes in seconds however many goals there are.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from typing import Literal
 import clingo
 
 from asp import symbols
-from asp.actions import ACTIONS, ActionModel, Atom, Kind, fact_of, is_rigid
+from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
 from asp.budget import MEMORY_LIMIT_MB, Exhausted, GroundBudget, resident_mb
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
@@ -27,6 +29,7 @@ from asp.initial_state import Problem
 from asp.instance import deliveries, instance_facts
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.routes import router
+from asp.serial import configure, one_goal_at_a_time
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
 
@@ -62,52 +65,10 @@ finds a plan one goal at a time instead (anytime): counted in conflicts, not sec
 so that the plan does not change with the machine's load. One or two goals take a
 few hundred; four deliveries with two grippers tens of thousands."""
 
-SERIAL_WINDOW = 8
-"""Steps past the fixed ones in which the next goal is reached (more if need be)."""
-
-SERIAL_CONFLICTS = 300
-"""Conflicts the search for the next goal's fewest steps may take past its first plan."""
-
 ROOM_TRAVEL_DELIVERIES = 3
 """Deliveries from which trips are planned room to room in any house: the orders to
 try grow with the count, and room to room they were 1.5-2x faster at four deliveries
 (five rooms and 40), with plans of the same lengths (benchmarks/plan_bench.py)."""
-
-
-def _configure(control: clingo.Control, **options: str) -> None:
-    """Set solve options of ``control`` for its next solve calls (models, solve_limit...)."""
-    config = control.configuration.solve
-    assert isinstance(config, clingo.Configuration)
-    for key, value in options.items():
-        setattr(config, key, value)
-
-
-def _until_met(shown: list[clingo.Symbol], h: int, goals: set[int]) -> list[clingo.Symbol]:
-    """Return the steps of ``shown`` up to the first after which ``goals`` all hold.
-
-    A model the conflict limit cut short may have steps it need not have after that;
-    one of them (a move to nowhere in particular) could leave the next goal's search
-    no way on under control.lp's rules (the next step must use it), so they go.
-    """
-    met: dict[int, set[int]] = {}
-    for s in shown:
-        if s.name == "met":
-            met.setdefault(s.arguments[1].number, set()).add(s.arguments[0].number)
-    end = min((t for t, holding in met.items() if goals <= holding), default=h)
-    return sorted(
-        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"
-         and s.arguments[1].number <= end),
-        key=lambda s: s.arguments[1].number,
-    )
-
-
-def _number_atom(name: str, *numbers: int) -> clingo.Symbol:
-    return clingo.Function(name, [clingo.Number(n) for n in numbers])
-
-
-def _robot_goal(candidates: Iterable[Atom]) -> bool:
-    """Return True for a goal about where the robot itself ends up."""
-    return any(str(fact_of(c).args[0]) == "robot" for c in candidates)
 
 
 class Planner:
@@ -133,9 +94,9 @@ class Planner:
         self.prove = prove
         """Check a room-to-room plan door by door (see _Search.prove)."""
         self.memory_limit_mb = memory_limit_mb
+        """Memory grounding may add to the process (asp/budget.py)."""
         self.exact_conflicts = exact_conflicts
         """Conflicts step by step before the plan is found one goal at a time (anytime)."""
-        """Memory grounding may add to the process (asp/budget.py)."""
         self._factory = control_factory
         self._program = program if program is not None else load_domain_program()
         self._lock = threading.Lock()
@@ -261,89 +222,11 @@ class _Search:
         by step search was cut at (every shorter one was proved plan-less).
         """
         floor = self.horizon
-        serial = self.one_goal_at_a_time()
+        serial = one_goal_at_a_time(self)
         if not isinstance(serial, list):
             return serial
         self.optimal = len(serial) <= floor
         return self.solved(serial)
-
-    def one_goal_at_a_time(self) -> list[clingo.Symbol] | PlanResult:
-        """Return the steps of a plan that reaches the goals one more at a time (the
-        robot's own place last), or why there is none.
-
-        Each goal gets the fewest steps from where the fixed steps for those before
-        it end (the horizons after it wait): a search about as small as one goal's,
-        however many there are. (Letting the solver pick the nearest goal next made
-        plans no shorter on the dev seeds, and took longer.)
-        """
-        order = sorted(
-            range(len(self.problem.requirements)),
-            key=lambda k: _robot_goal(self.problem.requirements[k].candidates),
-        )
-        _configure(self.ctl, models="0", opt_mode="opt")
-        serial = clingo.Function("serial")
-        self.ctl.assign_external(serial, True)
-        fixed: list[clingo.Symbol] = []
-        for reached in range(1, len(order) + 1):
-            h = len(fixed)
-            while True:
-                # The next goal's fewest steps within SERIAL_WINDOW steps past the
-                # fixed ones (past the window, waits): one optimisation, small.
-                h = min(self.max_horizon, h + SERIAL_WINDOW)
-                # (skip_to: every horizon up to h, or none if the budget has no room)
-                if self.out_of_time() or not self.skip_to(h):
-                    return self.stopped()
-                held = [_number_atom("part", k, h) for k in order[:reached]]
-                shown = self.solve_step(held, fixed)
-                if shown is None:
-                    return self.stopped()
-                if shown:
-                    fixed = _until_met(shown, h, set(order[:reached]))
-                    break
-                if h >= self.max_horizon:
-                    return self.result(
-                        PlanStatus.UNSOLVABLE,
-                        explanation=f"I found no plan of up to {self.max_horizon} steps",
-                    )
-        self.ctl.assign_external(serial, False)
-        return fixed
-
-    def solve_step(
-        self, held: list[clingo.Symbol], fixed: list[clingo.Symbol]
-    ) -> list[clingo.Symbol] | None:
-        """Return the best model with the externals ``held`` true and the steps
-        ``fixed`` ([] if there is none; None if stopped): ``SERIAL_CONFLICTS`` past
-        the first model, or without a limit until there is one."""
-        # (an external cannot be assumed true while it is false: assign it)
-        for atom in held:
-            self.ctl.assign_external(atom, True)
-        try:
-            shown, unknown = self.solve_under([(s, True) for s in fixed], SERIAL_CONFLICTS)
-            if unknown and shown == []:
-                shown, _ = self.solve_under([(s, True) for s in fixed])
-            return shown
-        finally:
-            for atom in held:
-                self.ctl.assign_external(atom, False)
-
-    def solve_under(
-        self, assumptions: list[tuple[clingo.Symbol, bool]], conflicts: int | None = None
-    ) -> tuple[list[clingo.Symbol] | None, bool]:
-        """Return the best model's shown atoms under ``assumptions`` within
-        ``conflicts`` ([] if none; None if stopped), and whether the conflicts ran
-        out before the solver knew there is none better."""
-        found: list[clingo.Symbol] = []
-
-        def on_model(model: clingo.Model) -> None:
-            found[:] = model.symbols(shown=True)
-
-        _configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
-        began = time.perf_counter()
-        result = self.ctl.solve(assumptions=assumptions, on_model=on_model)
-        self.solve_s += time.perf_counter() - began
-        if result.interrupted or self.out_of_time():
-            return None, False
-        return found, bool(result.unknown)
 
     def steps_needed(self) -> int:
         """Return the lower bound on the plan length at the start (0 if none)."""
@@ -405,7 +288,7 @@ class _Search:
             # each model is better than the one before: keep the last
             found[:] = model.symbols(shown=True)
 
-        _configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
+        configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
         began = time.perf_counter()
         # Synchronous: a solve thread per horizon costs more than most solves; the
         # watchdog (see Planner.plan) interrupts this call at the deadline.
@@ -578,7 +461,7 @@ class _Search:
             room_travel=self.room_travel,
             optimal=self.optimal,
             # door by door, the first plan is found at the first horizon that has one
-            # (anytime, only once the optimisation proved that no plan has fewer steps)
+            # (anytime, only if it is no longer than the horizon step by step was cut at)
             proved_shortest=status is PlanStatus.SOLVED and not self.room_travel and self.optimal,
         )
         return PlanResult(

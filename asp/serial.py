@@ -1,0 +1,166 @@
+"""A first plan fast: the goals reached one more at a time (the planner's anytime path).
+
+Step by step (asp/planner.py), proving that a horizon has no plan can take the solver
+longer than a person waits: with many goals, or two grippers, the orders to rule out
+multiply. Once the step-by-step search has spent its conflicts, the planner calls
+``one_goal_at_a_time``: each goal in turn gets the fewest steps from where the fixed
+steps for those before it end, within a window of ``SERIAL_WINDOW`` steps (the
+horizons after it are waits, control.lp). Each is a search about as small as one
+goal's, however many goals there are. Conflicts, not seconds, bound each search, so
+the same problem gets the same plan under any load.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable
+from typing import Protocol
+
+import clingo
+
+from asp.actions import Atom, fact_of
+from asp.initial_state import Problem
+from asp.result import PlanResult, PlanStatus, PlanStep
+
+SERIAL_WINDOW = 8
+"""Steps past the fixed ones in which the next goal is reached (more if need be)."""
+
+SERIAL_CONFLICTS = 300
+"""Conflicts the search for the next goal's fewest steps may take past its first plan."""
+
+
+class Horizons(Protocol):
+    """What the goal-by-goal search needs of the planner's search (asp/planner.py)."""
+
+    ctl: clingo.Control
+    problem: Problem
+    max_horizon: int
+    solve_s: float
+
+    def out_of_time(self) -> bool: ...
+
+    def skip_to(self, horizon: int) -> bool: ...
+
+    def stopped(self) -> PlanResult: ...
+
+    def result(
+        self,
+        status: PlanStatus,
+        steps: tuple[PlanStep, ...] = (),
+        explanation: str = "",
+        interrupted: bool = False,
+    ) -> PlanResult: ...
+
+
+def configure(control: clingo.Control, **options: str) -> None:
+    """Set solve options of ``control`` for its next solve calls (models, solve_limit...)."""
+    config = control.configuration.solve
+    assert isinstance(config, clingo.Configuration)
+    for key, value in options.items():
+        setattr(config, key, value)
+
+
+def one_goal_at_a_time(search: Horizons) -> list[clingo.Symbol] | PlanResult:
+    """Return the steps (occurs/2) of a plan that reaches the goals one more at a time
+    (the robot's own place last), or why there is none.
+
+    (Letting the solver pick the nearest goal next made plans no shorter on the dev
+    seeds of benchmarks/hard_plan_bench.py, and took longer.)
+    """
+    requirements = search.problem.requirements
+    order = sorted(range(len(requirements)), key=lambda k: robot_goal(requirements[k].candidates))
+    configure(search.ctl, models="0", opt_mode="opt")
+    serial = clingo.Function("serial")
+    search.ctl.assign_external(serial, True)
+    fixed: list[clingo.Symbol] = []
+    for reached in range(1, len(order) + 1):
+        h = len(fixed)
+        while True:
+            # The next goal's fewest steps within SERIAL_WINDOW steps past the fixed
+            # ones (past the window, waits): one optimisation, small.
+            h = min(search.max_horizon, h + SERIAL_WINDOW)
+            # (skip_to: every horizon up to h, or none if the budget has no room)
+            if search.out_of_time() or not search.skip_to(h):
+                return search.stopped()
+            held = [_numbers("part", k, h) for k in order[:reached]]
+            shown = _solve_step(search, held, fixed)
+            if shown is None:
+                return search.stopped()
+            if shown:
+                fixed = until_met(shown, h, set(order[:reached]))
+                break
+            if h >= search.max_horizon:
+                return search.result(
+                    PlanStatus.UNSOLVABLE,
+                    explanation=f"I found no plan of up to {search.max_horizon} steps",
+                )
+    search.ctl.assign_external(serial, False)
+    return fixed
+
+
+def until_met(shown: list[clingo.Symbol], h: int, goals: set[int]) -> list[clingo.Symbol]:
+    """Return the steps of ``shown`` up to the first after which ``goals`` all hold.
+
+    A model the conflict limit cut short may have steps it need not have after that;
+    one of them (a move to nowhere in particular) could leave the next goal's search
+    no way on under control.lp's rules (the next step must use it), so they go.
+    """
+    met: dict[int, set[int]] = {}
+    for s in shown:
+        if s.name == "met":
+            met.setdefault(s.arguments[1].number, set()).add(s.arguments[0].number)
+    end = min((t for t, holding in met.items() if goals <= holding), default=h)
+    return sorted(
+        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"
+         and s.arguments[1].number <= end),
+        key=lambda s: s.arguments[1].number,
+    )
+
+
+def robot_goal(candidates: Iterable[Atom]) -> bool:
+    """Return True for a goal about where the robot itself ends up."""
+    return any(str(fact_of(c).args[0]) == "robot" for c in candidates)
+
+
+def _numbers(name: str, *numbers: int) -> clingo.Symbol:
+    return clingo.Function(name, [clingo.Number(n) for n in numbers])
+
+
+def _solve_step(
+    search: Horizons, held: list[clingo.Symbol], fixed: list[clingo.Symbol]
+) -> list[clingo.Symbol] | None:
+    """Return the best model with the externals ``held`` true and the steps ``fixed``
+    ([] if there is none; None if stopped): ``SERIAL_CONFLICTS`` past the first
+    model, or without a limit until there is one."""
+    # (an external cannot be assumed true while it is false: assign it)
+    for atom in held:
+        search.ctl.assign_external(atom, True)
+    try:
+        assumptions = [(s, True) for s in fixed]
+        shown, unknown = _solve_under(search, assumptions, SERIAL_CONFLICTS)
+        if unknown and shown == []:
+            shown, _ = _solve_under(search, assumptions, None)
+        return shown
+    finally:
+        for atom in held:
+            search.ctl.assign_external(atom, False)
+
+
+def _solve_under(
+    search: Horizons, assumptions: list[tuple[clingo.Symbol, bool]], conflicts: int | None
+) -> tuple[list[clingo.Symbol] | None, bool]:
+    """Return the best model's shown atoms under ``assumptions`` within ``conflicts``
+    ([] if none; None if stopped), and whether the conflicts ran out before the
+    solver knew there is none better."""
+    found: list[clingo.Symbol] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found[:] = model.symbols(shown=True)
+
+    configure(search.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
+    began = time.perf_counter()
+    result = search.ctl.solve(assumptions=assumptions, on_model=on_model)
+    search.solve_s += time.perf_counter() - began
+    if result.interrupted or search.out_of_time():
+        return None, False
+    return found, bool(result.unknown)
