@@ -167,6 +167,8 @@ class _Search:
         # The door-by-door check of a plan (prove) wants a proof, not a plan: no cut.
         self.exact_conflicts = planner.exact_conflicts if door_by_door_within is None else None
         self.bound = 0
+        self.bounding = True
+        """Ground each horizon's lower bound (state(t), control.lp)."""
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
@@ -222,6 +224,9 @@ class _Search:
         by step search was cut at (every shorter one was proved plan-less).
         """
         floor = self.horizon
+        # Goal by goal no horizon is queried whole: the horizons to come need no
+        # lower bound (grounding it doubled their cost on 6 goals in 20 rooms).
+        self.bounding = False
         serial = one_goal_at_a_time(self)
         if not isinstance(serial, list):
             return serial
@@ -262,7 +267,9 @@ class _Search:
         parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
         for step in range(self.horizon + 1, self.horizon + count + 1):
             t = clingo.Number(step)
-            parts += [("step", [t]), ("state", [t]), ("check", [t])]
+            # (state(t): the lower bound at t, which only the step-by-step search uses)
+            bound = [("state", [t])] if self.bounding else []
+            parts += [("step", [t]), *bound, ("check", [t])]
         before_mb, began = resident_mb(), time.perf_counter()
         self.ground(parts)
         self.budget.record(count, time.perf_counter() - began, resident_mb() - before_mb)

@@ -4,7 +4,7 @@
                                          [--time-limit S] [--fd] [--fd-timeout S]
 
 Prints one JSON object per problem: the problem (seed, rooms, objects, grippers, goals,
-closed doors, assumed or known), our status, time, plan length, stats.optimal and
+closed doors, assumed or known), our status, time (wall and CPU), plan length, stats.optimal and
 stats.proved_shortest, and the peak memory of the process that planned it (each
 problem plans in a fresh fork, so one problem's memory is not another's). Tune on
 the dev seeds (0-23), report the test seeds (1000-1023): each 24 seeds cover every
@@ -63,11 +63,14 @@ def plan_one(seed: int, limit: float, max_objects: int | None) -> dict[str, Any]
     """Build and plan the problem of ``seed``; run in a child process of its own."""
     before_mb = resident_mb()
     problem = make_problem(seed, max_objects)
+    began = time.process_time()
     result = plan_frames(problem.frames, problem.snapshot, Planner(time_limit_s=limit))
     record: dict[str, Any] = problem.label()
     record.update(
         status=result.status.value,
         time_s=round(result.stats.time_s, 3),
+        # CPU seconds: on a shared machine the wall time also counts the others' work
+        cpu_s=round(time.process_time() - began, 3),
         prepare_s=round(result.stats.prepare_s, 3),
         ground_s=round(result.stats.ground_s, 3),
         solve_s=round(result.stats.solve_s, 3),
@@ -179,6 +182,8 @@ def summary(records: list[dict[str, Any]]) -> dict[str, Any]:
         "optimal": sum(1 for r in solved if r["optimal"]),
         "proved_shortest": sum(1 for r in solved if r["proved_shortest"]),
         "median_time_s": round(statistics.median(times), 3) if times else None,
+        "median_cpu_s": round(statistics.median(r["cpu_s"] for r in solved), 3) if solved else None,
+        "max_cpu_s": max((r["cpu_s"] for r in solved), default=None),
         "max_time_s": times[-1] if times else None,
         "over_1s_with_4_goals_or_fewer": sum(1 for r in few if r["time_s"] > 1.0)
         + sum(1 for r in records if r.get("status") != "solved" and len(r.get("goals", ())) <= 4),
