@@ -281,6 +281,15 @@ class _Builder:
     def guesses(self, type_name: str) -> tuple[str, ...]:
         return likely_places(self.view, type_name) if type_name in self.view.snapshot.types else ()
 
+    def room_guesses(self, thing: str) -> tuple[str, ...]:
+        """Return the likeliest places in the room a thing is told to be in ("try the
+        bedroom"): the room narrows the guess; once all of it is searched, it does not."""
+        rooms = self.view.assumed(Pred.IN_ROOM, thing)
+        if not rooms:
+            return ()
+        type_name = self.types.get(thing, "object")
+        return likely_places(self.view, type_name, room=str(rooms[0].args[1]))
+
     def mint(self, wanted: Wanted, place: str) -> str:
         """Add an assumed instance of ``wanted`` at ``place`` (Algorithm 1, 9-16)."""
         n = 1
@@ -319,7 +328,9 @@ class _Builder:
             self.init.update(Assumed(f) for f in self.view.assumed(pred, thing))
         somewhere = any(self.view.believed(p, thing) for p in _WHERE)
         if not somewhere and not self.view.assumed(Pred.IS_PLACED, thing):
-            places = hint or self.guesses(self.types.get(thing, "object"))
+            places = (
+                hint or self.room_guesses(thing) or self.guesses(self.types.get(thing, "object"))
+            )
             if places:
                 source = Source.GOAL if hint else Source.GUESSED
                 self.assume(Fact(Pred.IS_PLACED, (thing, places[0])), source)

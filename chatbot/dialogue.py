@@ -2,10 +2,17 @@
 
 Each user line gets one Reply. Before planning, the frames are checked against what
 the KB knows: a place or person named by its kind that fits several entities gets
-"Which table: ...?", an unknown name "Who is Lisa?", a thing the robot knows nowhere
-"Where should I look for the coke?"; the answer rewrites the frames. Statements of
-where things are become assumptions (Source.TOLD). Then the planner is asked for the
-plan the robot would run. No Textual here: the app and the replay both drive this.
+"Which table: ...?", an unknown name "Who is Lisa?"; the answer rewrites the frames.
+Nothing else is asked: a thing or person the robot knows nowhere is searched for at
+the likeliest places, as the paper does (Algorithm 1, Scenario 1), and the reply says
+where it looks first. A hint that comes later ("it's in the cupboard", "try the
+bedroom") is a told assumption that outranks the guess, and the task is replanned
+with it. Statements of where things are become assumptions (Source.TOLD). No Textual
+here: the app and the replay both drive this.
+
+A reply that is not an answer is not taken as one: with no question pending, "go to
+the bedroom" after "pick up a pepsi" is a new command that replaces the task (the
+understander joins it to the task when the person says "and" or "then").
 """
 
 from __future__ import annotations
@@ -15,30 +22,48 @@ from dataclasses import dataclass, replace
 
 from asp.goals import GoalError
 from asp.planner import Planner
-from asp.request import plan_frames
+from asp.request import problem_for
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.caveats import caveat_text
 from chatbot.nlu.checks import (
+    Hint,
+    Sought,
+    after_task,
+    extends_task,
+    frame_of,
+    guessed_places,
     is_name,
     looks_like_command,
-    person_nowhere,
     phrase_modifiers,
     pick,
+    place_hint,
+    qualities_of,
     reworded,
     sentence,
-    source_for_all,
-    unknown_whereabouts,
     vague_referent,
 )
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.corrections import correct
-from chatbot.nlu.describe import choice_labels, describe_frames, name_phrase, or_and_list
+from chatbot.nlu.describe import (
+    choice_labels,
+    describe_frames,
+    looking_text,
+    name_phrase,
+    or_and_list,
+    place_words,
+)
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_quality_chosen
 from chatbot.nlu.spelling import correction_text
 from chatbot.nlu.statements import Statement, statement_of
-from chatbot.nlu.teach import assume_place, introduce_person, learn, lesson_text, remember
+from chatbot.nlu.teach import (
+    introduce_person,
+    learn,
+    lesson_text,
+    remember,
+    tell_where_to_look,
+)
 from chatbot.nlu.understand import (
     Clarify,
     ClarifyKind,
@@ -64,7 +89,6 @@ class _Pending:
     frames: tuple[Frame, ...]
     question: Clarify
     choices: tuple[str, ...] = ()
-    asked_where: bool = False
 
 
 class Dialogue:
@@ -83,11 +107,13 @@ class Dialogue:
         self._last_choice: tuple[str, tuple[str, ...]] | None = None
         self.caveat = ""
         """What the command asked that the robot cannot judge, said with its plan."""
+        self.sought: tuple[Sought, ...] = ()
+        """What the task planned last looks for at guessed places (a hint may steer it)."""
 
     def reset(self) -> None:
         """Forget the conversation: the question asked, the task, the mentions."""
         self.pending, self.last_frames, self._last_choice = None, (), None
-        self.caveat = ""
+        self.caveat, self.sought = "", ()
         self.discourse.forget()
 
     def handle(self, text: str) -> Reply:
@@ -98,7 +124,7 @@ class Dialogue:
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
-            self.pending, self.last_frames = None, ()
+            self.pending, self.last_frames, self.sought = None, (), ()
             if answers.words_of(cleaned)[:1] in (["stop"], ["halt"], ["abort"]):
                 return Reply("OK, I'll stop.", ReplyKind.CANCELLED)
             return Reply("OK, I won't do it." if had_task else "OK.", ReplyKind.CANCELLED)
@@ -109,6 +135,12 @@ class Dialogue:
             reply = self._answer(cleaned, gist, lexicon)
             if reply is not None:
                 return reply
+        hint = place_hint(cleaned, lexicon, self.sought) if self.last_frames else None
+        if hint is not None and hint.sought:
+            return self._take_hint(hint)
+        if gist is Gist.DONT_KNOW and self.sought:
+            # "I don't know" to "I'll look on the kitchen table first": the search goes on
+            return Reply("OK, I'll try the likeliest places.", ReplyKind.ACK)
         if gist is Gist.YES:
             return Reply("Yes? Tell me what to do.", ReplyKind.ACK)
         if gist is Gist.NO:
@@ -130,6 +162,8 @@ class Dialogue:
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
+        if extends_task(text) and self.last_frames and understanding.error is None:
+            understanding = after_task(understanding, self.last_frames)
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)
@@ -149,51 +183,34 @@ class Dialogue:
             return self._ask(frames, understanding.clarify)
         return self.check_and_plan(frames)
 
-    def check_and_plan(self, frames: tuple[Frame, ...], asked_where: bool = False) -> Reply:
-        """Return a question about the frames if the KB cannot settle them, else the plan."""
+    def check_and_plan(self, frames: tuple[Frame, ...]) -> Reply:
+        """Return a question about the frames if the KB cannot settle them, else the plan.
+
+        Only a reference that fits several known things is asked about: what the robot
+        knows nowhere is searched for (the plan assumes it at the likeliest place).
+        """
         snapshot = self.kb.snapshot()
         which = vague_referent(frames, snapshot)
         if which is not None:
             index, slot, name, options = which
             if len(options) == 1:
-                return self.check_and_plan(fill_slot(frames, index, slot, options[0]), asked_where)
+                return self.check_and_plan(fill_slot(frames, index, slot, options[0]))
             if not options:
                 return Reply(f"I don't know any {name.replace('_', ' ')} here.", ReplyKind.CANNOT)
-            return self._ask_which(frames, index, slot, name, options, snapshot, asked_where)
-        if not asked_where:
-            person = person_nowhere(frames, snapshot)
-            if person is not None:
-                index, who = person
-                name = name_phrase(who, snapshot.entities, None)
-                question = Clarify(
-                    f"Where can I find {name}?", ClarifyKind.WHERE, who, (), index, "person"
-                )
-                return self._ask(frames, question, asked_where=True)
-            unknown = unknown_whereabouts(frames, snapshot)
-            if unknown is not None:
-                index, thing = unknown
-                phrase = name_phrase(thing, snapshot.entities, frames[index])
-                question = Clarify(
-                    f"Where should I look for {phrase}?",
-                    ClarifyKind.WHERE,
-                    thing,
-                    (),
-                    index,
-                    "source",
-                )
-                return self._ask(frames, question, asked_where=True)
+            return self._ask_which(frames, index, slot, name, options, snapshot)
         if self.confirm and (self.pending is None or self.pending.question.kind != "confirm"):
             question = Clarify(
                 f"Shall I {describe_frames(frames, snapshot.entities)}?", ClarifyKind.CONFIRM
             )
-            return self._ask(frames, question, asked_where=asked_where)
+            return self._ask(frames, question)
         return self._plan(frames, snapshot)
 
     def _plan(self, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot) -> Reply:
         self.pending = None
-        self.last_frames = frames
+        self.last_frames, self.sought = frames, ()
         try:
-            result = plan_frames(frames, snapshot, self.planner)
+            problem = problem_for(frames, snapshot)
+            result = self.planner.plan(problem)
         except GoalError as error:
             if error.candidates:
                 return self._ask_goal_candidates(frames, error, snapshot)
@@ -206,7 +223,12 @@ class Dialogue:
             )
         what = describe_frames(frames, snapshot.entities)
         if result.solved:
-            text = " ".join(filter(None, (f"OK, I will {what}.", self.caveat)))
+            guesses = guessed_places(problem, result)
+            self.sought = tuple(sought for sought, _ in guesses)
+            looking = looking_text(
+                [(s.name, s.person, s.count, place) for s, place in guesses], frames, snapshot
+            )
+            text = " ".join(filter(None, (f"OK, I will {what}.", looking, self.caveat)))
             return Reply(text, ReplyKind.PLAN, frames=frames, plan=result)
         reason = result.explanation or f"the planner says {result.status.value}"
         return Reply(f"I can't {what}: {reason}", ReplyKind.CANNOT, frames=frames)
@@ -235,9 +257,8 @@ class Dialogue:
         frames: tuple[Frame, ...],
         question: Clarify,
         choices: tuple[str, ...] = (),
-        asked_where: bool = False,
     ) -> Reply:
-        self.pending = _Pending(frames, question, choices, asked_where)
+        self.pending = _Pending(frames, question, choices)
         self.last_frames = frames
         return Reply(question.question, ReplyKind.QUESTION, question, choices, frames)
 
@@ -249,7 +270,6 @@ class Dialogue:
         name: str,
         options: Sequence[str],
         snapshot: KnowledgeSnapshot,
-        asked_where: bool,
     ) -> Reply:
         labels = choice_labels(options, snapshot.entities)
         person = name in snapshot.types and snapshot.types.top(name) == "human"
@@ -262,7 +282,7 @@ class Dialogue:
             index,
             slot,
         )
-        return self._ask(frames, question, tuple(options), asked_where)
+        return self._ask(frames, question, tuple(options))
 
     def _ask_goal_candidates(
         self, frames: tuple[Frame, ...], error: GoalError, snapshot: KnowledgeSnapshot
@@ -273,7 +293,7 @@ class Dialogue:
                 if name in snapshot.types and name not in snapshot.entities:
                     options = tuple(c for c in error.candidates if snapshot.is_a(c, name))
                     if options:
-                        return self._ask_which(frames, index, slot, name, options, snapshot, True)
+                        return self._ask_which(frames, index, slot, name, options, snapshot)
         return Reply(sentence(str(error)), ReplyKind.CANNOT, frames=frames)
 
     def _answer(self, text: str, gist: Gist, lexicon: Lexicon) -> Reply | None:
@@ -292,19 +312,13 @@ class Dialogue:
             return self._answer_which(text, pending, lexicon)
         if question.kind is ClarifyKind.WHO and question.slot is not None and is_name(question):
             return self._answer_who(text, gist, pending, lexicon)
-        dont_know = gist is Gist.DONT_KNOW
-        if question.kind is ClarifyKind.WHERE and question.slot in ("source", "person"):
-            if dont_know:
-                return self.check_and_plan(pending.frames, asked_where=True)
-            if question.slot == "person":
-                return self._answer_person_place(text, pending, lexicon)
         if question.kind is ClarifyKind.WHAT and question.candidates:
             # "the red cup or the blue cup?": "the red one", "blue"
             chosen = with_quality_chosen(
                 pending.frames, question.frame or 0, question.candidates, answers.words_of(text)
             )
             if chosen is not None:
-                return self.check_and_plan(chosen, pending.asked_where)
+                return self.check_and_plan(chosen)
         return self._answer_slot(text, pending, lexicon)
 
     def _answer_which(self, text: str, pending: _Pending, lexicon: Lexicon) -> Reply | None:
@@ -312,13 +326,11 @@ class Dialogue:
             return None
         choice = pick(text, pending.choices, lexicon, self._last_choice)
         if choice is None:
-            return self._ask(
-                pending.frames, reworded(pending.question), pending.choices, pending.asked_where
-            )
+            return self._ask(pending.frames, reworded(pending.question), pending.choices)
         self._last_choice = (choice, pending.choices)
         index, slot = pending.question.frame or 0, pending.question.slot or "goal"
         frames = fill_slot(pending.frames, index, slot, choice)
-        return self.check_and_plan(frames, pending.asked_where)
+        return self.check_and_plan(frames)
 
     def _answer_who(
         self, text: str, gist: Gist, pending: _Pending, lexicon: Lexicon
@@ -331,20 +343,7 @@ class Dialogue:
             return None
         place = answers.first_place(text, lexicon)
         person = introduce_person(self.kb, name, answers.gender_in(text), place)
-        return self.check_and_plan(rename(pending.frames, name, person.id), pending.asked_where)
-
-    def _answer_person_place(
-        self, text: str, pending: _Pending, lexicon: Lexicon
-    ) -> Reply | None:
-        """Take "he is in the kitchen" as an assumption about the person asked about."""
-        place = answers.first_place(text, lexicon)
-        person = pending.question.about
-        if place is None or person is None:
-            if looks_like_command(text, lexicon):
-                return None
-            return self._ask(pending.frames, reworded(pending.question), (), True)
-        assume_place(self.kb, person, place, person=True)
-        return self.check_and_plan(pending.frames, asked_where=True)
+        return self.check_and_plan(rename(pending.frames, name, person.id))
 
     def _answer_slot(self, text: str, pending: _Pending, lexicon: Lexicon) -> Reply | None:
         """Fill the slot a WHERE / WHAT / pronoun question is about with the phrase said."""
@@ -370,12 +369,10 @@ class Dialogue:
                 phrase.sense.name,
                 extra,
             )
-            if question.slot == "source" and question.about:
-                frames = source_for_all(frames, question.about, phrase.sense.name)
-            return self.check_and_plan(frames, asked_where=True)
+            return self.check_and_plan(frames)
         if looks_like_command(text, lexicon):
             return None
-        return self._ask(pending.frames, reworded(question), pending.choices, pending.asked_where)
+        return self._ask(pending.frames, reworded(question), pending.choices)
 
     # -- corrections and knowledge ---------------------------------------------
 
@@ -389,14 +386,14 @@ class Dialogue:
         if fix.frames is not None:
             if fix.chosen is not None and self._last_choice is not None:
                 self._last_choice = (fix.chosen, self._last_choice[1])
-            return self.check_and_plan(fix.frames, asked_where=True)
+            return self.check_and_plan(fix.frames)
         snapshot = self.kb.snapshot()
         entity = snapshot.entities.get(fix.chosen or "")
         for index, frame in enumerate(self.last_frames):
             for slot in ("object", "source", "goal"):
                 if entity is not None and getattr(frame, slot) == entity.id:
                     return self._ask_which(
-                        self.last_frames, index, slot, entity.type, fix.remaining, snapshot, True
+                        self.last_frames, index, slot, entity.type, fix.remaining, snapshot
                     )
         return None
 
@@ -410,16 +407,33 @@ class Dialogue:
             reply = self._command(statement.rest, self.lexicon())
             return replace(reply, text=f"{said} {reply.text}".strip())
         if not lesson.learned:
-            text = said or "I can only remember where things and people are."
-            return Reply(text, ReplyKind.CANNOT)
-        pending = self.pending
-        if pending is not None and pending.question.kind is ClarifyKind.WHERE:
-            for learned in lesson.learned:
-                if pending.question.about not in (learned.about, *learned.ids):
-                    continue
-                if pending.question.slot == "person":
-                    return self.check_and_plan(pending.frames, asked_where=True)
-                if learned.place is not None:
-                    frames = source_for_all(pending.frames, learned.about, learned.place)
-                    return self.check_and_plan(frames, asked_where=True)
+            return Reply(said or "I can only remember where things and people are.",
+                         ReplyKind.CANNOT)
         return Reply(said, ReplyKind.ACK)
+
+    def _take_hint(self, hint: Hint) -> Reply:
+        """Return the acknowledgement of "it's in the cupboard" while the task searches.
+
+        The hint becomes a told assumption (it outranks the planner's guess). It is
+        knowledge, so the reply is an ACK, and it carries the task's frames: a caller
+        running the task replans it with the hint (chatbot/engine.py).
+        """
+        snapshot = self.kb.snapshot()
+        for sought in hint.sought:
+            qualities = qualities_of(sought.name, self.last_frames, snapshot)
+            tell_where_to_look(
+                self.kb, sought.name, sought.person, sought.count, hint.place, qualities
+            )
+        whom = or_and_list(
+            [
+                name_phrase(s.name, snapshot.entities, frame_of(s.name, self.last_frames))
+                for s in hint.sought
+            ],
+            "and",
+        )
+        where = place_words(hint.place.name, hint.preposition, snapshot)
+        said = f"look for {whom} {where} first"
+        if hint.fallback:
+            said = f"also look for {whom} {where}"
+        return Reply(f"OK, I'll {said}.", ReplyKind.ACK, frames=self.last_frames)
+

@@ -60,6 +60,8 @@ class TaskRecord:
     actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
     conflicts: list[Conflict] = field(default_factory=list)
     outcome: Outcome | None = None
+    superseded: bool = False
+    """Stopped to be replanned with a hint: its stop is no news to the person."""
 
 
 class RobotSession:
@@ -107,7 +109,11 @@ class RobotSession:
         turn.reply = reply.text
         self.say(reply.text, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
-            self._start_task(reply.frames)
+            self._start_task(self._still_to_do(reply.frames))
+        elif reply.kind is ReplyKind.ACK and reply.frames and self._steerable(reply.frames):
+            # a hint where to look ("it's in the cupboard"): the task is replanned with it
+            # from where the robot is, and keeps what it holds
+            self._start_task(reply.frames, superseding=True)
 
     def say(self, text: str, choices: tuple[str, ...] = ()) -> None:
         """Send a robot line to the listener and keep it for the transcript."""
@@ -153,8 +159,30 @@ class RobotSession:
 
     # -- the task thread -----------------------------------------------------------------
 
-    def _start_task(self, frames: tuple[Frame, ...]) -> None:
+    def _still_to_do(self, frames: tuple[Frame, ...]) -> tuple[Frame, ...]:
+        """Return the frames left to do: "and then go to the bedroom" said after the task
+        before it was done extends a task that needs no doing again."""
+        last = self.tasks[-1] if self.tasks and not self.busy else None
+        reached = last is not None and last.outcome is not None and last.outcome.ok
+        if last is None or not reached:
+            return frames
+        done = len(last.frames)
+        return frames[done:] if frames[:done] == last.frames and frames[done:] else frames
+
+    def _steerable(self, frames: tuple[Frame, ...]) -> bool:
+        """Return True if a hint about ``frames`` should (re)start their task: it runs,
+        or it ended without reaching its goal (the hint is where to try again)."""
+        last = self.tasks[-1] if self.tasks else None
+        if last is None or last.frames != frames:
+            return False
+        return self.busy or (
+            last.outcome is not None and last.outcome.status is not OutcomeStatus.REACHED
+        )
+
+    def _start_task(self, frames: tuple[Frame, ...], *, superseding: bool = False) -> None:
         if self.busy:  # a change of task: the old one stops between two steps
+            if superseding:
+                self.tasks[-1].superseded = True
             self.executive.request_stop()
             self.wait_idle(60.0)
         record = TaskRecord(frames)
@@ -174,10 +202,11 @@ class RobotSession:
             self._emit(BackendError(f"the task failed inside the robot: {error}"))
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
         record.outcome = outcome
-        line = _outcome_line(outcome)
-        self._keep(line)
-        # one line: the chat shows it in the colour of the outcome
-        self._emit(TaskEnded(outcome.ok, line))
+        if not (record.superseded and outcome.status is OutcomeStatus.STOPPED):
+            line = _outcome_line(outcome)
+            self._keep(line)
+            # one line: the chat shows it in the colour of the outcome
+            self._emit(TaskEnded(outcome.ok, line))
         self.views.show_knowledge()
         self._emit(Busy(False, ""))
         with self._lock:
@@ -189,7 +218,8 @@ class RobotSession:
         if isinstance(event, Conflict) and self.tasks:
             self.tasks[-1].conflicts.append(event)
         line = self.views.show(event)
-        if line:
+        superseded = bool(self.tasks) and self.tasks[-1].superseded
+        if line and not superseded:  # a step cut short to replan with a hint is no news
             self.say(line)
         if isinstance(event, StepDone | StepFailed):
             with self._lock:

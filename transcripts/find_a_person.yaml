@@ -1,9 +1,14 @@
 name: a person who must be found
-description: The robot does not know where James is; it looks for him and brings him a book.
+description: >-
+  The robot does not know where James is: it asks nothing, says where it will look
+  for him first, and sets off; told on the way that he is in the kitchen, it looks
+  for him there and brings him the book.
 turns:
   - user: bring the blue book to James
-    robot: "(?i)where"
+    robot: "(?i)I don't know where James is; I'll look near"
   - user: he is in the kitchen
+    after_steps: 1
+    robot: "(?i)I'll look for James in the kitchen first"
 expect:
   held: [{by: james, type: book}]
   # told "in the kitchen", the robot assumes James at a place there; it sees him at

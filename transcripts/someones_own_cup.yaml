@@ -1,12 +1,15 @@
 name: someone's own cup
 description: >-
-  The robot knows no cup of Alex's. Told where to look, it finds a cup with Alex's
+  The robot knows no cup of Alex's: it says where it will look first and sets off.
+  Told on the way where to look, it finds a cup with Alex's
   name on it on the nightstand (perception reads whose a personal thing is; any other
   cup will not do) and brings that one.
 turns:
   - user: bring me Alex's cup
-    robot: "(?i)where should I look for"
+    robot: "(?i)I don't know where Alex's cup is; I'll look"
   - user: on the nightstand
+    after_steps: 1
+    robot: "(?i)I'll look for Alex's cup on the nightstand"
 expect:
   held: [{by: jamie, type: cup}]
   actions: ["findObj(_, nightstand)", "pickup(_, nightstand, _)", "give(_, jamie, _)"]

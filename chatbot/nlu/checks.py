@@ -1,16 +1,20 @@
-"""Checks and helpers of the dialogue: vague referents, unknown places, answers to match."""
+"""Checks and helpers of the dialogue: vague referents, hints where to look, answers to match."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass, replace
 
+from asp.goals import GoalError, make_goal
+from asp.initial_state import Problem
+from asp.result import PlanResult
 from chatbot.nlu import answers
 from chatbot.nlu.rewrite import fill_slot
-from chatbot.nlu.understand import Clarify
+from chatbot.nlu.understand import Clarify, Understanding
 from kb.facts import Pred
 from kb.frames import Action, Attr, Frame, Modifier
-from kb.lexicon import Lexicon, verb_action
-from kb.snapshot import KnowledgeSnapshot
+from kb.lexicon import Lexicon, Sense, verb_action
+from kb.snapshot import KnowledgeSnapshot, Source
 
 
 def vague_referent(
@@ -29,25 +33,6 @@ def vague_referent(
             # in the order the world lists them, which is how people think of the house
             options = tuple(e for e in snapshot.entities if snapshot.is_a(e, name))
             return index, slot, name, options
-    return None
-
-
-def unknown_whereabouts(
-    frames: Sequence[Frame], snapshot: KnowledgeSnapshot
-) -> tuple[int, str] | None:
-    """Return (frame, kind) of a thing to fetch that the robot knows nowhere, if any."""
-    seen: set[str] = set()
-    for index, frame in enumerate(frames):
-        thing = frame.object
-        if thing is None or thing in seen:
-            continue
-        seen.add(thing)
-        if frame.action not in (Action.GET, Action.BRING, Action.GIVE, Action.FIND):
-            continue
-        if frame.source is not None or thing in snapshot.entities or thing not in snapshot.types:
-            continue
-        if snapshot.types.top(thing) == "object" and not snapshot.of_type(thing):
-            return index, thing
     return None
 
 
@@ -141,16 +126,168 @@ def sentence(message: str) -> str:
     return text if text.endswith((".", "?", "!")) else text + "."
 
 
-def person_nowhere(frames: Sequence[Frame], snapshot: KnowledgeSnapshot) -> tuple[int, str] | None:
-    """Return (frame, person id) of a person to meet whose whereabouts the KB lacks."""
-    facts = (*snapshot.believed_facts(), *snapshot.assumed_facts())
-    placed = {
-        str(f.args[0]) for f in facts if f.pred in (Pred.IN_ROOM, Pred.IS_NEAR) and f.args
-    }
-    for index, frame in enumerate(frames):
-        for name in (frame.goal, frame.object if frame.action is Action.FIND else None):
-            if name is None or name == snapshot.speaker or name not in snapshot.entities:
-                continue
-            if snapshot.is_a(name, "human") and name not in placed:
-                return index, name
-    return None
+@dataclass(frozen=True)
+class Sought:
+    """Something the planned task looks for at a guessed place: a kind or a person."""
+
+    name: str
+    """The kind ("pepsi") of assumed instances, or the id of a known thing or person."""
+    person: bool
+    count: int = 1
+
+
+@dataclass(frozen=True)
+class Hint:
+    """A hint like "it's in the cupboard" or "try the bedroom": where to look for what is sought."""
+
+    sought: tuple[Sought, ...]
+    place: Sense
+    preposition: str
+    fallback: bool
+    """"if it's not there, try ...": a place to look next, not instead."""
+
+
+def guessed_places(problem: Problem, result: PlanResult) -> tuple[tuple[Sought, str], ...]:
+    """Return what the plan looks for at a guessed place, with the first such place.
+
+    The plan's own assumptions say it (Algorithm 1): an assumed instance of a kind the
+    robot knows nowhere, or a known thing or person, put at the likeliest place.
+    """
+    minted = {e.id: e.type for e in problem.assumed}
+    found: dict[str, tuple[bool, int, str]] = {}
+    for assumption in result.assumptions:
+        fact = assumption.fact
+        if assumption.source is not Source.GUESSED or len(fact.args) != 2:
+            continue
+        if fact.pred not in (Pred.IS_PLACED, Pred.IS_NEAR):
+            continue
+        thing, place = str(fact.args[0]), str(fact.args[1])
+        name = minted.get(thing, thing)
+        person, count, first = found.get(name, (fact.pred is Pred.IS_NEAR, 0, place))
+        found[name] = (person, count + 1, first)
+    return tuple(
+        (Sought(name, person, count), place) for name, (person, count, place) in found.items()
+    )
+
+
+_HINT_VERBS = frozenset({"try", "check", "look", "search"})
+"""Verbs that point at a place in a reply: "try the fridge", "look in the cupboard"."""
+_HINT_PREPOSITIONS = frozenset({"in", "on", "at", "inside", "near", "by", "under", "next"})
+_THING_PRONOUNS = frozenset({"it", "it's", "its", "they", "they're", "them", "those", "these"})
+_PERSON_PRONOUNS = frozenset({"he", "she", "he's", "she's", "him", "her"})
+
+
+def place_hint(text: str, lexicon: Lexicon, sought: Sequence[Sought]) -> Hint | None:
+    """Return the hint a reply gives about where to look for what the task seeks.
+
+    A hint names a place after a preposition or a verb that points ("in the cupboard",
+    "try the bedroom") and nothing else but what is sought; a verb of its own ("go to
+    the bedroom") makes the reply a new command, another thing a statement about it.
+    """
+    if not sought:
+        return None
+    words = answers.words_of(text)
+    if any(verb_action(w) is not None and w not in _HINT_VERBS for w in words):
+        return None
+    if any(a in _HINT_VERBS and b == "for" for a, b in zip(words, words[1:], strict=False)):
+        return None  # "look for a cup in the kitchen" asks for something
+    phrases = answers.known_phrases(text, lexicon)
+    places = [p for p in phrases if p.sense.top in ("room", "furniture")]
+    named = [p for p in phrases if p not in places]
+    if not places or any(not any(s.name == p.sense.name for s in sought) for p in named):
+        return None
+    pointed = [p for p in places if _pointed_at(words, p.start)]
+    if not pointed and len(places) == 1 and _only_a_place(words, places[0].sense, lexicon):
+        pointed = places  # "the cupboard": a place said alone, right after the plan
+    if not pointed:
+        return None  # "the cupboard is open" says nothing about where to look
+    furniture = [p for p in pointed if p.sense.top == "furniture"]
+    place = (furniture or pointed)[0]
+    return Hint(
+        _about(words, named, sought),
+        place.sense,
+        _preposition_before(words, place),
+        any(w in ("not", "otherwise", "else") for w in words),
+    )
+
+
+_BARE = frozenset({"the", "a", "an", "maybe", "probably", "perhaps", "or", "hmm", "um", "well"})
+
+
+def _only_a_place(words: Sequence[str], place: Sense, lexicon: Lexicon) -> bool:
+    """Return True if the reply is the place and nothing more ("maybe the cupboard")."""
+    said = " ".join(w for w in words if w not in _BARE)
+    sense = lexicon.sense(said)
+    return sense is not None and sense.name == place.name
+
+
+def _pointed_at(words: Sequence[str], start: int) -> bool:
+    """Return True if a preposition or a pointing verb comes before the phrase at ``start``."""
+    before = [w for w in words[max(0, start - 3) : start] if w not in ("the", "a", "an", "to")]
+    return any(w in _HINT_PREPOSITIONS or w in _HINT_VERBS for w in before)
+
+
+def _about(
+    words: Sequence[str], named: Sequence[answers.Phrase], sought: Sequence[Sought]
+) -> tuple[Sought, ...]:
+    """Return what a hint is about: what it names, else what its pronoun fits."""
+    if named:
+        names = {p.sense.name for p in named}
+        return tuple(s for s in sought if s.name in names)
+    people = tuple(s for s in sought if s.person)
+    things = tuple(s for s in sought if not s.person)
+    if any(w in _PERSON_PRONOUNS for w in words) and people:
+        return people[:1]
+    if any(w in _THING_PRONOUNS for w in words) and things:
+        return things
+    # no name and no pronoun ("in the kitchen"): it answers all the robot said it seeks
+    return tuple(sought)
+
+
+def _preposition_before(words: Sequence[str], place: answers.Phrase) -> str:
+    """Return the preposition said before the place ("in the cupboard"), "on" if none."""
+    if place.sense.top == "room":
+        return "in"
+    before = words[max(0, place.start - 3) : place.start]
+    said = [w for w in before if w in ("in", "on", "inside", "under", "near", "by")]
+    return said[-1] if said else "on"
+
+
+def frame_of(name: str, frames: Sequence[Frame]) -> Frame | None:
+    """Return the first frame about ``name`` (its modifiers say how it was asked for)."""
+    return next((f for f in frames if f.object == name), None)
+
+
+def qualities_of(
+    kind: str, frames: Sequence[Frame], snapshot: KnowledgeSnapshot
+) -> tuple[tuple[Pred, str], ...]:
+    """Return the colour, size and owner the task asks of ``kind``, as the goal reads them
+    (a told one must have them, or the planner could not take it for the one asked)."""
+    try:
+        goal = make_goal(frames, snapshot)
+    except GoalError:
+        return ()
+    wanted = next((w for w in goal.wanted if w.entity is None and w.type == kind), None)
+    return wanted.constraints if wanted is not None else ()
+
+
+_GO_ON = (("and",), ("then",), ("also",), ("plus",), ("after", "that"), ("afterwards",))
+
+
+def extends_task(text: str) -> bool:
+    """Return True for a command said as more of the task: "and then go to the bedroom".
+
+    Without such a word a new command replaces the task: that is what a person means
+    by "go to the bedroom" after "pick up a pepsi" when no question is pending.
+    """
+    words = tuple(answers.words_of(text))
+    return any(words[: len(start)] == start for start in _GO_ON)
+
+
+def after_task(understanding: Understanding, task: Sequence[Frame]) -> Understanding:
+    """Return the understanding with the task's frames first (its question renumbered)."""
+    frames = tuple(f for f in understanding.frames if f not in task)
+    clarify = understanding.clarify
+    if clarify is not None and clarify.frame is not None:
+        clarify = replace(clarify, frame=clarify.frame + len(task))
+    return replace(understanding, frames=(*task, *frames), clarify=clarify)

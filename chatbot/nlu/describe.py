@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+from kb.facts import Pred
 from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame
-from kb.snapshot import Entity
+from kb.snapshot import Entity, KnowledgeSnapshot
 
 _VERBS = {
     Action.GET: "get",
@@ -26,6 +27,9 @@ def name_phrase(name: str | None, entities: Mapping[str, Entity], frame: Frame |
     if name == ROBOT:
         return "me"
     entity = entities.get(name)
+    if entity is not None and entity.assumed and not entity.name:
+        # one the robot was told of or assumed: its minted id ("water_1") is no name
+        return f"the {entity.type.replace('_', ' ')}"
     if entity is not None:
         top_is_person = entity.name and entity.name[:1].isupper()
         return entity.name if top_is_person else f"the {entity.label}"
@@ -88,3 +92,60 @@ def or_and_list(items: Sequence[str], word: str = "or") -> str:
 def choice_labels(ids: Sequence[str], entities: Mapping[str, Entity]) -> list[str]:
     """Return "the kitchen table", "Mary" ... for entity ids, in order."""
     return [name_phrase(i, entities, None) for i in ids]
+
+
+def place_words(place: str, preposition: str, snapshot: KnowledgeSnapshot) -> str:
+    """Return "on the fridge in the kitchen" (the room left out where the name says it)."""
+    words = f"{preposition} {name_phrase(place, snapshot.entities, None)}"
+    rooms = (
+        str(f.args[1])
+        for f in snapshot.believed_facts()
+        if f.pred is Pred.IN_ROOM and f.args[0] == place and not snapshot.is_a(place, "room")
+    )
+    room = next(rooms, None)
+    if room is None:
+        return words
+    room_words = name_phrase(room, snapshot.entities, None)
+    if room_words.removeprefix("the ") in words:
+        return words
+    return f"{words} in {room_words}"
+
+
+def looking_text(
+    guesses: Sequence[tuple[str, bool, int, str]],
+    frames: Sequence[Frame],
+    snapshot: KnowledgeSnapshot,
+) -> str:
+    """Return "I don't know where a pepsi is; I'll look on the fridge in the kitchen first."
+
+    ``guesses`` are (kind or id, is a person, how many, first place) as the plan assumed.
+    """
+    by_place: dict[tuple[str, str, bool], list[tuple[str, int]]] = {}
+    told_rooms = {str(f.args[0]) for f in snapshot.assumed_facts() if f.pred is Pred.IN_ROOM}
+    for name, person, count, place in guesses:
+        preposition = "near" if person else "in" if snapshot.is_a(place, "room") else "on"
+        # told the room, the robot only guesses where in it: it does not say "I don't know"
+        key = (place, preposition, name in told_rooms)
+        by_place.setdefault(key, []).append((name, count))
+    sentences = []
+    for (place, preposition, room_told), things in by_place.items():
+        subjects = or_and_list(
+            [_sought_phrase(name, frames, snapshot) for name, _ in things], "and"
+        )
+        where = place_words(place, preposition, snapshot)
+        if room_told:
+            sentences.append(f"I'll look for {subjects} {where} first.")
+            continue
+        plural = len(things) > 1 or things[0][1] > 1
+        sentences.append(
+            f"I don't know where {subjects} {'are' if plural else 'is'}; I'll look {where} first."
+        )
+    return " ".join(sentences)
+
+
+def _sought_phrase(name: str, frames: Sequence[Frame], snapshot: KnowledgeSnapshot) -> str:
+    """Return how the command named what is sought: "a pepsi", "two apples", "James"."""
+    if name in snapshot.entities:
+        return name_phrase(name, snapshot.entities, None)
+    frame = next((f for f in frames if f.object == name), None)
+    return name_phrase(name, snapshot.entities, frame)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from asp.planner import Planner
+from asp.request import plan_frames
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
 from chatbot.nlu.conllu import parse_from_conllu
 from chatbot.nlu.parse import Parse
@@ -99,6 +100,21 @@ PARSES = {
 3 a a DET DT _ 4 det
 4 unicorn unicorn NOUN NN _ 1 obj
 """,
+    "bring me a red apple": """
+1 bring bring VERB VB _ 0 root
+2 me I PRON PRP _ 1 iobj
+3 a a DET DT _ 5 det
+4 red red ADJ JJ _ 5 amod
+5 apple apple NOUN NN _ 1 obj
+""",
+    "and then go to the kitchen": """
+1 and and CCONJ CC _ 3 cc
+2 then then ADV RB _ 3 advmod
+3 go go VERB VB _ 0 root
+4 to to ADP IN _ 6 case
+5 the the DET DT _ 6 det
+6 kitchen kitchen NOUN NN _ 3 obl
+""",
     "go to the kitchen": """
 1 go go VERB VB _ 0 root
 2 to to ADP IN _ 4 case
@@ -174,19 +190,85 @@ def test_a_new_command_instead_of_an_answer_is_taken_as_a_command(dialogue: Dial
     assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == "kitchen"
 
 
-def test_a_thing_known_nowhere_asks_where_to_look(dialogue: Dialogue) -> None:
+def _guessed_place(reply: Reply) -> str:
+    """Return where the plan of ``reply`` assumed (guessed) the thing sought first is."""
+    assert reply.plan is not None
+    guessed = [a for a in reply.plan.assumptions if a.source is Source.GUESSED]
+    assert guessed, "the plan should rest on a guess"
+    return str(guessed[0].fact.args[1])
+
+
+def test_a_thing_known_nowhere_is_searched_for_without_a_question(dialogue: Dialogue) -> None:
     reply = _say(dialogue, "bring me a coke")
-    assert reply.kind is ReplyKind.QUESTION and reply.text == "Where should I look for a coke?"
+    assert reply.kind is ReplyKind.PLAN and dialogue.pending is None
 
 
-def test_the_place_answered_becomes_the_source(dialogue: Dialogue) -> None:
-    reply = _say(dialogue, "bring me a coke", "in the kitchen")
-    assert reply.kind is ReplyKind.PLAN and reply.frames[0].source == "kitchen"
+def test_the_plan_says_where_it_looks_first_from_its_own_guess(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
+    reply = _say(dialogue, "bring me a coke")
+    place = kb.snapshot().entities[_guessed_place(reply)].label
+    assert f"I don't know where a coke is; I'll look on the {place}" in reply.text
 
 
-def test_i_dont_know_plans_without_a_source(dialogue: Dialogue) -> None:
-    reply = _say(dialogue, "bring me a coke", "I don't know")
-    assert reply.kind is ReplyKind.PLAN and reply.frames[0].source is None
+def test_a_thing_with_a_place_said_gets_no_guess(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "bring me a coke from the kitchen")
+    assert reply.kind is ReplyKind.PLAN and "I don't know where" not in reply.text
+
+
+def test_a_hint_after_the_plan_is_a_told_assumption(dialogue: Dialogue, kb: KnowledgeBase) -> None:
+    reply = _say(dialogue, "bring me a coke", "I think it's in the cupboard")
+    snapshot = kb.snapshot()
+    told = [
+        a.fact.args[0]
+        for a in snapshot.assumptions
+        if a.source is Source.TOLD and a.fact == Fact(Pred.IS_PLACED, (a.fact.args[0], "cupboard"))
+    ]
+    assert reply.kind is ReplyKind.ACK and reply.frames == dialogue.last_frames
+    assert [snapshot.entities[str(t)].type for t in told] == ["coke"]
+
+
+def test_the_hint_outranks_the_guess_when_the_task_is_replanned(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
+    first = _say(dialogue, "bring me a coke")
+    guess = _guessed_place(first)
+    hinted = "cupboard" if guess != "cupboard" else "fridge"
+    _say(dialogue, f"try the {hinted}")
+    again = plan_frames(first.frames, kb.snapshot(), Planner(time_limit_s=20))
+    looked = [s.args[1] for s in again.steps if s.action == "findObj"]
+    assert looked[:1] == [hinted]
+
+
+def test_the_hint_is_said_back_with_its_place(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "bring me a coke", "it's in the cupboard")
+    assert reply.text == "OK, I'll look for a coke in the cupboard in the kitchen first."
+
+
+def test_a_hint_keeps_the_colour_asked_for(dialogue: Dialogue, kb: KnowledgeBase) -> None:
+    _say(dialogue, "bring me a red apple", "they're on the counter")
+    facts = kb.snapshot().assumed_facts()
+    on_counter = [f.args[0] for f in facts if f.pred is Pred.IS_PLACED and f.args[1] == "counter"]
+    assert on_counter and all(Fact(Pred.COLOUR, (t, "red")) in facts for t in on_counter)
+
+
+def test_a_command_after_a_search_is_no_hint(dialogue: Dialogue, kb: KnowledgeBase) -> None:
+    _say(dialogue, "bring me a coke")
+    before = set(kb.assumptions())
+    reply = _say(dialogue, "go to the kitchen")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["kitchen"]
+    assert set(kb.assumptions()) == before
+
+
+def test_and_then_extends_the_task(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "bring me a coke", "and then go to the kitchen")
+    assert reply.kind is ReplyKind.PLAN
+    assert [(f.object, f.goal) for f in reply.frames] == [("coke", "speaker"), (None, "kitchen")]
+
+
+def test_a_place_named_without_a_search_is_no_hint(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "bring me the cup from the dining table", "in the cupboard")
+    assert reply.kind is not ReplyKind.ACK or not reply.frames
 
 
 def test_a_statement_of_where_a_thing_is_becomes_a_told_assumption(
@@ -213,9 +295,14 @@ def test_a_statement_of_where_a_person_is_becomes_an_assumption(
     assert kb.is_assumed(Fact(Pred.IN_ROOM, ("mary", "bedroom")))
 
 
-def test_a_statement_answering_where_to_look_answers_it(dialogue: Dialogue) -> None:
+def test_a_statement_about_the_thing_searched_for_steers_the_search(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
     reply = _say(dialogue, "bring me a coke", "the coke is in the kitchen")
-    assert reply.kind is ReplyKind.PLAN and reply.frames[0].source == "kitchen"
+    facts = kb.snapshot().assumed_facts()
+    assert reply.kind is ReplyKind.ACK
+    assert reply.text == "OK, I'll look for a coke in the kitchen first."
+    assert any(f.pred is Pred.IN_ROOM and f.args[1] == "kitchen" for f in facts)
 
 
 def test_an_unknown_person_is_asked_about(dialogue: Dialogue) -> None:
@@ -307,14 +394,15 @@ def test_a_reply_kind_and_its_payload_go_together() -> None:
         Reply("plan?", ReplyKind.PLAN)
 
 
-def test_a_person_known_nowhere_is_asked_about_and_the_answer_is_assumed(
+def test_a_person_known_nowhere_is_searched_for_and_a_hint_about_him_assumed(
     dialogue: Dialogue, kb: KnowledgeBase
 ) -> None:
     first = _say(dialogue, "bring the blue book to James")
     reply = _say(dialogue, "he is in the kitchen")
-    assert first.text == "Where can I find James?"
+    assert first.kind is ReplyKind.PLAN and "I don't know where James is" in first.text
     assert kb.is_assumed(Fact(Pred.IN_ROOM, ("james", "kitchen")))
-    assert reply.kind is ReplyKind.PLAN
+    assert reply.kind is ReplyKind.ACK
+    assert reply.text == "OK, I'll look for James in the kitchen first."
 
 
 def test_stop_says_it_stops(dialogue: Dialogue) -> None:

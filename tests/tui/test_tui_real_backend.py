@@ -25,7 +25,7 @@ async def wait_long(pilot: Pilot[None], condition: Callable[[], bool]) -> None:
         await pilot.pause(0.1)
 
 
-async def test_a_question_answered_in_the_chat_runs_the_plan_on_the_robot_to_done(
+async def test_a_hint_given_in_the_chat_after_the_plan_runs_it_on_the_robot_to_done(
     tmp_path: Path,
 ) -> None:
     backend = SimBackend(
@@ -37,7 +37,10 @@ async def test_a_question_answered_in_the_chat_runs_the_plan_on_the_robot_to_don
         for key in "bring me a coke":
             await pilot.press("space" if key == " " else key)
         await pilot.press("enter")
-        await wait_long(pilot, lambda: any("Where" in t for t in lines_from(app, Speaker.ROBOT)))
+        # no question: it says where it looks first, and takes the hint that follows
+        await wait_long(
+            pilot, lambda: any("I don't know where" in t for t in lines_from(app, Speaker.ROBOT))
+        )
         for key in "in the kitchen":
             await pilot.press("space" if key == " " else key)
         await pilot.press("enter")
