@@ -204,7 +204,9 @@ pick_place(L,t) :- unseen(X,t), search_at(X,L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), pick_place(L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L),t).
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
-steps_left(t,S) :- lower(t), one_gripper,
+% (Not with a put still to do: the next pickup may be at the table just put on.)
+put_left(t) :- todo(_,L,t), dom(furniture,L).
+steps_left(t,S) :- lower(t), one_gripper, not put_left(t),
    S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn, A != moveTo; M,alternate : alternate(M,t);
               G,give,K : choice_left(K,G,_,t); P,pickup,K : choice_left(K,_,P,t);
               1,extra_stop : extra_stop(t);

@@ -84,3 +84,15 @@ def test_putting_things_on_tables_gets_a_shortest_plan_counted_from_its_bound() 
     problem = problem_for(frames, cups_world())
     result = Planner().plan(problem)
     assert len(result.steps) == shortest_length(problem, limit=24)
+
+
+def test_with_one_hand_a_pickup_right_where_a_thing_was_put_down_is_counted_right() -> None:
+    # cup2 waits on the bench where cup1 goes: no move between the putdown and the
+    # pickup, which the one-hand bound (a move per pickup and per give) must allow.
+    frames = [Frame(Action.PUT, object="cup1", goal="bench"),
+              Frame(Action.GIVE, object="cup2", goal="jamie")]
+    problem = problem_for(frames, cups_world())
+    result = Planner().plan(problem)
+    assert len(result.steps) == shortest_length(problem, limit=16)
+    # a bound one too high starts a horizon past the plan (which then ends in a wait)
+    assert result.stats.horizon == len(result.steps)
