@@ -9,6 +9,7 @@ back to world ids, which perception needs to name what the camera sees.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,8 +17,11 @@ import pybullet as pb
 
 from kb.worldspec import DoorSpec, FurnitureSpec, ObjectSpec, PersonSpec, WorldSpec
 from sim import bodies, layout, shapes
+from sim.navgrid import NavGrid
 from sim.scene import BoxGeom, HouseScene, ThingPose
 from sim.shapes import Shape, ShapeKind
+
+Point = tuple[float, float]
 
 PERSON_HEIGHT = 1.7
 HAND_HEIGHT = 1.0
@@ -55,6 +59,7 @@ class House:
         self.blocks: dict[str, int] = {}
         self.things: dict[str, Thing] = {}
         self.body_of: dict[int, str] = {}
+        self._nav: NavGrid | None = None
         self._build_static()
         for door in world.doors:
             self.door_body[door.id] = bodies.box(
@@ -175,7 +180,7 @@ class House:
         if person.near is None:
             raise layout.SimError(f"{person.id} has no place to stand (no `near`)")
         taken = [self.position(t.id)[:2] for t in self.things.values() if t.kind == "person"]
-        x, y = layout.person_spot(self.world, person.near, taken)
+        x, y = layout.person_spot(self.world, person.near, taken, self._servable(taken))
         r = layout.PERSON_RADIUS
         standing = Shape(ShapeKind.CYLINDER, (r, r, PERSON_HEIGHT / 2), mass=0.0)
         body = bodies.primitive(
@@ -224,11 +229,33 @@ class House:
         self.client.resetBasePositionAndOrientation(thing.body, (x, y, z), (0, 0, 0, 1))
         self.client.resetBaseVelocity(thing.body, (0, 0, 0), (0, 0, 0))
 
+    def _servable(self, taken: list[Point]) -> Callable[[Point], bool]:
+        """Return whether the robot could get next to a person standing at a spot: a
+        free spot beside them with a way to it from the middle of their room (free
+        floor alone is not enough: between a bed, a nightstand and a wall it is boxed in)."""
+        if self._nav is None:
+            self._nav = NavGrid(self.world)
+        others = self._nav.with_obstacles((), taken)
+
+        def servable(spot: Point) -> bool:
+            room = self.world.room_at(spot)
+            spec = None if room is None else self.world.room(room)
+            if room is None or spec is None:
+                return False
+            grid = others.with_obstacles((), [spot])
+            start = grid.nearest_free(spec.centre, (room,), within=3.0)
+            return start is not None and any(
+                grid.free(beside, (room,)) and grid.path(start, beside, (room,)) is not None
+                for beside in layout.approach_spots(spot)
+            )
+
+        return servable
+
     def move_person(self, person_id: str, near: str) -> None:
         thing = self.things.pop(person_id)
         taken = [self.position(t.id)[:2] for t in self.things.values() if t.kind == "person"]
         self.things[person_id] = thing
-        x, y = layout.person_spot(self.world, near, taken)
+        x, y = layout.person_spot(self.world, near, taken, self._servable(taken))
         self.client.resetBasePositionAndOrientation(
             thing.body, (x, y, PERSON_HEIGHT / 2), (0, 0, 0, 1)
         )

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from kb import geometry
@@ -28,6 +29,9 @@ STANDOFF = 0.1
 APPROACH_DEPTH = 2 * ROBOT_RADIUS + 0.15
 """Free floor needed in front of a side for the robot to stand and turn there."""
 PERSON_RADIUS = 0.2
+
+PERSON_APPROACH = 0.75
+"""How far from a person's centre the robot stops to hand over (centre to centre)."""
 REACH_BAND = 0.32
 """How far in from an approachable edge the sim puts objects, so the arm reaches them."""
 
@@ -288,10 +292,17 @@ def _free_spot(
     raise SimError(f"{object_id} does not fit on {item.id}: its surface is full")
 
 
-def person_spot(world: WorldSpec, near: str, taken: list[Point]) -> Point:
+def person_spot(
+    world: WorldSpec,
+    near: str,
+    taken: list[Point],
+    servable: Callable[[Point], bool] | None = None,
+) -> Point:
     """Return where a person near ``near`` (furniture) stands: off a free side, to one end.
 
-    The middle of the best side is left for the robot. Raise SimError if no spot is free.
+    The middle of the best side is left for the robot; ``servable`` (if given) says
+    whether the robot can get to a spot beside the person there. Raise SimError if no
+    spot is free.
     """
     item = world.furniture_by_id(near)
     if item is None:
@@ -305,6 +316,7 @@ def person_spot(world: WorldSpec, near: str, taken: list[Point]) -> Point:
                 if (
                     _person_fits(world, room, spot, taken)
                     and nearest_furniture(world, spot) == near
+                    and (servable is None or servable(spot))
                 ):
                     return spot
     raise SimError(f"no free floor near {near!r} for a person to stand")
@@ -319,6 +331,15 @@ def nearest_furniture(world: WorldSpec, spot: Point, within: float = 1.5) -> str
         if d <= within and (best is None or d < best[0]):
             best = (d, item.id)
     return None if best is None else best[1]
+
+
+def approach_spots(person: Point) -> list[Point]:
+    """Return the 16 spots around a person where the robot may stop to hand over."""
+    px, py = person
+    return [
+        (px + PERSON_APPROACH * math.cos(a), py + PERSON_APPROACH * math.sin(a))
+        for a in (k * math.pi / 8 for k in range(16))
+    ]
 
 
 def _person_fits(world: WorldSpec, room: Rect, spot: Point, taken: list[Point]) -> bool:

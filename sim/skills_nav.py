@@ -73,13 +73,12 @@ def _go_to_person(sim: Sim, person: str, room: str) -> Result:
         return SkillStatus.FAILED, f"{person} is not in {room}"
     grid = sim.nav_grid()
     rx, ry, _ = sim.body.pose
-    around = [
-        (px + 0.75 * math.cos(a), py + 0.75 * math.sin(a))
-        for a in (k * math.pi / 8 for k in range(16))
-    ]
+    around = layout.approach_spots((px, py))
     around.sort(key=lambda p: math.dist(p, (rx, ry)))
     for spot in around:
-        if grid.free(spot, (room,)):
+        # Free floor is not enough: a spot boxed in by furniture (between a bed and a
+        # nightstand) has no way to it, and another side of the person may have one.
+        if grid.free(spot, (room,)) and grid.path((rx, ry), spot, (room,)) is not None:
             yaw = math.atan2(py - spot[1], px - spot[0])
             status, reason = drive(sim, (spot[0], spot[1], yaw), (room,))
             if status is not SkillStatus.SUCCEEDED:
@@ -87,7 +86,7 @@ def _go_to_person(sim: Sim, person: str, room: str) -> Result:
             sim.near, sim.side = person, None
             sim.arrived(person)
             return SkillStatus.SUCCEEDED, f"next to {person}"
-    return SkillStatus.FAILED, f"there is no free floor next to {person}"
+    return SkillStatus.FAILED, f"there is no way to the floor next to {person}"
 
 
 def move_in(sim: Sim, step: Step) -> Result:
