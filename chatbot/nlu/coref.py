@@ -75,8 +75,6 @@ def _with_qualities(bound: Mention, candidate: Mention) -> Mention:
         colour=bound.colour or candidate.colour,
         size=bound.size or candidate.size,
         owner=bound.owner or candidate.owner,
-        number=bound.number if bound.number is not None else candidate.number,
-        plural=bound.plural or candidate.plural,
     )
 
 
