@@ -38,13 +38,13 @@ def subject_at(
     owner: str | None = None
     if word in POSSESSIVES and index + 2 < len(words) and lowers[index + 1] in RELATIONS:
         # "my friend Tom", "my sister Lisa": the person, and what the word says of them
-        named = words[index + 2]
+        said_name = words[index + 2]
         gender = RELATIONS[lowers[index + 1]]
-        known = person_named(named, lexicon)
+        known = person_named(said_name, lexicon)
         if known is not None:
             return Told(Phrase(Sense(known, "human", True), index + 2), gender=gender), index + 3
-        if is_new_name(named, lexicon):
-            return Told(None, named.text.capitalize(), gender), index + 3
+        if is_new_name(said_name, lexicon):
+            return Told(None, said_name.text.capitalize(), gender), index + 3
         return None
     if word in POSSESSIVES:
         owner = owner_of(word, lexicon, scratch)

@@ -186,3 +186,10 @@ def test_a_pronoun_for_a_told_thing_keeps_its_colour(dialogue: Dialogue) -> None
     reply = dialogue.handle("Put it on the dining table.")
     colours = [m.value for m in reply.frames[0].modifiers if m.attr.value == "colour"]
     assert reply.kind is ReplyKind.PLAN and colours == ["white"]
+
+
+def test_a_person_named_with_what_they_are_to_the_speaker_is_introduced(
+    kb: KnowledgeBase,
+) -> None:
+    (fact,) = _read("My friend Tom is in the living room", kb).facts
+    assert (fact.new_name, fact.place.name if fact.place else None) == ("Tom", "living_room")
