@@ -43,7 +43,6 @@ def test_colours_and_words_like_other_are_judged() -> None:
 def test_the_plan_reply_says_what_the_robot_cannot_judge() -> None:
     kb = KnowledgeBase.from_world(load_world(None))
     dialogue = Dialogue(kb, OneParse(HEAVIEST_CUP), Planner())
-    assert dialogue.handle("give me the heaviest cup").kind is ReplyKind.QUESTION  # where?
-    reply = dialogue.handle("in the kitchen")
+    reply = dialogue.handle("give me the heaviest cup")  # no cup known: searched for at once
     assert reply.kind is ReplyKind.PLAN
     assert "I can't tell what is 'heaviest'" in reply.text

@@ -59,8 +59,7 @@ def test_the_plan_reply_says_how_the_robot_read_a_slip(understander: Understande
     parser: Parser = understander.parser  # type: ignore[assignment]
     with KnowledgeBase.from_world(load_world(None)) as kb:
         dialogue = Dialogue(kb, parser, Planner())
-        assert dialogue.handle("bring me a cokee").kind is ReplyKind.QUESTION  # where?
-        reply = dialogue.handle("in the kitchen")
+        reply = dialogue.handle("bring me a cokee")  # no coke known: searched for at once
     assert reply.kind is ReplyKind.PLAN
     assert "(I read 'cokee' as 'coke'.)" in reply.text
 
