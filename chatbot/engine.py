@@ -27,7 +27,7 @@ from asp.planner import Planner
 from asp.task import Limits
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
 from chatbot.event_views import EventViews, KnowledgeListener
-from chatbot.nlu.describe import choice_labels
+from chatbot.nlu.describe import choice_labels, describe_frames
 from chatbot.nlu.understand import Parser
 from chatbot.session import BackendError, Busy, RobotSaid, SessionEvent, TaskEnded
 from kb.frames import Frame
@@ -106,10 +106,11 @@ class RobotSession:
         reply = self.dialogue.handle(text)
         if reply.kind is ReplyKind.CANCELLED and self.busy:
             self.executive.request_stop()
-        turn.reply = reply.text
-        self.say(reply.text, self._choices(reply))
+        frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
+        turn.reply = self._only_what_is_left(reply, frames)
+        self.say(turn.reply, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
-            self._start_task(self._still_to_do(reply.frames))
+            self._start_task(frames)
         elif reply.kind is ReplyKind.ACK and reply.frames and self._steerable(reply.frames):
             # a hint where to look ("it's in the cupboard"): the task is replanned with it
             # from where the robot is, and keeps what it holds
@@ -168,6 +169,15 @@ class RobotSession:
             return frames
         done = len(last.frames)
         return frames[done:] if frames[:done] == last.frames and frames[done:] else frames
+
+    def _only_what_is_left(self, reply: Reply, frames: tuple[Frame, ...]) -> str:
+        """Return the reply, saying only what is left to do when a done task was extended."""
+        if not frames or frames == reply.frames:
+            return reply.text
+        entities = self.kb.snapshot().entities
+        said = f"OK, I will {describe_frames(reply.frames, entities)}."
+        left = f"OK, I will {describe_frames(frames, entities)}."
+        return reply.text.replace(said, left, 1)
 
     def _steerable(self, frames: tuple[Frame, ...]) -> bool:
         """Return True if a hint about ``frames`` should (re)start their task: it runs,
