@@ -138,7 +138,9 @@ def bind_slots(slots: SlotMentions, action: Action, discourse: Discourse) -> Slo
             mention = found if found is not None else mention
         else:
             discourse.remember(mention)
-        if owner is not mention.owner:
+        if owner is not None and owner is not mention.owner:
+            # the owner said wins; "bring it to her" after "Mary left her cup ..."
+            # keeps the owner "it" took from the cup
             mention = replace(mention, owner=owner)
         bound[slot] = mention
     return SlotMentions(bound["object"], bound["source"], bound["goal"])

@@ -69,7 +69,7 @@ def subject_at(
     found = _noun_at(lowers, index, lexicon)
     if found is None:
         return _ellipsis(lowers, start, index, owner, scratch) or _unknown_noun(
-            words, index, owner
+            words, start, index, owner
         )
     index, length, sense = found
     if sense.top in ("room", "furniture") or sense.name == "robot":
@@ -109,18 +109,25 @@ def _misspelt_at(lowers: list[str], index: int, lexicon: Lexicon) -> tuple[int, 
     return (1, sense) if sense is not None else None
 
 
-def _unknown_noun(words: list[Word], index: int, owner: str | None) -> tuple[Told, int] | None:
-    """ "my phone is on the bed": a thing the robot has no word for, named back."""
+def _unknown_noun(
+    words: list[Word], start: int, index: int, owner: str | None
+) -> tuple[Told, int] | None:
+    """ "my phone is on the bed", "two towels are ...": a thing the robot has no word
+    for, named back. A bare word first ("blorp is ...") is no thing said."""
+    while index < len(words) and _is_adjective(words[index].lower):
+        index += 1
+    if index + 1 >= len(words) or words[index + 1].lower not in COPULAS:
+        return None
     word = words[index].lower
-    if (
-        index + 1 >= len(words)
-        or words[index + 1].lower not in COPULAS
-        or not word.isalpha()
-        or word in NOT_NAMES
-        or (index == 0 and owner is None)
-    ):
+    if not word.isalpha() or word in NOT_NAMES or (index == start and owner is None):
         return None
     return Told(None, owner=owner, unknown=word), index + 1
+
+
+def _is_adjective(word: str) -> bool:
+    return bool(colour_of(word) or size_of(word)) or (
+        number_value([word]) is not None and word not in ("a", "an")
+    )
 
 
 def _pronoun_subject(

@@ -70,7 +70,8 @@ def learn(kb: KnowledgeBase, statement: Statement) -> Lesson:
         earlier = ids_of[told.same_as] if told.same_as is not None else ()
         ids_of.append(earlier)
         if told.unknown is not None:
-            lesson.unclear.append(f"I don't know what a {told.unknown} is.")
+            word = told.unknown
+            lesson.unclear.append(f"I don't know the word '{word}', so I can't remember that.")
             continue
         place = _place_of(kb.snapshot(), told)
         if told.place is not None and place is None:

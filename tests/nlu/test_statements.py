@@ -193,3 +193,15 @@ def test_a_person_named_with_what_they_are_to_the_speaker_is_introduced(
 ) -> None:
     (fact,) = _read("My friend Tom is in the living room", kb).facts
     assert (fact.new_name, fact.place.name if fact.place else None) == ("Tom", "living_room")
+
+
+def test_a_thing_the_robot_has_no_word_for_is_named_back(kb: KnowledgeBase) -> None:
+    lesson = learn(kb, _read("Two towels are on the nightstand", kb))
+    assert not lesson.learned and "'towels'" in lesson.unclear[0]
+
+
+def test_a_pronoun_for_a_told_thing_keeps_its_owner(dialogue: Dialogue) -> None:
+    dialogue.handle("Mary left her cup on the dining table.")
+    reply = dialogue.handle("Bring it back to her.")
+    owners = [m.value for m in reply.frames[0].modifiers if m.attr.value == "owner"]
+    assert reply.frames[0].goal == "mary" and owners == ["mary"]
