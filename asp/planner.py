@@ -59,13 +59,13 @@ a few steps and clingo's optimisation picks the trips that pass the fewest doors
 Up to this size door-by-door plans are found fast and are shortest outright.
 """
 
-EXACT_CONFLICTS = 1_000
+EXACT_CONFLICTS = 2_000
 """Conflicts the step-by-step search may take over all its horizons before the planner
 finds a plan one goal at a time instead (anytime): counted in conflicts, not seconds,
 so that the plan does not change with the machine's load. One or two goals take a
-few hundred; four deliveries with two grippers tens of thousands. (2,000 made the
-same plans on plan_bench.py and the dev seeds of hard_plan_bench.py, with 30% more
-CPU time.)"""
+few hundred; four deliveries with two grippers tens of thousands. (1,000 took 30%
+less CPU time on hard_plan_bench.py, but made longer plans where 2,000 proved the
+shortest: 17 steps for 14, 25 for 22.)"""
 
 ROOM_TRAVEL_DELIVERIES = 3
 """Deliveries from which trips are planned room to room in any house: the orders to
