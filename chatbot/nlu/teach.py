@@ -369,11 +369,17 @@ def tell_where_to_look(
     the hint must steer the task replanned with it. They get the ``qualities`` the task
     asks for (colour, size), or the planner could not use them. Returns the ids.
     """
-    if name in kb.snapshot().entities:
+    snapshot = kb.snapshot()
+    if name in snapshot.entities:
         assume_place(kb, name, place, person=person)
         return [name]
-    made = []
-    for _ in range(min(max(count, 1), MAX_TOLD_COUNT)):
+    # the same hint said twice is one: those already told to be there count
+    there = {Fact(Pred.IN_ROOM if place.top == "room" else Pred.IS_PLACED, (e.id, place.name))
+             for e in snapshot.of_type(name) if e.assumed}
+    told = [str(a.fact.args[0]) for a in snapshot.assumptions
+            if a.source is Source.TOLD and a.fact in there]
+    made = told[:count]
+    for _ in range(min(max(count, 1), MAX_TOLD_COUNT) - len(made)):
         entity = kb.add_entity(name, assumed=True)
         kb.believe(Fact(Pred.GRASPABLE, (entity.id,)), kb.now)
         for pred, value in qualities:

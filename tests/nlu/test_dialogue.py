@@ -252,6 +252,22 @@ def test_a_hint_keeps_the_colour_asked_for(dialogue: Dialogue, kb: KnowledgeBase
     assert on_counter and all(Fact(Pred.COLOUR, (t, "red")) in facts for t in on_counter)
 
 
+def test_the_same_hint_twice_is_one_told_thing(dialogue: Dialogue, kb: KnowledgeBase) -> None:
+    _say(dialogue, "bring me a coke", "it's in the cupboard", "I think it's in the cupboard")
+    told = [a.fact for a in kb.assumptions() if a.source is Source.TOLD]
+    assert len([f for f in told if f.pred is Pred.IS_PLACED and f.args[1] == "cupboard"]) == 1
+
+
+def test_a_place_to_try_if_not_there_is_looked_at_too(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "bring me a coke", "it's in the cupboard", "if not, try the fridge")
+    assert reply.text == "OK, I'll also look for a coke on the fridge in the kitchen."
+
+
+def test_i_dont_know_to_a_search_lets_it_go_on(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "bring me a coke", "I don't know")
+    assert reply.kind is ReplyKind.ACK and reply.frames == ()
+
+
 def test_a_command_after_a_search_is_no_hint(dialogue: Dialogue, kb: KnowledgeBase) -> None:
     _say(dialogue, "bring me a coke")
     before = set(kb.assumptions())
