@@ -142,7 +142,8 @@ def _pronoun_subject(
         return None
     known = found.name in lexicon.entity_tops
     if found.top == "human" and not known:  # a person named earlier, new to the robot
-        return Told(None, found.name.capitalize(), found.gender), index + 1
+        gender = found.gender or {"she": "female", "he": "male"}.get(word)
+        return Told(None, found.name.capitalize(), gender), index + 1
     sense = Sense(found.name, found.top, known, found.plural)
     phrase = Phrase(sense, index, found.colour, found.size, found.number)
     return Told(phrase, owner=found.owner.name if found.owner else None, pronoun=True), index + 1

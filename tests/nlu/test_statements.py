@@ -205,3 +205,8 @@ def test_a_pronoun_for_a_told_thing_keeps_its_owner(dialogue: Dialogue) -> None:
     reply = dialogue.handle("Bring it back to her.")
     owners = [m.value for m in reply.frames[0].modifiers if m.attr.value == "owner"]
     assert reply.frames[0].goal == "mary" and owners == ["mary"]
+
+
+def test_she_says_the_gender_of_a_person_named_before_her(kb: KnowledgeBase) -> None:
+    learn(kb, _read("give Lisa a cup, she is in the bedroom", kb))
+    assert kb.snapshot().entities["lisa"].type == "female"
