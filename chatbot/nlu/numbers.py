@@ -11,7 +11,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
-from chatbot.nlu.slots import MAX_COUNT
+from asp.goals import MAX_COUNT
 from kb.lexicon import number_value
 from kb.lexicon_words import DIGITS, NUMBER_WORDS
 

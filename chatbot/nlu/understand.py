@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Any, Protocol
 
+from asp.goals import MAX_COUNT
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
@@ -20,7 +21,7 @@ from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.leftovers import split_code, unread_words
 from chatbot.nlu.numbers import BadCount, bad_count
 from chatbot.nlu.parse import Parse
-from chatbot.nlu.slots import MAX_COUNT, Problem, ProblemKind, SlotMentions
+from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
 from kb.frames import Frame
 from kb.lexicon import Lexicon
