@@ -348,6 +348,8 @@ class Dialogue:
     def _answer_slot(self, text: str, pending: _Pending, lexicon: Lexicon) -> Reply | None:
         """Fill the slot a WHERE / WHAT / pronoun question is about with the phrase said."""
         question = pending.question
+        if looks_like_command(text, lexicon, after_first=True):
+            return None  # "Which books do you have? Whatever. Bring James a pepsi."
         wants_place = question.kind is ClarifyKind.WHERE
         wants_person = question.kind is ClarifyKind.WHO
         for phrase in answers.known_phrases(text, lexicon):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -98,10 +99,20 @@ def is_name(question: Clarify) -> bool:
     return question.question.startswith("Who is ")
 
 
-def looks_like_command(text: str, lexicon: Lexicon) -> bool:
-    """Return True if a reply starts with an action verb: a new command, not an answer."""
-    words = [w for w in answers.words_of(text) if w not in ("please", "robot", "now", "then")]
-    return bool(words) and verb_action(words[0]) is not None
+_LEAD_INS = frozenset({"please", "robot", "now", "then", "and", "so", "ok", "okay", "oh", "ah",
+                       "hmm", "um", "well", "just", "whatever"})
+
+
+def looks_like_command(text: str, lexicon: Lexicon, *, after_first: bool = False) -> bool:
+    """Return True if a sentence of a reply starts with an action verb: a new command, not
+    an answer ("hmm. go to the kitchen", "Ah, whatever. Bring James a pepsi."); with
+    ``after_first``, only a sentence after the first counts (the reply moved on)."""
+    sentences = [s for s in re.split(r"[.?!;]+", text) if s.strip()]
+    for said in sentences[1:] if after_first else sentences:
+        words = [w for w in answers.words_of(said) if w not in _LEAD_INS]
+        if words and verb_action(words[0]) is not None:
+            return True
+    return False
 
 
 def reworded(question: Clarify) -> Clarify:

@@ -7,6 +7,7 @@ import pytest
 from asp.planner import Planner
 from asp.request import plan_frames
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
+from chatbot.nlu.checks import looks_like_command
 from chatbot.nlu.conllu import parse_from_conllu
 from chatbot.nlu.parse import Parse
 from kb.facts import Fact, Pred
@@ -428,3 +429,11 @@ def test_stop_says_it_stops(dialogue: Dialogue) -> None:
 
 def test_why_asks_the_caller_to_explain(dialogue: Dialogue) -> None:
     assert _say(dialogue, "why?").kind is ReplyKind.EXPLAIN
+
+
+def test_a_command_after_an_aside_is_no_answer(dialogue: Dialogue) -> None:
+    lexicon = dialogue.lexicon()
+    assert looks_like_command("hmm. go to the kitchen", lexicon)
+    aside = "Which books? Ah, whatever. Bring James a pepsi."
+    assert looks_like_command(aside, lexicon, after_first=True)
+    assert not looks_like_command("the kitchen one, please", lexicon)
