@@ -3,19 +3,21 @@
 % shortest plan, so plans stay minimal; they only spare the solver from proving the
 % same thing many times over.
 
-% Waiting, goal by goal only (asp/serial.py): the planner reaches the goals one more
-% at a time (part(K,t): goal K holds at t), the steps for those before fixed, and
-% the horizons past the last goal reached are waits, a suffix; clingo's optimisation
-% cuts the real steps down. Step by step (serial false) there is no wait: the first
-% horizon that has a plan has none, and ruling waits out costs the solver nothing.
+% Waiting: a plan shorter than the horizon ends in waits, once every goal holds, so
+% one ground program serves both searches: step by step (the first horizon that has
+% a plan has no wait in it) and anytime, where the planner grounds a horizon longer
+% than the plan and clingo's optimisation cuts the real steps down (#minimize below).
+% To find a first plan fast the planner reaches the goals one more at a time
+% (part(K,t): goal K holds at t), the steps for those before fixed; the horizons past
+% the last goal reached are waits (the external serial lets them wait early).
 #program base.
 raction(wait).
 #external serial.
 
 #program step(t).
-:- occurs(wait,t), not serial.
+:- occurs(wait,t), not serial, goal(K,_), not met(K,t-1).
 :- occurs(wait,t-1), not occurs(wait,t).
-#minimize { 1@2,t : occurs(A,t), A != wait, serial }.
+#minimize { 1@2,t : occurs(A,t), A != wait }.
 
 #program check(t).
 #external part(K,t) : goal(K,_).
