@@ -50,6 +50,9 @@ def _make_control(arguments: Sequence[str]) -> clingo.Control:
 WATCH_S = 0.02
 """How often the watchdog looks at the clock: the time limit is kept to about this."""
 
+FIRST_CHUNK = 8
+"""Horizons grounded in the first call of skip_to (see there)."""
+
 ROOM_TRAVEL_FROM = 10
 """Rooms from which the robot's trips are planned room to room (asp/encodings/travel.lp).
 
@@ -252,8 +255,11 @@ class _Search:
         fixed cost), and solving a horizon the bound rules out only proves it again;
         but one call for all of them cannot be stopped. So the chunks double in size,
         each started only if the budget, taught by the ones before, has room for it.
+        The first is FIRST_CHUNK horizons: a house the size of the default one grounds
+        a whole short plan in one call (three calls cost 20 ms more on "bring me a
+        coke"), and a task big enough to outrun the limit shows it after a few.
         """
-        chunk = 1
+        chunk = FIRST_CHUNK
         while self.horizon < horizon:
             if not self.add_horizons(min(chunk, horizon - self.horizon)):
                 return False
@@ -321,7 +327,10 @@ class _Search:
         # Sorted: the facts come from sets, whose order changes with PYTHONHASHSEED,
         # and the solver's choices follow the order atoms arrive in; sorted, the same
         # problem gives the same plan on every run.
-        facts = sorted(instance_facts(self.problem, self.planner.actions, self.room_travel))
+        # By text: comparing Symbols calls into clingo for every pair (12 ms a plan).
+        facts = sorted(
+            instance_facts(self.problem, self.planner.actions, self.room_travel), key=str
+        )
         with self.ctl.backend() as backend:
             for symbol in facts:
                 backend.add_rule([backend.add_atom(symbol)])
