@@ -23,14 +23,10 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
-import os
 import re
 import resource
-import signal
 import statistics
-import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -39,7 +35,7 @@ HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parent), str(HERE)]
 
 from hard_houses import make_problem  # noqa: E402
-from plan_bench import fast_downward_script  # noqa: E402
+from plan_bench import run_fast_downward  # noqa: E402
 
 from asp.budget import resident_mb  # noqa: E402
 from asp.planner import Planner  # noqa: E402
@@ -116,38 +112,24 @@ def run_fd(
     Algorithm 1 keeps (the problem our planner solves)."""
     from asp.goals import make_goal
     from asp.initial_state import build_problem
-    from asp.pddl import domain_pddl, problem_pddl
 
-    script = fast_downward_script()
-    if script is None:
-        return {"status": "not installed (pip install up-fast-downward==1.0.0)"}
     problem = make_problem(seed, max_objects)
     planning = build_problem(
         make_goal(problem.frames, problem.snapshot), problem.snapshot, everything=everything
     )
-    with tempfile.TemporaryDirectory() as folder:
-        (Path(folder) / "domain.pddl").write_text(domain_pddl())
-        (Path(folder) / "problem.pddl").write_text(problem_pddl(planning))
-        command = [sys.executable, str(script), *search[:2], "domain.pddl", "problem.pddl"]
-        if search[0] == "--search":
-            command = [sys.executable, str(script), "domain.pddl", "problem.pddl", *search]
-        began = time.perf_counter()
-        # A session of its own, so that a timeout stops the translator and search too.
-        with subprocess.Popen(
-            command, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-            start_new_session=True,
-        ) as process:
-            try:
-                stdout, _ = process.communicate(timeout=timeout)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
-                process.communicate()
-                return {"status": "timeout", "time_s": timeout}
-    elapsed = time.perf_counter() - began
+    files = ["domain.pddl", "problem.pddl"]
+    arguments = [*files, *search] if search[0] == "--search" else [*search[:2], *files]
+    try:
+        done = run_fast_downward(planning, arguments, timeout)
+    except FileNotFoundError as missing:
+        return {"status": str(missing)}
+    if done is None:
+        return {"status": "timeout", "time_s": timeout}
+    stdout, returncode, elapsed = done
     length = re.search(r"Plan length: (\d+) step", stdout)
     if length is None:
         reason = re.findall(r"^.*(?:unsupported|Error|error).*$", stdout, re.MULTILINE)
-        return {"status": f"failed (exit {process.returncode})", "why": reason[-1:] or None}
+        return {"status": f"failed (exit {returncode})", "why": reason[-1:] or None}
     return {"status": "solved", "time_s": round(elapsed, 3), "plan_length": int(length.group(1))}
 
 

@@ -126,15 +126,20 @@ def fast_downward_script() -> Path | None:
     return script if script.is_file() else None
 
 
-def run_fd(problem: Problem, timeout: float) -> dict[str, object]:
+def run_fast_downward(
+    problem: Problem, arguments: list[str], timeout: float
+) -> tuple[str, int, float] | None:
+    """Run Fast Downward (``arguments`` after its script; the files are domain.pddl and
+    problem.pddl) on the PDDL of ``problem``; return its output, exit code and wall
+    time, or None when it ran past ``timeout``. Raises FileNotFoundError if it is not
+    installed."""
     script = fast_downward_script()
     if script is None:
-        return {"status": "not installed (pip install up-fast-downward==1.0.0)"}
+        raise FileNotFoundError("not installed (pip install up-fast-downward==1.0.0)")
     with tempfile.TemporaryDirectory() as folder:
         (Path(folder) / "domain.pddl").write_text(domain_pddl())
         (Path(folder) / "problem.pddl").write_text(problem_pddl(problem))
-        command = [sys.executable, str(script), "--alias", "lama-first"]
-        command += ["domain.pddl", "problem.pddl"]
+        command = [sys.executable, str(script), *arguments]
         began = time.perf_counter()
         # A session of its own, so that a timeout stops the translator and search too.
         with subprocess.Popen(
@@ -150,18 +155,28 @@ def run_fd(problem: Problem, timeout: float) -> dict[str, object]:
             except subprocess.TimeoutExpired:
                 os.killpg(process.pid, signal.SIGKILL)
                 process.communicate()
-                return {"status": "timeout", "time_s": timeout}
-        elapsed = time.perf_counter() - began
-        done = subprocess.CompletedProcess(command, process.returncode, stdout, "")
-        length = re.search(r"Plan length: (\d+) step", done.stdout)
-        translate = re.search(r"Done! \[([\d.]+)s CPU", done.stdout)
-        return {
-            "status": "solved" if length else f"failed (exit {done.returncode})",
-            "time_s": round(elapsed, 3),
-            "translate_s": float(translate.group(1)) if translate else None,
-            "plan_length": int(length.group(1)) if length else None,
-            "objects": len(problem.ids()),
-        }
+                return None
+        return stdout, process.returncode, time.perf_counter() - began
+
+
+def run_fd(problem: Problem, timeout: float) -> dict[str, object]:
+    arguments = ["--alias", "lama-first", "domain.pddl", "problem.pddl"]
+    try:
+        done = run_fast_downward(problem, arguments, timeout)
+    except FileNotFoundError as missing:
+        return {"status": str(missing)}
+    if done is None:
+        return {"status": "timeout", "time_s": timeout}
+    stdout, returncode, elapsed = done
+    length = re.search(r"Plan length: (\d+) step", stdout)
+    translate = re.search(r"Done! \[([\d.]+)s CPU", stdout)
+    return {
+        "status": "solved" if length else f"failed (exit {returncode})",
+        "time_s": round(elapsed, 3),
+        "translate_s": float(translate.group(1)) if translate else None,
+        "plan_length": int(length.group(1)) if length else None,
+        "objects": len(problem.ids()),
+    }
 
 
 def emit(record: dict[str, object]) -> None:
