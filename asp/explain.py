@@ -138,7 +138,12 @@ class _Why:
 
     def describe(self, condition: Condition, wanted: Wanted) -> str:
         what = wanted.type.replace("_", " ") if wanted.entity is None else self.label(wanted.entity)
-        target = self.label(condition.target) if condition.target else "somewhere I can see it"
+        if condition.target:
+            target = self.label(condition.target)
+        elif condition.within:
+            target = f"somewhere in {self.label(condition.within)}"
+        else:
+            target = "somewhere I can see it"
         return {
             Pred.IS_HELD: f"get {what} to {target}",
             Pred.IS_PLACED: f"put {what} on {target}",

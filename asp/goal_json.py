@@ -16,6 +16,7 @@ def goal_to_json(goal: Goal) -> dict[str, Any]:
                 "pred": condition.pred.value,
                 "thing": wanted_to_json(goal.wanted_by_key(condition.subject)),
                 "target": condition.target,
+                **({"within": condition.within} if condition.within else {}),
             }
             for condition in goal.conditions
         ],

@@ -79,6 +79,8 @@ class Condition:
     pred: Pred
     subject: str
     target: str | None
+    within: str | None = None
+    """With no target: the room the place must be in ("find a cup in the kitchen")."""
 
 
 @dataclass(frozen=True)
@@ -200,8 +202,8 @@ class _GoalBuilder:
     def add_condition(self, frame: Frame, key: str) -> None:
         action = frame.action
         if action is Action.FIND:
-            place = self.place(frame.source) if frame.source else None
-            self.conditions[key] = Condition(Pred.IS_PLACED, key, place)
+            place, room = self.search_area(frame.source)
+            self.conditions[key] = Condition(Pred.IS_PLACED, key, place, within=room)
             self.refinable[self._word(frame)] = key
             return
         if action is Action.GET and frame.goal is None:
@@ -251,10 +253,17 @@ class _GoalBuilder:
         person = self.entity(frame.object or "", "human")
         key = person
         self.wanted[key] = Wanted(key, self._type_of(person), entity=person)
-        place = self.place(frame.source) if frame.source else None
-        self.conditions[key] = Condition(Pred.IS_NEAR, key, place)
+        # Found anywhere is found: where the person was said to be is only where to look
+        # first (the person may have moved on; the robot cannot move them there).
+        self.conditions[key] = Condition(Pred.IS_NEAR, key, None)
+        if frame.source is None:
+            return
+        place, room = self.search_area(frame.source)
         if place is not None:
             self.hints[key] = PlaceHint(key, (place,))
+        elif room is not None:
+            places = likely_places(self.view, "human", room=room, people=True)
+            self.hints[key] = PlaceHint(key, places, room=room)
 
     def key_for(self, frame: Frame) -> tuple[str, bool]:
         """Return (key, fresh): the key of an open get/find of the same word, or a new one."""
@@ -323,6 +332,16 @@ class _GoalBuilder:
         if vague_only:
             return PlaceHint(key, ())
         return PlaceHint(key, (self.place(source),))
+
+    def search_area(self, source: str | None) -> tuple[str | None, str | None]:
+        """Return (furniture, room) of where a find looks: one piece of furniture, all of
+        a room ("find a cup in the kitchen"), or anywhere (None, None)."""
+        if source is None:
+            return None, None
+        resolved = self.resolve(source)
+        if resolved in self.view.snapshot.entities and self.view.is_a(resolved, "room"):
+            return None, resolved
+        return self.place(source), None
 
     def place(self, name: str) -> str:
         """Return the furniture id a source slot names (resolve asks which one)."""

@@ -355,6 +355,12 @@ class _Builder:
         entity = self.view.entity(person)
         self.types[person] = entity.type if entity is not None else "human"
         near = self.view.believed(Pred.IS_NEAR, person)
+        hint = self.hint_places(person)
+        if hint and not any(f.args[1] in hint for f in near):
+            # "Find Mary in the kitchen": what the person says of someone's whereabouts
+            # outranks an older sighting (the paper tries the user's information first).
+            self.assume(Fact(Pred.IS_NEAR, (person, hint[0])), Source.GOAL)
+            return
         self.init.update(near)
         self.init.update(self.view.believed(Pred.IN_ROOM, person))
         for fact in near:
@@ -380,7 +386,12 @@ class _Builder:
 
     def requirement(self, condition: Condition, ids: tuple[str, ...]) -> Requirement:
         wanted = self.goal.wanted_by_key(condition.subject)
-        targets = (condition.target,) if condition.target is not None else self.view.furniture()
+        if condition.target is not None:
+            targets: tuple[str, ...] = (condition.target,)
+        elif condition.within is not None:
+            targets = self.view.in_room(condition.within)
+        else:
+            targets = self.view.furniture()
         candidates = frozenset(
             Fact(condition.pred, (thing, target)) for thing in ids for target in targets
         )

@@ -97,7 +97,32 @@ def stops(problem: Problem) -> frozenset[str]:
     for fact in facts:
         if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
             places.add(str(fact.args[1]))
+    places.update(_placements_in(problem, _rooms_to_fill(problem)))
     return frozenset(places)
+
+
+def _rooms_to_fill(problem: Problem) -> set[str]:
+    """Return the rooms a goal wants a thing in ("put a beer in the living room"): any
+    placement there will do, so each is a place to go to."""
+    return {
+        str(fact.args[1])
+        for requirement in problem.requirements
+        for fact in map(fact_of, requirement.candidates)
+        if fact.pred is Pred.IN_ROOM and fact.args[0] != "robot"
+    }
+
+
+def _placements_in(problem: Problem, rooms: set[str]) -> set[str]:
+    if not rooms:
+        return set()
+    placements = {
+        str(f.args[0]) for f in map(fact_of, problem.init) if f.pred is Pred.PLACEMENT
+    }
+    return {
+        str(f.args[0])
+        for f in map(fact_of, problem.init)
+        if f.pred is Pred.IN_ROOM and f.args[1] in rooms and f.args[0] in placements
+    }
 
 
 def _ends(problem: Problem, candidates: Iterable[Atom]) -> list[Fact]:

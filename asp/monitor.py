@@ -248,6 +248,10 @@ def _meeting(
             f.pred is condition.pred
             and f.args[0] == thing
             and (condition.target is None or f.args[1] == condition.target)
+            and (
+                condition.within is None
+                or Fact(Pred.IN_ROOM, (f.args[1], condition.within)) in believed
+            )
             for f in believed
         )
     }

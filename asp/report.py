@@ -68,7 +68,13 @@ def _words(name: str) -> str:
 
 
 def _a(words: str) -> str:
-    return ("an " if words[:1] in "aeiou" else "a ") + words
+    return f"{indefinite_article(words)} {words}"
+
+
+def indefinite_article(words: str) -> str:
+    """Return "a" or "an" for ``words`` by their first sound ("an apple", "a unicorn")."""
+    sounds_like_you = words.startswith(("uni", "use", "usu", "eu", "one"))
+    return "an" if words[:1] in "aeiou" and not sounds_like_you else "a"
 
 
 def join(names: Sequence[str]) -> str:
@@ -115,10 +121,11 @@ def condition_text(condition: Condition, goal: Goal, label: Label) -> str:
         return f"go to {label(target)}" if target else "move"
     if condition.pred is Pred.IS_HELD:
         return f"get {thing}" if target == ROBOT else f"bring {thing} to {label(target or '')}"
+    within = f" in {label(condition.within)}" if condition.within else ""
     if condition.pred is Pred.IS_PLACED:
-        return f"put {thing} on {label(target)}" if target else f"find {thing}"
+        return f"put {thing} on {label(target)}" if target else f"find {thing}{within}"
     if condition.pred is Pred.IS_NEAR:
-        return f"find {thing} near {label(target)}" if target else f"find {thing}"
+        return f"find {thing} near {label(target)}" if target else f"find {thing}{within}"
     if condition.pred is Pred.IN_ROOM:
         return f"take {thing} to {label(target or '')}"
     return f"{condition.pred.value} {thing}"

@@ -112,7 +112,8 @@ class Judge:
         if pred == "inRoom":
             return {"put": target, **base}
         if pred == "isPlaced":
-            return {"put": target, **base, "_find_room": self.room_of.get(target or "")}
+            room = self.room_of.get(target or "") or ours.get("within")
+            return {"put": target, **base, "_find_room": room}
         return {"_unknown": ours}
 
     def same(self, expected: list[dict[str, Any]], ours: list[dict[str, Any]]) -> bool:

@@ -53,6 +53,7 @@ from chatbot.nlu.describe import (
     or_and_list,
     place_words,
 )
+from chatbot.nlu.new_kinds import new_kinds_text
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_quality_chosen
 from chatbot.nlu.spelling import correction_text
@@ -172,13 +173,22 @@ class Dialogue:
     def _understood(self, understanding: Understanding) -> Reply:
         if understanding.error is not None:
             return Reply(understanding.error, ReplyKind.CANNOT)
-        said = (correction_text(understanding.corrections), caveat_text(understanding.unjudged))
+        said = (
+            correction_text(understanding.corrections),
+            caveat_text(understanding.unjudged),
+            new_kinds_text(understanding.new_kinds),
+        )
         self.caveat = " ".join(filter(None, said))
         frames = understanding.frames
         negated = tuple(f for f in frames if is_negated(f))
         if negated and len(negated) == len(frames):
             return self._refrain(negated)
         frames = tuple(f for f in frames if not is_negated(f))
+        for kind in understanding.new_kinds:
+            self.kb.learn_kind(kind)  # "bring me a pen": there are pens, somewhere
+        for name in understanding.strangers:
+            # "bring a coke to Peter": a person the robot has not met, to look for
+            frames = rename(frames, name, introduce_person(self.kb, name, None, None).id)
         if understanding.clarify is not None:
             return self._ask(frames, understanding.clarify)
         return self.check_and_plan(frames)

@@ -146,6 +146,23 @@ class Frame:
         )
 
 
+@dataclass(frozen=True)
+class Command:
+    """What one utterance asks: its frames, and the people it names whom the robot does
+    not know yet ("bring a coke to Peter"). Each stranger is taken to be a person of the
+    house, somewhere the robot has to look (the open world: a name is someone); each new
+    kind, a kind of thing there is, somewhere."""
+
+    frames: tuple[Frame, ...]
+    strangers: tuple[str, ...] = ()
+    new_kinds: tuple[str, ...] = ()
+    """Kinds of things it names that the robot had no word for ("pen"): objects."""
+
+    def __post_init__(self) -> None:
+        for name in (*self.strangers, *self.new_kinds):
+            _check_name(name, "newcomer")
+
+
 def frames_from_json(data: Any) -> tuple[Frame, ...]:
     """Return the frames of a JSON list (or of one frame object)."""
     if isinstance(data, dict):

@@ -13,13 +13,13 @@ import sqlite3
 from collections.abc import Iterable
 from typing import Any
 
-from kb import schema
+from kb import kinds, schema
 from kb.errors import KnowledgeBaseError, damaged, reset_fix
 from kb.facts import ARITY, Fact, FactError, Pred, check_id
 from kb.history import Event
 from kb.roles import ENTITY_ARGS, GRIPPER_ARG
 from kb.snapshot import Source
-from kb.types import TypeHierarchy
+from kb.types import TypeError_, TypeHierarchy
 
 
 def check_version(connection: sqlite3.Connection, path: str) -> None:
@@ -68,6 +68,7 @@ class _RowChecker:
         return self.connection.execute(query).fetchall()
 
     def check(self) -> None:
+        self.learn_kinds()
         self.check_entities()
         self.check_meta()
         for table, extra in (("beliefs", ""), ("assumptions", ", source")):
@@ -85,6 +86,15 @@ class _RowChecker:
             if row[1] not in self.entities:
                 raise self.fail(f"row {row[0]} of searched", f"names {row[1]!r}, no known entity")
         self.check_history()
+
+    def learn_kinds(self) -> None:
+        """Take in the kinds the KB learnt from people (kb/kinds.py): its things are of them."""
+        rows = list(self.rows(f"SELECT value FROM meta WHERE key = '{kinds.META_KEY}'"))
+        try:
+            learnt = kinds.parse_kinds(str(rows[0][0]) if rows else None)
+            self.types = self.types.with_kinds(learnt)
+        except (kinds.KindsError, TypeError_) as error:
+            raise self.fail(f"the meta row {kinds.META_KEY}", str(error)) from None
 
     def check_entities(self) -> None:
         for row in self.rows("SELECT rowid, id, type, name, assumed FROM entities"):

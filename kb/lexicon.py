@@ -9,11 +9,12 @@ never turned into names here.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 
 from kb.facts import Pred
 from kb.frames import Action
+from kb.kinds import NEW_KIND_PARENT
 from kb.lexicon_words import (
     COLOURS,
     DIGITS,
@@ -179,6 +180,18 @@ class Lexicon:
             ancestry = self.types.ancestors(name)
             return next((g for g in ("female", "male") if g in ancestry), None)
         return None
+
+    def with_kinds(self, kinds: Iterable[str]) -> Lexicon:
+        """Return a copy that also knows kinds of things a person named ("pen")."""
+        fresh = [k for k in kinds if k not in self.types]
+        if not fresh:
+            return self
+        words = {**self.type_words, **{phrase_of(k): k for k in fresh}}
+        return replace(
+            self,
+            types=self.types.with_kinds({k: NEW_KIND_PARENT for k in fresh}),
+            type_words=MappingProxyType(words),
+        )
 
     def with_entity(self, entity: Entity, gender: str | None = None) -> Lexicon:
         """Return a copy that also knows one more entity (a person the user introduced)."""

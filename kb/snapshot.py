@@ -8,11 +8,12 @@ snapshot, never on the live store, so a plan is always made from one consistent 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from types import MappingProxyType
 
 from kb.facts import Fact, check_id
+from kb.kinds import NEW_KIND_PARENT
 from kb.types import TypeHierarchy
 
 
@@ -98,3 +99,32 @@ class KnowledgeSnapshot:
     def is_a(self, entity_id: str, type_name: str) -> bool:
         entity = self.entities.get(entity_id)
         return entity is not None and self.types.is_a(entity.type, type_name)
+
+
+def with_strangers(
+    snapshot: KnowledgeSnapshot, names: tuple[str, ...]
+) -> tuple[KnowledgeSnapshot, dict[str, str]]:
+    """Return the snapshot with a person for each name the robot has not met, and the
+    id each name got (the name itself where it is free, as the house calls them).
+
+    For planning only (``semplan plan`` reads its KB and never writes it); a task that
+    runs adds them to its KB the same way (chatbot.nlu.teach.introduce_person).
+    """
+    entities = dict(snapshot.entities)
+    ids: dict[str, str] = {}
+    for name in names:
+        entity_id, n = name, 1
+        while entity_id in entities:
+            n += 1
+            entity_id = f"{name}_{n}"
+        entities[entity_id] = Entity(entity_id, "human", name.capitalize())
+        ids[name] = entity_id
+    return replace(snapshot, entities=MappingProxyType(entities)), ids
+
+
+def with_kinds(snapshot: KnowledgeSnapshot, kinds: tuple[str, ...]) -> KnowledgeSnapshot:
+    """Return the snapshot knowing the kinds of things a person named that it did not
+    (each a kind of object; for planning only, as with_strangers)."""
+    if not kinds:
+        return snapshot
+    return replace(snapshot, types=snapshot.types.with_kinds({k: NEW_KIND_PARENT for k in kinds}))

@@ -16,10 +16,10 @@ from contextlib import contextmanager
 from pathlib import Path
 from types import MappingProxyType
 
-from kb import opening, schema, upkeep
+from kb import kinds, opening, schema, upkeep
 from kb.describe import describe
 from kb.errors import KnowledgeBaseError, KnowledgeBaseInUse
-from kb.facts import Fact
+from kb.facts import Fact, check_id
 from kb.fileguard import FileKind
 from kb.history import Event, HistoryEntry
 from kb.ids import mint_base
@@ -84,6 +84,8 @@ class KnowledgeBase:
         self._rows = Tables(self._connection)
         self._transactions = Transactions(self._connection, self.path)
         self._generation = self._stored_generation()
+        # checked when the file was opened (kb/integrity.py)
+        self.types = self.types.with_kinds(kinds.parse_kinds(self._rows.meta(kinds.META_KEY)))
 
     @classmethod
     def from_world(
@@ -226,6 +228,20 @@ class KnowledgeBase:
             detail = f"a {type}" + (", assumed to exist" if assumed else "")
             self._rows.log(Event.ENTITY_ADDED, self._clock(time), entity=entity.id, detail=detail)
             return entity
+
+    def learn_kind(self, kind: str, parent: str = kinds.NEW_KIND_PARENT) -> None:
+        """Know ``kind`` from now on, as a kind of ``parent`` ("pen", a thing): a person
+        named it, so there are such things (the open world), and its instances may be
+        minted, seen and fetched. Kept in the KB file; a reset forgets it."""
+        check_id(kind)
+        self._require_type(parent)
+        if kind in self.types:
+            return
+        with self.transaction():
+            learnt = kinds.parse_kinds(self._rows.meta(kinds.META_KEY))
+            learnt[kind] = parent
+            self._rows.set_meta(kinds.META_KEY, kinds.kinds_text(learnt))
+            self.types = self.types.with_kinds({kind: parent})
 
     def entity(self, entity_id: str) -> Entity | None:
         with self._reading():

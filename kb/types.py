@@ -116,6 +116,14 @@ class TypeHierarchy:
         if name not in TOP_TYPES:
             raise TypeError_(f"type {name!r} is not one of the top types {TOP_TYPES}")
 
+    def with_kinds(self, kinds: Mapping[str, str]) -> TypeHierarchy:
+        """Return the hierarchy with the new kinds (name -> parent) put under their parents;
+        a name it has already keeps its place."""
+        fresh = {k: v for k, v in kinds.items() if k not in self}
+        if not fresh:
+            return self
+        return TypeHierarchy(MappingProxyType({**self.parents, **fresh}))
+
     def __contains__(self, name: object) -> bool:
         return name in self.parents or name in TOP_TYPES
 

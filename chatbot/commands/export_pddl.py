@@ -14,8 +14,9 @@ from chatbot.commands.common import CommandError
 from chatbot.commands.plan import (
     EXIT_BAD_INPUT,
     add_input_arguments,
-    read_frames,
+    read_command,
     read_snapshot,
+    with_newcomers,
 )
 from kb.facts import FactError
 from kb.frames import FrameError
@@ -40,8 +41,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run(args: argparse.Namespace) -> int:
     try:
-        frames = read_frames(args)
-        snapshot = read_snapshot(args)
+        frames, snapshot = with_newcomers(read_command(args), read_snapshot(args))
         problem = build_problem(make_goal(frames, snapshot), snapshot, everything=args.everything)
         domain, task = domain_pddl(), problem_pddl(problem)
         out = Path(args.out)

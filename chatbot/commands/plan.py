@@ -22,11 +22,11 @@ from asp.planner import Planner
 from asp.request import plan_frames
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
-from kb.frames import Frame, FrameError, frames_from_json
+from kb.frames import Command, Frame, FrameError, frames_from_json
 from kb.safeload import DocumentError, load_json, read_document
-from kb.snapshot import KnowledgeSnapshot
+from kb.snapshot import KnowledgeSnapshot, with_kinds, with_strangers
 
-FramesForText = Callable[[str], tuple[Frame, ...]]
+FramesForText = Callable[[str], Command]
 
 EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -90,8 +90,8 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
         jsonl = getattr(args, "jsonl", False)
         if jsonl and (args.text or args.frames):
             raise CommandError("--jsonl reads commands from stdin: give no TEXT or --frames")
-        frames = () if jsonl else read_frames(args, frames_for_text)
-        snapshot = read_snapshot(args)
+        command = Command(()) if jsonl else read_command(args, frames_for_text)
+        frames, snapshot = with_newcomers(command, read_snapshot(args))
         if args.time_limit <= 0 or args.max_horizon < 0:
             raise CommandError("--time-limit must be positive and --max-horizon at least 0")
         names = [name for name in ACTIONS if name not in args.without]
@@ -126,10 +126,36 @@ def print_error(message: str, status: str = "error", **extra: Any) -> int:
     return EXIT_BAD_INPUT
 
 
+def with_newcomers(
+    command: Command, snapshot: KnowledgeSnapshot
+) -> tuple[tuple[Frame, ...], KnowledgeSnapshot]:
+    """Return the command's frames and the snapshot with its strangers as people of the
+    house and its new kinds as kinds of objects (in memory: planning writes nothing),
+    the frames naming the strangers by their ids."""
+    snapshot = with_kinds(snapshot, command.new_kinds)
+    if not command.strangers:
+        return command.frames, snapshot
+    from chatbot.nlu.rewrite import rename
+
+    snapshot, ids = with_strangers(snapshot, command.strangers)
+    frames = command.frames
+    for name, entity_id in ids.items():
+        frames = rename(frames, name, entity_id)
+    return frames, snapshot
+
+
 def read_frames(
     args: argparse.Namespace, frames_for_text: FramesForText | None = None
 ) -> tuple[Frame, ...]:
-    """Return the frames of --frames, or of TEXT through the parser."""
+    """Return the frames of --frames, or of TEXT through the parser (strangers named
+    stay unknown names: see read_command)."""
+    return read_command(args, frames_for_text).frames
+
+
+def read_command(
+    args: argparse.Namespace, frames_for_text: FramesForText | None = None
+) -> Command:
+    """Return the command of --frames, or of TEXT through the parser."""
     if args.frames is not None and getattr(args, "text", None):
         raise CommandError("give either TEXT or --frames, not both")
     if args.frames is None:
@@ -144,17 +170,17 @@ def read_frames(
         data = load_json(source, "--frames" if named is None else named)
     except DocumentError as error:
         raise CommandError(str(error)) from None
-    return frames_from_json(data)
+    return Command(frames_from_json(data))
 
 
-def frames_of_text(text: str, parser: FramesForText | None) -> tuple[Frame, ...]:
+def frames_of_text(text: str, parser: FramesForText | None) -> Command:
     """Return the parser's frames for ``text``; its question or error as a CommandError."""
     if parser is None:
         raise CommandError("the English parser is not available yet: give --frames JSON")
     try:
         # What the parser's libraries print must not mix with the JSON on stdout.
         with contextlib.redirect_stdout(sys.stderr):
-            return tuple(parser(text))
+            return parser(text)
     except FrameError as error:
         # The parser raises FrameError both for its questions and for its errors.
         message = str(error)
@@ -171,7 +197,7 @@ def find_text_parser(world: str | None = None) -> FramesForText | None:
     parser = getattr(module, "frames_for_text", None)
     if not callable(parser):
         return None
-    return lambda text: tuple(parser(text, world))
+    return lambda text: parser(text, world)
 
 
 def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:

@@ -31,12 +31,12 @@ def run_lines(
     frames_for_text: Any,
 ) -> int:
     """Plan every stdin line; return 0 (each line says its own outcome)."""
-    from chatbot.commands.plan import frames_of_text
+    from chatbot.commands.plan import frames_of_text, with_newcomers
 
     for text in _lines():
         try:
-            frames = frames_of_text(text, frames_for_text)
-            goal, result = plan_goal(frames, snapshot, planner)
+            frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
+            goal, result = plan_goal(frames, known, planner)
         except CommandError as error:
             _print(_failure(text, str(error), error.status))
             continue

@@ -24,7 +24,7 @@ from chatbot.commands.common import (
     json_stdout,
     load_events_file,
 )
-from kb.frames import Frame, FrameError
+from kb.frames import Command, Frame, FrameError
 
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -91,7 +91,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     if args.step_timeout <= 0 or args.task_timeout <= 0:
         raise CommandError("--step-timeout and --task-timeout must be positive")
     world = _load_world(args.world)
-    frames = _read_frames(args, world.path)
+    command = _read_command(args, world.path)
     script = load_events_file(args.events, world)
     listeners: list[Listener] = [_printer(out, text=args.plain)]
     recorder = _rerun_listener(args.rerun)
@@ -109,6 +109,7 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
         limits = Limits(step_timeout_s=args.step_timeout, task_timeout_s=args.task_timeout)
         robot_now = _wake_up(kb, world, robot)
         executive = Executive(kb, robot_now, Planner(), listeners, limits)
+        frames = _meet_strangers(kb, command)
         try:
             outcome = executive.run(frames)
         except Exception as error:  # a bug: the traceback goes to stderr, JSON to stdout
@@ -138,29 +139,45 @@ def _load_world(path: str | None) -> Any:
         raise CommandError(str(error)) from None
 
 
-def _read_frames(args: argparse.Namespace, world_path: Path | None) -> tuple[Frame, ...]:
-    from chatbot.commands.plan import read_frames
+def _read_command(args: argparse.Namespace, world_path: Path | None) -> Command:
+    from chatbot.commands.plan import read_command
 
     if args.frames is None and args.text:
         return _frames_for_text(args.text, args.world)
     try:
-        return read_frames(args)
+        return read_command(args)
     except FrameError as error:
         raise CommandError(str(error)) from None
 
 
-def _frames_for_text(text: str, world: str | None) -> tuple[Frame, ...]:
+def _meet_strangers(kb: Any, command: Command) -> tuple[Frame, ...]:
+    """Return the command's frames with each stranger it names a person of the KB, and
+    each new kind a kind the KB knows (as the chat does): the robot looks for them like
+    any person or thing whose place it does not know."""
+    for kind in command.new_kinds:
+        kb.learn_kind(kind)
+    frames = command.frames
+    if command.strangers:
+        from chatbot.nlu.rewrite import rename
+        from chatbot.nlu.teach import introduce_person
+
+        for name in command.strangers:
+            frames = rename(frames, name, introduce_person(kb, name, None, None).id)
+    return frames
+
+
+def _frames_for_text(text: str, world: str | None) -> Command:
     try:
         nlu = importlib.import_module("chatbot.nlu")
         frames_for_text = nlu.frames_for_text
     except (ImportError, AttributeError):
         raise CommandError("the English parser is not available: give --frames JSON") from None
     try:
-        frames: tuple[Frame, ...] = frames_for_text(text, world)
+        command: Command = frames_for_text(text, world)
     except FrameError as error:
         # The parser's question or error: a headless run cannot answer it.
         raise CommandError(str(error), status="clarify") from None
-    return frames
+    return command
 
 
 

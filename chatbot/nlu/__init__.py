@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from kb.frames import Frame, FrameError
+from kb.frames import Command, Frame, FrameError
 from kb.lexicon import Lexicon
 
 if TYPE_CHECKING:
@@ -34,8 +34,9 @@ def lexicon_for_world(world: str | None = None) -> Lexicon:
         raise LexiconError(str(error)) from None
 
 
-def frames_for_text(text: str, world: str | None = None) -> tuple[Frame, ...]:
-    """Return the frames of one command; FrameError carries the question or the error.
+def frames_for_text(text: str, world: str | None = None) -> Command:
+    """Return the frames of one command (and the strangers it names); FrameError
+    carries the question or the error.
 
     Loads the shipped parser and the lexicon of ``world`` (default house) on each call.
     """
@@ -47,7 +48,10 @@ def frames_for_text(text: str, world: str | None = None) -> tuple[Frame, ...]:
         parser = load_parser()
     except (LexiconError, FileNotFoundError) as error:
         raise FrameError(str(error)) from None
-    return one_shot_frames(Understander(parser, lexicon).understand(text))
+    understanding = Understander(parser, lexicon).understand(text)
+    return Command(
+        one_shot_frames(understanding), understanding.strangers, understanding.new_kinds
+    )
 
 
 def one_shot_frames(result: Understanding) -> tuple[Frame, ...]:

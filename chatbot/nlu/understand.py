@@ -19,8 +19,10 @@ from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.leftovers import split_code, unread_words
+from chatbot.nlu.new_kinds import new_kinds
 from chatbot.nlu.numbers import BadCount, bad_count
 from chatbot.nlu.parse import Parse
+from chatbot.nlu.person_places import with_people_located
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
 from kb.frames import Frame
@@ -88,6 +90,12 @@ class Understanding:
     """(typed, read as): unknown words read as the known word a slip away (spelling.py)."""
     unread: tuple[str, ...] = field(default=(), compare=False)
     """What no frame used, as typed ("blorp", ":- not in(cup,desk)."): named back."""
+    new_kinds: tuple[str, ...] = field(default=(), compare=False)
+    """Kinds of things named that the lexicon did not know ("pen"): each is a kind of
+    object from now on (kb.frames.Command)."""
+    strangers: tuple[str, ...] = field(default=(), compare=False)
+    """Names of people the robot does not know, as the frames call them ("peter"): each
+    is a person to look for (kb.frames.Command)."""
 
     def __post_init__(self) -> None:
         if self.clarify is not None and self.error is not None:
@@ -108,6 +116,8 @@ class Understanding:
             "error": self.error,
             **({"corrections": [list(c) for c in self.corrections]} if self.corrections else {}),
             **({"unread": list(self.unread)} if self.unread else {}),
+            **({"strangers": list(self.strangers)} if self.strangers else {}),
+            **({"new_kinds": list(self.new_kinds)} if self.new_kinds else {}),
         }
 
 
@@ -148,11 +158,12 @@ class Understander:
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
         reading = read_parse(parse, self.lexicon, discourse)
+        reading = with_people_located(reading, parse, self.lexicon)
         understanding = judge(cleaned, reading)
         if understanding.error is not None:
             discourse.mentions[:] = saved  # a refused command leaves no antecedents
             if not correcting:
-                return self._with_slips_mended(understanding, reading, discourse)
+                return self._with_slips_mended(understanding, reading, parse, discourse)
             return understanding
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
         unread = unread_words(parse, reading.mentions, self.lexicon, unjudged)
@@ -160,10 +171,11 @@ class Understander:
         return replace(understanding, unjudged=unjudged, unread=unread)
 
     def _with_slips_mended(
-        self, failed: Understanding, reading: Reading, discourse: Discourse
+        self, failed: Understanding, reading: Reading, parse: Parse, discourse: Discourse
     ) -> Understanding:
         """Return the understanding of the text with its unknown words read as the
-        known words a slip away, or ``failed`` if that does not make it understood."""
+        known words a slip away, else as new kinds of things (new_kinds.py), or
+        ``failed`` if neither makes it understood."""
         text, corrections = failed.text, []
         for problem in reading.problems:
             if problem.kind is not ProblemKind.UNKNOWN_WORD:
@@ -174,13 +186,26 @@ class Understander:
                     corrections.append((typed, meant))
                     text = corrected(text, typed, meant)
         if not corrections:
-            return failed
+            return self._with_new_kinds(failed, reading, parse, discourse)
         again = self.understand(text, discourse, correcting=True)
         if again.error is not None:
             # "I can't carry the refrigerator" says more than "I don't know 'refridgerater'"
             error = f"{correction_text(tuple(corrections))} {again.error}"
             return Understanding(failed.text, error=error)
         return replace(again, text=failed.text, corrections=tuple(corrections))
+
+
+    def _with_new_kinds(
+        self, failed: Understanding, reading: Reading, parse: Parse, discourse: Discourse
+    ) -> Understanding:
+        kinds = new_kinds(reading, parse, self.lexicon)
+        if not kinds:
+            return failed
+        lexicon = self.lexicon.with_kinds(kinds)
+        again = Understander(self.parser, lexicon).understand(failed.text, discourse, True)
+        if again.error is not None:
+            return failed
+        return replace(again, new_kinds=kinds)
 
 
 def _refusal(cleaned: str, raw: str) -> str | None:
@@ -221,8 +246,13 @@ def judge(text: str, reading: Reading) -> Understanding:
         problem = next((p for p in reading.problems if p.kind is kind), None)
         if problem is not None:
             return Understanding(text, error=error_message(problem))
+    strangers = tuple(dict.fromkeys(
+        p.words.lower() for p in reading.problems if _is_stranger(p)
+    ))
     for kind in _QUESTIONS:
-        problem = next((p for p in reading.problems if p.kind is kind), None)
+        problem = next(
+            (p for p in reading.problems if p.kind is kind and not _is_stranger(p)), None
+        )
         if problem is not None:
             return Understanding(
                 text,
@@ -230,7 +260,19 @@ def judge(text: str, reading: Reading) -> Understanding:
                 clarify=question_for(problem, reading),
                 mentions=reading.mentions,
             )
-    return Understanding(text, reading.frames, mentions=reading.mentions)
+    return Understanding(text, reading.frames, mentions=reading.mentions, strangers=strangers)
+
+
+def _is_stranger(problem: Problem) -> bool:
+    """Return True for a person's name the robot does not know, as the one to find or
+    to serve ("find Peter", "bring Anna a coke"): like an object nobody has seen, the
+    robot takes it that they are in the house and looks for them (Algorithm 1). Whose
+    a thing is ("Peter's cup") is still asked: the robot cannot look for an owner."""
+    return (
+        problem.kind is ProblemKind.UNKNOWN_NAME
+        and problem.slot in ("object", "goal")
+        and problem.words.isalpha()
+    )
 
 
 def error_message(problem: Problem) -> str:

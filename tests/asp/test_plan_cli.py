@@ -81,11 +81,11 @@ def test_text_without_a_parser_says_so(
 
 def test_a_plugged_in_parser_turns_text_into_frames(capsys: pytest.CaptureFixture[str]) -> None:
     from chatbot.commands import plan
-    from kb.frames import frames_from_json
+    from kb.frames import Command, frames_from_json
 
     code = plan.run(
         plan_args("bring me a coke"),
-        frames_for_text=lambda _t: frames_from_json(json.loads(BRING_COKE)),
+        frames_for_text=lambda _t: Command(frames_from_json(json.loads(BRING_COKE))),
     )
     assert code == 0
     assert json.loads(capsys.readouterr().out)["status"] == "solved"

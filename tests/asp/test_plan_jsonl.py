@@ -9,19 +9,20 @@ import json
 import pytest
 
 from chatbot.commands.plan import run
-from kb.frames import Action, Attr, Frame, FrameError, Modifier
+from kb.frames import Action, Attr, Command, Frame, FrameError, Modifier
 
 TWO = Modifier(Attr.NUMBER, "apple", 2)
 FRAMES = {
     "two apples for mary": (Frame(Action.GIVE, object="apple", goal="mary", modifiers=(TWO,)),),
     "bring me a unicorn": (Frame(Action.BRING, object="unicorn"),),
+    "a coke for peter": (Frame(Action.BRING, object="coke", goal="peter"),),
 }
 
 
-def fake_parser(text: str) -> tuple[Frame, ...]:
+def fake_parser(text: str) -> Command:
     if text not in FRAMES:
         raise FrameError(f"What should I do with '{text}'?")
-    return FRAMES[text]
+    return Command(FRAMES[text], ("peter",) if "peter" in text else ())
 
 
 def plan_lines(
@@ -60,3 +61,12 @@ def test_a_bad_line_gets_its_own_answer_and_the_batch_goes_on(
     )
     assert [line["status"] for line in lines] == ["clarify", "error", "solved"]
     assert "unicorn" in str(lines[1]["message"])
+
+
+def test_a_stranger_the_command_names_is_looked_for_not_unknown(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, [line] = plan_lines(monkeypatch, capsys, "a coke for peter")
+    assert line["status"] == "solved"
+    steps = line["steps"]
+    assert any(s["action"] == "findPerson" and s["args"][0] == "peter" for s in steps)  # type: ignore[index,union-attr]

@@ -322,17 +322,21 @@ def test_a_statement_about_the_thing_searched_for_steers_the_search(
     assert any(f.pred is Pred.IN_ROOM and f.args[1] == "kitchen" for f in facts)
 
 
-def test_an_unknown_person_is_asked_about(dialogue: Dialogue) -> None:
+def test_an_unknown_person_is_a_person_to_look_for(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
     reply = _say(dialogue, "give Lisa the book")
-    assert reply.kind is ReplyKind.QUESTION and reply.text == "Who is Lisa?"
-
-
-def test_the_answer_about_a_person_teaches_the_kb(dialogue: Dialogue, kb: KnowledgeBase) -> None:
-    reply = _say(dialogue, "give Lisa the book", "she is my sister, she is in the guest bedroom")
     person = next(e for e in kb.entities().values() if e.name == "Lisa")
-    assert person.type == "female"
+    assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == person.id
+    assert kb.snapshot().is_a(person.id, "human")
+
+
+def test_where_a_stranger_is_said_to_be_teaches_the_kb(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
+    _say(dialogue, "give Lisa the book", "she is in the guest bedroom")
+    person = next(e for e in kb.entities().values() if e.name == "Lisa")
     assert kb.is_assumed(Fact(Pred.IN_ROOM, (person.id, "guest_bedroom")))
-    assert reply.frames[0].goal == person.id
 
 
 def test_her_in_a_later_turn_is_the_person_found_before(dialogue: Dialogue) -> None:
@@ -397,9 +401,12 @@ def test_dont_is_acknowledged_and_nothing_is_planned(dialogue: Dialogue) -> None
     assert reply.kind is ReplyKind.ACK and reply.text == "All right, I won't bring you the beer."
 
 
-def test_an_unknown_thing_gets_a_clear_reply(dialogue: Dialogue) -> None:
+def test_a_thing_of_a_kind_never_heard_of_is_looked_for_and_said_so(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
     reply = _say(dialogue, "bring me a unicorn")
-    assert reply.kind is ReplyKind.CANNOT and "unicorn" in reply.text
+    assert reply.kind is ReplyKind.PLAN and "haven't heard of a unicorn" in reply.text
+    assert "unicorn" in kb.types
 
 
 def test_empty_input_gets_a_clear_reply(dialogue: Dialogue) -> None:

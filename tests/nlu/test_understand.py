@@ -31,6 +31,16 @@ BRING_ME_A_UNICORN = """
 4 unicorn unicorn NOUN NN _ 1 obj
 """
 
+BRING_A_COKE_FROM_THE_BLORP = """
+# text = bring a coke from the blorp
+1 bring bring VERB VB _ 0 root
+2 a a DET DT _ 3 det
+3 coke coke NOUN NN _ 1 obj
+4 from from ADP IN _ 6 case
+5 the the DET DT _ 6 det
+6 blorp blorp NOUN NN _ 1 obl
+"""
+
 PUT_THE_SOFA_IN_THE_CUP = """
 # text = put the sofa in the cup
 1 put put VERB VB _ 0 root
@@ -154,9 +164,15 @@ def test_gibberish_gets_a_reply_saying_what_the_robot_can_do() -> None:
     assert result.error is not None and "I can get" in result.error and result.frames == ()
 
 
-def test_an_unknown_object_is_named_in_the_reply() -> None:
+def test_an_unknown_noun_to_fetch_is_a_new_kind_of_thing() -> None:
     result = understand(BRING_ME_A_UNICORN)
-    assert result.error == "I don't know what 'unicorn' is, so I can't help with that."
+    assert result.error is None and result.new_kinds == ("unicorn",)
+    assert result.frames[0].object == "unicorn"
+
+
+def test_an_unknown_word_where_a_place_should_be_is_named_back() -> None:
+    result = understand(BRING_A_COKE_FROM_THE_BLORP)
+    assert result.error == "I don't know what 'blorp' is, so I can't help with that."
 
 
 def test_putting_furniture_somewhere_is_impossible() -> None:
@@ -179,9 +195,9 @@ def test_an_unsupported_request_is_an_error_not_a_wrong_frame() -> None:
     assert result.frames == () and result.error is not None and "tell" in result.error
 
 
-def test_an_unknown_person_is_asked_about() -> None:
+def test_an_unknown_person_to_serve_is_a_stranger_to_look_for() -> None:
     result = understand(GIVE_LISA_THE_APPLE)
-    assert result.clarify is not None and result.clarify.question == "Who is Lisa?"
+    assert result.clarify is None and result.strangers == ("lisa",)
     assert result.frames[0].goal == "lisa"
 
 

@@ -1,0 +1,61 @@
+"""Things of a kind the robot has no word for: "bring me a pen" in a house of cokes.
+
+The house the robot knows is not all there is (the paper's open world): a noun a
+person asks for as the thing to fetch, put or find names a kind of thing, which the
+robot then looks for like any thing it has not seen. Only a plain noun in the object
+slot is read so ("the pen"); a word in a place or person slot, several unknown words
+in one phrase, or a word a slip away from a known one (spelling.py, tried first) stay
+unknown and are named back.
+"""
+
+from __future__ import annotations
+
+import re
+
+from asp.report import indefinite_article
+from chatbot.nlu.frames import Reading
+from chatbot.nlu.parse import Parse
+from chatbot.nlu.slots import ProblemKind
+from kb.lexicon import Lexicon
+
+_KIND_WORD = re.compile(r"[a-z]{3,24}")
+
+
+def new_kinds(reading: Reading, parse: Parse, lexicon: Lexicon) -> tuple[str, ...]:
+    """Return the kinds the reading's unknown words name, or () if any is not one."""
+    unknown = [p for p in reading.problems if p.kind is ProblemKind.UNKNOWN_WORD]
+    if not unknown:
+        return ()
+    kinds: list[str] = []
+    for problem in unknown:
+        kind = _kind_of(problem.frame, problem.slot, reading, parse, lexicon)
+        if kind is None:
+            return ()
+        kinds.append(kind)
+    return tuple(dict.fromkeys(kinds))
+
+
+def _kind_of(
+    frame: int | None, slot: str | None, reading: Reading, parse: Parse, lexicon: Lexicon
+) -> str | None:
+    if slot != "object" or frame is None or not 0 <= frame < len(reading.mentions):
+        return None
+    mention = reading.mentions[frame].object
+    if mention is None or len(mention.text.split()) != 1:
+        return None
+    if not 0 <= mention.sentence < len(parse.sentences):
+        return None
+    word = parse.sentences[mention.sentence].word(mention.head)
+    lemma = (word.lemma or word.text).lower()
+    if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):
+        return None
+    return lemma
+
+
+def new_kinds_text(kinds: tuple[str, ...]) -> str:
+    """Return what the robot says of kinds it has just learnt (none: "")."""
+    if not kinds:
+        return ""
+    words = [kind.replace("_", " ") for kind in kinds]
+    named = " or ".join(f"{indefinite_article(word)} {word}" for word in words)
+    return f"I haven't heard of {named} before; I'll look for one like any other thing."

@@ -1,0 +1,61 @@
+"""Finding in a room, a thing put in a room, and where a person was said to be."""
+
+from __future__ import annotations
+
+from asp_worlds import coke_on, fact, two_rooms
+
+from asp.goals import Condition, make_goal
+from asp.planner import Planner
+from asp.request import plan_frames
+from kb.facts import Pred
+from kb.frames import Action, Frame
+from kb.snapshot import with_strangers
+
+MARY_AT_DESK = (
+    [("mary", "female", "Mary")],
+    [fact("inRoom", "mary", "study"), fact("isNear", "mary", "desk")],
+)
+
+
+def test_finding_a_thing_in_a_room_looks_only_at_that_rooms_furniture() -> None:
+    goal = make_goal([Frame(Action.FIND, object="cup", source="kitchen")], two_rooms())
+    assert goal.conditions == (Condition(Pred.IS_PLACED, "cup", None, within="kitchen"),)
+    frame = Frame(Action.FIND, object="cup", source="kitchen")
+    result = plan_frames([frame], two_rooms(), Planner())
+    assert result.solved
+    found = [s for s in result.steps if s.action == "findObj"]
+    assert found and found[-1].args[1] in ("kitchen_table", "fridge")
+
+
+def test_a_thing_seen_in_another_room_does_not_answer_a_find_in_this_one() -> None:
+    entities, facts = coke_on("desk", "study")
+    world = two_rooms(entities, facts)
+    result = plan_frames([Frame(Action.FIND, object="coke", source="kitchen")], world, Planner())
+    assert result.solved
+    assert any(s.action == "findObj" and s.args[1] != "desk" for s in result.steps)
+
+
+def test_putting_a_thing_in_a_room_puts_it_on_furniture_there() -> None:
+    entities, facts = coke_on("desk", "study")
+    frame = Frame(Action.PUT, object="coke1", goal="kitchen")
+    result = plan_frames([frame], two_rooms(entities, facts), Planner())
+    assert result.solved
+    assert result.steps[-1].action == "putdown"
+    assert result.steps[-1].args[1] in ("kitchen_table", "fridge")
+
+
+def test_where_a_person_is_said_to_be_outranks_where_she_was_seen() -> None:
+    entities, facts = MARY_AT_DESK
+    frame = Frame(Action.FIND, object="mary", source="kitchen")
+    result = plan_frames([frame], two_rooms(entities, facts), Planner())
+    assert result.solved
+    looked = [s for s in result.steps if s.action == "findPerson"]
+    assert looked and looked[0].args[1] in ("kitchen_table", "fridge")
+
+
+def test_a_stranger_named_in_a_command_is_a_person_to_look_for() -> None:
+    world, ids = with_strangers(two_rooms(), ("peter",))
+    assert ids == {"peter": "peter"} and world.is_a("peter", "human")
+    result = plan_frames([Frame(Action.BRING, object="coke", goal="peter")], world, Planner())
+    assert result.solved
+    assert any(s.action == "findPerson" and s.args[0] == "peter" for s in result.steps)
