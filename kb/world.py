@@ -9,6 +9,9 @@ furniture, a door in no shared wall) never gets that far.
 from __future__ import annotations
 
 from pathlib import Path
+from types import MappingProxyType
+
+from yaml.nodes import MappingNode
 
 from kb import geometry
 from kb.population import PopulationReader, read_assumptions
@@ -44,7 +47,7 @@ __all__ = [
     "parse_world",
 ]
 
-_TOP_KEYS = frozenset({"name", "speaker", "seed", "house", "truth", "knowledge"})
+_TOP_KEYS = frozenset({"name", "speaker", "seed", "kinds", "house", "truth", "knowledge"})
 _HOUSE_KEYS = frozenset({"rooms", "doors", "furniture"})
 _ROOM_KEYS = frozenset({"id", "x", "y"})
 _DOOR_KEYS = frozenset({"id", "rooms", "at", "open"})
@@ -86,7 +89,8 @@ def parse_world(
     if root_node is None:
         raise WorldError("the world file is empty", source=source)
     root = reader.mapping(root_node, "the world file", _TOP_KEYS)
-    hierarchy = types or TypeHierarchy()
+    kinds = _read_kinds(root, types or TypeHierarchy())
+    hierarchy = (types or TypeHierarchy()).with_kinds(kinds)
     default_name = path.stem if path is not None else "world"
     name = root.optional_text("name") or default_name
     seed = root.integer("seed", 0)
@@ -127,7 +131,30 @@ def parse_world(
         knowledge=knowledge,
         assumptions=assumptions,
         path=path,
+        kinds=MappingProxyType(kinds),
     )
+
+
+def _read_kinds(root: Mapping_, types: TypeHierarchy) -> dict[str, str]:
+    """Return the world's own kinds of things ({kind: parent}, e.g. pen: object), each
+    under a known type or a kind declared above it."""
+    node = root.node_of("kinds")
+    if node is None:
+        return {}
+    if not isinstance(node, MappingNode):
+        raise root.reader.error(node, "kinds must map each kind to its parent (pen: object)")
+    kinds: dict[str, str] = {}
+    for key_node, value_node in node.value:
+        kind = root.reader.ident(key_node, "a kind in 'kinds'")
+        parent = root.reader.ident(value_node, f"the parent of {kind!r} in 'kinds'")
+        if kind in types or kind in kinds:
+            raise root.reader.error(key_node, f"the kind {kind!r} is known already")
+        if parent not in types and parent not in kinds:
+            raise root.reader.error(value_node, f"{parent!r} is not a known type or kind")
+        if (types.top(parent) if parent in types else "object") != "object":
+            raise root.reader.error(value_node, f"{kind!r} must be a kind of object")
+        kinds[kind] = parent
+    return kinds
 
 
 def _read_rooms(house: Mapping_) -> tuple[RoomSpec, ...]:

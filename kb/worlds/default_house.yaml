@@ -12,6 +12,8 @@
 #
 # Keys (kb/world.py checks them all and names the file and line of any problem):
 #   name (default: the file name), speaker (a person in truth and in knowledge), seed (0)
+#   kinds (none): {kind: parent} of the world's own kinds of things (pen: object,
+#            fountain_pen: pen), each under a kind of object; other kinds are built in
 #   house.rooms:     {id, x: [low, high], y: [low, high]}; rooms may touch, not overlap
 #   house.doors:     {id, rooms: [r1, r2], at: [x, y] on their shared wall, open (true)}
 #   house.furniture: {id, type, room, at: centre [x, y], size: [x, y, height],
