@@ -168,9 +168,9 @@ class KnowledgeBase:
         with self._transactions.run("BEGIN IMMEDIATE"):
             rows.wipe()
             generation = schema.new_generation(self._connection)
-            self.types = self.types.with_kinds(world.kinds)
+            self.types = self.types.with_kinds(dict(world.kinds))
             if world.kinds:
-                rows.set_meta(kinds.META_KEY, kinds.kinds_text(world.kinds))
+                rows.set_meta(kinds.META_KEY, kinds.kinds_text(dict(world.kinds)))
             for entity in seed.entities:
                 self._require_type(entity.type)
                 rows.insert_entity(entity)

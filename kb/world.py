@@ -9,7 +9,6 @@ furniture, a door in no shared wall) never gets that far.
 from __future__ import annotations
 
 from pathlib import Path
-from types import MappingProxyType
 
 from yaml.nodes import MappingNode
 
@@ -131,7 +130,7 @@ def parse_world(
         knowledge=knowledge,
         assumptions=assumptions,
         path=path,
-        kinds=MappingProxyType(kinds),
+        kinds=tuple(kinds.items()),
     )
 
 

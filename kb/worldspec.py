@@ -7,10 +7,8 @@ against ``^[a-z][a-z0-9_]*$`` by the loader, so none of it can smuggle program t
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from types import MappingProxyType
 
 from kb.facts import Fact
 from kb.snapshot import Source
@@ -157,8 +155,9 @@ class WorldSpec:
     knowledge: Population
     assumptions: tuple[AssumptionSpec, ...] = ()
     path: Path | None = None
-    kinds: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
-    """The world's own kinds of things (kind -> parent), beside the built-in ones."""
+    kinds: tuple[tuple[str, str], ...] = ()
+    """The world's own kinds of things (kind, parent), beside the built-in ones (pairs,
+    not a mapping: a world goes to the simulator's process by pickle)."""
 
     def room(self, room_id: str) -> RoomSpec | None:
         return next((r for r in self.rooms if r.id == room_id), None)

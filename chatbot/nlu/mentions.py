@@ -111,11 +111,19 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
         if number is None:
             number = QUANTITY_WORDS.get(word.lemma.lower())
         determiner = determiner_of(sentence, word)
+        # "a big bottle of water", "my can of pepsi": what is said of the wrapper is
+        # said of the thing in it
+        wrapper = _with_attributes(
+            Mention(MentionKind.UNKNOWN, word.text, index, word.id), sentence, word, (), lexicon
+        )
         return replace(
             carried,
             number=number if number is not None else carried.number,
             determiner=determiner or carried.determiner,
             negated=carried.negated or has_no(sentence, word),
+            size=carried.size or wrapper.size,
+            colour=carried.colour or wrapper.colour,
+            owner=carried.owner or wrapper.owner,
         )
     if is_possessive_token(word):
         return _owner_mention(sentence, word, lexicon, index)

@@ -19,7 +19,7 @@ WITH_A_PEN = tiny("seed: 3\n", "seed: 3\nkinds: {pen: object, fountain_pen: pen}
 
 def test_a_world_may_declare_its_own_kinds_of_things() -> None:
     world = parse_world(WITH_A_PEN, source="w.yaml")
-    assert dict(world.kinds) == {"pen": "object", "fountain_pen": "pen"}
+    assert world.kinds == (("pen", "object"), ("fountain_pen", "pen"))
     assert any(o.id == "pen1" for o in world.truth.objects)
 
 
