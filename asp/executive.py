@@ -19,6 +19,7 @@ from any thread while ``run`` works.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import threading
 import time
@@ -46,6 +47,7 @@ from asp.monitor import (
     violations,
 )
 from asp.opportunity import first_chance, weigh
+from asp.plain_words import in_plain_words
 from asp.planner import Planner
 from asp.recovery import Next, recover
 from asp.report import Labels, explain_step, person_not_found_text, step_text
@@ -298,13 +300,15 @@ class Executive:
         self._after_failure(task, step, outcome, attempt, snapshot)
 
     def _execute(self, task: Task, step: PlanStep, snapshot: KnowledgeSnapshot) -> SkillOutcome:
-        return execute_with_watchdog(
+        outcome = execute_with_watchdog(
             self.robot,
             robot_step(step, snapshot, task.constraints()),
             self.limits.step_timeout_s,
             self.limits.watchdog_grace_s,
             self._stop,
         )
+        # the robot's report reaches the person: in their words, not the KB's ids
+        return dataclasses.replace(outcome, reason=in_plain_words(outcome.reason, snapshot))
 
     def _record(
         self,
