@@ -191,6 +191,9 @@ VERBS: Mapping[str, Action] = MappingProxyType(
         "spot": Action.FIND,
         "detect": Action.FIND,
         "look": Action.FIND,
+        # meeting a person is finding them and going to them (RoboCup@Home GPSR)
+        "meet": Action.FIND,
+        "join": Action.FIND,
         "put": Action.PUT,
         "place": Action.PUT,
         "leave": Action.PUT,
@@ -215,6 +218,14 @@ PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(
         ("put", "away"): Action.PUT,
     }
 )
+
+# Verbs that are a task only after "go" / "come": "go see Mary", "come and see me"
+# (see alone is mostly a statement: "I see the cup").
+AFTER_GO_VERBS: Mapping[str, Action] = MappingProxyType({"see": Action.FIND})
+LIGHT_VERBS = frozenset({"go", "come"})
+# Verbs of staying: "wait in the kitchen" goes there; "wait there" after a move is no
+# new task (the robot stays where the move left it).
+STAY_VERBS = frozenset({"wait", "stay"})
 
 NUMBER_WORDS: Mapping[str, int] = MappingProxyType(
     {

@@ -52,6 +52,7 @@ from chatbot.nlu.repairs import (
     starts_clause,
     with_numbers,
 )
+from chatbot.nlu.verb_senses import company_action
 from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token
 from kb.frames import Action
 from kb.lexicon import Lexicon, number_value, verb_action
@@ -110,7 +111,8 @@ def particle_of(sentence: Sentence, verb: Word) -> str | None:
 def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
     """Return True if ``word`` heads a clause the robot could act on."""
     lemma = lemma_of(word)
-    if verb_action(lemma) is None and verb_action(word.text.lower()) is None:
+    named = verb_action(lemma) or verb_action(word.text.lower()) or company_action(sentence, word)
+    if named is None:
         return False
     if _starts_known_phrase(sentence, word, lexicon):
         return False  # "living" of "living room" tagged VERB
@@ -145,6 +147,8 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
             continue
         if verb_action(lemma) is not None or lemma in WRAPPERS or word.text.lower() in WRAPPERS:
             continue
+        if company_action(sentence, word) is not None:
+            continue  # "go *see* Mary", "go and *wait* in the kitchen"
         if _starts_known_phrase(sentence, word, lexicon) or _inside_relative(sentence, word):
             continue
         if is_misread_word(word, lexicon):
@@ -200,7 +204,11 @@ def clause_at(
 ) -> Clause:
     particle = particle_of(sentence, verb)
     lemma = lemma_of(verb)
-    action = verb_action(lemma, particle) or verb_action(verb.text.lower(), particle)
+    action = (
+        verb_action(lemma, particle)
+        or verb_action(verb.text.lower(), particle)
+        or company_action(sentence, verb)
+    )
     arguments: list[Argument] = []
     adverbs: list[str] = []
     negated = False

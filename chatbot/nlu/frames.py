@@ -34,6 +34,7 @@ from chatbot.nlu.slots import (
     frame_modifiers,
     slot_name,
 )
+from chatbot.nlu.verb_senses import is_stay_verb
 from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
@@ -91,6 +92,13 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     for position, clause in enumerate(clauses):
         if _only_leads_in(clause, clauses[position + 1 :]):
             continue
+        if is_stay_verb(clause.verb) and not _has_own_place(clause):
+            if not any(c is not clause and c.action is not None for c in clauses):
+                if not clause.adverbs and not clause.arguments:
+                    problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, clause.lemma))
+                    continue  # a bare "wait": no task
+            else:
+                continue  # "meet James at the counter and wait there": stays where it went
         if clause.action is None:
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, clause.lemma))
             continue
@@ -130,6 +138,11 @@ def _only_leads_in(clause: Clause, later: list[Clause]) -> bool:
         and not clause.adverbs
         and any(c.sentence == clause.sentence and c.action is not None for c in later)
     )
+
+
+def _has_own_place(clause: Clause) -> bool:
+    """Return True for a place said with a preposition ("wait *in the kitchen*")."""
+    return any(a.case is not None and a.case != "there" for a in clause.arguments)
 
 
 def _fetch_before_delivery(frames: list[Frame], defaulted: set[int]) -> list[Frame]:
@@ -309,8 +322,10 @@ def _final_action(draft: Draft, clause: Clause) -> Action:
     action = draft.action
     goal_top = draft.goal.mention.top if draft.goal else None
     moves_thing = action is Action.MOVE and bool(draft.objects)
+    has_goal = draft.goal is not None or draft.adverb_goal is not None
+    if action is Action.GET and not draft.objects and has_goal and not draft.recipients:
+        return Action.MOVE  # "get over to the dining table", "get back here": no thing to get
     if action is Action.GET or moves_thing:
-        has_goal = draft.goal is not None or draft.adverb_goal is not None
         if goal_top == "furniture":
             return Action.PUT
         if has_goal or clause.speaker_subject:

@@ -9,9 +9,17 @@ from __future__ import annotations
 
 import re
 
+from kb.lexicon_words import VERBS
+
 _IDIOMS = (
     (re.compile(r"\b(?:some|any)thing\s+to\s+drink\b", re.IGNORECASE), "a drink"),
     (re.compile(r"\b(?:some|any)thing\s+to\s+eat\b", re.IGNORECASE), "some food"),
+    # meeting a person in words the models were never shown (RoboCup@Home GPSR's "meet",
+    # "join"): "meet", which they read as a verb before a name, says the same
+    (re.compile(r"\bkeep\s+((?:\w+\s+)?\w+)\s+company\b", re.IGNORECASE), r"meet \1"),
+    (re.compile(r"\b(?:track|hunt)\s+down\b", re.IGNORECASE), "find"),
+    (re.compile(r"\b(?:track|hunt)\s+(\w+)\s+down\b", re.IGNORECASE), r"find \1"),
+    (re.compile(r"\bjoin\b", re.IGNORECASE), "meet"),
     # "a beer n a cup": chat shorthand for "and"
     (re.compile(r"(?<=\s)n(?=\s)"), "and"),
     # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"
@@ -19,8 +27,18 @@ _IDIOMS = (
 )
 
 
+# A capitalised verb that opens a sentence before a name ("Approach Mary", "Visit Alex")
+# is read with the name as one proper noun; in lower case the models read the verb.
+_VERB_BEFORE_NAME = re.compile(r"(?:^|(?<=[.!?]\s))([A-Z][a-z]+)(?=\s+[A-Z][a-z])")
+
+
 def in_plain_words(text: str) -> str:
     """Return ``text`` with each idiom in its plain phrasing."""
     for pattern, plain in _IDIOMS:
         text = pattern.sub(plain, text)
-    return text
+    return _VERB_BEFORE_NAME.sub(_lower_verb, text)
+
+
+def _lower_verb(match: re.Match[str]) -> str:
+    word = match.group(1)
+    return word.lower() if word.lower() in VERBS else word
