@@ -227,6 +227,19 @@ LIGHT_VERBS = frozenset({"go", "come"})
 # new task (the robot stays where the move left it).
 STAY_VERBS = frozenset({"wait", "stay"})
 
+# Needs said of oneself, and the kind of thing that meets each: "I'm thirsty" alone
+# asks for a drink; beside a command ("I'm thirsty. Bring me a coke") it only explains it.
+NEED_WORDS: Mapping[str, str] = MappingProxyType(
+    {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
+     "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
+)
+# Courtesy words said around a command; they name nothing to act on.
+COURTESY_WORDS = frozenset(
+    {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "cheers", "sorry", "hi", "hello",
+     "hey", "alright", "possible", "bother", "excuse", "pardon", "appreciate", "appreciated",
+     "grateful", "kindly", "much", "very"}
+)
+
 NUMBER_WORDS: Mapping[str, int] = MappingProxyType(
     {
         "zero": 0,

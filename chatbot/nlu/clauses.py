@@ -56,6 +56,7 @@ from chatbot.nlu.verb_senses import company_action
 from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token
 from kb.frames import Action
 from kb.lexicon import Lexicon, number_value, verb_action
+from kb.lexicon_words import COURTESY_WORDS, NEED_WORDS
 
 CLAUSE_RELATIONS = frozenset(
     {"root", "conj", "parataxis", "dep", "xcomp", "ccomp", "advcl", "appos", "list", "vocative"}
@@ -89,6 +90,8 @@ class Clause:
     """Word id where the next clause starts: places said after it are not this clause's."""
     request: bool = False
     """True for "I need / want / would like X" with no action verb."""
+    need: bool = False
+    """True for "I'm thirsty": a request only when nothing else is asked."""
 
 
 def lemma_of(word: Word) -> str:
@@ -147,8 +150,8 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
             continue
         if verb_action(lemma) is not None or lemma in WRAPPERS or word.text.lower() in WRAPPERS:
             continue
-        if company_action(sentence, word) is not None:
-            continue  # "go *see* Mary", "go and *wait* in the kitchen"
+        if company_action(sentence, word) is not None or word.text.lower() in NEED_WORDS:
+            continue  # "go *see* Mary", "go and *wait* in the kitchen", "I'm *starving*"
         if _starts_known_phrase(sentence, word, lexicon) or _inside_relative(sentence, word):
             continue
         if is_misread_word(word, lexicon):
@@ -221,6 +224,8 @@ def clause_at(
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
+        if text in COURTESY_WORDS and child.upos not in ("PROPN",):
+            continue  # "give her a coke, thanks" with "thanks" read as a second object
         if arguments and is_refinement(sentence, child, verb):
             arguments[-1] = refined(arguments[-1], sentence, index, child, lexicon, verb_ids)
             continue

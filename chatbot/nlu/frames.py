@@ -86,6 +86,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         found = clauses_of(sentence, index, lexicon)
         verbless = None if found else verbless_clause(sentence, index, lexicon)
         clauses.extend(found if verbless is None else (verbless,))
+    if any(not c.need for c in clauses):
+        # "I'm thirsty. Bring me a coke": the command says what meets the need
+        clauses = [c for c in clauses if not c.need]
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
     defaulted: set[int] = set()

@@ -18,7 +18,7 @@ from chatbot.nlu.repairs import NEGATIONS, PARTICLES
 from chatbot.nlu.slots import SlotMentions
 from chatbot.nlu.wordtests import DETERMINERS
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
-from kb.lexicon_words import CONTAINER_WORDS, QUANTITY_WORDS
+from kb.lexicon_words import CONTAINER_WORDS, COURTESY_WORDS, NEED_WORDS, QUANTITY_WORDS
 
 # brackets are left out: "[31m" is what a terminal's colour codes leave once cleaned
 _CODE = re.compile(r"[(){}<>=#|\\^~$*+@`]|:-|--|::|&&")
@@ -144,7 +144,8 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) 
     )
     closed = lower in SPEAKER_WORDS | ROBOT_WORDS | PRONOUNS | WRAPPERS | NEGATIONS | PARTICLES
     closed = closed or through
-    return not (known or closed or lower in DETERMINERS or lower in _HARMLESS)
+    said_around = lower in _HARMLESS or lower in COURTESY_WORDS or lower in NEED_WORDS
+    return not (known or closed or lower in DETERMINERS or said_around)
 
 
 def _in_known_phrase(words: tuple[Word, ...], word_id: int, lexicon: Lexicon) -> bool:

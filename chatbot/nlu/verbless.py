@@ -8,16 +8,55 @@ are tried only when a sentence gave no clause at all.
 from __future__ import annotations
 
 from chatbot.nlu.clauses import REQUEST_VERBS, Clause, clause_at, lemma_of
-from chatbot.nlu.mentions import MentionKind, mention_at
+from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Sentence
 from chatbot.nlu.places import Argument
+from chatbot.nlu.repairs import NEGATIONS
+from chatbot.nlu.wordtests import Determiner
 from kb.frames import Action
 from kb.lexicon import Lexicon
+from kb.lexicon_words import NEED_WORDS
 
 
 def verbless_clause(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     """Return the request or where-question a verbless sentence makes, if any."""
-    return _request(sentence, index, lexicon) or _where_question(sentence, index, lexicon)
+    return (
+        _request(sentence, index, lexicon)
+        or _where_question(sentence, index, lexicon)
+        or _need(sentence, index, lexicon)
+    )
+
+
+def _need(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+    """Return "I'm thirsty" / "we are so hungry" as a request for a thing that meets it."""
+    root = sentence.root()
+    if root is None or root.text.lower() not in NEED_WORDS:
+        return None
+    subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
+    if not any(c.text.lower() in ("i", "we") for c in subjects):
+        return None
+    if any(lemma_of(c) in NEGATIONS for c in sentence.children(root.id)):
+        return None  # "I'm not hungry" asks for nothing
+    kind = NEED_WORDS[root.text.lower()]
+    sense = lexicon.sense(kind)
+    if sense is None:
+        return None  # a hierarchy with no such kind: nothing to offer
+    wanted = Mention(
+        MentionKind.TYPE, kind, index, root.id, sense.name, sense.top,
+        determiner=Determiner.INDEFINITE,
+    )
+    return Clause(
+        sentence=index,
+        verb=root,
+        lemma=root.text.lower(),
+        action=Action.BRING,
+        particle=None,
+        negated=False,
+        arguments=(Argument(wanted, None, "obj"),),
+        speaker_subject=True,
+        request=True,
+        need=True,
+    )
 
 
 def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
