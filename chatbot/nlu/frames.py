@@ -34,6 +34,7 @@ from chatbot.nlu.slots import (
     frame_modifiers,
     slot_name,
 )
+from chatbot.nlu.spelling import VERB_WORDS, nearest_word
 from chatbot.nlu.verb_senses import is_stay_verb
 from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
@@ -82,6 +83,10 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     clauses: list[Clause] = []
     for index, sentence in enumerate(parse.sentences):
         for verb in unknown_predicates(sentence, lexicon):
+            if nearest_word(verb.text, lexicon) in VERB_WORDS:
+                # "brign me a coke": a slip from a verb, mended like one in a noun
+                problems.append(Problem(ProblemKind.UNKNOWN_WORD, verb.text))
+                continue
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, lemma_of(verb), detail=verb.text))
         found = clauses_of(sentence, index, lexicon)
         verbless = None if found else verbless_clause(sentence, index, lexicon)

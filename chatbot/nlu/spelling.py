@@ -1,10 +1,12 @@
-"""Typing slips in the names of things: "bring me the book from the nighstand".
+"""Typing slips in the names of things and in verbs: "bring me the book from the
+nighstand", "brign me a coke", "go to the livingroom".
 
 A word the lexicon does not know is read as the one known word a slip away (a letter
-left out, added, changed, or two swapped), when exactly one is that near; the robot
-then says how it read the word, so a wrong guess is seen before the robot sets off.
-Short words are left alone: "cap" is a slip from "cup" and from "can", and a word of
-four letters or fewer is as likely a new word as a slip.
+left out, added, changed, or two swapped), when exactly one is that near, or as the
+two known words it runs together ("livingroom"); the robot then says how it read the
+word, so a wrong guess is seen before the robot sets off. Short words are left alone:
+"cap" is a slip from "cup" and from "can", and a word of four letters or fewer is as
+likely a new word as a slip.
 """
 
 from __future__ import annotations
@@ -12,6 +14,12 @@ from __future__ import annotations
 import re
 
 from kb.lexicon import Lexicon
+from kb.lexicon_words import AFTER_GO_VERBS, PHRASAL_VERBS, STAY_VERBS, VERBS
+
+VERB_WORDS = frozenset(
+    {*VERBS, *(verb for verb, _ in PHRASAL_VERBS), *AFTER_GO_VERBS, *STAY_VERBS}
+)
+_ENDINGS = ("s", "es", "d", "ed", "ing")
 
 MIN_LENGTH = 5
 """Words shorter than this are never corrected."""
@@ -39,22 +47,42 @@ def slips_between(typed: str, known: str, most: int) -> int:
 
 
 def known_words(lexicon: Lexicon) -> frozenset[str]:
-    """Return the one-word phrases the lexicon knows (types, synonyms, names)."""
+    """Return the one-word phrases the lexicon knows (types, synonyms, names) and the
+    action verbs."""
     phrases = (*lexicon.type_words, *lexicon.entity_words)
-    return frozenset(p for p in phrases if p.isalpha())
+    return frozenset(p for p in phrases if p.isalpha()) | VERB_WORDS
 
 
 def nearest_word(typed: str, lexicon: Lexicon) -> str | None:
-    """Return the one known word a slip or two away from ``typed``, if there is one."""
+    """Return the one known word a slip or two away from ``typed``, or the known
+    two-word phrase it runs together ("livingroom"), if there is one."""
     word = typed.lower()
     if len(word) < MIN_LENGTH or not word.isalpha() or lexicon.sense(word) is not None:
         return None
+    if _is_verb_form(word):
+        return None  # "placed", "brings": the verb itself, not a slip from another word
+    joined = run_together(word, lexicon)
+    if joined is not None:
+        return joined
     most = 2 if len(word) >= TWO_SLIPS_FROM else 1
     scored = [(slips_between(word, known, most), known) for known in known_words(lexicon)]
     near = sorted((slips, known) for slips, known in scored if slips <= most)
     if not near or (len(near) > 1 and near[0][0] == near[1][0]):
         return None
     return near[0][1]
+
+
+def run_together(word: str, lexicon: Lexicon) -> str | None:
+    """Return the known phrase of two words that ``word`` writes as one, if one does."""
+    phrases = (*lexicon.type_words, *lexicon.entity_words)
+    found = {p for p in phrases if len(p.split()) == 2 and p.replace(" ", "") == word}
+    return found.pop() if len(found) == 1 else None
+
+
+def _is_verb_form(word: str) -> bool:
+    return word in VERB_WORDS or any(
+        word.endswith(end) and word[: -len(end)] in VERB_WORDS for end in _ENDINGS
+    )
 
 
 def corrected(text: str, typed: str, meant: str) -> str:
