@@ -23,6 +23,16 @@ from dataclasses import dataclass, replace
 from asp.goals import GoalError
 from asp.planner import Planner
 from asp.request import problem_for
+from chatbot.dialogue_acts.edits import edited
+from chatbot.dialogue_acts.fragments import adds_to_task, read_fragment, remember_fragment
+from chatbot.dialogue_acts.interruptions import (
+    Interruption,
+    interruption_of,
+    is_resume,
+    small_talk_first,
+    without_instead,
+)
+from chatbot.dialogue_acts.small_talk import answer_to, said_before, small_talk
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.caveats import caveat_text
@@ -109,27 +119,77 @@ class Dialogue:
         """What the command asked that the robot cannot judge, said with its plan."""
         self.sought: tuple[Sought, ...] = ()
         """What the task planned last looks for at guessed places (a hint may steer it)."""
+        self.stopped: tuple[Frame, ...] = ()
+        """The task stopped or cancelled last, for "carry on"."""
+        self.stop_asked = False
+        """The line handled last asked to stop the running task (a caller stops it)."""
 
     def reset(self) -> None:
         """Forget the conversation: the question asked, the task, the mentions."""
         self.pending, self.last_frames, self._last_choice = None, (), None
-        self.caveat, self.sought = "", ()
+        self.caveat, self.sought, self.stopped = "", (), ()
         self.discourse.forget()
 
     def handle(self, text: str) -> Reply:
         """Return the reply to one user line."""
+        self.stop_asked = False
         cleaned = clean_text(text) if isinstance(text, str) else ""
         if not cleaned:
             return Reply("I didn't catch that. Tell me what to do.", ReplyKind.CANNOT)
+        chat = small_talk(cleaned)
+        if chat is not None:
+            # "thanks" while a question is open leaves it open, and asks it again
+            asked = f" {self.pending.question.question}" if self.pending is not None else ""
+            return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
+        interruption = interruption_of(cleaned)
+        if interruption is not None:
+            return self._interrupted(interruption, cleaned)
+        first = small_talk_first(cleaned)
+        if first is not None:
+            chat, rest = first
+            reply = self._act(rest)
+            return replace(reply, text=f"{said_before(chat)} {reply.text}".strip())
+        return self._act(cleaned)
+
+    def _interrupted(self, interruption: Interruption, text: str) -> Reply:
+        """Return the reply to "stop, bring me a beer instead" / "no wait, only two"."""
+        if interruption.stops:
+            self._stop()
+        if not interruption.rest:
+            if interruption.stops:
+                return Reply("OK, I'll stop.", ReplyKind.CANCELLED)
+            if answers.gist(text) is Gist.OTHER:
+                return Reply("OK, I'm listening.", ReplyKind.ACK)
+            return self._act(text)
+        reply = self._act(interruption.rest, correcting=interruption.correcting)
+        if not interruption.stops or reply.kind is ReplyKind.CANCELLED:
+            return reply
+        stopped = f"OK, I'll stop. {reply.text}"
+        if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION):
+            return replace(reply, text=stopped)
+        return Reply(stopped, ReplyKind.CANCELLED)
+
+    def _stop(self) -> None:
+        """Drop the task (kept for "carry on") and the question about it."""
+        if self.last_frames:
+            self.stopped = self.last_frames
+        self.pending, self.last_frames, self.sought = None, (), ()
+        self.stop_asked = True
+
+    def _act(self, cleaned: str, *, correcting: bool = False) -> Reply:
+        """Return the reply to a line with no lead-in and no small talk."""
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
-            self.pending, self.last_frames, self.sought = None, (), ()
+            self._stop()
             if answers.words_of(cleaned)[:1] in (["stop"], ["halt"], ["abort"]):
                 return Reply("OK, I'll stop.", ReplyKind.CANCELLED)
             return Reply("OK, I won't do it." if had_task else "OK.", ReplyKind.CANCELLED)
         if gist is Gist.WHY:
             return Reply("Let me explain what I am doing.", ReplyKind.EXPLAIN)
+        if is_resume(cleaned) and self.stopped and self.pending is None:
+            frames, self.stopped = self.stopped, ()
+            return self.check_and_plan(frames)
         lexicon = self.lexicon()
         if self.pending is not None:
             reply = self._answer(cleaned, gist, lexicon)
@@ -145,6 +205,10 @@ class Dialogue:
             return Reply("Yes? Tell me what to do.", ReplyKind.ACK)
         if gist is Gist.NO:
             return Reply("OK.", ReplyKind.ACK)
+        if self.last_frames:
+            reply = self._edit(cleaned, lexicon, correcting)
+            if reply is not None:
+                return reply
         if answers.is_correction(cleaned) and self.last_frames:
             reply = self._correct(cleaned, lexicon)
             if reply is not None:
@@ -161,8 +225,10 @@ class Dialogue:
     # -- commands --------------------------------------------------------------
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
+        text = without_instead(text)  # a new command replaces the task anyway
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
-        if extends_task(text) and self.last_frames and understanding.error is None:
+        extends = extends_task(text) or adds_to_task(text)
+        if extends and self.last_frames and understanding.error is None:
             understanding = after_task(understanding, self.last_frames)
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
@@ -377,6 +443,17 @@ class Dialogue:
         return self._ask(pending.frames, reworded(question), pending.choices)
 
     # -- corrections and knowledge ---------------------------------------------
+
+    def _edit(self, text: str, lexicon: Lexicon, correcting: bool) -> Reply | None:
+        """Return the replanned task after "Mary too", "actually three", "not James, Mary"."""
+        fragment = read_fragment(text, lexicon, self.discourse, correcting=correcting)
+        if fragment is None:
+            return None
+        frames = edited(fragment, self.last_frames, self.kb.snapshot())
+        if frames is None:
+            return None
+        remember_fragment(self.discourse, fragment, lexicon)
+        return self.check_and_plan(frames)
 
     def _correct(self, text: str, lexicon: Lexicon) -> Reply | None:
         """Return the replanned task after "no, the other cup" / "no, the dining table"."""

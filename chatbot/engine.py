@@ -104,7 +104,9 @@ class RobotSession:
             self.say(turn.reply)
             return
         reply = self.dialogue.handle(text)
-        if reply.kind is ReplyKind.CANCELLED and self.busy:
+        # "stop, bring me a beer instead" stops the task whatever the rest of the line is
+        stopping = reply.kind is ReplyKind.CANCELLED or self.dialogue.stop_asked
+        if stopping and self.busy:
             self.executive.request_stop()
         frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
         turn.reply = self._only_what_is_left(reply, frames)

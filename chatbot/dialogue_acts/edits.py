@@ -1,0 +1,260 @@
+"""The last task rewritten by a fragment: a task added, a slot replaced, two things swapped.
+
+The task is its frames; a fragment names people, things, places, numbers and qualities,
+and each goes to the slot it fits in the frame it is about: a person to the recipient
+("Mary too" after "bring James a bowl"), a number or a colour to the thing ("make that
+two", "the red one"), a place to where it goes or where it comes from. What the
+fragment takes back ("not James") says which frame and which value it is about.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+from chatbot.dialogue_acts.fragments import Fragment, Mode, Part, Said
+from chatbot.nlu.rewrite import rename
+from kb.frames import SPEAKER, Action, Attr, Frame, Modifier
+from kb.snapshot import KnowledgeSnapshot
+
+_THING_ATTRS = (Attr.NUMBER, Attr.COLOUR, Attr.SIZE, Attr.DETERMINER, Attr.OWNER)
+
+
+def edited(
+    fragment: Fragment, frames: Sequence[Frame], snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...] | None:
+    """Return the task as the fragment leaves it; None if the fragment fits no frame."""
+    if not frames:
+        return None
+    if fragment.mode is Mode.SWAP:
+        return _swapped(frames)
+    positive = fragment.positive
+    if not positive:
+        return None
+    if fragment.mode is Mode.ADD:
+        added = _rewritten(frames[-1], positive, snapshot)
+        return None if added is None else (*frames, added)
+    return _replaced(fragment, tuple(frames), snapshot)
+
+
+def _replaced(
+    fragment: Fragment, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...] | None:
+    positive = list(fragment.positive)
+    # "no, not James, Mary": every slot naming James names Mary
+    for taken in fragment.negated:
+        if taken.part is not Part.PERSON or taken.name is None:
+            continue
+        instead = next((s for s in positive if s.part is Part.PERSON), None)
+        if instead is not None and instead.name is not None and _names(frames, taken.name):
+            frames = rename(frames, taken.name, instead.name)
+            positive.remove(instead)
+    if not positive:
+        return frames
+    index = _target(frames, fragment.negated, positive, snapshot)
+    if index is None:
+        return None
+    rewritten = _rewritten(frames[index], tuple(positive), snapshot)
+    if rewritten is None:
+        return None
+    return (*frames[:index], rewritten, *frames[index + 1 :])
+
+
+def _names(frames: Sequence[Frame], name: str) -> bool:
+    return any(name in (f.object, f.source, f.goal) for f in frames)
+
+
+def _target(
+    frames: Sequence[Frame],
+    taken: Sequence[Said],
+    positive: Sequence[Said],
+    snapshot: KnowledgeSnapshot,
+) -> int | None:
+    """Return the frame a correction is about: the last that holds what it takes back,
+    else the last that has a slot for what it names."""
+    for index in range(len(frames) - 1, -1, -1):
+        if taken and all(_holds(frames[index], s, snapshot) for s in taken):
+            return index
+    for index in range(len(frames) - 1, -1, -1):
+        if all(_fits(frames[index], s) for s in positive):
+            return index
+    return None
+
+
+def _holds(frame: Frame, said: Said, snapshot: KnowledgeSnapshot) -> bool:
+    """Return True if the frame has what ``said`` names ("not two": two of its thing)."""
+    thing = frame.object
+    if said.part is Part.NUMBER:
+        return thing is not None and _count(frame) == said.number
+    if said.part is Part.QUALITY:
+        if thing is None:
+            return False
+        qualities = {m.value for m in frame.modifiers_of(thing)}
+        return bool({said.colour, said.size} & qualities)
+    if said.part is Part.THING:
+        return thing is not None and said.name in (thing, _kind(thing, snapshot))
+    return said.name in (frame.object, frame.source, frame.goal)
+
+
+def _fits(frame: Frame, said: Said) -> bool:
+    if said.part in (Part.NUMBER, Part.QUALITY, Part.THING):
+        return frame.object is not None and frame.action is not Action.MOVE
+    return True
+
+
+def _count(frame: Frame) -> int:
+    thing = frame.object
+    numbers = [m.value for m in frame.modifiers if m.of == thing and m.attr is Attr.NUMBER]
+    return int(numbers[0]) if numbers else 1
+
+
+def _kind(name: str, snapshot: KnowledgeSnapshot) -> str:
+    """Return the type of a known thing, or the name when it is a type already."""
+    entity = snapshot.entities.get(name)
+    return entity.type if entity is not None else name
+
+
+def _rewritten(
+    frame: Frame, said: Sequence[Said], snapshot: KnowledgeSnapshot
+) -> Frame | None:
+    """Return the frame with each part said put in its slot; None if one fits no slot."""
+    out: Frame | None = frame
+    for part in said:
+        if out is None:
+            return None
+        out = _with(out, part, snapshot)
+    return out
+
+
+def _with(frame: Frame, said: Said, snapshot: KnowledgeSnapshot) -> Frame | None:
+    if said.part is Part.PERSON and said.name is not None:
+        return _with_person(frame, said.name, snapshot)
+    if said.part is Part.PLACE and said.name is not None:
+        return _with_place(frame, said.name, said.source, snapshot)
+    if frame.object is None or frame.action is Action.MOVE:
+        return None
+    if said.part is Part.THING and said.name is not None:
+        return _with_thing(frame, said, snapshot)
+    kind = _kind(frame.object, snapshot)
+    modifiers = list(frame.modifiers_of(frame.object))
+    if said.part is Part.NUMBER and said.number is not None:
+        modifiers = _counted(modifiers, kind, said.number)
+    elif said.part is Part.QUALITY:
+        modifiers = _qualified(modifiers, kind, said)
+    return _object_set(frame, kind, modifiers)
+
+
+def _with_person(frame: Frame, person: str, snapshot: KnowledgeSnapshot) -> Frame | None:
+    action = frame.action
+    if action is Action.FIND and _is_person(frame.object, snapshot):
+        return replace(frame, object=person)
+    if action is Action.MOVE:
+        return replace(frame, goal=person) if _is_person(frame.goal, snapshot) else None
+    if frame.object is None:
+        return None
+    # "and one for Mary" after "put an apple on the table": hers is brought to her
+    kept = action if action in (Action.GIVE, Action.BRING) else Action.BRING
+    return replace(frame, action=kept, goal=person)
+
+
+def _with_place(
+    frame: Frame, place: str, source: bool, snapshot: KnowledgeSnapshot
+) -> Frame | None:
+    top = _top(place, snapshot)
+    if source:
+        return replace(frame, source=place)
+    # "no, the dining table": the place said before, of the same kind if two are said
+    held = [slot for slot in ("goal", "source") if _top(getattr(frame, slot), snapshot)
+            in ("room", "furniture")]
+    if held:
+        alike = [slot for slot in held if _top(getattr(frame, slot), snapshot) == top]
+        slot = (alike or held)[0]
+        return replace(frame, goal=place) if slot == "goal" else replace(frame, source=place)
+    if frame.action in (Action.GET, Action.FIND) and frame.object is not None:
+        return replace(frame, source=place)
+    if frame.action is Action.MOVE:
+        return replace(frame, goal=place)
+    if frame.object is None:
+        return None
+    # a thing goes onto furniture (put) or into a room (bring)
+    action = Action.PUT if top == "furniture" else Action.BRING
+    return replace(frame, action=action, goal=place)
+
+
+def _with_thing(frame: Frame, said: Said, snapshot: KnowledgeSnapshot) -> Frame:
+    assert frame.object is not None and said.name is not None
+    modifiers: list[Modifier] = []
+    if said.colour:
+        modifiers.append(Modifier(Attr.COLOUR, said.name, said.colour))
+    if said.size:
+        modifiers.append(Modifier(Attr.SIZE, said.name, said.size))
+    if said.definite is not None:
+        value = "definite" if said.definite else "indefinite"
+        modifiers.append(Modifier(Attr.DETERMINER, said.name, value))
+    if said.number is not None:
+        modifiers = _counted(modifiers, said.name, said.number)
+    elif said.definite is None:
+        # "and an orange too" says one; "and oranges"... says as many as the last
+        count = _count(frame)
+        modifiers = _counted(modifiers, said.name, count) if count > 1 else modifiers
+    return _object_set(frame, said.name, modifiers)
+
+
+def _counted(modifiers: Sequence[Modifier], kind: str, number: int) -> list[Modifier]:
+    kept = [m for m in modifiers if m.attr not in (Attr.NUMBER, Attr.DETERMINER)]
+    if number > 1:
+        return [*kept, Modifier(Attr.NUMBER, kind, number)]
+    return [*kept, Modifier(Attr.DETERMINER, kind, "indefinite")]
+
+
+def _qualified(modifiers: Sequence[Modifier], kind: str, said: Said) -> list[Modifier]:
+    replaced = {Attr.COLOUR} if said.colour else set()
+    replaced |= {Attr.SIZE} if said.size else set()
+    kept = [m for m in modifiers if m.attr not in replaced]
+    if said.colour:
+        kept.append(Modifier(Attr.COLOUR, kind, said.colour))
+    if said.size:
+        kept.append(Modifier(Attr.SIZE, kind, said.size))
+    return kept
+
+
+def _object_set(frame: Frame, thing: str, modifiers: Sequence[Modifier]) -> Frame:
+    """Return the frame about ``thing`` with its modifiers (the old thing's dropped)."""
+    old = frame.object
+    others = tuple(m for m in frame.modifiers if m.of != old)
+    own = tuple(replace(m, of=thing) for m in modifiers if m.attr in _THING_ATTRS)
+    return replace(frame, object=thing, modifiers=(*others, *own))
+
+
+def _top(name: str | None, snapshot: KnowledgeSnapshot) -> str | None:
+    if name is None:
+        return None
+    entity = snapshot.entities.get(name)
+    kind = entity.type if entity is not None else name
+    return snapshot.types.top(kind) if kind in snapshot.types else None
+
+
+def _is_person(name: str | None, snapshot: KnowledgeSnapshot) -> bool:
+    if name is None:
+        return False
+    if name == SPEAKER:
+        return True
+    entity = snapshot.entities.get(name)
+    kind = entity.type if entity is not None else name
+    return kind in snapshot.types and snapshot.types.top(kind) == "human"
+
+
+def _swapped(frames: Sequence[Frame]) -> tuple[Frame, ...] | None:
+    """Return the last two frames with different things, their things exchanged."""
+    with_things = [i for i, f in enumerate(frames) if f.object is not None]
+    if len(with_things) < 2:
+        return None
+    first, second = with_things[-2], with_things[-1]
+    a, b = frames[first], frames[second]
+    if a.object == b.object:
+        return None
+    assert a.object is not None and b.object is not None
+    out = list(frames)
+    out[first] = _object_set(a, b.object, b.modifiers_of(b.object))
+    out[second] = _object_set(b, a.object, a.modifiers_of(a.object))
+    return tuple(out)

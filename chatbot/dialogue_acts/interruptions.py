@@ -1,0 +1,111 @@
+"""Interruptions: "stop, bring me a beer instead", "wait, cancel that", "ok carry on".
+
+A lead-in ("stop", "wait", "hold on", "no wait", "drop that") is said before the act
+that matters; it is taken off, and whether it stops the task is kept. "instead" and
+"instead of the coke" say that a command replaces the task, which a new command does
+anyway, so they are taken off before the command is read (a parser reads "an orange
+instead" as one noun).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from chatbot.dialogue_acts.small_talk import Chat, small_talk
+from chatbot.nlu.answers import words_of
+from kb.lexicon import verb_action
+
+_STOPPING = ("stop", "halt", "drop that", "drop it", "forget that", "scrap that",
+             "change of plan", "change of plans", "stop that", "stop it")
+"""Lead-ins that stop the task; only before more words (alone, "stop" is a cancel)."""
+_PAUSING = ("no wait", "oh wait", "wait a second", "wait a minute", "wait a sec", "wait",
+            "hold on", "hang on", "one moment", "one sec", "sorry", "sry", "oops", "hmm",
+            "oh", "ah", "um", "uh", "well", "ok", "okay", "so")
+_CORRECTING = frozenset({"no", "wait", "sorry", "sry", "oops"})
+"""Words of a lead-in that make what follows a correction ("no wait, only two")."""
+_SEPARATOR = r"\s*(?:[,.!;:\u2014-]+\s*|\s+)"
+_RESUME = frozenset({"carry on", "continue", "go on", "resume", "keep going", "go ahead",
+                     "you can continue", "please continue", "carry on please",
+                     "continue please", "go on then", "ok carry on", "ok continue",
+                     "okay carry on", "okay continue", "as you were", "proceed"})
+
+
+@dataclass(frozen=True)
+class Interruption:
+    """A lead-in taken off a line, and what follows it."""
+
+    stops: bool
+    """The lead-in stops the task ("stop, ...", "drop that, ...")."""
+    correcting: bool
+    """The lead-in says the rest corrects the task ("no wait, ...", "sorry, ...")."""
+    rest: str
+    """What follows the lead-in ("" when nothing does)."""
+
+
+def interruption_of(text: str) -> Interruption | None:
+    """Return the lead-ins said before the rest of a line; None when it has none."""
+    rest, stops, correcting, found = text.strip(), False, False, False
+    while True:
+        lead = _lead_in(rest)
+        if lead is None:
+            break
+        said, after = lead
+        if said in _STOPPING and not after:
+            break  # "stop" alone is a cancel, "drop it" alone a command
+        found = True
+        stops = stops or said in _STOPPING
+        correcting = correcting or bool(_CORRECTING & set(said.split()))
+        rest = after
+    rest = _without_preamble(rest)
+    return Interruption(stops, correcting, rest) if found else None
+
+
+def _lead_in(text: str) -> tuple[str, str] | None:
+    lower = text.lower()
+    for said in (*_STOPPING, *_PAUSING):
+        # a stopping lead-in needs a mark after it: "stop bringing it" is no lead-in
+        separator = r"\s*[,.!;:\u2014-]+\s*" if said in _STOPPING else _SEPARATOR
+        match = re.match(rf"{re.escape(said)}(?:{separator}|\s*$)", lower)
+        if match is not None:
+            return said, text[match.end():].strip()
+    return None
+
+
+def _without_preamble(text: str) -> str:
+    """Return the command after a preamble with no verb that ends in a colon
+    ("something more important: bring Mary her book")."""
+    before, colon, after = text.partition(":")
+    if not colon or not after.strip():
+        return text
+    if any(verb_action(w) is not None for w in words_of(before)):
+        return text
+    return after.strip()
+
+
+def small_talk_first(text: str) -> tuple[Chat, str] | None:
+    """Return the small talk said before a command and the command ("Hello! bring me a
+    coke", "haha just kidding. bring me an apple"); None when no sentence is small talk."""
+    sentences = [s for s in re.split(r"(?<=[.!?])\s+", text.strip()) if s]
+    for index in range(1, len(sentences)):
+        chats = [small_talk(s) for s in sentences[:index]]
+        if all(chats) and small_talk(" ".join(sentences[index:])) is None:
+            first = chats[0]
+            assert first is not None
+            return first, " ".join(sentences[index:])
+    return None
+
+
+def is_resume(text: str) -> bool:
+    """Return True for "carry on", "ok continue": the stopped task goes on."""
+    return " ".join(words_of(text)) in _RESUME
+
+
+_INSTEAD = re.compile(
+    r"\s*,?\s*\b(?:instead(?:\s+of\s+[^,.;!?]+)?|rather\s+than\s+[^,.;!?]+)", re.IGNORECASE
+)
+
+
+def without_instead(text: str) -> str:
+    """Return a command without "instead" / "instead of the coke" / "rather than X"."""
+    return re.sub(r"\s+([,.;!?])", r"\1", " ".join(_INSTEAD.sub(" ", text).split()))

@@ -1,0 +1,61 @@
+"""Lead-ins ("stop, ...", "no wait, ...") come off a line; "instead" comes off a command."""
+
+from __future__ import annotations
+
+from chatbot.dialogue_acts.interruptions import (
+    interruption_of,
+    is_resume,
+    small_talk_first,
+    without_instead,
+)
+from chatbot.dialogue_acts.small_talk import Chat
+
+
+def test_stop_before_a_command_stops_and_keeps_the_command() -> None:
+    found = interruption_of("Stop, bring me a beer instead")
+    assert found is not None and found.stops and found.rest == "bring me a beer instead"
+
+
+def test_stop_alone_is_no_lead_in() -> None:
+    assert interruption_of("stop") is None
+
+
+def test_stop_needs_a_mark_to_be_a_lead_in() -> None:
+    assert interruption_of("stop bringing the coke") is None
+
+
+def test_wait_before_a_cancel_leaves_the_cancel() -> None:
+    found = interruption_of("wait, cancel that")
+    assert found is not None and not found.stops and found.rest == "cancel that"
+
+
+def test_no_wait_says_the_rest_corrects() -> None:
+    found = interruption_of("no wait, only two")
+    assert found is not None and found.correcting and found.rest == "only two"
+
+
+def test_lead_ins_come_off_one_after_another() -> None:
+    found = interruption_of("hold on, sorry, go to the bedroom")
+    assert found is not None and found.correcting and found.rest == "go to the bedroom"
+
+
+def test_a_preamble_before_a_colon_comes_off_after_a_stop() -> None:
+    found = interruption_of("Drop that, something more important: bring Mary her book")
+    assert found is not None and found.stops and found.rest == "bring Mary her book"
+
+
+def test_small_talk_before_a_command_is_taken_off() -> None:
+    assert small_talk_first("haha just kidding. bring me an apple") == (
+        Chat.LAUGH, "bring me an apple"
+    )
+
+
+def test_instead_and_what_it_replaces_come_off() -> None:
+    assert without_instead("bring me an orange instead") == "bring me an orange"
+    assert without_instead("bring me a beer instead of the coke, please") == (
+        "bring me a beer, please"
+    )
+
+
+def test_carry_on_resumes() -> None:
+    assert is_resume("ok carry on") and not is_resume("carry the cup")
