@@ -61,8 +61,17 @@ class Discourse:
             if _fits(word, role, candidate):
                 name = _name_for(word, candidate)
                 bound = pronoun.resolved(name, candidate.top, candidate.gender)
+                if word in _PLURAL:
+                    bound = _with_count(bound, candidate)
                 return _with_qualities(bound, candidate) if word in _THING | _PLURAL else bound
         return None
+
+
+def _with_count(bound: Mention, candidate: Mention) -> Mention:
+    """ "Pick up three cups. Put them on the nightstand": "them" are the three cups."""
+    if candidate.top != "object" or bound.number is not None or candidate.number is None:
+        return bound
+    return replace(bound, number=candidate.number, plural=candidate.number > 1)
 
 
 def _with_qualities(bound: Mention, candidate: Mention) -> Mention:
