@@ -24,6 +24,7 @@ from asp.goals import GoalError
 from asp.planner import Planner
 from asp.request import problem_for
 from chatbot.dialogue_acts.edits import edited
+from chatbot.dialogue_acts.ellipsis import with_nouns_restored
 from chatbot.dialogue_acts.fragments import adds_to_task, read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import (
     Interruption,
@@ -226,6 +227,7 @@ class Dialogue:
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
         text = without_instead(text)  # a new command replaces the task anyway
+        text = with_nouns_restored(text, self.discourse, lexicon)
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
         extends = extends_task(text) or adds_to_task(text)
         if extends and self.last_frames and understanding.error is None:

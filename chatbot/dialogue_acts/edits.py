@@ -31,6 +31,8 @@ def edited(
     positive = fragment.positive
     if not positive:
         return None
+    if fragment.mode is Mode.REFINE:
+        return _refined(positive[0], tuple(frames), snapshot)
     if fragment.mode is Mode.ADD:
         added = _rewritten(frames[-1], positive, snapshot)
         return None if added is None else (*frames, added)
@@ -58,6 +60,23 @@ def _replaced(
     if rewritten is None:
         return None
     return (*frames[:index], rewritten, *frames[index + 1 :])
+
+
+def _refined(
+    said: Said, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...] | None:
+    """Return the task with its thing narrowed to the kind said ("an orange is fine" after
+    "bring me some food"); None when no thing asked for is a wider kind of it."""
+    if said.name is None or said.name not in snapshot.types:
+        return None
+    for index in range(len(frames) - 1, -1, -1):
+        thing = frames[index].object
+        if thing is None or thing in snapshot.entities or thing == said.name:
+            continue
+        if thing in snapshot.types and snapshot.types.is_a(said.name, thing):
+            narrowed = _with_thing(frames[index], said, snapshot)
+            return (*frames[:index], narrowed, *frames[index + 1 :])
+    return None
 
 
 def _names(frames: Sequence[Frame], name: str) -> bool:

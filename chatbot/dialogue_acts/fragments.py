@@ -29,6 +29,8 @@ class Mode(StrEnum):
     """The last task with what the fragment names instead ("actually three")."""
     SWAP = "swap"
     """The things of the last two tasks exchanged ("the other way round")."""
+    REFINE = "refine"
+    """A kind of the thing asked for, said alone: "a pepsi" after "something to drink"."""
 
 
 class Part(StrEnum):
@@ -305,6 +307,8 @@ def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | Non
     if correcting or all(s.part in (Part.NUMBER, Part.QUALITY) for s in said):
         # "no wait, Mary", "the blue one", "three": the task, told better
         return Mode.REPLACE
+    if len(said) == 1 and said[0].part is Part.THING:
+        return Mode.REFINE
     return None
 
 

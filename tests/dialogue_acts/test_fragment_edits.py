@@ -90,3 +90,17 @@ def test_the_other_way_round_swaps_the_things(snapshot: KnowledgeSnapshot) -> No
 def test_a_number_for_a_task_with_no_thing_fits_nothing(snapshot: KnowledgeSnapshot) -> None:
     move = Frame(Action.MOVE, goal="kitchen")
     assert edited(Fragment(Mode.REPLACE, (Said(Part.NUMBER, number=2),)), (move,), snapshot) is None
+
+
+def test_a_kind_of_the_thing_asked_for_narrows_it(snapshot: KnowledgeSnapshot) -> None:
+    drink = Frame(Action.BRING, object="drink", goal=SPEAKER)
+    out = edited(Fragment(Mode.REFINE, (Said(Part.THING, "pepsi", definite=False),)),
+                 (drink,), snapshot)
+    assert out is not None and out[0].object == "pepsi"
+
+
+def test_a_thing_that_is_no_kind_of_the_one_asked_for_narrows_nothing(
+    snapshot: KnowledgeSnapshot,
+) -> None:
+    coke = Frame(Action.BRING, object="coke", goal=SPEAKER)
+    assert edited(Fragment(Mode.REFINE, (Said(Part.THING, "pepsi"),)), (coke,), snapshot) is None

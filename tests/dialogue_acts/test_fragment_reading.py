@@ -67,11 +67,16 @@ def test_her_is_the_person_mentioned_last(lexicon: Lexicon) -> None:
     assert [s.name for s in said] == ["mary", "coke"]
 
 
+def test_a_thing_said_alone_may_narrow_the_thing_asked_for(lexicon: Lexicon) -> None:
+    mode, said = _read("an orange is fine", lexicon)
+    assert mode is Mode.REFINE and [s.name for s in said] == ["orange"]
+
+
 def test_the_other_way_round_swaps(lexicon: Lexicon) -> None:
     assert _read("other way round", lexicon) == (Mode.SWAP, ())
 
 
-@pytest.mark.parametrize("text", ["go to the kitchen", "she prefers pepsi", "Mary", "a coke"])
+@pytest.mark.parametrize("text", ["go to the kitchen", "she prefers pepsi", "Mary"])
 def test_a_command_a_statement_or_a_bare_name_is_no_fragment(text: str, lexicon: Lexicon) -> None:
     assert read_fragment(text, lexicon, Discourse()) is None
 
