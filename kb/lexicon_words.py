@@ -191,6 +191,9 @@ VERBS: Mapping[str, Action] = MappingProxyType(
         "spot": Action.FIND,
         "detect": Action.FIND,
         "look": Action.FIND,
+        # meeting a person is finding them and going to them (RoboCup@Home GPSR)
+        "meet": Action.FIND,
+        "join": Action.FIND,
         "put": Action.PUT,
         "place": Action.PUT,
         "leave": Action.PUT,
@@ -214,6 +217,27 @@ PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(
         ("come", "back"): Action.MOVE,
         ("put", "away"): Action.PUT,
     }
+)
+
+# Verbs that are a task only after "go" / "come": "go see Mary", "come and see me"
+# (see alone is mostly a statement: "I see the cup").
+AFTER_GO_VERBS: Mapping[str, Action] = MappingProxyType({"see": Action.FIND})
+LIGHT_VERBS = frozenset({"go", "come"})
+# Verbs of staying: "wait in the kitchen" goes there; "wait there" after a move is no
+# new task (the robot stays where the move left it).
+STAY_VERBS = frozenset({"wait", "stay"})
+
+# Needs said of oneself, and the kind of thing that meets each: "I'm thirsty" alone
+# asks for a drink; beside a command ("I'm thirsty. Bring me a coke") it only explains it.
+NEED_WORDS: Mapping[str, str] = MappingProxyType(
+    {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
+     "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
+)
+# Courtesy words said around a command; they name nothing to act on.
+COURTESY_WORDS = frozenset(
+    {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "cheers", "sorry", "hi", "hello",
+     "hey", "alright", "possible", "bother", "excuse", "pardon", "appreciate", "appreciated",
+     "grateful", "kindly", "much", "very"}
 )
 
 NUMBER_WORDS: Mapping[str, int] = MappingProxyType(
