@@ -104,7 +104,8 @@ class Judge:
             if pred == "inRoom" or target in self.room_of and pred == "isNear":
                 return {"robot_at": target}
             return {"robot_near": target}
-        if thing["entity"] in self.people or self.types.is_a(thing["type"], "human"):
+        human = thing["type"] in self.types and self.types.is_a(thing["type"], "human")
+        if thing["entity"] in self.people or human:
             return {"robot_near": thing["entity"] or kind}  # finding a person: going to them
         base = {"thing": kind, "n": thing["count"], **qualities}
         if pred == "isHeld":
