@@ -17,6 +17,7 @@ from kb.population import PopulationReader, read_assumptions
 from kb.safeload import read_document
 from kb.types import TypeHierarchy
 from kb.worldspec import (
+    NO_SHAPE,
     AssumptionSpec,
     DoorSpec,
     FurnitureSpec,
@@ -51,6 +52,9 @@ _HOUSE_KEYS = frozenset({"rooms", "doors", "furniture"})
 _ROOM_KEYS = frozenset({"id", "x", "y"})
 _DOOR_KEYS = frozenset({"id", "rooms", "at", "open"})
 _FURNITURE_KEYS = frozenset({"id", "type", "room", "at", "size", "placement"})
+# a world for planning alone: what there is and what joins what, no shapes
+_SHAPELESS_DOOR_KEYS = frozenset({"id", "rooms", "open"})
+_SHAPELESS_FURNITURE_KEYS = frozenset({"id", "type", "room", "placement"})
 _TRUTH_KEYS = frozenset({"robot", "people", "objects"})
 _KNOWLEDGE_KEYS = _TRUTH_KEYS | {"assumptions"}
 
@@ -95,15 +99,23 @@ def parse_world(
     seed = root.integer("seed", 0)
 
     house = root.section("house", _HOUSE_KEYS)
-    rooms = _read_rooms(house)
-    doors = _read_doors(house, rooms)
-    furniture = _read_furniture(house, rooms, doors, hierarchy)
+    shaped = _has_geometry(house)
+    rooms = _read_rooms(house) if shaped else _read_shapeless_rooms(house)
+    doors = _read_doors(house, rooms, shaped)
+    furniture = _read_furniture(house, rooms, doors, hierarchy, shaped)
     door_ids = {d.id for d in doors}
     house_ids = {r.id for r in rooms} | door_ids | {f.id for f in furniture}
 
-    truth_map = root.section("truth", _TRUTH_KEYS)
-    truth = PopulationReader(truth_map, "truth", rooms, furniture, hierarchy, door_ids).read(None)
     knowledge_map = root.optional_section("knowledge", _KNOWLEDGE_KEYS)
+    truth_map = root.section("truth", _TRUTH_KEYS) if shaped else None
+    if not shaped and root.node_of("truth") is not None:
+        raise root.error(_SHAPELESS + ": leave 'truth' out, the knowledge is all", "truth")
+    if truth_map is None:
+        # planning alone: what the robot knows is all there is to go by
+        if knowledge_map is None:
+            raise root.error(_SHAPELESS + " needs 'knowledge'")
+        truth_map = knowledge_map
+    truth = PopulationReader(truth_map, "truth", rooms, furniture, hierarchy, door_ids).read(None)
     if knowledge_map is None:
         # The robot always knows where it is; of the rest, nothing.
         knowledge = Population(robot=truth.robot)
@@ -131,6 +143,7 @@ def parse_world(
         assumptions=assumptions,
         path=path,
         kinds=tuple(kinds.items()),
+        geometry=shaped,
     )
 
 
@@ -156,6 +169,36 @@ def _read_kinds(root: Mapping_, types: TypeHierarchy) -> dict[str, str]:
     return kinds
 
 
+_SHAPELESS = "a world for planning alone (rooms without x and y)"
+
+
+def _has_geometry(house: Mapping_) -> bool:
+    """Return True if the rooms have rectangles: a house for the simulator, else one for
+    planning alone (rooms, doors and furniture named, not placed). All or none."""
+    nodes = list(house.items("rooms"))
+    shaped = [
+        isinstance(n, MappingNode) and any(k.value in ("x", "y") for k, _ in n.value)
+        for n in nodes
+    ]
+    if any(shaped) and not all(shaped):
+        bad = nodes[shaped.index(False)]
+        raise house.reader.error(bad, "give every room x and y, or none (planning alone)")
+    return all(shaped) if nodes else True
+
+
+def _read_shapeless_rooms(house: Mapping_) -> tuple[RoomSpec, ...]:
+    rooms: list[RoomSpec] = []
+    for node in house.items("rooms"):
+        entry = house.reader.mapping(node, "a room", frozenset({"id"}))
+        room = RoomSpec(id=entry.ident("id"), x=NO_SHAPE, y=NO_SHAPE)
+        if any(other.id == room.id for other in rooms):
+            raise entry.error(f"duplicate id {room.id!r}", "id")
+        rooms.append(room)
+    if not rooms:
+        raise house.error("the house needs at least one room", "rooms")
+    return tuple(rooms)
+
+
 def _read_rooms(house: Mapping_) -> tuple[RoomSpec, ...]:
     reader = house.reader
     rooms: list[RoomSpec] = []
@@ -177,12 +220,14 @@ def _read_rooms(house: Mapping_) -> tuple[RoomSpec, ...]:
     return tuple(rooms)
 
 
-def _read_doors(house: Mapping_, rooms: tuple[RoomSpec, ...]) -> tuple[DoorSpec, ...]:
+def _read_doors(
+    house: Mapping_, rooms: tuple[RoomSpec, ...], shaped: bool = True
+) -> tuple[DoorSpec, ...]:
     reader = house.reader
     by_id = {r.id: r for r in rooms}
     doors: list[DoorSpec] = []
     for node in house.items("doors"):
-        entry = reader.mapping(node, "a door", _DOOR_KEYS)
+        entry = reader.mapping(node, "a door", _DOOR_KEYS if shaped else _SHAPELESS_DOOR_KEYS)
         door_id = entry.ident("id")
         entry.what = f"door {door_id!r}"
         if door_id in by_id or any(d.id == door_id for d in doors):
@@ -196,6 +241,9 @@ def _read_doors(house: Mapping_, rooms: tuple[RoomSpec, ...]) -> tuple[DoorSpec,
                 raise entry.error(f"{entry.what} opens into an unknown room {room_id!r}", "rooms")
         if first == second:
             raise entry.error(f"{entry.what} joins {first!r} to itself", "rooms")
+        if not shaped:
+            doors.append(DoorSpec(door_id, (first, second), NO_SHAPE, entry.boolean("open", True)))
+            continue
         a, b = by_id[first], by_id[second]
         wall = geometry.shared_wall((a.x, a.y), (b.x, b.y))
         if wall is None:
@@ -216,13 +264,15 @@ def _read_furniture(
     rooms: tuple[RoomSpec, ...],
     doors: tuple[DoorSpec, ...],
     types: TypeHierarchy,
+    shaped: bool = True,
 ) -> tuple[FurnitureSpec, ...]:
     reader = house.reader
     by_id = {r.id: r for r in rooms}
     taken = set(by_id) | {d.id for d in doors}
     furniture: list[FurnitureSpec] = []
     for node in house.items("furniture"):
-        entry = reader.mapping(node, "a piece of furniture", _FURNITURE_KEYS)
+        keys = _FURNITURE_KEYS if shaped else _SHAPELESS_FURNITURE_KEYS
+        entry = reader.mapping(node, "a piece of furniture", keys)
         item_id = entry.ident("id")
         entry.what = f"furniture {item_id!r}"
         if item_id in taken:
@@ -233,6 +283,13 @@ def _read_furniture(
         room_id = entry.ident("room")
         if room_id not in by_id:
             raise entry.error(f"{entry.what} is in an unknown room {room_id!r}", "room")
+        if not shaped:
+            taken.add(item_id)
+            placement = entry.boolean("placement", True)
+            furniture.append(
+                FurnitureSpec(item_id, kind, room_id, NO_SHAPE, (0.0, 0.0, 0.0), placement)
+            )
+            continue
         size = entry.triple("size")
         if min(size) <= 0:
             raise entry.error(f"{entry.what}: every size must be above 0", "size")

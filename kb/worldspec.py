@@ -27,6 +27,11 @@ class WorldError(ValueError):
 
 Point = tuple[float, float]
 
+NO_SHAPE: Point = (0.0, 0.0)
+"""The x, y, ``at`` of a world for planning alone (``WorldSpec.geometry`` False): it
+says which rooms, doors and furniture there are, not where; nothing that needs a shape
+(the simulator, its layout) takes such a world."""
+
 
 @dataclass(frozen=True)
 class RoomSpec:
@@ -156,6 +161,9 @@ class WorldSpec:
     assumptions: tuple[AssumptionSpec, ...] = ()
     path: Path | None = None
     kinds: tuple[tuple[str, str], ...] = ()
+    geometry: bool = True
+    """False for a world for planning alone: rooms, doors and furniture with no shape
+    (NO_SHAPE), no truth of its own (what the robot knows stands for it)."""
     """The world's own kinds of things (kind, parent), beside the built-in ones (pairs,
     not a mapping: a world goes to the simulator's process by pickle)."""
 

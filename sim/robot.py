@@ -52,6 +52,12 @@ class SimRobot:
 
         ``watchdog`` bounds how long a child process may be silent or stalled.
         """
+        if not world.geometry:
+            raise SimError(
+                f"the world {world.name!r} is for planning alone: its rooms, doors and furniture"
+                " have no places (x, y, at, size), which the simulator needs to build them"
+                " (`semplan plan --world` takes it)"
+            )
         self._impl: SimProcessRobot | ThreadSimRobot
         if Host(host) is Host.PROCESS:
             self._impl = SimProcessRobot(world, script, frame_sink=frame_sink, watchdog=watchdog)

@@ -12,6 +12,8 @@
 #
 # Keys (kb/world.py checks them all and names the file and line of any problem):
 #   name (default: the file name), speaker (a person in truth and in knowledge), seed (0)
+#   A world for planning alone leaves out every room's x and y, the doors' at, the
+#   furniture's at and size, and truth: `semplan plan` takes it, the simulator cannot.
 #   kinds (none): {kind: parent} of the world's own kinds of things (pen: object,
 #            fountain_pen: pen), each under a kind of object; other kinds are built in
 #   house.rooms:     {id, x: [low, high], y: [low, high]}; rooms may touch, not overlap
