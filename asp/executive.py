@@ -46,6 +46,7 @@ from asp.monitor import (
     goal_holds,
     violations,
 )
+from asp.obstacles import blocked_doors, passed
 from asp.opportunity import first_chance, weigh
 from asp.plain_words import in_plain_words
 from asp.planner import Planner
@@ -55,7 +56,7 @@ from asp.result import PlanResult, PlanStatus, PlanStep
 from asp.steps import execute_with_watchdog, robot_step
 from asp.task import Limits, Task
 from asp.whereabouts import lose_person
-from kb.facts import FactError
+from kb.facts import Fact, FactError, Pred
 from kb.frames import Frame
 from kb.robot import Robot, SkillOutcome, SkillStatus
 from kb.snapshot import KnowledgeSnapshot
@@ -143,6 +144,7 @@ class Executive:
         except KnowledgeBaseError as error:
             return Outcome(OutcomeStatus.FAILED, f"the knowledge base failed ({error})")
         state = Task(goal=goal, deadline=began + self.limits.task_timeout_s)
+        state.remembered = blocked_doors(self.kb.snapshot())
         state.excluded = already_done(goal, self.kb.snapshot())
         try:
             outcome = self._run(state)
@@ -223,10 +225,15 @@ class Executive:
         self, task: Task, snapshot: KnowledgeSnapshot | None = None
     ) -> tuple[Problem, PlanResult, float]:
         began = time.perf_counter()
-        hidden = sorted(task.excluded | task.avoided)
-        snapshot = without(snapshot or self.kb.snapshot(), *hidden)
-        problem = build_problem(task.goal, snapshot)
+        known = snapshot or self.kb.snapshot()
+        hidden = task.excluded | task.avoided
+        problem = build_problem(task.goal, without(known, *sorted(hidden | task.remembered)))
         result = self.planner.plan(problem)
+        if not result.solved and task.remembered and not self._stop.is_set():
+            # no way round the doors blocked before: they may be clear by now
+            task.remembered.clear()
+            problem = build_problem(task.goal, without(known, *sorted(hidden)))
+            result = self.planner.plan(problem)
         seconds = time.perf_counter() - began
         self.last_planning_s.append(seconds)
         return problem, result, seconds
@@ -286,6 +293,7 @@ class Executive:
         new_things = self._record(task, ref, step, outcome, snapshot)
         flaw = effect_violation(believed_state(self.kb.snapshot()), step)
         if outcome.ok and flaw is None:
+            passed(self.kb, step, self.clock())
             self._emit(ev.StepDone(ref, outcome.duration_s))
             task.advance()
             if not violations(believed_state(self.kb.snapshot()), task.steps):
@@ -365,8 +373,9 @@ class Executive:
         if decision.missed is not None:  # they moved: search as for someone never seen
             lose_person(self.kb, decision.missed, before)
             task.looked_for.setdefault(decision.missed.person, []).append(decision.missed.place)
-        if decision.door is not None:  # a door it could not pass: go round it
+        if decision.door is not None:  # a door it could not pass: go round it, remember it
             task.avoided.add(decision.door)
+            self.kb.believe(Fact(Pred.BLOCKED, (decision.door,)), self.clock())
         self._plan(task, reason=decision.reason)
 
     def _robot_gone(self, task: Task, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:

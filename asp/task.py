@@ -57,6 +57,9 @@ class Task:
     """Things that met the goal before the task began: they do not count for it."""
     avoided: set[str] = field(default_factory=set)
     """Doors the robot could not pass in this task: plans go round them."""
+    remembered: set[str] = field(default_factory=set)
+    """Doors found blocked in an earlier task (KB beliefs): plans go round them while
+    there is another way; with none, the robot tries them again."""
     instances: dict[str, tuple[str, ...]] = field(default_factory=dict)
     goal_words: str = ""
     looked_for: dict[str, list[str]] = field(default_factory=dict)

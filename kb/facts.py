@@ -35,6 +35,7 @@ class Pred(StrEnum):
     SIZE = "size"  # size(O, S)
     OWNER = "owner"  # owner(O, H)
     GENDER = "gender"  # gender(H, G)
+    BLOCKED = "blocked"  # blocked(D): a door the robot found it could not pass
 
 
 ARITY: dict[Pred, int] = {
@@ -52,6 +53,7 @@ ARITY: dict[Pred, int] = {
     Pred.SIZE: 2,
     Pred.OWNER: 2,
     Pred.GENDER: 2,
+    Pred.BLOCKED: 1,
 }
 
 FactArg = str | int

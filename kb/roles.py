@@ -26,6 +26,7 @@ ENTITY_ARGS: Mapping[Pred, tuple[int, ...]] = MappingProxyType(
         Pred.SIZE: (0,),
         Pred.OWNER: (0, 1),
         Pred.GENDER: (0,),
+        Pred.BLOCKED: (0,),
     }
 )
 GRIPPER_ARG: Mapping[Pred, int] = MappingProxyType({Pred.IN_HAND: 1, Pred.EMPTY: 0})

@@ -1,0 +1,45 @@
+"""A door found blocked is remembered across tasks, and forgotten once passed."""
+
+from __future__ import annotations
+
+from exec_fake_robot import FakeRobot
+from exec_worlds import SIDE_DOOR, kb_of, world
+
+from asp.executive import Executive
+from asp.planner import Planner
+from kb.facts import Fact, Pred
+from kb.frames import Action, Frame
+
+BRING_COKE = [Frame(Action.BRING, object="coke", source="kitchen", goal="speaker")]
+COKES = (
+    "    - {id: coke1, type: coke, on: kitchen_table}\n"
+    "    - {id: coke2, type: coke, on: kitchen_table}"
+)
+
+
+def first_door(robot: FakeRobot) -> str:
+    return next(s.args[2] for s in robot.executed if s.action == "moveIn")
+
+
+def test_a_blocked_door_is_a_belief_the_next_task_plans_round() -> None:
+    spec = world(truth=COKES, doors=SIDE_DOOR)
+    kb, planner = kb_of(spec), Planner()
+    probe = FakeRobot(spec)
+    Executive(kb_of(spec), probe, planner).run(BRING_COKE)
+    taken = first_door(probe)
+    robot = FakeRobot(spec, blocked={taken})
+    assert Executive(kb, robot, planner).run(BRING_COKE).ok
+    assert kb.holds(Fact(Pred.BLOCKED, (taken,)))
+    robot.blocked.clear()
+    robot.executed.clear()
+    assert Executive(kb, robot, planner).run(BRING_COKE).ok
+    assert first_door(robot) != taken
+
+
+def test_with_no_other_way_a_remembered_door_is_tried_and_forgotten_once_passed() -> None:
+    spec = world(truth="    - {id: coke1, type: coke, on: kitchen_table}")
+    kb, robot = kb_of(spec), FakeRobot(spec)
+    door = next(d.id for d in spec.doors if "kitchen" in d.rooms and "study" in d.rooms)
+    kb.believe(Fact(Pred.BLOCKED, (door,)), 1.0)
+    assert Executive(kb, robot, Planner()).run(BRING_COKE).ok
+    assert not kb.holds(Fact(Pred.BLOCKED, (door,)))
