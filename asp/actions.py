@@ -32,6 +32,7 @@ from asp.atoms import (
     pat,
 )
 from kb.facts import FactArg
+from kb.frames import ROBOT
 
 __all__ = [
     "ACTIONS",
@@ -54,7 +55,6 @@ __all__ = [
     "select_actions",
 ]
 
-ROBOT = "robot"
 
 
 @dataclass(frozen=True)

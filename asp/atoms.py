@@ -11,19 +11,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import StrEnum
 
-from kb.facts import ARITY, Fact, FactArg, Pred
+from kb.facts import ARITY, PREDICATES, Fact, FactArg, Pred
 
-RIGID_PREDS = frozenset(
-    {
-        Pred.DOOR,
-        Pred.GRASPABLE,
-        Pred.PLACEMENT,
-        Pred.COLOUR,
-        Pred.SIZE,
-        Pred.OWNER,
-        Pred.GENDER,
-    }
-)
+RIGID_PREDS = frozenset(p for p, info in PREDICATES.items() if info.rigid)
 """Predicates no action changes: they are checked once, when actions are grounded."""
 
 

@@ -20,9 +20,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from asp.places import likely_places
-from asp.view import ROBOT, KnowledgeView
+from asp.view import KnowledgeView
 from kb.facts import Pred
-from kb.frames import SPEAKER, Action, Attr, Frame
+from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame
 from kb.snapshot import KnowledgeSnapshot
 
 MAX_COUNT = 10

@@ -18,11 +18,11 @@ from functools import cached_property
 from typing import TypeVar
 
 from kb.facts import ID_PATTERN, Fact, FactError, Pred
+from kb.frames import ROBOT
 from kb.robot import Detection, Observation
 from kb.snapshot import Entity, KnowledgeSnapshot
 from kb.store import KnowledgeBase, KnowledgeBaseError
 
-ROBOT = "robot"
 _WHERE = (Pred.IS_PLACED, Pred.IS_HELD, Pred.IN_HAND)
 
 

@@ -11,7 +11,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from types import MappingProxyType
 
-from asp.view import ROBOT, KnowledgeView
+from asp.view import KnowledgeView
+from kb.frames import ROBOT
 
 USUAL_PLACES: Mapping[str, tuple[str, ...]] = MappingProxyType(
     {

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import re
 
-from asp.view import ROBOT, KnowledgeView
+from asp.view import KnowledgeView
+from kb.frames import ROBOT
 from kb.snapshot import KnowledgeSnapshot
 
 _ID = re.compile(r"(?P<the>\bthe\s+)?'?(?P<id>\b[a-z][a-z0-9_]*\b)'?")

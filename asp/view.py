@@ -12,9 +12,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from kb.facts import Fact, Pred
+from kb.frames import ROBOT
 from kb.snapshot import Entity, KnowledgeSnapshot
-
-ROBOT = "robot"
 
 
 @dataclass(frozen=True)

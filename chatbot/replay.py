@@ -29,6 +29,7 @@ from chatbot.transcript import (
     load_transcript,
     outcome_for,
 )
+from kb.frames import ROBOT
 from kb.store import KnowledgeBase
 from kb.types import TypeHierarchy
 from kb.world import load_world
@@ -39,7 +40,6 @@ from sim.script import ScriptError, load_script
 from sim.truth import Truth
 
 TASK_TIMEOUT_S = 120.0
-ROBOT = "robot"
 """The robot's id in the simulated truth."""
 MAX_BEFORE_DEPTH = 8
 

@@ -8,8 +8,10 @@ else is refused here, so user words can never turn into ASP program text downstr
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import StrEnum
+from types import MappingProxyType
 
 ID_PATTERN = re.compile(r"^[a-z][a-z0-9_]{0,63}$")
 
@@ -38,23 +40,39 @@ class Pred(StrEnum):
     BLOCKED = "blocked"  # blocked(D): a door the robot found it could not pass
 
 
-ARITY: dict[Pred, int] = {
-    Pred.IN_ROOM: 2,
-    Pred.IS_NEAR: 2,
-    Pred.IS_PLACED: 2,
-    Pred.IS_HELD: 2,
-    Pred.IN_HAND: 2,
-    Pred.EMPTY: 1,
-    Pred.DOOR: 3,
-    Pred.OPEN: 1,
-    Pred.GRASPABLE: 1,
-    Pred.PLACEMENT: 1,
-    Pred.COLOUR: 2,
-    Pred.SIZE: 2,
-    Pred.OWNER: 2,
-    Pred.GENDER: 2,
-    Pred.BLOCKED: 1,
-}
+@dataclass(frozen=True)
+class PredInfo:
+    """What the rest of the system needs to know of a predicate, in one table."""
+
+    arity: int
+    entities: tuple[int, ...]
+    """The argument positions that name entities of the KB (the rest are values:
+    colours, sizes, genders, grippers)."""
+    rigid: bool = False
+    """No action changes it: the planner checks it once, when actions are grounded."""
+
+
+PREDICATES: Mapping[Pred, PredInfo] = MappingProxyType(
+    {
+        Pred.IN_ROOM: PredInfo(2, (0, 1)),
+        Pred.IS_NEAR: PredInfo(2, (0, 1)),
+        Pred.IS_PLACED: PredInfo(2, (0, 1)),
+        Pred.IS_HELD: PredInfo(2, (0, 1)),
+        Pred.IN_HAND: PredInfo(2, (0,)),
+        Pred.EMPTY: PredInfo(1, ()),
+        Pred.DOOR: PredInfo(3, (0, 1, 2), rigid=True),
+        Pred.OPEN: PredInfo(1, (0,)),
+        Pred.GRASPABLE: PredInfo(1, (0,), rigid=True),
+        Pred.PLACEMENT: PredInfo(1, (0,), rigid=True),
+        Pred.COLOUR: PredInfo(2, (0,), rigid=True),
+        Pred.SIZE: PredInfo(2, (0,), rigid=True),
+        Pred.OWNER: PredInfo(2, (0, 1), rigid=True),
+        Pred.GENDER: PredInfo(2, (0,), rigid=True),
+        Pred.BLOCKED: PredInfo(1, (0,)),
+    }
+)
+
+ARITY: Mapping[Pred, int] = MappingProxyType({p: i.arity for p, i in PREDICATES.items()})
 
 FactArg = str | int
 

@@ -8,25 +8,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from types import MappingProxyType
 
-from kb.facts import Pred
+from kb.facts import PREDICATES, Pred
 
 ENTITY_ARGS: Mapping[Pred, tuple[int, ...]] = MappingProxyType(
-    {
-        Pred.IN_ROOM: (0, 1),
-        Pred.IS_NEAR: (0, 1),
-        Pred.IS_PLACED: (0, 1),
-        Pred.IS_HELD: (0, 1),
-        Pred.IN_HAND: (0,),
-        Pred.EMPTY: (),
-        Pred.DOOR: (0, 1, 2),
-        Pred.OPEN: (0,),
-        Pred.GRASPABLE: (0,),
-        Pred.PLACEMENT: (0,),
-        Pred.COLOUR: (0,),
-        Pred.SIZE: (0,),
-        Pred.OWNER: (0, 1),
-        Pred.GENDER: (0,),
-        Pred.BLOCKED: (0,),
-    }
+    {p: info.entities for p, info in PREDICATES.items()}
 )
 GRIPPER_ARG: Mapping[Pred, int] = MappingProxyType({Pred.IN_HAND: 1, Pred.EMPTY: 0})
