@@ -154,12 +154,31 @@ class _GoalBuilder:
     def goal(self) -> Goal:
         wanted = [w for k, w in self.wanted.items() if k in self.conditions]
         self.check_one_end_per_thing(wanted)
+        self.check_hands(wanted)
         return Goal(
             wanted=tuple(wanted),
             conditions=tuple(self.conditions.values()),
             assumptions=tuple(h for k, h in self.hints.items() if k in self.conditions),
             speaker=self.view.snapshot.speaker,
         )
+
+    def check_hands(self, wanted: list[Wanted]) -> None:
+        """Raise GoalError when the robot is to end up holding more than it has hands:
+        said at once in the person's words, not found by a search of every horizon."""
+        held = sum(
+            w.count
+            for w in wanted
+            if (c := self.conditions[w.key]).pred is Pred.IS_HELD and c.target == ROBOT
+        )
+        hands = len(self.view.grippers()) or 1
+        if held > hands:
+            have, most = ("one hand", "one thing") if hands == 1 else (
+                f"{hands} hands", f"{hands} things"
+            )
+            raise GoalError(
+                f"I have {have}, so I can hold only {most} at a time, not {held}; "
+                "I can bring them to you one by one"
+            )
 
     def check_one_end_per_thing(self, wanted: list[Wanted]) -> None:
         """Raise GoalError when frames want one named thing in two places at the end."""

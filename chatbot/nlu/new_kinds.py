@@ -16,6 +16,7 @@ from asp.report import indefinite_article
 from chatbot.nlu.frames import Reading
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import ProblemKind
+from chatbot.nlu.spelling import slips_between
 from kb.lexicon import Lexicon
 
 _KIND_WORD = re.compile(r"[a-z]{3,24}")
@@ -50,6 +51,22 @@ def _kind_of(
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):
         return None
     return lemma
+
+
+def slip_of_a_kind(word: str, lexicon: Lexicon) -> str | None:
+    """Return the one kind of thing ``word`` is a slip away from ("ber": beer), if one.
+
+    Short words are left to spelling.py's rule elsewhere ("cap" could be cup or can);
+    where a thing to fetch is meant, only kinds of things compete, so one slip from
+    exactly one of them is that one."""
+    near = {
+        name
+        for phrase, name in lexicon.type_words.items()
+        if phrase.isalpha()
+        and lexicon.types.top(name) == "object"
+        and slips_between(word, phrase, 1) <= 1
+    }
+    return near.pop() if len(near) == 1 else None
 
 
 def new_kinds_text(kinds: tuple[str, ...]) -> str:

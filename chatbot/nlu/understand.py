@@ -19,13 +19,13 @@ from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.leftovers import split_code, unread_words
-from chatbot.nlu.new_kinds import new_kinds
+from chatbot.nlu.new_kinds import new_kinds, slip_of_a_kind
 from chatbot.nlu.numbers import BadCount, bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.person_places import with_people_located
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
-from kb.frames import Frame
+from kb.frames import Action, Frame
 from kb.lexicon import Lexicon
 
 MAX_CHARS = 500
@@ -201,6 +201,15 @@ class Understander:
         kinds = new_kinds(reading, parse, self.lexicon)
         if not kinds:
             return failed
+        slips = [(kind, slip_of_a_kind(kind, self.lexicon)) for kind in kinds]
+        if all(meant for _, meant in slips):
+            text = failed.text
+            for typed, meant in slips:
+                text = corrected(text, typed, str(meant))
+            mended = self.understand(text, discourse, correcting=True)
+            if mended.error is None:
+                read_as = tuple((typed, str(meant)) for typed, meant in slips)
+                return replace(mended, text=failed.text, corrections=read_as)
         lexicon = self.lexicon.with_kinds(kinds)
         again = Understander(self.parser, lexicon).understand(failed.text, discourse, True)
         if again.error is not None:
@@ -246,12 +255,14 @@ def judge(text: str, reading: Reading) -> Understanding:
         problem = next((p for p in reading.problems if p.kind is kind), None)
         if problem is not None:
             return Understanding(text, error=error_message(problem))
+    located = _people_said_where(reading)
     strangers = tuple(dict.fromkeys(
-        p.words.lower() for p in reading.problems if _is_stranger(p)
+        p.words.lower() for p in reading.problems if _is_stranger(p, located)
     ))
     for kind in _QUESTIONS:
         problem = next(
-            (p for p in reading.problems if p.kind is kind and not _is_stranger(p)), None
+            (p for p in reading.problems if p.kind is kind and not _is_stranger(p, located)),
+            None,
         )
         if problem is not None:
             return Understanding(
@@ -263,15 +274,27 @@ def judge(text: str, reading: Reading) -> Understanding:
     return Understanding(text, reading.frames, mentions=reading.mentions, strangers=strangers)
 
 
-def _is_stranger(problem: Problem) -> bool:
+def _people_said_where(reading: Reading) -> frozenset[str]:
+    """Return the names the command says where to find ("find Sarah in the kitchen",
+    "bring a coke to Peter in the dining room": person_places.py)."""
+    return frozenset(
+        f.object for f in reading.frames
+        if f.action is Action.FIND and f.object is not None and f.source is not None
+    )
+
+
+def _is_stranger(problem: Problem, located: frozenset[str]) -> bool:
     """Return True for a person's name the robot does not know, as the one to find or
-    to serve ("find Peter", "bring Anna a coke"): like an object nobody has seen, the
-    robot takes it that they are in the house and looks for them (Algorithm 1). Whose
-    a thing is ("Peter's cup") is still asked: the robot cannot look for an owner."""
+    to serve, where the command says where they are ("find Sarah in the kitchen"): like
+    an object nobody has seen, the robot takes it that they are there and looks for
+    them (Algorithm 1). With nowhere said ("give Peter an apple") it asks who they are
+    (a whole house is no place to look for a stranger), and it asks whose a thing is
+    ("Peter's cup"): the robot cannot look for an owner."""
     return (
         problem.kind is ProblemKind.UNKNOWN_NAME
         and problem.slot in ("object", "goal")
         and problem.words.isalpha()
+        and problem.words.lower() in located
     )
 
 

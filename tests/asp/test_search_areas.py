@@ -59,3 +59,14 @@ def test_a_stranger_named_in_a_command_is_a_person_to_look_for() -> None:
     result = plan_frames([Frame(Action.BRING, object="coke", goal="peter")], world, Planner())
     assert result.solved
     assert any(s.action == "findPerson" and s.args[0] == "peter" for s in result.steps)
+
+
+def test_holding_more_things_than_hands_is_refused_at_once() -> None:
+    import pytest
+
+    from asp.goals import GoalError
+    from kb.frames import Attr, Modifier
+
+    frame = Frame(Action.GET, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 2),))
+    with pytest.raises(GoalError, match="one hand"):
+        make_goal([frame], two_rooms())

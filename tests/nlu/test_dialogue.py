@@ -322,21 +322,18 @@ def test_a_statement_about_the_thing_searched_for_steers_the_search(
     assert any(f.pred is Pred.IN_ROOM and f.args[1] == "kitchen" for f in facts)
 
 
-def test_an_unknown_person_is_a_person_to_look_for(
-    dialogue: Dialogue, kb: KnowledgeBase
-) -> None:
+def test_an_unknown_person_is_asked_about(dialogue: Dialogue) -> None:
     reply = _say(dialogue, "give Lisa the book")
-    person = next(e for e in kb.entities().values() if e.name == "Lisa")
-    assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == person.id
-    assert kb.snapshot().is_a(person.id, "human")
+    assert reply.kind is ReplyKind.QUESTION and reply.text == "Who is Lisa?"
 
 
-def test_where_a_stranger_is_said_to_be_teaches_the_kb(
-    dialogue: Dialogue, kb: KnowledgeBase
-) -> None:
-    _say(dialogue, "give Lisa the book", "she is in the guest bedroom")
+def test_the_answer_about_a_person_teaches_the_kb(dialogue: Dialogue, kb: KnowledgeBase) -> None:
+    reply = _say(dialogue, "give Lisa the book", "she is my sister, she is in the guest bedroom")
     person = next(e for e in kb.entities().values() if e.name == "Lisa")
+    assert person.type == "female"
     assert kb.is_assumed(Fact(Pred.IN_ROOM, (person.id, "guest_bedroom")))
+    assert reply.frames[0].goal == person.id
+
 
 
 def test_her_in_a_later_turn_is_the_person_found_before(dialogue: Dialogue) -> None:

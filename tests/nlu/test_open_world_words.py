@@ -4,17 +4,26 @@ from __future__ import annotations
 
 from nlu_helpers import frames_of, mods, read
 
+from asp.planner import Planner
+from chatbot.dialogue import Dialogue
+from chatbot.nlu.pipeline import load_parser
+from chatbot.nlu.reply import ReplyKind
 from chatbot.nlu.understand import Understander
+from kb.store import KnowledgeBase
+from kb.world import load_world
 
 
-def test_a_stranger_to_serve_is_named_as_a_person_to_look_for(
+def test_a_stranger_said_to_be_somewhere_is_a_person_to_look_for_there(
     understander: Understander,
 ) -> None:
-    result = read(understander, "Bring an apple to Priya")
+    result = read(understander, "Bring an apple to Priya in the kitchen")
     assert result.clarify is None and result.strangers == ("priya",)
-    assert frames_of(understander, "Bring an apple to Priya") == [
-        ("bring", "apple", None, "priya")
-    ]
+    assert [f.action.value for f in result.frames] == ["find", "bring"]
+
+
+def test_a_stranger_said_nowhere_is_asked_about(understander: Understander) -> None:
+    result = read(understander, "Bring an apple to Priya")
+    assert result.clarify is not None and result.clarify.question == "Who is Priya?"
 
 
 def test_where_a_served_person_is_becomes_a_find_there_first(
@@ -44,3 +53,18 @@ def test_what_is_said_of_a_bottle_is_said_of_the_water_in_it(
 ) -> None:
     result = read(understander, "Bring me a big bottle of water.")
     assert ("size", "water", "big") in mods(result.frames[0])
+
+
+def test_in_the_chat_a_stranger_becomes_a_person_of_the_kb_and_a_new_kind_a_kind() -> None:
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        dialogue = Dialogue(kb, load_parser(), Planner())
+        assert dialogue.handle("find Priya in the kitchen").kind is ReplyKind.PLAN
+        assert dialogue.handle("bring me a towel").kind is ReplyKind.PLAN
+        assert kb.snapshot().is_a("priya", "human") and "towel" in kb.types
+
+
+def test_a_short_word_one_slip_from_one_kind_of_thing_is_that_thing(
+    understander: Understander,
+) -> None:
+    result = read(understander, "give james a ber")
+    assert result.corrections == (("ber", "beer"),) and result.frames[0].object == "beer"

@@ -195,9 +195,9 @@ def test_an_unsupported_request_is_an_error_not_a_wrong_frame() -> None:
     assert result.frames == () and result.error is not None and "tell" in result.error
 
 
-def test_an_unknown_person_to_serve_is_a_stranger_to_look_for() -> None:
+def test_an_unknown_person_is_asked_about() -> None:
     result = understand(GIVE_LISA_THE_APPLE)
-    assert result.clarify is None and result.strangers == ("lisa",)
+    assert result.clarify is not None and result.clarify.question == "Who is Lisa?"
     assert result.frames[0].goal == "lisa"
 
 
