@@ -275,7 +275,8 @@ def _match(state: _Fold, det: Detection) -> str | None:
         if e.id not in state.matched
         and perception_label(e) == e.type
         and snapshot.types.is_a(det.type, e.type)
-        and _size_fits(snapshot, e.id, det.size)
+        and _fits(snapshot, e.id, Pred.SIZE, det.size)
+        and _fits(snapshot, e.id, Pred.COLOUR, det.colour)
         and det.owner in owners.get(e.id, {det.owner})
     ]
     at_place = [c for c in candidates if _is_at(snapshot, c, det)]
@@ -304,11 +305,16 @@ def _owned_assumed(state: _Fold, det: Detection) -> str | None:
     return owned[0] if owned else None
 
 
-def _size_fits(snapshot: KnowledgeSnapshot, thing: str, size: str | None) -> bool:
-    if size is None:
+def _fits(snapshot: KnowledgeSnapshot, thing: str, pred: Pred, seen: str | None) -> bool:
+    """Return False if the KB gives ``thing`` another colour (size) than the one seen:
+    the blue cup seen is not the red cup the robot holds, and never overwrites it."""
+    if seen is None:
         return True
-    known = _believed(snapshot, Pred.SIZE, thing)
-    return not known or known[0].args[1] == size
+    known = [
+        f for f in (*snapshot.believed_facts(), *snapshot.assumed_facts())
+        if f.pred is pred and f.args[0] == thing
+    ]
+    return not known or any(f.args[1] == seen for f in known)
 
 
 def _is_at(snapshot: KnowledgeSnapshot, thing: str, det: Detection) -> bool:

@@ -38,6 +38,14 @@ def test_a_similar_object_of_another_size_is_a_new_entity() -> None:
     assert len(folded.new) == 1 and kb.holds(f("isPlaced", folded.new[0], "cupboard"))
 
 
+def test_a_look_alike_of_another_colour_is_a_new_entity_not_the_known_one() -> None:
+    kb = kb_of(world(known="    - {id: cup1, type: cup, on: cupboard, colour: red}"))
+    blue = Detection("cup", "cup", "kitchen", on="cupboard", colour="blue")
+    (thing,) = fold(kb, [look(blue)]).new
+    assert thing != "cup1" and not kb.holds(f("colour", "cup1", "blue"))
+    assert kb.holds(f("colour", thing, "blue"))
+
+
 def test_a_detection_at_an_assumed_place_confirms_the_assumed_instance() -> None:
     kb = kb_of(world())
     thing = kb.add_entity("coke", id_hint="coke", assumed=True).id
