@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+from asp.report import indefinite_article
 from kb.facts import Pred
 from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame
 from kb.snapshot import Entity, KnowledgeSnapshot
@@ -51,8 +52,8 @@ def name_phrase(name: str | None, entities: Mapping[str, Entity], frame: Frame |
     if count != 1:
         return " ".join([str(count), *words, noun if noun.endswith("s") else noun + "s"])
     phrase = " ".join([*words, noun])
-    if article == "a" and phrase[:1] in "aeiou":
-        article = "an"
+    if article == "a":
+        article = indefinite_article(phrase)
     return f"{article} {phrase}"
 
 
@@ -136,7 +137,8 @@ def looking_text(
         if room_told:
             sentences.append(f"I'll look for {subjects} {where} first.")
             continue
-        plural = len(things) > 1 or things[0][1] > 1
+        # "two cokes are", "a coke is" (even where two are wanted, one for each)
+        plural = len(things) > 1 or (things[0][1] > 1 and not subjects.startswith(("a ", "an ")))
         sentences.append(
             f"I don't know where {subjects} {'are' if plural else 'is'}; I'll look {where} first."
         )
