@@ -146,6 +146,7 @@ class SemplanApp(App[None]):
             case TaskEnded(success=success, text=text):
                 conversation.add(Speaker.ROBOT, text, Tone.SUCCESS if success else Tone.FAILURE)
                 self.query_one(ChoiceBar).clear()
+                self.query_one(StatusLine).show_idle()
 
     def _show_busy(self, is_busy: bool, what: str) -> None:
         if is_busy:
@@ -211,10 +212,14 @@ class SemplanApp(App[None]):
                 self.run_worker(self.action_quit(), exclusive=True, group="quit")
 
     def _load_world(self, path: Path) -> None:
+        conversation = self.query_one(Conversation)
         if not path.is_file():
-            self.query_one(Conversation).add(Speaker.NOTE, f"There is no world file at {path}.")
+            conversation.add(Speaker.NOTE, f"There is no world file at {path}.")
             return
-        self._start_over()
+        # The plan stays until the backend has built the new house: a file that does not
+        # load leaves the session as it was, and the backend says why.
+        self.query_one(ChoiceBar).clear()
+        conversation.add(Speaker.NOTE, f"Loading {path}…")
         self._call(f"load {path}", self.backend.load_world, path.resolve())
 
     def _start_over(self) -> None:

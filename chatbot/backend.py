@@ -10,24 +10,36 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
+import threading
+from collections.abc import Callable, Mapping
+from concurrent.futures import Future
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from chatbot.engine import RobotSession
 from chatbot.session import (
     BackendError,
     Busy,
     Emit,
+    PlanShown,
     RerunMode,
     RerunTarget,
     RobotSaid,
     SessionWorker,
+    default_state_dir,
+    describe_error,
 )
 from chatbot.transcript_writer import save_transcript
 from kb.resume import wake_up
 from kb.store import KnowledgeBase, default_kb_path
 from kb.world import default_world_path, load_world
-from kb.worldspec import WorldSpec
+from kb.worldspec import WorldError, WorldSpec
+from sim.layout import SimError
+
+LOADING_MODELS = "loading the language models"
+BUILDING_HOUSE = "building the house"
+T = TypeVar("T")
 
 GREETING = (
     "Hello! I'm ready. Tell me what to do, e.g. \"bring me a coke\" or "
@@ -43,7 +55,21 @@ def make_backend(args: argparse.Namespace) -> SimBackend:
         rerun=args.rerun,
         speaker=args.speaker,
         models=getattr(args, "models", None),
+        sim_output=sim_log_path(os.environ),
     )
+
+
+def sim_log_path(environ: Mapping[str, str]) -> Path | None:
+    """Return the file the simulator's prints go to during a chat (None: cannot be made).
+
+    Never the terminal: pybullet's C prints would land on Textual's screen.
+    """
+    path = default_state_dir(environ) / "sim.log"
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return Path(os.devnull)
+    return path
 
 
 class SimBackend:
@@ -57,7 +83,9 @@ class SimBackend:
         rerun: RerunTarget,
         speaker: str | None = None,
         models: Path | None = None,
+        sim_output: Path | None = None,
     ) -> None:
+        """``sim_output``: where the simulator's child process prints (None: stderr)."""
         self.world_path = world_path or default_world_path()
         self.kb_path = kb_path if kb_path is not None else default_kb_path()
         self.rerun = rerun
@@ -70,6 +98,9 @@ class SimBackend:
         self._parser: Any = None
         self._recorder: Any = None
         self._world: WorldSpec | None = None
+        self._boot_error: str | None = None
+        """Why the start failed, until a world loads."""
+        self.sim_output = sim_output
 
     # -- ChatBackend -------------------------------------------------------------------
 
@@ -130,18 +161,45 @@ class SimBackend:
 
     def _require_session(self) -> RobotSession:
         if self._session is None:
+            if self._boot_error is not None:
+                raise RuntimeError(
+                    f"I have no house to work in ({self._boot_error}); load one with /world FILE"
+                )
             raise RuntimeError("I'm still starting up; try again in a moment")
         return self._session
 
     def _boot(self) -> None:
-        self._emit(Busy(True, "loading the language models"))
-        from chatbot.nlu.pipeline import load_parser
+        """Load the parser while the house is built beside it, in the child process."""
+        self._emit(Busy(True, LOADING_MODELS))
+        self._emit(Busy(True, BUILDING_HOUSE))
+        building: Future[tuple[WorldSpec, Any]] | None = None
+        try:
+            self._recorder = self._open_recorder()
+            world = load_world(self.world_path)
+            self._open_kb()
+            # The child builds the house in its own process while stanza loads here:
+            # the robot is ready when the slower of the two is, not after both.
+            building = _in_thread(lambda: (world, self._build_robot(world)))
+            from chatbot.nlu.pipeline import load_parser
 
-        self._parser = load_parser(self.models)
-        self._emit(Busy(True, "building the house"))
-        self._recorder = self._open_recorder()
-        self._rebuild(self.world_path, forget=False)
-        self._emit(Busy(False, ""))
+            self._parser = load_parser(self.models)
+            self._emit(Busy(False, LOADING_MODELS))
+            built = building.result()
+            self._install(self.world_path, *built, forget=False)
+        except Exception as error:
+            if building is not None and building.exception() is None:
+                building.result()[1].close()
+            self._boot_error = describe_error(error)
+            self._emit(
+                BackendError(
+                    f"I could not start: {self._boot_error}. "
+                    "Load another world with /world FILE, or /quit."
+                )
+            )
+            return
+        finally:
+            self._emit(Busy(False, LOADING_MODELS))
+            self._emit(Busy(False, BUILDING_HOUSE))
         if self._recorder is not None and self.rerun.mode is RerunMode.SAVE:
             self._emit(RobotSaid(f"Recording to {self.rerun.path} (open it with `rerun`)."))
         self._emit(RobotSaid(GREETING))
@@ -157,17 +215,50 @@ class SimBackend:
         return open_recorder(mode)
 
     def _rebuild(self, world_path: Path, *, forget: bool) -> None:
-        """(Re)build the house and the session; keep the KB unless told to forget."""
-        from sim.robot import SimRobot
+        """(Re)build the house and the session; keep the KB unless told to forget.
 
-        world = load_world(world_path)
-        old, self._session = self._session, None
-        if old is not None:
-            old.close()
+        A world file that cannot be read or built leaves the session as it was.
+        """
+        try:
+            world = load_world(world_path)
+            self._open_kb()
+            if self._parser is None:
+                from chatbot.nlu.pipeline import load_parser
+
+                self._parser = load_parser(self.models)
+            robot = self._build_robot(world)
+        except (WorldError, SimError, OSError) as error:
+            kept = "" if self._session is None else " I kept the house I had."
+            self._emit(BackendError(f"I cannot use that world: {describe_error(error)}.{kept}"))
+            return
+        self._install(world_path, world, robot, forget=forget)
+        self._boot_error = None
+        self._emit(Busy(False, ""))  # nothing is loading any more, whatever was before
+        self._session_say(f"I start afresh in {world.name.replace('_', ' ')}.")
+
+    def _session_say(self, text: str) -> None:
+        if self._session is not None:
+            self._session.say(text)
+
+    def _open_kb(self) -> KnowledgeBase:
         if self._kb is None:
             # Held while the chat runs: another task on this KB is told who holds it.
             self._kb = KnowledgeBase(self.kb_path, exclusive=True)
-        kb = self._kb
+        return self._kb
+
+    def _build_robot(self, world: WorldSpec) -> Any:
+        """Return the simulated robot for ``world``, its child's prints in the log file."""
+        from sim.robot import SimRobot
+
+        sink = self._recorder.log_frame if self._recorder is not None else None
+        return SimRobot(world, frame_sink=sink, output=self.sim_output)
+
+    def _install(self, world_path: Path, world: WorldSpec, robot: Any, *, forget: bool) -> None:
+        """Make a session on ``robot``, closing the old one; the KB follows the world."""
+        old, self._session = self._session, None
+        if old is not None:
+            old.close()
+        kb = self._open_kb()
         if forget or kb.world_name != world.name:
             kb.reset(world)
         else:
@@ -175,8 +266,6 @@ class SimBackend:
             wake_up(kb, world.knowledge.robot)
         if self.speaker is not None:
             kb.set_speaker(self.speaker)
-        sink = self._recorder.log_frame if self._recorder is not None else None
-        robot = SimRobot(world, frame_sink=sink)
         listeners: tuple[Any, ...] = ()
         knowledge = None
         if self._recorder is not None:
@@ -189,7 +278,20 @@ class SimBackend:
         self._session = RobotSession(
             kb, self._parser, robot, self._emit, listeners=listeners, knowledge_listener=knowledge
         )
+        self._emit(PlanShown(()))  # a new session has no plan yet
         self._session.views.show_knowledge()
         self._session.views.show_status()
-        if forget:
-            self._session.say(f"I start afresh in {world.name.replace('_', ' ')}.")
+
+
+def _in_thread(job: Callable[[], T]) -> Future[T]:
+    """Run ``job`` in a daemon thread and return its future (no pool to shut down)."""
+    future: Future[T] = Future()
+
+    def run() -> None:
+        try:
+            future.set_result(job())
+        except BaseException as error:
+            future.set_exception(error)
+
+    threading.Thread(target=run, name="semplan-build-house", daemon=True).start()
+    return future

@@ -51,6 +51,7 @@ class EventViews:
     def show(self, event: ev.ExecutiveEvent) -> str | None:
         """Update the views for one event; return a robot line to say, if any."""
         if isinstance(event, ev.Planned):
+            self.current = None  # a new task: the last one's step is over
             self._new_plan(event.plan, keep_history=False)
             self._share_knowledge()
             return None

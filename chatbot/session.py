@@ -288,11 +288,16 @@ def parse_rerun_option(text: str) -> RerunTarget:
     raise ValueError(f"--rerun takes spawn, off or save:PATH, not {text!r}")
 
 
-def default_recordings_dir(environ: Mapping[str, str]) -> Path:
-    """Return $XDG_STATE_HOME/semplan/recordings, or ~/.local/state/semplan/recordings."""
+def default_state_dir(environ: Mapping[str, str]) -> Path:
+    """Return $XDG_STATE_HOME/semplan, or ~/.local/state/semplan: what the chat keeps."""
     state_home = environ.get("XDG_STATE_HOME", "").strip()
     base = Path(state_home) if state_home else Path.home() / ".local" / "state"
-    return base / "semplan" / "recordings"
+    return base / "semplan"
+
+
+def default_recordings_dir(environ: Mapping[str, str]) -> Path:
+    """Return $XDG_STATE_HOME/semplan/recordings, or ~/.local/state/semplan/recordings."""
+    return default_state_dir(environ) / "recordings"
 
 
 def session_recording_target(environ: Mapping[str, str], now: datetime) -> RerunTarget:

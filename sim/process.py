@@ -33,6 +33,7 @@ from concurrent.futures import Future
 from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
+from pathlib import Path
 from typing import Any, TypeVar
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
@@ -97,6 +98,26 @@ def _play_fault(fault: Do) -> None:
         threading.Event().wait()  # never set: the physics loop never comes back
 
 
+def _send_output_to(output: Path | None) -> None:
+    """Point this process's C-level stdout and stderr where the parent said.
+
+    pybullet prints ("pybullet build time ...", "argv[0]=") with C printf, past any
+    Python redirect: only replacing the descriptors silences it. With no file, both go
+    to the parent's stderr, since the parent's stdout may be JSON; with one (the chat,
+    whose terminal belongs to Textual), both go to the end of that file.
+    """
+    if output is None:
+        os.dup2(2, 1)
+        return
+    try:
+        fd = os.open(output, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+    except OSError:
+        fd = os.open(os.devnull, os.O_WRONLY)  # the log is lost, never the terminal's screen
+    os.dup2(fd, 1)
+    os.dup2(fd, 2)
+    os.close(fd)
+
+
 def _child(
     world: WorldSpec,
     script: Script | None,
@@ -104,9 +125,10 @@ def _child(
     commands: Connection,
     replies: Connection,
     stop: Any,
+    output: Path | None = None,
 ) -> None:
     """Run the Sim: build it, then execute commands until told to close."""
-    os.dup2(2, 1)  # pybullet prints to C stdout; the parent's JSON owns stdout
+    _send_output_to(output)
     # On a busy machine the chat's event loop must win the CPU, not the physics.
     with contextlib.suppress(OSError):
         os.nice(SIM_NICENESS)
@@ -201,7 +223,10 @@ class SimProcessRobot:
         *,
         frame_sink: FrameSink | None = None,
         watchdog: Watchdog | None = None,
+        output: Path | None = None,
     ) -> None:
+        """``output``: the file the child's own prints go to (None: this process's stderr)."""
+        self._output = output
         self._watchdog = watchdog or Watchdog()
         self._lost: str | None = None
         """Why the child was given up (None while it lives)."""
@@ -222,7 +247,10 @@ class SimProcessRobot:
             target=_child,
             name="semplan-sim",
             daemon=True,
-            args=(world, script, frame_sink is not None, commands_in, replies_out, self._stop),
+            args=(
+                world, script, frame_sink is not None, commands_in, replies_out, self._stop,
+                output,
+            ),
         )
         with _real_stdio():
             self._process.start()
@@ -243,9 +271,9 @@ class SimProcessRobot:
                     raise SimError("the simulator process did not start within 60 s")
                 kind, payload = self._replies.recv()
             except EOFError:
+                where = "on stderr" if self._output is None else f"in {self._output}"
                 raise SimError(
-                    "the simulator process ended before the house was built "
-                    "(its error is on stderr)"
+                    f"the simulator process ended before the house was built (its error is {where})"
                 ) from None
             self._alive_at = time.monotonic()  # building the house may take seconds
             if kind in ("ready", "error"):

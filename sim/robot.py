@@ -15,6 +15,7 @@ import threading
 from collections.abc import Callable
 from concurrent.futures import Future
 from enum import StrEnum
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
@@ -47,14 +48,18 @@ class SimRobot:
         frame_sink: FrameSink | None = None,
         host: Host | str = Host.PROCESS,
         watchdog: Watchdog | None = None,
+        output: Path | None = None,
     ) -> None:
         """Build the house; raise SimError (naming the problem) if it cannot be built.
 
-        ``watchdog`` bounds how long a child process may be silent or stalled.
+        ``watchdog`` bounds how long a child process may be silent or stalled;
+        ``output`` is the file a child process's own prints go to (None: stderr).
         """
         self._impl: SimProcessRobot | ThreadSimRobot
         if Host(host) is Host.PROCESS:
-            self._impl = SimProcessRobot(world, script, frame_sink=frame_sink, watchdog=watchdog)
+            self._impl = SimProcessRobot(
+                world, script, frame_sink=frame_sink, watchdog=watchdog, output=output
+            )
         else:
             if script is not None and script.sim_faults():
                 kinds = ", ".join(sorted({e.do.value for e in script.sim_faults()}))

@@ -75,6 +75,7 @@ def resolve_options(
     world = default_world_path() if args.world is None else args.world.expanduser()
     if not world.is_file():
         raise ChatOptionError(f"there is no world file at {world}")
+    check_world(world)
     try:
         rerun = (
             session_recording_target(environ, now)
@@ -95,6 +96,21 @@ def resolve_options(
     return argparse.Namespace(
         **{**vars(args), "world": world, "rerun": rerun, "speaker": speaker, "kb": kb}
     )
+
+
+def check_world(path: Path) -> None:
+    """Read the world file once before the chat starts; ChatOptionError (file:line) if bad.
+
+    A chat that opened on a world it cannot use would only say so inside the screen and
+    wait; a person who mistyped the file is better told at once, with the line.
+    """
+    from kb.world import load_world
+    from kb.worldspec import WorldError
+
+    try:
+        load_world(path)
+    except WorldError as error:
+        raise ChatOptionError(str(error)) from None
 
 
 def prepare_recording(target: RerunTarget) -> None:

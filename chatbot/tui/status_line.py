@@ -34,6 +34,11 @@ class StatusLine(Static):
         self.robot = status
         self._refresh_text()
 
+    def show_idle(self) -> None:
+        """The task ended: no step runs, whatever the last status said."""
+        if self.robot is not None and self.robot.step is not None:
+            self.show_robot(RobotStatus(self.robot.place, self.robot.holding))
+
     def show_busy(self, what: str | None) -> None:
         self.busy = what
         self._refresh_text()

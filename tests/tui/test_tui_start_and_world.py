@@ -1,0 +1,79 @@
+"""Starting the chat and changing its world: a bad file is told at once and loses nothing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from textual.pilot import Pilot
+from tui_helpers import lines_from
+
+from chatbot.app import SemplanApp
+from chatbot.backend import SimBackend
+from chatbot.cli import main
+from chatbot.session import (
+    BackendError,
+    RerunMode,
+    RerunTarget,
+    RobotStatus,
+    SessionEvent,
+    TaskEnded,
+)
+from chatbot.tui.conversation import Speaker
+from chatbot.tui.status_line import StatusLine
+from kb.world import default_world_path, load_world
+from sim.robot import SimRobot
+
+App = tuple[SemplanApp, Pilot[None]]
+BAD_YAML = "name: bad\nrooms: [\n"
+
+
+def bad_world(tmp_path: Path) -> Path:
+    path = tmp_path / "bad.yaml"
+    path.write_text(BAD_YAML)
+    return path
+
+
+def test_a_bad_world_at_start_exits_2_naming_the_file_and_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = bad_world(tmp_path)
+    assert main(["chat", "--world", str(path), "--rerun", "off"]) == 2
+    assert f"{path}:3:" in capsys.readouterr().err
+
+
+def test_a_bad_world_file_later_keeps_the_session_and_says_why(tmp_path: Path) -> None:
+    backend = SimBackend(
+        world_path=None, kb_path=tmp_path / "kb.sqlite", rerun=RerunTarget(RerunMode.OFF)
+    )
+    heard: list[SessionEvent] = []
+    backend._emit = heard.append
+    running = object()
+    backend._session = running  # type: ignore[assignment]
+    backend._rebuild(bad_world(tmp_path), forget=True)
+    assert backend._session is running
+    assert backend.world_path == default_world_path()
+    errors = [e.text for e in heard if isinstance(e, BackendError)]
+    assert len(errors) == 1 and "bad.yaml:3:" in errors[0] and "kept the house" in errors[0]
+
+
+def test_the_simulator_child_prints_into_its_log_not_the_terminal(
+    tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    log = tmp_path / "sim.log"
+    with SimRobot(load_world(default_world_path()), output=log):
+        pass
+    printed = capfd.readouterr()
+    assert "pybullet" not in printed.out + printed.err
+    assert "pybullet build time" in log.read_text()
+
+
+async def test_the_status_says_idle_once_the_task_ended(started: App) -> None:
+    app, pilot = started
+    app.apply_event(RobotStatus("study", (), "go to the kitchen"))
+    app.apply_event(TaskEnded(True, "Done."))
+    await pilot.pause()
+    status = app.query_one(StatusLine)
+    assert status.robot is not None and status.robot.step is None
+    assert "step: idle" in str(status.render())
+    assert "Done." in lines_from(app, Speaker.ROBOT)
