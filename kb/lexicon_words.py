@@ -233,6 +233,8 @@ NEED_WORDS: Mapping[str, str] = MappingProxyType(
     {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
      "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
 )
+# Words that stand for a thing not named: "bring Alex something" leaves what to bring open.
+PLACEHOLDER_WORDS = frozenset({"something", "anything"})
 # Courtesy words said around a command; they name nothing to act on.
 COURTESY_WORDS = frozenset(
     {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "cheers", "sorry", "hi", "hello",

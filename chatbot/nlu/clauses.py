@@ -10,6 +10,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from chatbot.nlu.clause_words import (
+    and_after,
+    has_core_child,
+    inside_relative,
+    is_vocative,
+    negated_before,
+    noun_after,
+    starts_known_phrase,
+)
 from chatbot.nlu.coordination_words import (
     LIST_SEPARATORS,
     is_list_item,
@@ -56,7 +65,7 @@ from chatbot.nlu.verb_senses import company_action
 from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token
 from kb.frames import Action
 from kb.lexicon import Lexicon, number_value, verb_action
-from kb.lexicon_words import COURTESY_WORDS, NEED_WORDS
+from kb.lexicon_words import COURTESY_WORDS, NEED_WORDS, PLACEHOLDER_WORDS
 
 CLAUSE_RELATIONS = frozenset(
     {"root", "conj", "parataxis", "dep", "xcomp", "ccomp", "advcl", "appos", "list", "vocative"}
@@ -117,15 +126,15 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
     named = verb_action(lemma) or verb_action(word.text.lower()) or company_action(sentence, word)
     if named is None:
         return False
-    if _starts_known_phrase(sentence, word, lexicon):
+    if starts_known_phrase(sentence, word, lexicon):
         return False  # "living" of "living room" tagged VERB
-    if _inside_relative(sentence, word):
+    if inside_relative(sentence, word):
         return False  # "the cup that I left on the table"
     base = word.deprel.split(":")[0]
     if word.upos == "VERB":
-        return base not in ("amod", "compound") or _has_core_child(sentence, word)
+        return base not in ("amod", "compound") or has_core_child(sentence, word)
     clause_like = base in CLAUSE_RELATIONS and word.upos not in ("DET", "ADP", "PRON", "NUM")
-    if clause_like and (_has_core_child(sentence, word) or base == "root"):
+    if clause_like and (has_core_child(sentence, word) or base == "root"):
         return True  # an imperative tagged as a noun ("Place the cup ...")
     # "... and bring it to me" with "bring" tagged a noun and hung on the first verb:
     # an action word the lexicon does not know as a thing, where a clause starts
@@ -152,7 +161,7 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
             continue
         if company_action(sentence, word) is not None or word.text.lower() in NEED_WORDS:
             continue  # "go *see* Mary", "go and *wait* in the kitchen", "I'm *starving*"
-        if _starts_known_phrase(sentence, word, lexicon) or _inside_relative(sentence, word):
+        if starts_known_phrase(sentence, word, lexicon) or inside_relative(sentence, word):
             continue
         if is_misread_word(word, lexicon):
             continue  # "Mary", "two", "some" tagged as verbs
@@ -224,17 +233,31 @@ def clause_at(
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
-        if text in COURTESY_WORDS and child.upos not in ("PROPN",):
-            continue  # "give her a coke, thanks" with "thanks" read as a second object
+        if text == "one" and not sentence.children(child.id) and not noun_after(sentence, child):
+            # "give James one": a pronoun for a thing said before, or a thing not said
+            one = Mention(MentionKind.PRONOUN, child.text, index, child.id)
+            arguments.append(Argument(one, None, "obj"))
+            continue
         if arguments and is_refinement(sentence, child, verb):
             arguments[-1] = refined(arguments[-1], sentence, index, child, lexicon, verb_ids)
+            continue
+        if text in COURTESY_WORDS and child.upos not in ("PROPN",):
+            continue  # "give her a coke, thanks" with "thanks" read as a second object
+        if text in PLACEHOLDER_WORDS and base not in ("nsubj", "advmod"):
+            # "bring Alex something" with "something" tagged a verb: the thing is not said
+            said = [_argument(sentence, index, child, "obj", lexicon, verb_ids)]
+            said += [  # "something *from the kitchen*", hung on "something" as on a verb
+                _argument(sentence, index, g, "obl", lexicon, verb_ids)
+                for g in sentence.children(child.id) if g.deprel.startswith("obl")
+            ]
+            arguments.extend(a for a in said if a is not None)
             continue
         if base in ("vocative", "parataxis", "appos", "list", "nsubj") and is_list_item(
             sentence, child, verb, lexicon
         ):
             base = "conj"  # "a coke, a beer, a cup" with "beer" taken for a vocative or subject
         if base == "vocative":
-            if not _and_after(sentence, child, verb):
+            if not and_after(sentence, child, verb):
                 continue
             base = "conj"  # "to Mary and James" with "James" taken for a vocative
         if text in NEGATIONS or (base == "advmod" and lemma_of(child) in NEGATIONS):
@@ -261,7 +284,7 @@ def clause_at(
         if text in PARTICLES and not sentence.children(child.id):
             continue  # "put it down" with "down" read as a noun
         misread_noun = child.upos not in NOMINAL_UPOS and (
-            _starts_known_phrase(sentence, child, lexicon)
+            starts_known_phrase(sentence, child, lexicon)
             or lexicon.sense(text) is not None
             or text in SPEAKER_WORDS
             or text in ("it", "them", "her", "him")
@@ -271,14 +294,14 @@ def clause_at(
             child.upos not in NOMINAL_UPOS and not misread_noun
         ):
             continue
-        if _is_vocative(child, verb):
+        if is_vocative(child, verb):
             continue
         argument = _argument(sentence, index, child, base, lexicon, verb_ids)
         if argument is not None and child in lifted:
             argument = replace(argument, coordinated=True)  # its "and" hangs on "please"
         if argument is not None:
             arguments.extend(_split_recipient(sentence, index, argument, lexicon, verb_ids))
-    negated = negated or _negated_before(sentence, verb)
+    negated = negated or negated_before(sentence, verb)
     return Clause(
         sentence=index,
         verb=verb,
@@ -290,12 +313,6 @@ def clause_at(
         adverbs=tuple(adverbs),
         speaker_subject=speaker_subject,
     )
-
-
-def _negated_before(sentence: Sentence, verb: Word) -> bool:
-    """Return True for "never give", "don't bring", "do not go" however they were hung."""
-    before = [sentence.word(i).text.lower() for i in range(max(1, verb.id - 2), verb.id)]
-    return bool(before) and (before[-1] in NEGATIONS or before[-2:] == ["do", "not"])
 
 
 def _argument(
@@ -358,52 +375,9 @@ def _split_recipient(
             person = replace(argument, relation="iobj")
             return [person, thing] if thing is not None else [argument]
         if not personal and base in ("compound", "flat") and child.id < head.id:
-            if is_possessive_token(child) or _starts_known_phrase(sentence, child, lexicon):
+            if is_possessive_token(child) or starts_known_phrase(sentence, child, lexicon):
                 continue  # "the Energy drink": one known phrase, not a person's drink
             person_mention = mention_at(sentence, child, lexicon, index)
             if person_mention.top == "human" and person_mention.kind is not MentionKind.TYPE:
                 return [Argument(person_mention, None, "iobj"), argument]
     return [argument]
-
-
-def _and_after(sentence: Sentence, word: Word, verb: Word) -> bool:
-    """Return True for a word after the verb that an "and" joins on: no vocative."""
-    return word.id > verb.id and any(
-        c.deprel == "cc" and c.text.lower() == "and" for c in sentence.children(word.id)
-    )
-
-
-def _is_vocative(word: Word, verb: Word) -> bool:
-    """Return True for "Robot, ..." hung on the verb as obj/dep/nsubj."""
-    return word.text.lower() in ("robot", "you") and word.id < verb.id
-
-
-def _has_core_child(sentence: Sentence, word: Word) -> bool:
-    return any(
-        c.deprel.split(":")[0] in ("obj", "iobj", "obl", "compound", "advmod", "xcomp")
-        for c in sentence.children(word.id)
-    )
-
-
-def _starts_known_phrase(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
-    if word.id >= len(sentence.words):
-        return False
-    following = sentence.word(word.id + 1)
-    sense = lexicon.sense(f"{word.text} {following.text}")
-    return sense is not None
-
-
-def _inside_relative(sentence: Sentence, word: Word) -> bool:
-    """Return True for the verb of a relative clause ("that I left", "which is").
-
-    An infinitive ("you *to bring* me the remote" read as acl) is not one.
-    """
-    infinitive = any(
-        c.text.lower() == "to" and c.deprel == "mark" for c in sentence.children(word.id)
-    )
-    return (word.deprel.startswith("acl") and not infinitive) or any(
-        c.text.lower() in ("that", "which", "who", "where")
-        and c.deprel.split(":")[0] in ("nsubj", "obj", "mark", "advmod")
-        and c.id < word.id
-        for c in sentence.children(word.id)
-    )

@@ -1,0 +1,42 @@
+"""A delivery whose thing is not said ("bring Alex something", "give James one") asks
+what to bring; the person is the recipient, never the thing carried."""
+
+from __future__ import annotations
+
+import pytest
+from nlu_helpers import read
+
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.understand import ClarifyKind, Understander
+
+
+@pytest.mark.parametrize(
+    ("text", "recipient", "source"),
+    [
+        ("Bring Alex something.", "alex", None),
+        ("Get Mary something.", "mary", None),
+        ("Get me something from the kitchen.", "speaker", "kitchen"),
+        ("Give James one.", "james", None),
+    ],
+)
+def test_the_robot_asks_what_to_bring_the_person(
+    understander: Understander, text: str, recipient: str, source: str | None
+) -> None:
+    understanding = read(understander, text)
+    assert understanding.error is None
+    assert understanding.clarify is not None and understanding.clarify.kind is ClarifyKind.WHAT
+    assert understanding.clarify.question.endswith("?")
+    [frame] = understanding.frames
+    assert (frame.object, frame.source, frame.goal) == (None, source, recipient)
+
+
+def test_one_takes_the_kind_said_before(understander: Understander) -> None:
+    discourse = Discourse()
+    understander.understand("Bring me an apple.", discourse)
+    [frame] = understander.understand("Give James one.", discourse).frames
+    assert (frame.object, frame.goal) == ("apple", "james")
+
+
+def test_one_before_a_noun_is_a_count(understander: Understander) -> None:
+    [frame] = read(understander, "Give James one apple.").frames
+    assert (frame.object, frame.goal) == ("apple", "james")
