@@ -114,6 +114,7 @@ TYPE_SYNONYMS: Mapping[str, str] = MappingProxyType(
 ENTITY_SYNONYMS: Mapping[str, str] = MappingProxyType(
     {
         "dining room table": "dining_table",
+        "coffee table": "living_table",
         "dinner table": "dining_table",
         "living room table": "living_table",
         # rooms as people name them; a house whose room has another id ignores the word
@@ -122,6 +123,7 @@ ENTITY_SYNONYMS: Mapping[str, str] = MappingProxyType(
         "spare room": "guest_bedroom",
         "spare bedroom": "guest_bedroom",
         "guest bed room": "guest_bedroom",
+        "second bedroom": "guest_bedroom",
         "spare bed": "guest_bed",
         "lounge": "living_room",
         "lounge room": "living_room",
@@ -233,6 +235,9 @@ NEED_WORDS: Mapping[str, str] = MappingProxyType(
     {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
      "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
 )
+# Verbs of handing a thing to someone: only a person takes it ("give the apple to the
+# sofa" is no command); "deliver"/"serve" may also take it to a place.
+HANDING_VERBS = frozenset({"give", "hand", "pass", "offer"})
 # Words that stand for a thing not named: "bring Alex something" leaves what to bring open.
 PLACEHOLDER_WORDS = frozenset({"something", "anything"})
 # Courtesy words said around a command; they name nothing to act on.

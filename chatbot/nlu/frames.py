@@ -39,7 +39,7 @@ from chatbot.nlu.verb_senses import is_stay_verb
 from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
-from kb.lexicon_words import PLACEHOLDER_WORDS
+from kb.lexicon_words import HANDING_VERBS, PLACEHOLDER_WORDS
 
 FROM_CASES = frozenset({"from", "off", "out of", "off of", "away from", "from off", "out"})
 TO_CASES = frozenset({"to", "into", "onto", "towards", "toward", "in to", "on to", "up to"})
@@ -359,6 +359,13 @@ def _frame(draft: Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[P
     if action is Action.MOVE and names["goal"] is None and draft.clause.lemma == "come":
         names["goal"] = SPEAKER
     check_frame(draft.action, draft.clause.verb.text, slots, names, index, problems)
+    handed_to = slots.goal.top if slots.goal is not None else None
+    if draft.clause.lemma in HANDING_VERBS and handed_to in ("furniture", "room"):
+        # "give the apple to the sofa": a place takes nothing from the robot's hand
+        assert slots.goal is not None
+        problems.append(
+            Problem(ProblemKind.IMPOSSIBLE, slots.goal.text, index, "goal", "not a person")
+        )
     modifiers = frame_modifiers(draft.clause.negated, slots, names, problems, index)
     frame = Frame(
         action=action,

@@ -241,6 +241,8 @@ def error_message(problem: Problem) -> str:
     if problem.kind is ProblemKind.UNKNOWN_WORD:
         return f"I don't know what '{words}' is, so I can't help with that."
     if problem.kind is ProblemKind.IMPOSSIBLE:
+        if problem.slot == "goal" and problem.detail == "not a person":
+            return f"I can't do that: I hand things only to people, and the {words} is not one."
         if problem.slot == "goal":
             return f"I can't do that: the {words} is not a place to put or go to."
         if problem.detail == "person":
