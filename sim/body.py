@@ -129,6 +129,18 @@ class RobotBody:
             forces=[500.0] * len(indices),
         )
 
+    def joint_values(self) -> tuple[tuple[str, float], ...]:
+        """Return (name, position) of every joint that moves, for a viewer."""
+        c = self.client
+        moving = [
+            (name, index)
+            for name, index in self.joint.items()
+            if c.getJointInfo(self.body, index)[2] != pb.JOINT_FIXED
+        ]
+        states = c.getJointStates(self.body, [index for _, index in moving])
+        positions = [float(state[0]) for state in states]
+        return tuple(zip([name for name, _ in moving], positions, strict=True))
+
     def tool_link(self) -> int:
         return self.link["tool_link"]
 

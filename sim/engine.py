@@ -8,6 +8,7 @@ hands scene frames to the sink and cuts a skill off when it is stopped or times 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 import traceback
@@ -21,7 +22,7 @@ from pybullet_utils import bullet_client
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 from kb.worldspec import WorldSpec
 from sim import layout
-from sim.body import RobotBody
+from sim.body import RobotBody, urdf_path
 from sim.house import House
 from sim.layout import Side, SimError
 from sim.navgrid import NavGrid
@@ -290,6 +291,7 @@ class Sim:
             things=self.house.poses(),
             doors=self.house.door_boxes(),
             shot=None if look is None else look.shot,
+            joints=self.body.joint_values(),
         )
         try:
             self.frame_sink(frame)
@@ -299,7 +301,7 @@ class Sim:
             self.frame_sink = None
 
     def scene(self) -> HouseScene:
-        return self.house.scene()
+        return dataclasses.replace(self.house.scene(), robot_urdf=urdf_path())
 
     # -- scripted changes --------------------------------------------------------------
 

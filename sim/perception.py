@@ -109,6 +109,7 @@ class Camera:
             target,
             detections,
             names,
+            FOV,
         )
         corners = frozenset() if place is None else self._corners(clip, place, eye, SURVEY_RANGE)
         return Look(shot, detections, searched, doors, corners)

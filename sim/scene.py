@@ -35,6 +35,8 @@ class HouseScene:
 
     name: str
     boxes: tuple[BoxGeom, ...]
+    robot_urdf: str = ""
+    """The robot's URDF file, for a viewer that draws the real robot ("" if unknown)."""
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,8 @@ class CameraShot:
     detections: tuple[Detection, ...]
     class_names: tuple[tuple[int, str], ...] = ()
     """(body id, label) for the ids in the segmentation, to name its classes."""
+    fov_y_deg: float = 0.0
+    """The vertical field of view, for drawing the camera's frustum (0: unknown)."""
 
 
 @dataclass(frozen=True)
@@ -84,6 +88,8 @@ class SceneFrame:
     things: tuple[ThingPose, ...]
     doors: tuple[BoxGeom, ...]
     shot: CameraShot | None = None
+    joints: tuple[tuple[str, float], ...] = ()
+    """(URDF joint name, position) of every moving joint: radians, metres for fingers."""
 
 
 FrameSink = Callable[[SceneFrame], None]
