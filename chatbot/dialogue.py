@@ -18,22 +18,15 @@ understander joins it to the task when the person says "and" or "then").
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from asp.goals import GoalError
 from asp.planner import Planner
 from asp.request import problem_for
-from chatbot.dialogue_acts.edits import edited
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
-from chatbot.dialogue_acts.fragments import adds_to_task, read_fragment, remember_fragment
-from chatbot.dialogue_acts.interruptions import (
-    Interruption,
-    interruption_of,
-    is_resume,
-    small_talk_first,
-    without_instead,
-)
-from chatbot.dialogue_acts.small_talk import answer_to, said_before, small_talk
+from chatbot.dialogue_acts.fragments import adds_to_task
+from chatbot.dialogue_acts.interruptions import is_resume, without_instead
+from chatbot.dialogue_acts.turns import Pending, TurnActs
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.caveats import caveat_text
@@ -81,7 +74,6 @@ from chatbot.nlu.understand import (
     Parser,
     Understander,
     Understanding,
-    clean_text,
     unread_text,
 )
 from kb.facts import FactError
@@ -93,16 +85,7 @@ from kb.store import KnowledgeBase
 __all__ = ["Dialogue", "Reply", "ReplyKind"]
 
 
-@dataclass(frozen=True)
-class _Pending:
-    """A task waiting for an answer."""
-
-    frames: tuple[Frame, ...]
-    question: Clarify
-    choices: tuple[str, ...] = ()
-
-
-class Dialogue:
+class Dialogue(TurnActs):
     """One conversation: a KB to read and teach, a parser, a planner, pronoun memory."""
 
     def __init__(
@@ -113,7 +96,7 @@ class Dialogue:
         self.planner = planner
         self.confirm = confirm
         self.discourse = Discourse()
-        self.pending: _Pending | None = None
+        self.pending: Pending | None = None
         self.last_frames: tuple[Frame, ...] = ()
         self._last_choice: tuple[str, tuple[str, ...]] | None = None
         self.caveat = ""
@@ -130,52 +113,6 @@ class Dialogue:
         self.pending, self.last_frames, self._last_choice = None, (), None
         self.caveat, self.sought, self.stopped = "", (), ()
         self.discourse.forget()
-
-    def handle(self, text: str) -> Reply:
-        """Return the reply to one user line."""
-        self.stop_asked = False
-        cleaned = clean_text(text) if isinstance(text, str) else ""
-        if not cleaned:
-            return Reply("I didn't catch that. Tell me what to do.", ReplyKind.CANNOT)
-        chat = small_talk(cleaned)
-        if chat is not None:
-            # "thanks" while a question is open leaves it open, and asks it again
-            asked = f" {self.pending.question.question}" if self.pending is not None else ""
-            return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
-        interruption = interruption_of(cleaned)
-        if interruption is not None:
-            return self._interrupted(interruption, cleaned)
-        first = small_talk_first(cleaned)
-        if first is not None:
-            chat, rest = first
-            reply = self._act(rest)
-            return replace(reply, text=f"{said_before(chat)} {reply.text}".strip())
-        return self._act(cleaned)
-
-    def _interrupted(self, interruption: Interruption, text: str) -> Reply:
-        """Return the reply to "stop, bring me a beer instead" / "no wait, only two"."""
-        if interruption.stops:
-            self._stop()
-        if not interruption.rest:
-            if interruption.stops:
-                return Reply("OK, I'll stop.", ReplyKind.CANCELLED)
-            if answers.gist(text) is Gist.OTHER:
-                return Reply("OK, I'm listening.", ReplyKind.ACK)
-            return self._act(text)
-        reply = self._act(interruption.rest, correcting=interruption.correcting)
-        if not interruption.stops or reply.kind is ReplyKind.CANCELLED:
-            return reply
-        stopped = f"OK, I'll stop. {reply.text}"
-        if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION):
-            return replace(reply, text=stopped)
-        return Reply(stopped, ReplyKind.CANCELLED)
-
-    def _stop(self) -> None:
-        """Drop the task (kept for "carry on") and the question about it."""
-        if self.last_frames:
-            self.stopped = self.last_frames
-        self.pending, self.last_frames, self.sought = None, (), ()
-        self.stop_asked = True
 
     def _act(self, cleaned: str, *, correcting: bool = False) -> Reply:
         """Return the reply to a line with no lead-in and no small talk."""
@@ -207,7 +144,7 @@ class Dialogue:
         if gist is Gist.NO:
             return Reply("OK.", ReplyKind.ACK)
         if self.last_frames:
-            reply = self._edit(cleaned, lexicon, correcting)
+            reply = self._edit(cleaned, lexicon, correcting) or self._edit_then(cleaned, lexicon)
             if reply is not None:
                 return reply
         if answers.is_correction(cleaned) and self.last_frames:
@@ -326,7 +263,7 @@ class Dialogue:
         question: Clarify,
         choices: tuple[str, ...] = (),
     ) -> Reply:
-        self.pending = _Pending(frames, question, choices)
+        self.pending = Pending(frames, question, choices)
         self.last_frames = frames
         return Reply(question.question, ReplyKind.QUESTION, question, choices, frames)
 
@@ -389,7 +326,7 @@ class Dialogue:
                 return self.check_and_plan(chosen)
         return self._answer_slot(text, pending, lexicon)
 
-    def _answer_which(self, text: str, pending: _Pending, lexicon: Lexicon) -> Reply | None:
+    def _answer_which(self, text: str, pending: Pending, lexicon: Lexicon) -> Reply | None:
         if looks_like_command(text, lexicon):
             return None
         choice = pick(text, pending.choices, lexicon, self._last_choice)
@@ -401,7 +338,7 @@ class Dialogue:
         return self.check_and_plan(frames)
 
     def _answer_who(
-        self, text: str, gist: Gist, pending: _Pending, lexicon: Lexicon
+        self, text: str, gist: Gist, pending: Pending, lexicon: Lexicon
     ) -> Reply | None:
         name = pending.question.about or ""
         if gist in (Gist.DONT_KNOW, Gist.NO):
@@ -413,7 +350,7 @@ class Dialogue:
         person = introduce_person(self.kb, name, answers.gender_in(text), place)
         return self.check_and_plan(rename(pending.frames, name, person.id))
 
-    def _answer_slot(self, text: str, pending: _Pending, lexicon: Lexicon) -> Reply | None:
+    def _answer_slot(self, text: str, pending: Pending, lexicon: Lexicon) -> Reply | None:
         """Fill the slot a WHERE / WHAT / pronoun question is about with the phrase said."""
         question = pending.question
         if looks_like_command(text, lexicon, after_first=True):
@@ -445,17 +382,6 @@ class Dialogue:
         return self._ask(pending.frames, reworded(question), pending.choices)
 
     # -- corrections and knowledge ---------------------------------------------
-
-    def _edit(self, text: str, lexicon: Lexicon, correcting: bool) -> Reply | None:
-        """Return the replanned task after "Mary too", "actually three", "not James, Mary"."""
-        fragment = read_fragment(text, lexicon, self.discourse, correcting=correcting)
-        if fragment is None:
-            return None
-        frames = edited(fragment, self.last_frames, self.kb.snapshot())
-        if frames is None:
-            return None
-        remember_fragment(self.discourse, fragment, lexicon)
-        return self.check_and_plan(frames)
 
     def _correct(self, text: str, lexicon: Lexicon) -> Reply | None:
         """Return the replanned task after "no, the other cup" / "no, the dining table"."""

@@ -16,6 +16,7 @@ from enum import StrEnum
 from chatbot.nlu.answers import longest_at, words_of
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 
@@ -169,7 +170,7 @@ def read_fragment(
 
     ``correcting``: a lead-in ("no wait", "sorry") said it corrects the task.
     """
-    words = words_of(text)
+    words = _mended(words_of(text), lexicon)
     reading = _Reading(lexicon, discourse)
     index = 0
     while index < len(words):
@@ -187,11 +188,37 @@ def read_fragment(
     return Fragment(mode, tuple(said)) if mode is not None else None
 
 
+def _mended(words: list[str], lexicon: Lexicon) -> list[str]:
+    """Return the words with a slip in a word of a known phrase mended ("the dinning
+    table"): only a word no rule here knows, one slip from exactly one phrase word."""
+    vocabulary = {w for phrase in (*lexicon.type_words, *lexicon.entity_words)
+                  for w in phrase.split()}
+    known = (vocabulary | _FILLERS | _WANTING | _NEGATIONS | _PREPOSITIONS | set(_ARTICLES)
+             | {w for marker in _MARKERS for w in marker})
+    out = []
+    for word in words:
+        if len(word) < MIN_LENGTH or word in known or not word.isalpha() or _is_word(word):
+            out.append(word)
+            continue
+        near = [w for w in vocabulary if slips_between(word, w, 1) <= 1]
+        out.append(near[0] if len(near) == 1 else word)
+    return out
+
+
+def _is_word(word: str) -> bool:
+    """Return True for a colour, a size, a number or a verb: no slip to mend."""
+    return bool(colour_of(word) or size_of(word) or number_value([word]) is not None
+                or verb_action(word) is not None)
+
+
 def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     """Read the words at ``index``; return how many were used, None if they fit nothing."""
     word = words[index]
     if index == 0 and word in _STARTS:
         reading.modes.add(_STARTS[word])
+        return 1
+    if word == "then" and index == len(words) - 1 and index > 0:
+        reading.modes.add(Mode.REPLACE)  # "on the guest bed then": in that case, this
         return 1
     marker = _marker_at(words, index)
     if marker is not None:

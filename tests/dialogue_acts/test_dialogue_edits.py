@@ -31,6 +31,12 @@ PARSES = {
 3 a a DET DT _ 4 det
 4 beer beer NOUN NN _ 1 obj
 """,
+    "give it to him": """
+1 give give VERB VB _ 0 root
+2 it it PRON PRP _ 1 obj
+3 to to ADP IN _ 4 case
+4 him he PRON PRP _ 1 obl
+""",
 }
 
 
@@ -98,3 +104,14 @@ def test_thanks_is_acknowledged_and_keeps_the_task(dialogue: Dialogue) -> None:
 def test_the_person_a_correction_names_is_a_referent(dialogue: Dialogue) -> None:
     _say(dialogue, "give Mary a coke", "No, not Mary, James.")
     assert dialogue.discourse.mentions[-1].name == "james"
+
+
+def test_a_fragment_then_a_command_gives_the_command_its_referents(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "give Mary a coke", "James is better, give it to him")
+    assert reply.kind is ReplyKind.PLAN
+    assert [(f.object, f.goal) for f in reply.frames] == [("coke", "james")]
+
+
+def test_a_person_then_is_the_person_instead(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "give Mary a coke", "ok, James then")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["james"]

@@ -72,6 +72,16 @@ def test_a_thing_said_alone_may_narrow_the_thing_asked_for(lexicon: Lexicon) -> 
     assert mode is Mode.REFINE and [s.name for s in said] == ["orange"]
 
 
+def test_a_slip_in_a_word_of_a_known_phrase_is_mended(lexicon: Lexicon) -> None:
+    mode, said = _read("i meant the dinning table", lexicon)
+    assert mode is Mode.REPLACE and [s.name for s in said] == ["dining_table"]
+
+
+def test_then_at_the_end_says_this_instead(lexicon: Lexicon) -> None:
+    mode, said = _read("on the guest bed then", lexicon)
+    assert mode is Mode.REPLACE and [s.name for s in said] == ["guest_bed"]
+
+
 def test_the_other_way_round_swaps(lexicon: Lexicon) -> None:
     assert _read("other way round", lexicon) == (Mode.SWAP, ())
 

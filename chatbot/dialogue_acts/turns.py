@@ -1,0 +1,127 @@
+"""The front of a turn: small talk, lead-ins, and fragments that edit the task.
+
+The dialogue manager (chatbot/dialogue.py) answers questions, takes knowledge and
+plans commands; before it does, a line is read here for what is no command of its
+own: "thanks", "stop, bring me a beer instead", "no, not James, Mary", "Mary too".
+"""
+
+from __future__ import annotations
+
+import re
+from abc import abstractmethod
+from dataclasses import dataclass, replace
+
+from chatbot.dialogue_acts.edits import edited
+from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
+from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
+from chatbot.dialogue_acts.small_talk import answer_to, said_before, small_talk
+from chatbot.nlu import answers
+from chatbot.nlu.answers import Gist
+from chatbot.nlu.checks import Sought
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.reply import Reply, ReplyKind
+from chatbot.nlu.understand import Clarify, clean_text
+from kb.frames import Frame
+from kb.lexicon import Lexicon
+from kb.store import KnowledgeBase
+
+
+@dataclass(frozen=True)
+class Pending:
+    """A task waiting for an answer."""
+
+    frames: tuple[Frame, ...]
+    question: Clarify
+    choices: tuple[str, ...] = ()
+
+
+class TurnActs:
+    """What a turn is before it is a command: the dialogue manager's front door."""
+
+    kb: KnowledgeBase
+    discourse: Discourse
+    pending: Pending | None
+    last_frames: tuple[Frame, ...]
+    sought: tuple[Sought, ...]
+    stopped: tuple[Frame, ...]
+    """The task stopped or cancelled last, for "carry on"."""
+    stop_asked: bool
+    """The line handled last asked to stop the running task (a caller stops it)."""
+
+    @abstractmethod
+    def _act(self, cleaned: str, *, correcting: bool = False) -> Reply:
+        """Return the reply to a line with no lead-in and no small talk."""
+
+    @abstractmethod
+    def check_and_plan(self, frames: tuple[Frame, ...]) -> Reply:
+        """Return a question about the frames, or their plan."""
+
+    def handle(self, text: str) -> Reply:
+        """Return the reply to one user line."""
+        self.stop_asked = False
+        cleaned = clean_text(text) if isinstance(text, str) else ""
+        if not cleaned:
+            return Reply("I didn't catch that. Tell me what to do.", ReplyKind.CANNOT)
+        chat = small_talk(cleaned)
+        if chat is not None:
+            # "thanks" while a question is open leaves it open, and asks it again
+            asked = f" {self.pending.question.question}" if self.pending is not None else ""
+            return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
+        interruption = interruption_of(cleaned)
+        if interruption is not None:
+            return self._interrupted(interruption, cleaned)
+        first = small_talk_first(cleaned)
+        if first is not None:
+            chat, rest = first
+            reply = self._act(rest)
+            return replace(reply, text=f"{said_before(chat)} {reply.text}".strip())
+        return self._act(cleaned)
+
+    def _interrupted(self, interruption: Interruption, text: str) -> Reply:
+        """Return the reply to "stop, bring me a beer instead" / "no wait, only two"."""
+        if interruption.stops:
+            self._stop()
+        if not interruption.rest:
+            if interruption.stops:
+                return Reply("OK, I'll stop.", ReplyKind.CANCELLED)
+            if answers.gist(text) is Gist.OTHER:
+                return Reply("OK, I'm listening.", ReplyKind.ACK)
+            return self._act(text)
+        reply = self._act(interruption.rest, correcting=interruption.correcting)
+        if not interruption.stops or reply.kind is ReplyKind.CANCELLED:
+            return reply
+        stopped = f"OK, I'll stop. {reply.text}"
+        if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION):
+            return replace(reply, text=stopped)
+        return Reply(stopped, ReplyKind.CANCELLED)
+
+    def _stop(self) -> None:
+        """Drop the task (kept for "carry on") and the question about it."""
+        if self.last_frames:
+            self.stopped = self.last_frames
+        self.pending, self.last_frames, self.sought = None, (), ()
+        self.stop_asked = True
+
+    def _edit(self, text: str, lexicon: Lexicon, correcting: bool) -> Reply | None:
+        """Return the replanned task after "Mary too", "actually three", "not James, Mary"."""
+        fragment = read_fragment(text, lexicon, self.discourse, correcting=correcting)
+        if fragment is None:
+            return None
+        frames = edited(fragment, self.last_frames, self.kb.snapshot())
+        if frames is None:
+            return None
+        remember_fragment(self.discourse, fragment, lexicon)
+        return self.check_and_plan(frames)
+
+    def _edit_then(self, text: str, lexicon: Lexicon) -> Reply | None:
+        """Return the reply to a fragment and a command in one line ("the nightstand is
+        better, put it there"): the fragment's names are what the command refers to."""
+        parts = re.split(r"[,;.!?]", text, maxsplit=1)
+        if len(parts) < 2 or not parts[1].strip():
+            return None
+        first, rest = parts
+        edit = self._edit(first, lexicon, correcting=False)
+        if edit is None:
+            return None
+        then = self._act(rest.strip())
+        return then if then.kind is ReplyKind.PLAN else edit
