@@ -16,7 +16,7 @@ from functools import partial
 from pathlib import Path
 from typing import ClassVar
 
-from textual import on
+from textual import events, on
 from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
@@ -43,7 +43,7 @@ from chatbot.tui.choices import ChoiceBar
 from chatbot.tui.conversation import Conversation, Speaker, Tone
 from chatbot.tui.history import InputHistory
 from chatbot.tui.knowledge_panel import KnowledgePanel
-from chatbot.tui.messages import ChoicePicked, SessionEventsWaiting
+from chatbot.tui.messages import ChoicePicked, ScrollRequested, SessionEventsWaiting
 from chatbot.tui.plan_panel import PlanPanel
 from chatbot.tui.status_line import StatusLine
 
@@ -61,13 +61,32 @@ class SemplanApp(App[None]):
 
     TITLE = "semplan"
     CSS_PATH = "tui/semplan.tcss"
+    HORIZONTAL_BREAKPOINTS = [
+        (0, "-narrow"),
+        (100, "-normal"),
+        (140, "-wide"),
+    ]
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("escape", "stop_task", "Stop task"),
+        Binding("escape", "stop_task", "Stop"),
         Binding("f1", "help", "Help"),
         Binding("f2", "toggle_plan", "Plan"),
         Binding("f3", "toggle_knowledge", "Knowledge"),
+        # priority: the screen binds tab too, unshown; this one the footer shows
+        Binding("tab", "focus_next", "Pane", priority=True),
+        Binding("shift+tab", "focus_previous", "Previous pane", show=False, priority=True),
+        Binding("pageup", "page_conversation(-1)", "Scroll", key_display="PgUp"),
+        Binding("pagedown", "page_conversation(1)", "Scroll down", show=False),
+        Binding("ctrl+c", "copy", "Copy", show=False),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
+    HELP_KEYS = (
+        ("PgUp/PgDn", "scroll the conversation (or the pane in focus)"),
+        ("Home/End", "top or end of the conversation (input empty, or pane in focus)"),
+        ("Tab", "next pane: plan, knowledge, conversation, back to the input"),
+        ("ctrl+c", "copy the selected text, else the robot's last line"),
+        ("ctrl+p", "command palette"),
+        ("up/down", "earlier lines you typed"),
+    )
 
     def __init__(self, backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> None:
         super().__init__()
@@ -94,7 +113,7 @@ class SemplanApp(App[None]):
                 yield PlanPanel(id="plan")
                 yield KnowledgePanel(id="knowledge")
         yield StatusLine(id="status")
-        yield Footer()
+        yield Footer(compact=True)
 
     def on_mount(self) -> None:
         self.query_one(Conversation).add(Speaker.NOTE, WELCOME)
@@ -251,12 +270,53 @@ class SemplanApp(App[None]):
         self._call("stop the task", self.backend.stop_task)
 
     def action_help(self) -> None:
-        keys = tuple(
-            (self.get_key_display(b), b.description)
+        shown = tuple(
+            (self.get_key_display(b), b.description.lower())
             for b in self.BINDINGS
-            if isinstance(b, Binding)
-        ) + (("ctrl+p", "command palette"), ("up/down", "earlier lines"))
+            if isinstance(b, Binding) and b.show and b.key not in ("tab", "pageup")
+        )
+        keys = shown + self.HELP_KEYS
         self.query_one(Conversation).add(Speaker.NOTE, "\n".join(slash.help_lines(keys)))
+
+    def action_page_conversation(self, direction: int) -> None:
+        conversation = self.query_one(Conversation)
+        if direction < 0:
+            conversation.scroll_page_up(animate=False)
+        else:
+            conversation.scroll_page_down(animate=False)
+
+    @on(ScrollRequested)
+    def scroll_conversation(self, event: ScrollRequested) -> None:
+        conversation = self.query_one(Conversation)
+        if event.to_end:
+            conversation.scroll_end(animate=False)
+        else:
+            conversation.scroll_home(animate=False)
+
+    def action_copy(self) -> None:
+        """Copy what is selected on the screen, else the robot's last line."""
+        text = self.screen.get_selected_text() or self.query_one(Conversation).last_from(
+            Speaker.ROBOT
+        )
+        if not text:
+            self.notify("Nothing to copy yet.", timeout=3)
+            return
+        self.copy_to_clipboard(text)
+        shown = text if len(text) <= 60 else text[:57] + "…"
+        self.notify(f"Copied: {shown}", timeout=3)
+
+    def on_key(self, event: events.Key) -> None:
+        # Typing while a pane has focus goes to the input line, as in a chat app.
+        focused = self.focused
+        if (
+            event.is_printable
+            and event.character
+            and isinstance(focused, Conversation | PlanPanel | KnowledgePanel)
+        ):
+            chat_input = self.query_one(ChatInput)
+            chat_input.focus()
+            chat_input.insert_text_at_cursor(event.character)
+            event.stop()
 
     def action_toggle_plan(self) -> None:
         self._toggle(self.query_one(PlanPanel))

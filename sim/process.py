@@ -248,7 +248,12 @@ class SimProcessRobot:
             name="semplan-sim",
             daemon=True,
             args=(
-                world, script, frame_sink is not None, commands_in, replies_out, self._stop,
+                world,
+                script,
+                frame_sink is not None,
+                commands_in,
+                replies_out,
+                self._stop,
                 output,
             ),
         )

@@ -5,10 +5,12 @@ from __future__ import annotations
 from typing import ClassVar
 
 from textual import events
+from textual.actions import SkipAction
 from textual.binding import Binding, BindingType
 from textual.widgets import Input
 
 from chatbot.tui.history import InputHistory
+from chatbot.tui.messages import ScrollRequested
 
 # The widget's own cap keeps a pasted novel from slowing every keystroke; the chat
 # cuts lines far shorter (chatbot.slash.MAX_INPUT_CHARS) and says so.
@@ -21,11 +23,35 @@ class ChatInput(Input):
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("up", "history_previous", "Previous line", show=False),
         Binding("down", "history_next", "Next line", show=False),
+        # Input would move the cursor; a one-line input has no page to move by
+        Binding("pageup", "app.page_conversation(-1)", "Scroll", key_display="PgUp"),
+        Binding("pagedown", "app.page_conversation(1)", "Scroll down", show=False),
     ]
 
     def __init__(self, history: InputHistory, *, id: str | None = None, placeholder: str = ""):
-        super().__init__(max_length=WIDGET_MAX_CHARS, id=id, placeholder=placeholder)
+        # select_on_focus off: coming back from a pane, what is typed adds to the line
+        super().__init__(
+            max_length=WIDGET_MAX_CHARS, id=id, placeholder=placeholder, select_on_focus=False
+        )
         self.history = history
+
+    def action_home(self, select: bool = False) -> None:
+        if not self.value and not select:
+            self.post_message(ScrollRequested(to_end=False))
+        else:
+            super().action_home(select)
+
+    def action_end(self, select: bool = False) -> None:
+        if not self.value and not select:
+            self.post_message(ScrollRequested(to_end=True))
+        else:
+            super().action_end(select)
+
+    def action_copy(self) -> None:
+        # with nothing selected here, ctrl+c goes on to the app: it copies the robot's line
+        if not self.selected_text:
+            raise SkipAction()
+        super().action_copy()
 
     def action_history_previous(self) -> None:
         self._show(self.history.previous(self.value))

@@ -4,14 +4,18 @@ from __future__ import annotations
 
 from typing import ClassVar
 
+from textual import events
 from textual.binding import Binding, BindingType
 from textual.containers import HorizontalGroup
 from textual.content import Content
+from textual.widget import Widget
 from textual.widgets import Button
 
 from chatbot.tui.messages import ChoicePicked
 
 MAX_KEYED_CHOICES = 9
+BUTTON_EXTRA = 4
+"""Columns a compact button takes beyond its label: its padding and the gap after it."""
 
 
 class ChoiceButton(Button):
@@ -41,6 +45,16 @@ class ChoiceBar(HorizontalGroup):
         self.remove_children()
         self.mount_all(ChoiceButton(n, choice) for n, choice in enumerate(choices, 1))
         self.display = bool(choices)
+        self._arrange()
+
+    def on_resize(self, _event: events.Resize) -> None:
+        self._arrange()
+
+    def _arrange(self) -> None:
+        """Stack the buttons when a row of them would not fit (none falls off the edge)."""
+        room = self.parent.size.width if isinstance(self.parent, Widget) else 0
+        row = sum(len(f"{n} {c}") + BUTTON_EXTRA for n, c in enumerate(self.choices, 1))
+        self.set_class(room > 0 and row + 2 > room, "-stacked")
 
     def clear(self) -> None:
         if self.choices:

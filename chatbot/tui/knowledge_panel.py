@@ -7,17 +7,20 @@ hundred beliefs, and as one Static each update rendered all of them on the event
 
 from __future__ import annotations
 
+import textwrap
 from typing import ClassVar
 
+from textual import events
 from textual.geometry import Size
 
 from chatbot.tui.lines import LinesView
 
 BELIEFS_HEADING = "Believed (seen)"
 ASSUMPTIONS_HEADING = "Assumed (told or guessed, not seen)"
+MIN_WIDTH = 16
 
 
-class KnowledgePanel(LinesView, can_focus=False):
+class KnowledgePanel(LinesView, can_focus=True):
     """Beliefs first, then assumptions, each under its own heading and style."""
 
     BORDER_TITLE = "Knowledge"
@@ -40,14 +43,18 @@ class KnowledgePanel(LinesView, can_focus=False):
         self._layout_lines()
         self.refresh()
 
+    def on_resize(self, _event: events.Resize) -> None:
+        self._layout_lines()
+
     def _layout_lines(self) -> None:
-        """Lay the text out as (component class, text) lines, blank between the parts."""
-        lines = [("knowledge--heading", BELIEFS_HEADING)]
-        lines += _listing("●", self.beliefs, "knowledge--belief", "nothing yet")
-        lines += [("", ""), ("knowledge--heading", ASSUMPTIONS_HEADING)]
-        lines += _listing("?", self.assumptions, "knowledge--assumption", "nothing")
+        """Lay the text out as (component class, text) lines, blank between the parts,
+        each wrapped to the panel's width: nothing to scroll sideways for."""
+        width = max(self.scrollable_content_region.width, MIN_WIDTH)
+        lines = _wrapped("knowledge--heading", BELIEFS_HEADING, width)
+        lines += _listing("●", self.beliefs, "knowledge--belief", "nothing yet", width)
+        lines += [("", "")] + _wrapped("knowledge--heading", ASSUMPTIONS_HEADING, width)
+        lines += _listing("?", self.assumptions, "knowledge--assumption", "nothing", width)
         self._lines = lines
-        width = max(len(text) for _, text in lines)
         self.virtual_size = Size(width, len(lines))
 
     def line_at(self, index: int) -> tuple[str, str] | None:
@@ -55,8 +62,12 @@ class KnowledgePanel(LinesView, can_focus=False):
 
 
 def _listing(
-    glyph: str, items: tuple[str, ...], component: str, empty: str
+    glyph: str, items: tuple[str, ...], component: str, empty: str, width: int
 ) -> list[tuple[str, str]]:
     if not items:
         return [("knowledge--empty", empty)]
-    return [(component, f"{glyph} {item}") for item in items]
+    return [line for item in items for line in _wrapped(component, f"{glyph} {item}", width)]
+
+
+def _wrapped(component: str, text: str, width: int) -> list[tuple[str, str]]:
+    return [(component, line) for line in textwrap.wrap(text, width, subsequent_indent="  ")]

@@ -23,3 +23,10 @@ class ChoicePicked(Message):
     """The person picked one of the choices the robot offered (by key or click)."""
 
     text: str
+
+
+@dataclass
+class ScrollRequested(Message):
+    """Home or End on an empty input line: the conversation goes to its top or end."""
+
+    to_end: bool

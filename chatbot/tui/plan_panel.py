@@ -30,7 +30,7 @@ def step_line(step: StepView) -> str:
     return f"{GLYPHS[step.status]} {step.index + 1}. {step.text}"
 
 
-class PlanPanel(LinesView, can_focus=False):
+class PlanPanel(LinesView, can_focus=True):
     """The steps of the plan shown, or a line saying there is none."""
 
     BORDER_TITLE = "Plan"

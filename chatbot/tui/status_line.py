@@ -10,15 +10,14 @@ from chatbot.session import RobotStatus
 
 def describe_status(status: RobotStatus | None, busy: str | None) -> str:
     """Return the status line's text; before any RobotStatus the robot's place is unknown."""
-    if status is None:
-        parts = ["robot: starting"]
-    else:
-        holding = ", ".join(status.holding) if status.holding else "nothing"
-        step = status.step if status.step else "idle"
-        parts = [f"robot: {status.place}", f"holding: {holding}", f"step: {step}"]
+    parts = ["robot: starting" if status is None else f"robot: {status.place}"]
+    # What is loading comes second: on a narrow screen the end of the line is cut.
     if busy:
         parts.append(f"⟳ {busy}…")
-    return "  │  ".join(parts)
+    if status is not None:
+        holding = ", ".join(status.holding) if status.holding else "nothing"
+        parts += [f"holding: {holding}", f"step: {status.step or 'idle'}"]
+    return " │ ".join(parts)
 
 
 class StatusLine(Static):

@@ -7,12 +7,11 @@ diff like code.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 from textual.pilot import Pilot
 from textual.widgets import Footer
-from tui_helpers import SIZE, screen_text, wait_until
+from tui_helpers import SIZE, matches_snapshot, screen_text, wait_until
 from tui_scripted_backend import CUP_CHOICES
 
 from chatbot.app import SemplanApp
@@ -26,16 +25,6 @@ from chatbot.tui.status_line import StatusLine
 
 App = tuple[SemplanApp, Pilot[None]]
 SNAPSHOTS = Path(__file__).parent / "snapshots"
-
-
-def matches_snapshot(app: SemplanApp, name: str) -> bool:
-    text = screen_text(app) + "\n"
-    path = SNAPSHOTS / f"{name}.txt"
-    if os.environ.get("SEMPLAN_UPDATE_SNAPSHOTS") == "1":
-        SNAPSHOTS.mkdir(exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-    expected = path.read_text(encoding="utf-8") if path.exists() else ""
-    return text == expected
 
 
 async def type_line(pilot: Pilot[None], text: str) -> None:

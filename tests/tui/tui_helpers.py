@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import io
+import os
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 from rich.console import Console
 from textual.pilot import Pilot
@@ -13,6 +15,7 @@ from chatbot.app import SemplanApp
 from chatbot.tui.conversation import Conversation, Speaker
 
 SIZE = (100, 30)
+SNAPSHOTS = Path(__file__).parent / "snapshots"
 WAIT_S = 5.0
 
 
@@ -36,3 +39,13 @@ def screen_text(app: SemplanApp) -> str:
     # export_screenshot renders the same way, to SVG; text is what the layout tests need.
     console.print(app.screen._compositor.render_update(full=True))
     return "\n".join(line.rstrip() for line in console.export_text().splitlines())
+
+
+def matches_snapshot(app: SemplanApp, name: str) -> bool:
+    text = screen_text(app) + "\n"
+    path = SNAPSHOTS / f"{name}.txt"
+    if os.environ.get("SEMPLAN_UPDATE_SNAPSHOTS") == "1":
+        SNAPSHOTS.mkdir(exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+    expected = path.read_text(encoding="utf-8") if path.exists() else ""
+    return text == expected

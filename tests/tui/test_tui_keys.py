@@ -1,0 +1,136 @@
+"""The keyboard: Tab through the panes, scroll with keys, copy a line; the conversation
+folds repeats and takes a new theme on its old lines."""
+
+from __future__ import annotations
+
+from textual.pilot import Pilot
+from tui_helpers import wait_until
+
+from chatbot.app import SemplanApp
+from chatbot.tui.chat_input import ChatInput
+from chatbot.tui.conversation import Conversation, Speaker
+from chatbot.tui.knowledge_panel import KnowledgePanel
+from chatbot.tui.plan_panel import PlanPanel
+
+App = tuple[SemplanApp, Pilot[None]]
+
+
+def fill(conversation: Conversation, count: int = 60) -> None:
+    for n in range(count):
+        conversation.add(Speaker.ROBOT, f"report number {n}")
+
+
+async def test_tab_walks_the_panels_and_the_conversation_back_to_the_input(started: App) -> None:
+    app, pilot = started
+    seen = [type(app.focused)]
+    for _ in range(4):
+        await pilot.press("tab")
+        seen.append(type(app.focused))
+    assert seen == [ChatInput, PlanPanel, KnowledgePanel, Conversation, ChatInput]
+
+
+async def test_page_up_in_the_input_scrolls_the_conversation(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    bottom = conversation.scroll_offset.y
+    assert bottom > 0
+    await pilot.press("pageup")
+    await pilot.pause()
+    assert conversation.scroll_offset.y < bottom
+    assert isinstance(app.focused, ChatInput)
+
+
+async def test_home_on_an_empty_input_goes_to_the_top_and_end_back(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press("home")
+    await wait_until(pilot, lambda: conversation.scroll_offset.y == 0)
+    await pilot.press("end")
+    await wait_until(pilot, lambda: conversation.scroll_offset.y == conversation.max_scroll_y)
+
+
+async def test_home_in_a_typed_line_moves_the_cursor_not_the_conversation(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.press("g", "o", "home")
+    await pilot.pause()
+    assert app.query_one(ChatInput).cursor_position == 0
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+
+
+async def test_a_scrolled_up_conversation_stays_put_when_a_line_comes(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press("pageup")
+    await pilot.pause()
+    where = conversation.scroll_offset.y
+    conversation.add(Speaker.ROBOT, "a new line")
+    await pilot.pause()
+    assert conversation.scroll_offset.y == where
+
+
+async def test_typing_in_a_pane_goes_to_the_input(started: App) -> None:
+    app, pilot = started
+    await pilot.press("tab", "h", "i")
+    assert isinstance(app.focused, ChatInput)
+    assert app.query_one(ChatInput).value == "hi"
+
+
+async def test_ctrl_c_copies_the_robots_last_line(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    conversation.add(Speaker.USER, "thanks")
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "The coke is in the fridge."
+
+
+async def test_ctrl_c_copies_the_text_selected_in_the_input(started: App) -> None:
+    app, pilot = started
+    await pilot.press(*"bring me", "shift+home", "ctrl+c")
+    assert app.clipboard == "bring me"
+
+
+async def test_the_same_line_again_is_counted_not_repeated(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    before = len(conversation.entries())
+    for _ in range(3):
+        conversation.add(Speaker.ROBOT, "So I made a new plan.")
+    await pilot.pause()
+    assert len(conversation.entries()) == before + 1
+    assert conversation.counted_entries()[-1].count == 3
+    last_text = [conversation.render_line(y).text for y in range(conversation.size.height)]
+    assert any("So I made a new plan. (×3)" in line for line in last_text)
+
+
+async def test_the_whole_conversation_is_kept(started: App) -> None:
+    app, _ = started
+    conversation = app.query_one(Conversation)
+    fill(conversation, 1000)
+    assert conversation.entries()[1] == (Speaker.ROBOT, "report number 0")
+    assert conversation.find("number 999") == [len(conversation.entries()) - 1]
+
+
+async def test_a_new_theme_restyles_the_lines_already_written(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "an old line")
+    await pilot.pause()
+    app.theme = "textual-dark"
+    await pilot.pause()
+    dark = list(conversation.render_line(0))[0].style
+    app.theme = "textual-light"
+    await pilot.pause()
+    light = list(conversation.render_line(0))[0].style
+    assert dark is not None and light is not None and dark.bgcolor != light.bgcolor
+    assert light == conversation.rich_style + conversation.get_component_rich_style(
+        "conversation--note"
+    )
