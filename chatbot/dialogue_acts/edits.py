@@ -31,6 +31,8 @@ def edited(
     positive = fragment.positive
     if not positive:
         return None
+    if fragment.mode in (Mode.FIRST, Mode.LAST):
+        return _ordered(positive, tuple(frames), snapshot, first=fragment.mode is Mode.FIRST)
     if fragment.mode is Mode.REFINE:
         return _refined(positive[0], tuple(frames), snapshot)
     if fragment.mode is Mode.ADD:
@@ -60,6 +62,18 @@ def _replaced(
     if rewritten is None:
         return None
     return (*frames[:index], rewritten, *frames[index + 1 :])
+
+
+def _ordered(
+    said: Sequence[Said], frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot, *, first: bool
+) -> tuple[Frame, ...] | None:
+    """Return the frames that hold what is said moved to the front (or the end), the
+    others in their order; None when no frame, or every frame, holds it."""
+    named = [f for f in frames if all(_holds(f, s, snapshot) for s in said)]
+    if not named or len(named) == len(frames):
+        return None
+    rest = [f for f in frames if f not in named]
+    return (*named, *rest) if first else (*rest, *named)
 
 
 def _refined(

@@ -30,6 +30,10 @@ class Mode(StrEnum):
     """The last task with what the fragment names instead ("actually three")."""
     SWAP = "swap"
     """The things of the last two tasks exchanged ("the other way round")."""
+    FIRST = "first"
+    """The tasks with what the fragment names done before the others ("the water first")."""
+    LAST = "last"
+    """The tasks with what the fragment names done after the others ("Mary last")."""
     REFINE = "refine"
     """A kind of the thing asked for, said alone: "a pepsi" after "something to drink"."""
 
@@ -114,6 +118,10 @@ _MARKERS: dict[tuple[str, ...], Mode] = {
     ("swap", "them"): Mode.SWAP,
     ("switch", "them"): Mode.SWAP,
     ("vice", "versa"): Mode.SWAP,
+    ("first",): Mode.FIRST,
+    ("before", "that"): Mode.FIRST,
+    ("last",): Mode.LAST,
+    ("at", "the", "end"): Mode.LAST,
 }
 _STARTS: dict[str, Mode] = {"and": Mode.ADD, "then": Mode.ADD}
 """Words that add to the task only when they open the fragment ("and for Mary?")."""
@@ -327,6 +335,9 @@ def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:
 
 
 def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | None:
+    for order in (Mode.FIRST, Mode.LAST):
+        if order in modes and not modes - {order} and not any(s.negated for s in said):
+            return order
     if Mode.REPLACE in modes or any(s.negated for s in said):
         return Mode.REPLACE
     if Mode.ADD in modes:

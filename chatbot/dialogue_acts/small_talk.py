@@ -13,6 +13,8 @@ class Chat(StrEnum):
     THANKS = "thanks"
     PRAISE = "praise"
     GREETING = "greeting"
+    FEELING = "feeling"
+    """"I'm so tired", "it's hot today": how the person is, with nothing asked."""
     LAUGH = "laugh"
     """"haha", "just kidding": nothing to do and nothing to refuse."""
 
@@ -35,7 +37,22 @@ _REPLIES = {
     Chat.PRAISE: "Glad to help.",
     Chat.GREETING: "Hello! Tell me what to do.",
     Chat.LAUGH: "OK.",
+    Chat.FEELING: "I see. Tell me if I can bring you something.",
 }
+
+
+_BEING = frozenset({"i'm", "im", "i", "am", "it's", "its", "it", "is", "feel", "feeling",
+                    "so", "very", "really", "quite", "a", "bit", "little", "kind", "of",
+                    "today", "outside", "in", "here", "ugh", "oh", "wow", "man", "pretty",
+                    "kinda", "sooo", "too", "just", "bored", "tired", "sleepy", "exhausted",
+                    "sad", "happy", "fine", "okay", "ok", "good", "great", "lonely", "busy",
+                    "hot", "cold", "warm", "sunny", "rainy", "nice", "lovely", "boring",
+                    "late", "early", "stressed", "worn", "out", "weather", "the", "sick",
+                    "grumpy", "excited", "well"})
+_FEELINGS = frozenset({"bored", "tired", "sleepy", "exhausted", "sad", "happy", "lonely", "busy",
+                       "hot", "cold", "warm", "sunny", "rainy", "boring", "stressed", "sick",
+                       "grumpy", "excited", "late", "early"})
+"""How a person or the day is. Hunger and thirst are needs, read as requests elsewhere."""
 
 
 def small_talk(text: str) -> Chat | None:
@@ -46,6 +63,8 @@ def small_talk(text: str) -> Chat | None:
     words = words_of(text)
     if not words:
         return None
+    if all(w in _BEING for w in words) and any(w in _FEELINGS for w in words):
+        return Chat.FEELING
     if any(w not in _THANKS | _PRAISE | _GREETING | _SOFTENERS for w in words):
         return None
     if any(w in _THANKS for w in words):

@@ -104,3 +104,16 @@ def test_a_thing_that_is_no_kind_of_the_one_asked_for_narrows_nothing(
 ) -> None:
     coke = Frame(Action.BRING, object="coke", goal=SPEAKER)
     assert edited(Fragment(Mode.REFINE, (Said(Part.THING, "pepsi"),)), (coke,), snapshot) is None
+
+
+def test_a_thing_first_moves_its_task_to_the_front(snapshot: KnowledgeSnapshot) -> None:
+    frames = (Frame(Action.BRING, object="water", goal=SPEAKER),
+              Frame(Action.BRING, object="coke", goal=SPEAKER))
+    out = edited(Fragment(Mode.FIRST, (Said(Part.THING, "coke"),)), frames, snapshot)
+    assert out is not None and [f.object for f in out] == ["coke", "water"]
+
+
+def test_first_about_what_no_task_holds_changes_nothing(snapshot: KnowledgeSnapshot) -> None:
+    frames = (Frame(Action.BRING, object="water", goal=SPEAKER),
+              Frame(Action.BRING, object="coke", goal=SPEAKER))
+    assert edited(Fragment(Mode.FIRST, (Said(Part.THING, "beer"),)), frames, snapshot) is None

@@ -82,6 +82,11 @@ def test_then_at_the_end_says_this_instead(lexicon: Lexicon) -> None:
     assert mode is Mode.REPLACE and [s.name for s in said] == ["guest_bed"]
 
 
+def test_a_thing_first_orders(lexicon: Lexicon) -> None:
+    mode, said = _read("the coke first", lexicon)
+    assert mode is Mode.FIRST and [s.name for s in said] == ["coke"]
+
+
 def test_the_other_way_round_swaps(lexicon: Lexicon) -> None:
     assert _read("other way round", lexicon) == (Mode.SWAP, ())
 

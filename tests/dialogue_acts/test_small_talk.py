@@ -23,6 +23,16 @@ def test_praise_is_praise(text: str) -> None:
     assert small_talk(text) is Chat.PRAISE
 
 
-@pytest.mark.parametrize("text", ["thanks, bring me a coke", "I'm bored", "the red one", "ok", ""])
+@pytest.mark.parametrize("text", ["ugh, I'm so tired", "I'm bored", "wow, it's hot today"])
+def test_how_one_feels_is_a_feeling(text: str) -> None:
+    assert small_talk(text) is Chat.FEELING
+
+
+@pytest.mark.parametrize("text", ["I'm hungry", "I'm thirsty", "an orange is fine"])
+def test_a_need_or_an_answer_is_no_feeling(text: str) -> None:
+    assert small_talk(text) is None
+
+
+@pytest.mark.parametrize("text", ["thanks, bring me a coke", "the red one", "ok", ""])
 def test_a_line_that_asks_or_tells_is_no_small_talk(text: str) -> None:
     assert small_talk(text) is None
