@@ -122,7 +122,7 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         if twice is not None:
             problems.append(twice)
         for slots in expand(draft, one=twice is not None):
-            resolved = bind_slots(slots, draft.action, discourse)
+            resolved = _one_of_nothing_unsaid(bind_slots(slots, draft.action, discourse))
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
             if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER:
@@ -147,6 +147,15 @@ def _only_leads_in(clause: Clause, later: list[Clause]) -> bool:
         and not clause.adverbs
         and any(c.sentence == clause.sentence and c.action is not None for c in later)
     )
+
+
+def _one_of_nothing_unsaid(slots: SlotMentions) -> SlotMentions:
+    """Return the slots with a "one" that refers to nothing said before left out: "give
+    James one" then asks what to give, as "give James something" does."""
+    thing = slots.object
+    if thing is None or thing.name is not None or thing.text.lower() not in ("one", "ones"):
+        return slots
+    return replace(slots, object=None)
 
 
 def _has_own_place(clause: Clause) -> bool:

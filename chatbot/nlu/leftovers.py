@@ -62,6 +62,8 @@ def unread_words(
     counts = {m.number for slots in mentions for m in _mentions_of(slots)}
     runs: list[list[str]] = []
     framed = {m.sentence for slots in mentions for m in _mentions_of(slots)}
+    # "give James one" with nothing said before: the question asks what "one" is
+    asked = any(slots.object is None for slots in mentions)
     for index, sentence in enumerate(parse.sentences):
         last = -1
         first_run = len(runs)
@@ -72,7 +74,7 @@ def unread_words(
             unread = _unread(word.text, word.upos, word.lemma, lexicon, of_after) or _stray_count(
                 text, word.upos, counts
             )
-            if not unread or (index, word.id) in used:
+            if not unread or (index, word.id) in used or (asked and text in ("one", "ones")):
                 continue
             if word.id in described:
                 continue

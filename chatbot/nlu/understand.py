@@ -23,7 +23,7 @@ from chatbot.nlu.numbers import BadCount, bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
-from kb.frames import Frame
+from kb.frames import SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
 
 MAX_CHARS = 500
@@ -338,7 +338,20 @@ def question_for(problem: Problem, reading: Reading) -> Clarify:
         )
     frame = reading.frames[problem.frame] if problem.frame is not None else None
     action = frame.action.value if frame is not None else "do"
-    return Clarify(f"What should I {action}?", ClarifyKind.WHAT, None, (), problem.frame, "object")
+    whom = _whom(reading, problem.frame)
+    return Clarify(
+        f"What should I {action}{whom}?", ClarifyKind.WHAT, None, (), problem.frame, "object"
+    )
+
+
+def _whom(reading: Reading, index: int | None) -> str:
+    """Return " Alex" / " you" for the person a thing not said is for ("bring Alex something")."""
+    if index is None or not 0 <= index < len(reading.mentions):
+        return ""
+    frame, goal = reading.frames[index], reading.mentions[index].goal
+    if frame.action not in (Action.BRING, Action.GIVE) or goal is None or goal.top != "human":
+        return ""
+    return " you" if frame.goal == SPEAKER else f" {_quote(goal.text)}"
 
 
 def _two_goals_question(problem: Problem, reading: Reading, words: str) -> Clarify:

@@ -11,21 +11,21 @@ from chatbot.nlu.understand import ClarifyKind, Understander
 
 
 @pytest.mark.parametrize(
-    ("text", "recipient", "source"),
+    ("text", "recipient", "source", "question"),
     [
-        ("Bring Alex something.", "alex", None),
-        ("Get Mary something.", "mary", None),
-        ("Get me something from the kitchen.", "speaker", "kitchen"),
-        ("Give James one.", "james", None),
+        ("Bring Alex something.", "alex", None, "What should I bring Alex?"),
+        ("Get Mary something.", "mary", None, "What should I bring Mary?"),
+        ("Get me something from the kitchen.", "speaker", "kitchen", "What should I bring you?"),
+        ("Give James one.", "james", None, "What should I give James?"),
     ],
 )
 def test_the_robot_asks_what_to_bring_the_person(
-    understander: Understander, text: str, recipient: str, source: str | None
+    understander: Understander, text: str, recipient: str, source: str | None, question: str
 ) -> None:
     understanding = read(understander, text)
-    assert understanding.error is None
+    assert understanding.error is None and understanding.unread == ()
     assert understanding.clarify is not None and understanding.clarify.kind is ClarifyKind.WHAT
-    assert understanding.clarify.question.endswith("?")
+    assert understanding.clarify.question == question
     [frame] = understanding.frames
     assert (frame.object, frame.source, frame.goal) == (None, source, recipient)
 
