@@ -100,6 +100,8 @@ class SemplanApp(App[None]):
         self._shut_down = False
         self._quitting = False
         self._leaving = False
+        self._replace_asked: Path | None = None
+        """The file /save was told exists: saving to it again replaces it."""
         self.shutdown_clean = True
         """False once the backend failed to shut down, or overran its time."""
 
@@ -220,8 +222,7 @@ class SemplanApp(App[None]):
             case slash.Command.KB:
                 self._show_knowledge()
             case slash.Command.SAVE:
-                path = Path(line.argument or "").expanduser()
-                self._call(f"save {path}", self.backend.save_transcript, path)
+                self._save(Path(line.argument or "").expanduser())
             case slash.Command.RESET:
                 self._start_over()
                 self._call("reset", self.backend.reset)
@@ -229,6 +230,23 @@ class SemplanApp(App[None]):
                 self._load_world(Path(line.argument or "").expanduser())
             case slash.Command.QUIT:
                 self.run_worker(self.action_quit(), exclusive=True, group="quit")
+
+    def _save(self, path: Path) -> None:
+        """Save the transcript; a file already there is replaced only when asked twice."""
+        conversation = self.query_one(Conversation)
+        if path.is_dir():
+            conversation.add(Speaker.NOTE, f"{path} is a folder; /save takes a file name.")
+            return
+        if path.exists() and self._replace_asked != path.resolve():
+            self._replace_asked = path.resolve()
+            conversation.add(
+                Speaker.NOTE,
+                f"{path} already exists. Type /save {path} again to replace it, "
+                "or save under another name.",
+            )
+            return
+        self._replace_asked = None
+        self._call(f"save {path}", self.backend.save_transcript, path)
 
     def _load_world(self, path: Path) -> None:
         conversation = self.query_one(Conversation)

@@ -17,7 +17,7 @@ from concurrent.futures import Future
 from pathlib import Path
 from typing import Any, TypeVar
 
-from chatbot.engine import RobotSession
+from chatbot.engine import RobotSession, TurnRecord
 from chatbot.session import (
     BackendError,
     Busy,
@@ -116,6 +116,8 @@ class SimBackend:
     def stop_task(self) -> None:
         session = self._session
         if session is not None and session.busy:
+            # Kept as the line a transcript replays: "stop" once as many steps ended.
+            session.turns.append(TurnRecord("stop", after_steps=session.views.steps_done))
             session.stop()
             session.say("Stopping after the current step.")
         else:

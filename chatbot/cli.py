@@ -50,8 +50,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "run", None):
-        parser.print_help()
-        return 0 if args.command is None else 2
+        # `semplan` alone asked for nothing: the help, on stderr, and a usage error's code
+        parser.print_help(sys.stderr)
+        return 2
     try:
         status: int = args.run(args)
     except BrokenPipeError:

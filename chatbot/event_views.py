@@ -48,6 +48,15 @@ class EventViews:
         self.current: str | None = None
         self._last_conflict = ""
 
+    @property
+    def steps_done(self) -> int:
+        """Steps of this task that ended, done or failed, across its replans.
+
+        The same count a transcript's ``after_steps`` means: a line said now replays
+        once that many steps have ended.
+        """
+        return sum(1 for row in self.rows if row.status in (StepState.DONE, StepState.FAILED))
+
     def show(self, event: ev.ExecutiveEvent) -> str | None:
         """Update the views for one event; return a robot line to say, if any."""
         if isinstance(event, ev.Planned):
