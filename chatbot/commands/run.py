@@ -105,6 +105,8 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     if recorder is not None:
         listeners.append(recorder)
         recorder.recorder.log_house(robot.house_scene)
+        if args.text:
+            recorder.recorder.log_person(args.text)  # the dialogue in the recording
     try:
         limits = Limits(step_timeout_s=args.step_timeout, task_timeout_s=args.task_timeout)
         robot_now = _wake_up(kb, world, robot)

@@ -114,12 +114,12 @@ def _simulate(args: argparse.Namespace) -> dict[str, Any]:
     try:
         if recorder is not None:
             recorder.log_house(robot.house_scene)
-        for number, step in enumerate(steps, start=1):
+        for step in steps:
             outcome = robot.execute(step, args.step_timeout)
             robot.observe()  # the outcome carries the same observations
             sim_time += outcome.duration_s
             if recorder is not None:
-                recorder.log_outcome(outcome, sim_time, number)
+                recorder.log_outcome(outcome)
             results.append(_outcome_json(outcome))
     finally:
         robot.close()

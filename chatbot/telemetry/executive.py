@@ -1,9 +1,10 @@
 """Executive events logged to rerun: the plan, the current step, counters and a log.
 
-Per task, on the ``sim`` and ``step`` timelines: the plan as a TextDocument (rewritten
-on each replan), the step being executed as a TextDocument at ``plan/current``, three
-Scalars (replans, steps done, places searched) that restart at 0 with each new task,
-and every event as a line of TextLog.
+A new plan is a new task on the ``task`` timeline; a step started, one more on ``step``.
+The plan is a TextDocument in the robot's words, steps numbered from 1 (rewritten on
+each replan), beside the same plan as atoms at ``plan/atoms``; the step being executed
+is a TextDocument at ``plan/current``; three Scalars (replans, steps done, places
+searched) restart at 0 with each new task; every event is a line of TextLog.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from chatbot.telemetry.paths import (
     CURRENT_STEP,
     EVENT_LOG,
     PLAN,
+    PLAN_ATOMS,
     REPLANS,
     SEARCHED,
     STEPS_DONE,
@@ -36,7 +38,6 @@ class ExecutiveRecorder:
 
     def __init__(self, recorder: Recorder) -> None:
         self.recorder = recorder
-        self.step = 0
         self.replans = 0
         self.steps_done = 0
         self.searched: list[str] = []
@@ -44,14 +45,16 @@ class ExecutiveRecorder:
     def __call__(self, event: _Event) -> None:
         data = event.to_json()
         kind = str(data.get("event", "event"))
-        step = data.get("step")
-        if isinstance(step, dict) and kind == "step_started":
-            self.step = int(step.get("index", 0)) + 1
         stream = self.recorder.stream
         with self.recorder.lock:
-            self.recorder.set_time(self.recorder.last_time, self.step)
+            if kind == "planned":
+                self.recorder.clock.begin_task()
+            elif kind == "step_started":
+                self.recorder.clock.begin_step()
+            self.recorder.clock.stamp(stream)
             if kind in ("planned", "replanned") and isinstance(data.get("plan"), list):
-                stream.log(PLAN, rr.TextDocument(_plan_text(data["plan"])))
+                stream.log(PLAN, rr.TextDocument(plan_words(data["plan"])))
+                stream.log(PLAN_ATOMS, rr.TextDocument(plan_atoms(data["plan"])))
             self._log_progress(kind, data)
             level = rr.TextLogLevel.WARN if kind in WARNINGS else rr.TextLogLevel.INFO
             stream.log(EVENT_LOG, rr.TextLog(_sentence(kind, data), level=level))
@@ -88,8 +91,23 @@ class ExecutiveRecorder:
         self.recorder.close()
 
 
-def _plan_text(plan: list[dict[str, Any]]) -> str:
-    return "\n".join(f"{s['index']}. {s['action']}({', '.join(s['args'])})" for s in plan)
+def plan_words(plan: list[dict[str, Any]]) -> str:
+    """Return "1. go to the cupboard" per step: the robot's words, counted from 1."""
+    return "\n".join(f"{int(s['index']) + 1}. {_words(s)}" for s in plan)
+
+
+def plan_atoms(plan: list[dict[str, Any]]) -> str:
+    """Return "1. moveTo(cupboard, kitchen)" per step: the planner's atoms."""
+    return "\n".join(f"{int(s['index']) + 1}. {_atom(s)}" for s in plan)
+
+
+def _atom(step: dict[str, Any]) -> str:
+    return f"{step['action']}({', '.join(step['args'])})"
+
+
+def _words(step: dict[str, Any]) -> str:
+    """Return the step in words; the atom for a step the executive gave no words."""
+    return str(step.get("text") or _atom(step))
 
 
 def _ending(word: str, reason: str) -> str:
@@ -99,18 +117,16 @@ def _ending(word: str, reason: str) -> str:
 
 
 def _step_line(data: dict[str, Any]) -> str:
-    """Return "moveTo(desk, study): go to the desk", with " (attempt 2)" on a retry."""
+    """Return "step 1: go to the desk", with " (attempt 2)" on a retry."""
     step = data["step"]
-    line = f"{step['action']}({', '.join(step['args'])})"
-    if step.get("text"):
-        line += f": {step['text']}"
+    line = f"step {int(step.get('index', 0)) + 1}: {_words(step)}"
     attempt = int(data.get("attempt", 1))
     return line + (f" (attempt {attempt})" if attempt > 1 else "")
 
 
 def _sentence(kind: str, data: dict[str, Any]) -> str:
     step = data.get("step")
-    what = f"{step['action']}({', '.join(step['args'])})" if isinstance(step, dict) else ""
+    what = _words(step) if isinstance(step, dict) else ""
     reason = data.get("reason", "")
     return " ".join(str(p) for p in (f"[{kind}]", what, reason) if p)
 

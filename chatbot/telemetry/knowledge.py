@@ -4,7 +4,8 @@ Each fact that puts a thing or a person at a place (isPlaced, isNear, inRoom) be
 a labelled point above that place's box, the places being the floors and furniture the
 Recorder logged with the house. Things at one place stand in a row so that none hides
 another. A thing placed on furniture is not drawn again in its room. The facts
-themselves also go to a TextDocument, for the viewer's knowledge panel.
+themselves also go to two TextDocuments: in words for the viewer's knowledge panel,
+and as the planner's atoms at ``knowledge/atoms``.
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ from dataclasses import dataclass
 
 import rerun as rr
 
-from chatbot.telemetry.paths import ASSUMPTIONS, BELIEFS, KNOWLEDGE_TEXT
+from chatbot.knowledge_words import fact_words
+from chatbot.telemetry.paths import ASSUMPTIONS, BELIEFS, KNOWLEDGE_ATOMS, KNOWLEDGE_TEXT
 from chatbot.telemetry.recorder import Recorder
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
@@ -46,20 +48,21 @@ class KnowledgeRecorder:
 
     def __init__(self, recorder: Recorder) -> None:
         self.recorder = recorder
-        self._last: tuple[tuple[Mark, ...], str] | None = None
+        self._last: tuple[tuple[Mark, ...], str, str] | None = None
 
     def __call__(self, snapshot: KnowledgeSnapshot) -> None:
         marks = knowledge_marks(snapshot, frozenset(self.recorder.places))
-        text = knowledge_text(snapshot)
-        if (marks, text) == self._last:
+        text, atoms = knowledge_words(snapshot), knowledge_text(snapshot)
+        if (marks, text, atoms) == self._last:
             return  # the same picture: a replan or a step that taught nothing
-        self._last = (marks, text)
+        self._last = (marks, text, atoms)
         with self.recorder.lock:
-            self.recorder.set_time(self.recorder.last_time, self.recorder.last_step)
+            self.recorder.clock.stamp(self.recorder.stream)
             self._log_marks(BELIEFS, [m for m in marks if not m.assumed], BELIEVED_RGBA)
             self._log_marks(ASSUMPTIONS, [m for m in marks if m.assumed], ASSUMED_RGBA)
-            document = rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN)
-            self.recorder.stream.log(KNOWLEDGE_TEXT, document)
+            for path, document in ((KNOWLEDGE_TEXT, text), (KNOWLEDGE_ATOMS, atoms)):
+                markdown = rr.TextDocument(document, media_type=rr.MediaType.MARKDOWN)
+                self.recorder.stream.log(path, markdown)
 
     def _log_marks(self, path: str, marks: list[Mark], rgba: tuple[int, ...]) -> None:
         if not marks:
@@ -127,8 +130,20 @@ def positions(marks: Iterable[Mark], places: dict[str, BoxGeom]) -> list[list[fl
     return points
 
 
+def knowledge_words(snapshot: KnowledgeSnapshot) -> str:
+    """Return what the robot knows and assumes in words, as markdown, sorted."""
+    believed = sorted(
+        fact_words(b.fact, snapshot) for b in snapshot.beliefs if b.fact.pred not in _STATIC
+    )
+    assumed = sorted(
+        f"{fact_words(a.fact, snapshot)} ({a.source.value})" for a in snapshot.assumptions
+    )
+    lines = ["## What I have seen", *_items(believed), "", "## What I assume (not seen yet)"]
+    return "\n".join([*lines, *_items(assumed)])
+
+
 def knowledge_text(snapshot: KnowledgeSnapshot) -> str:
-    """Return the beliefs and assumptions as a markdown document, sorted."""
+    """Return the beliefs and assumptions as the planner's facts, markdown, sorted."""
     believed = sorted(str(b.fact) for b in snapshot.beliefs if b.fact.pred not in _STATIC)
     assumed = sorted(f"{a.fact} ({a.source.value})" for a in snapshot.assumptions)
     lines = ["## Believed (seen)", *_items(believed), "", "## Assumed (not seen yet)"]

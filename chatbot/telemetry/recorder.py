@@ -1,9 +1,11 @@
-"""Log the simulated house and robot to rerun: a .rrd file or a live viewer.
+"""Log the simulated house, the robot and the dialogue to rerun: a .rrd file or a viewer.
 
 The sim hands out plain data (sim/scene.py); this module turns it into rerun entities
-at the paths below, on two timelines: ``sim`` (sim seconds) and ``step`` (the plan step
-being executed). One Recorder owns one RecordingStream, passed around, never global.
-rerun-sdk is pinned (pyproject.toml): its API moves between releases.
+at the paths in paths.py, on three timelines that only go forward (timeline.py). What
+never moves (floors, walls, furniture, the robot's URDF, the camera's intrinsics) is
+logged once as static data; what moves, by Transform3D when it moved (things.py,
+robot_model.py, camera.py). One Recorder owns one RecordingStream, passed around,
+never global. rerun-sdk is pinned (pyproject.toml): its API moves between releases.
 """
 
 from __future__ import annotations
@@ -12,37 +14,32 @@ import threading
 from collections.abc import Sequence
 from pathlib import Path
 
-import numpy as np
 import rerun as rr
 
+from chatbot.telemetry.camera import CameraLog
 from chatbot.telemetry.layout import default_blueprint
 from chatbot.telemetry.paths import (
     APPLICATION_ID,
-    CAMERA_RGB,
-    CAMERA_SEGMENTATION,
     DETECTIONS,
-    DOORS,
+    EVENT_LOG,
     FLOORS,
     FURNITURE,
     HOUSE,
-    OBJECTS,
-    OUTCOME_LOG,
-    PEOPLE,
-    ROBOT_ARM,
-    ROBOT_BASE,
-    ROBOT_PATH,
-    STEP_LOG,
-    TIMELINE_SIM,
-    TIMELINE_STEP,
+    PERSON_LINES,
+    ROBOT_LINES,
     WALLS,
+    WORLD,
 )
+from chatbot.telemetry.robot_model import RobotModel
+from chatbot.telemetry.things import MovingThings, boxes
+from chatbot.telemetry.timeline import Clock
 from kb.robot import Detection, SkillOutcome
-from sim.scene import BoxGeom, CameraShot, HouseScene, SceneFrame
+from sim.scene import BoxGeom, HouseScene, SceneFrame
 
-ROBOT_RADIUS = 0.28
-ROBOT_HEIGHT = 0.4
-PATH_EVERY_M = 0.05
-"""The path grows by a point when the base has moved this far."""
+FILE_BATCHING = rr.ChunkBatcherConfig(flush_tick=30.0, flush_num_bytes=4_000_000)
+"""A file needs no live updates: big chunks, each compressed, each with one header (the
+default 8 ms tick made a chunk of nearly every row, its header larger than its data:
+2.6x the size). A crash loses at most the last 30 s of wall time."""
 
 
 class RecorderError(ValueError):
@@ -63,30 +60,26 @@ def open_recorder(mode: str) -> Recorder | None:
     raise RecorderError(f"--rerun is save:PATH, spawn or off, not {mode!r}")
 
 
-def _rgba(colour: Sequence[float]) -> list[int]:
-    return [int(round(max(0.0, min(1.0, c)) * 255)) for c in colour]
-
-
 class Recorder:
-    """Writes the scene, frames and outcomes of one sim run to one recording."""
+    """Writes the house, frames, outcomes and dialogue of one session to one recording."""
 
     def __init__(self, stream: rr.RecordingStream) -> None:
         self.stream = stream
-        self._path: list[list[float]] = []
         self.lock = threading.Lock()  # frames arrive from the sim's thread
-        self._class_ids: dict[str, int] = {}
-        self.last_time = 0.0
-        """The sim time of the latest frame, for events that carry no time of their own."""
+        self.clock = Clock()
         self.places: dict[str, BoxGeom] = {}
         """Floors and furniture by KB id, once the house is logged: where knowledge goes."""
-        self.last_step = 0
-        """The step count of the latest frame."""
-        self._last_action = ""
+        self._house: HouseScene | None = None
+        self._things = MovingThings(stream)
+        self._robot = RobotModel(stream)
+        self._camera = CameraLog(stream)
+        # The sim's frame: x east, y north, z up; logged before anything else.
+        stream.log(WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
 
     @classmethod
     def to_file(cls, path: str | Path) -> Recorder:
         """Return a recorder saving to an .rrd file (created or overwritten)."""
-        stream = rr.RecordingStream(APPLICATION_ID)
+        stream = rr.RecordingStream(APPLICATION_ID, batcher_config=FILE_BATCHING)
         stream.save(str(path), default_blueprint=default_blueprint())
         return cls(stream)
 
@@ -98,110 +91,37 @@ class Recorder:
         return cls(stream)
 
     def log_house(self, scene: HouseScene) -> None:
-        """Log what never moves (floors, walls, furniture) as static boxes."""
-        self.places = {b.name: b for b in scene.boxes if b.kind in ("floor", "furniture")}
-        for path, kind in ((FLOORS, "floor"), (WALLS, "wall"), (FURNITURE, "furniture")):
-            boxes = [b for b in scene.boxes if b.kind == kind]
-            if boxes:
-                self.stream.log(path, _boxes(boxes, labels=kind != "wall"), static=True)
-        self.stream.log(
-            HOUSE, rr.TextDocument(f"house {scene.name}: {len(scene.boxes)} boxes"), static=True
-        )
+        """Log what never moves (floors, walls, furniture, the robot model) as static.
+
+        The same house again (/reset) is not logged again; another house (/world)
+        replaces it: static data has one value for the whole recording.
+        """
+        with self.lock:
+            self.places = {b.name: b for b in scene.boxes if b.kind in ("floor", "furniture")}
+            if scene == self._house:
+                return
+            self._house = scene
+            for path, kind in ((FLOORS, "floor"), (WALLS, "wall"), (FURNITURE, "furniture")):
+                geoms = [b for b in scene.boxes if b.kind == kind]
+                if geoms:
+                    self.stream.log(path, boxes(geoms, labels=kind != "wall"), static=True)
+            summary = f"house {scene.name}: {len(scene.boxes)} boxes"
+            self.stream.log(HOUSE, rr.TextDocument(summary), static=True)
+            self._robot.log_model(scene.robot_urdf)
 
     def log_frame(self, frame: SceneFrame) -> None:
-        """Log one scene frame: robot pose, arm, objects, people, doors, camera."""
+        """Log one scene frame: robot pose and joints, things, doors, path, camera."""
         with self.lock:
-            self.last_time, self.last_step = frame.time, frame.step
-            self.set_time(frame.time, frame.step)
-            log = self.stream.log
-            x, y, yaw = frame.robot_pose
-            log(
-                ROBOT_BASE,
-                rr.Boxes3D(
-                    centers=[[x, y, ROBOT_HEIGHT / 2]],
-                    half_sizes=[[ROBOT_RADIUS, ROBOT_RADIUS, ROBOT_HEIGHT / 2]],
-                    rotation_axis_angles=[rr.RotationAxisAngle(axis=[0, 0, 1], radians=yaw)],
-                    colors=[[80, 80, 90, 255]],
-                    labels=["robot"],
-                ),
-            )
-            log(
-                ROBOT_ARM,
-                rr.LineStrips3D(
-                    [list(map(list, frame.arm_points))], colors=[[240, 128, 25, 255]], radii=[0.02]
-                ),
-            )
-            self._extend_path(x, y)
-            objects = [t for t in frame.things if t.kind == "object"]
-            people = [t for t in frame.things if t.kind == "person"]
-            if objects:
-                log(
-                    OBJECTS,
-                    rr.Boxes3D(
-                        centers=[list(t.position) for t in objects],
-                        half_sizes=[list(t.half_size) for t in objects],
-                        quaternions=[rr.Quaternion(xyzw=list(t.orientation)) for t in objects],
-                        colors=[_rgba(t.colour) for t in objects],
-                        labels=[t.label for t in objects],
-                    ),
-                )
-            else:
-                log(OBJECTS, rr.Clear(recursive=False))
-            if people:
-                log(
-                    PEOPLE,
-                    rr.Boxes3D(
-                        centers=[list(t.position) for t in people],
-                        half_sizes=[list(t.half_size) for t in people],
-                        colors=[_rgba(t.colour) for t in people],
-                        labels=[t.label for t in people],
-                    ),
-                )
-            if frame.doors:
-                log(DOORS, _boxes(list(frame.doors), labels=True))
-            if frame.action and frame.action != self._last_action:
-                # Once per step, not once per frame: the log is for reading.
-                log(STEP_LOG, rr.TextLog(frame.action, level=rr.TextLogLevel.INFO))
-            self._last_action = frame.action
+            if self.clock.at_frame(frame.time, frame.step):
+                self._things.new_house()
+            self.clock.stamp(self.stream)
+            self._robot.log_pose(frame.robot_pose, frame.joints)
+            self._things.log(frame)
             if frame.shot is not None:
-                self._log_shot(frame.shot)
+                self._camera.log_shot(frame.shot, frame.robot_pose)
+                self._log_detections(frame.shot.detections)
 
-    def _extend_path(self, x: float, y: float) -> None:
-        if self._path and np.hypot(x - self._path[-1][0], y - self._path[-1][1]) < PATH_EVERY_M:
-            return
-        self._path.append([x, y, 0.02])
-        if len(self._path) >= 2:
-            self.stream.log(
-                ROBOT_PATH,
-                rr.LineStrips3D([self._path], colors=[[30, 144, 255, 255]], radii=[0.015]),
-            )
-
-    def _log_shot(self, shot: CameraShot) -> None:
-        rgb = np.frombuffer(shot.rgb, dtype=np.uint8).reshape(shot.height, shot.width, 3)
-        ids = np.frombuffer(shot.segmentation, dtype="<i4").reshape(shot.height, shot.width)
-        names = dict(shot.class_names)
-        classes = np.zeros(ids.shape, dtype=np.uint16)
-        new_classes = False
-        for body in np.unique(ids).tolist():
-            name = names.get(body, "")
-            if body < 0 or not name:
-                continue
-            if name not in self._class_ids:
-                self._class_ids[name] = len(self._class_ids) + 1
-                new_classes = True
-            classes[ids == body] = self._class_ids[name]
-        if new_classes:
-            self.stream.log(
-                CAMERA_SEGMENTATION,
-                rr.AnnotationContext([(cid, name) for name, cid in self._class_ids.items()]),
-                static=True,
-            )
-        self.stream.log(CAMERA_RGB, rr.Image(rgb))
-        self.stream.log(CAMERA_SEGMENTATION, rr.SegmentationImage(classes))
-        self.log_detections(shot.detections)
-
-    def log_detections(self, detections: Sequence[Detection]) -> None:
-        """Log detections as labelled points where perception put them."""
+    def _log_detections(self, detections: Sequence[Detection]) -> None:
         if not detections:
             self.stream.log(DETECTIONS, rr.Clear(recursive=False))
             return
@@ -215,34 +135,36 @@ class Recorder:
             ),
         )
 
-    def log_outcome(self, outcome: SkillOutcome, time: float, step: int) -> None:
-        """Log how a step ended, on both timelines."""
+    def log_outcome(self, outcome: SkillOutcome) -> None:
+        """Log how a step ended, as a line of the event log, at the latest frame's time."""
         with self.lock:
-            self.set_time(time, step)
+            self.clock.stamp(self.stream)
             level = rr.TextLogLevel.INFO if outcome.ok else rr.TextLogLevel.WARN
             text = (
-                f"{outcome.step.action}({', '.join(outcome.step.args)}): "
-                f"{outcome.status.value} - {outcome.reason}"
+                f"[{outcome.status.value}] {outcome.step.action}({', '.join(outcome.step.args)})"
+                f" - {outcome.reason}"
             )
-            self.stream.log(OUTCOME_LOG, rr.TextLog(text, level=level))
+            self.stream.log(EVENT_LOG, rr.TextLog(text, level=level))
 
-    def set_time(self, time: float, step: int) -> None:
-        self.stream.set_time(TIMELINE_SIM, duration=time)
-        self.stream.set_time(TIMELINE_STEP, sequence=step)
+    def log_person(self, text: str) -> None:
+        """Log a line the person said (typed), at the latest frame's time."""
+        self._log_line(PERSON_LINES, text)
+
+    def log_robot(self, text: str, *, warning: bool = False) -> None:
+        """Log a line the robot said (``warning``: a failure), at the latest frame's time."""
+        self._log_line(ROBOT_LINES, text, rr.TextLogLevel.WARN if warning else None)
+
+    def _log_line(self, path: str, text: str, level: rr.TextLogLevel | None = None) -> None:
+        if not text.strip():
+            return
+        with self.lock:
+            self.clock.stamp(self.stream)
+            self.stream.log(path, rr.TextLog(text, level=level or rr.TextLogLevel.INFO))
 
     def close(self) -> None:
         """Flush and close the recording (the .rrd is complete after this)."""
         self.stream.flush()
         self.stream.disconnect()
-
-
-def _boxes(boxes: Sequence[BoxGeom], *, labels: bool) -> rr.Boxes3D:
-    return rr.Boxes3D(
-        centers=[list(b.centre) for b in boxes],
-        half_sizes=[list(b.half_size) for b in boxes],
-        colors=[_rgba(b.colour) for b in boxes],
-        labels=[b.label or b.name for b in boxes] if labels else None,
-    )
 
 
 def _describe(d: Detection) -> str:

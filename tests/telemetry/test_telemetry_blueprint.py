@@ -36,9 +36,18 @@ def views(blueprint: Chunks) -> dict[str, tuple[str, str, list[str]]]:
 def test_the_house_view_shows_the_robot_path_detections_and_knowledge(blueprint: Chunks) -> None:
     kind, origin, contents = views(blueprint)["House"]
     assert (kind, origin) == ("3D", "/")
-    for entity in (paths.ROBOT_PATH, paths.DETECTIONS, paths.ROBOT_BASE):
-        assert f"+ /{entity}" in contents
-    assert f"+ /{paths.KNOWLEDGE}/**" in contents and f"+ /{paths.HOUSE}/**" in contents
+    for tree in (paths.ROBOT, paths.ROBOT_PATH, paths.KNOWLEDGE, paths.HOUSE):
+        assert f"+ /{tree}/**" in contents
+    assert f"+ /{paths.DETECTIONS}" in contents
+
+
+def test_the_house_view_hides_the_documents_and_the_urdf_collision_shapes(
+    blueprint: Chunks,
+) -> None:
+    _, _, contents = views(blueprint)["House"]
+    for entity in (paths.KNOWLEDGE_TEXT, paths.KNOWLEDGE_ATOMS):
+        assert f"- /{entity}" in contents
+    assert f"- /{paths.ROBOT_COLLISIONS}/**" in contents
 
 
 def test_the_camera_and_its_segmentation_have_views(blueprint: Chunks) -> None:
@@ -53,6 +62,8 @@ def test_the_plan_current_step_and_knowledge_are_documents(blueprint: Chunks) ->
         ("Plan", paths.PLAN),
         ("Current step", paths.CURRENT_STEP),
         ("Knowledge", paths.KNOWLEDGE_TEXT),
+        ("Plan as atoms", paths.PLAN_ATOMS),
+        ("Knowledge as facts", paths.KNOWLEDGE_ATOMS),
     ):
         assert found[name][:2] == ("TextDocument", "/" + entity)
 
@@ -60,8 +71,11 @@ def test_the_plan_current_step_and_knowledge_are_documents(blueprint: Chunks) ->
 def test_the_counters_are_plotted_and_the_events_logged(blueprint: Chunks) -> None:
     found = views(blueprint)
     assert found["Progress"][:2] == ("TimeSeries", "/" + paths.PROGRESS)
-    kind, _, contents = found["Events"]
-    assert kind == "TextLog" and f"+ /{paths.EVENT_LOG}" in contents
+    assert found["Events"][:2] == ("TextLog", "/" + paths.EVENT_LOG)
+
+
+def test_the_conversation_has_a_view(blueprint: Chunks) -> None:
+    assert views(blueprint)["Conversation"][:2] == ("TextLog", "/" + paths.DIALOGUE)
 
 
 def test_the_time_panel_opens_on_the_sim_timeline(blueprint: Chunks) -> None:

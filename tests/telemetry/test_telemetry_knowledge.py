@@ -98,8 +98,16 @@ def test_an_assumed_thing_is_drawn_above_its_place(known: Chunks) -> None:
     assert 2.6 < x < 3.4 and y == pytest.approx(0.5) and z > 1.8
 
 
-def test_the_knowledge_document_lists_beliefs_and_assumptions_apart(known: Chunks) -> None:
+def test_the_knowledge_document_says_what_is_seen_and_assumed_in_words(known: Chunks) -> None:
     [[text]] = column(known["/" + paths.KNOWLEDGE_TEXT], "TextDocument:text")
+    seen, assumed = text.split("## What I assume")
+    assert "- coke1 is on the cupboard" in seen and "- Jamie is in the kitchen" in seen
+    assert "- coke a1 is on the fridge (guessed)" in assumed
+    assert "isPlaced" not in text
+
+
+def test_the_knowledge_as_facts_lists_beliefs_and_assumptions_apart(known: Chunks) -> None:
+    [[text]] = column(known["/" + paths.KNOWLEDGE_ATOMS], "TextDocument:text")
     believed, assumed = text.split("## Assumed")
     assert "- isPlaced(coke1,cupboard)" in believed
     assert "- isPlaced(coke_a1,fridge) (guessed)" in assumed

@@ -17,6 +17,8 @@ MOVE = {
 }
 FIND = {"index": 1, "action": "findObj", "args": ["coke1", "cupboard"], "text": ""}
 PLAN = [MOVE, FIND]
+FIND_AGAIN = {**FIND, "index": 0}
+"""The find as the first step of the plan made after a replan (indexes are per plan)."""
 
 
 class FakeEvent:
@@ -42,10 +44,10 @@ A_TASK: list[dict[str, object]] = [
     {"event": "step_done", "step": MOVE},
     {"event": "step_started", "step": FIND, "attempt": 1},
     {"event": "observed", "step": FIND, "searched": ["cupboard"]},
-    {"event": "replanned", "reason": "the coke is not there", "plan": [FIND]},
-    {"event": "step_started", "step": FIND, "attempt": 2},
-    {"event": "observed", "step": FIND, "searched": ["cupboard", "fridge"]},
-    {"event": "step_done", "step": FIND},
+    {"event": "replanned", "reason": "the coke is not there", "plan": [FIND_AGAIN]},
+    {"event": "step_started", "step": FIND_AGAIN, "attempt": 2},
+    {"event": "observed", "step": FIND_AGAIN, "searched": ["cupboard", "fridge"]},
+    {"event": "step_done", "step": FIND_AGAIN},
     {"event": "goal_reached", "reason": "Jamie has the coke"},
 ]
 
@@ -62,11 +64,22 @@ def scalars(chunks: Chunks, path: str) -> list[float]:
 def test_the_current_step_shows_each_step_then_how_the_task_ended(task: Chunks) -> None:
     texts = [row[0] for row in column(task["/" + paths.CURRENT_STEP], "TextDocument:text")]
     assert texts == [
-        "moveTo(cupboard, kitchen): go to the cupboard",
-        "findObj(coke1, cupboard)",
-        "findObj(coke1, cupboard) (attempt 2)",
+        "step 1: go to the cupboard",
+        "step 2: findObj(coke1, cupboard)",
+        "step 1: findObj(coke1, cupboard) (attempt 2)",
         "done: Jamie has the coke",
     ]
+
+
+def test_the_plan_is_in_words_numbered_from_one(task: Chunks) -> None:
+    [first, replanned] = [row[0] for row in column(task["/" + paths.PLAN], "TextDocument:text")]
+    assert first == "1. go to the cupboard\n2. findObj(coke1, cupboard)"
+    assert replanned == "1. findObj(coke1, cupboard)"
+
+
+def test_the_plan_as_atoms_is_an_entity_of_its_own(task: Chunks) -> None:
+    [first, _] = [row[0] for row in column(task["/" + paths.PLAN_ATOMS], "TextDocument:text")]
+    assert first == "1. moveTo(cupboard, kitchen)\n2. findObj(coke1, cupboard)"
 
 
 def test_steps_done_count_up_from_zero(task: Chunks) -> None:
@@ -82,7 +95,14 @@ def test_places_searched_count_each_place_once(task: Chunks) -> None:
 
 
 def test_counters_are_on_the_step_timeline(task: Chunks) -> None:
-    assert column(task["/" + paths.STEPS_DONE], paths.TIMELINE_STEP) == [0, 1, 2]
+    # three steps started: the move, the find, and the find again after the replan
+    assert column(task["/" + paths.STEPS_DONE], paths.TIMELINE_STEP) == [0, 1, 3]
+
+
+def test_a_second_task_goes_on_along_the_step_and_task_timelines(tmp_path: Path) -> None:
+    chunks = record(tmp_path / "two.rrd", A_TASK + A_TASK)
+    assert column(chunks["/" + paths.STEPS_DONE], paths.TIMELINE_STEP) == [0, 1, 3, 3, 4, 6]
+    assert column(chunks["/" + paths.STEPS_DONE], paths.TIMELINE_TASK) == [1, 1, 1, 2, 2, 2]
 
 
 def test_a_new_task_starts_its_counters_at_zero(tmp_path: Path) -> None:
