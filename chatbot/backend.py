@@ -42,7 +42,7 @@ BUILDING_HOUSE = "building the house"
 T = TypeVar("T")
 
 GREETING = (
-    "Hello! I'm ready. Tell me what to do, e.g. \"bring me a coke\" or "
+    'Hello! I\'m ready. Tell me what to do, e.g. "bring me a coke" or '
     '"give Mary two apples". Type /help for the commands.'
 )
 
@@ -111,9 +111,14 @@ class SimBackend:
         self._worker.post(self._boot)
 
     def submit(self, text: str) -> None:
-        self._post(lambda: self._require_session().handle(text))
+        def handle() -> None:
+            self._record_person(text)
+            self._require_session().handle(text)
+
+        self._post(handle)
 
     def stop_task(self) -> None:
+        self._record_person("/stop")
         session = self._session
         if session is not None and session.busy:
             # Kept as the line a transcript replays: "stop" once as many steps ended.
@@ -124,7 +129,13 @@ class SimBackend:
             self._emit(RobotSaid("I'm not doing anything right now."))
 
     def explain(self) -> None:
+        self._record_person("/why")
         self._post(lambda: self._require_session().handle("why?"))
+
+    def _record_person(self, text: str) -> None:
+        """Log what the person said to the recording (the robot's lines: _open_recorder)."""
+        if self._recorder is not None:
+            self._recorder.log_person(text)
 
     def save_transcript(self, path: Path) -> None:
         def save() -> None:
@@ -214,7 +225,12 @@ class SimBackend:
         mode = "spawn" if self.rerun.mode is RerunMode.SPAWN else f"save:{self.rerun.path}"
         if self.rerun.path is not None:
             self.rerun.path.parent.mkdir(parents=True, exist_ok=True)
-        return open_recorder(mode)
+        recorder = open_recorder(mode)
+        if recorder is not None:  # every robot line goes into the recording as it is shown
+            from chatbot.telemetry import recording_emit
+
+            self._emit = recording_emit(recorder, self._emit)
+        return recorder
 
     def _rebuild(self, world_path: Path, *, forget: bool) -> None:
         """(Re)build the house and the session; keep the KB unless told to forget.
