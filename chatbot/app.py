@@ -21,6 +21,7 @@ from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
+from textual.theme import Theme
 from textual.widgets import Footer, Input
 
 from chatbot import slash
@@ -45,6 +46,7 @@ from chatbot.tui.history import InputHistory
 from chatbot.tui.knowledge_panel import KnowledgePanel
 from chatbot.tui.messages import ChoicePicked, ScrollRequested, SessionEventsWaiting
 from chatbot.tui.plan_panel import PlanPanel
+from chatbot.tui.prefs import load_theme, save_theme
 from chatbot.tui.status_line import StatusLine
 
 WELCOME = 'Tell the robot what to do, for example "bring me a coke". /help lists the commands.'
@@ -52,6 +54,10 @@ UPDATE_INTERVAL_S = 0.05
 """The screen shows the backend's news at most this often (20 times a second)."""
 SHUTDOWN_GRACE_S = 1.0
 """How long past its own timeout a backend's shutdown may take before the app leaves."""
+HISTORY_FILE = "history"
+PREFS_FILE = "chat.json"
+HISTORY_LINES = 500
+"""Lines the input history keeps, across runs."""
 KB_LISTING_LIMIT = 12
 """/kb lists this many beliefs and assumptions in the chat; the panel shows them all."""
 
@@ -88,11 +94,21 @@ class SemplanApp(App[None]):
         ("up/down", "earlier lines you typed"),
     )
 
-    def __init__(self, backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> None:
+    def __init__(
+        self,
+        backend: ChatBackend,
+        *,
+        shutdown_timeout_s: float = 5.0,
+        state_dir: Path | None = None,
+    ) -> None:
+        """``state_dir``: where the input history and the theme are kept (None: nowhere)."""
         super().__init__()
         self.backend = backend
         self.shutdown_timeout_s = shutdown_timeout_s
-        self.history = InputHistory()
+        self._prefs = None if state_dir is None else state_dir / PREFS_FILE
+        self.history = InputHistory(
+            HISTORY_LINES, None if state_dir is None else state_dir / HISTORY_FILE
+        )
         self.bridge = EventBridge(self)
         self._busy: list[str] = []
         self._next_update = 0.0
@@ -118,10 +134,19 @@ class SemplanApp(App[None]):
         yield Footer(compact=True)
 
     def on_mount(self) -> None:
+        if self._prefs is not None:
+            saved = load_theme(self._prefs)
+            if saved in self.available_themes:
+                self.theme = saved
+            self.theme_changed_signal.subscribe(self, self._remember_theme)
         self.query_one(Conversation).add(Speaker.NOTE, WELCOME)
         self.query_one(ChatInput).focus()
         # Paint the first screen before the backend starts loading anything.
         self.call_after_refresh(self._call, "start the robot", self.backend.start, self.bridge.emit)
+
+    def _remember_theme(self, theme: Theme) -> None:
+        if self._prefs is not None:
+            save_theme(self._prefs, theme.name)
 
     # -- from the backend ------------------------------------------------------------
 
@@ -424,6 +449,9 @@ def _listing(lead: str, lines: tuple[str, ...]) -> str:
     return f"{lead}: {shown}{tail}"
 
 
-def make_app(backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> SemplanApp:
-    """Return the chat app driving ``backend`` (it is started once the screen shows)."""
-    return SemplanApp(backend, shutdown_timeout_s=shutdown_timeout_s)
+def make_app(
+    backend: ChatBackend, *, shutdown_timeout_s: float = 5.0, state_dir: Path | None = None
+) -> SemplanApp:
+    """Return the chat app driving ``backend`` (it is started once the screen shows);
+    with ``state_dir`` it keeps the input history and the theme there between runs."""
+    return SemplanApp(backend, shutdown_timeout_s=shutdown_timeout_s, state_dir=state_dir)

@@ -20,6 +20,7 @@ from chatbot.session import (
     RerunMode,
     RerunTarget,
     default_recordings_dir,
+    default_state_dir,
     describe_error,
     parse_rerun_option,
     session_recording_target,
@@ -161,7 +162,9 @@ def run_app(backend: ChatBackend, rerun: RerunTarget) -> int:
     """Run the chat in this terminal until the person quits; say where the recording is."""
     from chatbot.app import make_app  # Textual loads only for the chat
 
-    app = make_app(backend, shutdown_timeout_s=SHUTDOWN_TIMEOUT_S)
+    app = make_app(
+        backend, shutdown_timeout_s=SHUTDOWN_TIMEOUT_S, state_dir=default_state_dir(os.environ)
+    )
     try:
         app.run()
     finally:
