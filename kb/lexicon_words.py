@@ -235,6 +235,8 @@ NEED_WORDS: Mapping[str, str] = MappingProxyType(
     {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
      "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
 )
+# Verbs of meeting a person ("meet up with Mary": the person after "with" is sought).
+MEETING_VERBS = frozenset({"meet", "join"})
 # Verbs of handing a thing to someone: only a person takes it ("give the apple to the
 # sofa" is no command); "deliver"/"serve" may also take it to a place.
 HANDING_VERBS = frozenset({"give", "hand", "pass", "offer"})
@@ -244,7 +246,8 @@ PLACEHOLDER_WORDS = frozenset({"something", "anything"})
 COURTESY_WORDS = frozenset(
     {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "cheers", "sorry", "hi", "hello",
      "hey", "alright", "possible", "bother", "excuse", "pardon", "appreciate", "appreciated",
-     "grateful", "kindly", "much", "very"}
+     "grateful", "kindly", "much", "very", "trouble", "wonder", "wondering", "good",
+     "afternoon"}
 )
 
 NUMBER_WORDS: Mapping[str, int] = MappingProxyType(

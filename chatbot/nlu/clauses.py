@@ -161,6 +161,8 @@ def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]
             continue
         if company_action(sentence, word) is not None or word.text.lower() in NEED_WORDS:
             continue  # "go *see* Mary", "go and *wait* in the kitchen", "I'm *starving*"
+        if lemma in COURTESY_WORDS:
+            continue  # "I was *wondering* if you could bring me a beer"
         if starts_known_phrase(sentence, word, lexicon) or inside_relative(sentence, word):
             continue
         if is_misread_word(word, lexicon):
@@ -245,7 +247,8 @@ def clause_at(
             continue  # "give her a coke, thanks" with "thanks" read as a second object
         if text in PLACEHOLDER_WORDS and base not in ("nsubj", "advmod"):
             # "bring Alex something" with "something" tagged a verb: the thing is not said
-            said = [_argument(sentence, index, child, "obj", lexicon, verb_ids)]
+            unsaid = Mention(MentionKind.UNKNOWN, child.text, index, child.id)
+            said: list[Argument | None] = [Argument(unsaid, None, "obj")]
             said += [  # "something *from the kitchen*", hung on "something" as on a verb
                 _argument(sentence, index, g, "obl", lexicon, verb_ids)
                 for g in sentence.children(child.id) if g.deprel.startswith("obl")

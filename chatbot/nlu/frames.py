@@ -39,7 +39,7 @@ from chatbot.nlu.verb_senses import is_stay_verb
 from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
-from kb.lexicon_words import HANDING_VERBS, PLACEHOLDER_WORDS
+from kb.lexicon_words import HANDING_VERBS, MEETING_VERBS, PLACEHOLDER_WORDS
 
 FROM_CASES = frozenset({"from", "off", "out of", "off of", "away from", "from off", "out"})
 TO_CASES = frozenset({"to", "into", "onto", "towards", "toward", "in to", "on to", "up to"})
@@ -216,7 +216,11 @@ def _roles(clause: Clause) -> Draft:
         # "find me a knife": the person it is found for is not what is sought
         things = [a for a in core if not (a.relation == "iobj" and is_personal(a.mention))]
         draft.objects = with_loose_conjuncts(things or core)  # "find the remote, the book"
-        sought = [a for a in cased if a.case == "for"]
+        # "look for Mary"; "meet up with Mary": whom to meet
+        sought = [a for a in cased if a.case == "for" or (
+            clause.lemma in MEETING_VERBS and (a.case or "").endswith("with")
+            and is_personal(a.mention)
+        )]
         if sought and (not draft.objects or draft.objects[0].mention.top in ("room", "furniture")):
             draft.source = draft.objects[0] if draft.objects else None
             draft.objects = sought[:1]

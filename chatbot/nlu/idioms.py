@@ -20,6 +20,8 @@ _IDIOMS = (
     (re.compile(r"\b(?:track|hunt)\s+down\b", re.IGNORECASE), "find"),
     (re.compile(r"\b(?:track|hunt)\s+(\w+)\s+down\b", re.IGNORECASE), r"find \1"),
     (re.compile(r"\bjoin\b", re.IGNORECASE), "meet"),
+    # moving in words the models read as other verbs ("make your way to the kitchen")
+    (re.compile(r"\bmake\s+(?:your|its)\s+way\b", re.IGNORECASE), "go"),
     # "a beer n a cup": chat shorthand for "and"
     (re.compile(r"(?<=\s)n(?=\s)"), "and"),
     # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"

@@ -16,6 +16,7 @@ from chatbot.nlu.parse import Parse, Word
 from chatbot.nlu.places import RELATIONAL_NOUNS
 from chatbot.nlu.repairs import NEGATIONS, PARTICLES
 from chatbot.nlu.slots import SlotMentions
+from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import DETERMINERS
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 from kb.lexicon_words import CONTAINER_WORDS, COURTESY_WORDS, NEED_WORDS, QUANTITY_WORDS
@@ -147,7 +148,15 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) 
     closed = lower in SPEAKER_WORDS | ROBOT_WORDS | PRONOUNS | WRAPPERS | NEGATIONS | PARTICLES
     closed = closed or through
     said_around = lower in _HARMLESS or lower in COURTESY_WORDS or lower in NEED_WORDS
+    said_around = said_around or _courtesy_slip(lower)
     return not (known or closed or lower in DETERMINERS or said_around)
+
+
+def _courtesy_slip(word: str) -> bool:
+    """Return True for "plese", "thnaks": a slip in a word that asks for nothing."""
+    return len(word) >= MIN_LENGTH and any(
+        slips_between(word, courtesy, 1) <= 1 for courtesy in COURTESY_WORDS
+    )
 
 
 def _in_known_phrase(words: tuple[Word, ...], word_id: int, lexicon: Lexicon) -> bool:

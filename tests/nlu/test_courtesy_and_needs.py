@@ -58,3 +58,18 @@ def test_a_need_denied_asks_for_nothing(understander: Understander) -> None:
 
 def test_someone_elses_hunger_is_no_request(understander: Understander) -> None:
     assert not read(understander, "Mary is hungry.").frames
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Hey robot, I was wondering if you could bring me a beer",
+        "Could you please, if it's not too much trouble, bring me a beer?",
+        "Good morning! Please bring me a beer.",
+        "plese bring me a beer",
+    ],
+)
+def test_more_courtesies_leave_the_command_whole(understander: Understander, text: str) -> None:
+    understanding = read(understander, text)
+    assert understanding.unread == (), understanding.to_json()
+    assert frames_of(understander, text) == [("bring", "beer", None, "speaker")]

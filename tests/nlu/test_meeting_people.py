@@ -52,3 +52,7 @@ def test_a_name_opening_a_sentence_stays_as_typed() -> None:
     assert in_plain_words("Mary is in the kitchen. Alex Smith too") == (
         "Mary is in the kitchen. Alex Smith too"
     )
+
+
+def test_meet_up_with_seeks_the_person(understander: Understander) -> None:
+    assert frames_of(understander, "meet up with Mary") == [("find", "mary", None, None)]

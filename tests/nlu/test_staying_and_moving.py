@@ -37,3 +37,9 @@ def test_get_with_a_thing_still_fetches_it(understander: Understander) -> None:
     assert frames_of(understander, "Get the cup to the kitchen table.") == [
         ("put", "cup", None, "kitchen_table")
     ]
+
+
+def test_make_your_way_is_a_move(understander: Understander) -> None:
+    assert frames_of(understander, "make your way to the bedroom") == [
+        ("move", None, None, "bedroom")
+    ]

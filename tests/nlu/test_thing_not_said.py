@@ -40,3 +40,9 @@ def test_one_takes_the_kind_said_before(understander: Understander) -> None:
 def test_one_before_a_noun_is_a_count(understander: Understander) -> None:
     [frame] = read(understander, "Give James one apple.").frames
     assert (frame.object, frame.goal) == ("apple", "james")
+
+
+def test_something_for_a_person_asks_what(understander: Understander) -> None:
+    understanding = read(understander, "fetch something for Alex")
+    assert understanding.clarify is not None
+    assert understanding.clarify.question == "What should I bring Alex?"
