@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import threading
 import time
+from pathlib import Path
 
 import pyarrow as pa
 import pytest
@@ -29,16 +30,17 @@ class Said:
                 self.lines.append(event.text)
                 self._changed.notify_all()
 
-    def wait_for(self, words: str) -> None:
+    def wait_for(self, words: str, times: int = 1) -> None:
+        """Wait until the robot has said ``words`` (in a line) ``times`` times in all."""
         with self._changed:
             found = self._changed.wait_for(
-                lambda: any(words in line for line in self.lines), timeout=WAIT_S
+                lambda: sum(words in line for line in self.lines) >= times, timeout=WAIT_S
             )
-        assert found, f"the robot never said {words!r}: {self.lines}"
+        assert found, f"the robot never said {words!r} {times} times: {self.lines}"
 
 
 @pytest.fixture(scope="module")
-def chat(tmp_path_factory: pytest.TempPathFactory) -> Chunks:
+def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
     folder = tmp_path_factory.mktemp("chat")
     with pytest.MonkeyPatch.context() as patch:  # rerun's analytics out of the home
         for variable in ("XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME"):
@@ -59,11 +61,16 @@ def chat(tmp_path_factory: pytest.TempPathFactory) -> Chunks:
             backend.reset()
             said.wait_for("I start afresh")
             backend.submit("go to the kitchen")
-            said.wait_for("Done")
+            said.wait_for("Done", times=2)
             time.sleep(0.2)
         finally:
             backend.shutdown(30.0)
-    return read_rrd(path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def chat(recording: Path) -> Chunks:
+    return read_rrd(recording)
 
 
 def test_both_sides_of_the_chat_are_in_the_recording(chat: Chunks) -> None:
@@ -87,3 +94,17 @@ def test_the_robot_never_goes_back_in_time_after_the_reset(chat: Chunks) -> None
     batches: list[pa.RecordBatch] = chat["/" + paths.ROBOT]
     times = column(batches, paths.TIMELINE_SIM)
     assert times == sorted(times) and len(set(times)) == len(times)
+
+
+def test_every_view_of_the_layout_shows_something_the_chat_recorded(
+    chat: Chunks, recording: Path
+) -> None:
+    blueprint = read_rrd(recording, blueprint=True)
+    origins = [
+        column(batches, "ViewBlueprint:space_origin")[-1][0]
+        for batches in blueprint.values()
+        if column(batches, "ViewBlueprint:space_origin")
+    ]
+    assert len(origins) >= 8
+    for origin in origins:
+        assert any(e == origin or e.startswith(origin.rstrip("/") + "/") for e in chat), origin
