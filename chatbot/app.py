@@ -45,7 +45,7 @@ from chatbot.tui.conversation import Conversation, Speaker, Tone
 from chatbot.tui.history import InputHistory
 from chatbot.tui.knowledge_panel import KnowledgePanel
 from chatbot.tui.messages import ChoicePicked, ScrollRequested, SessionEventsWaiting
-from chatbot.tui.plan_panel import PlanPanel
+from chatbot.tui.plan_panel import LEGEND, PlanPanel
 from chatbot.tui.prefs import load_theme, save_theme
 from chatbot.tui.status_line import StatusLine
 
@@ -319,7 +319,8 @@ class SemplanApp(App[None]):
             if isinstance(b, Binding) and b.show and b.key not in ("tab", "pageup")
         )
         keys = shown + self.HELP_KEYS
-        self.query_one(Conversation).add(Speaker.NOTE, "\n".join(slash.help_lines(keys)))
+        lines = (*slash.help_lines(keys), f"The plan's marks: {LEGEND}.")
+        self.query_one(Conversation).add(Speaker.NOTE, "\n".join(lines))
 
     def action_page_conversation(self, direction: int) -> None:
         conversation = self.query_one(Conversation)
@@ -434,6 +435,30 @@ class SemplanApp(App[None]):
             "Toggle knowledge panel", "Show or hide the knowledge", self.action_toggle_knowledge
         )
         yield SystemCommand("Help", "List the chat commands and keys", self.action_help)
+        yield SystemCommand(
+            "Save the conversation",
+            "Save this session as a transcript `semplan replay` runs (type the file name)",
+            partial(self._prefill, "/save "),
+        )
+        yield SystemCommand(
+            "Load another world",
+            "Start again in another world file (type its name)",
+            partial(self._prefill, "/world "),
+        )
+        yield SystemCommand(
+            "Reset", "Forget this session and start again in the same world", self._reset
+        )
+
+    def _prefill(self, text: str) -> None:
+        """Put a /command that needs a file in the input line, for the person to finish."""
+        chat_input = self.query_one(ChatInput)
+        chat_input.value = text
+        chat_input.cursor_position = len(text)
+        chat_input.focus()
+
+    def _reset(self) -> None:
+        self.query_one(Conversation).add(Speaker.USER, "/reset")
+        self.run_command(slash.SlashCommand(slash.Command.RESET))
 
 
 def _command_text(line: slash.SlashCommand) -> str:

@@ -23,6 +23,18 @@ GLYPHS = {
     StepState.REPLACED: "↺",
 }
 NO_PLAN = "No plan yet."
+MEANINGS = {
+    StepState.PENDING: "to do",
+    StepState.RUNNING: "doing now",
+    StepState.DONE: "done",
+    StepState.FAILED: "failed",
+    StepState.REPLACED: "dropped: a new plan took over",
+}
+LEGEND = "  ".join(f"{GLYPHS[state]} {MEANINGS[state]}" for state in StepState)
+
+
+LEGEND_LINE = -2
+"""The step index of the legend's lines under the plan."""
 
 
 def step_line(step: StepView) -> str:
@@ -37,10 +49,12 @@ class PlanPanel(LinesView, can_focus=True):
     COMPONENT_CLASSES: ClassVar[set[str]] = {
         *(f"plan--{state}" for state in StepState),
         "plan--empty",
+        "plan--legend",
     }
 
     def __init__(self, *, id: str | None = None, classes: str | None = None) -> None:
         super().__init__(id=id, classes=classes)
+        self.tooltip = LEGEND
         self._steps: list[StepView] = []
         self._lines: list[tuple[int, str]] = []
         """What is drawn: (step index or -1 for no plan, text), long steps wrapped."""
@@ -65,9 +79,12 @@ class PlanPanel(LinesView, can_focus=True):
         old = self._steps[index]
         if old.status is status:
             return True  # a burst of events repeats states: nothing to draw
+        new_mark = all(step.status is not status for step in self._steps)
         self._steps[index] = StepView(old.index, old.text, status)
         first = self._first_line[index]
         self._lines[first] = (index, _glyphed(self._steps[index], self._lines[first][1]))
+        if new_mark or old.status not in {step.status for step in self._steps}:
+            self._layout_lines()  # the legend under the plan names the marks in use
         if status is StepState.RUNNING:
             self._keep_in_sight(first)
         self.refresh()
@@ -90,6 +107,12 @@ class PlanPanel(LinesView, can_focus=True):
             self._first_line.append(len(lines))
             wrapped = textwrap.wrap(step_line(step), width, subsequent_indent="     ")
             lines += [(position, text) for text in wrapped]
+        if lines:
+            # what the marks of this plan mean, under it: ↺ is not a symbol people know
+            lines.append((LEGEND_LINE, ""))
+            used = [state for state in StepState if any(s.status is state for s in self._steps)]
+            legend = "  ".join(f"{GLYPHS[state]} {MEANINGS[state]}" for state in used)
+            lines += [(LEGEND_LINE, text) for text in textwrap.wrap(legend, width)]
         self._lines = lines or [(-1, NO_PLAN)]
         self.virtual_size = Size(width, len(self._lines))
 
@@ -97,6 +120,8 @@ class PlanPanel(LinesView, can_focus=True):
         if not 0 <= index < len(self._lines):
             return None
         step, text = self._lines[index]
+        if step == LEGEND_LINE:
+            return ("plan--legend", text)
         return ("plan--empty" if step < 0 else f"plan--{self._steps[step].status}", text)
 
 
