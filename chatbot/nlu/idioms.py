@@ -22,6 +22,11 @@ _IDIOMS = (
     (re.compile(r"\bjoin\b", re.IGNORECASE), "meet"),
     # moving in words the models read as other verbs ("make your way to the kitchen")
     (re.compile(r"\bmake\s+(?:your|its)\s+way\b", re.IGNORECASE), "go"),
+    # a courtesy word closing a sentence is read as the noun before it ("the remote plz"
+    # with "remote" a compound of "plz"); after a comma it is read apart
+    (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
+                re.IGNORECASE), r", \1"),
+    (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
     # "a beer n a cup": chat shorthand for "and"
     (re.compile(r"(?<=\s)n(?=\s)"), "and"),
     # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"

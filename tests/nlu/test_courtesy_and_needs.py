@@ -73,3 +73,18 @@ def test_more_courtesies_leave_the_command_whole(understander: Understander, tex
     understanding = read(understander, text)
     assert understanding.unread == (), understanding.to_json()
     assert frames_of(understander, text) == [("bring", "beer", None, "speaker")]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("bring james a bowl pls", ("bring", "bowl", None, "james")),
+        ("give james the cup thanks", ("give", "cup", None, "james")),
+        ("gimme the book", ("give", "book", None, "speaker")),
+    ],
+)
+def test_a_courtesy_closing_the_command_is_not_the_thing(
+    understander: Understander, text: str, expected: tuple[object, ...]
+) -> None:
+    assert frames_of(understander, text) == [expected]
+    assert read(understander, text).unread == ()
