@@ -63,7 +63,7 @@ class TurnActs:
         if not cleaned:
             return Reply("I didn't catch that. Tell me what to do.", ReplyKind.CANNOT)
         chat = small_talk(cleaned)
-        if chat is not None:
+        if chat is not None and not self._answers_yes_or_no(cleaned):
             # "thanks" while a question is open leaves it open, and asks it again
             asked = f" {self.pending.question.question}" if self.pending is not None else ""
             return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
@@ -76,6 +76,13 @@ class TurnActs:
             reply = self._act(rest)
             return replace(reply, text=f"{said_before(chat)} {reply.text}".strip())
         return self._act(cleaned)
+
+    def _answers_yes_or_no(self, text: str) -> bool:
+        """Return True for "yes thanks" to an open question: an answer, not small talk."""
+        words = answers.words_of(text)
+        return self.pending is not None and bool(words) and (
+            answers.gist(words[0]) in (Gist.YES, Gist.NO)
+        )
 
     def _interrupted(self, interruption: Interruption, text: str) -> Reply:
         """Return the reply to "stop, bring me a beer instead" / "no wait, only two"."""

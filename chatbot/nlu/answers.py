@@ -36,6 +36,9 @@ _PERSON_WORDS = {"she": "female", "her": "female", "he": "male", "him": "male",
                  "son": "male", "husband": "male", "uncle": "male"}
 
 
+_COURTESIES = frozenset({"thanks", "thx", "ty", "please", "pls", "plz", "robot", "mate"})
+
+
 class Gist(StrEnum):
     """What a short reply does."""
 
@@ -54,7 +57,12 @@ def words_of(text: str) -> list[str]:
 
 def gist(text: str) -> Gist:
     """Return whether a reply is a yes, a no, a cancel, an "I don't know" or anything else."""
-    phrase = " ".join(words_of(text))
+    words = words_of(text)
+    while len(words) > 1 and words[-1] in _COURTESIES:
+        words = words[:-1]  # "yes thanks", "no thank you": the courtesy changes nothing
+    if words[-2:] == ["thank", "you"] and len(words) > 2:
+        words = words[:-2]
+    phrase = " ".join(words)
     if phrase in YES:
         return Gist.YES
     if phrase in NO:

@@ -115,3 +115,10 @@ def test_a_fragment_then_a_command_gives_the_command_its_referents(dialogue: Dia
 def test_a_person_then_is_the_person_instead(dialogue: Dialogue) -> None:
     reply = _say(dialogue, "give Mary a coke", "ok, James then")
     assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["james"]
+
+
+def test_yes_thanks_to_a_confirmation_is_a_yes() -> None:
+    confirming = Dialogue(KnowledgeBase.from_world(load_world(None)), TableParser(),
+                          Planner(time_limit_s=20), confirm=True)
+    assert _say(confirming, "give Mary a coke").kind is ReplyKind.QUESTION
+    assert _say(confirming, "yes thanks").kind is ReplyKind.PLAN
