@@ -117,6 +117,9 @@ class SemplanApp(App[None]):
         self._quitting = False
         self._leaving = False
         self._replace_asked: Path | None = None
+        self._found_words = ""
+        self._found_before = 0
+        """/find again with the same words goes to the match before this entry."""
         """The file /save was told exists: saving to it again replaces it."""
         self.shutdown_clean = True
         """False once the backend failed to shut down, or overran its time."""
@@ -253,8 +256,28 @@ class SemplanApp(App[None]):
                 self._call("reset", self.backend.reset)
             case slash.Command.WORLD:
                 self._load_world(Path(line.argument or "").expanduser())
+            case slash.Command.FIND:
+                self._find(line.argument or "")
             case slash.Command.QUIT:
                 self.run_worker(self.action_quit(), exclusive=True, group="quit")
+
+    def _find(self, words: str) -> None:
+        """Scroll to the newest earlier line with ``words``; again, to the one before."""
+        conversation = self.query_one(Conversation)
+        asked = len(conversation.entries()) - 1  # the /find line itself, just shown
+        entries = conversation.entries()
+        found = [i for i in conversation.find(words) if i < asked and not _is_find(entries[i][1])]
+        if words != self._found_words:
+            self._found_words, self._found_before = words, asked
+        earlier = [i for i in found if i < self._found_before]
+        if not found:
+            conversation.add(Speaker.NOTE, f"Nothing said so far has {words!r} in it.")
+            return
+        target = earlier[-1] if earlier else found[-1]  # past the oldest: round again
+        self._found_before = target
+        conversation.scroll_to_entry(target)
+        where = len(found) - found.index(target)
+        self.notify(f"{words!r}: match {where} of {len(found)}, newest first", timeout=3)
 
     def _save(self, path: Path) -> None:
         """Save the transcript; a file already there is replaced only when asked twice."""
@@ -459,6 +482,10 @@ class SemplanApp(App[None]):
     def _reset(self) -> None:
         self.query_one(Conversation).add(Speaker.USER, "/reset")
         self.run_command(slash.SlashCommand(slash.Command.RESET))
+
+
+def _is_find(text: str) -> bool:
+    return text.startswith(f"/{slash.Command.FIND} ")
 
 
 def _command_text(line: slash.SlashCommand) -> str:

@@ -15,9 +15,8 @@ import threading
 from collections.abc import Callable, Mapping
 from concurrent.futures import Future
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
-from chatbot.engine import RobotSession, TurnRecord
 from chatbot.session import (
     BackendError,
     Busy,
@@ -36,6 +35,9 @@ from kb.store import KnowledgeBase, default_kb_path
 from kb.world import default_world_path, load_world
 from kb.worldspec import WorldError, WorldSpec
 from sim.layout import SimError
+
+if TYPE_CHECKING:  # chatbot.engine loads the planner and the dialogue: in the worker, later
+    from chatbot.engine import RobotSession
 
 LOADING_MODELS = "loading the language models"
 BUILDING_HOUSE = "building the house"
@@ -122,6 +124,8 @@ class SimBackend:
         session = self._session
         if session is not None and session.busy:
             # Kept as the line a transcript replays: "stop" once as many steps ended.
+            from chatbot.engine import TurnRecord
+
             session.turns.append(TurnRecord("stop", after_steps=session.views.steps_done))
             session.stop()
             session.say("Stopping after the current step.")
@@ -187,12 +191,12 @@ class SimBackend:
         self._emit(Busy(True, BUILDING_HOUSE))
         building: Future[tuple[WorldSpec, Any]] | None = None
         try:
-            self._recorder = self._open_recorder()
             world = load_world(self.world_path)
-            self._open_kb()
-            # The child builds the house in its own process while stanza loads here:
-            # the robot is ready when the slower of the two is, not after both.
+            # The child builds the house in its own process while rerun, the KB and
+            # stanza load here: the robot is ready when the slower side is, not after both.
             building = _in_thread(lambda: (world, self._build_robot(world)))
+            self._recorder = self._open_recorder()
+            self._open_kb()
             from chatbot.nlu.pipeline import load_parser
 
             self._parser = load_parser(self.models)
@@ -268,8 +272,15 @@ class SimBackend:
         """Return the simulated robot for ``world``, its child's prints in the log file."""
         from sim.robot import SimRobot
 
-        sink = self._recorder.log_frame if self._recorder is not None else None
+        # The sink looks the recorder up per frame: the house may be built before the
+        # recorder is open (they start side by side); frames before that are not kept.
+        sink = None if self.rerun.mode is RerunMode.OFF else self._log_frame
         return SimRobot(world, frame_sink=sink, output=self.sim_output)
+
+    def _log_frame(self, frame: Any) -> None:
+        recorder = self._recorder
+        if recorder is not None:
+            recorder.log_frame(frame)
 
     def _install(self, world_path: Path, world: WorldSpec, robot: Any, *, forget: bool) -> None:
         """Make a session on ``robot``, closing the old one; the KB follows the world."""
@@ -293,6 +304,8 @@ class SimBackend:
             listeners = (ExecutiveRecorder(self._recorder),)
             knowledge = KnowledgeRecorder(self._recorder)
         self.world_path, self._world = world_path, world
+        from chatbot.engine import RobotSession
+
         self._session = RobotSession(
             kb, self._parser, robot, self._emit, listeners=listeners, knowledge_listener=knowledge
         )

@@ -41,6 +41,8 @@ class Command(StrEnum):
     """Forget the session and start again in the same world."""
     WORLD = "world"
     """Start again in another world file: /world FILE."""
+    FIND = "find"
+    """Scroll the conversation to the newest line with these words: /find WORDS."""
     QUIT = "quit"
     """Stop the robot and leave."""
 
@@ -50,6 +52,9 @@ class CommandSpec:
     usage: str
     summary: str
     takes_file: bool = False
+    """It needs an argument after it (a file, or the words of /find)."""
+    needs: str = "a file"
+    """What the argument is, for the reply when it is missing."""
 
 
 COMMANDS: dict[Command, CommandSpec] = {
@@ -60,6 +65,9 @@ COMMANDS: dict[Command, CommandSpec] = {
     Command.SAVE: CommandSpec("/save FILE", "save this session as a replayable transcript", True),
     Command.RESET: CommandSpec("/reset", "forget this session and start again"),
     Command.WORLD: CommandSpec("/world FILE", "start again in another world file", True),
+    Command.FIND: CommandSpec(
+        "/find WORDS", "scroll the conversation back to WORDS", True, "the words to find"
+    ),
     Command.QUIT: CommandSpec("/quit", "stop the robot and leave"),
 }
 
@@ -135,7 +143,7 @@ def _read_command(text: str) -> SlashCommand | Rejected:
         return Rejected(_unknown_command_reply(name))
     spec = COMMANDS[command]
     if spec.takes_file and not argument:
-        return Rejected(f"/{command} needs a file: {spec.usage}")
+        return Rejected(f"/{command} needs {spec.needs}: {spec.usage}")
     if not spec.takes_file and argument:
         return Rejected(f"/{command} takes nothing after it: type just {spec.usage}")
     return SlashCommand(command, argument or None)

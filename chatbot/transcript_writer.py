@@ -5,11 +5,14 @@ from __future__ import annotations
 import os
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
 
-from chatbot.engine import TaskRecord, TurnRecord
 from chatbot.transcript import outcome_for
+
+if TYPE_CHECKING:
+    from chatbot.engine import TaskRecord, TurnRecord
 
 PATTERN_CHARS = 60
 """How much of the robot's answer a saved turn insists on: enough to mean the same."""
@@ -44,5 +47,3 @@ def save_transcript(
         world = Path(os.path.relpath(world.resolve(), path.parent.resolve()))
     path.write_text(transcript_text(path.stem, world, turns, tasks), encoding="utf-8")
     return path
-
-

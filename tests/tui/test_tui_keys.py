@@ -4,7 +4,7 @@ folds repeats and takes a new theme on its old lines."""
 from __future__ import annotations
 
 from textual.pilot import Pilot
-from tui_helpers import wait_until
+from tui_helpers import lines_from, wait_until
 
 from chatbot.app import SemplanApp
 from chatbot.tui.chat_input import ChatInput
@@ -134,3 +134,22 @@ async def test_a_new_theme_restyles_the_lines_already_written(started: App) -> N
     assert light == conversation.rich_style + conversation.get_component_rich_style(
         "conversation--note"
     )
+
+
+async def test_find_scrolls_back_to_the_newest_line_with_the_words(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press(*"/find fridge", "enter")
+    await pilot.pause()
+    first_line = conversation.render_line(0).text
+    assert "fridge" in first_line
+
+
+async def test_find_with_no_match_says_so(started: App) -> None:
+    app, pilot = started
+    await pilot.press(*"/find zebra", "enter")
+    await pilot.pause()
+    assert "Nothing said so far has 'zebra' in it." in lines_from(app, Speaker.NOTE)
