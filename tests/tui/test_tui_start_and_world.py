@@ -13,6 +13,7 @@ from chatbot.backend import SimBackend
 from chatbot.cli import main
 from chatbot.session import (
     BackendError,
+    Busy,
     RerunMode,
     RerunTarget,
     RobotStatus,
@@ -77,3 +78,58 @@ async def test_the_status_says_idle_once_the_task_ended(started: App) -> None:
     assert status.robot is not None and status.robot.step is None
     assert "step: idle" in str(status.render())
     assert "Done." in lines_from(app, Speaker.ROBOT)
+
+
+def crowded_world(tmp_path: Path) -> Path:
+    """The default house with more bowls on the nightstand than fit: it reads, but the
+    simulator cannot build it."""
+    text = default_world_path().read_text()
+    bowls = "".join(
+        f"    - {{id: extra_bowl{n}, type: bowl, on: nightstand, colour: blue, size: big}}\n"
+        for n in range(40)
+    )
+    marker = "  objects:\n    # kitchen table"
+    assert marker in text
+    path = tmp_path / "crowded.yaml"
+    path.write_text(text.replace(marker, "  objects:\n" + bowls + "    # kitchen table", 1))
+    return path
+
+
+def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import threading
+
+    import chatbot.nlu.pipeline
+
+    monkeypatch.setattr(chatbot.nlu.pipeline, "load_parser", lambda models=None: object())
+    backend = SimBackend(
+        world_path=crowded_world(tmp_path),
+        kb_path=tmp_path / "kb.sqlite",
+        rerun=RerunTarget(RerunMode.OFF),
+        sim_output=tmp_path / "sim.log",
+    )
+    heard: list[SessionEvent] = []
+    news = threading.Condition()
+
+    def emit(event: SessionEvent) -> None:
+        with news:
+            heard.append(event)
+            news.notify_all()
+
+    def said(text: str) -> bool:
+        return any(text in getattr(e, "text", "") for e in heard)
+
+    backend.start(emit)
+    try:
+        with news:
+            assert news.wait_for(lambda: said("I could not start"), 60), heard
+        busy = [e for e in heard if isinstance(e, Busy)]
+        assert busy and not busy[-1].is_busy  # nothing left spinning
+        assert said("/world FILE")
+        backend.load_world(default_world_path())
+        with news:
+            assert news.wait_for(lambda: said("I start afresh in default house"), 60), heard
+        assert backend._session is not None
+    finally:
+        backend.shutdown(10.0)
