@@ -54,6 +54,8 @@ UPDATE_INTERVAL_S = 0.05
 """The screen shows the backend's news at most this often (20 times a second)."""
 SHUTDOWN_GRACE_S = 1.0
 """How long past its own timeout a backend's shutdown may take before the app leaves."""
+LOADING_WORDS = ("loading", "building")
+"""What the backend says it is busy with before it can answer (not a task it works on)."""
 HISTORY_FILE = "history"
 PREFS_FILE = "chat.json"
 HISTORY_LINES = 500
@@ -117,6 +119,7 @@ class SemplanApp(App[None]):
         self._quitting = False
         self._leaving = False
         self._replace_asked: Path | None = None
+        self._told_loading = False
         self._found_words = ""
         self._found_before = 0
         """/find again with the same words goes to the match before this entry."""
@@ -200,6 +203,7 @@ class SemplanApp(App[None]):
     def _show_busy(self, is_busy: bool, what: str) -> None:
         if is_busy:
             self._busy.append(what)
+            self._told_loading = False
         elif what in self._busy:
             self._busy.remove(what)
         elif not what:
@@ -222,10 +226,21 @@ class SemplanApp(App[None]):
                 self.say(slash.resolve_answer(text, choices))
                 if note:
                     conversation.add(Speaker.NOTE, note)
+                self._say_when_it_will_answer()
             case slash.SlashCommand():
                 self.history.add(_command_text(line))
                 conversation.add(Speaker.USER, _command_text(line))
                 self.run_command(line)
+
+    def _say_when_it_will_answer(self) -> None:
+        # A line typed while the models load waits its turn; say so once, not a silence.
+        loading = [what for what in self._busy if what.startswith(LOADING_WORDS)]
+        if loading and not self._told_loading:
+            self._told_loading = True
+            self.query_one(Conversation).add(
+                Speaker.NOTE,
+                f"The robot is still {' and '.join(loading)}; it will answer as soon as it can.",
+            )
 
     @on(ChoicePicked)
     def pick_choice(self, event: ChoicePicked) -> None:

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import pytest
 from textual.pilot import Pilot
-from tui_helpers import lines_from
+from tui_helpers import SIZE, lines_from, wait_until
+from tui_scripted_backend import ScriptedBackend
 
-from chatbot.app import SemplanApp
+from chatbot.app import SemplanApp, make_app
 from chatbot.backend import SimBackend
 from chatbot.cli import main
 from chatbot.session import (
@@ -98,8 +100,6 @@ def crowded_world(tmp_path: Path) -> Path:
 def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    import threading
-
     import chatbot.nlu.pipeline
 
     monkeypatch.setattr(chatbot.nlu.pipeline, "load_parser", lambda models=None: object())
@@ -133,3 +133,18 @@ def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
         assert backend._session is not None
     finally:
         backend.shutdown(10.0)
+
+
+async def test_a_line_typed_while_loading_is_told_it_will_be_answered_once() -> None:
+    backend = ScriptedBackend(hold=True)
+    app = make_app(backend)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: bool(app.query_one(StatusLine).busy))
+        for line in ("go to the kitchen", "and then the study"):
+            await pilot.press(*line, "enter")
+        notes = [n for n in lines_from(app, Speaker.NOTE) if "will answer as soon as" in n]
+        assert notes == [
+            "The robot is still loading language models; it will answer as soon as it can."
+        ]
+        backend.finish_loading.set()
+        await wait_until(pilot, backend.started.is_set)
