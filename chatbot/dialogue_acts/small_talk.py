@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from enum import StrEnum
 
-from chatbot.nlu.answers import words_of
+from chatbot.nlu.answers import longest_at, words_of
+from kb.lexicon import Lexicon
 
 
 class Chat(StrEnum):
@@ -86,3 +87,23 @@ def answer_to(chat: Chat) -> str:
 def said_before(chat: Chat) -> str:
     """Return the robot's words to small talk said before a command ("Hello! Bring ...")."""
     return "Hello!" if chat is Chat.GREETING else ""
+
+
+_SEEMING = frozenset({"looks", "look", "seems", "seem", "is", "feels", "feel", "s", "got",
+                      "gets", "getting", "must", "be"})
+_STATES = _FEELINGS | {"hungry", "thirsty", "starving", "parched", "peckish", "ill", "unwell"}
+
+
+def person_remarked_on(text: str, lexicon: Lexicon) -> str | None:
+    """Return the person a remark is about ("James looks hungry", "Mary's so tired"), the
+    reason for a command said with it; None if the text is no such remark."""
+    words = words_of(text.replace("'s ", " 's "))  # "Alex's thirsty": alex, s, thirsty
+    match = longest_at(words, 0, lexicon) if words else None
+    if match is None or match[1].top != "human" or not match[1].is_entity:
+        return None
+    rest = words[match[0]:]
+    if not rest or rest[-1] not in _STATES:
+        return None
+    if all(w in _SEEMING or w in _BEING or w in _STATES for w in rest[:-1]):
+        return match[1].name
+    return None

@@ -14,11 +14,17 @@ from dataclasses import dataclass, replace
 from chatbot.dialogue_acts.edits import edited
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
-from chatbot.dialogue_acts.small_talk import answer_to, said_before, small_talk
+from chatbot.dialogue_acts.small_talk import (
+    answer_to,
+    person_remarked_on,
+    said_before,
+    small_talk,
+)
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import Sought
 from chatbot.nlu.coref import Discourse
+from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.understand import Clarify, clean_text
 from kb.frames import Frame
@@ -53,6 +59,10 @@ class TurnActs:
         """Return the reply to a line with no lead-in and no small talk."""
 
     @abstractmethod
+    def lexicon(self) -> Lexicon:
+        """Return the lexicon of what the KB knows now."""
+
+    @abstractmethod
     def check_and_plan(self, frames: tuple[Frame, ...]) -> Reply:
         """Return a question about the frames, or their plan."""
 
@@ -70,12 +80,31 @@ class TurnActs:
         interruption = interruption_of(cleaned)
         if interruption is not None:
             return self._interrupted(interruption, cleaned)
+        remark = self._remark_then_command(cleaned)
+        if remark is not None:
+            return remark
         first = small_talk_first(cleaned)
         if first is not None:
             chat, rest = first
             reply = self._act(rest)
             return replace(reply, text=f"{said_before(chat)} {reply.text}".strip())
         return self._act(cleaned)
+
+    def _remark_then_command(self, text: str) -> Reply | None:
+        """Return the reply to "James looks hungry, give him an apple": the remark says
+        who the command is about, so its person is the one "him" refers to."""
+        parts = re.split(r"[,;.]", text, maxsplit=1)
+        if len(parts) < 2 or not parts[1].strip():
+            return None
+        lexicon = self.lexicon()
+        person = person_remarked_on(parts[0], lexicon)
+        if person is None:
+            return None
+        self.discourse.remember(
+            Mention(MentionKind.ENTITY, person, 0, 0, name=person, top="human",
+                    gender=lexicon.gender_of(person))
+        )
+        return self._act(parts[1].strip())
 
     def _answers_yes_or_no(self, text: str) -> bool:
         """Return True for "yes thanks" to an open question: an answer, not small talk."""

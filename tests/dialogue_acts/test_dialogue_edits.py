@@ -37,6 +37,12 @@ PARSES = {
 3 to to ADP IN _ 4 case
 4 him he PRON PRP _ 1 obl
 """,
+    "give him a coke": """
+1 give give VERB VB _ 0 root
+2 him he PRON PRP _ 1 iobj
+3 a a DET DT _ 4 det
+4 coke coke NOUN NN _ 1 obj
+""",
 }
 
 
@@ -122,3 +128,8 @@ def test_yes_thanks_to_a_confirmation_is_a_yes() -> None:
                           Planner(time_limit_s=20), confirm=True)
     assert _say(confirming, "give Mary a coke").kind is ReplyKind.QUESTION
     assert _say(confirming, "yes thanks").kind is ReplyKind.PLAN
+
+
+def test_a_remark_on_a_person_gives_the_command_its_him(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "James looks hungry, give him a coke")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["james"]

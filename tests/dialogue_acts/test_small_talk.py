@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from chatbot.dialogue_acts.small_talk import Chat, small_talk
+from chatbot.dialogue_acts.small_talk import Chat, person_remarked_on, small_talk
+from kb.lexicon import Lexicon
+from kb.store import KnowledgeBase
+from kb.world import load_world
 
 
 @pytest.mark.parametrize("text", ["thanks", "thx!!", "ty", "thank you so much", "cheers mate",
@@ -36,3 +39,23 @@ def test_a_need_or_an_answer_is_no_feeling(text: str) -> None:
 @pytest.mark.parametrize("text", ["thanks, bring me a coke", "the red one", "ok", ""])
 def test_a_line_that_asks_or_tells_is_no_small_talk(text: str) -> None:
     assert small_talk(text) is None
+
+
+@pytest.fixture(scope="module")
+def lexicon() -> Lexicon:
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        return Lexicon.from_snapshot(kb.snapshot())
+
+
+@pytest.mark.parametrize(("text", "person"), [
+    ("James looks hungry", "james"), ("Mary is so tired", "mary"), ("Alex's thirsty", "alex"),
+])
+def test_a_remark_on_how_a_person_is_names_the_person(
+    text: str, person: str, lexicon: Lexicon
+) -> None:
+    assert person_remarked_on(text, lexicon) == person
+
+
+@pytest.mark.parametrize("text", ["Mary is in the kitchen", "the cup looks hungry", "Mary"])
+def test_a_statement_or_a_thing_is_no_remark_on_a_person(text: str, lexicon: Lexicon) -> None:
+    assert person_remarked_on(text, lexicon) is None
