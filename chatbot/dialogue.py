@@ -133,6 +133,11 @@ class Dialogue(TurnActs):
             reply = self._answer(cleaned, gist, lexicon)
             if reply is not None:
                 return reply
+        if self.last_frames and (correcting or answers.is_correction(cleaned)):
+            # "no, on the bed" after "put the cup on the desk" moves the goal, not the search
+            reply = self._edit(cleaned, lexicon, correcting, only_places_held=True)
+            if reply is not None:
+                return reply
         hint = place_hint(cleaned, lexicon, self.sought) if self.last_frames else None
         if hint is not None and hint.sought:
             return self._take_hint(hint)

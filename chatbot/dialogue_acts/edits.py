@@ -41,6 +41,22 @@ def edited(
     return _replaced(fragment, tuple(frames), snapshot)
 
 
+def replaces_a_place(
+    fragment: Fragment, frames: Sequence[Frame], snapshot: KnowledgeSnapshot
+) -> bool:
+    """Return True for a correction naming a place where the task names one already
+    ("no, on the bed" after "put the cup on the desk"): no hint where to look."""
+    if fragment.mode is not Mode.REPLACE:
+        return False
+    places = [s for s in fragment.positive if s.part is Part.PLACE]
+    held = any(
+        _top(getattr(f, slot), snapshot) in ("room", "furniture")
+        for f in frames
+        for slot in ("goal", "source")
+    )
+    return bool(places) and held
+
+
 def _replaced(
     fragment: Fragment, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
 ) -> tuple[Frame, ...] | None:

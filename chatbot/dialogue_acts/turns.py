@@ -11,7 +11,7 @@ import re
 from abc import abstractmethod
 from dataclasses import dataclass, replace
 
-from chatbot.dialogue_acts.edits import edited
+from chatbot.dialogue_acts.edits import edited, replaces_a_place
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
 from chatbot.dialogue_acts.small_talk import (
@@ -138,12 +138,20 @@ class TurnActs:
         self.pending, self.last_frames, self.sought = None, (), ()
         self.stop_asked = True
 
-    def _edit(self, text: str, lexicon: Lexicon, correcting: bool) -> Reply | None:
-        """Return the replanned task after "Mary too", "actually three", "not James, Mary"."""
+    def _edit(
+        self, text: str, lexicon: Lexicon, correcting: bool, *, only_places_held: bool = False
+    ) -> Reply | None:
+        """Return the replanned task after "Mary too", "actually three", "not James, Mary".
+
+        ``only_places_held``: only a correction of a place the task already names.
+        """
         fragment = read_fragment(text, lexicon, self.discourse, correcting=correcting)
         if fragment is None:
             return None
-        frames = edited(fragment, self.last_frames, self.kb.snapshot())
+        snapshot = self.kb.snapshot()
+        if only_places_held and not replaces_a_place(fragment, self.last_frames, snapshot):
+            return None
+        frames = edited(fragment, self.last_frames, snapshot)
         if frames is None:
             return None
         remember_fragment(self.discourse, fragment, lexicon)

@@ -43,6 +43,14 @@ PARSES = {
 3 a a DET DT _ 4 det
 4 coke coke NOUN NN _ 1 obj
 """,
+    "put the cup on the desk": """
+1 put put VERB VB _ 0 root
+2 the the DET DT _ 3 det
+3 cup cup NOUN NN _ 1 obj
+4 on on ADP IN _ 6 case
+5 the the DET DT _ 6 det
+6 desk desk NOUN NN _ 1 obl
+""",
 }
 
 
@@ -133,3 +141,13 @@ def test_yes_thanks_to_a_confirmation_is_a_yes() -> None:
 def test_a_remark_on_a_person_gives_the_command_its_him(dialogue: Dialogue) -> None:
     reply = _say(dialogue, "James looks hungry, give him a coke")
     assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["james"]
+
+
+def test_no_and_a_place_moves_the_goal_even_while_searching(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "put the cup on the desk", "no, on the bed")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["bed"]
+
+
+def test_no_and_a_place_for_a_task_with_no_place_is_where_to_look(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "give Mary a coke", "no, in the cupboard")
+    assert reply.kind is ReplyKind.ACK and [f.goal for f in reply.frames] == ["mary"]
