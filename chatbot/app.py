@@ -16,11 +16,12 @@ from functools import partial
 from pathlib import Path
 from typing import ClassVar
 
-from textual import on
+from textual import events, on
 from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
+from textual.theme import Theme
 from textual.widgets import Footer, Input
 
 from chatbot import slash
@@ -43,8 +44,9 @@ from chatbot.tui.choices import ChoiceBar
 from chatbot.tui.conversation import Conversation, Speaker, Tone
 from chatbot.tui.history import InputHistory
 from chatbot.tui.knowledge_panel import KnowledgePanel
-from chatbot.tui.messages import ChoicePicked, SessionEventsWaiting
-from chatbot.tui.plan_panel import PlanPanel
+from chatbot.tui.messages import ChoicePicked, ScrollRequested, SessionEventsWaiting
+from chatbot.tui.plan_panel import LEGEND, PlanPanel
+from chatbot.tui.prefs import load_theme, save_theme
 from chatbot.tui.status_line import StatusLine
 
 WELCOME = 'Tell the robot what to do, for example "bring me a coke". /help lists the commands.'
@@ -52,6 +54,12 @@ UPDATE_INTERVAL_S = 0.05
 """The screen shows the backend's news at most this often (20 times a second)."""
 SHUTDOWN_GRACE_S = 1.0
 """How long past its own timeout a backend's shutdown may take before the app leaves."""
+LOADING_WORDS = ("loading", "building")
+"""What the backend says it is busy with before it can answer (not a task it works on)."""
+HISTORY_FILE = "history"
+PREFS_FILE = "chat.json"
+HISTORY_LINES = 500
+"""Lines the input history keeps, across runs."""
 KB_LISTING_LIMIT = 12
 """/kb lists this many beliefs and assumptions in the chat; the panel shows them all."""
 
@@ -61,19 +69,48 @@ class SemplanApp(App[None]):
 
     TITLE = "semplan"
     CSS_PATH = "tui/semplan.tcss"
+    HORIZONTAL_BREAKPOINTS = [
+        (0, "-narrow"),
+        (100, "-normal"),
+        (140, "-wide"),
+    ]
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("escape", "stop_task", "Stop task"),
+        Binding("escape", "stop_task", "Stop"),
         Binding("f1", "help", "Help"),
         Binding("f2", "toggle_plan", "Plan"),
         Binding("f3", "toggle_knowledge", "Knowledge"),
+        # priority: the screen binds tab too, unshown; this one the footer shows
+        Binding("tab", "focus_next", "Pane", priority=True),
+        Binding("shift+tab", "focus_previous", "Previous pane", show=False, priority=True),
+        Binding("pageup", "page_conversation(-1)", "Scroll", key_display="PgUp"),
+        Binding("pagedown", "page_conversation(1)", "Scroll down", show=False),
+        Binding("ctrl+c", "copy", "Copy", show=False),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
+    HELP_KEYS = (
+        ("PgUp/PgDn", "scroll the conversation (or the pane in focus)"),
+        ("Home/End", "top or end of the conversation (input empty, or pane in focus)"),
+        ("Tab", "next pane: plan, knowledge, conversation, back to the input"),
+        ("ctrl+c", "copy the selected text, else the robot's last line"),
+        ("ctrl+p", "command palette"),
+        ("up/down", "earlier lines you typed"),
+    )
 
-    def __init__(self, backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> None:
+    def __init__(
+        self,
+        backend: ChatBackend,
+        *,
+        shutdown_timeout_s: float = 5.0,
+        state_dir: Path | None = None,
+    ) -> None:
+        """``state_dir``: where the input history and the theme are kept (None: nowhere)."""
         super().__init__()
         self.backend = backend
         self.shutdown_timeout_s = shutdown_timeout_s
-        self.history = InputHistory()
+        self._prefs = None if state_dir is None else state_dir / PREFS_FILE
+        self.history = InputHistory(
+            HISTORY_LINES, None if state_dir is None else state_dir / HISTORY_FILE
+        )
         self.bridge = EventBridge(self)
         self._busy: list[str] = []
         self._next_update = 0.0
@@ -81,6 +118,12 @@ class SemplanApp(App[None]):
         self._shut_down = False
         self._quitting = False
         self._leaving = False
+        self._replace_asked: Path | None = None
+        self._told_loading = False
+        self._found_words = ""
+        self._found_before = 0
+        """/find again with the same words goes to the match before this entry."""
+        """The file /save was told exists: saving to it again replaces it."""
         self.shutdown_clean = True
         """False once the backend failed to shut down, or overran its time."""
 
@@ -94,13 +137,22 @@ class SemplanApp(App[None]):
                 yield PlanPanel(id="plan")
                 yield KnowledgePanel(id="knowledge")
         yield StatusLine(id="status")
-        yield Footer()
+        yield Footer(compact=True)
 
     def on_mount(self) -> None:
+        if self._prefs is not None:
+            saved = load_theme(self._prefs)
+            if saved in self.available_themes:
+                self.theme = saved
+            self.theme_changed_signal.subscribe(self, self._remember_theme)
         self.query_one(Conversation).add(Speaker.NOTE, WELCOME)
         self.query_one(ChatInput).focus()
         # Paint the first screen before the backend starts loading anything.
         self.call_after_refresh(self._call, "start the robot", self.backend.start, self.bridge.emit)
+
+    def _remember_theme(self, theme: Theme) -> None:
+        if self._prefs is not None:
+            save_theme(self._prefs, theme.name)
 
     # -- from the backend ------------------------------------------------------------
 
@@ -146,10 +198,12 @@ class SemplanApp(App[None]):
             case TaskEnded(success=success, text=text):
                 conversation.add(Speaker.ROBOT, text, Tone.SUCCESS if success else Tone.FAILURE)
                 self.query_one(ChoiceBar).clear()
+                self.query_one(StatusLine).show_idle()
 
     def _show_busy(self, is_busy: bool, what: str) -> None:
         if is_busy:
             self._busy.append(what)
+            self._told_loading = False
         elif what in self._busy:
             self._busy.remove(what)
         elif not what:
@@ -172,10 +226,21 @@ class SemplanApp(App[None]):
                 self.say(slash.resolve_answer(text, choices))
                 if note:
                     conversation.add(Speaker.NOTE, note)
+                self._say_when_it_will_answer()
             case slash.SlashCommand():
                 self.history.add(_command_text(line))
                 conversation.add(Speaker.USER, _command_text(line))
                 self.run_command(line)
+
+    def _say_when_it_will_answer(self) -> None:
+        # A line typed while the models load waits its turn; say so once, not a silence.
+        loading = [what for what in self._busy if what.startswith(LOADING_WORDS)]
+        if loading and not self._told_loading:
+            self._told_loading = True
+            self.query_one(Conversation).add(
+                Speaker.NOTE,
+                f"The robot is still {' and '.join(loading)}; it will answer as soon as it can.",
+            )
 
     @on(ChoicePicked)
     def pick_choice(self, event: ChoicePicked) -> None:
@@ -200,21 +265,61 @@ class SemplanApp(App[None]):
             case slash.Command.KB:
                 self._show_knowledge()
             case slash.Command.SAVE:
-                path = Path(line.argument or "").expanduser()
-                self._call(f"save {path}", self.backend.save_transcript, path)
+                self._save(Path(line.argument or "").expanduser())
             case slash.Command.RESET:
                 self._start_over()
                 self._call("reset", self.backend.reset)
             case slash.Command.WORLD:
                 self._load_world(Path(line.argument or "").expanduser())
+            case slash.Command.FIND:
+                self._find(line.argument or "")
             case slash.Command.QUIT:
                 self.run_worker(self.action_quit(), exclusive=True, group="quit")
 
-    def _load_world(self, path: Path) -> None:
-        if not path.is_file():
-            self.query_one(Conversation).add(Speaker.NOTE, f"There is no world file at {path}.")
+    def _find(self, words: str) -> None:
+        """Scroll to the newest earlier line with ``words``; again, to the one before."""
+        conversation = self.query_one(Conversation)
+        asked = len(conversation.entries()) - 1  # the /find line itself, just shown
+        entries = conversation.entries()
+        found = [i for i in conversation.find(words) if i < asked and not _is_find(entries[i][1])]
+        if words != self._found_words:
+            self._found_words, self._found_before = words, asked
+        earlier = [i for i in found if i < self._found_before]
+        if not found:
+            conversation.add(Speaker.NOTE, f"Nothing said so far has {words!r} in it.")
             return
-        self._start_over()
+        target = earlier[-1] if earlier else found[-1]  # past the oldest: round again
+        self._found_before = target
+        conversation.scroll_to_entry(target)
+        where = len(found) - found.index(target)
+        self.notify(f"{words!r}: match {where} of {len(found)}, newest first", timeout=3)
+
+    def _save(self, path: Path) -> None:
+        """Save the transcript; a file already there is replaced only when asked twice."""
+        conversation = self.query_one(Conversation)
+        if path.is_dir():
+            conversation.add(Speaker.NOTE, f"{path} is a folder; /save takes a file name.")
+            return
+        if path.exists() and self._replace_asked != path.resolve():
+            self._replace_asked = path.resolve()
+            conversation.add(
+                Speaker.NOTE,
+                f"{path} already exists. Type /save {path} again to replace it, "
+                "or save under another name.",
+            )
+            return
+        self._replace_asked = None
+        self._call(f"save {path}", self.backend.save_transcript, path)
+
+    def _load_world(self, path: Path) -> None:
+        conversation = self.query_one(Conversation)
+        if not path.is_file():
+            conversation.add(Speaker.NOTE, f"There is no world file at {path}.")
+            return
+        # The plan stays until the backend has built the new house: a file that does not
+        # load leaves the session as it was, and the backend says why.
+        self.query_one(ChoiceBar).clear()
+        conversation.add(Speaker.NOTE, f"Loading {path}…")
         self._call(f"load {path}", self.backend.load_world, path.resolve())
 
     def _start_over(self) -> None:
@@ -246,12 +351,54 @@ class SemplanApp(App[None]):
         self._call("stop the task", self.backend.stop_task)
 
     def action_help(self) -> None:
-        keys = tuple(
-            (self.get_key_display(b), b.description)
+        shown = tuple(
+            (self.get_key_display(b), b.description.lower())
             for b in self.BINDINGS
-            if isinstance(b, Binding)
-        ) + (("ctrl+p", "command palette"), ("up/down", "earlier lines"))
-        self.query_one(Conversation).add(Speaker.NOTE, "\n".join(slash.help_lines(keys)))
+            if isinstance(b, Binding) and b.show and b.key not in ("tab", "pageup")
+        )
+        keys = shown + self.HELP_KEYS
+        lines = (*slash.help_lines(keys), f"The plan's marks: {LEGEND}.")
+        self.query_one(Conversation).add(Speaker.NOTE, "\n".join(lines))
+
+    def action_page_conversation(self, direction: int) -> None:
+        conversation = self.query_one(Conversation)
+        if direction < 0:
+            conversation.scroll_page_up(animate=False)
+        else:
+            conversation.scroll_page_down(animate=False)
+
+    @on(ScrollRequested)
+    def scroll_conversation(self, event: ScrollRequested) -> None:
+        conversation = self.query_one(Conversation)
+        if event.to_end:
+            conversation.scroll_end(animate=False)
+        else:
+            conversation.scroll_home(animate=False)
+
+    def action_copy(self) -> None:
+        """Copy what is selected on the screen, else the robot's last line."""
+        text = self.screen.get_selected_text() or self.query_one(Conversation).last_from(
+            Speaker.ROBOT
+        )
+        if not text:
+            self.notify("Nothing to copy yet.", timeout=3)
+            return
+        self.copy_to_clipboard(text)
+        shown = text if len(text) <= 60 else text[:57] + "…"
+        self.notify(f"Copied: {shown}", timeout=3)
+
+    def on_key(self, event: events.Key) -> None:
+        # Typing while a pane has focus goes to the input line, as in a chat app.
+        focused = self.focused
+        if (
+            event.is_printable
+            and event.character
+            and isinstance(focused, Conversation | PlanPanel | KnowledgePanel)
+        ):
+            chat_input = self.query_one(ChatInput)
+            chat_input.focus()
+            chat_input.insert_text_at_cursor(event.character)
+            event.stop()
 
     def action_toggle_plan(self) -> None:
         self._toggle(self.query_one(PlanPanel))
@@ -326,6 +473,34 @@ class SemplanApp(App[None]):
             "Toggle knowledge panel", "Show or hide the knowledge", self.action_toggle_knowledge
         )
         yield SystemCommand("Help", "List the chat commands and keys", self.action_help)
+        yield SystemCommand(
+            "Save the conversation",
+            "Save this session as a transcript `semplan replay` runs (type the file name)",
+            partial(self._prefill, "/save "),
+        )
+        yield SystemCommand(
+            "Load another world",
+            "Start again in another world file (type its name)",
+            partial(self._prefill, "/world "),
+        )
+        yield SystemCommand(
+            "Reset", "Forget this session and start again in the same world", self._reset
+        )
+
+    def _prefill(self, text: str) -> None:
+        """Put a /command that needs a file in the input line, for the person to finish."""
+        chat_input = self.query_one(ChatInput)
+        chat_input.value = text
+        chat_input.cursor_position = len(text)
+        chat_input.focus()
+
+    def _reset(self) -> None:
+        self.query_one(Conversation).add(Speaker.USER, "/reset")
+        self.run_command(slash.SlashCommand(slash.Command.RESET))
+
+
+def _is_find(text: str) -> bool:
+    return text.startswith(f"/{slash.Command.FIND} ")
 
 
 def _command_text(line: slash.SlashCommand) -> str:
@@ -341,6 +516,9 @@ def _listing(lead: str, lines: tuple[str, ...]) -> str:
     return f"{lead}: {shown}{tail}"
 
 
-def make_app(backend: ChatBackend, *, shutdown_timeout_s: float = 5.0) -> SemplanApp:
-    """Return the chat app driving ``backend`` (it is started once the screen shows)."""
-    return SemplanApp(backend, shutdown_timeout_s=shutdown_timeout_s)
+def make_app(
+    backend: ChatBackend, *, shutdown_timeout_s: float = 5.0, state_dir: Path | None = None
+) -> SemplanApp:
+    """Return the chat app driving ``backend`` (it is started once the screen shows);
+    with ``state_dir`` it keeps the input history and the theme there between runs."""
+    return SemplanApp(backend, shutdown_timeout_s=shutdown_timeout_s, state_dir=state_dir)

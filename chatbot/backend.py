@@ -10,27 +10,41 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
+import threading
+from collections.abc import Callable, Mapping
+from concurrent.futures import Future
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
-from chatbot.engine import RobotSession
 from chatbot.session import (
     BackendError,
     Busy,
     Emit,
+    PlanShown,
     RerunMode,
     RerunTarget,
     RobotSaid,
     SessionWorker,
+    default_state_dir,
+    describe_error,
 )
 from chatbot.transcript_writer import save_transcript
 from kb.resume import wake_up
 from kb.store import KnowledgeBase, default_kb_path
 from kb.world import default_world_path, load_world
-from kb.worldspec import WorldSpec
+from kb.worldspec import WorldError, WorldSpec
+from sim.layout import SimError
+
+if TYPE_CHECKING:  # chatbot.engine loads the planner and the dialogue: in the worker, later
+    from chatbot.engine import RobotSession
+
+LOADING_MODELS = "loading the language models"
+BUILDING_HOUSE = "building the house"
+T = TypeVar("T")
 
 GREETING = (
-    "Hello! I'm ready. Tell me what to do, e.g. \"bring me a coke\" or "
+    'Hello! I\'m ready. Tell me what to do, e.g. "bring me a coke" or '
     '"give Mary two apples". Type /help for the commands.'
 )
 
@@ -43,7 +57,21 @@ def make_backend(args: argparse.Namespace) -> SimBackend:
         rerun=args.rerun,
         speaker=args.speaker,
         models=getattr(args, "models", None),
+        sim_output=sim_log_path(os.environ),
     )
+
+
+def sim_log_path(environ: Mapping[str, str]) -> Path | None:
+    """Return the file the simulator's prints go to during a chat (None: cannot be made).
+
+    Never the terminal: pybullet's C prints would land on Textual's screen.
+    """
+    path = default_state_dir(environ) / "sim.log"
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return Path(os.devnull)
+    return path
 
 
 class SimBackend:
@@ -57,7 +85,9 @@ class SimBackend:
         rerun: RerunTarget,
         speaker: str | None = None,
         models: Path | None = None,
+        sim_output: Path | None = None,
     ) -> None:
+        """``sim_output``: where the simulator's child process prints (None: stderr)."""
         self.world_path = world_path or default_world_path()
         self.kb_path = kb_path if kb_path is not None else default_kb_path()
         self.rerun = rerun
@@ -70,6 +100,9 @@ class SimBackend:
         self._parser: Any = None
         self._recorder: Any = None
         self._world: WorldSpec | None = None
+        self._boot_error: str | None = None
+        """Why the start failed, until a world loads."""
+        self.sim_output = sim_output
 
     # -- ChatBackend -------------------------------------------------------------------
 
@@ -80,18 +113,33 @@ class SimBackend:
         self._worker.post(self._boot)
 
     def submit(self, text: str) -> None:
-        self._post(lambda: self._require_session().handle(text))
+        def handle() -> None:
+            self._record_person(text)
+            self._require_session().handle(text)
+
+        self._post(handle)
 
     def stop_task(self) -> None:
+        self._record_person("/stop")
         session = self._session
         if session is not None and session.busy:
+            # Kept as the line a transcript replays: "stop" once as many steps ended.
+            from chatbot.engine import TurnRecord
+
+            session.turns.append(TurnRecord("stop", after_steps=session.views.steps_done))
             session.stop()
             session.say("Stopping after the current step.")
         else:
             self._emit(RobotSaid("I'm not doing anything right now."))
 
     def explain(self) -> None:
+        self._record_person("/why")
         self._post(lambda: self._require_session().handle("why?"))
+
+    def _record_person(self, text: str) -> None:
+        """Log what the person said to the recording (the robot's lines: _open_recorder)."""
+        if self._recorder is not None:
+            self._recorder.log_person(text)
 
     def save_transcript(self, path: Path) -> None:
         def save() -> None:
@@ -130,18 +178,45 @@ class SimBackend:
 
     def _require_session(self) -> RobotSession:
         if self._session is None:
+            if self._boot_error is not None:
+                raise RuntimeError(
+                    f"I have no house to work in ({self._boot_error}); load one with /world FILE"
+                )
             raise RuntimeError("I'm still starting up; try again in a moment")
         return self._session
 
     def _boot(self) -> None:
-        self._emit(Busy(True, "loading the language models"))
-        from chatbot.nlu.pipeline import load_parser
+        """Load the parser while the house is built beside it, in the child process."""
+        self._emit(Busy(True, LOADING_MODELS))
+        self._emit(Busy(True, BUILDING_HOUSE))
+        building: Future[tuple[WorldSpec, Any]] | None = None
+        try:
+            world = load_world(self.world_path)
+            # The child builds the house in its own process while rerun, the KB and
+            # stanza load here: the robot is ready when the slower side is, not after both.
+            building = _in_thread(lambda: (world, self._build_robot(world)))
+            self._recorder = self._open_recorder()
+            self._open_kb()
+            from chatbot.nlu.pipeline import load_parser
 
-        self._parser = load_parser(self.models)
-        self._emit(Busy(True, "building the house"))
-        self._recorder = self._open_recorder()
-        self._rebuild(self.world_path, forget=False)
-        self._emit(Busy(False, ""))
+            self._parser = load_parser(self.models)
+            self._emit(Busy(False, LOADING_MODELS))
+            built = building.result()
+            self._install(self.world_path, *built, forget=False)
+        except Exception as error:
+            if building is not None and building.exception() is None:
+                building.result()[1].close()
+            self._boot_error = describe_error(error)
+            self._emit(
+                BackendError(
+                    f"I could not start: {self._boot_error}. "
+                    "Load another world with /world FILE, or /quit."
+                )
+            )
+            return
+        finally:
+            self._emit(Busy(False, LOADING_MODELS))
+            self._emit(Busy(False, BUILDING_HOUSE))
         if self._recorder is not None and self.rerun.mode is RerunMode.SAVE:
             self._emit(RobotSaid(f"Recording to {self.rerun.path} (open it with `rerun`)."))
         self._emit(RobotSaid(GREETING))
@@ -154,20 +229,65 @@ class SimBackend:
         mode = "spawn" if self.rerun.mode is RerunMode.SPAWN else f"save:{self.rerun.path}"
         if self.rerun.path is not None:
             self.rerun.path.parent.mkdir(parents=True, exist_ok=True)
-        return open_recorder(mode)
+        recorder = open_recorder(mode)
+        if recorder is not None:  # every robot line goes into the recording as it is shown
+            from chatbot.telemetry import recording_emit
+
+            self._emit = recording_emit(recorder, self._emit)
+        return recorder
 
     def _rebuild(self, world_path: Path, *, forget: bool) -> None:
-        """(Re)build the house and the session; keep the KB unless told to forget."""
-        from sim.robot import SimRobot
+        """(Re)build the house and the session; keep the KB unless told to forget.
 
-        world = load_world(world_path)
-        old, self._session = self._session, None
-        if old is not None:
-            old.close()
+        A world file that cannot be read or built leaves the session as it was.
+        """
+        try:
+            world = load_world(world_path)
+            self._open_kb()
+            if self._parser is None:
+                from chatbot.nlu.pipeline import load_parser
+
+                self._parser = load_parser(self.models)
+            robot = self._build_robot(world)
+        except (WorldError, SimError, OSError) as error:
+            kept = "" if self._session is None else " I kept the house I had."
+            self._emit(BackendError(f"I cannot use that world: {describe_error(error)}.{kept}"))
+            return
+        self._install(world_path, world, robot, forget=forget)
+        self._boot_error = None
+        self._emit(Busy(False, ""))  # nothing is loading any more, whatever was before
+        self._session_say(f"I start afresh in {world.name.replace('_', ' ')}.")
+
+    def _session_say(self, text: str) -> None:
+        if self._session is not None:
+            self._session.say(text)
+
+    def _open_kb(self) -> KnowledgeBase:
         if self._kb is None:
             # Held while the chat runs: another task on this KB is told who holds it.
             self._kb = KnowledgeBase(self.kb_path, exclusive=True)
-        kb = self._kb
+        return self._kb
+
+    def _build_robot(self, world: WorldSpec) -> Any:
+        """Return the simulated robot for ``world``, its child's prints in the log file."""
+        from sim.robot import SimRobot
+
+        # The sink looks the recorder up per frame: the house may be built before the
+        # recorder is open (they start side by side); frames before that are not kept.
+        sink = None if self.rerun.mode is RerunMode.OFF else self._log_frame
+        return SimRobot(world, frame_sink=sink, output=self.sim_output)
+
+    def _log_frame(self, frame: Any) -> None:
+        recorder = self._recorder
+        if recorder is not None:
+            recorder.log_frame(frame)
+
+    def _install(self, world_path: Path, world: WorldSpec, robot: Any, *, forget: bool) -> None:
+        """Make a session on ``robot``, closing the old one; the KB follows the world."""
+        old, self._session = self._session, None
+        if old is not None:
+            old.close()
+        kb = self._open_kb()
         if forget or kb.world_name != world.name:
             kb.reset(world)
         else:
@@ -175,8 +295,6 @@ class SimBackend:
             wake_up(kb, world.knowledge.robot)
         if self.speaker is not None:
             kb.set_speaker(self.speaker)
-        sink = self._recorder.log_frame if self._recorder is not None else None
-        robot = SimRobot(world, frame_sink=sink)
         listeners: tuple[Any, ...] = ()
         knowledge = None
         if self._recorder is not None:
@@ -186,10 +304,25 @@ class SimBackend:
             listeners = (ExecutiveRecorder(self._recorder),)
             knowledge = KnowledgeRecorder(self._recorder)
         self.world_path, self._world = world_path, world
+        from chatbot.engine import RobotSession
+
         self._session = RobotSession(
             kb, self._parser, robot, self._emit, listeners=listeners, knowledge_listener=knowledge
         )
+        self._emit(PlanShown(()))  # a new session has no plan yet
         self._session.views.show_knowledge()
         self._session.views.show_status()
-        if forget:
-            self._session.say(f"I start afresh in {world.name.replace('_', ' ')}.")
+
+
+def _in_thread(job: Callable[[], T]) -> Future[T]:
+    """Run ``job`` in a daemon thread and return its future (no pool to shut down)."""
+    future: Future[T] = Future()
+
+    def run() -> None:
+        try:
+            future.set_result(job())
+        except BaseException as error:
+            future.set_exception(error)
+
+    threading.Thread(target=run, name="semplan-build-house", daemon=True).start()
+    return future

@@ -48,9 +48,19 @@ class EventViews:
         self.current: str | None = None
         self._last_conflict = ""
 
+    @property
+    def steps_done(self) -> int:
+        """Steps of this task that ended, done or failed, across its replans.
+
+        The same count a transcript's ``after_steps`` means: a line said now replays
+        once that many steps have ended.
+        """
+        return sum(1 for row in self.rows if row.status in (StepState.DONE, StepState.FAILED))
+
     def show(self, event: ev.ExecutiveEvent) -> str | None:
         """Update the views for one event; return a robot line to say, if any."""
         if isinstance(event, ev.Planned):
+            self.current = None  # a new task: the last one's step is over
             self._new_plan(event.plan, keep_history=False)
             self._share_knowledge()
             return None

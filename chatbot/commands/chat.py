@@ -20,6 +20,7 @@ from chatbot.session import (
     RerunMode,
     RerunTarget,
     default_recordings_dir,
+    default_state_dir,
     describe_error,
     parse_rerun_option,
     session_recording_target,
@@ -75,6 +76,7 @@ def resolve_options(
     world = default_world_path() if args.world is None else args.world.expanduser()
     if not world.is_file():
         raise ChatOptionError(f"there is no world file at {world}")
+    check_world(world)
     try:
         rerun = (
             session_recording_target(environ, now)
@@ -95,6 +97,21 @@ def resolve_options(
     return argparse.Namespace(
         **{**vars(args), "world": world, "rerun": rerun, "speaker": speaker, "kb": kb}
     )
+
+
+def check_world(path: Path) -> None:
+    """Read the world file once before the chat starts; ChatOptionError (file:line) if bad.
+
+    A chat that opened on a world it cannot use would only say so inside the screen and
+    wait; a person who mistyped the file is better told at once, with the line.
+    """
+    from kb.world import load_world
+    from kb.worldspec import WorldError
+
+    try:
+        load_world(path)
+    except WorldError as error:
+        raise ChatOptionError(str(error)) from None
 
 
 def prepare_recording(target: RerunTarget) -> None:
@@ -145,7 +162,9 @@ def run_app(backend: ChatBackend, rerun: RerunTarget) -> int:
     """Run the chat in this terminal until the person quits; say where the recording is."""
     from chatbot.app import make_app  # Textual loads only for the chat
 
-    app = make_app(backend, shutdown_timeout_s=SHUTDOWN_TIMEOUT_S)
+    app = make_app(
+        backend, shutdown_timeout_s=SHUTDOWN_TIMEOUT_S, state_dir=default_state_dir(os.environ)
+    )
     try:
         app.run()
     finally:

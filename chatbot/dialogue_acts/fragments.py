@@ -16,6 +16,7 @@ from enum import StrEnum
 from chatbot.nlu.answers import longest_at, words_of
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 
@@ -29,6 +30,10 @@ class Mode(StrEnum):
     """The last task with what the fragment names instead ("actually three")."""
     SWAP = "swap"
     """The things of the last two tasks exchanged ("the other way round")."""
+    FIRST = "first"
+    """The tasks with what the fragment names done before the others ("the water first")."""
+    LAST = "last"
+    """The tasks with what the fragment names done after the others ("Mary last")."""
     REFINE = "refine"
     """A kind of the thing asked for, said alone: "a pepsi" after "something to drink"."""
 
@@ -113,6 +118,10 @@ _MARKERS: dict[tuple[str, ...], Mode] = {
     ("swap", "them"): Mode.SWAP,
     ("switch", "them"): Mode.SWAP,
     ("vice", "versa"): Mode.SWAP,
+    ("first",): Mode.FIRST,
+    ("before", "that"): Mode.FIRST,
+    ("last",): Mode.LAST,
+    ("at", "the", "end"): Mode.LAST,
 }
 _STARTS: dict[str, Mode] = {"and": Mode.ADD, "then": Mode.ADD}
 """Words that add to the task only when they open the fragment ("and for Mary?")."""
@@ -169,7 +178,7 @@ def read_fragment(
 
     ``correcting``: a lead-in ("no wait", "sorry") said it corrects the task.
     """
-    words = words_of(text)
+    words = _mended(words_of(text), lexicon)
     reading = _Reading(lexicon, discourse)
     index = 0
     while index < len(words):
@@ -187,11 +196,37 @@ def read_fragment(
     return Fragment(mode, tuple(said)) if mode is not None else None
 
 
+def _mended(words: list[str], lexicon: Lexicon) -> list[str]:
+    """Return the words with a slip in a word of a known phrase mended ("the dinning
+    table"): only a word no rule here knows, one slip from exactly one phrase word."""
+    vocabulary = {w for phrase in (*lexicon.type_words, *lexicon.entity_words)
+                  for w in phrase.split()}
+    known = (vocabulary | _FILLERS | _WANTING | _NEGATIONS | _PREPOSITIONS | set(_ARTICLES)
+             | {w for marker in _MARKERS for w in marker})
+    out = []
+    for word in words:
+        if len(word) < MIN_LENGTH or word in known or not word.isalpha() or _is_word(word):
+            out.append(word)
+            continue
+        near = [w for w in vocabulary if slips_between(word, w, 1) <= 1]
+        out.append(near[0] if len(near) == 1 else word)
+    return out
+
+
+def _is_word(word: str) -> bool:
+    """Return True for a colour, a size, a number or a verb: no slip to mend."""
+    return bool(colour_of(word) or size_of(word) or number_value([word]) is not None
+                or verb_action(word) is not None)
+
+
 def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     """Read the words at ``index``; return how many were used, None if they fit nothing."""
     word = words[index]
     if index == 0 and word in _STARTS:
         reading.modes.add(_STARTS[word])
+        return 1
+    if word == "then" and index == len(words) - 1 and index > 0:
+        reading.modes.add(Mode.REPLACE)  # "on the guest bed then": in that case, this
         return 1
     marker = _marker_at(words, index)
     if marker is not None:
@@ -300,6 +335,9 @@ def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:
 
 
 def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | None:
+    for order in (Mode.FIRST, Mode.LAST):
+        if order in modes and not modes - {order} and not any(s.negated for s in said):
+            return order
     if Mode.REPLACE in modes or any(s.negated for s in said):
         return Mode.REPLACE
     if Mode.ADD in modes:

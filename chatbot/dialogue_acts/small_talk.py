@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from enum import StrEnum
 
-from chatbot.nlu.answers import words_of
+from chatbot.nlu.answers import longest_at, words_of
+from kb.lexicon import Lexicon
 
 
 class Chat(StrEnum):
@@ -13,6 +14,8 @@ class Chat(StrEnum):
     THANKS = "thanks"
     PRAISE = "praise"
     GREETING = "greeting"
+    FEELING = "feeling"
+    """"I'm so tired", "it's hot today": how the person is, with nothing asked."""
     LAUGH = "laugh"
     """"haha", "just kidding": nothing to do and nothing to refuse."""
 
@@ -35,7 +38,22 @@ _REPLIES = {
     Chat.PRAISE: "Glad to help.",
     Chat.GREETING: "Hello! Tell me what to do.",
     Chat.LAUGH: "OK.",
+    Chat.FEELING: "I see. Tell me if I can bring you something.",
 }
+
+
+_BEING = frozenset({"i'm", "im", "i", "am", "it's", "its", "it", "is", "feel", "feeling",
+                    "so", "very", "really", "quite", "a", "bit", "little", "kind", "of",
+                    "today", "outside", "in", "here", "ugh", "oh", "wow", "man", "pretty",
+                    "kinda", "sooo", "too", "just", "bored", "tired", "sleepy", "exhausted",
+                    "sad", "happy", "fine", "okay", "ok", "good", "great", "lonely", "busy",
+                    "hot", "cold", "warm", "sunny", "rainy", "nice", "lovely", "boring",
+                    "late", "early", "stressed", "worn", "out", "weather", "the", "sick",
+                    "grumpy", "excited", "well"})
+_FEELINGS = frozenset({"bored", "tired", "sleepy", "exhausted", "sad", "happy", "lonely", "busy",
+                       "hot", "cold", "warm", "sunny", "rainy", "boring", "stressed", "sick",
+                       "grumpy", "excited", "late", "early"})
+"""How a person or the day is. Hunger and thirst are needs, read as requests elsewhere."""
 
 
 def small_talk(text: str) -> Chat | None:
@@ -46,6 +64,8 @@ def small_talk(text: str) -> Chat | None:
     words = words_of(text)
     if not words:
         return None
+    if all(w in _BEING for w in words) and any(w in _FEELINGS for w in words):
+        return Chat.FEELING
     if any(w not in _THANKS | _PRAISE | _GREETING | _SOFTENERS for w in words):
         return None
     if any(w in _THANKS for w in words):
@@ -67,3 +87,23 @@ def answer_to(chat: Chat) -> str:
 def said_before(chat: Chat) -> str:
     """Return the robot's words to small talk said before a command ("Hello! Bring ...")."""
     return "Hello!" if chat is Chat.GREETING else ""
+
+
+_SEEMING = frozenset({"looks", "look", "seems", "seem", "is", "feels", "feel", "s", "got",
+                      "gets", "getting", "must", "be"})
+_STATES = _FEELINGS | {"hungry", "thirsty", "starving", "parched", "peckish", "ill", "unwell"}
+
+
+def person_remarked_on(text: str, lexicon: Lexicon) -> str | None:
+    """Return the person a remark is about ("James looks hungry", "Mary's so tired"), the
+    reason for a command said with it; None if the text is no such remark."""
+    words = words_of(text.replace("'s ", " 's "))  # "Alex's thirsty": alex, s, thirsty
+    match = longest_at(words, 0, lexicon) if words else None
+    if match is None or match[1].top != "human" or not match[1].is_entity:
+        return None
+    rest = words[match[0]:]
+    if not rest or rest[-1] not in _STATES:
+        return None
+    if all(w in _SEEMING or w in _BEING or w in _STATES for w in rest[:-1]):
+        return match[1].name
+    return None

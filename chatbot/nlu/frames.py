@@ -39,6 +39,7 @@ from chatbot.nlu.verb_senses import is_stay_verb
 from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
+from kb.lexicon_words import HANDING_VERBS, MEETING_VERBS, PLACEHOLDER_WORDS
 
 FROM_CASES = frozenset({"from", "off", "out of", "off of", "away from", "from off", "out"})
 TO_CASES = frozenset({"to", "into", "onto", "towards", "toward", "in to", "on to", "up to"})
@@ -121,7 +122,7 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         if twice is not None:
             problems.append(twice)
         for slots in expand(draft, one=twice is not None):
-            resolved = bind_slots(slots, draft.action, discourse)
+            resolved = _one_of_nothing_unsaid(bind_slots(slots, draft.action, discourse))
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
             if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER:
@@ -146,6 +147,15 @@ def _only_leads_in(clause: Clause, later: list[Clause]) -> bool:
         and not clause.adverbs
         and any(c.sentence == clause.sentence and c.action is not None for c in later)
     )
+
+
+def _one_of_nothing_unsaid(slots: SlotMentions) -> SlotMentions:
+    """Return the slots with a "one" that refers to nothing said before left out: "give
+    James one" then asks what to give, as "give James something" does."""
+    thing = slots.object
+    if thing is None or thing.name is not None or thing.text.lower() not in ("one", "ones"):
+        return slots
+    return replace(slots, object=None)
 
 
 def _has_own_place(clause: Clause) -> bool:
@@ -206,7 +216,11 @@ def _roles(clause: Clause) -> Draft:
         # "find me a knife": the person it is found for is not what is sought
         things = [a for a in core if not (a.relation == "iobj" and is_personal(a.mention))]
         draft.objects = with_loose_conjuncts(things or core)  # "find the remote, the book"
-        sought = [a for a in cased if a.case == "for"]
+        # "look for Mary"; "meet up with Mary": whom to meet
+        sought = [a for a in cased if a.case == "for" or (
+            clause.lemma in MEETING_VERBS and (a.case or "").endswith("with")
+            and is_personal(a.mention)
+        )]
         if sought and (not draft.objects or draft.objects[0].mention.top in ("room", "furniture")):
             draft.source = draft.objects[0] if draft.objects else None
             draft.objects = sought[:1]
@@ -247,6 +261,8 @@ def _roles(clause: Clause) -> Draft:
     if said_to and (recipient is None or not recipient.mention.negated):
         draft.recipients = said_to  # "to Mary, not to James": James gets nothing
     _nested_places(draft, action)
+    # "bring Alex something (from the kitchen)": a recipient and a place, but no thing
+    draft.objects = [a for a in draft.objects if a.mention.text.lower() not in PLACEHOLDER_WORDS]
     if recipient is not None and draft.goal is None:
         draft.goal = recipient
     elif recipient is not None and action in (Action.GIVE, Action.BRING, Action.GET):
@@ -356,6 +372,13 @@ def _frame(draft: Draft, slots: SlotMentions, index: int) -> tuple[Frame, list[P
     if action is Action.MOVE and names["goal"] is None and draft.clause.lemma == "come":
         names["goal"] = SPEAKER
     check_frame(draft.action, draft.clause.verb.text, slots, names, index, problems)
+    handed_to = slots.goal.top if slots.goal is not None else None
+    if draft.clause.lemma in HANDING_VERBS and handed_to in ("furniture", "room"):
+        # "give the apple to the sofa": a place takes nothing from the robot's hand
+        assert slots.goal is not None
+        problems.append(
+            Problem(ProblemKind.IMPOSSIBLE, slots.goal.text, index, "goal", "not a person")
+        )
     modifiers = frame_modifiers(draft.clause.negated, slots, names, problems, index)
     frame = Frame(
         action=action,

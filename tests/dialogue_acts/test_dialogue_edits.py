@@ -31,6 +31,26 @@ PARSES = {
 3 a a DET DT _ 4 det
 4 beer beer NOUN NN _ 1 obj
 """,
+    "give it to him": """
+1 give give VERB VB _ 0 root
+2 it it PRON PRP _ 1 obj
+3 to to ADP IN _ 4 case
+4 him he PRON PRP _ 1 obl
+""",
+    "give him a coke": """
+1 give give VERB VB _ 0 root
+2 him he PRON PRP _ 1 iobj
+3 a a DET DT _ 4 det
+4 coke coke NOUN NN _ 1 obj
+""",
+    "put the cup on the desk": """
+1 put put VERB VB _ 0 root
+2 the the DET DT _ 3 det
+3 cup cup NOUN NN _ 1 obj
+4 on on ADP IN _ 6 case
+5 the the DET DT _ 6 det
+6 desk desk NOUN NN _ 1 obl
+""",
 }
 
 
@@ -98,3 +118,36 @@ def test_thanks_is_acknowledged_and_keeps_the_task(dialogue: Dialogue) -> None:
 def test_the_person_a_correction_names_is_a_referent(dialogue: Dialogue) -> None:
     _say(dialogue, "give Mary a coke", "No, not Mary, James.")
     assert dialogue.discourse.mentions[-1].name == "james"
+
+
+def test_a_fragment_then_a_command_gives_the_command_its_referents(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "give Mary a coke", "James is better, give it to him")
+    assert reply.kind is ReplyKind.PLAN
+    assert [(f.object, f.goal) for f in reply.frames] == [("coke", "james")]
+
+
+def test_a_person_then_is_the_person_instead(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "give Mary a coke", "ok, James then")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["james"]
+
+
+def test_yes_thanks_to_a_confirmation_is_a_yes() -> None:
+    confirming = Dialogue(KnowledgeBase.from_world(load_world(None)), TableParser(),
+                          Planner(time_limit_s=20), confirm=True)
+    assert _say(confirming, "give Mary a coke").kind is ReplyKind.QUESTION
+    assert _say(confirming, "yes thanks").kind is ReplyKind.PLAN
+
+
+def test_a_remark_on_a_person_gives_the_command_its_him(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "James looks hungry, give him a coke")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["james"]
+
+
+def test_no_and_a_place_moves_the_goal_even_while_searching(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "put the cup on the desk", "no, on the bed")
+    assert reply.kind is ReplyKind.PLAN and [f.goal for f in reply.frames] == ["bed"]
+
+
+def test_no_and_a_place_for_a_task_with_no_place_is_where_to_look(dialogue: Dialogue) -> None:
+    reply = _say(dialogue, "give Mary a coke", "no, in the cupboard")
+    assert reply.kind is ReplyKind.ACK and [f.goal for f in reply.frames] == ["mary"]

@@ -58,3 +58,33 @@ def test_a_need_denied_asks_for_nothing(understander: Understander) -> None:
 
 def test_someone_elses_hunger_is_no_request(understander: Understander) -> None:
     assert not read(understander, "Mary is hungry.").frames
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Hey robot, I was wondering if you could bring me a beer",
+        "Could you please, if it's not too much trouble, bring me a beer?",
+        "Good morning! Please bring me a beer.",
+        "plese bring me a beer",
+    ],
+)
+def test_more_courtesies_leave_the_command_whole(understander: Understander, text: str) -> None:
+    understanding = read(understander, text)
+    assert understanding.unread == (), understanding.to_json()
+    assert frames_of(understander, text) == [("bring", "beer", None, "speaker")]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("bring james a bowl pls", ("bring", "bowl", None, "james")),
+        ("give james the cup thanks", ("give", "cup", None, "james")),
+        ("gimme the book", ("give", "book", None, "speaker")),
+    ],
+)
+def test_a_courtesy_closing_the_command_is_not_the_thing(
+    understander: Understander, text: str, expected: tuple[object, ...]
+) -> None:
+    assert frames_of(understander, text) == [expected]
+    assert read(understander, text).unread == ()

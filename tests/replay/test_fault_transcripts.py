@@ -11,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from robot_words import internal_names
 
 from chatbot.nlu.pipeline import load_parser
 from chatbot.nlu.understand import Parser
@@ -40,3 +41,4 @@ def test_a_failure_ending_is_checked_against_what_happened(path: Path) -> None:
 def test_the_fault_transcript_passes(path: Path, parser: Parser) -> None:
     result = replay(path, parser)
     assert result.passed, "\n".join([*result.failures, "robot said:", *result.said])
+    assert not internal_names(result.said), internal_names(result.said)

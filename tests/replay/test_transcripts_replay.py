@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from robot_words import internal_names
 
 from chatbot.nlu.pipeline import load_parser
 from chatbot.nlu.understand import Parser
@@ -32,3 +33,4 @@ def test_there_are_the_five_scenarios_and_ten_more() -> None:
 def test_the_transcript_passes(path: Path, parser: Parser) -> None:
     result = replay(path, parser)
     assert result.passed, "\n".join([*result.failures, "robot said:", *result.said])
+    assert not internal_names(result.said), internal_names(result.said)

@@ -1,0 +1,150 @@
+"""Starting the chat and changing its world: a bad file is told at once and loses nothing."""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+import pytest
+from textual.pilot import Pilot
+from tui_helpers import SIZE, lines_from, wait_until
+from tui_scripted_backend import ScriptedBackend
+
+from chatbot.app import SemplanApp, make_app
+from chatbot.backend import SimBackend
+from chatbot.cli import main
+from chatbot.session import (
+    BackendError,
+    Busy,
+    RerunMode,
+    RerunTarget,
+    RobotStatus,
+    SessionEvent,
+    TaskEnded,
+)
+from chatbot.tui.conversation import Speaker
+from chatbot.tui.status_line import StatusLine
+from kb.world import default_world_path, load_world
+from sim.robot import SimRobot
+
+App = tuple[SemplanApp, Pilot[None]]
+BAD_YAML = "name: bad\nrooms: [\n"
+
+
+def bad_world(tmp_path: Path) -> Path:
+    path = tmp_path / "bad.yaml"
+    path.write_text(BAD_YAML)
+    return path
+
+
+def test_a_bad_world_at_start_exits_2_naming_the_file_and_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = bad_world(tmp_path)
+    assert main(["chat", "--world", str(path), "--rerun", "off"]) == 2
+    assert f"{path}:3:" in capsys.readouterr().err
+
+
+def test_a_bad_world_file_later_keeps_the_session_and_says_why(tmp_path: Path) -> None:
+    backend = SimBackend(
+        world_path=None, kb_path=tmp_path / "kb.sqlite", rerun=RerunTarget(RerunMode.OFF)
+    )
+    heard: list[SessionEvent] = []
+    backend._emit = heard.append
+    running = object()
+    backend._session = running  # type: ignore[assignment]
+    backend._rebuild(bad_world(tmp_path), forget=True)
+    assert backend._session is running
+    assert backend.world_path == default_world_path()
+    errors = [e.text for e in heard if isinstance(e, BackendError)]
+    assert len(errors) == 1 and "bad.yaml:3:" in errors[0] and "kept the house" in errors[0]
+
+
+def test_the_simulator_child_prints_into_its_log_not_the_terminal(
+    tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    log = tmp_path / "sim.log"
+    with SimRobot(load_world(default_world_path()), output=log):
+        pass
+    printed = capfd.readouterr()
+    assert "pybullet" not in printed.out + printed.err
+    assert "pybullet build time" in log.read_text()
+
+
+async def test_the_status_says_idle_once_the_task_ended(started: App) -> None:
+    app, pilot = started
+    app.apply_event(RobotStatus("study", (), "go to the kitchen"))
+    app.apply_event(TaskEnded(True, "Done."))
+    await pilot.pause()
+    status = app.query_one(StatusLine)
+    assert status.robot is not None and status.robot.step is None
+    assert "step: idle" in str(status.render())
+    assert "Done." in lines_from(app, Speaker.ROBOT)
+
+
+def crowded_world(tmp_path: Path) -> Path:
+    """The default house with more bowls on the nightstand than fit: it reads, but the
+    simulator cannot build it."""
+    text = default_world_path().read_text()
+    bowls = "".join(
+        f"    - {{id: extra_bowl{n}, type: bowl, on: nightstand, colour: blue, size: big}}\n"
+        for n in range(40)
+    )
+    marker = "  objects:\n    # kitchen table"
+    assert marker in text
+    path = tmp_path / "crowded.yaml"
+    path.write_text(text.replace(marker, "  objects:\n" + bowls + "    # kitchen table", 1))
+    return path
+
+
+def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import chatbot.nlu.pipeline
+
+    monkeypatch.setattr(chatbot.nlu.pipeline, "load_parser", lambda models=None: object())
+    backend = SimBackend(
+        world_path=crowded_world(tmp_path),
+        kb_path=tmp_path / "kb.sqlite",
+        rerun=RerunTarget(RerunMode.OFF),
+        sim_output=tmp_path / "sim.log",
+    )
+    heard: list[SessionEvent] = []
+    news = threading.Condition()
+
+    def emit(event: SessionEvent) -> None:
+        with news:
+            heard.append(event)
+            news.notify_all()
+
+    def said(text: str) -> bool:
+        return any(text in getattr(e, "text", "") for e in heard)
+
+    backend.start(emit)
+    try:
+        with news:
+            assert news.wait_for(lambda: said("I could not start"), 60), heard
+        busy = [e for e in heard if isinstance(e, Busy)]
+        assert busy and not busy[-1].is_busy  # nothing left spinning
+        assert said("/world FILE")
+        backend.load_world(default_world_path())
+        with news:
+            assert news.wait_for(lambda: said("I start afresh in default house"), 60), heard
+        assert backend._session is not None
+    finally:
+        backend.shutdown(10.0)
+
+
+async def test_a_line_typed_while_loading_is_told_it_will_be_answered_once() -> None:
+    backend = ScriptedBackend(hold=True)
+    app = make_app(backend)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: bool(app.query_one(StatusLine).busy))
+        for line in ("go to the kitchen", "and then the study"):
+            await pilot.press(*line, "enter")
+        notes = [n for n in lines_from(app, Speaker.NOTE) if "will answer as soon as" in n]
+        assert notes == [
+            "The robot is still loading language models; it will answer as soon as it can."
+        ]
+        backend.finish_loading.set()
+        await wait_until(pilot, backend.started.is_set)
