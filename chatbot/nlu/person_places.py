@@ -1,4 +1,5 @@
-"""Where a command says a person is: "bring a coke to Peter *in the dining room*".
+"""Where a command says a person is: "bring a coke to Peter *in the dining room*",
+"go to the guest bedroom, find Lisa".
 
 The place hung on the person names where to look for them. It used to be dropped
 without a word (the robot then looked where it last saw them, or anywhere). Read as
@@ -27,7 +28,12 @@ def with_people_located(reading: Reading, parse: Parse, lexicon: Lexicon) -> Rea
     """Return the reading with a find of each served person at the place said on them."""
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
+    went_to: str | None = None  # "go to the guest bedroom, find Lisa": look there
     for frame, said in zip(reading.frames, reading.mentions, strict=False):
+        if frame.action is Action.MOVE and said.goal is not None:
+            went_to = said.goal.name if said.goal.top in ("room", "furniture") else None
+        if _finds_someone(frame, said) and frame.source is None and went_to is not None:
+            frame = replace(frame, source=went_to)
         person = _person_served(frame, said)
         place = _place_on(person, parse, lexicon) if person is not None else None
         if person is None or place is None or person.name is None or place == frame.source:
@@ -45,6 +51,16 @@ def with_people_located(reading: Reading, parse: Parse, lexicon: Lexicon) -> Rea
     if frames == list(reading.frames):
         return reading
     return replace(reading, frames=tuple(frames), mentions=tuple(mentions))
+
+
+def _finds_someone(frame: Frame, said: SlotMentions) -> bool:
+    """Return True for a find of a person by name ("find Lisa")."""
+    return (
+        frame.action is Action.FIND
+        and said.object is not None
+        and said.object.top == "human"
+        and said.object.kind in (MentionKind.ENTITY, MentionKind.UNKNOWN_NAME)
+    )
 
 
 def _person_served(frame: Frame, said: SlotMentions) -> Mention | None:

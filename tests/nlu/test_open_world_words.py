@@ -68,3 +68,11 @@ def test_a_short_word_one_slip_from_one_kind_of_thing_is_that_thing(
 ) -> None:
     result = read(understander, "give james a ber")
     assert result.corrections == (("ber", "beer"),) and result.frames[0].object == "beer"
+
+
+def test_a_person_found_after_going_somewhere_is_looked_for_there(
+    understander: Understander,
+) -> None:
+    result = read(understander, "Go to the guest bedroom, find Lisa and bring her a book.")
+    finds = [f for f in result.frames if f.action.value == "find"]
+    assert result.clarify is None and finds and finds[0].source == "guest_bedroom"
