@@ -47,7 +47,7 @@ from chatbot.nlu.told import (
     with_place,
 )
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, verb_action
+from kb.lexicon import Lexicon, plural_of, singulars_of, verb_action
 
 _SENTENCE_END = re.compile(r"(?<=[.!?;])\s+|[.!?;]+$")
 _CLAUSE_CUT = re.compile(r",\s*|\s+(?:and|but|while|whereas)\s+", re.IGNORECASE)
@@ -56,9 +56,11 @@ MAX_VERB_WORDS = 5
 
 
 def statement_of(
-    text: str, lexicon: Lexicon, discourse: Discourse | None = None
+    text: str, lexicon: Lexicon, discourse: Discourse | None = None, learning: bool = False
 ) -> Statement | None:
-    """Return the facts a text states (and the command said with them), or None."""
+    """Return the facts a text states (and the command said with them), or None.
+
+    ``learning``: the text is read again with the kinds it named new; learn no more."""
     scratch = Discourse(list(discourse.mentions) if discourse is not None else [])
     facts: list[Told] = []
     rest: list[str] = []
@@ -76,7 +78,18 @@ def statement_of(
             _note_mentions(words, lexicon, scratch)
     if not facts:
         return None
+    kinds = tuple(dict.fromkeys(singular(f.unknown) for f in facts if f.unknown is not None))
+    if kinds and not learning:
+        # "my phone is on the bed": a phone is a thing, the robot just had no word for it
+        again = statement_of(text, lexicon.with_kinds(kinds), discourse, learning=True)
+        if again is not None and all(f.unknown is None for f in again.facts):
+            return replace(again, new_kinds=kinds)
     return Statement(tuple(facts), ", ".join(rest))
+
+
+def singular(word: str) -> str:
+    """Return the singular of a noun the robot does not know ("towels": towel)."""
+    return next((s for s in singulars_of(word)[1:] if plural_of(s) == word), word)
 
 
 def _linked(told: list[Told], earlier: list[Told]) -> list[Told]:

@@ -65,6 +65,8 @@ def assume_place(kb: KnowledgeBase, thing: str, place: Sense, person: bool) -> N
 def learn(kb: KnowledgeBase, statement: Statement) -> Lesson:
     """Assume every fact of a statement; return what was learned and what was unclear."""
     lesson = Lesson()
+    for kind in statement.new_kinds:
+        kb.learn_kind(kind)
     ids_of: list[tuple[str, ...]] = []
     for told in statement.facts:
         earlier = ids_of[told.same_as] if told.same_as is not None else ()

@@ -51,6 +51,9 @@ class Statement:
 
     facts: tuple[Told, ...]
     rest: str = ""
+    new_kinds: tuple[str, ...] = ()
+    """Kinds of things it names that the robot had no word for ("my phone is on the
+    bed"): learnt with the facts (the open world, as for a command)."""
 
 
 @dataclass(frozen=True)

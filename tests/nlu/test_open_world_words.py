@@ -76,3 +76,11 @@ def test_a_person_found_after_going_somewhere_is_looked_for_there(
     result = read(understander, "Go to the guest bedroom, find Lisa and bring her a book.")
     finds = [f for f in result.frames if f.action.value == "find"]
     assert result.clarify is None and finds and finds[0].source == "guest_bedroom"
+
+
+def test_a_thing_told_of_a_kind_never_heard_of_is_learnt_with_its_place() -> None:
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        dialogue = Dialogue(kb, load_parser(), Planner())
+        assert dialogue.handle("Two towels are on the nightstand.").kind is ReplyKind.ACK
+        towels = kb.snapshot().of_type("towel")
+        assert len(towels) == 2 and "towel" in kb.types

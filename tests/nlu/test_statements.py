@@ -195,9 +195,10 @@ def test_a_person_named_with_what_they_are_to_the_speaker_is_introduced(
     assert (fact.new_name, fact.place.name if fact.place else None) == ("Tom", "living_room")
 
 
-def test_a_thing_the_robot_has_no_word_for_is_named_back(kb: KnowledgeBase) -> None:
-    lesson = learn(kb, _read("Two towels are on the nightstand", kb))
-    assert not lesson.learned and "'towels'" in lesson.unclear[0]
+def test_a_thing_the_robot_has_no_word_for_is_a_new_kind_it_learns(kb: KnowledgeBase) -> None:
+    statement = _read("Two towels are on the nightstand", kb)
+    lesson = learn(kb, statement)
+    assert statement.new_kinds == ("towel",) and lesson.learned and not lesson.unclear
 
 
 def test_a_pronoun_for_a_told_thing_keeps_its_owner(dialogue: Dialogue) -> None:
