@@ -109,7 +109,7 @@ class RobotSession:
         if stopping and self.busy:
             self.executive.request_stop()
         frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
-        turn.reply = self._only_what_is_left(reply, frames)
+        turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
             self._start_task(frames)
@@ -180,6 +180,17 @@ class RobotSession:
         said = f"OK, I will {describe_frames(reply.frames, entities)}."
         left = f"OK, I will {describe_frames(frames, entities)}."
         return reply.text.replace(said, left, 1)
+
+    def _dropped_task_said(self, reply: Reply, text: str) -> str:
+        """Return the reply, saying which running task a new one replaces: a new command
+        mid-task drops the old one (between two steps), and the person should know."""
+        if reply.kind is not ReplyKind.PLAN or not self.busy or not self.tasks:
+            return text
+        running = self.tasks[-1].frames
+        if self.dialogue.stop_asked or reply.frames[: len(running)] == running:
+            return text  # "stop, ..." said it; "and then ..." keeps the running task
+        old = describe_frames(running, self.kb.snapshot().entities)
+        return f"I'll leave what I was doing ({old}) for this. {text}"
 
     def _steerable(self, frames: tuple[Frame, ...]) -> bool:
         """Return True if a hint about ``frames`` should (re)start their task: it runs,
