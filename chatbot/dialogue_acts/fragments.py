@@ -179,6 +179,8 @@ def read_fragment(
     ``correcting``: a lead-in ("no wait", "sorry") said it corrects the task.
     """
     words = _mended(words_of(text), lexicon)
+    if _says_where(words):
+        return None  # "Mary is in the kitchen too" is a statement, not more of the task
     reading = _Reading(lexicon, discourse)
     index = 0
     while index < len(words):
@@ -194,6 +196,14 @@ def read_fragment(
         return None
     mode = _mode_of(reading.modes, said, correcting)
     return Fragment(mode, tuple(said)) if mode is not None else None
+
+
+def _says_where(words: list[str]) -> bool:
+    """Return True if the words say where something is: "is in", "are on"."""
+    return any(
+        a in ("is", "are", "was", "were") and b in ("in", "on", "at", "under", "near", "inside")
+        for a, b in zip(words, words[1:], strict=False)
+    )
 
 
 def _mended(words: list[str], lexicon: Lexicon) -> list[str]:

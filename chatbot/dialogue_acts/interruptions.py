@@ -22,6 +22,10 @@ _STOPPING = ("stop", "halt", "drop that", "drop it", "forget that", "scrap that"
 _PAUSING = ("no wait", "oh wait", "wait a second", "wait a minute", "wait a sec", "wait",
             "hold on", "hang on", "one moment", "one sec", "sorry", "sry", "oops", "hmm",
             "oh", "ah", "um", "uh", "well", "ok", "okay", "so")
+_MARKED = frozenset({"wait", "wait a second", "wait a minute", "wait a sec", "hold on", "hang on",
+                     "one moment", "one sec"})
+"""Lead-ins that are verbs too: only a lead-in before a mark ("wait in the kitchen" is
+a command, "wait, the red one" a correction)."""
 _CORRECTING = frozenset({"no", "wait", "sorry", "sry", "oops"})
 """Words of a lead-in that make what follows a correction ("no wait, only two")."""
 _SEPARATOR = r"\s*(?:[,.!;:\u2014-]+\s*|\s+)"
@@ -65,7 +69,8 @@ def _lead_in(text: str) -> tuple[str, str] | None:
     lower = text.lower()
     for said in (*_STOPPING, *_PAUSING):
         # a stopping lead-in needs a mark after it: "stop bringing it" is no lead-in
-        separator = r"\s*[,.!;:\u2014-]+\s*" if said in _STOPPING else _SEPARATOR
+        marked = said in _STOPPING or said in _MARKED
+        separator = r"\s*[,.!;:\u2014-]+\s*" if marked else _SEPARATOR
         match = re.match(rf"{re.escape(said)}(?:{separator}|\s*$)", lower)
         if match is not None:
             return said, text[match.end():].strip()

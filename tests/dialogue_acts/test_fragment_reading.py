@@ -91,7 +91,8 @@ def test_the_other_way_round_swaps(lexicon: Lexicon) -> None:
     assert _read("other way round", lexicon) == (Mode.SWAP, ())
 
 
-@pytest.mark.parametrize("text", ["go to the kitchen", "she prefers pepsi", "Mary"])
+@pytest.mark.parametrize("text", ["go to the kitchen", "she prefers pepsi", "Mary",
+                                  "Mary is in the kitchen too"])
 def test_a_command_a_statement_or_a_bare_name_is_no_fragment(text: str, lexicon: Lexicon) -> None:
     assert read_fragment(text, lexicon, Discourse()) is None
 

@@ -59,3 +59,8 @@ def test_instead_and_what_it_replaces_come_off() -> None:
 
 def test_carry_on_resumes() -> None:
     assert is_resume("ok carry on") and not is_resume("carry the cup")
+
+
+def test_wait_with_no_mark_after_it_is_a_command() -> None:
+    assert interruption_of("wait for me in the kitchen") is None
+    assert interruption_of("hold on to the cup") is None
