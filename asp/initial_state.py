@@ -111,12 +111,19 @@ class _Builder:
         self.new_assumptions: list[Assumption] = []
         self.types: dict[str, str] = {ROBOT: "robot"}
         self.twins: list[tuple[str, str]] = []
+        self.placed_by_hint: set[str] = set()
+        """Instances a group took from where the command said: not for the others."""
 
     def build(self, everything: bool) -> Problem:
         self.add_house()
         instances: dict[str, tuple[str, ...]] = {}
-        for group in self.groups():
+        # Things said where they are first: "bring me the cup from the dining table and
+        # put the other one in the cupboard" -- the other one is not that cup.
+        groups = sorted(self.groups(), key=lambda g: not self.hint_places(g[0].key))
+        for group in groups:
             ids = self.instances_for(group)
+            if self.hint_places(group[0].key) and group[0].entity is None:
+                self.placed_by_hint.update(ids)
             for wanted in group:
                 instances[wanted.key] = ids
         for ids in instances.values():
@@ -224,6 +231,8 @@ class _Builder:
             return (first.entity,)
         hint = self.hint_places(first.key)
         known = [e.id for e in self.view.of_type(first.type) if self.fits(e.id, first)]
+        if not hint:
+            known = [k for k in known if k not in self.placed_by_hint]
         if hint:
             # The user said where to look: known instances elsewhere wait until the
             # hinted places are searched (scenario 2).

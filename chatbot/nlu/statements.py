@@ -112,7 +112,29 @@ def clauses(text: str) -> list[str]:
     out: list[str] = []
     for sentence in _SENTENCE_END.split(text.strip()):
         pieces = [p.strip() for p in _CLAUSE_CUT.split(sentence) if p and p.strip()]
-        out.extend(_join_appositions(pieces))
+        out.extend(_shared_predicates(_join_appositions(pieces)))
+    return out
+
+
+_PLURAL_COPULAS = frozenset({"are", "'re", "were"})
+
+
+def _shared_predicates(pieces: list[str]) -> list[str]:
+    """ "Mary and Alex are in the living room" -> "Mary are in the living room", "Alex
+    are in the living room": subjects joined by "and" before a plural verb share what
+    is said of them (the cut at "and" left the first one bare)."""
+    out = list(pieces)
+    for index in range(len(out) - 2, -1, -1):
+        words = out[index].lower().split()
+        after = out[index + 1].split()
+        verb = next((i for i, w in enumerate(after) if w.lower() in COPULAS), None)
+        if (
+            verb is not None
+            and after[verb].lower() in _PLURAL_COPULAS
+            and 0 < len(words) <= 3
+            and not any(w in COPULAS for w in words)
+        ):
+            out[index] = " ".join([out[index], *after[verb:]])
     return out
 
 

@@ -70,3 +70,16 @@ def test_holding_more_things_than_hands_is_refused_at_once() -> None:
     frame = Frame(Action.GET, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 2),))
     with pytest.raises(GoalError, match="one hand"):
         make_goal([frame], two_rooms())
+
+
+def test_the_other_one_is_not_the_thing_taken_from_where_the_command_said() -> None:
+    cups = [("cup1", "cup"), ("cup2", "cup")]
+    facts = [fact("isPlaced", "cup1", "kitchen_table"), fact("isPlaced", "cup2", "fridge")]
+    facts += [fact("graspable", "cup1"), fact("graspable", "cup2")]
+    frames = [
+        Frame(Action.BRING, object="cup", source="fridge"),
+        Frame(Action.PUT, object="cup", goal="desk"),
+    ]
+    result = plan_frames(frames, two_rooms(cups, facts), Planner())
+    assert result.solved
+    assert {s.args[0] for s in result.steps if s.action == "pickup"} == {"cup1", "cup2"}

@@ -211,3 +211,10 @@ def test_a_pronoun_for_a_told_thing_keeps_its_owner(dialogue: Dialogue) -> None:
 def test_she_says_the_gender_of_a_person_named_before_her(kb: KnowledgeBase) -> None:
     learn(kb, _read("give Lisa a cup, she is in the bedroom", kb))
     assert kb.snapshot().entities["lisa"].type == "female"
+
+
+def test_people_joined_by_and_before_a_plural_verb_share_the_place(kb: KnowledgeBase) -> None:
+    facts = _read("Mary and Alex are in the living room", kb).facts
+    said = {(f.thing.sense.name if f.thing else None, f.place.name if f.place else None)
+            for f in facts}
+    assert said == {("mary", "living_room"), ("alex", "living_room")}
