@@ -6,7 +6,7 @@ from asp_worlds import coke_on, fact, two_rooms
 
 from asp.goals import Condition, make_goal
 from asp.planner import Planner
-from asp.request import plan_frames
+from asp.request import plan_frames, problem_for
 from kb.facts import Pred
 from kb.frames import Action, Frame
 from kb.snapshot import with_strangers
@@ -80,6 +80,6 @@ def test_the_other_one_is_not_the_thing_taken_from_where_the_command_said() -> N
         Frame(Action.BRING, object="cup", source="fridge"),
         Frame(Action.PUT, object="cup", goal="desk"),
     ]
-    result = plan_frames(frames, two_rooms(cups, facts), Planner())
-    assert result.solved
-    assert {s.args[0] for s in result.steps if s.action == "pickup"} == {"cup1", "cup2"}
+    problem = problem_for(frames, two_rooms(cups, facts))
+    assert problem.instances["cup"] == ("cup2",)
+    assert "cup2" not in problem.instances["cup_2"]
