@@ -149,6 +149,7 @@ class _GoalBuilder:
         self.conditions: dict[str, Condition] = {}
         self.hints: dict[str, PlaceHint] = {}
         self.refinable: dict[str, str] = {}  # frame word -> key of an open get/find
+        self.delivered: dict[str, str] = {}  # frame word -> key of its latest delivery
         self.robot_room: str | None = None  # last move target, hint for later gets
 
     def goal(self) -> Goal:
@@ -208,6 +209,12 @@ class _GoalBuilder:
         if frame.action is Action.FIND and self._is_person(frame.object):
             self.add_find_person(frame)
             return
+        if frame.action is Action.FIND and self._word(frame) in self.delivered:
+            # "bring it here when you find it": what is brought is found on the way
+            key = self.delivered[self._word(frame)]
+            if frame.source is not None:
+                self.hints[key] = self.hint(key, frame.source)
+            return
         key, fresh = self.key_for(frame)
         if fresh:
             self.wanted[key] = self.make_wanted(frame, key)
@@ -234,6 +241,7 @@ class _GoalBuilder:
         target = self.resolve(frame.goal or SPEAKER)
         self.conditions[key] = self.delivery(key, target)
         self.refinable.pop(self._word(frame), None)
+        self.delivered[self._word(frame)] = key
 
     def delivery(self, key: str, target: str) -> Condition:
         """Return in(O, T) for an object O, by the category of T."""

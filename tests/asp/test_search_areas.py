@@ -83,3 +83,10 @@ def test_the_other_one_is_not_the_thing_taken_from_where_the_command_said() -> N
     problem = problem_for(frames, two_rooms(cups, facts))
     assert problem.instances["cup"] == ("cup2",)
     assert "cup2" not in problem.instances["cup_2"]
+
+
+def test_a_find_of_what_is_brought_adds_no_second_thing() -> None:
+    frames = [Frame(Action.BRING, object="cup"), Frame(Action.FIND, object="cup", source="kitchen")]
+    goal = make_goal(frames, two_rooms())
+    assert goal.conditions == (Condition(Pred.IS_HELD, "cup", "jamie"),)
+    assert goal.assumptions[0].room == "kitchen"
