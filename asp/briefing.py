@@ -51,6 +51,28 @@ def not_so(atom: Atom, label: Label) -> str:
     return text.replace(" is ", " is not ", 1) if " is " in text else f"not {text}"
 
 
+def search_miss(task: Task, found: Sequence[Violation], label: Label) -> str | None:
+    """Return "the unicorn is not on the kitchen table" when the only conflict is that
+    a step was to look where a thing was only assumed, and it is not there (seen there
+    or from afar): a search going on, not a plan gone wrong (said in one line with
+    where next)."""
+    if len(found) != 1 or found[0].index >= len(task.steps):
+        return None
+    violation, step = found[0], task.steps[found[0].index]
+    looks = step.action in ("findObj", "findPerson")
+    where = all(
+        isinstance(a, Assumed) and fact_of(a).pred in (Pred.IS_PLACED, Pred.IS_NEAR)
+        for a in violation.atoms
+    )
+    return join([not_so(a, label) for a in violation.atoms]) if looks and where else None
+
+
+def next_look(task: Task, label: Label) -> str:
+    """Return where the plan looks next, as said ("look for the unicorn on the sofa")."""
+    step = next((s for s in task.steps if s.action in ("findObj", "findPerson")), None)
+    return "" if step is None else _step_text(step.action, step.args, label)
+
+
 def conflict_reason(violation: Violation, step_words: str, label: Label) -> str:
     """Return why a step no longer fits, naming what proved false."""
     where = "a later step" if violation.later else "the next step"

@@ -213,12 +213,16 @@ class Replanned(_Event):
     reason: str
     plan: tuple[StepRef, ...]
     planning_s: float = 0.0
+    searching: bool = False
+    """A search goes on: the thing was not where assumed, the plan looks elsewhere
+    (the reason says both, in one line)."""
 
     def fields_json(self) -> dict[str, Any]:
         return {
             "reason": self.reason,
             "plan": [s.to_json() for s in self.plan],
             "planning_s": round(self.planning_s, 4),
+            "searching": self.searching,
         }
 
 

@@ -27,7 +27,7 @@ from collections.abc import Callable, Sequence
 
 from asp import events as ev
 from asp.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
-from asp.briefing import Now, conflicts_of, false_premise, now_of
+from asp.briefing import Now, conflicts_of, false_premise, next_look, now_of, search_miss
 from asp.goals import Goal, GoalError, make_goal
 from asp.homecoming import (
     STOPPED_ON_THE_WAY,
@@ -171,7 +171,9 @@ class Executive:
                 continue
             found = violations(believed_state(self.kb.snapshot()), task.steps)
             if found:
-                self._plan(task, reason=self._report_conflicts(task, found))
+                miss = search_miss(task, found, self._labels())
+                reason = self._report_conflicts(task, found, said=miss is None)
+                self._plan(task, reason=miss or reason, searching=miss is not None)
                 continue
             self._do_step(task)
 
@@ -199,7 +201,7 @@ class Executive:
 
     # -- planning ---------------------------------------------------------------------
 
-    def _plan(self, task: Task, reason: str | None) -> None:
+    def _plan(self, task: Task, reason: str | None, searching: bool = False) -> None:
         """Plan from the KB as it is now and adopt the plan, or end the task."""
         if reason is not None and task.replans >= self.limits.max_replans:
             raise _End(
@@ -219,7 +221,9 @@ class Executive:
             self._emit(ev.Planned(refs, premises, seconds))
         else:
             task.replans += 1
-            self._emit(ev.Replanned(reason, refs, seconds))
+            if searching and (look := next_look(task, self._labels())):
+                reason = f"{reason}; next I'll {look}"
+            self._emit(ev.Replanned(reason, refs, seconds, searching=searching))
 
     def _solve(
         self, task: Task, snapshot: KnowledgeSnapshot | None = None
@@ -432,11 +436,16 @@ class Executive:
             self._emit(ev.StepDone(ref, outcome.duration_s))
         return why_not
 
-    def _report_conflicts(self, task: Task, found: Sequence[Violation]) -> str:
-        """Emit a Conflict per step that no longer fits; return the reason to replan."""
+    def _report_conflicts(
+        self, task: Task, found: Sequence[Violation], said: bool = True
+    ) -> str:
+        """Emit a Conflict per step that no longer fits; return the reason to replan.
+
+        Not ``said``: the new plan says it (a search going on), the conflicts only
+        record it."""
         conflicts = conflicts_of(task, found, self._labels())
         for conflict in conflicts:
-            self._emit(conflict)
+            self._emit(conflict if said else dataclasses.replace(conflict, reason=""))
         return conflicts[0].reason
 
     def _update_now(self, task: Task) -> None:

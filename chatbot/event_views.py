@@ -67,6 +67,8 @@ class EventViews:
         if isinstance(event, ev.Replanned):
             self._new_plan(event.plan, keep_history=True)
             self._share_knowledge()
+            if event.searching:
+                return _sentence(event.reason)  # "The cup is not on the table; next I'll ..."
             if not event.reason or event.reason == self._last_conflict:
                 return "So I made a new plan."
             return f"New plan: {event.reason}"

@@ -43,3 +43,17 @@ def test_with_no_other_way_a_remembered_door_is_tried_and_forgotten_once_passed(
     kb.believe(Fact(Pred.BLOCKED, (door,)), 1.0)
     assert Executive(kb, robot, Planner()).run(BRING_COKE).ok
     assert not kb.holds(Fact(Pred.BLOCKED, (door,)))
+
+
+def test_a_search_going_on_is_said_once_a_place_with_where_next() -> None:
+    from asp import events as ev
+
+    spec = world(truth="    - {id: coke1, type: coke, on: cupboard}")
+    events: list[ev.ExecutiveEvent] = []
+    robot = FakeRobot(spec)
+    Executive(kb_of(spec), robot, Planner(), [events.append]).run(
+        [Frame(Action.BRING, object="coke", goal="speaker")]
+    )
+    searching = [e for e in events if isinstance(e, ev.Replanned) and e.searching]
+    assert searching and all(" is not on " in e.reason for e in searching)
+    assert not [e for e in events if isinstance(e, ev.Conflict) and e.reason]
