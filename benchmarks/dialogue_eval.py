@@ -50,6 +50,18 @@ class Referents:
         return False
 
 
+def _spread(seconds: list[float]) -> dict[str, float]:
+    """Return the median and the 95th percentile of some turn times."""
+    if not seconds:
+        return {}
+    ranked = sorted(seconds)
+    return {
+        "median": ranked[len(ranked) // 2],
+        "p95": ranked[min(len(ranked) - 1, int(0.95 * len(ranked)))],
+        "turns": len(ranked),
+    }
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("set", nargs="?", type=Path, default=DEFAULT_SET)
@@ -94,6 +106,11 @@ def main() -> int:
         "pronouns_right": f"{pronouns['right']}/{pronouns['tried']}",
         "reply_kinds_right": f"{kinds['right']}/{kinds['right'] + kinds['wrong']}",
         "reply_kind_confusions": dict(confusion.most_common()),
+        # speed (issue 11): understanding a turn, and a turn that plans, after load
+        "turn_s": _spread([r["seconds"] for a in answers for r in a["turns"]
+                           if r["kind"] != "plan"]),
+        "planning_turn_s": _spread([r["seconds"] for a in answers for r in a["turns"]
+                                    if r["kind"] == "plan"]),
         "by_category": {
             k: f"{v['right']}/{v['right'] + v['wrong']}" for k, v in sorted(by_category.items())
         },

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from typing import Any
 
 from asp.goal_json import goal_to_json
@@ -76,8 +77,10 @@ def converse(turns: list[str], world: WorldSpec, parser: Parser) -> dict[str, An
         replies: list[dict[str, Any]] = []
         task: dict[str, Any] | None = None
         for text in turns:
+            began = time.perf_counter()
             reply = dialogue.handle(text)
-            replies.append(_reply_json(text, reply))
+            seconds = round(time.perf_counter() - began, 4)
+            replies.append({**_reply_json(text, reply), "seconds": seconds})
             if reply.kind is ReplyKind.PLAN:
                 task = _task_json(reply, kb)
             elif reply.kind is ReplyKind.CANCELLED:
