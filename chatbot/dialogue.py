@@ -69,14 +69,8 @@ from chatbot.nlu.teach import (
     remember,
     tell_where_to_look,
 )
-from chatbot.nlu.understand import (
-    Clarify,
-    ClarifyKind,
-    Parser,
-    Understander,
-    Understanding,
-    unread_text,
-)
+from chatbot.nlu.understand import Parser, Understander, Understanding
+from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
 from kb.facts import FactError
 from kb.frames import Attr, Frame, FrameError
 from kb.lexicon import Lexicon

@@ -37,7 +37,8 @@ from asp.planner import Planner  # noqa: E402
 from benchmarks.robustness.common import Trial, own_peak_mb  # noqa: E402
 from chatbot.dialogue import Dialogue, Reply, ReplyKind  # noqa: E402
 from chatbot.nlu.coref import Discourse  # noqa: E402
-from chatbot.nlu.understand import ClarifyKind, Understander, Understanding  # noqa: E402
+from chatbot.nlu.understand import Understander, Understanding  # noqa: E402
+from chatbot.nlu.wording import ClarifyKind  # noqa: E402
 from kb.frames import Attr, Frame  # noqa: E402
 from kb.lexicon import Lexicon  # noqa: E402
 from kb.store import KnowledgeBase  # noqa: E402

@@ -26,7 +26,8 @@ from chatbot.nlu.checks import Sought
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
-from chatbot.nlu.understand import Clarify, clean_text
+from chatbot.nlu.understand import clean_text
+from chatbot.nlu.wording import Clarify
 from kb.frames import Frame
 from kb.lexicon import Lexicon
 from kb.store import KnowledgeBase

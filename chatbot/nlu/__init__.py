@@ -66,7 +66,7 @@ def one_shot_frames(result: Understanding) -> tuple[Frame, ...]:
     if result.clarify is not None:
         raise FrameError(result.clarify.question)
     if result.unread:
-        from chatbot.nlu.understand import unread_text
+        from chatbot.nlu.wording import unread_text
 
         raise FrameError(
             f"{unread_text(result.unread)} I did nothing: please say the command without it."

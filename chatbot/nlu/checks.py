@@ -11,7 +11,8 @@ from asp.initial_state import Problem
 from asp.result import PlanResult
 from chatbot.nlu import answers
 from chatbot.nlu.rewrite import fill_slot
-from chatbot.nlu.understand import Clarify, Understanding
+from chatbot.nlu.understand import Understanding
+from chatbot.nlu.wording import Clarify
 from kb.facts import Pred
 from kb.frames import Action, Attr, Frame, Modifier
 from kb.lexicon import Lexicon, Sense, verb_action

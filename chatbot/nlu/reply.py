@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from asp.result import PlanResult
-from chatbot.nlu.understand import Clarify
+from chatbot.nlu.wording import Clarify
 from kb.frames import Frame
 
 

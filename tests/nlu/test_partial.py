@@ -12,7 +12,8 @@ import pytest
 from asp.planner import Planner
 from chatbot.dialogue import Dialogue, ReplyKind
 from chatbot.nlu import one_shot_frames
-from chatbot.nlu.understand import ClarifyKind, Understander, Understanding
+from chatbot.nlu.understand import Understander, Understanding
+from chatbot.nlu.wording import ClarifyKind
 from kb.frames import Attr, Frame, FrameError
 from kb.store import KnowledgeBase
 from kb.world import load_world

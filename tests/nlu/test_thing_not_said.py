@@ -7,7 +7,8 @@ import pytest
 from nlu_helpers import read
 
 from chatbot.nlu.coref import Discourse
-from chatbot.nlu.understand import ClarifyKind, Understander
+from chatbot.nlu.understand import Understander
+from chatbot.nlu.wording import ClarifyKind
 
 
 @pytest.mark.parametrize(
