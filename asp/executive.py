@@ -319,8 +319,11 @@ class Executive:
             self.limits.watchdog_grace_s,
             self._stop,
         )
-        # the robot's report reaches the person: in their words, not the KB's ids
-        return dataclasses.replace(outcome, reason=in_plain_words(outcome.reason, snapshot))
+        # the robot's report reaches the person: in their words, not the step's atom
+        # ("moveTo(cupboard, kitchen) was stopped") or the KB's ids
+        atom = f"{step.action}({', '.join(step.args)})"
+        said = outcome.reason.replace(atom, step_text(step.action, step.args, self._labels()))
+        return dataclasses.replace(outcome, reason=in_plain_words(said, snapshot))
 
     def _record(
         self,

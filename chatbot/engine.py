@@ -267,5 +267,7 @@ def _outcome_line(outcome: Outcome) -> str:
         reason = outcome.reason.removeprefix("done:").strip()
         return f"Done: {reason}." if reason else "Done."
     if outcome.status is OutcomeStatus.STOPPED:
-        return f"I stopped. {outcome.reason}"
+        # "stopped by the user" is the person's own stop: no need to tell them why
+        why = "" if "by the user" in outcome.reason else f" ({outcome.reason})"
+        return f"I stopped{why}."
     return outcome.reason

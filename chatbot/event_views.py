@@ -86,7 +86,9 @@ class EventViews:
             self._set(event.step, StepState.FAILED)
             self.show_status()
             self._share_knowledge()
-            return f"That didn't work: {event.reason}" if event.reason else None
+            if not event.reason or event.status == "stopped":
+                return None  # a stop is said once, as the task ends ("I stopped.")
+            return f"That didn't work: {event.reason}"
         if isinstance(event, ev.Conflict) and event.reason:
             self._last_conflict = event.reason
             return _sentence(event.reason)

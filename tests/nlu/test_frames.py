@@ -481,7 +481,7 @@ def test_chained_clauses_attached_as_parataxis_give_one_frame_each() -> None:
     found = frames(GO_KITCHEN_FIND_MARY_GIVE_HER_APPLE_PARATAXIS)
     assert [short(f) for f in found] == [
         ("move", None, None, "kitchen"),
-        ("find", "mary", None, None),
+        ("find", "mary", "kitchen", None),  # found where the robot went: person_places.py
         ("give", "apple", None, "mary"),
     ]
 
