@@ -29,7 +29,8 @@ def with_people_located(reading: Reading, parse: Parse, lexicon: Lexicon) -> Rea
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
     went_to: str | None = None  # "go to the guest bedroom, find Lisa": look there
-    for frame, said in zip(reading.frames, reading.mentions, strict=False):
+    moved: dict[int, int] = {}  # a frame's index before -> after the finds put in
+    for index, (frame, said) in enumerate(zip(reading.frames, reading.mentions, strict=False)):
         if frame.action is Action.MOVE and said.goal is not None:
             went_to = said.goal.name if said.goal.top in ("room", "furniture") else None
         if _finds_someone(frame, said) and frame.source is None and went_to is not None:
@@ -37,20 +38,28 @@ def with_people_located(reading: Reading, parse: Parse, lexicon: Lexicon) -> Rea
         person = _person_served(frame, said)
         place = _place_on(person, parse, lexicon) if person is not None else None
         if person is None or place is None or person.name is None or place == frame.source:
+            moved[index] = len(frames)
             frames.append(frame)
             mentions.append(said)
             continue
         find = Frame(Action.FIND, frame.actor, person.name, place)
         if frame.action is Action.MOVE:
             # going to a person is finding them: one frame, not a find and a move
+            moved[index] = len(frames)
             frames.append(find)
             mentions.append(SlotMentions(object=person))
             continue
+        moved[index] = len(frames) + 1
         frames.extend((find, frame))
         mentions.extend((SlotMentions(object=person), said))
     if frames == list(reading.frames):
         return reading
-    return replace(reading, frames=tuple(frames), mentions=tuple(mentions))
+    # what was found wrong with a frame stays with that frame (new_kinds.py reads them)
+    problems = tuple(
+        p if p.frame is None else replace(p, frame=moved.get(p.frame, p.frame))
+        for p in reading.problems
+    )
+    return replace(reading, frames=tuple(frames), mentions=tuple(mentions), problems=problems)
 
 
 def _finds_someone(frame: Frame, said: SlotMentions) -> bool:

@@ -84,3 +84,11 @@ def test_a_thing_told_of_a_kind_never_heard_of_is_learnt_with_its_place() -> Non
         assert dialogue.handle("Two towels are on the nightstand.").kind is ReplyKind.ACK
         towels = kb.snapshot().of_type("towel")
         assert len(towels) == 2 and "towel" in kb.types
+
+
+def test_a_new_kind_for_a_stranger_said_to_be_somewhere_is_both_learnt(
+    understander: Understander,
+) -> None:
+    result = read(understander, "bring a towel to Priya in the kitchen")
+    assert result.error is None and result.new_kinds == ("towel",)
+    assert result.strangers == ("priya",)
