@@ -137,8 +137,11 @@ def give_up_place(kb: KnowledgeBase, thing: str, place: str) -> None:
 
 
 def forget(kb: KnowledgeBase, assumptions: Iterable[Fact], minted: Iterable[str]) -> None:
-    """Drop a task's unconfirmed assumptions and assumed instances; beliefs stay."""
+    """Drop a task's unconfirmed assumptions and assumed instances, and the places it
+    searched (they rule out guesses for that task only: the next request, planned
+    before its task starts, may look there again); beliefs stay."""
     with kb.transaction():
+        kb.clear_searched()
         for fact in assumptions:
             kb.drop_assumption(fact)
         for thing in minted:

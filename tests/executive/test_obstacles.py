@@ -57,3 +57,11 @@ def test_a_search_going_on_is_said_once_a_place_with_where_next() -> None:
     searching = [e for e in events if isinstance(e, ev.Replanned) and e.searching]
     assert searching and all(" is not on " in e.reason for e in searching)
     assert not [e for e in events if isinstance(e, ev.Conflict) and e.reason]
+
+
+def test_the_places_a_task_searched_are_free_for_the_next_request() -> None:
+    spec = world()
+    kb = kb_of(spec)
+    outcome = Executive(kb, FakeRobot(spec), Planner()).run(BRING_COKE)
+    assert not outcome.ok and outcome.searched
+    assert not kb.searched()
