@@ -383,6 +383,9 @@ class Executive:
         if decision.door is not None:  # a door it could not pass: go round it, remember it
             task.avoided.add(decision.door)
             self.kb.believe(Fact(Pred.BLOCKED, (decision.door,)), self.clock())
+        if decision.missed is not None:  # a search going on: one line, and where next
+            self._plan(task, reason=outcome.reason, searching=True)
+            return
         self._plan(task, reason=decision.reason)
 
     def _robot_gone(self, task: Task, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:

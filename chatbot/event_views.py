@@ -88,8 +88,12 @@ class EventViews:
             self._share_knowledge()
             if not event.reason or event.status == "stopped":
                 return None  # a stop is said once, as the task ends ("I stopped.")
+            if _is_a_look(event.step):
+                return None  # a search going on: the new plan says what and where next
             return f"That didn't work: {event.reason}"
-        if isinstance(event, ev.Conflict) and event.reason:
+        if isinstance(event, ev.Conflict) and event.reason and not (
+            event.conflict is ev.ConflictKind.EFFECT and _is_a_look(event.step)
+        ):
             self._last_conflict = event.reason
             return _sentence(event.reason)
         if isinstance(event, ev.Opportunity) and event.adopted:
@@ -156,6 +160,11 @@ class EventViews:
         """Tell the knowledge listener, if any, what the robot knows after a plan or step."""
         if self.on_knowledge is not None:
             self.on_knowledge(self.kb.snapshot())
+
+
+def _is_a_look(step: ev.StepRef) -> bool:
+    """Return True for a step that looks for a thing or a person."""
+    return step.action in ("findObj", "findPerson")
 
 
 def _sentence(text: str) -> str:
