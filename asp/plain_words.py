@@ -3,7 +3,8 @@
 The simulator (or a real robot) reports a step in its terms ("lisa_1 is not near
 guest_bed"); the person hears "Lisa is not near the guest bed". Every id the KB knows
 becomes its label (a person's name, "the" and the thing's words otherwise); an "the"
-already before it is not doubled. What is not an id of the KB stays as it is.
+already before it is not doubled, and the robot speaks of itself as "I". What is not an
+id of the KB stays as it is.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from asp.view import KnowledgeView
 from kb.frames import ROBOT
 from kb.snapshot import KnowledgeSnapshot
 
+_ROBOT_IS = re.compile(r"\b[Tt]he robot is\b")
 _ID = re.compile(r"(?P<the>\bthe\s+)?'?(?P<id>\b[a-z][a-z0-9_]*\b)'?")
 
 
@@ -32,4 +34,6 @@ def in_plain_words(text: str, snapshot: KnowledgeSnapshot) -> str:
             return words
         return (match.group("the") or "") + words
 
-    return _ID.sub(label, text)
+    # the robot says what it does itself: "the robot is not next to Mary" -> "I am ..."
+    said = _ID.sub(label, text)
+    return _ROBOT_IS.sub("I am", said)

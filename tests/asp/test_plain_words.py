@@ -19,7 +19,12 @@ def test_an_article_already_there_is_not_doubled() -> None:
 
 
 def test_words_that_are_no_ids_stay_as_they_are() -> None:
-    assert in_plain_words("the robot closed on nothing", WORLD) == "the robot closed on nothing"
+    assert in_plain_words("the gripper closed on nothing", WORLD) == "the gripper closed on nothing"
+
+
+def test_the_robot_speaks_of_itself_as_i() -> None:
+    said = in_plain_words("the robot is at desk, not at fridge", WORLD)
+    assert said == "I am at the desk, not at the fridge"
 
 
 def test_a_quoted_id_loses_its_quotes() -> None:
