@@ -243,7 +243,7 @@ class Dialogue(TurnActs):
                 [(s.name, s.person, s.count, place) for s, place in guesses], frames, snapshot
             )
             text = " ".join(filter(None, (f"OK, I will {what}.", looking, self.caveat)))
-            return Reply(text, ReplyKind.PLAN, frames=frames, plan=result)
+            return Reply(text, ReplyKind.PLAN, frames=frames, plan=result, goal=problem.goal)
         reason = result.explanation or f"the planner says {result.status.value}"
         return Reply(f"I can't {what}: {reason}", ReplyKind.CANNOT, frames=frames)
 

@@ -23,6 +23,7 @@ from asp.events import (
     StepStarted,
 )
 from asp.executive import Executive
+from asp.goals import Goal
 from asp.planner import Planner
 from asp.task import Limits
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
@@ -57,6 +58,8 @@ class TaskRecord:
     """What one task did, for transcripts and expectations."""
 
     frames: tuple[Frame, ...]
+    goal: Goal | None = None
+    """The goal the dialogue planned for these frames, run as it is (built once)."""
     actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
     conflicts: list[Conflict] = field(default_factory=list)
     outcome: Outcome | None = None
@@ -112,7 +115,7 @@ class RobotSession:
         turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
-            self._start_task(frames)
+            self._start_task(frames, goal=reply.goal if frames == reply.frames else None)
         elif reply.kind is ReplyKind.ACK and reply.frames and self._steerable(reply.frames):
             # a hint where to look ("it's in the cupboard"): the task is replanned with it
             # from where the robot is, and keeps what it holds
@@ -202,13 +205,15 @@ class RobotSession:
             last.outcome is not None and last.outcome.status is not OutcomeStatus.REACHED
         )
 
-    def _start_task(self, frames: tuple[Frame, ...], *, superseding: bool = False) -> None:
+    def _start_task(
+        self, frames: tuple[Frame, ...], *, superseding: bool = False, goal: Goal | None = None
+    ) -> None:
         if self.busy:  # a change of task: the old one stops between two steps
             if superseding:
                 self.tasks[-1].superseded = True
             self.executive.request_stop()
             self.wait_idle(60.0)
-        record = TaskRecord(frames)
+        record = TaskRecord(frames, goal)
         self.tasks.append(record)
         with self._lock:
             self._steps_done = 0
@@ -220,7 +225,7 @@ class RobotSession:
     def _run_task(self, record: TaskRecord) -> None:
         self._emit(Busy(True, "working on the task"))
         try:
-            outcome = self.executive.run(record.frames)
+            outcome = self.executive.run(record.goal if record.goal is not None else record.frames)
         except Exception as error:  # shown to the user; the session goes on
             self._emit(BackendError(f"the task failed inside the robot: {error}"))
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")

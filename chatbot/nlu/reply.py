@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
+from asp.goals import Goal
 from asp.result import PlanResult
 from chatbot.nlu.wording import Clarify
 from kb.frames import Frame
@@ -36,6 +37,9 @@ class Reply:
     """Entity ids to choose from, for a "which" question."""
     frames: tuple[Frame, ...] = ()
     plan: PlanResult | None = None
+    goal: Goal | None = None
+    """The goal the plan reaches, built once: the robot runs this goal, not the frames
+    again (where the frames it runs are the frames planned)."""
 
     def __post_init__(self) -> None:
         if (self.kind is ReplyKind.QUESTION) != (self.question is not None):

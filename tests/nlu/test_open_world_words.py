@@ -92,3 +92,10 @@ def test_a_new_kind_for_a_stranger_said_to_be_somewhere_is_both_learnt(
     result = read(understander, "bring a towel to Priya in the kitchen")
     assert result.error is None and result.new_kinds == ("towel",)
     assert result.strangers == ("priya",)
+
+
+def test_a_plan_reply_carries_the_goal_it_planned() -> None:
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        reply = Dialogue(kb, load_parser(), Planner()).handle("give Mary a coke")
+    assert reply.goal is not None
+    assert [(c.pred.value, c.target) for c in reply.goal.conditions] == [("isHeld", "mary")]
