@@ -17,6 +17,7 @@ from asp.atoms import Assumed, Atom, fact_of
 from asp.initial_state import Problem
 from asp.routes import door_distances, shortest_hops
 from kb.facts import Fact, Pred
+from kb.frames import ROBOT
 
 ESTIMATE_FROM = 3
 """Deliveries from which the lower bound on steps left pays for its grounding."""
@@ -108,7 +109,7 @@ def _rooms_to_fill(problem: Problem) -> set[str]:
         str(fact.args[1])
         for requirement in problem.requirements
         for fact in map(fact_of, requirement.candidates)
-        if fact.pred is Pred.IN_ROOM and fact.args[0] != "robot"
+        if fact.pred is Pred.IN_ROOM and fact.args[0] != ROBOT
     }
 
 

@@ -68,6 +68,7 @@ from chatbot.nlu.teach import (
     lesson_text,
     remember,
     tell_where_to_look,
+    welcome_newcomers,
 )
 from chatbot.nlu.understand import Parser, Understander, Understanding
 from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
@@ -188,11 +189,9 @@ class Dialogue(TurnActs):
         if negated and len(negated) == len(frames):
             return self._refrain(negated)
         frames = tuple(f for f in frames if not is_negated(f))
-        for kind in understanding.new_kinds:
-            self.kb.learn_kind(kind)  # "bring me a pen": there are pens, somewhere
-        for name in understanding.strangers:
-            # "bring a coke to Peter": a person the robot has not met, to look for
-            frames = rename(frames, name, introduce_person(self.kb, name, None, None).id)
+        frames = welcome_newcomers(
+            self.kb, frames, understanding.strangers, understanding.new_kinds
+        )
         if understanding.clarify is not None:
             return self._ask(frames, understanding.clarify)
         return self.check_and_plan(frames)

@@ -153,19 +153,12 @@ def _read_command(args: argparse.Namespace, world_path: Path | None) -> Command:
 
 
 def _meet_strangers(kb: Any, command: Command) -> tuple[Frame, ...]:
-    """Return the command's frames with each stranger it names a person of the KB, and
-    each new kind a kind the KB knows (as the chat does): the robot looks for them like
-    any person or thing whose place it does not know."""
-    for kind in command.new_kinds:
-        kb.learn_kind(kind)
-    frames = command.frames
-    if command.strangers:
-        from chatbot.nlu.rewrite import rename
-        from chatbot.nlu.teach import introduce_person
+    """Return the command's frames, its strangers and new kinds known to the KB."""
+    if not command.strangers and not command.new_kinds:
+        return command.frames  # nothing to learn: the parser's modules need not load
+    from chatbot.nlu.teach import welcome_newcomers
 
-        for name in command.strangers:
-            frames = rename(frames, name, introduce_person(kb, name, None, None).id)
-    return frames
+    return welcome_newcomers(kb, command.frames, command.strangers, command.new_kinds)
 
 
 def _frames_for_text(text: str, world: str | None) -> Command:

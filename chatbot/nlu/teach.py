@@ -12,9 +12,10 @@ from dataclasses import dataclass, field, replace
 
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.mentions import Mention, MentionKind
+from chatbot.nlu.rewrite import rename
 from chatbot.nlu.statements import Statement, Told
 from kb.facts import Fact, Pred
-from kb.frames import SPEAKER
+from kb.frames import SPEAKER, Frame
 from kb.lexicon import Sense
 from kb.snapshot import Entity, KnowledgeSnapshot, Source
 from kb.store import KnowledgeBase
@@ -244,6 +245,24 @@ def introduce_person(
     if place is not None:
         assume_place(kb, person.id, place, person=True)
     return person
+
+
+def welcome_newcomers(
+    kb: KnowledgeBase,
+    frames: tuple[Frame, ...],
+    strangers: tuple[str, ...],
+    new_kinds: tuple[str, ...],
+) -> tuple[Frame, ...]:
+    """Learn the kinds of things a command named new, and make each stranger it named a
+    person of the KB; return the frames naming the strangers by their ids. The chat and
+    `semplan run` both do this before a task: the robot then looks for them like any
+    person or thing whose place it does not know."""
+    for kind in new_kinds:
+        kb.learn_kind(kind)  # "bring me a pen": there are pens, somewhere
+    for name in strangers:
+        # "bring a coke to Peter in the kitchen": a person not met yet, to look for
+        frames = rename(frames, name, introduce_person(kb, name, None, None).id)
+    return frames
 
 
 def _preposition(told: Told, place: Sense) -> str:
