@@ -146,12 +146,13 @@ def encoding_path() -> Path:
 
 
 def load_domain_program() -> str:
-    """Return the committed encodings (package data): the domain, control.lp and
-    travel.lp (room-level travel, used only where the planner asks for it)."""
+    """Return the committed encodings (package data): the domain, control.lp,
+    travel.lp (room-level travel, used only where the planner asks for it) and
+    order.lp (the order a person stated)."""
     folder = encoding_path().parent
     return "\n".join(
         (folder / name).read_text(encoding="utf-8")
-        for name in ("domain.lp", "control.lp", "travel.lp")
+        for name in ("domain.lp", "control.lp", "travel.lp", "order.lp")
     )
 
 

@@ -2,25 +2,33 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 from asp.goals import Goal, Wanted
 
 
-def goal_to_json(goal: Goal) -> dict[str, Any]:
+def goal_to_json(goal: Goal, met_from: Sequence[int | None] = ()) -> dict[str, Any]:
     """Return each condition as {pred, thing, target}: the thing is the Wanted it is
-    about (its type, count, the one entity if named, and its qualities)."""
-    return {
+    about (its type, count, the one entity if named, and its qualities), and, given
+    ``met_from``, the plan step from which it holds. ``order`` lists the (first, then)
+    pairs of condition numbers the person put in order."""
+    number = {condition.subject: k for k, condition in enumerate(goal.conditions)}
+    data: dict[str, Any] = {
         "conditions": [
             {
                 "pred": condition.pred.value,
                 "thing": wanted_to_json(goal.wanted_by_key(condition.subject)),
                 "target": condition.target,
                 **({"within": condition.within} if condition.within else {}),
+                **({"met_from_step": met_from[k]} if met_from else {}),
             }
-            for condition in goal.conditions
+            for k, condition in enumerate(goal.conditions)
         ],
     }
+    if goal.order:
+        data["order"] = [[number[first], number[then]] for first, then in goal.order]
+    return data
 
 
 def wanted_to_json(wanted: Wanted) -> dict[str, Any]:

@@ -101,12 +101,16 @@ class Goal:
     conditions: tuple[Condition, ...]
     assumptions: tuple[PlaceHint, ...] = ()
     speaker: str | None = field(default=None, compare=False)
+    order: tuple[tuple[str, str], ...] = ()
+    """(first, then): the condition of subject ``first`` holds before that of ``then``
+    does, as the person said ("give me the water, then the apple")."""
 
     def __post_init__(self) -> None:
         keys = [w.key for w in self.wanted]
         if len(set(keys)) != len(keys):
             raise GoalError("the same thing is wanted twice")
         subjects = [c.subject for c in self.conditions] + [h.subject for h in self.assumptions]
+        subjects += [key for pair in self.order for key in pair]
         for subject in subjects:
             if subject not in keys:
                 raise GoalError(f"nothing is wanted under the name {subject!r}")
@@ -151,6 +155,8 @@ class _GoalBuilder:
         self.refinable: dict[str, str] = {}  # frame word -> key of an open get/find
         self.delivered: dict[str, str] = {}  # frame word -> key of its latest delivery
         self.robot_room: str | None = None  # last move target, hint for later gets
+        self.stage = 0  # how many "then"s the frames so far said
+        self.stage_of: dict[str, int] = {}  # condition key -> the stage it was said in
 
     def goal(self) -> Goal:
         wanted = [w for k, w in self.wanted.items() if k in self.conditions]
@@ -161,6 +167,25 @@ class _GoalBuilder:
             conditions=tuple(self.conditions.values()),
             assumptions=tuple(h for k, h in self.hints.items() if k in self.conditions),
             speaker=self.view.snapshot.speaker,
+            order=self.order(),
+        )
+
+    def order(self) -> tuple[tuple[str, str], ...]:
+        """Return the (first, then) pairs of the conditions said in different stages.
+
+        Only conditions that stay met once met are ordered: a thing handed over or put
+        down stays there. Where the robot itself ends up is met last anyway, and a
+        person found is met again wherever the robot meets them, so neither is.
+        """
+        lasting = [
+            key for key, condition in self.conditions.items()
+            if key in self.stage_of and condition.target not in (None, ROBOT)
+        ]
+        return tuple(
+            (first, then)
+            for first in lasting
+            for then in lasting
+            if self.stage_of[first] < self.stage_of[then]
         )
 
     def check_hands(self, wanted: list[Wanted]) -> None:
@@ -195,6 +220,8 @@ class _GoalBuilder:
                 raise GoalError(f"{name} cannot end up with both {places}")
 
     def add(self, frame: Frame) -> None:
+        if frame.then and self.conditions:
+            self.stage += 1
         if self.resolve(frame.actor) != ROBOT:
             raise GoalError("I can only plan what I do myself, not what others do")
         if frame.action is Action.MOVE:
@@ -240,6 +267,7 @@ class _GoalBuilder:
             raise GoalError(f"where should I put the {self.wanted[key].word}?")
         target = self.resolve(frame.goal or SPEAKER)
         self.conditions[key] = self.delivery(key, target)
+        self.stage_of[key] = self.stage
         self.refinable.pop(self._word(frame), None)
         self.delivered[self._word(frame)] = key
 

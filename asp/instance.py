@@ -82,6 +82,25 @@ def instance_facts(
         yield symbols.predicate("goal", k, requirement.count)
         for candidate in requirement.candidates:
             yield symbols.predicate("cand", k, symbols.atom_symbol(candidate))
+    for earlier, later in stated_order(problem):
+        yield symbols.predicate("order", earlier, later)
+
+
+def stated_order(problem: Problem) -> list[tuple[int, int]]:
+    """Return the (first, then) pairs of requirement numbers the person put in order
+    (asp/encodings/order.lp). A requirement met already orders nothing: the robot
+    cannot undo it to do it again in turn."""
+    requirements = problem.requirements
+    conditions = problem.goal.conditions
+    if len(conditions) != len(requirements):
+        return []
+    number = {c.subject: k for k, c in enumerate(conditions)}
+    open_now = {k for k, r in enumerate(requirements) if not r.met(problem.init)}
+    return [
+        (number[first], number[then])
+        for first, then in problem.goal.order
+        if {number[first], number[then]} <= open_now
+    ]
 
 
 def stops(problem: Problem) -> frozenset[str]:

@@ -46,7 +46,7 @@ def atom_symbol(atom: Atom) -> Symbol:
 
 
 INPUTS = frozenset(
-    {"fact", "holds", "dom", "can", "goal", "cand", "twin", "hop", "dist", "estimate",
+    {"fact", "holds", "dom", "can", "goal", "cand", "order", "twin", "hop", "dist", "estimate",
      "start_bound", "room_travel", "route"}
 )
 """The encoding's input predicates (see asp/encoding.py)."""

@@ -79,7 +79,7 @@ def main() -> int:
     for item, answer in zip(items, answers, strict=True):
         ours = _conditions(judge, answer.get("task"))
         right = (not item["final_task"] and not ours) or (
-            bool(item["final_task"]) and judge.same(item["final_task"], ours)
+            bool(item["final_task"]) and judge.same(item["final_task"], ours) is not None
         )
         task_right += right
         by_category[item["category"]]["right" if right else "wrong"] += 1

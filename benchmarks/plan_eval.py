@@ -11,6 +11,8 @@ question / refused / unsolvable / timeout, and the misses with what we did inste
 The set's conditions are {"give": P, "thing": K, "n": N, "colour"...} | {"put": F,
 ...} | {"robot_at": R} | {"robot_near": P} | {"find": K, "in": R} | {"hold": K}; a
 thing of a kind the set names by its category ("drink", "fruit") matches any kind of it.
+Where the set says "ordered", the plan must meet its conditions in the set's order (the
+step from which each holds to the end, `met_from_step`); else the verdict is out_of_order.
 """
 
 from __future__ import annotations
@@ -92,8 +94,21 @@ class Judge:
             return "solved_wrong" if got == "solved" else got
         if got != "solved":
             return got
-        ours = [self.condition(c) for c in (answer.get("goal") or {}).get("conditions", [])]
-        return "right" if self.same(expect["goal"], ours) else "solved_wrong"
+        conditions = (answer.get("goal") or {}).get("conditions", [])
+        ours = [{**self.condition(c), "_met": c.get("met_from_step")} for c in conditions]
+        matched = self.same(expect["goal"], ours)
+        if matched is None:
+            return "solved_wrong"
+        if expect.get("ordered") and not self.in_order(matched):
+            return "out_of_order"
+        return "right"
+
+    @staticmethod
+    def in_order(matched: list[dict[str, Any]]) -> bool:
+        """Return True when the plan meets the conditions in the order the set lists
+        them (the step from which each holds to the end rises)."""
+        steps = [m["_met"] for m in matched]
+        return None not in steps and all(a < b for a, b in zip(steps, steps[1:], strict=False))
 
     def condition(self, ours: dict[str, Any]) -> dict[str, Any]:
         """Our {pred, thing, target} in the set's words."""
@@ -117,16 +132,22 @@ class Judge:
             return {"put": target, **base, "_find_room": room}
         return {"_unknown": ours}
 
-    def same(self, expected: list[dict[str, Any]], ours: list[dict[str, Any]]) -> bool:
+    def same(
+        self, expected: list[dict[str, Any]], ours: list[dict[str, Any]]
+    ) -> list[dict[str, Any]] | None:
+        """Return our condition for each expected one, in the set's order, or None
+        when they are not the same goal."""
         # Finding a person who is then given something is implied by the give.
         receivers = {o["give"] for o in ours if "give" in o}
         left = [o for o in ours if o.get("robot_near") not in receivers or "give" in o]
-        for want in expected:
+        matched = []
+        for want in map(_set_words, expected):
             match = next((o for o in left if self.matches(want, o)), None)
             if match is None:
-                return False
+                return None
             left.remove(match)
-        return not left
+            matched.append(match)
+        return None if left else matched
 
     def matches(self, want: dict[str, Any], ours: dict[str, Any]) -> bool:
         if "find" in want:
@@ -165,6 +186,14 @@ class Judge:
     @staticmethod
     def qualities_ok(want: dict[str, Any], ours: dict[str, Any]) -> bool:
         return all(want.get(q) == ours.get(q) for q in QUALITIES)
+
+
+def _set_words(want: dict[str, Any]) -> dict[str, Any]:
+    """Return a condition of the set with its synonyms in the one spelling: a thing put
+    in a room may be written {"put_in_room": R} as well as {"put": R}."""
+    if "put_in_room" in want:
+        want = {"put": want["put_in_room"], **{k: v for k, v in want.items() if k != "put_in_room"}}
+    return want
 
 
 def main() -> int:

@@ -44,6 +44,7 @@ from chatbot.nlu.checks import (
     place_hint,
     qualities_of,
     reworded,
+    says_then_first,
     sentence,
     vague_referent,
 )
@@ -169,7 +170,9 @@ class Dialogue(TurnActs):
         understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
         extends = extends_task(text) or adds_to_task(text)
         if extends and self.last_frames and understanding.error is None:
-            understanding = after_task(understanding, self.last_frames)
+            understanding = after_task(
+                understanding, self.last_frames, ordered=says_then_first(text)
+            )
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)

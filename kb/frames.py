@@ -100,6 +100,10 @@ class Frame:
     source: str | None = None
     goal: str | None = None
     modifiers: tuple[Modifier, ...] = field(default_factory=tuple)
+    then: bool = False
+    """True when the person said this is done after the frames before it ("give me the
+    water, then the apple"): the paper's frames carry their relationships, and order
+    is one a person states."""
 
     def __post_init__(self) -> None:
         _check_name(self.actor, "actor")
@@ -120,6 +124,7 @@ class Frame:
             "source": self.source,
             "goal": self.goal,
             "modifiers": [m.to_json() for m in self.modifiers],
+            **({"then": True} if self.then else {}),
         }
 
     @staticmethod
@@ -143,6 +148,7 @@ class Frame:
             source=_optional_str(data.get("source")),
             goal=_optional_str(data.get("goal")),
             modifiers=tuple(Modifier.from_json(m) for m in modifiers),
+            then=data.get("then") is True,
         )
 
 

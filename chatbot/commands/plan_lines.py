@@ -17,7 +17,7 @@ from typing import Any
 from asp.goal_json import goal_to_json
 from asp.goals import GoalError
 from asp.planner import Planner
-from asp.request import plan_goal
+from asp.request import met_from, plan_problem
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import FrameError
@@ -36,7 +36,7 @@ def run_lines(
     for text in _lines():
         try:
             frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
-            goal, result = plan_goal(frames, known, planner)
+            problem, result = plan_problem(frames, known, planner)
         except CommandError as error:
             _print(_failure(text, str(error), error.status))
             continue
@@ -49,7 +49,7 @@ def run_lines(
             continue
         line = {"text": text, **result.to_json()}
         line["frames"] = [frame.to_json() for frame in frames]
-        line["goal"] = goal_to_json(goal)
+        line["goal"] = goal_to_json(problem.goal, met_from(problem, result.steps))
         _print(line)
     return 0
 

@@ -296,9 +296,25 @@ def extends_task(text: str) -> bool:
     return any(words[: len(start)] == start for start in _GO_ON)
 
 
-def after_task(understanding: Understanding, task: Sequence[Frame]) -> Understanding:
-    """Return the understanding with the task's frames first (its question renumbered)."""
+_THEN_FIRST = (("then",), ("and", "then"), ("after", "that"), ("after", "this"),
+               ("afterwards",), ("and", "afterwards"), ("next",), ("and", "next"),
+               ("finally",), ("and", "finally"))
+
+
+def says_then_first(text: str) -> bool:
+    """Return True for more of the task said to come after it: "then go to the bedroom"."""
+    words = tuple(answers.words_of(text))
+    return any(words[: len(start)] == start for start in _THEN_FIRST)
+
+
+def after_task(
+    understanding: Understanding, task: Sequence[Frame], ordered: bool = False
+) -> Understanding:
+    """Return the understanding with the task's frames first (its question renumbered);
+    ``ordered``: the person said the new part comes after the task ("then ...")."""
     frames = tuple(f for f in understanding.frames if f not in task)
+    if ordered and frames and task:
+        frames = (replace(frames[0], then=True), *frames[1:])
     clarify = understanding.clarify
     if clarify is not None and clarify.frame is not None:
         clarify = replace(clarify, frame=clarify.frame + len(task))

@@ -26,6 +26,7 @@ from chatbot.nlu.coref import Discourse, bind_slots
 from chatbot.nlu.drafts import Draft, expand, things_of
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.places import Argument, goes_with_someone
+from chatbot.nlu.sequence import order_between, said_after
 from chatbot.nlu.slots import (
     Problem,
     ProblemKind,
@@ -98,9 +99,11 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
     defaulted: set[int] = set()
+    previous: Clause | None = None
     for position, clause in enumerate(clauses):
         if _only_leads_in(clause, clauses[position + 1 :]):
             continue
+        then, previous = said_after(clause, previous, parse), clause
         if is_stay_verb(clause.verb) and not _has_own_place(clause):
             if not any(c is not clause and c.action is not None for c in clauses):
                 if not clause.adverbs and not clause.arguments:
@@ -121,10 +124,20 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         twice = two_goals(draft.action, things, draft.goals, people, len(frames))
         if twice is not None:
             problems.append(twice)
+        last_thing: int | None = None  # the head of the clause's previous object
         for slots in expand(draft, one=twice is not None):
             resolved = _one_of_nothing_unsaid(bind_slots(slots, draft.action, discourse))
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
+            thing = slots.object.head if slots.object is not None else None
+            if thing is not None and last_thing is not None and order_between(
+                parse.sentences[clause.sentence], last_thing, thing, clause.verb.id
+            ):
+                then = True  # "bring me the water and then the apple"
+            last_thing = thing if thing is not None else last_thing
+            if then and frames:
+                # "..., then give me the apple": its first frame comes after all before
+                frame, then = replace(frame, then=True), False
             if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER:
                 defaulted.add(frame_index)
             frames.append(frame)

@@ -27,6 +27,13 @@ _IDIOMS = (
     (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
+    # order in words the models read as a noun phrase ("after that give Mary a coke" made
+    # "give" a noun): "then" says the same (chatbot/nlu/sequence.py)
+    (re.compile(r"\bafter\s+(?:that|this)\b", re.IGNORECASE), "then"),
+    (re.compile(r"\b(?:once|when)\s+(?:you(?:'re|\s+are)\s+(?:done|finished)"
+                r"|you(?:'ve|\s+have)\s+(?:done|finished)\s+(?:that|this|it)"
+                r"|(?:that|this|it)(?:'s|\s+is)\s+(?:done|finished))(?:\s+with\s+(?:that|this|it))?",
+                re.IGNORECASE), "then"),
     # "a beer n a cup": chat shorthand for "and"
     (re.compile(r"(?<=\s)n(?=\s)"), "and"),
     # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"

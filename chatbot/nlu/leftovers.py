@@ -15,6 +15,7 @@ from chatbot.nlu.mentions import PRONOUNS, ROBOT_WORDS, SPEAKER_WORDS, Mention
 from chatbot.nlu.parse import Parse, Word
 from chatbot.nlu.places import RELATIONAL_NOUNS
 from chatbot.nlu.repairs import NEGATIONS, PARTICLES
+from chatbot.nlu.sequence import ORDER_FILLERS
 from chatbot.nlu.slots import SlotMentions
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import DETERMINERS
@@ -147,7 +148,8 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) 
     )
     closed = lower in SPEAKER_WORDS | ROBOT_WORDS | PRONOUNS | WRAPPERS | NEGATIONS | PARTICLES
     closed = closed or through
-    said_around = lower in _HARMLESS or lower in COURTESY_WORDS or lower in NEED_WORDS
+    said_around = lower in _HARMLESS | ORDER_FILLERS or lower in COURTESY_WORDS
+    said_around = said_around or lower in NEED_WORDS
     said_around = said_around or _courtesy_slip(lower)
     return not (known or closed or lower in DETERMINERS or said_around)
 

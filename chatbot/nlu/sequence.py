@@ -1,0 +1,57 @@
+"""Order a person states between the parts of a command ("give me the water, then the
+apple"): the clause said after a "then" is done after the clauses before it.
+
+Only words that say order count, and only where they stand between the previous
+clause's verb and this clause's verb (or before the verb of a new sentence): "then",
+"after that", "afterwards", "finally". Words that also do other work ("next" in "the
+next room", "later") count only as adverbs of this clause's verb.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from chatbot.nlu.parse import Parse, Sentence, Word
+
+if TYPE_CHECKING:
+    from chatbot.nlu.clauses import Clause
+
+ORDER_WORDS = frozenset({"then", "afterwards", "afterward", "finally", "lastly", "subsequently"})
+"""Words that say "after what was said before" wherever they stand."""
+
+ORDER_ADVERBS = frozenset({"next", "later", "after"})
+"""Words that say it only as an adverb of the verb ("and next, give ..." / "after, ...")."""
+
+ORDER_FILLERS = ORDER_WORDS | ORDER_ADVERBS | {"first", "firstly", "before", "once"}
+"""Words of order a command may carry that name nothing to act on ("first, ...")."""
+
+_AFTER_THAT = frozenset({"that", "this", "which", "it"})
+
+
+def said_after(clause: Clause, previous: Clause | None, parse: Parse) -> bool:
+    """Return True when ``clause`` is said to come after ``previous`` (the clause before
+    it in the utterance)."""
+    if previous is None:
+        return False
+    start = previous.verb.id if previous.sentence == clause.sentence else 0
+    return order_between(parse.sentences[clause.sentence], start, clause.verb.id, clause.verb.id)
+
+
+def order_between(sentence: Sentence, start: int, end: int, verb: int) -> bool:
+    """Return True when the words strictly between ids ``start`` and ``end`` say that
+    what follows comes after ("bring me the water and *then* the apple"); ``verb`` is
+    the id of the verb the words would be adverbs of."""
+    between = [w for w in sentence.words if start < w.id < end]
+    return any(_says_order(word, between, verb) for word in between)
+
+
+def _says_order(word: Word, between: list[Word], verb: int) -> bool:
+    text = word.text.lower()
+    if text in ORDER_WORDS:
+        return True
+    if text == "after":
+        # "after that, bring me ...": "after" with "that" right behind it
+        following = next((w for w in between if w.id == word.id + 1), None)
+        if following is not None and following.text.lower() in _AFTER_THAT:
+            return True
+    return text in ORDER_ADVERBS and word.deprel == "advmod" and word.head == verb
