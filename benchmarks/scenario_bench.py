@@ -24,11 +24,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from asp.events import Conflict, ExecutiveEvent, Opportunity, Replanned
-from asp.executive import Executive, Limits
 from asp.goals import make_goal
 from asp.initial_state import build_problem
 from asp.planner import Planner
+from asp.run.events import Conflict, ExecutiveEvent, Opportunity, Replanned
+from asp.run.executive import Executive, Limits
 from kb.facts import Fact, Pred
 from kb.frames import Action, Frame
 from kb.store import KnowledgeBase

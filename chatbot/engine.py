@@ -13,7 +13,9 @@ import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from asp.events import (
+from asp.goals import Goal
+from asp.planner import Planner
+from asp.run.events import (
     Conflict,
     ExecutiveEvent,
     Outcome,
@@ -22,10 +24,8 @@ from asp.events import (
     StepFailed,
     StepStarted,
 )
-from asp.executive import Executive
-from asp.goals import Goal
-from asp.planner import Planner
-from asp.task import Limits
+from asp.run.executive import Executive
+from asp.run.task import Limits
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
 from chatbot.event_views import EventViews, KnowledgeListener
 from chatbot.nlu.describe import choice_labels, describe_frames

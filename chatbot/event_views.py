@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from asp import events as ev
+from asp.run import events as ev
 from chatbot.knowledge_words import fact_words
 from chatbot.session import (
     KnowledgeShown,

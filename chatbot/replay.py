@@ -17,7 +17,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from asp.events import Conflict
+from asp.run.events import Conflict
 from chatbot.engine import RobotSession, TaskRecord
 from chatbot.nlu.understand import Parser
 from chatbot.session import RobotSaid, SessionEvent, TaskEnded

@@ -17,7 +17,7 @@ import traceback
 from pathlib import Path
 from typing import Any, TextIO
 
-from asp.events import ExecutiveEvent, Listener, Outcome
+from asp.run.events import ExecutiveEvent, Listener, Outcome
 from chatbot.commands.common import (
     CommandError,
     c_stdout_to_stderr,
@@ -84,9 +84,9 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
-    from asp.executive import Executive
     from asp.planner import Planner
-    from asp.task import Limits
+    from asp.run.executive import Executive
+    from asp.run.task import Limits
 
     if args.step_timeout <= 0 or args.task_timeout <= 0:
         raise CommandError("--step-timeout and --task-timeout must be positive")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from asp.report import indefinite_article
+from asp.run.report import indefinite_article
 from kb.facts import Pred
 from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame
 from kb.snapshot import Entity, KnowledgeSnapshot

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from asp.report import indefinite_article
+from asp.run.report import indefinite_article
 from chatbot.nlu.frames import Reading
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import ProblemKind

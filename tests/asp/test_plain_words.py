@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from asp_worlds import two_rooms
 
-from asp.plain_words import in_plain_words
+from asp.run.plain_words import in_plain_words
 
 WORLD = two_rooms([("lisa_1", "female", "Lisa")])
 

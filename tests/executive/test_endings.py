@@ -9,9 +9,9 @@ import pytest
 from exec_fake_robot import FakeRobot
 from exec_worlds import kb_of, world
 
-from asp import events as ev
-from asp.executive import Executive
 from asp.planner import Planner
+from asp.run import events as ev
+from asp.run.executive import Executive
 from kb.frames import Action, Frame
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 

@@ -6,8 +6,8 @@ import json
 
 import pytest
 
-from asp import events as ev
 from asp.actions import Assumed
+from asp.run import events as ev
 from kb.facts import Fact
 
 STEP = ev.StepRef(
@@ -63,14 +63,14 @@ def test_an_outcome_reads_back_its_counts() -> None:
 
 
 def test_limits_refuse_a_time_limit_that_is_not_positive() -> None:
-    from asp.task import Limits
+    from asp.run.task import Limits
 
     with pytest.raises(ValueError):
         Limits(step_timeout_s=0)
 
 
 def test_a_violation_names_at_least_one_fact() -> None:
-    from asp.monitor import Violation
+    from asp.run.monitor import Violation
 
     with pytest.raises(ValueError):
         Violation(0, ev.ConflictKind.PRECONDITION, ())

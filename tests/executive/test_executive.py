@@ -8,9 +8,9 @@ import pytest
 from exec_fake_robot import FakeRobot
 from exec_worlds import SIDE_DOOR, kb_of, world
 
-from asp import events as ev
-from asp.executive import Executive, Limits
 from asp.planner import Planner
+from asp.run import events as ev
+from asp.run.executive import Executive, Limits
 from kb.frames import Action, Frame
 from kb.store import KnowledgeBase, KnowledgeBaseError
 from kb.worldspec import WorldSpec

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 from asp.actions import Assumed, Atom, State
-from asp.events import ConflictKind
 from asp.goals import Condition, Goal, Wanted
-from asp.monitor import chances, effect_violation, goal_holds, violations
 from asp.result import PlanStep
+from asp.run.events import ConflictKind
+from asp.run.monitor import chances, effect_violation, goal_holds, violations
 from kb.facts import Fact, Pred
 from kb.types import TypeHierarchy
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 from exec_worlds import kb_of, world
 
-from asp.observations import fold, perception_label, reconcile_holding
 from kb.facts import Fact
+from kb.observations import fold, perception_label, reconcile_holding
 from kb.robot import Detection, Observation
 from kb.snapshot import Source
 from kb.store import KnowledgeBase, KnowledgeBaseError

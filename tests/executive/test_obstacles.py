@@ -5,8 +5,8 @@ from __future__ import annotations
 from exec_fake_robot import FakeRobot
 from exec_worlds import SIDE_DOOR, kb_of, world
 
-from asp.executive import Executive
 from asp.planner import Planner
+from asp.run.executive import Executive
 from kb.facts import Fact, Pred
 from kb.frames import Action, Frame
 
@@ -46,7 +46,7 @@ def test_with_no_other_way_a_remembered_door_is_tried_and_forgotten_once_passed(
 
 
 def test_a_search_going_on_is_said_once_a_place_with_where_next() -> None:
-    from asp import events as ev
+    from asp.run import events as ev
 
     spec = world(truth="    - {id: coke1, type: coke, on: cupboard}")
     events: list[ev.ExecutiveEvent] = []

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from test_whereabouts import kb_seeing_mary_at_the_sofa
 
-from asp.recovery import MAX_ATTEMPTS, Next, recover
+from asp.run.recovery import MAX_ATTEMPTS, Next, recover
 from kb.robot import SkillOutcome, SkillStatus, Step
 
 

@@ -6,9 +6,9 @@ from collections.abc import Iterator
 
 import pytest
 
-from asp import events as ev
-from asp.executive import Executive, Limits
 from asp.planner import Planner
+from asp.run import events as ev
+from asp.run.executive import Executive, Limits
 from kb.frames import Action, Frame
 from kb.store import KnowledgeBase
 from kb.world import load_world

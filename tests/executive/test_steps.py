@@ -8,7 +8,7 @@ from exec_worlds import kb_of, world
 
 from asp.actions import Assumed
 from asp.result import PlanStep
-from asp.steps import execute_with_watchdog, rename_step, robot_step
+from asp.run.steps import execute_with_watchdog, rename_step, robot_step
 from kb.facts import Fact, Pred
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
 

@@ -6,8 +6,8 @@ import pytest
 from exec_worlds import HOUSE
 from exec_worlds import world as row_world
 
-from asp.bookkeeping import drop_unfinished, record_step, start_task
 from asp.result import PlanStep
+from asp.run.bookkeeping import drop_unfinished, record_step, start_task
 from kb.facts import Fact, Pred
 from kb.robot import Detection, Observation, SkillOutcome, SkillStatus, Step
 from kb.snapshot import Source

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from asp.goals import make_goal
 from asp.initial_state import build_problem
-from asp.whereabouts import Missed, lose_person, missed_person
+from asp.run.whereabouts import Missed, lose_person, missed_person
 from kb.facts import Fact, Pred
 from kb.frames import Action, Frame
 from kb.snapshot import Source

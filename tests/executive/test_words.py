@@ -6,7 +6,7 @@ from exec_worlds import kb_of, world
 
 from asp.actions import Assumed
 from asp.goals import Condition, Goal, Wanted
-from asp.report import (
+from asp.run.report import (
     Labels,
     assumption_text,
     explain_step,

@@ -304,7 +304,7 @@ def test_a_person_may_not_share_an_id_with_a_door() -> None:
 
 
 def test_a_labelled_object_the_robot_knows_is_known_by_what_perception_calls_it() -> None:
-    from asp.observations import perception_label
+    from kb.observations import perception_label
     from kb.seed import seed_of
 
     entities = {e.id: e for e in seed_of(load_world()).entities}

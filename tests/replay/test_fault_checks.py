@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from asp.events import Outcome, OutcomeStatus
+from asp.run.events import Outcome, OutcomeStatus
 from chatbot.engine import TaskRecord
 from chatbot.replay import check
 from chatbot.transcript import Expectations, TranscriptError, load_transcript

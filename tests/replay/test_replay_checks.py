@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from asp.events import Conflict, StepRef
+from asp.run.events import Conflict, StepRef
 from chatbot.engine import TaskRecord
 from chatbot.replay import check
 from chatbot.transcript import ActionPattern, Expectations

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from asp import events as ev
+from asp.run import events as ev
 from chatbot.event_views import EventViews
 from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase

@@ -16,8 +16,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
-from asp.report import Label, step_text
-from asp.whereabouts import Missed, missed_person
+from asp.run.report import Label, step_text
+from asp.run.whereabouts import Missed, missed_person
 from kb.robot import SkillOutcome
 from kb.snapshot import KnowledgeSnapshot
 

@@ -9,7 +9,7 @@ assumptions or is shorter. When
 an object is missing the planner (Algorithm 1) reaches for another known instance or
 assumes one at the likeliest place not searched yet, so each place is assumed at most
 once per task. A failed grasp is tried again once; a person not found where expected
-is searched for anew (asp/whereabouts.py). Every ending that is not success goes back
+is searched for anew (asp/run/whereabouts.py). Every ending that is not success goes back
 to the speaker and says why, where the robot looked and what it holds; a robot that is
 gone (its simulator stopped) ends the task at once, saying so once.
 
@@ -25,11 +25,14 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 
-from asp import events as ev
-from asp.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
-from asp.briefing import Now, conflicts_of, false_premise, next_look, now_of, search_miss
 from asp.goals import Goal, GoalError, make_goal
-from asp.homecoming import (
+from asp.initial_state import Problem, build_problem
+from asp.planner import Planner
+from asp.result import PlanResult, PlanStatus, PlanStep
+from asp.run import events as ev
+from asp.run.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
+from asp.run.briefing import Now, conflicts_of, false_premise, next_look, now_of, search_miss
+from asp.run.homecoming import (
     STOPPED_ON_THE_WAY,
     ending,
     gone_reason,
@@ -37,8 +40,7 @@ from asp.homecoming import (
     stuck_text,
     way_back,
 )
-from asp.initial_state import Problem, build_problem
-from asp.monitor import (
+from asp.run.monitor import (
     Violation,
     already_done,
     believed_state,
@@ -46,16 +48,14 @@ from asp.monitor import (
     goal_holds,
     violations,
 )
-from asp.obstacles import blocked_doors, passed
-from asp.opportunity import first_chance, weigh
-from asp.plain_words import in_plain_words
-from asp.planner import Planner
-from asp.recovery import Next, recover
-from asp.report import Labels, explain_step, person_not_found_text, step_text
-from asp.result import PlanResult, PlanStatus, PlanStep
-from asp.steps import execute_with_watchdog, robot_step
-from asp.task import Limits, Task
-from asp.whereabouts import lose_person
+from asp.run.obstacles import blocked_doors, passed
+from asp.run.opportunity import first_chance, weigh
+from asp.run.plain_words import in_plain_words
+from asp.run.recovery import Next, recover
+from asp.run.report import Labels, explain_step, person_not_found_text, step_text
+from asp.run.steps import execute_with_watchdog, robot_step
+from asp.run.task import Limits, Task
+from asp.run.whereabouts import lose_person
 from kb.facts import Fact, FactError, Pred
 from kb.frames import Frame
 from kb.robot import Robot, SkillOutcome, SkillStatus

@@ -11,9 +11,9 @@ from collections.abc import Sequence
 
 from asp.actions import ROBOT
 from asp.planner import Planner
-from asp.report import Labels, ending_text
 from asp.result import PlanStep
-from asp.steps import plan_to_speaker
+from asp.run.report import Labels, ending_text
+from asp.run.steps import plan_to_speaker
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
 

@@ -10,11 +10,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from asp.actions import Assumed, Atom, fact_of
-from asp.events import Conflict
-from asp.monitor import Violation
-from asp.report import Label, Labels, assumption_text, goal_text, join, nothing_found_text
-from asp.report import step_text as _step_text
-from asp.task import Task
+from asp.run.events import Conflict
+from asp.run.monitor import Violation
+from asp.run.report import Label, Labels, assumption_text, goal_text, join, nothing_found_text
+from asp.run.report import step_text as _step_text
+from asp.run.task import Task
 from kb.facts import Pred
 from kb.snapshot import KnowledgeSnapshot
 

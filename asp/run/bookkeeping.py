@@ -13,12 +13,12 @@ from types import MappingProxyType
 
 from asp.actions import Assumed
 from asp.initial_state import Problem
-from asp.monitor import SENSING_ACTIONS
-from asp.observations import Folded, fold, reconcile_holding
 from asp.result import PlanResult, PlanStep
-from asp.steps import rename_step
+from asp.run.monitor import SENSING_ACTIONS
+from asp.run.steps import rename_step
 from kb.facts import Fact, Pred
 from kb.history import Event
+from kb.observations import Folded, fold, reconcile_holding
 from kb.robot import Observation, SkillOutcome
 from kb.snapshot import KnowledgeSnapshot, Source
 from kb.store import KnowledgeBase

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from asp.actions import Assumed, Atom, State, fact_of, is_rigid
-from asp.events import ConflictKind
 from asp.goals import Condition, Goal, Wanted
+from asp.run.events import ConflictKind
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
 from kb.types import TypeHierarchy

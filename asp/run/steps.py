@@ -18,11 +18,11 @@ from collections.abc import Mapping
 from asp.actions import Assumed, Atom
 from asp.goals import GoalError, make_goal
 from asp.initial_state import build_problem
-from asp.observations import perception_label
 from asp.planner import Planner
 from asp.result import PlanStep
 from kb.facts import Fact, FactArg, Pred
 from kb.frames import SPEAKER, Action, Frame
+from kb.observations import perception_label
 from kb.robot import ObjectRef, Robot, SkillOutcome, SkillStatus, Step
 from kb.snapshot import KnowledgeSnapshot
 

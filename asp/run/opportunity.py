@@ -10,12 +10,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from asp.bookkeeping import premise_count, without
 from asp.initial_state import Problem
-from asp.monitor import Chance, believed_state, chances
-from asp.report import Labels
 from asp.result import PlanResult
-from asp.task import Task
+from asp.run.bookkeeping import premise_count, without
+from asp.run.monitor import Chance, believed_state, chances
+from asp.run.report import Labels
+from asp.run.task import Task
 from kb.snapshot import KnowledgeSnapshot
 
 Solve = Callable[[Task, KnowledgeSnapshot], tuple[Problem, PlanResult, float]]

@@ -9,10 +9,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from asp.actions import Assumed, fact_of
-from asp.events import Outcome, StepRef
 from asp.goals import Goal
-from asp.report import Label, assumption_text, step_text
 from asp.result import PlanStep
+from asp.run.events import Outcome, StepRef
+from asp.run.report import Label, assumption_text, step_text
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
 
