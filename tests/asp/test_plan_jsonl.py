@@ -49,6 +49,7 @@ def test_each_line_gets_its_plan_with_the_goal_it_stood_for(
             "pred": "isHeld",
             "thing": {"type": "apple", "count": 2, "entity": None, "qualities": {}},
             "target": "mary",
+            "met_from_step": len(line["steps"]),  # type: ignore[arg-type]
         }]
     }
 
