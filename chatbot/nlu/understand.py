@@ -21,6 +21,7 @@ from chatbot.nlu.new_kinds import new_kinds, slip_of_a_kind
 from chatbot.nlu.numbers import bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.person_places import with_people_located
+from chatbot.nlu.said_where import remember_people, statements_of_place, with_people_said_where
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
@@ -123,8 +124,11 @@ class Understander:
         except Exception as error:  # a parser bug must not end the conversation
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
+        said_where = statements_of_place(parse, self.lexicon)
+        remember_people(said_where, discourse)  # "Sarah is in the kitchen, bring *her* ..."
         reading = read_parse(parse, self.lexicon, discourse)
         reading = with_people_located(reading, parse, self.lexicon)
+        reading = with_people_said_where(reading, said_where)
         understanding = judge(cleaned, reading)
         if understanding.error is not None:
             discourse.mentions[:] = saved  # a refused command leaves no antecedents

@@ -1,0 +1,188 @@
+"""Where a person is, said beside the command in the same breath: "Sarah is in the
+kitchen, bring her a coke", "give Lisa a cup, she is in the guest bedroom", "my friend
+Ben is on the sofa, could you give him a cup?".
+
+The statement is read as person_places.py reads "to Peter in the dining room": a find
+of that person at that place, before the frame that serves them. A name said first is
+an antecedent for the command's pronoun ("bring *her* a coke"); a pronoun said in the
+statement stands for the person the command named before it ("Lisa ..., *she* is").
+A stranger said where to find is then someone to look for there, not "Who is Sarah?".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, replace
+
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.frames import Reading
+from chatbot.nlu.mentions import Mention, MentionKind, mention_at
+from chatbot.nlu.parse import Parse, Sentence, Word
+from chatbot.nlu.places import case_words
+from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
+from kb.frames import Action, Frame
+from kb.lexicon import Lexicon
+
+_WHERE_SOMEONE_IS = frozenset({"in", "at", "by", "near", "next to", "on", "beside", "in front of"})
+_PERSON_PRONOUNS = frozenset({"he", "she", "they"})
+KIN_WORDS = frozenset(
+    {"friend", "sister", "brother", "mother", "father", "mom", "mum", "dad", "son",
+     "daughter", "wife", "husband", "partner", "colleague", "neighbour", "neighbor",
+     "guest", "boss", "roommate", "flatmate", "grandma", "grandpa", "grandmother",
+     "grandfather", "aunt", "uncle", "cousin", "boyfriend", "girlfriend", "niece",
+     "nephew", "buddy", "pal", "coworker", "visitor"}
+)
+"""Words for who a person is to the speaker ("my friend Ben")."""
+
+
+@dataclass(frozen=True)
+class SaidWhere:
+    """ "<subject> is <case> <place>": the subject's mention and the place's name."""
+
+    subject: Mention
+    place: str
+    at: tuple[int, int]
+    """(sentence, word id) of the place's word: a frame given it as a source took the
+    statement's place for where to get a thing ("give Lisa a cup, she is in the
+    bedroom" does not say the cup is there)."""
+
+
+def statements_of_place(parse: Parse, lexicon: Lexicon) -> tuple[SaidWhere, ...]:
+    """Return each "<person> is in/on/at <place>" of the parse, in the order said."""
+    return tuple(
+        found
+        for index, sentence in enumerate(parse.sentences)
+        for word in sentence.words
+        if (found := _said_where(sentence, index, word, lexicon)) is not None
+    )
+
+
+def remember_people(said: tuple[SaidWhere, ...], discourse: Discourse) -> None:
+    """Keep each named subject as an antecedent for the command's pronouns."""
+    for statement in said:
+        if statement.subject.kind is not MentionKind.PRONOUN:
+            discourse.remember(statement.subject)
+
+
+def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Reading:
+    """Return the reading with a find of each person at the place said of them, before
+    the first frame that serves them (a find of them, or a move to them, becomes that
+    find)."""
+    places: dict[int, tuple[Mention, str]] = {}  # frame number -> the person, the place
+    for statement in said:
+        person = _person_of(statement.subject, reading)
+        if person is None or person.name is None:
+            continue
+        served = next(
+            (i for i, (f, m) in enumerate(zip(reading.frames, reading.mentions, strict=False))
+             if _serves(f, m, person.name, statement)),
+            None,
+        )
+        if served is not None:
+            places.setdefault(served, (person, statement.place))
+    if not places:
+        return reading
+    frames: list[Frame] = []
+    mentions: list[SlotMentions] = []
+    moved: dict[int, int] = {}  # a frame's number before -> after the finds put in
+    for index, (frame, slots) in enumerate(zip(reading.frames, reading.mentions, strict=False)):
+        if index in places:
+            person, place = places[index]
+            find = Frame(Action.FIND, frame.actor, person.name, place, then=frame.then)
+            if frame.action in (Action.FIND, Action.MOVE):
+                frame, slots = find, SlotMentions(object=person)
+            else:
+                frames.append(find)
+                mentions.append(SlotMentions(object=person))
+                if _took_the_place(slots, said):
+                    frame, slots = replace(frame, source=None), replace(slots, source=None)
+                frame = replace(frame, then=False)
+        moved[index] = len(frames)
+        frames.append(frame)
+        mentions.append(slots)
+    problems = [
+        p if p.frame is None else replace(p, frame=moved.get(p.frame, p.frame))
+        for p in reading.problems
+    ]
+    named = {p.words.lower() for p in problems if p.kind is ProblemKind.UNKNOWN_NAME}
+    for index, (person, _) in places.items():
+        name = person.text.split()[-1]  # "my friend Ben": Ben
+        if person.kind is MentionKind.UNKNOWN_NAME and name.lower() not in named:
+            # a stranger named only in the statement: someone to look for there
+            find = moved[index] if frames[moved[index]].action is Action.FIND else (
+                moved[index] - 1
+            )
+            problems.append(Problem(ProblemKind.UNKNOWN_NAME, name, find, "object"))
+    return replace(
+        reading, frames=tuple(frames), mentions=tuple(mentions), problems=tuple(problems)
+    )
+
+
+def _said_where(sentence: Sentence, index: int, place: Word, lexicon: Lexicon) -> SaidWhere | None:
+    children = sentence.children(place.id)
+    if not any(c.deprel == "cop" and c.lemma.lower() == "be" for c in children):
+        return None
+    if case_words(sentence, place) not in _WHERE_SOMEONE_IS:
+        return None
+    where = mention_at(sentence, place, lexicon, index)
+    if where.top not in ("room", "furniture") or where.name is None:
+        return None
+    subject = _subject(sentence, index, children, lexicon)
+    return SaidWhere(subject, where.name, (index, place.id)) if subject is not None else None
+
+
+def _subject(
+    sentence: Sentence, index: int, children: tuple[Word, ...], lexicon: Lexicon
+) -> Mention | None:
+    """Return the person the statement is about: a name ("my friend *Ben*"), or a
+    personal pronoun (bound later)."""
+    subjects = [c for c in children if c.deprel.startswith("nsubj")]
+    said_with = [w.text for w in sentence.words if w.text.lower() in KIN_WORDS]
+    for word in sorted(subjects, key=lambda w: w.upos != "PROPN"):
+        if word.text.lower() in _PERSON_PRONOUNS:
+            return Mention(MentionKind.PRONOUN, word.text, index, word.id)
+        mention = mention_at(sentence, word, lexicon, index)
+        if mention.top == "human" and mention.kind in (
+            MentionKind.ENTITY, MentionKind.UNKNOWN_NAME
+        ):
+            # "my friend Ben": the word for who they are to the speaker is theirs too
+            kin = [w for w in said_with if abs(sentence.words.index(word) - _at(sentence, w)) <= 2]
+            return replace(mention, text=" ".join([*kin, mention.text])) if kin else mention
+    return None
+
+
+def _at(sentence: Sentence, text: str) -> int:
+    return next(i for i, w in enumerate(sentence.words) if w.text == text)
+
+
+def _person_of(subject: Mention, reading: Reading) -> Mention | None:
+    """Return the named person the statement is about: its own name, or for a pronoun
+    the last person the command named before it."""
+    if subject.kind is not MentionKind.PRONOUN:
+        return subject
+    before = [
+        m for m in _people(reading)
+        if (m.sentence, m.head) < (subject.sentence, subject.head) and m.name is not None
+    ]
+    return before[-1] if before else None
+
+
+def _people(reading: Reading) -> Iterator[Mention]:
+    for slots in reading.mentions:
+        for mention in (slots.object, slots.goal):
+            if mention is not None and mention.top == "human":
+                yield mention
+
+
+def _serves(frame: Frame, slots: SlotMentions, person: str, statement: SaidWhere) -> bool:
+    """Return True for a frame that serves ``person`` with no place of its own said (or
+    with the statement's place taken for one)."""
+    unplaced = frame.source is None or _took_the_place(slots, (statement,))
+    if frame.action in (Action.GIVE, Action.BRING, Action.MOVE):
+        return frame.goal == person and unplaced
+    return frame.action is Action.FIND and frame.object == person and unplaced
+
+
+def _took_the_place(slots: SlotMentions, said: tuple[SaidWhere, ...]) -> bool:
+    source = slots.source
+    return source is not None and any((source.sentence, source.head) == s.at for s in said)
