@@ -109,10 +109,8 @@ def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Rea
         name = person.text.split()[-1]  # "my friend Ben": Ben
         if person.kind is MentionKind.UNKNOWN_NAME and name.lower() not in named:
             # a stranger named only in the statement: someone to look for there
-            find = moved[index] if frames[moved[index]].action is Action.FIND else (
-                moved[index] - 1
-            )
-            problems.append(Problem(ProblemKind.UNKNOWN_NAME, name, find, "object"))
+            at = moved[index] if frames[moved[index]].action is Action.FIND else moved[index] - 1
+            problems.append(Problem(ProblemKind.UNKNOWN_NAME, name, at, "object"))
     return replace(
         reading, frames=tuple(frames), mentions=tuple(mentions), problems=tuple(problems)
     )

@@ -7,7 +7,10 @@ from nlu_helpers import read
 from chatbot.nlu.understand import Understander
 
 
-def _frames(understander: Understander, text: str) -> list[tuple[str, str | None, str | None, str | None]]:
+Short = tuple[str, str | None, str | None, str | None]
+
+
+def _frames(understander: Understander, text: str) -> list[Short]:
     result = read(understander, text)
     assert result.ok, result.to_json()
     return [(f.action.value, f.object, f.source, f.goal) for f in result.frames]
