@@ -6,7 +6,6 @@ from nlu_helpers import read
 
 from chatbot.nlu.understand import Understander
 
-
 Short = tuple[str, str | None, str | None, str | None]
 
 
