@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from asp.places import likely_places
 from asp.view import KnowledgeView
-from kb.facts import Pred
+from kb.facts import Fact, Pred
 from kb.frames import ROBOT, SPEAKER, Action, Attr, Frame
 from kb.snapshot import KnowledgeSnapshot
 
@@ -251,6 +251,8 @@ class _GoalBuilder:
         elif fresh and frame.action in (Action.GET, Action.BRING) and self.robot_room:
             # "go to the kitchen and bring me a coke": look in the kitchen first.
             self.hints[key] = self.hint(key, self.robot_room, vague_only=True)
+        if fresh:
+            self.check_one_meant(frame, key)
 
     def add_condition(self, frame: Frame, key: str) -> None:
         action = frame.action
@@ -319,6 +321,36 @@ class _GoalBuilder:
         elif room is not None:
             places = likely_places(self.view, "human", room=room, people=True)
             self.hints[key] = PlaceHint(key, places, room=room)
+
+    def check_one_meant(self, frame: Frame, key: str) -> None:
+        """Raise GoalError (with the candidates) when "the book" fits several known books:
+        the person means one, and only they know which. ("a book" is any; where the
+        robot knows none, it assumes one and looks, Algorithm 1.) Things in people's
+        hands are theirs, not candidates; a place said narrows them ("from the desk")."""
+        wanted = self.wanted[key]
+        word = frame.object or ""
+        definite = any(
+            m.attr is Attr.DETERMINER and m.value == "definite" for m in frame.modifiers_of(word)
+        )
+        if not definite or wanted.entity is not None or wanted.count != 1:
+            return
+        fits = [e.id for e in self.view.of_type(wanted.type) if self._fits(e.id, wanted)]
+        hint = self.hints.get(key)
+        if hint is not None and (hint.places or hint.room):
+            fits = [t for t in fits if self._at_any(t, hint)]
+        if len(fits) > 1:
+            raise GoalError(f"which {wanted.word}: {self.view.labels(fits, 'or')}?", fits)
+
+    def _fits(self, thing: str, wanted: Wanted) -> bool:
+        if any(f.args[1] != ROBOT for f in self.view.believed(Pred.IS_HELD, thing)):
+            return False  # someone has it
+        return all(self.view.known(Fact(pred, (thing, value))) for pred, value in
+                   wanted.constraints)
+
+    def _at_any(self, thing: str, hint: PlaceHint) -> bool:
+        placed = [f.args[1] for f in self.view.believed(Pred.IS_PLACED, thing)]
+        placed += [f.args[1] for f in self.view.assumed(Pred.IS_PLACED, thing)]
+        return any(p in hint.places or self.view.room_of(str(p)) == hint.room for p in placed)
 
     def key_for(self, frame: Frame) -> tuple[str, bool]:
         """Return (key, fresh): the key of an open get/find of the same word, or a new one."""

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections import defaultdict, deque
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 from kb.facts import Fact, Pred
@@ -156,4 +156,38 @@ class KnowledgeView:
             return entity_id.replace("_", " ")
         if self.is_a(entity_id, "human") and entity.name:
             return entity.name
+        if self.is_a(entity_id, "object"):
+            return self._thing_words(entity_id, entity.type)
         return "the " + entity.label
+
+    def spoken_entities(self) -> dict[str, Entity]:
+        """Return the entities with each thing named as the robot says it ("blue book",
+        "Mary's book"), for text built from entity names (chatbot/nlu/describe.py)."""
+        spoken = dict(self.snapshot.entities)
+        for entity_id, entity in spoken.items():
+            if self.is_a(entity_id, "object") and not entity.assumed:
+                words = self._thing_words(entity_id, entity.type).removeprefix("the ")
+                spoken[entity_id] = replace(entity, name=words)
+        return spoken
+
+    def _thing_words(self, thing: str, kind: str) -> str:
+        """Return "Mary's book", "the blue book", "the big box" or "the cup": a thing by
+        what the person can tell it by, never its id ("book1")."""
+        noun = kind.replace("_", " ")
+        owners = self._quality(Pred.OWNER, thing)
+        if owners:
+            owner = self.entity(owners[0])
+            return f"{owner.name if owner and owner.name else owners[0]}'s {noun}"
+        for pred in (Pred.COLOUR, Pred.SIZE):
+            said = self._quality(pred, thing)
+            if said:
+                return f"the {said[0]} {noun}"
+        return f"the {noun}"
+
+    def _quality(self, pred: Pred, thing: str) -> list[str]:
+        return [str(f.args[1]) for f in (*self.believed(pred, thing), *self.assumed(pred, thing))]
+
+
+def spoken(snapshot: KnowledgeSnapshot) -> dict[str, Entity]:
+    """Return the snapshot's entities with each thing named as the robot says it."""
+    return KnowledgeView(snapshot).spoken_entities()

@@ -23,6 +23,7 @@ from dataclasses import replace
 from asp.goals import GoalError
 from asp.planner import Planner
 from asp.request import problem_for
+from asp.view import KnowledgeView, spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, without_instead
@@ -216,7 +217,7 @@ class Dialogue(TurnActs):
             return self._ask_which(frames, index, slot, name, options, snapshot)
         if self.confirm and (self.pending is None or self.pending.question.kind != "confirm"):
             question = Clarify(
-                f"Shall I {describe_frames(frames, snapshot.entities)}?", ClarifyKind.CONFIRM
+                f"Shall I {describe_frames(frames, spoken(snapshot))}?", ClarifyKind.CONFIRM
             )
             return self._ask(frames, question)
         return self._plan(frames, snapshot)
@@ -237,7 +238,7 @@ class Dialogue(TurnActs):
             return Reply(
                 f"Something went wrong while planning ({error}).", ReplyKind.CANNOT, frames=frames
             )
-        what = describe_frames(frames, snapshot.entities)
+        what = describe_frames(frames, spoken(snapshot))
         if result.solved:
             guesses = guessed_places(problem, result)
             self.sought = tuple(sought for sought, _ in guesses)
@@ -250,7 +251,7 @@ class Dialogue(TurnActs):
         return Reply(f"I can't {what}: {reason}", ReplyKind.CANNOT, frames=frames)
 
     def _refrain(self, negated: tuple[Frame, ...]) -> Reply:
-        entities = self.kb.snapshot().entities
+        entities = spoken(self.kb.snapshot())
         plain = tuple(
             Frame(
                 f.action,
@@ -287,7 +288,7 @@ class Dialogue(TurnActs):
         options: Sequence[str],
         snapshot: KnowledgeSnapshot,
     ) -> Reply:
-        labels = choice_labels(options, snapshot.entities)
+        labels = choice_labels(options, spoken(snapshot))
         person = name in snapshot.types and snapshot.types.top(name) == "human"
         noun = "person" if person else name.replace("_", " ")
         question = Clarify(
@@ -340,7 +341,9 @@ class Dialogue(TurnActs):
     def _answer_which(self, text: str, pending: Pending, lexicon: Lexicon) -> Reply | None:
         if looks_like_command(text, lexicon):
             return None
-        choice = pick(text, pending.choices, lexicon, self._last_choice)
+        view = KnowledgeView(self.kb.snapshot())
+        described = [view.label(c) for c in pending.choices]
+        choice = pick(text, pending.choices, lexicon, self._last_choice, described)
         if choice is None:
             return self._ask(pending.frames, reworded(pending.question), pending.choices)
         self._last_choice = (choice, pending.choices)

@@ -26,6 +26,7 @@ from asp.run.events import (
 )
 from asp.run.executive import Executive
 from asp.run.task import Limits
+from asp.view import spoken
 from chatbot.dialogue import Dialogue, Reply, ReplyKind
 from chatbot.event_views import EventViews, KnowledgeListener
 from chatbot.nlu.describe import choice_labels, describe_frames
@@ -179,7 +180,7 @@ class RobotSession:
         """Return the reply, saying only what is left to do when a done task was extended."""
         if not frames or frames == reply.frames:
             return reply.text
-        entities = self.kb.snapshot().entities
+        entities = spoken(self.kb.snapshot())
         said = f"OK, I will {describe_frames(reply.frames, entities)}."
         left = f"OK, I will {describe_frames(frames, entities)}."
         return reply.text.replace(said, left, 1)
@@ -192,7 +193,7 @@ class RobotSession:
         running = self.tasks[-1].frames
         if self.dialogue.stop_asked or reply.frames[: len(running)] == running:
             return text  # "stop, ..." said it; "and then ..." keeps the running task
-        old = describe_frames(running, self.kb.snapshot().entities)
+        old = describe_frames(running, spoken(self.kb.snapshot()))
         return f"I'll leave what I was doing ({old}) for this. {text}"
 
     def _steerable(self, frames: tuple[Frame, ...]) -> bool:

@@ -53,8 +53,11 @@ def pick(
     choices: Sequence[str],
     lexicon: Lexicon,
     last: tuple[str, tuple[str, ...]] | None,
+    described: Sequence[str] = (),
 ) -> str | None:
-    """Return the choice an answer names: by name, by a distinctive word, or by order."""
+    """Return the choice an answer names: by name, by a distinctive word (of its id, or
+    of ``described``, the words the question called each choice: "the *blue* book",
+    "*Mary's* book"), or by order."""
     for phrase in answers.known_phrases(text, lexicon):
         if phrase.sense.name in choices:
             return phrase.sense.name
@@ -62,11 +65,21 @@ def pick(
     hits = [c for c in choices if words & (set(c.split("_")) - shared_words(choices))]
     if len(hits) == 1:
         return hits[0]
+    if len(described) == len(choices):
+        told = [set(answers.words_of(d.replace("'s", ""))) - _NO_TELL for d in described]
+        common = set.intersection(*told) if told else set()
+        named = set(answers.words_of(text.replace("'s", "")))  # "Mary's" -> mary
+        hits = [c for c, said in zip(choices, told, strict=True) if named & (said - common)]
+        if len(hits) == 1:
+            return hits[0]
     for word, position in _ORDINALS.items():
         if word in words and -len(choices) <= position < len(choices):
             return choices[position]
     return None
 
+
+_NO_TELL = frozenset({"the", "a", "an", "one", "ones"})
+"""Words of a choice's description that tell it from no other."""
 
 _ORDINALS = {
     "first": 0,

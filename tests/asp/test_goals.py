@@ -183,3 +183,37 @@ def test_the_counts_of_one_command_are_capped_together() -> None:
     ]
     with pytest.raises(GoalError, match="that is 11 things; I carry one at a time"):
         make_goal(frames, two_rooms(MARY))
+
+
+BOOKS = [("book_a", "book"), ("book_b", "book")]
+BOOK_FACTS = [
+    fact("isPlaced", "book_a", "desk"), fact("colour", "book_a", "blue"),
+    fact("isPlaced", "book_b", "kitchen_table"), fact("colour", "book_b", "red"),
+]
+THE_BOOK = Modifier(Attr.DETERMINER, "book", "definite")
+
+
+def test_the_thing_that_fits_several_known_ones_is_asked_about() -> None:
+    with pytest.raises(GoalError) as asked:
+        make_goal([Frame(Action.BRING, object="book", modifiers=(THE_BOOK,))],
+                  two_rooms(BOOKS, BOOK_FACTS))
+    assert asked.value.candidates == ("book_a", "book_b")
+    assert "the blue book or the red book" in str(asked.value)
+
+
+def test_a_thing_of_a_kind_is_any_of_the_known_ones() -> None:
+    goal = make_goal([Frame(Action.BRING, object="book")], two_rooms(BOOKS, BOOK_FACTS))
+    assert goal.conditions == (Condition(Pred.IS_HELD, "book", "jamie"),)
+
+
+def test_a_place_said_narrows_the_thing_meant_to_one() -> None:
+    frame = Frame(Action.BRING, object="book", source="desk", modifiers=(THE_BOOK,))
+    goal = make_goal([frame], two_rooms(BOOKS, BOOK_FACTS))
+    assert goal.assumptions[0].places == ("desk",)
+
+
+def test_a_thing_someone_holds_is_not_one_meant() -> None:
+    facts = [*BOOK_FACTS[2:], fact("isHeld", "book_a", "jamie"), fact("colour", "book_a", "blue")]
+    goal = make_goal([Frame(Action.BRING, object="book", modifiers=(THE_BOOK,))],
+                     two_rooms(BOOKS, facts))
+    assert goal.wanted[0].type == "book"
