@@ -62,12 +62,13 @@ def pick(
         if phrase.sense.name in choices:
             return phrase.sense.name
     words = set(answers.words_of(text))
-    hits = [c for c in choices if words & (set(c.split("_")) - shared_words(choices))]
+    told = [set(answers.words_of(d.replace("'s", ""))) - _NO_TELL for d in described]
+    common = set.intersection(*told) if told else set()  # "book" of every book
+    shared = shared_words(choices) | common
+    hits = [c for c in choices if words & (set(c.split("_")) - shared)]
     if len(hits) == 1:
         return hits[0]
     if len(described) == len(choices):
-        told = [set(answers.words_of(d.replace("'s", ""))) - _NO_TELL for d in described]
-        common = set.intersection(*told) if told else set()
         named = set(answers.words_of(text.replace("'s", "")))  # "Mary's" -> mary
         hits = [c for c, said in zip(choices, told, strict=True) if named & (said - common)]
         if len(hits) == 1:
