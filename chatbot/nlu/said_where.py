@@ -1,12 +1,14 @@
-"""Where a person is, said beside the command in the same breath: "Sarah is in the
-kitchen, bring her a coke", "give Lisa a cup, she is in the guest bedroom", "my friend
-Ben is on the sofa, could you give him a cup?".
+"""Where a person or a thing is, said beside the command in the same breath: "Sarah is
+in the kitchen, bring her a coke", "give Lisa a cup, she is in the guest bedroom", "my
+friend Ben is on the sofa, could you give him a cup?", "there is a beer on the counter,
+bring it to Mary".
 
 The statement is read as person_places.py reads "to Peter in the dining room": a find
 of that person at that place, before the frame that serves them. A name said first is
 an antecedent for the command's pronoun ("bring *her* a coke"); a pronoun said in the
 statement stands for the person the command named before it ("Lisa ..., *she* is").
 A stranger said where to find is then someone to look for there, not "Who is Sarah?".
+A thing said where is looked for there first: the place is its frame's source.
 """
 
 from __future__ import annotations
@@ -57,7 +59,7 @@ def statements_of_place(parse: Parse, lexicon: Lexicon) -> tuple[SaidWhere, ...]
     )
 
 
-def remember_people(said: tuple[SaidWhere, ...], discourse: Discourse) -> None:
+def remember_subjects(said: tuple[SaidWhere, ...], discourse: Discourse) -> None:
     """Keep each named subject as an antecedent for the command's pronouns."""
     for statement in said:
         if statement.subject.kind is not MentionKind.PRONOUN:
@@ -68,8 +70,11 @@ def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Rea
     """Return the reading with a find of each person at the place said of them, before
     the first frame that serves them (a find of them, or a move to them, becomes that
     find)."""
+    reading = _with_things_said_where(reading, said)
     places: dict[int, tuple[Mention, str]] = {}  # frame number -> the person, the place
     for statement in said:
+        if statement.subject.top == "object":
+            continue
         person = _person_of(statement.subject, reading)
         if person is None or person.name is None:
             continue
@@ -116,17 +121,43 @@ def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Rea
     )
 
 
-def _said_where(sentence: Sentence, index: int, place: Word, lexicon: Lexicon) -> SaidWhere | None:
-    children = sentence.children(place.id)
+def _said_where(sentence: Sentence, index: int, word: Word, lexicon: Lexicon) -> SaidWhere | None:
+    """Return "<subject> is in <place>" headed by the place ``word``, or "there is <a
+    thing> in <place>" headed by the thing ``word``; None for any other word."""
+    children = sentence.children(word.id)
     if not any(c.deprel == "cop" and c.lemma.lower() == "be" for c in children):
         return None
-    if case_words(sentence, place) not in _WHERE_SOMEONE_IS:
+    if case_words(sentence, word) in _WHERE_SOMEONE_IS:
+        where = mention_at(sentence, word, lexicon, index)
+        subject = _subject(sentence, index, children, lexicon)
+    elif any(c.text.lower() == "there" for c in children):
+        # "there is a beer on the counter", "is there a bowl in the dining room?"
+        subject = _thing(mention_at(sentence, word, lexicon, index))
+        word = next((c for c in children if case_words(sentence, c) in _WHERE_SOMEONE_IS), word)
+        where = mention_at(sentence, word, lexicon, index)
+    else:
         return None
-    where = mention_at(sentence, place, lexicon, index)
-    if where.top not in ("room", "furniture") or where.name is None:
+    if where.top not in ("room", "furniture") or where.name is None or subject is None:
         return None
-    subject = _subject(sentence, index, children, lexicon)
-    return SaidWhere(subject, where.name, (index, place.id)) if subject is not None else None
+    return SaidWhere(subject, where.name, (index, word.id))
+
+
+def _thing(mention: Mention) -> Mention | None:
+    """Return the mention if it names a thing (a kind, or one the robot knows)."""
+    kinds = (MentionKind.TYPE, MentionKind.ENTITY)
+    if mention.top != "object" or mention.kind not in kinds:
+        return None
+    if mention.owner is not None and mention.owner.text.lower() == "there":
+        return replace(mention, owner=None)  # "is there a bowl": read as "there's bowl"
+    return mention
+
+
+def subject_words(said: tuple[SaidWhere, ...]) -> tuple[str, ...]:
+    """Return the words of the things the statements are about: said, and used (a
+    command's pronoun stands for them), so no unread word."""
+    return tuple(
+        word.lower() for s in said if s.subject.top == "object" for word in s.subject.text.split()
+    )
 
 
 def _subject(
@@ -140,6 +171,8 @@ def _subject(
         if word.text.lower() in _PERSON_PRONOUNS:
             return Mention(MentionKind.PRONOUN, word.text, index, word.id)
         mention = mention_at(sentence, word, lexicon, index)
+        if _thing(mention) is not None:
+            return mention  # "the cup is in the kitchen, bring it to me"
         if mention.top == "human" and mention.kind in (
             MentionKind.ENTITY, MentionKind.UNKNOWN_NAME
         ):
@@ -147,6 +180,28 @@ def _subject(
             kin = [w for w in said_with if abs(sentence.words.index(word) - _at(sentence, w)) <= 2]
             return replace(mention, text=" ".join([*kin, mention.text])) if kin else mention
     return None
+
+
+def _with_things_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Reading:
+    """Return the reading with the place said of a thing as where to look for it, in the
+    first frame about that thing with no place of its own ("the cup is in the kitchen,
+    bring it to me")."""
+    frames = list(reading.frames)
+    for statement in said:
+        thing = statement.subject.name
+        if statement.subject.top != "object" or thing is None:
+            continue
+        about = next(
+            (i for i, f in enumerate(frames)
+             if f.object == thing and f.source is None and f.action is not Action.PUT
+             or f.object == thing and f.action is Action.FIND and f.source is None),
+            None,
+        )
+        if about is not None:
+            frames[about] = replace(frames[about], source=statement.place)
+    if frames == list(reading.frames):
+        return reading
+    return replace(reading, frames=tuple(frames))
 
 
 def _at(sentence: Sentence, text: str) -> int:

@@ -21,7 +21,12 @@ from chatbot.nlu.new_kinds import new_kinds, slip_of_a_kind
 from chatbot.nlu.numbers import bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.person_places import with_people_located
-from chatbot.nlu.said_where import remember_people, statements_of_place, with_people_said_where
+from chatbot.nlu.said_where import (
+    remember_subjects,
+    statements_of_place,
+    subject_words,
+    with_people_said_where,
+)
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, nearest_word
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
@@ -125,7 +130,7 @@ class Understander:
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
         said_where = statements_of_place(parse, self.lexicon)
-        remember_people(said_where, discourse)  # "Sarah is in the kitchen, bring *her* ..."
+        remember_subjects(said_where, discourse)  # "Sarah is in the kitchen, bring *her* ..."
         reading = read_parse(parse, self.lexicon, discourse)
         reading = with_people_located(reading, parse, self.lexicon)
         reading = with_people_said_where(reading, said_where)
@@ -136,7 +141,9 @@ class Understander:
                 return self._with_slips_mended(understanding, reading, parse, discourse)
             return understanding
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
-        unread = unread_words(parse, reading.mentions, self.lexicon, unjudged)
+        unread = unread_words(
+            parse, reading.mentions, self.lexicon, (*unjudged, *subject_words(said_where))
+        )
         unread = (*unread, code) if code else unread
         return replace(understanding, unjudged=unjudged, unread=unread)
 

@@ -49,3 +49,15 @@ def test_who_a_person_is_to_the_speaker_is_no_unknown_word(
 ) -> None:
     result = read(understander, "My cousin Tom is on the sofa, could you give him a cup?")
     assert result.unread == () and result.strangers == ("tom",)
+
+
+def test_a_thing_said_where_is_looked_for_there(understander: Understander) -> None:
+    assert _frames(understander, "The cup is in the kitchen, bring it to me") == [
+        ("bring", "cup", "kitchen", "speaker"),
+    ]
+
+
+def test_there_is_a_thing_somewhere_is_where_to_look(understander: Understander) -> None:
+    assert _frames(understander, "there is a beer on the counter, bring it to Mary") == [
+        ("bring", "beer", "counter", "mary"),
+    ]
