@@ -197,7 +197,7 @@ def test_one_thing_put_in_two_places_by_two_clauses_is_asked(understander: Under
 
 
 def test_the_answer_to_which_place_is_the_goal(dialogue: Dialogue) -> None:
-    dialogue.handle("put the book on the desk or the bed")
+    dialogue.handle("put the blue book on the desk or the bed")
     reply = dialogue.handle("the bed")
     assert reply.kind is ReplyKind.PLAN and _slots(reply.frames) == [("put", "book", "bed")]
 
