@@ -29,6 +29,7 @@ from kb.robot import Step  # noqa: E402
 from kb.world import load_world  # noqa: E402
 from sim.engine import Sim  # noqa: E402
 from sim.script import load_script  # noqa: E402
+from sim.skills import SKILLS  # noqa: E402
 
 TARGET_MINUTES = 12
 TARGET_MB = 10.0
@@ -65,7 +66,7 @@ def record(path: Path, minutes: float) -> dict[str, Any]:
         while simulated < minutes * 60:
             for name, (events, steps) in SCENARIOS.items():
                 world = load_world(None)
-                sim = Sim(world, load_script(events, world), frame_sink=count)
+                sim = Sim(world, load_script(events, world), skills=SKILLS, frame_sink=count)
                 sessions += 1
                 try:
                     recorder.log_house(sim.scene())

@@ -23,6 +23,7 @@ from kb.world import load_world  # noqa: E402
 from sim.engine import Sim  # noqa: E402
 from sim.robot import SimRobot  # noqa: E402
 from sim.script import load_script  # noqa: E402
+from sim.skills import SKILLS  # noqa: E402
 
 # The paper's scenarios as the planner would ground them in the default house, with the
 # scripted changes that make them happen (section VII).
@@ -80,7 +81,7 @@ SCENARIOS: dict[str, tuple[list[dict[str, object]], tuple[Step, ...]]] = {
 def look_latency(world_path: str | None, looks: int) -> dict[str, dict[str, float]]:
     """Return ms per findObj (one to three renders) and per single render + detection."""
     world = load_world(world_path)
-    sim = Sim(world)
+    sim = Sim(world, skills=SKILLS)
     try:
         sim.execute(Step("moveIn", ("kitchen", "study", "door_study_kitchen")), 60)
         sim.execute(Step("moveTo", ("kitchen_table", "kitchen")), 60)
@@ -112,7 +113,7 @@ def _spread(times_ms: list[float]) -> dict[str, float]:
 
 def real_time_factor(world_path: str | None) -> dict[str, float]:
     """Return sim seconds per wall second over a drive through three rooms and back."""
-    sim = Sim(load_world(world_path))
+    sim = Sim(load_world(world_path), skills=SKILLS)
     steps = (
         Step("moveIn", ("kitchen", "study", "door_study_kitchen")),
         Step("moveIn", ("dining_room", "kitchen", "door_kitchen_dining")),

@@ -29,6 +29,7 @@ from sim.navgrid import NavGrid
 from sim.perception import Camera, Look, within_search_range
 from sim.scene import FrameSink, HouseScene, SceneFrame
 from sim.script import Do, Event, Script, When
+from sim.skill_api import SkillTable
 from sim.truth import TrueThing, Truth
 
 TIME_STEP = 1.0 / 120.0
@@ -38,7 +39,6 @@ FRAME_PERIOD = 0.1
 """Sim seconds between scene frames handed to the sink."""
 
 ObservationSink = Callable[[Observation], None]
-Skill = Callable[["Sim", Step], tuple[SkillStatus, str]]
 
 
 class StopFlag(Protocol):
@@ -64,12 +64,17 @@ class Sim:
         world: WorldSpec,
         script: Script | None = None,
         *,
+        skills: SkillTable,
         frame_sink: FrameSink | None = None,
         observation_sink: ObservationSink | None = None,
         gui: bool = False,
     ) -> None:
-        """Build the house; an ``observation_sink`` gets observations instead of observe()."""
+        """Build the house; an ``observation_sink`` gets observations instead of observe().
+
+        ``skills`` run the steps (sim/skills.py has the paper's); an action not in it is
+        refused."""
         self.world = world
+        self.skills = skills
         self.script = script or Script()
         self.frame_sink = frame_sink
         self.observation_sink = observation_sink
@@ -163,8 +168,6 @@ class Sim:
 
     def execute(self, step: Step, timeout_s: float, stop: StopFlag | None = None) -> SkillOutcome:
         """Run one step; never raises for a bad step (it is REFUSED with the reason)."""
-        from sim.skills import SKILLS  # the skills import this module
-
         start = self.time
         self.steps += 1
         self.action = f"{step.action}({', '.join(step.args)})"
@@ -175,7 +178,7 @@ class Sim:
             for index, event in self.script.changes():
                 if event.trigger.when is When.STEP and event.trigger.step == self.steps:
                     self._fire(index, event)
-            skill = SKILLS.get(step.action)
+            skill = self.skills.get(step.action)
             if skill is None:
                 status, reason = SkillStatus.REFUSED, f"no skill for action {step.action!r}"
             else:

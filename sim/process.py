@@ -133,6 +133,7 @@ def _child(
     with contextlib.suppress(OSError):
         os.nice(SIM_NICENESS)
     from sim.engine import Sim  # imported here: only the child loads pybullet
+    from sim.skills import SKILLS
 
     sending = threading.Lock()  # the heartbeat thread sends too
 
@@ -144,6 +145,7 @@ def _child(
         sim = Sim(
             world,
             script,
+            skills=SKILLS,
             frame_sink=(lambda f: send("frame", f)) if send_frames else None,
             observation_sink=lambda o: send("observation", o),
         )

@@ -121,9 +121,10 @@ class ThreadSimRobot:
         ready: Future[HouseScene],
     ) -> None:
         from sim.engine import Sim  # pybullet loads only where the physics runs
+        from sim.skills import SKILLS  # the table as it is now (a test may swap it)
 
         try:
-            sim = Sim(world, script, frame_sink=frame_sink)
+            sim = Sim(world, script, skills=SKILLS, frame_sink=frame_sink)
         except BaseException as error:  # handed to the constructor, which re-raises it
             ready.set_exception(error)
             return

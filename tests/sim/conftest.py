@@ -10,6 +10,7 @@ from sim_worlds import MakeSim
 from kb.worldspec import WorldSpec
 from sim.engine import Sim
 from sim.script import load_script
+from sim.skills import SKILLS
 
 
 @pytest.fixture
@@ -17,7 +18,7 @@ def make_sim() -> Iterator[MakeSim]:
     made: list[Sim] = []
 
     def make(w: WorldSpec, events: Sequence[Mapping[str, object]] = (), **kwargs: object) -> Sim:
-        sim = Sim(w, load_script(events, w), **kwargs)  # type: ignore[arg-type]
+        sim = Sim(w, load_script(events, w), skills=SKILLS, **kwargs)  # type: ignore[arg-type]
         made.append(sim)
         return sim
 

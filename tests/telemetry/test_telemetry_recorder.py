@@ -13,6 +13,7 @@ from chatbot.telemetry import RecorderError, executive_listener, open_recorder, 
 from kb.robot import Step
 from kb.world import parse_world
 from sim.engine import Sim
+from sim.skills import SKILLS
 
 HOUSE = """\
 name: telemetry_house
@@ -50,7 +51,7 @@ def record_run(path: Path) -> None:
     recorder = open_recorder(f"save:{path}")
     assert recorder is not None
     for house in (1, 2):
-        sim = Sim(parse_world(HOUSE), frame_sink=recorder.log_frame)
+        sim = Sim(parse_world(HOUSE), skills=SKILLS, frame_sink=recorder.log_frame)
         try:
             recorder.log_house(sim.scene())
             recorder.log_person(f"find the cup, take {house}")
