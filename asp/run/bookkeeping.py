@@ -2,7 +2,8 @@
 
 Each function is one KB transaction, so a fault (a scripted one included) leaves the
 KB as it was before the call: a step's effects and observations land together or not
-at all.
+at all. Those the task goes on from return the KB as it is after the write (a
+snapshot): the executive keeps that value instead of reading the KB again.
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from asp.actions import Assumed
 from asp.initial_state import Problem
 from asp.result import PlanResult, PlanStep
 from asp.run.monitor import SENSING_ACTIONS
+from asp.run.obstacles import block
 from asp.run.steps import rename_step
+from asp.run.whereabouts import Missed, lose_person
 from kb.facts import Fact, Pred
 from kb.history import Event
 from kb.observations import Folded, fold, reconcile_holding
@@ -36,6 +39,8 @@ class Adopted:
     """Problem-only instance id -> the KB id it was registered under."""
     premises: tuple[tuple[Fact, Source], ...]
     """Assumptions new in the KB, with their source."""
+    snapshot: KnowledgeSnapshot
+    """The KB with the plan's instances and assumptions in it."""
 
     def instance_ids(self, problem: Problem) -> dict[str, tuple[str, ...]]:
         """Return the problem's wanted key -> instance ids, renamed to KB ids."""
@@ -67,7 +72,7 @@ def adopt(kb: KnowledgeBase, problem: Problem, result: PlanResult) -> Adopted:
             kb.assume(fact, assumption.source, now)
             premises.append((fact, assumption.source))
     steps = tuple(rename_step(s, names) for s in result.steps)
-    return Adopted(steps, names, tuple(premises))
+    return Adopted(steps, names, tuple(premises), kb.snapshot())
 
 
 @dataclass(frozen=True)
@@ -78,6 +83,8 @@ class Recorded:
     searched: tuple[str, ...]
     fresh: tuple[str, ...]
     """Objects believed somewhere now that were not before (candidates for chances)."""
+    snapshot: KnowledgeSnapshot
+    """The KB with the step recorded."""
 
 
 def record_step(
@@ -111,7 +118,35 @@ def record_step(
             searched.append(step.args[1])
     placed = {f.args[0] for f in before.believed_facts() if f.pred is Pred.IS_PLACED}
     fresh = folded.new + tuple(s for s in folded.seen if s not in placed)
-    return Recorded(folded, tuple(dict.fromkeys(searched)), tuple(dict.fromkeys(fresh)))
+    return Recorded(
+        folded, tuple(dict.fromkeys(searched)), tuple(dict.fromkeys(fresh)), kb.snapshot()
+    )
+
+
+def record_failure(
+    kb: KnowledgeBase,
+    before: KnowledgeSnapshot,
+    now: KnowledgeSnapshot,
+    time: float,
+    *,
+    missed: Missed | None = None,
+    door: str | None = None,
+) -> KnowledgeSnapshot:
+    """Record what a failed step showed beyond its observations; return the KB after it.
+
+    ``missed``: the person was not where believed (forget where, so the search starts
+    over); ``door``: the robot could not pass it (a belief with its time, so later
+    tasks plan round it too). ``before`` is the KB before the step, ``now`` after it
+    was recorded; with nothing to record, ``now`` is returned as it is.
+    """
+    if missed is None and door is None:
+        return now
+    with kb.transaction():
+        if missed is not None:
+            lose_person(kb, missed, before, now)
+        if door is not None:
+            block(kb, door, time)
+    return kb.snapshot()
 
 
 def believe_effects(kb: KnowledgeBase, step: PlanStep, when: float) -> None:
@@ -150,14 +185,15 @@ def forget(kb: KnowledgeBase, assumptions: Iterable[Fact], minted: Iterable[str]
                 kb.remove_entity(thing)
 
 
-def start_task(kb: KnowledgeBase, age: bool) -> None:
+def start_task(kb: KnowledgeBase, age: bool) -> KnowledgeSnapshot:
     """Start a task: no place searched yet, nothing left of a task cut off before its end;
-    with ``age``, old sightings become assumptions."""
+    with ``age``, old sightings become assumptions. Return the KB the task starts from."""
     with kb.transaction():
         kb.clear_searched()
         drop_unfinished(kb)
         if age:
             age_beliefs(kb)
+    return kb.snapshot()
 
 
 TASK_SOURCES = frozenset({Source.GUESSED, Source.GOAL})

@@ -30,7 +30,15 @@ from asp.initial_state import Problem, build_problem
 from asp.planner import Planner
 from asp.result import PlanResult, PlanStatus, PlanStep
 from asp.run import events as ev
-from asp.run.bookkeeping import Adopted, adopt, forget, record_step, start_task, without
+from asp.run.bookkeeping import (
+    Adopted,
+    adopt,
+    forget,
+    record_failure,
+    record_step,
+    start_task,
+    without,
+)
 from asp.run.briefing import Now, conflicts_of, false_premise, next_look, now_of, search_miss
 from asp.run.homecoming import (
     STOPPED_ON_THE_WAY,
@@ -55,8 +63,7 @@ from asp.run.recovery import Next, recover
 from asp.run.report import Labels, explain_step, person_not_found_text, step_text
 from asp.run.steps import execute_with_watchdog, robot_step
 from asp.run.task import Limits, Task
-from asp.run.whereabouts import lose_person
-from kb.facts import Fact, FactError, Pred
+from kb.facts import FactError
 from kb.frames import Frame
 from kb.robot import Robot, SkillOutcome, SkillStatus
 from kb.snapshot import KnowledgeSnapshot
@@ -137,15 +144,15 @@ class Executive:
         self.last_planning_s = []
         began = self.clock()
         try:
-            start_task(self.kb, self.age)
-            goal = task if isinstance(task, Goal) else make_goal(task, self.kb.snapshot())
+            known = start_task(self.kb, self.age)
+            goal = task if isinstance(task, Goal) else make_goal(task, known)
         except GoalError as error:
             return Outcome(OutcomeStatus.REJECTED, str(error), candidates=error.candidates)
         except KnowledgeBaseError as error:
             return Outcome(OutcomeStatus.FAILED, f"the knowledge base failed ({error})")
-        state = Task(goal=goal, deadline=began + self.limits.task_timeout_s)
-        state.remembered = blocked_doors(self.kb.snapshot())
-        state.excluded = already_done(goal, self.kb.snapshot())
+        state = Task(goal=goal, deadline=began + self.limits.task_timeout_s, snapshot=known)
+        state.remembered = blocked_doors(known)
+        state.excluded = already_done(goal, known)
         try:
             outcome = self._run(state)
         except _End as end:
@@ -164,14 +171,18 @@ class Executive:
         self._plan(task, reason=None)
         while True:
             self._check_limits(task)
+            # The one read of the KB that is not after a write of the executive's own:
+            # the person may have told it something from the chat's thread meanwhile
+            # (a hint where to look, mid-task), so each turn of the loop reads it afresh.
+            task.snapshot = self.kb.snapshot()
             if not task.steps:
                 if self._goal_holds(task):
                     return self._end(task, OutcomeStatus.REACHED, f"done: {task.goal_words}")
                 self._plan(task, reason="the plan is done but the goal does not hold yet")
                 continue
-            found = violations(believed_state(self.kb.snapshot()), task.steps)
+            found = violations(believed_state(task.snapshot), task.steps)
             if found:
-                miss = search_miss(task, found, self._labels())
+                miss = search_miss(task, found, self._labels(task))
                 reason = self._report_conflicts(task, found, said=miss is None)
                 self._plan(task, reason=miss or reason, searching=miss is not None)
                 continue
@@ -195,7 +206,7 @@ class Executive:
             self._emit(ev.GoalReached(reason))
             return Outcome(status, reason)
         back = self._go_to_speaker(task) if go_back else None
-        reason = ending(reason, self.kb.snapshot(), task.searched, back)
+        reason = ending(reason, task.snapshot, task.searched, back)
         self._emit(ev.GoalFailed(reason))
         return Outcome(status, reason)
 
@@ -215,13 +226,13 @@ class Executive:
         if not result.solved:
             raise _End(self._no_plan(task, result))
         adopted = self._adopt(task, problem, result)
-        refs = task.refs(self._labels())
+        refs = task.refs(self._labels(task))
         if reason is None:
             premises = tuple(str(fact) for fact, _ in adopted.premises)
             self._emit(ev.Planned(refs, premises, seconds))
         else:
             task.replans += 1
-            if searching and (look := next_look(task, self._labels())):
+            if searching and (look := next_look(task, self._labels(task))):
                 reason = f"{reason}; next I'll {look}"
             self._emit(ev.Replanned(reason, refs, seconds, searching=searching))
 
@@ -229,7 +240,7 @@ class Executive:
         self, task: Task, snapshot: KnowledgeSnapshot | None = None
     ) -> tuple[Problem, PlanResult, float]:
         began = time.perf_counter()
-        known = snapshot or self.kb.snapshot()
+        known = task.snapshot if snapshot is None else snapshot
         hidden = task.excluded | task.avoided
         problem = build_problem(task.goal, without(known, *sorted(hidden | task.remembered)))
         result = self.planner.plan(problem)
@@ -250,16 +261,17 @@ class Executive:
             return self._end(task, OutcomeStatus.TIMEOUT, result.explanation)
         if task.looked_for:
             person, places = next(iter(task.looked_for.items()))
-            reason = person_not_found_text(person, places, self._labels())
+            reason = person_not_found_text(person, places, self._labels(task))
             return self._end(task, OutcomeStatus.FAILED, reason)
         if task.missing:
-            reason = false_premise(task, self.kb.snapshot())
+            reason = false_premise(task, task.snapshot)
             return self._end(task, OutcomeStatus.FAILED, reason)
         return self._end(task, OutcomeStatus.FAILED, result.explanation)
 
     def _adopt(self, task: Task, problem: Problem, result: PlanResult) -> Adopted:
         """Register the plan's assumed instances and assumptions in the KB, then use it."""
         adopted = adopt(self.kb, problem, result)
+        task.snapshot = adopted.snapshot
         task.minted.extend(adopted.names.values())
         task.assumed.extend(fact for fact, _ in adopted.premises)
         task.instances = adopted.instance_ids(problem)
@@ -271,18 +283,17 @@ class Executive:
         return adopted
 
     def _goal_holds(self, task: Task) -> bool:
-        return goal_holds(task.goal, self.kb.snapshot(), task.excluded)
+        return goal_holds(task.goal, task.snapshot, task.excluded)
 
     # -- one step ---------------------------------------------------------------------
 
     def _do_step(self, task: Task) -> None:
         step = task.steps[0]
-        label = self._labels()
-        ref = task.ref_at(0, label)
+        ref = task.ref_at(0, self._labels(task))
         attempt = task.failures.get(str(step), 0) + 1
         self._update_now(task)
         self._emit(ev.StepStarted(ref, attempt))
-        snapshot = self.kb.snapshot()
+        snapshot = task.snapshot
         outcome = self._execute(task, step, snapshot)
         task.steps_taken += 1
         if outcome.status is SkillStatus.LOST:
@@ -295,12 +306,12 @@ class Executive:
             self._record(task, ref, step, outcome, snapshot)
             raise _End(self._cut_off(ref, outcome))
         new_things = self._record(task, ref, step, outcome, snapshot)
-        flaw = effect_violation(believed_state(self.kb.snapshot()), step)
+        flaw = effect_violation(believed_state(task.snapshot), step)
         if outcome.ok and flaw is None:
-            passed(self.kb, step, self.clock())
+            task.snapshot = passed(self.kb, step, self.clock(), task.snapshot)
             self._emit(ev.StepDone(ref, outcome.duration_s))
             task.advance()
-            if not violations(believed_state(self.kb.snapshot()), task.steps):
+            if not violations(believed_state(task.snapshot), task.steps):
                 self._look_for_chances(task, new_things)
             return
         task.failures[str(step)] = attempt
@@ -322,7 +333,7 @@ class Executive:
         # the robot's report reaches the person: in their words, not the step's atom
         # ("moveTo(cupboard, kitchen) was stopped") or the KB's ids
         atom = f"{step.action}({', '.join(step.args)})"
-        said = outcome.reason.replace(atom, step_text(step.action, step.args, self._labels()))
+        said = outcome.reason.replace(atom, step_text(step.action, step.args, Labels(snapshot)))
         return dataclasses.replace(outcome, reason=in_plain_words(said, snapshot))
 
     def _record(
@@ -333,7 +344,9 @@ class Executive:
         outcome: SkillOutcome,
         before: KnowledgeSnapshot,
     ) -> tuple[str, ...]:
-        """Fold the step into the KB, all or nothing; return the things newly placed."""
+        """Fold the step into the KB, all or nothing; return the things newly placed.
+
+        The task keeps the KB as it is after the step (``task.snapshot``)."""
         try:
             later = self.robot.observe()
         except Exception as error:  # the robot's fault: what the outcome carries still counts
@@ -346,6 +359,7 @@ class Executive:
         except (KnowledgeBaseError, FactError) as error:
             reason = f"I could not record what I saw, so I stopped: {error}"
             raise _End(self._end(task, OutcomeStatus.FAILED, reason, go_back=False)) from None
+        task.snapshot = recorded.snapshot
         folded = recorded.folded
         task.searched.extend(p for p in recorded.searched if p not in task.searched)
         for fact in folded.gone:
@@ -362,7 +376,7 @@ class Executive:
         attempt: int,
         before: KnowledgeSnapshot,
     ) -> None:
-        fits = not violations(believed_state(self.kb.snapshot()), [step])
+        fits = not violations(believed_state(task.snapshot), [step])
         decision = recover(
             step.action,
             step.args,
@@ -371,18 +385,24 @@ class Executive:
             fits=fits,
             looked_for=task.looked_for,
             before=before,
-            label=self._labels(),
+            label=self._labels(task),
         )
         if decision.next is Next.RETRY:
             return  # the next turn of the loop tries the same step again
         if decision.next is Next.GIVE_UP:
             raise _End(self._end(task, OutcomeStatus.FAILED, decision.reason))
         if decision.missed is not None:  # they moved: search as for someone never seen
-            lose_person(self.kb, decision.missed, before)
             task.looked_for.setdefault(decision.missed.person, []).append(decision.missed.place)
         if decision.door is not None:  # a door it could not pass: go round it, remember it
             task.avoided.add(decision.door)
-            self.kb.believe(Fact(Pred.BLOCKED, (decision.door,)), self.clock())
+        task.snapshot = record_failure(
+            self.kb,
+            before,
+            task.snapshot,
+            self.clock(),
+            missed=decision.missed,
+            door=decision.door,
+        )
         if decision.missed is not None:  # a search going on: one line, and where next
             self._plan(task, reason=outcome.reason, searching=True)
             return
@@ -390,7 +410,7 @@ class Executive:
 
     def _robot_gone(self, task: Task, ref: ev.StepRef, outcome: SkillOutcome) -> Outcome:
         """The robot cannot go on (its simulator stopped): end now, nothing retried."""
-        snapshot = self.kb.snapshot()
+        snapshot = task.snapshot
         reason = gone_reason(ref.text, outcome.reason)
         reason = ending(reason, snapshot, task.searched, stuck_text(snapshot))
         self._emit(ev.GoalFailed(reason))
@@ -407,7 +427,7 @@ class Executive:
     # -- opportunities ------------------------------------------------------------------
 
     def _look_for_chances(self, task: Task, new_things: tuple[str, ...]) -> None:
-        snapshot = self.kb.snapshot()
+        snapshot = task.snapshot
         chance = first_chance(task, snapshot, new_things)
         if chance is None:
             return
@@ -416,15 +436,15 @@ class Executive:
         if weighed.better:
             self._adopt(task, weighed.problem, weighed.result)
             task.replans += 1
-            label = self._labels()
+            label = self._labels(task)
             self._emit(ev.Replanned(weighed.reason(label), task.refs(label), weighed.seconds))
 
     # -- reporting ----------------------------------------------------------------------
 
     def _go_to_speaker(self, task: Task) -> str | None:
         """Go back to the person speaking to report; return why not, None if there."""
-        steps, why_not = way_back(self.kb.snapshot(), self.planner)
-        label = self._labels()
+        steps, why_not = way_back(task.snapshot, self.planner)
+        label = self._labels(task)
         for index, step in enumerate(steps):
             if self._stop.is_set():
                 return STOPPED_ON_THE_WAY
@@ -432,13 +452,14 @@ class Executive:
                 index, step.action, step.args, step_text(step.action, step.args, label)
             )
             self._emit(ev.StepStarted(ref))
-            outcome = self._execute(task, step, self.kb.snapshot())
+            before = task.snapshot
+            outcome = self._execute(task, step, before)
             task.steps_taken += 1
-            self._record(task, ref, step, outcome, self.kb.snapshot())
+            self._record(task, ref, step, outcome, before)
             if not outcome.ok:
                 said = "" if outcome.status is SkillStatus.LOST else outcome.reason  # said once
                 self._emit(ev.StepFailed(ref, outcome.status.value, said))
-                return not_back_text(self.kb.snapshot(), outcome.reason)
+                return not_back_text(task.snapshot, outcome.reason)
             self._emit(ev.StepDone(ref, outcome.duration_s))
         return why_not
 
@@ -449,13 +470,13 @@ class Executive:
 
         Not ``said``: the new plan says it (a search going on), the conflicts only
         record it."""
-        conflicts = conflicts_of(task, found, self._labels())
+        conflicts = conflicts_of(task, found, self._labels(task))
         for conflict in conflicts:
             self._emit(conflict if said else dataclasses.replace(conflict, reason=""))
         return conflicts[0].reason
 
     def _update_now(self, task: Task) -> None:
-        now = now_of(task, self.kb.snapshot())
+        now = now_of(task, task.snapshot)
         with self._lock:
             self._now = now
 
@@ -466,8 +487,8 @@ class Executive:
         except KnowledgeBaseError as error:
             log.warning("could not tidy up the task's assumptions: %s", error)
 
-    def _labels(self) -> Labels:
-        return Labels(self.kb.snapshot())
+    def _labels(self, task: Task) -> Labels:
+        return Labels(task.snapshot)
 
     def _emit(self, event: ev.ExecutiveEvent) -> None:
         for listener in self.listeners:

@@ -18,7 +18,20 @@ def blocked_doors(snapshot: KnowledgeSnapshot) -> set[str]:
     return {str(b.fact.args[0]) for b in snapshot.beliefs if b.fact.pred is Pred.BLOCKED}
 
 
-def passed(kb: KnowledgeBase, step: PlanStep, time: float) -> None:
-    """Forget that a door is blocked once the robot went through it."""
-    if step.action == "moveIn" and len(step.args) == 3:
-        kb.retract(Fact(Pred.BLOCKED, (str(step.args[2]),)), time)
+def block(kb: KnowledgeBase, door: str, time: float) -> None:
+    """Believe, from ``time`` on, that the robot cannot pass ``door``."""
+    kb.believe(Fact(Pred.BLOCKED, (door,)), time)
+
+
+def passed(
+    kb: KnowledgeBase, step: PlanStep, time: float, now: KnowledgeSnapshot
+) -> KnowledgeSnapshot:
+    """Forget that a door is blocked once the robot went through it.
+
+    ``now`` is the KB before; return the KB after (``now`` itself if nothing changed).
+    """
+    if step.action != "moveIn" or len(step.args) != 3:
+        return now
+    if kb.retract(Fact(Pred.BLOCKED, (str(step.args[2]),)), time):
+        return kb.snapshot()
+    return now

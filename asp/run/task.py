@@ -39,6 +39,9 @@ class Task:
 
     goal: Goal
     deadline: float
+    snapshot: KnowledgeSnapshot
+    """The KB as the task last saw it: after its own last write, or as read at the top
+    of the loop. The executive reads this value, not the KB, between its writes."""
     plan: list[PlanStep] = field(default_factory=list)
     offset: int = 0
     """Index in ``plan`` of the next step."""

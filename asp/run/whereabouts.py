@@ -55,16 +55,23 @@ def _believed_place(person: str, snapshot: KnowledgeSnapshot) -> str:
     return next(iter(near + rooms), "")
 
 
-def lose_person(kb: KnowledgeBase, missed: Missed, before: KnowledgeSnapshot) -> tuple[Fact, ...]:
+def lose_person(
+    kb: KnowledgeBase,
+    missed: Missed,
+    before: KnowledgeSnapshot,
+    now: KnowledgeSnapshot | None = None,
+) -> tuple[Fact, ...]:
     """Forget where ``missed.person`` was thought to be; return the facts dropped.
 
-    A belief made during the failed step (the person seen elsewhere meanwhile) stays.
-    A room the user told of stays while only a place in it was missed: the search
-    goes on in that room first. A place looked at becomes searched for this task.
+    ``before`` is the KB before the failed step, ``now`` after it was recorded (read
+    from ``kb`` when not given). A belief made during the failed step (the person seen
+    elsewhere meanwhile) stays. A room the user told of stays while only a place in it
+    was missed: the search goes on in that room first. A place looked at becomes
+    searched for this task.
     """
     person, place = missed.person, missed.place
     old = {(b.fact, b.time) for b in before.beliefs}
-    snapshot = kb.snapshot()
+    snapshot = kb.snapshot() if now is None else now
     missed_room = snapshot.is_a(place, "room") if place in snapshot.entities else False
     dropped: list[Fact] = []
     with kb.transaction():
