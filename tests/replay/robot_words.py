@@ -8,6 +8,7 @@ INTERNAL = (
     re.compile(r"\b[a-z][a-z0-9]*_[a-z0-9_]+\b"),  # ids: guest_bed, lisa_1, door_study_kitchen
     re.compile(r"\b[a-z]+[0-9]+\b"),  # ids with their number glued on: book1
     re.compile(r"\b[a-z]+[A-Z][A-Za-z]*\("),  # atoms: moveIn(, isPlaced(
+    re.compile(r"\([a-z][a-z0-9_]*(?:, ?[a-z][a-z0-9_]*)+\)"),  # an atom's args: (cup, desk)
 )
 
 
