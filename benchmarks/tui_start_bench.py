@@ -1,11 +1,18 @@
 """How soon after launch does the chat answer a command typed at once?
 
 Each run starts a fresh Python process that opens the real chat (chatbot.app over
-chatbot.backend.SimBackend: stanza, dialogue, clingo, pybullet in its child process)
-headless under App.run_test, with a temporary KB, and types "bring me a coke" as soon
-as the first screen is up, as an impatient person would. The child reports wall-clock
-times; this process measures from just before it spawned the child, so interpreter
-start and imports count. The target is an answer within 4 s of launch. Prints JSON.
+chatbot.backend.SimBackend: stanza in its child process, dialogue, clingo, pybullet in
+its child process) headless under App.run_test, with a temporary KB, in the order
+`semplan chat` does it (the backend made and its models started, then Textual), and
+types "bring me a coke" as soon as the first screen is up, as an impatient person
+would. The child reports wall-clock times; this process measures from just before it
+spawned the child, so interpreter start and imports count. The target is an answer
+within 4 s of launch.
+
+The machine may be shared: each run also gives the CPU seconds that the chat's
+process and its children (parser, simulator) used, and the 1-minute load before it,
+so a loaded run can be read back to an idle one. Python keeps its bytecode caches
+(PYTHONDONTWRITEBYTECODE is dropped for the runs), as on a person's machine. Prints JSON.
 
     python benchmarks/tui_start_bench.py [--runs 3] [--rerun off|save]
 """
@@ -36,21 +43,27 @@ def child(rerun: str) -> None:
     import asyncio
 
     sys.path.insert(0, str(ROOT))
-    from chatbot.app import make_app
-    from chatbot.backend import GREETING, SimBackend
-    from chatbot.session import Emit, RerunMode, RerunTarget, RobotSaid, SessionEvent
+    home = Path(tempfile.mkdtemp(prefix="semplan-start-bench-"))
+    os.environ["XDG_STATE_HOME"] = str(home / "state")  # the children's log, no history
+    from datetime import datetime
+
+    from chatbot.cli import build_parser
+    from chatbot.commands.chat import load_backend_factory, prepare_recording, resolve_options
+
+    # as `semplan chat` (chatbot/commands/chat.py run_chat) up to the terminal
+    rerun_option = "off" if rerun == "off" else f"save:{home / 'session.rrd'}"
+    args = build_parser("chat").parse_args(
+        ["chat", "--kb", str(home / "kb.sqlite"), "--rerun", rerun_option]
+    )
+    options = resolve_options(args, os.environ, datetime.now())
+    prepare_recording(options.rerun)
+    backend = load_backend_factory()(options)  # the models start loading here
+    from chatbot.app import make_app  # then Textual
+    from chatbot.backend import GREETING
+    from chatbot.session import Emit, RobotSaid, SessionEvent
     from chatbot.tui.chat_input import ChatInput
 
     times["imported"] = time.time()
-    home = Path(tempfile.mkdtemp(prefix="semplan-start-bench-"))
-    target = (
-        RerunTarget(RerunMode.OFF)
-        if rerun == "off"
-        else RerunTarget(RerunMode.SAVE, home / "session.rrd")
-    )
-    backend = SimBackend(world_path=None, kb_path=home / "kb.sqlite", rerun=target)
-    if hasattr(backend, "sim_output"):  # the child's prints: off this benchmark's output
-        backend.sim_output = home / "sim.log"
     said_after_command: list[str] = []
     typed = False
     start = backend.start
@@ -84,13 +97,42 @@ def child(rerun: str) -> None:
                 if time.monotonic() > deadline:
                     break
                 await pilot.pause(0.02)
+            cpu.update(cpu_seconds())
 
+    cpu: dict[str, float] = {}
     asyncio.run(run())
-    print(json.dumps({"times": times, "answer": said_after_command[:1]}))
+    print(json.dumps({"times": times, "answer": said_after_command[:1], "cpu_s": cpu}))
+
+
+def cpu_seconds() -> dict[str, float]:
+    """Return the CPU seconds (user + system) so far of this process and each child."""
+    mine = os.times()
+    seconds = {"chat": round(mine.user + mine.system, 2)}
+    for pid in _children(os.getpid()):
+        try:
+            name = Path(f"/proc/{pid}/comm").read_text().strip()
+            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue  # ended meanwhile
+        ticks = int(fields[11]) + int(fields[12])  # utime, stime
+        seconds[f"{name}:{pid}"] = round(ticks / os.sysconf("SC_CLK_TCK"), 2)
+    return seconds
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        text = Path(f"/proc/{pid}/task/{pid}/children").read_text()
+    except OSError:
+        return []
+    return [int(p) for p in text.split()]
 
 
 def one_run(rerun: str) -> dict[str, Any]:
+    # Python keeps its bytecode caches, as on a person's machine: a start that compiles
+    # every module of the project from source is the first one after an edit only.
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    load = round(os.getloadavg()[0], 2)
     launched = time.time()
     done = subprocess.run(
         [sys.executable, __file__, "--child", "--rerun", rerun],
@@ -105,7 +147,12 @@ def one_run(rerun: str) -> dict[str, Any]:
         raise SystemExit(f"the chat did not run: {done.stderr[-2000:]}")
     report = json.loads(lines[-1])
     seconds = {k: round(v - launched, 2) for k, v in report["times"].items()}
-    return {"seconds_from_launch": seconds, "answer": report["answer"]}
+    return {
+        "seconds_from_launch": seconds,
+        "answer": report["answer"],
+        "cpu_s": report["cpu_s"],
+        "load_1min_before": load,
+    }
 
 
 def main() -> int:

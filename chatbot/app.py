@@ -54,7 +54,7 @@ UPDATE_INTERVAL_S = 0.05
 """The screen shows the backend's news at most this often (20 times a second)."""
 SHUTDOWN_GRACE_S = 1.0
 """How long past its own timeout a backend's shutdown may take before the app leaves."""
-LOADING_WORDS = ("loading", "building")
+LOADING_WORDS = ("loading", "building", "opening")
 """What the backend says it is busy with before it can answer (not a task it works on)."""
 HISTORY_FILE = "history"
 PREFS_FILE = "chat.json"

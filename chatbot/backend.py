@@ -38,9 +38,12 @@ from sim.layout import SimError
 
 if TYPE_CHECKING:  # chatbot.engine loads the planner and the dialogue: in the worker, later
     from chatbot.engine import RobotSession
+    from chatbot.nlu.pipeline import ParserProcess
+    from chatbot.telemetry.late import LateRecording
 
 LOADING_MODELS = "loading the language models"
 BUILDING_HOUSE = "building the house"
+LOADING_PLANNER = "loading the planner"
 T = TypeVar("T")
 
 GREETING = (
@@ -51,7 +54,7 @@ GREETING = (
 
 def make_backend(args: argparse.Namespace) -> SimBackend:
     """Return the backend for `semplan chat`'s checked options."""
-    return SimBackend(
+    backend = SimBackend(
         world_path=args.world,
         kb_path=args.kb,
         rerun=args.rerun,
@@ -59,12 +62,15 @@ def make_backend(args: argparse.Namespace) -> SimBackend:
         models=getattr(args, "models", None),
         sim_output=sim_log_path(os.environ),
     )
+    # The models are the slowest part of the start: they load while Textual draws.
+    backend.start_loading()
+    return backend
 
 
 def sim_log_path(environ: Mapping[str, str]) -> Path | None:
-    """Return the file the simulator's prints go to during a chat (None: cannot be made).
+    """Return the file the child processes (simulator, parser) print to during a chat.
 
-    Never the terminal: pybullet's C prints would land on Textual's screen.
+    Never the terminal: pybullet's and torch's C prints would land on Textual's screen.
     """
     path = default_state_dir(environ) / "sim.log"
     try:
@@ -87,7 +93,8 @@ class SimBackend:
         models: Path | None = None,
         sim_output: Path | None = None,
     ) -> None:
-        """``sim_output``: where the simulator's child process prints (None: stderr)."""
+        """``sim_output``: where the simulator's and the parser's children print (None:
+        stderr). Nothing starts until ``start_loading`` or ``start``."""
         self.world_path = world_path or default_world_path()
         self.kb_path = kb_path if kb_path is not None else default_kb_path()
         self.rerun = rerun
@@ -97,16 +104,33 @@ class SimBackend:
         self._worker: SessionWorker | None = None
         self._session: RobotSession | None = None
         self._kb: KnowledgeBase | None = None
-        self._parser: Any = None
+        self._parser: ParserProcess | None = None
         self._recorder: Any = None
+        self._recording: LateRecording | None = None
+        """What goes into the recording, kept until it opens (None: rerun is off)."""
         self._world: WorldSpec | None = None
         self._boot_error: str | None = None
         """Why the start failed, until a world loads."""
         self.sim_output = sim_output
 
+    def start_loading(self) -> None:
+        """Start loading the language models in their own process, if not yet started.
+
+        Called as early as possible (before the screen is drawn): they take longest.
+        """
+        if self._parser is None:
+            self._parser = start_parser(self.models, self.sim_output)
+
     # -- ChatBackend -------------------------------------------------------------------
 
     def start(self, emit: Emit) -> None:
+        self.start_loading()
+        if self.rerun.mode is not RerunMode.OFF:
+            from chatbot.telemetry.late import LateRecording
+
+            # every robot line goes into the recording as it is shown, once it is open
+            self._recording = LateRecording()
+            emit = self._recording.wrap(emit)
         self._emit = emit
         self._worker = SessionWorker(emit)
         self._worker.start()
@@ -137,9 +161,9 @@ class SimBackend:
         self._post(lambda: self._require_session().handle("why?"))
 
     def _record_person(self, text: str) -> None:
-        """Log what the person said to the recording (the robot's lines: _open_recorder)."""
-        if self._recorder is not None:
-            self._recorder.log_person(text)
+        """Log what the person said to the recording (the robot's lines: start)."""
+        if self._recording is not None:
+            self._recording.person(text)
 
     def save_transcript(self, path: Path) -> None:
         def save() -> None:
@@ -162,11 +186,15 @@ class SimBackend:
             session.close(timeout_s)
         if self._worker is not None:
             self._worker.close(timeout_s)
+        if self._recording is not None:
+            self._recording.close()
         if self._recorder is not None:
             with contextlib.suppress(Exception):
                 self._recorder.close()
         if self._kb is not None:
             self._kb.close()
+        if self._parser is not None:
+            self._parser.close()
 
     # -- in the worker -----------------------------------------------------------------
 
@@ -186,25 +214,31 @@ class SimBackend:
         return self._session
 
     def _boot(self) -> None:
-        """Load the parser while the house is built beside it, in the child process."""
+        """Get ready while the models load and the house is built, each in its own process.
+
+        Here meanwhile: the recording, the KB, the planner and the session. The robot is
+        ready when the slowest of the three is, not after all of them in turn.
+        """
         self._emit(Busy(True, LOADING_MODELS))
         self._emit(Busy(True, BUILDING_HOUSE))
         building: Future[tuple[WorldSpec, Any]] | None = None
         try:
             world = load_world(self.world_path)
-            # The child builds the house in its own process while rerun, the KB and
-            # stanza load here: the robot is ready when the slower side is, not after both.
             building = _in_thread(lambda: (world, self._build_robot(world)))
-            self._recorder = self._open_recorder()
             self._open_kb()
-            from chatbot.nlu.pipeline import load_parser
+            self._emit(Busy(True, LOADING_PLANNER))
+            import chatbot.engine  # noqa: F401  (clingo and the dialogue: while the rest load)
 
-            self._parser = load_parser(self.models)
-            self._emit(Busy(False, LOADING_MODELS))
+            self._emit(Busy(False, LOADING_PLANNER))
             built = building.result()
+            self._emit(Busy(False, BUILDING_HOUSE))
             self._install(self.world_path, *built, forget=False)
+            self._require_parser().wait_loaded()
         except Exception as error:
-            if building is not None and building.exception() is None:
+            session, self._session = self._session, None
+            if session is not None:  # the house was built, the models did not load
+                session.close()
+            elif building is not None and building.exception() is None:
                 building.result()[1].close()
             self._boot_error = describe_error(error)
             self._emit(
@@ -215,26 +249,33 @@ class SimBackend:
             )
             return
         finally:
-            self._emit(Busy(False, LOADING_MODELS))
-            self._emit(Busy(False, BUILDING_HOUSE))
-        if self._recorder is not None and self.rerun.mode is RerunMode.SAVE:
-            self._emit(RobotSaid(f"Recording to {self.rerun.path} (open it with `rerun`)."))
+            for what in (LOADING_PLANNER, BUILDING_HOUSE, LOADING_MODELS):
+                self._emit(Busy(False, what))
         self._emit(RobotSaid(GREETING))
+        # After whatever the person typed meanwhile: the first answer does not wait for it.
+        self._post(self._open_recording)
 
-    def _open_recorder(self) -> Any:
-        if self.rerun.mode is RerunMode.OFF:
-            return None
+    def _open_recording(self) -> None:
+        """Open the rerun recording and replay into it what the session did so far."""
+        recording = self._recording
+        if recording is None or recording.attached or self._recorder is not None:
+            return
         from chatbot.telemetry.recorder import open_recorder
 
         mode = "spawn" if self.rerun.mode is RerunMode.SPAWN else f"save:{self.rerun.path}"
-        if self.rerun.path is not None:
-            self.rerun.path.parent.mkdir(parents=True, exist_ok=True)
-        recorder = open_recorder(mode)
-        if recorder is not None:  # every robot line goes into the recording as it is shown
-            from chatbot.telemetry import recording_emit
-
-            self._emit = recording_emit(recorder, self._emit)
-        return recorder
+        try:
+            if self.rerun.path is not None:
+                self.rerun.path.parent.mkdir(parents=True, exist_ok=True)
+            self._recorder = open_recorder(mode)
+        except Exception as error:
+            recording.close()
+            self._emit(
+                BackendError(f"I cannot record this session ({describe_error(error)}); I go on.")
+            )
+            return
+        recording.attach(self._recorder)
+        if self.rerun.mode is RerunMode.SAVE:
+            self._emit(RobotSaid(f"Recording to {self.rerun.path} (open it with `rerun`)."))
 
     def _rebuild(self, world_path: Path, *, forget: bool) -> None:
         """(Re)build the house and the session; keep the KB unless told to forget.
@@ -244,10 +285,7 @@ class SimBackend:
         try:
             world = load_world(world_path)
             self._open_kb()
-            if self._parser is None:
-                from chatbot.nlu.pipeline import load_parser
-
-                self._parser = load_parser(self.models)
+            self.start_loading()
             robot = self._build_robot(world)
         except (WorldError, SimError, OSError) as error:
             kept = "" if self._session is None else " I kept the house I had."
@@ -257,6 +295,11 @@ class SimBackend:
         self._boot_error = None
         self._emit(Busy(False, ""))  # nothing is loading any more, whatever was before
         self._session_say(f"I start afresh in {world.name.replace('_', ' ')}.")
+
+    def _require_parser(self) -> ParserProcess:
+        self.start_loading()
+        assert self._parser is not None
+        return self._parser
 
     def _session_say(self, text: str) -> None:
         if self._session is not None:
@@ -272,15 +315,10 @@ class SimBackend:
         """Return the simulated robot for ``world``, its child's prints in the log file."""
         from sim.robot import SimRobot
 
-        # The sink looks the recorder up per frame: the house may be built before the
-        # recorder is open (they start side by side); frames before that are not kept.
-        sink = None if self.rerun.mode is RerunMode.OFF else self._log_frame
+        # The recording opens after the first answer: its inlet keeps frames till then.
+        recording = self._recording
+        sink = None if recording is None else recording.frame
         return SimRobot(world, frame_sink=sink, output=self.sim_output)
-
-    def _log_frame(self, frame: Any) -> None:
-        recorder = self._recorder
-        if recorder is not None:
-            recorder.log_frame(frame)
 
     def _install(self, world_path: Path, world: WorldSpec, robot: Any, *, forget: bool) -> None:
         """Make a session on ``robot``, closing the old one; the KB follows the world."""
@@ -297,21 +335,32 @@ class SimBackend:
             kb.set_speaker(self.speaker)
         listeners: tuple[Any, ...] = ()
         knowledge = None
-        if self._recorder is not None:
-            from chatbot.telemetry import ExecutiveRecorder, KnowledgeRecorder
-
-            self._recorder.log_house(robot.house_scene)
-            listeners = (ExecutiveRecorder(self._recorder),)
-            knowledge = KnowledgeRecorder(self._recorder)
+        if self._recording is not None:
+            self._recording.house(robot.house_scene)
+            listeners = (self._recording.executive,)
+            knowledge = self._recording.knowledge
         self.world_path, self._world = world_path, world
         from chatbot.engine import RobotSession
 
+        # The parser may still be loading: its first parse waits for it.
         self._session = RobotSession(
-            kb, self._parser, robot, self._emit, listeners=listeners, knowledge_listener=knowledge
+            kb,
+            self._require_parser(),
+            robot,
+            self._emit,
+            listeners=listeners,
+            knowledge_listener=knowledge,
         )
         self._emit(PlanShown(()))  # a new session has no plan yet
         self._session.views.show_knowledge()
         self._session.views.show_status()
+
+
+def start_parser(models: Path | None, output: Path | None) -> ParserProcess:
+    """Start the child process that loads the language models and then parses."""
+    from chatbot.nlu.pipeline import ParserProcess
+
+    return ParserProcess(models, output=output)
 
 
 def _in_thread(job: Callable[[], T]) -> Future[T]:

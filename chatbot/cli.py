@@ -29,13 +29,20 @@ EXIT_BROKEN_PIPE = 141
 """What a shell reports for a command killed by SIGPIPE (128 + 13)."""
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """Return the parser of every sub-command, or of ``only`` (a command's name) alone.
+
+    Some command modules import the dialogue and the planner: ``only`` spares a command
+    the others' imports (0.4 s of `semplan chat`'s start, before its models can load).
+    """
     parser = argparse.ArgumentParser(
         prog="semplan",
         description="Semantic task planning for a service robot in an open world.",
     )
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
+        if only is not None and _command_name(name) != only:
+            continue
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as error:
@@ -46,8 +53,14 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _command_name(module: str) -> str:
+    return module.rsplit(".", 1)[-1].replace("_", "-")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    words = sys.argv[1:] if argv is None else list(argv)
+    named = {_command_name(m) for m in COMMAND_MODULES}
+    parser = build_parser(words[0] if words and words[0] in named else None)
     args = parser.parse_args(argv)
     if not getattr(args, "run", None):
         # `semplan` alone asked for nothing: the help, on stderr, and a usage error's code

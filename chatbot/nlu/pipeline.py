@@ -133,6 +133,39 @@ def optimizers_without_dynamo() -> Iterator[None]:
         del method.__dynamo_disable
 
 
+@contextlib.contextmanager
+def full_unpickling(torch: Any, trusted: bool) -> Iterator[None]:
+    """While a pipeline loads, let torch.load use pickle's C unpickler on ``trusted`` files.
+
+    stanza loads every model with ``weights_only=True``: torch's own unpickler, written
+    in Python, which refuses code in the file. It took 0.35-0.45 s of a 0.55-0.65 s load
+    (measured, mostly the vocabularies). The models shipped in chatbot/nlu/models are
+    part of this project, as trusted as its code, so for them the C unpickler does (0.2 s);
+    a folder given with --models, or stanza's downloads, keep the safe one.
+    """
+    if not trusted:
+        yield
+        return
+    safe_load = torch.load
+
+    def load(*args: Any, **kwargs: Any) -> Any:
+        kwargs["weights_only"] = False
+        return safe_load(*args, **kwargs)
+
+    torch.load = load
+    try:
+        yield
+    finally:
+        torch.load = safe_load
+
+
+def _same_dir(one: Path, other: Path) -> bool:
+    try:
+        return one.resolve() == other.resolve()
+    except OSError:
+        return False
+
+
 def load_parser(models_dir: Path | None = None, official: bool = False) -> Parser:
     """Return a Parser on the shipped models (offline), or on stanza's official ones.
 
@@ -152,7 +185,8 @@ def load_parser(models_dir: Path | None = None, official: bool = False) -> Parse
         # with one thread, 400-2000 ms with two, on 2 loaded cores)
         torch.set_num_threads(1)
         logging.getLogger("stanza").setLevel(logging.WARNING)
-        with optimizers_without_dynamo():
+        shipped = not official and (models_dir is None or _same_dir(models_dir, MODELS_DIR))
+        with optimizers_without_dynamo(), full_unpickling(torch, shipped):
             pipeline, source = _pipeline(stanza, models_dir, official)
         # the first call builds lazy state; pay for it here, not on the user's first turn
         pipeline("Warm up.")
@@ -177,3 +211,182 @@ def _pipeline(stanza: Any, models_dir: Path | None, official: bool) -> tuple[Any
         **{f"{name}_model_path": str(path) for name, path in paths.items()},
     )
     return pipeline, str(directory)
+
+
+LOAD_TIMEOUT_S = 300.0
+"""How long a parse waits for the child's models before it says they did not load."""
+
+
+class ParserError(RuntimeError):
+    """The parser's child process could not load the models or has gone away."""
+
+
+class ParserProcess:
+    """A Parser whose stanza pipeline loads and runs in a child process.
+
+    Importing torch and stanza and loading the five models is 3-5 s of CPU that holds
+    the GIL. In the chat's own process it slowed the screen and everything loading beside
+    it (the recording, the planner, the house); in a child started at launch it loads on
+    the other core meanwhile, and the chat process never imports torch. ``parse`` sends
+    the text down a pipe and waits for the Parse (under a millisecond on top of the
+    parse); before the models are in, it waits for them first.
+    """
+
+    def __init__(self, models_dir: Path | None = None, *, output: Path | None = None) -> None:
+        """``output``: the file the child's prints go to (None: this process's stderr)."""
+        import multiprocessing as mp
+        import threading
+
+        context = mp.get_context("spawn")  # fork would copy the parent's threads' locks
+        self._connection, child_end = context.Pipe()
+        self._lock = threading.Lock()
+        self._output = output
+        self._error: BaseException | None = None
+        self._loaded = False
+        self.load_seconds = 0.0
+        self.source = ""
+        self._process = context.Process(
+            target=_serve_parses,
+            args=(models_dir, child_end, output),
+            name="semplan-parser",
+            daemon=True,
+        )
+        with real_stdio():
+            self._process.start()
+        child_end.close()  # so recv() sees EOF when the child dies
+
+    def wait_loaded(self, timeout_s: float = LOAD_TIMEOUT_S) -> None:
+        """Return once the models are loaded; raise why they could not be."""
+        with self._lock:
+            self._wait_loaded(timeout_s)
+
+    def parse(self, text: str) -> Parse:
+        """Return the UD parse of one utterance, as Parser.parse does in this process."""
+        with self._lock:
+            self._wait_loaded(LOAD_TIMEOUT_S)
+            try:
+                self._connection.send(text)
+                kind, payload = self._connection.recv()
+            except (EOFError, OSError):
+                self._error = ParserError(f"the parser process ended{self._where()}")
+                raise self._error from None
+        if kind == "error":
+            raise payload
+        parse: Parse = payload
+        return parse
+
+    def close(self) -> None:
+        """End the child (at once if it is in the middle of loading or parsing)."""
+        if self._lock.acquire(timeout=1.0):
+            try:
+                with contextlib.suppress(OSError, ValueError):
+                    self._connection.send(None)
+            finally:
+                self._lock.release()
+            self._process.join(timeout=2.0)
+        if self._process.is_alive():
+            self._process.kill()
+            self._process.join(timeout=5.0)
+        self._connection.close()
+
+    def _wait_loaded(self, timeout_s: float) -> None:
+        if self._error is not None:
+            raise self._error
+        if self._loaded:
+            return
+        try:
+            if not self._connection.poll(timeout_s):
+                raise ParserError(f"the language models did not load within {timeout_s:g} s")
+            kind, payload = self._connection.recv()
+        except (EOFError, OSError):
+            self._error = ParserError(
+                f"the parser process ended while loading the models{self._where()}"
+            )
+            raise self._error from None
+        if kind == "error":
+            self._error = payload
+            raise payload
+        self.load_seconds, self.source = payload
+        self._loaded = True
+
+    def _where(self) -> str:
+        return "" if self._output is None else f" (its messages are in {self._output})"
+
+
+def _serve_parses(models_dir: Path | None, connection: Any, output: Path | None) -> None:
+    """The child: load the models, say so, then parse each text sent until None."""
+    send_output_to(output)
+    try:
+        parser = load_parser(models_dir)
+    except Exception as error:
+        connection.send(("error", _picklable(error)))
+        return
+    connection.send(("loaded", (parser.load_seconds, parser.source)))
+    while True:
+        try:
+            text = connection.recv()
+        except (EOFError, OSError):
+            return  # the chat went away
+        if text is None:
+            return
+        try:
+            reply: tuple[str, object] = ("parse", parser.parse(text))
+        except Exception as error:
+            reply = ("error", _picklable(error))
+        connection.send(reply)
+
+
+def _picklable(error: Exception) -> Exception:
+    """Return ``error`` if it can cross the pipe, else a RuntimeError with its words."""
+    import pickle
+
+    try:
+        pickle.loads(pickle.dumps(error))
+    except Exception:
+        return RuntimeError(f"{type(error).__name__}: {error}")
+    return error
+
+
+def send_output_to(output: Path | None) -> None:
+    """Point this process's C-level stdout and stderr at ``output`` (None: stderr).
+
+    torch and stanza may print from C code, past any Python redirect; in the chat the
+    terminal belongs to Textual, so only replacing the descriptors keeps it clean (as the
+    simulator's child does, sim/process.py).
+    """
+    if output is None:
+        os.dup2(2, 1)
+        return
+    try:
+        fd = os.open(output, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+    except OSError:
+        fd = os.open(os.devnull, os.O_WRONLY)  # the log is lost, never the terminal's screen
+    os.dup2(fd, 1)
+    os.dup2(fd, 2)
+    os.close(fd)
+
+
+@contextlib.contextmanager
+def real_stdio() -> Iterator[None]:
+    """Give multiprocessing the process's real stdout and stderr while it spawns.
+
+    Textual replaces sys.stderr with an object whose fileno() is no real descriptor;
+    multiprocessing's resource tracker passes that number on and the spawn fails with
+    "bad value(s) in fds_to_keep" (sim/process.py has the same guard).
+    """
+    saved = sys.stdout, sys.stderr
+    for name in ("stdout", "stderr"):
+        stream, real = getattr(sys, name), getattr(sys, f"__{name}__")
+        if not _has_fd(stream) and real is not None:
+            setattr(sys, name, real)
+    try:
+        yield
+    finally:
+        sys.stdout, sys.stderr = saved
+
+
+def _has_fd(stream: Any) -> bool:
+    try:
+        return int(stream.fileno()) >= 0
+    except (AttributeError, OSError, ValueError):
+        return False

@@ -1,4 +1,5 @@
-"""A chat recorded to a file tells the whole story: both sides of it, across a /reset."""
+"""A chat recorded to a file tells the whole story: both sides of it, across a /reset,
+from a command typed while the chat was still loading (before the recording opened)."""
 
 from __future__ import annotations
 
@@ -55,8 +56,9 @@ def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
         said = Said()
         backend.start(said)
         try:
-            said.wait_for("I'm ready")
+            # typed at once, as the chat loads: the recording opens after its answer
             backend.submit("go to the kitchen")
+            said.wait_for("I'm ready")
             said.wait_for("Done")
             backend.reset()
             said.wait_for("I start afresh")

@@ -97,12 +97,22 @@ def crowded_world(tmp_path: Path) -> Path:
     return path
 
 
+class NoParser:
+    """Stands in for the parser's child process: this test parses nothing."""
+
+    def wait_loaded(self) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
 def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    import chatbot.nlu.pipeline
+    import chatbot.backend
 
-    monkeypatch.setattr(chatbot.nlu.pipeline, "load_parser", lambda models=None: object())
+    monkeypatch.setattr(chatbot.backend, "start_parser", lambda models, output: NoParser())
     backend = SimBackend(
         world_path=crowded_world(tmp_path),
         kb_path=tmp_path / "kb.sqlite",
