@@ -1,11 +1,12 @@
 """The five scenarios of the paper (section VII) with the real planner and SimRobot.
 
-Prints one JSON object per scenario: wall time, actions taken, replans, places
-searched, and the shortest plan in hindsight (planned with the whole truth known and
-no faults), then one object with the planning latency (median and max over every
-plan and replan made). Scenarios 2-4 follow scenario 1 and 5 follows 1 on the same KB,
-as in the paper: the KB persists between tasks; each scenario gets a fresh simulated
-house whose truth is what earlier scenarios left, set up with scripted events.
+Prints one JSON object per scenario: wall time, actions taken against the shortest
+plan in hindsight (planned with the whole truth known and no faults), replans and
+their latency, places searched; then one object with the planning latency (median
+and max over every plan and replan made). Scenarios 2-4 follow scenario 1 and 5
+follows 1 on the same KB, as in the paper: the KB persists between tasks; each
+scenario gets a fresh simulated house whose truth is what earlier scenarios left, set
+up with scripted events.
 
     python benchmarks/scenario_bench.py [--only N ...]
 """
@@ -27,8 +28,9 @@ from typing import Any
 from asp.goals import make_goal
 from asp.initial_state import build_problem
 from asp.planner import Planner
-from asp.run.events import Conflict, ExecutiveEvent, Opportunity, Replanned
-from asp.run.executive import Executive, Limits
+from asp.run.events import Conflict, ExecutiveEvent, Opportunity, Replanned, StepStarted
+from asp.run.executive import Executive
+from asp.run.task import Limits
 from kb.facts import Fact, Pred
 from kb.frames import Action, Frame
 from kb.store import KnowledgeBase
@@ -137,9 +139,7 @@ def run_scenario(
         robot.close()
     replans = [e.planning_s for e in events if isinstance(e, Replanned)]
     actions = [
-        f"{e.step.action}({','.join(e.step.args)})"
-        for e in events
-        if e.kind == "step_started" and hasattr(e, "step")
+        f"{e.step.action}({','.join(e.step.args)})" for e in events if isinstance(e, StepStarted)
     ]
     row = {
         "scenario": scenario.number,
@@ -148,9 +148,10 @@ def run_scenario(
         "reason": outcome.reason,
         "wall_s": round(wall, 2),
         "actions_taken": outcome.steps_taken,
-        "replans": outcome.replans,
-        "places_searched": list(outcome.searched),
         "shortest_in_hindsight": hindsight_steps(world, scenario, planner),
+        "replans": outcome.replans,
+        "replanning": _stats(replans),
+        "places_searched": list(outcome.searched),
         "conflicts": sum(isinstance(e, Conflict) for e in events),
         "conflicts_on_later_steps": sum(isinstance(e, Conflict) and e.later for e in events),
         "opportunities": [
@@ -236,17 +237,18 @@ def _with_predecessors(wanted: set[int]) -> set[int]:
     return needed
 
 
-def _latency(planning: list[float], replanning: list[float]) -> dict[str, Any]:
-    def stats(values: list[float]) -> dict[str, float | int]:
-        if not values:
-            return {"n": 0}
-        return {
-            "n": len(values),
-            "median_ms": round(statistics.median(values) * 1000, 1),
-            "max_ms": round(max(values) * 1000, 1),
-        }
+def _stats(values: list[float]) -> dict[str, float | int]:
+    if not values:
+        return {"n": 0}
+    return {
+        "n": len(values),
+        "median_ms": round(statistics.median(values) * 1000, 1),
+        "max_ms": round(max(values) * 1000, 1),
+    }
 
-    return {"planning": stats(planning), "replanning": stats(replanning), "house": "default"}
+
+def _latency(planning: list[float], replanning: list[float]) -> dict[str, Any]:
+    return {"planning": _stats(planning), "replanning": _stats(replanning), "house": "default"}
 
 
 if __name__ == "__main__":
