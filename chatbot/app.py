@@ -239,7 +239,7 @@ class SemplanApp(App[None]):
             self._told_loading = True
             self.query_one(Conversation).add(
                 Speaker.NOTE,
-                f"The robot is still {' and '.join(loading)}; it will answer as soon as it can.",
+                f"The robot is still {_and_list(loading)}; it will answer as soon as it can.",
             )
 
     @on(ChoicePicked)
@@ -497,6 +497,11 @@ class SemplanApp(App[None]):
     def _reset(self) -> None:
         self.query_one(Conversation).add(Speaker.USER, "/reset")
         self.run_command(slash.SlashCommand(slash.Command.RESET))
+
+
+def _and_list(items: list[str]) -> str:
+    """Return "a", "a and b", or "a, b and c"."""
+    return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} and {items[-1]}"
 
 
 def _is_find(text: str) -> bool:

@@ -158,3 +158,19 @@ async def test_a_line_typed_while_loading_is_told_it_will_be_answered_once() -> 
         ]
         backend.finish_loading.set()
         await wait_until(pilot, backend.started.is_set)
+
+
+async def test_three_things_loading_are_said_as_one_list() -> None:
+    backend = ScriptedBackend(hold=True)
+    app = make_app(backend)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: bool(app.query_one(StatusLine).busy))
+        for what in ("loading the planner", "building the house"):
+            app.apply_event(Busy(True, what))
+        await pilot.press(*"go to the kitchen", "enter")
+        notes = [n for n in lines_from(app, Speaker.NOTE) if "will answer as soon as" in n]
+        assert notes == [
+            "The robot is still loading language models, loading the planner and building"
+            " the house; it will answer as soon as it can."
+        ]
+        backend.finish_loading.set()
