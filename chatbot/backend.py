@@ -13,7 +13,6 @@ import contextlib
 import os
 import threading
 from collections.abc import Callable, Mapping
-from concurrent.futures import Future
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
 
@@ -29,17 +28,19 @@ from chatbot.session import (
     default_state_dir,
     describe_error,
 )
-from chatbot.transcript_writer import save_transcript
-from kb.resume import wake_up
-from kb.store import KnowledgeBase, default_kb_path
 from kb.world import default_world_path, load_world
 from kb.worldspec import WorldError, WorldSpec
 from sim.layout import SimError
 
-if TYPE_CHECKING:  # chatbot.engine loads the planner and the dialogue: in the worker, later
+# Loaded where they are used, in the worker: the parser's process starts only once this
+# module is imported, and it is the slowest part of the start.
+if TYPE_CHECKING:
+    from concurrent.futures import Future
+
     from chatbot.engine import RobotSession
     from chatbot.nlu.pipeline import ParserProcess
     from chatbot.telemetry.late import LateRecording
+    from kb.store import KnowledgeBase
 
 LOADING_MODELS = "loading the language models"
 BUILDING_HOUSE = "building the house"
@@ -96,7 +97,7 @@ class SimBackend:
         """``sim_output``: where the simulator's and the parser's children print (None:
         stderr). Nothing starts until ``start_loading`` or ``start``."""
         self.world_path = world_path or default_world_path()
-        self.kb_path = kb_path if kb_path is not None else default_kb_path()
+        self._kb_path = kb_path
         self.rerun = rerun
         self.speaker = speaker
         self.models = models
@@ -112,6 +113,15 @@ class SimBackend:
         self._boot_error: str | None = None
         """Why the start failed, until a world loads."""
         self.sim_output = sim_output
+
+    @property
+    def kb_path(self) -> Path:
+        """The KB file: the one given, or the default ($SEMPLAN_KB, XDG data home)."""
+        if self._kb_path is None:
+            from kb.store import default_kb_path
+
+            self._kb_path = default_kb_path()
+        return self._kb_path
 
     def start_loading(self) -> None:
         """Start loading the language models in their own process, if not yet started.
@@ -167,6 +177,8 @@ class SimBackend:
 
     def save_transcript(self, path: Path) -> None:
         def save() -> None:
+            from chatbot.transcript_writer import save_transcript
+
             session = self._require_session()
             world = None if self.world_path == default_world_path() else self.world_path
             written = save_transcript(path, world, session.turns, session.tasks)
@@ -307,6 +319,8 @@ class SimBackend:
 
     def _open_kb(self) -> KnowledgeBase:
         if self._kb is None:
+            from kb.store import KnowledgeBase
+
             # Held while the chat runs: another task on this KB is told who holds it.
             self._kb = KnowledgeBase(self.kb_path, exclusive=True)
         return self._kb
@@ -329,6 +343,8 @@ class SimBackend:
         if forget or kb.world_name != world.name:
             kb.reset(world)
         else:
+            from kb.resume import wake_up
+
             # The house is built afresh: the robot wakes at its start, empty-handed.
             wake_up(kb, world.knowledge.robot)
         if self.speaker is not None:
@@ -365,6 +381,8 @@ def start_parser(models: Path | None, output: Path | None) -> ParserProcess:
 
 def _in_thread(job: Callable[[], T]) -> Future[T]:
     """Run ``job`` in a daemon thread and return its future (no pool to shut down)."""
+    from concurrent.futures import Future
+
     future: Future[T] = Future()
 
     def run() -> None:
