@@ -34,6 +34,9 @@ TYPE_SYNONYMS: Mapping[str, str] = MappingProxyType(
         "remote control": "remote",
         "tv remote": "remote",
         "controller": "remote",
+        "clicker": "remote",
+        "zapper": "remote",
+        "water bottle": "water",
         "crisps": "chips",
         "biscuit": "cookie",
         "glass": "cup",
@@ -138,6 +141,9 @@ ENTITY_SYNONYMS: Mapping[str, str] = MappingProxyType(
         "home office": "study",
         "dining area": "dining_room",
         "tv table": "living_table",
+        # "the shelf" of a house whose only shelves are a bookshelf's; a house with a
+        # piece of furniture called "shelf" keeps the word for it
+        "shelf": "bookshelf",
     }
 )
 
@@ -204,6 +210,15 @@ VERBS: Mapping[str, Action] = MappingProxyType(
         "deposit": Action.PUT,
         "lay": Action.PUT,
         "store": Action.PUT,
+        # putting in the words of the house ("stick a beer in the fridge", "pop the
+        # apple on the counter", "plonk it on the table")
+        "stick": Action.PUT,
+        "pop": Action.PUT,
+        "plonk": Action.PUT,
+        "plop": Action.PUT,
+        "shove": Action.PUT,
+        "stash": Action.PUT,
+        "tuck": Action.PUT,
     }
 )
 PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(
@@ -227,7 +242,7 @@ AFTER_GO_VERBS: Mapping[str, Action] = MappingProxyType({"see": Action.FIND})
 LIGHT_VERBS = frozenset({"go", "come"})
 # Verbs of staying: "wait in the kitchen" goes there; "wait there" after a move is no
 # new task (the robot stays where the move left it).
-STAY_VERBS = frozenset({"wait", "stay"})
+STAY_VERBS = frozenset({"wait", "stay", "stand", "remain", "hang"})
 
 # Needs said of oneself, and the kind of thing that meets each: "I'm thirsty" alone
 # asks for a drink; beside a command ("I'm thirsty. Bring me a coke") it only explains it.

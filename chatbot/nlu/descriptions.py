@@ -25,6 +25,7 @@ WRAPPERS = frozenset(
 _HELPED_SPEAKER = frozenset({"me", "us"})
 _PLACE_TOPS = ("room", "furniture")
 _ENDS = ("PUNCT", "CCONJ", "SCONJ")
+_PEOPLE_PRONOUNS = frozenset({"he", "she", "they", "i", "we"})
 
 
 @dataclass(frozen=True)
@@ -82,6 +83,24 @@ def _describes_person(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
             return False  # "living" of "living room"
     before = sentence.word(word.id - 1)
     sense = lexicon.sense(before.text)
+    return (sense is not None and sense.top == "human") or _person_doing(sentence, word, lexicon)
+
+
+def _person_doing(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
+    """Return True for "Mary is sitting on the sofa": what a person is doing, said of
+    them (where they are, at most), not a task ("..., bring her a coke")."""
+    if _is_action(word):
+        return False  # "Mary is bringing ...": no description the rules may skip
+    children = sentence.children(word.id)
+    if not any(c.deprel == "aux" and c.lemma.lower() == "be" for c in children):
+        return False
+    subjects = [c for c in children if c.deprel.startswith("nsubj")]
+    if not subjects:
+        return False
+    subject = subjects[0]
+    if subject.text.lower() in _PEOPLE_PRONOUNS:
+        return True
+    sense = lexicon.sense(subject.text)
     return sense is not None and sense.top == "human"
 
 

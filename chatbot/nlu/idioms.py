@@ -8,8 +8,26 @@ says the same thing in a phrase the models parse right ("bring me a drink").
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
+from types import MappingProxyType
 
 from kb.lexicon_words import VERBS
+
+# Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
+_QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|race|zoom|wander"
+
+# Conditions and times said around a request that change nothing about the task.
+_SOFTENERS = "|".join((
+    r"if\s+(?:it'?s|it\s+is|that'?s|that\s+is)\s+(?:not|n't)\s+too\s+much\s+(?:trouble|bother)",
+    r"if\s+it\s+(?:isn'?t|is\s+not)\s+too\s+much\s+(?:trouble|bother)",
+    r"if\s+you\s+(?:don'?t|do\s+not)\s+mind",
+    r"if\s+(?:you\s+)?(?:can|could|would|may|please|possible)",
+    r"if\s+you\s+(?:have|get)\s+(?:the\s+)?(?:time|a\s+(?:moment|minute|second|chance))",
+    r"(?:when|whenever)\s+you\s+(?:can|get\s+(?:a|the)\s+chance|have\s+(?:a\s+)?"
+    r"(?:moment|minute|second|sec|chance|time))",
+    r"(?:when|whenever)\s+(?:it'?s|it\s+is)\s+convenient",
+    r"at\s+your\s+(?:convenience|leisure|earliest\s+convenience)",
+))
 
 _IDIOMS = (
     (re.compile(r"\b(?:some|any)thing\s+to\s+drink\b", re.IGNORECASE), "a drink"),
@@ -22,16 +40,89 @@ _IDIOMS = (
     (re.compile(r"\bjoin\b", re.IGNORECASE), "meet"),
     # moving in words the models read as other verbs ("make your way to the kitchen")
     (re.compile(r"\bmake\s+(?:your|its)\s+way\b", re.IGNORECASE), "go"),
+    # a quick visit: "swing by the kitchen", "pop over to the study", "nip into the
+    # bedroom"; only right before the word of motion, as "pop the apple on the counter"
+    # puts it there
+    (re.compile(rf"\b(?:{_QUICK_MOVES})\s+(?:by|past|round|around)\b", re.IGNORECASE), "go to"),
+    (re.compile(rf"\b(?:{_QUICK_MOVES})(?=\s+(?:over|into|in\s+to|across|down|up|back|to)\b)",
+                re.IGNORECASE), "go"),
+    # "go stand by the fridge", read with "stand" a thing: where to wait
+    (re.compile(r"\b(go|come)(\s+and)?\s+(?:stand|hang\s+around|hang\s+out)\b",
+                re.IGNORECASE), r"\1\2 wait"),
+    # "drop off the coke at the sofa", "drop the coke off on the sofa": put there
+    (re.compile(r"\bdrop\s+off\s+(?=(?:a|an|the|some|my|your|his|her|this|that|these|those"
+                r"|\d+|two|three|four)\b)", re.IGNORECASE), "drop "),
+    (re.compile(r"\bdrop\s+((?:\w+\s+){1,3}?)off\s+(?=(?:at|on|in|onto|into|by|near)\b)",
+                re.IGNORECASE), r"drop \1"),
     # a courtesy word closing a sentence is read as the noun before it ("the remote plz"
     # with "remote" a compound of "plz"); after a comma it is read apart
     (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
+    # courtesy that asks nothing: "would you be so kind as to", "be a dear and"; the
+    # models read "kind" and "dear" as things to act on
+    (re.compile(r"\b(?:(?:would|could|will|can)\s+you\s+)?be\s+(?:so\s+(?:kind|good|nice)"
+                r"\s+as|(?:kind|good|nice)\s+enough)\s+(?:as\s+)?to\b", re.IGNORECASE), "please"),
+    (re.compile(r"\bbe\s+(?:a|an)\s+(?:dear|love|darling|sweetheart|angel|star|doll|pal)"
+                r"\s+and\b", re.IGNORECASE), "please"),
+    # a condition or a time that only softens the request, said whole before a comma
+    # or at the end ("..., if it's not too much trouble", "when you get a chance, ...");
+    # "if you could bring me a coke" is the request itself and stays
+    (re.compile(rf"^\s*(?:{_SOFTENERS})\s*,\s*", re.IGNORECASE), ""),
+    (re.compile(rf"(?:,\s*|\s+)(?:{_SOFTENERS})\s*(?=[,.!?]|$)", re.IGNORECASE), ""),
+    # how to carry things one gripper carries one at a time anyway, and when to keep
+    # them ("for later"): nothing to act on
+    (re.compile(r",?\s*\b(?:one|two|three)\s+(?:at\s+a\s+time|by\s+one|after\s+(?:another|the"
+                r"\s+other))\b", re.IGNORECASE), ""),
+    (re.compile(r",?\s*\bfor\s+(?:later(?:\s+on)?|now|tonight|tomorrow|the\s+moment)\b",
+                re.IGNORECASE), ""),
+    # a hedge around where something is ("I think he's in the bedroom") still says where
+    # to look first; the models read "think" as the task
+    (re.compile(r"\b(?:I|we)(?:\s+(?:do\s+)?(?:think|guess|believe|suppose|reckon|bet|imagine|"
+                r"assume|expect|figure)|(?:'m|'re|\s+am|\s+are)\s+(?:pretty\s+|fairly\s+|"
+                r"quite\s+)?(?:sure|certain))(?:\s+that)?\s+(?=(?:he|she|they|it|the|a|an|my|your|his|her|"
+                r"their|our|I|we|you|(?-i:[A-Z][a-z]+))\b)", re.IGNORECASE), ""),
+    (re.compile(r"\b(?:as\s+far\s+as\s+I\s+know|if\s+I\s+(?:remember|recall)(?:\s+"
+                r"(?:correctly|right))?|last\s+(?:time\s+)?I\s+(?:saw|checked|looked)),?\s*",
+                re.IGNORECASE), ""),
+    # "he might be in the bedroom": where to look first, as "he is in the bedroom" says
+    (re.compile(r"\b(he|she|it|they)\s+(?:might|may|could|should|must|would)\s+(?:still\s+)?"
+                r"be(?=\s+(?:in|on|at|near|by|inside|upstairs|downstairs)\b)", re.IGNORECASE),
+     r"\1 is"),
+    # "somewhere in the kitchen" says no more than "in the kitchen"
+    (re.compile(r"\b(?:somewhere|someplace|anywhere)\s+(?=(?:in|on|at|near|by|around|inside|"
+                r"under|behind|next)\b)", re.IGNORECASE), ""),
     # "a beer n a cup": chat shorthand for "and"
     (re.compile(r"(?<=\s)n(?=\s)"), "and"),
     # the tokenizer leaves "pepsi;" one word in "an orange; a pepsi; a bowl"
     (re.compile(r"(?<=\w);"), " ;"),
 )
+
+
+# Contractions typed without their apostrophe, as people chat ("im at my desk", "dont").
+# Only those that are no other word: "its", "hell", "well", "were", "shell", "ill", "wed"
+# and "id" alone are words too ("id like" is kept apart below).
+_CONTRACTIONS: Mapping[str, str] = MappingProxyType({
+    "im": "I'm", "ive": "I've", "youre": "you're", "youve": "you've", "youll": "you'll",
+    "youd": "you'd", "hes": "he's", "shes": "she's", "theyre": "they're",
+    "theyve": "they've", "theyll": "they'll", "weve": "we've", "dont": "don't",
+    "doesnt": "doesn't", "didnt": "didn't", "cant": "can't", "couldnt": "couldn't",
+    "wouldnt": "wouldn't", "shouldnt": "shouldn't", "wont": "won't", "isnt": "isn't",
+    "arent": "aren't", "wasnt": "wasn't", "werent": "weren't", "havent": "haven't",
+    "hasnt": "hasn't", "thats": "that's", "whats": "what's", "wheres": "where's",
+    "theres": "there's", "mustnt": "mustn't", "neednt": "needn't",
+})
+_BARE_CONTRACTION = re.compile(rf"\b(?:{'|'.join(_CONTRACTIONS)})\b", re.IGNORECASE)
+# "id" is a contraction only before what one would do ("id like a coke", "id love one")
+_ID_BEFORE_VERB = re.compile(
+    r"\bid(?=\s+(?:like|love|prefer|rather|want|appreciate|be|need|also|really|quite)\b)",
+    re.IGNORECASE)
+
+
+def _with_apostrophe(match: re.Match[str]) -> str:
+    typed = match.group(0)
+    plain = _CONTRACTIONS[typed.lower()]
+    return plain[0].upper() + plain[1:] if typed[0].isupper() else plain
 
 
 # A capitalised verb that opens a sentence before a name ("Approach Mary", "Visit Alex")
@@ -41,6 +132,8 @@ _VERB_BEFORE_NAME = re.compile(r"(?:^|(?<=[.!?]\s))([A-Z][a-z]+)(?=\s+[A-Z][a-z]
 
 def in_plain_words(text: str) -> str:
     """Return ``text`` with each idiom in its plain phrasing."""
+    text = _BARE_CONTRACTION.sub(_with_apostrophe, text)
+    text = _ID_BEFORE_VERB.sub("I'd", text)
     for pattern, plain in _IDIOMS:
         text = pattern.sub(plain, text)
     return _VERB_BEFORE_NAME.sub(_lower_verb, text)

@@ -12,14 +12,20 @@ import re
 
 from chatbot.nlu.descriptions import WRAPPERS, person_descriptions
 from chatbot.nlu.mentions import PRONOUNS, ROBOT_WORDS, SPEAKER_WORDS, Mention
-from chatbot.nlu.parse import Parse, Word
+from chatbot.nlu.parse import Parse, Sentence, Word
 from chatbot.nlu.places import RELATIONAL_NOUNS
 from chatbot.nlu.repairs import NEGATIONS, PARTICLES
 from chatbot.nlu.slots import SlotMentions
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import DETERMINERS
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
-from kb.lexicon_words import CONTAINER_WORDS, COURTESY_WORDS, NEED_WORDS, QUANTITY_WORDS
+from kb.lexicon_words import (
+    CONTAINER_WORDS,
+    COURTESY_WORDS,
+    NEED_WORDS,
+    QUANTITY_WORDS,
+    STAY_VERBS,
+)
 
 # brackets are left out: "[31m" is what a terminal's colour codes leave once cleaned
 _CODE = re.compile(r"[(){}<>=#|\\^~$*+@`]|:-|--|::|&&")
@@ -77,7 +83,7 @@ def unread_words(
             )
             if not unread or (index, word.id) in used or (asked and text in ("one", "ones")):
                 continue
-            if word.id in described:
+            if word.id in described or _read_in_a_compound(sentence, word, lexicon):
                 continue
             if text in said or _in_known_phrase(sentence.words, word.id, lexicon):
                 continue
@@ -141,6 +147,8 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) 
         sense is not None
         or verb_action(lower) is not None
         or verb_action(lemma.lower()) is not None
+        # "go and stand by the fridge" with "stand" tagged a noun: where to be, said
+        or lower in STAY_VERBS or lemma.lower() in STAY_VERBS
         or colour_of(lower) is not None
         or size_of(lower) is not None
         or number_value([lower]) is not None
@@ -150,6 +158,25 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) 
     said_around = lower in _HARMLESS or lower in COURTESY_WORDS or lower in NEED_WORDS
     said_around = said_around or _courtesy_slip(lower)
     return not (known or closed or lower in DETERMINERS or said_around)
+
+
+def _read_in_a_compound(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
+    """Return True for a word the thing's name reads through: "xbox" of "the xbox
+    controller" (an English compound is a kind of its head, a thing we know), and
+    "bottle" of "the water bottle" (a container named after what is in it)."""
+    if not word.text.isalpha():
+        return False
+    lower = word.text.lower()
+    if word.id > 1 and (lower in CONTAINER_WORDS or word.lemma.lower() in CONTAINER_WORDS):
+        before = lexicon.sense(sentence.word(word.id - 1).text)
+        if before is not None and not before.is_entity and before.top == "object":
+            return True
+    if word.deprel != "compound" or word.upos not in ("NOUN", "PROPN", "X"):
+        return False
+    if word.head != word.id + 1 or lexicon.sense(lower) is not None:
+        return False
+    head = lexicon.sense(sentence.word(word.head).text)
+    return head is not None and not head.is_entity and head.top == "object"
 
 
 def _courtesy_slip(word: str) -> bool:

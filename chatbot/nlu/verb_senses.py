@@ -25,7 +25,10 @@ def company_action(sentence: Sentence, word: Word) -> Action | None:
     lemma = lemma_text(word)
     if lemma in AFTER_GO_VERBS and after_light_verb(sentence, word):
         return AFTER_GO_VERBS[lemma]
-    if lemma in STAY_VERBS and word.upos == "VERB" and not _has_subject(sentence, word):
+    if lemma in STAY_VERBS and not _has_subject(sentence, word) and (
+        word.upos == "VERB" or after_light_verb(sentence, word)
+    ):
+        # "go and stand by the fridge" with "stand" tagged a noun: still where to be
         return Action.MOVE
     return None
 

@@ -17,6 +17,11 @@ from kb.frames import Action
 from kb.lexicon import Lexicon
 from kb.lexicon_words import NEED_WORDS
 
+# Prepositions of where a thing is put ("on the table", "next to the sofa").
+_PUT_CASES = frozenset(
+    {"on", "onto", "in", "into", "inside", "at", "by", "near", "next", "beside", "under", "upon"}
+)
+
 
 def verbless_clause(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     """Return the request or where-question a verbless sentence makes, if any."""
@@ -75,13 +80,24 @@ def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
         sentence=index,
         verb=root,
         lemma=clause.lemma,
-        action=Action.BRING,
+        action=Action.PUT if _wanted_on_furniture(clause.arguments) else Action.BRING,
         particle=None,
         negated=clause.negated,
         arguments=clause.arguments,
         adverbs=clause.adverbs,
         speaker_subject=True,
         request=True,
+    )
+
+
+def _wanted_on_furniture(arguments: tuple[Argument, ...]) -> bool:
+    """Return True for "I need two bowls *on the kitchen table*", "I want the remote *on
+    the sofa*": a place on furniture said of the wish, not of the thing, is where the
+    thing should be (a put), not where it is."""
+    return any(
+        a.relation == "obl" and not a.relative and a.mention.top == "furniture"
+        and (a.case or "").split(" ")[0] in _PUT_CASES
+        for a in arguments
     )
 
 

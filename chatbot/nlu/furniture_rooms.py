@@ -1,0 +1,71 @@
+"""A kind of furniture said with its room: "the table in the living room" is the one
+table of that room, named as the house names it ("the living room table").
+
+Said apart, the room reads as a second place ("put the remote on the table in the
+living room": on the table, or in the living room?) or not at all ("which table?").
+The house's own names of furniture often are the room's name and the kind's ("kitchen
+table", "living room table", "guest bed"); where one of them names a piece of
+furniture, the phrase is read as that name before parsing. The lexicon decides, so a
+house with other names is left as typed.
+"""
+
+from __future__ import annotations
+
+import re
+
+from kb.lexicon import Lexicon, phrase_of
+
+_KIND_IN_ROOM = re.compile(
+    r"\b(?P<det>the|a|an|that|this)\s+(?P<kind>[a-z]+(?:\s+[a-z]+)?)\s+"
+    r"(?:(?:that|which)\s+(?:is|'s)\s+|that's\s+)?(?:in|inside|of)\s+the\s+"
+    r"(?P<room>[a-z]+(?:\s+[a-z]+){0,2})",
+    re.IGNORECASE,
+)
+
+
+def with_furniture_named(text: str, lexicon: Lexicon) -> str:
+    """Return ``text`` with "the <kind> in the <room>" as the house's name for the one
+    piece of furniture of that kind there, where the lexicon knows such a name."""
+    return _KIND_IN_ROOM.sub(lambda match: _named(match, lexicon), text)
+
+
+def _named(match: re.Match[str], lexicon: Lexicon) -> str:
+    said = match.group(0)
+    kind = _furniture_kind(match.group("kind"), lexicon)
+    if kind is None:
+        return said
+    room_words = match.group("room").split()
+    for length in range(len(room_words), 0, -1):
+        room = " ".join(room_words[:length])
+        sense = lexicon.sense(room)
+        if sense is None or not sense.is_entity or sense.top != "room":
+            continue
+        name = _furniture_of_room(kind, room, sense.name, lexicon)
+        if name is None:
+            return said
+        rest = " ".join(room_words[length:])
+        return f"{match.group('det')} {name}" + (f" {rest}" if rest else "")
+    return said
+
+
+def _furniture_kind(words: str, lexicon: Lexicon) -> str | None:
+    """Return the kind said ("table", "book shelf") if it is a kind of furniture."""
+    for start in range(len(words.split())):
+        kind = " ".join(words.split()[start:])
+        sense = lexicon.sense(kind)
+        # "bed" names the bedroom's bed and the kind: the kind is meant before a room
+        is_kind = sense is not None and (not sense.is_entity or kind.lower() in lexicon.type_words)
+        if sense is not None and is_kind and sense.top == "furniture":
+            return kind
+    return None
+
+
+def _furniture_of_room(kind: str, room: str, room_id: str, lexicon: Lexicon) -> str | None:
+    """Return the house's name of the <kind> of a room ("living room table"), if any."""
+    room_names = dict.fromkeys((room, phrase_of(room_id), phrase_of(room_id).split()[0]))
+    for room_name in room_names:
+        name = f"{room_name} {kind}"
+        sense = lexicon.sense(name)
+        if sense is not None and sense.is_entity and sense.top == "furniture":
+            return name
+    return None

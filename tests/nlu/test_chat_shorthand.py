@@ -1,0 +1,59 @@
+"""Contractions typed without their apostrophe, and hedges around where a person or
+thing is, reach the parser as the words they stand for."""
+
+from __future__ import annotations
+
+import pytest
+
+from chatbot.nlu.idioms import in_plain_words
+from chatbot.nlu.understand import Understander
+from kb.frames import Action
+
+
+@pytest.mark.parametrize(
+    ("typed", "plain"),
+    [("im in the study", "I'm in the study"), ("Dont go", "Don't go"),
+     ("theyre here", "they're here"), ("shes upstairs", "she's upstairs")],
+)
+def test_a_contraction_without_its_apostrophe_gets_it_back(typed: str, plain: str) -> None:
+    assert in_plain_words(typed) == plain
+
+
+@pytest.mark.parametrize("word", ["its", "well", "hell", "were", "shell", "ill", "wed"])
+def test_a_word_that_is_also_a_contraction_is_left_as_typed(word: str) -> None:
+    assert in_plain_words(f"put {word} there") == f"put {word} there"
+
+
+def test_id_is_i_would_only_before_what_one_would_do() -> None:
+    assert in_plain_words("id love a pear") == "I'd love a pear"
+    assert in_plain_words("read the id card") == "read the id card"
+
+
+def test_a_hedge_before_where_someone_is_leaves_where_they_are() -> None:
+    assert in_plain_words("find Lisa, I guess she is in the study") == (
+        "find Lisa, she is in the study")
+
+
+def test_a_hedge_before_no_statement_stays() -> None:
+    assert in_plain_words("I think so") == "I think so"
+
+
+def test_might_be_says_where_to_look_as_is_does() -> None:
+    assert in_plain_words("find Alex, he might be in the study") == (
+        "find Alex, he is in the study")
+
+
+def test_the_shipped_parser_reads_a_bare_contraction_before_a_command(
+    understander: Understander,
+) -> None:
+    understanding = understander.understand("youre in the study, go to the dining room")
+    [frame] = understanding.frames
+    assert (frame.action, frame.goal) == (Action.MOVE, "dining_room")
+
+
+def test_the_shipped_parser_searches_where_a_hedge_says_a_person_is(
+    understander: Understander,
+) -> None:
+    understanding = understander.understand("go and look for Mary, I believe shes in the study")
+    [frame] = understanding.frames
+    assert (frame.action, frame.object, frame.source) == (Action.FIND, "mary", "study")
