@@ -151,7 +151,7 @@ def load_domain_program() -> str:
     folder = encoding_path().parent
     return "\n".join(
         (folder / name).read_text(encoding="utf-8")
-        for name in ("domain.lp", "control.lp", "travel.lp")
+        for name in ("domain.lp", "control.lp", "bound.lp", "travel.lp")
     )
 
 

@@ -14,8 +14,8 @@ import clingo
 from asp import symbols
 from asp.actions import Kind, is_rigid
 from asp.atoms import Assumed, Atom, fact_of
-from asp.initial_state import Problem
-from asp.routes import door_distances, shortest_hops
+from asp.initial_state import Problem, Requirement
+from asp.routes import distances, door_distances, shortest_hops
 from kb.facts import Fact, Pred
 from kb.frames import ROBOT
 
@@ -29,19 +29,43 @@ def deliveries(problem: Problem) -> int:
     (every candidate needed, or any N of them, as in "give Alex a book"), or one thing
     on one place ("put the cup on the table"), which the lower bound of control.lp
     counts."""
-    count = 0
+    return sum(_delivered(requirement) for requirement in problem.requirements)
+
+
+def _delivered(requirement: Requirement) -> int:
+    """Return how many things ``requirement`` delivers (0: it is no delivery)."""
+    holders = {
+        c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_HELD else None
+        for c in requirement.candidates
+    }
+    if len(holders) == 1 and None not in holders and holders != {"robot"}:
+        return requirement.count
+    if len(requirement.candidates) == 1 and all(
+        isinstance(c, Fact) and c.pred is Pred.IS_PLACED for c in requirement.candidates
+    ):
+        return 1
+    return 0
+
+
+def more_bound(problem: Problem) -> bool:
+    """Return whether the problem has what the rest of the lower bound counts
+    (asp/encodings/bound.lp): more than one gripper, a goal other than a delivery
+    (find, go), a choice of things, or a room no open door leads to."""
+    if len(problem.domains.get(Kind.GRIPPER, ())) > 1:
+        return True
     for requirement in problem.requirements:
-        holders = {
-            c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_HELD else None
-            for c in requirement.candidates
-        }
-        if len(holders) == 1 and None not in holders and holders != {"robot"}:
-            count += requirement.count
-        elif len(requirement.candidates) == 1 and all(
-            isinstance(c, Fact) and c.pred is Pred.IS_PLACED for c in requirement.candidates
-        ):
-            count += 1
-    return count
+        if not _delivered(requirement) or requirement.count < len(requirement.candidates):
+            return True
+    start = next((str(f.args[1]) for f in map(fact_of, problem.init)
+                  if f.pred is Pred.IN_ROOM and f.args[0] == ROBOT), None)
+    reached = distances(problem, open_only=True).get(start or "", {})
+    return any(room not in reached for room in problem.domains.get(Kind.ROOM, ()))
+
+
+def estimates(problem: Problem) -> bool:
+    """Return whether the lower bound on steps left is worth grounding at every step
+    (control.lp's estimate), not only at the start."""
+    return deliveries(problem) >= ESTIMATE_FROM
 
 
 def instance_facts(
@@ -68,14 +92,14 @@ def instance_facts(
         yield symbols.predicate("room_travel")
         for start, room, hops in door_distances(problem, open_only=True):
             yield symbols.predicate("route", start, room, hops)
-    count = deliveries(problem)
-    if count:
-        yield symbols.predicate("start_bound")
-        if count >= ESTIMATE_FROM:
-            yield symbols.predicate("estimate")
-        # Room to room a trip is the step of its moveTo: no moveIn to count.
-        for start, room, hops in () if room_travel else door_distances(problem):
-            yield symbols.predicate("dist", start, room, hops)
+    # The bound at the start sets the first horizon worth solving, whatever the goals
+    # (finds and goes count too, bound.lp); at every step only with many deliveries.
+    yield symbols.predicate("start_bound")
+    if estimates(problem):
+        yield symbols.predicate("estimate")
+    # Room to room a trip is the step of its moveTo: no moveIn to count.
+    for start, room, hops in () if room_travel else door_distances(problem):
+        yield symbols.predicate("dist", start, room, hops)
     for first, second in problem.twins:
         yield symbols.predicate("twin", first, second)
     for k, requirement in enumerate(problem.requirements):

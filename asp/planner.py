@@ -26,7 +26,7 @@ from asp.budget import MEMORY_LIMIT_MB, Exhausted, GroundBudget, resident_mb
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
-from asp.instance import deliveries, instance_facts
+from asp.instance import deliveries, estimates, instance_facts, more_bound
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.routes import router
 from asp.serial import configure, one_goal_at_a_time
@@ -69,6 +69,13 @@ so that the plan does not change with the machine's load. One or two goals take 
 few hundred; four deliveries with two grippers tens of thousands. (1,000 took 30%
 less CPU time on hard_plan_bench.py, but made longer plans where 2,000 proved the
 shortest: 17 steps for 14, 25 for 22.)"""
+
+EXACT_WORK = 24_000_000
+"""Conflicts times ground atoms the step-by-step search may take (at most
+EXACT_CONFLICTS): a conflict costs about in proportion to the program, so in a
+program of 40,000 atoms (six goals, or 40 rooms with closed doors) 2,000 conflicts
+took 5-8 s and still ended in the plan found goal by goal; 600 take 2 s. Counted in
+atoms, like the conflicts, so that the plan does not depend on the machine."""
 
 ROOM_TRAVEL_DELIVERIES = 3
 """Deliveries from which trips are planned room to room in any house: the orders to
@@ -172,8 +179,11 @@ class _Search:
         # The door-by-door check of a plan (prove) wants a proof, not a plan: no cut.
         self.exact_conflicts = planner.exact_conflicts if door_by_door_within is None else None
         self.bound = 0
-        self.bounding = True
-        """Ground each horizon's lower bound (state(t), control.lp)."""
+        self.more_bound = more_bound(problem)
+        """Ground the rest of the lower bound too (bound.lp), for what it counts."""
+        self.bounding = estimates(problem)
+        """Ground each horizon's lower bound (state(t), control.lp); without the
+        estimate there is none past the start, and its rules only cost grounding."""
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
@@ -183,19 +193,19 @@ class _Search:
     # -- the loop -------------------------------------------------------------------
 
     def run(self) -> PlanResult:
-        self.ctl.add("base", [], self.planner._program)
-        self.add_instance()
-        self.ground([("base", [])])
+        self.ground_base()
         unmet = self.unmet()
         if unmet:
             message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
             return self.result(PlanStatus.UNSOLVABLE, explanation=message)
-        self.ground([("state", [clingo.Number(0)]), ("check", [clingo.Number(0)])])
-        self.bound = self.steps_needed()
+        self.bound = self.bound_at_start()
         if self.bound > self.max_horizon:
             return self.result(PlanStatus.UNSOLVABLE, explanation=self.too_long())
         if not self.skip_to(self.bound):
             return self.stopped()
+        if self.exact_conflicts is not None:
+            atoms = max(1, len(self.ctl.symbolic_atoms))
+            self.exact_conflicts = min(self.exact_conflicts, EXACT_WORK // atoms)
         while True:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
@@ -238,6 +248,17 @@ class _Search:
         self.optimal = len(serial) <= floor
         return self.solved(serial)
 
+    def ground_base(self) -> None:
+        """Add the encoding and the problem, and ground what holds at every step."""
+        self.ctl.add("base", [], self.planner._program)
+        self.add_instance()
+        self.ground([("base", []), *([("bound_base", [])] if self.more_bound else [])])
+
+    def bound_at_start(self) -> int:
+        """Ground the start (horizon 0) and return the lower bound on the plan length."""
+        self.ground([*self.bound_parts(clingo.Number(0)), ("check", [clingo.Number(0)])])
+        return self.steps_needed()
+
     def steps_needed(self) -> int:
         """Return the lower bound on the plan length at the start (0 if none)."""
         bounds = self.ctl.symbolic_atoms.by_signature("steps_left", 2)
@@ -275,14 +296,23 @@ class _Search:
         parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
         for step in range(self.horizon + 1, self.horizon + count + 1):
             t = clingo.Number(step)
-            # (state(t): the lower bound at t, which only the step-by-step search uses)
-            bound = [("state", [t])] if self.bounding else []
+            # (state(t): the lower bound at t, which only the step-by-step search uses;
+            # limit(t) cuts horizon t by it, needed only where t may be queried: the
+            # bound at the start, skip_to keeps)
+            bound = self.bound_parts(t) if self.bounding else []
+            if self.bounding and step >= self.bound:
+                bound.append(("limit", [t]))
             parts += [("step", [t]), *bound, ("check", [t])]
         before_mb, began = resident_mb(), time.perf_counter()
         self.ground(parts)
         self.budget.record(count, time.perf_counter() - began, resident_mb() - before_mb)
         self.horizon += count
         return True
+
+    def bound_parts(self, t: clingo.Symbol) -> list[tuple[str, Sequence[clingo.Symbol]]]:
+        """Return the program parts of the lower bound at step ``t``."""
+        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("state", [t])]
+        return [*parts, ("bound_state", [t])] if self.more_bound else parts
 
     def out_of_time(self) -> bool:
         return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline

@@ -34,6 +34,9 @@ class Horizons(Protocol):
 
     ctl: clingo.Control
     problem: Problem
+    horizon: int
+    """The horizons grounded so far (the step-by-step search may have grounded more
+    than the next goal's window)."""
     max_horizon: int
     solve_s: float
 
@@ -83,7 +86,7 @@ def one_goal_at_a_time(search: Horizons) -> list[clingo.Symbol] | PlanResult:
             if search.out_of_time() or not search.skip_to(h):
                 return search.stopped()
             held = [_numbers("part", k, h) for k in order[:reached]]
-            shown = _solve_step(search, held, fixed)
+            shown = _solve_step(search, held, fixed, h)
             if shown is None:
                 return search.stopped()
             if shown:
@@ -122,21 +125,29 @@ def robot_goal(candidates: Iterable[Atom]) -> bool:
     return any(str(fact_of(c).args[0]) == "robot" for c in candidates)
 
 
+def _wait(t: int) -> clingo.Symbol:
+    return clingo.Function("occurs", [clingo.Function("wait"), clingo.Number(t)])
+
+
 def _numbers(name: str, *numbers: int) -> clingo.Symbol:
     return clingo.Function(name, [clingo.Number(n) for n in numbers])
 
 
 def _solve_step(
-    search: Horizons, held: list[clingo.Symbol], fixed: list[clingo.Symbol]
+    search: Horizons, held: list[clingo.Symbol], fixed: list[clingo.Symbol], h: int
 ) -> list[clingo.Symbol] | None:
-    """Return the best model with the externals ``held`` true and the steps ``fixed``
-    ([] if there is none; None if stopped): ``SERIAL_CONFLICTS`` past the first
-    model, or without a limit until there is one."""
+    """Return the best model with the externals ``held`` true, the steps ``fixed``
+    and waits past ``h`` ([] if there is none; None if stopped): ``SERIAL_CONFLICTS``
+    past the first model, or without a limit until there is one."""
     # (an external cannot be assumed true while it is false: assign it)
     for atom in held:
         search.ctl.assign_external(atom, True)
     try:
-        assumptions = [(s, True) for s in fixed]
+        # Past h, waits: the goals held are met by h, and waiting keeps them. Left
+        # free, the horizons the step-by-step search grounded past h (twenty more on
+        # six goals) made finding a first model take seconds.
+        waits = [(_wait(t), True) for t in range(h + 1, search.horizon + 1)]
+        assumptions = [(s, True) for s in fixed] + waits
         shown, unknown = _solve_under(search, assumptions, SERIAL_CONFLICTS)
         if unknown and shown == []:
             shown, _ = _solve_under(search, assumptions, None)

@@ -178,9 +178,17 @@ moves_left(M,t) :- not room_travel,
 lb(t,moveIn,M) :- moves_left(M,t).
 
 lower(t) :- choice_left(_,_,_,t).
-steps_left(t,S) :- lower(t), S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn; M,moveIn : lb(t,moveIn,M);
-                                        G,give,K : choice_left(K,G,_,t);
-                                        P,pickup,K : choice_left(K,_,P,t) }.
+% The bound is the greatest of a few sums (variants), each of terms in groups
+% (bterm(t,Group,Weight,Id)); the check below cuts a horizon any of them rules out.
+% (One constraint a variant: a steps_left(t,S) atom for every sum S it might take
+% cost four times the grounding.) The actions other than moving, and every stop
+% and moveIn counted one by one:
+variant(t,all) :- lower(t).
+bterm(t,acts,1,(A,Y)) :- lb(t,A,Y), A != moveIn, A != moveTo.
+bterm(t,acts,G,(give,K)) :- choice_left(K,G,_,t).
+bterm(t,acts,P,(pickup,K)) :- choice_left(K,_,P,t).
+bterm(t,stands,1,(moveTo,Y)) :- lb(t,moveTo,Y).
+bterm(t,doors,M,moveIn) :- lb(t,moveIn,M).
 % With one gripper the robot stands at a pickup place and at a person in turn, one
 % item after another, so each pickup and each give needs a moveTo of its own, but
 % the first if the robot already stands where it can pick something up, or next to
@@ -206,11 +214,19 @@ found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L)
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
 % (Not with a put still to do: the next pickup may be at the table just put on.)
 put_left(t) :- todo(_,L,t), dom(furniture,L).
-steps_left(t,S) :- lower(t), one_gripper, not put_left(t),
-   S = #sum { 1,A,Y : lb(t,A,Y), A != moveIn, A != moveTo; M,alternate : alternate(M,t);
-              G,give,K : choice_left(K,G,_,t); P,pickup,K : choice_left(K,_,P,t);
-              1,extra_stop : extra_stop(t);
-              D,carry,X : carry(X,D,t); D,arrive,X : arrive(X,D,t) }.
+variant(t,one) :- lower(t), one_gripper, not put_left(t).
+bterm(t,alternation,M,alternate) :- alternate(M,t).
+bterm(t,alternation,1,extra_stop) :- extra_stop(t).
+bterm(t,alternation,D,(carry,X)) :- carry(X,D,t).
+bterm(t,alternation,D,(arrive,X)) :- arrive(X,D,t).
+% the bound at the start, which the planner reads to skip the horizons it rules out
+steps_left(t,S) :- t = 0, variant(t,V), S = #sum { W,G,I : bterm(t,G,W,I), uses(V,G) }.
 
-#program check(t).
-:- query(t), steps_left(T,S), T < t, S > t - T.
+#program base.
+uses(all,acts). uses(all,stands). uses(all,doors).
+uses(one,acts). uses(one,alternation).
+
+% (A program of its own, which the planner grounds only for the horizons it will
+% query: those the start bound rules out would only cost grounding, T x t sums.)
+#program limit(t).
+:- query(t), variant(T,V), T < t, #sum { W,G,I : bterm(T,G,W,I), uses(V,G) } > t - T.
