@@ -56,6 +56,8 @@ SHUTDOWN_GRACE_S = 1.0
 """How long past its own timeout a backend's shutdown may take before the app leaves."""
 LOADING_WORDS = ("loading", "building", "opening")
 """What the backend says it is busy with before it can answer (not a task it works on)."""
+TYPED_AHEAD_ENTER = "ctrl+j"
+"""A line typed before the chat took the terminal ends in a newline, not Enter's return."""
 HISTORY_FILE = "history"
 PREFS_FILE = "chat.json"
 HISTORY_LINES = 500
@@ -387,15 +389,21 @@ class SemplanApp(App[None]):
         shown = text if len(text) <= 60 else text[:57] + "…"
         self.notify(f"Copied: {shown}", timeout=3)
 
-    def on_key(self, event: events.Key) -> None:
-        # Typing while a pane has focus goes to the input line, as in a chat app.
+    async def on_key(self, event: events.Key) -> None:
+        # Typing while a pane has focus goes to the input line, as in a chat app. So does
+        # what was typed before the screen was up: it reached the screen before anything
+        # had focus, and comes here with the input focused; its Enter is a newline.
         focused = self.focused
-        if (
+        chat_input = self.query_one(ChatInput)
+        early = focused is chat_input
+        if event.key == TYPED_AHEAD_ENTER and early and chat_input.value.strip():
+            event.stop()
+            await chat_input.action_submit()
+        elif (
             event.is_printable
             and event.character
-            and isinstance(focused, Conversation | PlanPanel | KnowledgePanel)
+            and (early or isinstance(focused, Conversation | PlanPanel | KnowledgePanel))
         ):
-            chat_input = self.query_one(ChatInput)
             chat_input.focus()
             chat_input.insert_text_at_cursor(event.character)
             event.stop()

@@ -3,8 +3,10 @@ folds repeats and takes a new theme on its old lines."""
 
 from __future__ import annotations
 
+from textual import events
 from textual.pilot import Pilot
 from tui_helpers import lines_from, wait_until
+from tui_scripted_backend import ScriptedBackend
 
 from chatbot.app import SemplanApp
 from chatbot.tui.chat_input import ChatInput
@@ -81,6 +83,19 @@ async def test_typing_in_a_pane_goes_to_the_input(started: App) -> None:
     await pilot.press("tab", "h", "i")
     assert isinstance(app.focused, ChatInput)
     assert app.query_one(ChatInput).value == "hi"
+
+
+async def test_a_line_typed_before_the_screen_was_up_is_kept_and_its_newline_sends_it(
+    started: App, backend: ScriptedBackend
+) -> None:
+    app, pilot = started
+    # typed ahead, the keys reached the screen before anything had focus (as the app
+    # forwards a key when nothing has focus); the line ends in a newline (ctrl+j), the
+    # terminal being still in its cooked mode then
+    for key, character in [*((c, c) for c in "hi"), ("ctrl+j", "\n")]:
+        app.screen._forward_event(events.Key(key, character))
+    await wait_until(pilot, lambda: backend.calls.submitted == ["hi"])
+    assert app.query_one(ChatInput).value == ""
 
 
 async def test_ctrl_c_copies_the_robots_last_line(started: App) -> None:
