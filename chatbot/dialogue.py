@@ -21,6 +21,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 
 from asp.goals import GoalError
+from asp.held_by_others import held_by_others
 from asp.planner import Planner
 from asp.request import problem_for
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
@@ -223,6 +224,10 @@ class Dialogue(TurnActs):
         self.last_frames, self.sought = frames, ()
         try:
             problem = problem_for(frames, snapshot)
+            held = held_by_others(problem.goal, snapshot, frames)  # who has what (issue 14)
+            if held.refusal:
+                kind = ReplyKind.ACK if held.answers_only else ReplyKind.CANNOT
+                return Reply(held.refusal, kind, frames=frames)
             result = self.planner.plan(problem)
         except GoalError as error:
             if error.candidates:
@@ -239,9 +244,12 @@ class Dialogue(TurnActs):
             guesses = guessed_places(problem, result)
             self.sought = tuple(sought for sought, _ in guesses)
             looking = looking_text(
-                [(s.name, s.person, s.count, place) for s, place in guesses], frames, snapshot
+                [(s.name, s.person, s.count, p) for s, p in guesses if not held.covers(s.name)],
+                frames,
+                snapshot,
             )
-            text = " ".join(filter(None, (f"OK, I will {what}.", looking, self.caveat)))
+            mine = held.looking({s.name: p for s, p in guesses})
+            text = " ".join(filter(None, (f"OK, I will {what}.", mine, looking, self.caveat)))
             return Reply(text, ReplyKind.PLAN, frames=frames, plan=result, goal=problem.goal)
         reason = result.explanation or f"the planner says {result.status.value}"
         return Reply(f"I can't {what}: {reason}", ReplyKind.CANNOT, frames=frames)

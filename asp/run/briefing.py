@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from asp.actions import Assumed, Atom, fact_of
+from asp.held_by_others import held_by_others
 from asp.run.events import Conflict
 from asp.run.monitor import Violation
 from asp.run.report import Label, Labels, assumption_text, goal_text, join, nothing_found_text
@@ -92,7 +93,10 @@ def false_premise(task: Task, snapshot: KnowledgeSnapshot) -> str:
     rooms = {
         str(f.args[0]): str(f.args[1]) for f in snapshot.believed_facts() if f.pred is Pred.IN_ROOM
     }
-    return nothing_found_text(thing, room, task.searched, label, rooms.get)
+    text = nothing_found_text(thing, room, task.searched, label, rooms.get)
+    # the one it knows of is in someone's hands: say so, or the search reads as blind
+    held = held_by_others(task.goal, snapshot).report()
+    return f"{text}. {held}" if held else text
 
 
 def conflicts_of(task: Task, found: Sequence[Violation], label: Label) -> list[Conflict]:

@@ -1,0 +1,185 @@
+"""Things the KB knows are in someone's hands: said, not searched for (issue 14).
+
+The robot cannot take a thing out of a person's hand, so when the only known things
+a command asks for are held by someone (Mary got the only coke), searching the house
+for them cannot succeed. What the person meant decides what the robot does:
+
+- a reference to that very thing ("the coke", "it", "give it to me instead") is
+  answered at once with who has it; nothing is searched;
+- a request for one of a kind ("a coke", "two cokes") may be another one: Algorithm 1
+  assumes one at the likeliest place as ever, and the robot says that the one it knows
+  of is with Mary, so the search and its report are not a surprise.
+
+The parser marks pronouns and bare nouns alike with no determiner; both read as a
+reference here. A bare "bring me coke" then hears who has the coke and how to ask for
+another, which is true and costs one more line, rather than a search the person may
+not have wanted.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from asp.goals import Condition, Goal, Wanted
+from asp.run.report import Labels, join
+from asp.view import KnowledgeView
+from kb.facts import Fact, Pred
+from kb.frames import ROBOT, Attr, Frame
+from kb.snapshot import KnowledgeSnapshot
+
+
+@dataclass(frozen=True)
+class HeldElsewhere:
+    """A wanted thing whose known instances are too few once those in others' hands
+    are left out: ``holders`` (ids) have them."""
+
+    key: str
+    word: str
+    """The thing's words ("coke", "blue cup")."""
+    holders: tuple[str, ...]
+    count: int
+    definite: bool
+    """The command referred to the thing itself ("the coke", "it")."""
+
+
+@dataclass(frozen=True)
+class HeldNotice:
+    """What to say of the things in others' hands for one command."""
+
+    items: tuple[HeldElsewhere, ...]
+    snapshot: KnowledgeSnapshot
+    answers_only: bool = False
+    """Every condition of the goal only finds things ("where is the coke?")."""
+
+    @property
+    def refusal(self) -> str:
+        """Return why the command is not run ("" when it may run)."""
+        referred = [i for i in self.items if i.definite]
+        if not referred:
+            return ""
+        said = " ".join(self._has(i) for i in referred)
+        if self.answers_only:
+            return said
+        another = join([f"another {i.word}" for i in referred])
+        return (
+            f"{said[:-1]}, and I can't take things out of people's hands. If you want"
+            f" {another}, ask me for one and I'll look for it."
+        )
+
+    def covers(self, type_name: str) -> bool:
+        """Return True if the looking words for ``type_name`` are this notice's."""
+        return any(i.key == type_name or i.word == type_name for i in self.items)
+
+    def looking(self, first_places: Mapping[str, str]) -> str:
+        """Return "The coke I know of is with Mary; I'll look for another on the kitchen
+        table first." for each thing searched for anew (wanted key -> first place)."""
+        sentences = []
+        for item in self.items:
+            place = first_places.get(item.key) or first_places.get(item.word.replace(" ", "_"))
+            known = self._known_of(item)
+            if place is None:
+                sentences.append(f"{known}.")
+                continue
+            more = "another" if item.count == 1 else "others"
+            sentences.append(f"{known}; I'll look for {more} {self._on(place)} first.")
+        return " ".join(sentences)
+
+    def report(self) -> str:
+        """Return "The coke I know of is with Mary." for a search that ran out."""
+        return " ".join(f"{self._known_of(i)}." for i in self.items)
+
+    def _known_of(self, item: HeldElsewhere) -> str:
+        plural = len(item.holders) > 1
+        things = f"{item.word}s" if plural else item.word
+        verb = "are" if plural else "is"
+        return f"The {things} I know of {verb} with {self._who(item.holders)}"
+
+    def _has(self, item: HeldElsewhere) -> str:
+        holders = self._who(item.holders)
+        plural = len(item.holders) > 1
+        speaker_only = item.holders == (self.snapshot.speaker,)
+        verb = "have" if plural or speaker_only else "has"
+        things = f"the {item.word}s" if plural or item.count > 1 else f"the {item.word}"
+        return f"{holders[:1].upper()}{holders[1:]} {verb} {things}."
+
+    def _who(self, people: Iterable[str]) -> str:
+        labels = Labels(self.snapshot)
+        return join(["you" if p == self.snapshot.speaker else labels(p) for p in people])
+
+    def _on(self, place: str) -> str:
+        view = KnowledgeView(self.snapshot)
+        preposition = "near" if view.is_a(place, "human") else "on"
+        words = f"{preposition} {Labels(self.snapshot)(place)}"
+        room = view.room_of(place)
+        if room is None or Labels(self.snapshot)(room).removeprefix("the ") in words:
+            return words
+        return f"{words} in {Labels(self.snapshot)(room)}"
+
+
+def held_by_others(
+    goal: Goal, snapshot: KnowledgeSnapshot, frames: Iterable[Frame] = ()
+) -> HeldNotice:
+    """Return what of ``goal`` the KB knows to be in the hands of people it is not for."""
+    view = KnowledgeView(snapshot)
+    frames = tuple(frames)
+    items = []
+    for wanted in goal.wanted:
+        if wanted.entity == ROBOT or (wanted.entity and view.is_a(wanted.entity, "human")):
+            continue
+        holders = _holders(wanted, goal, view)
+        if holders:
+            items.append(
+                HeldElsewhere(
+                    wanted.key,
+                    _words(wanted),
+                    holders,
+                    wanted.count,
+                    wanted.entity is not None or _definite(wanted, frames),
+                )
+            )
+    return HeldNotice(tuple(items), snapshot, all(_finds(c) for c in goal.conditions))
+
+
+def _holders(wanted: Wanted, goal: Goal, view: KnowledgeView) -> tuple[str, ...]:
+    """Return who holds the known instances of ``wanted`` when too few are left free
+    (none: enough are free, or nobody holds any)."""
+    receivers = {c.target for c in goal.conditions if c.pred is Pred.IS_HELD}
+    if wanted.entity is not None:
+        known: list[str] = [wanted.entity]
+    else:
+        known = [
+            e.id
+            for e in view.of_type(wanted.type)
+            if not e.assumed and all(view.known(Fact(p, (e.id, v))) for p, v in wanted.constraints)
+        ]
+    held: dict[str, str] = {}
+    for thing in known:
+        holder = next((str(f.args[1]) for f in view.believed(Pred.IS_HELD, thing)), None)
+        if holder is not None and holder != ROBOT and holder not in receivers:
+            held[thing] = holder
+    if not held or len(known) - len(held) >= wanted.count:
+        return ()
+    return tuple(dict.fromkeys(held.values()))
+
+
+def _definite(wanted: Wanted, frames: tuple[Frame, ...]) -> bool:
+    """Return True unless a frame about the thing says "a", "some", "another" or a number."""
+    for frame in frames:
+        if frame.object not in (wanted.key, wanted.type):
+            continue
+        for modifier in frame.modifiers_of(frame.object):
+            if modifier.attr is Attr.NUMBER:
+                return False
+            if modifier.attr is Attr.DETERMINER and modifier.value != "definite":
+                return False
+    return True
+
+
+def _finds(condition: Condition) -> bool:
+    return condition.target is None and condition.pred in (Pred.IS_PLACED, Pred.IS_NEAR)
+
+
+def _words(wanted: Wanted) -> str:
+    colours = [v for p, v in wanted.constraints if p in (Pred.COLOUR, Pred.SIZE)]
+    return " ".join([*colours, wanted.type]).replace("_", " ")
