@@ -176,6 +176,31 @@ def summary(records: list[dict[str, Any]]) -> dict[str, Any]:
     judged = [r for r in records if r.get("minimal") is not None]
     if judged:
         out["minimal"] = f"{sum(1 for r in judged if r['minimal'])}/{len(judged)}"
+    out["by_goals"] = breakdown(records, lambda r: len(r.get("goals", ())))
+    out["by_rooms"] = breakdown(records, lambda r: r.get("rooms", 0))
+    return out
+
+
+def breakdown(records: list[dict[str, Any]], key: Any) -> dict[str, dict[str, Any]]:
+    """Return, for each value of ``key`` (goal count, house size), how many problems
+    were solved, the median and worst time, and how many plans are minimal (of those
+    judged) or proved optimal."""
+    groups: dict[int, list[dict[str, Any]]] = {}
+    for record in records:
+        groups.setdefault(key(record), []).append(record)
+    out = {}
+    for value, group in sorted(groups.items()):
+        solved = [r for r in group if r.get("status") == "solved"]
+        times = [r["time_s"] for r in solved]
+        judged = [r for r in group if r.get("minimal") is not None]
+        out[str(value)] = {
+            "solved": f"{len(solved)}/{len(group)}",
+            "median_time_s": round(statistics.median(times), 3) if times else None,
+            "max_time_s": max(times, default=None),
+            "optimal": sum(1 for r in solved if r["optimal"]),
+            "minimal": (f"{sum(1 for r in judged if r['minimal'])}/{len(judged)}"
+                        if judged else None),
+        }
     return out
 
 
