@@ -122,6 +122,8 @@ class SemplanApp(App[None]):
         self._leaving = False
         self._replace_asked: Path | None = None
         self._told_loading = False
+        self._heard_backend = False
+        """Whether any news came from the backend yet."""
         self._found_words = ""
         self._found_before = 0
         """/find again with the same words goes to the match before this entry."""
@@ -177,6 +179,7 @@ class SemplanApp(App[None]):
 
     def apply_event(self, event: SessionEvent) -> None:
         """Show one backend event in the widget it belongs to."""
+        self._heard_backend = True
         conversation = self.query_one(Conversation)
         match event:
             case RobotSaid(text=text, choices=()):
@@ -237,6 +240,8 @@ class SemplanApp(App[None]):
     def _say_when_it_will_answer(self) -> None:
         # A line typed while the models load waits its turn; say so once, not a silence.
         loading = [what for what in self._busy if what.startswith(LOADING_WORDS)]
+        if not self._heard_backend:  # typed before the screen was up: nothing started yet
+            loading = ["starting"]
         if loading and not self._told_loading:
             self._told_loading = True
             self.query_one(Conversation).add(

@@ -109,6 +109,12 @@ class SimBackend:
         self._recorder: Any = None
         self._recording: LateRecording | None = None
         """What goes into the recording, kept until it opens (None: rerun is off)."""
+        if rerun.mode is not RerunMode.OFF:
+            from chatbot.telemetry.late import LateRecording
+
+            self._recording = LateRecording()
+        self._early_jobs: list[Callable[[], None]] = []
+        """Jobs asked for before ``start`` (a line typed before the screen was up)."""
         self._world: WorldSpec | None = None
         self._boot_error: str | None = None
         """Why the start failed, until a world loads."""
@@ -135,16 +141,16 @@ class SimBackend:
 
     def start(self, emit: Emit) -> None:
         self.start_loading()
-        if self.rerun.mode is not RerunMode.OFF:
-            from chatbot.telemetry.late import LateRecording
-
+        if self._recording is not None:
             # every robot line goes into the recording as it is shown, once it is open
-            self._recording = LateRecording()
             emit = self._recording.wrap(emit)
         self._emit = emit
         self._worker = SessionWorker(emit)
         self._worker.start()
         self._worker.post(self._boot)
+        for job in self._early_jobs:  # what the person typed before the start, in order
+            self._worker.post(job)
+        self._early_jobs.clear()
 
     def submit(self, text: str) -> None:
         def handle() -> None:
@@ -210,9 +216,9 @@ class SimBackend:
 
     # -- in the worker -----------------------------------------------------------------
 
-    def _post(self, job: Any) -> None:
+    def _post(self, job: Callable[[], None]) -> None:
         if self._worker is None:
-            self._emit(BackendError("the session has not started"))
+            self._early_jobs.append(job)
             return
         self._worker.post(job)
 

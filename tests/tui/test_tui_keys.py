@@ -8,7 +8,8 @@ from textual.pilot import Pilot
 from tui_helpers import lines_from, wait_until
 from tui_scripted_backend import ScriptedBackend
 
-from chatbot.app import SemplanApp
+from chatbot.app import SemplanApp, make_app
+from chatbot.session import Emit
 from chatbot.tui.chat_input import ChatInput
 from chatbot.tui.conversation import Conversation, Speaker
 from chatbot.tui.knowledge_panel import KnowledgePanel
@@ -96,6 +97,21 @@ async def test_a_line_typed_before_the_screen_was_up_is_kept_and_its_newline_sen
         app.screen._forward_event(events.Key(key, character))
     await wait_until(pilot, lambda: backend.calls.submitted == ["hi"])
     assert app.query_one(ChatInput).value == ""
+
+
+async def test_a_line_sent_before_the_backend_said_anything_is_told_it_is_starting() -> None:
+    app = make_app(Unstarted())
+    async with app.run_test() as pilot:
+        await pilot.press(*"hi", "enter")
+        notes = lines_from(app, Speaker.NOTE)
+        assert "The robot is still starting; it will answer as soon as it can." in notes
+
+
+class Unstarted(ScriptedBackend):
+    """A backend that has not said anything yet, as in the first second of a start."""
+
+    def start(self, emit: Emit) -> None:
+        pass
 
 
 async def test_ctrl_c_copies_the_robots_last_line(started: App) -> None:

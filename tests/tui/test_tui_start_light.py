@@ -1,5 +1,6 @@
 """The chat's own process stays light at start: the models load in a child process (it
-never imports torch or stanza) and rerun opens only after the first answer."""
+never imports torch or stanza) and rerun opens only after the first answer; a line
+typed before the backend started is answered once it is ready."""
 
 from __future__ import annotations
 
@@ -38,8 +39,8 @@ CHAT = textwrap.dedent(
     backend = SimBackend(world_path=None, kb_path=home / "kb.sqlite",
                          rerun=RerunTarget(RerunMode.SAVE, home / "chat.rrd"),
                          sim_output=home / "children.log")
+    backend.submit("go to the kitchen")  # typed before the screen was even up
     backend.start(emit)
-    backend.submit("go to the kitchen")  # typed at once
     done.wait(240)
     backend.shutdown(30)
     print(json.dumps(seen))
