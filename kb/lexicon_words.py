@@ -262,7 +262,14 @@ COURTESY_WORDS = frozenset(
     {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "cheers", "sorry", "hi", "hello",
      "hey", "alright", "possible", "bother", "excuse", "pardon", "appreciate", "appreciated",
      "grateful", "kindly", "much", "very", "trouble", "wonder", "wondering", "good",
-     "afternoon"}
+     "afternoon", "yo", "hiya", "howdy", "evening", "morning"}
+)
+
+# What a thing is for, said after "for" ("chips for the movie", "a beer for dinner"):
+# occasions, not people, so nothing the robot must deliver to.
+PURPOSE_WORDS = frozenset(
+    {"breakfast", "lunch", "dinner", "supper", "brunch", "dessert", "movie", "film", "game",
+     "match", "party", "picnic", "trip", "journey", "meeting", "show", "road", "weekend"}
 )
 
 NUMBER_WORDS: Mapping[str, int] = MappingProxyType(

@@ -65,6 +65,29 @@ _IDIOMS = (
                 r"\s+as|(?:kind|good|nice)\s+enough)\s+(?:as\s+)?to\b", re.IGNORECASE), "please"),
     (re.compile(r"\bbe\s+(?:a|an)\s+(?:dear|love|darling|sweetheart|angel|star|doll|pal)"
                 r"\s+and\b", re.IGNORECASE), "please"),
+    # reminders and greetings around a request: "don't forget to", "remember to",
+    # "make sure to", "what's up", "you're the best"
+    (re.compile(r"\b(?:(?:don't|do\s+not)\s+forget|remember|make\s+sure)\s+to\b",
+                re.IGNORECASE), "please"),
+    (re.compile(r"\b(?:what's\s+up|how\s+are\s+you(?:\s+doing)?|how's\s+it\s+going|you're\s+"
+                r"(?:the\s+best|a\s+star|awesome|amazing|great|a\s+lifesaver))\s*[,.!?]?\s*",
+                re.IGNORECASE), ""),
+    # a request asked as a negative question ("can't you bring me a beer?", "why don't
+    # you find Mary"): no "not" to obey
+    (re.compile(r"\b(?:why\s+(?:don't|do\s+not|not)\s+you|how\s+about\s+you)\b",
+                re.IGNORECASE), "please"),
+    (re.compile(r"\b(?:can't|cannot|couldn't|won't|wouldn't)\s+you\b(?!\s+not\b)",
+                re.IGNORECASE), "could you"),
+    # "I can't find my keys": what the speaker cannot do is what they ask for
+    (re.compile(r"\b(?:I|we)\s+(?:can't|cannot|can\s+not|couldn't)\s+(?=(?:find|locate)\b)",
+                re.IGNORECASE), "please "),
+    # "I don't want you to go to the kitchen": don't go there
+    (re.compile(r"\b(?:I|we)\s+(?:don't|do\s+not)\s+(?:want|need)\s+you\s+to\b",
+                re.IGNORECASE), "don't"),
+    # "I don't want a coke (, bring me a beer)": a thing not to bring, as "don't bring
+    # me a coke" says; before a phrase of a thing only ("I don't want you to go" stays)
+    (re.compile(r"\b(?:I|we)\s+(?:don't|do\s+not)\s+(?:want|need)\s+(?=(?:a|an|the|any|this|"
+                r"that|these|those|my|\d+|two|three)\b)", re.IGNORECASE), "don't bring me "),
     # a condition or a time that only softens the request, said whole before a comma
     # or at the end ("..., if it's not too much trouble", "when you get a chance, ...");
     # "if you could bring me a coke" is the request itself and stays

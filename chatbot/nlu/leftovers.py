@@ -23,6 +23,7 @@ from kb.lexicon_words import (
     CONTAINER_WORDS,
     COURTESY_WORDS,
     NEED_WORDS,
+    PURPOSE_WORDS,
     QUANTITY_WORDS,
     STAY_VERBS,
 )
@@ -36,7 +37,9 @@ _HARMLESS = frozenset(
      "hello", "sir", "madam", "buddy", "mate", "dear", "favor", "favour", "thing", "things",
      "something", "anything", "stuff", "time", "moment", "minute", "sec", "second", "way",
      "today", "tonight", "morning", "evening", "asap", "yes", "yeah", "sure", "cheers",
-     "kindly", "lot", "bit", "hurry", "quick", "fast", "straight", "each", "too"}
+     "kindly", "lot", "bit", "hurry", "quick", "fast", "straight", "each", "too",
+     # when, said around a task that is done now anyway
+     "anymore", "again", "later", "soon", "now", "instead", "tomorrow"}
 )
 _CANDIDATE_UPOS = frozenset({"NOUN", "PROPN", "X", "SYM", "ADJ", "INTJ", "NUM"})
 
@@ -171,12 +174,22 @@ def _read_in_a_compound(sentence: Sentence, word: Word, lexicon: Lexicon) -> boo
         before = lexicon.sense(sentence.word(word.id - 1).text)
         if before is not None and not before.is_entity and before.top == "object":
             return True
+    if lower in PURPOSE_WORDS and _purpose_of(sentence, word):
+        return True
     if word.deprel != "compound" or word.upos not in ("NOUN", "PROPN", "X"):
         return False
     if word.head != word.id + 1 or lexicon.sense(lower) is not None:
         return False
     head = lexicon.sense(sentence.word(word.head).text)
     return head is not None and not head.is_entity and head.top == "object"
+
+
+def _purpose_of(sentence: Sentence, word: Word) -> bool:
+    """Return True for "movie" of "chips for the movie": what a thing is for, which
+    changes nothing the robot does."""
+    if not any(c.deprel == "case" and c.text.lower() == "for" for c in sentence.children(word.id)):
+        return False
+    return word.deprel.startswith("nmod") or word.deprel.startswith("obl")
 
 
 def _courtesy_slip(word: str) -> bool:

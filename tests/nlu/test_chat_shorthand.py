@@ -57,3 +57,9 @@ def test_the_shipped_parser_searches_where_a_hedge_says_a_person_is(
     understanding = understander.understand("go and look for Mary, I believe shes in the study")
     [frame] = understanding.frames
     assert (frame.action, frame.object, frame.source) == (Action.FIND, "mary", "study")
+
+
+def test_a_greeting_before_a_request_names_nothing(understander: Understander) -> None:
+    understanding = understander.understand("yo, whats up, find Alex")
+    assert understanding.error is None, understanding.error
+    assert not understanding.unread

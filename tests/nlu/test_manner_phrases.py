@@ -6,7 +6,7 @@ import pytest
 
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.understand import Understander
-from kb.frames import Action
+from kb.frames import Action, Attr
 
 
 def test_so_kind_as_to_is_please() -> None:
@@ -43,3 +43,47 @@ def test_the_shipped_parser_reads_the_delivery_around_a_manner_phrase(
     assert understanding.error is None, understanding.error
     [frame] = understanding.frames
     assert (frame.action, frame.object, frame.goal) == (Action.BRING, "pear", "speaker")
+
+
+def test_a_request_asked_as_a_negative_question_has_no_not() -> None:
+    assert in_plain_words("cant you find Alex") == "could you find Alex"
+
+
+def test_a_reminder_is_the_request() -> None:
+    assert in_plain_words("don't forget to find Alex") == "please find Alex"
+
+
+def test_what_the_speaker_cannot_find_is_what_to_find() -> None:
+    assert in_plain_words("I can't find my pear") == "please find my pear"
+
+
+def test_a_thing_not_wanted_is_a_thing_not_to_bring() -> None:
+    assert in_plain_words("I don't want a pear") == "don't bring me a pear"
+
+
+def test_not_wanting_the_robot_to_act_is_a_dont() -> None:
+    assert in_plain_words("I don't want you to go") == "don't go"
+
+
+def test_the_shipped_parser_brings_the_thing_wanted_beside_one_not_wanted(
+    understander: Understander,
+) -> None:
+    understanding = understander.understand("i dont want a pear, bring me an apple")
+    assert understanding.error is None, understanding.error
+    wanted = [f.object for f in understanding.frames
+              if not any(m.attr is Attr.NEGATION for m in f.modifiers)]
+    assert wanted == ["apple"]
+
+
+def test_the_shipped_parser_reads_what_a_thing_is_for_as_nothing_to_do(
+    understander: Understander,
+) -> None:
+    understanding = understander.understand("get me some chips for the movie")
+    assert understanding.error is None, understanding.error
+    assert not understanding.unread
+
+
+def test_the_shipped_parser_names_back_an_unknown_person_a_thing_is_for(
+    understander: Understander,
+) -> None:
+    assert understander.understand("bring me a pear for the blorp").unread == ("blorp",)
