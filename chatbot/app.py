@@ -54,8 +54,10 @@ UPDATE_INTERVAL_S = 0.05
 """The screen shows the backend's news at most this often (20 times a second)."""
 SHUTDOWN_GRACE_S = 1.0
 """How long past its own timeout a backend's shutdown may take before the app leaves."""
-LOADING_WORDS = ("loading", "building")
+LOADING_WORDS = ("loading", "building", "opening")
 """What the backend says it is busy with before it can answer (not a task it works on)."""
+TYPED_AHEAD_ENTER = "ctrl+j"
+"""A line typed before the chat took the terminal ends in a newline, not Enter's return."""
 HISTORY_FILE = "history"
 PREFS_FILE = "chat.json"
 HISTORY_LINES = 500
@@ -120,6 +122,8 @@ class SemplanApp(App[None]):
         self._leaving = False
         self._replace_asked: Path | None = None
         self._told_loading = False
+        self._heard_backend = False
+        """Whether any news came from the backend yet."""
         self._found_words = ""
         self._found_before = 0
         """/find again with the same words goes to the match before this entry."""
@@ -175,6 +179,7 @@ class SemplanApp(App[None]):
 
     def apply_event(self, event: SessionEvent) -> None:
         """Show one backend event in the widget it belongs to."""
+        self._heard_backend = True
         conversation = self.query_one(Conversation)
         match event:
             case RobotSaid(text=text, choices=()):
@@ -235,11 +240,13 @@ class SemplanApp(App[None]):
     def _say_when_it_will_answer(self) -> None:
         # A line typed while the models load waits its turn; say so once, not a silence.
         loading = [what for what in self._busy if what.startswith(LOADING_WORDS)]
+        if not self._heard_backend:  # typed before the screen was up: nothing started yet
+            loading = ["starting"]
         if loading and not self._told_loading:
             self._told_loading = True
             self.query_one(Conversation).add(
                 Speaker.NOTE,
-                f"The robot is still {' and '.join(loading)}; it will answer as soon as it can.",
+                f"The robot is still {_and_list(loading)}; it will answer as soon as it can.",
             )
 
     @on(ChoicePicked)
@@ -387,15 +394,21 @@ class SemplanApp(App[None]):
         shown = text if len(text) <= 60 else text[:57] + "…"
         self.notify(f"Copied: {shown}", timeout=3)
 
-    def on_key(self, event: events.Key) -> None:
-        # Typing while a pane has focus goes to the input line, as in a chat app.
+    async def on_key(self, event: events.Key) -> None:
+        # Typing while a pane has focus goes to the input line, as in a chat app. So does
+        # what was typed before the screen was up: it reached the screen before anything
+        # had focus, and comes here with the input focused; its Enter is a newline.
         focused = self.focused
-        if (
+        chat_input = self.query_one(ChatInput)
+        early = focused is chat_input
+        if event.key == TYPED_AHEAD_ENTER and early and chat_input.value.strip():
+            event.stop()
+            await chat_input.action_submit()
+        elif (
             event.is_printable
             and event.character
-            and isinstance(focused, Conversation | PlanPanel | KnowledgePanel)
+            and (early or isinstance(focused, Conversation | PlanPanel | KnowledgePanel))
         ):
-            chat_input = self.query_one(ChatInput)
             chat_input.focus()
             chat_input.insert_text_at_cursor(event.character)
             event.stop()
@@ -497,6 +510,11 @@ class SemplanApp(App[None]):
     def _reset(self) -> None:
         self.query_one(Conversation).add(Speaker.USER, "/reset")
         self.run_command(slash.SlashCommand(slash.Command.RESET))
+
+
+def _and_list(items: list[str]) -> str:
+    """Return "a", "a and b", or "a, b and c"."""
+    return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} and {items[-1]}"
 
 
 def _is_find(text: str) -> bool:

@@ -97,12 +97,22 @@ def crowded_world(tmp_path: Path) -> Path:
     return path
 
 
+class NoParser:
+    """Stands in for the parser's child process: this test parses nothing."""
+
+    def wait_loaded(self) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
 def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    import chatbot.nlu.pipeline
+    import chatbot.backend
 
-    monkeypatch.setattr(chatbot.nlu.pipeline, "load_parser", lambda models=None: object())
+    monkeypatch.setattr(chatbot.backend, "start_parser", lambda models, output: NoParser())
     backend = SimBackend(
         world_path=crowded_world(tmp_path),
         kb_path=tmp_path / "kb.sqlite",
@@ -148,3 +158,19 @@ async def test_a_line_typed_while_loading_is_told_it_will_be_answered_once() -> 
         ]
         backend.finish_loading.set()
         await wait_until(pilot, backend.started.is_set)
+
+
+async def test_three_things_loading_are_said_as_one_list() -> None:
+    backend = ScriptedBackend(hold=True)
+    app = make_app(backend)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: bool(app.query_one(StatusLine).busy))
+        for what in ("loading the planner", "building the house"):
+            app.apply_event(Busy(True, what))
+        await pilot.press(*"go to the kitchen", "enter")
+        notes = [n for n in lines_from(app, Speaker.NOTE) if "will answer as soon as" in n]
+        assert notes == [
+            "The robot is still loading language models, loading the planner and building"
+            " the house; it will answer as soon as it can."
+        ]
+        backend.finish_loading.set()
