@@ -15,6 +15,7 @@ from typing import Any, Protocol
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
+from chatbot.nlu.furniture_rooms import with_furniture_named
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.leftovers import split_code, unread_words
 from chatbot.nlu.new_kinds import new_kinds, slip_of_a_kind
@@ -125,7 +126,7 @@ class Understander:
         if code and not any(ch.isalpha() for ch in english):
             return Understanding(cleaned, error=f"I didn't understand that. {CAPABILITIES}")
         try:
-            parse = self.parser.parse(in_plain_words(english))
+            parse = self.parser.parse(in_plain_words(with_furniture_named(english, self.lexicon)))
         except Exception as error:  # a parser bug must not end the conversation
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
