@@ -62,6 +62,10 @@ _IDIOMS = (
     # order in words the models read as a noun phrase ("after that give Mary a coke" made
     # "give" a noun): "then" says the same (chatbot/nlu/sequence.py)
     (re.compile(r"\bafter\s+(?:that|this)\b", re.IGNORECASE), "then"),
+    # a tag question closing a request ("fetch me the remote, would you?"): the models
+    # read its "you" as the thing to fetch
+    (re.compile(r",?\s*\b(?:would|will|could|can|won't|wouldn't)\s+you(?:\s+please)?\s*"
+                r"(?=[?.!]*\s*$)", re.IGNORECASE), ""),
     (re.compile(r"\b(?:once|when)\s+(?:you(?:'re|\s+are)\s+(?:done|finished)"
                 r"|you(?:'ve|\s+have)\s+(?:done|finished)\s+(?:that|this|it)"
                 r"|(?:that|this|it)(?:'s|\s+is)\s+(?:done|finished))(?:\s+with\s+(?:that|this|it))?",

@@ -18,6 +18,7 @@ from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.furniture_rooms import with_furniture_named
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.leftovers import split_code, unread_words
+from chatbot.nlu.lowercase_names import with_names_capitalised
 from chatbot.nlu.new_kinds import new_kinds, slip_of_a_kind
 from chatbot.nlu.numbers import bad_count
 from chatbot.nlu.parse import Parse
@@ -126,7 +127,9 @@ class Understander:
         if code and not any(ch.isalpha() for ch in english):
             return Understanding(cleaned, error=f"I didn't understand that. {CAPABILITIES}")
         try:
-            parse = self.parser.parse(in_plain_words(with_furniture_named(english, self.lexicon)))
+            plain = with_furniture_named(english, self.lexicon)
+            plain = with_names_capitalised(plain, self.lexicon)
+            parse = self.parser.parse(in_plain_words(plain))
         except Exception as error:  # a parser bug must not end the conversation
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)

@@ -39,3 +39,8 @@ def test_and_alone_says_no_order(understander: Understander) -> None:
 def test_next_as_an_adjective_says_no_order(understander: Understander) -> None:
     result = read(understander, "put the cup on the desk and bring me the next apple")
     assert not any(frame.then for frame in result.frames)
+
+
+def test_a_tag_question_is_no_thing_to_fetch(understander: Understander) -> None:
+    result = read(understander, "Fetch me the remote, would you?")
+    assert result.ok and [f.object for f in result.frames] == ["remote"]

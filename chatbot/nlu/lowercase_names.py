@@ -1,0 +1,64 @@
+"""A name typed in lower case where only a person can stand: "meet lisa in the guest
+room", "find sarah in the kitchen", "give lisa a cup".
+
+The models learnt names from capitalised text, so "meet lisa" is read as one noun and
+"give lisa a cup" loses its recipient. A word the house does not know, right after a
+verb of meeting or finding someone and before a place, or right after a verb of
+handing and before the thing handed, can only be a person: it is capitalised before
+parsing (the robot then asks who they are, or looks where the command says). A word a
+slip away from a known one is left to the spelling mender, and a plural ("find keys
+in ...") is a thing. A known person's name typed in lower case ("give jamie a bowl") is
+capitalised too.
+"""
+
+from __future__ import annotations
+
+import re
+
+from chatbot.nlu.spelling import nearest_word
+from kb.lexicon import Lexicon
+
+_PERSON_VERBS = r"meet|join|visit|greet|approach|find|locate|look\s+for|search\s+for"
+_HANDING_VERBS = r"give|hand|pass|bring|take|get|fetch|offer"
+_PLACE_NEXT = r"in|at|on|near|by|beside|next|and|,|\.|$"
+_THING_NEXT = r"a|an|the|some|my|his|her|their|your|one|two|three|four|another|this|that"
+_CANDIDATE = (
+    rf"\b(?P<verb>{_PERSON_VERBS})\s+(?P<name>[a-z]{{3,}})(?=\s*(?:{_PLACE_NEXT})\b|\s*[,.]|\s*$)"
+    rf"|\b(?P<hverb>{_HANDING_VERBS})\s+(?P<hname>[a-z]{{3,}})(?=\s+(?:{_THING_NEXT})\b)"
+)
+_PATTERN = re.compile(_CANDIDATE)
+_NOT_NAMES = frozenset(
+    {"the", "a", "an", "me", "him", "her", "them", "us", "you", "it", "one", "some", "out",
+     "back", "over", "here", "there", "something", "anything", "someone", "anyone",
+     "everyone", "everything", "all", "both", "each", "this", "that", "these", "those",
+     "up", "down", "away", "around", "please", "now", "again", "too", "also", "just",
+     "my", "his", "their", "your", "our", "whoever", "somebody", "anybody", "people",
+     "any", "another", "two", "three", "more", "then", "first", "quickly"}
+)
+
+
+def with_names_capitalised(text: str, lexicon: Lexicon) -> str:
+    """Return ``text`` with each lower-case word that can only be a person's name
+    capitalised ("meet lisa" -> "meet Lisa")."""
+    return _PATTERN.sub(lambda match: _capitalised(match, lexicon), text)
+
+
+def _capitalised(match: re.Match[str], lexicon: Lexicon) -> str:
+    name = match.group("name") or match.group("hname")
+    if not _could_be_a_name(name, lexicon):
+        return match.group(0)
+    start = match.start("name") if match.group("name") else match.start("hname")
+    offset = start - match.start()
+    said = match.group(0)
+    return said[:offset] + name.capitalize() + said[offset + len(name):]
+
+
+def _could_be_a_name(word: str, lexicon: Lexicon) -> bool:
+    """Return True for a person the house knows ("give jamie a bowl"), or a word it
+    does not know that is no plural and no slip of a known word."""
+    sense = lexicon.sense(word)
+    if sense is not None:
+        return sense.is_entity and sense.top == "human"
+    if word in _NOT_NAMES or word.endswith("s"):
+        return False
+    return nearest_word(word, lexicon) is None
