@@ -142,12 +142,28 @@ class Judge:
         left = [o for o in ours if o.get("robot_near") not in receivers or "give" in o]
         matched = []
         for want in map(_set_words, expected):
+            if self.implied_find(want, expected):
+                continue
             match = next((o for o in left if self.matches(want, o)), None)
             if match is None:
                 return None
             left.remove(match)
             matched.append(match)
         return None if left else matched
+
+    def implied_find(self, want: dict[str, Any], expected: list[dict[str, Any]]) -> bool:
+        """Return True for a find the set lists beside what is then done with what is
+        found ("find Alex, give him the remote": the give finds him; "find the remote,
+        put it on the table": the put finds it), as our goals leave it implied."""
+        if "find" not in want or "in" in want:
+            return False
+        found = want["find"]
+        return any(
+            other.get("give") == found
+            or ("give" in other or "put" in other) and self.kind_ok(found, other.get("thing"))
+            for other in expected
+            if other is not want
+        )
 
     def matches(self, want: dict[str, Any], ours: dict[str, Any]) -> bool:
         if "find" in want:

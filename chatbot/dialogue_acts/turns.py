@@ -11,6 +11,8 @@ import re
 from abc import abstractmethod
 from dataclasses import dataclass, replace
 
+from asp.view import spoken
+from chatbot.dialogue_acts.dropping import dropping_of, frames_about
 from chatbot.dialogue_acts.edits import edited, replaces_a_place
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
@@ -24,6 +26,7 @@ from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import Sought
 from chatbot.nlu.coref import Discourse
+from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.understand import clean_text
@@ -78,6 +81,9 @@ class TurnActs:
             # "thanks" while a question is open leaves it open, and asks it again
             asked = f" {self.pending.question.question}" if self.pending is not None else ""
             return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
+        dropped = self._dropped(cleaned)
+        if dropped is not None:
+            return dropped
         interruption = interruption_of(cleaned)
         if interruption is not None:
             return self._interrupted(interruption, cleaned)
@@ -131,6 +137,29 @@ class TurnActs:
         if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION):
             return replace(reply, text=stopped)
         return Reply(stopped, ReplyKind.CANCELLED)
+
+    def _dropped(self, text: str) -> Reply | None:
+        """Return the reply to "forget the coke": the task without it (replanned), or
+        the command said after it; None when the line drops nothing of the task."""
+        dropping = dropping_of(text)
+        task = self.pending.frames if self.pending is not None else self.last_frames
+        if dropping is None or not task:
+            return None
+        snapshot = self.kb.snapshot()
+        gone = frames_about(dropping.what, task, self.lexicon(), snapshot)
+        if not gone:
+            return None
+        left = tuple(f for f in task if f not in gone)
+        said = f"All right, I won't {describe_frames(gone, spoken(snapshot))}."
+        self._stop()
+        if dropping.rest:
+            reply = self._act(dropping.rest)
+            if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION):
+                return replace(reply, text=f"{said} {reply.text}")
+        if not left:
+            return Reply(said, ReplyKind.CANCELLED)
+        reply = self.check_and_plan(left)
+        return replace(reply, text=f"{said} {reply.text}")
 
     def _stop(self) -> None:
         """Drop the task (kept for "carry on") and the question about it."""

@@ -1,0 +1,58 @@
+"""Dropping one part of the task: "actually forget the coke", "cancel the beer, just do
+the cup", "forget about James, find Alex", "hmm, forget the cup. Bring me a coke".
+
+The person names what to drop; the rest of the task goes on (replanned), and a command
+said after it is the new task as any new command is. Naming nothing of the task is no
+drop ("forget it" cancels all, chatbot/nlu/answers.py).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from kb.frames import Frame
+from kb.lexicon import Lexicon
+from kb.snapshot import KnowledgeSnapshot
+
+_DROP = re.compile(
+    r"^(?:(?:actually|no|oh|ok|okay|hmm|um|well|and|so|sorry|wait|please)[\s,]+)*"
+    r"(?:forget|cancel|skip|scrap|never\s*mind|leave\s+out|no\s+need\s+for)"
+    r"(?:\s+about)?\s+(?:the\s+|my\s+|that\s+|those\s+|all\s+the\s+)?"
+    r"(?P<what>[a-z][a-z' ]*?)\s*(?:[,.;!]+\s*(?:just\s+)?(?P<rest>.*?))?\s*[.!]?$",
+    re.IGNORECASE,
+)
+
+
+@dataclass(frozen=True)
+class Dropping:
+    """What to drop (the words said) and what was said after it."""
+
+    what: str
+    rest: str
+
+
+def dropping_of(text: str) -> Dropping | None:
+    """Return the part of the task a line drops, or None for any other line."""
+    match = _DROP.match(text.strip())
+    if match is None or match.group("what").lower() in ("it", "that", "this", "everything"):
+        return None
+    return Dropping(match.group("what").strip(), (match.group("rest") or "").strip())
+
+
+def frames_about(
+    what: str, frames: tuple[Frame, ...], lexicon: Lexicon, snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...]:
+    """Return the frames of the task about ``what``: its thing ("the coke", "the cups")
+    or the person it serves or finds ("James")."""
+    sense = lexicon.sense(what) or lexicon.sense(what.rstrip("s"))
+    if sense is None:
+        return ()
+    name = sense.name
+
+    def about(slot: str | None) -> bool:
+        if slot is None:
+            return False
+        return slot == name or (slot in snapshot.entities and snapshot.is_a(slot, name))
+
+    return tuple(f for f in frames if about(f.object) or about(f.goal))
