@@ -17,7 +17,7 @@ earlier get or find ("grasp a cup ... give it to Mary").
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from asp.places import likely_places
 from asp.view import KnowledgeView
@@ -159,6 +159,7 @@ class _GoalBuilder:
         self.stage_of: dict[str, int] = {}  # condition key -> the stage it was said in
 
     def goal(self) -> Goal:
+        self.merge_alike()
         wanted = [w for k, w in self.wanted.items() if k in self.conditions]
         self.check_one_end_per_thing(wanted)
         self.check_hands(wanted)
@@ -169,6 +170,28 @@ class _GoalBuilder:
             speaker=self.view.snapshot.speaker,
             order=self.order(),
         )
+
+    def merge_alike(self) -> None:
+        """Count as one the wants of the same kind of thing to the same end ("put three
+        apples on the table", then "two more"): five apples there, not two goals that
+        three apples already meet."""
+        first: dict[tuple[object, ...], str] = {}
+        for key, condition in list(self.conditions.items()):
+            wanted = self.wanted[key]
+            if wanted.entity is not None or condition.target in (None, ROBOT):
+                continue
+            alike = (wanted.type, wanted.constraints, condition.pred, condition.target)
+            if alike not in first:
+                first[alike] = key
+                continue
+            kept = first[alike]
+            self.wanted[kept] = replace(
+                self.wanted[kept], count=self.wanted[kept].count + wanted.count
+            )
+            del self.conditions[key]
+            self.hints.pop(key, None)
+            if key in self.stage_of:
+                self.stage_of[kept] = min(self.stage_of[kept], self.stage_of.pop(key))
 
     def order(self) -> tuple[tuple[str, str], ...]:
         """Return the (first, then) pairs of the conditions said in different stages.

@@ -1,5 +1,6 @@
 """Dropping one part of the task: "actually forget the coke", "cancel the beer, just do
-the cup", "forget about James, find Alex", "hmm, forget the cup. Bring me a coke".
+the cup", "forget about James, find Alex", "hmm, forget the cup. Bring me a coke"; and
+putting one part first: "no, the pepsi first".
 
 The person names what to drop; the rest of the task goes on (replanned), and a command
 said after it is the new task as any new command is. Naming nothing of the task is no
@@ -9,7 +10,7 @@ drop ("forget it" cancels all, chatbot/nlu/answers.py).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from kb.frames import Frame
 from kb.lexicon import Lexicon
@@ -22,6 +23,28 @@ _DROP = re.compile(
     r"(?P<what>[a-z][a-z' ]*?)\s*(?:[,.;!]+\s*(?:just\s+)?(?P<rest>.*?))?\s*[.!]?$",
     re.IGNORECASE,
 )
+
+
+_FIRST = re.compile(
+    r"^(?:(?:actually|no|oh|ok|okay|wait|sorry|and|but)[\s,]+)*(?:(?:do|bring|get)\s+(?:me\s+)?)?"
+    r"(?:the\s+|my\s+)?(?P<what>[a-z][a-z' ]*?)\s+first(?:\s+please)?\s*[.!]?$",
+    re.IGNORECASE,
+)
+
+
+def first_of(text: str) -> str | None:
+    """Return what a line says to do first ("no, the pepsi first"), or None."""
+    match = _FIRST.match(text.strip())
+    return match.group("what").strip() if match is not None else None
+
+
+def put_first(first: tuple[Frame, ...], frames: tuple[Frame, ...]) -> tuple[Frame, ...]:
+    """Return the task with ``first`` done before the rest (in order, "then")."""
+    rest = tuple(f for f in frames if f not in first)
+    ahead = tuple(replace(f, then=False) for f in first)
+    if not rest:
+        return ahead
+    return (*ahead, replace(rest[0], then=True), *rest[1:])
 
 
 @dataclass(frozen=True)

@@ -12,10 +12,11 @@ from abc import abstractmethod
 from dataclasses import dataclass, replace
 
 from asp.view import spoken
-from chatbot.dialogue_acts.dropping import dropping_of, frames_about
+from chatbot.dialogue_acts.dropping import dropping_of, first_of, frames_about, put_first
 from chatbot.dialogue_acts.edits import edited, replaces_a_place
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
+from chatbot.dialogue_acts.rephrase import in_dialogue_words
 from chatbot.dialogue_acts.small_talk import (
     answer_to,
     person_remarked_on,
@@ -73,7 +74,7 @@ class TurnActs:
     def handle(self, text: str) -> Reply:
         """Return the reply to one user line."""
         self.stop_asked = False
-        cleaned = clean_text(text) if isinstance(text, str) else ""
+        cleaned = in_dialogue_words(clean_text(text)) if isinstance(text, str) else ""
         if not cleaned:
             return Reply("I didn't catch that. Tell me what to do.", ReplyKind.CANNOT)
         chat = small_talk(cleaned)
@@ -81,7 +82,7 @@ class TurnActs:
             # "thanks" while a question is open leaves it open, and asks it again
             asked = f" {self.pending.question.question}" if self.pending is not None else ""
             return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
-        dropped = self._dropped(cleaned)
+        dropped = self._dropped(cleaned) or self._reordered(cleaned)
         if dropped is not None:
             return dropped
         interruption = interruption_of(cleaned)
@@ -160,6 +161,16 @@ class TurnActs:
             return Reply(said, ReplyKind.CANCELLED)
         reply = self.check_and_plan(left)
         return replace(reply, text=f"{said} {reply.text}")
+
+    def _reordered(self, text: str) -> Reply | None:
+        """Return the task replanned with one part first ("no, the pepsi first")."""
+        what = first_of(text)
+        if what is None or not self.last_frames or self.pending is not None:
+            return None
+        first = frames_about(what, self.last_frames, self.lexicon(), self.kb.snapshot())
+        if not first or len(first) == len(self.last_frames):
+            return None
+        return self.check_and_plan(put_first(first, self.last_frames))
 
     def _stop(self) -> None:
         """Drop the task (kept for "carry on") and the question about it."""

@@ -217,3 +217,14 @@ def test_a_thing_someone_holds_is_not_one_meant() -> None:
     goal = make_goal([Frame(Action.BRING, object="book", modifiers=(THE_BOOK,))],
                      two_rooms(BOOKS, facts))
     assert goal.wanted[0].type == "book"
+
+
+def test_more_of_the_same_thing_to_the_same_end_adds_to_the_count() -> None:
+    three = Modifier(Attr.NUMBER, "apple", 3)
+    frames = [
+        Frame(Action.PUT, object="apple", goal="kitchen_table", modifiers=(three,)),
+        Frame(Action.PUT, object="apple", goal="kitchen_table",
+              modifiers=(Modifier(Attr.NUMBER, "apple", 2),)),
+    ]
+    goal = make_goal(frames, two_rooms())
+    assert [(w.type, w.count) for w in goal.wanted] == [("apple", 5)]

@@ -1,0 +1,42 @@
+"""Turns said in words the dialogue acts do not read, put in words they do.
+
+- "Oops, I said Alex but I meant James" / "I meant James": "no, not Alex, James".
+- "actually yes, do it after all" / "do it anyway": "carry on" (the cancelled task).
+- "Add two more (apples)": "N more" is read by the fragments as a count to add to.
+- "the blue one if you can": a softener closing an answer asks nothing more.
+- "The apple should be a green one" / "it should be the red one": "the green one".
+"""
+
+from __future__ import annotations
+
+import re
+
+_REPHRASINGS = (
+    (re.compile(r"^(?:(?:oops|sorry|no|oh|ah)[\s,]+)*i\s+said\s+(?P<said>[\w ]+?)\s*,?\s*"
+                r"(?:but\s+)?i\s+meant\s+(?P<meant>[\w ]+?)\s*[.!]?$", re.IGNORECASE),
+     r"no, not \g<said>, \g<meant>"),
+    (re.compile(r"^(?:(?:oops|sorry|no|oh|ah)[\s,]+)*i\s+meant\s+(?P<meant>[\w ]+?)\s*[.!]?$",
+                re.IGNORECASE),
+     r"no, \g<meant>"),
+    (re.compile(r"^(?:(?:actually|oh|ok|okay|yes|yeah|well|no)[\s,]+)*(?:please\s+)?"
+                r"(?:do|bring|get|fetch)\s+(?:it|that|them)\s+(?:after\s+all|anyway|anyways)"
+                r"(?:\s+please)?\s*[.!]?$", re.IGNORECASE),
+     "carry on"),
+    (re.compile(r"^(?:(?:no|actually|sorry|oh)[\s,]+)*(?:the\s+(?P<kind>[a-z]+)|it|that)\s+"
+                r"(?:should|must|has\s+to|needs\s+to)\s+be\s+(?:a|an|the)\s+(?P<quality>[a-z]+)"
+                r"(?:\s+one)?\s*[.!]?$", re.IGNORECASE),
+     r"the \g<quality> one"),
+    (re.compile(r"(?:,\s*|\s+)(?:if\s+you\s+(?:can|could|don't\s+mind)|if\s+possible|"
+                r"when\s+you\s+can)\s*([.!?]?)\s*$", re.IGNORECASE),
+     r"\1"),
+    (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
+                re.IGNORECASE),
+     r"\g<n> more"),
+)
+
+
+def in_dialogue_words(text: str) -> str:
+    """Return ``text`` with each phrasing above in the words the acts read."""
+    for pattern, plain in _REPHRASINGS:
+        text = pattern.sub(plain, text)
+    return text
