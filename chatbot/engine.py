@@ -275,4 +275,6 @@ def _outcome_line(outcome: Outcome) -> str:
         # "stopped by the user" is the person's own stop: no need to tell them why
         why = "" if "by the user" in outcome.reason else f" ({outcome.reason})"
         return f"I stopped{why}."
-    return outcome.reason
+    # the reason is also said inside sentences ("Last time: there was no coke ..."):
+    # only the line of its own starts with a capital
+    return outcome.reason[:1].upper() + outcome.reason[1:]
