@@ -47,8 +47,14 @@ _IDIOMS = (
     (re.compile(rf"\b(?:{_QUICK_MOVES})(?=\s+(?:over|into|in\s+to|across|down|up|back|to)\b)",
                 re.IGNORECASE), "go"),
     # "go stand by the fridge", read with "stand" a thing: where to wait
-    (re.compile(r"\b(go|come)(\s+and)?\s+(?:stand|hang\s+around|hang\s+out)\b",
+    (re.compile(r"\b(go(?:\s+over)?)(\s+and)?\s+(?:stand|hang\s+around|hang\s+out)\b",
                 re.IGNORECASE), r"\1\2 wait"),
+    # "come (and) stand next to me": coming is being there already
+    (re.compile(r"\bcome(?:\s+over)?(?:\s+and)?\s+(?:stand|wait|stay|hang\s+around)\b",
+                re.IGNORECASE), "come"),
+    (re.compile(r"\bcome\s+over\s+(?=(?:by|to|near|next|beside|here)\b)", re.IGNORECASE),
+     "come "),
+    (re.compile(r"\b(?:stop|drop|pop)\s+(?:off|in)\s+(?=(?:at|in)\b)", re.IGNORECASE), "go "),
     # "drop off the coke at the sofa", "drop the coke off on the sofa": put there
     (re.compile(r"\bdrop\s+off\s+(?=(?:a|an|the|some|my|your|his|her|this|that|these|those"
                 r"|\d+|two|three|four)\b)", re.IGNORECASE), "drop "),
@@ -70,8 +76,8 @@ _IDIOMS = (
     (re.compile(r"\b(?:(?:don't|do\s+not)\s+forget|remember|make\s+sure)\s+to\b",
                 re.IGNORECASE), "please"),
     (re.compile(r"\b(?:what's\s+up|how\s+are\s+you(?:\s+doing)?|how's\s+it\s+going|you're\s+"
-                r"(?:the\s+best|a\s+star|awesome|amazing|great|a\s+lifesaver))\s*[,.!?]?\s*",
-                re.IGNORECASE), ""),
+                r"(?:the\s+best|a\s+star|awesome|amazing|great|a\s+lifesaver))\s*[,.!?]\s*"
+                r"(?=\w)", re.IGNORECASE), ""),
     # a request asked as a negative question ("can't you bring me a beer?", "why don't
     # you find Mary"): no "not" to obey
     (re.compile(r"\b(?:why\s+(?:don't|do\s+not|not)\s+you|how\s+about\s+you)\b",
@@ -155,11 +161,13 @@ _VERB_BEFORE_NAME = re.compile(r"(?:^|(?<=[.!?]\s))([A-Z][a-z]+)(?=\s+[A-Z][a-z]
 
 def in_plain_words(text: str) -> str:
     """Return ``text`` with each idiom in its plain phrasing."""
-    text = _BARE_CONTRACTION.sub(_with_apostrophe, text)
-    text = _ID_BEFORE_VERB.sub("I'd", text)
-    for pattern, plain in _IDIOMS:
-        text = pattern.sub(plain, text)
-    return _VERB_BEFORE_NAME.sub(_lower_verb, text)
+    plain = _BARE_CONTRACTION.sub(_with_apostrophe, text)
+    plain = _ID_BEFORE_VERB.sub("I'd", plain)
+    for pattern, phrasing in _IDIOMS:
+        plain = pattern.sub(phrasing, plain)
+    if not any(ch.isalpha() for ch in plain):
+        plain = text  # it was all courtesy ("you're the best"): the parser reads it whole
+    return _VERB_BEFORE_NAME.sub(_lower_verb, plain)
 
 
 def _lower_verb(match: re.Match[str]) -> str:

@@ -41,6 +41,9 @@ _HARMLESS = frozenset(
      # when, said around a task that is done now anyway
      "anymore", "again", "later", "soon", "now", "instead", "tomorrow"}
 )
+_FURNITURE_PARTS = frozenset(
+    {"top", "bottom", "middle", "upper", "lower", "left", "right", "front", "back"}
+)
 _CANDIDATE_UPOS = frozenset({"NOUN", "PROPN", "X", "SYM", "ADJ", "INTJ", "NUM"})
 
 
@@ -176,6 +179,12 @@ def _read_in_a_compound(sentence: Sentence, word: Word, lexicon: Lexicon) -> boo
             return True
     if lower in PURPOSE_WORDS and _purpose_of(sentence, word):
         return True
+    if lower in _FURNITURE_PARTS and word.id < len(sentence.words):
+        # "the top shelf", "the left drawer": a part of the furniture, which the robot
+        # reaches by going to the furniture
+        after = lexicon.sense(sentence.word(word.id + 1).text)
+        if after is not None and after.top == "furniture":
+            return True
     if word.deprel != "compound" or word.upos not in ("NOUN", "PROPN", "X"):
         return False
     if word.head != word.id + 1 or lexicon.sense(lower) is not None:

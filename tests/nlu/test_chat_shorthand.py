@@ -63,3 +63,7 @@ def test_a_greeting_before_a_request_names_nothing(understander: Understander) -
     understanding = understander.understand("yo, whats up, find Alex")
     assert understanding.error is None, understanding.error
     assert not understanding.unread
+
+
+def test_an_utterance_that_is_all_courtesy_reaches_the_parser_whole() -> None:
+    assert in_plain_words("how's it going") == "how's it going"

@@ -51,3 +51,18 @@ def test_the_shipped_parser_reads_swing_by_as_a_move(understander: Understander)
 def test_what_a_person_is_doing_is_no_task_of_the_robot(understander: Understander) -> None:
     understanding = understander.understand("Alex is sitting on the bed, bring him a pear")
     assert understanding.error is None, understanding.error
+
+
+def test_coming_to_stand_somewhere_is_coming_there() -> None:
+    assert in_plain_words("come over and stand by the desk") == "come by the desk"
+
+
+def test_a_quick_stop_at_a_place_is_a_go() -> None:
+    assert in_plain_words("stop off at the study") == "go at the study"
+
+
+def test_the_shipped_parser_reads_come_and_stand_by_me_as_coming_to_the_speaker(
+    understander: Understander,
+) -> None:
+    [frame] = understander.understand("come stand next to me").frames
+    assert (frame.action, frame.goal) == (Action.MOVE, "speaker")

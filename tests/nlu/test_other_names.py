@@ -36,3 +36,12 @@ def test_a_compound_with_an_unknown_first_word_is_its_head(understander: Underst
     assert understanding.error is None, understanding.error
     [frame] = understanding.frames
     assert frame.object == "remote"
+
+
+def test_the_shipped_parser_reads_a_part_of_furniture_as_the_furniture(
+    understander: Understander,
+) -> None:
+    understanding = understander.understand("put the pear on the top shelf")
+    assert not understanding.unread
+    [frame] = understanding.frames
+    assert (frame.action, frame.goal) == (Action.PUT, "bookshelf")
