@@ -28,8 +28,10 @@ from typing import Any
 from asp.goals import make_goal
 from asp.initial_state import build_problem
 from asp.planner import Planner
+from asp.run.bookkeeping import adopt, give_up_place
 from asp.run.events import Conflict, ExecutiveEvent, Opportunity, Replanned, StepStarted
 from asp.run.executive import Executive
+from asp.run.foresight import Foresight
 from asp.run.task import Limits
 from kb.facts import Fact, Pred
 from kb.frames import Action, Frame
@@ -126,12 +128,17 @@ def hindsight_steps(world: WorldSpec, scenario: Scenario, planner: Planner) -> i
 
 
 def run_scenario(
-    world: WorldSpec, kb: KnowledgeBase, scenario: Scenario, planner: Planner
+    world: WorldSpec,
+    kb: KnowledgeBase,
+    scenario: Scenario,
+    planner: Planner,
+    foresight: Planner | None = None,
 ) -> tuple[dict[str, Any], list[float], list[float]]:
     events: list[ExecutiveEvent] = []
     robot = SimRobot(world, load_script(list(scenario.events), world))
+    limits = Limits(task_timeout_s=120.0)
     try:
-        executive = Executive(kb, robot, planner, [events.append], Limits(task_timeout_s=120.0))
+        executive = Executive(kb, robot, planner, [events.append], limits, foresight=foresight)
         began = time.perf_counter()
         outcome = executive.run(scenario.frames)
         wall = time.perf_counter() - began
@@ -151,6 +158,7 @@ def run_scenario(
         "shortest_in_hindsight": hindsight_steps(world, scenario, planner),
         "replans": outcome.replans,
         "replanning": _stats(replans),
+        "planned_ahead": _ahead(executive),
         "places_searched": list(outcome.searched),
         "conflicts": sum(isinstance(e, Conflict) for e in events),
         "conflicts_on_later_steps": sum(isinstance(e, Conflict) and e.later for e in events),
@@ -167,9 +175,15 @@ def run_scenario(
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", type=int, nargs="*", help="scenario numbers to run")
+    parser.add_argument(
+        "--no-foresight",
+        action="store_true",
+        help="plan every replan when it is needed, not while the robot looks",
+    )
     args = parser.parse_args(argv)
     world = load_world()
     planner = Planner(time_limit_s=20.0)
+    foresight = None if args.no_foresight else Planner(time_limit_s=20.0)
     wanted = set(args.only or [s.number for s in SCENARIOS])
     needed = _with_predecessors(wanted)
     planning: list[float] = []
@@ -186,30 +200,41 @@ def main(argv: Sequence[str] | None = None) -> int:
             with KnowledgeBase(path) as kb:
                 if scenario.after is None:
                     kb.reset(world)
-                row, plans, replans = run_scenario(world, kb, scenario, planner)
+                row, plans, replans = run_scenario(world, kb, scenario, planner, foresight)
             planning += plans
             replanning += replans
             if scenario.number in wanted:
                 print(json.dumps(row), flush=True)
     latency = _latency(planning, replanning)
-    latency["mid_task_replan"] = replan_latency(world, planner)
+    latency["foresight"] = not args.no_foresight
+    latency["mid_task_replan"] = replan_latency(world, planner, foresight)
     print(json.dumps(latency), flush=True)
     return 0
 
 
-def replan_latency(world: WorldSpec, planner: Planner, repeats: int = 20) -> dict[str, Any]:
+def replan_latency(
+    world: WorldSpec, planner: Planner, foresight: Planner | None, repeats: int = 20
+) -> dict[str, Any]:
     """Return the time of a replan in the default house, mid-task, as in scenario 1.
 
     The robot stands at the kitchen table, found no coke there, and plans again: KB
     snapshot, goal, Algorithm 1 and clingo, as the executive does after a conflict.
+    With ``foresight`` the replan is also timed as the executive makes it with a plan
+    made while the robot looked (asp/run/foresight.py): the look-ahead starts when
+    the search starts and is done by the time the robot has looked.
     """
     frames = (_bring("coke", "kitchen"),)
     with KnowledgeBase.from_world(world) as kb:
         kb.believe(Fact(Pred.IN_ROOM, ("robot", "kitchen")), 1.0)
         kb.believe(Fact(Pred.IS_NEAR, ("robot", "kitchen_table")), 1.0)
-        kb.mark_searched("kitchen_table")
         goal = make_goal(frames, kb.snapshot())
-        times, prepare = [], []
+        # the plan it followed, in the KB as the executive keeps it, and then its miss
+        searching = build_problem(goal, kb.snapshot())
+        adopted = adopt(kb, searching, planner.plan(searching))
+        before, steps = adopted.snapshot, adopted.steps
+        look_at = next(s for s in steps if s.action == "findObj")
+        give_up_place(kb, look_at.args[0], look_at.args[1])
+        times, prepare, ahead_times = [], [], []
         for _ in range(repeats):
             began = time.perf_counter()
             problem = build_problem(goal, kb.snapshot())
@@ -217,14 +242,30 @@ def replan_latency(world: WorldSpec, planner: Planner, repeats: int = 20) -> dic
             result = planner.plan(problem)
             times.append(time.perf_counter() - began)
             prepare.append(prepared - began)
-    return {
+        if foresight is not None:
+            look = Foresight(foresight)
+            for _ in range(repeats):
+                look.look_ahead(steps, before, lambda known: build_problem(goal, known))
+                time.sleep(0.3)  # the robot looking at the kitchen table
+                began = time.perf_counter()
+                problem = build_problem(goal, kb.snapshot())
+                ahead = look.take(problem)
+                replan = ahead if ahead is not None else planner.plan(problem)
+                ahead_times.append(time.perf_counter() - began)
+                assert len(replan.steps) == len(result.steps), "a plan made ahead of another length"
+    row: dict[str, Any] = {
         "replan_ms_median": round(statistics.median(times) * 1000, 1),
         "replan_ms_max": round(max(times) * 1000, 1),
         "of_which_snapshot_and_algorithm1_ms_median": round(statistics.median(prepare) * 1000, 1),
-        "plan_steps": len(result.steps),
-        "repeats": repeats,
-        "target_ms": 100,
     }
+    if foresight is not None:
+        row["planned_ahead"] = {
+            "replan_ms_median": round(statistics.median(ahead_times) * 1000, 1),
+            "replan_ms_max": round(max(ahead_times) * 1000, 1),
+            "used": look.hits,
+            "differed": look.misses,
+        }
+    return {**row, "plan_steps": len(result.steps), "repeats": repeats, "target_ms": 100}
 
 
 def _with_predecessors(wanted: set[int]) -> set[int]:
@@ -235,6 +276,12 @@ def _with_predecessors(wanted: set[int]) -> set[int]:
             needed.add(number)
             number = by_number[number].after  # type: ignore[assignment]
     return needed
+
+
+def _ahead(executive: Executive) -> dict[str, int] | None:
+    """How many replans took the plan made while the robot looked, and how many not."""
+    ahead = executive.foresight
+    return None if ahead is None else {"used": ahead.hits, "differed": ahead.misses}
 
 
 def _stats(values: list[float]) -> dict[str, float | int]:

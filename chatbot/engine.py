@@ -87,7 +87,12 @@ class RobotSession:
         self.dialogue = Dialogue(kb, parser, Planner())
         self.views = EventViews(kb, emit, knowledge_listener)
         self.executive = Executive(
-            kb, robot, Planner(), listeners=(self._on_event, *listeners), limits=limits
+            kb,
+            robot,
+            Planner(),
+            listeners=(self._on_event, *listeners),
+            limits=limits,
+            foresight=Planner(),  # a search's next plan is made while the robot looks
         )
         self.tasks: list[TaskRecord] = []
         self.turns: list[TurnRecord] = []

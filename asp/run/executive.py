@@ -40,6 +40,7 @@ from asp.run.bookkeeping import (
     without,
 )
 from asp.run.briefing import Now, conflicts_of, false_premise, next_look, now_of, search_miss
+from asp.run.foresight import Foresight
 from asp.run.homecoming import (
     STOPPED_ON_THE_WAY,
     ending,
@@ -95,7 +96,10 @@ class Executive:
         limits: Limits | None = None,
         clock: Callable[[], float] = time.monotonic,
         age: bool = True,
+        foresight: Planner | None = None,
     ) -> None:
+        """``foresight``: a second planner, to plan a search's next step while the robot
+        looks (asp/run/foresight.py); None plans every replan when it is needed."""
         self.kb = kb
         self.robot = robot
         self.planner = planner
@@ -110,6 +114,7 @@ class Executive:
         self._now = Now()
         self.last_planning_s: list[float] = []
         """Time of every (re)planning call of the last task, for benchmarks."""
+        self.foresight = Foresight(foresight) if foresight is not None else None
 
     # -- from any thread ------------------------------------------------------------
 
@@ -117,6 +122,8 @@ class Executive:
         """Stop the task at the next step boundary, interrupting the running skill."""
         self._stop.set()
         self.planner.interrupt()
+        if self.foresight is not None:
+            self.foresight.planner.interrupt()
         self.robot.stop()
 
     def explain(self) -> str:
@@ -163,6 +170,8 @@ class Executive:
             outcome = Outcome(OutcomeStatus.FAILED, reason)
         finally:
             self._forget_task(state)
+            if self.foresight is not None:
+                self.foresight.drop()
             with self._lock:
                 self._now = Now()
         return state.costed(outcome, self.clock() - began)
@@ -242,8 +251,9 @@ class Executive:
         began = time.perf_counter()
         known = task.snapshot if snapshot is None else snapshot
         hidden = task.excluded | task.avoided
-        problem = build_problem(task.goal, without(known, *sorted(hidden | task.remembered)))
-        result = self.planner.plan(problem)
+        problem = self._problem(task, known)
+        ahead = self.foresight.take(problem) if self.foresight is not None else None
+        result = ahead if ahead is not None else self.planner.plan(problem)
         if not result.solved and task.remembered and not self._stop.is_set():
             # no way round the doors blocked before: they may be clear by now
             task.remembered.clear()
@@ -252,6 +262,10 @@ class Executive:
         seconds = time.perf_counter() - began
         self.last_planning_s.append(seconds)
         return problem, result, seconds
+
+    def _problem(self, task: Task, known: KnowledgeSnapshot) -> Problem:
+        hidden = task.excluded | task.avoided | task.remembered
+        return build_problem(task.goal, without(known, *sorted(hidden)))
 
     def _no_plan(self, task: Task, result: PlanResult) -> Outcome:
         if self._stop.is_set():
@@ -294,6 +308,8 @@ class Executive:
         self._update_now(task)
         self._emit(ev.StepStarted(ref, attempt))
         snapshot = task.snapshot
+        if self.foresight is not None:  # the replan a search may need, while it looks
+            self.foresight.look_ahead(task.steps, snapshot, lambda k: self._problem(task, k))
         outcome = self._execute(task, step, snapshot)
         task.steps_taken += 1
         if outcome.status is SkillStatus.LOST:
