@@ -88,7 +88,12 @@ class RobotSession:
         self.dialogue = Dialogue(kb, parser, Planner())
         self.views = EventViews(kb, emit, knowledge_listener)
         self.executive = Executive(
-            kb, robot, Planner(), listeners=(self._on_event, *listeners), limits=limits
+            kb,
+            robot,
+            Planner(),
+            listeners=(self._on_event, *listeners),
+            limits=limits,
+            foresight=Planner(),  # a search's next plan is made while the robot looks
         )
         self.tasks: list[TaskRecord] = []
         self.turns: list[TurnRecord] = []
@@ -276,4 +281,6 @@ def _outcome_line(outcome: Outcome) -> str:
         # "stopped by the user" is the person's own stop: no need to tell them why
         why = "" if "by the user" in outcome.reason else f" ({outcome.reason})"
         return f"I stopped{why}."
-    return outcome.reason
+    # the reason is also said inside sentences ("Last time: there was no coke ..."):
+    # only the line of its own starts with a capital
+    return outcome.reason[:1].upper() + outcome.reason[1:]
