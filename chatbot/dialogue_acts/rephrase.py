@@ -3,7 +3,8 @@
 - "Oops, I said Alex but I meant James" / "I meant James": "no, not Alex, James".
 - "actually yes, do it after all" / "do it anyway": "carry on" (the cancelled task).
 - "Add two more (apples)": "N more" is read by the fragments as a count to add to.
-- "the blue one if you can": a softener closing an answer asks nothing more.
+- "the blue one if you can", "..., one at a time": a softener closing a turn asks
+  nothing more (one at a time is how one hand carries anyway).
 - "The apple should be a green one" / "it should be the red one": "the green one".
 """
 
@@ -27,7 +28,8 @@ _REPHRASINGS = (
                 r"(?:\s+one)?\s*[.!]?$", re.IGNORECASE),
      r"the \g<quality> one"),
     (re.compile(r"(?:,\s*|\s+)(?:if\s+you\s+(?:can|could|don't\s+mind)|if\s+possible|"
-                r"when\s+you\s+can)\s*([.!?]?)\s*$", re.IGNORECASE),
+                r"when\s+you\s+can|one\s+(?:at\s+a\s+time|by\s+one))\s*([.!?]?)\s*$",
+                re.IGNORECASE),
      r"\1"),
     (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
                 re.IGNORECASE),

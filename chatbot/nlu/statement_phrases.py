@@ -69,7 +69,7 @@ def subject_at(
     found = _noun_at(lowers, index, lexicon)
     if found is None:
         return _ellipsis(lowers, start, index, owner, scratch) or _unknown_noun(
-            words, start, index, owner
+            words, start, index, owner, existential=named
         )
     index, length, sense = found
     if sense.top in ("room", "furniture") or sense.name == "robot":
@@ -109,14 +109,22 @@ def _misspelt_at(lowers: list[str], index: int, lexicon: Lexicon) -> tuple[int, 
     return (1, sense) if sense is not None else None
 
 
+_PLACE_WORDS = frozenset({"in", "on", "at", "under", "near", "by", "next", "inside", "behind"})
+
+
 def _unknown_noun(
-    words: list[Word], start: int, index: int, owner: str | None
+    words: list[Word], start: int, index: int, owner: str | None, existential: bool = False
 ) -> tuple[Told, int] | None:
     """ "my phone is on the bed", "two towels are ...": a thing the robot has no word
-    for, named back. A bare word first ("blorp is ...") is no thing said."""
+    for, named back. A bare word first ("blorp is ...") is no thing said.
+    ``existential``: after "there is", where a place follows the noun ("there's a towel
+    on the guest bed") and an article makes it a noun ("there's blorp" is none)."""
     while index < len(words) and _is_adjective(words[index].lower):
         index += 1
-    if index + 1 >= len(words) or words[index + 1].lower not in COPULAS:
+    if index + 1 >= len(words):
+        return None
+    follows = words[index + 1].lower
+    if follows not in COPULAS and not (existential and follows in _PLACE_WORDS):
         return None
     word = words[index].lower
     if not word.isalpha() or word in NOT_NAMES or (index == start and owner is None):

@@ -12,6 +12,7 @@ from typing import Any
 
 from asp.goals import MAX_COUNT
 from chatbot.nlu.frames import Reading
+from chatbot.nlu.mentions import PRONOUNS
 from chatbot.nlu.numbers import BadCount
 from chatbot.nlu.slots import Problem, ProblemKind
 from kb.frames import SPEAKER, Action
@@ -181,6 +182,8 @@ def _two_goals_question(problem: Problem, reading: Reading, words: str) -> Clari
     frame = reading.frames[problem.frame] if problem.frame is not None else None
     verb = "take" if frame is None or frame.action.value == "move" else frame.action.value
     options = _quote(problem.detail) if len(problem.detail) <= 40 else problem.detail[:80]
+    if words.lower() in PRONOUNS and frame is not None and frame.object:
+        words = frame.object.replace("_", " ")  # "it" bound to the towel: "the towel"
     if problem.slot == "person":
         return Clarify(
             f"There is only one {words}: should I {verb} it to {options}?",

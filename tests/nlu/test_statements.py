@@ -218,3 +218,14 @@ def test_people_joined_by_and_before_a_plural_verb_share_the_place(kb: Knowledge
     said = {(f.thing.sense.name if f.thing else None, f.place.name if f.place else None)
             for f in facts}
     assert said == {("mary", "living_room"), ("alex", "living_room")}
+
+
+def test_there_is_a_thing_of_a_new_kind_somewhere(kb: KnowledgeBase) -> None:
+    found = _read("There's a towel on the guest bed.", kb)
+    assert found.new_kinds == ("towel",) and _places(found) == [("towel", "guest_bed")]
+
+
+def test_a_question_about_it_names_the_thing_it_stands_for(dialogue: Dialogue) -> None:
+    dialogue.handle("There's a towel on the guest bed.")
+    reply = dialogue.handle("Put it on the bed in the bedroom.")
+    assert reply.kind is ReplyKind.QUESTION and reply.text.startswith("The towel ")
