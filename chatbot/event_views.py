@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from asp.run import events as ev
+from asp.view import KnowledgeView
 from chatbot.knowledge_words import fact_words
 from chatbot.session import (
     KnowledgeShown,
@@ -135,9 +136,14 @@ class EventViews:
             elif fact.pred is Pred.IN_ROOM:
                 room = str(fact.args[1])
             elif fact.pred is Pred.IN_HAND:
-                holding.append(str(fact.args[0]).replace("_", " "))
-        place = " ".join(p.replace("_", " ") for p in (near, room and f"({room})") if p)
-        self.emit(RobotStatus(place or "somewhere", tuple(sorted(holding)), self.current))
+                holding.append(str(fact.args[0]))
+        # in the robot's words: "near Jamie (the study)", "holding the blue book"
+        view = KnowledgeView(snapshot)
+        near_words = f"near {view.label(near)}" if near else None
+        room_words = f"({view.label(room)})" if room else None
+        place = " ".join(p for p in (near_words, room_words) if p)
+        held = tuple(sorted(view.label(thing) for thing in holding))
+        self.emit(RobotStatus(place or "somewhere", held, self.current))
 
     def show_knowledge(self) -> None:
         """Emit what the robot believes and what it only assumes."""

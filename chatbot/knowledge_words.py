@@ -1,11 +1,14 @@
-"""Facts in words for the knowledge panel and /kb: "coke 1 is on the cupboard".
+"""Facts in words for the knowledge panel and /kb: "the blue book is on the bookshelf".
 
-Objects keep their ids (read as words) so that two cokes stay two lines a person can
-tell apart; people are named, furniture and rooms get "the".
+Things are named as the robot names them ("the blue book", "Mary's book"); where two
+are named alike, each gets its number among them ("the coke (2 of 2)") so that two
+cokes stay two lines a person can tell apart, with no id in sight. People are named,
+furniture and rooms get "the".
 """
 
 from __future__ import annotations
 
+from asp.view import KnowledgeView
 from kb.facts import Fact, Pred
 from kb.snapshot import KnowledgeSnapshot
 
@@ -45,5 +48,27 @@ def _name(thing: str, snapshot: KnowledgeSnapshot) -> str:
     if types.is_a(entity.type, "human"):
         return entity.name or thing.replace("_", " ").title()
     if types.is_a(entity.type, "object"):
-        return thing.replace("_", " ")
+        return _thing_names(snapshot).get(thing, thing.replace("_", " "))
     return "the " + entity.label
+
+
+_last: tuple[KnowledgeSnapshot | None, dict[str, str]] = (None, {})
+
+
+def _thing_names(snapshot: KnowledgeSnapshot) -> dict[str, str]:
+    """Return each thing's words, numbered where several share them (kept for the
+    snapshot last asked about: a panel names all its facts from one)."""
+    global _last
+    if _last[0] is snapshot:
+        return _last[1]
+    view = KnowledgeView(snapshot)
+    said: dict[str, list[str]] = {}
+    for entity_id, entity in sorted(snapshot.entities.items()):
+        if snapshot.types.is_a(entity.type, "object"):
+            said.setdefault(view.label(entity_id), []).append(entity_id)
+    names = {}
+    for words, ids in said.items():
+        for n, entity_id in enumerate(ids, 1):
+            names[entity_id] = words if len(ids) == 1 else f"{words} ({n} of {len(ids)})"
+    _last = (snapshot, names)  # held, so no later snapshot is taken for it
+    return names

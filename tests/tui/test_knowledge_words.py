@@ -13,8 +13,9 @@ def words(pred: str, *args: str) -> str:
         return fact_words(Fact.of(pred, *args), kb.snapshot())
 
 
-def test_an_object_keeps_its_id_and_furniture_gets_the() -> None:
-    assert words("isPlaced", "book1", "bookshelf") == "book1 is on the bookshelf"
+def test_a_thing_is_named_by_what_tells_it_apart_and_furniture_gets_the() -> None:
+    assert words("isPlaced", "book1", "bookshelf") == "the blue book is on the bookshelf"
+    assert words("owner", "marys_book", "mary") == "Mary's book belongs to Mary"
 
 
 def test_people_are_named() -> None:
@@ -22,9 +23,17 @@ def test_people_are_named() -> None:
 
 
 def test_properties_read_as_adjectives() -> None:
-    assert words("colour", "book2", "red") == "book2 is red"
+    assert words("size", "book2", "big") == "the red book is big"
 
 
 def test_the_grippers_are_the_robots() -> None:
-    assert words("inHand", "book1", "hand") == "book1 is in the robot's hand"
+    assert words("inHand", "book1", "hand") == "the blue book is in the robot's hand"
     assert words("empty", "hand") == "the robot's hand is empty"
+
+
+def test_things_named_alike_are_numbered() -> None:
+    with KnowledgeBase.from_world(load_world()) as kb:
+        kb.add_entity("cup")
+        second = kb.add_entity("cup")
+        said = fact_words(Fact.of("isPlaced", second.id, "desk"), kb.snapshot())
+    assert said == "the cup (2 of 2) is on the desk"
