@@ -62,10 +62,16 @@ from chatbot.nlu.repairs import (
     with_numbers,
 )
 from chatbot.nlu.verb_senses import company_action
-from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token
+from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token, of_complement
 from kb.frames import Action
 from kb.lexicon import Lexicon, number_value, verb_action
-from kb.lexicon_words import COURTESY_WORDS, NEED_WORDS, PLACEHOLDER_WORDS
+from kb.lexicon_words import (
+    CONTAINER_WORDS,
+    COURTESY_WORDS,
+    NEED_WORDS,
+    PLACEHOLDER_WORDS,
+    QUANTITY_WORDS,
+)
 
 CLAUSE_RELATIONS = frozenset(
     {"root", "conj", "parataxis", "dep", "xcomp", "ccomp", "advcl", "appos", "list", "vocative"}
@@ -332,10 +338,14 @@ def _argument(
             case = f"{case} {word.lemma.lower()} of" if case else f"{word.lemma.lower()} of"
             word = inner
     mention = mention_at(sentence, word, lexicon, index)
-    conjuncts = tuple(
-        mention_at(sentence, c, lexicon, index)
-        for c in nominal_conjuncts(sentence, word, verb_ids, lexicon)
-    )
+    joined = nominal_conjuncts(sentence, word, verb_ids, lexicon)
+    inner_thing = of_complement(sentence, word)
+    if inner_thing is not None and (
+        word.lemma.lower() in CONTAINER_WORDS or word.lemma.lower() in QUANTITY_WORDS
+    ):
+        # "a couple of apples and an orange": the orange hangs on the apples
+        joined += nominal_conjuncts(sentence, inner_thing, verb_ids, lexicon)
+    conjuncts = tuple(mention_at(sentence, c, lexicon, index) for c in joined)
     places = places_of(sentence, index, word, lexicon, verb_ids, depth=0)
     for child in sentence.children(word.id):
         if child.deprel.startswith("conj") and child.upos in NOMINAL_UPOS:
