@@ -61,8 +61,3 @@ def test_there_is_a_thing_somewhere_is_where_to_look(understander: Understander)
     assert _frames(understander, "there is a beer on the counter, bring it to Mary") == [
         ("bring", "beer", "counter", "mary"),
     ]
-
-
-def test_a_thing_joined_to_a_quantity_phrase_is_its_own(understander: Understander) -> None:
-    got = _frames(understander, "Give me a couple of apples and an orange.")
-    assert [f[1] for f in got] == ["apple", "orange"]

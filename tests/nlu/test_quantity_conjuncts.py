@@ -1,0 +1,12 @@
+"""A thing joined to a quantity or container phrase is a thing of its own."""
+
+from __future__ import annotations
+
+from nlu_helpers import read
+
+from chatbot.nlu.understand import Understander
+
+
+def test_a_thing_joined_to_a_quantity_phrase_is_its_own(understander: Understander) -> None:
+    result = read(understander, "Give me a couple of apples and an orange.")
+    assert result.ok and [f.object for f in result.frames] == ["apple", "orange"]
