@@ -22,7 +22,7 @@ from chatbot.session import (
     SessionEvent,
     TaskEnded,
 )
-from chatbot.tui.conversation import Speaker
+from chatbot.tui.conversation import Conversation, Speaker
 from chatbot.tui.status_line import StatusLine
 from kb.world import default_world_path, load_world
 from sim.robot import SimRobot
@@ -165,6 +165,7 @@ async def test_three_things_loading_are_said_as_one_list() -> None:
     app = make_app(backend)
     async with app.run_test(size=SIZE) as pilot:
         await wait_until(pilot, lambda: bool(app.query_one(StatusLine).busy))
+        await wait_until(pilot, lambda: app.query_one(Conversation) is not None)
         for what in ("loading the planner", "building the house"):
             app.apply_event(Busy(True, what))
         await pilot.press(*"go to the kitchen", "enter")

@@ -9,6 +9,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from rich.console import Console
+from textual.css.query import NoMatches
 from textual.pilot import Pilot
 
 from chatbot.app import SemplanApp
@@ -22,10 +23,18 @@ WAIT_S = 5.0
 async def wait_until(pilot: Pilot[None], condition: Callable[[], bool]) -> None:
     """Let the app run until ``condition`` holds; fail after WAIT_S."""
     deadline = time.monotonic() + WAIT_S
-    while not condition():
+    while not _holds(condition):
         if time.monotonic() > deadline:
             raise AssertionError("the app did not get there in time")
         await pilot.pause(0.01)
+
+
+def _holds(condition: Callable[[], bool]) -> bool:
+    """Return the condition; a widget not mounted yet (a slow start) is not there yet."""
+    try:
+        return condition()
+    except NoMatches:
+        return False
 
 
 def lines_from(app: SemplanApp, speaker: Speaker) -> list[str]:
