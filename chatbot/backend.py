@@ -202,6 +202,9 @@ class SimBackend:
         session, self._session = self._session, None
         if session is not None:
             session.close(timeout_s)
+        if self._parser is not None:
+            # first: a start still waiting for the models ends at once, not at the timeout
+            self._parser.close()
         if self._worker is not None:
             self._worker.close(timeout_s)
         if self._recording is not None:
@@ -211,8 +214,6 @@ class SimBackend:
                 self._recorder.close()
         if self._kb is not None:
             self._kb.close()
-        if self._parser is not None:
-            self._parser.close()
 
     # -- in the worker -----------------------------------------------------------------
 

@@ -277,7 +277,8 @@ class ParserProcess:
 
     def close(self) -> None:
         """End the child (at once if it is in the middle of loading or parsing)."""
-        if self._lock.acquire(timeout=1.0):
+        # still loading (it reads no pipe then) or parsing: killed below, at once
+        if self._loaded and self._lock.acquire(blocking=False):
             try:
                 with contextlib.suppress(OSError, ValueError):
                     self._connection.send(None)

@@ -1,6 +1,7 @@
 """The chat's own process stays light at start: the models load in a child process (it
 never imports torch or stanza) and rerun opens only after the first answer; a line
-typed before the backend started is answered once it is ready."""
+typed before the backend started is answered once it is ready; models that cannot load
+are said from that child's error."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import threading
 from pathlib import Path
 
 CHAT = textwrap.dedent(
@@ -64,3 +66,32 @@ def test_torch_never_loads_in_the_chat_and_rerun_only_after_the_first_answer(
     assert seen["ready"] == [] and seen["answer"] == []
     assert seen["recording"] == ["rerun"]  # and still no torch, stanza or pybullet
 
+
+
+def test_missing_models_are_said_at_start_from_the_parsers_process(tmp_path: Path) -> None:
+    from chatbot.backend import SimBackend
+    from chatbot.session import BackendError, RerunMode, RerunTarget, SessionEvent
+
+    heard: list[SessionEvent] = []
+    errors = threading.Event()
+
+    def emit(event: SessionEvent) -> None:
+        heard.append(event)
+        if isinstance(event, BackendError):
+            errors.set()
+
+    backend = SimBackend(
+        world_path=None,
+        kb_path=tmp_path / "kb.sqlite",
+        rerun=RerunTarget(RerunMode.OFF),
+        models=tmp_path / "no-models",
+        sim_output=tmp_path / "children.log",
+    )
+    backend.start(emit)
+    try:
+        assert errors.wait(240)
+    finally:
+        backend.shutdown(10.0)
+    said = [e.text for e in heard if isinstance(e, BackendError)]
+    assert said and "I could not start" in said[0] and "stanza models missing" in said[0]
+    assert "semplan models train" in said[0]
