@@ -8,7 +8,13 @@ follows 1 on the same KB, as in the paper: the KB persists between tasks; each
 scenario gets a fresh simulated house whose truth is what earlier scenarios left, set
 up with scripted events.
 
-    python benchmarks/scenario_bench.py [--only N ...]
+With a second planner the executive plans a search's next step while the robot
+looks (asp/run/foresight.py), as the chat does; each row says how many replans used
+that plan and how many found the KB other than foreseen. ``--no-foresight`` plans
+every replan when it is needed, for the comparison (note ``uptime``: on a shared
+machine the latencies move by 2-3x with the load).
+
+    python benchmarks/scenario_bench.py [--only N ...] [--no-foresight]
 """
 
 from __future__ import annotations
