@@ -48,9 +48,14 @@ LOADING_PLANNER = "loading the planner"
 T = TypeVar("T")
 
 GREETING = (
-    'Hello! I\'m ready. Tell me what to do, e.g. "bring me a coke" or '
+    'I\'m ready. Tell me what to do, e.g. "bring me a coke" or '
     '"give Mary two apples". Type /help for the commands.'
 )
+
+
+def greeting_for(name: str | None) -> str:
+    """Return the first robot line: the person knows who they are to the robot."""
+    return f"Hi {name}! {GREETING}" if name else f"Hello! {GREETING}"
 
 
 def make_backend(args: argparse.Namespace) -> SimBackend:
@@ -270,7 +275,7 @@ class SimBackend:
         finally:
             for what in (LOADING_PLANNER, BUILDING_HOUSE, LOADING_MODELS):
                 self._emit(Busy(False, what))
-        self._emit(RobotSaid(GREETING))
+        self._emit(RobotSaid(greeting_for(self._speaker_name())))
         # After whatever the person typed meanwhile: the first answer does not wait for it.
         self._post(self._open_recording)
 
@@ -323,6 +328,14 @@ class SimBackend:
     def _session_say(self, text: str) -> None:
         if self._session is not None:
             self._session.say(text)
+
+    def _speaker_name(self) -> str | None:
+        """Return the name of whom the robot is talking to, as the KB knows them."""
+        if self._kb is None:
+            return None
+        snapshot = self._kb.snapshot()
+        entity = snapshot.entities.get(snapshot.speaker or "")
+        return entity.name if entity is not None and entity.name else None
 
     def _open_kb(self) -> KnowledgeBase:
         if self._kb is None:

@@ -35,7 +35,7 @@ class Chat:
         self.ended = 0
         self._news = threading.Condition()
         self.backend.start(self._emit)
-        self.wait_for(lambda: GREETING in self.said)
+        self.wait_for(lambda: any(GREETING in line for line in self.said))
 
     def _emit(self, event: SessionEvent) -> None:
         with self._news:

@@ -30,7 +30,7 @@ CHAT = textwrap.dedent(
     def emit(event):
         if not isinstance(event, RobotSaid):
             return
-        if event.text == GREETING:
+        if event.text.endswith(GREETING):
             seen["ready"] = heavy()
         elif event.text.startswith("Recording to"):
             seen["recording"] = heavy()
