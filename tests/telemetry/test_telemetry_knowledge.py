@@ -101,8 +101,9 @@ def test_an_assumed_thing_is_drawn_above_its_place(known: Chunks) -> None:
 def test_the_knowledge_document_says_what_is_seen_and_assumed_in_words(known: Chunks) -> None:
     [[text]] = column(known["/" + paths.KNOWLEDGE_TEXT], "TextDocument:text")
     seen, assumed = text.split("## What I assume")
-    assert "- coke1 is on the cupboard" in seen and "- Jamie is in the kitchen" in seen
-    assert "- coke a1 is on the fridge (guessed)" in assumed
+    # the two cokes, one seen and one assumed, are told apart by number, not by id
+    assert "- the coke (1 of 2) is on the cupboard" in seen and "- Jamie is in the kitchen" in seen
+    assert "- the coke (2 of 2) is on the fridge (guessed)" in assumed
     assert "isPlaced" not in text
 
 
