@@ -32,6 +32,7 @@ from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.understand import clean_text
 from chatbot.nlu.wording import Clarify
+from kb.errors import KnowledgeBaseError
 from kb.frames import Frame
 from kb.lexicon import Lexicon
 from kb.store import KnowledgeBase
@@ -72,7 +73,15 @@ class TurnActs:
         """Return a question about the frames, or their plan."""
 
     def handle(self, text: str) -> Reply:
-        """Return the reply to one user line."""
+        """Return the reply to one user line; what the KB refuses to store is said as
+        the reason, and the conversation goes on (the KB writes nothing in part)."""
+        try:
+            return self._handle(text)
+        except KnowledgeBaseError as error:
+            return Reply(f"I couldn't take that in: {error}. Nothing was changed.",
+                         ReplyKind.CANNOT)
+
+    def _handle(self, text: str) -> Reply:
         self.stop_asked = False
         cleaned = in_dialogue_words(clean_text(text)) if isinstance(text, str) else ""
         if not cleaned:

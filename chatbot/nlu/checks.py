@@ -220,6 +220,8 @@ def place_hint(text: str, lexicon: Lexicon, sought: Sequence[Sought]) -> Hint | 
     phrases = answers.known_phrases(text, lexicon)
     places = [p for p in phrases if p.sense.top in ("room", "furniture")]
     named = [p for p in phrases if p not in places]
+    if any(not p.sense.is_entity for p in places):
+        return None  # "in his room": a kind of place, no place to look (which room?)
     if not places or any(not any(s.name == p.sense.name for s in sought) for p in named):
         return None
     pointed = [p for p in places if _pointed_at(words, p.start)]

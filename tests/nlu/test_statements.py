@@ -229,3 +229,9 @@ def test_a_question_about_it_names_the_thing_it_stands_for(dialogue: Dialogue) -
     dialogue.handle("There's a towel on the guest bed.")
     reply = dialogue.handle("Put it on the bed in the bedroom.")
     assert reply.kind is ReplyKind.QUESTION and reply.text.startswith("The towel ")
+
+
+def test_a_hint_naming_a_kind_of_place_asks_which(dialogue: Dialogue) -> None:
+    dialogue.handle("Find Alex.")
+    reply = dialogue.handle("he is in his room")
+    assert reply.kind is ReplyKind.CANNOT and "which room" in reply.text
