@@ -28,7 +28,7 @@ import threading
 import time
 import traceback
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from concurrent.futures import Future
 from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass
@@ -37,6 +37,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
+from kb.spawning import real_stdio
 from kb.worldspec import WorldSpec
 from sim.layout import SimError
 from sim.scene import FrameSink, HouseScene, SceneFrame
@@ -181,32 +182,6 @@ def _child(
             send("closed", None)
 
 
-@contextlib.contextmanager
-def _real_stdio() -> Iterator[None]:
-    """Give multiprocessing the process's real stdout and stderr while it spawns.
-
-    A TUI (Textual) replaces sys.stderr with an object whose fileno() is not a real
-    descriptor; multiprocessing's resource tracker passes that number to the child and
-    the spawn fails with "bad value(s) in fds_to_keep".
-    """
-    saved = sys.stdout, sys.stderr
-    if not _has_fd(sys.stdout) and sys.__stdout__ is not None:
-        sys.stdout = sys.__stdout__
-    if not _has_fd(sys.stderr) and sys.__stderr__ is not None:
-        sys.stderr = sys.__stderr__
-    try:
-        yield
-    finally:
-        sys.stdout, sys.stderr = saved
-
-
-def _has_fd(stream: Any) -> bool:
-    try:
-        return int(stream.fileno()) >= 0
-    except (AttributeError, OSError, ValueError):
-        return False
-
-
 class _Lost(Exception):
     """The child was given up; ``reason`` says why, for a person."""
 
@@ -237,7 +212,7 @@ class SimProcessRobot:
         context = mp.get_context("spawn")  # fork would copy the parent's threads' locks
         commands_in, self._commands_out = context.Pipe(duplex=False)  # (reader, writer)
         self._replies, replies_out = context.Pipe(duplex=False)
-        with _real_stdio():  # creating the Event starts multiprocessing's resource tracker
+        with real_stdio():  # creating the Event starts multiprocessing's resource tracker
             self._stop = context.Event()
         self._frame_sink = frame_sink
         self._observations: deque[Observation] = deque()
@@ -259,7 +234,7 @@ class SimProcessRobot:
                 output,
             ),
         )
-        with _real_stdio():
+        with real_stdio():
             self._process.start()
         commands_in.close()
         replies_out.close()  # so recv() sees EOF when the child dies

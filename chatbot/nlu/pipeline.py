@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from chatbot.nlu.parse import Parse, Sentence, Word
+from kb.spawning import real_stdio
 
 MODELS_DIR = Path(__file__).resolve().parent / "models"
 PROCESSORS = "tokenize,mwt,pos,lemma,depparse"
@@ -365,29 +366,3 @@ def send_output_to(output: Path | None) -> None:
     os.dup2(fd, 1)
     os.dup2(fd, 2)
     os.close(fd)
-
-
-@contextlib.contextmanager
-def real_stdio() -> Iterator[None]:
-    """Give multiprocessing the process's real stdout and stderr while it spawns.
-
-    Textual replaces sys.stderr with an object whose fileno() is no real descriptor;
-    multiprocessing's resource tracker passes that number on and the spawn fails with
-    "bad value(s) in fds_to_keep" (sim/process.py has the same guard).
-    """
-    saved = sys.stdout, sys.stderr
-    for name in ("stdout", "stderr"):
-        stream, real = getattr(sys, name), getattr(sys, f"__{name}__")
-        if not _has_fd(stream) and real is not None:
-            setattr(sys, name, real)
-    try:
-        yield
-    finally:
-        sys.stdout, sys.stderr = saved
-
-
-def _has_fd(stream: Any) -> bool:
-    try:
-        return int(stream.fileno()) >= 0
-    except (AttributeError, OSError, ValueError):
-        return False
