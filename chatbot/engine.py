@@ -264,7 +264,7 @@ class RobotSession:
         """Return the choices of a question as words the dialogue understands back."""
         if reply.kind is not ReplyKind.QUESTION or not reply.choices:
             return ()
-        return tuple(choice_labels(reply.choices, self.kb.snapshot().entities))
+        return tuple(choice_labels(reply.choices, spoken(self.kb.snapshot())))
 
     def _idle_explanation(self) -> str:
         last = next((t.outcome for t in reversed(self.tasks) if t.outcome is not None), None)
