@@ -325,8 +325,11 @@ class Executive:
         flaw = effect_violation(believed_state(task.snapshot), step)
         if outcome.ok and flaw is None:
             task.snapshot = passed(self.kb, step, self.clock(), task.snapshot)
-            self._emit(ev.StepDone(ref, outcome.duration_s))
+            # on to the next step before saying this one is done: a "why?" asked on hearing
+            # it is about the next step, as it is a moment later (and in a replay)
             task.advance()
+            self._update_now(task)
+            self._emit(ev.StepDone(ref, outcome.duration_s))
             if not violations(believed_state(task.snapshot), task.steps):
                 self._look_for_chances(task, new_things)
             return
