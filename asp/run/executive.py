@@ -76,6 +76,10 @@ OutcomeStatus = ev.OutcomeStatus
 Outcome = ev.Outcome
 
 
+
+_LOOKS = frozenset({"findObj", "findPerson"})
+"""Steps that look for something."""
+
 class _End(Exception):
     """Raised inside a task to end it with ``outcome``."""
 
@@ -319,7 +323,10 @@ class Executive:
             raise _End(self._robot_gone(task, ref, outcome))
         if outcome.status in (SkillStatus.TIMEOUT, SkillStatus.STOPPED):
             self._emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
-            self._record(task, ref, step, outcome, snapshot)
+            if step.action not in _LOOKS:
+                # a look cut short saw what it saw, not that the thing is not there: kept,
+                # it would send the task carried on to search elsewhere
+                self._record(task, ref, step, outcome, snapshot)
             raise _End(self._cut_off(ref, outcome))
         new_things = self._record(task, ref, step, outcome, snapshot)
         flaw = effect_violation(believed_state(task.snapshot), step)

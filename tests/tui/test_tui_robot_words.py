@@ -77,15 +77,15 @@ async def test_no_robot_line_of_a_chat_session_shows_an_internal_name(tmp_path: 
         # a search that runs out: the report names every place looked at
         await say_and_wait(pilot, app, "bring me a banana", lambda t: "I searched" in t)
         await say_and_wait(pilot, app, "why?", lambda t: "not doing anything" in t)
-        # a task stopped between two steps, then carried on to its end
-        # (the stop is heard between two steps: said as soon as the task starts, it
-        # comes before the last of them)
-        await say_and_wait(pilot, app, "bring Mary the coke", lambda t: t.startswith("OK"))
-        await say_and_wait(pilot, app, "stop", lambda t: t.startswith("I stopped"))
-        await say_and_wait(pilot, app, "carry on", lambda t: t.startswith("Done"))
-        # questions about the thing Mary now holds
+        # questions about a thing Mary holds
+        await say_and_wait(pilot, app, "bring Mary the coke", lambda t: t.startswith("Done"))
         await say_and_wait(pilot, app, "where is the coke?", lambda t: "Mary has" in t)
-        await say_and_wait(pilot, app, "bring me a coke", lambda t: "hand" in t)
+        # a task stopped, then carried on to its end, whichever it is: a stop that comes
+        # while the robot grasps can drop the thing it grasped (the physics), so the
+        # task carried on may end either way; what it says is what is checked here
+        await say_and_wait(pilot, app, "bring me a coke", lambda t: t.startswith("OK"))
+        await say_and_wait(pilot, app, "stop", lambda t: t.startswith("I stopped"))
+        await say_and_wait(pilot, app, "carry on", lambda t: "hand" in t or t.startswith("Done"))
         lines = robot(app)
     assert len(lines) >= 8, lines
     assert not _robot_words().internal_names(lines), "\n".join(lines)
