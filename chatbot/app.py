@@ -170,6 +170,11 @@ class SemplanApp(App[None]):
             self._show_waiting_events(message.bridge)
 
     def _show_waiting_events(self, bridge: EventBridge) -> None:
+        mounted = bool(self.query(Conversation)) and bool(self.query(StatusLine))
+        if not self._leaving and not mounted:
+            # the backend starts before the screen is up: its first events wait for it
+            self.set_timer(UPDATE_INTERVAL_S, partial(self._show_waiting_events, bridge))
+            return
         self._next_update = time.monotonic() + UPDATE_INTERVAL_S
         events = coalesce(bridge.take())
         if self._leaving:
