@@ -37,7 +37,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
-from kb.spawning import real_stdio
+from kb.spawning import real_stdio, send_output_to
 from kb.worldspec import WorldSpec
 from sim.layout import SimError
 from sim.scene import FrameSink, HouseScene, SceneFrame
@@ -99,26 +99,6 @@ def _play_fault(fault: Do) -> None:
         threading.Event().wait()  # never set: the physics loop never comes back
 
 
-def _send_output_to(output: Path | None) -> None:
-    """Point this process's C-level stdout and stderr where the parent said.
-
-    pybullet prints ("pybullet build time ...", "argv[0]=") with C printf, past any
-    Python redirect: only replacing the descriptors silences it. With no file, both go
-    to the parent's stderr, since the parent's stdout may be JSON; with one (the chat,
-    whose terminal belongs to Textual), both go to the end of that file.
-    """
-    if output is None:
-        os.dup2(2, 1)
-        return
-    try:
-        fd = os.open(output, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
-    except OSError:
-        fd = os.open(os.devnull, os.O_WRONLY)  # the log is lost, never the terminal's screen
-    os.dup2(fd, 1)
-    os.dup2(fd, 2)
-    os.close(fd)
-
-
 def _child(
     world: WorldSpec,
     script: Script | None,
@@ -129,7 +109,7 @@ def _child(
     output: Path | None = None,
 ) -> None:
     """Run the Sim: build it, then execute commands until told to close."""
-    _send_output_to(output)
+    send_output_to(output)
     # On a busy machine the chat's event loop must win the CPU, not the physics.
     with contextlib.suppress(OSError):
         os.nice(SIM_NICENESS)

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from chatbot.nlu.parse import Parse, Sentence, Word
-from kb.spawning import real_stdio
+from kb.spawning import real_stdio, send_output_to
 
 MODELS_DIR = Path(__file__).resolve().parent / "models"
 PROCESSORS = "tokenize,mwt,pos,lemma,depparse"
@@ -349,20 +349,3 @@ def _picklable(error: Exception) -> Exception:
     return error
 
 
-def send_output_to(output: Path | None) -> None:
-    """Point this process's C-level stdout and stderr at ``output`` (None: stderr).
-
-    torch and stanza may print from C code, past any Python redirect; in the chat the
-    terminal belongs to Textual, so only replacing the descriptors keeps it clean (as the
-    simulator's child does, sim/process.py).
-    """
-    if output is None:
-        os.dup2(2, 1)
-        return
-    try:
-        fd = os.open(output, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
-    except OSError:
-        fd = os.open(os.devnull, os.O_WRONLY)  # the log is lost, never the terminal's screen
-    os.dup2(fd, 1)
-    os.dup2(fd, 2)
-    os.close(fd)
