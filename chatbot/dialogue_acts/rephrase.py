@@ -3,14 +3,17 @@
 - "Oops, I said Alex but I meant James" / "I meant James": "no, not Alex, James".
 - "actually yes, do it after all" / "do it anyway": "carry on" (the cancelled task).
 - "Add two more (apples)": "N more" is read by the fragments as a count to add to.
-- "the blue one if you can", "..., one at a time": a softener closing a turn asks
-  nothing more (one at a time is how one hand carries anyway).
+- "the blue one if you can", "..., one at a time": a softener asks nothing more (the
+  parser's own list of them, chatbot/nlu/idioms.py, read off every turn: an answer or a
+  fragment never reaches the parser).
 - "The apple should be a green one" / "it should be the red one": "the green one".
 """
 
 from __future__ import annotations
 
 import re
+
+from chatbot.nlu.idioms import without_softening
 
 _REPHRASINGS = (
     (re.compile(r"^(?:(?:oops|sorry|no|oh|ah)[\s,]+)*i\s+said\s+(?P<said>[\w ]+?)\s*,?\s*"
@@ -27,10 +30,6 @@ _REPHRASINGS = (
                 r"(?:should|must|has\s+to|needs\s+to)\s+be\s+(?:a|an|the)\s+(?P<quality>[a-z]+)"
                 r"(?:\s+one)?\s*[.!]?$", re.IGNORECASE),
      r"the \g<quality> one"),
-    (re.compile(r"(?:,\s*|\s+)(?:if\s+you\s+(?:can|could|don't\s+mind)|if\s+possible|"
-                r"when\s+you\s+can|one\s+(?:at\s+a\s+time|by\s+one))\s*([.!?]?)\s*$",
-                re.IGNORECASE),
-     r"\1"),
     (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
                 re.IGNORECASE),
      r"\g<n> more"),
@@ -41,4 +40,4 @@ def in_dialogue_words(text: str) -> str:
     """Return ``text`` with each phrasing above in the words the acts read."""
     for pattern, plain in _REPHRASINGS:
         text = pattern.sub(plain, text)
-    return text
+    return without_softening(text)  # the parser's own list (chatbot/nlu/idioms.py)

@@ -29,6 +29,22 @@ _SOFTENERS = "|".join((
     r"at\s+your\s+(?:convenience|leisure|earliest\s+convenience)",
 ))
 
+_SOFTENING = (
+    # a condition or a time that only softens the request, said whole before a comma
+    # or at the end ("..., if it's not too much trouble", "when you get a chance, ...");
+    # "if you could bring me a coke" is the request itself and stays
+    (re.compile(rf"^\s*(?:{_SOFTENERS})\s*,\s*", re.IGNORECASE), ""),
+    (re.compile(rf"(?:,\s*|\s+)(?:{_SOFTENERS})\s*(?=[,.!?]|$)", re.IGNORECASE), ""),
+    # how to carry things one gripper carries one at a time anyway, and when to keep
+    # them ("for later"): nothing to act on
+    (re.compile(r",?\s*\b(?:one|two|three)\s+(?:at\s+a\s+time|by\s+one|after\s+(?:another|the"
+                r"\s+other))\b", re.IGNORECASE), ""),
+    (re.compile(r",?\s*\bfor\s+(?:later(?:\s+on)?|now|tonight|tomorrow|the\s+moment)\b",
+                re.IGNORECASE), ""),
+)
+"""Softeners and manners of carrying that ask nothing (also read off a dialogue's turns,
+chatbot/dialogue_acts/rephrase.py)."""
+
 _IDIOMS = (
     (re.compile(r"\b(?:some|any)thing\s+to\s+drink\b", re.IGNORECASE), "a drink"),
     (re.compile(r"\b(?:some|any)thing\s+to\s+eat\b", re.IGNORECASE), "some food"),
@@ -105,17 +121,7 @@ _IDIOMS = (
     # me a coke" says; before a phrase of a thing only ("I don't want you to go" stays)
     (re.compile(r"\b(?:I|we)\s+(?:don't|do\s+not)\s+(?:want|need)\s+(?=(?:a|an|the|any|this|"
                 r"that|these|those|my|\d+|two|three)\b)", re.IGNORECASE), "don't bring me "),
-    # a condition or a time that only softens the request, said whole before a comma
-    # or at the end ("..., if it's not too much trouble", "when you get a chance, ...");
-    # "if you could bring me a coke" is the request itself and stays
-    (re.compile(rf"^\s*(?:{_SOFTENERS})\s*,\s*", re.IGNORECASE), ""),
-    (re.compile(rf"(?:,\s*|\s+)(?:{_SOFTENERS})\s*(?=[,.!?]|$)", re.IGNORECASE), ""),
-    # how to carry things one gripper carries one at a time anyway, and when to keep
-    # them ("for later"): nothing to act on
-    (re.compile(r",?\s*\b(?:one|two|three)\s+(?:at\s+a\s+time|by\s+one|after\s+(?:another|the"
-                r"\s+other))\b", re.IGNORECASE), ""),
-    (re.compile(r",?\s*\bfor\s+(?:later(?:\s+on)?|now|tonight|tomorrow|the\s+moment)\b",
-                re.IGNORECASE), ""),
+    *_SOFTENING,
     # a hedge around where something is ("I think he's in the bedroom") still says where
     # to look first; the models read "think" as the task
     (re.compile(r"\b(?:I|we)(?:\s+(?:do\s+)?(?:think|guess|believe|suppose|reckon|bet|imagine|"
@@ -184,3 +190,10 @@ def in_plain_words(text: str) -> str:
 def _lower_verb(match: re.Match[str]) -> str:
     word = match.group(1)
     return word.lower() if word.lower() in VERBS else word
+
+
+def without_softening(text: str) -> str:
+    """Return ``text`` without the softeners and manners of carrying (_SOFTENING)."""
+    for pattern, plain in _SOFTENING:
+        text = pattern.sub(plain, text)
+    return text
