@@ -70,6 +70,11 @@ class Wanted:
     def word(self) -> str:
         return (self.entity or self.type).replace("_", " ")
 
+    def fits(self, thing: str, view: KnowledgeView) -> bool:
+        """Return True if ``thing`` is known to have every quality asked (colour, size,
+        owner): one of the instances that may serve this want."""
+        return all(view.known(Fact(pred, (thing, value))) for pred, value in self.constraints)
+
 
 @dataclass(frozen=True)
 class Condition:
@@ -357,18 +362,19 @@ class _GoalBuilder:
         )
         if not definite or wanted.entity is not None or wanted.count != 1:
             return
-        fits = [e.id for e in self.view.of_type(wanted.type) if self._fits(e.id, wanted)]
+        fits = [
+            e.id for e in self.view.of_type(wanted.type)
+            if wanted.fits(e.id, self.view) and not self._someones(e.id)
+        ]
         hint = self.hints.get(key)
         if hint is not None and (hint.places or hint.room):
             fits = [t for t in fits if self._at_any(t, hint)]
         if len(fits) > 1:
             raise GoalError(f"which {wanted.word}: {self.view.labels(fits, 'or')}?", fits)
 
-    def _fits(self, thing: str, wanted: Wanted) -> bool:
-        if any(f.args[1] != ROBOT for f in self.view.believed(Pred.IS_HELD, thing)):
-            return False  # someone has it
-        return all(self.view.known(Fact(pred, (thing, value))) for pred, value in
-                   wanted.constraints)
+    def _someones(self, thing: str) -> bool:
+        """Return True for a thing a person holds (theirs, not one meant)."""
+        return any(f.args[1] != ROBOT for f in self.view.believed(Pred.IS_HELD, thing))
 
     def _at_any(self, thing: str, hint: PlaceHint) -> bool:
         placed = [f.args[1] for f in self.view.believed(Pred.IS_PLACED, thing)]

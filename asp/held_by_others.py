@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from asp.goals import Condition, Goal, Wanted
 from asp.run.report import Labels, join
 from asp.view import KnowledgeView
-from kb.facts import Fact, Pred
+from kb.facts import Pred
 from kb.frames import ROBOT, Attr, Frame
 from kb.snapshot import KnowledgeSnapshot
 
@@ -151,7 +151,7 @@ def _holders(wanted: Wanted, goal: Goal, view: KnowledgeView) -> tuple[str, ...]
         known = [
             e.id
             for e in view.of_type(wanted.type)
-            if not e.assumed and all(view.known(Fact(p, (e.id, v))) for p, v in wanted.constraints)
+            if not e.assumed and wanted.fits(e.id, view)
         ]
     held: dict[str, str] = {}
     for thing in known:

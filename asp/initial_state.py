@@ -230,7 +230,7 @@ class _Builder:
             self.add_object(first.entity, self.hint_places(first.key))
             return (first.entity,)
         hint = self.hint_places(first.key)
-        known = [e.id for e in self.view.of_type(first.type) if self.fits(e.id, first)]
+        known = [e.id for e in self.view.of_type(first.type) if first.fits(e.id, self.view)]
         if not hint:
             known = [k for k in known if k not in self.placed_by_hint]
         if hint:
@@ -245,11 +245,6 @@ class _Builder:
         minted = [self.mint(first, place[0]) for _ in range(needed - len(usable)) if place]
         self.twins += zip(minted, minted[1:], strict=False)
         return tuple(usable + minted)
-
-    def fits(self, thing: str, wanted: Wanted) -> bool:
-        return all(
-            self.view.known(Fact(pred, (thing, value))) for pred, value in wanted.constraints
-        )
 
     def place_of(self, thing: str) -> str | None:
         places = self.view.believed(Pred.IS_PLACED, thing) or self.view.assumed(
