@@ -166,7 +166,7 @@ def _subject(
     """Return the person the statement is about: a name ("my friend *Ben*"), or a
     personal pronoun (bound later)."""
     subjects = [c for c in children if c.deprel.startswith("nsubj")]
-    said_with = [w.text for w in sentence.words if w.text.lower() in KIN_WORDS]
+    said_with = [w for w in sentence.words if w.text.lower() in KIN_WORDS]
     for word in sorted(subjects, key=lambda w: w.upos != "PROPN"):
         if word.text.lower() in _PERSON_PRONOUNS:
             return Mention(MentionKind.PRONOUN, word.text, index, word.id)
@@ -177,7 +177,7 @@ def _subject(
             MentionKind.ENTITY, MentionKind.UNKNOWN_NAME
         ):
             # "my friend Ben": the word for who they are to the speaker is theirs too
-            kin = [w for w in said_with if abs(sentence.words.index(word) - _at(sentence, w)) <= 2]
+            kin = [w.text for w in said_with if abs(w.id - word.id) <= 2]
             return replace(mention, text=" ".join([*kin, mention.text])) if kin else mention
     return None
 
@@ -202,10 +202,6 @@ def _with_things_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Re
     if frames == list(reading.frames):
         return reading
     return replace(reading, frames=tuple(frames))
-
-
-def _at(sentence: Sentence, text: str) -> int:
-    return next(i for i, w in enumerate(sentence.words) if w.text == text)
 
 
 def _person_of(subject: Mention, reading: Reading) -> Mention | None:
