@@ -22,19 +22,12 @@ from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Parse, Sentence, Word
 from chatbot.nlu.places import case_words
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
+from chatbot.nlu.statement_words import RELATIONS
 from kb.frames import Action, Frame
 from kb.lexicon import Lexicon
 
 _WHERE_SOMEONE_IS = frozenset({"in", "at", "by", "near", "next to", "on", "beside", "in front of"})
 _PERSON_PRONOUNS = frozenset({"he", "she", "they"})
-KIN_WORDS = frozenset(
-    {"friend", "sister", "brother", "mother", "father", "mom", "mum", "dad", "son",
-     "daughter", "wife", "husband", "partner", "colleague", "neighbour", "neighbor",
-     "guest", "boss", "roommate", "flatmate", "grandma", "grandpa", "grandmother",
-     "grandfather", "aunt", "uncle", "cousin", "boyfriend", "girlfriend", "niece",
-     "nephew", "buddy", "pal", "coworker", "visitor"}
-)
-"""Words for who a person is to the speaker ("my friend Ben")."""
 
 
 @dataclass(frozen=True)
@@ -166,7 +159,7 @@ def _subject(
     """Return the person the statement is about: a name ("my friend *Ben*"), or a
     personal pronoun (bound later)."""
     subjects = [c for c in children if c.deprel.startswith("nsubj")]
-    said_with = [w for w in sentence.words if w.text.lower() in KIN_WORDS]
+    said_with = [w for w in sentence.words if w.text.lower() in RELATIONS]  # "my friend Ben"
     for word in sorted(subjects, key=lambda w: w.upos != "PROPN"):
         if word.text.lower() in _PERSON_PRONOUNS:
             return Mention(MentionKind.PRONOUN, word.text, index, word.id)

@@ -59,7 +59,7 @@ RELATIONS: Mapping[str, str | None] = MappingProxyType(
         "colleague": None, "partner": None, "roommate": None, "flatmate": None,
         "kid": None, "child": None, "visitor": None, "nanny": None, "boss": None,
         "teacher": None, "parent": None, "grandchild": None, "godson": "male",
-        "goddaughter": "female",
+        "goddaughter": "female", "buddy": None, "pal": None, "coworker": None,
     }
 )
 
