@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 from asp.run import events as ev
 from asp.view import KnowledgeView
-from chatbot.knowledge_words import fact_words
+from chatbot.knowledge_words import known_in_words
 from chatbot.session import (
     KnowledgeShown,
     PlanShown,
@@ -150,12 +150,7 @@ class EventViews:
         snapshot = self.kb.snapshot()
         if self.on_knowledge is not None:
             self.on_knowledge(snapshot)
-        beliefs = sorted(
-            fact_words(b.fact, snapshot) for b in snapshot.beliefs if b.fact.pred not in _STATIC
-        )
-        assumptions = sorted(
-            f"{fact_words(a.fact, snapshot)} ({a.source.value})" for a in snapshot.assumptions
-        )
+        beliefs, assumptions = known_in_words(snapshot)
         self.emit(
             KnowledgeShown(
                 tuple(beliefs[:MAX_KNOWLEDGE_LINES]), tuple(assumptions[:MAX_KNOWLEDGE_LINES])
@@ -179,4 +174,3 @@ def _sentence(text: str) -> str:
     return text if not text or text[-1] in ".!?" else f"{text}."
 
 
-_STATIC = frozenset({Pred.DOOR, Pred.PLACEMENT, Pred.GRASPABLE, Pred.GENDER})

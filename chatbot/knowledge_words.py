@@ -22,9 +22,31 @@ _RELATIONS = {
 _PROPERTIES = {Pred.COLOUR, Pred.SIZE, Pred.GENDER}
 
 
-def fact_words(fact: Fact, snapshot: KnowledgeSnapshot) -> str:
-    """Return a fact as a short sentence; a fact of an unexpected shape as written."""
-    names = [_name(str(arg), snapshot) for arg in fact.args]
+STATIC = frozenset({Pred.DOOR, Pred.PLACEMENT, Pred.GRASPABLE, Pred.GENDER})
+"""Facts of the house's make that nobody needs listed (doors, placements, graspable)."""
+
+
+def known_in_words(snapshot: KnowledgeSnapshot) -> tuple[list[str], list[str]]:
+    """Return what the robot has seen and what it assumes (with why), each sorted: the
+    knowledge panel's and the recording's lines, the things named once for all."""
+    names = _thing_names(snapshot)
+    believed = sorted(
+        fact_words(b.fact, snapshot, names) for b in snapshot.beliefs if b.fact.pred not in STATIC
+    )
+    assumed = sorted(
+        f"{fact_words(a.fact, snapshot, names)} ({a.source.value})" for a in snapshot.assumptions
+    )
+    return believed, assumed
+
+
+def fact_words(
+    fact: Fact, snapshot: KnowledgeSnapshot, things: dict[str, str] | None = None
+) -> str:
+    """Return a fact as a short sentence; a fact of an unexpected shape as written.
+
+    ``things``: the words of each thing (_thing_names), when many facts are named."""
+    things = _thing_names(snapshot) if things is None else things
+    names = [_name(str(arg), snapshot, things) for arg in fact.args]
     if fact.pred in _RELATIONS and len(names) == 2:
         return f"{names[0]} {_RELATIONS[fact.pred]} {names[1]}"
     if fact.pred in _PROPERTIES and len(names) == 2:
@@ -38,7 +60,7 @@ def fact_words(fact: Fact, snapshot: KnowledgeSnapshot) -> str:
     return str(fact)
 
 
-def _name(thing: str, snapshot: KnowledgeSnapshot) -> str:
+def _name(thing: str, snapshot: KnowledgeSnapshot, things: dict[str, str]) -> str:
     if thing == "robot":
         return "the robot"
     entity = snapshot.entities.get(thing)
@@ -48,19 +70,12 @@ def _name(thing: str, snapshot: KnowledgeSnapshot) -> str:
     if types.is_a(entity.type, "human"):
         return entity.name or thing.replace("_", " ").title()
     if types.is_a(entity.type, "object"):
-        return _thing_names(snapshot).get(thing, thing.replace("_", " "))
+        return things.get(thing, thing.replace("_", " "))
     return "the " + entity.label
 
 
-_last: tuple[KnowledgeSnapshot | None, dict[str, str]] = (None, {})
-
-
 def _thing_names(snapshot: KnowledgeSnapshot) -> dict[str, str]:
-    """Return each thing's words, numbered where several share them (kept for the
-    snapshot last asked about: a panel names all its facts from one)."""
-    global _last
-    if _last[0] is snapshot:
-        return _last[1]
+    """Return each thing's words, numbered where several share them."""
     view = KnowledgeView(snapshot)
     said: dict[str, list[str]] = {}
     for entity_id, entity in sorted(snapshot.entities.items()):
@@ -70,5 +85,4 @@ def _thing_names(snapshot: KnowledgeSnapshot) -> dict[str, str]:
     for words, ids in said.items():
         for n, entity_id in enumerate(ids, 1):
             names[entity_id] = words if len(ids) == 1 else f"{words} ({n} of {len(ids)})"
-    _last = (snapshot, names)  # held, so no later snapshot is taken for it
     return names

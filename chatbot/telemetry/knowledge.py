@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import rerun as rr
 
-from chatbot.knowledge_words import fact_words
+from chatbot.knowledge_words import STATIC, known_in_words
 from chatbot.telemetry.paths import ASSUMPTIONS, BELIEFS, KNOWLEDGE_ATOMS, KNOWLEDGE_TEXT
 from chatbot.telemetry.recorder import Recorder
 from kb.facts import Fact, Pred
@@ -132,19 +132,14 @@ def positions(marks: Iterable[Mark], places: dict[str, BoxGeom]) -> list[list[fl
 
 def knowledge_words(snapshot: KnowledgeSnapshot) -> str:
     """Return what the robot knows and assumes in words, as markdown, sorted."""
-    believed = sorted(
-        fact_words(b.fact, snapshot) for b in snapshot.beliefs if b.fact.pred not in _STATIC
-    )
-    assumed = sorted(
-        f"{fact_words(a.fact, snapshot)} ({a.source.value})" for a in snapshot.assumptions
-    )
+    believed, assumed = known_in_words(snapshot)
     lines = ["## What I have seen", *_items(believed), "", "## What I assume (not seen yet)"]
     return "\n".join([*lines, *_items(assumed)])
 
 
 def knowledge_text(snapshot: KnowledgeSnapshot) -> str:
     """Return the beliefs and assumptions as the planner's facts, markdown, sorted."""
-    believed = sorted(str(b.fact) for b in snapshot.beliefs if b.fact.pred not in _STATIC)
+    believed = sorted(str(b.fact) for b in snapshot.beliefs if b.fact.pred not in STATIC)
     assumed = sorted(f"{a.fact} ({a.source.value})" for a in snapshot.assumptions)
     lines = ["## Believed (seen)", *_items(believed), "", "## Assumed (not seen yet)"]
     return "\n".join([*lines, *_items(assumed)])
@@ -154,5 +149,4 @@ def _items(facts: list[str]) -> list[str]:
     return [f"- {f}" for f in facts] or ["- nothing"]
 
 
-_STATIC = frozenset({Pred.DOOR, Pred.PLACEMENT, Pred.GRASPABLE, Pred.GENDER})
 """Facts about the house that never change: left out of the document."""
