@@ -48,4 +48,5 @@ def is_personal(mention: Mention) -> bool:
     """Return True for the speaker, a person, or a pronoun for people ("her", "them")."""
     if mention.kind is MentionKind.SPEAKER or mention.top == "human":
         return True
-    return (mention.pronoun or "") in ("her", "him", "them", "us")
+    # (subject forms too: "she wants a coke" is a wish for her, chatbot/nlu/verbless.py)
+    return (mention.pronoun or "") in ("her", "him", "them", "us", "she", "he", "they")

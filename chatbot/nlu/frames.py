@@ -25,6 +25,7 @@ from chatbot.nlu.coordination import is_personal, joined_people, with_loose_conj
 from chatbot.nlu.coref import Discourse, bind_slots
 from chatbot.nlu.drafts import Draft, expand, things_of
 from chatbot.nlu.parse import Parse
+from chatbot.nlu.mentions import MentionKind
 from chatbot.nlu.places import Argument, goes_with_someone
 from chatbot.nlu.sequence import order_between, said_after
 from chatbot.nlu.slots import (
@@ -77,12 +78,16 @@ class Reading:
     frames: tuple[Frame, ...] = ()
     mentions: tuple[SlotMentions, ...] = ()
     problems: tuple[Problem, ...] = ()
+    wished: tuple[SlotMentions, ...] = ()
+    """The things of wishes a command took up ("I want an apple, bring me one"): read,
+    though no frame is theirs."""
 
 
 def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     """Return the frames of a parse, resolving pronouns against ``discourse`` (updated)."""
     problems: list[Problem] = []
     clauses: list[Clause] = []
+    wishes: list[Clause] = []
     for index, sentence in enumerate(parse.sentences):
         for verb in unknown_predicates(sentence, lexicon):
             if nearest_word(verb.text, lexicon) in VERB_WORDS:
@@ -91,11 +96,21 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
                 continue
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, lemma_of(verb), detail=verb.text))
         found = clauses_of(sentence, index, lexicon)
-        verbless = None if found else verbless_clause(sentence, index, lexicon)
-        clauses.extend(found if verbless is None else (verbless,))
+        verbless = verbless_clause(sentence, index, lexicon)
+        if found and verbless is not None and verbless.request:
+            wishes.append(verbless)  # "I want an apple, bring me one"
+        clauses.extend(found if found or verbless is None else (verbless,))
     if any(not c.need for c in clauses):
         # "I'm thirsty. Bring me a coke": the command says what meets the need
         clauses = [c for c in clauses if not c.need]
+    clauses, wishes = _wishes_taken_up(clauses, wishes)
+    wished = tuple(
+        SlotMentions(object=a.mention)
+        for wish in wishes for a in wish.arguments if a.relation == "obj" and a.case is None
+    )
+    for slots in wished:
+        assert slots.object is not None
+        discourse.remember(slots.object)
     frames: list[Frame] = []
     mentions: list[SlotMentions] = []
     defaulted: set[int] = set()
@@ -149,7 +164,34 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
     for conflict in (contradiction(frames), moved_twice(frames, mentions)):
         if conflict is not None:
             problems.append(conflict)
-    return Reading(tuple(frames), tuple(mentions), tuple(problems))
+    return Reading(tuple(frames), tuple(mentions), tuple(problems), wished)
+
+
+def _wishes_taken_up(
+    clauses: list[Clause], wishes: list[Clause]
+) -> tuple[list[Clause], list[Clause]]:
+    """Return the clauses without the wishes a later command takes up, and all wishes.
+
+    "I want an apple, bring me one", "I'd like a coke. Can you get me one?": the wish
+    names the thing the command's "one" or "it" stands for, and the command says what
+    to do with it, so the wish is no task of its own; its thing is the antecedent."""
+    kept: list[Clause] = []
+    for position, clause in enumerate(clauses):
+        later = clauses[position + 1 :]
+        if clause.request and not clause.need and any(_takes_up(c) for c in later):
+            wishes = [*wishes, clause]
+        else:
+            kept.append(clause)
+    return kept, wishes
+
+
+def _takes_up(clause: Clause) -> bool:
+    """Return True for a command whose thing is "one", "it" or "them": said before."""
+    return not clause.request and any(
+        a.relation == "obj" and a.case is None and a.mention.kind is MentionKind.PRONOUN
+        and a.mention.text.lower() in ("one", "ones", "it", "them", "some")
+        for a in clause.arguments
+    )
 
 
 def _only_leads_in(clause: Clause, later: list[Clause]) -> bool:

@@ -11,6 +11,7 @@ import re
 from collections.abc import Mapping
 from types import MappingProxyType
 
+from chatbot.nlu.fillers import without_fillers
 from kb.lexicon_words import VERBS
 
 # Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
@@ -121,6 +122,15 @@ _IDIOMS = (
     # me a coke" says; before a phrase of a thing only ("I don't want you to go" stays)
     (re.compile(r"\b(?:I|we)\s+(?:don't|do\s+not)\s+(?:want|need)\s+(?=(?:a|an|the|any|this|"
                 r"that|these|those|my|\d+|two|three)\b)", re.IGNORECASE), "don't bring me "),
+    # wishes in words the models read as other verbs: "James could use an apple", "I
+    # could do with a coke", "Mary fancies a beer", "I'm dying for a drink"
+    (re.compile(r"\b(?:could|can)\s+(?:really\s+|definitely\s+|sure\s+)?(?:use|do\s+with)\b"
+                r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)", re.IGNORECASE),
+     "would like"),
+    (re.compile(r"\b(I|we|you|he|she|they|(?-i:[A-Z][a-z]+))(?:'m|'s|'re|\s+am|\s+is|\s+are)?"
+                r"\s+(?:really\s+)?(?:fancy|fancies|(?:dying|desperate|longing|gasping)\s+for|"
+                r"craving)\b(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)",
+                re.IGNORECASE), r"\1 would like"),
     *_SOFTENING,
     # a hedge around where something is ("I think he's in the bedroom") still says where
     # to look first; the models read "think" as the task
@@ -165,6 +175,11 @@ _ID_BEFORE_VERB = re.compile(
     re.IGNORECASE)
 
 
+def is_bare_contraction(word: str) -> bool:
+    """Return True for a contraction typed without its apostrophe ("youre", "dont")."""
+    return word.lower() in _CONTRACTIONS
+
+
 def _with_apostrophe(match: re.Match[str]) -> str:
     typed = match.group(0)
     plain = _CONTRACTIONS[typed.lower()]
@@ -178,7 +193,7 @@ _VERB_BEFORE_NAME = re.compile(r"(?:^|(?<=[.!?]\s))([A-Z][a-z]+)(?=\s+[A-Z][a-z]
 
 def in_plain_words(text: str) -> str:
     """Return ``text`` with each idiom in its plain phrasing."""
-    plain = _BARE_CONTRACTION.sub(_with_apostrophe, text)
+    plain = _BARE_CONTRACTION.sub(_with_apostrophe, without_fillers(text))
     plain = _ID_BEFORE_VERB.sub("I'd", plain)
     for pattern, phrasing in _IDIOMS:
         plain = pattern.sub(phrasing, plain)

@@ -12,7 +12,10 @@ likely a new word as a slip.
 from __future__ import annotations
 
 import re
+from functools import cache
+from pathlib import Path
 
+from chatbot.nlu.idioms import is_bare_contraction
 from kb.lexicon import Lexicon
 from kb.lexicon_words import AFTER_GO_VERBS, PHRASAL_VERBS, STAY_VERBS, VERBS
 
@@ -25,6 +28,52 @@ MIN_LENGTH = 5
 """Words shorter than this are never corrected."""
 TWO_SLIPS_FROM = 9
 """Words this long may be two slips away from the word meant ("refridgerater")."""
+
+
+MIN_SLIP_LENGTH = 3
+"""Words shorter than this are never mended before parsing ("u", "ur" are chat)."""
+FRAME_WORDS = frozenset({
+    "the", "you", "can", "could", "would", "will", "get", "me", "and", "her", "him",
+    "them", "it", "my", "your", "his", "from", "for", "with", "some", "one", "two",
+    "three", "please", "there", "here", "this", "that", "then", "back", "into", "onto",
+    "next", "what", "where", "when",
+})
+"""Words of a request's frame a slip may be meant for ("teh", "cna", "yuo")."""
+_WORD = re.compile(r"[A-Za-z]+(?:'[A-Za-z]+)?")
+
+
+@cache
+def english_words() -> frozenset[str]:
+    """Return the English words that are no slips (chatbot/nlu/english_words.txt)."""
+    listed = Path(__file__).with_name("english_words.txt").read_text(encoding="utf-8")
+    return frozenset(listed.split())
+
+
+def mended_slips(text: str, lexicon: Lexicon) -> tuple[str, tuple[tuple[str, str], ...]]:
+    """Return ``text`` with each word that is no English word read as the one known word
+    a slip away, and the (typed, meant) pairs mended."""
+    slips: list[tuple[str, str]] = []
+    for typed in dict.fromkeys(_WORD.findall(text)):
+        meant = _slip_of(typed, lexicon)
+        if meant is not None:
+            slips.append((typed, meant))
+            text = corrected(text, typed, meant)
+    return text, tuple(slips)
+
+
+def _slip_of(typed: str, lexicon: Lexicon) -> str | None:
+    word = typed.lower()
+    if len(word) < MIN_SLIP_LENGTH or not word.isalpha() or word in english_words():
+        return None
+    if word in FRAME_WORDS or lexicon.sense(word) is not None or _is_verb_form(word):
+        return None
+    if is_bare_contraction(word):
+        return None  # "youre", "dont": read as typed with the apostrophe (idioms.py)
+    if len(word) >= MIN_LENGTH:
+        joined = run_together(word, lexicon)
+        if joined is not None:
+            return joined
+    return _nearest(word, known_words(lexicon) | FRAME_WORDS)
 
 
 def slips_between(typed: str, known: str, most: int) -> int:
@@ -64,12 +113,24 @@ def nearest_word(typed: str, lexicon: Lexicon) -> str | None:
     joined = run_together(word, lexicon)
     if joined is not None:
         return joined
+    return _nearest(word, known_words(lexicon))
+
+
+def _nearest(word: str, known: frozenset[str]) -> str | None:
+    """Return the one word of ``known`` fewest slips from ``word`` (one, two for a long
+    word), or None if none is that near or two are as near (and neither is ``word``'s
+    letters in another order)."""
     most = 2 if len(word) >= TWO_SLIPS_FROM else 1
-    scored = [(slips_between(word, known, most), known) for known in known_words(lexicon)]
-    near = sorted((slips, known) for slips, known in scored if slips <= most)
-    if not near or (len(near) > 1 and near[0][0] == near[1][0]):
+    scored = [(slips_between(word, k, most), k) for k in known if len(k) >= MIN_SLIP_LENGTH]
+    near = sorted((slips, k) for slips, k in scored if slips <= most)
+    if not near:
         return None
-    return near[0][1]
+    nearest = [k for slips, k in near if slips == near[0][0]]
+    if len(nearest) > 1:
+        # two as near: letters typed in the wrong order are the likelier slip ("teh" is
+        # "the", not "tea")
+        nearest = [k for k in nearest if sorted(k) == sorted(word)]
+    return nearest[0] if len(nearest) == 1 else None
 
 
 def run_together(word: str, lexicon: Lexicon) -> str | None:

@@ -30,7 +30,7 @@ from chatbot.nlu.said_where import (
     with_people_said_where,
 )
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
-from chatbot.nlu.spelling import corrected, correction_text, nearest_word
+from chatbot.nlu.spelling import corrected, correction_text, mended_slips, nearest_word
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
     CAPABILITIES,
     Clarify,
@@ -126,6 +126,10 @@ class Understander:
         english, code = split_code(cleaned)
         if code and not any(ch.isalpha() for ch in english):
             return Understanding(cleaned, error=f"I didn't understand that. {CAPABILITIES}")
+        if not correcting:
+            mended, slips = mended_slips(cleaned, self.lexicon)
+            if slips:
+                return self._with_slips_read(cleaned, mended, slips, discourse)
         try:
             plain = with_furniture_named(english, self.lexicon)
             plain = with_names_capitalised(plain, self.lexicon)
@@ -146,10 +150,28 @@ class Understander:
             return understanding
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
         unread = unread_words(
-            parse, reading.mentions, self.lexicon, (*unjudged, *subject_words(said_where))
+            parse, (*reading.mentions, *reading.wished), self.lexicon,
+            (*unjudged, *subject_words(said_where)),
         )
         unread = (*unread, code) if code else unread
         return replace(understanding, unjudged=unjudged, unread=unread)
+
+    def _with_slips_read(
+        self, text: str, mended: str, slips: tuple[tuple[str, str], ...], discourse: Discourse
+    ) -> Understanding:
+        """Return the understanding of ``mended`` (``text`` with its slips read as known
+        words, spelling.mended_slips), saying how it read them; of ``text`` as typed if
+        the mended text is no better understood."""
+        saved = list(discourse.mentions)
+        again = self.understand(mended, discourse, correcting=True)
+        if again.error is None:
+            return replace(again, text=text, corrections=slips)
+        discourse.mentions[:] = saved
+        as_typed = self.understand(text, discourse, correcting=True)
+        if as_typed.error is None:
+            return as_typed
+        error = f"{correction_text(slips)} {again.error}"
+        return Understanding(text, error=error)
 
     def _with_slips_mended(
         self, failed: Understanding, reading: Reading, parse: Parse, discourse: Discourse

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from chatbot.nlu.clauses import REQUEST_VERBS, Clause, clause_at, lemma_of
 from chatbot.nlu.mentions import Mention, MentionKind, mention_at
-from chatbot.nlu.parse import Sentence
+from chatbot.nlu.parse import Sentence, Word
 from chatbot.nlu.places import Argument
 from chatbot.nlu.repairs import NEGATIONS
 from chatbot.nlu.wordtests import Determiner
@@ -65,17 +65,21 @@ def _need(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
 
 
 def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
-    """Return "I need a coke" / "can I have the remote" as a clause with no action yet."""
+    """Return "I need a coke" / "can I have the remote" as a clause with no action yet,
+    and "Mary wants a coke" / "he'd like an apple" as one for that person."""
     root = sentence.root()
     if root is None or lemma_of(root) not in REQUEST_VERBS:
         return None
     subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
-    if not any(c.text.lower() in ("i", "we") for c in subjects):
+    speaker = any(c.text.lower() in ("i", "we") for c in subjects)
+    wisher = None if speaker else _person_wishing(sentence, root, subjects, lexicon, index)
+    if not speaker and wisher is None:
         return None
     clause = clause_at(sentence, index, root, {root.id}, lexicon)
     objects = [a for a in clause.arguments if a.case is None and a.relation == "obj"]
     if not objects or objects[0].mention.kind is MentionKind.SPEAKER:
         return None
+    wished_for = () if wisher is None else (Argument(wisher, None, "iobj"),)
     return Clause(
         sentence=index,
         verb=root,
@@ -83,11 +87,38 @@ def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
         action=Action.PUT if _wanted_on_furniture(clause.arguments) else Action.BRING,
         particle=None,
         negated=clause.negated,
-        arguments=clause.arguments,
+        arguments=(*wished_for, *clause.arguments),
         adverbs=clause.adverbs,
-        speaker_subject=True,
+        speaker_subject=speaker,
         request=True,
     )
+
+
+# A person's wish said to the robot is a request for them: "Mary wants a coke", "James
+# needs a cup", "she'd like an apple". "Mary likes apples" is a taste, not a wish: only
+# with "would".
+_WISHES_OF_OTHERS = frozenset({"want", "need"})
+_PERSON_SUBJECTS = frozenset({"she", "he", "they"})
+
+
+def _person_wishing(
+    sentence: Sentence, root: Word, subjects: list[Word], lexicon: Lexicon, index: int
+) -> Mention | None:
+    """Return the person (or he / she) whose wish the sentence says, if it says one."""
+    lemma = lemma_of(root)
+    would = any(
+        c.deprel == "aux" and c.text.lower() in ("would", "'d", "d")
+        for c in sentence.children(root.id)
+    )
+    if len(subjects) != 1 or not (lemma in _WISHES_OF_OTHERS or (would and lemma != "have")):
+        return None
+    subject = subjects[0]
+    if subject.text.lower() in _PERSON_SUBJECTS:
+        return Mention(MentionKind.PRONOUN, subject.text, index, subject.id)
+    mention = mention_at(sentence, subject, lexicon, index)
+    if mention.top == "human" or mention.kind is MentionKind.UNKNOWN_NAME:
+        return mention
+    return None
 
 
 def _wanted_on_furniture(arguments: tuple[Argument, ...]) -> bool:

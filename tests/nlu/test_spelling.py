@@ -7,7 +7,13 @@ from nlu_helpers import lexicon
 from asp.planner import Planner
 from chatbot.dialogue import Dialogue, ReplyKind
 from chatbot.nlu.pipeline import Parser
-from chatbot.nlu.spelling import correction_text, nearest_word, slips_between
+from chatbot.nlu.spelling import (
+    correction_text,
+    english_words,
+    mended_slips,
+    nearest_word,
+    slips_between,
+)
 from chatbot.nlu.understand import Understander
 from kb.store import KnowledgeBase
 from kb.world import load_world
@@ -81,3 +87,21 @@ def test_the_parse_json_lists_the_words_read_as_others(understander: Understande
     data = understander.understand("bring me a cokee").to_json()
     assert data["corrections"] == [["cokee", "coke"]]
     assert "corrections" not in understander.understand("bring me a coke").to_json()
+
+
+def test_a_short_word_that_is_no_english_word_is_mended_before_parsing() -> None:
+    mended, slips = mended_slips("fnid Mary and gve her an aple", lexicon())
+    assert mended == "find Mary and give her an apple"
+    assert slips == (("fnid", "find"), ("gve", "give"), ("aple", "apple"))
+
+
+def test_a_slip_of_a_word_of_the_request_frame_is_mended() -> None:
+    assert mended_slips("cna you get me teh cup", lexicon())[0] == "can you get me the cup"
+
+
+def test_real_words_the_robot_has_no_use_for_stay() -> None:
+    assert mended_slips("bring me a mug, a pen and a cap", lexicon())[1] == ()
+
+
+def test_the_word_list_holds_no_swapped_frame_words() -> None:
+    assert "teh" not in english_words() and "the" in english_words()

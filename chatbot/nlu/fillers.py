@@ -1,0 +1,67 @@
+"""Words people type around a request that ask nothing: hesitations ("um", "erm"),
+discourse markers at the start ("so", "well", "ok", "right"), calling the robot
+("hey robot,"), thanks said ahead ("thank you in advance -") and afterthoughts at the
+end ("I guess", "if that's ok").
+
+The models learnt from EWT and generated commands, where such words are rare at the
+head of a command: "um, so, could you bring me an apple?" came out with "um" as the
+verb, and a word read as nothing is named back as not understood. Taken out before
+parsing, the request is read as if typed plainly. Only whole words go, and only where
+they cannot be part of the request: a hesitation sound anywhere (it is never a word of a
+task), a marker only at the start of a sentence or between commas ("like" in "grab,
+like, the remote"; "well" in "put it on the shelf as well" stays).
+"""
+
+from __future__ import annotations
+
+import re
+
+# Sounds of hesitation: um, umm, uh, uhh, er, erm, hm, hmm, mm, ah, eh, uhm (any length).
+_HESITATION = r"(?:u+h*m+|u+h+|e+r+m*|h+m+|m{2,}|a+h+|e+h+|uhm+|huh)"
+
+# Markers that open a sentence and ask nothing; several may follow each other
+# ("ok so basically", "right, well,"). "actually", "no", "wait" and "yes" stay: in a
+# conversation they correct, refuse or answer.
+_MARKERS = (
+    r"so+|ok(?:ay)?|k|alright|all\s+right|yeah|yep|yo|hey(?:\s+there)?|hi|hello|oh|"
+    r"anyway(?:s)?|basically|now|okey\s+dokey|hey\s+(?:robot|buddy|pal|you)|(?:dear\s+)?robot|"
+    r"thanks?\s+in\s+advance|thank\s+you\s+in\s+advance"
+)
+# Markers that are words of a task too ("look for the keys", "like the red one", "the
+# right one"): only with a comma, a dash or dots after them.
+_PUNCTUATED_MARKERS = (
+    r"well|right|like|listen|look|cool|great|buddy|mate|quick\s+question|"
+    r"one\s+(?:more\s+)?thing|here'?s\s+the\s+thing|let\s+(?:me|'?s)\s+(?:think|see)"
+)
+_PUNCTUATION = r"(?:\s*[,;:\-\u2013\u2014]+|\s*\.{2,}|\s*!+)"
+_OPENER = (rf"(?:(?:{_MARKERS}|{_HESITATION})\b{_PUNCTUATION}?\s*"
+           rf"|(?:{_PUNCTUATED_MARKERS})\b{_PUNCTUATION}\s*)")
+
+_LEADING = re.compile(rf"^{_OPENER}+", re.IGNORECASE)
+# a new sentence inside the text opens the same way ("Thanks. Um, bring me a coke")
+_SENTENCE_OPENING = re.compile(rf"(?<=[.!?]\s){_OPENER}+", re.IGNORECASE)
+_HESITATION_ANYWHERE = re.compile(
+    rf"(?:(?<=\s)|^),?\s*\b{_HESITATION}\b(?:\s*[,.]+)?(?=\s|$)", re.IGNORECASE)
+# ", like," and ", you know," between commas
+_BETWEEN_COMMAS = re.compile(r",\s*(?:like|you\s+know|I\s+mean|kind\s+of|sort\s+of)\s*,",
+                             re.IGNORECASE)
+# afterthoughts closing a request: "bring Mary a coke I guess", "..., if that's ok"
+_CLOSING = re.compile(
+    r"(?:,?\s+|,\s*)(?:I\s+(?:guess|suppose|think)|I\s+reckon|(?:if\s+)?(?:that'?s|that\s+is|"
+    r"it'?s|it\s+is)\s+(?:ok(?:ay)?|alright|fine|cool)|thanks?\s+in\s+advance|"
+    r"thank\s+you\s+in\s+advance|you\s+know|or\s+something|or\s+whatever|lol|haha+|thx)"
+    r"\s*(?=[.!?]*\s*$)", re.IGNORECASE)
+
+
+def without_fillers(text: str) -> str:
+    """Return ``text`` without the words that ask nothing; ``text`` itself where nothing
+    would be left ("ok", "thanks in advance" said alone are the whole turn)."""
+    plain = _HESITATION_ANYWHERE.sub(" ", text)
+    plain = _BETWEEN_COMMAS.sub(",", plain)
+    plain = _LEADING.sub("", plain.strip())
+    plain = _SENTENCE_OPENING.sub("", plain)
+    plain = _CLOSING.sub("", plain)
+    plain = " ".join(plain.split()).lstrip(",;:-.! ")
+    if not any(ch.isalpha() for ch in plain):
+        return text
+    return plain[0].upper() + plain[1:] if text[:1].isupper() else plain
