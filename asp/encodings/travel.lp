@@ -46,3 +46,21 @@ del(isNear(robot,L1),t) :- occurs(travel(_,_,_),t), holds(isNear(robot,L1),t-1).
 
 #minimize { D-1,t : occurs(goTo(R2,R1),t), route(R1,R2,D);
             D,t : occurs(travel(L,R2,R1),t), route(R1,R2,D) }.
+
+% Room to room, a thing is only put down where a goal wants it (or, if the robot
+% holds it at the start, anywhere, to free a hand). A thing put down elsewhere is
+% either never picked up again (then its pickup and putdown can both go) or picked
+% up again there later; picking it up at its first place at that time instead
+% costs at most the one trip there, a trip being one step however far (through the
+% doors open at the start; a door opened on the way is passed by a moveIn each
+% time), and saves the first pickup and the putdown. Without these putdowns a
+% thing is picked up only where it is, or is assumed, at the start: each step
+% grounds things x placements x grippers fewer of both (2.5x fewer actions a step
+% with six goals in five rooms; half the time on benchmarks/hard_plan_bench.py).
+#program base.
+held_at_start(O) :- holds(inHand(O,_),0).
+goal_place(O,L) :- cand(_,isPlaced(O,L)).
+goal_place(O,L) :- cand(_,inRoom(O,R)), dom(furniture,L), holds(inRoom(L,R),0),
+    fact(placement(L)).
+skip(putdown(O,L,G)) :- room_travel, dom(object,O), dom(furniture,L), dom(gripper,G),
+    not goal_place(O,L), not held_at_start(O).
