@@ -59,6 +59,8 @@ class Wanted:
     count: int = 1
     entity: str | None = None
     constraints: tuple[tuple[Pred, str], ...] = ()
+    definite: bool = False
+    """Said with "the" ("the red book"): the known thing meant, not one more of its kind."""
 
     def __post_init__(self) -> None:
         if self.count < 1:
@@ -416,7 +418,10 @@ class _GoalBuilder:
             return Wanted(key, self._type_of(name), entity=name)
         if self.view.snapshot.types.top(name) != "object":
             raise GoalError(f"I cannot carry a {word.replace('_', ' ')}")
-        return Wanted(key, name, count=count, constraints=self.constraints(frame, word))
+        definite = any(m.attr is Attr.DETERMINER and m.value == "definite" for m in mods)
+        return Wanted(
+            key, name, count=count, constraints=self.constraints(frame, word), definite=definite
+        )
 
     def constraints(self, frame: Frame, word: str) -> tuple[tuple[Pred, str], ...]:
         found: dict[Pred, str] = {}

@@ -221,6 +221,7 @@ class RobotSession:
             self.wait_idle(60.0)
         record = TaskRecord(frames, goal)
         self.tasks.append(record)
+        self.dialogue.finished = ()  # a task runs: dropping a part of it changes it
         with self._lock:
             self._steps_done = 0
         self._task_thread = threading.Thread(
@@ -236,6 +237,8 @@ class RobotSession:
             self._emit(BackendError(f"the task failed inside the robot: {error}"))
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
         record.outcome = outcome
+        if outcome.status is OutcomeStatus.REACHED:
+            self.dialogue.finished = record.frames  # "skip the apple" now changes nothing
         if not (record.superseded and outcome.status is OutcomeStatus.STOPPED):
             line = _outcome_line(outcome)
             self._keep(line)

@@ -55,13 +55,21 @@ from asp.run.monitor import (
     believed_state,
     effect_violation,
     goal_holds,
+    meeting,
     violations,
 )
 from asp.run.obstacles import blocked_doors, passed
 from asp.run.opportunity import first_chance, weigh
 from asp.run.plain_words import in_plain_words
 from asp.run.recovery import Next, recover
-from asp.run.report import Labels, explain_step, person_not_found_text, step_text
+from asp.run.report import (
+    Labels,
+    explain_step,
+    join,
+    met_text,
+    person_not_found_text,
+    step_text,
+)
 from asp.run.steps import execute_with_watchdog, robot_step
 from asp.run.task import Limits, Task
 from kb.facts import FactError
@@ -181,6 +189,15 @@ class Executive:
         return state.costed(outcome, self.clock() - began)
 
     def _run(self, task: Task) -> Outcome:
+        if self._goal_holds(task):  # "the red book" Mary has already: nothing to do
+            label = self._labels(task)
+            speaker = task.snapshot.speaker
+            met = [
+                met_text(c, meeting(task.goal, c, task.snapshot, task.excluded), label, speaker)
+                for c in task.goal.conditions
+            ]
+            reason = f"done: {join(met)}; there was nothing to do"
+            return self._end(task, OutcomeStatus.REACHED, reason)
         self._plan(task, reason=None)
         while True:
             self._check_limits(task)

@@ -15,7 +15,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from asp.actions import Assumed, Atom, State, fact_of, is_rigid
+from asp.actions import ROBOT, Assumed, Atom, State, fact_of, is_rigid
 from asp.goals import Condition, Goal, Wanted
 from asp.run.events import ConflictKind
 from kb.facts import Fact, Pred
@@ -214,18 +214,48 @@ def goal_holds(goal: Goal, snapshot: KnowledgeSnapshot, excluded: Iterable[str] 
     )
 
 
+def meeting(
+    goal: Goal, condition: Condition, snapshot: KnowledgeSnapshot, excluded: Iterable[str] = ()
+) -> tuple[str, ...]:
+    """Return the things the robot believes the condition holds of, less ``excluded``."""
+    found = _meeting(goal, condition, snapshot, snapshot.believed_facts()) - set(excluded)
+    return tuple(sorted(found))
+
+
 def already_done(goal: Goal, snapshot: KnowledgeSnapshot) -> frozenset[str]:
     """Return the things that meet a condition on "a coke" before any step is taken.
 
-    "Bring me a coke" asks for one more coke, whatever Jamie holds already; a named
-    thing ("bring me Mary's book") is not counted here.
+    "Bring me a coke" asks for one more coke, whatever Jamie holds already. A named
+    thing ("bring me Mary's book") is not counted here, and neither is "the red book"
+    when every red book the robot knows of meets the condition already: that is the
+    book meant, and its goal is met (nothing to do). "The cup" while Jamie holds one
+    and another is free means the free one, so Jamie's is counted as for "a cup".
     """
     believed = snapshot.believed_facts()
     found: set[str] = set()
     for condition in goal.conditions:
-        if goal.wanted_by_key(condition.subject).entity is None:
-            found |= _meeting(goal, condition, snapshot, believed)
+        wanted = goal.wanted_by_key(condition.subject)
+        if wanted.entity is not None:
+            continue
+        meeting = _meeting(goal, condition, snapshot, believed)
+        if wanted.definite and not _another_meant(wanted, meeting, snapshot, believed):
+            continue
+        found |= meeting
     return frozenset(found)
+
+
+def _another_meant(
+    wanted: Wanted, meeting: set[str], snapshot: KnowledgeSnapshot, believed: frozenset[Fact]
+) -> bool:
+    """Return True if a known thing that fits ``wanted`` and meets nothing yet is free to
+    be the one meant: in nobody's hands (what a person holds is theirs)."""
+    held = {
+        str(f.args[0]) for f in believed if f.pred is Pred.IS_HELD and str(f.args[1]) != ROBOT
+    }
+    return any(
+        thing not in meeting and thing not in held
+        for thing in _fitting(wanted, snapshot, believed)
+    )
 
 
 def _meeting(
@@ -233,14 +263,7 @@ def _meeting(
 ) -> set[str]:
     """Return the things of the condition's subject for which it holds."""
     wanted = goal.wanted_by_key(condition.subject)
-    if wanted.entity is not None:
-        things: list[str] = [wanted.entity]
-    else:
-        things = [
-            e.id
-            for e in snapshot.of_type(wanted.type)
-            if all(Fact(p, (e.id, v)) in believed for p, v in wanted.constraints)
-        ]
+    things = [wanted.entity] if wanted.entity is not None else _fitting(wanted, snapshot, believed)
     return {
         thing
         for thing in things
@@ -255,3 +278,12 @@ def _meeting(
             for f in believed
         )
     }
+
+
+def _fitting(wanted: Wanted, snapshot: KnowledgeSnapshot, believed: frozenset[Fact]) -> list[str]:
+    """Return the things of the wanted type believed to have every quality asked."""
+    return [
+        e.id
+        for e in snapshot.of_type(wanted.type)
+        if all(Fact(p, (e.id, v)) in believed for p, v in wanted.constraints)
+    ]

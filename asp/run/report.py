@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from asp.actions import ROBOT, Atom, fact_of
-from asp.goals import Condition, Goal
+from asp.goals import Condition, Goal, Wanted
+from asp.view import KnowledgeView
 from kb.facts import Pred
 from kb.snapshot import KnowledgeSnapshot
 
@@ -38,21 +39,19 @@ class Labels:
             return "the " + _words(base if base in self.snapshot.types else thing)
         if self.snapshot.types.is_a(entity.type, "human"):
             return entity.name or _words(thing)
-        if self.snapshot.types.is_a(entity.type, "object") and (entity.assumed or not entity.name):
+        if self.snapshot.types.is_a(entity.type, "object") and entity.assumed:
             return "the " + _words(entity.type)
-        owner = self._owners.get(thing)
-        if owner is not None and self.snapshot.types.is_a(entity.type, "object"):
-            return f"{self(owner)}'s {_words(entity.type)}"  # "Mary's book", not "the marys book"
+        if self.snapshot.types.is_a(entity.type, "object"):
+            # what the person can tell it by ("Mary's book", "the red book"), never its
+            # id ("marys_book", "book1")
+            words = self._view.label(thing)
+            plain = words == "the " + _words(entity.type)
+            return "the " + entity.label if plain and entity.name else words
         return "the " + entity.label
 
     @cached_property
-    def _owners(self) -> dict[str, str]:
-        """Thing -> the person it is believed to belong to (the first by id)."""
-        owners: dict[str, str] = {}
-        facts = (f for f in self.snapshot.believed_facts() if f.pred is Pred.OWNER)
-        for fact in sorted(facts, key=str):
-            owners.setdefault(str(fact.args[0]), str(fact.args[1]))
-        return owners
+    def _view(self) -> KnowledgeView:
+        return KnowledgeView(self.snapshot)
 
     def kind(self, thing: str) -> str:
         """Return "a coke" for an object id, else its label."""
@@ -110,12 +109,7 @@ def step_text(action: str, args: Sequence[str], label: Label) -> str:
 def condition_text(condition: Condition, goal: Goal, label: Label) -> str:
     """Return what one goal condition asks for ("bring a coke to Jamie")."""
     wanted = goal.wanted_by_key(condition.subject)
-    if wanted.entity is not None:
-        thing = label(wanted.entity)
-    elif wanted.count > 1:
-        thing = f"{wanted.count} {_words(wanted.type)}s"
-    else:
-        thing = _a(_words(wanted.type))
+    thing = label(wanted.entity) if wanted.entity is not None else _wanted_words(wanted, label)
     target = condition.target
     if condition.subject == ROBOT or wanted.entity == ROBOT:
         return f"go to {label(target)}" if target else "move"
@@ -131,9 +125,50 @@ def condition_text(condition: Condition, goal: Goal, label: Label) -> str:
     return f"{condition.pred.value} {thing}"
 
 
+def _wanted_words(wanted: Wanted, label: Label) -> str:
+    """Return what a want asks for as the person said it: "the red book", "Mary's cup",
+    "two big boxes", "an apple"."""
+    qualities = [v for p, v in wanted.constraints if p in (Pred.SIZE, Pred.COLOUR)]
+    owner = next((v for p, v in wanted.constraints if p is Pred.OWNER), None)
+    words = " ".join([*qualities, _words(wanted.type)])
+    if wanted.count > 1:
+        words = f"{wanted.count} {words}s"
+    if owner is not None:
+        return f"{label(owner)}'s {words}"
+    if wanted.count > 1:
+        return words
+    return f"the {words}" if wanted.definite else _a(words)
+
+
 def goal_text(goal: Goal, label: Label) -> str:
     """Return the whole goal in words ("bring a coke and a beer to Jamie")."""
     return join([condition_text(c, goal, label) for c in goal.conditions])
+
+
+def met_text(
+    condition: Condition, things: Sequence[str], label: Label, speaker: str | None = None
+) -> str:
+    """Return a condition that held before the task began, in words ("Mary already has
+    the red book", "I'm already in the kitchen"); ``things`` are those it holds of."""
+    target = condition.target
+    if condition.subject == ROBOT:
+        where = "near" if condition.pred is Pred.IS_NEAR else "in"
+        return f"I'm already {where} {label(target or '')}"
+    names = join([label(t) for t in things])
+    several = len(things) > 1
+    if condition.pred is Pred.IS_HELD:
+        if target == ROBOT:
+            return f"I already have {names}"
+        if target == speaker:
+            return f"you already have {names}"
+        return f"{label(target or '')} already {'have' if several else 'has'} {names}"
+    verb = "are" if several else "is"
+    preposition = {Pred.IS_PLACED: "on", Pred.IS_NEAR: "near", Pred.IN_ROOM: "in"}.get(
+        condition.pred, "at"
+    )
+    if target is None:
+        return f"I know where {names} {verb}"
+    return f"{names} {verb} already {preposition} {label(target)}"
 
 
 def assumption_text(atom: Atom, label: Label) -> str:

@@ -4,17 +4,21 @@ putting one part first: "no, the pepsi first".
 
 The person names what to drop; the rest of the task goes on (replanned), and a command
 said after it is the new task as any new command is. Naming nothing of the task is no
-drop ("forget it" cancels all, chatbot/nlu/answers.py).
+drop ("forget it" cancels all, chatbot/nlu/answers.py). A task that has already reached
+its goal has nothing left to change: the robot says what it did and starts nothing
+(replanning the rest would undo nothing and could only fetch more of the same).
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
+from chatbot.nlu.describe import describe_frame
 from kb.frames import Frame
 from kb.lexicon import Lexicon
-from kb.snapshot import KnowledgeSnapshot
+from kb.snapshot import Entity, KnowledgeSnapshot
 
 _DROP = re.compile(
     r"^(?:(?:actually|no|oh|ok|okay|hmm|um|well|and|so|sorry|wait|please)[\s,]+)*"
@@ -79,3 +83,25 @@ def frames_about(
         return slot == name or (slot in snapshot.entities and snapshot.is_a(slot, name))
 
     return tuple(f for f in frames if about(f.object) or about(f.goal))
+
+
+_DONE = {"get": "got", "give": "given", "bring": "brought", "go": "gone", "find": "found",
+          "put": "put"}
+"""The past participle of each verb a frame is described with (chatbot/nlu/describe.py)."""
+
+
+def finished_part(task: tuple[Frame, ...], finished: tuple[Frame, ...]) -> bool:
+    """Return True if ``task`` is the task that reached its goal last (``finished``), or
+    that task said again with more to do after an earlier one ("and then ...")."""
+    return bool(finished) and task[-len(finished):] == finished
+
+
+def done_already(gone: tuple[Frame, ...], entities: Mapping[str, Entity]) -> str:
+    """Return what to say to dropping ``gone`` from a task already done: "I've already
+    brought you an apple, and I'm not doing anything now, so there's nothing to change."."""
+    done = []
+    for frame in gone:
+        verb, _, rest = describe_frame(frame, entities).partition(" ")
+        done.append(f"{_DONE.get(verb, verb)} {rest}".strip())
+    said = " and ".join(done)
+    return f"I've already {said}, and I'm not doing anything now, so there's nothing to change."

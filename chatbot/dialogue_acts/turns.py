@@ -12,7 +12,14 @@ from abc import abstractmethod
 from dataclasses import dataclass, replace
 
 from asp.view import spoken
-from chatbot.dialogue_acts.dropping import dropping_of, first_of, frames_about, put_first
+from chatbot.dialogue_acts.dropping import (
+    done_already,
+    dropping_of,
+    finished_part,
+    first_of,
+    frames_about,
+    put_first,
+)
 from chatbot.dialogue_acts.edits import edited, replaces_a_place
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
@@ -59,6 +66,9 @@ class TurnActs:
     """The task stopped or cancelled last, for "carry on"."""
     stop_asked: bool
     """The line handled last asked to stop the running task (a caller stops it)."""
+    finished: tuple[Frame, ...] = ()
+    """The frames of the task that reached its goal last (the session that runs tasks
+    says so): dropping a part of it changes nothing (dialogue_acts/dropping.py)."""
 
     @abstractmethod
     def _act(self, cleaned: str, *, correcting: bool = False) -> Reply:
@@ -159,6 +169,12 @@ class TurnActs:
         gone = frames_about(dropping.what, task, self.lexicon(), snapshot)
         if not gone:
             return None
+        if self.pending is None and finished_part(task, self.finished):
+            said = done_already(gone, spoken(snapshot))
+            if not dropping.rest:
+                return Reply(said, ReplyKind.ACK)
+            reply = self._act(dropping.rest)
+            return replace(reply, text=f"{said} {reply.text}")
         left = tuple(f for f in task if f not in gone)
         said = f"All right, I won't {describe_frames(gone, spoken(snapshot))}."
         self._stop()
