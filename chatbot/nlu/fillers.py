@@ -24,6 +24,7 @@ _HESITATION = r"(?:u+h*m+|u+h+|e+r+m*|h+m+|m{2,}|a+h+|e+h+|uhm+|huh)"
 # conversation they correct, refuse or answer.
 _MARKERS = (
     r"so+|ok(?:ay)?|k|alright|all\s+right|yeah|yep|yo|hey(?:\s+there)?|hi|hello|oh|"
+    r"(?:right|now|well|okay|ok)\s+then|good\s+(?:morning|afternoon|evening)|morning|"
     r"anyway(?:s)?|basically|now|okey\s+dokey|hey\s+(?:robot|buddy|pal|you)|(?:dear\s+)?robot|"
     r"thanks?\s+in\s+advance|thank\s+you\s+in\s+advance"
 )
@@ -49,8 +50,17 @@ _BETWEEN_COMMAS = re.compile(r",\s*(?:like|you\s+know|I\s+mean|kind\s+of|sort\s+
 _CLOSING = re.compile(
     r"(?:,?\s+|,\s*)(?:I\s+(?:guess|suppose|think)|I\s+reckon|(?:if\s+)?(?:that'?s|that\s+is|"
     r"it'?s|it\s+is)\s+(?:ok(?:ay)?|alright|fine|cool)|thanks?\s+in\s+advance|"
-    r"thank\s+you\s+in\s+advance|you\s+know|or\s+something|or\s+whatever|lol|haha+|thx)"
+    r"thank\s+you\s+in\s+advance|you\s+know|or\s+something|or\s+whatever|lol|haha+|thx|"
+    r"(?:dear|love|mate|buddy|pal|sweetie|darling)|(?:there'?s\s+)?no\s+(?:rush|hurry)|"
+    r"(?:take\s+)?your\s+time|whenever)"
     r"\s*(?=[.!?]*\s*$)", re.IGNORECASE)
+
+
+# a last sentence that only eases the request: "Bring me a coke. No rush."
+_LAST_SENTENCE = re.compile(
+    r"(?<=[.!?])\s+(?:(?:there'?s\s+)?no\s+(?:rush|hurry)|(?:take\s+)?your\s+time|"
+    r"thanks?(?:\s+(?:you|so\s+much|a\s+lot|in\s+advance))?|cheers|ta)\s*[.!]*\s*$",
+    re.IGNORECASE)
 
 
 def without_fillers(text: str) -> str:
@@ -60,7 +70,7 @@ def without_fillers(text: str) -> str:
     plain = _BETWEEN_COMMAS.sub(",", plain)
     plain = _LEADING.sub("", plain.strip())
     plain = _SENTENCE_OPENING.sub("", plain)
-    plain = _CLOSING.sub("", plain)
+    plain = _CLOSING.sub("", _LAST_SENTENCE.sub("", plain))
     plain = " ".join(plain.split()).lstrip(",;:-.! ")
     if not any(ch.isalpha() for ch in plain):
         return text

@@ -82,6 +82,16 @@ _IDIOMS = (
     (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
+    # keeping a thing in hand: "hold on to it", "hang on to the cup", "keep it in your
+    # hand": hold it (the models read "on to" as a place to put it)
+    (re.compile(r"\b(?:hold|hang)\s+on(?:\s+to|to)\b", re.IGNORECASE), "hold"),
+    (re.compile(r"\bkeep\s+(it|them|(?:the|a|an|that|this)\s+\w+)\s+(?:in\s+(?:your|one)\s+"
+                r"(?:hand|hands|gripper|grip)|with\s+you)(?:\s+(?:till|until)\s+I\s+say(?:\s+so)?)?",
+                re.IGNORECASE), r"hold \1"),
+    # a way of going to someone that names no place of its own: "take it over to Mary",
+    # "carry the bowl through to the dining room", "run it across to James"
+    (re.compile(r"\b(?:over|through|across|round|around|along|down|up)\s+(?=to\b)",
+                re.IGNORECASE), ""),
     # order in words the models read as a noun phrase ("after that give Mary a coke" made
     # "give" a noun): "then" says the same (chatbot/nlu/sequence.py)
     (re.compile(r"\bafter\s+(?:that|this)\b", re.IGNORECASE), "then"),
@@ -131,6 +141,19 @@ _IDIOMS = (
                 r"\s+(?:really\s+)?(?:fancy|fancies|(?:dying|desperate|longing|gasping)\s+for|"
                 r"craving)\b(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)",
                 re.IGNORECASE), r"\1 would like"),
+    (re.compile(r"\b(?:is|are|'s|'re|was|were|has\s+been|have\s+been)\s+(?:asking|begging|"
+                r"looking|hoping)\s+(?:me\s+|you\s+)?for\b(?=\s+(?:a|an|some|the|another|one|two|"
+                r"three|\d+)\b)", re.IGNORECASE), " would like"),
+    (re.compile(r"\b((?-i:[A-Z][a-z]+)|he|she|they|we|I)\s+(?:should|must|needs\s+to|has\s+to|"
+                r"have\s+to|ought\s+to)\s+(?:get|have|receive)\b(?=\s+(?:a|an|some|the|another|one|"
+                r"two|three|\d+)\b)", re.IGNORECASE), r"\1 would like"),
+    (re.compile(r"\bit(?:'d|\s+would|'s|\s+is)\s+be\s+(?:nice|great|lovely|good|handy|helpful)\s+"
+                r"to\s+have\b", re.IGNORECASE), "I'd like"),
+    # "I'd like an orange brought over here": bring me one
+    (re.compile(r"\b(?:I'd|I\s+would)\s+(?:like|love)\s+((?:\w+\s+){1,4}?)(?:brought|fetched|"
+                r"delivered|carried)(?:\s+(?:over|round|up|in))?(?:\s+(?:here|to\s+me))?\b",
+                re.IGNORECASE), r"please bring me \1"),
+    (re.compile(r"\b(?:get|take|grab|catch)\s+(?:a\s+)?hold\s+of\b", re.IGNORECASE), "get"),
     *_SOFTENING,
     # a hedge around where something is ("I think he's in the bedroom") still says where
     # to look first; the models read "think" as the task

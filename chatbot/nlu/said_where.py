@@ -59,6 +59,19 @@ def remember_subjects(said: tuple[SaidWhere, ...], discourse: Discourse) -> None
             discourse.remember(statement.subject)
 
 
+def remember_people_named(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> None:
+    """Keep each person named as the subject of a clause that is no command as an
+    antecedent for the command's pronouns: "Mary has been asking all morning, so take
+    *her* three oranges" (the command's own mentions, bound later, come first)."""
+    for index, sentence in enumerate(parse.sentences):
+        for word in sentence.words:
+            if not word.deprel.startswith("nsubj") or word.upos != "PROPN":
+                continue
+            mention = mention_at(sentence, word, lexicon, index)
+            if mention.top == "human" and mention.kind is MentionKind.ENTITY:
+                discourse.remember(mention)
+
+
 def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Reading:
     """Return the reading with a find of each person at the place said of them, before
     the first frame that serves them (a find of them, or a move to them, becomes that

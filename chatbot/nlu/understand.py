@@ -24,6 +24,7 @@ from chatbot.nlu.numbers import bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.person_places import with_people_located
 from chatbot.nlu.said_where import (
+    remember_people_named,
     remember_subjects,
     statements_of_place,
     subject_words,
@@ -138,6 +139,7 @@ class Understander:
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
         said_where = statements_of_place(parse, self.lexicon)
+        remember_people_named(parse, self.lexicon, discourse)
         remember_subjects(said_where, discourse)  # "Sarah is in the kitchen, bring *her* ..."
         reading = read_parse(parse, self.lexicon, discourse)
         reading = with_people_located(reading, parse, self.lexicon)

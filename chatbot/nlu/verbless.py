@@ -38,7 +38,10 @@ def _need(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     if root is None or root.text.lower() not in NEED_WORDS:
         return None
     subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
-    if not any(c.text.lower() in ("i", "we") for c in subjects):
+    speaker = any(c.text.lower() in ("i", "we") for c in subjects)
+    # "Alex is thirsty": a need of someone else's is met the same way, for them
+    needy = None if speaker else _person_wishing(sentence, root, subjects, lexicon, index, True)
+    if not speaker and needy is None:
         return None
     if any(lemma_of(c) in NEGATIONS for c in sentence.children(root.id)):
         return None  # "I'm not hungry" asks for nothing
@@ -57,8 +60,11 @@ def _need(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
         action=Action.BRING,
         particle=None,
         negated=False,
-        arguments=(Argument(wanted, None, "obj"),),
-        speaker_subject=True,
+        arguments=(
+            *(() if needy is None else (Argument(needy, None, "iobj"),)),
+            Argument(wanted, None, "obj"),
+        ),
+        speaker_subject=speaker,
         request=True,
         need=True,
     )
@@ -102,15 +108,18 @@ _PERSON_SUBJECTS = frozenset({"she", "he", "they"})
 
 
 def _person_wishing(
-    sentence: Sentence, root: Word, subjects: list[Word], lexicon: Lexicon, index: int
+    sentence: Sentence, root: Word, subjects: list[Word], lexicon: Lexicon, index: int,
+    need: bool = False,
 ) -> Mention | None:
-    """Return the person (or he / she) whose wish the sentence says, if it says one."""
+    """Return the person (or he / she) whose wish (or ``need``) the sentence says, if
+    it says one."""
     lemma = lemma_of(root)
     would = any(
         c.deprel == "aux" and c.text.lower() in ("would", "'d", "d")
         for c in sentence.children(root.id)
     )
-    if len(subjects) != 1 or not (lemma in _WISHES_OF_OTHERS or (would and lemma != "have")):
+    wish = need or lemma in _WISHES_OF_OTHERS or (would and lemma != "have")
+    if len(subjects) != 1 or not wish:
         return None
     subject = subjects[0]
     if subject.text.lower() in _PERSON_SUBJECTS:

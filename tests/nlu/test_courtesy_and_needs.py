@@ -56,8 +56,12 @@ def test_a_need_denied_asks_for_nothing(understander: Understander) -> None:
     assert not read(understander, "I'm not hungry.").frames
 
 
-def test_someone_elses_hunger_is_no_request(understander: Understander) -> None:
-    assert not read(understander, "Mary is hungry.").frames
+def test_someone_elses_hunger_is_met_for_them(understander: Understander) -> None:
+    assert frames_of(understander, "Mary is hungry.") == [("bring", "food", None, "mary")]
+
+
+def test_someone_elses_hunger_denied_asks_for_nothing(understander: Understander) -> None:
+    assert not read(understander, "Mary isn't hungry.").frames
 
 
 @pytest.mark.parametrize(

@@ -41,3 +41,26 @@ def test_a_wish_taken_up_by_one_is_one_delivery(understander: Understander, said
     [frame] = understanding.frames
     assert (frame.action, frame.object, frame.goal) == (Action.BRING, "apple", SPEAKER)
     assert not understanding.unread
+
+
+@pytest.mark.parametrize(
+    ("said", "person", "thing"),
+    [("James is asking for some water", "james", "water"),
+     ("Mary should get a coke", "mary", "coke"),
+     ("It would be nice to have the remote over here", SPEAKER, "remote"),
+     ("I'd like an orange brought over here", SPEAKER, "orange"),
+     ("Alex is thirsty", "alex", "drink")],
+)
+def test_wishes_in_other_words_are_deliveries(
+    understander: Understander, said: str, person: str, thing: str
+) -> None:
+    [frame] = understander.understand(said).frames
+    assert (frame.object, frame.goal) == (thing, person)
+
+
+def test_a_person_named_in_a_clause_that_is_no_command_is_an_antecedent(
+    understander: Understander,
+) -> None:
+    said = "Mary has been asking all morning, so would you take her three oranges"
+    [frame] = understander.understand(said).frames
+    assert (frame.object, frame.goal) == ("orange", "mary")
