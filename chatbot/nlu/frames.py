@@ -24,8 +24,8 @@ from chatbot.nlu.conflicts import contradiction, joined_places, moved_twice, two
 from chatbot.nlu.coordination import is_personal, joined_people, with_loose_conjuncts
 from chatbot.nlu.coref import Discourse, bind_slots
 from chatbot.nlu.drafts import Draft, expand, things_of
-from chatbot.nlu.parse import Parse
 from chatbot.nlu.mentions import MentionKind
+from chatbot.nlu.parse import Parse
 from chatbot.nlu.places import Argument, goes_with_someone
 from chatbot.nlu.sequence import order_between, said_after
 from chatbot.nlu.slots import (
