@@ -148,11 +148,12 @@ def encoding_path() -> Path:
 def load_domain_program() -> str:
     """Return the committed encodings (package data): the domain, control.lp,
     bound.lp (the lower bound on plan length), travel.lp (room-level travel, used only
-    where the planner asks for it) and order.lp (the order a person stated)."""
+    where the planner asks for it), order.lp (the order a person stated) and visit.lp
+    (the places the robot passes on its way)."""
     folder = encoding_path().parent
     return "\n".join(
         (folder / name).read_text(encoding="utf-8")
-        for name in ("domain.lp", "control.lp", "bound.lp", "travel.lp", "order.lp")
+        for name in ("domain.lp", "control.lp", "bound.lp", "travel.lp", "order.lp", "visit.lp")
     )
 
 

@@ -8,11 +8,15 @@ from typing import Any
 from asp.goals import Goal, Wanted
 
 
-def goal_to_json(goal: Goal, met_from: Sequence[int | None] = ()) -> dict[str, Any]:
+def goal_to_json(
+    goal: Goal, met_from: Sequence[int | None] = (), passed_at: Sequence[int | None] = ()
+) -> dict[str, Any]:
     """Return each condition as {pred, thing, target}: the thing is the Wanted it is
     about (its type, count, the one entity if named, and its qualities), and, given
     ``met_from``, the plan step from which it holds. ``order`` lists the (first, then)
-    pairs of condition numbers the person put in order."""
+    pairs of condition numbers the person put in order. The waypoints follow the
+    conditions, marked "waypoint", with the step the plan passes each (``passed_at``)
+    as their "met_from_step"."""
     number = {condition.subject: k for k, condition in enumerate(goal.conditions)}
     data: dict[str, Any] = {
         "conditions": [
@@ -26,6 +30,14 @@ def goal_to_json(goal: Goal, met_from: Sequence[int | None] = ()) -> dict[str, A
             for k, condition in enumerate(goal.conditions)
         ],
     }
+    for k, waypoint in enumerate(goal.waypoints):
+        data["conditions"].append({
+            "pred": waypoint.pred.value,
+            "thing": wanted_to_json(goal.wanted_by_key(waypoint.subject)),
+            "target": waypoint.target,
+            "waypoint": True,
+            **({"met_from_step": passed_at[k]} if passed_at else {}),
+        })
     if goal.order:
         data["order"] = [[number[first], number[then]] for first, then in goal.order]
     return data

@@ -111,6 +111,10 @@ class Goal:
     order: tuple[tuple[str, str], ...] = ()
     """(first, then): the condition of subject ``first`` holds before that of ``then``
     does, as the person said ("give me the water, then the apple")."""
+    waypoints: tuple[Condition, ...] = ()
+    """Where the robot goes on the way, in turn, before it ends where its own condition
+    says: "go to the kitchen, then come back to me" passes the kitchen (each holds at
+    some step, after the one before; none need hold at the end)."""
 
     def __post_init__(self) -> None:
         keys = [w.key for w in self.wanted]
@@ -123,12 +127,27 @@ class Goal:
                 raise GoalError(f"nothing is wanted under the name {subject!r}")
         if not self.conditions:
             raise GoalError("there is nothing to do")
+        if self.waypoints and not any(c.subject == ROBOT for c in self.conditions):
+            raise GoalError("a way through places needs a place where the robot ends")
+        if any(w.subject != ROBOT or w.target is None for w in self.waypoints):
+            raise GoalError("only the robot passes places on its way")
         total = sum(w.count for w in self.wanted)
         if total > MAX_COUNT:
             raise GoalError(_too_many(total))
 
     def wanted_by_key(self, key: str) -> Wanted:
         return next(w for w in self.wanted if w.key == key)
+
+    def waypoint_facts(self) -> tuple[Fact, ...]:
+        """Return the facts of the waypoints, in turn (inRoom(robot, kitchen))."""
+        return tuple(Fact(w.pred, (ROBOT, w.target or "")) for w in self.waypoints)
+
+    def past_waypoint(self, state: Iterable[object]) -> Goal:
+        """Return the goal without its next waypoint if ``state`` (facts) has the robot
+        there: one waypoint a step, as the robot passes them in turn."""
+        if self.waypoints and self.waypoint_facts()[0] in set(state):
+            return replace(self, waypoints=self.waypoints[1:])
+        return self
 
 
 def make_goal(
@@ -164,6 +183,7 @@ class _GoalBuilder:
         self.robot_room: str | None = None  # last move target, hint for later gets
         self.stage = 0  # how many "then"s the frames so far said
         self.stage_of: dict[str, int] = {}  # condition key -> the stage it was said in
+        self.waypoints: list[Condition] = []  # earlier moves of a run of moves
 
     def goal(self) -> Goal:
         self.merge_alike()
@@ -176,6 +196,7 @@ class _GoalBuilder:
             assumptions=tuple(h for k, h in self.hints.items() if k in self.conditions),
             speaker=self.view.snapshot.speaker,
             order=self.order(),
+            waypoints=tuple(self.waypoints) if ROBOT in self.conditions else (),
         )
 
     def merge_alike(self) -> None:
@@ -261,8 +282,10 @@ class _GoalBuilder:
             raise GoalError(f"what should I {frame.action.value}? The command names nothing")
         if frame.action is not Action.GET or frame.goal is not None:
             # "Go to the kitchen and bring me a coke": the robot ends up elsewhere, so
-            # the earlier move only says where to look (kept in robot_room).
+            # the earlier move only says where to look (kept in robot_room), and so do
+            # the moves before it.
             self.conditions.pop(ROBOT, None)
+            self.waypoints.clear()
         if frame.action is Action.FIND and self._is_person(frame.object):
             self.add_find_person(frame)
             return
@@ -332,8 +355,11 @@ class _GoalBuilder:
         else:
             raise GoalError(f"I cannot go to {self.view.label(target)}")
         self.wanted[ROBOT] = Wanted(ROBOT, "robot", entity=ROBOT)
-        # A later move replaces an earlier one: only where the robot ends up counts.
-        self.conditions.pop(ROBOT, None)
+        # A later move makes the earlier one a place on the way ("go to the kitchen,
+        # then come back to me"); where the robot ends up is the last one's.
+        earlier = self.conditions.pop(ROBOT, None)
+        if earlier is not None and earlier.target not in (None, target):
+            self.waypoints.append(earlier)
         self.conditions[ROBOT] = Condition(pred, ROBOT, target)
 
     def add_find_person(self, frame: Frame) -> None:

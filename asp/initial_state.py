@@ -142,6 +142,7 @@ class _Builder:
         init, domains = frozenset(self.init), self.domains()
         if not everything:
             goal_atoms = [a for r in requirements for a in r.candidates]
+            goal_atoms += self.goal.waypoint_facts()  # the rooms on the way stay
             init, domains = prune(init, domains, goal_atoms)
         return Problem(
             domains=MappingProxyType(domains),

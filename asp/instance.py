@@ -108,6 +108,21 @@ def instance_facts(
             yield symbols.predicate("cand", k, symbols.atom_symbol(candidate))
     for earlier, later in stated_order(problem):
         yield symbols.predicate("order", earlier, later)
+    yield from _waypoints(problem)
+
+
+def _waypoints(problem: Problem) -> Iterator[clingo.Symbol]:
+    """Yield waypoint(V, F) for the places the robot passes in turn (V from 1), and
+    after_waypoints(K) for its own goal row, met only once it has passed them all
+    (asp/encodings/visit.lp)."""
+    facts = problem.goal.waypoint_facts()
+    if not facts:
+        return
+    for number, fact in enumerate(facts, start=1):
+        yield symbols.predicate("waypoint", number, symbols.atom_symbol(fact))
+    for k, requirement in enumerate(problem.requirements):
+        if requirement.key == ROBOT:
+            yield symbols.predicate("after_waypoints", k)
 
 
 def stated_order(problem: Problem) -> list[tuple[int, int]]:
@@ -138,6 +153,7 @@ def stops(problem: Problem) -> frozenset[str]:
     places: set[str] = set(problem.domains.get(Kind.HUMAN, ()))
     facts = [fact_of(a) for a in problem.init]
     facts += [fact_of(c) for r in problem.requirements for c in _ends(problem, r.candidates)]
+    facts += problem.goal.waypoint_facts()
     for fact in facts:
         if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
             places.add(str(fact.args[1]))

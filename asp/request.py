@@ -69,3 +69,19 @@ def met_from(problem: Problem, steps: Sequence[PlanStep]) -> list[int | None]:
             first -= 1
         out.append(first)
     return out
+
+
+def passed_at(problem: Problem, steps: Sequence[PlanStep]) -> list[int | None]:
+    """Return, for each waypoint of the goal in turn, the first step at which the robot
+    is there after the waypoint before it (None: never)."""
+    states = [problem.init, *(step.expected_state_after for step in steps)]
+    out: list[int | None] = []
+    after = 0
+    for fact in problem.goal.waypoint_facts():
+        step = next((t for t in range(after, len(states)) if fact in states[t]), None)
+        out.append(step)
+        if step is None:
+            after = len(states)
+        else:
+            after = step + 1
+    return out

@@ -109,10 +109,20 @@ def until_met(shown: list[clingo.Symbol], h: int, goals: set[int]) -> list[cling
     no way on under control.lp's rules (the next step must use it), so they go.
     """
     met: dict[int, set[int]] = {}
+    passed: dict[int, int] = {}  # waypoint -> the first step it was passed at (visit.lp)
+    robot_goal_k: int | None = None
     for s in shown:
         if s.name == "met":
             met.setdefault(s.arguments[1].number, set()).add(s.arguments[0].number)
-    end = min((t for t, holding in met.items() if goals <= holding), default=h)
+        elif s.name == "passed":
+            number, t = s.arguments[0].number, s.arguments[1].number
+            passed[number] = min(t, passed.get(number, t))
+        elif s.name == "after_waypoints":
+            robot_goal_k = s.arguments[0].number
+    # The robot's own goal may hold before it went its way: it is met once it has.
+    way_done = passed[max(passed)] if passed and robot_goal_k in goals else 0
+    end = min((t for t, holding in met.items() if goals <= holding and t >= way_done),
+              default=h)
     return sorted(
         (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"
          and s.arguments[1].number <= end),

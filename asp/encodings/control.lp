@@ -41,7 +41,8 @@ near_used(L,t) :- occurs(A,t), pre(A,isNear(robot,L)).
 :- occurs(moveTo(L,_),t-1), acted(t), not near_used(L,t).
 
 % Going through a door and straight back changes nothing a later step could need.
-:- occurs(moveIn(R2,R1,_),t-1), occurs(moveIn(R1,R2,_),t).
+% (Unless the room is a waypoint, visit.lp: "go to the kitchen, then come back".)
+:- occurs(moveIn(R2,R1,_),t-1), occurs(moveIn(R1,R2,_),t), not waypoint_room(R2).
 
 % Twins are assumed instances nobody can tell apart (same type, same facts, same
 % place): the first twin is always found first, so no plan is tried twice with the
@@ -64,7 +65,7 @@ opened(t) :- opened(t-1).
 moved_in(t) :- occurs(moveIn(_,_,_),t).
 run_start(t) :- moved_in(t), not moved_in(t-1).
 1 { heading(T,t) : hop(R1,T,_) } 1 :- occurs(moveIn(_,R1,_),t), run_start(t), not opened(t).
-heading(T,t) :- heading(T,t-1), moved_in(t).
+heading(T,t) :- heading(T,t-1), moved_in(t), not run_start(t).
 :- occurs(moveIn(R2,R1,_),t), heading(T,t), not hop(R1,T,R2).
 :- heading(T,t-1), acted(t), not moved_in(t), not opened(t), not holds(inRoom(robot,T),t-1).
 

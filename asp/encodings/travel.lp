@@ -40,8 +40,9 @@ del(isNear(robot,L1),t) :- occurs(travel(_,_,_),t), holds(isNear(robot,L1),t-1).
 % A trip, like a moveTo, is only worth making for what is done at its place next.
 :- occurs(travel(L,_,_),t-1), acted(t), not near_used(L,t).
 % Two trips in a row are one trip; a trip into a room and a moveTo there are one too.
-:- occurs(goTo(_,_),t-1), occurs(goTo(_,_),t).
-:- occurs(goTo(_,_),t-1), occurs(travel(_,_,_),t).
+% (Unless the room is a waypoint, visit.lp.)
+:- occurs(goTo(R,_),t-1), occurs(goTo(_,_),t), not waypoint_room(R).
+:- occurs(goTo(R,_),t-1), occurs(travel(_,_,_),t), not waypoint_room(R).
 :- occurs(goTo(R,_),t-1), occurs(moveTo(_,R),t).
 
 #minimize { D-1,t : occurs(goTo(R2,R1),t), route(R1,R2,D);

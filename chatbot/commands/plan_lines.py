@@ -17,7 +17,7 @@ from typing import Any
 from asp.goal_json import goal_to_json
 from asp.goals import GoalError
 from asp.planner import Planner
-from asp.request import met_from, plan_problem
+from asp.request import met_from, passed_at, plan_problem
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import FrameError
@@ -49,7 +49,9 @@ def run_lines(
             continue
         line = {"text": text, **result.to_json()}
         line["frames"] = [frame.to_json() for frame in frames]
-        line["goal"] = goal_to_json(problem.goal, met_from(problem, result.steps))
+        line["goal"] = goal_to_json(
+            problem.goal, met_from(problem, result.steps), passed_at(problem, result.steps)
+        )
         _print(line)
     return 0
 

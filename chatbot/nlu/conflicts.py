@@ -187,6 +187,8 @@ def moved_twice(frames: Sequence[Frame], mentions: Sequence[SlotMentions]) -> Pr
         if _negated(frame) or said.object is None:
             continue
         earlier = placed.get(frame.object)
+        if earlier is not None and _told_apart(earlier[1], frame):
+            continue  # "the blue book on the desk and the red one on the table"
         same_one = said.object.kind is MentionKind.PRONOUN or is_one_thing(said.object)
         if earlier is not None and same_one and earlier[1].goal != frame.goal:
             where = [_place_name(earlier[1].goal), _place_name(frame.goal)]
@@ -196,6 +198,16 @@ def moved_twice(frames: Sequence[Frame], mentions: Sequence[SlotMentions]) -> Pr
         if earlier is None and single:
             placed[frame.object] = (index, frame)
     return None
+
+
+def _told_apart(first: Frame, second: Frame) -> bool:
+    """Return True when the two frames' things differ in a quality both say."""
+    def qualities(frame: Frame) -> dict[object, object]:
+        assert frame.object is not None
+        return {m.attr: m.value for m in frame.modifiers_of(frame.object)
+                if m.attr in (Attr.COLOUR, Attr.SIZE, Attr.OWNER)}
+    one, other = qualities(first), qualities(second)
+    return any(one[attr] != other[attr] for attr in one.keys() & other.keys())
 
 
 def _place_name(name: str | None) -> str:

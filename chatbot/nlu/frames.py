@@ -133,14 +133,21 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             # "go with Robin", "come with me": following or guiding, not a move
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, f"{clause.lemma} with"))
             continue
-        draft = _roles(clause)
+        legs = _legs(_roles(clause), parse)
+        draft = legs[0]
+        either = _either_place(draft, parse, len(frames))
+        if either is not None:  # "go to the kitchen or the study": which?
+            problems.append(either)
+            legs = [draft] = [replace(draft, goal=replace(draft.goal, conjuncts=()))]
         things = things_of(draft)
         people = sorted(draft.recipients, key=lambda m: m.head)
         twice = two_goals(draft.action, things, draft.goals, people, len(frames))
         if twice is not None:
             problems.append(twice)
         last_thing: int | None = None  # the head of the clause's previous object
-        for slots in expand(draft, one=twice is not None):
+        for leg, slots in ((leg, slots) for leg in legs for slots in expand(leg)):
+            if leg is not draft:
+                draft, then = leg, True  # "go to the kitchen, then the bedroom"
             resolved = _one_of_nothing_unsaid(bind_slots(slots, draft.action, discourse))
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
@@ -165,6 +172,45 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         if conflict is not None:
             problems.append(conflict)
     return Reading(tuple(frames), tuple(mentions), tuple(problems), wished)
+
+
+def _legs(draft: Draft, parse: Parse) -> list[Draft]:
+    """Return a move to several places said in turn as one move to each, in word order
+    ("go to the bedroom, then the guest bedroom", "go to the sofa then to the bed"):
+    the robot passes each (asp/goals.py makes the earlier ones waypoints). Places
+    joined by "or" stay one move, and its question."""
+    if draft.action is not Action.MOVE or draft.objects:
+        return [draft]
+    places = sorted(
+        {id(a): a for a in (draft.goal, *draft.goals) if a is not None and a.case != "there"
+         and a.mention.top in ("room", "furniture", "human")}.values(),
+        key=lambda a: a.mention.head,
+    )
+    if len(places) < 2 or len({a.mention.name for a in places}) < len(places):
+        return [draft]
+    sentence = parse.sentences[draft.clause.sentence]
+    for before, after in zip(places, places[1:], strict=False):
+        said = {sentence.word(i).text.lower() for i in range(before.mention.head, after.mention.head)}
+        if "or" in said or not said & _NEXT_LEG or (after.case or "to") not in ("to", "into"):
+            return [draft]  # "go to Mary in the bedroom": where she is, no second leg
+    return [replace(draft, goal=place, goals=[place]) for place in places]
+
+
+# Words between the places of one move that say it goes on to the next.
+_NEXT_LEG = frozenset({"then", "and", ",", "after", "afterwards", "next", "finally"})
+
+
+def _either_place(draft: Draft, parse: Parse, index: int) -> Problem | None:
+    """Return the question of a move to one place or another, None if it is no such."""
+    goal = draft.goal
+    if draft.action is not Action.MOVE or goal is None or not goal.conjuncts:
+        return None
+    sentence = parse.sentences[draft.clause.sentence]
+    between = range(goal.mention.head, goal.conjuncts[-1].head)
+    if not any(sentence.word(i).text.lower() == "or" for i in between):
+        return None
+    places = " or ".join(f"to the {m.text}" for m in (goal.mention, *goal.conjuncts))
+    return Problem(ProblemKind.TWO_GOALS, "", index, "route", places)
 
 
 def _wishes_taken_up(

@@ -82,6 +82,21 @@ _IDIOMS = (
     (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
+    # going somewhere in other words: "park yourself next to the nightstand", "position
+    # yourself by the sofa", "get yourself over to the kitchen"
+    (re.compile(r"\b(?:park|position|place|plant|station|get)\s+yourself\b(?:\s+over)?",
+                re.IGNORECASE), "go"),
+    # "have a look in the dining room for an orange", "take a look around the kitchen for"
+    (re.compile(r"\b(?:have|take)\s+a\s+(?:quick\s+|good\s+)?(?:look|peek|peep|gander|"
+                r"search)(?:\s+around)?\b", re.IGNORECASE), "look"),
+    # everywhere / all over the house: where to look is left to the robot
+    (re.compile(r"\s+(?:everywhere|all\s+over(?:\s+the\s+(?:house|place|flat|home))?|"
+                r"around\s+the\s+(?:house|flat|home)|high\s+and\s+low)(?=\s*(?:[,.!?]|$))",
+                re.IGNORECASE), ""),
+    # sizes as compounds: "the medium-sized bowl", "a large-ish cup"
+    (re.compile(r"\b(small|medium|big|large|little)(?:-|\s)(?:sized|size|ish)\b", re.IGNORECASE),
+     r"\1"),
+    (re.compile(r"\bhalf\s+a\s+dozen\b", re.IGNORECASE), "six"),
     # keeping a thing in hand: "hold on to it", "hang on to the cup", "keep it in your
     # hand": hold it (the models read "on to" as a place to put it)
     (re.compile(r"\b(?:hold|hang)\s+on(?:\s+to|to)\b", re.IGNORECASE), "hold"),

@@ -138,6 +138,13 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
         )
     chunk = _chunk(sentence, word)
     found = _longest_known(sentence, chunk, word, lexicon)
+    if found is None and lower in ("one", "ones") and word.upos in ("NUM", "NOUN", "PRON"):
+        # "the red one", "the big ones": a thing said before, with what tells it apart
+        one = Mention(MentionKind.PRONOUN, word.text, index, word.id, plural=lower == "ones")
+        leftovers = tuple(i for i in chunk if i != word.id)
+        return _determiner_before(
+            _with_attributes(one, sentence, word, leftovers, lexicon), sentence, chunk[0]
+        )
     if found is None or (word.id not in found[0] and nearest_word(word.text, lexicon)):
         # "the kitchen tabel" is no kitchen: the head is a slip (spelling.py mends it)
         return _unknown(sentence, word, chunk, lexicon, index)
