@@ -17,7 +17,7 @@ from chatbot.nlu.frames import Reading
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import ProblemKind
 from chatbot.nlu.spelling import slips_between
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, colour_of, number_value, size_of
 
 _KIND_WORD = re.compile(r"[a-z]{3,24}")
 
@@ -42,15 +42,28 @@ def _kind_of(
     if slot != "object" or frame is None or not 0 <= frame < len(reading.mentions):
         return None
     mention = reading.mentions[frame].object
-    if mention is None or len(mention.text.split()) != 1:
-        return None
-    if not 0 <= mention.sentence < len(parse.sentences):
+    if mention is None or not 0 <= mention.sentence < len(parse.sentences):
         return None
     word = parse.sentences[mention.sentence].word(mention.head)
-    lemma = (word.lemma or word.text).lower()
+    said = mention.text.lower().split()
+    if word.text.lower() not in said or not all(_attribute(w) for w in said if w != word.text.lower()):
+        return None  # one unknown noun, with a number, colour or size at most ("two towels")
+    lemma = _kind_word(word.text.lower(), (word.lemma or word.text).lower())
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):
         return None
     return lemma
+
+
+def _attribute(word: str) -> bool:
+    return bool(colour_of(word) or size_of(word)) or number_value([word]) is not None
+
+
+def _kind_word(text: str, lemma: str) -> str:
+    """Return the lemma where the typed word is it or a regular plural of it, else the
+    word as typed: the lemmatizer, never shown the word, may cut it ("charger" as
+    "charge"), and a kind the typed word is not a form of would not name it."""
+    plurals = {lemma, lemma + "s", lemma + "es", lemma[:-1] + "ies" if lemma.endswith("y") else ""}
+    return lemma if text in plurals else text
 
 
 def slip_of_a_kind(word: str, lexicon: Lexicon) -> str | None:

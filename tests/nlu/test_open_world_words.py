@@ -99,3 +99,15 @@ def test_a_plan_reply_carries_the_goal_it_planned() -> None:
         reply = Dialogue(kb, load_parser(), Planner()).handle("give Mary a coke")
     assert reply.goal is not None
     assert [(c.pred.value, c.target) for c in reply.goal.conditions] == [("isHeld", "mary")]
+
+
+def test_a_new_kind_the_lemmatizer_cuts_short_is_the_word_as_typed(
+    understander: Understander,
+) -> None:
+    result = read(understander, "can you find a charger")
+    assert result.error is None and result.new_kinds == ("charger",)
+
+
+def test_a_new_kind_with_a_number_is_still_a_kind(understander: Understander) -> None:
+    result = read(understander, "bring me two towels")
+    assert result.error is None and result.new_kinds == ("towel",)
