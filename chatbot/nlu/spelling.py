@@ -73,7 +73,14 @@ def _slip_of(typed: str, lexicon: Lexicon) -> str | None:
         joined = run_together(word, lexicon)
         if joined is not None:
             return joined
-    return _nearest(word, known_words(lexicon) | FRAME_WORDS)
+    return _nearest(word, known_words(lexicon) | FRAME_WORDS | phrase_words(lexicon))
+
+
+def phrase_words(lexicon: Lexicon) -> frozenset[str]:
+    """Return the words of the lexicon's phrases of several words ("livng room": the
+    "living" of "living room")."""
+    phrases = (*lexicon.type_words, *lexicon.entity_words)
+    return frozenset(w for p in phrases if " " in p for w in p.split() if w.isalpha())
 
 
 def slips_between(typed: str, known: str, most: int) -> int:

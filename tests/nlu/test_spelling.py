@@ -105,3 +105,7 @@ def test_real_words_the_robot_has_no_use_for_stay() -> None:
 
 def test_the_word_list_holds_no_swapped_frame_words() -> None:
     assert "teh" not in english_words() and "the" in english_words()
+
+
+def test_a_slip_in_a_word_of_a_longer_name_is_mended() -> None:
+    assert mended_slips("go to the livng room", lexicon())[0] == "go to the living room"
