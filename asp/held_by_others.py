@@ -10,10 +10,9 @@ for them cannot succeed. What the person meant decides what the robot does:
   assumes one at the likeliest place as ever, and the robot says that the one it knows
   of is with Mary, so the search and its report are not a surprise.
 
-The parser marks pronouns and bare nouns alike with no determiner; both read as a
-reference here. A bare "bring me coke" then hears who has the coke and how to ask for
-another, which is true and costs one more line, rather than a search the person may
-not have wanted.
+A bare noun ("bring me coke", "bring me cokes") is indefinite, as "some coke" is: the
+parser says so with an indefinite determiner, and the robot looks for another. A
+pronoun ("it", "them") has no determiner of its own, and reads as a reference here.
 """
 
 from __future__ import annotations
@@ -164,7 +163,8 @@ def _holders(wanted: Wanted, goal: Goal, view: KnowledgeView) -> tuple[str, ...]
 
 
 def _definite(wanted: Wanted, frames: tuple[Frame, ...]) -> bool:
-    """Return True unless a frame about the thing says "a", "some", "another" or a number."""
+    """Return True unless a frame about the thing says "a", "some", "another" (or is a
+    bare "coke", which the parser calls indefinite) or a number: "it" says none."""
     for frame in frames:
         if frame.object not in (wanted.key, wanted.type):
             continue

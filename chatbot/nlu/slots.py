@@ -160,4 +160,14 @@ def attribute_modifiers(
             out.append(Modifier(Attr.OWNER, name, owner.name))
     if mention.kind is MentionKind.TYPE and mention.determiner is not None:
         out.append(Modifier(Attr.DETERMINER, name, mention.determiner.value))
+    elif _bare(mention):
+        # a bare noun ("bring me coke", "cokes") is indefinite, as "some coke" is; said
+        # so, it is not read as a reference to a known one (asp/held_by_others.py)
+        out.append(Modifier(Attr.DETERMINER, name, "indefinite"))
     return out
+
+
+def _bare(mention: Mention) -> bool:
+    """Return True for a kind said with no determiner, number, owner or "no"."""
+    plain = mention.number is None and mention.owner is None and not mention.negated
+    return mention.kind is MentionKind.TYPE and mention.determiner is None and plain
