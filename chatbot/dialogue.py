@@ -28,6 +28,15 @@ from asp.view import KnowledgeView, spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, without_instead
+from chatbot.dialogue_acts.remark_replies import remark_reply
+from chatbot.dialogue_acts.remarks import (
+    Piece,
+    asks_nothing,
+    command_text,
+    only_chat,
+    pieces_of,
+    remarks_in,
+)
 from chatbot.dialogue_acts.turns import Pending, TurnActs
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
@@ -64,7 +73,7 @@ from chatbot.nlu.new_kinds import new_kinds_text
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_quality_chosen
 from chatbot.nlu.spelling import correction_text
-from chatbot.nlu.statements import Statement, statement_of
+from chatbot.nlu.statements import Statement, note_mentions, statement_of
 from chatbot.nlu.teach import (
     introduce_person,
     learn,
@@ -113,8 +122,11 @@ class Dialogue(TurnActs):
         self.caveat, self.sought, self.stopped = "", (), ()
         self.discourse.forget()
 
-    def _act(self, cleaned: str, *, correcting: bool = False) -> Reply:
-        """Return the reply to a line with no lead-in and no small talk."""
+    def _act(self, cleaned: str, *, correcting: bool = False, remarks_off: bool = False) -> Reply:
+        """Return the reply to a line with no lead-in and no small talk.
+
+        ``remarks_off``: the line is what was left of one once its remarks were taken off.
+        """
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -128,7 +140,13 @@ class Dialogue(TurnActs):
             frames, self.stopped = self.stopped, ()
             return self.check_and_plan(frames)
         lexicon = self.lexicon()
-        if self.pending is not None:
+        if self.pending is not None and gist is Gist.OTHER and only_chat(
+            pieces_of(cleaned, lexicon)
+        ):
+            # "hmm, let me think" to "Which book?": the question stays open, asked again
+            return Reply(f"{remark_reply(pieces_of(cleaned, lexicon))} "
+                         f"{self.pending.question.question}", ReplyKind.ACK)
+        if self.pending is not None and not remarks_off:  # the whole line was no answer
             reply = self._answer(cleaned, gist, lexicon)
             if reply is not None:
                 return reply
@@ -158,7 +176,16 @@ class Dialogue(TurnActs):
         statement = statement_of(cleaned, lexicon, self.discourse)
         if statement is not None:
             return self._learn(statement)
-        return self._command(cleaned, lexicon)
+        pieces = pieces_of(cleaned, lexicon)
+        if asks_nothing(pieces):
+            return self._remark(pieces, lexicon)
+        asked = command_text(cleaned, pieces)
+        if remarks_in(pieces) and asked and not remarks_off:
+            for piece in remarks_in(pieces):  # "James looks tired, get him a coke"
+                note_mentions(piece.text, lexicon, self.discourse)
+            # "I think Mary was watching TV, so try the lounge": a hint, read as one
+            return self._act(asked, correcting=correcting, remarks_off=True)
+        return self._command(asked, lexicon)
 
     def lexicon(self) -> Lexicon:
         """Return the lexicon of what the KB knows now (it learns names as we talk)."""
@@ -432,13 +459,25 @@ class Dialogue(TurnActs):
         lesson = learn(self.kb, statement)
         remember(self.discourse, lesson, self.kb.snapshot())
         said = lesson_text(lesson)
-        if statement.rest:
-            reply = self._command(statement.rest, self.lexicon())
+        lexicon = self.lexicon()
+        rest = pieces_of(statement.rest, lexicon) if statement.rest else ()
+        for piece in remarks_in(rest):  # "she's staying with us": said, nothing asked
+            note_mentions(piece.text, lexicon, self.discourse)
+        if rest and not asks_nothing(rest):
+            reply = self._command(command_text(statement.rest, rest), lexicon)
             return replace(reply, text=f"{said} {reply.text}".strip())
         if not lesson.learned:
             return Reply(said or "I can only remember where things and people are.",
                          ReplyKind.CANNOT)
         return Reply(said, ReplyKind.ACK)
+
+    def _remark(self, pieces: tuple[Piece, ...], lexicon: Lexicon) -> Reply:
+        """Return the acknowledgement of a line that asks nothing ("Mary's gone to bed",
+        "you're doing great", "is it raining"): its names are referents all the same."""
+        for piece in pieces:
+            note_mentions(piece.text, lexicon, self.discourse)
+        asked = f" {self.pending.question.question}" if self.pending is not None else ""
+        return Reply(f"{remark_reply(pieces)}{asked}", ReplyKind.ACK)
 
     def _take_hint(self, hint: Hint) -> Reply:
         """Return the acknowledgement of "it's in the cupboard" while the task searches.

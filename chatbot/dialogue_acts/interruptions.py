@@ -17,7 +17,8 @@ from chatbot.nlu.answers import words_of
 from kb.lexicon import verb_action
 
 _STOPPING = ("stop", "halt", "drop that", "drop it", "forget that", "scrap that",
-             "change of plan", "change of plans", "stop that", "stop it")
+             "change of plan", "change of plans", "stop that", "stop it", "never mind that",
+             "never mind", "nevermind", "forget it", "cancel that", "forget about it")
 """Lead-ins that stop the task; only before more words (alone, "stop" is a cancel)."""
 _PAUSING = ("no wait", "oh wait", "wait a second", "wait a minute", "wait a sec", "wait",
             "hold on", "hang on", "one moment", "one sec", "sorry", "sry", "oops", "hmm",

@@ -51,7 +51,9 @@ def subject_at(
         if owner is None:
             return None
         index += 1
-    elif word in ("i",) and index + 1 < len(words) and lowers[index + 1] in ("am", "'m"):
+    elif word in ("i", "we") and index + 1 < len(words) and lowers[index + 1] in (
+        "am", "'m", "are", "'re"
+    ):  # "I'm in the kitchen", "we're in the living room": the speaker
         return Told(Phrase(Sense(SPEAKER, "human", True), index)), index + 1
     elif word in ("she", "he", "it", "they"):
         return _pronoun_subject(word, index, lexicon, scratch)

@@ -34,7 +34,18 @@ PLACING_VERBS = frozenset(
     {
         "left", "leave", "leaves", "put", "puts", "placed", "dropped", "set", "forgot",
         "keep", "keeps", "kept", "stored", "stores", "hid", "hides", "stashed", "threw",
+        "took", "taken", "brought", "carried", "moved", "dumped", "stuck", "popped",
+        "tucked", "parked", "stacked", "hung", "find", "see",
     }
+)
+# Verbs of putting a thing that a speaker says of themself ("I left my cup on the desk",
+# "you'll find the cups in the cupboard"): their thing is what the fact is about.
+SPEAKER_SUBJECTS = frozenset({"i", "we", "you"})
+# What a speaker's placing verb may have before it ("I've just put", "you'll find").
+SPEAKER_AUXILIARIES = frozenset(
+    {"'ve", "have", "had", "'d", "just", "already", "probably", "think", "'ll", "will",
+     "can", "could", "should", "might", "may", "must", "always", "usually", "normally",
+     "often", "sometimes", "also", "recently", "earlier", "accidentally"}
 )
 
 # Longest first: "next to" before "to", "in front of" before "in".
@@ -105,5 +116,11 @@ TRAILING = frozenset(
         "now", "too", "again", "already", "still", "probably", "today", "right", "i",
         "think", "please", "though", "then", "as", "well", "at", "the", "moment", "anyway",
         "somewhere", "i'm", "sure", "by", "way", "either", "also", "currently", "maybe",
+        # who is there too ("Emma is in the study with me")
+        "with", "me", "us", "him", "her", "them",
+        # when ("in the evening", "since yesterday", "earlier")
+        "in", "since", "yesterday", "earlier", "tonight", "evening", "morning", "afternoon",
+        "night", "usually", "normally", "always", "all", "day", "for", "ages", "last",
+        "week", "this", "a", "while", "ago", "often", "sometimes", "lately", "before",
     }
 )

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from chatbot.nlu.answers import longest_at
+from chatbot.nlu.answers import Phrase, longest_at
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.statement_phrases import (
@@ -35,6 +35,8 @@ from chatbot.nlu.statement_words import (
     PLACING_VERBS,
     POSSESSIVES,
     RELATIONS,
+    SPEAKER_AUXILIARIES,
+    SPEAKER_SUBJECTS,
     STATE_VERBS,
 )
 from chatbot.nlu.told import (
@@ -47,7 +49,7 @@ from chatbot.nlu.told import (
     with_place,
 )
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, plural_of, singulars_of, verb_action
+from kb.lexicon import Lexicon, Sense, plural_of, singulars_of, verb_action
 
 _SENTENCE_END = re.compile(r"(?<=[.!?;])\s+|[.!?;]+$")
 _CLAUSE_CUT = re.compile(r",\s*|\s+(?:and|but|while|whereas)\s+", re.IGNORECASE)
@@ -170,6 +172,9 @@ def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> lis
     there = _there_is(words, lexicon, scratch, said)
     if there is not None:
         return there
+    speaker = _speaker_placed(words, lexicon, scratch, said)
+    if speaker is not None:
+        return speaker
     subject = subject_at(words, 0, lexicon, scratch)
     if subject is None:
         return []
@@ -189,6 +194,29 @@ def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> lis
         return []
     for fact in placed:
         remember_told(scratch, fact)
+    return placed
+
+
+def _speaker_placed(
+    words: list[Word], lexicon: Lexicon, scratch: Discourse, said: str
+) -> list[Told] | None:
+    """ "I left my cup on the desk", "we keep the beer in the cupboard", "you'll find the
+    cups in the cupboard": the thing put is told about (the speaker is no subject here)."""
+    subject = words[0].lower.split("'")[0] if words else ""  # "I", "we've", "you'll"
+    if subject not in SPEAKER_SUBJECTS:
+        return None
+    index = 1
+    while index < len(words) and words[index].lower in SPEAKER_AUXILIARIES:
+        index += 1
+    if index >= len(words) or words[index].lower not in PLACING_VERBS:
+        return None
+    if subject != "you" and words[index].lower in ("find", "see"):
+        return None  # "I see the cup on the table" tells of no place put
+    speaker = Told(Phrase(Sense(SPEAKER, "human", True), 0))
+    placed = _left_thing(words, index + 1, speaker, lexicon, scratch, said)
+    if placed:
+        for fact in placed:
+            remember_told(scratch, fact)
     return placed
 
 
@@ -239,6 +267,10 @@ def _there_at(lowers: list[str]) -> tuple[int, int] | None:
     for index, word in enumerate(lowers[:-1]):
         if word in ("there", "ther", "thre") and lowers[index + 1] in COPULAS:
             return index, index + 2
+        if word == "there" and lowers[index + 2 : index + 3] == ["be"] and lowers[
+            index + 1
+        ] in ADVERBS:  # "there should be a beer in the fridge"
+            return index, index + 3
         if word in ("theres", "therere"):
             return index, index + 1
     return None
@@ -302,8 +334,9 @@ def _placed(
     index, verbal = end, False
     while index < len(words) and lowers[index] not in PLACE_PREPOSITIONS:
         word = lowers[index]
-        if word in PLACING_VERBS and told.thing is not None or word in PLACING_VERBS and (
-            told.new_name is not None
+        passive = index + 1 < len(words) and _is_preposition_at(lowers, index + 1)
+        if word in PLACING_VERBS and not passive and (
+            told.thing is not None or told.new_name is not None
         ):
             return _left_thing(words, index + 1, told, lexicon, scratch, said)
         if not _is_verbal(word, lexicon):
@@ -331,19 +364,37 @@ def _left_thing(
     thing = subject_at(words, start, lexicon, scratch)
     if thing is None or thing[0].thing is None or thing[0].thing.sense.top != "object":
         return None
-    place = place_at(words, thing[1], lexicon)
+    after = thing[1]
+    while after < len(words) and words[after].lower in ADVERBS:  # "put the book back on"
+        after += 1
+    place = place_at(words, after, lexicon)
     if place is None or not only_trailing(words, place[2], lexicon):
         return None
     return [with_place(thing[0], place[0], place[1], place[3], said)]
 
 
 def _is_verbal(word: str, lexicon: Lexicon) -> bool:
-    """Return True for a word that may stand between a subject and its place."""
+    """Return True for a word that may stand between a subject and its place: any verb,
+    known or not ("the remote *fell* behind the sofa"); a word that names a thing, an
+    owner or an article starts another phrase, so the clause is no statement of place."""
     if word in COPULAS or word in ADVERBS or word in STATE_VERBS:
         return True
-    if lexicon.sense(word) is not None or word in POSSESSIVES:
+    if lexicon.sense(word) is not None or word in POSSESSIVES or word in _NOT_VERBS:
         return False
-    return word.endswith(("ing", "ed", "s"))
+    return word.isalpha() and len(word) > 2
+
+
+_NOT_VERBS = frozenset(
+    {"the", "a", "an", "some", "this", "that", "these", "those", "me", "him", "her", "them",
+     "us", "you", "it", "i", "we", "they", "he", "she", "and", "or", "but", "if", "of",
+     "with", "from", "for", "about", "not", "no", "any", "every", "each", "what", "who"}
+)
+
+
+def _is_preposition_at(lowers: list[str], index: int) -> bool:
+    return any(
+        " ".join(lowers[index : index + len(p.split())]) == p for p in PLACE_PREPOSITIONS
+    )
 
 
 def _note_mentions(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> None:
@@ -364,4 +415,9 @@ def _note_mentions(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> N
             scratch.remember(name_mention(words[index].text.capitalize(), None))
         index += 1
 
-__all__ = ["Statement", "Told", "clauses", "statement_of"]
+def note_mentions(text: str, lexicon: Lexicon, discourse: Discourse) -> None:
+    """Remember the people and things a remark names ("James looks tired": "him")."""
+    _note_mentions(clause_words(text), lexicon, discourse)
+
+
+__all__ = ["Statement", "Told", "clauses", "note_mentions", "statement_of"]

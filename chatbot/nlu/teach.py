@@ -113,6 +113,9 @@ def _place_of(snapshot: KnowledgeSnapshot, told: Told) -> Sense | None:
     place = told.place
     if place is None or place.is_entity:
         return place
+    own = _own_room(snapshot, told)
+    if own is not None:
+        return own
     options = list(snapshot.of_type(place.name))
     if told.room is not None:
         believed = snapshot.believed_facts()
@@ -120,6 +123,24 @@ def _place_of(snapshot: KnowledgeSnapshot, told: Told) -> Sense | None:
     if len(options) != 1:
         return None
     return Sense(options[0].id, place.top, True)
+
+
+def _own_room(snapshot: KnowledgeSnapshot, told: Told) -> Sense | None:
+    """ "Alex is sleeping in his room": the room the person is known or told to be in,
+    where "his" / "her" / "their" names the room of the person the fact is about."""
+    assert told.place is not None
+    person = told.thing.sense.name if told.thing is not None else None
+    if person is None or told.place.top != "room" or person not in snapshot.entities:
+        return None
+    said = told.words.lower().split()
+    kind = told.place.name.replace("_", " ").split()[-1]
+    if not any(said[i] in ("his", "her", "their") and said[i + 1] == kind
+               for i in range(len(said) - 1)):
+        return None
+    rooms = [str(f.args[1]) for f in (*snapshot.believed_facts(), *snapshot.assumed_facts())
+             if f.pred is Pred.IN_ROOM and f.args[0] == person
+             and snapshot.is_a(str(f.args[1]), told.place.name)]
+    return Sense(rooms[0], "room", True) if len(set(rooms)) == 1 else None
 
 
 def _learn_person(kb: KnowledgeBase, told: Told, place: Sense | None) -> Learned | None:

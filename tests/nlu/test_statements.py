@@ -232,6 +232,13 @@ def test_a_question_about_it_names_the_thing_it_stands_for(dialogue: Dialogue) -
 
 
 def test_a_hint_naming_a_kind_of_place_asks_which(dialogue: Dialogue) -> None:
-    dialogue.handle("Find Alex.")
+    dialogue.handle("Find James.")  # nobody said which room is James's
     reply = dialogue.handle("he is in his room")
     assert reply.kind is ReplyKind.CANNOT and "which room" in reply.text
+
+
+def test_his_room_is_the_room_he_is_known_to_be_in(kb: KnowledgeBase, parser: Parser) -> None:
+    dialogue = Dialogue(kb, parser, Planner())  # the house was told Alex is in the bedroom
+    reply = dialogue.handle("Alex is sleeping in his room.")
+    assert reply.kind is ReplyKind.ACK and "bedroom" in reply.text
+    assert dialogue.handle("Bring him a water.").frames[0].goal == "alex"

@@ -1,0 +1,364 @@
+"""Remarks: what a person says that asks the robot to do nothing.
+
+"Mary's gone to bed", "you're doing great", "hmm", "I had a long day", "is it
+raining", "she prefers pepsi": a parser trained on commands reads these as commands
+with verbs it cannot do ("Sorry, I can't raining yet"). A clause is read here by its
+shape, not its words: a subject and a finite verb is a statement ("the remote *fell*
+behind the sofa", whatever the verb), a question to the robot is asked of it, not
+told to it, and a clause of words said for themselves ("lol", "no worries") tells
+nothing. Only an imperative ("switch off the lights"), a request ("could you ...",
+"I could do with a drink"), a need ("my throat is dry") or a where-question asks for
+an act; a clause with no verb at all ("the red one", "a coke please") is a fragment,
+read with what it is said with. Needs and wants said in other words are put in the
+words the understander reads ("I want a drink", "I'm thirsty").
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+from enum import StrEnum
+
+from chatbot.dialogue_acts.remark_words import (
+    ABOUT_YOURSELF,
+    AUXILIARIES,
+    BASE_FORMS,
+    DETERMINERS,
+    INTERJECTIONS,
+    IRREGULAR_PAST,
+    MID_ADVERBS,
+    MODALS_OF_REQUEST,
+    OBJECT_STARTS,
+    PREPOSITIONS,
+    QUESTION_WORDS,
+    SUBJECT_PRONOUNS,
+)
+from chatbot.dialogue_acts.wants import is_need, request_of, wants
+from chatbot.nlu.answers import longest_at
+from kb.lexicon import Lexicon, verb_action
+
+
+class Shape(StrEnum):
+    """What a clause does."""
+
+    COMMAND = "command"
+    """Asks the robot to act: an imperative, a request, a need, a where-question."""
+    STATEMENT = "statement"
+    """Says how things are or what happened ("Mary went to bed", "I see")."""
+    QUESTION = "question"
+    """Asks the robot something it answers in words ("is it raining", "who are you")."""
+    CHAT = "chat"
+    """Words said for themselves ("hmm", "no worries", "makes sense", "quietly")."""
+    FRAGMENT = "fragment"
+    """No verb, but names things ("the red one", "a coke please"): read with the rest."""
+
+
+ASKS = frozenset({Shape.COMMAND, Shape.FRAGMENT})
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One clause of a line, as said, and what it does."""
+
+    text: str
+    shape: Shape
+    request: str | None = None
+    """A want or need in other words, in the understander's ("I want a drink")."""
+    after: str = ""
+    """What separates it from the next clause, as said (", ", " and ", ". ")."""
+
+
+_CUT = re.compile(
+    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:]\s*|\s+(?:and|but|because|cause|coz)\s+)",
+    re.IGNORECASE,
+)
+_TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
+_CONTRACTED = {"im": ["i", "'m"], "ive": ["i", "'ve"], "youre": ["you", "'re"],
+               "thats": ["that", "'s"], "shes": ["she", "'s"], "hes": ["he", "'s"],
+               "theres": ["there", "'s"], "whats": ["what", "'s"], "wheres": ["where", "'s"],
+               "theyre": ["they", "'re"], "itll": ["it", "'ll"], "ill": ["i", "'ll"],
+               "youll": ["you", "'ll"]}
+_LEADS = tuple(
+    tuple(p.split())
+    for p in ("i think", "i guess", "i believe", "i suppose", "i reckon", "by the way", "btw",
+              "fyi", "actually", "and", "but", "so", "oh", "ah", "well", "ok", "okay", "also",
+              "then", "please", "pls", "plz", "kindly", "just", "hey", "robot", "um", "uh",
+              "erm", "now", "yes", "yeah", "no", "alright", "right", "sorry", "look",
+              "listen", "anyway", "hmm", "wow", "ugh", "haha", "lol")
+)
+_TAILS = frozenset({"please", "pls", "plz", "robot", "thanks", "mate", "buddy", "now", "then",
+                    "too", "though", "again", "anyway", "lol", "haha", "ok", "okay", "btw"})
+_WHERE = frozenset({"where", "where's", "wheres"})
+
+
+def words_of(text: str) -> list[str]:
+    """Return a clause's lower-case words with contractions cut ("she's" -> she, 's)."""
+    out: list[str] = []
+    for token in _TOKEN.findall(text.lower().replace("\u2019", "'")):
+        if token in _CONTRACTED:
+            out.extend(_CONTRACTED[token])
+            continue
+        stem, _, suffix = token.partition("'")
+        if suffix in ("s", "re", "m", "ll", "ve", "d") and stem and token != "let's":
+            out.extend((stem, "'" + suffix))
+        else:
+            out.append(token)
+    return out
+
+
+def pieces_of(text: str, lexicon: Lexicon) -> tuple[Piece, ...]:
+    """Return the clauses of a line with what each does."""
+    parts = _CUT.split(text)
+    out: list[Piece] = []
+    for clause, after in zip(parts[::2], [*parts[1::2], ""], strict=True):
+        words = words_of(clause)
+        if words:
+            out.append(replace(_piece(clause.strip(), words, lexicon), after=after))
+        elif out:
+            out[-1] = replace(out[-1], after=out[-1].after + clause + after)
+    return _joined(out, lexicon)
+
+
+def _joined(pieces: list[Piece], lexicon: Lexicon) -> tuple[Piece, ...]:
+    """ "James and Mary are tired": the names before "and" are the statement's subject;
+    "it's me, Jamie": a name alone after a remark is said to or of whom it names."""
+    out = list(pieces)
+    for index in range(len(out) - 2, -1, -1):
+        here, after = out[index], out[index + 1]
+        if (
+            here.shape is Shape.FRAGMENT
+            and here.after.strip().lower() == "and"
+            and after.shape is Shape.STATEMENT
+            and len(words_of(here.text)) <= 3
+        ):
+            out[index] = replace(here, shape=Shape.STATEMENT)
+    for index in range(1, len(out)):
+        here = out[index]
+        if here.shape is Shape.FRAGMENT and out[index - 1].shape not in ASKS and _only_a_person(
+            here.text, lexicon
+        ):
+            out[index] = replace(here, shape=Shape.CHAT)
+    return tuple(out)
+
+
+def _only_a_person(text: str, lexicon: Lexicon) -> bool:
+    words = words_of(text)
+    match = longest_at(words, 0, lexicon) if words else None
+    return match is not None and match[0] == len(words) and match[1].top == "human"
+
+
+def asks_nothing(pieces: tuple[Piece, ...]) -> bool:
+    """Return True for a line none of whose clauses asks for an act or names a thing."""
+    return bool(pieces) and not any(p.shape in ASKS for p in pieces)
+
+
+def command_text(text: str, pieces: tuple[Piece, ...]) -> str:
+    """Return the line without its remarks ("I think Mary was watching TV, so try the
+    lounge": "try the lounge"), wants in the understander's words; the line itself
+    when it has neither."""
+    if all(p.shape in ASKS and p.request is None for p in pieces):
+        return text
+    kept = "".join((p.request or p.text) + p.after for p in pieces if p.shape in ASKS)
+    return kept.strip(" ,;:")
+
+
+def only_chat(pieces: tuple[Piece, ...]) -> bool:
+    """Return True for a line of chat and questions alone, naming nothing that could
+    answer a question ("hmm, let me think", "is it raining"; not "any", "she's my sister")."""
+    return bool(pieces) and all(
+        p.shape in (Shape.CHAT, Shape.QUESTION)
+        and not any(w in DETERMINERS or w in _ANSWERING for w in words_of(p.text))
+        for p in pieces
+    )
+
+
+_ANSWERING = frozenset({"either", "whichever", "any", "anything", "whatever", "both", "none",
+                        "neither", "nobody", "someone", "it", "that", "this"})
+
+
+def remarks_in(pieces: tuple[Piece, ...]) -> tuple[Piece, ...]:
+    """Return the clauses that ask nothing (their names are still referents)."""
+    return tuple(p for p in pieces if p.shape not in ASKS)
+
+
+def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
+    core = _without_leads(words)
+    request = request_of(core)
+    if request is not None:
+        return Piece(text, Shape.COMMAND, request)
+    return Piece(text, shape_of(core, lexicon))
+
+
+def _without_leads(words: list[str]) -> list[str]:
+    changed = True
+    while changed and words:
+        changed = False
+        for lead in _LEADS:
+            if tuple(words[: len(lead)]) == lead and len(words) > len(lead):
+                words, changed = words[len(lead):], True
+                break
+    while len(words) > 1 and words[-1] in _TAILS:
+        words = words[:-1]
+    if words[-2:] == ["thank", "you"] and len(words) > 2:
+        words = words[:-2]
+    return words
+
+
+def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
+    """Return what a clause does (its words as ``words_of`` gives them, lead-ins off)."""
+    if not words:
+        return Shape.CHAT
+    first = words[0]
+    if _WHERE & set(words):
+        return _where(words)
+    if first in MODALS_OF_REQUEST and words[1:2] in (["you"], ["u"]):
+        verb = next((w for w in words[2:] if w not in _SOFT), "")
+        asked_of_it = verb in ABOUT_YOURSELF and verb_action(verb) is None
+        return Shape.QUESTION if asked_of_it else Shape.COMMAND
+    if first in ("can", "could", "may") and words[1:2] in (["i"], ["we"]):
+        return Shape.COMMAND  # "could I get some water"
+    if first in ("let's", "lets") or words[:2] == ["let", "us"]:
+        return Shape.COMMAND
+    if words[:2] == ["let", "me"]:
+        return Shape.CHAT  # "let me think"
+    if first in ("don't", "dont", "do") and len(words) > 1 and words[1] not in SUBJECT_PRONOUNS:
+        return Shape.CHAT if words[-1] in ("worry", "mind") else Shape.COMMAND
+    if verb_action(first) is not None:
+        return Shape.COMMAND
+    if is_need(words) or wants(words):
+        return Shape.COMMAND
+    if first in QUESTION_WORDS or first in AUXILIARIES and len(words) > 1:
+        return Shape.QUESTION
+    if _asks_you_to(words):
+        return Shape.COMMAND  # "it would be great if you could bring me an apple"
+    if _subject_and_verb(words, lexicon):
+        return _statement_or_command(words)
+    if _imperative(words, lexicon):
+        return Shape.COMMAND
+    if _subjectless(first, lexicon) or all(_said_for_itself(w) for w in words):
+        return Shape.CHAT
+    if "one" not in words and "ones" not in words and all(
+        w in DETERMINERS or w in PREPOSITIONS or w in SUBJECT_PRONOUNS or _said_for_itself(w)
+        for w in words
+    ):
+        return Shape.CHAT  # "my bad", "(sorry) about that"
+    return Shape.FRAGMENT
+
+
+_SOFT = frozenset({"please", "pls", "possibly", "just", "kindly", "maybe", "not", "also",
+                   "quickly", "now", "go", "and"})
+
+
+def _where(words: list[str]) -> Shape:
+    """ "where's Mary" asks to find her; "where are you" asks the robot about itself."""
+    at = next(i for i, w in enumerate(words) if w in _WHERE)
+    after = [w for w in words[at + 1:] if w not in AUXILIARIES]
+    return Shape.QUESTION if after[:1] in (["you"], ["we"], ["u"]) else Shape.COMMAND
+
+
+def _subject_and_verb(words: list[str], lexicon: Lexicon) -> bool:
+    """Return True where a subject is followed by a finite verb: a statement."""
+    end = _subject_end(words, lexicon)
+    if end is None or end >= len(words):
+        return False
+    while end < len(words) - 1 and words[end] in MID_ADVERBS:
+        end += 1
+    verb = words[end]
+    if verb in AUXILIARIES or verb in IRREGULAR_PAST or _inflected(verb):
+        return True
+    # after a pronoun or a known noun, the next word that names nothing is its verb
+    # ("they live in the cupboard", "I love you"); "one to me" has none
+    closed = DETERMINERS | PREPOSITIONS | OBJECT_STARTS | SUBJECT_PRONOUNS
+    return (
+        verb.isalpha() and len(verb) > 1 and verb not in closed
+        and longest_at(words, end, lexicon) is None
+    )
+
+
+def _subject_end(words: list[str], lexicon: Lexicon) -> int | None:
+    first = words[0]
+    if first in SUBJECT_PRONOUNS:
+        return 1
+    index = 0
+    while index < len(words) and words[index] in DETERMINERS:
+        index += 1
+    for _ in range(5):  # a noun phrase of a few words: "the blue bowl", "Mary 's sister"
+        if index >= len(words):
+            return None
+        match = longest_at(words, index, lexicon)
+        if match is None:
+            word = words[index]
+            if word in AUXILIARIES or word in IRREGULAR_PAST:
+                return index if index > 0 else None
+            index += 1
+            continue
+        index += match[0]
+        if words[index:index + 1] == ["'s"]:
+            if longest_at(words, index + 1, lexicon) is None:
+                return index  # "Mary's gone to bed": the 's is "is"
+            index += 1  # "Mary's book"
+            continue
+        if longest_at(words, index, lexicon) is None:  # "the kitchen door": one noun
+            return index
+    return None
+
+
+def _statement_or_command(words: list[str]) -> Shape:
+    """ "you should go to the kitchen" tells the robot to; "you're doing great" does not."""
+    if words[0] in ("you", "u") and verb_action(words[1]) is not None:
+        return Shape.COMMAND  # "you bring one orange for me"
+    if words[0] in ("you", "u") and len(words) > 2:
+        modal = words[1] in ("can", "could", "should", "must", "'ll", "will", "may", "might")
+        verb = next((w for w in words[2:] if w not in _SOFT), "")
+        if modal and verb_action(verb) is not None:
+            return Shape.COMMAND
+        if words[1:3] in (["need", "to"], ["have", "to"], ["got", "to"]):
+            return Shape.COMMAND
+    return Shape.STATEMENT
+
+
+def _asks_you_to(words: list[str]) -> bool:
+    """Return True where the robot is asked to do a thing it can inside a clause ("...
+    if you could bring me an apple", "I wonder whether you can find Mary")."""
+    for index, word in enumerate(words[:-2]):
+        if word in ("you", "u") and words[index + 1] in _YOU_MODALS:
+            verb = next((w for w in words[index + 2:] if w not in _SOFT), "")
+            if verb_action(verb) is not None:
+                return True
+    return False
+
+
+_YOU_MODALS = frozenset({"can", "could", "would", "will", "'ll", "might", "should", "must"})
+
+
+def _imperative(words: list[str], lexicon: Lexicon) -> bool:
+    """ "switch off the lights", "tell me a joke": a verb the robot has no skill for,
+    told to it (a word no list knows, before what starts its object)."""
+    first = words[0]
+    if len(words) < 2 or words[1] not in OBJECT_STARTS or not first.isalpha():
+        return False
+    if first in INTERJECTIONS or first in DETERMINERS or first in AUXILIARIES:
+        return False
+    if first in PREPOSITIONS or first in IRREGULAR_PAST - BASE_FORMS:
+        return False
+    return not _inflected(first) and lexicon.sense(first) is None
+
+
+def _subjectless(first: str, lexicon: Lexicon) -> bool:
+    """ "makes sense", "changed my mind", "got it", "testing": a verb whose subject
+    (the speaker, "that") is left out tells, it asks nothing."""
+    if lexicon.sense(first) is not None or verb_action(first) is not None:
+        return False
+    return first in IRREGULAR_PAST or _inflected(first) or first.endswith("ing")
+
+
+def _said_for_itself(word: str) -> bool:
+    """Return True for an interjection, or a manner adverb said of the task ("quietly")."""
+    return word in INTERJECTIONS or (word.endswith("ly") and len(word) > 4)
+
+
+def _inflected(word: str) -> bool:
+    """Return True for a verb form with a tense ending ("fell" aside): -s, -ed."""
+    if not word.isalpha() or len(word) < 4:
+        return False
+    return word.endswith("ed") or (word.endswith("s") and not word.endswith(("ss", "us", "is")))

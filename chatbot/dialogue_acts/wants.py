@@ -1,0 +1,88 @@
+"""Wants and needs: "Mary needs a coke", "I could do with a drink", "my throat is dry".
+
+A want or need said in other words than the understander reads is put in its words:
+"I could do with a drink" -> "I want a drink", "a drink would be nice" -> "I want a
+drink", "my throat is dry" -> "I'm thirsty" (kb.lexicon_words.NEED_WORDS).
+"""
+
+from __future__ import annotations
+
+from chatbot.dialogue_acts.remark_words import NEEDS_SAID_OTHERWISE, WANTING, WELCOME
+from kb.lexicon import verb_action
+from kb.lexicon_words import NEED_WORDS
+
+NEGATIONS = frozenset({"not", "never", "don't", "dont", "doesn't", "doesnt", "didn't",
+                        "didnt", "no", "won't", "wont", "can't", "cant", "'m not"})
+_READ_AS_WANTS = frozenset({"want", "wants", "need", "needs", "like", "love", "prefer", "have"})
+"""Verbs of wanting the understander reads itself (chatbot.nlu.clauses.REQUEST_VERBS)."""
+
+
+def is_need(words: list[str]) -> bool:
+    """ "I'm starving", "we're so thirsty": a need of the speaker's."""
+    if words[0] not in ("i", "we") or NEGATIONS & set(words):
+        return False
+    return any(w in NEED_WORDS for w in words)
+
+
+def wants(words: list[str]) -> bool:
+    """ "Mary needs a coke", "I'd like an apple", "I want you to go": a thing or an act
+    asked for; "I don't want anything" and "I need to think" ask for none."""
+    at = wanting_at(words)
+    if at is None:
+        return False
+    start, end = at
+    if NEGATIONS & set(words[:start]):
+        return False
+    if words[end:end + 1] == ["to"]:  # "I need to sleep": the speaker's own act
+        verb = words[end + 1] if end + 1 < len(words) else ""
+        return verb_action(verb) is not None
+    return end < len(words)
+
+
+def wanting_at(words: list[str]) -> tuple[int, int] | None:
+    for index in range(len(words)):
+        for phrase in WANTING:
+            if tuple(words[index:index + len(phrase)]) == phrase:
+                return index, index + len(phrase)
+    return None
+
+
+def request_of(words: list[str]) -> str | None:
+    """Return a want or need said in other words in the understander's words, or None.
+
+    "I could do with a drink" -> "I want a drink"; "a drink would be nice" -> "I want a
+    drink"; "my throat is dry" -> "I'm thirsty"; "I'm feeling peckish" -> "I'm peckish".
+    """
+    if not words:
+        return None
+    for need, cue in NEEDS_SAID_OTHERWISE:
+        if all(w in words for w in cue):
+            return f"I'm {need}"
+    if NEGATIONS & set(words):
+        return None
+    if words[0] in ("i", "we") and any(w in NEED_WORDS for w in words):
+        need = next(w for w in words if w in NEED_WORDS)
+        return f"I'm {need}"  # "I'm feeling a bit peckish"
+    at = wanting_at(words)
+    if at is not None and words[0] in ("i", "we") and at[1] < len(words):
+        plain = words[at[1] - 1] in _READ_AS_WANTS  # "I'd like a coke" is read as it is
+        if not plain and words[at[1]] not in ("to", "you"):
+            return "I want " + " ".join(_spoken(words[at[1]:]))
+    if words[0] not in ("a", "an", "some", "something", "anything"):
+        return None
+    for index in range(1, len(words) - 2):
+        said = words[index:index + 3]
+        if said[0] in ("would", "'d") and said[1] == "be" and said[2] in WELCOME:
+            return "I want " + " ".join(_spoken(words[:index]))
+    return None
+
+
+def _spoken(words: list[str]) -> list[str]:
+    """Return words with their cut contractions put back ("mary 's" -> "mary's")."""
+    out: list[str] = []
+    for word in words:
+        if word.startswith("'") and out:
+            out[-1] += word
+        else:
+            out.append(word)
+    return out

@@ -1,0 +1,53 @@
+"""The kind of reply a turn gets, on turns written the way people type (issue 11).
+
+Statements of where things and people are (with any verb), remarks and small talk,
+needs, questions to the robot and commands, each in a fresh conversation on the
+default house with the real parser and planner (no simulator). The turns were
+written before the rules that read them (data/reply_kinds.jsonl); the earlier turns
+of an item set the scene and are not judged.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from asp.planner import Planner
+from chatbot.dialogue import Dialogue
+from chatbot.nlu.pipeline import load_parser
+from chatbot.nlu.understand import Parser
+from kb.store import KnowledgeBase
+from kb.world import load_world
+
+TURNS = [
+    json.loads(line)
+    for line in (Path(__file__).parent / "data" / "reply_kinds.jsonl").read_text().splitlines()
+    if line.strip()
+]
+
+
+@pytest.fixture(scope="module")
+def parser() -> Parser:
+    return load_parser()
+
+
+@pytest.fixture
+def dialogue(parser: Parser) -> Iterator[Dialogue]:
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        yield Dialogue(kb, parser, Planner(time_limit_s=20))
+
+
+@pytest.mark.parametrize(
+    "item", TURNS, ids=[f"{t['about']}: {' / '.join(t['turns'])}" for t in TURNS]
+)
+def test_a_turn_gets_the_kind_of_reply_a_person_expects(
+    dialogue: Dialogue, item: dict[str, Any]
+) -> None:
+    for before in item["turns"][:-1]:
+        dialogue.handle(before)
+    reply = dialogue.handle(item["turns"][-1])
+    assert reply.kind.value == item["kind"], reply.text
