@@ -71,7 +71,8 @@ def child(rerun: str) -> None:
     def watched_start(emit: Emit) -> None:
         def watch(event: SessionEvent) -> None:
             if isinstance(event, RobotSaid):
-                if event.text == GREETING:
+                # greeting_for() puts the speaker's name in front ("Hi Jamie! I'm ready...")
+                if event.text.endswith(GREETING):
                     times.setdefault("ready", time.time())
                 elif typed and not event.text.startswith("Recording to"):
                     said_after_command.append(event.text)

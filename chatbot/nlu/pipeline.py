@@ -318,6 +318,9 @@ class ParserProcess:
 def _serve_parses(models_dir: Path | None, connection: Any, output: Path | None) -> None:
     """The child: load the models, say so, then parse each text sent until None."""
     send_output_to(output)
+    from chatbot.nlu.deferred_imports import PARSER_DEFERRED, defer_imports
+
+    defer_imports(PARSER_DEFERRED)  # this process only parses: 0.6-0.9 s of imports less
     try:
         parser = load_parser(models_dir)
     except Exception as error:

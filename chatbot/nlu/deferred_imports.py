@@ -1,0 +1,84 @@
+"""Modules the parser's process imports only when something uses them.
+
+``import stanza`` imports torch, and torch's ``__init__`` imports two things eager CPU
+inference never runs: its Python meta kernels (``torch._meta_registrations``, which
+pulls in ``torch._prims``, ``torch._refs`` and ``torch._decomp``, for fake tensors and
+compiling) and ``torch.export``; stanza's Document imports networkx for graphs our
+pipeline never draws. Together they were 0.6-0.9 s of CPU of the parser's 2.1-2.9 s
+start (``-X importtime``, cProfile; 1,800 modules down to 1,500).
+
+Each is put in ``sys.modules`` as a module whose body has not run: its name, file and
+path are set, so importing it or asking ``inspect`` about it costs nothing, and the first
+attribute it lacks runs the real body in place. Code that does use one gets the real
+module, a little later. Only the parser's own process does this (chatbot/nlu/pipeline.py
+``_serve_parses``): it imports nothing but the pipeline, so no other import can see a
+half-made module.
+"""
+
+from __future__ import annotations
+
+import importlib.machinery
+import importlib.util
+import sys
+import types
+from collections.abc import Iterable
+from typing import Any
+
+PARSER_DEFERRED = ("networkx", "torch._meta_registrations", "torch.export")
+"""Checked against torch 2.13 and stanza 1.15 (pinned): the same parses of 721 dev
+commands with and without deferring, and none of them is run by a load and parse.
+Deferring more of torch (torch.nested, torch.distributions, torch.hub) breaks torch's
+own import order, so these three are where it stops."""
+
+
+class DeferredModule(types.ModuleType):
+    """A module whose body runs on the first attribute it does not have yet."""
+
+    def __getattr__(self, name: str) -> Any:
+        spec = self.__spec__
+        assert spec is not None and spec.loader is not None
+        # an ordinary module from here on, so that its own body reads it as one
+        object.__setattr__(self, "__class__", types.ModuleType)
+        spec.loader.exec_module(self)
+        return getattr(self, name)
+
+
+def defer_imports(names: Iterable[str]) -> tuple[str, ...]:
+    """Put off each module of ``names`` that is not imported yet; return those put off.
+
+    A submodule is put off only while its top package is not imported either: once the
+    package has run, whatever it imports has run too.
+    """
+    deferred = []
+    for name in names:
+        if name in sys.modules or name.split(".")[0] in sys.modules:
+            continue
+        spec = _find_without_importing(name)
+        if spec is None or spec.loader is None:
+            continue  # not installed: nothing to put off
+        module = importlib.util.module_from_spec(spec)
+        module.__class__ = DeferredModule
+        sys.modules[name] = module
+        deferred.append(name)
+    return tuple(deferred)
+
+
+def is_deferred(name: str) -> bool:
+    """Return whether ``name`` is still a module whose body has not run."""
+    return type(sys.modules.get(name)) is DeferredModule
+
+
+def _find_without_importing(name: str) -> importlib.machinery.ModuleSpec | None:
+    """Return the spec of ``name`` without running any package on its way.
+
+    importlib.util.find_spec imports the parents of a dotted name; here the parents'
+    folders are walked instead.
+    """
+    top, *middle = name.split(".")
+    spec = importlib.util.find_spec(top)
+    if not middle or spec is None:
+        return spec
+    paths = list(spec.submodule_search_locations or ())
+    for part in middle[:-1]:
+        paths = [f"{path}/{part}" for path in paths]
+    return importlib.machinery.PathFinder.find_spec(name, paths)
