@@ -28,9 +28,11 @@ from asp.view import KnowledgeView, spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, without_instead
+from chatbot.dialogue_acts.knowledge_questions import knowledge_answer
 from chatbot.dialogue_acts.remark_replies import remark_reply
 from chatbot.dialogue_acts.remarks import (
     Piece,
+    Shape,
     asks_nothing,
     command_text,
     only_chat,
@@ -84,7 +86,7 @@ from chatbot.nlu.teach import (
 )
 from chatbot.nlu.understand import Parser, Understander, Understanding
 from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
-from kb.facts import FactError
+from kb.facts import FactError, Pred
 from kb.frames import Attr, Frame, FrameError
 from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
@@ -377,7 +379,7 @@ class Dialogue(TurnActs):
         if looks_like_command(text, lexicon):
             return None
         view = KnowledgeView(self.kb.snapshot())
-        described = [view.label(c) for c in pending.choices]
+        described = [_told_apart(view, c) for c in pending.choices]
         choice = pick(text, pending.choices, lexicon, self._last_choice, described)
         if choice is None:
             return self._ask(pending.frames, reworded(pending.question), pending.choices)
@@ -476,8 +478,12 @@ class Dialogue(TurnActs):
         "you're doing great", "is it raining"): its names are referents all the same."""
         for piece in pieces:
             note_mentions(piece.text, lexicon, self.discourse)
+        snapshot = self.kb.snapshot()
+        answered = (knowledge_answer(p.text, snapshot, lexicon) for p in pieces
+                    if p.shape is Shape.QUESTION)  # "how many apples do you have"
+        said = next((a for a in answered if a is not None), None) or remark_reply(pieces)
         asked = f" {self.pending.question.question}" if self.pending is not None else ""
-        return Reply(f"{remark_reply(pieces)}{asked}", ReplyKind.ACK)
+        return Reply(f"{said}{asked}", ReplyKind.ACK)
 
     def _take_hint(self, hint: Hint) -> Reply:
         """Return the acknowledgement of "it's in the cupboard" while the task searches.
@@ -505,3 +511,13 @@ class Dialogue(TurnActs):
             said = f"also look for {whom} {where}"
         return Reply(f"OK, I'll {said}.", ReplyKind.ACK, frames=self.last_frames)
 
+
+def _told_apart(view: KnowledgeView, choice: str) -> str:
+    """Return a choice's label with its known colour and size ("Mary's book green small"):
+    "the green one" picks Mary's book, which the question named by its owner."""
+    qualities = (
+        str(f.args[1])
+        for pred in (Pred.COLOUR, Pred.SIZE)
+        for f in (*view.believed(pred, choice), *view.assumed(pred, choice))
+    )
+    return " ".join((view.label(choice), *qualities))

@@ -282,6 +282,7 @@ def _subject_end(words: list[str], lexicon: Lexicon) -> int | None:
     index = 0
     while index < len(words) and words[index] in DETERMINERS:
         index += 1
+    noun = index
     for _ in range(5):  # a noun phrase of a few words: "the blue bowl", "Mary 's sister"
         if index >= len(words):
             return None
@@ -290,6 +291,8 @@ def _subject_end(words: list[str], lexicon: Lexicon) -> int | None:
             word = words[index]
             if word in AUXILIARIES or word in IRREGULAR_PAST:
                 return index if index > 0 else None
+            if index > noun and _inflected(word):  # "the vase toppled": its verb
+                return index
             index += 1
             continue
         index += match[0]

@@ -27,6 +27,7 @@ def is_need(words: list[str]) -> bool:
 def wants(words: list[str]) -> bool:
     """ "Mary needs a coke", "I'd like an apple", "I want you to go": a thing or an act
     asked for; "I don't want anything" and "I need to think" ask for none."""
+    words = plainly(words)
     at = wanting_at(words)
     if at is None:
         return False
@@ -37,6 +38,16 @@ def wants(words: list[str]) -> bool:
         verb = words[end + 1] if end + 1 < len(words) else ""
         return verb_action(verb) is not None
     return end < len(words)
+
+
+_INTENSIFIERS = frozenset({"really", "just", "so", "totally", "absolutely", "kinda", "actually",
+                           "definitely", "seriously", "truly", "badly"})
+"""Words said inside a want that change nothing of it ("I could *really* go for a beer")."""
+
+
+def plainly(words: list[str]) -> list[str]:
+    """Return the words without the intensifiers a want may have inside it."""
+    return [w for w in words if w not in _INTENSIFIERS]
 
 
 def wanting_at(words: list[str]) -> tuple[int, int] | None:
@@ -53,6 +64,7 @@ def request_of(words: list[str]) -> str | None:
     "I could do with a drink" -> "I want a drink"; "a drink would be nice" -> "I want a
     drink"; "my throat is dry" -> "I'm thirsty"; "I'm feeling peckish" -> "I'm peckish".
     """
+    words = plainly(words)
     if not words:
         return None
     for need, cue in NEEDS_SAID_OTHERWISE:
