@@ -42,16 +42,26 @@ class Labels:
         if self.snapshot.types.is_a(entity.type, "object") and entity.assumed:
             return "the " + _words(entity.type)
         if self.snapshot.types.is_a(entity.type, "object"):
-            # what the person can tell it by ("Mary's book", "the red book"), never its
-            # id ("marys_book", "book1")
+            # what the person can tell it by ("Mary's book", "the red book" beside the
+            # blue one), never its id ("marys_book", "book1"); the only coke is "the coke"
             words = self._view.label(thing)
-            plain = words == "the " + _words(entity.type)
-            return "the " + entity.label if plain and entity.name else words
+            if not words.startswith("the ") or self._known_of_kind.get(entity.type, 0) > 1:
+                return words
+            return "the " + (entity.label if entity.name else _words(entity.type))
         return "the " + entity.label
 
     @cached_property
     def _view(self) -> KnowledgeView:
         return KnowledgeView(self.snapshot)
+
+    @cached_property
+    def _known_of_kind(self) -> dict[str, int]:
+        """Type -> how many things of it the robot has seen (assumed ones are no others)."""
+        counts: dict[str, int] = {}
+        for entity in self.snapshot.entities.values():
+            if not entity.assumed:
+                counts[entity.type] = counts.get(entity.type, 0) + 1
+        return counts
 
     def kind(self, thing: str) -> str:
         """Return "a coke" for an object id, else its label."""

@@ -60,8 +60,12 @@ MARY_HAS_THE_RED_BOOK = "    - {id: book1, type: book, colour: red, held_by: mar
 A_RED_BOOK_IN_THE_CUPBOARD = "    - {id: book2, type: book, colour: red, on: cupboard}\n"
 
 
+A_BLUE_BOOK_ON_THE_DESK = "    - {id: book3, type: book, colour: blue, on: desk}\n"
+
+
 def test_the_red_book_mary_has_already_is_done_with_nothing_done(planner: Planner) -> None:
-    spec = house(MARY_HAS_THE_RED_BOOK, MARY_HAS_THE_RED_BOOK)
+    books = MARY_HAS_THE_RED_BOOK + A_BLUE_BOOK_ON_THE_DESK
+    spec = house(books, books)
     outcome, robot = run(spec, planner, book_for("mary", "definite"))
     assert outcome.ok and robot.executed == []
     assert "Mary already has the red book" in outcome.reason

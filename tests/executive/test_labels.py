@@ -1,0 +1,24 @@
+"""The executive names a thing by what tells it apart from others of its kind."""
+
+from __future__ import annotations
+
+from exec_worlds import kb_of, world
+
+from asp.run.report import Labels
+
+TWO_CUPS = (
+    "    - {id: cup1, type: cup, colour: red, on: kitchen_table}\n"
+    "    - {id: cup2, type: cup, colour: blue, on: cupboard}\n"
+)
+ONE_RED_COKE = "    - {id: coke1, type: coke, colour: red, on: cupboard}\n"
+
+
+def test_two_cups_are_told_apart_by_their_colour() -> None:
+    with kb_of(world(known=TWO_CUPS)) as kb:
+        label = Labels(kb.snapshot())
+    assert (label("cup1"), label("cup2")) == ("the red cup", "the blue cup")
+
+
+def test_the_only_coke_is_the_coke_whatever_its_colour() -> None:
+    with kb_of(world(known=ONE_RED_COKE)) as kb:
+        assert Labels(kb.snapshot())("coke1") == "the coke"
