@@ -3,9 +3,10 @@
 ``import stanza`` imports torch, and torch's ``__init__`` imports two things eager CPU
 inference never runs: its Python meta kernels (``torch._meta_registrations``, which
 pulls in ``torch._prims``, ``torch._refs`` and ``torch._decomp``, for fake tensors and
-compiling) and ``torch.export``; stanza's Document imports networkx for graphs our
-pipeline never draws. Together they were 0.6-0.9 s of CPU of the parser's 2.1-2.9 s
-start (``-X importtime``, cProfile; 1,800 modules down to 1,500).
+compiling) and ``torch.export``. stanza itself imports networkx for graphs our pipeline
+never draws, requests for downloads it never makes (``download_method=None``) and emoji
+for a language-id processor it does not load. Together they were 0.6-0.9 s of CPU of
+the parser's 2.1-2.9 s start (``-X importtime``, cProfile; 1,800 modules down to 1,360).
 
 Each is put in ``sys.modules`` as a module whose body has not run: its name, file and
 path are set, so importing it or asking ``inspect`` about it costs nothing, and the first
@@ -24,11 +25,14 @@ import types
 from collections.abc import Iterable
 from typing import Any
 
-PARSER_DEFERRED = ("networkx", "torch._meta_registrations", "torch.export")
+PARSER_DEFERRED = (
+    "torch._meta_registrations", "torch.export", "networkx", "requests", "emoji"
+)
 """Checked against torch 2.13 and stanza 1.15 (pinned): the same parses of 721 dev
 commands with and without deferring, and none of them is run by a load and parse.
-Deferring more of torch (torch.nested, torch.distributions, torch.hub) breaks torch's
-own import order, so these three are where it stops."""
+Each further part of torch tried alone (torch.nested, torch.distributions, torch.masked,
+torch.quantization) saved under 0.05 s, and together they break torch's own import
+order (a circular import in torch._logging), so torch stops at these two."""
 
 
 class DeferredModule(types.ModuleType):
