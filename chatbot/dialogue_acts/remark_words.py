@@ -73,7 +73,7 @@ INTERJECTIONS = frozenset(
      "whoops", "yikes", "phew", "aw", "aww", "huh", "eh", "gosh", "jeez", "damn", "dang",
      "darn", "nope", "yep", "yup", "yeah", "yes", "no", "nah", "sure", "fine", "right",
      "well", "so", "anyway", "anyways", "whatever", "hey", "hi", "hello", "bye", "goodbye",
-     "cya", "night", "gn", "ttyl", "sorry", "thanks", "thank", "thx", "please", "cheers",
+     "cya", "night", "gn", "ttyl", "then", "sorry", "thanks", "thank", "thx", "please", "cheers",
      "great", "cool", "nice", "neat", "sweet", "awesome", "perfect", "lovely", "excellent",
      "interesting", "indeed", "exactly", "true", "fair", "enough", "worries", "problem",
      "bad", "good", "job", "done", "robot", "mate", "buddy", "pal", "dude", "man", "again",
@@ -100,8 +100,9 @@ WANTING = tuple(
         "am after", "'d love", "would love", "'d like", "would like", "'d prefer",
         "would prefer", "want", "wants", "need", "needs", "'ll have", "will have",
         "'ll take", "will take", "'m gagging for", "am gagging for", "'m desperate for",
-        "am desperate for", "wish for", "'d really like", "'d really love", "really want",
-        "really need",
+        "am desperate for", "wish for", "'m gasping for", "am gasping for",
+        "wouldn't say no to", "would not say no to", "'m longing for", "am longing for",
+        "'m hankering for", "could really use",
     )
 )
 # "A drink would be nice": the thing said first is wanted.

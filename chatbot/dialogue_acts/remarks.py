@@ -77,7 +77,8 @@ _CONTRACTED = {"im": ["i", "'m"], "ive": ["i", "'ve"], "youre": ["you", "'re"],
                "thats": ["that", "'s"], "shes": ["she", "'s"], "hes": ["he", "'s"],
                "theres": ["there", "'s"], "whats": ["what", "'s"], "wheres": ["where", "'s"],
                "theyre": ["they", "'re"], "itll": ["it", "'ll"], "ill": ["i", "'ll"],
-               "youll": ["you", "'ll"]}
+               "youll": ["you", "'ll"], "r": ["are"], "u": ["you"], "ya": ["you"],
+               "dont": ["don't"], "wont": ["won't"], "cant": ["can't"]}
 _LEADS = tuple(
     tuple(p.split())
     for p in ("i think", "i guess", "i believe", "i suppose", "i reckon", "by the way", "btw",
@@ -186,7 +187,21 @@ def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
     request = request_of(core)
     if request is not None:
         return Piece(text, Shape.COMMAND, request)
-    return Piece(text, shape_of(core, lexicon))
+    shape = shape_of(core, lexicon)
+    if shape is Shape.FRAGMENT and words[-1] in ("please", "pls", "plz") and _a_thing(
+        core, lexicon
+    ):
+        return Piece(text, Shape.COMMAND, f"I want {' '.join(core)}")  # "the remote please"
+    return Piece(text, shape)
+
+
+def _a_thing(words: list[str], lexicon: Lexicon) -> bool:
+    """Return True for a phrase that is one thing the robot knows ("the red cup")."""
+    index = 0
+    while index < len(words) and words[index] in DETERMINERS:
+        index += 1
+    match = longest_at(words, index, lexicon) if index < len(words) else None
+    return match is not None and match[1].top == "object" and index + match[0] == len(words)
 
 
 def _without_leads(words: list[str]) -> list[str]:
@@ -221,6 +236,8 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
         return Shape.COMMAND
     if words[:2] == ["let", "me"]:
         return Shape.CHAT  # "let me think"
+    if first == "not" and not any(verb_action(w) for w in words):
+        return Shape.CHAT  # "not bad", "(the book is on the desk,) not the bookshelf"
     if first in ("don't", "dont", "do") and len(words) > 1 and words[1] not in SUBJECT_PRONOUNS:
         return Shape.CHAT if words[-1] in ("worry", "mind") else Shape.COMMAND
     if verb_action(first) is not None:

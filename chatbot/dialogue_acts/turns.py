@@ -142,6 +142,9 @@ class TurnActs:
 
     def _interrupted(self, interruption: Interruption, text: str) -> Reply:
         """Return the reply to "stop, bring me a beer instead" / "no wait, only two"."""
+        if interruption.stops and self.pending is None and not self.last_frames:
+            # "never mind, it doesn't matter" with no task: nothing to stop
+            interruption = replace(interruption, stops=False)
         if interruption.stops:
             self._stop()
         if not interruption.rest:

@@ -62,7 +62,8 @@ def request_of(words: list[str]) -> str | None:
     """Return a want or need said in other words in the understander's words, or None.
 
     "I could do with a drink" -> "I want a drink"; "a drink would be nice" -> "I want a
-    drink"; "my throat is dry" -> "I'm thirsty"; "I'm feeling peckish" -> "I'm peckish".
+    drink"; "Mary needs a coke" -> "give mary a coke"; "my throat is dry" -> "I'm
+    thirsty"; "I'm feeling peckish" -> "I'm peckish".
     """
     words = plainly(words)
     if not words:
@@ -70,16 +71,14 @@ def request_of(words: list[str]) -> str | None:
     for need, cue in NEEDS_SAID_OTHERWISE:
         if all(w in words for w in cue):
             return f"I'm {need}"
+    at = wanting_at(words)
+    if at is not None:
+        return _wanted(words, *at)
     if NEGATIONS & set(words):
         return None
     if words[0] in ("i", "we") and any(w in NEED_WORDS for w in words):
         need = next(w for w in words if w in NEED_WORDS)
         return f"I'm {need}"  # "I'm feeling a bit peckish"
-    at = wanting_at(words)
-    if at is not None and words[0] in ("i", "we") and at[1] < len(words):
-        plain = words[at[1] - 1] in _READ_AS_WANTS  # "I'd like a coke" is read as it is
-        if not plain and words[at[1]] not in ("to", "you"):
-            return "I want " + " ".join(_spoken(words[at[1]:]))
     if words[0] not in ("a", "an", "some", "something", "anything"):
         return None
     for index in range(1, len(words) - 2):
@@ -87,6 +86,27 @@ def request_of(words: list[str]) -> str | None:
         if said[0] in ("would", "'d") and said[1] == "be" and said[2] in WELCOME:
             return "I want " + " ".join(_spoken(words[:index]))
     return None
+
+
+_OBJECT_FORMS = {"she": "her", "he": "him", "they": "them", "i": "me", "we": "us"}
+_NOT_SUBJECT = frozenset({"would", "'d", "will", "'ll", "also", "too", "probably", "could"})
+
+
+def _wanted(words: list[str], start: int, end: int) -> str | None:
+    """ "I could murder a beer" -> "I want a beer"; "Mary needs a coke" -> "give mary a
+    coke": the wish of another is a thing to give them."""
+    if NEGATIONS & set(words[:start]) or end >= len(words) or words[end] in ("to", "you"):
+        return None
+    subject = [w for w in words[:start] if w not in _NOT_SUBJECT]
+    thing = " ".join(_spoken(words[end:]))
+    if subject in ([], ["i"], ["we"]):
+        if subject and words[end - 1] in _READ_AS_WANTS:
+            return None  # "I'd like a coke" is read as it is said
+        return f"I want {thing}"
+    if len(subject) > 4:
+        return None
+    whom = " ".join(_OBJECT_FORMS.get(w, w) for w in _spoken(subject))
+    return f"give {whom} {thing}"
 
 
 def _spoken(words: list[str]) -> list[str]:
