@@ -7,7 +7,8 @@ found is a shortest one. A wall-clock limit and ``interrupt()`` (from any thread
 a long search; relaxed reachability, computed while grounding the base program, tells
 at once when a goal can never hold, and what is missing. When step by step spends
 ``EXACT_CONFLICTS`` without a plan, the goals are reached one more at a time instead
-(asp/serial.py), so a plan comes in seconds however many goals there are.
+(asp/serial.py), so a plan comes in seconds however many goals there are; with many
+deliveries and two hands or more (ANYTIME_FROM) that is done from the start.
 """
 
 from __future__ import annotations
@@ -77,10 +78,27 @@ program of 40,000 atoms (six goals, or 40 rooms with closed doors) 2,000 conflic
 took 5-8 s and still ended in the plan found goal by goal; 600 take 2 s. Counted in
 atoms, like the conflicts, so that the plan does not depend on the machine."""
 
+ANYTIME_FROM = 4
+"""Deliveries from which, with two grippers or more (or with one more delivery and
+one gripper), the goals are reached one more at a time from the start (anytime),
+with no step-by-step search first. With more hands the orders of pickups and
+handovers to rule out multiply: on benchmarks/hard_plan_bench.py's dev seeds step
+by step found no plan within its conflicts on any of those eleven problems, and the
+cut search cost half their time. With one gripper four deliveries go one after
+another, and step by step finds the shortest plan in a fraction of a second
+(benchmarks/plan_bench.py), where one goal at a time made them up to 5 steps longer."""
+
 ROOM_TRAVEL_DELIVERIES = 3
 """Deliveries from which trips are planned room to room in any house: the orders to
 try grow with the count, and room to room they were 1.5-2x faster at four deliveries
 (five rooms and 40), with plans of the same lengths (benchmarks/plan_bench.py)."""
+
+
+def _many_orders(problem: Problem) -> bool:
+    """Return whether step by step has too many orders of the deliveries to rule out
+    (see ANYTIME_FROM)."""
+    hands = len(problem.domains.get(Kind.GRIPPER, ()))
+    return deliveries(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0)
 
 
 class Planner:
@@ -181,9 +199,14 @@ class _Search:
         self.bound = 0
         self.more_bound = more_bound(problem)
         """Ground the rest of the lower bound too (bound.lp), for what it counts."""
-        self.bounding = estimates(problem)
+        self.anytime_first = door_by_door_within is None and _many_orders(problem)
+        """Reach the goals one more at a time from the start (see ANYTIME_FROM)."""
+        self.bounding = estimates(problem) and not self.anytime_first
         """Ground each horizon's lower bound (state(t), control.lp); without the
-        estimate there is none past the start, and its rules only cost grounding."""
+        estimate there is none past the start, and its rules only cost grounding
+        (goal by goal no horizon is queried whole)."""
+        self.bounded: set[int] = set()
+        """The horizons whose lower bound (bound_parts) is grounded."""
         self.optimal = True
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
@@ -201,6 +224,8 @@ class _Search:
         self.bound = self.bound_at_start()
         if self.bound > self.max_horizon:
             return self.result(PlanStatus.UNSOLVABLE, explanation=self.too_long())
+        if self.anytime_first:
+            return self.anytime(self.bound)
         if not self.skip_to(self.bound):
             return self.stopped()
         if self.exact_conflicts is not None:
@@ -218,7 +243,7 @@ class _Search:
             if self.exact_conflicts is not None:
                 self.exact_conflicts -= int(self.ctl.statistics["solving"]["solvers"]["conflicts"])
                 if outcome is _CUT or self.exact_conflicts <= 0:
-                    return self.anytime()
+                    return self.anytime(self.horizon)
             if self.horizon >= self.max_horizon:
                 return self.result(
                     PlanStatus.UNSOLVABLE,
@@ -227,7 +252,7 @@ class _Search:
             if self.out_of_time() or not self.add_horizons(1):
                 return self.stopped()
 
-    def anytime(self) -> PlanResult:
+    def anytime(self, floor: int) -> PlanResult:
         """Find a plan one goal at a time, when step by step takes too long.
 
         Step by step, proving that a horizon has no plan can take the solver longer
@@ -235,10 +260,10 @@ class _Search:
         multiply). So once the horizons have taken ``EXACT_CONFLICTS`` between them,
         the goals are reached one more at a time, each in the fewest steps from where
         the steps for those before it end: a search about as small as one goal's.
-        The plan is marked optimal only if it is no longer than the horizon the step
-        by step search was cut at (every shorter one was proved plan-less).
+        The plan is marked optimal only if it is no longer than ``floor``: the
+        horizon the step by step search was cut at (every shorter one was proved
+        plan-less), or the lower bound at the start.
         """
-        floor = self.horizon
         # Goal by goal no horizon is queried whole: the horizons to come need no
         # lower bound (grounding it doubled their cost on 6 goals in 20 rooms).
         self.bounding = False
@@ -257,6 +282,7 @@ class _Search:
     def bound_at_start(self) -> int:
         """Ground the start (horizon 0) and return the lower bound on the plan length."""
         self.ground([*self.bound_parts(clingo.Number(0)), ("check", [clingo.Number(0)])])
+        self.bounded.add(0)
         return self.steps_needed()
 
     def steps_needed(self) -> int:
@@ -300,6 +326,8 @@ class _Search:
             # limit(t) cuts horizon t by it, needed only where t may be queried: the
             # bound at the start, skip_to keeps)
             bound = self.bound_parts(t) if self.bounding else []
+            if self.bounding:
+                self.bounded.add(step)
             if self.bounding and step >= self.bound:
                 bound.append(("limit", [t]))
             parts += [("step", [t]), *bound, ("check", [t])]
@@ -313,6 +341,17 @@ class _Search:
         """Return the program parts of the lower bound at step ``t``."""
         parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("state", [t])]
         return [*parts, ("bound_state", [t])] if self.more_bound else parts
+
+    def bound_at(self, horizon: int) -> clingo.Symbol | None:
+        """Return the external that weighs the lower bound at ``horizon`` into the
+        optimisation (bound.lp's ahead/1), its rules grounded if they are not yet;
+        None where the problem has no bound past the start (no estimate)."""
+        if not estimates(self.problem):
+            return None
+        if horizon not in self.bounded:
+            self.ground(self.bound_parts(clingo.Number(horizon)))
+            self.bounded.add(horizon)
+        return clingo.Function("ahead", [clingo.Number(horizon)])
 
     def out_of_time(self) -> bool:
         return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline

@@ -44,6 +44,8 @@ class Horizons(Protocol):
 
     def skip_to(self, horizon: int) -> bool: ...
 
+    def bound_at(self, horizon: int) -> clingo.Symbol | None: ...
+
     def stopped(self) -> PlanResult: ...
 
     def result(
@@ -86,11 +88,13 @@ def one_goal_at_a_time(search: Horizons) -> list[clingo.Symbol] | PlanResult:
             if search.out_of_time() or not search.skip_to(h):
                 return search.stopped()
             held = [_numbers("part", k, h) for k in order[:reached]]
-            shown = _solve_step(search, held, fixed, h)
+            # (and, but for the last goal, the bound on the steps the window leaves)
+            ahead = search.bound_at(h) if reached < len(order) else None
+            shown = _solve_step(search, held + ([ahead] if ahead is not None else []), fixed, h)
             if shown is None:
                 return search.stopped()
             if shown:
-                fixed = until_met(shown, h, set(order[:reached]))
+                fixed = until_met(shown, h, set(order[:reached]), ahead is not None)
                 break
             if h >= search.max_horizon:
                 return search.result(
@@ -101,23 +105,41 @@ def one_goal_at_a_time(search: Horizons) -> list[clingo.Symbol] | PlanResult:
     return fixed
 
 
-def until_met(shown: list[clingo.Symbol], h: int, goals: set[int]) -> list[clingo.Symbol]:
-    """Return the steps of ``shown`` up to the first after which ``goals`` all hold.
+def until_met(
+    shown: list[clingo.Symbol], h: int, goals: set[int], looked_ahead: bool = False
+) -> list[clingo.Symbol]:
+    """Return the steps of ``shown`` up to the first after which ``goals`` all hold;
+    ``looked_ahead``, up to the last after which they hold and that needs no next step.
 
-    A model the conflict limit cut short may have steps it need not have after that;
-    one of them (a move to nowhere in particular) could leave the next goal's search
-    no way on under control.lp's rules (the next step must use it), so they go.
+    A model the conflict limit cut short may have steps it need not have after the
+    goals hold. Where the window weighed the bound on the steps left, those after
+    may pick up or hand over what later goals need, and they stay; but a move or a
+    look at the end would bind the next goal's first step (control.lp: the next
+    step must use it, and a pickup follow a look), which could leave that search no
+    way on, so they go.
     """
     met: dict[int, set[int]] = {}
     for s in shown:
         if s.name == "met":
             met.setdefault(s.arguments[1].number, set()).add(s.arguments[0].number)
     end = min((t for t, holding in met.items() if goals <= holding), default=h)
-    return sorted(
-        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"
-         and s.arguments[1].number <= end),
+    steps = sorted(
+        (s for s in shown if s.name == "occurs" and s.arguments[0].name != "wait"),
         key=lambda s: s.arguments[1].number,
     )
+    if looked_ahead:
+        action = {s.arguments[1].number: s.arguments[0].name for s in steps}
+
+        def free(t: int) -> bool:  # the last step up to t needs no next one
+            return action.get(max((k for k in action if k <= t), default=0)) not in _FOLLOWED_UP
+
+        end = max((t for t, holding in met.items()
+                   if goals <= holding and end <= t <= h and free(t)), default=end)
+    return [s for s in steps if s.arguments[1].number <= end]
+
+
+_FOLLOWED_UP = frozenset({"moveTo", "moveIn", "travel", "goTo", "findObj"})
+"""Actions that bind the step after them (control.lp), or are only worth it for it."""
 
 
 def robot_goal(candidates: Iterable[Atom]) -> bool:

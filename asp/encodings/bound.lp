@@ -144,3 +144,12 @@ uses(stops(P,D),doors) :- side(P), side(D).
 uses(stops(P,D),person_search) :- side(P), side(D).
 uses(stops(P,D),pick(P)) :- side(P), side(D).
 uses(stops(P,D),drop(D)) :- side(P), side(D).
+
+% Goal by goal (asp/serial.py), each goal's steps are chosen with the lower bound on
+% the steps left at the end of its window added to their count: a plan that reaches
+% the next goal as fast but picks up on the way (a free hand, the same shelf) what a
+% later goal needs leaves a smaller bound. (One variant, all: the greatest of them
+% would cost an atom for every sum it might take.)
+#program state(t).
+#external ahead(t).
+#minimize { W@2,t,G,I : bterm(t,G,W,I), uses(all,G), ahead(t) }.
