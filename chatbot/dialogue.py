@@ -28,6 +28,17 @@ from asp.view import KnowledgeView, spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, without_instead
+from chatbot.dialogue_acts.knowledge_questions import knowledge_answer
+from chatbot.dialogue_acts.remark_replies import remark_reply
+from chatbot.dialogue_acts.remarks import (
+    Piece,
+    Shape,
+    asks_nothing,
+    command_text,
+    only_chat,
+    pieces_of,
+    remarks_in,
+)
 from chatbot.dialogue_acts.turns import Pending, TurnActs
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
@@ -64,7 +75,7 @@ from chatbot.nlu.new_kinds import new_kinds_text
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated, rename, with_quality_chosen
 from chatbot.nlu.spelling import correction_text
-from chatbot.nlu.statements import Statement, statement_of
+from chatbot.nlu.statements import Statement, note_mentions, statement_of
 from chatbot.nlu.teach import (
     introduce_person,
     learn,
@@ -75,7 +86,7 @@ from chatbot.nlu.teach import (
 )
 from chatbot.nlu.understand import Parser, Understander, Understanding
 from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
-from kb.facts import FactError
+from kb.facts import FactError, Pred
 from kb.frames import Attr, Frame, FrameError
 from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
@@ -113,8 +124,11 @@ class Dialogue(TurnActs):
         self.caveat, self.sought, self.stopped = "", (), ()
         self.discourse.forget()
 
-    def _act(self, cleaned: str, *, correcting: bool = False) -> Reply:
-        """Return the reply to a line with no lead-in and no small talk."""
+    def _act(self, cleaned: str, *, correcting: bool = False, remarks_off: bool = False) -> Reply:
+        """Return the reply to a line with no lead-in and no small talk.
+
+        ``remarks_off``: the line is what was left of one once its remarks were taken off.
+        """
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -128,7 +142,13 @@ class Dialogue(TurnActs):
             frames, self.stopped = self.stopped, ()
             return self.check_and_plan(frames)
         lexicon = self.lexicon()
-        if self.pending is not None:
+        if self.pending is not None and gist is Gist.OTHER and only_chat(
+            pieces_of(cleaned, lexicon)
+        ):
+            # "hmm, let me think" to "Which book?": the question stays open, asked again
+            return Reply(f"{remark_reply(pieces_of(cleaned, lexicon))} "
+                         f"{self.pending.question.question}", ReplyKind.ACK)
+        if self.pending is not None and not remarks_off:  # the whole line was no answer
             reply = self._answer(cleaned, gist, lexicon)
             if reply is not None:
                 return reply
@@ -158,7 +178,16 @@ class Dialogue(TurnActs):
         statement = statement_of(cleaned, lexicon, self.discourse)
         if statement is not None:
             return self._learn(statement)
-        return self._command(cleaned, lexicon)
+        pieces = pieces_of(cleaned, lexicon)
+        if asks_nothing(pieces):
+            return self._remark(pieces, lexicon)
+        asked = command_text(cleaned, pieces)
+        if remarks_in(pieces) and asked and not remarks_off:
+            for piece in remarks_in(pieces):  # "James looks tired, get him a coke"
+                note_mentions(piece.text, lexicon, self.discourse)
+            # "I think Mary was watching TV, so try the lounge": a hint, read as one
+            return self._act(asked, correcting=correcting, remarks_off=True)
+        return self._command(asked, lexicon)
 
     def lexicon(self) -> Lexicon:
         """Return the lexicon of what the KB knows now (it learns names as we talk)."""
@@ -350,7 +379,7 @@ class Dialogue(TurnActs):
         if looks_like_command(text, lexicon):
             return None
         view = KnowledgeView(self.kb.snapshot())
-        described = [view.label(c) for c in pending.choices]
+        described = [_told_apart(view, c) for c in pending.choices]
         choice = pick(text, pending.choices, lexicon, self._last_choice, described)
         if choice is None:
             return self._ask(pending.frames, reworded(pending.question), pending.choices)
@@ -432,13 +461,29 @@ class Dialogue(TurnActs):
         lesson = learn(self.kb, statement)
         remember(self.discourse, lesson, self.kb.snapshot())
         said = lesson_text(lesson)
-        if statement.rest:
-            reply = self._command(statement.rest, self.lexicon())
+        lexicon = self.lexicon()
+        rest = pieces_of(statement.rest, lexicon) if statement.rest else ()
+        for piece in remarks_in(rest):  # "she's staying with us": said, nothing asked
+            note_mentions(piece.text, lexicon, self.discourse)
+        if rest and not asks_nothing(rest):
+            reply = self._command(command_text(statement.rest, rest), lexicon)
             return replace(reply, text=f"{said} {reply.text}".strip())
         if not lesson.learned:
             return Reply(said or "I can only remember where things and people are.",
                          ReplyKind.CANNOT)
         return Reply(said, ReplyKind.ACK)
+
+    def _remark(self, pieces: tuple[Piece, ...], lexicon: Lexicon) -> Reply:
+        """Return the acknowledgement of a line that asks nothing ("Mary's gone to bed",
+        "you're doing great", "is it raining"): its names are referents all the same."""
+        for piece in pieces:
+            note_mentions(piece.text, lexicon, self.discourse)
+        snapshot = self.kb.snapshot()
+        answered = (knowledge_answer(p.text, snapshot, lexicon) for p in pieces
+                    if p.shape is Shape.QUESTION)  # "how many apples do you have"
+        said = next((a for a in answered if a is not None), None) or remark_reply(pieces)
+        asked = f" {self.pending.question.question}" if self.pending is not None else ""
+        return Reply(f"{said}{asked}", ReplyKind.ACK)
 
     def _take_hint(self, hint: Hint) -> Reply:
         """Return the acknowledgement of "it's in the cupboard" while the task searches.
@@ -466,3 +511,13 @@ class Dialogue(TurnActs):
             said = f"also look for {whom} {where}"
         return Reply(f"OK, I'll {said}.", ReplyKind.ACK, frames=self.last_frames)
 
+
+def _told_apart(view: KnowledgeView, choice: str) -> str:
+    """Return a choice's label with its known colour and size ("Mary's book green small"):
+    "the green one" picks Mary's book, which the question named by its owner."""
+    qualities = (
+        str(f.args[1])
+        for pred in (Pred.COLOUR, Pred.SIZE)
+        for f in (*view.believed(pred, choice), *view.assumed(pred, choice))
+    )
+    return " ".join((view.label(choice), *qualities))
