@@ -202,10 +202,13 @@ def _serves(
 
 
 def goal_holds(goal: Goal, snapshot: KnowledgeSnapshot, excluded: Iterable[str] = ()) -> bool:
-    """Return True if every goal condition holds of enough things the robot believes.
+    """Return True if every goal condition holds of enough things the robot believes,
+    and no waypoint is left to pass.
 
     Things in ``excluded`` do not count (they met the condition before the task began).
     """
+    if goal.waypoints:
+        return False  # still to pass on its way, wherever it stands now
     believed = snapshot.believed_facts()
     skip = frozenset(excluded)
     return all(

@@ -122,6 +122,8 @@ def condition_text(condition: Condition, goal: Goal, label: Label) -> str:
     thing = label(wanted.entity) if wanted.entity is not None else _wanted_words(wanted, label)
     target = condition.target
     if condition.subject == ROBOT or wanted.entity == ROBOT:
+        if target is not None and target == goal.speaker:
+            return "come to you"  # said to the speaker: not "go to Jamie"
         return f"go to {label(target)}" if target else "move"
     if condition.pred is Pred.IS_HELD:
         return f"get {thing}" if target == ROBOT else f"bring {thing} to {label(target or '')}"
@@ -151,8 +153,13 @@ def _wanted_words(wanted: Wanted, label: Label) -> str:
 
 
 def goal_text(goal: Goal, label: Label) -> str:
-    """Return the whole goal in words ("bring a coke and a beer to Jamie")."""
-    return join([condition_text(c, goal, label) for c in goal.conditions])
+    """Return the whole goal in words ("bring a coke and a beer to Jamie"; "go to the
+    kitchen, then go to Jamie" with the places passed on the way first)."""
+    said = join([condition_text(c, goal, label) for c in goal.conditions])
+    if not goal.waypoints:
+        return said
+    way = ", then ".join(f"go to {label(w.target or '')}" for w in goal.waypoints)
+    return f"{way}, then {said}"
 
 
 def met_text(

@@ -56,6 +56,9 @@ def do_step(crew: Crew, task: Task) -> None:
     flaw = effect_violation(believed_state(task.snapshot), step)
     if outcome.ok and flaw is None:
         task.snapshot = passed(crew.kb, step, crew.clock(), task.snapshot)
+        # a place on the way the robot has now reached is behind it: a replan from
+        # here does not go back to it ("go to the kitchen, then come back to me")
+        task.goal = task.goal.past_waypoint(believed_state(task.snapshot))
         # on to the next step before saying this one is done: a "why?" asked on hearing
         # it is about the next step, as it is a moment later (and in a replay)
         task.advance()
