@@ -80,8 +80,5 @@ def passed_at(problem: Problem, steps: Sequence[PlanStep]) -> list[int | None]:
     for fact in problem.goal.waypoint_facts():
         step = next((t for t in range(after, len(states)) if fact in states[t]), None)
         out.append(step)
-        if step is None:
-            after = len(states)
-        else:
-            after = step + 1
+        after = len(states) if step is None else step + 1
     return out

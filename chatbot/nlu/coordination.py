@@ -36,7 +36,9 @@ def with_loose_conjuncts(core: list[Argument], every: bool = False) -> list[Argu
     """
     if not core:
         return []
-    first, extra = core[0], [a for a in core[1:] if a.coordinated or every]
+    # (a later one with conjuncts of its own ends a list typed without commas: "grab me
+    # an apple an orange and a pepsi")
+    first, extra = core[0], [a for a in core[1:] if a.coordinated or every or a.conjuncts]
     if not extra:
         return [first]
     conjuncts = (*first.conjuncts, *(m for a in extra for m in (a.mention, *a.conjuncts)))

@@ -136,18 +136,20 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         legs = _legs(_roles(clause), parse)
         draft = legs[0]
         either = _either_place(draft, parse, len(frames))
-        if either is not None:  # "go to the kitchen or the study": which?
+        first_place = draft.goal
+        if either is not None and first_place is not None:  # "the kitchen or the study"?
             problems.append(either)
-            legs = [draft] = [replace(draft, goal=replace(draft.goal, conjuncts=()))]
+            draft = replace(draft, goal=replace(first_place, conjuncts=()))
+            legs = [draft]
         things = things_of(draft)
         people = sorted(draft.recipients, key=lambda m: m.head)
         twice = two_goals(draft.action, things, draft.goals, people, len(frames))
         if twice is not None:
             problems.append(twice)
         last_thing: int | None = None  # the head of the clause's previous object
-        for leg, slots in ((leg, slots) for leg in legs for slots in expand(leg)):
-            if leg is not draft:
-                draft, then = leg, True  # "go to the kitchen, then the bedroom"
+        for part, slots in ((leg, slots) for leg in legs for slots in expand(leg)):
+            if part is not draft:
+                draft, then = part, True  # "go to the kitchen, then the bedroom"
             resolved = _one_of_nothing_unsaid(bind_slots(slots, draft.action, discourse))
             frame_index = len(frames)
             frame, slot_problems = _frame(draft, resolved, frame_index)
@@ -190,7 +192,8 @@ def _legs(draft: Draft, parse: Parse) -> list[Draft]:
         return [draft]
     sentence = parse.sentences[draft.clause.sentence]
     for before, after in zip(places, places[1:], strict=False):
-        said = {sentence.word(i).text.lower() for i in range(before.mention.head, after.mention.head)}
+        span = range(before.mention.head, after.mention.head)
+        said = {sentence.word(i).text.lower() for i in span}
         if "or" in said or not said & _NEXT_LEG or (after.case or "to") not in ("to", "into"):
             return [draft]  # "go to Mary in the bedroom": where she is, no second leg
     return [replace(draft, goal=place, goals=[place]) for place in places]

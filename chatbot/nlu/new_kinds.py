@@ -46,7 +46,8 @@ def _kind_of(
         return None
     word = parse.sentences[mention.sentence].word(mention.head)
     said = mention.text.lower().split()
-    if word.text.lower() not in said or not all(_attribute(w) for w in said if w != word.text.lower()):
+    head = word.text.lower()
+    if head not in said or not all(_attribute(w) for w in said if w != head):
         return None  # one unknown noun, with a number, colour or size at most ("two towels")
     lemma = _kind_word(word.text.lower(), (word.lemma or word.text).lower())
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):

@@ -185,7 +185,8 @@ def _two_goals_question(problem: Problem, reading: Reading, words: str) -> Clari
     if words.lower() in PRONOUNS and frame is not None and frame.object:
         words = frame.object.replace("_", " ")  # "it" bound to the towel: "the towel"
     if problem.slot == "route":
-        return Clarify(f"Should I go {options}?", ClarifyKind.WHERE, None, (), problem.frame, "goal")
+        question = f"Should I go {options}?"
+        return Clarify(question, ClarifyKind.WHERE, None, (), problem.frame, "goal")
     if problem.slot == "person":
         return Clarify(
             f"There is only one {words}: should I {verb} it to {options}?",

@@ -73,7 +73,8 @@ def test_goal_by_goal_the_robots_goal_waits_for_its_way() -> None:
         return clingo.parse_term(text)
 
     # the robot is beside Jamie at the start (met at 0), passes the kitchen at 1
-    shown = [sym("occurs(moveIn(kitchen,study,door1),1)"), sym("occurs(moveIn(study,kitchen,door1),2)"),
+    shown = [sym("occurs(moveIn(kitchen,study,door1),1)"),
+             sym("occurs(moveIn(study,kitchen,door1),2)"),
              sym("occurs(moveTo(jamie,study),3)"), sym("met(0,0)"), sym("met(0,3)"),
              sym("passed(1,1)"), sym("passed(1,2)"), sym("passed(1,3)"), sym("after_waypoints(0)")]
     assert len(until_met(shown, 3, {0})) == 3

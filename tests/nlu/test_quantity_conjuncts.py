@@ -10,3 +10,8 @@ from chatbot.nlu.understand import Understander
 def test_a_thing_joined_to_a_quantity_phrase_is_its_own(understander: Understander) -> None:
     result = read(understander, "Give me a couple of apples and an orange.")
     assert result.ok and [f.object for f in result.frames] == ["apple", "orange"]
+
+
+def test_a_list_typed_without_commas_is_every_thing_in_it(understander: Understander) -> None:
+    frames = understander.understand("grab me an apple an orange and a pepsi").frames
+    assert [f.object for f in frames] == ["apple", "orange", "pepsi"]
