@@ -58,8 +58,16 @@ def _relevant_furniture(
         # Holding something: any placement may be the best place to free the hand.
         return set(domains.get(Kind.FURNITURE, ()))
     keep: set[str] = set()
+    humans = set(domains.get(Kind.HUMAN, ()))
+    near_at_start = {fact_of(a).args for a in init if fact_of(a).pred is Pred.IS_NEAR}
     for atom in init | goal_atoms:
         fact = fact_of(atom)
+        if fact.pred is Pred.IS_NEAR and str(fact.args[0]) in humans and (
+            fact.args not in near_at_start
+        ):
+            # "Find Mary" may name every place; only findPerson puts a person next
+            # to one, and only at a place they are (assumed to be) next to now.
+            continue
         if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR):
             keep.add(str(fact.args[1]))
     goal_rooms = {
