@@ -25,14 +25,11 @@ from asp.held_by_others import held_by_others
 from asp.planner import Planner
 from asp.request import problem_for
 from asp.view import KnowledgeView, spoken
+from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, without_instead
-from chatbot.dialogue_acts.knowledge_questions import knowledge_answer
-from chatbot.dialogue_acts.remark_replies import remark_reply
 from chatbot.dialogue_acts.remarks import (
-    Piece,
-    Shape,
     asks_nothing,
     command_text,
     only_chat,
@@ -142,16 +139,18 @@ class Dialogue(TurnActs):
             frames, self.stopped = self.stopped, ()
             return self.check_and_plan(frames)
         lexicon = self.lexicon()
-        if self.pending is not None and gist is Gist.OTHER and only_chat(
-            pieces_of(cleaned, lexicon)
-        ):
+        chat = pieces_of(cleaned, lexicon) if self.pending is not None else ()
+        if gist is Gist.OTHER and only_chat(chat):
             # "hmm, let me think" to "Which book?": the question stays open, asked again
-            return Reply(f"{remark_reply(pieces_of(cleaned, lexicon))} "
-                         f"{self.pending.question.question}", ReplyKind.ACK)
+            return self._remark(chat, lexicon)
         if self.pending is not None and not remarks_off:  # the whole line was no answer
             reply = self._answer(cleaned, gist, lexicon)
             if reply is not None:
                 return reply
+        if self.pending is None and confirms(cleaned, self.last_frames, lexicon,
+                                             self.kb.snapshot()):
+            what = describe_frames(self.last_frames, spoken(self.kb.snapshot()))
+            return Reply(f"Right, I will {what}.", ReplyKind.ACK, frames=self.last_frames)
         if self.last_frames and (correcting or answers.is_correction(cleaned)):
             # "no, on the bed" after "put the cup on the desk" moves the goal, not the search
             reply = self._edit(cleaned, lexicon, correcting, only_places_held=True)
@@ -472,18 +471,6 @@ class Dialogue(TurnActs):
             return Reply(said or "I can only remember where things and people are.",
                          ReplyKind.CANNOT)
         return Reply(said, ReplyKind.ACK)
-
-    def _remark(self, pieces: tuple[Piece, ...], lexicon: Lexicon) -> Reply:
-        """Return the acknowledgement of a line that asks nothing ("Mary's gone to bed",
-        "you're doing great", "is it raining"): its names are referents all the same."""
-        for piece in pieces:
-            note_mentions(piece.text, lexicon, self.discourse)
-        snapshot = self.kb.snapshot()
-        answered = (knowledge_answer(p.text, snapshot, lexicon) for p in pieces
-                    if p.shape is Shape.QUESTION)  # "how many apples do you have"
-        said = next((a for a in answered if a is not None), None) or remark_reply(pieces)
-        asked = f" {self.pending.question.question}" if self.pending is not None else ""
-        return Reply(f"{said}{asked}", ReplyKind.ACK)
 
     def _take_hint(self, hint: Hint) -> Reply:
         """Return the acknowledgement of "it's in the cupboard" while the task searches.

@@ -18,7 +18,9 @@ from kb.lexicon import verb_action
 
 _STOPPING = ("stop", "halt", "drop that", "drop it", "forget that", "scrap that",
              "change of plan", "change of plans", "stop that", "stop it", "never mind that",
-             "never mind", "nevermind", "forget it", "cancel that", "forget about it")
+             "never mind", "nevermind", "forget it", "cancel that", "forget about it",
+             "don't bother", "no need", "forget everything", "cancel everything",
+             "cancel it", "scratch that")
 """Lead-ins that stop the task; only before more words (alone, "stop" is a cancel)."""
 _PAUSING = ("no wait", "oh wait", "wait a second", "wait a minute", "wait a sec", "wait",
             "hold on", "hang on", "one moment", "one sec", "sorry", "sry", "oops", "hmm",
@@ -71,8 +73,12 @@ def _lead_in(text: str) -> tuple[str, str] | None:
     for said in (*_STOPPING, *_PAUSING):
         # a stopping lead-in needs a mark after it: "stop bringing it" is no lead-in
         marked = said in _STOPPING or said in _MARKED
-        separator = r"\s*[,.!;:\u2014-]+\s*" if marked else _SEPARATOR
-        match = re.match(rf"{re.escape(said)}(?:{separator}|\s*$)", lower)
+        # "cancel that and go to the kitchen": "and" marks the end of a stop too
+        stop_mark = r"\s*[,.!;:\u2014-]+\s*|\s+and\s+" if said in _STOPPING else None
+        separator = stop_mark or (r"\s*[,.!;:\u2014-]+\s*" if marked else _SEPARATOR)
+        # "actually, don't bother, ...": "actually" before a stop says nothing more
+        before = r"(?:actually\s*,?\s*)?" if said in _STOPPING else ""
+        match = re.match(rf"{before}{re.escape(said)}(?:{separator}|\s*$)", lower)
         if match is not None:
             return said, text[match.end():].strip()
     return None

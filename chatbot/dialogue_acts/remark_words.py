@@ -80,6 +80,15 @@ INTERJECTIONS = frozenset(
      "you", "too", "very", "much", "lot", "wait", "sec", "moment", "minute", "ha", "see",
      "later", "soon", "morning", "evening", "afternoon", "goodnight", "bless", "oi", "psst"}
 )
+# Phrases of chat whose words alone would read as asking ("take your time" is no
+# command to take anything).
+CHAT_PHRASES = frozenset(
+    {"take your time", "no hurry", "no rush", "take it easy", "never mind", "no need",
+     "go ahead", "go for it", "hang in there", "keep it up", "keep up the good work",
+     "get well soon", "have a good day", "have a nice day", "see you", "see ya",
+     "mind your step", "good luck", "look who's here", "look at you", "sleep well",
+     "no hurry at all", "there's no rush", "whenever you're ready", "when you're ready"}
+)
 # Words that start the object of an imperative verb ("switch *off* the lights", "tell
 # *me* a joke"): an unknown word before one of these is a verb said to the robot.
 OBJECT_STARTS = frozenset(

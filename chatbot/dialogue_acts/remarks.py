@@ -23,6 +23,7 @@ from chatbot.dialogue_acts.remark_words import (
     ABOUT_YOURSELF,
     AUXILIARIES,
     BASE_FORMS,
+    CHAT_PHRASES,
     DETERMINERS,
     INTERJECTIONS,
     IRREGULAR_PAST,
@@ -69,7 +70,8 @@ class Piece:
 
 
 _CUT = re.compile(
-    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:]\s*|\s+(?:and|but|because|cause|coz)\s+)",
+    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:]\s*|\s+(?:and|but|because|cause|coz)\s+|"
+    r"\s+(?=if\s))",
     re.IGNORECASE,
 )
 _TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
@@ -183,8 +185,10 @@ def remarks_in(pieces: tuple[Piece, ...]) -> tuple[Piece, ...]:
 
 
 def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
+    if " ".join(words).strip() in CHAT_PHRASES:  # "no hurry" before "no" is taken off
+        return Piece(text, Shape.CHAT)
     core = _without_leads(words)
-    request = request_of(core)
+    request = request_of(core, lexicon)
     if request is not None:
         return Piece(text, Shape.COMMAND, request)
     shape = shape_of(core, lexicon)
@@ -223,6 +227,8 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
     """Return what a clause does (its words as ``words_of`` gives them, lead-ins off)."""
     if not words:
         return Shape.CHAT
+    if " ".join(words) in CHAT_PHRASES or _left_alone(words):
+        return Shape.CHAT
     first = words[0]
     if _WHERE & set(words):
         return _where(words)
@@ -242,16 +248,16 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
         return Shape.CHAT if words[-1] in ("worry", "mind") else Shape.COMMAND
     if verb_action(first) is not None:
         return Shape.COMMAND
-    if is_need(words) or wants(words):
+    if is_need(words) or wants(words, lexicon):
         return Shape.COMMAND
     if first in QUESTION_WORDS or first in AUXILIARIES and len(words) > 1:
         return Shape.QUESTION
     if _asks_you_to(words):
         return Shape.COMMAND  # "it would be great if you could bring me an apple"
+    if _imperative(words, lexicon):  # before a statement: "switch the lights off"
+        return Shape.COMMAND
     if _subject_and_verb(words, lexicon):
         return _statement_or_command(words)
-    if _imperative(words, lexicon):
-        return Shape.COMMAND
     if _subjectless(first, lexicon) or all(_said_for_itself(w) for w in words):
         return Shape.CHAT
     if "one" not in words and "ones" not in words and all(
@@ -264,6 +270,14 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
 
 _SOFT = frozenset({"please", "pls", "possibly", "just", "kindly", "maybe", "not", "also",
                    "quickly", "now", "go", "and"})
+
+
+def _left_alone(words: list[str]) -> bool:
+    """ "leave the bowl where it is", "leave it alone": nothing to do with it."""
+    said = " ".join(words)
+    return words[0] in ("leave", "let") and said.endswith(
+        ("where it is", "where they are", "alone", "be", "where it was")
+    )
 
 
 def _where(words: list[str]) -> Shape:
@@ -355,7 +369,10 @@ def _imperative(words: list[str], lexicon: Lexicon) -> bool:
     """ "switch off the lights", "tell me a joke": a verb the robot has no skill for,
     told to it (a word no list knows, before what starts its object)."""
     first = words[0]
-    if len(words) < 2 or words[1] not in OBJECT_STARTS or not first.isalpha():
+    if len(words) < 2 or not first.isalpha():
+        return False
+    named = longest_at(words, 1, lexicon)  # "make James's a coke", "wake Alex up"
+    if words[1] not in OBJECT_STARTS and (named is None or named[1].top != "human"):
         return False
     if first in INTERJECTIONS or first in DETERMINERS or first in AUXILIARIES:
         return False

@@ -23,6 +23,9 @@ from chatbot.dialogue_acts.dropping import (
 from chatbot.dialogue_acts.edits import edited, replaces_a_place
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
+from chatbot.dialogue_acts.knowledge_questions import knowledge_answer
+from chatbot.dialogue_acts.remark_replies import remark_reply
+from chatbot.dialogue_acts.remarks import Piece, Shape
 from chatbot.dialogue_acts.rephrase import in_dialogue_words
 from chatbot.dialogue_acts.small_talk import (
     answer_to,
@@ -37,6 +40,7 @@ from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
+from chatbot.nlu.statements import note_mentions
 from chatbot.nlu.understand import clean_text
 from chatbot.nlu.wording import Clarify
 from kb.errors import KnowledgeBaseError
@@ -238,3 +242,15 @@ class TurnActs:
             return None
         then = self._act(rest.strip())
         return then if then.kind is ReplyKind.PLAN else edit
+
+    def _remark(self, pieces: tuple[Piece, ...], lexicon: Lexicon) -> Reply:
+        """Return the acknowledgement of a line that asks nothing ("Mary's gone to bed",
+        "you're doing great", "is it raining"): its names are referents all the same."""
+        for piece in pieces:
+            note_mentions(piece.text, lexicon, self.discourse)
+        snapshot = self.kb.snapshot()
+        answered = (knowledge_answer(p.text, snapshot, lexicon) for p in pieces
+                    if p.shape is Shape.QUESTION)  # "how many apples do you have"
+        said = next((a for a in answered if a is not None), None) or remark_reply(pieces)
+        asked = f" {self.pending.question.question}" if self.pending is not None else ""
+        return Reply(f"{said}{asked}", ReplyKind.ACK)

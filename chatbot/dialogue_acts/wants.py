@@ -8,7 +8,8 @@ drink", "my throat is dry" -> "I'm thirsty" (kb.lexicon_words.NEED_WORDS).
 from __future__ import annotations
 
 from chatbot.dialogue_acts.remark_words import NEEDS_SAID_OTHERWISE, WANTING, WELCOME
-from kb.lexicon import verb_action
+from chatbot.nlu.answers import known_phrases
+from kb.lexicon import Lexicon, verb_action
 from kb.lexicon_words import NEED_WORDS
 
 NEGATIONS = frozenset({"not", "never", "don't", "dont", "doesn't", "doesnt", "didn't",
@@ -24,7 +25,7 @@ def is_need(words: list[str]) -> bool:
     return any(w in NEED_WORDS for w in words)
 
 
-def wants(words: list[str]) -> bool:
+def wants(words: list[str], lexicon: Lexicon) -> bool:
     """ "Mary needs a coke", "I'd like an apple", "I want you to go": a thing or an act
     asked for; "I don't want anything" and "I need to think" ask for none."""
     words = plainly(words)
@@ -37,7 +38,11 @@ def wants(words: list[str]) -> bool:
     if words[end:end + 1] == ["to"]:  # "I need to sleep": the speaker's own act
         verb = words[end + 1] if end + 1 < len(words) else ""
         return verb_action(verb) is not None
-    return end < len(words)
+    if end >= len(words):
+        return False
+    if [w for w in words[:start] if w not in _NOT_SUBJECT] in ([], ["i"], ["we"]):
+        return True  # the speaker's want: the understander learns a kind it lacks
+    return _wanted(words, start, end, lexicon) is not None
 
 
 _INTENSIFIERS = frozenset({"really", "just", "so", "totally", "absolutely", "kinda", "actually",
@@ -58,7 +63,7 @@ def wanting_at(words: list[str]) -> tuple[int, int] | None:
     return None
 
 
-def request_of(words: list[str]) -> str | None:
+def request_of(words: list[str], lexicon: Lexicon) -> str | None:
     """Return a want or need said in other words in the understander's words, or None.
 
     "I could do with a drink" -> "I want a drink"; "a drink would be nice" -> "I want a
@@ -73,7 +78,7 @@ def request_of(words: list[str]) -> str | None:
             return f"I'm {need}"
     at = wanting_at(words)
     if at is not None:
-        return _wanted(words, *at)
+        return _wanted(words, *at, lexicon)
     if NEGATIONS & set(words):
         return None
     if words[0] in ("i", "we") and any(w in NEED_WORDS for w in words):
@@ -92,7 +97,7 @@ _OBJECT_FORMS = {"she": "her", "he": "him", "they": "them", "i": "me", "we": "us
 _NOT_SUBJECT = frozenset({"would", "'d", "will", "'ll", "also", "too", "probably", "could"})
 
 
-def _wanted(words: list[str], start: int, end: int) -> str | None:
+def _wanted(words: list[str], start: int, end: int, lexicon: Lexicon) -> str | None:
     """ "I could murder a beer" -> "I want a beer"; "Mary needs a coke" -> "give mary a
     coke": the wish of another is a thing to give them."""
     if NEGATIONS & set(words[:start]) or end >= len(words) or words[end] in ("to", "you"):
@@ -103,8 +108,9 @@ def _wanted(words: list[str], start: int, end: int) -> str | None:
         if subject and words[end - 1] in _READ_AS_WANTS:
             return None  # "I'd like a coke" is read as it is said
         return f"I want {thing}"
-    if len(subject) > 4:
-        return None
+    things = known_phrases(thing, lexicon)
+    if len(subject) > 4 or not any(p.sense.top == "object" for p in things):
+        return None  # "she wants a word with you": nothing to give her
     whom = " ".join(_OBJECT_FORMS.get(w, w) for w in _spoken(subject))
     return f"give {whom} {thing}"
 

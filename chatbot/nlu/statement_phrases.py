@@ -239,7 +239,15 @@ def _place_phrase(lowers: list[str], start: int, lexicon: Lexicon) -> tuple[Sens
 
 
 def only_trailing(words: list[Word], start: int, lexicon: Lexicon) -> bool:
-    return all(w.lower in TRAILING for w in words[start:])
+    """Return True where nothing but words that change no fact follow the place ("now",
+    "in the evening", "with me", "with James")."""
+    return all(
+        w.lower in TRAILING or (
+            index > start and words[index - 1].lower in ("with", "and")
+            and person_named(w, lexicon) is not None
+        )
+        for index, w in enumerate(words[start:], start)
+    )
 
 
 def is_new_name(word: Word, lexicon: Lexicon) -> bool:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from chatbot.nlu.answers import Phrase, longest_at
+from chatbot.nlu.answers import longest_at
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.statement_phrases import (
@@ -26,18 +26,15 @@ from chatbot.nlu.statement_phrases import (
     place_at,
     subject_at,
 )
+from chatbot.nlu.statement_verbs import placed as placed_at
+from chatbot.nlu.statement_verbs import speaker_placed
 from chatbot.nlu.statement_words import (
     ADVERBS,
     COPULAS,
     FILLERS,
     LEAD_INS,
-    PLACE_PREPOSITIONS,
-    PLACING_VERBS,
     POSSESSIVES,
     RELATIONS,
-    SPEAKER_AUXILIARIES,
-    SPEAKER_SUBJECTS,
-    STATE_VERBS,
 )
 from chatbot.nlu.told import (
     Statement,
@@ -49,12 +46,10 @@ from chatbot.nlu.told import (
     with_place,
 )
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, Sense, plural_of, singulars_of, verb_action
+from kb.lexicon import Lexicon, plural_of, singulars_of, verb_action
 
 _SENTENCE_END = re.compile(r"(?<=[.!?;])\s+|[.!?;]+$")
 _CLAUSE_CUT = re.compile(r",\s*|\s+(?:and|but|while|whereas)\s+", re.IGNORECASE)
-MAX_VERB_WORDS = 5
-"""More words than this between a subject and its place is no statement of place."""
 
 
 def statement_of(
@@ -71,7 +66,7 @@ def statement_of(
         words = clause_words(clause)
         told = _read_clause(words, lexicon, scratch)
         if not told and stated:  # "there's a beer in the fridge and two cokes on the table"
-            told = _verbless(_without_lead_in(words), lexicon, scratch)
+            told = _verbless(_without_lead_in(words), lexicon, scratch, facts[-1])
         stated = bool(told)
         if told:
             facts.extend(_linked(told, facts))
@@ -172,7 +167,7 @@ def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> lis
     there = _there_is(words, lexicon, scratch, said)
     if there is not None:
         return there
-    speaker = _speaker_placed(words, lexicon, scratch, said)
+    speaker = speaker_placed(words, lexicon, scratch, said)
     if speaker is not None:
         return speaker
     subject = subject_at(words, 0, lexicon, scratch)
@@ -189,34 +184,14 @@ def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> lis
     if owner is not None:
         remember_told(scratch, owner)
         return [owner]
-    placed = _placed(words, end, told, lexicon, scratch, said)
+    placed = placed_at(words, end, told, lexicon, scratch, said)
     if placed is None:
-        return []
+        met = _introduced(words, end, told, said)  # "my cousin Tom is coming over"
+        if met is not None:
+            remember_told(scratch, met)
+        return [met] if met is not None else []
     for fact in placed:
         remember_told(scratch, fact)
-    return placed
-
-
-def _speaker_placed(
-    words: list[Word], lexicon: Lexicon, scratch: Discourse, said: str
-) -> list[Told] | None:
-    """ "I left my cup on the desk", "we keep the beer in the cupboard", "you'll find the
-    cups in the cupboard": the thing put is told about (the speaker is no subject here)."""
-    subject = words[0].lower.split("'")[0] if words else ""  # "I", "we've", "you'll"
-    if subject not in SPEAKER_SUBJECTS:
-        return None
-    index = 1
-    while index < len(words) and words[index].lower in SPEAKER_AUXILIARIES:
-        index += 1
-    if index >= len(words) or words[index].lower not in PLACING_VERBS:
-        return None
-    if subject != "you" and words[index].lower in ("find", "see"):
-        return None  # "I see the cup on the table" tells of no place put
-    speaker = Told(Phrase(Sense(SPEAKER, "human", True), 0))
-    placed = _left_thing(words, index + 1, speaker, lexicon, scratch, said)
-    if placed:
-        for fact in placed:
-            remember_told(scratch, fact)
     return placed
 
 
@@ -291,6 +266,16 @@ def _introduction(words: list[Word], end: int, told: Told, said: str) -> Told | 
     return Told(told.thing, told.new_name, gender, words=said)
 
 
+def _introduced(words: list[Word], end: int, told: Told, said: str) -> Told | None:
+    """ "My cousin Tom is coming over", "my sister Lisa is staying with us": a new person
+    said with who they are to the speaker is met, wherever they are (said or not)."""
+    if told.new_name is None or words[0].lower not in POSSESSIVES or end >= len(words):
+        return None
+    if words[1].lower not in RELATIONS or words[end].lower not in COPULAS | {"'ll", "will"}:
+        return None
+    return Told(None, told.new_name, told.gender, words=said)
+
+
 def _owner_clause(
     words: list[Word], end: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
 ) -> Told | None:
@@ -312,89 +297,26 @@ def _owner_clause(
     return Told(told.thing, owner=owner, words=said)
 
 
-def _verbless(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> list[Told]:
-    """ "and two cokes on the dining table" after a statement: its verb left out."""
-    subject = subject_at(words, 0, lexicon, scratch)
-    if subject is None or subject[0].thing is None:
+def _verbless(
+    words: list[Word], lexicon: Lexicon, scratch: Discourse, before: Told
+) -> list[Told]:
+    """ "and two cokes on the dining table" after a statement: its verb left out; "and
+    some oranges": its place too (the place of the fact before)."""
+    subject = subject_at(words, 0, lexicon, scratch, named=True)
+    if subject is None or subject[0].thing is None or subject[0].thing.sense.top != "object":
         return []
+    said = " ".join(w.text for w in words)
+    if only_trailing(words, subject[1], lexicon) and before.place is not None:
+        assert before.preposition is not None
+        told = with_place(subject[0], before.preposition, before.place, before.room, said)
+        remember_told(scratch, told)
+        return [told]
     place = place_at(words, subject[1], lexicon)
     if place is None or not only_trailing(words, place[2], lexicon):
         return []
-    said = " ".join(w.text for w in words)
     told = with_place(subject[0], place[0], place[1], place[3], said)
     remember_told(scratch, told)
     return [told]
-
-
-def _placed(
-    words: list[Word], end: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
-) -> list[Told] | None:
-    """ "is in the kitchen", "is reading in the study", "left her cup on the table"."""
-    lowers = [w.lower for w in words]
-    index, verbal = end, False
-    while index < len(words) and lowers[index] not in PLACE_PREPOSITIONS:
-        word = lowers[index]
-        passive = index + 1 < len(words) and _is_preposition_at(lowers, index + 1)
-        if word in PLACING_VERBS and not passive and (
-            told.thing is not None or told.new_name is not None
-        ):
-            return _left_thing(words, index + 1, told, lexicon, scratch, said)
-        if not _is_verbal(word, lexicon):
-            return None
-        verbal = verbal or word not in ADVERBS
-        index += 1
-        if index - end > MAX_VERB_WORDS:
-            return None
-    if not verbal or index >= len(words):
-        return None
-    place = place_at(words, index, lexicon)
-    if place is None or not only_trailing(words, place[2], lexicon):
-        return None
-    return [with_place(told, place[0], place[1], place[3], said)]
-
-
-def _left_thing(
-    words: list[Word], start: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
-) -> list[Told] | None:
-    """ "Mary left her cup on the dining table": the cup is told about, Mary owns it."""
-    if told.thing is not None:
-        remember_told(scratch, told)
-    elif told.new_name is not None:
-        scratch.remember(name_mention(told.new_name, told.gender))
-    thing = subject_at(words, start, lexicon, scratch)
-    if thing is None or thing[0].thing is None or thing[0].thing.sense.top != "object":
-        return None
-    after = thing[1]
-    while after < len(words) and words[after].lower in ADVERBS:  # "put the book back on"
-        after += 1
-    place = place_at(words, after, lexicon)
-    if place is None or not only_trailing(words, place[2], lexicon):
-        return None
-    return [with_place(thing[0], place[0], place[1], place[3], said)]
-
-
-def _is_verbal(word: str, lexicon: Lexicon) -> bool:
-    """Return True for a word that may stand between a subject and its place: any verb,
-    known or not ("the remote *fell* behind the sofa"); a word that names a thing, an
-    owner or an article starts another phrase, so the clause is no statement of place."""
-    if word in COPULAS or word in ADVERBS or word in STATE_VERBS:
-        return True
-    if lexicon.sense(word) is not None or word in POSSESSIVES or word in _NOT_VERBS:
-        return False
-    return word.isalpha() and len(word) > 2
-
-
-_NOT_VERBS = frozenset(
-    {"the", "a", "an", "some", "this", "that", "these", "those", "me", "him", "her", "them",
-     "us", "you", "it", "i", "we", "they", "he", "she", "and", "or", "but", "if", "of",
-     "with", "from", "for", "about", "not", "no", "any", "every", "each", "what", "who"}
-)
-
-
-def _is_preposition_at(lowers: list[str], index: int) -> bool:
-    return any(
-        " ".join(lowers[index : index + len(p.split())]) == p for p in PLACE_PREPOSITIONS
-    )
 
 
 def _note_mentions(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> None:

@@ -130,6 +130,8 @@ def _own_room(snapshot: KnowledgeSnapshot, told: Told) -> Sense | None:
     where "his" / "her" / "their" names the room of the person the fact is about."""
     assert told.place is not None
     person = told.thing.sense.name if told.thing is not None else None
+    if told.thing is not None and told.thing.sense.top != "human":
+        person = told.owner  # "it (Alex's cup) should be in his room"
     if person is None or told.place.top != "room" or person not in snapshot.entities:
         return None
     said = told.words.lower().split()

@@ -75,8 +75,18 @@ def test_a_line_with_no_remark_goes_on_as_said(lexicon: Lexicon) -> None:
       "I want some crisps"), ("my mouth is so dry", "I'm thirsty"),
      ("I'm feeling a bit famished", "I'm famished")],
 )
-def test_a_want_or_need_in_other_words_is_put_plainly(text: str, plain: str) -> None:
-    assert request_of(words_of(text)) == plain
+def test_a_want_or_need_in_other_words_is_put_plainly(
+    text: str, plain: str, lexicon: Lexicon
+) -> None:
+    assert request_of(words_of(text), lexicon) == plain
+
+
+def test_anothers_want_of_a_thing_is_a_thing_to_give_them(lexicon: Lexicon) -> None:
+    assert request_of(words_of("James needs an apple"), lexicon) == "give james an apple"
+
+
+def test_anothers_want_of_no_thing_asks_nothing(lexicon: Lexicon) -> None:
+    assert asks_nothing(pieces_of("she wants a word with you", lexicon))
 
 
 def test_i_dont_want_anything_asks_for_nothing(lexicon: Lexicon) -> None:
