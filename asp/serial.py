@@ -28,6 +28,12 @@ SERIAL_WINDOW = 8
 SERIAL_CONFLICTS = 300
 """Conflicts the search for the next goal's fewest steps may take past its first plan."""
 
+FIRST_MODEL_CONFLICTS = 3_000
+"""Conflicts the search for the next goal may take to find a first plan in its window,
+past SERIAL_CONFLICTS, before the window is made wider. (Without a limit, one window
+of a five-room house took 10,000 conflicts and 2.7 s; with it the same plan came in
+0.8 s, benchmarks/hard_plan_bench.py seed 36.)"""
+
 
 class Horizons(Protocol):
     """What the goal-by-goal search needs of the planner's search (asp/planner.py)."""
@@ -160,7 +166,10 @@ def _solve_step(
 ) -> list[clingo.Symbol] | None:
     """Return the best model with the externals ``held`` true, the steps ``fixed``
     and waits past ``h`` ([] if there is none; None if stopped): ``SERIAL_CONFLICTS``
-    past the first model, or without a limit until there is one."""
+    past the first model. Where those find none, ``FIRST_MODEL_CONFLICTS`` more; if
+    those find none either, [] too (a wider window has more ways to the goal:
+    looking on in this one took 10,000 conflicts and 2.7 s on a five-room house),
+    unless ``h`` is the last horizon: then without a limit."""
     # (an external cannot be assumed true while it is false: assign it)
     for atom in held:
         search.ctl.assign_external(atom, True)
@@ -172,7 +181,8 @@ def _solve_step(
         assumptions = [(s, True) for s in fixed] + waits
         shown, unknown = _solve_under(search, assumptions, SERIAL_CONFLICTS)
         if unknown and shown == []:
-            shown, _ = _solve_under(search, assumptions, None)
+            last = h >= search.max_horizon
+            shown, _ = _solve_under(search, assumptions, None if last else FIRST_MODEL_CONFLICTS)
         return shown
     finally:
         for atom in held:
