@@ -35,6 +35,7 @@ from chatbot.dialogue_acts.remarks import (
     only_chat,
     pieces_of,
     remarks_in,
+    telling,
 )
 from chatbot.dialogue_acts.turns import Pending, TurnActs
 from chatbot.nlu import answers
@@ -182,7 +183,7 @@ class Dialogue(TurnActs):
             return self._remark(pieces, lexicon)
         asked = command_text(cleaned, pieces)
         if remarks_in(pieces) and asked and not remarks_off:
-            for piece in remarks_in(pieces):  # "James looks tired, get him a coke"
+            for piece in telling(pieces):  # "James looks tired, get him a coke"
                 note_mentions(piece.text, lexicon, self.discourse)
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
@@ -462,7 +463,7 @@ class Dialogue(TurnActs):
         said = lesson_text(lesson)
         lexicon = self.lexicon()
         rest = pieces_of(statement.rest, lexicon) if statement.rest else ()
-        for piece in remarks_in(rest):  # "she's staying with us": said, nothing asked
+        for piece in telling(rest):  # "she's staying with us": said, nothing asked
             note_mentions(piece.text, lexicon, self.discourse)
         if rest and not asks_nothing(rest):
             reply = self._command(command_text(statement.rest, rest), lexicon)

@@ -135,19 +135,29 @@ def _joined(pieces: list[Piece], lexicon: Lexicon) -> tuple[Piece, ...]:
             and len(words_of(here.text)) <= 3
         ):
             out[index] = replace(here, shape=Shape.STATEMENT)
-    for index in range(1, len(out)):
-        here = out[index]
-        if here.shape is Shape.FRAGMENT and out[index - 1].shape not in ASKS and _only_a_person(
-            here.text, lexicon
-        ):
+    for index, here in enumerate(out):
+        after_remark = index > 0 and out[index - 1].shape not in ASKS
+        said_of = _only_a_person(here.text, lexicon)
+        if here.shape is Shape.FRAGMENT and said_of is not None and (after_remark or said_of):
             out[index] = replace(here, shape=Shape.CHAT)
     return tuple(out)
 
 
-def _only_a_person(text: str, lexicon: Lexicon) -> bool:
+def _only_a_person(text: str, lexicon: Lexicon) -> bool | None:
+    """Return whether a phrase is only who a remark is said of or to: True for "poor
+    guy", "lucky you" (chat wherever said), False for a name ("Jamie": chat only after a
+    remark, else perhaps an answer), None for anything else."""
     words = words_of(text)
-    match = longest_at(words, 0, lexicon) if words else None
-    return match is not None and match[0] == len(words) and match[1].top == "human"
+    if 1 < len(words) <= 3 and words[-1] in ("you", "u", "him", "her", "them"):
+        return True
+    for start in range(min(2, len(words))):
+        match = longest_at(words, start, lexicon)
+        if match is None or start + match[0] != len(words) or match[1].top != "human":
+            continue
+        if start == 0:
+            return not match[1].is_entity and len(words) > 1
+        return not match[1].is_entity and words[0] not in DETERMINERS or None
+    return None
 
 
 def asks_nothing(pieces: tuple[Piece, ...]) -> bool:
@@ -161,8 +171,18 @@ def command_text(text: str, pieces: tuple[Piece, ...]) -> str:
     when it has neither."""
     if all(p.shape in ASKS and p.request is None for p in pieces):
         return text
-    kept = "".join((p.request or p.text) + p.after for p in pieces if p.shape in ASKS)
+    kept, joining = "", ""
+    for piece in pieces:
+        if piece.shape not in ASKS:
+            # "yes and an apple": the "and" stays with what it joins
+            joining = piece.after.strip(" ,;:") if _JOINING.fullmatch(piece.after) else ""
+            continue
+        kept += f"{joining} " * bool(joining) + (piece.request or piece.text) + piece.after
+        joining = ""
     return kept.strip(" ,;:")
+
+
+_JOINING = re.compile(r"\s+(?:and|but)\s+", re.IGNORECASE)
 
 
 def only_chat(pieces: tuple[Piece, ...]) -> bool:
@@ -177,6 +197,12 @@ def only_chat(pieces: tuple[Piece, ...]) -> bool:
 
 _ANSWERING = frozenset({"either", "whichever", "any", "anything", "whatever", "both", "none",
                         "neither", "nobody", "someone", "it", "that", "this"})
+
+
+def telling(pieces: tuple[Piece, ...]) -> tuple[Piece, ...]:
+    """Return the statements and questions: what they name is a referent ("James looks
+    tired": him); chat names none ("poor guy" is no one to refer to)."""
+    return tuple(p for p in pieces if p.shape in (Shape.STATEMENT, Shape.QUESTION))
 
 
 def remarks_in(pieces: tuple[Piece, ...]) -> tuple[Piece, ...]:
@@ -372,7 +398,9 @@ def _imperative(words: list[str], lexicon: Lexicon) -> bool:
     if len(words) < 2 or not first.isalpha():
         return False
     named = longest_at(words, 1, lexicon)  # "make James's a coke", "wake Alex up"
-    if words[1] not in OBJECT_STARTS and (named is None or named[1].top != "human"):
+    if words[1] not in OBJECT_STARTS and (
+        named is None or named[1].top != "human" or not named[1].is_entity
+    ):
         return False
     if first in INTERJECTIONS or first in DETERMINERS or first in AUXILIARIES:
         return False

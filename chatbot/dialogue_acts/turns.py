@@ -25,7 +25,7 @@ from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
 from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
 from chatbot.dialogue_acts.knowledge_questions import knowledge_answer
 from chatbot.dialogue_acts.remark_replies import remark_reply
-from chatbot.dialogue_acts.remarks import Piece, Shape
+from chatbot.dialogue_acts.remarks import Piece, Shape, telling
 from chatbot.dialogue_acts.rephrase import in_dialogue_words
 from chatbot.dialogue_acts.small_talk import (
     answer_to,
@@ -246,7 +246,7 @@ class TurnActs:
     def _remark(self, pieces: tuple[Piece, ...], lexicon: Lexicon) -> Reply:
         """Return the acknowledgement of a line that asks nothing ("Mary's gone to bed",
         "you're doing great", "is it raining"): its names are referents all the same."""
-        for piece in pieces:
+        for piece in telling(pieces):
             note_mentions(piece.text, lexicon, self.discourse)
         snapshot = self.kb.snapshot()
         answered = (knowledge_answer(p.text, snapshot, lexicon) for p in pieces
