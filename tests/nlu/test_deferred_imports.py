@@ -21,6 +21,18 @@ def probe(tmp_path: Path) -> Iterator[Path]:
     package = tmp_path / PACKAGE
     package.mkdir()
     (package / "__init__.py").write_text("")
+    # a package whose submodule reads a name the package makes first, as networkx's do
+    graphs = package / "graphs"
+    graphs.mkdir()
+    (graphs / "__init__.py").write_text(
+        "import builtins\n"
+        "builtins.deferral_probe_runs = getattr(builtins, 'deferral_probe_runs', 0) + 1\n"
+        "NAME = 'probe'\n"
+        "from .draw import LOUD\n"
+    )
+    (graphs / "draw.py").write_text(
+        "import deferral_probe_pkg.graphs as graphs\n\nLOUD = graphs.NAME.upper()\n"
+    )
     (package / "heavy.py").write_text(
         "import builtins\n"
         "builtins.deferral_probe_runs = getattr(builtins, 'deferral_probe_runs', 0) + 1\n"
@@ -63,6 +75,15 @@ def test_asking_inspect_about_a_deferred_module_does_not_run_it(probe: Path) -> 
     assert _runs() == 0
 
 
+def test_a_submodule_imported_first_finds_its_deferred_package_run_once(probe: Path) -> None:
+    defer_imports([f"{PACKAGE}.graphs"])
+    import deferral_probe_pkg.graphs.draw as draw
+
+    graphs = sys.modules[f"{PACKAGE}.graphs"]
+    assert draw.LOUD == "PROBE" and graphs.LOUD == "PROBE" and _runs() == 1
+    assert graphs.draw is draw is sys.modules[f"{PACKAGE}.graphs.draw"]  # one module, not two
+
+
 def test_nothing_is_deferred_once_its_package_has_run(probe: Path) -> None:
     import deferral_probe_pkg  # noqa: F401
 
@@ -87,6 +108,7 @@ texts = ["bring me a coke", "Grasp a cup. Go to the living room and give it to h
 for text in texts:
     print(repr(parser.parse(text)))
 print("still deferred:", [name for name in PARSER_DEFERRED if is_deferred(name)])
+import torch._dynamo  # needs torch's primitives first, as in torch's own import order
 """
 
 
