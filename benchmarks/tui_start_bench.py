@@ -98,15 +98,20 @@ def child(rerun: str) -> None:
                 if time.monotonic() > deadline:
                     break
                 await pilot.pause(0.02)
-            cpu.update(cpu_seconds())
+            # the language models' child is named: its load is what the answer waits for
+            parser = getattr(getattr(backend, "_parser", None), "_process", None)
+            cpu.update(cpu_seconds({getattr(parser, "pid", None): "parser"}))
 
     cpu: dict[str, float] = {}
     asyncio.run(run())
     print(json.dumps({"times": times, "answer": said_after_command[:1], "cpu_s": cpu}))
 
 
-def cpu_seconds() -> dict[str, float]:
-    """Return the CPU seconds (user + system) so far of this process and each child."""
+def cpu_seconds(names: dict[int | None, str]) -> dict[str, float]:
+    """Return the CPU seconds (user + system) so far of this process and each child.
+
+    A child is keyed by its name in ``names`` where it has one, else by "comm:pid".
+    """
     mine = os.times()
     seconds = {"chat": round(mine.user + mine.system, 2)}
     for pid in _children(os.getpid()):
@@ -116,7 +121,7 @@ def cpu_seconds() -> dict[str, float]:
         except OSError:
             continue  # ended meanwhile
         ticks = int(fields[11]) + int(fields[12])  # utime, stime
-        seconds[f"{name}:{pid}"] = round(ticks / os.sysconf("SC_CLK_TCK"), 2)
+        seconds[names.get(pid, f"{name}:{pid}")] = round(ticks / os.sysconf("SC_CLK_TCK"), 2)
     return seconds
 
 
