@@ -22,7 +22,7 @@ from typing import Literal
 import clingo
 
 from asp import symbols
-from asp.actions import ACTIONS, ActionModel, Atom, Kind, is_rigid
+from asp.actions import ACTIONS, ROBOT, ActionModel, Atom, Kind, fact_of, is_rigid
 from asp.budget import MEMORY_LIMIT_MB, Exhausted, GroundBudget, resident_mb
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
@@ -31,6 +31,7 @@ from asp.instance import deliveries, estimates, instance_facts, more_bound
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.routes import router
 from asp.serial import configure, one_goal_at_a_time
+from kb.facts import Pred
 
 ControlFactory = Callable[[Sequence[str]], clingo.Control]
 
@@ -487,18 +488,21 @@ class _Search:
         if not self.room_travel:
             return occurs  # door by door already, numbered from 1
         route = router(self.problem)
+        # a trip starts in the room the robot is in: follow it from the start
+        here = next(str(f.args[1]) for f in map(fact_of, self.problem.init)
+                    if f.pred is Pred.IN_ROOM and f.args[0] == ROBOT)
         steps: list[tuple[str, tuple[str, ...]]] = []
         for _, (name, args) in occurs:
-            if name == "goTo":
-                target, start = args
-            elif name == "travel":
-                place, target, start = args
-            else:
+            if name == "moveIn":
+                here = args[0]
+            if name not in ("goTo", "travel"):
                 steps.append((name, args))
                 continue
-            steps += [("moveIn", (into, here, door)) for door, here, into in route(start, target)]
+            target = args[-1]
+            steps += [("moveIn", (into, room, door)) for door, room, into in route(here, target)]
             if name == "travel":
-                steps.append(("moveTo", (place, target)))
+                steps.append(("moveTo", (args[0], target)))
+            here = target
         return list(enumerate(steps, start=1))
 
     def stopped(self) -> PlanResult:

@@ -31,8 +31,8 @@ SERIAL_CONFLICTS = 300
 FIRST_MODEL_CONFLICTS = 3_000
 """Conflicts the search for the next goal may take to find a first plan in its window,
 past SERIAL_CONFLICTS, before the window is made wider. (Without a limit, one window
-of a five-room house took 10,000 conflicts and 2.7 s; with it the same plan came in
-0.8 s, benchmarks/hard_plan_bench.py seed 36.)"""
+of a five-room house took 10,000 conflicts and 2.7 s; with it a plan two steps
+longer came in 0.8 s: benchmarks/hard_plan_bench.py, seed 36.)"""
 
 
 class Horizons(Protocol):

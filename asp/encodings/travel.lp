@@ -1,10 +1,11 @@
 % Room-level travel for large houses (the planner adds room_travel where it pays).
-% A trip is one step: travel(L,R2,R1) takes the robot from room R1 to place L in room
-% R2, and goTo(R2,R1) into room R2 when the goal names that room or a closed door is to
-% be opened there; both go along a shortest way through the doors open at the start
-% (route(R1,R2,D): D doors), and the planner expands them into D moveIns (and the
-% moveTo) afterwards. Doors closed at the start are still opened and passed with
-% openDoor and moveIn.
+% A trip is one step: travel(L,R2) takes the robot from the room it is in to place L
+% in room R2, and goTo(R2) into room R2 when the goal names that room or a closed
+% door is to be opened there; both go along a shortest way through the doors open at
+% the start (route(R1,R2,D): D doors), and the planner expands them into D moveIns
+% (and the moveTo) afterwards. Doors closed at the start are still opened and passed
+% with openDoor and moveIn. (The room a trip starts from is not an argument: with it
+% a 40-room house grounded places x rooms trips a step, 570 actions of 750.)
 %
 % A trip to a place is one step with the moveTo it ends in, so the horizon counts the
 % actions other than moving, and every order of the same stops has the same number of
@@ -15,37 +16,35 @@
 #program base.
 goto_end(R) :- room_travel, cand(_,inRoom(robot,R)).
 goto_end(R) :- room_travel, fact(door(D,R,_)), not holds(open(D),0).
-raction(goTo(R2,R1)) :- goto_end(R2), route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
-reach(inRoom(robot,R2)) :- raction(goTo(R2,R1)).
-raction(travel(L,R2,R1)) :- room_travel, dom(place,L), reach(inRoom(L,R2)),
-    route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
-reach(inRoom(robot,R2)) :- raction(travel(L,R2,R1)).
-reach(isNear(robot,L)) :- raction(travel(L,R2,R1)).
+trip_from(R1,R2) :- room_travel, route(R1,R2,D), D > 0, reach(inRoom(robot,R1)).
+raction(goTo(R2)) :- goto_end(R2), trip_from(_,R2).
+reach(inRoom(robot,R2)) :- raction(goTo(R2)).
+raction(travel(L,R2)) :- room_travel, dom(place,L), reach(inRoom(L,R2)), trip_from(_,R2).
+reach(inRoom(robot,R2)) :- raction(travel(L,R2)).
+reach(isNear(robot,L)) :- raction(travel(L,R2)).
 % A door open from the start is passed by a trip, never by a moveIn of its own.
 skip(moveIn(R2,R1,D)) :- room_travel, fact(door(D,R1,R2)), holds(open(D),0).
 
 #program step(t).
-:- occurs(goTo(R2,R1),t), not holds(inRoom(robot,R1),t-1).
-holds(inRoom(robot,R2),t) :- occurs(goTo(R2,R1),t).
-del(inRoom(robot,R1),t) :- occurs(goTo(R2,R1),t).
-del(isNear(robot,L),t) :- occurs(goTo(_,_),t), holds(isNear(robot,L),t-1).
-
-:- occurs(travel(L,R2,R1),t), not holds(inRoom(robot,R1),t-1).
-:- occurs(travel(L,R2,R1),t), not holds(inRoom(L,R2),t-1).
-holds(inRoom(robot,R2),t) :- occurs(travel(L,R2,R1),t).
-holds(isNear(robot,L),t) :- occurs(travel(L,R2,R1),t).
-del(inRoom(robot,R1),t) :- occurs(travel(L,R2,R1),t).
-del(isNear(robot,L1),t) :- occurs(travel(_,_,_),t), holds(isNear(robot,L1),t-1).
+trip(R2,t) :- occurs(goTo(R2),t).
+trip(R2,t) :- occurs(travel(_,R2),t).
+tripped(t) :- trip(_,t).
+% from the room the robot is in, along a way through doors open at the start
+trip_doors(D,t) :- trip(R2,t), holds(inRoom(robot,R1),t-1), route(R1,R2,D), D > 0.
+:- tripped(t), not trip_doors(_,t).
+:- occurs(travel(L,R2),t), not holds(inRoom(L,R2),t-1).
+holds(inRoom(robot,R2),t) :- trip(R2,t).
+del(inRoom(robot,R1),t) :- tripped(t), holds(inRoom(robot,R1),t-1).
+holds(isNear(robot,L),t) :- occurs(travel(L,_),t).
+del(isNear(robot,L1),t) :- tripped(t), holds(isNear(robot,L1),t-1).
 
 % A trip, like a moveTo, is only worth making for what is done at its place next.
-:- occurs(travel(L,_,_),t-1), acted(t), not near_used(L,t).
+:- occurs(travel(L,_),t-1), acted(t), not near_used(L,t).
 % Two trips in a row are one trip; a trip into a room and a moveTo there are one too.
-:- occurs(goTo(_,_),t-1), occurs(goTo(_,_),t).
-:- occurs(goTo(_,_),t-1), occurs(travel(_,_,_),t).
-:- occurs(goTo(R,_),t-1), occurs(moveTo(_,R),t).
+:- occurs(goTo(_),t-1), tripped(t).
+:- occurs(goTo(R),t-1), occurs(moveTo(_,R),t).
 
-#minimize { D-1,t : occurs(goTo(R2,R1),t), route(R1,R2,D);
-            D,t : occurs(travel(L,R2,R1),t), route(R1,R2,D) }.
+#minimize { D-1,t : trip_doors(D,t); 1,t,travel : occurs(travel(_,_),t) }.
 
 % Room to room, a thing is only put down where a goal wants it (or, if the robot
 % holds it at the start, anywhere, to free a hand). A thing put down elsewhere is
