@@ -10,10 +10,10 @@ the parser's 2.1-2.9 s start (``-X importtime``, cProfile; 1,800 modules down to
 
 Each is put in ``sys.modules`` as a module whose body has not run: its name, file and
 path are set, so importing it or asking ``inspect`` about it costs nothing, and the first
-attribute it lacks runs the real body in place. Code that does use one gets the real
-module, a little later. Only the parser's own process does this (chatbot/nlu/pipeline.py
-``_serve_parses``): it imports nothing but the pipeline, so no other import can see a
-half-made module.
+attribute it lacks runs the real body in place; a submodule imported first finds its
+package run first, as a plain import would. Code that does use one gets the real module,
+a little later. Only the parser's own process does this (chatbot/nlu/pipeline.py
+``_serve_parses``): it imports torch and stanza and nothing else that could care.
 """
 
 from __future__ import annotations
