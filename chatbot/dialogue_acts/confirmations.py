@@ -11,12 +11,14 @@ from __future__ import annotations
 from chatbot.dialogue_acts.remarks import Shape, pieces_of, words_of
 from chatbot.nlu.answers import known_phrases
 from kb.frames import SPEAKER, Frame
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, number_value
 from kb.snapshot import KnowledgeSnapshot
 
 _AGREEING = frozenset({"yes", "yeah", "yep", "yup", "yea", "right", "exactly", "correct",
                        "sure", "ok", "okay", "indeed", "precisely", "aye"})
 _SPEAKER_WORDS = frozenset({"me", "i", "myself", "mine", "my"})
+_NOT_COUNTS = frozenset({"a", "an", "one", "ones"})
+"""Number words that count nothing here ("yep, that one")."""
 
 
 def confirms(
@@ -33,4 +35,6 @@ def confirms(
     kinds = {snapshot.entities[n].type for n in named if n in snapshot.entities}
     if _SPEAKER_WORDS & set(words) and SPEAKER not in named:
         return False
+    if "each" in words or any(number_value([w]) is not None for w in words if w not in _NOT_COUNTS):
+        return False  # "yes just one each", "yes, two": a count is an edit, not a yes
     return all(p.sense.name in named | kinds for p in known_phrases(rest, lexicon))

@@ -77,7 +77,7 @@ def _lead_in(text: str) -> tuple[str, str] | None:
         stop_mark = r"\s*[,.!;:\u2014-]+\s*|\s+and\s+" if said in _STOPPING else None
         separator = stop_mark or (r"\s*[,.!;:\u2014-]+\s*" if marked else _SEPARATOR)
         # "actually, don't bother, ...": "actually" before a stop says nothing more
-        before = r"(?:actually\s*,?\s*)?" if said in _STOPPING else ""
+        before = r"(?:(?:actually|no|oh|ok|okay)\s*,?\s*)?" if said in _STOPPING else ""
         match = re.match(rf"{before}{re.escape(said)}(?:{separator}|\s*$)", lower)
         if match is not None:
             return said, text[match.end():].strip()
