@@ -17,11 +17,11 @@ PACKAGE = "deferral_probe_pkg"
 
 @pytest.fixture
 def probe(tmp_path: Path) -> Iterator[Path]:
-    """A package whose submodule ``heavy`` counts how often its body ran."""
+    """A package whose module ``heavy`` and subpackage ``graphs`` count their bodies' runs."""
     package = tmp_path / PACKAGE
     package.mkdir()
     (package / "__init__.py").write_text("")
-    # a package whose submodule reads a name the package makes first, as networkx's do
+    # its submodule reads a name the package makes first, as networkx's do
     graphs = package / "graphs"
     graphs.mkdir()
     (graphs / "__init__.py").write_text(
@@ -112,7 +112,8 @@ import torch._dynamo  # needs torch's primitives first, as in torch's own import
 """
 
 
-def test_the_parsers_deferred_modules_stay_unrun_and_the_parses_are_the_same() -> None:
+def test_the_parser_runs_no_deferred_module_parses_the_same_and_dynamo_still_imports(
+) -> None:
     # fresh interpreters: this one may have imported torch already
     def run(mode: str) -> list[str]:
         done = subprocess.run(
