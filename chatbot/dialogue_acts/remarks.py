@@ -23,6 +23,7 @@ from chatbot.dialogue_acts.remark_words import (
     ABOUT_YOURSELF,
     AUXILIARIES,
     BASE_FORMS,
+    CHAT_PHRASES,
     DETERMINERS,
     INTERJECTIONS,
     IRREGULAR_PAST,
@@ -69,7 +70,8 @@ class Piece:
 
 
 _CUT = re.compile(
-    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:]\s*|\s+(?:and|but|because|cause|coz)\s+)",
+    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:]\s*|\s+(?:and|but|because|cause|coz)\s+|"
+    r"\s+(?=if\s))",
     re.IGNORECASE,
 )
 _TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
@@ -133,19 +135,29 @@ def _joined(pieces: list[Piece], lexicon: Lexicon) -> tuple[Piece, ...]:
             and len(words_of(here.text)) <= 3
         ):
             out[index] = replace(here, shape=Shape.STATEMENT)
-    for index in range(1, len(out)):
-        here = out[index]
-        if here.shape is Shape.FRAGMENT and out[index - 1].shape not in ASKS and _only_a_person(
-            here.text, lexicon
-        ):
+    for index, here in enumerate(out):
+        after_remark = index > 0 and out[index - 1].shape not in ASKS
+        said_of = _only_a_person(here.text, lexicon)
+        if here.shape is Shape.FRAGMENT and said_of is not None and (after_remark or said_of):
             out[index] = replace(here, shape=Shape.CHAT)
     return tuple(out)
 
 
-def _only_a_person(text: str, lexicon: Lexicon) -> bool:
+def _only_a_person(text: str, lexicon: Lexicon) -> bool | None:
+    """Return whether a phrase is only who a remark is said of or to: True for "poor
+    guy", "lucky you" (chat wherever said), False for a name ("Jamie": chat only after a
+    remark, else perhaps an answer), None for anything else."""
     words = words_of(text)
-    match = longest_at(words, 0, lexicon) if words else None
-    return match is not None and match[0] == len(words) and match[1].top == "human"
+    if 1 < len(words) <= 3 and words[-1] in ("you", "u", "him", "her", "them"):
+        return True
+    for start in range(min(2, len(words))):
+        match = longest_at(words, start, lexicon)
+        if match is None or start + match[0] != len(words) or match[1].top != "human":
+            continue
+        if start == 0:
+            return not match[1].is_entity and len(words) > 1
+        return not match[1].is_entity and words[0] not in DETERMINERS or None
+    return None
 
 
 def asks_nothing(pieces: tuple[Piece, ...]) -> bool:
@@ -159,8 +171,18 @@ def command_text(text: str, pieces: tuple[Piece, ...]) -> str:
     when it has neither."""
     if all(p.shape in ASKS and p.request is None for p in pieces):
         return text
-    kept = "".join((p.request or p.text) + p.after for p in pieces if p.shape in ASKS)
+    kept, joining = "", ""
+    for piece in pieces:
+        if piece.shape not in ASKS:
+            # "yes and an apple": the "and" stays with what it joins
+            joining = piece.after.strip(" ,;:") if _JOINING.fullmatch(piece.after) else ""
+            continue
+        kept += f"{joining} " * bool(joining) + (piece.request or piece.text) + piece.after
+        joining = ""
     return kept.strip(" ,;:")
+
+
+_JOINING = re.compile(r"\s+(?:and|but)\s+", re.IGNORECASE)
 
 
 def only_chat(pieces: tuple[Piece, ...]) -> bool:
@@ -177,14 +199,22 @@ _ANSWERING = frozenset({"either", "whichever", "any", "anything", "whatever", "b
                         "neither", "nobody", "someone", "it", "that", "this"})
 
 
+def telling(pieces: tuple[Piece, ...]) -> tuple[Piece, ...]:
+    """Return the statements and questions: what they name is a referent ("James looks
+    tired": him); chat names none ("poor guy" is no one to refer to)."""
+    return tuple(p for p in pieces if p.shape in (Shape.STATEMENT, Shape.QUESTION))
+
+
 def remarks_in(pieces: tuple[Piece, ...]) -> tuple[Piece, ...]:
     """Return the clauses that ask nothing (their names are still referents)."""
     return tuple(p for p in pieces if p.shape not in ASKS)
 
 
 def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
+    if " ".join(words).strip() in CHAT_PHRASES:  # "no hurry" before "no" is taken off
+        return Piece(text, Shape.CHAT)
     core = _without_leads(words)
-    request = request_of(core)
+    request = request_of(core, lexicon)
     if request is not None:
         return Piece(text, Shape.COMMAND, request)
     shape = shape_of(core, lexicon)
@@ -223,6 +253,8 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
     """Return what a clause does (its words as ``words_of`` gives them, lead-ins off)."""
     if not words:
         return Shape.CHAT
+    if " ".join(words) in CHAT_PHRASES or _left_alone(words):
+        return Shape.CHAT
     first = words[0]
     if _WHERE & set(words):
         return _where(words)
@@ -242,16 +274,16 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
         return Shape.CHAT if words[-1] in ("worry", "mind") else Shape.COMMAND
     if verb_action(first) is not None:
         return Shape.COMMAND
-    if is_need(words) or wants(words):
+    if is_need(words) or wants(words, lexicon):
         return Shape.COMMAND
     if first in QUESTION_WORDS or first in AUXILIARIES and len(words) > 1:
         return Shape.QUESTION
     if _asks_you_to(words):
         return Shape.COMMAND  # "it would be great if you could bring me an apple"
+    if _imperative(words, lexicon):  # before a statement: "switch the lights off"
+        return Shape.COMMAND
     if _subject_and_verb(words, lexicon):
         return _statement_or_command(words)
-    if _imperative(words, lexicon):
-        return Shape.COMMAND
     if _subjectless(first, lexicon) or all(_said_for_itself(w) for w in words):
         return Shape.CHAT
     if "one" not in words and "ones" not in words and all(
@@ -264,6 +296,14 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
 
 _SOFT = frozenset({"please", "pls", "possibly", "just", "kindly", "maybe", "not", "also",
                    "quickly", "now", "go", "and"})
+
+
+def _left_alone(words: list[str]) -> bool:
+    """ "leave the bowl where it is", "leave it alone": nothing to do with it."""
+    said = " ".join(words)
+    return words[0] in ("leave", "let") and said.endswith(
+        ("where it is", "where they are", "alone", "be", "where it was")
+    )
 
 
 def _where(words: list[str]) -> Shape:
@@ -355,7 +395,12 @@ def _imperative(words: list[str], lexicon: Lexicon) -> bool:
     """ "switch off the lights", "tell me a joke": a verb the robot has no skill for,
     told to it (a word no list knows, before what starts its object)."""
     first = words[0]
-    if len(words) < 2 or words[1] not in OBJECT_STARTS or not first.isalpha():
+    if len(words) < 2 or not first.isalpha():
+        return False
+    named = longest_at(words, 1, lexicon)  # "make James's a coke", "wake Alex up"
+    if words[1] not in OBJECT_STARTS and (
+        named is None or named[1].top != "human" or not named[1].is_entity
+    ):
         return False
     if first in INTERJECTIONS or first in DETERMINERS or first in AUXILIARIES:
         return False
