@@ -78,3 +78,10 @@ def test_goal_by_goal_the_robots_goal_waits_for_its_way() -> None:
              sym("occurs(moveTo(jamie,study),3)"), sym("met(0,0)"), sym("met(0,3)"),
              sym("passed(1,1)"), sym("passed(1,2)"), sym("passed(1,3)"), sym("after_waypoints(0)")]
     assert len(until_met(shown, 3, {0})) == 3
+
+
+def test_room_to_room_the_robot_goes_there_and_back_too() -> None:
+    problem, result = plan_problem(THERE_AND_BACK, two_rooms(), Planner(room_travel_from=1))
+    assert result.solved
+    assert [s.action for s in result.steps] == ["moveIn", "moveIn", "moveTo"]
+    assert passed_at(problem, result.steps) == [1]
