@@ -17,6 +17,9 @@ from kb.lexicon_words import VERBS
 # Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
 _QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|race|zoom|wander"
 
+# A word that is no preposition (lookahead): "a cup *on* each table" is not "a cup each".
+_NOT_CASE = r"(?!(?:on|in|to|at|for|from|by|with|into|onto|of|near|under)\b)"
+
 # Conditions and times said around a request that change nothing about the task.
 _SOFTENERS = "|".join((
     r"if\s+(?:it'?s|it\s+is|that'?s|that\s+is)\s+(?:not|n't)\s+too\s+much\s+(?:trouble|bother)",
@@ -97,6 +100,10 @@ _IDIOMS = (
     (re.compile(r"\b(small|medium|big|large|little)(?:-|\s)(?:sized|size|ish)\b", re.IGNORECASE),
      r"\1"),
     (re.compile(r"\bhalf\s+a\s+dozen\b", re.IGNORECASE), "six"),
+    # "give Mary and James a coke each": a thing to several people is one for each
+    # already; the models read "coke each" as one noun
+    (re.compile(rf"\b((?:a|an|one|two|three|four|\d+)\s+(?:{_NOT_CASE}\w+\s+)?{_NOT_CASE}\w+)"
+                r"\s+each\b(?!\s+(?:of|other))", re.IGNORECASE), r"\1"),
     # keeping a thing in hand: "hold on to it", "hang on to the cup", "keep it in your
     # hand": hold it (the models read "on to" as a place to put it)
     (re.compile(r"\b(?:hold|hang)\s+on(?:\s+to|to)\b", re.IGNORECASE), "hold"),

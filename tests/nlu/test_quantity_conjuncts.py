@@ -15,3 +15,8 @@ def test_a_thing_joined_to_a_quantity_phrase_is_its_own(understander: Understand
 def test_a_list_typed_without_commas_is_every_thing_in_it(understander: Understander) -> None:
     frames = understander.understand("grab me an apple an orange and a pepsi").frames
     assert [f.object for f in frames] == ["apple", "orange", "pepsi"]
+
+
+def test_a_thing_each_for_several_people_is_one_for_each(understander: Understander) -> None:
+    frames = understander.understand("Give me and Mary a coke each.").frames
+    assert [(f.object, f.goal) for f in frames] == [("coke", "speaker"), ("coke", "mary")]
