@@ -130,6 +130,8 @@ class Dialogue(TurnActs):
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
+            if not had_task and not self.stopped:
+                return Reply("OK.", ReplyKind.ACK)  # "never mind" with nothing to drop
             self._stop()
             if answers.words_of(cleaned)[:1] in (["stop"], ["halt"], ["abort"]):
                 return Reply("OK, I'll stop.", ReplyKind.CANCELLED)

@@ -135,6 +135,12 @@ def _joined(pieces: list[Piece], lexicon: Lexicon) -> tuple[Piece, ...]:
             and len(words_of(here.text)) <= 3
         ):
             out[index] = replace(here, shape=Shape.STATEMENT)
+    for index in range(len(out) - 1):  # "the remote, please": please asks for it
+        here, after = out[index], out[index + 1]
+        if here.shape is Shape.FRAGMENT and words_of(after.text) in (["please"], ["pls"]) and (
+            _a_thing(words_of(here.text), lexicon)
+        ):
+            out[index] = replace(here, shape=Shape.COMMAND, request=f"I want {here.text}")
     for index, here in enumerate(out):
         after_remark = index > 0 and out[index - 1].shape not in ASKS
         said_of = _only_a_person(here.text, lexicon)
@@ -214,7 +220,7 @@ def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
     if " ".join(words).strip() in CHAT_PHRASES:  # "no hurry" before "no" is taken off
         return Piece(text, Shape.CHAT)
     core = _without_leads(words)
-    request = request_of(core, lexicon)
+    request = request_of(core, lexicon) or _where_asked(core)
     if request is not None:
         return Piece(text, Shape.COMMAND, request)
     shape = shape_of(core, lexicon)
@@ -298,6 +304,27 @@ _SOFT = frozenset({"please", "pls", "possibly", "just", "kindly", "maybe", "not"
                    "quickly", "now", "go", "and"})
 
 
+_ASKING_WHERE = tuple(
+    tuple(p.split())
+    for p in ("do you know", "you know", "can you tell me", "could you tell me",
+              "any idea", "have you any idea", "do you have any idea", "tell me",
+              "i wonder", "i'm wondering", "i was wondering")
+)
+
+
+def _where_asked(words: list[str]) -> str | None:
+    """ "do you know where the remote is" -> "where is the remote": the where-question
+    the understander reads as a find, without the words that ask it."""
+    for lead in _ASKING_WHERE:
+        size = len(lead)
+        if tuple(words[:size]) == lead and words[size:size + 1] == ["where"]:
+            rest = words[size + 1:]
+            if len(rest) >= 2 and rest[-1] in ("is", "are", "went", "'s"):
+                return "where is " + " ".join(rest[:-1])
+            return "where " + " ".join(rest)
+    return None
+
+
 def _left_alone(words: list[str]) -> bool:
     """ "leave the bowl where it is", "leave it alone": nothing to do with it."""
     said = " ".join(words)
@@ -320,6 +347,10 @@ def _subject_and_verb(words: list[str], lexicon: Lexicon) -> bool:
         return False
     while end < len(words) - 1 and words[end] in MID_ADVERBS:
         end += 1
+    if words[end] in ("you", "i", "we", "he", "she", "they", "that", "which") and any(
+        w in AUXILIARIES for w in words[end + 2:end + 5]
+    ):
+        return True  # "the book you want is on the desk": a relative clause, then its verb
     verb = words[end]
     if verb in AUXILIARIES or verb in IRREGULAR_PAST or _inflected(verb):
         return True

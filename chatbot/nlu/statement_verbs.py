@@ -58,7 +58,7 @@ def placed(
 ) -> list[Told] | None:
     """ "is in the kitchen", "is reading in the study", "left her cup on the table"."""
     lowers = [w.lower for w in words]
-    index, verbal = end, False
+    index, verbal = _past_relative(lowers, end), False
     while index < len(words) and lowers[index] not in PLACE_PREPOSITIONS:
         word = lowers[index]
         passive = index + 1 < len(words) and _is_preposition_at(lowers, index + 1)
@@ -124,3 +124,21 @@ def _is_preposition_at(lowers: list[str], index: int) -> bool:
     return any(
         " ".join(lowers[index : index + len(p.split())]) == p for p in PLACE_PREPOSITIONS
     )
+
+
+_RELATIVE_STARTS = frozenset({"you", "i", "we", "he", "she", "they", "that", "which", "who"})
+
+
+def _past_relative(lowers: list[str], end: int) -> int:
+    """Return where the subject's verb starts past a relative clause said of it ("the
+    book *you want* is on the desk", "the cup *that Mary uses* is ..."), or ``end``."""
+    if end + 1 >= len(lowers) or lowers[end] not in _RELATIVE_STARTS:
+        return end
+    if lowers[end + 1] in COPULAS:
+        return end  # "the coke that is in the kitchen": the relative's verb is the copula
+    for index in range(end + 2, min(end + 5, len(lowers))):
+        if lowers[index] in PLACE_PREPOSITIONS:
+            return end
+        if lowers[index] in COPULAS:
+            return index
+    return end

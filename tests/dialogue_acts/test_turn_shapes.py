@@ -126,3 +126,25 @@ def test_a_need_said_as_a_feeling_of_the_body_is_a_need(dialogue: Dialogue) -> N
 def test_leaving_a_thing_where_it_is_is_no_task(dialogue: Dialogue) -> None:
     reply = dialogue.handle("bring the cup here and leave the bowl where it is")
     assert reply.kind is ReplyKind.PLAN and _things(reply) == ["cup"]
+
+
+def test_a_where_question_asked_politely_is_a_find(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("could you tell me where the remote is")
+    assert reply.kind is ReplyKind.PLAN and reply.frames[0].object is not None
+
+
+def test_a_thing_then_please_asks_for_the_thing(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("a pepsi, please")
+    assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == "speaker"
+
+
+def test_a_cancel_with_no_task_cancels_nothing(dialogue: Dialogue) -> None:
+    assert dialogue.handle("forget it").kind is ReplyKind.ACK
+
+
+def test_a_subject_with_a_relative_clause_is_still_placed(
+    dialogue: Dialogue, kb: KnowledgeBase
+) -> None:
+    assert dialogue.handle("the bowl you asked for is in the cupboard").kind is ReplyKind.ACK
+    told = kb.snapshot().assumed_facts()
+    assert any(f.pred is Pred.IS_PLACED and f.args[1] == "cupboard" for f in told)
