@@ -310,7 +310,10 @@ class _GoalBuilder:
     def add_condition(self, frame: Frame, key: str) -> None:
         action = frame.action
         if action is Action.FIND:
-            place, room = self.search_area(frame.source)
+            # "go to the kitchen and look for a cup": where it went is where it looks
+            place, room = self.search_area(
+                frame.source if frame.source is not None else self.robot_room
+            )
             self.conditions[key] = Condition(Pred.IS_PLACED, key, place, within=room)
             self.refinable[self._word(frame)] = key
             return

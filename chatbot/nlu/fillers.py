@@ -51,6 +51,7 @@ _CLOSING = re.compile(
     r"(?:,?\s+|,\s*)(?:I\s+(?:guess|suppose|think)|I\s+reckon|(?:if\s+)?(?:that'?s|that\s+is|"
     r"it'?s|it\s+is)\s+(?:ok(?:ay)?|alright|fine|cool)|thanks?\s+in\s+advance|"
     r"thank\s+you\s+in\s+advance|you\s+know|or\s+something|or\s+whatever|lol|haha+|thx|"
+    r"cheers|ta|thanks(?:\s+a\s+lot|\s+so\s+much)?|thank\s+you(?:\s+so\s+much)?|"
     r"(?:dear|love|mate|buddy|pal|sweetie|darling)|(?:there'?s\s+)?no\s+(?:rush|hurry)|"
     r"(?:take\s+)?your\s+time|whenever)"
     r"\s*(?=[.!?]*\s*$)", re.IGNORECASE)

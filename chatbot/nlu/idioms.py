@@ -100,6 +100,15 @@ _IDIOMS = (
     (re.compile(r"\b(small|medium|big|large|little)(?:-|\s)(?:sized|size|ish)\b", re.IGNORECASE),
      r"\1"),
     (re.compile(r"\bhalf\s+a\s+dozen\b", re.IGNORECASE), "six"),
+    # checking whether a thing or a person is there is looking for them: "look if there
+    # is a cup", "see if there are any apples on the counter", "check if Mary is in the
+    # bedroom"
+    (re.compile(r"\b(?:look|see|check|find\s+out)(?:\s+and\s+see)?\s+(?:if|whether)\s+"
+                r"there(?:'s|\s+is|\s+are)\s+(?:(an?|some|any)\s+)?", re.IGNORECASE),
+     lambda m: f"look for {m.group(1) or 'a'} "),
+    (re.compile(r"\b(?:look|see|check|find\s+out)(?:\s+and\s+see)?\s+(?:if|whether)\s+"
+                r"((?-i:[A-Z][a-z]+))(?:'s|\s+is)\s+(?=(?:in|on|at|by|near|next)\b)",
+                re.IGNORECASE), r"look for \1 "),
     # "give Mary and James a coke each": a thing to several people is one for each
     # already; the models read "coke each" as one noun
     (re.compile(rf"\b((?:a|an|one|two|three|four|\d+)\s+(?:{_NOT_CASE}\w+\s+)?{_NOT_CASE}\w+)"

@@ -53,6 +53,7 @@ def bad_count(text: str) -> BadCount | None:
     ranged = _range(text)
     if ranged is not None:
         return BadCount(ranged, range=True)
+    text = _HALF_A_DOZEN.sub("six", text)  # a whole number said in halves
     for raw in text.split():
         token = raw.strip(_EDGES) or raw
         lower = token.lower()
@@ -72,6 +73,7 @@ def bad_count(text: str) -> BadCount | None:
     return None
 
 
+_HALF_A_DOZEN = re.compile(r"\bhalf\s+a\s+dozen\b", re.IGNORECASE)
 _COUNT = r"(?:\d+|" + "|".join(sorted(NUMBER_WORDS, key=len, reverse=True)) + r")"
 _RANGE = re.compile(rf"\b{_COUNT}\s*(?:-|\u2013|\s(?:or|to)\s)\s*{_COUNT}\b", re.IGNORECASE)
 

@@ -85,3 +85,9 @@ def test_room_to_room_the_robot_goes_there_and_back_too() -> None:
     assert result.solved
     assert [s.action for s in result.steps] == ["moveIn", "moveIn", "moveTo"]
     assert passed_at(problem, result.steps) == [1]
+
+
+def test_a_find_after_a_move_looks_where_the_robot_went() -> None:
+    frames = [Frame(Action.MOVE, goal="kitchen"), Frame(Action.FIND, object="cup")]
+    [condition] = make_goal(frames, two_rooms([("cup1", "cup")])).conditions
+    assert (condition.target, condition.within) == (None, "kitchen")

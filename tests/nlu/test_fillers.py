@@ -45,3 +45,8 @@ def test_a_turn_of_nothing_but_fillers_is_kept_whole() -> None:
 
 def test_a_later_sentence_loses_its_opener_too() -> None:
     assert without_fillers("Thanks. Um, bring me a coke") == "Thanks. bring me a coke"
+
+
+def test_thanks_closing_a_request_goes() -> None:
+    said = "I'd love a bowl brought over, cheers."
+    assert without_fillers(said) == "I'd love a bowl brought over."

@@ -28,3 +28,13 @@ def test_over_to_a_person_is_to_them(understander: Understander) -> None:
 def test_through_to_a_room_is_to_it(understander: Understander) -> None:
     [frame] = understander.understand("Take a bowl through to the dining room").frames
     assert (frame.object, frame.goal) == ("bowl", "dining_room")
+
+
+@pytest.mark.parametrize(
+    ("typed", "plain"),
+    [("see if there is a cup in the kitchen", "look for a cup in the kitchen"),
+     ("check whether there are any apples", "look for any apples"),
+     ("check if Mary is in the bedroom", "look for Mary in the bedroom")],
+)
+def test_checking_whether_something_is_there_is_looking_for_it(typed: str, plain: str) -> None:
+    assert in_plain_words(typed) == plain

@@ -20,3 +20,8 @@ def test_a_list_typed_without_commas_is_every_thing_in_it(understander: Understa
 def test_a_thing_each_for_several_people_is_one_for_each(understander: Understander) -> None:
     frames = understander.understand("Give me and Mary a coke each.").frames
     assert [(f.object, f.goal) for f in frames] == [("coke", "speaker"), ("coke", "mary")]
+
+
+def test_half_a_dozen_is_six(understander: Understander) -> None:
+    [frame] = understander.understand("put half a dozen apples on the kitchen table").frames
+    assert [m.value for m in frame.modifiers_of("apple") if m.attr.value == "number"] == [6]
