@@ -1,0 +1,208 @@
+"""Commands: a line understood as frames, checked against the KB, asked about or planned.
+
+Only a reference that fits several known things is asked about ("Which table: ...?");
+what the robot knows nowhere is searched for at the likeliest places, as the paper
+does (Algorithm 1, Scenario 1), and the reply says where it looks first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+
+from asp.goals import GoalError
+from asp.held_by_others import held_by_others
+from asp.planner import Planner
+from asp.request import problem_for
+from asp.view import spoken
+from chatbot.dialogue_acts.ellipsis import with_nouns_restored
+from chatbot.dialogue_acts.fragments import adds_to_task
+from chatbot.dialogue_acts.interruptions import without_instead
+from chatbot.dialogue_acts.turns import Pending, TurnActs
+from chatbot.nlu.caveats import caveat_text
+from chatbot.nlu.checks import (
+    after_task,
+    extends_task,
+    guessed_places,
+    says_then_first,
+    sentence,
+    vague_referent,
+)
+from chatbot.nlu.describe import choice_labels, describe_frames, looking_text, or_and_list
+from chatbot.nlu.new_kinds import new_kinds_text
+from chatbot.nlu.reply import Reply, ReplyKind
+from chatbot.nlu.rewrite import fill_slot, is_negated
+from chatbot.nlu.spelling import correction_text
+from chatbot.nlu.teach import welcome_newcomers
+from chatbot.nlu.understand import Parser, Understander, Understanding
+from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
+from kb.facts import FactError
+from kb.frames import Attr, Frame, FrameError
+from kb.lexicon import Lexicon
+from kb.snapshot import KnowledgeSnapshot
+
+
+class CommandActs(TurnActs):
+    """A command's way from words to a plan, or to the question that stands before it."""
+
+    parser: Parser
+    planner: Planner
+    confirm: bool
+    """Ask "Shall I ...?" before planning."""
+    caveat: str
+    """What the command asked that the robot cannot judge, said with its plan."""
+
+    def _command(self, text: str, lexicon: Lexicon) -> Reply:
+        text = without_instead(text)  # a new command replaces the task anyway
+        text = with_nouns_restored(text, self.discourse, lexicon)
+        understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
+        extends = extends_task(text) or adds_to_task(text)
+        if extends and self.last_frames and understanding.error is None:
+            understanding = after_task(
+                understanding, self.last_frames, ordered=says_then_first(text)
+            )
+        reply = self._understood(understanding)
+        # what no frame used is named back with whatever the robot does about the rest
+        note = unread_text(understanding.unread)
+        return replace(reply, text=f"{note} {reply.text}") if note else reply
+
+    def _understood(self, understanding: Understanding) -> Reply:
+        if understanding.error is not None:
+            return Reply(understanding.error, ReplyKind.CANNOT)
+        said = (
+            correction_text(understanding.corrections),
+            caveat_text(understanding.unjudged),
+            new_kinds_text(understanding.new_kinds),
+        )
+        self.caveat = " ".join(filter(None, said))
+        frames = understanding.frames
+        negated = tuple(f for f in frames if is_negated(f))
+        if negated and len(negated) == len(frames):
+            return self._refrain(negated)
+        frames = tuple(f for f in frames if not is_negated(f))
+        frames = welcome_newcomers(
+            self.kb, frames, understanding.strangers, understanding.new_kinds
+        )
+        if understanding.clarify is not None:
+            return self._ask(frames, understanding.clarify)
+        return self.check_and_plan(frames)
+
+    def check_and_plan(self, frames: tuple[Frame, ...]) -> Reply:
+        """Return a question about the frames if the KB cannot settle them, else the plan.
+
+        Only a reference that fits several known things is asked about: what the robot
+        knows nowhere is searched for (the plan assumes it at the likeliest place).
+        """
+        snapshot = self.kb.snapshot()
+        which = vague_referent(frames, snapshot)
+        if which is not None:
+            index, slot, name, options = which
+            if len(options) == 1:
+                return self.check_and_plan(fill_slot(frames, index, slot, options[0]))
+            if not options:
+                return Reply(f"I don't know any {name.replace('_', ' ')} here.", ReplyKind.CANNOT)
+            return self._ask_which(frames, index, slot, name, options, snapshot)
+        if self.confirm and (self.pending is None or self.pending.question.kind != "confirm"):
+            question = Clarify(
+                f"Shall I {describe_frames(frames, spoken(snapshot))}?", ClarifyKind.CONFIRM
+            )
+            return self._ask(frames, question)
+        return self._plan(frames, snapshot)
+
+    def _plan(self, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot) -> Reply:
+        self.pending = None
+        self.last_frames, self.sought = frames, ()
+        try:
+            problem = problem_for(frames, snapshot)
+            held = held_by_others(problem.goal, snapshot, frames)  # who has what (issue 14)
+            if held.refusal:
+                kind = ReplyKind.ACK if held.answers_only else ReplyKind.CANNOT
+                return Reply(held.refusal, kind, frames=frames)
+            result = self.planner.plan(problem)
+        except GoalError as error:
+            if error.candidates:
+                return self._ask_goal_candidates(frames, error, snapshot)
+            return Reply(sentence(str(error)), ReplyKind.CANNOT, frames=frames)
+        except (FrameError, FactError, ValueError) as error:
+            return Reply(sentence(str(error)), ReplyKind.CANNOT, frames=frames)
+        except Exception as error:  # a planner bug costs this request, not the conversation
+            return Reply(
+                f"Something went wrong while planning ({error}).", ReplyKind.CANNOT, frames=frames
+            )
+        what = describe_frames(frames, spoken(snapshot))
+        if result.solved:
+            guesses = guessed_places(problem, result)
+            self.sought = tuple(sought for sought, _ in guesses)
+            looking = looking_text(
+                [(s.name, s.person, s.count, p) for s, p in guesses if not held.covers(s.name)],
+                frames,
+                snapshot,
+            )
+            mine = held.looking({s.name: p for s, p in guesses})
+            text = " ".join(filter(None, (f"OK, I will {what}.", mine, looking, self.caveat)))
+            return Reply(text, ReplyKind.PLAN, frames=frames, plan=result, goal=problem.goal)
+        reason = result.explanation or f"the planner says {result.status.value}"
+        return Reply(f"I can't {what}: {reason}", ReplyKind.CANNOT, frames=frames)
+
+    def _refrain(self, negated: tuple[Frame, ...]) -> Reply:
+        entities = spoken(self.kb.snapshot())
+        plain = tuple(
+            Frame(
+                f.action,
+                f.actor,
+                f.object,
+                f.source,
+                f.goal,
+                tuple(m for m in f.modifiers if m.attr is not Attr.NEGATION),
+            )
+            for f in negated
+        )
+        dropped = {(f.action, f.object) for f in negated}
+        self.last_frames = tuple(f for f in self.last_frames if (f.action, f.object) not in dropped)
+        return Reply(f"All right, I won't {describe_frames(plain, entities)}.", ReplyKind.ACK)
+
+    # -- questions -------------------------------------------------------------
+
+    def _ask(
+        self,
+        frames: tuple[Frame, ...],
+        question: Clarify,
+        choices: tuple[str, ...] = (),
+    ) -> Reply:
+        self.pending = Pending(frames, question, choices)
+        self.last_frames = frames
+        return Reply(question.question, ReplyKind.QUESTION, question, choices, frames)
+
+    def _ask_which(
+        self,
+        frames: tuple[Frame, ...],
+        index: int,
+        slot: str,
+        name: str,
+        options: Sequence[str],
+        snapshot: KnowledgeSnapshot,
+    ) -> Reply:
+        labels = choice_labels(options, spoken(snapshot))
+        person = name in snapshot.types and snapshot.types.top(name) == "human"
+        noun = "person" if person else name.replace("_", " ")
+        question = Clarify(
+            f"Which {noun}: {or_and_list(labels)}?",
+            ClarifyKind.WHICH,
+            name,
+            tuple(options),
+            index,
+            slot,
+        )
+        return self._ask(frames, question, tuple(options))
+
+    def _ask_goal_candidates(
+        self, frames: tuple[Frame, ...], error: GoalError, snapshot: KnowledgeSnapshot
+    ) -> Reply:
+        for index, frame in enumerate(frames):
+            for slot in ("object", "source", "goal"):
+                name = getattr(frame, slot)
+                if name in snapshot.types and name not in snapshot.entities:
+                    options = tuple(c for c in error.candidates if snapshot.is_a(c, name))
+                    if options:
+                        return self._ask_which(frames, index, slot, name, options, snapshot)
+        return Reply(sentence(str(error)), ReplyKind.CANNOT, frames=frames)
