@@ -10,12 +10,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
-from asp.goals import GoalError
+from asp.goals import Goal, GoalError
 from asp.held_by_others import held_by_others
 from asp.planner import Planner
 from asp.request import problem_for
+from asp.run.monitor import already_done, goal_holds, meeting
+from asp.run.report import Labels, join, met_text
 from asp.view import spoken
-from chatbot.dialogue_acts.ellipsis import with_nouns_restored
+from chatbot.dialogue_acts.ellipsis import with_nouns_restored, with_task_verb
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import without_instead
 from chatbot.dialogue_acts.turns import Pending, TurnActs
@@ -42,6 +44,17 @@ from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
 
 
+def met_already(goal: Goal, snapshot: KnowledgeSnapshot) -> str | None:
+    """Return the goal in words when it holds before any step ("Mary already has the
+    red book"), as the executive would find on its first look; None when it does not."""
+    excluded = already_done(goal, snapshot)  # "a coke" asks for one more, not one held
+    if not goal.conditions or not goal_holds(goal, snapshot, excluded):
+        return None
+    label = Labels(snapshot)
+    return join([met_text(c, meeting(goal, c, snapshot, excluded), label, snapshot.speaker)
+                 for c in goal.conditions])
+
+
 class CommandActs(TurnActs):
     """A command's way from words to a plan, or to the question that stands before it."""
 
@@ -55,8 +68,13 @@ class CommandActs(TurnActs):
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
         text = without_instead(text)  # a new command replaces the task anyway
         text = with_nouns_restored(text, self.discourse, lexicon)
-        understanding = Understander(self.parser, lexicon).understand(text, self.discourse)
+        understander = Understander(self.parser, lexicon)
+        understanding = understander.understand(text, self.discourse)
         extends = extends_task(text) or adds_to_task(text)
+        said_in_full = with_task_verb(text, self.last_frames, lexicon) if extends else None
+        if understanding.error is not None and said_in_full is not None:
+            # "and my own cup too": the task's verb left out, with words no fragment reads
+            understanding = understander.understand(said_in_full, self.discourse)
         if extends and self.last_frames and understanding.error is None:
             understanding = after_task(
                 understanding, self.last_frames, ordered=says_then_first(text)
@@ -118,6 +136,10 @@ class CommandActs(TurnActs):
             if held.refusal:
                 kind = ReplyKind.ACK if held.answers_only else ReplyKind.CANNOT
                 return Reply(held.refusal, kind, frames=frames)
+            done = met_already(problem.goal, snapshot)
+            if done is not None:  # "bring Mary the red book" when she has it
+                return Reply(f"{done[:1].upper()}{done[1:]}: there is nothing to do.",
+                             ReplyKind.ACK, frames=frames)
             result = self.planner.plan(problem)
         except GoalError as error:
             if error.candidates:

@@ -1,4 +1,5 @@
-"""Nouns left out of a command, put back: "bring me one too", "give two to Mary", "the red one".
+"""Words left out of a command, put back: "bring me one too", "give two to Mary", "the red
+one"; "and my own cup too" is the task's verb and recipient with a new thing.
 
 "one" standing for a noun and a number with no noun after it ("two of them", "give
 two to Mary and one to me") mean the kind of thing mentioned last. The parser reads
@@ -9,9 +10,13 @@ person would have said it in full ("give two apples to Mary and one apple to me"
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
+from chatbot.nlu import answers
+from chatbot.nlu.checks import go_on_lead
 from chatbot.nlu.coref import Discourse
-from kb.lexicon import Lexicon, colour_of, number_value, plural_of, size_of
+from kb.frames import SPEAKER, Action, Frame
+from kb.lexicon import Lexicon, colour_of, number_value, plural_of, size_of, verb_action
 
 _TOKEN = re.compile(r"[A-Za-z0-9']+|[^\sA-Za-z0-9']")
 _NOT_COUNTED = frozenset({"a", "an", "and"})
@@ -98,3 +103,85 @@ def _them_at(tokens: list[str], index: int) -> bool:
 def _plural(noun: str) -> str:
     *rest, last = noun.split()
     return " ".join([*rest, plural_of(last)])
+
+
+_SAID_WITH = {Action.BRING: "bring", Action.GIVE: "give", Action.GET: "get", Action.PUT: "put"}
+_FOR_SOMEONE = frozenset({"for", "to"})
+_PERSON_WORDS = frozenset({"me", "him", "her", "them", "us", "myself"})
+
+
+def with_task_verb(text: str, task: Sequence[Frame], lexicon: Lexicon) -> str | None:
+    """Return a verbless addition to the task said with the task's verb and recipient
+    ("and my own cup too" after "bring me Alex's cup": "and bring me my own cup too";
+    "and a cushion for her as well": "and bring a cushion for her as well"), so the
+    understander reads its owners and new kinds as a command; None when the line has a
+    verb, or the task has no thing to bring or put."""
+    words = answers.words_of(text)
+    if not words or any(verb_action(w) is not None for w in words):
+        return None
+    last = next((f for f in reversed(task) if f.action in _SAID_WITH and f.object), None)
+    if last is None:
+        return None
+    lead = go_on_lead(text)
+    core = " ".join(_plain(words[len(lead) + _skipped(words, lead):]))
+    if not core:
+        return None
+    verb = _SAID_WITH[last.action]
+    said = f"{verb} {core}"
+    if not _for_someone(words, lexicon) and last.goal is not None:
+        whom = _goal_words(last.goal, lexicon)
+        if whom is None:
+            return None
+        said = f"{verb} {whom} {core}" if _is_person(last.goal, lexicon) else f"{said} {whom}"
+    return f"{' '.join(lead)} {said}".strip()
+
+
+_ADDING_ENDS = (("too",), ("as", "well"), ("also",))
+_POSSESSIVES = frozenset({"my", "your", "his", "her", "their", "our", "'s"})
+
+
+def _plain(words: Sequence[str]) -> list[str]:
+    """Return the words without what the addition already said ("too", "as well") and
+    without "own" after an owner ("my own cup" is my cup)."""
+    out = list(words)
+    for end in _ADDING_ENDS:
+        if tuple(out[-len(end):]) == end and len(out) > len(end):
+            out = out[: -len(end)]
+    return [w for i, w in enumerate(out) if not (w == "own" and i and out[i - 1] in _POSSESSIVES)]
+
+
+def _skipped(words: Sequence[str], lead: tuple[str, ...]) -> int:
+    """Return how many words ("oh", "ok") come before the lead."""
+    if not lead:
+        return 0
+    for start in range(len(words)):
+        if tuple(words[start:start + len(lead)]) == lead:
+            return start
+    return 0
+
+
+def _for_someone(words: Sequence[str], lexicon: Lexicon) -> bool:
+    """Return True when the words say whom the thing is for ("for her", "to Mary")."""
+    return any(
+        before in _FOR_SOMEONE and (word in _PERSON_WORDS or lexicon.top_of(word) == "human")
+        for before, word in zip(words, words[1:], strict=False)
+    )
+
+
+def _is_person(name: str, lexicon: Lexicon) -> bool:
+    return name == SPEAKER or lexicon.top_of(name) == "human"
+
+
+def _goal_words(name: str, lexicon: Lexicon) -> str | None:
+    """Return the words for where a thing goes: "me", "mary", "on the dining table"."""
+    if name == SPEAKER:
+        return "me"
+    top = lexicon.top_of(name)
+    words = name.replace("_", " ")
+    if top == "human":
+        return words
+    if top == "furniture":
+        return f"on the {words}"
+    if top == "room":
+        return f"to the {words}"
+    return None

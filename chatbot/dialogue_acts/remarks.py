@@ -36,6 +36,7 @@ from chatbot.dialogue_acts.remark_words import (
 )
 from chatbot.dialogue_acts.wants import is_need, request_of, wants
 from chatbot.nlu.answers import longest_at
+from chatbot.nlu.checks import go_on_lead, only_going_on
 from kb.lexicon import Lexicon, verb_action
 
 
@@ -180,10 +181,20 @@ def command_text(text: str, pieces: tuple[Piece, ...]) -> str:
     kept, joining = "", ""
     for piece in pieces:
         if piece.shape not in ASKS:
-            # "yes and an apple": the "and" stays with what it joins
-            joining = piece.after.strip(" ,;:") if _JOINING.fullmatch(piece.after) else ""
+            # "yes and an apple": the "and" stays with what it joins; so does "after
+            # that, go to ...": the words that make it more of the task
+            if only_going_on(piece.text):
+                joining = " ".join(go_on_lead(piece.text))
+            elif _JOINING.fullmatch(piece.after):
+                joining = piece.after.strip(" ,;:")
+            else:
+                joining = ""
             continue
-        kept += f"{joining} " * bool(joining) + (piece.request or piece.text) + piece.after
+        asked = piece.text
+        if piece.request is not None:  # "and she'd like a water": "and give her a water"
+            lead = " ".join(go_on_lead(piece.text))
+            asked = f"{lead} {piece.request}".strip()
+        kept += f"{joining} " * bool(joining) + asked + piece.after
         joining = ""
     return kept.strip(" ,;:")
 

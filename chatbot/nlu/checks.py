@@ -299,7 +299,37 @@ def qualities_of(
     return wanted.constraints if wanted is not None else ()
 
 
-_GO_ON = (("and",), ("then",), ("also",), ("plus",), ("after", "that"), ("afterwards",))
+_GO_ON = (("and",), ("then",), ("also",), ("plus",), ("after", "that"), ("after", "this"),
+          ("afterwards",), ("and", "then"), ("and", "afterwards"), ("next",), ("and", "next"),
+          ("finally",), ("and", "finally"), ("and", "also"))
+_THEN_FIRST = frozenset(_GO_ON) - {("and",), ("also",), ("plus",), ("and", "also")}
+_SAID_BEFORE_GOING_ON = frozenset({"oh", "ah", "ok", "okay", "well", "um", "uh", "erm", "hmm",
+                                   "right", "alright", "so", "yes", "yeah"})
+"""Words said before "and ..." that change nothing of it ("oh, and a coke for Mary")."""
+
+
+def go_on_lead(text: str) -> tuple[str, ...]:
+    """Return the words at the start of a line that say it is more of the task ("after
+    that", "and then", "also"), past an "oh" or "ok" before them; () when none."""
+    return _go_on_at(tuple(answers.words_of(text)))[1]
+
+
+def only_going_on(text: str) -> bool:
+    """Return True for a clause that only says more of the task comes ("after that",
+    "ok then"), said apart from the command it leads ("After that, go to the hall")."""
+    words = tuple(answers.words_of(text))
+    start, lead = _go_on_at(words)
+    return bool(lead) and start + len(lead) == len(words)
+
+
+def _go_on_at(words: tuple[str, ...]) -> tuple[int, tuple[str, ...]]:
+    start = 0
+    while start < len(words) - 1 and words[start] in _SAID_BEFORE_GOING_ON:
+        start += 1
+    said = [lead for lead in _GO_ON if words[start:start + len(lead)] == lead]
+    if start and said == [("then",)]:
+        return start, ()  # "ok then, bring me a coke": in that case, not after it
+    return start, max(said, key=len) if said else ()
 
 
 def extends_task(text: str) -> bool:
@@ -308,19 +338,12 @@ def extends_task(text: str) -> bool:
     Without such a word a new command replaces the task: that is what a person means
     by "go to the bedroom" after "pick up a pepsi" when no question is pending.
     """
-    words = tuple(answers.words_of(text))
-    return any(words[: len(start)] == start for start in _GO_ON)
-
-
-_THEN_FIRST = (("then",), ("and", "then"), ("after", "that"), ("after", "this"),
-               ("afterwards",), ("and", "afterwards"), ("next",), ("and", "next"),
-               ("finally",), ("and", "finally"))
+    return bool(go_on_lead(text))
 
 
 def says_then_first(text: str) -> bool:
     """Return True for more of the task said to come after it: "then go to the bedroom"."""
-    words = tuple(answers.words_of(text))
-    return any(words[: len(start)] == start for start in _THEN_FIRST)
+    return go_on_lead(text) in _THEN_FIRST
 
 
 def after_task(
