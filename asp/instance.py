@@ -26,10 +26,15 @@ ESTIMATE_FROM = 3
 def deliveries(problem: Problem) -> int:
     """Return how many things must end up held by people or on a given piece of
     furniture: the requirements whose candidates are all things held by one person
-    (every candidate needed, or any N of them, as in "give Alex a book"), or one thing
-    on one place ("put the cup on the table"), which the lower bound of control.lp
-    counts."""
+    (every candidate needed, or any N of them, as in "give Alex a book"), or things on
+    one place ("put the cup on the table", "put five pepsis on the dining table"),
+    which the lower bound of control.lp counts."""
     return sum(_delivered(requirement) for requirement in problem.requirements)
+
+
+def delivery_rows(problem: Problem) -> int:
+    """Return how many goal rows deliver something (see deliveries)."""
+    return sum(1 for requirement in problem.requirements if _delivered(requirement))
 
 
 def _delivered(requirement: Requirement) -> int:
@@ -40,10 +45,14 @@ def _delivered(requirement: Requirement) -> int:
     }
     if len(holders) == 1 and None not in holders and holders != {"robot"}:
         return requirement.count
-    if len(requirement.candidates) == 1 and all(
-        isinstance(c, Fact) and c.pred is Pred.IS_PLACED for c in requirement.candidates
-    ):
-        return 1
+    # "put five pepsis on the dining table": five things onto one place (the bound
+    # counts them as deliveries to it), as "put the cup on the table" is one
+    places = {
+        c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_PLACED else None
+        for c in requirement.candidates
+    }
+    if len(places) == 1 and None not in places:
+        return requirement.count
     return 0
 
 

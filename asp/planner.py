@@ -27,7 +27,7 @@ from asp.budget import MEMORY_LIMIT_MB, Exhausted, GroundBudget, resident_mb
 from asp.encoding import load_domain_program
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
-from asp.instance import deliveries, estimates, instance_facts, more_bound
+from asp.instance import deliveries, delivery_rows, estimates, instance_facts, more_bound
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.routes import router
 from asp.serial import configure, one_goal_at_a_time
@@ -99,7 +99,9 @@ def _many_orders(problem: Problem) -> bool:
     """Return whether step by step has too many orders of the deliveries to rule out
     (see ANYTIME_FROM)."""
     hands = len(problem.domains.get(Kind.GRIPPER, ()))
-    return deliveries(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0)
+    # (things of one goal row are twins, one order of them as good as any: "put five
+    # pepsis on the table" is one row, and goal by goal could not split it)
+    return delivery_rows(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0)
 
 
 class Planner:
