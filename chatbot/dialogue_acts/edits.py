@@ -35,6 +35,10 @@ def edited(
         return _ordered(positive, tuple(frames), snapshot, first=fragment.mode is Mode.FIRST)
     if fragment.mode is Mode.REFINE:
         return _refined(positive[0], tuple(frames), snapshot)
+    if fragment.mode is Mode.EACH:  # "just one each": every thing of the task
+        each = [_rewritten(f, positive, snapshot) if _fits(f, positive[0]) else f
+                for f in frames]
+        return None if any(f is None for f in each) else tuple(f for f in each if f)
     if fragment.mode is Mode.ADD:
         added = _rewritten(frames[-1], positive, snapshot)
         return None if added is None else (*frames, added)
@@ -71,6 +75,11 @@ def _replaced(
             positive.remove(instead)
     if not positive:
         return frames
+    if any(s.whose for s in positive):
+        return _whose_part(positive, frames, snapshot)
+    shares = _shares(positive)
+    if len(shares) > 1:
+        return _shared_out(shares, frames, snapshot)
     index = _target(frames, fragment.negated, positive, snapshot)
     if index is None:
         return None
@@ -78,6 +87,51 @@ def _replaced(
     if rewritten is None:
         return None
     return (*frames[:index], rewritten, *frames[index + 1 :])
+
+
+def _whose_part(
+    said: Sequence[Said], frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...] | None:
+    """Return the task with the frame for the person said rewritten ("make James's a
+    coke": James's beer is a coke); None when no frame is for them."""
+    whose = [s for s in said if s.whose]
+    rest = [s for s in said if not s.whose]
+    for index in range(len(frames) - 1, -1, -1):
+        if rest and all(frames[index].goal == s.name for s in whose):
+            rewritten = _rewritten(frames[index], rest, snapshot)
+            if rewritten is None:
+                return None
+            return (*frames[:index], rewritten, *frames[index + 1 :])
+    return None
+
+
+def _shares(said: Sequence[Said]) -> list[list[Said]]:
+    """Return what is said cut where a second thing or count begins: "one for me and
+    one for James" is two shares, "two oranges and an apple" two, "Mary, the red one" one."""
+    shares: list[list[Said]] = []
+    for part in said:
+        counted = part.part in (Part.NUMBER, Part.THING)
+        if not shares or counted and any(p.part in (Part.NUMBER, Part.THING) for p in shares[-1]):
+            shares.append([part])
+        else:
+            shares[-1].append(part)
+    return shares
+
+
+def _shared_out(
+    shares: Sequence[Sequence[Said]], frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...] | None:
+    """Return the task with its last thing's frame said again as one frame a share ("a
+    couple of beers" ... "one for me and one for James": a beer each); None when a share
+    fits no slot of it."""
+    index = next((i for i in range(len(frames) - 1, -1, -1) if _fits(frames[i], shares[0][0])),
+                 None)
+    if index is None:
+        return None
+    said_again = [_rewritten(frames[index], share, snapshot) for share in shares]
+    if any(f is None for f in said_again):
+        return None
+    return (*frames[:index], *(f for f in said_again if f is not None), *frames[index + 1 :])
 
 
 def _ordered(

@@ -13,6 +13,21 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from enum import StrEnum
 
+from chatbot.dialogue_acts.fragment_words import (
+    ARTICLES,
+    FILLERS,
+    MARKERS,
+    NEGATIONS,
+    ONE,
+    PEOPLE_PRONOUNS,
+    PREPOSITIONS,
+    SPEAKER_WORDS,
+    STARTS,
+    USING,
+    USING_AFTER,
+    WANTING,
+    Mode,
+)
 from chatbot.nlu.answers import longest_at, words_of
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
@@ -20,22 +35,8 @@ from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 
-
-class Mode(StrEnum):
-    """What a fragment does to the last task."""
-
-    ADD = "add"
-    """One more task like the last, with what the fragment names ("Mary too")."""
-    REPLACE = "replace"
-    """The last task with what the fragment names instead ("actually three")."""
-    SWAP = "swap"
-    """The things of the last two tasks exchanged ("the other way round")."""
-    FIRST = "first"
-    """The tasks with what the fragment names done before the others ("the water first")."""
-    LAST = "last"
-    """The tasks with what the fragment names done after the others ("Mary last")."""
-    REFINE = "refine"
-    """A kind of the thing asked for, said alone: "a pepsi" after "something to drink"."""
+__all__ = ["Fragment", "Mode", "Part", "Said", "adds_to_task", "read_fragment",
+           "remember_fragment"]
 
 
 class Part(StrEnum):
@@ -65,6 +66,9 @@ class Said:
     """Taken back: "not James", "not the blue one", "not two"."""
     source: bool = False
     """A place said with "from"."""
+    whose: bool = False
+    """A person said as whose part of the task it is ("make *James's* a coke", "make
+    *mine* a beer"): it picks the frame, and is no new recipient."""
 
 
 @dataclass(frozen=True)
@@ -81,65 +85,6 @@ class Fragment:
     @property
     def negated(self) -> tuple[Said, ...]:
         return tuple(s for s in self.said if s.negated)
-
-
-_MARKERS: dict[tuple[str, ...], Mode] = {
-    ("too",): Mode.ADD,
-    ("also",): Mode.ADD,
-    ("as", "well"): Mode.ADD,
-    ("same", "for"): Mode.ADD,
-    ("the", "same", "for"): Mode.ADD,
-    ("another",): Mode.ADD,
-    ("more",): Mode.ADD,
-    ("plus",): Mode.ADD,
-    ("after", "that"): Mode.ADD,
-    ("afterwards",): Mode.ADD,
-    ("after",): Mode.ADD,
-    ("either",): Mode.ADD,
-    ("no",): Mode.REPLACE,
-    ("actually",): Mode.REPLACE,
-    ("instead",): Mode.REPLACE,
-    ("rather",): Mode.REPLACE,
-    ("i", "meant"): Mode.REPLACE,
-    ("i", "mean"): Mode.REPLACE,
-    ("meant",): Mode.REPLACE,
-    ("make", "it"): Mode.REPLACE,
-    ("make", "that"): Mode.REPLACE,
-    ("make", "them"): Mode.REPLACE,
-    ("change", "it", "to"): Mode.REPLACE,
-    ("change", "that", "to"): Mode.REPLACE,
-    ("only",): Mode.REPLACE,
-    ("better",): Mode.REPLACE,
-    ("sorry",): Mode.REPLACE,
-    ("other", "way", "round"): Mode.SWAP,
-    ("other", "way", "around"): Mode.SWAP,
-    ("the", "other", "way", "round"): Mode.SWAP,
-    ("the", "other", "way", "around"): Mode.SWAP,
-    ("swap", "them"): Mode.SWAP,
-    ("switch", "them"): Mode.SWAP,
-    ("vice", "versa"): Mode.SWAP,
-    ("first",): Mode.FIRST,
-    ("before", "that"): Mode.FIRST,
-    ("last",): Mode.LAST,
-    ("at", "the", "end"): Mode.LAST,
-}
-_STARTS: dict[str, Mode] = {"and": Mode.ADD, "then": Mode.ADD}
-"""Words that add to the task only when they open the fragment ("and for Mary?")."""
-_NEGATIONS = frozenset({"not", "n't", "nope"})
-_PREPOSITIONS = frozenset({"for", "to", "from", "on", "in", "into", "onto", "at", "with"})
-_ARTICLES = {"the": True, "this": True, "that": True, "a": False, "an": False}
-_ONE = frozenset({"one", "ones"})
-_PEOPLE_PRONOUNS = frozenset({"him", "her", "he", "she"})
-_SPEAKER = frozenset({"me", "myself", "i", "us"})
-_WANTING = frozenset({"wants", "want", "wanted", "needs", "need", "would", "like", "likes",
-                      "gets", "'d", "could", "use", "have", "has", "should", "too"})
-"""Verbs of wanting that say who a thing is for: "Jamie wants one too"."""
-_FILLERS = frozenset({"please", "pls", "plz", "oh", "ok", "okay", "so", "just", "if", "there",
-                      "is", "are", "it", "them", "they", "that's", "it's", "well", "yes",
-                      "yeah", "hmm", "um", "wait", "again", "then", "of", "one", "ones",
-                      "quick", "while", "you're", "at", "as", "all", "ah", "now", "way",
-                      "round", "around", "same", "thing", "be", "fine", "will", "do", "for",
-                      "and", "but", "or", "some"})
 
 
 @dataclass
@@ -211,8 +156,8 @@ def _mended(words: list[str], lexicon: Lexicon) -> list[str]:
     table"): only a word no rule here knows, one slip from exactly one phrase word."""
     vocabulary = {w for phrase in (*lexicon.type_words, *lexicon.entity_words)
                   for w in phrase.split()}
-    known = (vocabulary | _FILLERS | _WANTING | _NEGATIONS | _PREPOSITIONS | set(_ARTICLES)
-             | {w for marker in _MARKERS for w in marker})
+    known = (vocabulary | FILLERS | WANTING | NEGATIONS | PREPOSITIONS | set(ARTICLES)
+             | {w for marker in MARKERS for w in marker})
     out = []
     for word in words:
         if len(word) < MIN_LENGTH or word in known or not word.isalpha() or _is_word(word):
@@ -232,8 +177,8 @@ def _is_word(word: str) -> bool:
 def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     """Read the words at ``index``; return how many were used, None if they fit nothing."""
     word = words[index]
-    if index == 0 and word in _STARTS:
-        reading.modes.add(_STARTS[word])
+    if index == 0 and word in STARTS:
+        reading.modes.add(STARTS[word])
         return 1
     if word == "then" and index == len(words) - 1 and index > 0:
         reading.modes.add(Mode.REPLACE)  # "on the guest bed then": in that case, this
@@ -243,18 +188,18 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         length, mode = marker
         reading.modes.add(mode)
         return length
-    if word in _NEGATIONS:
+    if word in NEGATIONS:
         reading.flush()
         reading.negate = True
         return 1
-    if word in _ARTICLES:
-        reading.article = _ARTICLES[word]
+    if word in ARTICLES:
+        reading.article = ARTICLES[word]
         return 1
-    if word in _PREPOSITIONS:
+    if word in PREPOSITIONS:
         reading.flush()
         reading.preposition = word
         return 1
-    if word in _ONE:
+    if word in ONE:
         return _read_one(words, index, reading)
     if (colour_of(word) or size_of(word)) and _names_a_thing(words, index, reading):
         sense = reading.lexicon.sense(word)
@@ -270,28 +215,57 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         reading.flush()
         reading.number = number
         return 1
-    if word in _SPEAKER:
+    if word in USING and all(w in USING_AFTER for w in words[:index]) and index + 1 < len(words):
+        reading.modes.add(Mode.REPLACE)  # "oh and use the red cup": the cup meant
+        return 1
+    if word == "make" and index + 1 < len(words) and _whose(words[index + 1], reading):
+        reading.modes.add(Mode.REPLACE)  # "make James's a coke": his, a coke instead
+        return 1
+    whose = _whose(word, reading)
+    if whose is not None and (index + 1 == len(words) or words[index + 1] in ARTICLES):
+        reading.flush()
+        reading.add(Said(Part.PERSON, whose, negated=reading.negate, whose=True))
+        return 1
+    if word in SPEAKER_WORDS:
         reading.add(Said(Part.PERSON, SPEAKER, negated=reading.negate))
         return 1
-    if word in _PEOPLE_PRONOUNS:
+    if word in PEOPLE_PRONOUNS:
         return _read_person_pronoun(word, index, reading)
     match = longest_at(words, index, reading.lexicon)
     if match is not None:
         length, sense = match
         _read_phrase(sense.name, sense.top, reading)
         return length
-    if word in _FILLERS or word in _WANTING:
+    if word in FILLERS or word in WANTING:
         return 1
     if verb_action(word) is not None:
         return None  # a verb of its own: a command, not a fragment
     return None
 
 
+_OWN_PRONOUNS = {"mine": "i", "hers": "she", "his": "he", "theirs": "they"}
+
+
+def _whose(word: str, reading: _Reading) -> str | None:
+    """Return the person whose part of the task a word names ("James's", "mine",
+    "hers"); None for any other word."""
+    if word == "mine":
+        return SPEAKER
+    if word in _OWN_PRONOUNS:
+        pronoun = Mention(MentionKind.PRONOUN, _OWN_PRONOUNS[word], 0, 1)
+        found = reading.discourse.resolve(pronoun, Role.PERSON)
+        return found.name if found is not None else None
+    if not word.endswith("'s"):
+        return None
+    sense = reading.lexicon.sense(word[:-2])
+    return sense.name if sense is not None and sense.top == "human" else None
+
+
 def _marker_at(words: list[str], index: int) -> tuple[int, Mode] | None:
     for length in (4, 3, 2, 1):
         key = tuple(words[index : index + length])
-        if len(key) == length and key in _MARKERS:
-            return length, _MARKERS[key]
+        if len(key) == length and key in MARKERS:
+            return length, MARKERS[key]
     return None
 
 
@@ -300,13 +274,13 @@ def _names_a_thing(words: list[str], index: int, reading: _Reading) -> bool:
     if reading.lexicon.sense(words[index]) is None:
         return False
     after = words[index + 1] if index + 1 < len(words) else ""
-    return after not in _ONE and longest_at(words, index + 1, reading.lexicon) is None
+    return after not in ONE and longest_at(words, index + 1, reading.lexicon) is None
 
 
 def _read_one(words: list[str], index: int, reading: _Reading) -> int:
     """ "the blue one" is a quality of the last thing; "one, not two" a number."""
     before = words[index - 1] if index > 0 else ""
-    if reading.colour or reading.size or before in _ARTICLES or before in ("other", "another"):
+    if reading.colour or reading.size or before in ARTICLES or before in ("other", "another"):
         reading.flush()
     elif reading.number is None:
         reading.number = 1
@@ -348,6 +322,8 @@ def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | Non
     for order in (Mode.FIRST, Mode.LAST):
         if order in modes and not modes - {order} and not any(s.negated for s in said):
             return order
+    if Mode.EACH in modes and all(s.part in (Part.NUMBER, Part.QUALITY) for s in said):
+        return Mode.EACH
     if Mode.REPLACE in modes or any(s.negated for s in said):
         return Mode.REPLACE
     if Mode.ADD in modes:

@@ -228,6 +228,10 @@ class TurnActs:
         if frames is None:
             return None
         remember_fragment(self.discourse, fragment, lexicon)
+        if frames == self.last_frames and self.pending is None:
+            # "yes, just one each" when each gets one already: the task as it stands
+            what = describe_frames(frames, spoken(snapshot))
+            return Reply(f"Right, I will {what}.", ReplyKind.ACK, frames=frames)
         return self.check_and_plan(frames)
 
     def _edit_then(self, text: str, lexicon: Lexicon) -> Reply | None:

@@ -1,5 +1,6 @@
-"""A command whose goal holds already is answered so at once (issue 11): the reply says
-what holds, not "OK, I will ..." and then, from the executive, that nothing was to do."""
+"""A command whose goal holds already, or a correction that changes nothing, is answered
+so at once (issue 11): the reply says what holds, not "OK, I will ..." and then, from
+the executive, that nothing was to do."""
 
 from __future__ import annotations
 
@@ -51,3 +52,12 @@ def test_going_to_another_room_is_planned(
 ) -> None:
     reply = Dialogue(kb, parser, Planner(time_limit_s=20)).handle("Go to the kitchen.")
     assert reply.kind is ReplyKind.PLAN, reply.text
+
+
+def test_a_correction_that_changes_nothing_confirms_the_task(
+    kb: KnowledgeBase, parser: Parser
+) -> None:
+    dialogue = Dialogue(kb, parser, Planner(time_limit_s=20))
+    dialogue.handle("Bring Mary an orange and bring Alex an orange.")
+    reply = dialogue.handle("yes just one each")
+    assert reply.kind is ReplyKind.ACK and len(reply.frames) == 2, reply.text
