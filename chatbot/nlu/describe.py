@@ -64,7 +64,7 @@ def describe_frame(frame: Frame, entities: Mapping[str, Entity]) -> str:
     source = f" from {name_phrase(frame.source, entities, frame)}" if frame.source else ""
     goal = name_phrase(frame.goal, entities, frame) if frame.goal else ""
     if frame.action is Action.MOVE:
-        return f"go to {goal or 'it'}"
+        return "come to you" if frame.goal == SPEAKER else f"go to {goal or 'it'}"
     if frame.action in (Action.BRING, Action.GIVE) and frame.goal:
         if frame.goal == SPEAKER or (frame.goal in entities and entities[frame.goal].name):
             return f"{verb} {goal} {thing}{source}"
@@ -77,8 +77,14 @@ def describe_frame(frame: Frame, entities: Mapping[str, Entity]) -> str:
 
 
 def describe_frames(frames: Sequence[Frame], entities: Mapping[str, Entity]) -> str:
-    """Return several frames as one sentence part: "go to the kitchen and find Mary"."""
-    return or_and_list([describe_frame(f, entities) for f in frames], "and")
+    """Return several frames as one sentence part: "go to the kitchen and find Mary";
+    parts said in order as they were ("go to the kitchen, then come to you")."""
+    stages: list[list[str]] = []
+    for frame in frames:
+        if frame.then or not stages:
+            stages.append([])
+        stages[-1].append(describe_frame(frame, entities))
+    return ", then ".join(or_and_list(stage, "and") for stage in stages)
 
 
 def or_and_list(items: Sequence[str], word: str = "or") -> str:
