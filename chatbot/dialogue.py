@@ -23,6 +23,7 @@ from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.interruptions import is_resume
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
+from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
     asks_nothing,
     command_text,
@@ -108,6 +109,9 @@ class Dialogue(KnowledgeActs):
                                              self.kb.snapshot()):
             what = describe_frames(self.last_frames, spoken(self.kb.snapshot()))
             return Reply(f"Right, I will {what}.", ReplyKind.ACK, frames=self.last_frames)
+        parted = part_sent_elsewhere(cleaned, self.last_frames, lexicon, self.discourse)
+        if parted is not None and self.pending is None:  # "give one of them to Alex"
+            return self.check_and_plan(parted)
         if self.last_frames and (correcting or answers.is_correction(cleaned)):
             # "no, on the bed" after "put the cup on the desk" moves the goal, not the search
             reply = self._edit(cleaned, lexicon, correcting, only_places_held=True)

@@ -7,6 +7,7 @@
   parser's own list of them, chatbot/nlu/idioms.py, read off every turn: an answer or a
   fragment never reaches the parser).
 - "The apple should be a green one" / "it should be the red one": "the green one".
+- "then at least fetch me a bowl": "then fetch me a bowl" (not before a count).
 """
 
 from __future__ import annotations
@@ -30,6 +31,11 @@ _REPHRASINGS = (
                 r"(?:should|must|has\s+to|needs\s+to)\s+be\s+(?:a|an|the)\s+(?P<quality>[a-z]+)"
                 r"(?:\s+one)?\s*[.!]?$", re.IGNORECASE),
      r"the \g<quality> one"),
+    # "(then) at least fetch me a bowl": what is asked for, said as the lesser wish;
+    # before a count ("at least two apples") it is a count and stays
+    (re.compile(r"\bat\s+least\s+(?!(?:\d+|one|two|three|four|five|six|seven|eight|nine|"
+                r"ten|a|an|the|some|half|a\s+few)\b)", re.IGNORECASE),
+     ""),
     (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
                 re.IGNORECASE),
      r"\g<n> more"),

@@ -27,6 +27,14 @@ def test_add_n_more_is_n_more() -> None:
     assert in_dialogue_words("Add two more.") == "two more."
 
 
+def test_at_least_before_a_verb_is_the_request_itself() -> None:
+    assert in_dialogue_words("then at least fetch me a bowl") == "then fetch me a bowl"
+
+
+def test_at_least_before_a_count_stays_a_count() -> None:
+    assert in_dialogue_words("bring me at least two apples") == "bring me at least two apples"
+
+
 def test_the_part_said_first_goes_first_and_the_rest_after() -> None:
     coke, pepsi = Frame(Action.BRING, object="coke"), Frame(Action.BRING, object="pepsi")
     assert first_of("No, the pepsi first.") == "pepsi"
