@@ -16,6 +16,7 @@ from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.statements import Statement, note_mentions
 from chatbot.nlu.teach import learn, lesson_text, remember, tell_where_to_look
 from kb.lexicon import Lexicon
+from kb.snapshot import KnowledgeSnapshot
 
 
 class KnowledgeActs(AnswerActs):
@@ -55,6 +56,10 @@ class KnowledgeActs(AnswerActs):
         if rest and not asks_nothing(rest):
             reply = self._command(command_text(statement.rest, rest), lexicon)
             return replace(reply, text=f"{said} {reply.text}".strip())
+        if not lesson.learned and _places_unknown(statement, self.kb.snapshot()):
+            # "the bowl's in the sink" in a house with no sink: a fact heard, answered
+            # plainly (nothing was asked of the robot that it failed to do)
+            return Reply(said, ReplyKind.ACK)
         if not lesson.learned:
             return Reply(said or "I can only remember where things and people are.",
                          ReplyKind.CANNOT)
@@ -85,3 +90,12 @@ class KnowledgeActs(AnswerActs):
         if hint.fallback:
             said = f"also look for {whom} {where}"
         return Reply(f"OK, I'll {said}.", ReplyKind.ACK, frames=self.last_frames)
+
+
+def _places_unknown(statement: Statement, snapshot: KnowledgeSnapshot) -> bool:
+    """Return True when every fact names a kind of place the house has none of."""
+    places = [told.place for told in statement.facts]
+    return bool(places) and all(
+        place is not None and not place.is_entity and not snapshot.of_type(place.name)
+        for place in places
+    )
