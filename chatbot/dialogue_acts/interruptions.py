@@ -121,3 +121,18 @@ _INSTEAD = re.compile(
 def without_instead(text: str) -> str:
     """Return a command without "instead" / "instead of the coke" / "rather than X"."""
     return re.sub(r"\s+([,.;!?])", r"\1", " ".join(_INSTEAD.sub(" ", text).split()))
+
+
+_STAYING = frozenset({("stay",), ("stay", "here"), ("stay", "there"), ("stay", "put"),
+                      ("stay", "where", "you", "are"), ("wait", "here"), ("stand", "still"),
+                      ("don't", "move"), ("do", "not", "move"), ("remain", "here"),
+                      ("stay", "right", "there"), ("stay", "right", "here"),
+                      ("don't", "go", "anywhere")})
+_SOFTENERS = frozenset({"just", "please", "and", "ok", "okay", "so", "then", "now", "simply"})
+
+
+def stays_put(text: str) -> bool:
+    """Return True for "just stay here", "stay put", "don't move": said after a stop,
+    the robot is to do nothing more (not to go to the speaker)."""
+    words = tuple(w for w in words_of(text) if w not in _SOFTENERS)
+    return words in _STAYING

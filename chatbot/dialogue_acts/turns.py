@@ -22,7 +22,12 @@ from chatbot.dialogue_acts.dropping import (
 )
 from chatbot.dialogue_acts.edits import edited, replaces_a_place
 from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
-from chatbot.dialogue_acts.interruptions import Interruption, interruption_of, small_talk_first
+from chatbot.dialogue_acts.interruptions import (
+    Interruption,
+    interruption_of,
+    small_talk_first,
+    stays_put,
+)
 from chatbot.dialogue_acts.knowledge_questions import knowledge_answer
 from chatbot.dialogue_acts.remark_replies import remark_reply
 from chatbot.dialogue_acts.remarks import Piece, Shape, telling
@@ -151,6 +156,8 @@ class TurnActs:
             interruption = replace(interruption, stops=False)
         if interruption.stops:
             self._stop()
+            if stays_put(interruption.rest):  # "forget everything, just stay here"
+                interruption = replace(interruption, rest="")
         if not interruption.rest:
             if interruption.stops:
                 return Reply("OK, I'll stop.", ReplyKind.CANCELLED)

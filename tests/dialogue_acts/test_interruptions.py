@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import pytest
+
 from chatbot.dialogue_acts.interruptions import (
     interruption_of,
     is_resume,
     small_talk_first,
+    stays_put,
     without_instead,
 )
 from chatbot.dialogue_acts.small_talk import Chat
@@ -64,3 +67,13 @@ def test_carry_on_resumes() -> None:
 def test_wait_with_no_mark_after_it_is_a_command() -> None:
     assert interruption_of("wait for me in the kitchen") is None
     assert interruption_of("hold on to the cup") is None
+
+
+@pytest.mark.parametrize("said", ["just stay here", "stay put", "ok, don't move", "stay"])
+def test_staying_put_after_a_stop_asks_for_nothing_more(said: str) -> None:
+    assert stays_put(said)
+
+
+@pytest.mark.parametrize("said", ["stay in the kitchen", "go to the kitchen and stay there"])
+def test_staying_somewhere_else_is_a_move(said: str) -> None:
+    assert not stays_put(said)
