@@ -3,9 +3,13 @@
 The encoding (asp/encodings/domain.lp) is added once; instance data goes in as
 Symbols through the backend. Horizons are grounded one at a time (``step(t)``,
 ``check(t)`` with the external ``query(t)``) until the goal holds, so the first plan
-found is a shortest one. A wall-clock limit and ``interrupt()`` (from any thread) stop
-a long search; relaxed reachability, computed while grounding the base program, tells
-at once when a goal can never hold, and what is missing. When step by step spends
+found is a shortest one. Which plan comes out depends on the problem alone: every
+switch between ways of searching is counted in conflicts and ground atoms, never in
+seconds, and the horizons are grounded in chunks of sizes fixed in advance. A
+wall-clock limit is the last resort: it and ``interrupt()`` (from any thread) stop a
+long search, and never change the plan of a search that ends. Relaxed reachability,
+computed while grounding the base program, tells at once when a goal can never hold,
+and what is missing. When step by step spends
 ``EXACT_CONFLICTS`` without a plan, the goals are reached one more at a time instead
 (asp/serial.py), so a plan comes in seconds however many goals there are; with many
 deliveries and two hands or more (ANYTIME_FROM) that is done from the start.
@@ -119,6 +123,7 @@ class Planner:
         exact_conflicts: int = EXACT_CONFLICTS,
         control_factory: ControlFactory = _make_control,
         program: str | None = None,
+        clock: Callable[[], float] = time.perf_counter,
     ) -> None:
         self.actions = {a.name: a for a in actions}
         self.time_limit_s = time_limit_s
@@ -131,6 +136,8 @@ class Planner:
         self.exact_conflicts = exact_conflicts
         """Conflicts step by step before the plan is found one goal at a time (anytime)."""
         self._factory = control_factory
+        self.clock = clock
+        """Seconds, for the time limit (and the stats) alone: a test passes a slow one."""
         self._program = program if program is not None else load_domain_program()
         self._lock = threading.Lock()
         self._control: clingo.Control | None = None
@@ -183,7 +190,7 @@ class _Search:
         shorter than it found."""
         self.planner = planner
         self.problem = problem
-        self.start = time.perf_counter()
+        self.start = planner.clock()
         self.deadline = self.start + planner.time_limit_s
         self.ground_s = 0.0
         self.solve_s = 0.0
@@ -196,7 +203,7 @@ class _Search:
         if door_by_door_within is not None:
             self.room_travel = False
             self.start, self.deadline = door_by_door_within.start, door_by_door_within.deadline
-        self.budget = GroundBudget(self.deadline, planner.memory_limit_mb)
+        self.budget = GroundBudget(self.deadline, planner.memory_limit_mb, planner.clock)
         # The door-by-door check of a plan (prove) wants a proof, not a plan: no cut.
         self.exact_conflicts = planner.exact_conflicts if door_by_door_within is None else None
         self.bound = 0
@@ -316,11 +323,10 @@ class _Search:
             chunk *= 2
         return True
 
-    def add_horizons(self, wanted: int) -> bool:
-        """Ground the next horizons, as many of ``wanted`` as the budget allows (at
-        least one); return False if not even one fits."""
-        count = 0 if self.out_of_time() else self.budget.allowed(wanted)
-        if count < 1:
+    def add_horizons(self, count: int) -> bool:
+        """Ground the next ``count`` horizons; return False, grounding none, if the
+        budget has no room for them all (never fewer: see asp/budget.py)."""
+        if self.out_of_time() or not self.budget.fits(count):
             return False
         parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
         for step in range(self.horizon + 1, self.horizon + count + 1):
@@ -334,9 +340,9 @@ class _Search:
             if self.bounding and step >= self.bound:
                 bound.append(("limit", [t]))
             parts += [("step", [t]), *bound, ("check", [t])]
-        before_mb, began = resident_mb(), time.perf_counter()
+        before_mb, began = resident_mb(), self.planner.clock()
         self.ground(parts)
-        self.budget.record(count, time.perf_counter() - began, resident_mb() - before_mb)
+        self.budget.record(count, self.planner.clock() - began, resident_mb() - before_mb)
         self.horizon += count
         return True
 
@@ -357,12 +363,19 @@ class _Search:
         return clingo.Function("ahead", [clingo.Number(horizon)])
 
     def out_of_time(self) -> bool:
-        return self.planner._interrupted.is_set() or time.perf_counter() >= self.deadline
+        return self.interrupted() or self.planner.clock() >= self.deadline
+
+    def clock(self) -> float:
+        return self.planner.clock()
+
+    def interrupted(self) -> bool:
+        """Return whether interrupt() was called (the deadline aside)."""
+        return self.planner._interrupted.is_set()
 
     def ground(self, parts: list[tuple[str, Sequence[clingo.Symbol]]]) -> None:
-        began = time.perf_counter()
+        began = self.planner.clock()
         self.ctl.ground(parts)
-        self.ground_s += time.perf_counter() - began
+        self.ground_s += self.planner.clock() - began
 
     def solve(
         self, conflicts: int | None = None
@@ -376,13 +389,16 @@ class _Search:
             found[:] = model.symbols(shown=True)
 
         configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
-        began = time.perf_counter()
+        began = self.planner.clock()
         # Synchronous: a solve thread per horizon costs more than most solves; the
         # watchdog (see Planner.plan) interrupts this call at the deadline.
         result = self.ctl.solve(on_model=on_model)
-        self.solve_s += time.perf_counter() - began
-        stopped = result.interrupted or self.out_of_time()
-        if found and self.room_travel and not self.planner._interrupted.is_set():
+        self.solve_s += self.planner.clock() - began
+        # A solve that ended on its own counts, however late: the deadline only stops
+        # one still running (else a plan found just before it was thrown away, or kept,
+        # by how loaded the machine was).
+        stopped = result.interrupted or self.interrupted()
+        if found and self.room_travel and not self.interrupted():
             # out of time or conflicts while optimising the trips: the best plan so far
             self.optimal = not stopped and bool(result.exhausted)
             return found
@@ -472,7 +488,7 @@ class _Search:
         shorter = check.run()
         stats = replace(
             found.stats,
-            time_s=time.perf_counter() - self.start,
+            time_s=self.planner.clock() - self.start,
             ground_s=self.ground_s + check.ground_s,
             solve_s=self.solve_s + check.solve_s,
         )
@@ -544,7 +560,7 @@ class _Search:
         except (KeyError, RuntimeError):
             lp = {}
         stats = PlanStats(
-            time_s=time.perf_counter() - self.start,
+            time_s=self.planner.clock() - self.start,
             ground_s=self.ground_s,
             solve_s=self.solve_s,
             horizon=self.horizon,

@@ -12,7 +12,6 @@ the same problem gets the same plan under any load.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Iterable
 from typing import Protocol
 
@@ -46,7 +45,11 @@ class Horizons(Protocol):
     max_horizon: int
     solve_s: float
 
+    def clock(self) -> float: ...
+
     def out_of_time(self) -> bool: ...
+
+    def interrupted(self) -> bool: ...
 
     def skip_to(self, horizon: int) -> bool: ...
 
@@ -211,9 +214,10 @@ def _solve_under(
         found[:] = model.symbols(shown=True)
 
     configure(search.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
-    began = time.perf_counter()
+    began = search.clock()
     result = search.ctl.solve(assumptions=assumptions, on_model=on_model)
-    search.solve_s += time.perf_counter() - began
-    if result.interrupted or search.out_of_time():
+    search.solve_s += search.clock() - began
+    # (a solve that ended on its own counts, however late: see _Search.solve)
+    if result.interrupted or search.interrupted():
         return None, False
     return found, bool(result.unknown)

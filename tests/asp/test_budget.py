@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 from asp_worlds import two_rooms
 
 from asp.budget import Exhausted, GroundBudget
@@ -13,29 +11,33 @@ from asp.result import PlanStatus
 from kb.frames import Action, Attr, Frame, Modifier
 
 
+def at(deadline: float) -> GroundBudget:
+    """Return a budget on a clock that stands at 0 s."""
+    return GroundBudget(deadline=deadline, clock=lambda: 0.0)
+
+
 def test_nothing_measured_yet_lets_the_first_chunk_through() -> None:
-    budget = GroundBudget(deadline=time.perf_counter() + 5)
-    assert budget.allowed(8) == 8
+    assert at(5.0).fits(8)
 
 
-def test_what_horizons_cost_so_far_bounds_how_many_more_are_grounded() -> None:
-    budget = GroundBudget(deadline=time.perf_counter() + 3.5)
+def test_a_chunk_that_fits_in_the_time_left_goes_whole() -> None:
+    budget = at(3.5)
     budget.record(horizons=2, seconds=2.0, grown_mb=0.0)  # a second each
-    assert budget.allowed(10) == 2  # 3.5 s left, a second each, with a margin of 1.5
+    assert budget.fits(3)  # 3.5 s left: three seconds fit, with no margin
     assert budget.exhausted is None
 
 
-def test_a_horizon_that_does_not_fit_in_time_stops_the_grounding() -> None:
-    budget = GroundBudget(deadline=time.perf_counter() + 1.0)
-    budget.record(horizons=1, seconds=2.0, grown_mb=0.0)
-    assert budget.allowed(1) == 0
+def test_a_chunk_predicted_to_end_past_the_deadline_is_not_started() -> None:
+    budget = at(3.5)
+    budget.record(horizons=2, seconds=2.0, grown_mb=0.0)
+    assert not budget.fits(4)  # never cut to the three that fit: see asp/budget.py
     assert budget.exhausted is Exhausted.TIME
 
 
-def test_a_horizon_that_does_not_fit_in_memory_stops_the_grounding() -> None:
-    budget = GroundBudget(deadline=time.perf_counter() + 60, memory_limit_mb=100.0)
+def test_a_chunk_that_does_not_fit_in_memory_stops_the_grounding() -> None:
+    budget = GroundBudget(deadline=60.0, memory_limit_mb=100.0, clock=lambda: 0.0)
     budget.record(horizons=1, seconds=0.001, grown_mb=500.0)
-    assert budget.allowed(4) == 0
+    assert not budget.fits(4)
     assert budget.exhausted is Exhausted.MEMORY
 
 
