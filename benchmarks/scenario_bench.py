@@ -12,9 +12,11 @@ With a second planner the executive plans a search's next step while the robot
 looks (asp/run/foresight.py), as the chat does; each row says how many replans used
 that plan and how many found the KB other than foreseen. ``--no-foresight`` plans
 every replan when it is needed, for the comparison (note ``uptime``: on a shared
-machine the latencies move by 2-3x with the load).
+machine the latencies move by 2-3x with the load). ``--busy N`` keeps N processes
+spinning beside it: the actions taken must not change with the load (issue 14), only
+the times.
 
-    python benchmarks/scenario_bench.py [--only N ...] [--no-foresight]
+    python benchmarks/scenario_bench.py [--only N ...] [--no-foresight] [--busy N]
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import multiprocessing
 import shutil
 import statistics
 import sys
@@ -31,21 +34,25 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from asp.goals import make_goal
-from asp.initial_state import build_problem
-from asp.planner import Planner
-from asp.run.bookkeeping import adopt, give_up_place
-from asp.run.events import Conflict, ExecutiveEvent, Opportunity, Replanned, StepStarted
-from asp.run.executive import Executive
-from asp.run.foresight import Foresight
-from asp.run.task import Limits
-from kb.facts import Fact, Pred
-from kb.frames import Action, Frame
-from kb.store import KnowledgeBase
-from kb.world import load_world
-from kb.worldspec import ObjectSpec, WorldSpec
-from sim.robot import SimRobot
-from sim.script import load_script
+# The code of the checkout this script is in, not the one installed (the editable
+# install points at the main tree): run from an old checkout, it measured the main one.
+sys.path[:0] = [str(Path(__file__).resolve().parents[1])]
+
+from asp.goals import make_goal  # noqa: E402
+from asp.initial_state import build_problem  # noqa: E402
+from asp.planner import Planner  # noqa: E402
+from asp.run.bookkeeping import adopt, give_up_place  # noqa: E402
+from asp.run.events import Conflict, ExecutiveEvent, Opportunity, Replanned, StepStarted  # noqa: E402
+from asp.run.executive import Executive  # noqa: E402
+from asp.run.foresight import Foresight  # noqa: E402
+from asp.run.task import Limits  # noqa: E402
+from kb.facts import Fact, Pred  # noqa: E402
+from kb.frames import Action, Frame  # noqa: E402
+from kb.store import KnowledgeBase  # noqa: E402
+from kb.world import load_world  # noqa: E402
+from kb.worldspec import ObjectSpec, WorldSpec  # noqa: E402
+from sim.robot import SimRobot  # noqa: E402
+from sim.script import load_script  # noqa: E402
 
 
 @dataclasses.dataclass(frozen=True)
@@ -186,7 +193,27 @@ def main(argv: Sequence[str] | None = None) -> int:
         action="store_true",
         help="plan every replan when it is needed, not while the robot looks",
     )
+    parser.add_argument(
+        "--busy", type=int, default=0, metavar="N", help="keep N processes spinning meanwhile"
+    )
     args = parser.parse_args(argv)
+    spinners = [multiprocessing.Process(target=_spin, daemon=True) for _ in range(args.busy)]
+    for spinner in spinners:
+        spinner.start()
+    try:
+        return _run(args)
+    finally:
+        for spinner in spinners:
+            spinner.terminate()
+
+
+def _spin() -> None:
+    """Load a core (for --busy)."""
+    while True:
+        pass
+
+
+def _run(args: argparse.Namespace) -> int:
     world = load_world()
     planner = Planner(time_limit_s=20.0)
     foresight = None if args.no_foresight else Planner(time_limit_s=20.0)
@@ -213,6 +240,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 print(json.dumps(row), flush=True)
     latency = _latency(planning, replanning)
     latency["foresight"] = not args.no_foresight
+    latency["busy"] = args.busy
     latency["mid_task_replan"] = replan_latency(world, planner, foresight)
     print(json.dumps(latency), flush=True)
     return 0
