@@ -9,11 +9,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from kb.frames import Command, Frame, FrameError
-from kb.lexicon import Lexicon
-
+# (kb's modules are imported where used: the parser's own process imports this package
+# on its way to chatbot.nlu.pipeline and needs none of them, 40-80 ms of its start)
 if TYPE_CHECKING:
     from chatbot.nlu.understand import Understanding
+    from kb.frames import Command, Frame
+    from kb.lexicon import Lexicon
 
 
 class LexiconError(ValueError):
@@ -24,6 +25,7 @@ def lexicon_for_world(world: str | None = None) -> Lexicon:
     """Return the lexicon of what the robot knows at the start of ``world`` (default house)."""
     import sqlite3
 
+    from kb.lexicon import Lexicon
     from kb.store import KnowledgeBase, KnowledgeBaseError
     from kb.world import WorldError, load_world
 
@@ -42,6 +44,7 @@ def frames_for_text(text: str, world: str | None = None) -> Command:
     """
     from chatbot.nlu.pipeline import load_parser
     from chatbot.nlu.understand import Understander
+    from kb.frames import Command, FrameError
 
     try:
         lexicon = lexicon_for_world(world)
@@ -61,6 +64,8 @@ def one_shot_frames(result: Understanding) -> tuple[Frame, ...]:
     a one-shot command (``semplan plan``, ``semplan run``) does all of what was said or
     nothing, never a part of it without a word.
     """
+    from kb.frames import FrameError
+
     if result.error is not None:
         raise FrameError(result.error)
     if result.clarify is not None:
