@@ -158,7 +158,18 @@ class KnowledgeView:
             return entity.name
         if self.is_a(entity_id, "object"):
             return self._thing_words(entity_id, entity.type)
+        if self.is_a(entity_id, "door"):
+            return self._door_words(entity_id) or "the " + entity.label
         return "the " + entity.label
+
+    def _door_words(self, door: str) -> str | None:
+        """Return "the door between the kitchen and the study" (a door by its rooms, never
+        its id "door_study_kitchen"), or None if the KB says no rooms of it."""
+        for fact in self.snapshot.believed_facts():
+            if fact.pred is Pred.DOOR and str(fact.args[0]) == door:
+                rooms = [self.label(str(r)) for r in fact.args[1:]]
+                return f"the door between {rooms[0]} and {rooms[1]}"
+        return None
 
     def spoken_entities(self) -> dict[str, Entity]:
         """Return the entities with each thing named as the robot says it ("blue book",
@@ -168,6 +179,9 @@ class KnowledgeView:
             if self.is_a(entity_id, "object") and not entity.assumed:
                 words = self._thing_words(entity_id, entity.type).removeprefix("the ")
                 spoken[entity_id] = replace(entity, name=words)
+            elif self.is_a(entity_id, "door"):
+                words = (self._door_words(entity_id) or "").removeprefix("the ")
+                spoken[entity_id] = replace(entity, name=words or entity.name)
         return spoken
 
     def _thing_words(self, thing: str, kind: str) -> str:

@@ -53,7 +53,8 @@ _CLOSING = re.compile(
     r"thank\s+you\s+in\s+advance|you\s+know|or\s+something|or\s+whatever|lol|haha+|thx|"
     r"cheers|ta|thanks(?:\s+a\s+lot|\s+so\s+much)?|thank\s+you(?:\s+so\s+much)?|"
     r"(?:dear|love|mate|buddy|pal|sweetie|darling)|(?:there'?s\s+)?no\s+(?:rush|hurry)|"
-    r"(?:take\s+)?your\s+time|whenever)"
+    r"(?:take\s+)?your\s+time|whenever|(?:real\s+|really\s+)?quick(?:ly)?|asap|"
+    r"right\s+(?:away|now)|straight\s+away|when\s+you\s+can)"
     r"\s*(?=[.!?]*\s*$)", re.IGNORECASE)
 
 

@@ -85,6 +85,12 @@ _IDIOMS = (
     (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
+    # "would you mind fetching Alex's cup": the verb of the request in its -ing form
+    (re.compile(r"\b(?:would|do|could)\s+you\s+mind\s+(\w+ing)\b", re.IGNORECASE),
+     lambda m: f"please {_base_form(m.group(1))}"),
+    # looking in on someone is going to see them: "check on Mary", "look in on James"
+    (re.compile(r"\b(?:check\s+(?:up\s+)?on|look\s+in\s+on|see\s+how)\b(?=\s+(?-i:[A-Z])|\s+(?:him|her))",
+                re.IGNORECASE), "find"),
     # going somewhere in other words: "park yourself next to the nightstand", "position
     # yourself by the sofa", "get yourself over to the kitchen"
     (re.compile(r"\b(?:park|position|place|plant|station|get)\s+yourself\b(?:\s+over)?",
@@ -254,6 +260,15 @@ def in_plain_words(text: str) -> str:
     if not any(ch.isalpha() for ch in plain):
         plain = text  # it was all courtesy ("you're the best"): the parser reads it whole
     return _VERB_BEFORE_NAME.sub(_lower_verb, plain)
+
+
+def _base_form(gerund: str) -> str:
+    """Return the verb of "fetching", "getting", "taking" (as typed, if none is known)."""
+    stem = gerund[:-3]
+    for verb in (stem, stem + "e", stem[:-1]):
+        if verb.lower() in VERBS:
+            return verb
+    return gerund
 
 
 def _lower_verb(match: re.Match[str]) -> str:

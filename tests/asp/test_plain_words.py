@@ -29,3 +29,9 @@ def test_the_robot_speaks_of_itself_as_i() -> None:
 
 def test_a_quoted_id_loses_its_quotes() -> None:
     assert in_plain_words("'fridge' is full", WORLD) == "the fridge is full"
+
+
+def test_a_door_is_named_by_the_rooms_it_joins() -> None:
+    from asp.view import KnowledgeView
+
+    assert KnowledgeView(WORLD).label("door1") == "the door between the study and the kitchen"

@@ -50,3 +50,8 @@ def test_a_later_sentence_loses_its_opener_too() -> None:
 def test_thanks_closing_a_request_goes() -> None:
     said = "I'd love a bowl brought over, cheers."
     assert without_fillers(said) == "I'd love a bowl brought over."
+
+
+def test_haste_closing_a_request_goes() -> None:
+    assert without_fillers("fetch me a beer from the fridge real quick") == (
+        "fetch me a beer from the fridge")

@@ -38,3 +38,13 @@ def test_through_to_a_room_is_to_it(understander: Understander) -> None:
 )
 def test_checking_whether_something_is_there_is_looking_for_it(typed: str, plain: str) -> None:
     assert in_plain_words(typed) == plain
+
+
+@pytest.mark.parametrize(
+    ("typed", "plain"),
+    [("would you mind fetching the cup", "please fetch the cup"),
+     ("do you mind getting me a coke", "please get me a coke"),
+     ("could you check on Mary", "could you find Mary")],
+)
+def test_requests_in_other_shapes_are_said_plainly(typed: str, plain: str) -> None:
+    assert in_plain_words(typed) == plain
