@@ -241,8 +241,10 @@ def clause_at(
         text = child.text.lower()
         if child.id in verb_ids or base in ("punct", "cc", "mark", "cop", "discourse"):
             continue
-        if text == "one" and not sentence.children(child.id) and not noun_after(sentence, child):
-            # "give James one": a pronoun for a thing said before, or a thing not said
+        stands_alone = not sentence.children(child.id) and not noun_after(sentence, child)
+        if (text == "one" or (text == "some" and base == "obj")) and stands_alone:
+            # "give James one": a pronoun for a thing said before, or a thing not said;
+            # "bring me some too": some of what was said before ("some water")
             one = Mention(MentionKind.PRONOUN, child.text, index, child.id)
             arguments.append(Argument(one, None, "obj"))
             continue

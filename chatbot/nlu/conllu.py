@@ -6,6 +6,8 @@ holds syntactic words only, as the pipeline produces them.
 
 from __future__ import annotations
 
+import re
+
 from chatbot.nlu.parse import Parse, Sentence, Word
 
 
@@ -55,6 +57,7 @@ class ParseTable:
 
     def __init__(self, parses: dict[str, Parse]) -> None:
         self.parses = parses
+        self._plain: dict[str, Parse] | None = None
 
     @staticmethod
     def from_conllu(conllu: str) -> ParseTable:
@@ -67,7 +70,22 @@ class ParseTable:
         return ParseTable(table)
 
     def parse(self, text: str) -> Parse:
-        """Return the gold parse of ``text``; KeyError names a sentence the table lacks."""
-        if text not in self.parses:
+        """Return the gold parse of ``text``; KeyError names a sentence the table lacks.
+
+        The understander hands the parser a sentence in plain words (idioms.py: "robot,
+        please fetch me a beer" as "please fetch me a beer"): a text the table lacks is
+        looked up as the plain words of each of its sentences too."""
+        if text in self.parses:
+            return self.parses[text]
+        if self._plain is None:
+            from chatbot.nlu.idioms import in_plain_words
+
+            self._plain = {_words(in_plain_words(t)): p for t, p in self.parses.items()}
+        found = self._plain.get(_words(text))
+        if found is None:
             raise KeyError(f"no gold parse for {text!r}")
-        return self.parses[text]
+        return found
+
+
+def _words(text: str) -> str:
+    return " ".join(re.findall(r"[a-z0-9']+", text.lower()))

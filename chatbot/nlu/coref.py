@@ -33,7 +33,7 @@ _MALE = frozenset({"him", "he", "his", "himself"})
 _THING = frozenset({"it", "its", "this", "that", "itself"})
 _PLURAL = frozenset({"them", "they", "their", "these", "those", "themselves"})
 _PLACE = frozenset({"there"})
-_ONE = frozenset({"one", "ones"})
+_ONE = frozenset({"one", "ones", "some"})  # "some" alone: some of a kind said before
 MAX_HISTORY = 50
 
 

@@ -257,7 +257,7 @@ def _one_of_nothing_unsaid(slots: SlotMentions) -> SlotMentions:
     """Return the slots with a "one" that refers to nothing said before left out: "give
     James one" then asks what to give, as "give James something" does."""
     thing = slots.object
-    if thing is None or thing.name is not None or thing.text.lower() not in ("one", "ones"):
+    if thing is None or thing.name is not None or thing.text.lower() not in ("one", "ones", "some"):
         return slots
     return replace(slots, object=None)
 

@@ -64,3 +64,8 @@ def test_a_person_named_in_a_clause_that_is_no_command_is_an_antecedent(
     said = "Mary has been asking all morning, so would you take her three oranges"
     [frame] = understander.understand(said).frames
     assert (frame.object, frame.goal) == ("orange", "mary")
+
+
+def test_some_alone_is_some_of_the_kind_said_before(understander: Understander) -> None:
+    frames = understander.understand("Bring Mary some water, then bring me some too").frames
+    assert [(f.object, f.goal) for f in frames] == [("water", "mary"), ("water", SPEAKER)]
