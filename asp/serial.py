@@ -1,6 +1,6 @@
 """A first plan fast: the goals reached one more at a time (the planner's anytime path).
 
-Step by step (asp/planner.py), proving that a horizon has no plan can take the solver
+Step by step (asp/search.py), proving that a horizon has no plan can take the solver
 longer than a person waits: with many goals, or two grippers, the orders to rule out
 multiply. Once the step-by-step search has spent its conflicts, the planner calls
 ``one_goal_at_a_time``: each goal in turn gets the fewest steps from where the fixed
@@ -17,8 +17,9 @@ from typing import Protocol
 
 import clingo
 
-from asp.actions import Atom, fact_of
+from asp.actions import Atom, Kind, fact_of
 from asp.initial_state import Problem
+from asp.instance import delivery_rows
 from asp.result import PlanResult, PlanStatus, PlanStep
 
 SERIAL_WINDOW = 8
@@ -33,9 +34,28 @@ past SERIAL_CONFLICTS, before the window is made wider. (Without a limit, one wi
 of a five-room house took 10,000 conflicts and 2.7 s; with it a plan two steps
 longer came in 0.8 s: benchmarks/hard_plan_bench.py, seed 36.)"""
 
+ANYTIME_FROM = 4
+"""Deliveries from which, with two grippers or more (or with one more delivery and
+one gripper), the goals are reached one more at a time from the start (anytime),
+with no step-by-step search first. With more hands the orders of pickups and
+handovers to rule out multiply: on benchmarks/hard_plan_bench.py's dev seeds step
+by step found no plan within its conflicts on any of those eleven problems, and the
+cut search cost half their time. With one gripper four deliveries go one after
+another, and step by step finds the shortest plan in a fraction of a second
+(benchmarks/plan_bench.py), where one goal at a time made them up to 5 steps longer."""
+
+
+def goal_by_goal_first(problem: Problem) -> bool:
+    """Return whether step by step has too many orders of the deliveries to rule out
+    (see ANYTIME_FROM)."""
+    hands = len(problem.domains.get(Kind.GRIPPER, ()))
+    # (things of one goal row are twins, one order of them as good as any: "put five
+    # pepsis on the table" is one row, and goal by goal could not split it)
+    return delivery_rows(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0)
+
 
 class Horizons(Protocol):
-    """What the goal-by-goal search needs of the planner's search (asp/planner.py)."""
+    """What the goal-by-goal search needs of the planner's search (asp/search.py)."""
 
     ctl: clingo.Control
     problem: Problem
@@ -217,7 +237,7 @@ def _solve_under(
     began = search.clock()
     result = search.ctl.solve(assumptions=assumptions, on_model=on_model)
     search.solve_s += search.clock() - began
-    # (a solve that ended on its own counts, however late: see _Search.solve)
+    # (a solve that ended on its own counts, however late: see Search.solve)
     if result.interrupted or search.interrupted():
         return None, False
     return found, bool(result.unknown)

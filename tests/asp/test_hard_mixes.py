@@ -2,7 +2,7 @@
 
 Room to room, a thing is put down only where a goal wants it (travel.lp), and with
 many deliveries and two hands the goals are reached one more at a time from the
-start (asp/planner.py, ANYTIME_FROM).
+start (asp/serial.py, ANYTIME_FROM).
 """
 
 from __future__ import annotations

@@ -10,15 +10,16 @@ from asp_worlds import fact, two_rooms
 from test_minimality import shortest_length
 
 from asp.initial_state import Problem
-from asp.planner import Planner, _Search
+from asp.planner import Planner
 from asp.request import problem_for
+from asp.search import Search
 from kb.frames import Action, Attr, Frame, Modifier
 from kb.snapshot import KnowledgeSnapshot
 
 
 def bound_at_start(problem: Problem, room_travel_from: int) -> int:
     """Return the steps the encoding says any plan for ``problem`` needs."""
-    search = _Search(Planner(room_travel_from=room_travel_from), problem)
+    search = Search(Planner(room_travel_from=room_travel_from), problem)
     search.ground_base()
     return search.bound_at_start()
 
