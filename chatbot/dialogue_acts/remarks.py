@@ -19,17 +19,20 @@ import re
 from dataclasses import dataclass, replace
 from enum import StrEnum
 
+from chatbot.dialogue_acts.clause_grammar import (
+    SOFT,
+    asks_you_to,
+    imperative,
+    said_for_itself,
+    subject_and_verb,
+    subjectless,
+)
 from chatbot.dialogue_acts.remark_words import (
     ABOUT_YOURSELF,
     AUXILIARIES,
-    BASE_FORMS,
     CHAT_PHRASES,
     DETERMINERS,
-    INTERJECTIONS,
-    IRREGULAR_PAST,
-    MID_ADVERBS,
     MODALS_OF_REQUEST,
-    OBJECT_STARTS,
     PREPOSITIONS,
     QUESTION_WORDS,
     SUBJECT_PRONOUNS,
@@ -276,7 +279,7 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
     if _WHERE & set(words):
         return _where(words)
     if first in MODALS_OF_REQUEST and words[1:2] in (["you"], ["u"]):
-        verb = next((w for w in words[2:] if w not in _SOFT), "")
+        verb = next((w for w in words[2:] if w not in SOFT), "")
         asked_of_it = verb in ABOUT_YOURSELF and verb_action(verb) is None
         return Shape.QUESTION if asked_of_it else Shape.COMMAND
     if first in ("can", "could", "may") and words[1:2] in (["i"], ["we"]):
@@ -295,24 +298,22 @@ def shape_of(words: list[str], lexicon: Lexicon) -> Shape:
         return Shape.COMMAND
     if first in QUESTION_WORDS or first in AUXILIARIES and len(words) > 1:
         return Shape.QUESTION
-    if _asks_you_to(words):
+    if asks_you_to(words):
         return Shape.COMMAND  # "it would be great if you could bring me an apple"
-    if _imperative(words, lexicon):  # before a statement: "switch the lights off"
+    if imperative(words, lexicon):  # before a statement: "switch the lights off"
         return Shape.COMMAND
-    if _subject_and_verb(words, lexicon):
-        return _statement_or_command(words)
-    if _subjectless(first, lexicon) or all(_said_for_itself(w) for w in words):
+    if subject_and_verb(words, lexicon):
+        return statement_or_command(words)
+    if subjectless(first, lexicon) or all(said_for_itself(w) for w in words):
         return Shape.CHAT
     if "one" not in words and "ones" not in words and all(
-        w in DETERMINERS or w in PREPOSITIONS or w in SUBJECT_PRONOUNS or _said_for_itself(w)
+        w in DETERMINERS or w in PREPOSITIONS or w in SUBJECT_PRONOUNS or said_for_itself(w)
         for w in words
     ):
         return Shape.CHAT  # "my bad", "(sorry) about that"
     return Shape.FRAGMENT
 
 
-_SOFT = frozenset({"please", "pls", "possibly", "just", "kindly", "maybe", "not", "also",
-                   "quickly", "now", "go", "and"})
 
 
 _ASKING_WHERE = tuple(
@@ -351,121 +352,15 @@ def _where(words: list[str]) -> Shape:
     return Shape.QUESTION if after[:1] in (["you"], ["we"], ["u"]) else Shape.COMMAND
 
 
-def _subject_and_verb(words: list[str], lexicon: Lexicon) -> bool:
-    """Return True where a subject is followed by a finite verb: a statement."""
-    end = _subject_end(words, lexicon)
-    if end is None or end >= len(words):
-        return False
-    while end < len(words) - 1 and words[end] in MID_ADVERBS:
-        end += 1
-    if words[end] in ("you", "i", "we", "he", "she", "they", "that", "which") and any(
-        w in AUXILIARIES for w in words[end + 2:end + 5]
-    ):
-        return True  # "the book you want is on the desk": a relative clause, then its verb
-    verb = words[end]
-    if verb in AUXILIARIES or verb in IRREGULAR_PAST or _inflected(verb):
-        return True
-    # after a pronoun or a known noun, the next word that names nothing is its verb
-    # ("they live in the cupboard", "I love you"); "one to me" has none
-    closed = DETERMINERS | PREPOSITIONS | OBJECT_STARTS | SUBJECT_PRONOUNS
-    return (
-        verb.isalpha() and len(verb) > 1 and verb not in closed
-        and longest_at(words, end, lexicon) is None
-    )
-
-
-def _subject_end(words: list[str], lexicon: Lexicon) -> int | None:
-    first = words[0]
-    if first in SUBJECT_PRONOUNS:
-        return 1
-    index = 0
-    while index < len(words) and words[index] in DETERMINERS:
-        index += 1
-    noun = index
-    for _ in range(5):  # a noun phrase of a few words: "the blue bowl", "Mary 's sister"
-        if index >= len(words):
-            return None
-        match = longest_at(words, index, lexicon)
-        if match is None:
-            word = words[index]
-            if word in AUXILIARIES or word in IRREGULAR_PAST:
-                return index if index > 0 else None
-            if index > noun and _inflected(word):  # "the vase toppled": its verb
-                return index
-            index += 1
-            continue
-        index += match[0]
-        if words[index:index + 1] == ["'s"]:
-            if longest_at(words, index + 1, lexicon) is None:
-                return index  # "Mary's gone to bed": the 's is "is"
-            index += 1  # "Mary's book"
-            continue
-        if longest_at(words, index, lexicon) is None:  # "the kitchen door": one noun
-            return index
-    return None
-
-
-def _statement_or_command(words: list[str]) -> Shape:
+def statement_or_command(words: list[str]) -> Shape:
     """ "you should go to the kitchen" tells the robot to; "you're doing great" does not."""
     if words[0] in ("you", "u") and verb_action(words[1]) is not None:
         return Shape.COMMAND  # "you bring one orange for me"
     if words[0] in ("you", "u") and len(words) > 2:
         modal = words[1] in ("can", "could", "should", "must", "'ll", "will", "may", "might")
-        verb = next((w for w in words[2:] if w not in _SOFT), "")
+        verb = next((w for w in words[2:] if w not in SOFT), "")
         if modal and verb_action(verb) is not None:
             return Shape.COMMAND
         if words[1:3] in (["need", "to"], ["have", "to"], ["got", "to"]):
             return Shape.COMMAND
     return Shape.STATEMENT
-
-
-def _asks_you_to(words: list[str]) -> bool:
-    """Return True where the robot is asked to do a thing it can inside a clause ("...
-    if you could bring me an apple", "I wonder whether you can find Mary")."""
-    for index, word in enumerate(words[:-2]):
-        if word in ("you", "u") and words[index + 1] in _YOU_MODALS:
-            verb = next((w for w in words[index + 2:] if w not in _SOFT), "")
-            if verb_action(verb) is not None:
-                return True
-    return False
-
-
-_YOU_MODALS = frozenset({"can", "could", "would", "will", "'ll", "might", "should", "must"})
-
-
-def _imperative(words: list[str], lexicon: Lexicon) -> bool:
-    """ "switch off the lights", "tell me a joke": a verb the robot has no skill for,
-    told to it (a word no list knows, before what starts its object)."""
-    first = words[0]
-    if len(words) < 2 or not first.isalpha():
-        return False
-    named = longest_at(words, 1, lexicon)  # "make James's a coke", "wake Alex up"
-    if words[1] not in OBJECT_STARTS and (
-        named is None or named[1].top != "human" or not named[1].is_entity
-    ):
-        return False
-    if first in INTERJECTIONS or first in DETERMINERS or first in AUXILIARIES:
-        return False
-    if first in PREPOSITIONS or first in IRREGULAR_PAST - BASE_FORMS:
-        return False
-    return not _inflected(first) and lexicon.sense(first) is None
-
-
-def _subjectless(first: str, lexicon: Lexicon) -> bool:
-    """ "makes sense", "changed my mind", "got it", "testing": a verb whose subject
-    (the speaker, "that") is left out tells, it asks nothing."""
-    if lexicon.sense(first) is not None or verb_action(first) is not None:
-        return False
-    return first in IRREGULAR_PAST or _inflected(first) or first.endswith("ing")
-
-
-def _said_for_itself(word: str) -> bool:
-    """Return True for an interjection, or a manner adverb said of the task ("quietly")."""
-    return word in INTERJECTIONS or (word.endswith("ly") and len(word) > 4)
-
-
-def _inflected(word: str) -> bool:
-    """Return True for a verb form with a tense ending ("fell" aside): -s, -ed."""
-    if not word.isalpha() or len(word) < 4:
-        return False
-    return word.endswith("ed") or (word.endswith("s") and not word.endswith(("ss", "us", "is")))
