@@ -10,7 +10,7 @@ line no fragment: it is read as a command or a statement instead.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
 from chatbot.dialogue_acts.fragment_words import (
@@ -36,7 +36,7 @@ from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 
 __all__ = ["Fragment", "Mode", "Part", "Said", "adds_to_task", "read_fragment",
-           "remember_fragment"]
+           "remember_fragment", "with_qualities_joined"]
 
 
 class Part(StrEnum):
@@ -343,6 +343,21 @@ def adds_to_task(text: str) -> bool:
     """Return True for a command said as more of the task: "bring me the beer too"."""
     words = tuple(w for w in words_of(text) if w not in ("please", "pls", "plz", "thanks"))
     return any(words[-len(end) :] == end for end in _ADDING_ENDS)
+
+
+def with_qualities_joined(fragment: Fragment) -> Fragment:
+    """Return the fragment with a quality said apart given to the thing before it ("the
+    book I meant is the blue one": the blue book)."""
+    out: list[Said] = []
+    for said in fragment.said:
+        last = out[-1] if out else None
+        if (said.part is Part.QUALITY and last is not None and last.part is Part.THING
+                and not said.negated):
+            out[-1] = replace(last, colour=said.colour or last.colour,
+                              size=said.size or last.size)
+            continue
+        out.append(said)
+    return Fragment(fragment.mode, tuple(out))
 
 
 def remember_fragment(discourse: Discourse, fragment: Fragment, lexicon: Lexicon) -> None:

@@ -21,7 +21,12 @@ from chatbot.dialogue_acts.dropping import (
     put_first,
 )
 from chatbot.dialogue_acts.edits import edited, replaces_a_place
-from chatbot.dialogue_acts.fragments import read_fragment, remember_fragment
+from chatbot.dialogue_acts.fragments import (
+    adds_to_task,
+    read_fragment,
+    remember_fragment,
+    with_qualities_joined,
+)
 from chatbot.dialogue_acts.interruptions import (
     Interruption,
     interruption_of,
@@ -40,7 +45,7 @@ from chatbot.dialogue_acts.small_talk import (
 )
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
-from chatbot.nlu.checks import Sought
+from chatbot.nlu.checks import Sought, extends_task
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
@@ -248,6 +253,15 @@ class TurnActs:
         if len(parts) < 2 or not parts[1].strip():
             return None
         first, rest = parts
+        if extends_task(rest) or adds_to_task(rest):
+            # "and the book I meant is the blue one, bring it too": the fragment names
+            # what "it" is; the command adds it, and the task stays as it was
+            named = read_fragment(first, lexicon, self.discourse)
+            if named is not None and named.positive:
+                remember_fragment(self.discourse, with_qualities_joined(named), lexicon)
+                then = self._act(rest.strip())
+                if then.kind is ReplyKind.PLAN:
+                    return then
         edit = self._edit(first, lexicon, correcting=False)
         if edit is None:
             return None

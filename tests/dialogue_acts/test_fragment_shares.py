@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialogue_acts.edits import edited
-from chatbot.dialogue_acts.fragments import Mode, Part, read_fragment
+from chatbot.dialogue_acts.fragments import Mode, Part, read_fragment, with_qualities_joined
 from chatbot.nlu.coref import Discourse
 from kb.frames import SPEAKER, Action, Attr, Frame, Modifier
 from kb.lexicon import Lexicon
@@ -86,3 +86,13 @@ def test_use_the_thing_names_the_thing_meant(world: tuple[Lexicon, KnowledgeSnap
 def a_beer_for(person: str) -> Frame:
     return Frame(Action.BRING, object="beer", goal=person,
                  modifiers=(Modifier(Attr.DETERMINER, "beer", "indefinite"),))
+
+
+def test_a_quality_said_apart_is_the_things_before_it(
+    world: tuple[Lexicon, KnowledgeSnapshot]
+) -> None:
+    lexicon, _ = world
+    fragment = read_fragment("and the book I meant is the blue one", lexicon, Discourse())
+    assert fragment is not None
+    joined = with_qualities_joined(fragment)
+    assert [(s.part, s.name, s.colour) for s in joined.said] == [(Part.THING, "book", "blue")]
