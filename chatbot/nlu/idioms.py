@@ -20,6 +20,9 @@ _QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|r
 # A word that is no preposition (lookahead): "a cup *on* each table" is not "a cup each".
 _NOT_CASE = r"(?!(?:on|in|to|at|for|from|by|with|into|onto|of|near|under)\b)"
 
+# What follows a verb of wishing for a thing (lookahead): "could use *an* apple".
+_BEFORE_A_THING = r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)"
+
 # Conditions and times said around a request that change nothing about the task.
 _SOFTENERS = "|".join((
     r"if\s+(?:it'?s|it\s+is|that'?s|that\s+is)\s+(?:not|n't)\s+too\s+much\s+(?:trouble|bother)",
@@ -172,18 +175,16 @@ _IDIOMS = (
     # wishes in words the models read as other verbs: "James could use an apple", "I
     # could do with a coke", "Mary fancies a beer", "I'm dying for a drink"
     (re.compile(r"\b(?:could|can)\s+(?:really\s+|definitely\s+|sure\s+)?(?:use|do\s+with)\b"
-                r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)", re.IGNORECASE),
-     "would like"),
+                rf"{_BEFORE_A_THING}", re.IGNORECASE), "would like"),
     (re.compile(r"\b(I|we|you|he|she|they|(?-i:[A-Z][a-z]+))(?:'m|'s|'re|\s+am|\s+is|\s+are)?"
                 r"\s+(?:really\s+)?(?:fancy|fancies|(?:dying|desperate|longing|gasping)\s+for|"
-                r"craving)\b(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)",
-                re.IGNORECASE), r"\1 would like"),
+                rf"craving)\b{_BEFORE_A_THING}", re.IGNORECASE), r"\1 would like"),
     (re.compile(r"\b(?:is|are|'s|'re|was|were|has\s+been|have\s+been)\s+(?:asking|begging|"
-                r"looking|hoping)\s+(?:me\s+|you\s+)?for\b(?=\s+(?:a|an|some|the|another|one|two|"
-                r"three|\d+)\b)", re.IGNORECASE), " would like"),
+                rf"looking|hoping)\s+(?:me\s+|you\s+)?for\b{_BEFORE_A_THING}", re.IGNORECASE),
+     " would like"),
     (re.compile(r"\b((?-i:[A-Z][a-z]+)|he|she|they|we|I)\s+(?:should|must|needs\s+to|has\s+to|"
-                r"have\s+to|ought\s+to)\s+(?:get|have|receive)\b(?=\s+(?:a|an|some|the|another|one|"
-                r"two|three|\d+)\b)", re.IGNORECASE), r"\1 would like"),
+                rf"have\s+to|ought\s+to)\s+(?:get|have|receive)\b{_BEFORE_A_THING}",
+                re.IGNORECASE), r"\1 would like"),
     (re.compile(r"\bit(?:'d|\s+would|'s|\s+is)\s+be\s+(?:nice|great|lovely|good|handy|helpful)\s+"
                 r"to\s+have\b", re.IGNORECASE), "I'd like"),
     # "I'd like an orange brought over here": bring me one
