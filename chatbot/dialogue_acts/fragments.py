@@ -32,6 +32,7 @@ from chatbot.nlu.answers import longest_at, words_of
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
+from chatbot.nlu.wordtests import is_attribute_text
 from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 
@@ -170,8 +171,7 @@ def _mended(words: list[str], lexicon: Lexicon) -> list[str]:
 
 def _is_word(word: str) -> bool:
     """Return True for a colour, a size, a number or a verb: no slip to mend."""
-    return bool(colour_of(word) or size_of(word) or number_value([word]) is not None
-                or verb_action(word) is not None)
+    return is_attribute_text(word) or verb_action(word) is not None
 
 
 def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:

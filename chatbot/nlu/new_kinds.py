@@ -17,7 +17,8 @@ from chatbot.nlu.frames import Reading
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.slots import ProblemKind
 from chatbot.nlu.spelling import slips_between
-from kb.lexicon import Lexicon, colour_of, number_value, size_of
+from chatbot.nlu.wordtests import is_attribute_text
+from kb.lexicon import Lexicon
 
 _KIND_WORD = re.compile(r"[a-z]{3,24}")
 
@@ -47,16 +48,12 @@ def _kind_of(
     word = parse.sentences[mention.sentence].word(mention.head)
     said = mention.text.lower().split()
     head = word.text.lower()
-    if head not in said or not all(_attribute(w) for w in said if w != head):
+    if head not in said or not all(is_attribute_text(w) for w in said if w != head):
         return None  # one unknown noun, with a number, colour or size at most ("two towels")
     lemma = _kind_word(word.text.lower(), (word.lemma or word.text).lower())
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):
         return None
     return lemma
-
-
-def _attribute(word: str) -> bool:
-    return bool(colour_of(word) or size_of(word)) or number_value([word]) is not None
 
 
 def _kind_word(text: str, lemma: str) -> str:

@@ -20,8 +20,9 @@ from chatbot.nlu.statement_words import (
     TRAILING,
 )
 from chatbot.nlu.told import Told, Word
+from chatbot.nlu.wordtests import is_attribute_text
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
+from kb.lexicon import Lexicon, Sense, verb_action
 
 
 def subject_at(
@@ -94,7 +95,7 @@ def _noun_at(lowers: list[str], index: int, lexicon: Lexicon) -> tuple[int, int,
         if match is not None:
             return index, match[0], match[1]
         word = lowers[index]
-        if not (colour_of(word) or size_of(word) or number_value([word]) is not None):
+        if not is_attribute_text(word):
             break
         index += 1
     # "an orange": the colour word was the noun
@@ -135,9 +136,7 @@ def _unknown_noun(
 
 
 def _is_adjective(word: str) -> bool:
-    return bool(colour_of(word) or size_of(word)) or (
-        number_value([word]) is not None and word not in ("a", "an")
-    )
+    return word not in ("a", "an") and is_attribute_text(word)
 
 
 def _pronoun_subject(

@@ -66,8 +66,12 @@ def is_misread_recipient(sentence: Sentence, word: Word) -> bool:
 
 def is_attribute_word(word: Word) -> bool:
     text = word.text.lower()
-    if text in ("a", "an", "one"):
-        return False
+    return text not in ("a", "an", "one") and is_attribute_text(text)
+
+
+def is_attribute_text(text: str) -> bool:
+    """Return True for a word said of a thing: a number, a colour or a size ("two",
+    "red", "big"); ``text`` in lower case."""
     return (
         number_value([text]) is not None
         or colour_of(text) is not None
