@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-from asp.goals import Goal, Wanted
+from asp.goals import Condition, Goal, Wanted
 
 
 def goal_to_json(
@@ -18,29 +18,31 @@ def goal_to_json(
     conditions, marked "waypoint", with the step the plan passes each (``passed_at``)
     as their "met_from_step"."""
     number = {condition.subject: k for k, condition in enumerate(goal.conditions)}
-    data: dict[str, Any] = {
-        "conditions": [
-            {
-                "pred": condition.pred.value,
-                "thing": wanted_to_json(goal.wanted_by_key(condition.subject)),
-                "target": condition.target,
-                **({"within": condition.within} if condition.within else {}),
-                **({"met_from_step": met_from[k]} if met_from else {}),
-            }
-            for k, condition in enumerate(goal.conditions)
-        ],
-    }
-    for k, waypoint in enumerate(goal.waypoints):
-        data["conditions"].append({
-            "pred": waypoint.pred.value,
-            "thing": wanted_to_json(goal.wanted_by_key(waypoint.subject)),
-            "target": waypoint.target,
-            "waypoint": True,
-            **({"met_from_step": passed_at[k]} if passed_at else {}),
-        })
+    conditions = [
+        _condition_json(goal, condition, met_from[k : k + 1])
+        for k, condition in enumerate(goal.conditions)
+    ]
+    conditions += [
+        {**_condition_json(goal, waypoint, passed_at[k : k + 1]), "waypoint": True}
+        for k, waypoint in enumerate(goal.waypoints)
+    ]
+    data: dict[str, Any] = {"conditions": conditions}
     if goal.order:
         data["order"] = [[number[first], number[then]] for first, then in goal.order]
     return data
+
+
+def _condition_json(
+    goal: Goal, condition: Condition, step: Sequence[int | None]
+) -> dict[str, Any]:
+    """``step``: the plan step it holds from (None: not at the end), if one is known."""
+    return {
+        "pred": condition.pred.value,
+        "thing": wanted_to_json(goal.wanted_by_key(condition.subject)),
+        "target": condition.target,
+        **({"within": condition.within} if condition.within else {}),
+        **({"met_from_step": step[0]} if step else {}),
+    }
 
 
 def wanted_to_json(wanted: Wanted) -> dict[str, Any]:

@@ -154,12 +154,10 @@ def _wanted_words(wanted: Wanted, label: Label) -> str:
 
 def goal_text(goal: Goal, label: Label) -> str:
     """Return the whole goal in words ("bring a coke and a beer to Jamie"; "go to the
-    kitchen, then go to Jamie" with the places passed on the way first)."""
+    kitchen, then come to you" with the places passed on the way first)."""
     said = join([condition_text(c, goal, label) for c in goal.conditions])
-    if not goal.waypoints:
-        return said
-    way = ", then ".join(f"go to {label(w.target or '')}" for w in goal.waypoints)
-    return f"{way}, then {said}"
+    way = [condition_text(w, goal, label) for w in goal.waypoints]
+    return ", then ".join([*way, said])
 
 
 def met_text(
