@@ -10,16 +10,10 @@ import pytest
 
 from asp.planner import Planner
 from chatbot.dialogue import Dialogue, ReplyKind
-from chatbot.nlu.pipeline import load_parser
 from chatbot.nlu.understand import Parser
 from kb.facts import Fact, Pred
 from kb.store import KnowledgeBase
 from kb.world import load_world
-
-
-@pytest.fixture(scope="module")
-def parser() -> Parser:
-    return load_parser()
 
 
 @pytest.fixture

@@ -10,35 +10,18 @@ of an item set the scene and are not judged.
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from asp.planner import Planner
 from chatbot.dialogue import Dialogue
-from chatbot.nlu.pipeline import load_parser
-from chatbot.nlu.understand import Parser
-from kb.store import KnowledgeBase
-from kb.world import load_world
 
 TURNS = [
     json.loads(line)
     for line in (Path(__file__).parent / "data" / "reply_kinds.jsonl").read_text().splitlines()
     if line.strip()
 ]
-
-
-@pytest.fixture(scope="module")
-def parser() -> Parser:
-    return load_parser()
-
-
-@pytest.fixture
-def dialogue(parser: Parser) -> Iterator[Dialogue]:
-    with KnowledgeBase.from_world(load_world(None)) as kb:
-        yield Dialogue(kb, parser, Planner(time_limit_s=20))
 
 
 @pytest.mark.parametrize(

@@ -3,27 +3,7 @@ the robot says it knows no such place; nothing asked of it failed."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
-import pytest
-
-from asp.planner import Planner
 from chatbot.dialogue import Dialogue, ReplyKind
-from chatbot.nlu.pipeline import load_parser
-from chatbot.nlu.understand import Parser
-from kb.store import KnowledgeBase
-from kb.world import load_world
-
-
-@pytest.fixture(scope="module")
-def parser() -> Parser:
-    return load_parser()
-
-
-@pytest.fixture
-def dialogue(parser: Parser) -> Iterator[Dialogue]:
-    with KnowledgeBase.from_world(load_world(None)) as kb:
-        yield Dialogue(kb, parser, Planner(time_limit_s=20))
 
 
 def test_a_thing_in_a_kind_of_place_the_house_lacks_is_answered(dialogue: Dialogue) -> None:
