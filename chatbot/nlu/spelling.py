@@ -4,9 +4,16 @@ nighstand", "brign me a coke", "go to the livingroom".
 A word the lexicon does not know is read as the one known word a slip away (a letter
 left out, added, changed, or two swapped), when exactly one is that near, or as the
 two known words it runs together ("livingroom"); the robot then says how it read the
-word, so a wrong guess is seen before the robot sets off. Short words are left alone:
-"cap" is a slip from "cup" and from "can", and a word of four letters or fewer is as
-likely a new word as a slip.
+word, so a wrong guess is seen before the robot sets off.
+
+Before parsing, a word that is in neither the lexicon nor the list of English words
+(english_words.txt, chatbot/nlu/training/word_list.py) is mended so, short words too
+("fnid Mary", "gve james an aple", "cna you"): such a word is a slip, not a word the
+robot has no use for ("mug", "cap" are on the list and stay). The word meant may be a
+word of the request's frame ("the", "can", "you") or of a longer name ("livng room").
+After a reading fails, a word of five letters or more that is on the list may still be
+mended ("nighstand"); a shorter one is left alone there ("cap" is a slip from "cup" and
+from "can").
 """
 
 from __future__ import annotations

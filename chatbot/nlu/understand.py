@@ -163,12 +163,11 @@ class Understander:
     ) -> Understanding:
         """Return the understanding of ``mended`` (``text`` with its slips read as known
         words, spelling.mended_slips), saying how it read them; of ``text`` as typed if
-        the mended text is no better understood."""
-        saved = list(discourse.mentions)
+        the mended text is no better understood. (A reading that fails leaves the
+        discourse as it was: understand restores it.)"""
         again = self.understand(mended, discourse, correcting=True)
         if again.error is None:
             return replace(again, text=text, corrections=slips)
-        discourse.mentions[:] = saved
         as_typed = self.understand(text, discourse, correcting=True)
         if as_typed.error is None:
             return as_typed
