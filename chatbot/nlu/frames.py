@@ -147,7 +147,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         if twice is not None:
             problems.append(twice)
         last_thing: int | None = None  # the head of the clause's previous object
-        for part, slots in ((leg, slots) for leg in legs for slots in expand(leg)):
+        for part, slots in (
+            (leg, slots) for leg in legs for slots in expand(leg, one=twice is not None)
+        ):
             if part is not draft:
                 draft, then = part, True  # "go to the kitchen, then the bedroom"
             resolved = _one_of_nothing_unsaid(bind_slots(slots, draft.action, discourse))
