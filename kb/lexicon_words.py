@@ -250,6 +250,34 @@ NEED_WORDS: Mapping[str, str] = MappingProxyType(
     {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
      "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
 )
+# Wishes for a thing in words other than "want": the parser and the dialogue's reader
+# of clause shapes both take the thing after one as asked for ("James fancies an
+# orange" = give James an orange). Each wish is written once here, in every form a
+# person types it in.
+# Verbs of wishing with their third person ("I fancy", "Mary fancies").
+WISHING_VERBS: Mapping[str, str] = MappingProxyType(
+    {"want": "wants", "need": "needs", "fancy": "fancies", "crave": "craves",
+     "wish for": "wishes for", "feel like": "feels like"}
+)
+# Wishes said after a copula ("I'm dying for", "she's after").
+WISHING_STATES = ("dying for", "craving", "in the mood for", "after", "gagging for",
+                  "desperate for", "gasping for", "longing for", "hankering for")
+# Wishes said after a modal ("could do with", "'d love").
+WISHING_MODALS = ("could do with", "could use", "could really use", "could go for",
+                  "would kill for", "'d kill for", "could murder", "'d love", "would love",
+                  "'d like", "would like", "'d prefer", "would prefer", "'ll have",
+                  "will have", "'ll take", "will take", "wouldn't say no to",
+                  "would not say no to")
+COPULAS = ("'m", "am", "'s", "is", "'re", "are")
+
+
+def wishing_phrases() -> tuple[str, ...]:
+    """Return every wishing phrase in each form it is typed in, longest first."""
+    phrases = {*WISHING_VERBS, *WISHING_VERBS.values(), *WISHING_MODALS}
+    phrases |= {f"{copula} {state}" for copula in COPULAS for state in WISHING_STATES}
+    return tuple(sorted(phrases, key=lambda phrase: (-len(phrase.split()), phrase)))
+
+
 # Verbs of meeting a person ("meet up with Mary": the person after "with" is sought).
 MEETING_VERBS = frozenset({"meet", "join"})
 # Verbs of handing a thing to someone: only a person takes it ("give the apple to the

@@ -8,6 +8,8 @@ statement with a verb no list has ("the remote fell behind the sofa") is still o
 
 from __future__ import annotations
 
+from kb.lexicon_words import wishing_phrases
+
 SUBJECT_PRONOUNS = frozenset(
     {"i", "you", "u", "we", "he", "she", "it", "they", "that", "this", "there", "everything",
      "nothing", "nobody", "noone", "everyone", "everybody", "someone", "somebody", "something",
@@ -98,22 +100,9 @@ OBJECT_STARTS = frozenset(
 )
 QUESTION_WORDS = frozenset({"what", "what's", "whats", "who", "who's", "whose", "why", "how",
                             "how's", "when", "which", "whom"})
-# Phrases that want a thing ("I could do with a drink"): the thing after them is asked
-# for, as after "I want".
-WANTING = tuple(
-    tuple(phrase.split())
-    for phrase in (
-        "could do with", "could use", "could go for", "would kill for", "'d kill for",
-        "could murder", "fancy", "'m dying for", "am dying for", "'m craving", "am craving",
-        "crave", "'m in the mood for", "am in the mood for", "feel like", "'m after",
-        "am after", "'d love", "would love", "'d like", "would like", "'d prefer",
-        "would prefer", "want", "wants", "need", "needs", "'ll have", "will have",
-        "'ll take", "will take", "'m gagging for", "am gagging for", "'m desperate for",
-        "am desperate for", "wish for", "'m gasping for", "am gasping for",
-        "wouldn't say no to", "would not say no to", "'m longing for", "am longing for",
-        "'m hankering for", "could really use",
-    )
-)
+# Phrases that want a thing ("I could do with a drink", "Mary fancies a beer"): the
+# thing after them is asked for, as after "I want" (one table with the parser's idioms).
+WANTING = tuple(tuple(phrase.split()) for phrase in wishing_phrases())
 # "A drink would be nice": the thing said first is wanted.
 WELCOME = frozenset({"nice", "great", "good", "lovely", "perfect", "welcome", "amazing",
                      "wonderful", "brilliant", "fab", "fantastic", "ideal", "handy"})

@@ -117,12 +117,31 @@ def longest_at(words: list[str], index: int, lexicon: Lexicon) -> tuple[int, Sen
     """Return (words used, sense) of the longest known phrase at ``index``, or None."""
     for length in range(min(lexicon.max_phrase_words, len(words) - index), 0, -1):
         phrase = " ".join(words[index : index + length])
-        if length == 1 and (colour_of(phrase) or size_of(phrase) or phrase in _FILLER):
+        adjective = colour_of(phrase) or size_of(phrase) or phrase in _FILLER
+        if length == 1 and adjective and not _colour_as_kind(words, index, lexicon):
             continue
         sense = lexicon.sense(phrase)
         if sense is not None:
             return length, sense
     return None
+
+
+def _colour_as_kind(words: list[str], index: int, lexicon: Lexicon) -> bool:
+    """Return True for a colour that names a kind, with no known thing after it to
+    describe ("an orange", "the orange on the counter"; not "the orange cup")."""
+    word = words[index]
+    if not colour_of(word) or lexicon.sense(word) is None:
+        return False
+    if index == 0 or words[index - 1] not in _BEFORE_A_KIND:
+        return False  # "orange" alone may answer "which colour?"
+    following = words[index + 1] if index + 1 < len(words) else None
+    return following is None or (
+        following not in ("one", "ones") and longest_at(words, index + 1, lexicon) is None
+    )
+
+
+_BEFORE_A_KIND = frozenset({"a", "an", "the", "some", "another", "my", "your", "his", "her",
+                            "their", "our", "that", "this"})
 
 
 _FILLER = frozenset({"it", "one", "the", "a", "an", "is", "in", "on", "other", "thing"})

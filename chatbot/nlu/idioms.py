@@ -12,7 +12,7 @@ from collections.abc import Mapping
 from types import MappingProxyType
 
 from chatbot.nlu.fillers import without_fillers
-from kb.lexicon_words import VERBS
+from kb.lexicon_words import VERBS, WISHING_STATES, WISHING_VERBS
 
 # Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
 _QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|race|zoom|wander"
@@ -22,6 +22,17 @@ _NOT_CASE = r"(?!(?:on|in|to|at|for|from|by|with|into|onto|of|near|under)\b)"
 
 # What follows a verb of wishing for a thing (lookahead): "could use *an* apple".
 _BEFORE_A_THING = r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)"
+
+# Who wishes, and the wishes the models read as other verbs ("Mary fancies a beer", "I'm
+# dying for a coke"); "want" and "need" they read right. The table is kb's, shared with
+# the dialogue's reader of clause shapes.
+_WISHER = r"I|we|you|he|she|they|(?-i:[A-Z][a-z]+)"
+_WISHING_VERBS = "|".join(
+    r"\s+".join(phrase.split())
+    for verb, third_person in WISHING_VERBS.items() if verb not in ("want", "need")
+    for phrase in (verb, third_person)
+)
+_WISHING_STATES = "|".join(r"\s+".join(state.split()) for state in WISHING_STATES)
 
 # Conditions and times said around a request that change nothing about the task.
 _SOFTENERS = "|".join((
@@ -176,9 +187,10 @@ _IDIOMS = (
     # could do with a coke", "Mary fancies a beer", "I'm dying for a drink"
     (re.compile(r"\b(?:could|can)\s+(?:really\s+|definitely\s+|sure\s+)?(?:use|do\s+with)\b"
                 rf"{_BEFORE_A_THING}", re.IGNORECASE), "would like"),
-    (re.compile(r"\b(I|we|you|he|she|they|(?-i:[A-Z][a-z]+))(?:'m|'s|'re|\s+am|\s+is|\s+are)?"
-                r"\s+(?:really\s+)?(?:fancy|fancies|(?:dying|desperate|longing|gasping)\s+for|"
-                rf"craving)\b{_BEFORE_A_THING}", re.IGNORECASE), r"\1 would like"),
+    (re.compile(rf"\b({_WISHER})\s+(?:really\s+)?(?:{_WISHING_VERBS})\b{_BEFORE_A_THING}",
+                re.IGNORECASE), r"\1 would like"),
+    (re.compile(rf"\b({_WISHER})(?:'m|'s|'re|\s+am|\s+is|\s+are)\s+(?:really\s+|so\s+)?"
+                rf"(?:{_WISHING_STATES})\b{_BEFORE_A_THING}", re.IGNORECASE), r"\1 would like"),
     (re.compile(r"\b(?:is|are|'s|'re|was|were|has\s+been|have\s+been)\s+(?:asking|begging|"
                 rf"looking|hoping)\s+(?:me\s+|you\s+)?for\b{_BEFORE_A_THING}", re.IGNORECASE),
      " would like"),

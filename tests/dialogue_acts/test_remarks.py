@@ -103,3 +103,12 @@ def test_where_a_person_is_is_answered_with_how_it_is_known(lexicon: Lexicon) ->
     with KnowledgeBase.from_world(load_world(None)) as kb:
         said = knowledge_answer("is Alex in the kitchen?", kb.snapshot(), lexicon)
     assert said is not None and said.startswith("I was told") and "bedroom" in said
+
+
+@pytest.mark.parametrize(("text", "asked"), [
+    ("James fancies an orange", "give james an orange"),
+    ("Mary's dying for a coke", "give mary a coke"),
+    ("Alex craves an apple", "give alex an apple"),
+])
+def test_each_form_of_a_wish_is_asked_for(text: str, asked: str, lexicon: Lexicon) -> None:
+    assert request_of(words_of(text), lexicon) == asked

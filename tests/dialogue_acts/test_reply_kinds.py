@@ -16,6 +16,7 @@ from typing import Any
 import pytest
 
 from chatbot.dialogue import Dialogue
+from chatbot.nlu.reply import ReplyKind
 
 TURNS = [
     json.loads(line)
@@ -34,3 +35,9 @@ def test_a_turn_gets_the_kind_of_reply_a_person_expects(
         dialogue.handle(before)
     reply = dialogue.handle(item["turns"][-1])
     assert reply.kind.value == item["kind"], reply.text
+
+
+def test_a_wish_said_with_where_the_person_is_is_planned(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("James fancies an orange, he's at the counter")
+    assert reply.kind is ReplyKind.PLAN
+    assert [(f.object, f.goal) for f in reply.frames] == [("orange", "james")]

@@ -26,3 +26,13 @@ def test_a_correction_starts_with_no_and_says_more() -> None:
 def test_phrases_in_an_answer_keep_their_adjectives() -> None:
     (phrase,) = known_phrases("the big red cup", lexicon())
     assert (phrase.sense.name, phrase.colour, phrase.size) == ("cup", "red", "big")
+
+
+def test_a_colour_that_is_a_kind_names_the_kind_after_an_article() -> None:
+    found = [(p.sense.name, p.colour) for p in known_phrases("an orange", lexicon())]
+    assert found == [("orange", None)]
+
+
+def test_a_colour_before_a_thing_still_describes_it() -> None:
+    found = [(p.sense.name, p.colour) for p in known_phrases("the orange cup", lexicon())]
+    assert found == [("cup", "orange")]
