@@ -285,6 +285,8 @@ MEETING_VERBS = frozenset({"meet", "join"})
 HANDING_VERBS = frozenset({"give", "hand", "pass", "offer"})
 # Words that stand for a thing not named: "bring Alex something" leaves what to bring open.
 PLACEHOLDER_WORDS = frozenset({"something", "anything"})
+# Nouns that name no kind ("bring me a thing"): the thing is not said either.
+UNNAMED_THINGS = frozenset({"thing", "things", "stuff", "object", "objects", "item", "items"})
 # Courtesy words said around a command; they name nothing to act on.
 COURTESY_WORDS = frozenset(
     {"please", "pls", "plz", "thanks", "thank", "thx", "ty", "cheers", "sorry", "hi", "hello",

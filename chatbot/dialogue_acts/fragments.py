@@ -315,7 +315,16 @@ def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:
     numbers = [s for s in said if s.part is Part.NUMBER]
     if not any(s.part is not Part.NUMBER for s in said) or len(numbers) > 1:
         return said
-    return [s for s in said if not (s.part is Part.NUMBER and s.number == 1 and "one" in words)]
+    # only a "one" whose being is in doubt is stray ("if there is one"); "and one for
+    # James" counts one
+    stray = any(
+        word == "one" and index and words[index - 1] in _ONE_IN_DOUBT
+        for index, word in enumerate(words)
+    )
+    return [s for s in said if not (s.part is Part.NUMBER and s.number == 1 and stray)]
+
+
+_ONE_IN_DOUBT = frozenset({"is", "'s", "are", "any", "have", "has", "got", "find", "see"})
 
 
 def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | None:

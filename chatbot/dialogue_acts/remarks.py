@@ -37,9 +37,10 @@ from chatbot.dialogue_acts.remark_words import (
     QUESTION_WORDS,
     SUBJECT_PRONOUNS,
 )
-from chatbot.dialogue_acts.wants import is_need, request_of, wants
+from chatbot.dialogue_acts.wants import announces_tasks, is_need, request_of, wants
 from chatbot.nlu.answers import longest_at
 from chatbot.nlu.checks import go_on_lead, only_going_on
+from chatbot.nlu.sequence import FIRST_LEADS, LATER_LEADS, done_lead
 from kb.lexicon import Lexicon, verb_action
 
 
@@ -92,7 +93,7 @@ _LEADS = tuple(
               "then", "please", "pls", "plz", "kindly", "just", "hey", "robot", "um", "uh",
               "erm", "now", "yes", "yeah", "no", "alright", "right", "sorry", "look",
               "listen", "anyway", "hmm", "wow", "ugh", "haha", "lol")
-)
+) + (*FIRST_LEADS, *LATER_LEADS)  # "after that put it on the desk" is a command
 _TAILS = frozenset({"please", "pls", "plz", "robot", "thanks", "mate", "buddy", "now", "then",
                     "too", "though", "again", "anyway", "lol", "haha", "ok", "okay", "btw"})
 _WHERE = frozenset({"where", "where's", "wheres"})
@@ -234,6 +235,8 @@ def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
     if " ".join(words).strip() in CHAT_PHRASES:  # "no hurry" before "no" is taken off
         return Piece(text, Shape.CHAT)
     core = _without_leads(words)
+    if announces_tasks(core):  # "I need two things done": the commands come next
+        return Piece(text, Shape.CHAT)
     request = request_of(core, lexicon) or _where_asked(core)
     if request is not None:
         return Piece(text, Shape.COMMAND, request)
@@ -258,6 +261,10 @@ def _without_leads(words: list[str]) -> list[str]:
     changed = True
     while changed and words:
         changed = False
+        done = done_lead(tuple(words))  # "once you've done that, ..."
+        if done and len(words) > len(done):
+            words, changed = words[len(done):], True
+            continue
         for lead in _LEADS:
             if tuple(words[: len(lead)]) == lead and len(words) > len(lead):
                 words, changed = words[len(lead):], True

@@ -45,7 +45,7 @@ from chatbot.dialogue_acts.small_talk import (
 )
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
-from chatbot.nlu.checks import Sought, extends_task
+from chatbot.nlu.checks import Sought, extends_task, says_then_first
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
@@ -237,6 +237,11 @@ class TurnActs:
         if only_places_held and not replaces_a_place(fragment, self.last_frames, snapshot):
             return None
         frames = edited(fragment, self.last_frames, snapshot)
+        if frames is not None and says_then_first(text) and len(frames) > len(self.last_frames):
+            # "and then to the bedroom": what the fragment adds comes after the task
+            added = frames[len(self.last_frames)]
+            frames = (*frames[: len(self.last_frames)], replace(added, then=True),
+                      *frames[len(self.last_frames) + 1 :])
         if frames is None:
             return None
         remember_fragment(self.discourse, fragment, lexicon)

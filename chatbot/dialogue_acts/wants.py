@@ -45,6 +45,33 @@ def wants(words: list[str], lexicon: Lexicon) -> bool:
     return _wanted(words, start, end, lexicon) is not None
 
 
+_TASK_NOUNS = frozenset({"thing", "things", "job", "jobs", "favour", "favor", "favours",
+                         "favors", "errand", "errands", "task", "tasks", "chores", "stuff"})
+_TASKS_ENDS = ((), ("done",), ("doing",), ("for", "you"), ("to", "do"), ("from", "you"),
+               ("you", "can", "do"), ("done", "please"), ("done", "today"))
+
+
+def announces_tasks(words: list[str]) -> bool:
+    """ "I need two things done", "I've got a few jobs for you": tasks said to come,
+    no thing asked for (the commands follow, "first, ...")."""
+    words = plainly(words)
+    at = wanting_at(words)
+    if at is None:
+        for index, word in enumerate(words[:4]):
+            if word in ("have", "'ve", "got"):
+                at = (index, index + 1 + (words[index + 1 : index + 2] == ["got"]))
+                break
+    if at is None:
+        return False
+    rest = words[at[1]:]
+    while rest and (rest[0] in _COUNTING or rest[0] in ("a", "some", "few", "couple", "of")):
+        rest = rest[1:]
+    return bool(rest) and rest[0] in _TASK_NOUNS and tuple(rest[1:]) in _TASKS_ENDS
+
+
+_COUNTING = frozenset({"two", "three", "four", "five", "2", "3", "4", "5", "several", "many"})
+
+
 _INTENSIFIERS = frozenset({"really", "just", "so", "totally", "absolutely", "kinda", "actually",
                            "definitely", "seriously", "truly", "badly"})
 """Words said inside a want that change nothing of it ("I could *really* go for a beer")."""

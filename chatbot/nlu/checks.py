@@ -11,6 +11,7 @@ from asp.initial_state import Problem
 from asp.result import PlanResult
 from chatbot.nlu import answers
 from chatbot.nlu.rewrite import fill_slot
+from chatbot.nlu.sequence import LATER_LEADS, done_lead
 from chatbot.nlu.understand import Understanding
 from chatbot.nlu.wording import Clarify
 from kb.facts import Pred
@@ -299,10 +300,8 @@ def qualities_of(
     return wanted.constraints if wanted is not None else ()
 
 
-_GO_ON = (("and",), ("then",), ("also",), ("plus",), ("after", "that"), ("after", "this"),
-          ("afterwards",), ("and", "then"), ("and", "afterwards"), ("next",), ("and", "next"),
-          ("finally",), ("and", "finally"), ("and", "also"))
-_THEN_FIRST = frozenset(_GO_ON) - {("and",), ("also",), ("plus",), ("and", "also")}
+_ADDING = (("and",), ("also",), ("plus",), ("and", "also"))
+_GO_ON = (*_ADDING, *LATER_LEADS)
 _SAID_BEFORE_GOING_ON = frozenset({"oh", "ah", "ok", "okay", "well", "um", "uh", "erm", "hmm",
                                    "right", "alright", "so", "yes", "yeah"})
 """Words said before "and ..." that change nothing of it ("oh, and a coke for Mary")."""
@@ -329,6 +328,9 @@ def _go_on_at(words: tuple[str, ...]) -> tuple[int, tuple[str, ...]]:
     said = [lead for lead in _GO_ON if words[start:start + len(lead)] == lead]
     if start and said == [("then",)]:
         return start, ()  # "ok then, bring me a coke": in that case, not after it
+    done = done_lead(words[start:])
+    if done:
+        return start, done
     return start, max(said, key=len) if said else ()
 
 
@@ -343,7 +345,8 @@ def extends_task(text: str) -> bool:
 
 def says_then_first(text: str) -> bool:
     """Return True for more of the task said to come after it: "then go to the bedroom"."""
-    return go_on_lead(text) in _THEN_FIRST
+    lead = go_on_lead(text)
+    return bool(lead) and lead not in _ADDING
 
 
 def after_task(

@@ -67,6 +67,7 @@ def describe_frame(frame: Frame, entities: Mapping[str, Entity]) -> str:
         return "come to you" if frame.goal == SPEAKER else f"go to {goal or 'it'}"
     if frame.action in (Action.BRING, Action.GIVE) and frame.goal:
         if frame.goal == SPEAKER or (frame.goal in entities and entities[frame.goal].name):
+            thing = _own_thing(thing, frame, entities)
             return f"{verb} {goal} {thing}{source}"
         return f"{verb} {thing}{source} to {goal}"
     if frame.action is Action.PUT:
@@ -74,6 +75,22 @@ def describe_frame(frame: Frame, entities: Mapping[str, Entity]) -> str:
     if frame.action is Action.FIND and frame.source:
         return f"find {thing} in {name_phrase(frame.source, entities, frame)}"
     return f"{verb} {thing}{source}"
+
+
+_POSSESSIVE = {"female": "her", "male": "his"}
+
+
+def _own_thing(thing: str, frame: Frame, entities: Mapping[str, Entity]) -> str:
+    """ "give Mary her book", not "give Mary Mary's book": a thing of the recipient's
+    own is theirs by a pronoun."""
+    person = entities.get(frame.goal or "")
+    owner = "your" if frame.goal == SPEAKER else (
+        f"{person.name}'s" if person is not None and person.name else None)
+    if owner is None or not thing.startswith(owner + " "):
+        return thing
+    pronoun = "your" if frame.goal == SPEAKER else _POSSESSIVE.get(
+        person.type if person is not None else "", "their")
+    return pronoun + thing[len(owner):]
 
 
 def describe_frames(frames: Sequence[Frame], entities: Mapping[str, Entity]) -> str:

@@ -41,7 +41,7 @@ from chatbot.nlu.verb_senses import is_stay_verb
 from chatbot.nlu.verbless import verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
-from kb.lexicon_words import HANDING_VERBS, MEETING_VERBS, PLACEHOLDER_WORDS
+from kb.lexicon_words import HANDING_VERBS, MEETING_VERBS, PLACEHOLDER_WORDS, UNNAMED_THINGS
 
 FROM_CASES = frozenset({"from", "off", "out of", "off of", "away from", "from off", "out"})
 TO_CASES = frozenset({"to", "into", "onto", "towards", "toward", "in to", "on to", "up to"})
@@ -368,7 +368,8 @@ def _roles(clause: Clause) -> Draft:
         draft.recipients = said_to  # "to Mary, not to James": James gets nothing
     _nested_places(draft, action)
     # "bring Alex something (from the kitchen)": a recipient and a place, but no thing
-    draft.objects = [a for a in draft.objects if a.mention.text.lower() not in PLACEHOLDER_WORDS]
+    draft.objects = [a for a in draft.objects
+                     if a.mention.text.lower() not in PLACEHOLDER_WORDS | UNNAMED_THINGS]
     if recipient is not None and draft.goal is None:
         draft.goal = recipient
     elif recipient is not None and action in (Action.GIVE, Action.BRING, Action.GET):

@@ -27,6 +27,7 @@ from kb.lexicon_words import (
     PURPOSE_WORDS,
     QUANTITY_WORDS,
     STAY_VERBS,
+    UNNAMED_THINGS,
 )
 
 # brackets are left out: "[31m" is what a terminal's colour codes leave once cleaned
@@ -146,6 +147,8 @@ def _unread(text: str, upos: str, lemma: str, lexicon: Lexicon, of_after: bool) 
         or lemma.lower() in QUANTITY_WORDS or lower in CONTAINER_WORDS
     )
     sense = lexicon.sense(text)
+    if lower in UNNAMED_THINGS:
+        return False  # "bring me a thing": the question asks what it is
     if sense is not None and upos in ("NOUN", "PROPN") and sense.top == "object":
         # a thing said but in no frame ("a coke the beer"); places and people said
         # around a frame narrow it ("the table in the kitchen", "Alex in the bedroom")

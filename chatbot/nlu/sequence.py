@@ -9,6 +9,7 @@ next room", "later") count only as adverbs of this clause's verb.
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from chatbot.nlu.parse import Parse, Sentence, Word
@@ -26,6 +27,39 @@ ORDER_FILLERS = ORDER_WORDS | ORDER_ADVERBS | {"first", "firstly", "before", "on
 """Words of order a command may carry that name nothing to act on ("first, ...")."""
 
 _AFTER_THAT = frozenset({"that", "this", "which", "it"})
+
+# Words that open a turn to say where in the task it comes. A later turn that opens with
+# one of LATER_LEADS adds its command after the task ("after that, put it on the desk",
+# "secondly, bring me a beer"); FIRST_LEADS open the first part ("first, go to the
+# kitchen") and, like the later ones, are no subject of a statement.
+LATER_LEADS: tuple[tuple[str, ...], ...] = tuple(
+    tuple(phrase.split())
+    for phrase in (
+        "then", "and then", "after that", "after this", "afterwards", "and afterwards",
+        "next", "and next", "finally", "and finally", "lastly", "and lastly", "second",
+        "secondly", "third", "thirdly", "and after that", "after which", "later",
+        "subsequently",
+    )
+)
+FIRST_LEADS: tuple[tuple[str, ...], ...] = tuple(
+    tuple(phrase.split())
+    for phrase in ("first", "firstly", "first of all", "to start", "to start with",
+                   "to begin with", "first off", "for a start", "before anything else")
+)
+# "once you've done that", "when you're finished", "after that's done": the turn comes
+# after the task, as "after that" says. Matched on a turn's words joined by spaces, with
+# contractions cut off their word ("you 've"), as chatbot.nlu.answers.words_of cuts them.
+_DONE_LEAD = re.compile(
+    r"(?:once|when|after|as soon as) (?:(?:you(?: ?'ve| ?'re| have| are)?|that(?: ?'s| is)?"
+    r"|this(?: ?'s| is)?|it(?: ?'s| is)?) )?(?:done|finished|through|complete)"
+    r"(?: (?:with )?(?:that|this|it))?(?= |$)"
+)
+
+
+def done_lead(words: tuple[str, ...]) -> tuple[str, ...]:
+    """Return the words at the start that say "once you have done that", () if none."""
+    match = _DONE_LEAD.match(" ".join(words))
+    return words[: len(match.group().split())] if match else ()
 
 
 def said_after(clause: Clause, previous: Clause | None, parse: Parse) -> bool:

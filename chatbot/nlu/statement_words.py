@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from types import MappingProxyType
 
+from chatbot.nlu.sequence import FIRST_LEADS, LATER_LEADS
+
 COPULAS = frozenset({"is", "are", "was", "were", "'s", "'re", "'m", "am", "be", "been", "being"})
 
 # Words that may stand between a subject and its place besides verbs in -ing/-ed/-s:
@@ -99,6 +101,10 @@ LEAD_INS: tuple[tuple[str, ...], ...] = tuple(
         "actually", "no wait", "wait", "look", "listen", "note that", "remember that",
         "i'm sure", "you know", "robot", "yes", "yeah", "no", "oh and", "then",
     )
+) + tuple(
+    # "first, ...", "after that, ...": where the turn comes in the task ("next" may start
+    # a place: "next to the sofa is a cup")
+    lead for lead in (*FIRST_LEADS, *LATER_LEADS) if lead[-1] != "next"
 )
 
 # Clauses of nothing but these say nothing to do ("hey, the cup is in the kitchen").

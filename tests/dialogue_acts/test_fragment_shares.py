@@ -96,3 +96,9 @@ def test_a_quality_said_apart_is_the_things_before_it(
     assert fragment is not None
     joined = with_qualities_joined(fragment)
     assert [(s.part, s.name, s.colour) for s in joined.said] == [(Part.THING, "book", "blue")]
+
+
+def test_one_said_for_another_person_is_one(world: tuple[Lexicon, KnowledgeSnapshot]) -> None:
+    out = _edit("and one for James too", (TWO_BEERS_FOR_ME,), world)
+    assert out is not None
+    assert [(f.goal, _count(f)) for f in out] == [(SPEAKER, 2), ("james", 1)]

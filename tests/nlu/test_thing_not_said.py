@@ -47,3 +47,9 @@ def test_something_for_a_person_asks_what(understander: Understander) -> None:
     understanding = read(understander, "fetch something for Alex")
     assert understanding.clarify is not None
     assert understanding.clarify.question == "What should I bring Alex?"
+
+
+def test_a_thing_with_no_kind_is_asked_about(understander: Understander) -> None:
+    understanding = understander.understand("bring me a thing")
+    assert understanding.clarify is not None and understanding.clarify.slot == "object"
+    assert not understanding.unread

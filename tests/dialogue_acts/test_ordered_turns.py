@@ -1,0 +1,48 @@
+"""A turn that opens with a word of order ("then", "after that", "secondly", "once you've
+done that") adds its command after the task; "first" opens the first part."""
+
+from __future__ import annotations
+
+import pytest
+
+from chatbot.dialogue import Dialogue
+from chatbot.nlu.reply import ReplyKind
+from kb.frames import Action
+
+
+def _steps(dialogue: Dialogue, *turns: str) -> list[tuple[Action, str | None, bool]]:
+    for turn in turns:
+        reply = dialogue.handle(turn)
+    assert reply.kind is ReplyKind.PLAN, reply.text
+    return [(f.action, f.object or f.goal, f.then) for f in reply.frames]
+
+
+def test_a_turn_opened_by_first_is_a_command(dialogue: Dialogue) -> None:
+    assert _steps(dialogue, "First go to the kitchen.") == [(Action.MOVE, "kitchen", False)]
+
+
+@pytest.mark.parametrize(
+    "later",
+    ["Then bring me a coke.", "after that bring me a coke", "Secondly, bring me a coke.",
+     "once you've done that, bring me a coke", "when you're finished bring me a coke"],
+)
+def test_a_turn_opened_by_a_word_of_order_comes_after_the_task(
+    dialogue: Dialogue, later: str
+) -> None:
+    steps = _steps(dialogue, "Go to the kitchen.", later)
+    assert steps == [(Action.MOVE, "kitchen", False), (Action.BRING, "coke", True)]
+
+
+def test_a_placing_verb_after_that_is_a_command_not_a_statement(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "grab a cup from the kitchen", "after that put it on the desk")
+    assert steps[-1] == (Action.PUT, "cup", True)
+
+
+def test_a_fragment_after_and_then_is_a_later_stop(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "Go to the living room", "and then to the bedroom")
+    assert steps == [(Action.MOVE, "living_room", False), (Action.MOVE, "bedroom", True)]
+
+
+def test_tasks_announced_ask_for_nothing(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "I need two things done. First, put the blue book on the desk.")
+    assert steps == [(Action.PUT, "book", False)]
