@@ -142,7 +142,8 @@ class Judge:
         left = [o for o in ours if o.get("robot_near") not in receivers or "give" in o]
         matched = []
         for want in map(_set_words, expected):
-            if self.implied_find(want, expected):
+            if self.implied_find(want, expected) or want.get("robot_near") in receivers:
+                # coming to a person one hands a thing to is done by the handing over
                 continue
             match = next((o for o in left if self.matches(want, o)), None)
             if match is None:

@@ -21,14 +21,18 @@ from chatbot.dialogue_acts.ellipsis import with_nouns_restored, with_task_verb
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import without_instead
 from chatbot.dialogue_acts.turns import Pending, TurnActs
+from chatbot.nlu import answers
 from chatbot.nlu.caveats import caveat_text
 from chatbot.nlu.checks import (
     after_task,
+    before_task,
     extends_task,
+    first_lead,
     guessed_places,
     says_then_first,
     sentence,
     vague_referent,
+    without_lead,
 )
 from chatbot.nlu.describe import choice_labels, describe_frames, looking_text, or_and_list
 from chatbot.nlu.new_kinds import new_kinds_text
@@ -67,9 +71,14 @@ class CommandActs(TurnActs):
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
         text = without_instead(text)  # a new command replaces the task anyway
+        first = first_lead(text)
+        if first and len(first) < len(answers.words_of(text)):
+            text = without_lead(text, first)  # "but first, ...": read without it
         text = with_nouns_restored(text, self.discourse, lexicon)
         understander = Understander(self.parser, lexicon)
         understanding = understander.understand(text, self.discourse)
+        if first and self.last_frames and understanding.error is None:
+            return self._understood(before_task(understanding, self.last_frames))
         extends = extends_task(text) or adds_to_task(text)
         said_in_full = with_task_verb(text, self.last_frames, lexicon) if extends else None
         if understanding.error is not None and said_in_full is not None:

@@ -58,6 +58,8 @@ from kb.frames import Frame
 from kb.lexicon import Lexicon
 from kb.store import KnowledgeBase
 
+_SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+
 
 @dataclass(frozen=True)
 class Pending:
@@ -115,6 +117,9 @@ class TurnActs:
             # "thanks" while a question is open leaves it open, and asks it again
             asked = f" {self.pending.question.question}" if self.pending is not None else ""
             return Reply(f"{answer_to(chat)}{asked}", ReplyKind.ACK)
+        apart = self._fragments_apart(cleaned)
+        if apart is not None:
+            return apart
         dropped = self._dropped(cleaned) or self._reordered(cleaned)
         if dropped is not None:
             return dropped
@@ -130,6 +135,24 @@ class TurnActs:
             reply = self._act(rest)
             return replace(reply, text=f"{said_before(chat)} {reply.text}".strip())
         return self._act(cleaned)
+
+    def _fragments_apart(self, text: str) -> Reply | None:
+        """Return the reply to a line whose later sentences are fragments said of what
+        came before ("bring me a beer. two actually", "Two, actually. And one to
+        Alex."): each sentence is taken in turn, as if said one after another."""
+        sentences = [s for s in _SENTENCE_END.split(text) if s.strip()]
+        if len(sentences) < 2:
+            return None
+        lexicon = self.lexicon()
+        fragments = [read_fragment(s, lexicon, self.discourse) is not None
+                     for s in sentences]
+        if not any(fragments[1:]) or fragments[0] and not self.last_frames:
+            return None
+        replies = [self._handle(s) for s in sentences]
+        planned = [r for r in replies if r.kind is ReplyKind.PLAN]
+        last = planned[-1] if planned else replies[-1]
+        told = [r.text for r in replies if r.kind is ReplyKind.ACK and not r.frames]
+        return replace(last, text=" ".join([*told, last.text]))
 
     def _remark_then_command(self, text: str) -> Reply | None:
         """Return the reply to "James looks hungry, give him an apple": the remark says

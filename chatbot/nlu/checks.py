@@ -11,7 +11,7 @@ from asp.initial_state import Problem
 from asp.result import PlanResult
 from chatbot.nlu import answers
 from chatbot.nlu.rewrite import fill_slot
-from chatbot.nlu.sequence import LATER_LEADS, done_lead
+from chatbot.nlu.sequence import FIRST_LEADS, LATER_LEADS, done_lead
 from chatbot.nlu.understand import Understanding
 from chatbot.nlu.wording import Clarify
 from kb.facts import Pred
@@ -332,6 +332,36 @@ def _go_on_at(words: tuple[str, ...]) -> tuple[int, tuple[str, ...]]:
     if done:
         return start, done
     return start, max(said, key=len) if said else ()
+
+
+def first_lead(text: str) -> tuple[str, ...]:
+    """Return the words at the start of a line that put it before the task ("but first",
+    "before that", "first of all"), past an "oh" or "ok" before them; () when none."""
+    words = tuple(answers.words_of(text))
+    start = 0
+    while start < len(words) - 1 and words[start] in _SAID_BEFORE_GOING_ON | {"and", "wait"}:
+        start += 1
+    said = [lead for lead in FIRST_LEADS if words[start:start + len(lead)] == lead]
+    return words[: start + len(max(said, key=len))] if said else ()
+
+
+def without_lead(text: str, lead: tuple[str, ...]) -> str:
+    """Return the line without its first ``len(lead)`` words (and the comma after)."""
+    tokens = text.split()
+    words = 0
+    while tokens and words < len(lead):
+        words += len(answers.words_of(tokens.pop(0))) or 1
+    return " ".join(tokens).lstrip(" ,;:")
+
+
+def before_task(understanding: Understanding, task: Sequence[Frame]) -> Understanding:
+    """Return the understanding with its frames before the task's ("but first bring me a
+    coke"): the task's first part then comes after them."""
+    frames = tuple(f for f in understanding.frames if f not in task)
+    if not frames or not task:
+        return understanding
+    later = (replace(task[0], then=True), *task[1:])
+    return replace(understanding, frames=(*frames, *later))
 
 
 def extends_task(text: str) -> bool:

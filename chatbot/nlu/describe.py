@@ -161,7 +161,9 @@ def looking_text(
             sentences.append(f"I'll look for {subjects} {where} first.")
             continue
         # "two cokes are", "a coke is" (even where two are wanted, one for each)
+        counted = subjects.split()[0]
         plural = len(things) > 1 or (things[0][1] > 1 and not subjects.startswith(("a ", "an ")))
+        plural = plural or counted.isdigit() and int(counted) > 1  # "where 2 towels are"
         sentences.append(
             f"I don't know where {subjects} {'are' if plural else 'is'}; I'll look {where} first."
         )

@@ -44,7 +44,9 @@ LATER_LEADS: tuple[tuple[str, ...], ...] = tuple(
 FIRST_LEADS: tuple[tuple[str, ...], ...] = tuple(
     tuple(phrase.split())
     for phrase in ("first", "firstly", "first of all", "to start", "to start with",
-                   "to begin with", "first off", "for a start", "before anything else")
+                   "to begin with", "first off", "for a start", "before anything else",
+                   "before that", "before this", "before you do that", "before doing that",
+                   "before you do anything else", "but first", "but before that")
 )
 # "once you've done that", "when you're finished", "after that's done": the turn comes
 # after the task, as "after that" says. Matched on a turn's words joined by spaces, with

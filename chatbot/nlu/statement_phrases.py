@@ -44,7 +44,7 @@ def subject_at(
         known = person_named(said_name, lexicon)
         if known is not None:
             return Told(Phrase(Sense(known, "human", True), index + 2), gender=gender), index + 3
-        if is_new_name(said_name, lexicon):
+        if is_new_name(said_name, lexicon, person_said=True):
             return Told(None, said_name.text.capitalize(), gender), index + 3
         return None
     if word in POSSESSIVES:
@@ -67,7 +67,8 @@ def subject_at(
         owner, index = person, index + 2
     if index >= len(words):
         return None
-    if owner is None and is_new_name(words[index], lexicon):
+    person_said = index == start and _a_persons_state(lowers, index + 1)
+    if owner is None and is_new_name(words[index], lexicon, person_said=person_said):
         return Told(None, words[index].text.capitalize()), index + 1
     found = _noun_at(lowers, index, lexicon)
     if found is None:
@@ -249,11 +250,13 @@ def only_trailing(words: list[Word], start: int, lexicon: Lexicon) -> bool:
     )
 
 
-def is_new_name(word: Word, lexicon: Lexicon) -> bool:
-    """Return True for a capitalised word that may be a person's name ("Lisa")."""
+def is_new_name(word: Word, lexicon: Lexicon, person_said: bool = False) -> bool:
+    """Return True for a capitalised word that may be a person's name ("Lisa");
+    ``person_said``: the words around it say it is a person ("my friend tom", "sarah is
+    sitting on the sofa"), so a name typed in lower case is one too."""
     lower = word.lower
     return (
-        word.capital
+        (word.capital or person_said)
         and lower.isalpha()
         and 2 <= len(lower) <= 20
         and lower not in NOT_NAMES
@@ -287,3 +290,21 @@ def owner_of(word: str, lexicon: Lexicon, scratch: Discourse) -> str | None:
         return None
     found = scratch.resolve(Mention(MentionKind.PRONOUN, pronoun, 0, 0), Role.PERSON)
     return found.name if found is not None else None
+
+
+# What only a person is doing where they are ("sarah is sitting on the sofa").
+_PERSONS_STATES = frozenset(
+    {"sitting", "standing", "lying", "sleeping", "waiting", "reading", "watching", "working",
+     "napping", "resting", "playing", "relaxing", "chilling", "studying", "cooking", "eating",
+     "hanging", "lounging", "staying", "hiding", "snoozing", "dozing", "sat", "stood"}
+)
+
+
+def _a_persons_state(lowers: list[str], index: int) -> bool:
+    """Return True where the words from ``index`` say what a person is doing ("is
+    sitting", "'s reading", "is my sister")."""
+    said = lowers[index : index + 3]
+    if not said or said[0] not in ("is", "'s", "was"):
+        return False
+    rest = [w for w in said[1:] if w not in ("still", "just", "now", "probably")]
+    return bool(rest) and (rest[0] in _PERSONS_STATES or rest[0] in POSSESSIVES)

@@ -208,6 +208,10 @@ def _owner_id(kb: KnowledgeBase, owner: str | None) -> str | None:
     return owner
 
 
+_SOME = 2
+"""How many things a plural says when it says no number ("the towels"): at least two."""
+
+
 def told_objects(kb: KnowledgeBase, told: Told, owner: str | None) -> list[str]:
     """Return the entities a fact is about: the one known that fits, or new assumed ones."""
     thing = told.thing
@@ -215,7 +219,7 @@ def told_objects(kb: KnowledgeBase, told: Told, owner: str | None) -> list[str]:
     snapshot = kb.snapshot()
     if thing.sense.is_entity:
         return [thing.sense.name]
-    count = min(thing.number or 1, MAX_TOLD_COUNT)
+    count = min(thing.number or (_SOME if thing.sense.plural else 1), MAX_TOLD_COUNT)
     known = [e for e in snapshot.of_type(thing.sense.name) if _fits(snapshot, e, told, owner)]
     if count == 1 and len(known) == 1:
         return [known[0].id]
@@ -309,12 +313,13 @@ def _thing_words(kb: KnowledgeBase, told: Told, owner: str | None, count: int) -
     adjectives = " ".join(a for a in (told.thing.size, told.thing.colour) if a)
     noun = f"{adjectives} {kind}".strip()
     if count > 1:
-        noun = f"{count} {noun}s"
+        # "the towels are on the bed": as many as said, or "the towels" when none was
+        noun = f"{count} {noun}s" if told.thing.number else f"{noun}s"
     if owner is not None:
         speaker = kb.speaker
         whose = "your" if owner == speaker else f"{_name(kb, owner)}'s"
         return f"{whose} {noun}"
-    return noun if count > 1 else f"the {noun}"
+    return noun if count > 1 and told.thing.number else f"the {noun}"
 
 
 def _owner_words(kb: KnowledgeBase, owner: str | None) -> str:

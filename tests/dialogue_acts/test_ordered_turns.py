@@ -7,7 +7,7 @@ import pytest
 
 from chatbot.dialogue import Dialogue
 from chatbot.nlu.reply import ReplyKind
-from kb.frames import Action
+from kb.frames import Action, Attr
 
 
 def _steps(dialogue: Dialogue, *turns: str) -> list[tuple[Action, str | None, bool]]:
@@ -46,3 +46,14 @@ def test_a_fragment_after_and_then_is_a_later_stop(dialogue: Dialogue) -> None:
 def test_tasks_announced_ask_for_nothing(dialogue: Dialogue) -> None:
     steps = _steps(dialogue, "I need two things done. First, put the blue book on the desk.")
     assert steps == [(Action.PUT, "book", False)]
+
+
+@pytest.mark.parametrize("first", ["But first bring me a coke.", "before that, bring me a coke"])
+def test_a_turn_opened_by_first_comes_before_the_task(dialogue: Dialogue, first: str) -> None:
+    steps = _steps(dialogue, "Bring Alex a towel.", first)
+    assert steps == [(Action.BRING, "coke", False), (Action.BRING, "towel", True)]
+
+
+def test_a_fragment_said_after_a_command_in_one_line_edits_it(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("bring me a beer. two actually")
+    assert [m.value for f in reply.frames for m in f.modifiers if m.attr is Attr.NUMBER] == [2]

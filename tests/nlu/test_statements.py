@@ -242,3 +242,17 @@ def test_his_room_is_the_room_he_is_known_to_be_in(kb: KnowledgeBase, parser: Pa
     reply = dialogue.handle("Alex is sleeping in his room.")
     assert reply.kind is ReplyKind.ACK and "bedroom" in reply.text
     assert dialogue.handle("Bring him a water.").frames[0].goal == "alex"
+
+
+@pytest.mark.parametrize("text", ["sarah is sitting on the sofa", "my friend tom is on the sofa"])
+def test_a_name_in_lower_case_where_only_a_person_fits_is_a_person(
+    kb: KnowledgeBase, text: str
+) -> None:
+    [(name, place)] = _places(_read(text, kb))
+    assert name is not None and name[0].isupper() and place == "sofa"
+
+
+def test_a_plural_with_no_number_is_more_than_one(kb: KnowledgeBase) -> None:
+    lesson = learn(kb, _read("The towels are on the guest bed.", kb))
+    towels = kb.snapshot().of_type("towel")
+    assert len(towels) == 2 and lesson.learned
