@@ -19,6 +19,7 @@ from asp.run.report import Labels, join, met_text
 from asp.view import spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored, with_task_verb
 from chatbot.dialogue_acts.fragments import adds_to_task
+from chatbot.dialogue_acts.insertion import before_step, inserted
 from chatbot.dialogue_acts.interruptions import without_instead
 from chatbot.dialogue_acts.turns import Pending, TurnActs
 from chatbot.nlu import answers
@@ -71,12 +72,20 @@ class CommandActs(TurnActs):
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
         text = without_instead(text)  # a new command replaces the task anyway
+        step = before_step(text) if self.last_frames else None
+        if step is not None:
+            text = step.command  # "before coming back, put a cup on the table"
         first = first_lead(text)
         if first and len(first) < len(answers.words_of(text)):
             text = without_lead(text, first)  # "but first, ...": read without it
         text = with_nouns_restored(text, self.discourse, lexicon)
         understander = Understander(self.parser, lexicon)
         understanding = understander.understand(text, self.discourse)
+        if step is not None and understanding.error is None:
+            new = [f for f in understanding.frames if f not in self.last_frames]
+            frames = inserted(self.last_frames, new, step)
+            if frames is not None:
+                return self._understood(replace(understanding, frames=frames))
         if first and self.last_frames and understanding.error is None:
             return self._understood(before_task(understanding, self.last_frames))
         extends = extends_task(text) or adds_to_task(text)

@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from chatbot.nlu.describe import describe_frame
-from kb.frames import Frame
+from kb.frames import Attr, Frame
 from kb.lexicon import Lexicon
 from kb.snapshot import Entity, KnowledgeSnapshot
 
@@ -72,7 +72,9 @@ def frames_about(
 ) -> tuple[Frame, ...]:
     """Return the frames of the task about ``what``: its thing ("the coke", "the cups")
     or the person it serves or finds ("James")."""
-    sense = lexicon.sense(what) or lexicon.sense(what.rstrip("s"))
+    whose = what.lower().endswith(("'s", "s'"))  # "do Mary's first": hers, or for her
+    what = what[:-2] if what.lower().endswith("'s") else what
+    sense = lexicon.sense(what) or lexicon.sense(what.rstrip("s'"))
     if sense is None:
         return ()
     name = sense.name
@@ -82,7 +84,10 @@ def frames_about(
             return False
         return slot == name or (slot in snapshot.entities and snapshot.is_a(slot, name))
 
-    return tuple(f for f in frames if about(f.object) or about(f.goal))
+    def owned(frame: Frame) -> bool:
+        return whose and any(m.attr is Attr.OWNER and m.value == name for m in frame.modifiers)
+
+    return tuple(f for f in frames if about(f.object) or about(f.goal) or owned(f))
 
 
 _DONE = {"get": "got", "give": "given", "bring": "brought", "go": "gone", "find": "found",

@@ -178,6 +178,11 @@ def _target(
     for index in range(len(frames) - 1, -1, -1):
         if taken and all(_holds(frames[index], s, snapshot) for s in taken):
             return index
+    # "actually two towels": the frame of that kind of thing, wherever it is in the task
+    things = [s for s in positive if s.part is Part.THING]
+    for index in range(len(frames) - 1, -1, -1):
+        if things and all(_holds(frames[index], s, snapshot) for s in things):
+            return index
     for index in range(len(frames) - 1, -1, -1):
         if all(_fits(frames[index], s) for s in positive):
             return index

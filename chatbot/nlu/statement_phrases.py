@@ -31,7 +31,12 @@ def subject_at(
     """Return who or what a clause is about from ``start``, and where the phrase ends."""
     index = start
     lowers = [w.lower for w in words]
-    while index < len(words) and lowers[index] in ("the", "a", "an", "some", "this", "these"):
+    while index < len(words) and (
+        lowers[index] in ("the", "a", "an", "some", "this", "these")
+        # "that cup is alex's"; "that is mine" has no noun after it
+        or lowers[index] in ("that", "those") and index + 1 < len(words)
+        and lowers[index + 1] not in COPULAS
+    ):
         index += 1
     if index >= len(words):
         return None

@@ -109,7 +109,29 @@ def clauses(text: str) -> list[str]:
     out: list[str] = []
     for sentence in _SENTENCE_END.split(text.strip()):
         pieces = [p.strip() for p in _CLAUSE_CUT.split(sentence) if p and p.strip()]
-        out.extend(_shared_predicates(_join_appositions(pieces)))
+        out.extend(_shared_places(_shared_predicates(_join_appositions(pieces))))
+    return out
+
+
+_THERE_IS = re.compile(r"^(?:there'?s|there\s+(?:is|are))\b", re.IGNORECASE)
+_PLACE_TAIL = re.compile(
+    r"\s(?:on|in|at|inside|under|near|by|beside|behind|next\s+to|on\s+top\s+of)\s.*$",
+    re.IGNORECASE,
+)
+
+
+def _shared_places(pieces: list[str]) -> list[str]:
+    """ "there's a red mug and a blue mug on the counter" -> "there's a red mug on the
+    counter", "a blue mug on the counter": things said together share the place said
+    after the last (the cut at "and" left the first without it)."""
+    out = list(pieces)
+    for index in range(len(out) - 2, -1, -1):
+        here, after = out[index], out[index + 1]
+        if not _THERE_IS.match(here) or _PLACE_TAIL.search(here):
+            continue
+        tail = _PLACE_TAIL.search(after)
+        if tail is not None and not _THERE_IS.match(after):
+            out[index] = here + tail.group()
     return out
 
 
@@ -180,7 +202,9 @@ def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> lis
     if intro is not None:
         remember_told(scratch, intro)
         return [intro]
-    owner = _owner_clause(words, end, told, lexicon, scratch, said)
+    owner = _owner_clause(words, end, told, lexicon, scratch, said) or _placed_owner(
+        words, end, told, lexicon, scratch, said
+    )
     if owner is not None:
         remember_told(scratch, owner)
         return [owner]
@@ -295,6 +319,19 @@ def _owner_clause(
     if owner is None:
         return None
     return Told(told.thing, owner=owner, words=said)
+
+
+def _placed_owner(
+    words: list[Word], end: int, told: Told, lexicon: Lexicon, scratch: Discourse, said: str
+) -> Told | None:
+    """ "the cup on the nightstand is Alex's": whose it is, and where it is."""
+    place = place_at(words, end, lexicon)
+    if place is None:
+        return None
+    owned = _owner_clause(words, place[2], told, lexicon, scratch, said)
+    if owned is None:
+        return None
+    return with_place(owned, place[0], place[1], place[3], said)
 
 
 def _verbless(

@@ -57,3 +57,15 @@ def test_a_turn_opened_by_first_comes_before_the_task(dialogue: Dialogue, first:
 def test_a_fragment_said_after_a_command_in_one_line_edits_it(dialogue: Dialogue) -> None:
     reply = dialogue.handle("bring me a beer. two actually")
     assert [m.value for f in reply.frames for m in f.modifiers if m.attr is Attr.NUMBER] == [2]
+
+
+def test_a_command_said_before_a_step_is_done_before_it(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "Go to the kitchen, then come back to me.",
+                   "before coming back put a cup on the dining table")
+    assert steps == [(Action.MOVE, "kitchen", False), (Action.PUT, "cup", True),
+                     (Action.MOVE, "speaker", True)]
+
+
+def test_a_count_names_the_frame_of_its_kind(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "give Mary a towel", "and bring me a cup", "actually two towels")
+    assert [s[1] for s in steps] == ["towel", "cup"]

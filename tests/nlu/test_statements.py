@@ -256,3 +256,13 @@ def test_a_plural_with_no_number_is_more_than_one(kb: KnowledgeBase) -> None:
     lesson = learn(kb, _read("The towels are on the guest bed.", kb))
     towels = kb.snapshot().of_type("towel")
     assert len(towels) == 2 and lesson.learned
+
+
+def test_things_said_together_share_the_place_said_after_them(kb: KnowledgeBase) -> None:
+    places = _places(_read("theres a red mug and a blue mug on the counter", kb))
+    assert places == [("mug", "counter"), ("mug", "counter")]
+
+
+def test_whose_a_thing_is_and_where_it_is_are_both_kept(kb: KnowledgeBase) -> None:
+    [fact] = _read("that cup on the nightstand is alex's", kb).facts
+    assert (fact.owner, fact.place.name if fact.place else None) == ("alex", "nightstand")

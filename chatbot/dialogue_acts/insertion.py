@@ -1,0 +1,93 @@
+"""A command said to come before one step of the task: "before coming back, put a cup on
+the dining table", "before you give it to her, go to the kitchen".
+
+The clause after "before" names a step the task has by its verb (and perhaps what it
+is about); the command is done before that step, after the steps before it.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from kb.frames import SPEAKER, Action, Frame
+from kb.lexicon import verb_action
+
+_BEFORE = re.compile(
+    r"^(?:(?:wait|oh|ok|okay|and|but|actually|also|so)[,\s]+)*before\s+(?:you\s+|u\s+)?"
+    r"(?P<clause>.+)$",
+    re.IGNORECASE,
+)
+_RETURNING = frozenset({"back", "here", "home"})
+
+
+@dataclass(frozen=True)
+class BeforeStep:
+    """ "before coming back, put a cup ...": the step's action and the command."""
+
+    action: Action
+    back: bool
+    """The step comes back to the speaker ("before coming back")."""
+    command: str
+
+
+def before_step(text: str) -> BeforeStep | None:
+    """Return the step a line's command is to come before, or None."""
+    match = _BEFORE.match(text.strip())
+    if match is None:
+        return None
+    words = match.group("clause").split()
+    if not words:
+        return None
+    action = verb_action(_base(words[0].lower()))
+    if action is None:
+        return None
+    clause, command = _split(words)
+    if not command:
+        return None
+    back = any(w.lower().strip(",") in _RETURNING for w in clause)
+    return BeforeStep(action, back, " ".join(command))
+
+
+def _split(words: list[str]) -> tuple[list[str], list[str]]:
+    """Return the "before" clause and the command: cut at a comma, else at the first
+    later word that is a verb of a task ("coming back put a cup ...")."""
+    for index, word in enumerate(words):
+        if word.endswith(","):
+            return words[: index + 1], words[index + 1 :]
+    for index in range(1, len(words)):
+        if verb_action(words[index].lower()) is not None:
+            return words[:index], words[index:]
+    return words, []
+
+
+def _base(word: str) -> str:
+    """Return the base form of a verb said with -ing ("coming" -> come)."""
+    word = word.strip(",")
+    if not word.endswith("ing") or len(word) < 5:
+        return word
+    stem = word[:-3]
+    for base in (stem, stem + "e", stem[:-1]):
+        if verb_action(base) is not None:
+            return base
+    return stem
+
+
+def inserted(
+    task: Sequence[Frame], new: Sequence[Frame], step: BeforeStep
+) -> tuple[Frame, ...] | None:
+    """Return the task with the new frames just before the step named; None when the
+    task has no such step."""
+    for index in range(len(task) - 1, -1, -1):
+        frame = task[index]
+        if frame.action is not step.action and not (
+            step.action in (Action.GIVE, Action.BRING)
+            and frame.action in (Action.GIVE, Action.BRING)
+        ):
+            continue
+        if step.back and frame.goal != SPEAKER:
+            continue
+        before = [replace(f, then=frame.then if i == 0 else f.then) for i, f in enumerate(new)]
+        return (*task[:index], *before, replace(frame, then=True), *task[index + 1 :])
+    return None
