@@ -23,6 +23,7 @@ from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.interruptions import is_resume
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
+from chatbot.dialogue_acts.other_one import other_one, placed_choice
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
     asks_nothing,
@@ -39,6 +40,7 @@ from chatbot.nlu.checks import Sought, place_hint
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.reply import Reply, ReplyKind
+from chatbot.nlu.rewrite import fill_slot
 from chatbot.nlu.statements import note_mentions, statement_of
 from chatbot.nlu.understand import Parser
 from kb.frames import Frame
@@ -101,6 +103,9 @@ class Dialogue(KnowledgeActs):
         if gist is Gist.OTHER and only_chat(chat):
             # "hmm, let me think" to "Which book?": the question stays open, asked again
             return self._remark(chat, lexicon)
+        other = self._other_one(cleaned, lexicon)
+        if other is not None:  # "no, the other one", "the one on the desk"
+            return other
         if self.pending is not None and not remarks_off:  # the whole line was no answer
             reply = self._answer(cleaned, gist, lexicon)
             if reply is not None:
@@ -148,6 +153,30 @@ class Dialogue(KnowledgeActs):
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
         return self._command(asked, lexicon)
+
+    def _other_one(self, text: str, lexicon: Lexicon) -> Reply | None:
+        snapshot = self.kb.snapshot()
+        if self.pending is not None:  # "Which book?" / "the one on the desk"
+            asked = self.pending.question
+            chosen = placed_choice(text, self.pending.choices, lexicon, snapshot)
+            if chosen is None or asked.frame is None or asked.slot is None:
+                return None
+            return self.check_and_plan(
+                fill_slot(self.pending.frames, asked.frame, asked.slot, chosen)
+            )
+        if self._last_choice is not None:
+            return None  # "the other one" after a choice is among that choice's options
+        other = other_one(text, self.last_frames, lexicon, snapshot)
+        if other is None:
+            return None
+        if other.frames is not None:
+            return self.check_and_plan(other.frames)
+        if other.options:
+            return self._ask_which(
+                self.last_frames, other.index, "object", other.kind, other.options, snapshot
+            )
+        return Reply(f"I don't know of another {other.kind.replace('_', ' ')}.",
+                     ReplyKind.CANNOT)
 
     def lexicon(self) -> Lexicon:
         """Return the lexicon of what the KB knows now (it learns names as we talk)."""

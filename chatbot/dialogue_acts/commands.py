@@ -19,8 +19,8 @@ from asp.run.report import Labels, join, met_text
 from asp.view import spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored, with_task_verb
 from chatbot.dialogue_acts.fragments import adds_to_task
-from chatbot.dialogue_acts.insertion import before_step, inserted
-from chatbot.dialogue_acts.interruptions import without_instead
+from chatbot.dialogue_acts.insertion import BeforeStep, before_step, inserted, swapped_in
+from chatbot.dialogue_acts.interruptions import says_instead, without_instead
 from chatbot.dialogue_acts.turns import Pending, TurnActs
 from chatbot.nlu import answers
 from chatbot.nlu.caveats import caveat_text
@@ -71,6 +71,7 @@ class CommandActs(TurnActs):
     """What the command asked that the robot cannot judge, said with its plan."""
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
+        instead = says_instead(text)
         text = without_instead(text)  # a new command replaces the task anyway
         step = before_step(text) if self.last_frames else None
         if step is not None:
@@ -81,13 +82,9 @@ class CommandActs(TurnActs):
         text = with_nouns_restored(text, self.discourse, lexicon)
         understander = Understander(self.parser, lexicon)
         understanding = understander.understand(text, self.discourse)
-        if step is not None and understanding.error is None:
-            new = [f for f in understanding.frames if f not in self.last_frames]
-            frames = inserted(self.last_frames, new, step)
-            if frames is not None:
-                return self._understood(replace(understanding, frames=frames))
-        if first and self.last_frames and understanding.error is None:
-            return self._understood(before_task(understanding, self.last_frames))
+        placed = self._placed(understanding, step, bool(first), instead)
+        if placed is not None:
+            return self._understood(replace(understanding, frames=placed))
         extends = extends_task(text) or adds_to_task(text)
         said_in_full = with_task_verb(text, self.last_frames, lexicon) if extends else None
         if understanding.error is not None and said_in_full is not None:
@@ -101,6 +98,21 @@ class CommandActs(TurnActs):
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)
         return replace(reply, text=f"{note} {reply.text}") if note else reply
+
+    def _placed(
+        self, understanding: Understanding, step: BeforeStep | None, first: bool, instead: bool
+    ) -> tuple[Frame, ...] | None:
+        """Return the task with the command's frames where the person put them: before
+        a step, before the task ("but first"), or in place of the part they replace
+        ("give it to James instead"); None when the command is no such part."""
+        if understanding.error is not None or not self.last_frames:
+            return None
+        new = [f for f in understanding.frames if f not in self.last_frames]
+        if step is not None:
+            return inserted(self.last_frames, new, step)
+        if first:
+            return before_task(understanding, self.last_frames).frames
+        return swapped_in(self.last_frames, new) if instead else None
 
     def _understood(self, understanding: Understanding) -> Reply:
         if understanding.error is not None:

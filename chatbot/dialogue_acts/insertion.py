@@ -1,5 +1,6 @@
-"""A command said to come before one step of the task: "before coming back, put a cup on
-the dining table", "before you give it to her, go to the kitchen".
+"""Where in the task a command goes: before one step ("before coming back, put a cup on
+the dining table"), or in place of the part about the same thing ("put the blue one on
+the desk instead" keeps the rest of the task).
 
 The clause after "before" names a step the task has by its verb (and perhaps what it
 is about); the command is done before that step, after the steps before it.
@@ -11,7 +12,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from kb.frames import SPEAKER, Action, Frame
+from kb.frames import SPEAKER, Action, Attr, Frame
 from kb.lexicon import verb_action
 
 _BEFORE = re.compile(
@@ -91,3 +92,28 @@ def inserted(
         before = [replace(f, then=frame.then if i == 0 else f.then) for i, f in enumerate(new)]
         return (*task[:index], *before, replace(frame, then=True), *task[index + 1 :])
     return None
+
+
+_QUALITIES = (Attr.COLOUR, Attr.SIZE, Attr.OWNER)
+
+
+def swapped_in(task: Sequence[Frame], new: Sequence[Frame]) -> tuple[Frame, ...] | None:
+    """Return the task with each new frame in place of the frame about the same thing
+    ("put the blue one on the desk instead"); None when a new frame is about nothing
+    the task has (then the command replaces the whole task)."""
+    out = list(task)
+    for frame in new:
+        index = next((i for i, old in enumerate(out) if _same_thing(old, frame)), None)
+        if index is None:
+            return None
+        out[index] = replace(frame, then=out[index].then)
+    return tuple(out)
+
+
+def _same_thing(old: Frame, new: Frame) -> bool:
+    if old.object is None or old.object != new.object:
+        return False
+    said = {(m.attr, m.value) for m in new.modifiers_of(new.object) if m.attr in _QUALITIES}
+    had = {(m.attr, m.value) for m in old.modifiers_of(old.object) if m.attr in _QUALITIES}
+    attrs = {a for a, _ in said} & {a for a, _ in had}
+    return all((a, v) in had for a, v in said if a in attrs)

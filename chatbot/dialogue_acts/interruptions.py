@@ -136,3 +136,8 @@ def stays_put(text: str) -> bool:
     the robot is to do nothing more (not to go to the speaker)."""
     words = tuple(w for w in words_of(text) if w not in _SOFTENERS)
     return words in _STAYING
+
+
+def says_instead(text: str) -> bool:
+    """Return True for a command said to replace something ("... instead (of me)")."""
+    return _INSTEAD.search(text) is not None

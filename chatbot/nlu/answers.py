@@ -55,6 +55,16 @@ def words_of(text: str) -> list[str]:
     return _WORD.findall(text.lower().replace("\u2019", "'"))
 
 
+# The speaker will do the task themself: "I'll go and get them myself", "never mind, I
+# can do it myself" (over the words of words_of).
+_DOING_IT_MYSELF = re.compile(
+    r"^(?:(?:on second thoughts?|actually|no|oh|ok|okay|never mind|nah|wait|hmm|sorry|"
+    r"it\s*'s fine|its fine|that\s*'s ok|don\s*'t worry)\s+)*"
+    r"(?:i\s*'ll|i\s+will|i\s+can|i\s*'m\s+going\s+to|i\s*'m\s+gonna|let\s+me|i\s*'d\s+rather)"
+    r"(?:\s+just)?(?:\s+[a-z']+){1,6}\s+myself(?:\s+(?:then|later|now|thanks))?$"
+)
+
+
 def gist(text: str) -> Gist:
     """Return whether a reply is a yes, a no, a cancel, an "I don't know" or anything else."""
     words = words_of(text)
@@ -71,6 +81,8 @@ def gist(text: str) -> Gist:
         "no never mind", "no cancel", "no stop", "no forget it"
     ):
         return Gist.CANCEL
+    if _DOING_IT_MYSELF.search(phrase):
+        return Gist.CANCEL  # "on second thoughts I'll get them myself"
     if any(phrase.startswith(d) for d in DONT_KNOW):
         return Gist.DONT_KNOW
     if phrase in WHY:

@@ -1,0 +1,126 @@
+"""A correction that names the thing by what sets it apart from the one the task means:
+"no, the other one", "sorry, the other one on the shelf", "the one on the desk".
+
+The task's thing is a description ("the blue book"); the correction means another
+known thing of its kind: the only other one, the other one at the place said, or the
+one at that place. What the robot knows too few or too many of to tell is asked about.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from asp.goals import GoalError, make_goal
+from chatbot.nlu.answers import known_phrases
+from kb.facts import Pred
+from kb.frames import Attr, Frame
+from kb.lexicon import Lexicon
+from kb.snapshot import KnowledgeSnapshot
+
+_OTHER = re.compile(
+    r"^(?:(?:no|nope|sorry|oops|actually|wait|not that one|not that)[,.!\s]+)*"
+    r"(?:i\s+meant\s+|i\s+mean\s+|it'?s\s+|make\s+it\s+)?the\s+(?P<other>other\s+)?"
+    r"(?:one|ones|[a-z]+)(?P<place>\s+(?:on|in|at|from|by|near|next\s+to)\s+.+?)?"
+    r"(?:\s*,?\s*please)?[.!]?$",
+    re.IGNORECASE,
+)
+_DESCRIBING = (Attr.COLOUR, Attr.SIZE, Attr.OWNER, Attr.DETERMINER)
+_LOCATING = (Pred.IS_PLACED, Pred.IN_ROOM, Pred.IS_NEAR)
+
+
+@dataclass(frozen=True)
+class OtherOne:
+    """The task with its thing changed, or the known things to choose among."""
+
+    frames: tuple[Frame, ...] | None
+    options: tuple[str, ...] = ()
+    index: int = 0
+    kind: str = ""
+
+
+def other_one(
+    text: str, frames: Sequence[Frame], lexicon: Lexicon, snapshot: KnowledgeSnapshot
+) -> OtherOne | None:
+    """Return the task with its thing replaced by the one the line sets apart, or the
+    things it may mean; None when the line is no such correction."""
+    match = _OTHER.match(text.strip())
+    if match is None or not frames:
+        return None
+    other = bool(match.group("other"))
+    place = _place(match.group("place") or "", lexicon)
+    if not other and place is None:
+        return None  # "the red one" is read as a quality elsewhere
+    for index in range(len(frames) - 1, -1, -1):
+        meant = _meant(frames[index], snapshot)
+        if meant is None:
+            continue
+        kind, now = meant
+        options = [e.id for e in snapshot.of_type(kind) if e.id not in now or not other]
+        if place is not None:
+            options = [e for e in options if _at(e, place, snapshot)]
+        if len(options) == 1:
+            return OtherOne(_with_thing(frames, index, options[0]))
+        return OtherOne(None, tuple(options), index, kind)
+    return None
+
+
+def placed_choice(
+    text: str, choices: Sequence[str], lexicon: Lexicon, snapshot: KnowledgeSnapshot
+) -> str | None:
+    """Return the one choice at the place an answer names ("Which book?" / "the one on
+    the desk"), None when the answer names no place or it fits no single choice."""
+    match = _OTHER.match(text.strip())
+    place = _place(match.group("place") or "", lexicon) if match is not None else None
+    if place is None:
+        return None
+    at = [c for c in choices if _at(c, place, snapshot)]
+    return at[0] if len(at) == 1 else None
+
+
+def _place(said: str, lexicon: Lexicon) -> str | None:
+    places = [p for p in known_phrases(said, lexicon) if p.sense.top in ("furniture", "room")]
+    return places[0].sense.name if places else None
+
+
+def _meant(frame: Frame, snapshot: KnowledgeSnapshot) -> tuple[str, set[str]] | None:
+    """Return the kind of the frame's thing and the known things its words fit."""
+    thing = frame.object
+    if thing is None:
+        return None
+    entity = snapshot.entities.get(thing)
+    if entity is not None:
+        return (entity.type, {entity.id}) if snapshot.types.top(entity.type) == "object" else None
+    if thing not in snapshot.types or snapshot.types.top(thing) != "object":
+        return None
+    try:
+        wanted = make_goal((frame,), snapshot).wanted
+    except GoalError:
+        return None
+    constraints = next((w.constraints for w in wanted if w.type == thing), ())
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+    fitting = {
+        e.id for e in snapshot.of_type(thing)
+        if all(any(f.pred is pred and f.args == (e.id, value) for f in facts)
+               for pred, value in constraints)
+    }
+    return thing, fitting
+
+
+def _at(entity: str, place: str, snapshot: KnowledgeSnapshot) -> bool:
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+    return any(
+        f.pred in _LOCATING and f.args[0] == entity and snapshot.is_a(str(f.args[1]), place)
+        for f in facts
+    ) or any(
+        f.pred in _LOCATING and f.args[0] == entity and str(f.args[1]) == place for f in facts
+    )
+
+
+def _with_thing(frames: Sequence[Frame], index: int, entity: str) -> tuple[Frame, ...]:
+    frame = frames[index]
+    kept = tuple(m for m in frame.modifiers
+                 if not (m.of == frame.object and m.attr in _DESCRIBING))
+    changed = replace(frame, object=entity, modifiers=kept)
+    return (*frames[:index], changed, *frames[index + 1 :])

@@ -1,0 +1,50 @@
+"""A correction that sets the thing apart from the one the task means: "no, the other
+one", "the other one on the shelf", "the one on the desk"; "instead" replaces only the
+part about the same thing; "I'll get it myself" calls the task off."""
+
+from __future__ import annotations
+
+from chatbot.dialogue import Dialogue
+from chatbot.nlu.reply import ReplyKind
+
+
+def _objects(dialogue: Dialogue, *turns: str) -> list[str | None]:
+    for turn in turns:
+        reply = dialogue.handle(turn)
+    assert reply.kind is ReplyKind.PLAN, reply.text
+    return [f.object for f in reply.frames]
+
+
+def test_the_other_one_of_two_left_is_asked_about(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me the blue book")
+    reply = dialogue.handle("no, the other one")
+    assert reply.kind is ReplyKind.QUESTION and set(reply.choices) == {"book2", "marys_book"}
+
+
+def test_the_other_one_at_a_place_is_the_one_there(dialogue: Dialogue) -> None:
+    assert _objects(dialogue, "bring me the blue book", "sorry, the other one on the shelf") == [
+        "book2"
+    ]
+
+
+def test_the_one_at_a_place_answers_which(dialogue: Dialogue) -> None:
+    assert _objects(dialogue, "bring me the book", "the one on the desk") == ["marys_book"]
+
+
+def test_no_other_one_known_is_said(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me the red cup")
+    assert dialogue.handle("no, the other one").kind is ReplyKind.CANNOT
+
+
+def test_instead_replaces_only_the_part_about_that_thing(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me the red book")
+    dialogue.handle("and the blue one as well")
+    reply = dialogue.handle("put the blue one on the desk instead")
+    assert [(f.action.value, f.goal) for f in reply.frames] == [("bring", "speaker"),
+                                                                ("put", "desk")]
+
+
+def test_doing_it_oneself_calls_the_task_off(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring me three apples")
+    reply = dialogue.handle("on second thoughts I'll go and get them myself")
+    assert reply.kind is ReplyKind.CANCELLED
