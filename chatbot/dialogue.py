@@ -36,7 +36,7 @@ from chatbot.dialogue_acts.remarks import (
 from chatbot.dialogue_acts.turns import Pending
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
-from chatbot.nlu.checks import Sought, place_hint
+from chatbot.nlu.checks import Sought, go_on_lead, place_hint
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.reply import Reply, ReplyKind
@@ -142,7 +142,7 @@ class Dialogue(KnowledgeActs):
                 return reply
         statement = statement_of(cleaned, lexicon, self.discourse)
         if statement is not None:
-            return self._learn(statement)
+            return self._learn(statement, go_on_lead(cleaned))
         pieces = pieces_of(cleaned, lexicon)
         if asks_nothing(pieces):
             return self._remark(pieces, lexicon)

@@ -18,22 +18,16 @@ from asp.run.monitor import already_done, goal_holds, meeting
 from asp.run.report import Labels, join, met_text
 from asp.view import spoken
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored, with_task_verb
-from chatbot.dialogue_acts.fragments import adds_to_task
-from chatbot.dialogue_acts.insertion import BeforeStep, before_step, inserted, swapped_in
-from chatbot.dialogue_acts.interruptions import says_instead, without_instead
+from chatbot.dialogue_acts.insertion import Placement, inserted, placement_of, swapped_in
+from chatbot.dialogue_acts.reassign import reassigned
 from chatbot.dialogue_acts.turns import Pending, TurnActs
-from chatbot.nlu import answers
 from chatbot.nlu.caveats import caveat_text
 from chatbot.nlu.checks import (
     after_task,
     before_task,
-    extends_task,
-    first_lead,
     guessed_places,
-    says_then_first,
     sentence,
     vague_referent,
-    without_lead,
 )
 from chatbot.nlu.describe import choice_labels, describe_frames, looking_text, or_and_list
 from chatbot.nlu.new_kinds import new_kinds_text
@@ -44,7 +38,7 @@ from chatbot.nlu.teach import welcome_newcomers
 from chatbot.nlu.understand import Parser, Understander, Understanding
 from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
 from kb.facts import FactError
-from kb.frames import Attr, Frame, FrameError
+from kb.frames import Action, Attr, Frame, FrameError
 from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
 
@@ -71,48 +65,39 @@ class CommandActs(TurnActs):
     """What the command asked that the robot cannot judge, said with its plan."""
 
     def _command(self, text: str, lexicon: Lexicon) -> Reply:
-        instead = says_instead(text)
-        text = without_instead(text)  # a new command replaces the task anyway
-        step = before_step(text) if self.last_frames else None
-        if step is not None:
-            text = step.command  # "before coming back, put a cup on the table"
-        first = first_lead(text)
-        if first and len(first) < len(answers.words_of(text)):
-            text = without_lead(text, first)  # "but first, ...": read without it
-        text = with_nouns_restored(text, self.discourse, lexicon)
+        given = reassigned(text, self.last_frames, lexicon, self.discourse)
+        if given is not None:  # "the apple goes to Alex"
+            return self.check_and_plan(given)
+        said = placement_of(text, bool(self.last_frames))
+        text = with_nouns_restored(said.text, self.discourse, lexicon)
         understander = Understander(self.parser, lexicon)
         understanding = understander.understand(text, self.discourse)
-        placed = self._placed(understanding, step, bool(first), instead)
+        placed = self._placed(understanding, said)
         if placed is not None:
             return self._understood(replace(understanding, frames=placed))
-        extends = extends_task(text) or adds_to_task(text)
-        said_in_full = with_task_verb(text, self.last_frames, lexicon) if extends else None
+        said_in_full = with_task_verb(text, self.last_frames, lexicon) if said.extends else None
         if understanding.error is not None and said_in_full is not None:
             # "and my own cup too": the task's verb left out, with words no fragment reads
             understanding = understander.understand(said_in_full, self.discourse)
-        if extends and self.last_frames and understanding.error is None:
-            understanding = after_task(
-                understanding, self.last_frames, ordered=says_then_first(text)
-            )
+        if said.extends and self.last_frames and understanding.error is None:
+            understanding = after_task(understanding, self.last_frames, ordered=said.ordered)
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)
         return replace(reply, text=f"{note} {reply.text}") if note else reply
 
-    def _placed(
-        self, understanding: Understanding, step: BeforeStep | None, first: bool, instead: bool
-    ) -> tuple[Frame, ...] | None:
+    def _placed(self, understanding: Understanding, said: Placement) -> tuple[Frame, ...] | None:
         """Return the task with the command's frames where the person put them: before
         a step, before the task ("but first"), or in place of the part they replace
         ("give it to James instead"); None when the command is no such part."""
         if understanding.error is not None or not self.last_frames:
             return None
         new = [f for f in understanding.frames if f not in self.last_frames]
-        if step is not None:
-            return inserted(self.last_frames, new, step)
-        if first:
+        if said.step is not None:
+            return inserted(self.last_frames, new, said.step)
+        if said.first:
             return before_task(understanding, self.last_frames).frames
-        return swapped_in(self.last_frames, new) if instead else None
+        return swapped_in(self.last_frames, new) if said.instead else None
 
     def _understood(self, understanding: Understanding) -> Reply:
         if understanding.error is not None:
@@ -132,8 +117,30 @@ class CommandActs(TurnActs):
             self.kb, frames, understanding.strangers, understanding.new_kinds
         )
         if understanding.clarify is not None:
+            sought = self._sought_again(frames, understanding.clarify)
+            if sought is not None:  # "can you look in the living room" for the phone
+                return self.check_and_plan(sought)
             return self._ask(frames, understanding.clarify)
         return self.check_and_plan(frames)
+
+    def _sought_again(
+        self, frames: tuple[Frame, ...], question: Clarify
+    ) -> tuple[Frame, ...] | None:
+        """Return the frames with a search that names nothing to find given the one
+        thing the task is about; None when the question is no such one."""
+        index = question.frame
+        if question.kind is not ClarifyKind.WHAT or question.slot != "object" or index is None:
+            return None
+        if index >= len(frames) or frames[index].action is not Action.FIND:
+            return None
+        things = {f.object: f for f in self.last_frames if f.object is not None
+                  and f.action is not Action.MOVE}
+        if len(things) != 1:
+            return None
+        (thing, said), = things.items()
+        found = replace(frames[index], object=thing,
+                        modifiers=(*frames[index].modifiers, *said.modifiers_of(thing)))
+        return (*frames[:index], found, *frames[index + 1 :])
 
     def check_and_plan(self, frames: tuple[Frame, ...]) -> Reply:
         """Return a question about the frames if the KB cannot settle them, else the plan.

@@ -249,6 +249,8 @@ def _with(frame: Frame, said: Said, snapshot: KnowledgeSnapshot) -> Frame | None
         modifiers = _counted(modifiers, kind, said.number)
     elif said.part is Part.QUALITY:
         modifiers = _qualified(modifiers, kind, said)
+        if said.number is not None:  # "two big ones": the number said with the quality
+            modifiers = _counted(modifiers, kind, said.number)
     return _object_set(frame, kind, modifiers)
 
 

@@ -35,6 +35,7 @@ from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import is_attribute_text
 from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
+from kb.lexicon_words import CONTAINER_WORDS
 
 __all__ = ["Fragment", "Mode", "Part", "Said", "adds_to_task", "read_fragment",
            "remember_fragment", "with_qualities_joined"]
@@ -192,6 +193,9 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         reading.flush()
         reading.negate = True
         return 1
+    same_place = _same_place_at(words, index)
+    if same_place:
+        return same_place  # "and two cups next to them": where the task puts its things
     if word in ARTICLES:
         reading.article = ARTICLES[word]
         return 1
@@ -231,6 +235,8 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         return 1
     if word in PEOPLE_PRONOUNS:
         return _read_person_pronoun(word, index, reading)
+    if word in CONTAINER_WORDS and reading.lexicon.sense(word) is None:
+        return 1  # "a big bottle (of water)": what it comes in says nothing of the task
     match = longest_at(words, index, reading.lexicon)
     if match is not None:
         length, sense = match
@@ -241,6 +247,22 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     if verb_action(word) is not None:
         return None  # a verb of its own: a command, not a fragment
     return None
+
+
+_BESIDE = (("next", "to"), ("beside",), ("with",), ("by",), ("alongside",), ("near",))
+_THE_TASKS_THINGS = frozenset({"them", "it", "those", "that", "these", "this"})
+
+
+def _same_place_at(words: list[str], index: int) -> int:
+    """Return how many words say "beside the task's things" at ``index`` ("next to
+    them", "with it"), 0 if none do."""
+    for lead in _BESIDE:
+        end = index + len(lead)
+        if tuple(words[index:end]) == lead and end < len(words) and (
+            words[end] in _THE_TASKS_THINGS
+        ):
+            return len(lead) + 1
+    return 0
 
 
 _OWN_PRONOUNS = {"mine": "i", "hers": "she", "his": "he", "theirs": "they"}

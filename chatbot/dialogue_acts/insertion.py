@@ -12,6 +12,16 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
+from chatbot.dialogue_acts.fragments import adds_to_task
+from chatbot.dialogue_acts.interruptions import says_instead, without_instead
+from chatbot.nlu.answers import words_of
+from chatbot.nlu.checks import (
+    extends_task,
+    first_lead,
+    go_on_lead,
+    says_then_first,
+    without_lead,
+)
 from kb.frames import SPEAKER, Action, Attr, Frame
 from kb.lexicon import verb_action
 
@@ -21,6 +31,41 @@ _BEFORE = re.compile(
     re.IGNORECASE,
 )
 _RETURNING = frozenset({"back", "here", "home"})
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Where a command goes in the task, by the words around it, and the command."""
+
+    text: str
+    """The command to read, without the words that place it."""
+    step: BeforeStep | None = None
+    first: bool = False
+    """Before the task: "but first ..."."""
+    instead: bool = False
+    """In place of the part about the same thing: "... instead"."""
+    extends: bool = False
+    """More of the task: "and ...", "then ...", "... too"."""
+    ordered: bool = False
+    """After the task: "then ...", "after you bring it to me, ..."."""
+
+
+def placement_of(text: str, has_task: bool) -> Placement:
+    """Return where a command goes in the task and the command without those words."""
+    instead = says_instead(text)
+    text = without_instead(text)
+    step = before_step(text) if has_task else None
+    if step is not None:
+        text = step.command  # "before coming back, put a cup on the table"
+    first = first_lead(text)
+    if first and len(first) < len(words_of(text)):
+        text = without_lead(text, first)  # "but first, ...": read without it
+    extends = extends_task(text) or adds_to_task(text)
+    ordered = says_then_first(text)
+    lead = go_on_lead(text)
+    if extends and any(verb_action(w) is not None for w in lead):
+        text = without_lead(text, lead)  # "after you bring it to me, ...": no new step
+    return Placement(text, step, bool(first), instead, extends, ordered)
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ from dataclasses import replace
 
 from chatbot.dialogue_acts.question_answers import AnswerActs
 from chatbot.dialogue_acts.remarks import asks_nothing, command_text, pieces_of, telling
-from chatbot.nlu.checks import Hint, frame_of, qualities_of
+from chatbot.nlu.checks import Hint, frame_of, go_on_lead, qualities_of
 from chatbot.nlu.corrections import correct
 from chatbot.nlu.describe import name_phrase, or_and_list, place_words
 from chatbot.nlu.reply import Reply, ReplyKind
@@ -43,9 +43,11 @@ class KnowledgeActs(AnswerActs):
                     )
         return None
 
-    def _learn(self, statement: Statement) -> Reply:
+    def _learn(self, statement: Statement, lead: tuple[str, ...] = ()) -> Reply:
         """Return the acknowledgement of "the coke is in the kitchen" (assumptions, TOLD);
-        a command said with the facts ("give Lisa a cup, she is in the bedroom") runs."""
+        a command said with the facts ("give Lisa a cup, she is in the bedroom") runs,
+        as more of the task where the line opened so (``lead``: "and the red one is
+        Alex's, take it to him")."""
         lesson = learn(self.kb, statement)
         remember(self.discourse, lesson, self.kb.snapshot())
         said = lesson_text(lesson)
@@ -54,7 +56,10 @@ class KnowledgeActs(AnswerActs):
         for piece in telling(rest):  # "she's staying with us": said, nothing asked
             note_mentions(piece.text, lexicon, self.discourse)
         if rest and not asks_nothing(rest):
-            reply = self._command(command_text(statement.rest, rest), lexicon)
+            command = command_text(statement.rest, rest)
+            if lead and not go_on_lead(command):
+                command = f"{' '.join(lead)} {command}"
+            reply = self._command(command, lexicon)
             return replace(reply, text=f"{said} {reply.text}".strip())
         if not lesson.learned and _places_unknown(statement, self.kb.snapshot()):
             # "the bowl's in the sink" in a house with no sink: a fact heard, answered

@@ -28,6 +28,7 @@ from chatbot.dialogue_acts.clause_grammar import (
     subjectless,
 )
 from chatbot.dialogue_acts.insertion import before_step
+from chatbot.dialogue_acts.reassign import reassigns
 from chatbot.dialogue_acts.remark_words import (
     ABOUT_YOURSELF,
     AUXILIARIES,
@@ -240,8 +241,8 @@ def _piece(text: str, words: list[str], lexicon: Lexicon) -> Piece:
     core = _without_leads(words)
     if announces_tasks(core):  # "I need two things done": the commands come next
         return Piece(text, Shape.CHAT)
-    if before_step(text) is not None:  # "before coming back put a cup on the table"
-        return Piece(text, Shape.COMMAND)
+    if before_step(text) is not None or reassigns(text):
+        return Piece(text, Shape.COMMAND)  # "before coming back put ...", "the apple goes to Alex"
     request = request_of(core, lexicon) or _where_asked(core)
     if request is not None:
         return Piece(text, Shape.COMMAND, request)

@@ -8,6 +8,7 @@
   fragment never reaches the parser).
 - "The apple should be a green one" / "it should be the red one": "the green one".
 - "then at least fetch me a bowl": "then fetch me a bowl" (not before a count).
+- "my phone's gone missing", "I've lost my keys": "please find my phone".
 """
 
 from __future__ import annotations
@@ -36,6 +37,16 @@ _REPHRASINGS = (
     (re.compile(r"\bat\s+least\s+(?!(?:\d+|one|two|three|four|five|six|seven|eight|nine|"
                 r"ten|a|an|the|some|half|a\s+few)\b)", re.IGNORECASE),
      ""),
+    # "my phone's gone missing (again)", "I've lost my keys": find them
+    (re.compile(r"^(?:(?:oh|ugh|argh|hmm|damn|so|and)[\s,]+)*(?P<thing>(?:my|our|the|mary's|"
+                r"[a-z]+'s)\s+[a-z]+?)(?:'s|\s+is|\s+has|'ve|\s+have|\s+are|'re)?\s+"
+                r"(?:gone\s+missing|missing|disappeared|vanished|lost)"
+                r"(?:\s+(?:again|somewhere|today))*\s*[.!]*$", re.IGNORECASE),
+     r"please find \g<thing>"),
+    (re.compile(r"^(?:(?:oh|ugh|argh|hmm|damn|so|and)[\s,]+)*i\s*(?:'ve|\s+have)?\s+"
+                r"(?:lost|misplaced)\s+(?P<thing>(?:my|our|the)\s+[a-z]+)"
+                r"(?:\s+(?:again|somewhere|today))*\s*[.!]*$", re.IGNORECASE),
+     r"please find \g<thing>"),
     (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
                 re.IGNORECASE),
      r"\g<n> more"),

@@ -50,7 +50,7 @@ from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
-from chatbot.nlu.statements import note_mentions
+from chatbot.nlu.statements import note_mentions, statement_of
 from chatbot.nlu.understand import clean_text
 from chatbot.nlu.wording import Clarify
 from kb.errors import KnowledgeBaseError
@@ -281,6 +281,8 @@ class TurnActs:
         if len(parts) < 2 or not parts[1].strip():
             return None
         first, rest = parts
+        if statement_of(first, lexicon, self.discourse) is not None:
+            return None  # "the red one is Alex's, take it to him": a fact, then a command
         if extends_task(rest) or adds_to_task(rest):
             # "and the book I meant is the blue one, bring it too": the fragment names
             # what "it" is; the command adds it, and the task stays as it was

@@ -328,9 +328,10 @@ def _go_on_at(words: tuple[str, ...]) -> tuple[int, tuple[str, ...]]:
     said = [lead for lead in _GO_ON if words[start:start + len(lead)] == lead]
     if start and said == [("then",)]:
         return start, ()  # "ok then, bring me a coke": in that case, not after it
-    done = done_lead(words[start:])
+    joined = 1 if words[start:start + 1] in (("and",), ("but",), ("then",)) else 0
+    done = done_lead(words[start + joined:])  # "(and) once you've done that, ..."
     if done:
-        return start, done
+        return start, words[start : start + joined + len(done)]
     return start, max(said, key=len) if said else ()
 
 

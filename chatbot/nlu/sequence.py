@@ -13,6 +13,7 @@ import re
 from typing import TYPE_CHECKING
 
 from chatbot.nlu.parse import Parse, Sentence, Word
+from kb.lexicon import verb_action
 
 if TYPE_CHECKING:
     from chatbot.nlu.clauses import Clause
@@ -59,9 +60,22 @@ _DONE_LEAD = re.compile(
 
 
 def done_lead(words: tuple[str, ...]) -> tuple[str, ...]:
-    """Return the words at the start that say "once you have done that", () if none."""
+    """Return the words at the start that say "once you have done that", () if none;
+    also a clause of the task's own step said as the time ("after you bring it to me,
+    ...", "when you're in the kitchen, ..."), up to the verb of the command after it."""
     match = _DONE_LEAD.match(" ".join(words))
-    return words[: len(match.group().split())] if match else ()
+    if match:
+        return words[: len(match.group().split())]
+    if len(words) < 4 or words[0] not in _WHEN or words[1] not in ("you", "you're", "u"):
+        return ()
+    verbs = [i for i in range(2, len(words)) if verb_action(words[i]) is not None
+             and words[i - 1] not in ("to", "and")]
+    if verbs and verbs[0] == 2:
+        verbs = verbs[1:]  # the clause's own verb ("after you *bring* it to me")
+    return words[: verbs[0]] if verbs else words  # "when you're in the kitchen," alone
+
+
+_WHEN = frozenset({"once", "when", "after", "whenever"})
 
 
 def said_after(clause: Clause, previous: Clause | None, parse: Parse) -> bool:

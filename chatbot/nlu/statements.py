@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from chatbot.nlu.answers import longest_at
+from chatbot.nlu.answers import Phrase, longest_at
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.statement_phrases import (
@@ -46,7 +46,7 @@ from chatbot.nlu.told import (
     with_place,
 )
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, plural_of, singulars_of, verb_action
+from kb.lexicon import Lexicon, Sense, plural_of, singulars_of, verb_action
 
 _SENTENCE_END = re.compile(r"(?<=[.!?;])\s+|[.!?;]+$")
 _CLAUSE_CUT = re.compile(r",\s*|\s+(?:and|but|while|whereas)\s+", re.IGNORECASE)
@@ -214,9 +214,31 @@ def _read_clause(words: list[Word], lexicon: Lexicon, scratch: Discourse) -> lis
         if met is not None:
             remember_told(scratch, met)
         return [met] if met is not None else []
+    placed = [*placed, *_companions(words, end, placed[-1], lexicon)]
     for fact in placed:
         remember_told(scratch, fact)
     return placed
+
+
+def _companions(words: list[Word], start: int, fact: Told, lexicon: Lexicon) -> list[Told]:
+    """ "she's in the kitchen with James": the person with her is there too."""
+    if fact.place is None or fact.thing is not None and fact.thing.sense.top != "human":
+        return []
+    out = []
+    for index in range(start, len(words) - 1):
+        if words[index].lower != "with":
+            continue
+        word = words[index + 1]
+        known = person_named(word, lexicon)
+        if known is not None:
+            said = Told(Phrase(Sense(known, "human", True), index + 1))
+        elif is_new_name(word, lexicon):
+            said = Told(None, word.text.capitalize())
+        else:
+            continue
+        assert fact.preposition is not None
+        out.append(with_place(said, fact.preposition, fact.place, fact.room, fact.words))
+    return out
 
 
 def _without_lead_in(words: list[Word]) -> list[Word]:

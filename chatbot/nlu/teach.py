@@ -245,6 +245,8 @@ def _fits(snapshot: KnowledgeSnapshot, entity: Entity, told: Told, owner: str | 
         if value is None:
             continue
         has = [f for f in facts if f.pred is pred and f.args[0] == entity.id]
+        if not has and pred is Pred.OWNER:
+            continue  # "the red mug is Alex's": whose it is, learnt of the one known
         if not has or all(f.args[1] != value for f in has):
             return False
     return True

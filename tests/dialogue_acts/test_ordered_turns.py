@@ -69,3 +69,14 @@ def test_a_command_said_before_a_step_is_done_before_it(dialogue: Dialogue) -> N
 def test_a_count_names_the_frame_of_its_kind(dialogue: Dialogue) -> None:
     steps = _steps(dialogue, "give Mary a towel", "and bring me a cup", "actually two towels")
     assert [s[1] for s in steps] == ["towel", "cup"]
+
+
+def test_a_clause_of_the_tasks_own_step_is_when_not_a_new_step(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "bring me the red book",
+                   "and after you bring it to me take mary the blue one")
+    assert steps == [(Action.BRING, "book", False), (Action.BRING, "book", True)]
+
+
+def test_when_you_are_somewhere_comes_after_the_task(dialogue: Dialogue) -> None:
+    steps = _steps(dialogue, "Go to the kitchen.", "when you are in the kitchen, look for James")
+    assert steps == [(Action.MOVE, "kitchen", False), (Action.FIND, "james", True)]
