@@ -72,6 +72,11 @@ class Judge:
         self.room_of = {f.id: f.room for f in world.furniture}
         self.rooms = {r.id for r in world.rooms}
         self.people = {p.id for p in world.truth.people} | {p.id for p in world.knowledge.people}
+        # a thing the robot knows, picked by its id, has the qualities the house gives it
+        self.known_qualities = {
+            o.id: {q: getattr(o, q) for q in QUALITIES if getattr(o, q) is not None}
+            for o in world.knowledge.objects
+        }
 
     def outcome(self, answer: dict[str, Any]) -> str:
         status = answer["status"]
@@ -122,7 +127,8 @@ class Judge:
         human = thing["type"] in self.types and self.types.is_a(thing["type"], "human")
         if thing["entity"] in self.people or human:
             return {"robot_near": thing["entity"] or kind}  # finding a person: going to them
-        base = {"thing": kind, "n": thing["count"], **qualities}
+        base = {"thing": kind, "n": thing["count"], **qualities,
+                "_known": self.known_qualities.get(thing["entity"] or "", {})}
         if pred == "isHeld":
             return {"hold": kind, **qualities} if target == "robot" else {"give": target, **base}
         if pred == "inRoom":
@@ -205,7 +211,13 @@ class Judge:
 
     @staticmethod
     def qualities_ok(want: dict[str, Any], ours: dict[str, Any]) -> bool:
-        return all(want.get(q) == ours.get(q) for q in QUALITIES)
+        """Each quality the set names is ours, said or (for a known thing picked by its
+        id, "the red one" of the books) the thing's own; none the set leaves out is said."""
+        known = ours.get("_known") or {}
+        return all(
+            want[q] in (ours.get(q), known.get(q)) if q in want else ours.get(q) is None
+            for q in QUALITIES
+        )
 
 
 def _set_words(want: dict[str, Any]) -> dict[str, Any]:

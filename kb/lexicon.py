@@ -23,6 +23,7 @@ from kb.lexicon_words import (
     MULTIPLIERS,
     NUMBER_WORDS,
     PHRASAL_VERBS,
+    PLURALS_OF_THEIR_OWN,
     SIZES,
     TYPE_SYNONYMS,
     VERBS,
@@ -55,6 +56,8 @@ def plural_of(word: str) -> str:
 def singulars_of(word: str) -> tuple[str, ...]:
     """Return the candidate singular forms of a possibly plural noun, the word first."""
     out = [word]
+    if word in PLURALS_OF_THEIR_OWN:
+        return (word,)
     if word in IRREGULAR_PLURALS:
         out.append(IRREGULAR_PLURALS[word])
     if word.endswith("ies") and len(word) > 3:

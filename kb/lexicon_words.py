@@ -400,3 +400,6 @@ IRREGULAR_PLURALS: Mapping[str, str] = MappingProxyType(
         "loaves": "loaf",
     }
 )
+# Plurals that name a thing of their own, not more of the singular ("Mary's glasses"
+# are spectacles, not cups); read as a word the lexicon may not know.
+PLURALS_OF_THEIR_OWN = frozenset({"glasses"})

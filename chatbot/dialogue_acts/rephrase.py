@@ -9,12 +9,14 @@
 - "The apple should be a green one" / "it should be the red one": "the green one".
 - "then at least fetch me a bowl": "then fetch me a bowl" (not before a count).
 - "my phone's gone missing", "I've lost my keys": "please find my phone".
+- "he likes the small ones": "make his the small one".
 """
 
 from __future__ import annotations
 
 import re
 
+from chatbot.nlu.gapping import with_verbs_said_again
 from chatbot.nlu.idioms import without_softening
 
 _REPHRASINGS = (
@@ -53,8 +55,27 @@ _REPHRASINGS = (
 )
 
 
+# "he likes the small ones": a taste said of a person in the task is a quality of
+# their part of it, as "make his the small one" is read (chatbot/dialogue_acts/fragments.py)
+_TASTE = re.compile(
+    r"^(?:(?:oh|and|but|actually|btw)[\s,]+)*(?P<who>he|she|they|i|(?-i:[A-Z][a-z]+))\s+"
+    r"(?:likes|like|prefers|prefer|'d\s+prefer|would\s+prefer|only\s+eats|only\s+likes)\s+"
+    r"(?:the\s+)?(?P<quality>[a-z]+)\s+(?:ones?|kind)\s*[.!]?$",
+    re.IGNORECASE,
+)
+_WHOSE = {"he": "his", "she": "hers", "they": "theirs", "i": "mine"}
+
+
+def _taste_said(match: re.Match[str]) -> str:
+    who = match.group("who")
+    whose = _WHOSE.get(who.lower(), f"{who}'s")
+    return f"make {whose} the {match.group('quality')} one"
+
+
 def in_dialogue_words(text: str) -> str:
     """Return ``text`` with each phrasing above in the words the acts read."""
+    text = _TASTE.sub(_taste_said, text)
     for pattern, plain in _REPHRASINGS:
         text = pattern.sub(plain, text)
-    return without_softening(text)  # the parser's own list (chatbot/nlu/idioms.py)
+    # the parser's own softeners (chatbot/nlu/idioms.py); "give her X and him Y" in full
+    return with_verbs_said_again(without_softening(text))

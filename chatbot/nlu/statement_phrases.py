@@ -281,6 +281,11 @@ def _is_possessive(words: list[Word], index: int, lexicon: Lexicon) -> bool:
     """Return True where "Mary's" is followed by a thing ("Mary's cup"), not a verb."""
     lowers = [w.lower for w in words]
     match = longest_at(lowers, index, lexicon)
+    if match is None and index + 1 < len(lowers) and lowers[index + 1] in COPULAS | {"'s"}:
+        # "Mary's glasses are on the nightstand": a kind the robot has no word for yet
+        return lowers[index].isalpha() and verb_action(lowers[index]) is None and (
+            lowers[index] not in COPULAS
+        )
     if match is None:
         index += 1
         match = longest_at(lowers, index, lexicon) if index < len(lowers) else None

@@ -17,6 +17,7 @@ from chatbot.nlu.statements import Statement, Told
 from kb.facts import Fact, Pred
 from kb.frames import SPEAKER, Frame
 from kb.lexicon import Sense
+from kb.lexicon_words import PLURALS_OF_THEIR_OWN
 from kb.snapshot import Entity, KnowledgeSnapshot, Source
 from kb.store import KnowledgeBase
 
@@ -193,7 +194,8 @@ def _learn_thing(
     what = _thing_words(kb, told, owner if place is not None else None, len(ids))
     if earlier:
         what = "they" if len(ids) > 1 else "it"
-    verb = "are" if len(ids) > 1 else "is"
+    # "the towels are", and "Mary's glasses are" though they are one thing
+    verb = "are" if len(ids) > 1 or thing.sense.name in PLURALS_OF_THEIR_OWN else "is"
     about = thing.sense.name
     if place is None:
         said = f"{what} {verb} {_owner_words(kb, owner)}"

@@ -29,3 +29,16 @@ def test_two_things_next_to_the_tasks_go_where_they_go(dialogue: Dialogue) -> No
     reply = dialogue.handle("and two cups next to them")
     assert [(f.object, f.goal) for f in reply.frames] == [("bowl", "kitchen_table"),
                                                           ("cup", "kitchen_table")]
+
+
+def test_a_taste_said_of_a_person_is_a_quality_of_their_part(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Alex an orange and Mary an apple")
+    reply = dialogue.handle("he likes the small ones")
+    sizes = {f.goal: [m.value for m in f.modifiers if m.attr.value == "size"] for f in reply.frames}
+    assert sizes == {"alex": ["small"], "mary": []}
+
+
+def test_a_plural_of_its_own_is_its_own_kind(dialogue: Dialogue) -> None:
+    dialogue.handle("Mary's glasses are on the nightstand.")
+    reply = dialogue.handle("Take them to her.")
+    assert [(f.object, f.goal) for f in reply.frames] == [("glasses", "mary")]
