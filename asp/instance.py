@@ -26,9 +26,10 @@ ESTIMATE_FROM = 3
 def deliveries(problem: Problem) -> int:
     """Return how many things must end up held by people or on a given piece of
     furniture: the requirements whose candidates are all things held by one person
-    (every candidate needed, or any N of them, as in "give Alex a book"), or things on
-    one place ("put the cup on the table", "put five pepsis on the dining table"),
-    which the lower bound of control.lp counts."""
+    (every candidate needed, or any N of them, as in "give Alex a book"), things on
+    one place ("put the cup on the table", "put five pepsis on the dining table"), or
+    things into one room ("bring five pepsis to the living room"), which the lower
+    bound of control.lp counts."""
     return sum(_delivered(requirement) for requirement in problem.requirements)
 
 
@@ -47,12 +48,15 @@ def _delivered(requirement: Requirement) -> int:
         return requirement.count
     # "put five pepsis on the dining table": five things onto one place (the bound
     # counts them as deliveries to it), as "put the cup on the table" is one
-    places = {
-        c.args[1] if isinstance(c, Fact) and c.pred is Pred.IS_PLACED else None
-        for c in requirement.candidates
-    }
-    if len(places) == 1 and None not in places:
-        return requirement.count
+    # "bring five pepsis to the living room": five things into one room, each put
+    # down on a placement there (the bound counts them as deliveries to the room)
+    for pred in (Pred.IS_PLACED, Pred.IN_ROOM):
+        places = {
+            c.args[1] if isinstance(c, Fact) and c.pred is pred and c.args[0] != ROBOT else None
+            for c in requirement.candidates
+        }
+        if len(places) == 1 and None not in places:
+            return requirement.count
     return 0
 
 

@@ -29,6 +29,7 @@ from asp.initial_state import Problem
 from asp.instance import deliveries, estimates, instance_facts, more_bound
 from asp.plan_steps import plan_steps
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
+from asp.said_order import in_said_order, out_of_said_order
 from asp.serial import configure, goal_by_goal_first, one_goal_at_a_time
 from asp.trips import door_by_door
 
@@ -97,6 +98,8 @@ class Search:
         self.bounded: set[int] = set()
         """The horizons whose lower bound (bound_parts) is grounded."""
         self.optimal = True
+        self.cost: list[int] = []
+        """The optimisation cost of the last model solve() found."""
         # Room to room, the first plan found is one of fewest steps; the solver goes on
         # to the one that passes the fewest doors (models=0: until proved optimal).
         models = "--models=0" if self.room_travel else "--models=1"
@@ -125,7 +128,7 @@ class Search:
             self.ctl.assign_external(query, True)
             outcome = self.solve(self.exact_conflicts)
             if isinstance(outcome, list):
-                return self.solved(outcome)
+                return self.solved(outcome, step_by_step=True)
             if outcome is None:
                 return self.stopped()
             self.ctl.release_external(query)
@@ -266,6 +269,7 @@ class Search:
         def on_model(model: clingo.Model) -> None:
             # each model is better than the one before: keep the last
             found[:] = model.symbols(shown=True)
+            self.cost = list(model.cost)
 
         configure(self.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
         began = self.planner.clock()
@@ -312,7 +316,29 @@ class Search:
             for a in self.ctl.symbolic_atoms.by_signature("reach", 1)
         )
 
-    def solved(self, shown: list[clingo.Symbol]) -> PlanResult:
+    def solved(self, shown: list[clingo.Symbol], step_by_step: bool = False) -> PlanResult:
+        """Return the plan of the model ``shown``; ``step_by_step`` (a model of the
+        horizon searched), one no longer in the order said instead where that is
+        another (asp/said_order.py)."""
+        steps = self.steps_of(shown)
+        if isinstance(steps, str):
+            return self.result(PlanStatus.ERROR, explanation=steps)
+        if step_by_step and out_of_said_order(self.problem, steps):
+            first = self.cost, self.optimal
+            ordered = in_said_order(self, self.problem)
+            in_order = self.steps_of(ordered) if ordered is not None else ""
+            # no longer door by door either (room to room the solver counts trips first)
+            if isinstance(in_order, tuple) and len(in_order) <= len(steps):
+                steps = in_order
+            else:
+                self.cost, self.optimal = first
+        found = self.result(PlanStatus.SOLVED, steps=steps)
+        if self.room_travel and self.planner.prove and self.optimal:
+            return self.prove(found)
+        return found
+
+    def steps_of(self, shown: list[clingo.Symbol]) -> tuple[PlanStep, ...] | str:
+        """Return the steps of the model ``shown``, door by door, or why they are none."""
         occurs = sorted(
             (s.arguments[1].number, symbols.symbol_action(s.arguments[0]))
             for s in shown
@@ -320,13 +346,7 @@ class Search:
         )
         if self.room_travel:
             occurs = door_by_door(self.problem, occurs)
-        steps = plan_steps(self.problem, self.planner.actions, occurs)
-        if isinstance(steps, str):
-            return self.result(PlanStatus.ERROR, explanation=steps)
-        found = self.result(PlanStatus.SOLVED, steps=steps)
-        if self.room_travel and self.planner.prove and self.optimal:
-            return self.prove(found)
-        return found
+        return plan_steps(self.problem, self.planner.actions, occurs)
 
     def prove(self, found: PlanResult) -> PlanResult:
         """Return ``found`` proved shortest door by door, or the shorter plan found.

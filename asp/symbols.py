@@ -46,8 +46,8 @@ def atom_symbol(atom: Atom) -> Symbol:
 
 
 INPUTS = frozenset(
-    {"fact", "holds", "dom", "can", "goal", "cand", "order", "twin", "hop", "dist", "estimate",
-     "start_bound", "room_travel", "route", "waypoint", "after_waypoints"}
+    {"fact", "holds", "dom", "can", "goal", "cand", "order", "said", "twin", "hop", "dist",
+     "estimate", "start_bound", "room_travel", "route", "waypoint", "after_waypoints"}
 )
 """The encoding's input predicates (see asp/encoding.py)."""
 

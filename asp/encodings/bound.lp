@@ -20,7 +20,8 @@ robot_room_goal(R) :- goal(K,1), cand(K,inRoom(robot,R)), 1 = #count { F : cand(
 robot_near_goal(L) :- goal(K,1), cand(K,isNear(robot,L)), 1 = #count { F : cand(K,F) }.
 grippers(N) :- N = #count { G : dom(gripper,G) }, N > 0.
 % loads at most: every delivery and every thing of a choice, one hand each
-most_loads(M) :- M = #sum { 1,X,H : needed(X,H); 1,X,L : needed_on(X,L); N,K : chooser(K,_), goal(K,N) }.
+most_loads(M) :- M = #sum { 1,X,H : needed(X,H); 1,X,L : needed_on(X,L); 1,X,R : needed_in(X,R);
+    N,K : chooser(K,_), goal(K,N) }.
 
 #program bound_state(t).
 % A thing to find that is on no place and in no hand is only assumed: it must be
@@ -70,6 +71,7 @@ lb(t,moveTo,second_choice) :- two_choice_stops(t).
 % room: that moveIn may be the way in.)
 stand_room(R,t) :- stand(L,t), fixed_room(L,R).
 stand_room(R,t) :- stand(H,t), dom(human,H), holds(inRoom(H,R),t).
+stand_room(R,t) :- stand(R,t), dom(room,R).
 stand_room(R,t) :- search_at(_,L,t), fixed_room(L,R).
 stand_room(R,t) :- choice_place(_,L,t), fixed_room(L,R).
 roomless_stand(t) :- stand(H,t), dom(human,H), not holds(inRoom(H,_),t).
@@ -113,8 +115,10 @@ drop(L,t) :- estimate_at(t), robot_near_goal(L).
 may_pick(L,t) :- pick_place(L,t).
 may_pick(L,t) :- search_at(_,L,t).
 shared_stop(t) :- drop(L,t), may_pick(L,t).
+shared_stop(t) :- drop(R,t), dom(room,R), goal_spot(L,R), may_pick(L,t).
 at_pick(t) :- holds(isNear(robot,L),t), may_pick(L,t).
 at_drop(t) :- holds(isNear(robot,L),t), drop(L,t).
+at_drop(t) :- drop(R,t), at_spot(R,t).
 % the I-th load (of G things) to pick up, and to hand over; the first may be done
 % where the robot stands
 pick_load(I,t) :- lower(t), grippers(N), most_loads(M), I = 1..M,
@@ -134,7 +138,7 @@ bterm(t,pick(places),1,search) :- object_search(t).
 bterm(t,pick(places),1,second) :- two_choice_stops(t).
 bterm(t,drop(loads),1,I) :- drop_load(I,t).
 bterm(t,drop(loads),-1,here) :- drop_load(1,t), at_drop(t).
-bterm(t,drop(places),1,L) :- drop(L,t), not holds(isNear(robot,L),t).
+bterm(t,drop(places),1,L) :- drop(L,t), not holds(isNear(robot,L),t), not at_spot(L,t).
 bterm(t,person_search,1,extra_stop) :- extra_stop(t).
 
 #program bound_base.

@@ -88,7 +88,7 @@ place_goal(O) :- cand(_,isPlaced(O,_)).
 place_goal(O) :- cand(_,inRoom(O,_)).
 
 % A lower bound on the steps still needed at t, for deliveries to people (and puts on
-% furniture) where every candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
+% furniture, or into a room) where every candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
 % not after trying every order of the deliveries). Each term counts one kind of
 % action the rest of any plan must contain, so the sum never overestimates:
 % a give per item still to deliver, a pickup per item not in hand, a findObj per
@@ -109,6 +109,10 @@ needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
 % A put ("put the cup on the kitchen table") counts as a delivery to that table: a
 % pickup, a putdown (counted as the give), a stand there and a trip to its room.
 needed_on(X,L) :- all_needed(K), cand(K,isPlaced(X,L)), dom(furniture,L).
+% A thing to bring into a room ("bring five pepsis to the living room") is put down
+% on a placement there (its goal spot): a delivery to the room, as a put is to a table.
+needed_in(X,R) :- all_needed(K), cand(K,inRoom(X,R)), dom(object,X), dom(room,R).
+goal_spot(L,R) :- needed_in(_,R), fixed_room(L,R), fact(placement(L)).
 % A choice ("give Alex a book": any N of the candidates) for one person: N gives and
 % N pickups at least, whichever items they are.
 given_cand(K,isHeld(X,H)) :- cand(K,isHeld(X,H)), dom(human,H).
@@ -119,7 +123,13 @@ chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), cand(K,isHeld(_
 #program state(t).
 estimate_at(t) :- estimate.
 todo(X,H,t) :- estimate_at(t), needed(X,H), not holds(isHeld(X,H),t).
-todo(X,L,t) :- estimate_at(t), needed_on(X,L), not holds(isPlaced(X,L),t).
+% A thing only assumed at its goal spot may be met by looking (findObj) alone: a
+% look it needs at least, nothing more.
+found_there(X,L,t) :- estimate_at(t), needed_on(X,L), holds(assume(isPlaced(X,L)),t).
+found_there(X,R,t) :- estimate_at(t), needed_in(X,R), holds(assume(isPlaced(X,L)),t),
+    goal_spot(L,R).
+todo(X,L,t) :- estimate_at(t), needed_on(X,L), not holds(isPlaced(X,L),t), not found_there(X,L,t).
+todo(X,R,t) :- estimate_at(t), needed_in(X,R), not holds(inRoom(X,R),t), not found_there(X,R,t).
 carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
 choice_given(K,N-D,t) :- estimate_at(t), chooser(K,H), goal(K,N),
     D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t) }, D < N.
@@ -130,21 +140,28 @@ choice_left(K,G,G-C,t) :- choice_given(K,G,t), choice_carried(K,C,t), C <= G.
 choice_left(K,G,0,t) :- choice_given(K,G,t), choice_carried(K,C,t), C > G.
 wants(H,t) :- todo(_,H,t).
 wants(H,t) :- choice_left(K,_,_,t), chooser(K,H).
+% A room things go into is a stop (a moveTo to any goal spot there) that the robot
+% has made already if it stands at one. (The rules below take rooms in beside people
+% and tables as literals and rules of their own: for a problem with no room to fill
+% they ground to the very program they did before, and the solver's choices stay.)
+at_spot(R,t) :- wants(R,t), dom(room,R), holds(isNear(robot,L),t), goal_spot(L,R).
 seen_at(X,L,t) :- todo(X,_,t), not carried(X,t), holds(isPlaced(X,L),t).
 unseen(X,t) :- todo(X,_,t), not carried(X,t), not seen_at(X,_,t).
 stand(L,t) :- seen_at(X,L,t).
 stand(H,t) :- wants(H,t).
 enter(R,t) :- seen_at(_,L,t), fixed_room(L,R).
 enter(R,t) :- wants(H,t), holds(inRoom(H,R),t).
+enter(R,t) :- wants(R,t), dom(room,R).
 lower(t) :- estimate_at(t).
 lb(t,give,X) :- todo(X,_,t).
 lb(t,pickup,X) :- todo(X,_,t), not carried(X,t).
 lb(t,find,X) :- unseen(X,t).
-lb(t,moveTo,L) :- stand(L,t), not holds(isNear(robot,L),t).
+lb(t,find,X) :- found_there(X,_,t).
+lb(t,moveTo,L) :- stand(L,t), not holds(isNear(robot,L),t), not at_spot(L,t).
 % A person nobody has seen yet must be found (only findPerson puts a person in a
 % room), and something must be looked for from a place it is assumed at: if none of
 % those places is already a place to stand at, that is one more moveTo at least.
-unlocated(H,t) :- wants(H,t), not holds(inRoom(H,_),t).
+unlocated(H,t) :- wants(H,t), not holds(inRoom(H,_),t), not dom(room,H).
 lb(t,findPerson,H) :- unlocated(H,t).
 search_at(X,L,t) :- unseen(X,t), holds(assume(isPlaced(X,L)),t).
 search_at(H,L,t) :- unlocated(H,t), holds(assume(isNear(H,L)),t).
@@ -152,6 +169,7 @@ search_covered(X,t) :- search_at(X,L,t), stand(L,t).
 search_covered(X,t) :- search_at(X,L,t), holds(isNear(robot,L),t).
 lb(t,moveTo,search) :- search_at(X,_,t), not search_covered(X,t).
 person_room(H,R,t) :- todo(_,H,t), holds(inRoom(H,R),t).
+person_room(R,R,t) :- todo(_,R,t), dom(room,R).
 person_room(H,R,t) :- todo(_,H,t), not holds(inRoom(H,_),t), holds(assume(isNear(H,L)),t), fixed_room(L,R).
 item_room(X,R,t) :- seen_at(X,L,t), fixed_room(L,R).
 item_room(X,R,t) :- unseen(X,t), holds(assume(isPlaced(X,L)),t), fixed_room(L,R).
@@ -199,6 +217,7 @@ handovers(C,t) :- lower(t), one_gripper,
                G,K,give : choice_left(K,G,_,t); P,K,pickup : choice_left(K,_,P,t) }.
 stands_now(t) :- holds(isNear(robot,L),t), pick_place(L,t).
 stands_now(t) :- carried(X,t), todo(X,H,t), holds(isNear(robot,H),t).
+stands_now(t) :- carried(X,t), todo(X,R,t), at_spot(R,t).
 stands_now(t) :- choice_left(K,_,_,t), chooser(K,H), cand(K,isHeld(X,H)),
     holds(isHeld(X,robot),t), holds(isNear(robot,H),t).
 alternate(C-1,t) :- handovers(C,t), C > 0, stands_now(t).
@@ -215,6 +234,7 @@ found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L)
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
 % (Not with a put still to do: the next pickup may be at the table just put on.)
 put_left(t) :- todo(_,L,t), dom(furniture,L).
+put_left(t) :- todo(_,R,t), dom(room,R).
 variant(t,one) :- lower(t), one_gripper, not put_left(t).
 bterm(t,alternation,M,alternate) :- alternate(M,t).
 bterm(t,alternation,1,extra_stop) :- extra_stop(t).

@@ -10,6 +10,7 @@ from asp_worlds import fact, two_rooms
 from test_minimality import shortest_length
 
 from asp.initial_state import Problem
+from asp.instance import deliveries
 from asp.planner import Planner
 from asp.request import problem_for
 from asp.search import Search
@@ -92,3 +93,26 @@ def test_a_choice_of_things_on_two_places_counts_a_stop_at_each(room_travel_from
                       modifiers=(Modifier(Attr.NUMBER, "cup", 2),))]
     problem = problem_for(two_cups, kitchen_things(cups, hands=2))
     assert planned_at_the_bound(problem, room_travel_from)
+
+
+@BOTH
+def test_things_brought_into_a_room_are_counted_as_deliveries_to_it(room_travel_from: int) -> None:
+    on_the_desk = [fact("empty", "hand2")]
+    for thing in ("coke1", "beer1"):
+        on_the_desk += [fact("isPlaced", thing, "desk"), fact("inRoom", thing, "study"),
+                        fact("graspable", thing)]
+    snapshot = two_rooms([("coke1", "coke"), ("beer1", "beer")], on_the_desk)
+    to_the_kitchen = [Frame(Action.BRING, object=t, goal="kitchen") for t in ("coke1", "beer1")]
+    problem = problem_for(to_the_kitchen, snapshot)
+    assert deliveries(problem) == 2
+    assert planned_at_the_bound(problem, room_travel_from)
+
+
+@BOTH
+def test_a_thing_assumed_where_it_is_wanted_counts_only_the_look(room_travel_from: int) -> None:
+    snapshot = two_rooms([("cup1", "cup")], [fact("graspable", "cup1")],
+                         assumptions=[fact("isPlaced", "cup1", "kitchen_table")])
+    cups = [Frame(Action.PUT, object="cup", goal="kitchen_table")]
+    problem = problem_for(cups, snapshot)
+    # into the kitchen, to the table, a look: no pickup and no putdown
+    assert bound_at_start(problem, room_travel_from) <= 3 == shortest_length(problem)
