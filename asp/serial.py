@@ -45,13 +45,26 @@ another, and step by step finds the shortest plan in a fraction of a second
 (benchmarks/plan_bench.py), where one goal at a time made them up to 5 steps longer."""
 
 
+ANYTIME_TASKS_FROM = 3
+"""Goal rows other than where the robot ends (deliveries and finds) from which, with two
+grippers or more, the goals are reached one more at a time from the start too. A
+find is a stop of its own to order among the others: on the dev seeds of
+benchmarks/hard_plan_bench.py step by step found no plan within its conflicts on
+any of the three such problems below ANYTIME_FROM (three deliveries, with a find or
+without), and the cut search cost about half their time; the plans came out as
+long, or shorter."""
+
+
 def goal_by_goal_first(problem: Problem) -> bool:
-    """Return whether step by step has too many orders of the deliveries to rule out
-    (see ANYTIME_FROM)."""
+    """Return whether step by step has too many orders of the goals to rule out (see
+    ANYTIME_FROM and ANYTIME_TASKS_FROM)."""
     hands = len(problem.domains.get(Kind.GRIPPER, ()))
     # (things of one goal row are twins, one order of them as good as any: "put five
     # pepsis on the table" is one row, and goal by goal could not split it)
-    return delivery_rows(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0)
+    if delivery_rows(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0):
+        return True
+    tasks = sum(1 for r in problem.requirements if not robot_goal(r.candidates))
+    return hands >= 2 and tasks >= ANYTIME_TASKS_FROM
 
 
 class Horizons(Protocol):

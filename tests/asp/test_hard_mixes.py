@@ -16,6 +16,7 @@ from test_minimality import cups_world, shortest_length
 
 from asp.planner import Planner
 from asp.request import problem_for
+from asp.serial import goal_by_goal_first
 from kb.frames import Action, Frame
 from kb.snapshot import Belief, Entity, KnowledgeSnapshot
 
@@ -99,3 +100,16 @@ def test_four_deliveries_with_two_hands_get_the_same_plan_on_every_run() -> None
     problem = problem_for(FOUR_DELIVERIES, two_hands_and_a_beer(cups_world()))
     plans = {tuple(map(str, Planner().plan(problem).steps)) for _ in range(3)}
     assert len(plans) == 1
+
+
+THREE_DELIVERIES = FOUR_DELIVERIES[:3]
+
+
+def test_three_deliveries_with_two_hands_are_reached_goal_by_goal_from_the_start() -> None:
+    problem = problem_for(THREE_DELIVERIES, two_hands_and_a_beer(cups_world()))
+    assert goal_by_goal_first(problem)
+
+
+def test_three_deliveries_with_one_hand_are_searched_step_by_step_first() -> None:
+    problem = problem_for(THREE_DELIVERIES, cups_world())
+    assert not goal_by_goal_first(problem)
