@@ -136,6 +136,8 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
         return False  # "living" of "living room" tagged VERB
     if inside_relative(sentence, word):
         return False  # "the cup that I left on the table"
+    if is_report(sentence, word):
+        return False  # "Mary left her book on my desk(, take it to her)"
     base = word.deprel.split(":")[0]
     if word.upos == "VERB":
         return base not in ("amod", "compound") or has_core_child(sentence, word)
@@ -145,6 +147,15 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
     # "... and bring it to me" with "bring" tagged a noun and hung on the first verb:
     # an action word the lexicon does not know as a thing, where a clause starts
     return lexicon.sense(word.text) is None and starts_clause(sentence, word)
+
+
+def is_report(sentence: Sentence, verb: Word) -> bool:
+    """Return True for a verb that tells what someone did: finite, in the past, with a
+    subject of its own ("Mary *left* her book on my desk", "I *put* my keys somewhere").
+    A command has no subject and is never in the past."""
+    feats = verb.feats.split("|")
+    past = "Tense=Past" in feats and "VerbForm=Fin" in feats
+    return past and any(c.deprel.startswith("nsubj") for c in sentence.children(verb.id))
 
 
 def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]:

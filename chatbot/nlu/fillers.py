@@ -65,15 +65,43 @@ _LAST_SENTENCE = re.compile(
     re.IGNORECASE)
 
 
+# hedges inside a request asked as a question: "could you maybe bring me an apple",
+# "can you possibly find Mary", "would you kindly ..." (the request stays)
+_HEDGE = re.compile(
+    r"\b((?:could|can|would|will)\s+you)\s+(?:maybe|perhaps|possibly|kindly|just|please)"
+    r"(?:\s+(?:maybe|perhaps|possibly|kindly|just|please))*\b", re.IGNORECASE)
+# faces typed in chat: ":)", ":-(", ";)", ":D", "<3", "xD"
+_EMOTICON = re.compile(
+    r"(?<![:;=])(?:[:;=][\-o']?[()\[\]DPp/\\|*]+|(?<!\w)(?:<3+|xD+|XD+))(?=\s|$)")
+# well-wishing said as a sentence of its own: "Hope you're well!", "I hope you are having
+# a good day.", "Hope all is well :)", "Nice to see you."
+_WELL_WISHING = re.compile(
+    r"(?:^|(?<=[.!?]\s))(?:I\s+)?hope\s+(?:you(?:'re|\s+are)|you\s+(?:had|have|slept|enjoyed|got)|all(?:'s|\s+is)|"
+    r"your\s+(?:day|morning|evening)|it(?:'s|\s+is)|everything(?:'s|\s+is))\b[^.!?,]*"
+    r"(?:[.!?,]+\s*|$)|(?:^|(?<=[.!?]\s))(?:nice|good|great)\s+to\s+see\s+you[^.!?,]*"
+    r"(?:[.!?,]+\s*|$)", re.IGNORECASE)
+
+
 def without_fillers(text: str) -> str:
     """Return ``text`` without the words that ask nothing; ``text`` itself where nothing
     would be left ("ok", "thanks in advance" said alone are the whole turn)."""
-    plain = _HESITATION_ANYWHERE.sub(" ", text)
+    plain = _EMOTICON.sub(_end_of_face, text)
+    plain = _HESITATION_ANYWHERE.sub(" ", plain)
+    plain = _HEDGE.sub(r"\1", plain)
     plain = _BETWEEN_COMMAS.sub(",", plain)
     plain = _LEADING.sub("", plain.strip())
     plain = _SENTENCE_OPENING.sub("", plain)
+    plain = _WELL_WISHING.sub("", plain)
+    plain = _LEADING.sub("", plain.strip())  # "Hi! Hope you're well. Could you ..."
     plain = _CLOSING.sub("", _LAST_SENTENCE.sub("", plain))
     plain = " ".join(plain.split()).lstrip(",;:-.! ")
     if not any(ch.isalpha() for ch in plain):
         return text
     return plain[0].upper() + plain[1:] if text[:1].isupper() else plain
+
+
+def _end_of_face(match: re.Match[str]) -> str:
+    """Return what a face stands for: the end of a sentence where a new one starts
+    after it ("Hope you're well :) Could you ..."), else a space."""
+    rest = match.string[match.end():].lstrip()
+    return ". " if rest[:1].isupper() else " "

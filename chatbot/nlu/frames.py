@@ -305,6 +305,8 @@ def _roles(clause: Clause) -> Draft:
             recipient = indirect[0]
         elif len(core) >= 2 and is_personal(core[0].mention):
             recipient = core[0]  # "give Mary two apples" with Mary parsed as obj
+        elif len(core) == 1 and core[0].mention.kind is MentionKind.SPEAKER and not cased:
+            recipient = core[0]  # "can you bring me": for the speaker, the thing unsaid
         said_for = [a for a in cased if _case_kind(a) in ("to", "for") and is_personal(a.mention)]
         people = [a for a in (recipient, *indirect[1:]) if a is not None]
         people += [a for a in joined_people(clause, [*people, *said_for]) if a not in people]

@@ -11,6 +11,7 @@ import re
 from collections.abc import Mapping
 from types import MappingProxyType
 
+from chatbot.nlu.dislocation import with_topic_in_place
 from chatbot.nlu.fillers import without_fillers
 from kb.lexicon_words import VERBS
 
@@ -66,12 +67,18 @@ _IDIOMS = (
     # a quick visit: "swing by the kitchen", "pop over to the study", "nip into the
     # bedroom"; only right before the word of motion, as "pop the apple on the counter"
     # puts it there
+    # a thing sent quickly: "pop a cup over to Alex", "run this up to James", "whip the
+    # remote across to me": bring it (the quick verb before the thing, not a visit)
+    (re.compile(rf"\b(?:{_QUICK_MOVES}|whip|shoot|send)\s+(?!(?:over|by|past|round|around|into"
+                r"|across|down|up|back|to|in|off)\b)((?:[\w']+\s+){1,4}?)(?:over|across|round"
+                r"|along|down|up)\s+to\b", re.IGNORECASE), r"bring \1to"),
     (re.compile(rf"\b(?:{_QUICK_MOVES})\s+(?:by|past|round|around)\b", re.IGNORECASE), "go to"),
     (re.compile(rf"\b(?:{_QUICK_MOVES})(?=\s+(?:over|into|in\s+to|across|down|up|back|to)\b)",
                 re.IGNORECASE), "go"),
     # "go stand by the fridge", read with "stand" a thing: where to wait
-    (re.compile(r"\b(go(?:\s+over)?)(\s+and)?\s+(?:stand|hang\s+around|hang\s+out)\b",
-                re.IGNORECASE), r"\1\2 wait"),
+    # and "go wait at the table", read with "go wait" one unknown verb: with its "and"
+    (re.compile(r"\b(go(?:\s+over)?)(?:\s+and)?\s+(?:stand|hang\s+around|hang\s+out|wait|stay)\b",
+                re.IGNORECASE), r"\1 and wait"),
     # "come (and) stand next to me": coming is being there already
     (re.compile(r"\bcome(?:\s+over)?(?:\s+and)?\s+(?:stand|wait|stay|hang\s+around)\b",
                 re.IGNORECASE), "come"),
@@ -112,6 +119,18 @@ _IDIOMS = (
     # checking whether a thing or a person is there is looking for them: "look if there
     # is a cup", "see if there are any apples on the counter", "check if Mary is in the
     # bedroom"
+    # asking where a thing went is asking where it is: "where'd the charger go", "where
+    # has my phone got to", "where did I leave my keys" (the models read "go" as the task)
+    (re.compile(r"\bwhere(?:'d|\s+did|'s|\s+has|\s+have|'ve)\s+(.+?)\s+(?:go|gone|got\s+to|"
+                r"gotten\s+to|get\s+to|disappear(?:ed)?(?:\s+to)?|vanish(?:ed)?(?:\s+to)?)"
+                r"(?=[?.!]*\s*$)", re.IGNORECASE), r"where is \1"),
+    (re.compile(r"\bwhere\s+(?:did|have|'ve)\s+(?:I|we)\s+(?:leave|left|put|drop|dropped)\s+"
+                r"(.+?)(?=[?.!]*\s*$)", re.IGNORECASE), r"where is \1"),
+    # trying is doing: "see if you can find a bowl", "try to find Mary", "try and get
+    # the remote" (the models read "see" or "try" as the task)
+    (re.compile(r"\b(?:see|check)\s+(?:if|whether)\s+you\s+(?:can|could)\s+(?=[a-z]+\b)",
+                re.IGNORECASE), ""),
+    (re.compile(r"\btry\s+(?:to|and)\s+(?=[a-z]+\b)", re.IGNORECASE), ""),
     (re.compile(r"\b(?:look|see|check|find\s+out)(?:\s+and\s+see)?\s+(?:if|whether)\s+"
                 r"there(?:'s|\s+is|\s+are)\s+(?:(an?|some|any)\s+)?", re.IGNORECASE),
      lambda m: f"look for {m.group(1) or 'a'} "),
@@ -254,7 +273,7 @@ _VERB_BEFORE_NAME = re.compile(r"(?:^|(?<=[.!?]\s))([A-Z][a-z]+)(?=\s+[A-Z][a-z]
 
 def in_plain_words(text: str) -> str:
     """Return ``text`` with each idiom in its plain phrasing."""
-    plain = _BARE_CONTRACTION.sub(_with_apostrophe, without_fillers(text))
+    plain = _BARE_CONTRACTION.sub(_with_apostrophe, with_topic_in_place(without_fillers(text)))
     plain = _ID_BEFORE_VERB.sub("I'd", plain)
     for pattern, phrasing in _IDIOMS:
         plain = pattern.sub(phrasing, plain)

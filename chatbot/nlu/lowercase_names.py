@@ -16,15 +16,20 @@ from __future__ import annotations
 import re
 
 from chatbot.nlu.spelling import nearest_word
+from chatbot.nlu.statement_words import RELATIONS
 from kb.lexicon import Lexicon
 
 _PERSON_VERBS = r"meet|join|visit|greet|approach|find|locate|look\s+for|search\s+for"
 _HANDING_VERBS = r"give|hand|pass|bring|take|get|fetch|offer"
 _PLACE_NEXT = r"in|at|on|near|by|beside|next|and|,|\.|$"
 _THING_NEXT = r"a|an|the|some|my|his|her|their|your|one|two|three|four|another|this|that"
+_KIN = "|".join(sorted(RELATIONS, key=len, reverse=True))
+_SAID_OF = r"is|was|'s|wants|needs|would|has|and|who|in|at|on"
 _CANDIDATE = (
     rf"\b(?P<verb>{_PERSON_VERBS})\s+(?P<name>[a-z]{{3,}})(?=\s*(?:{_PLACE_NEXT})\b|\s*[,.]|\s*$)"
     rf"|\b(?P<hverb>{_HANDING_VERBS})\s+(?P<hname>[a-z]{{3,}})(?=\s+(?:{_THING_NEXT})\b)"
+    # "my friend tom is on the sofa": who someone is to the speaker, then their name
+    rf"|\b(?:my|our|your)\s+(?:{_KIN})\s+(?P<kname>[a-z]{{3,}})(?=\s+(?:{_SAID_OF})\b|\s*[,.]|\s*$)"
 )
 _PATTERN = re.compile(_CANDIDATE)
 _NOT_NAMES = frozenset(
@@ -44,11 +49,11 @@ def with_names_capitalised(text: str, lexicon: Lexicon) -> str:
 
 
 def _capitalised(match: re.Match[str], lexicon: Lexicon) -> str:
-    name = match.group("name") or match.group("hname")
+    group = next(g for g in ("name", "hname", "kname") if match.group(g))
+    name = match.group(group)
     if not _could_be_a_name(name, lexicon):
         return match.group(0)
-    start = match.start("name") if match.group("name") else match.start("hname")
-    offset = start - match.start()
+    offset = match.start(group) - match.start()
     said = match.group(0)
     return said[:offset] + name.capitalize() + said[offset + len(name):]
 

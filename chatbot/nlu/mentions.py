@@ -226,8 +226,13 @@ def _inside(sentence: Sentence, word: Word, head: Word) -> bool:
             return True
         current = sentence.word(current.head)
         seen += 1
-    # "living" parsed as the head of "room": a left neighbour that governs the head
-    return head.head == word.id and word.upos in ("VERB", "ADJ", "NOUN", "PROPN")
+    # "living" parsed as the head of "room": a left neighbour that governs the head;
+    # never the verb of the command ("put napkins", "I need ten napkins": the verb is
+    # no part of the thing)
+    verb_of_command = verb_action(word.lemma) is not None or (
+        word.upos == "VERB" and word.deprel == "root")
+    return (head.head == word.id and word.upos in ("VERB", "ADJ", "NOUN", "PROPN")
+            and word.id == head.id - 1 and not verb_of_command)
 
 
 def _longest_known(

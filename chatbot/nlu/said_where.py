@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
+from chatbot.nlu.clauses import is_report, lemma_of
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading
 from chatbot.nlu.mentions import Mention, MentionKind, mention_at
@@ -24,7 +25,7 @@ from chatbot.nlu.places import case_words
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.statement_words import RELATIONS
 from kb.frames import Action, Frame
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, verb_action
 
 _WHERE_SOMEONE_IS = frozenset({"in", "at", "by", "near", "next to", "on", "beside", "in front of"})
 _PERSON_PRONOUNS = frozenset({"he", "she", "they"})
@@ -43,13 +44,39 @@ class SaidWhere:
 
 
 def statements_of_place(parse: Parse, lexicon: Lexicon) -> tuple[SaidWhere, ...]:
-    """Return each "<person> is in/on/at <place>" of the parse, in the order said."""
+    """Return each "<person> is in/on/at <place>" of the parse, and each thing someone
+    says was left or put somewhere ("Mary left her book on my desk"), in the order said."""
     return tuple(
         found
         for index, sentence in enumerate(parse.sentences)
         for word in sentence.words
-        if (found := _said_where(sentence, index, word, lexicon)) is not None
+        if (found := _said_where(sentence, index, word, lexicon)
+            or _said_left(sentence, index, word, lexicon)) is not None
     )
+
+
+def _said_left(sentence: Sentence, index: int, verb: Word, lexicon: Lexicon) -> SaidWhere | None:
+    """Return "<someone> left / put <a thing> on <place>" headed by ``verb``: where the
+    thing is now, as "<the thing> is on <place>" says."""
+    if not is_report(sentence, verb) or verb_action(lemma_of(verb)) is not Action.PUT:
+        return None
+    children = sentence.children(verb.id)
+    things = [c for c in children if c.deprel == "obj"]
+    places = [c for c in children
+              if c.deprel.startswith("obl") and case_words(sentence, c) in _WHERE_SOMEONE_IS]
+    if len(things) != 1 or len(places) != 1:
+        return None
+    thing = _thing(mention_at(sentence, things[0], lexicon, index))
+    where = mention_at(sentence, places[0], lexicon, index)
+    if thing is None or where.top not in ("room", "furniture") or where.name is None:
+        return None
+    doer = _subject(sentence, index, children, lexicon)
+    owner = thing.owner
+    if owner is not None and owner.kind is MentionKind.PRONOUN and doer is not None and (
+        doer.kind is not MentionKind.PRONOUN
+    ):
+        thing = replace(thing, owner=doer)  # "Mary left *her* book": Mary's
+    return SaidWhere(thing, where.name, (index, places[0].id))
 
 
 def remember_subjects(said: tuple[SaidWhere, ...], discourse: Discourse) -> None:

@@ -23,7 +23,7 @@ from functools import cache
 from pathlib import Path
 
 from chatbot.nlu.idioms import is_bare_contraction
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, plural_of
 from kb.lexicon_words import AFTER_GO_VERBS, PHRASAL_VERBS, STAY_VERBS, VERBS
 
 VERB_WORDS = frozenset(
@@ -135,7 +135,9 @@ def _nearest(word: str, known: frozenset[str]) -> str | None:
     word), or None if none is that near or two are as near (and neither is ``word``'s
     letters in another order)."""
     most = 2 if len(word) >= TWO_SLIPS_FROM else 1
-    scored = [(slips_between(word, k, most), k) for k in known if len(k) >= MIN_SLIP_LENGTH]
+    # a slip in a plural is one slip from the plural, not from the word ("oragnes")
+    forms = known | _plurals(known)
+    scored = [(slips_between(word, k, most), k) for k in forms if len(k) >= MIN_SLIP_LENGTH]
     near = sorted((slips, k) for slips, k in scored if slips <= most)
     if not near:
         return None
@@ -145,6 +147,11 @@ def _nearest(word: str, known: frozenset[str]) -> str | None:
         # "the", not "tea")
         nearest = [k for k in nearest if sorted(k) == sorted(word)]
     return nearest[0] if len(nearest) == 1 else None
+
+
+@cache
+def _plurals(known: frozenset[str]) -> frozenset[str]:
+    return frozenset(plural_of(k) for k in known)
 
 
 def run_together(word: str, lexicon: Lexicon) -> str | None:

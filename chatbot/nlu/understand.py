@@ -32,6 +32,7 @@ from chatbot.nlu.said_where import (
 )
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, mended_slips, nearest_word
+from chatbot.nlu.verbless_orders import with_verb_supplied
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
     CAPABILITIES,
     Clarify,
@@ -41,6 +42,9 @@ from chatbot.nlu.wording import (  # re-exported: the names callers know them by
 )
 from kb.frames import Action, Frame
 from kb.lexicon import Lexicon
+
+# "the book goes on the bed": a verb that only says where a thing belongs
+_PLACING_VERBS = frozenset({"go", "belong"})
 
 MAX_CHARS = 500
 MAX_WORDS = 80
@@ -147,6 +151,9 @@ class Understander:
         understanding = judge(cleaned, reading)
         if understanding.error is not None:
             discourse.mentions[:] = saved  # a refused command leaves no antecedents
+            verbless = self._as_verbless_order(cleaned, reading, parse, discourse, correcting)
+            if verbless is not None:
+                return verbless
             if not correcting:
                 return self._with_slips_mended(understanding, reading, parse, discourse)
             return understanding
@@ -157,6 +164,24 @@ class Understander:
         )
         unread = (*unread, code) if code else unread
         return replace(understanding, unjudged=unjudged, unread=unread)
+
+    def _as_verbless_order(
+        self, text: str, reading: Reading, parse: Parse, discourse: Discourse,
+        correcting: bool,
+    ) -> Understanding | None:
+        """Return the understanding of ``text`` read with the verb it leaves out ("a
+        bowl, to me" as "bring a bowl to me": verbless_orders.py), where it was read as
+        no order at all and has no verb of its own; None where that does not help."""
+        if not any(p.kind is ProblemKind.NO_ACTION for p in reading.problems):
+            return None
+        if any(w.upos in ("VERB", "AUX") and w.lemma.lower() not in _PLACING_VERBS
+               for s in parse.sentences for w in s.words):
+            return None  # "Mary is in the kitchen" says something; it is no order
+        supplied = with_verb_supplied(text)
+        if supplied is None:
+            return None
+        again = self.understand(supplied, discourse, correcting)
+        return None if again.error is not None else replace(again, text=text)
 
     def _with_slips_read(
         self, text: str, mended: str, slips: tuple[tuple[str, str], ...], discourse: Discourse

@@ -7,6 +7,8 @@ are tried only when a sentence gave no clause at all.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from chatbot.nlu.clauses import REQUEST_VERBS, Clause, clause_at, lemma_of
 from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Sentence, Word
@@ -86,14 +88,15 @@ def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     if not objects or objects[0].mention.kind is MentionKind.SPEAKER:
         return None
     wished_for = () if wisher is None else (Argument(wisher, None, "iobj"),)
+    arguments = _with_wanted_place(clause.arguments)
     return Clause(
         sentence=index,
         verb=root,
         lemma=clause.lemma,
-        action=Action.PUT if _wanted_on_furniture(clause.arguments) else Action.BRING,
+        action=Action.PUT if _wanted_on_furniture(arguments) else Action.BRING,
         particle=None,
         negated=clause.negated,
-        arguments=(*wished_for, *clause.arguments),
+        arguments=(*wished_for, *arguments),
         adverbs=clause.adverbs,
         speaker_subject=speaker,
         request=True,
@@ -130,15 +133,38 @@ def _person_wishing(
     return None
 
 
+def _with_wanted_place(arguments: tuple[Argument, ...]) -> tuple[Argument, ...]:
+    """Return the arguments with the furniture a wished-for thing of no known instance
+    is said on made a place of the wish: "I need *ten napkins on the dining table* (for
+    the party)" with the place hung on the napkins says where they should be, as "I
+    need ten napkins, on the dining table" does; "I need *the* cup on the table" names
+    the cup that is there and stays."""
+    out: list[Argument] = []
+    for argument in arguments:
+        mention = argument.mention
+        unknown_instance = mention.determiner is not Determiner.DEFINITE and (
+            mention.determiner is Determiner.INDEFINITE or mention.number is not None)
+        placed = [p for p in argument.places if _is_put_place(p)]
+        if argument.relation != "obj" or not unknown_instance or len(placed) != 1:
+            out.append(argument)
+            continue
+        kept = tuple(p for p in argument.places if p is not placed[0])
+        out += [replace(argument, places=kept), replace(placed[0], relation="obl")]
+    return tuple(out)
+
+
+def _is_put_place(argument: Argument) -> bool:
+    return (
+        not argument.relative and argument.mention.top == "furniture"
+        and (argument.case or "").split(" ")[0] in _PUT_CASES
+    )
+
+
 def _wanted_on_furniture(arguments: tuple[Argument, ...]) -> bool:
     """Return True for "I need two bowls *on the kitchen table*", "I want the remote *on
     the sofa*": a place on furniture said of the wish, not of the thing, is where the
     thing should be (a put), not where it is."""
-    return any(
-        a.relation == "obl" and not a.relative and a.mention.top == "furniture"
-        and (a.case or "").split(" ")[0] in _PUT_CASES
-        for a in arguments
-    )
+    return any(a.relation == "obl" and _is_put_place(a) for a in arguments)
 
 
 def _where_question(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:

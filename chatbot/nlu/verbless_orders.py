@@ -1,0 +1,78 @@
+"""Orders said with no verb at all, given the verb they leave out.
+
+People bark orders as a list of pieces: "a bowl, to me, now", "for Mary: one banana",
+"three pepsis for me please", "orange on the living room table", "over here, robot!",
+or say where a thing belongs: "the red book goes on the bed". With no action verb the
+clause rules find nothing (verbless.py reads only wishes, needs and where-questions),
+so the text is read once more with the verb the pieces imply:
+- a thing with a recipient ("to me", "for Mary") is a delivery: "bring ...";
+- a thing with a place on or in something is a put: "put ...";
+- "(over) here" alone is "come here".
+Only an utterance that was understood as no order at all is read again, so a command
+with a verb of its own never gets a second one.
+"""
+
+from __future__ import annotations
+
+import re
+
+# Pieces said around a verbless order that change nothing: "now", "please", "thanks".
+_AROUND = re.compile(
+    r"(?:^|[\s,])(?:now|right\s+now|please|pls|plz|thanks|thank\s+you|cheers|quick(?:ly)?)"
+    r"(?=[\s,.!?]*$)", re.IGNORECASE)
+_ROBOT_CALLED = re.compile(r"(?:^|,)\s*(?:hey\s+)?robot\s*(?=[,.!?]|$)", re.IGNORECASE)
+
+# "for Mary: one banana", "to James - a cup": the recipient said first, as a heading
+_RECIPIENT_FIRST = re.compile(
+    r"^\s*((?:for|to)\s+(?:me|us|[A-Za-z]+))\s*[:\-\u2013\u2014,]\s*(.+?)\s*$", re.IGNORECASE)
+# "to me", "for Mary", "to the guest": whom the thing is for
+_RECIPIENT = re.compile(r"\b(?:to|for)\s+(?:me|us|him|her|them|[A-Z][a-z]+|the\s+\w+)\b")
+# "on the table", "in the fridge", "into the box": where the thing is to be
+_PLACEMENT = re.compile(
+    r"\b(?:on|onto|in|into|inside|on\s+top\s+of|next\s+to|beside|under)\s+"
+    r"(?:the|my|your|his|her|our|their|a|this|that)\b", re.IGNORECASE)
+# "the red book goes on the bed", "the cups belong in the cupboard"
+_BELONGS = re.compile(
+    r"^(?P<thing>.+?)\s+(?:goes|go|belongs|belong|should\s+go|needs\s+to\s+go|has\s+to\s+go)"
+    r"\s+(?P<place>(?:on|onto|in|into|inside|under|next\s+to|beside)\s+.+)$", re.IGNORECASE)
+_HERE = re.compile(r"^(?:over\s+|right\s+|come\s+)?here|this\s+way$", re.IGNORECASE)
+
+
+def with_verb_supplied(text: str) -> str | None:
+    """Return the order ``text`` gives with its verb put in ("a bowl, to me" -> "bring
+    a bowl to me"), or None if it says no recipient, place or "here" to tell which."""
+    plain = " ".join(_ROBOT_CALLED.sub("", text).split())
+    sentences = [s for s in re.split(r"(?<=[.!?])\s+", plain) if s.strip(" .!?")]
+    orders = [_order_of(s.strip().rstrip(".!?").strip()) for s in sentences]
+    said = [o for o in orders if o]
+    if len(said) != 1:
+        return None  # nothing to read, or two pieces of two orders: too much to guess
+    return said[0]
+
+
+def _order_of(sentence: str) -> str | None:
+    bare = _AROUND.sub("", sentence).strip(" ,")
+    if not bare:
+        return None
+    if _HERE.fullmatch(bare):
+        return "come here"
+    belongs = _BELONGS.match(bare)
+    if belongs:
+        return f"put {belongs['thing']} {belongs['place']}"
+    first = _RECIPIENT_FIRST.match(bare)
+    if first:
+        preposition, _, whom = first[1].partition(" ")
+        bare = f"{first[2]} {preposition.lower()} {whom}"
+    pieces = " ".join(p.strip() for p in bare.split(",") if p.strip())
+    if _RECIPIENT.search(pieces):
+        return f"bring {_lower_first(pieces)}"
+    if _PLACEMENT.search(pieces):
+        return f"put {_lower_first(pieces)}"
+    return None
+
+
+def _lower_first(words: str) -> str:
+    first, _, rest = words.partition(" ")
+    # "A bowl" opened the sentence; a name ("Mary") keeps its capital
+    lowered = first.lower() if first.lower() in ("a", "an", "the", "one", "some") else first
+    return f"{lowered} {rest}".strip()

@@ -1,0 +1,147 @@
+"""Orders as people say them aloud: pieces with no verb, a thing named before the command,
+chat and hedges around a request, a slip in a plural, a report of where someone left a
+thing, a where-question about a thing that went missing."""
+
+from __future__ import annotations
+
+import pytest
+from nlu_helpers import frames_of, mods, read
+
+from chatbot.nlu.dislocation import with_topic_in_place
+from chatbot.nlu.fillers import without_fillers
+from chatbot.nlu.understand import Understander
+from chatbot.nlu.verbless_orders import with_verb_supplied
+
+
+@pytest.mark.parametrize(
+    ("text", "order"),
+    [
+        ("Robot, two cups, to Mary, quickly.", "bring two cups to Mary"),
+        ("To James: a coke.", "bring a coke to James"),
+        ("an apple for me thanks", "bring an apple for me"),
+        ("the cups on the kitchen table please", "put the cups on the kitchen table"),
+        ("Right here, robot.", "come here"),
+        ("the plates belong in the cupboard", "put the plates in the cupboard"),
+    ],
+)
+def test_a_verbless_order_gets_the_verb_its_pieces_imply(text: str, order: str) -> None:
+    assert with_verb_supplied(text) == order
+
+
+def test_pieces_that_name_no_recipient_or_place_get_no_verb() -> None:
+    assert with_verb_supplied("the kitchen, quickly") is None
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Robot, a cup, to Mary, now.", ("bring", "cup", None, "mary")),
+        ("For James: two apples.", ("bring", "apple", None, "james")),
+        ("a coke on the dining table please", ("put", "coke", None, "dining_table")),
+        ("Here, robot!", ("move", None, None, "speaker")),
+        ("the blue cup goes in the cupboard", ("put", "cup", None, "cupboard")),
+    ],
+)
+def test_a_verbless_order_is_read_as_the_task_it_implies(
+    understander: Understander, text: str, expected: tuple[object, ...]
+) -> None:
+    assert frames_of(understander, text) == [expected]
+
+
+def test_a_statement_with_no_verb_of_an_order_is_no_order(understander: Understander) -> None:
+    assert read(understander, "Mary is in the kitchen").frames == ()
+
+
+@pytest.mark.parametrize(
+    ("text", "plain"),
+    [
+        ("the blue cup, take it to the kitchen", "take the blue cup to the kitchen"),
+        ("My keys, find them please", "find my keys please"),
+        ("The cup is on the table, bring it to me", "The cup is on the table, bring it to me"),
+    ],
+)
+def test_a_thing_named_before_the_command_stands_where_its_pronoun_is(
+    text: str, plain: str
+) -> None:
+    assert with_topic_in_place(text) == plain
+
+
+def test_a_thing_named_before_the_command_is_what_it_acts_on(
+    understander: Understander,
+) -> None:
+    text = "the small green cup, give it to Mary"
+    assert frames_of(understander, text) == [("give", "cup", None, "mary")]
+
+
+@pytest.mark.parametrize(
+    ("text", "plain"),
+    [
+        ("Hello! Hope you are doing fine :) Can you find James?", "Can you find James?"),
+        ("would you perhaps bring me a cup", "would you bring me a cup"),
+        ("I hope you had a nice day. Bring me a coke ;)", "Bring me a coke"),
+    ],
+)
+def test_well_wishing_faces_and_hedges_ask_nothing(text: str, plain: str) -> None:
+    assert without_fillers(text).strip() == plain
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("could you perhaps take a cup to James?", ("bring", "cup", None, "james")),
+        ("check if you can find an apple in the kitchen", ("find", "apple", "kitchen", None)),
+        ("where did the remote go?", ("find", "remote", None, None)),
+        ("where did I leave my cup", ("find", "cup", None, None)),
+        ("nip a coke across to Mary", ("bring", "coke", None, "mary")),
+    ],
+)
+def test_requests_in_chat_words_are_read_as_the_request(
+    understander: Understander, text: str, expected: tuple[object, ...]
+) -> None:
+    understanding = read(understander, text)
+    assert understanding.ok and understanding.unread == (), understanding.to_json()
+    assert frames_of(understander, text) == [expected]
+
+
+def test_a_slip_in_a_plural_is_read_as_the_plural(understander: Understander) -> None:
+    understanding = read(understander, "bring me three bananna")
+    assert understanding.ok
+    assert read(understander, "bring me three bannanas").corrections == (("bannanas", "bananas"),)
+
+
+def test_a_number_before_an_unknown_kind_is_no_part_of_its_name(
+    understander: Understander,
+) -> None:
+    assert frames_of(understander, "put four towels on the sofa") == [
+        ("put", "towel", None, "sofa")
+    ]
+
+
+def test_a_wished_for_thing_on_furniture_is_put_there_whatever_follows(
+    understander: Understander,
+) -> None:
+    text = "I need three cups on the kitchen table for the guests"
+    assert frames_of(understander, text) == [("put", "cup", None, "kitchen_table")]
+
+
+def test_a_report_of_where_someone_left_a_thing_is_where_to_get_it(
+    understander: Understander,
+) -> None:
+    understanding = read(understander, "James left his cup on the sofa, bring it to him")
+    assert understanding.ok, understanding.to_json()
+    (frame,) = understanding.frames
+    assert (frame.action.value, frame.object, frame.source, frame.goal) == (
+        "bring", "cup", "sofa", "james")
+    assert ("owner", "cup", "james") in mods(frame)
+
+
+def test_a_lower_case_name_after_my_friend_is_a_name(understander: Understander) -> None:
+    text = "my cousin ben is in the kitchen, give him a cup"
+    assert frames_of(understander, text) == [
+        ("find", "ben", "kitchen", None), ("give", "cup", None, "ben")
+    ]
+
+
+def test_a_request_naming_only_the_speaker_asks_what(understander: Understander) -> None:
+    understanding = read(understander, "could you fetch me")
+    assert understanding.clarify is not None and understanding.error is None
