@@ -52,7 +52,11 @@ find is a stop of its own to order among the others: on the dev seeds of
 benchmarks/hard_plan_bench.py step by step found no plan within its conflicts on
 any of the three such problems below ANYTIME_FROM (three deliveries, with a find or
 without), and the cut search cost about half their time; the plans came out as
-long, or shorter."""
+long, or shorter. (In a small house step by step proves the shortest plan of such a
+mix in a fraction of a second: ANYTIME_TASKS_ROOMS.)"""
+
+ANYTIME_TASKS_ROOMS = 10
+"""Rooms from which ANYTIME_TASKS_FROM applies."""
 
 
 def goal_by_goal_first(problem: Problem) -> bool:
@@ -64,7 +68,8 @@ def goal_by_goal_first(problem: Problem) -> bool:
     if delivery_rows(problem) >= ANYTIME_FROM + (1 if hands < 2 else 0):
         return True
     tasks = sum(1 for r in problem.requirements if not robot_goal(r.candidates))
-    return hands >= 2 and tasks >= ANYTIME_TASKS_FROM
+    rooms = len(problem.domains.get(Kind.ROOM, ()))
+    return hands >= 2 and tasks >= ANYTIME_TASKS_FROM and rooms >= ANYTIME_TASKS_ROOMS
 
 
 class Horizons(Protocol):

@@ -43,9 +43,9 @@ enter(R,t) :- estimate_at(t), robot_near_goal(L), fixed_room(L,R).
 % A choice ("two of these three apples") still to pick up from is picked up at a
 % place one of its candidates is on (or assumed on): one more stop, unless one of
 % those places is a stop anyway or the robot stands at one.
-choice_place(K,L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), cand(K,isHeld(X,H)),
+choice_place(K,L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
     holds(isPlaced(X,L),t).
-choice_place(K,L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), cand(K,isHeld(X,H)),
+choice_place(K,L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
     holds(assume(isPlaced(X,L)),t).
 pick_place(L,t) :- choice_place(_,L,t).
 visited(L,t) :- stand(L,t).
@@ -54,13 +54,13 @@ visited(L,t) :- estimate_at(t), holds(isNear(robot,L),t).
 % with those of one other place: one stop; else two (no more are counted).
 % (Conditions, not counts: a count's every possible value would be an atom.)
 choice_covered(K,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H),
-    #count { X : cand(K,isHeld(X,H)), holds(isPlaced(X,L),t), visited(L,t);
-             X : cand(K,isHeld(X,H)), holds(assume(isPlaced(X,L)),t), visited(L,t) } >= P.
+    #count { X : choice_cand(K,X,H), holds(isPlaced(X,L),t), visited(L,t);
+             X : choice_cand(K,X,H), holds(assume(isPlaced(X,L)),t), visited(L,t) } >= P.
 one_more_stop(K,t) :- choice_place(K,L2,t), not visited(L2,t), choice_left(K,_,P,t), chooser(K,H),
-    #count { X : cand(K,isHeld(X,H)), holds(isPlaced(X,L),t), visited(L,t);
-             X : cand(K,isHeld(X,H)), holds(assume(isPlaced(X,L)),t), visited(L,t);
-             X : cand(K,isHeld(X,H)), holds(isPlaced(X,L2),t);
-             X : cand(K,isHeld(X,H)), holds(assume(isPlaced(X,L2)),t) } >= P.
+    #count { X : choice_cand(K,X,H), holds(isPlaced(X,L),t), visited(L,t);
+             X : choice_cand(K,X,H), holds(assume(isPlaced(X,L)),t), visited(L,t);
+             X : choice_cand(K,X,H), holds(isPlaced(X,L2),t);
+             X : choice_cand(K,X,H), holds(assume(isPlaced(X,L2)),t) } >= P.
 lb(t,moveTo,search) :- choice_left(K,_,P,t), P > 0, not choice_covered(K,t).
 two_choice_stops(t) :- choice_left(K,_,P,t), P > 0, not choice_covered(K,t), not one_more_stop(K,t).
 lb(t,moveTo,second_choice) :- two_choice_stops(t).

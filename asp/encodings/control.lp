@@ -113,12 +113,19 @@ needed_on(X,L) :- all_needed(K), cand(K,isPlaced(X,L)), dom(furniture,L).
 % on a placement there (its goal spot): a delivery to the room, as a put is to a table.
 needed_in(X,R) :- all_needed(K), cand(K,inRoom(X,R)), dom(object,X), dom(room,R).
 goal_spot(L,R) :- needed_in(_,R), fixed_room(L,R), fact(placement(L)).
-% A choice ("give Alex a book": any N of the candidates) for one person: N gives and
-% N pickups at least, whichever items they are.
-given_cand(K,isHeld(X,H)) :- cand(K,isHeld(X,H)), dom(human,H).
+goal_spot(L,R) :- chooser(_,R), dom(room,R), fixed_room(L,R), fact(placement(L)).
+% A choice ("give Alex a book", "put three cups on the table", "bring two pepsis to
+% the living room": any N of the candidates) for one person, table or room: N gives
+% (or putdowns) and N pickups at least, whichever items they are.
+choice_cand(K,X,H) :- cand(K,isHeld(X,H)), dom(human,H).
+choice_cand(K,X,L) :- cand(K,isPlaced(X,L)), dom(furniture,L).
+choice_cand(K,X,R) :- cand(K,inRoom(X,R)), dom(object,X), dom(room,R).
+given_cand(K,isHeld(X,H)) :- choice_cand(K,X,H), cand(K,isHeld(X,H)).
+given_cand(K,isPlaced(X,L)) :- choice_cand(K,X,L), cand(K,isPlaced(X,L)).
+given_cand(K,inRoom(X,R)) :- choice_cand(K,X,R), cand(K,inRoom(X,R)).
 other_cand(K) :- cand(K,F), not given_cand(K,F).
-chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), cand(K,isHeld(_,H)),
-    1 = #count { H2 : cand(K,isHeld(_,H2)) }.
+chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), choice_cand(K,_,H),
+    1 = #count { H2 : choice_cand(K,_,H2) }.
 
 #program state(t).
 estimate_at(t) :- estimate.
@@ -131,10 +138,16 @@ found_there(X,R,t) :- estimate_at(t), needed_in(X,R), holds(assume(isPlaced(X,L)
 todo(X,L,t) :- estimate_at(t), needed_on(X,L), not holds(isPlaced(X,L),t), not found_there(X,L,t).
 todo(X,R,t) :- estimate_at(t), needed_in(X,R), not holds(inRoom(X,R),t), not found_there(X,R,t).
 carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
+% (a thing only assumed at the table or in the room is met by a look, counted as met)
 choice_given(K,N-D,t) :- estimate_at(t), chooser(K,H), goal(K,N),
-    D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t) }, D < N.
+    D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t);
+                 X : cand(K,isPlaced(X,H)), holds(isPlaced(X,H),t);
+                 X : cand(K,isPlaced(X,H)), holds(assume(isPlaced(X,H)),t);
+                 X : cand(K,inRoom(X,H)), holds(inRoom(X,H),t);
+                 X : cand(K,inRoom(X,H)), holds(assume(isPlaced(X,L)),t), goal_spot(L,H) },
+    D < N.
 choice_carried(K,C,t) :- choice_given(K,_,t), chooser(K,H),
-    C = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,robot),t) }.
+    C = #count { X : choice_cand(K,X,H), holds(isHeld(X,robot),t) }.
 % G gives and P pickups still to do
 choice_left(K,G,G-C,t) :- choice_given(K,G,t), choice_carried(K,C,t), C <= G.
 choice_left(K,G,0,t) :- choice_given(K,G,t), choice_carried(K,C,t), C > G.
@@ -218,15 +231,17 @@ handovers(C,t) :- lower(t), one_gripper,
 stands_now(t) :- holds(isNear(robot,L),t), pick_place(L,t).
 stands_now(t) :- carried(X,t), todo(X,H,t), holds(isNear(robot,H),t).
 stands_now(t) :- carried(X,t), todo(X,R,t), at_spot(R,t).
-stands_now(t) :- choice_left(K,_,_,t), chooser(K,H), cand(K,isHeld(X,H)),
+stands_now(t) :- choice_left(K,_,_,t), chooser(K,H), choice_cand(K,X,H),
     holds(isHeld(X,robot),t), holds(isNear(robot,H),t).
+stands_now(t) :- choice_left(K,_,_,t), chooser(K,R), choice_cand(K,X,R),
+    holds(isHeld(X,robot),t), at_spot(R,t).
 alternate(C-1,t) :- handovers(C,t), C > 0, stands_now(t).
 alternate(C,t) :- handovers(C,t), not stands_now(t).
 % Finding a person takes a stand at a place they are assumed near; unless that can be
 % a place where something is picked up, or where the robot stands now, it is one
 % more stop between the others (one at least, however many people).
 pick_place(L,t) :- seen_at(_,L,t).
-pick_place(L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), cand(K,isHeld(X,H)),
+pick_place(L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
     holds(isPlaced(X,L),t).
 pick_place(L,t) :- unseen(X,t), search_at(X,L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), pick_place(L,t).
@@ -235,6 +250,7 @@ extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
 % (Not with a put still to do: the next pickup may be at the table just put on.)
 put_left(t) :- todo(_,L,t), dom(furniture,L).
 put_left(t) :- todo(_,R,t), dom(room,R).
+put_left(t) :- choice_left(K,_,_,t), chooser(K,L), not dom(human,L).
 variant(t,one) :- lower(t), one_gripper, not put_left(t).
 bterm(t,alternation,M,alternate) :- alternate(M,t).
 bterm(t,alternation,1,extra_stop) :- extra_stop(t).

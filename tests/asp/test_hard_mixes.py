@@ -105,11 +105,38 @@ def test_four_deliveries_with_two_hands_get_the_same_plan_on_every_run() -> None
 THREE_DELIVERIES = FOUR_DELIVERIES[:3]
 
 
-def test_three_deliveries_with_two_hands_are_reached_goal_by_goal_from_the_start() -> None:
-    problem = problem_for(THREE_DELIVERIES, two_hands_and_a_beer(cups_world()))
+def with_rooms(world: KnowledgeSnapshot, count: int) -> KnowledgeSnapshot:
+    """Return ``world`` with a corridor of ``count`` more rooms beyond the garden, and
+    cup2 on a stool at its end instead of on the bench."""
+    entities = dict(world.entities)
+    end = f"hall{count - 1}"
+    entities["stool"] = Entity("stool", "chair")
+    moved = {fact("isPlaced", "cup2", "bench"), fact("inRoom", "cup2", "garden")}
+    beliefs = {b for b in world.beliefs if b.fact not in moved}
+    beliefs |= {Belief(f, 0.0) for f in (fact("isPlaced", "cup2", "stool"),
+                                          fact("inRoom", "cup2", end),
+                                          fact("inRoom", "stool", end),
+                                          fact("placement", "stool"))}
+    for n in range(count):
+        entities[f"hall{n}"] = Entity(f"hall{n}", "room")
+        entities[f"hall_door{n}"] = Entity(f"hall_door{n}", "door")
+        before = "garden" if n == 0 else f"hall{n - 1}"
+        beliefs |= {Belief(fact("door", f"hall_door{n}", before, f"hall{n}"), 0.0),
+                    Belief(fact("open", f"hall_door{n}"), 0.0)}
+    return dataclasses.replace(world, beliefs=frozenset(beliefs),
+                               entities=type(world.entities)(entities))
+
+
+def test_three_deliveries_with_two_hands_in_a_large_house_go_goal_by_goal_from_the_start() -> None:
+    problem = problem_for(THREE_DELIVERIES, with_rooms(two_hands_and_a_beer(cups_world()), 8))
     assert goal_by_goal_first(problem)
 
 
+def test_in_a_small_house_they_are_searched_step_by_step_first() -> None:
+    problem = problem_for(THREE_DELIVERIES, two_hands_and_a_beer(cups_world()))
+    assert not goal_by_goal_first(problem)
+
+
 def test_three_deliveries_with_one_hand_are_searched_step_by_step_first() -> None:
-    problem = problem_for(THREE_DELIVERIES, cups_world())
+    problem = problem_for(THREE_DELIVERIES, with_rooms(cups_world(), 8))
     assert not goal_by_goal_first(problem)

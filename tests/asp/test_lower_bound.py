@@ -116,3 +116,12 @@ def test_a_thing_assumed_where_it_is_wanted_counts_only_the_look(room_travel_fro
     problem = problem_for(cups, snapshot)
     # into the kitchen, to the table, a look: no pickup and no putdown
     assert bound_at_start(problem, room_travel_from) <= 3 == shortest_length(problem)
+
+
+@BOTH
+def test_a_choice_of_things_for_a_table_counts_each_putdown(room_travel_from: int) -> None:
+    cups = [("cup1", "cup", "fridge"), ("cup2", "cup", "fridge"), ("cup3", "cup", "fridge")]
+    two_on_the_table = [Frame(Action.PUT, object="cup", goal="kitchen_table",
+                              modifiers=(Modifier(Attr.NUMBER, "cup", 2),))]
+    problem = problem_for(two_on_the_table, kitchen_things(cups, hands=2))
+    assert planned_at_the_bound(problem, room_travel_from)

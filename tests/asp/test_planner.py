@@ -122,12 +122,25 @@ def test_a_tiny_time_limit_gives_timeout() -> None:
 
 def test_an_interrupt_from_another_thread_stops_the_search() -> None:
     frame = Frame(Action.BRING, object="coke", modifiers=(Modifier(Attr.NUMBER, "coke", 10),))
-    planner = Planner(time_limit_s=60)
-    problem = problem_for([frame], two_rooms())
-    timer = threading.Timer(0.3, planner.interrupt)
-    timer.start()
-    result = planner.plan(problem)
-    timer.cancel()
+    planner: Planner
+
+    def factory(arguments: Sequence[str]) -> clingo.Control:
+        control = clingo.Control(list(arguments), logger=lambda _c, _m: None)
+        ground = control.ground
+
+        def ground_then_interrupt(parts: Sequence[tuple[str, Sequence[clingo.Symbol]]]) -> None:
+            ground(parts)
+            if any(name == "step" for name, _ in parts):
+                # while the search is under way (a timer could fire after a fast plan)
+                other = threading.Thread(target=planner.interrupt)
+                other.start()
+                other.join()
+
+        control.ground = ground_then_interrupt  # type: ignore[method-assign]
+        return control
+
+    planner = Planner(time_limit_s=60, control_factory=factory)
+    result = planner.plan(problem_for([frame], two_rooms()))
     assert result.status is PlanStatus.TIMEOUT
     assert result.stats.interrupted
 
