@@ -31,7 +31,7 @@ SAID_ORDER_CONFLICTS = 1_000
 proving that no plan of the horizon keeps it can take as long as the first solve;
 past these the first plan stands (counted in conflicts, so never by the clock)."""
 
-SAID_ORDER_WORK = 6_000_000
+SAID_ORDER_WORK = 3_000_000
 """Conflicts times ground atoms it may take (at most SAID_ORDER_CONFLICTS): a
 conflict costs about in proportion to the program (see asp/search.py, EXACT_WORK)."""
 
