@@ -108,11 +108,19 @@ def is_refinement(sentence: Sentence, word: Word, verb: Word) -> bool:
 
     "and the other one" is another thing, not this one said better.
     """
-    return (
-        word.id > verb.id
-        and word.text.lower() in ("one", "ones")
-        and not any(c.deprel == "cc" for c in sentence.children(word.id))
+    children = sentence.children(word.id)
+    if word.id <= verb.id or any(c.deprel == "cc" for c in children):
+        return False
+    if word.text.lower() in ("one", "ones"):
+        return True
+    # "a book, any book": the same kind said again to leave the choice open, not a
+    # second thing
+    any_such = any(c.text.lower() in ("any", "whichever") for c in children)
+    said_before = any(
+        w.id < word.id and w.upos == "NOUN" and w.lemma.lower() == word.lemma.lower()
+        for w in sentence.words
     )
+    return any_such and said_before and _comma_before(sentence, word)
 
 
 def refined(

@@ -54,7 +54,11 @@ _CLOSING = re.compile(
     r"cheers|ta|thanks(?:\s+a\s+lot|\s+so\s+much)?|thank\s+you(?:\s+so\s+much)?|"
     r"(?:dear|love|mate|buddy|pal|sweetie|darling)|(?:there'?s\s+)?no\s+(?:rush|hurry)|"
     r"(?:take\s+)?your\s+time|whenever|(?:real\s+|really\s+)?quick(?:ly)?|asap|"
-    r"right\s+(?:away|now)|straight\s+away|when\s+you\s+can)"
+    r"right\s+(?:away|now)|straight\s+away|when\s+you\s+can|"
+    # the choice left open: "a cup, any cup will do", "..., it doesn't matter which"
+    r"any(?:\s+(?:one|old))?(?:\s+\w+)?\s+(?:is\s+fine|will\s+do|is\s+ok(?:ay)?|works)|"
+    r"(?:it\s+)?(?:doesn'?t|does\s+not)\s+matter(?:\s+which(?:\s+one)?)?|"
+    r"whichever(?:\s+one)?(?:\s+you\s+(?:like|want|find))?)"
     r"\s*(?=[.!?]*\s*$)", re.IGNORECASE)
 
 

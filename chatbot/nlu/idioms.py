@@ -13,13 +13,15 @@ from types import MappingProxyType
 
 from chatbot.nlu.dislocation import with_topic_in_place
 from chatbot.nlu.fillers import without_fillers
-from kb.lexicon_words import VERBS
+from kb.lexicon_words import NEED_WORDS, VERBS
 
 # Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
 _QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|race|zoom|wander"
 
 # A word that is no preposition (lookahead): "a cup *on* each table" is not "a cup each".
 _NOT_CASE = r"(?!(?:on|in|to|at|for|from|by|with|into|onto|of|near|under)\b)"
+
+_NEEDS = "|".join(NEED_WORDS)
 
 # What follows a verb of wishing for a thing (lookahead): "could use *an* apple".
 _BEFORE_A_THING = r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)"
@@ -126,6 +128,13 @@ _IDIOMS = (
                 r"(?=[?.!]*\s*$)", re.IGNORECASE), r"where is \1"),
     (re.compile(r"\bwhere\s+(?:did|have|'ve)\s+(?:I|we)\s+(?:leave|left|put|drop|dropped)\s+"
                 r"(.+?)(?=[?.!]*\s*$)", re.IGNORECASE), r"where is \1"),
+    # a need seen rather than said: "Alex looks thirsty", "the kids seem hungry", "I
+    # feel peckish": the same need as "Alex is thirsty" (verbless.py meets it)
+    (re.compile(rf"\b(?P<who>I|we|you|he|she|they|(?-i:[A-Z][a-z]+)|the\s+\w+)\s+"
+                r"(?:looks?|seems?|appears?|sounds?|feels?|(?:is|are|'s|'re)\s+getting|"
+                r"(?:must|might|may)\s+be|(?:is|are)\s+looking)\s+(?:(?:a\s+bit|a\s+little|"
+                rf"really|very|so|quite|pretty|rather|kind\s+of|kinda)\s+)?(?=(?:{_NEEDS})\b)",
+                re.IGNORECASE), lambda m: f"{m['who']} {_copula(m['who'])} "),
     # trying is doing: "see if you can find a bowl", "try to find Mary", "try and get
     # the remote" (the models read "see" or "try" as the task)
     (re.compile(r"\b(?:see|check)\s+(?:if|whether)\s+you\s+(?:can|could)\s+(?=[a-z]+\b)",
@@ -280,6 +289,15 @@ def in_plain_words(text: str) -> str:
     if not any(ch.isalpha() for ch in plain):
         plain = text  # it was all courtesy ("you're the best"): the parser reads it whole
     return _VERB_BEFORE_NAME.sub(_lower_verb, plain)
+
+
+def _copula(subject: str) -> str:
+    """Return "am", "are" or "is" as ``subject`` takes it ("the kids": are)."""
+    word = subject.split()[-1].lower()
+    if word == "i":
+        return "am"
+    plural = word in ("we", "you", "they") or (" " in subject and word.endswith("s"))
+    return "are" if plural else "is"
 
 
 def _base_form(gerund: str) -> str:

@@ -181,7 +181,8 @@ class Understander:
         if supplied is None:
             return None
         again = self.understand(supplied, discourse, correcting)
-        return None if again.error is not None else replace(again, text=text)
+        # only a reading with nothing to ask: "Dance for me" is no "bring Dance for me"
+        return replace(again, text=text) if again.ok and not again.unread else None
 
     def _with_slips_read(
         self, text: str, mended: str, slips: tuple[tuple[str, str], ...], discourse: Discourse

@@ -145,3 +145,31 @@ def test_a_lower_case_name_after_my_friend_is_a_name(understander: Understander)
 def test_a_request_naming_only_the_speaker_asks_what(understander: Understander) -> None:
     understanding = read(understander, "could you fetch me")
     assert understanding.clarify is not None and understanding.error is None
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("James seems a bit hungry.", ("bring", "food", None, "james")),
+        ("Mary is getting thirsty", ("bring", "drink", None, "mary")),
+        ("I feel peckish", ("bring", "snack", None, "speaker")),
+    ],
+)
+def test_a_need_seen_in_someone_is_met_for_them(
+    understander: Understander, text: str, expected: tuple[object, ...]
+) -> None:
+    assert frames_of(understander, text) == [expected]
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["fetch me a cup, any cup", "bring me an apple, any apple will do",
+     "bring me a bowl, it doesn't matter which"],
+)
+def test_the_choice_left_open_is_one_thing(understander: Understander, text: str) -> None:
+    (frame,) = read(understander, text).frames
+    assert ("number", frame.object, 2) not in mods(frame)
+
+
+def test_go_wait_at_a_place_is_a_move_there(understander: Understander) -> None:
+    assert frames_of(understander, "go wait by the fridge") == [("move", None, None, "fridge")]
