@@ -247,11 +247,22 @@ pick_place(L,t) :- unseen(X,t), search_at(X,L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), pick_place(L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L),t).
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
-% (Not with a put still to do: the next pickup may be at the table just put on.)
-put_left(t) :- todo(_,L,t), dom(furniture,L).
-put_left(t) :- todo(_,R,t), dom(room,R).
-put_left(t) :- choice_left(K,_,_,t), chooser(K,L), not dom(human,L).
+% A thing still to pick up that lies (or is assumed) where something is put down may
+% be picked up right after that putdown: one stop fewer for each. (A thing set down
+% there only to be picked up again saves at most a stop for each of its two extra
+% steps.) A choice with a candidate there may pick up all it needs there: no alternation.
+drop_spot(L,t) :- todo(_,L,t), dom(furniture,L).
+drop_spot(L,t) :- todo(_,R,t), dom(room,R), goal_spot(L,R).
+drop_spot(L,t) :- choice_left(K,_,_,t), chooser(K,L), dom(furniture,L).
+drop_spot(L,t) :- choice_left(K,_,_,t), chooser(K,R), dom(room,R), goal_spot(L,R).
+picked_at_drop(X,t) :- lb(t,pickup,X), seen_at(X,L,t), drop_spot(L,t).
+picked_at_drop(X,t) :- lb(t,pickup,X), unseen(X,t), holds(assume(isPlaced(X,L)),t), drop_spot(L,t).
+put_left(t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
+    holds(isPlaced(X,L),t), drop_spot(L,t).
+put_left(t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
+    holds(assume(isPlaced(X,L)),t), drop_spot(L,t).
 variant(t,one) :- lower(t), one_gripper, not put_left(t).
+bterm(t,alternation,-1,(picked_at_drop,X)) :- picked_at_drop(X,t).
 bterm(t,alternation,M,alternate) :- alternate(M,t).
 bterm(t,alternation,1,extra_stop) :- extra_stop(t).
 bterm(t,alternation,D,(carry,X)) :- carry(X,D,t).

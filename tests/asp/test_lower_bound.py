@@ -125,3 +125,22 @@ def test_a_choice_of_things_for_a_table_counts_each_putdown(room_travel_from: in
                               modifiers=(Modifier(Attr.NUMBER, "cup", 2),))]
     problem = problem_for(two_on_the_table, kitchen_things(cups, hands=2))
     assert planned_at_the_bound(problem, room_travel_from)
+
+
+@BOTH
+def test_with_one_hand_things_brought_into_a_room_take_a_trip_each(room_travel_from: int) -> None:
+    to_the_study = [Frame(Action.BRING, object=t, goal="study") for t in ("coke1", "beer1")]
+    problem = problem_for(to_the_study, kitchen_things([COKE, BEER]))
+    # there and back twice: every pickup and every putdown needs a stop of its own
+    assert planned_at_the_bound(problem, room_travel_from)
+
+
+def test_a_pickup_right_after_a_putdown_at_the_same_table_is_no_extra_stop() -> None:
+    things = kitchen_things([COKE, ("cup1", "cup", "kitchen_table")])
+    task = [Frame(Action.PUT, object="coke1", goal="kitchen_table"),
+            Frame(Action.GIVE, object="cup1", goal="jamie")]
+    problem = problem_for(task, things)
+    # room to room: a trip to the fridge, the pickup, to the table, the putdown, the
+    # cup picked up at once, a trip to Jamie, the give; never more than that
+    assert bound_at_start(problem, 1) <= 7
+    assert bound_at_start(problem, 100) <= shortest_length(problem) == 9
