@@ -88,7 +88,7 @@ place_goal(O) :- cand(_,isPlaced(O,_)).
 place_goal(O) :- cand(_,inRoom(O,_)).
 
 % A lower bound on the steps still needed at t, for deliveries to people (and puts on
-% furniture) where every candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
+% furniture, or into a room) where every candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
 % not after trying every order of the deliveries). Each term counts one kind of
 % action the rest of any plan must contain, so the sum never overestimates:
 % a give per item still to deliver, a pickup per item not in hand, a findObj per
@@ -109,42 +109,72 @@ needed(X,H) :- all_needed(K), cand(K,isHeld(X,H)), dom(human,H).
 % A put ("put the cup on the kitchen table") counts as a delivery to that table: a
 % pickup, a putdown (counted as the give), a stand there and a trip to its room.
 needed_on(X,L) :- all_needed(K), cand(K,isPlaced(X,L)), dom(furniture,L).
-% A choice ("give Alex a book": any N of the candidates) for one person: N gives and
-% N pickups at least, whichever items they are.
-given_cand(K,isHeld(X,H)) :- cand(K,isHeld(X,H)), dom(human,H).
+% A thing to bring into a room ("bring five pepsis to the living room") is put down
+% on a placement there (its goal spot): a delivery to the room, as a put is to a table.
+needed_in(X,R) :- all_needed(K), cand(K,inRoom(X,R)), dom(object,X), dom(room,R).
+goal_spot(L,R) :- needed_in(_,R), fixed_room(L,R), fact(placement(L)).
+goal_spot(L,R) :- chooser(_,R), dom(room,R), fixed_room(L,R), fact(placement(L)).
+% A choice ("give Alex a book", "put three cups on the table", "bring two pepsis to
+% the living room": any N of the candidates) for one person, table or room: N gives
+% (or putdowns) and N pickups at least, whichever items they are.
+choice_cand(K,X,H) :- cand(K,isHeld(X,H)), dom(human,H).
+choice_cand(K,X,L) :- cand(K,isPlaced(X,L)), dom(furniture,L).
+choice_cand(K,X,R) :- cand(K,inRoom(X,R)), dom(object,X), dom(room,R).
+given_cand(K,isHeld(X,H)) :- choice_cand(K,X,H), cand(K,isHeld(X,H)).
+given_cand(K,isPlaced(X,L)) :- choice_cand(K,X,L), cand(K,isPlaced(X,L)).
+given_cand(K,inRoom(X,R)) :- choice_cand(K,X,R), cand(K,inRoom(X,R)).
 other_cand(K) :- cand(K,F), not given_cand(K,F).
-chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), cand(K,isHeld(_,H)),
-    1 = #count { H2 : cand(K,isHeld(_,H2)) }.
+chooser(K,H) :- goal(K,_), not all_needed(K), not other_cand(K), choice_cand(K,_,H),
+    1 = #count { H2 : choice_cand(K,_,H2) }.
 
 #program state(t).
 estimate_at(t) :- estimate.
 todo(X,H,t) :- estimate_at(t), needed(X,H), not holds(isHeld(X,H),t).
-todo(X,L,t) :- estimate_at(t), needed_on(X,L), not holds(isPlaced(X,L),t).
+% A thing only assumed at its goal spot may be met by looking (findObj) alone: a
+% look it needs at least, nothing more.
+found_there(X,L,t) :- estimate_at(t), needed_on(X,L), holds(assume(isPlaced(X,L)),t).
+found_there(X,R,t) :- estimate_at(t), needed_in(X,R), holds(assume(isPlaced(X,L)),t),
+    goal_spot(L,R).
+todo(X,L,t) :- estimate_at(t), needed_on(X,L), not holds(isPlaced(X,L),t), not found_there(X,L,t).
+todo(X,R,t) :- estimate_at(t), needed_in(X,R), not holds(inRoom(X,R),t), not found_there(X,R,t).
 carried(X,t) :- todo(X,_,t), holds(isHeld(X,robot),t).
+% (a thing only assumed at the table or in the room is met by a look, counted as met)
 choice_given(K,N-D,t) :- estimate_at(t), chooser(K,H), goal(K,N),
-    D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t) }, D < N.
+    D = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,H),t);
+                 X : cand(K,isPlaced(X,H)), holds(isPlaced(X,H),t);
+                 X : cand(K,isPlaced(X,H)), holds(assume(isPlaced(X,H)),t);
+                 X : cand(K,inRoom(X,H)), holds(inRoom(X,H),t);
+                 X : cand(K,inRoom(X,H)), holds(assume(isPlaced(X,L)),t), goal_spot(L,H) },
+    D < N.
 choice_carried(K,C,t) :- choice_given(K,_,t), chooser(K,H),
-    C = #count { X : cand(K,isHeld(X,H)), holds(isHeld(X,robot),t) }.
+    C = #count { X : choice_cand(K,X,H), holds(isHeld(X,robot),t) }.
 % G gives and P pickups still to do
 choice_left(K,G,G-C,t) :- choice_given(K,G,t), choice_carried(K,C,t), C <= G.
 choice_left(K,G,0,t) :- choice_given(K,G,t), choice_carried(K,C,t), C > G.
 wants(H,t) :- todo(_,H,t).
 wants(H,t) :- choice_left(K,_,_,t), chooser(K,H).
+% A room things go into is a stop (a moveTo to any goal spot there) that the robot
+% has made already if it stands at one. (The rules below take rooms in beside people
+% and tables as literals and rules of their own: for a problem with no room to fill
+% they ground to the very program they did before, and the solver's choices stay.)
+at_spot(R,t) :- wants(R,t), dom(room,R), holds(isNear(robot,L),t), goal_spot(L,R).
 seen_at(X,L,t) :- todo(X,_,t), not carried(X,t), holds(isPlaced(X,L),t).
 unseen(X,t) :- todo(X,_,t), not carried(X,t), not seen_at(X,_,t).
 stand(L,t) :- seen_at(X,L,t).
 stand(H,t) :- wants(H,t).
 enter(R,t) :- seen_at(_,L,t), fixed_room(L,R).
 enter(R,t) :- wants(H,t), holds(inRoom(H,R),t).
+enter(R,t) :- wants(R,t), dom(room,R).
 lower(t) :- estimate_at(t).
 lb(t,give,X) :- todo(X,_,t).
 lb(t,pickup,X) :- todo(X,_,t), not carried(X,t).
 lb(t,find,X) :- unseen(X,t).
-lb(t,moveTo,L) :- stand(L,t), not holds(isNear(robot,L),t).
+lb(t,find,X) :- found_there(X,_,t).
+lb(t,moveTo,L) :- stand(L,t), not holds(isNear(robot,L),t), not at_spot(L,t).
 % A person nobody has seen yet must be found (only findPerson puts a person in a
 % room), and something must be looked for from a place it is assumed at: if none of
 % those places is already a place to stand at, that is one more moveTo at least.
-unlocated(H,t) :- wants(H,t), not holds(inRoom(H,_),t).
+unlocated(H,t) :- wants(H,t), not holds(inRoom(H,_),t), not dom(room,H).
 lb(t,findPerson,H) :- unlocated(H,t).
 search_at(X,L,t) :- unseen(X,t), holds(assume(isPlaced(X,L)),t).
 search_at(H,L,t) :- unlocated(H,t), holds(assume(isNear(H,L)),t).
@@ -152,6 +182,7 @@ search_covered(X,t) :- search_at(X,L,t), stand(L,t).
 search_covered(X,t) :- search_at(X,L,t), holds(isNear(robot,L),t).
 lb(t,moveTo,search) :- search_at(X,_,t), not search_covered(X,t).
 person_room(H,R,t) :- todo(_,H,t), holds(inRoom(H,R),t).
+person_room(R,R,t) :- todo(_,R,t), dom(room,R).
 person_room(H,R,t) :- todo(_,H,t), not holds(inRoom(H,_),t), holds(assume(isNear(H,L)),t), fixed_room(L,R).
 item_room(X,R,t) :- seen_at(X,L,t), fixed_room(L,R).
 item_room(X,R,t) :- unseen(X,t), holds(assume(isPlaced(X,L)),t), fixed_room(L,R).
@@ -199,23 +230,39 @@ handovers(C,t) :- lower(t), one_gripper,
                G,K,give : choice_left(K,G,_,t); P,K,pickup : choice_left(K,_,P,t) }.
 stands_now(t) :- holds(isNear(robot,L),t), pick_place(L,t).
 stands_now(t) :- carried(X,t), todo(X,H,t), holds(isNear(robot,H),t).
-stands_now(t) :- choice_left(K,_,_,t), chooser(K,H), cand(K,isHeld(X,H)),
+stands_now(t) :- carried(X,t), todo(X,R,t), at_spot(R,t).
+stands_now(t) :- choice_left(K,_,_,t), chooser(K,H), choice_cand(K,X,H),
     holds(isHeld(X,robot),t), holds(isNear(robot,H),t).
+stands_now(t) :- choice_left(K,_,_,t), chooser(K,R), choice_cand(K,X,R),
+    holds(isHeld(X,robot),t), at_spot(R,t).
 alternate(C-1,t) :- handovers(C,t), C > 0, stands_now(t).
 alternate(C,t) :- handovers(C,t), not stands_now(t).
 % Finding a person takes a stand at a place they are assumed near; unless that can be
 % a place where something is picked up, or where the robot stands now, it is one
 % more stop between the others (one at least, however many people).
 pick_place(L,t) :- seen_at(_,L,t).
-pick_place(L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), cand(K,isHeld(X,H)),
+pick_place(L,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
     holds(isPlaced(X,L),t).
 pick_place(L,t) :- unseen(X,t), search_at(X,L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), pick_place(L,t).
 found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L),t).
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
-% (Not with a put still to do: the next pickup may be at the table just put on.)
-put_left(t) :- todo(_,L,t), dom(furniture,L).
+% A thing still to pick up that lies (or is assumed) where something is put down may
+% be picked up right after that putdown: one stop fewer for each. (A thing set down
+% there only to be picked up again saves at most a stop for each of its two extra
+% steps.) A choice with a candidate there may pick up all it needs there: no alternation.
+drop_spot(L,t) :- todo(_,L,t), dom(furniture,L).
+drop_spot(L,t) :- todo(_,R,t), dom(room,R), goal_spot(L,R).
+drop_spot(L,t) :- choice_left(K,_,_,t), chooser(K,L), dom(furniture,L).
+drop_spot(L,t) :- choice_left(K,_,_,t), chooser(K,R), dom(room,R), goal_spot(L,R).
+picked_at_drop(X,t) :- lb(t,pickup,X), seen_at(X,L,t), drop_spot(L,t).
+picked_at_drop(X,t) :- lb(t,pickup,X), unseen(X,t), holds(assume(isPlaced(X,L)),t), drop_spot(L,t).
+put_left(t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
+    holds(isPlaced(X,L),t), drop_spot(L,t).
+put_left(t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
+    holds(assume(isPlaced(X,L)),t), drop_spot(L,t).
 variant(t,one) :- lower(t), one_gripper, not put_left(t).
+bterm(t,alternation,-1,(picked_at_drop,X)) :- picked_at_drop(X,t).
 bterm(t,alternation,M,alternate) :- alternate(M,t).
 bterm(t,alternation,1,extra_stop) :- extra_stop(t).
 bterm(t,alternation,D,(carry,X)) :- carry(X,D,t).
