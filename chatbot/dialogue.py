@@ -39,6 +39,7 @@ from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import Sought, go_on_lead, place_hint
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
+from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot
 from chatbot.nlu.statements import note_mentions, statement_of
@@ -170,6 +171,10 @@ class Dialogue(KnowledgeActs):
         if other is None:
             return None
         if other.frames is not None:
+            chosen = other.frames[other.index].object or ""
+            # "and then give it to James": "it" is the one now meant
+            self.discourse.remember(Mention(MentionKind.ENTITY, chosen, 0, 0, name=chosen,
+                                            top="object"))
             return self.check_and_plan(other.frames)
         if other.options:
             return self._ask_which(

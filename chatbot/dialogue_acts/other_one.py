@@ -61,7 +61,7 @@ def other_one(
         if place is not None:
             options = [e for e in options if _at(e, place, snapshot)]
         if len(options) == 1:
-            return OtherOne(_with_thing(frames, index, options[0]))
+            return OtherOne(_with_thing(frames, index, options[0]), index=index)
         return OtherOne(None, tuple(options), index, kind)
     return None
 
