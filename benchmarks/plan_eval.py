@@ -72,6 +72,7 @@ class Judge:
         self.room_of = {f.id: f.room for f in world.furniture}
         self.rooms = {r.id for r in world.rooms}
         self.people = {p.id for p in world.truth.people} | {p.id for p in world.knowledge.people}
+        self.person_room = {p.id: p.room for p in world.knowledge.people if p.room}
         # a thing the robot knows, picked by its id, has the qualities the house gives it
         self.known_qualities = {
             o.id: {q: getattr(o, q) for q in QUALITIES if getattr(o, q) is not None}
@@ -162,9 +163,13 @@ class Judge:
         """Return True for a find the set lists beside what is then done with what is
         found ("find Alex, give him the remote": the give finds him; "find the remote,
         put it on the table": the put finds it), as our goals leave it implied."""
-        if "find" not in want or "in" in want:
+        if "find" not in want:
             return False
         found = want["find"]
+        if "in" in want:
+            # finding a person one then hands a thing to: where they were looked for
+            # is no more than where to look first
+            return any(other.get("give") == found for other in expected if other is not want)
         return any(
             other.get("give") == found
             or ("give" in other or "put" in other) and self.kind_ok(found, other.get("thing"))
@@ -185,6 +190,11 @@ class Judge:
         if "robot_at" in ours and want.get("robot_near") in self.room_of:
             # the robot at a piece of furniture is the robot next to it, however written
             ours = {"robot_near": ours["robot_at"]}
+        if "robot_near" in ours and "robot_at" in want and want["robot_at"] in self.rooms:
+            # "come back here" is next to the speaker, in the room the speaker is in
+            room = self.room_of.get(ours["robot_near"]) or self.person_room.get(ours["robot_near"])
+            if room == want["robot_at"]:
+                return True
         for key in ("give", "put", "robot_at", "robot_near", "hold"):
             if key in want:
                 if key not in ours:
