@@ -7,7 +7,9 @@ for nothing (19 actions where the coke first takes 16). So where the first plan 
 step by step meets two goals out of the order the person said them, the same horizon
 is solved once more with that order kept (asp/encodings/order.lp, said_check), and
 that plan is taken if it is as good. Goal by goal (asp/serial.py) the goals are
-reached in the order said already.
+reached in the order said already. Room to room (large houses, three deliveries or
+more) the plan stays as found: there the second solve would optimise the doors
+passed all over again (asp/search.py, Search.solved).
 
 The order's rules are grounded only then: grounded from the start, unused, they
 changed the solver's other choices (longer plans goal by goal on
@@ -81,7 +83,7 @@ def out_of_said_order(problem: Problem, steps: Sequence[PlanStep]) -> bool:
 
 def in_said_order(search: Solver, problem: Problem) -> list[clingo.Symbol] | None:
     """Return the shown atoms of a plan of the horizon searched that keeps the order
-    said and is as good as the last one found (room to room: as few doors), or None.
+    said and costs no more than the last one found, or None.
     ``search.cost`` and ``search.optimal`` are left as they were when there is none."""
     first_cost, first_optimal = search.cost, search.optimal
     with search.ctl.backend() as backend:

@@ -323,11 +323,12 @@ class Search:
         steps = self.steps_of(shown)
         if isinstance(steps, str):
             return self.result(PlanStatus.ERROR, explanation=steps)
-        if step_by_step and out_of_said_order(self.problem, steps):
+        # (Door by door only: room to room the second solve optimises the doors passed
+        # all over again, and on benchmarks/hard_plan_bench.py it cost more than it found.)
+        if step_by_step and not self.room_travel and out_of_said_order(self.problem, steps):
             first = self.cost, self.optimal
             ordered = in_said_order(self, self.problem)
             in_order = self.steps_of(ordered) if ordered is not None else ""
-            # no longer door by door either (room to room the solver counts trips first)
             if isinstance(in_order, tuple) and len(in_order) <= len(steps):
                 steps = in_order
             else:

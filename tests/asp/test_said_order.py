@@ -19,10 +19,9 @@ WHERE = [
 ]
 
 
-def _handed(*kinds: str, room_travel_from: int = 100) -> list[str]:
+def _handed(*kinds: str) -> list[str]:
     frames = [Frame(Action.BRING, object=kind) for kind in kinds]
-    planner = Planner(room_travel_from=room_travel_from)
-    result = plan_frames(frames, two_rooms(THINGS, WHERE), planner)
+    result = plan_frames(frames, two_rooms(THINGS, WHERE), Planner())
     assert result.solved and len(result.steps) == 12
     return [step.args[0] for step in result.steps if step.action == "give"]
 
@@ -34,7 +33,3 @@ def test_the_coke_said_first_is_handed_over_first() -> None:
 def test_the_pepsi_said_first_is_handed_over_first() -> None:
     assert _handed("pepsi", "coke") == ["pepsi1", "coke1"]
 
-
-def test_room_to_room_the_order_said_is_kept_too() -> None:
-    assert _handed("pepsi", "coke", room_travel_from=1) == ["pepsi1", "coke1"]
-    assert _handed("coke", "pepsi", room_travel_from=1) == ["coke1", "pepsi1"]
