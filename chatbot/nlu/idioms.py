@@ -13,6 +13,7 @@ from types import MappingProxyType
 
 from chatbot.nlu.dislocation import with_topic_in_place
 from chatbot.nlu.fillers import without_fillers
+from chatbot.nlu.run_ons import with_commands_parted
 from kb.lexicon_words import NEED_WORDS, VERBS
 
 # Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
@@ -202,7 +203,7 @@ _IDIOMS = (
                 r"that|these|those|my|\d+|two|three)\b)", re.IGNORECASE), "don't bring me "),
     # wishes in words the models read as other verbs: "James could use an apple", "I
     # could do with a coke", "Mary fancies a beer", "I'm dying for a drink"
-    (re.compile(r"\b(?:could|can)\s+(?:really\s+|definitely\s+|sure\s+)?(?:use|do\s+with)\b"
+    (re.compile(r"\b(?:could|can)\s+(?:really\s+|definitely\s+|sure\s+)?(?:use|do\s+with|go\s+for)\b"
                 rf"{_BEFORE_A_THING}", re.IGNORECASE), "would like"),
     (re.compile(r"\b(I|we|you|he|she|they|(?-i:[A-Z][a-z]+))(?:'m|'s|'re|\s+am|\s+is|\s+are)?"
                 r"\s+(?:really\s+)?(?:fancy|fancies|(?:dying|desperate|longing|gasping)\s+for|"
@@ -282,7 +283,8 @@ _VERB_BEFORE_NAME = re.compile(r"(?:^|(?<=[.!?]\s))([A-Z][a-z]+)(?=\s+[A-Z][a-z]
 
 def in_plain_words(text: str) -> str:
     """Return ``text`` with each idiom in its plain phrasing."""
-    plain = _BARE_CONTRACTION.sub(_with_apostrophe, with_topic_in_place(without_fillers(text)))
+    plain = with_commands_parted(with_topic_in_place(without_fillers(text)))
+    plain = _BARE_CONTRACTION.sub(_with_apostrophe, plain)
     plain = _ID_BEFORE_VERB.sub("I'd", plain)
     for pattern, phrasing in _IDIOMS:
         plain = pattern.sub(phrasing, plain)

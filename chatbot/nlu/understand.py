@@ -33,6 +33,7 @@ from chatbot.nlu.said_where import (
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, mended_slips, nearest_word
 from chatbot.nlu.verbless_orders import with_verb_supplied
+from chatbot.nlu.wished_kinds import wished_kinds
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
     CAPABILITIES,
     Clarify,
@@ -157,6 +158,15 @@ class Understander:
             if not correcting:
                 return self._with_slips_mended(understanding, reading, parse, discourse)
             return understanding
+        if understanding.clarify is not None and not correcting:
+            kinds = wished_kinds(reading, parse, self.lexicon)
+            if kinds:  # "I need a pen, bring one over": a pen is a kind to look for
+                discourse.mentions[:] = saved
+                lexicon = self.lexicon.with_kinds(kinds)
+                again = Understander(self.parser, lexicon).understand(cleaned, discourse, True)
+                if again.ok:
+                    return replace(again, new_kinds=kinds)
+                discourse.mentions[:] = saved
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
         unread = unread_words(
             parse, (*reading.mentions, *reading.wished), self.lexicon,

@@ -75,8 +75,8 @@ def _need(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
 def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     """Return "I need a coke" / "can I have the remote" as a clause with no action yet,
     and "Mary wants a coke" / "he'd like an apple" as one for that person."""
-    root = sentence.root()
-    if root is None or lemma_of(root) not in REQUEST_VERBS:
+    root = _wish_verb(sentence)
+    if root is None:
         return None
     subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]
     speaker = any(c.text.lower() in ("i", "we") for c in subjects)
@@ -100,6 +100,22 @@ def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
         adverbs=clause.adverbs,
         speaker_subject=speaker,
         request=True,
+    )
+
+
+def _wish_verb(sentence: Sentence) -> Word | None:
+    """Return the verb of wishing that heads the sentence, or one joined to its root
+    ("I'm at my desk and I'd *like* an orange")."""
+    root = sentence.root()
+    if root is None:
+        return None
+    if lemma_of(root) in REQUEST_VERBS:
+        return root
+    return next(
+        (w for w in sentence.children(root.id)
+         if w.deprel.split(":")[0] == "conj" and w.upos == "VERB"
+         and lemma_of(w) in REQUEST_VERBS),
+        None,
     )
 
 

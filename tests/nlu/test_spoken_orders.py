@@ -9,6 +9,7 @@ from nlu_helpers import frames_of, mods, read
 
 from chatbot.nlu.dislocation import with_topic_in_place
 from chatbot.nlu.fillers import without_fillers
+from chatbot.nlu.run_ons import with_commands_parted
 from chatbot.nlu.understand import Understander
 from chatbot.nlu.verbless_orders import with_verb_supplied
 
@@ -173,3 +174,49 @@ def test_the_choice_left_open_is_one_thing(understander: Understander, text: str
 
 def test_go_wait_at_a_place_is_a_move_there(understander: Understander) -> None:
     assert frames_of(understander, "go wait by the fridge") == [("move", None, None, "fridge")]
+
+
+@pytest.mark.parametrize(
+    ("text", "plain"),
+    [
+        ("go to the study grab the red book and bring it to me",
+         "go to the study, grab the red book and bring it to me"),
+        ("head to the kitchen find mary", "head to the kitchen, find mary"),
+        ("don't take the cup", "don't take the cup"),
+        ("go to the kitchen and get me a coke", "go to the kitchen and get me a coke"),
+        ("go to the study then the kitchen then come back",
+         "go to the study then to the kitchen then come back"),
+        ("give James two cups and Mary one", "give James two cups and give Mary one cups"),
+    ],
+)
+def test_commands_typed_in_a_row_are_parted(text: str, plain: str) -> None:
+    assert with_commands_parted(text) == plain
+
+
+def test_a_run_on_command_is_read_as_its_commands(understander: Understander) -> None:
+    assert frames_of(understander, "go to the study grab a book and give it to Mary") == [
+        ("move", None, None, "study"), ("get", "book", None, None),
+        ("give", "book", None, "mary"),
+    ]
+
+
+def test_a_second_person_said_with_only_a_count_gets_the_same_thing(
+    understander: Understander,
+) -> None:
+    assert frames_of(understander, "hand Mary one apple and James three") == [
+        ("give", "apple", None, "mary"), ("give", "apple", None, "james")
+    ]
+
+
+def test_a_wished_thing_of_a_new_kind_is_what_one_stands_for(
+    understander: Understander,
+) -> None:
+    understanding = read(understander, "I need a stapler, can you bring one")
+    assert understanding.ok, understanding.to_json()
+    assert [(f.action.value, f.object) for f in understanding.frames] == [("bring", "stapler")]
+    assert understanding.new_kinds == ("stapler",)
+
+
+def test_a_wish_joined_to_a_statement_is_taken_up(understander: Understander) -> None:
+    text = "I'm on the sofa and I want a beer, bring one over"
+    assert frames_of(understander, text) == [("bring", "beer", None, "speaker")]
