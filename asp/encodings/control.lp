@@ -88,8 +88,9 @@ place_goal(O) :- cand(_,isPlaced(O,_)).
 place_goal(O) :- cand(_,inRoom(O,_)).
 
 % A lower bound on the steps still needed at t, for deliveries to people (and puts on
-% furniture, or into a room) where every candidate is needed (A* style: a horizon that leaves too few steps is cut at once,
-% not after trying every order of the deliveries). Each term counts one kind of
+% furniture, or into a room) where every candidate is needed (A* style: a horizon
+% that leaves too few steps is cut at once, not after trying every order of the
+% deliveries). Each term counts one kind of
 % action the rest of any plan must contain, so the sum never overestimates:
 % a give per item still to deliver, a pickup per item not in hand, a findObj per
 % item not seen, a moveTo per place still to stand at, and as many moveIns as the
