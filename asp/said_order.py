@@ -63,7 +63,8 @@ def said_order(problem: Problem) -> list[tuple[int, int]]:
         return []
     lasting = [
         k for k, (condition, requirement) in enumerate(zip(conditions, requirements, strict=True))
-        if condition.target not in (None, ROBOT) and not requirement.met(problem.init)
+        if ROBOT not in (condition.subject, condition.target) and condition.target is not None
+        and not requirement.met(problem.init)
     ]
     return [(earlier, later) for i, earlier in enumerate(lasting) for later in lasting[i + 1:]]
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 from asp_worlds import fact, two_rooms
 
 from asp.planner import Planner
-from asp.request import plan_frames
+from asp.request import plan_frames, problem_for
+from asp.said_order import said_order
 from kb.frames import Action, Frame
 
 # a coke on the kitchen table and a pepsi on the fridge: either can be brought first,
@@ -33,3 +34,8 @@ def test_the_coke_said_first_is_handed_over_first() -> None:
 def test_the_pepsi_said_first_is_handed_over_first() -> None:
     assert _handed("pepsi", "coke") == ["pepsi1", "coke1"]
 
+
+
+def test_where_the_robot_ends_is_in_no_order_said() -> None:
+    frames = [Frame(Action.BRING, object="coke"), Frame(Action.MOVE, goal="kitchen")]
+    assert said_order(problem_for(frames, two_rooms(THINGS, WHERE))) == []
