@@ -5,7 +5,8 @@ from __future__ import annotations
 from asp_worlds import fact, two_rooms
 
 from asp.planner import Planner
-from asp.request import plan_frames
+from asp.request import plan_frames, problem_for
+from asp.said_order import said_order
 from kb.frames import Action, Frame
 
 # a coke on the kitchen table and a pepsi on the fridge: either can be brought first,
@@ -19,10 +20,9 @@ WHERE = [
 ]
 
 
-def _handed(*kinds: str, room_travel_from: int = 100) -> list[str]:
+def _handed(*kinds: str) -> list[str]:
     frames = [Frame(Action.BRING, object=kind) for kind in kinds]
-    planner = Planner(room_travel_from=room_travel_from)
-    result = plan_frames(frames, two_rooms(THINGS, WHERE), planner)
+    result = plan_frames(frames, two_rooms(THINGS, WHERE), Planner())
     assert result.solved and len(result.steps) == 12
     return [step.args[0] for step in result.steps if step.action == "give"]
 
@@ -35,6 +35,7 @@ def test_the_pepsi_said_first_is_handed_over_first() -> None:
     assert _handed("pepsi", "coke") == ["pepsi1", "coke1"]
 
 
-def test_room_to_room_the_order_said_is_kept_too() -> None:
-    assert _handed("pepsi", "coke", room_travel_from=1) == ["pepsi1", "coke1"]
-    assert _handed("coke", "pepsi", room_travel_from=1) == ["coke1", "pepsi1"]
+
+def test_where_the_robot_ends_is_in_no_order_said() -> None:
+    frames = [Frame(Action.BRING, object="coke"), Frame(Action.MOVE, goal="kitchen")]
+    assert said_order(problem_for(frames, two_rooms(THINGS, WHERE))) == []
