@@ -29,7 +29,10 @@ from chatbot.nlu.checks import (
     sentence,
     vague_referent,
 )
+from chatbot.nlu.coref import Role
 from chatbot.nlu.describe import choice_labels, describe_frames, looking_text, or_and_list
+from chatbot.nlu.gapping import with_recipient_after
+from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.new_kinds import new_kinds_text
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, is_negated
@@ -68,6 +71,7 @@ class CommandActs(TurnActs):
         given = reassigned(text, self.last_frames, lexicon, self.discourse)
         if given is not None:  # "the apple goes to Alex"
             return self.check_and_plan(given)
+        text = with_recipient_after(text, self._someone_else)  # "bring her Mary's book"
         said = placement_of(text, bool(self.last_frames))
         text = with_nouns_restored(said.text, self.discourse, lexicon)
         understander = Understander(self.parser, lexicon)
@@ -85,6 +89,16 @@ class CommandActs(TurnActs):
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)
         return replace(reply, text=f"{note} {reply.text}") if note else reply
+
+    def _someone_else(self, pronoun: str, owner: str) -> str | None:
+        """Return the name of the person last spoken of whom ``pronoun`` fits, other than
+        ``owner``; None when no one else fits."""
+        snapshot = self.kb.snapshot()
+        found = self.discourse.resolve_other(
+            Mention(MentionKind.PRONOUN, pronoun.lower(), 0, 0), Role.PERSON, owner
+        )
+        entity = snapshot.entities.get(found.name or "") if found is not None else None
+        return entity.name or None if entity is not None else None
 
     def _placed(self, understanding: Understanding, said: Placement) -> tuple[Frame, ...] | None:
         """Return the task with the command's frames where the person put them: before

@@ -34,7 +34,7 @@ from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import is_attribute_text
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
+from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
 from kb.lexicon_words import CONTAINER_WORDS
 
 __all__ = ["Fragment", "Mode", "Part", "Said", "adds_to_task", "read_fragment",
@@ -244,9 +244,32 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         return length
     if word in FILLERS or word in WANTING:
         return 1
+    named = _named_with_one(words, index, reading.lexicon, reading.discourse)
+    if named is not None:  # "the guest one": the guest bed, not the one the task has
+        _read_phrase(named.name, named.top, reading)
+        reading.modes.add(Mode.REPLACE)
+        return 2
     if verb_action(word) is not None:
         return None  # a verb of its own: a command, not a fragment
     return None
+
+
+def _named_with_one(
+    words: list[str], index: int, lexicon: Lexicon, discourse: Discourse
+) -> Sense | None:
+    """Return the one thing of the house whose name is the word and the noun that "one"
+    stands for, a noun said before ("put it on the bed" ... "the guest one": the guest
+    bed; "the table" ... "the dining one": the dining table)."""
+    if index + 1 >= len(words) or words[index + 1] != "one":
+        return None
+    said = {(m.name or "").replace("_", " ").split()[-1:][0] for m in discourse.mentions
+            if m.name}
+    named = {entity for phrase, entity in lexicon.entity_words.items()
+             if phrase.split()[:1] == [words[index]] and len(phrase.split()) == 2
+             and phrase.split()[1] in said}
+    if len(named) != 1:
+        return None
+    return lexicon.sense(next(iter(named)).replace("_", " "))
 
 
 _BESIDE = (("next", "to"), ("beside",), ("with",), ("by",), ("alongside",), ("near",))

@@ -10,6 +10,7 @@
 - "then at least fetch me a bowl": "then fetch me a bowl" (not before a count).
 - "my phone's gone missing", "I've lost my keys": "please find my phone".
 - "he likes the small ones": "make his the small one".
+- "... while you're at it": "... too".
 """
 
 from __future__ import annotations
@@ -49,6 +50,10 @@ _REPHRASINGS = (
                 r"(?:lost|misplaced)\s+(?P<thing>(?:my|our|the)\s+[a-z]+)"
                 r"(?:\s+(?:again|somewhere|today))*\s*[.!]*$", re.IGNORECASE),
      r"please find \g<thing>"),
+    # "while you're at it", "since you're going anyway": more of the task, as "too"
+    (re.compile(r",?\s*\b(?:while|whilst|since)\s+you(?:'re|\s+are)\s+(?:at\s+it|going(?:\s+anyway)?|"
+                r"up|there\s+anyway)\b", re.IGNORECASE),
+     " too"),
     (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
                 re.IGNORECASE),
      r"\g<n> more"),

@@ -137,16 +137,18 @@ class TurnActs:
         return self._act(cleaned)
 
     def _fragments_apart(self, text: str) -> Reply | None:
-        """Return the reply to a line whose later sentences are fragments said of what
-        came before ("bring me a beer. two actually", "Two, actually. And one to
-        Alex."): each sentence is taken in turn, as if said one after another."""
+        """Return the reply to a line of sentences one of which is a fragment said of
+        what came before ("bring me a beer. two actually", "Two, actually. And one to
+        Alex.", "A coke. Oh and bring me an apple" to "What should I give Alex?"): each
+        sentence is taken in turn, as if said one after another."""
         sentences = [s for s in _SENTENCE_END.split(text) if s.strip()]
         if len(sentences) < 2:
             return None
         lexicon = self.lexicon()
         fragments = [read_fragment(s, lexicon, self.discourse) is not None
                      for s in sentences]
-        if not any(fragments[1:]) or fragments[0] and not self.last_frames:
+        said_of_before = bool(self.last_frames) or self.pending is not None
+        if not any(fragments) or fragments[0] and not said_of_before:
             return None
         replies = [self._handle(s) for s in sentences]
         planned = [r for r in replies if r.kind is ReplyKind.PLAN]

@@ -54,6 +54,12 @@ class Discourse:
         """Drop every mention (a new conversation)."""
         self.mentions.clear()
 
+    def resolve_other(self, pronoun: Mention, role: Role, other: str) -> Mention | None:
+        """Return the pronoun bound to its closest fitting antecedent that is not
+        ``other`` ("bring her Mary's book": her is not Mary), or None."""
+        kept = [m for m in self.mentions if m.name != other]
+        return Discourse(kept).resolve(pronoun, role)
+
     def resolve(self, pronoun: Mention, role: Role) -> Mention | None:
         """Return the pronoun bound to its closest fitting antecedent, or None if none fits."""
         word = (pronoun.text or "").lower()

@@ -1,13 +1,17 @@
-"""A verb said once for two deliveries ("give her the green apple and him a towel"): the
-verb is said again before the second ("... and give him a towel").
+"""Deliveries said in words the models misread, said again in full.
 
-The models read the second recipient as the object of nothing ("him a towel"), so the
-robot heard "take him"; said in full, each delivery is a clause of its own.
+- A verb said once for two deliveries ("give her the green apple and him a towel"): the
+  verb is said again before the second ("... and give him a towel"). The models read
+  the second recipient as the object of nothing ("him a towel"), so the robot heard
+  "take him"; said in full, each delivery is a clause of its own.
+- A pronoun recipient before a possessive ("bring her Mary's book"): the models read
+  "her" as whose the book is; "bring Mary's book to her" says the same.
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 _HANDING = r"give|bring|hand|pass|take|get|fetch|grab"
 _WHOM = r"him|her|them|me|us|(?-i:[A-Z][a-z]+)"  # a pronoun, or a name as names are typed
@@ -27,3 +31,26 @@ def with_verbs_said_again(text: str) -> str:
                   f"{m.group('second')}",
         text,
     )
+
+
+_POSSESSED_AFTER_PRONOUN = re.compile(
+    rf"\b(?P<verb>{_HANDING})\s+(?P<whom>her|him|them|me|us)\s+"
+    r"(?P<thing>(?:(?-i:[A-Z][a-z]+)'s|my|his|her|their|your|our)\s+[a-z]+)\b",
+    re.IGNORECASE,
+)
+
+
+def with_recipient_after(text: str, someone_else: Callable[[str, str], str | None]) -> str:
+    """Return "bring Mary's book to Lisa" for "bring her Mary's book" said of Lisa; the
+    text itself when no pronoun recipient stands before a possessive.
+
+    ``someone_else(pronoun, owner)`` names whom the pronoun means other than the owner
+    ("her" before "Mary's" is not Mary); where it names no one the pronoun stays.
+    """
+    def said_in_full(match: re.Match[str]) -> str:
+        thing = match.group("thing")
+        owner = thing.split()[0].removesuffix("'s").lower()
+        whom = someone_else(match.group("whom"), owner) or match.group("whom")
+        return f"{match.group('verb')} {thing} to {whom}"
+
+    return _POSSESSED_AFTER_PRONOUN.sub(said_in_full, text)

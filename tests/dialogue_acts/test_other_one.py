@@ -48,3 +48,22 @@ def test_doing_it_oneself_calls_the_task_off(dialogue: Dialogue) -> None:
     dialogue.handle("Bring me three apples")
     reply = dialogue.handle("on second thoughts I'll go and get them myself")
     assert reply.kind is ReplyKind.CANCELLED
+
+
+def test_the_word_before_one_names_the_place_of_that_kind(dialogue: Dialogue) -> None:
+    dialogue.handle("put an apple on the bed")
+    reply = dialogue.handle("the guest one")
+    assert [f.goal for f in reply.frames] == ["guest_bed"]
+
+
+def test_an_answer_and_a_command_in_one_line_are_taken_in_turn(dialogue: Dialogue) -> None:
+    dialogue.handle("Give Alex something.")
+    reply = dialogue.handle("A coke. Oh and bring me an apple while you're at it.")
+    assert [(f.object, f.goal) for f in reply.frames] == [("coke", "alex"), ("apple", "speaker")]
+
+
+def test_a_pronoun_before_anothers_thing_is_someone_else(dialogue: Dialogue) -> None:
+    dialogue.handle("Lisa's in the kitchen and Mary's in the bedroom.")
+    dialogue.handle("Find Lisa.")
+    reply = dialogue.handle("Then bring her Mary's book.")
+    assert reply.frames[-1].goal not in ("mary", "speaker")
