@@ -22,9 +22,10 @@ from kb.snapshot import Entity, KnowledgeSnapshot
 
 _DROP = re.compile(
     r"^(?:(?:actually|no|oh|ok|okay|hmm|um|well|and|so|sorry|wait|please)[\s,]+)*"
-    r"(?:forget|cancel|skip|scrap|never\s*mind|leave\s+out|no\s+need\s+for)"
+    r"(?:forget|cancel|skip|scrap|scratch|drop|never\s*mind|leave\s+out|no\s+need\s+for)"
     r"(?:\s+about)?\s+(?:the\s+|my\s+|that\s+|those\s+|all\s+the\s+)?"
-    r"(?P<what>[a-z][a-z' ]*?)\s*(?:[,.;!]+\s*(?:just\s+)?(?P<rest>.*?))?\s*[.!]?$",
+    r"(?P<what>[a-z][a-z' ]*?)(?:\s+(?:part|bit|one|ones|thing))?"
+    r"\s*(?:[,.;!]+\s*(?:just\s+)?(?P<rest>.*?))?\s*[.!]?$",
     re.IGNORECASE,
 )
 

@@ -142,6 +142,10 @@ def read_fragment(
     if not said:
         return None
     mode = _mode_of(reading.modes, said, correcting)
+    if mode is Mode.ADD and all(s.part is Part.QUALITY and s.number is None for s in said) and (
+        not adds_to_task(text)
+    ):
+        mode = Mode.REPLACE  # "and green ones": the things of the task, told better
     return Fragment(mode, tuple(said)) if mode is not None else None
 
 

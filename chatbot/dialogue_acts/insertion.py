@@ -31,6 +31,7 @@ _BEFORE = re.compile(
     re.IGNORECASE,
 )
 _RETURNING = frozenset({"back", "here", "home"})
+_YOU = frozenset({"you", "you're", "you've", "you'd", "u", "ur"})
 
 
 @dataclass(frozen=True)
@@ -63,8 +64,9 @@ def placement_of(text: str, has_task: bool) -> Placement:
     extends = extends_task(text) or adds_to_task(text)
     ordered = says_then_first(text)
     lead = go_on_lead(text)
-    if extends and any(verb_action(w) is not None for w in lead):
-        text = without_lead(text, lead)  # "after you bring it to me, ...": no new step
+    if extends and any(w in _YOU for w in lead):
+        # "after you bring it to me, ...", "while you're there, ...": when, no new step
+        text = without_lead(text, lead)
     return Placement(text, step, bool(first), instead, extends, ordered)
 
 

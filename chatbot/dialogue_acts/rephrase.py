@@ -11,13 +11,16 @@
 - "my phone's gone missing", "I've lost my keys": "please find my phone".
 - "he likes the small ones": "make his the small one".
 - "... while you're at it": "... too".
+- "water's fine" (after a change): "no, water"; "two is enough": "just two".
+- "I do want it after all": "carry on"; "the mug is the blue one": "the blue one".
+- "she prefers pepsi, swap it": "make hers a pepsi".
 """
 
 from __future__ import annotations
 
 import re
 
-from chatbot.nlu.gapping import with_verbs_said_again
+from chatbot.nlu.gapping import with_step_verbs_said_again, with_verbs_said_again
 from chatbot.nlu.idioms import without_softening
 
 _REPHRASINGS = (
@@ -54,6 +57,41 @@ _REPHRASINGS = (
     (re.compile(r",?\s*\b(?:while|whilst|since)\s+you(?:'re|\s+are)\s+(?:at\s+it|going(?:\s+anyway)?|"
                 r"up|there\s+anyway)\b", re.IGNORECASE),
      " too"),
+    # "ugh nvm water's fine", "the red one will do": that one, not what the task has now
+    # (said after a word of giving in, or of a thing: "Mary is fine" is about Mary)
+    (re.compile(r"^(?:(?:ugh|oh|ok|okay|nvm|never\s+mind|actually|no|hmm|fine)[\s,]+)+"
+                r"(?P<what>(?:a\s+|an\s+|the\s+)?(?!(?:that|this|it|that's|it's)\b)[a-z]+"
+                r"(?:\s+one)?)(?:'s|\s+is|\s+will\s+do|\s+would\s+be)\s*"
+                r"(?:fine|ok|okay|good|alright|all\s+right|enough)?(?:\s+then|\s+after\s+all)?"
+                r"\s*[.!]?$", re.IGNORECASE),
+     r"no, \g<what>"),
+    (re.compile(r"^(?P<what>(?:a|an|the)\s+[a-z]+(?:\s+one)?)(?:'s|\s+is|\s+will\s+do|\s+would\s+be)\s*"
+                r"(?:fine|ok|okay|good|alright|all\s+right|enough)?(?:\s+then|\s+after\s+all)?"
+                r"\s*[.!]?$", re.IGNORECASE),
+     r"no, \g<what>"),
+    # "two is enough", "just the one": that many
+    (re.compile(r"^(?:(?:hmm|oh|ok|okay|actually|no|well)[\s,]+)*(?P<n>\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s+(?:is|are|will\s+do|"
+                r"would\s+do|should\s+do)\s+(?:enough|plenty|fine|ok)\s*[.!]?$", re.IGNORECASE),
+     r"just \g<n>"),
+    (re.compile(r"\bjust\s+the\s+one\b", re.IGNORECASE), "just one"),
+    # "actually yeah, I do want it (after all)": the task called off goes on
+    (re.compile(r"^(?:(?:actually|oh|ok|okay|yes|yeah|well|no|wait)[\s,]+)*i\s+(?:do\s+)?"
+                r"(?:want|need)\s+(?:it|that|them)(?:\s+after\s+all)?\s*[.!]?$", re.IGNORECASE),
+     "carry on"),
+    # "the mug is the blue one": the task's mug is the blue one
+    (re.compile(r"^(?:(?:oh|and|actually|btw)[\s,]+)*the\s+[a-z]+\s+(?:is|'s|I\s+mean\s+is)\s+"
+                r"(?P<which>the\s+[a-z]+\s+one)\s*[.!]?$", re.IGNORECASE),
+     r"\g<which>"),
+    # "she prefers pepsi (, swap it)": her part of the task is a pepsi
+    (re.compile(r"^(?:(?:oh|and|actually|btw|wait)[\s,]+)*(?P<who>he|she|they|(?-i:[A-Z][a-z]+))"
+                r"\s+(?:prefers|would\s+prefer|'d\s+prefer|would\s+rather\s+have|"
+                r"'d\s+rather\s+have)\s+(?P<thing>(?:a\s+|an\s+)?[a-z]+)"
+                r"(?:\s*,?\s*(?:so\s+)?(?:swap|change)\s+(?:it|that))?\s*[.!]?$", re.IGNORECASE),
+     lambda m: f"make {_whose(m.group('who'))} {_with_article(m.group('thing'))}"),
+    # "green ones if u can find them": the condition asks nothing more
+    (re.compile(r",?\s+if\s+(?:you|u)\s+can(?:\s+(?:find|get|see|spot)\s+(?:them|it|one|some|any))?"
+                r"\s*[.!]?$", re.IGNORECASE),
+     ""),
     (re.compile(r"^(?:(?:and|oh|ok|okay|actually)[\s,]+)*add\s+(?P<n>\w+)\s+more\b",
                 re.IGNORECASE),
      r"\g<n> more"),
@@ -71,10 +109,18 @@ _TASTE = re.compile(
 _WHOSE = {"he": "his", "she": "hers", "they": "theirs", "i": "mine"}
 
 
+def _whose(who: str) -> str:
+    return _WHOSE.get(who.lower(), f"{who}'s")
+
+
+def _with_article(thing: str) -> str:
+    if thing.split()[0].lower() in ("a", "an"):
+        return thing
+    return f"{'an' if thing[0].lower() in 'aeiou' else 'a'} {thing}"
+
+
 def _taste_said(match: re.Match[str]) -> str:
-    who = match.group("who")
-    whose = _WHOSE.get(who.lower(), f"{who}'s")
-    return f"make {whose} the {match.group('quality')} one"
+    return f"make {_whose(match.group('who'))} the {match.group('quality')} one"
 
 
 def in_dialogue_words(text: str) -> str:
@@ -83,4 +129,4 @@ def in_dialogue_words(text: str) -> str:
     for pattern, plain in _REPHRASINGS:
         text = pattern.sub(plain, text)
     # the parser's own softeners (chatbot/nlu/idioms.py); "give her X and him Y" in full
-    return with_verbs_said_again(without_softening(text))
+    return with_step_verbs_said_again(with_verbs_said_again(without_softening(text)))

@@ -65,6 +65,13 @@ _DOING_IT_MYSELF = re.compile(
 )
 
 
+# "... cancel it all", "forget the whole thing": every part of the task, wherever said
+_ALL_CALLED_OFF = re.compile(
+    r"\b(?:cancel|forget|scrap|drop|skip)\s+(?:it\s+all|them\s+all|everything|all\s+of\s+it|"
+    r"the\s+lot|the\s+whole\s+thing|all\s+of\s+that)$"
+)
+
+
 def gist(text: str) -> Gist:
     """Return whether a reply is a yes, a no, a cancel, an "I don't know" or anything else."""
     words = words_of(text)
@@ -81,7 +88,7 @@ def gist(text: str) -> Gist:
         "no never mind", "no cancel", "no stop", "no forget it"
     ):
         return Gist.CANCEL
-    if _DOING_IT_MYSELF.search(phrase):
+    if _DOING_IT_MYSELF.search(phrase) or _ALL_CALLED_OFF.search(phrase):
         return Gist.CANCEL  # "on second thoughts I'll get them myself"
     if any(phrase.startswith(d) for d in DONT_KNOW):
         return Gist.DONT_KNOW

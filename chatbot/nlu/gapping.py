@@ -4,6 +4,8 @@
   verb is said again before the second ("... and give him a towel"). The models read
   the second recipient as the object of nothing ("him a towel"), so the robot heard
   "take him"; said in full, each delivery is a clause of its own.
+- A verb said once for two steps in order ("find James, then Alex"): "find James, then
+  find Alex" (the models hang "Alex" on nothing and the second step is lost).
 - A pronoun recipient before a possessive ("bring her Mary's book"): the models read
   "her" as whose the book is; "bring Mary's book to her" says the same.
 """
@@ -12,6 +14,8 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
+
+from kb.lexicon import verb_action
 
 _HANDING = r"give|bring|hand|pass|take|get|fetch|grab"
 _WHOM = r"him|her|them|me|us|(?-i:[A-Z][a-z]+)"  # a pronoun, or a name as names are typed
@@ -54,3 +58,25 @@ def with_recipient_after(text: str, someone_else: Callable[[str, str], str | Non
         return f"{match.group('verb')} {thing} to {whom}"
 
     return _POSSESSED_AFTER_PRONOUN.sub(said_in_full, text)
+
+
+# (verbs of one object: with a handing verb the recipient would be lost, and the models
+# read "bring me the water, then the apple" right)
+_STEP_VERBS = r"find|locate|look\s+for|search\s+for|visit|meet|check\s+on|greet|approach"
+_THEN_GAPPED = re.compile(
+    rf"^(?P<lead>.*?\b)?(?P<verb>{_STEP_VERBS})\s+(?P<first>[^,;.]+?)\s*,?\s+(?:and\s+)?then\s+"
+    r"(?P<second>(?-i:[A-Z][a-z]+)|(?:the|a|an|my|his|her|their)\s+[a-z]+(?:\s+[a-z]+)?)"
+    r"(?P<end>\s*[.!?]?)$",
+    re.IGNORECASE,
+)
+
+
+def with_step_verbs_said_again(text: str) -> str:
+    """Return "find James, then find Alex" for "find James, then Alex"; the text itself
+    when the step after "then" has a verb of its own."""
+    match = _THEN_GAPPED.match(text.strip())
+    if match is None or verb_action(match.group("second").split()[-1].lower()) is not None:
+        return text
+    lead = match.group("lead") or ""
+    return (f"{lead}{match.group('verb')} {match.group('first')}, then "
+            f"{match.group('verb').lower()} {match.group('second')}{match.group('end')}")

@@ -66,7 +66,7 @@ def done_lead(words: tuple[str, ...]) -> tuple[str, ...]:
     match = _DONE_LEAD.match(" ".join(words))
     if match:
         return words[: len(match.group().split())]
-    if len(words) < 4 or words[0] not in _WHEN or words[1] not in ("you", "you're", "u"):
+    if len(words) < 4 or words[0] not in _WHEN or words[1] not in _YOU:
         return ()
     verbs = [i for i in range(2, len(words)) if verb_action(words[i]) is not None
              and words[i - 1] not in ("to", "and")]
@@ -75,7 +75,8 @@ def done_lead(words: tuple[str, ...]) -> tuple[str, ...]:
     return words[: verbs[0]] if verbs else words  # "when you're in the kitchen," alone
 
 
-_WHEN = frozenset({"once", "when", "after", "whenever"})
+_WHEN = frozenset({"once", "when", "after", "whenever", "while", "if"})
+_YOU = frozenset({"you", "you're", "you've", "you'd", "u", "ur"})
 
 
 def said_after(clause: Clause, previous: Clause | None, parse: Parse) -> bool:

@@ -42,3 +42,35 @@ def test_a_plural_of_its_own_is_its_own_kind(dialogue: Dialogue) -> None:
     dialogue.handle("Mary's glasses are on the nightstand.")
     reply = dialogue.handle("Take them to her.")
     assert [(f.object, f.goal) for f in reply.frames] == [("glasses", "mary")]
+
+
+def test_a_thing_said_fine_after_a_change_is_the_thing_again(dialogue: Dialogue) -> None:
+    dialogue.handle("could u get me water")
+    dialogue.handle("wait no, juice")
+    reply = dialogue.handle("ugh nvm water's fine")
+    assert [f.object for f in reply.frames] == ["water"]
+
+
+def test_a_preference_said_of_a_person_changes_their_thing(dialogue: Dialogue) -> None:
+    dialogue.handle("give Mary a coke")
+    reply = dialogue.handle("oh and she prefers pepsi, swap it")
+    assert [(f.object, f.goal) for f in reply.frames] == [("pepsi", "mary")]
+
+
+def test_wanting_it_after_all_brings_back_the_task_called_off(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me a beer")
+    dialogue.handle("no, cancel")
+    assert dialogue.handle("actually yeah, I do want it").kind is ReplyKind.PLAN
+
+
+def test_calling_it_all_off_at_the_end_of_a_line_cancels(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring Mary her book and take a cup to the kitchen.")
+    assert dialogue.handle("Actually the book can wait too, cancel it all.").kind is (
+        ReplyKind.CANCELLED
+    )
+
+
+def test_a_quality_said_with_and_tells_the_things_better(dialogue: Dialogue) -> None:
+    dialogue.handle("fetch two apples for mary")
+    reply = dialogue.handle("and green ones if u can find them")
+    assert [(f.object, f.goal) for f in reply.frames] == [("apple", "mary")]
