@@ -23,6 +23,7 @@ from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.interruptions import is_resume
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
+from chatbot.dialogue_acts.ordinals import with_task_things_named
 from chatbot.dialogue_acts.other_one import other_one, placed_choice
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
@@ -85,6 +86,7 @@ class Dialogue(KnowledgeActs):
 
         ``remarks_off``: the line is what was left of one once its remarks were taken off.
         """
+        cleaned = self._with_task_things_named(cleaned)  # "put the first one on the desk"
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -154,6 +156,12 @@ class Dialogue(KnowledgeActs):
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
         return self._command(asked, lexicon)
+
+    def _with_task_things_named(self, text: str) -> str:
+        kinds = {e.id: e.type for e in self.kb.snapshot().entities.values()}
+        last = next((m.name for m in reversed(self.discourse.mentions)
+                     if m.top == "object" and m.name), None)
+        return with_task_things_named(text, self.last_frames, kinds, kinds.get(last or "", last))
 
     def _other_one(self, text: str, lexicon: Lexicon) -> Reply | None:
         snapshot = self.kb.snapshot()

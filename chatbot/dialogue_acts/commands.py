@@ -31,7 +31,7 @@ from chatbot.nlu.checks import (
 )
 from chatbot.nlu.coref import Role
 from chatbot.nlu.describe import choice_labels, describe_frames, looking_text, or_and_list
-from chatbot.nlu.gapping import with_recipient_after
+from chatbot.nlu.gapping import with_both_named, with_recipient_after
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.new_kinds import new_kinds_text
 from chatbot.nlu.reply import Reply, ReplyKind
@@ -72,8 +72,10 @@ class CommandActs(TurnActs):
         if given is not None:  # "the apple goes to Alex"
             return self.check_and_plan(given)
         text = with_recipient_after(text, self._someone_else)  # "bring her Mary's book"
+        text = with_both_named(text, self._last_two_people())  # "bring them both a beer"
         said = placement_of(text, bool(self.last_frames))
-        text = with_nouns_restored(said.text, self.discourse, lexicon)
+        kinds = {e.id: e.type for e in self.kb.snapshot().entities.values()}
+        text = with_nouns_restored(said.text, self.discourse, lexicon, kinds)
         understander = Understander(self.parser, lexicon)
         understanding = understander.understand(text, self.discourse)
         placed = self._placed(understanding, said)
@@ -89,6 +91,20 @@ class CommandActs(TurnActs):
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)
         return replace(reply, text=f"{note} {reply.text}") if note else reply
+
+    def _last_two_people(self) -> tuple[str, str] | None:
+        """Return the names of the two people spoken of last, None if fewer were."""
+        snapshot = self.kb.snapshot()
+        names: list[str] = []
+        for mention in reversed(self.discourse.mentions):
+            entity = snapshot.entities.get(mention.name or "")
+            if mention.top == "human" and entity is not None and entity.name and (
+                entity.name not in names
+            ):
+                names.append(entity.name)
+            if len(names) == 2:
+                return names[1], names[0]
+        return None
 
     def _someone_else(self, pronoun: str, owner: str) -> str | None:
         """Return the name of the person last spoken of whom ``pronoun`` fits, other than

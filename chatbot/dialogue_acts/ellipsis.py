@@ -10,7 +10,7 @@ person would have said it in full ("give two apples to Mary and one apple to me"
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from chatbot.nlu import answers
 from chatbot.nlu.checks import go_on_lead
@@ -23,10 +23,15 @@ _NOT_COUNTED = frozenset({"a", "an", "and"})
 """Words number_value reads that are no count of their own."""
 
 
-def with_nouns_restored(text: str, discourse: Discourse, lexicon: Lexicon) -> str:
+def with_nouns_restored(
+    text: str, discourse: Discourse, lexicon: Lexicon, kinds: Mapping[str, str] | None = None
+) -> str:
     """Return the command with the last thing's noun after a bare "one" or number;
-    the text unchanged when it has none or nothing was mentioned before."""
+    the text unchanged when it has none or nothing was mentioned before. ``kinds``: the
+    kind of each known thing, for a thing mentioned by its id ("book1": a book)."""
     kind = _last_kind(discourse)
+    if kind is not None and kinds is not None:
+        kind = kinds.get(kind, kind)
     if kind is None:
         return text
     noun = kind.replace("_", " ")
@@ -44,6 +49,8 @@ def with_nouns_restored(text: str, discourse: Discourse, lexicon: Lexicon) -> st
             if lower == "one" and not _determines(before):
                 named = f"{'an' if noun[0] in 'aeiou' else 'a'} {noun}"  # "bring me one"
             out.append(named)
+        elif lower in _OWN and index > 0 and verb_action(tokens[index - 1].lower()) is not None:
+            out.append(f"{_OWN[lower]} {noun}")  # "take his to him": his book
         elif counted is not None and counted > 1 and after == "of" and _them_at(tokens, index + 2):
             out.append(f"{token} {_plural(noun)}")  # "two of them"
             index += 3
@@ -56,6 +63,11 @@ def with_nouns_restored(text: str, discourse: Discourse, lexicon: Lexicon) -> st
     restored = " ".join(out)
     return re.sub(r"\s+([,.;!?])", r"\1", restored)
 
+
+_OWN = {"mine": "my", "yours": "your", "his": "his", "hers": "her", "theirs": "their",
+        "ours": "our"}
+"""A possessive said for a thing after its verb ("put mine on the desk") and the word it
+stands before the thing's noun with."""
 
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "other", "another", "each",
                           "every", "any", "some", "my", "your", "his", "her", "their", "our"})

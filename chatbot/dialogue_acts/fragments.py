@@ -352,11 +352,23 @@ def _read_phrase(name: str, top: str, reading: _Reading) -> None:
         reading.add(Said(Part.PERSON, name, negated=reading.negate))
     elif top in ("room", "furniture"):
         reading.flush()
+        last = reading.said[-1] if reading.said else None
+        if top == "room" and reading.preposition == "in" and last is not None and (
+            last.part is Part.PLACE and reading.lexicon.sense(last.name or "") is not None
+            and _is_furniture(last.name, reading.lexicon)
+        ):
+            reading.preposition = None
+            return  # "the bed in the bedroom": which bed, not a second place
         source = reading.preposition == "from"
         reading.add(Said(Part.PLACE, name, negated=reading.negate, source=source))
     else:
         reading.add(Said(Part.THING, name, reading.number, reading.colour, reading.size,
                          reading.article, reading.negate))
+
+
+def _is_furniture(name: str | None, lexicon: Lexicon) -> bool:
+    sense = lexicon.sense((name or "").replace("_", " "))
+    return sense is not None and sense.top == "furniture"
 
 
 def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:

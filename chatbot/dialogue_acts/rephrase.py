@@ -88,6 +88,17 @@ _REPHRASINGS = (
                 r"'d\s+rather\s+have)\s+(?P<thing>(?:a\s+|an\s+)?[a-z]+)"
                 r"(?:\s*,?\s*(?:so\s+)?(?:swap|change)\s+(?:it|that))?\s*[.!]?$", re.IGNORECASE),
      lambda m: f"make {_whose(m.group('who'))} {_with_article(m.group('thing'))}"),
+    # "can you find me a blanket": bring it (finding it *for* someone is bringing it)
+    (re.compile(r"\b(?:find|get\s+hold\s+of|track\s+down|dig\s+out)\s+(?P<whom>me|us|him|her|them|"
+                r"(?-i:[A-Z][a-z]+))\s+(?=(?:a|an|some|the|my|his|her|their|one|two|three)\b)",
+                re.IGNORECASE),
+     r"bring \g<whom> "),
+    # "whatever colour", "small or big, doesn't matter": no quality asked for
+    (re.compile(r"^(?:(?:oh|and|ok|okay)[\s,]+)*(?:(?:whatever|any)\s+(?:colou?r|size|kind|one)|"
+                r"[a-z]+\s+or\s+[a-z]+,?\s+(?:it\s+)?(?:doesn'?t|does\s+not)\s+matter|"
+                r"(?:colou?r|size)\s+(?:doesn'?t|does\s+not)\s+matter)(?:\s+really)?\s*[.!]?$",
+                re.IGNORECASE),
+     "any will do"),
     # "green ones if u can find them": the condition asks nothing more
     (re.compile(r",?\s+if\s+(?:you|u)\s+can(?:\s+(?:find|get|see|spot)\s+(?:them|it|one|some|any))?"
                 r"\s*[.!]?$", re.IGNORECASE),

@@ -6,6 +6,8 @@
   "take him"; said in full, each delivery is a clause of its own.
 - A verb said once for two steps in order ("find James, then Alex"): "find James, then
   find Alex" (the models hang "Alex" on nothing and the second step is lost).
+- "them both" for the two people spoken of last ("bring them both a beer"): "bring Ben a
+  beer and bring Lisa a beer".
 - A pronoun recipient before a possessive ("bring her Mary's book"): the models read
   "her" as whose the book is; "bring Mary's book to her" says the same.
 """
@@ -80,3 +82,23 @@ def with_step_verbs_said_again(text: str) -> str:
     lead = match.group("lead") or ""
     return (f"{lead}{match.group('verb')} {match.group('first')}, then "
             f"{match.group('verb').lower()} {match.group('second')}{match.group('end')}")
+
+
+_BOTH = re.compile(
+    rf"\b(?P<verb>{_HANDING})\s+(?:them\s+both|both\s+of\s+them|each\s+of\s+them|them\s+each)"
+    r"\s+(?P<thing>[^,.;!?]+)",
+    re.IGNORECASE,
+)
+
+
+def with_both_named(text: str, people: tuple[str, str] | None) -> str:
+    """Return "bring Ben a beer and bring Lisa a beer" for "bring them both a beer" with
+    ``people`` the two spoken of last; the text itself when there are not two."""
+    if people is None:
+        return text
+    first, second = people
+    return _BOTH.sub(
+        lambda m: f"{m.group('verb')} {first} {m.group('thing')} and "
+                  f"{m.group('verb').lower()} {second} {m.group('thing')}",
+        text,
+    )

@@ -315,11 +315,20 @@ def _introduction(words: list[Word], end: int, told: Told, said: str) -> Told | 
 def _introduced(words: list[Word], end: int, told: Told, said: str) -> Told | None:
     """ "My cousin Tom is coming over", "my sister Lisa is staying with us": a new person
     said with who they are to the speaker is met, wherever they are (said or not)."""
-    if told.new_name is None or words[0].lower not in POSSESSIVES or end >= len(words):
+    if told.new_name is None or end >= len(words):
+        return None
+    if [w.lower for w in words[end:end + 2]] in _LIVING_HERE:
+        return Told(None, told.new_name, told.gender, words=said)  # "Lisa lives here too"
+    if words[0].lower not in POSSESSIVES:
         return None
     if words[1].lower not in RELATIONS or words[end].lower not in COPULAS | {"'ll", "will"}:
         return None
     return Told(None, told.new_name, told.gender, words=said)
+
+
+# A new person said to live or stay in the house ("Lisa lives here", "Tom is staying").
+_LIVING_HERE = (["lives", "here"], ["lives", "with"], ["is", "staying"], ["'s", "staying"],
+                ["is", "visiting"], ["'s", "visiting"], ["lives"], ["is", "living"])
 
 
 def _owner_clause(

@@ -67,3 +67,35 @@ def test_a_pronoun_before_anothers_thing_is_someone_else(dialogue: Dialogue) -> 
     dialogue.handle("Find Lisa.")
     reply = dialogue.handle("Then bring her Mary's book.")
     assert reply.frames[-1].goal not in ("mary", "speaker")
+
+
+def test_the_first_one_is_the_thing_of_the_tasks_first_part(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring me a cup and a bowl.")
+    reply = dialogue.handle("put the first one on the desk instead")
+    assert [(f.action.value, f.object) for f in reply.frames] == [("put", "cup"),
+                                                                  ("bring", "bowl")]
+
+
+def test_all_of_them_are_every_thing_of_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("take two cups to the living room")
+    dialogue.handle("and two bowls")
+    reply = dialogue.handle("put all of them on the sofa")
+    assert [(f.object, f.goal) for f in reply.frames] == [("cup", "sofa"), ("bowl", "sofa")]
+
+
+def test_a_possessive_after_a_verb_is_that_persons_thing(dialogue: Dialogue) -> None:
+    dialogue.handle("The red book is mine, the blue one is James's.")
+    reply = dialogue.handle("take his to him")
+    assert [(f.object, f.goal) for f in reply.frames] == [("book", "james")]
+
+
+def test_a_place_said_of_furniture_picks_it_not_a_second_place(dialogue: Dialogue) -> None:
+    dialogue.handle("Put Mary's book on the nightstand.")
+    reply = dialogue.handle("Not the nightstand, the bed in the bedroom.")
+    assert [f.goal for f in reply.frames] == ["bed"]
+
+
+def test_a_new_person_living_here_is_who_she_is(dialogue: Dialogue) -> None:
+    dialogue.handle("Lisa lives here too, she's in the guest room right now.")
+    reply = dialogue.handle("Give her Mary's book.")
+    assert [f.goal for f in reply.frames] == ["lisa"]
