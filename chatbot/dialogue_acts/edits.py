@@ -40,8 +40,9 @@ def edited(
                 for f in frames]
         return None if any(f is None for f in each) else tuple(f for f in each if f)
     if fragment.mode is Mode.ADD:
-        added = _rewritten(frames[-1], positive, snapshot)
-        return None if added is None else (*frames, added)
+        # "Alex as well, and two for me": a frame for each share, like the last one
+        added = [_rewritten(frames[-1], share, snapshot) for share in _shares(positive)]
+        return None if any(a is None for a in added) else (*frames, *filter(None, added))
     return _replaced(fragment, tuple(frames), snapshot)
 
 
@@ -109,9 +110,16 @@ def _shares(said: Sequence[Said]) -> list[list[Said]]:
     """Return what is said cut where a second thing or count begins: "one for me and
     one for James" is two shares, "two oranges and an apple" two, "Mary, the red one" one."""
     shares: list[list[Said]] = []
-    for part in said:
+    for index, part in enumerate(said):
         counted = part.part in (Part.NUMBER, Part.THING)
-        if not shares or counted and any(p.part in (Part.NUMBER, Part.THING) for p in shares[-1]):
+        after = said[index + 1] if index + 1 < len(said) else None
+        # "Alex as well, and two for me": a count before its own person starts a share
+        own_person = after is not None and after.part is Part.PERSON and bool(shares) and any(
+            p.part is Part.PERSON for p in shares[-1]
+        )
+        if not shares or counted and (own_person or any(
+            p.part in (Part.NUMBER, Part.THING) for p in shares[-1]
+        )):
             shares.append([part])
         else:
             shares[-1].append(part)

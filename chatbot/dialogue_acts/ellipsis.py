@@ -29,18 +29,23 @@ def with_nouns_restored(
     """Return the command with the last thing's noun after a bare "one" or number;
     the text unchanged when it has none or nothing was mentioned before. ``kinds``: the
     kind of each known thing, for a thing mentioned by its id ("book1": a book)."""
+    text = _AFTERTHOUGHT.sub(r"\g<article> \g<quality> \g<noun>\g<adding>", text)
     kind = _last_kind(discourse)
     if kind is not None and kinds is not None:
         kind = kinds.get(kind, kind)
     if kind is None:
         return text
-    noun = kind.replace("_", " ")
+    said_before = kind.replace("_", " ")
     tokens = _TOKEN.findall(text)
     out: list[str] = []
     index = 0
     while index < len(tokens):
         token = tokens[index]
         lower = token.lower()
+        sense = lexicon.sense(lower) if lower not in ("one", "ones") else None
+        if sense is not None and sense.top == "object" and not sense.is_entity:
+            said_before = sense.name.replace("_", " ")  # "a cup as well, a small one"
+        noun = said_before
         after = tokens[index + 1].lower() if index + 1 < len(tokens) else ""
         counted = number_value([lower]) if lower not in _NOT_COUNTED else None
         if lower in ("one", "ones") and not _noun_follows(tokens, index + 1, lexicon):
@@ -63,6 +68,13 @@ def with_nouns_restored(
     restored = " ".join(out)
     return re.sub(r"\s+([,.;!?])", r"\1", restored)
 
+
+# "bring her a cup as well, a small one": the one said after is that cup, described
+_AFTERTHOUGHT = re.compile(
+    r"\b(?P<article>a|an|the)\s+(?P<noun>[a-z]+)(?P<adding>\s+(?:too|as\s+well|also))?\s*,\s*"
+    r"(?:a|an|the)\s+(?P<quality>[a-z]+)\s+one\b",
+    re.IGNORECASE,
+)
 
 _OWN = {"mine": "my", "yours": "your", "his": "his", "hers": "her", "theirs": "their",
         "ours": "our"}

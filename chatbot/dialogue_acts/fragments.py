@@ -398,6 +398,10 @@ def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | Non
         return Mode.REPLACE
     if Mode.ADD in modes:
         return Mode.ADD
+    counted_for = [b for a, b in zip(said, said[1:], strict=False)
+                   if a.part in (Part.NUMBER, Part.QUALITY) and a.number and b.part is Part.PERSON]
+    if counted_for and all(s.part in (Part.NUMBER, Part.QUALITY, Part.PERSON) for s in said):
+        return Mode.REPLACE  # "two for Mary and one for James": the task shared out so
     if correcting or all(s.part in (Part.NUMBER, Part.QUALITY) for s in said):
         # "no wait, Mary", "the blue one", "three": the task, told better
         return Mode.REPLACE

@@ -12,7 +12,7 @@
 - "he likes the small ones": "make his the small one".
 - "... while you're at it": "... too".
 - "water's fine" (after a change): "no, water"; "two is enough": "just two".
-- "I do want it after all": "carry on"; "the mug is the blue one": "the blue one".
+- "I do want it after all": "carry on"; "the mug is the blue one": "no, the blue mug".
 - "she prefers pepsi, swap it": "make hers a pepsi".
 """
 
@@ -79,9 +79,9 @@ _REPHRASINGS = (
                 r"(?:want|need)\s+(?:it|that|them)(?:\s+after\s+all)?\s*[.!]?$", re.IGNORECASE),
      "carry on"),
     # "the mug is the blue one": the task's mug is the blue one
-    (re.compile(r"^(?:(?:oh|and|actually|btw)[\s,]+)*the\s+[a-z]+\s+(?:is|'s|I\s+mean\s+is)\s+"
-                r"(?P<which>the\s+[a-z]+\s+one)\s*[.!]?$", re.IGNORECASE),
-     r"\g<which>"),
+    (re.compile(r"^(?:(?:oh|and|actually|btw)[\s,]+)*the\s+(?P<kind>[a-z]+)\s+(?:is|'s|I\s+mean\s+is)\s+"
+                r"the\s+(?P<which>[a-z]+)\s+one\s*[.!]?$", re.IGNORECASE),
+     r"no, the \g<which> \g<kind>"),
     # "she prefers pepsi (, swap it)": her part of the task is a pepsi
     (re.compile(r"^(?:(?:oh|and|actually|btw|wait)[\s,]+)*(?P<who>he|she|they|(?-i:[A-Z][a-z]+))"
                 r"\s+(?:prefers|would\s+prefer|'d\s+prefer|would\s+rather\s+have|"
@@ -99,6 +99,13 @@ _REPHRASINGS = (
                 r"(?:colou?r|size)\s+(?:doesn'?t|does\s+not)\s+matter)(?:\s+really)?\s*[.!]?$",
                 re.IGNORECASE),
      "any will do"),
+    # "split them: two for Mary and one for James": the shares say it
+    (re.compile(r"^(?:(?:actually|ok|okay|so|and|no)[\s,]+)*(?:split|divide|share)\s+"
+                r"(?:them|it|those|these)(?:\s+up)?(?:\s+(?:like\s+this|so))?\s*[:,\u2014-]\s*",
+                re.IGNORECASE),
+     ""),
+    # "on second thought(s), ...": a change of mind, as "actually" says
+    (re.compile(r"^on\s+second\s+thoughts?\b,?\s*", re.IGNORECASE), "actually, "),
     # "green ones if u can find them": the condition asks nothing more
     (re.compile(r",?\s+if\s+(?:you|u)\s+can(?:\s+(?:find|get|see|spot)\s+(?:them|it|one|some|any))?"
                 r"\s*[.!]?$", re.IGNORECASE),

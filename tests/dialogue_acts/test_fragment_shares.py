@@ -102,3 +102,17 @@ def test_one_said_for_another_person_is_one(world: tuple[Lexicon, KnowledgeSnaps
     out = _edit("and one for James too", (TWO_BEERS_FOR_ME,), world)
     assert out is not None
     assert [(f.goal, _count(f)) for f in out] == [(SPEAKER, 2), ("james", 1)]
+
+
+def test_a_person_and_a_count_for_another_are_two_more_shares(
+    world: tuple[Lexicon, KnowledgeSnapshot]
+) -> None:
+    out = _edit("Alex as well, and two for me.", (AN_ORANGE_FOR_MARY,), world)
+    assert out is not None
+    assert [(f.goal, _count(f)) for f in out] == [("mary", 1), ("alex", 1), (SPEAKER, 2)]
+
+
+def test_counts_for_people_share_the_task_out(world: tuple[Lexicon, KnowledgeSnapshot]) -> None:
+    out = _edit("two for Mary and one for James", (TWO_BEERS_FOR_ME,), world)
+    assert out is not None
+    assert [(f.goal, _count(f)) for f in out] == [("mary", 2), ("james", 1)]

@@ -74,3 +74,12 @@ def test_a_quality_said_with_and_tells_the_things_better(dialogue: Dialogue) -> 
     dialogue.handle("fetch two apples for mary")
     reply = dialogue.handle("and green ones if u can find them")
     assert [(f.object, f.goal) for f in reply.frames] == [("apple", "mary")]
+
+
+def test_a_thing_described_after_a_comma_is_that_thing(dialogue: Dialogue) -> None:
+    dialogue.handle("give Mary an apple")
+    reply = dialogue.handle("and then bring her a cup as well, a small one")
+    cups = [f for f in reply.frames if f.object == "cup"]
+    assert len(cups) == 1 and [m.value for m in cups[0].modifiers if m.attr.value == "size"] == [
+        "small"
+    ]
