@@ -191,8 +191,10 @@ class Understander:
         if supplied is None:
             return None
         again = self.understand(supplied, discourse, correcting)
-        # only a reading with nothing to ask: "Dance for me" is no "bring Dance for me"
-        return replace(again, text=text) if again.ok and not again.unread else None
+        # only a reading with nothing to ask or guess: "dance for me" is no "bring a
+        # dance", a kind never heard of
+        plain = again.ok and not (again.unread or again.new_kinds or again.strangers)
+        return replace(again, text=text) if plain else None
 
     def _with_slips_read(
         self, text: str, mended: str, slips: tuple[tuple[str, str], ...], discourse: Discourse

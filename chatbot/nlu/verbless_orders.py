@@ -50,9 +50,25 @@ def with_verb_supplied(text: str) -> str | None:
     return said[0]
 
 
+# "there's a mug on the counter", "the keys are in the drawer": a statement, no order
+_SAYING = re.compile(
+    r"\b(?:is|are|was|were|am|be|been|there'?s|theres|here'?s|it'?s|(?-i:[A-Za-z]+)'s\s+"
+    r"(?:on|in|at|by|under|next))\b", re.IGNORECASE)
+
+
+# "sorry, the other one on the shelf", "no, it on the table": a correction of what was
+# said before, or a thing said before; a verbless order names its thing outright
+_REFERS_BACK = re.compile(
+    r"^(?:sorry|no|nope|actually|oops|wait|I\s+mean|not|rather|instead)\b|"
+    r"\b(?:other|it|them|same|instead)\b|"
+    # "the red one on the table" ("one banana" is a number)
+    r"\bones?(?=\s*$|\s*[,.!?]|\s+(?:on|in|at|by|from|to|for|into|onto|under|next|please)\b)",
+    re.IGNORECASE)
+
+
 def _order_of(sentence: str) -> str | None:
     bare = _AROUND.sub("", sentence).strip(" ,")
-    if not bare:
+    if not bare or _SAYING.search(bare) or _REFERS_BACK.search(bare):
         return None
     if _HERE.fullmatch(bare):
         return "come here"

@@ -220,3 +220,15 @@ def test_a_wished_thing_of_a_new_kind_is_what_one_stands_for(
 def test_a_wish_joined_to_a_statement_is_taken_up(understander: Understander) -> None:
     text = "I'm on the sofa and I want a beer, bring one over"
     assert frames_of(understander, text) == [("bring", "beer", None, "speaker")]
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["there's a cup on the sofa", "sorry, the other one on the desk", "the blue one for Mary"],
+)
+def test_statements_and_corrections_get_no_verb(text: str) -> None:
+    assert with_verb_supplied(text) is None
+
+
+def test_a_kind_never_heard_of_is_no_verbless_order(understander: Understander) -> None:
+    assert read(understander, "sing for me").error is not None
