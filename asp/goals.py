@@ -115,6 +115,11 @@ class Goal:
     """Where the robot goes on the way, in turn, before it ends where its own condition
     says: "go to the kitchen, then come back to me" passes the kitchen (each holds at
     some step, after the one before; none need hold at the end)."""
+    stages: tuple[int, ...] = ()
+    """How many "then"s came before each condition, then each waypoint, was said (empty:
+    all at once). A waypoint is passed after the conditions said before it hold and
+    before those said after it do: "take the remote to Mary, then come back to me,
+    then put a cup on my desk" passes Jamie between the two."""
 
     def __post_init__(self) -> None:
         keys = [w.key for w in self.wanted]
@@ -127,10 +132,13 @@ class Goal:
                 raise GoalError(f"nothing is wanted under the name {subject!r}")
         if not self.conditions:
             raise GoalError("there is nothing to do")
-        if self.waypoints and not any(c.subject == ROBOT for c in self.conditions):
-            raise GoalError("a way through places needs a place where the robot ends")
         if any(w.subject != ROBOT or w.target is None for w in self.waypoints):
             raise GoalError("only the robot passes places on its way")
+        if self.stages and len(self.stages) != len(self.conditions) + len(self.waypoints):
+            raise GoalError("every condition and waypoint needs the stage it was said in")
+        ends = any(c.subject == ROBOT for c in self.conditions)
+        if not ends and any(not self.around_waypoint(v)[1] for v in range(len(self.waypoints))):
+            raise GoalError("a way through places needs a place where the robot ends")
         total = sum(w.count for w in self.wanted)
         if total > MAX_COUNT:
             raise GoalError(_too_many(total))
@@ -138,16 +146,34 @@ class Goal:
     def wanted_by_key(self, key: str) -> Wanted:
         return next(w for w in self.wanted if w.key == key)
 
+    def around_waypoint(self, number: int) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """Return the subjects of the conditions said before waypoint ``number`` (from
+        0), which hold when the robot passes it, and of those said after it, which
+        hold only once it has. Where the robot itself ends is neither: that comes after
+        every waypoint anyway."""
+        if not self.stages:
+            return (), ()
+        stage = self.stages[len(self.conditions) + number]
+        said = [(c.subject, s) for c, s in zip(self.conditions, self.stages, strict=False)
+                if c.subject != ROBOT]
+        return (tuple(k for k, s in said if s < stage), tuple(k for k, s in said if s > stage))
+
     def waypoint_facts(self) -> tuple[Fact, ...]:
         """Return the facts of the waypoints, in turn (inRoom(robot, kitchen))."""
         return tuple(Fact(w.pred, (ROBOT, w.target or "")) for w in self.waypoints)
 
-    def past_waypoint(self, state: Iterable[object]) -> Goal:
+    def past_waypoint(self, state: Iterable[object], met: Iterable[str] = ()) -> Goal:
         """Return the goal without its next waypoint if ``state`` (facts) has the robot
-        there: one waypoint a step, as the robot passes them in turn."""
-        if self.waypoints and self.waypoint_facts()[0] in set(state):
-            return replace(self, waypoints=self.waypoints[1:])
-        return self
+        there and the conditions said before it hold (``met``: their subjects): one
+        waypoint a step, as the robot passes them in turn."""
+        if not self.waypoints or self.waypoint_facts()[0] not in set(state):
+            return self
+        if not set(self.around_waypoint(0)[0]) <= set(met):
+            return self  # not passed yet: "give Mary the remote, then come back to me"
+        stages = self.stages
+        if stages:
+            stages = stages[: len(self.conditions)] + stages[len(self.conditions) + 1 :]
+        return replace(self, waypoints=self.waypoints[1:], stages=stages)
 
 
 def make_goal(
@@ -182,12 +208,18 @@ class _GoalBuilder:
         self.delivered: dict[str, str] = {}  # frame word -> key of its latest delivery
         self.robot_room: str | None = None  # last move target, hint for later gets
         self.stage = 0  # how many "then"s the frames so far said
-        self.stage_of: dict[str, int] = {}  # condition key -> the stage it was said in
-        self.waypoints: list[Condition] = []  # earlier moves of a run of moves
+        self.stage_of: dict[str, int] = {}  # delivery key -> the stage it was said in
+        self.said_in: dict[str, int] = {}  # condition key -> the stage it was said in
+        self.waypoints: list[tuple[Condition, int]] = []  # earlier moves, and their stages
 
     def goal(self) -> Goal:
         self.merge_alike()
-        wanted = [w for k, w in self.wanted.items() if k in self.conditions]
+        stages = [self.said_in.get(k, 0) for k in self.conditions]
+        # a waypoint leads somewhere: to where the robot ends, or to a stage said after it
+        way = [(w, s) for w, s in self.waypoints
+               if ROBOT in self.conditions or any(later > s for later in stages)]
+        wanted = [w for k, w in self.wanted.items()
+                  if k in self.conditions or (k == ROBOT and way)]
         self.check_one_end_per_thing(wanted)
         self.check_hands(wanted)
         return Goal(
@@ -196,7 +228,8 @@ class _GoalBuilder:
             assumptions=tuple(h for k, h in self.hints.items() if k in self.conditions),
             speaker=self.view.snapshot.speaker,
             order=self.order(),
-            waypoints=tuple(self.waypoints) if ROBOT in self.conditions else (),
+            waypoints=tuple(w for w, _ in way),
+            stages=(*stages, *(s for _, s in way)) if way else (),
         )
 
     def merge_alike(self) -> None:
@@ -218,6 +251,7 @@ class _GoalBuilder:
             )
             del self.conditions[key]
             self.hints.pop(key, None)
+            self.said_in[kept] = min(self.said_in.get(kept, 0), self.said_in.pop(key, 0))
             if key in self.stage_of:
                 self.stage_of[kept] = min(self.stage_of[kept], self.stage_of.pop(key))
 
@@ -245,7 +279,8 @@ class _GoalBuilder:
         held = sum(
             w.count
             for w in wanted
-            if (c := self.conditions[w.key]).pred is Pred.IS_HELD and c.target == ROBOT
+            if (c := self.conditions.get(w.key)) is not None
+            and c.pred is Pred.IS_HELD and c.target == ROBOT
         )
         hands = len(self.view.grippers()) or 1
         if held > hands:
@@ -281,11 +316,7 @@ class _GoalBuilder:
         if frame.object is None:
             raise GoalError(f"what should I {frame.action.value}? The command names nothing")
         if frame.action is not Action.GET or frame.goal is not None:
-            # "Go to the kitchen and bring me a coke": the robot ends up elsewhere, so
-            # the earlier move only says where to look (kept in robot_room), and so do
-            # the moves before it.
-            self.conditions.pop(ROBOT, None)
-            self.waypoints.clear()
+            self.end_the_way()
         if frame.action is Action.FIND and self._is_person(frame.object):
             self.add_find_person(frame)
             return
@@ -307,7 +338,18 @@ class _GoalBuilder:
         if fresh:
             self.check_one_meant(frame, key)
 
+    def end_the_way(self) -> None:
+        """Take the moves before a task that ends elsewhere: "go to the kitchen and
+        bring me a coke" only says where to look (kept in robot_room), and so do the
+        moves before it in the same stage; a move said before a "then" is a place the
+        robot passes first ("go to the kitchen, then find James")."""
+        end = self.conditions.pop(ROBOT, None)
+        if end is not None:
+            self.waypoints.append((end, self.said_in.pop(ROBOT, 0)))
+        self.waypoints = [(w, s) for w, s in self.waypoints if s < self.stage]
+
     def add_condition(self, frame: Frame, key: str) -> None:
+        self.said_in[key] = self.stage
         action = frame.action
         if action is Action.FIND:
             # "go to the kitchen and look for a cup": where it went is where it looks
@@ -361,14 +403,17 @@ class _GoalBuilder:
         # A later move makes the earlier one a place on the way ("go to the kitchen,
         # then come back to me"); where the robot ends up is the last one's.
         earlier = self.conditions.pop(ROBOT, None)
+        stage = self.said_in.pop(ROBOT, self.stage)
         if earlier is not None and earlier.target not in (None, target):
-            self.waypoints.append(earlier)
+            self.waypoints.append((earlier, stage))
         self.conditions[ROBOT] = Condition(pred, ROBOT, target)
+        self.said_in[ROBOT] = self.stage
 
     def add_find_person(self, frame: Frame) -> None:
         person = self.entity(frame.object or "", "human")
         key = person
         self.wanted[key] = Wanted(key, self._type_of(person), entity=person)
+        self.said_in[key] = self.stage
         # Found anywhere is found: where the person was said to be is only where to look
         # first (the person may have moved on; the robot cannot move them there).
         self.conditions[key] = Condition(Pred.IS_NEAR, key, None)

@@ -130,7 +130,8 @@ class _Builder:
             for thing in ids:
                 if self.view.is_a(thing, "human"):
                     self.add_person(thing)
-        for condition in self.goal.conditions:
+        # (a person passed on the way too: "go to James, then come back here")
+        for condition in (*self.goal.conditions, *self.goal.waypoints):
             if condition.target is not None and self.view.is_a(condition.target, "human"):
                 self.add_person(condition.target)
         self.add_held_objects()

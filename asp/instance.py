@@ -125,17 +125,39 @@ def instance_facts(
 
 
 def _waypoints(problem: Problem) -> Iterator[clingo.Symbol]:
-    """Yield waypoint(V, F) for the places the robot passes in turn (V from 1), and
-    after_waypoints(K) for its own goal row, met only once it has passed them all
-    (asp/encodings/visit.lp)."""
-    facts = problem.goal.waypoint_facts()
+    """Yield waypoint(V, F) for the places the robot passes in turn (V from 1), the goal
+    rows said before each (way_after(V, K): K holds when it is passed) and after it
+    (way_before(V, K): K holds only once it is), and after_waypoints(K) for the row
+    met only once the robot has passed them all: its own, or where it ends nowhere
+    said, the row reached last goal by goal (asp/encodings/visit.lp). A row met
+    already is in no order: the robot cannot undo it to do it again in turn."""
+    goal = problem.goal
+    facts = goal.waypoint_facts()
     if not facts:
         return
-    for number, fact in enumerate(facts, start=1):
-        yield symbols.predicate("waypoint", number, symbols.atom_symbol(fact))
-    for k, requirement in enumerate(problem.requirements):
-        if requirement.key == ROBOT:
-            yield symbols.predicate("after_waypoints", k)
+    number = _open_rows(problem)
+    for v, fact in enumerate(facts):
+        yield symbols.predicate("waypoint", v + 1, symbols.atom_symbol(fact))
+        after, before = goal.around_waypoint(v)
+        for name, rows in (("way_after", after), ("way_before", before)):
+            for subject in rows:
+                if subject in number:
+                    yield symbols.predicate(name, v + 1, number[subject])
+    keys = [requirement.key for requirement in problem.requirements]
+    last = keys.index(ROBOT) if ROBOT in keys else len(keys) - 1
+    yield symbols.predicate("after_waypoints", last)
+
+
+def _open_rows(problem: Problem) -> dict[str, int]:
+    """Return the goal row number of each condition's subject not met at the start."""
+    requirements = problem.requirements
+    conditions = problem.goal.conditions
+    if len(conditions) != len(requirements):
+        return {}
+    return {
+        c.subject: k for k, (c, r) in enumerate(zip(conditions, requirements, strict=True))
+        if not r.met(problem.init)
+    }
 
 
 def stated_order(problem: Problem) -> list[tuple[int, int]]:

@@ -5,6 +5,8 @@
 % goal row after_waypoints(K) counts as met only once it has passed them all, so both
 % searches (step by step: query(t); goal by goal: part(K,t)) wait for them.
 #program base.
+#defined way_after/2.
+#defined way_before/2.
 last_waypoint(N) :- waypoint(N,_), not waypoint(N+1,_).
 waypoint_room(R) :- waypoint(_,inRoom(robot,R)).
 waypoint_place(L) :- waypoint(_,isNear(robot,L)).
@@ -12,9 +14,15 @@ waypoint_place(L) :- waypoint(_,isNear(robot,L)).
 goto_end(R) :- room_travel, waypoint_room(R).
 
 #program check(t).
-passed(1,t) :- waypoint(1,F), holds(F,t).
-passed(V,t) :- waypoint(V,F), holds(F,t), passed(V-1,t-1), V > 1.
+% A waypoint said after a "then" is passed in the order said among the other goals
+% ("take the remote to Mary, then come back to me, then put a cup on my desk"): only
+% once the rows said before it hold (way_after(V,K)), and before those said after it
+% do (way_before(V,K)). Rows met at the start are in neither (asp/instance.py).
+unready(V,t) :- way_after(V,K), not met(K,t).
+passed(1,t) :- waypoint(1,F), holds(F,t), not unready(1,t).
+passed(V,t) :- waypoint(V,F), holds(F,t), passed(V-1,t-1), V > 1, not unready(V,t).
 passed(V,t) :- passed(V,t-1).
+:- way_before(V,K), met(K,t), not passed(V,t).
 :- query(t), last_waypoint(N), not passed(N,t).
 :- part(K,t), after_waypoints(K), last_waypoint(N), not passed(N,t).
 #show passed(V,t) : passed(V,t), serial.

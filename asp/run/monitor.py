@@ -217,6 +217,19 @@ def goal_holds(goal: Goal, snapshot: KnowledgeSnapshot, excluded: Iterable[str] 
     )
 
 
+def met_conditions(
+    goal: Goal, snapshot: KnowledgeSnapshot, excluded: Iterable[str] = ()
+) -> tuple[str, ...]:
+    """Return the subjects of the conditions that hold of enough things the robot
+    believes, less ``excluded`` (those met before the task began)."""
+    believed = snapshot.believed_facts()
+    skip = frozenset(excluded)
+    return tuple(
+        c.subject for c in goal.conditions
+        if len(_meeting(goal, c, snapshot, believed) - skip) >= goal.wanted_by_key(c.subject).count
+    )
+
+
 def meeting(
     goal: Goal, condition: Condition, snapshot: KnowledgeSnapshot, excluded: Iterable[str] = ()
 ) -> tuple[str, ...]:

@@ -155,9 +155,22 @@ def _wanted_words(wanted: Wanted, label: Label) -> str:
 def goal_text(goal: Goal, label: Label) -> str:
     """Return the whole goal in words ("bring a coke and a beer to Jamie"; "go to the
     kitchen, then come to you" with the places passed on the way first)."""
-    said = join([condition_text(c, goal, label) for c in goal.conditions])
-    way = [condition_text(w, goal, label) for w in goal.waypoints]
-    return ", then ".join([*way, said])
+    stages = goal.stages or (0,) * (len(goal.conditions) + len(goal.waypoints))
+    # in the order said: by stage, the places passed in a stage before its conditions
+    said = sorted(
+        [(stages[k], 1, k, c) for k, c in enumerate(goal.conditions)]
+        + [(stages[len(goal.conditions) + k], 0, k, w) for k, w in enumerate(goal.waypoints)],
+        key=lambda item: item[:3],
+    )
+    # (stage, the conditions said together); a place passed is a group of its own (-1)
+    groups: list[tuple[int, list[str]]] = []
+    for stage, is_condition, _, condition in said:
+        text = condition_text(condition, goal, label)
+        if is_condition and groups and groups[-1][0] == stage:
+            groups[-1][1].append(text)
+        else:
+            groups.append((stage if is_condition else -1, [text]))
+    return ", then ".join(join(texts) for _, texts in groups)
 
 
 def met_text(

@@ -15,7 +15,7 @@ from asp.run.acting import execute, record
 from asp.run.bookkeeping import record_failure
 from asp.run.context import Crew, End, labels
 from asp.run.ending import cut_off, end, robot_gone
-from asp.run.monitor import believed_state, effect_violation, violations
+from asp.run.monitor import believed_state, effect_violation, met_conditions, violations
 from asp.run.monitoring import look_for_chances
 from asp.run.obstacles import passed
 from asp.run.planning import plan, problem_of
@@ -58,7 +58,10 @@ def do_step(crew: Crew, task: Task) -> None:
         task.snapshot = passed(crew.kb, step, crew.clock(), task.snapshot)
         # a place on the way the robot has now reached is behind it: a replan from
         # here does not go back to it ("go to the kitchen, then come back to me")
-        task.goal = task.goal.past_waypoint(believed_state(task.snapshot))
+        # (and only once what was said before it is done: "give Mary the remote, then
+        # come back to me, then put a cup on my desk" starts beside me)
+        met = met_conditions(task.goal, task.snapshot, task.excluded)
+        task.goal = task.goal.past_waypoint(believed_state(task.snapshot), met)
         # on to the next step before saying this one is done: a "why?" asked on hearing
         # it is about the next step, as it is a moment later (and in a replay)
         task.advance()
