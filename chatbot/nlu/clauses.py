@@ -61,6 +61,7 @@ from chatbot.nlu.repairs import (
     starts_clause,
     with_numbers,
 )
+from chatbot.nlu.statement_words import RELATIONS
 from chatbot.nlu.verb_senses import company_action
 from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token, of_complement
 from kb.frames import Action
@@ -245,6 +246,7 @@ def clause_at(
     negated = False
     speaker_subject = False
     stray_numbers: list[Word] = []
+    kin_case: dict[int, str | None] = {}
     kids = sentence.children(verb.id) if children is None else children
     lifted = items_under_discourse(sentence, kids)
     for child in sorted((*kids, *lifted), key=lambda w: w.id):
@@ -264,6 +266,11 @@ def clause_at(
             continue
         if text in COURTESY_WORDS and child.upos not in ("PROPN",):
             continue  # "give her a coke, thanks" with "thanks" read as a second object
+        if _names_who_follows(sentence, child):
+            # "bring my friend Ben a coke": Ben is served, not his friend; "to my
+            # friend Ben": the "to" is Ben's
+            kin_case[child.id + 1] = case_words(sentence, child)
+            continue
         if text in PLACEHOLDER_WORDS and base not in ("nsubj", "advmod"):
             # "bring Alex something" with "something" tagged a verb: the thing is not said
             unsaid = Mention(MentionKind.UNKNOWN, child.text, index, child.id)
@@ -319,6 +326,8 @@ def clause_at(
         if is_vocative(child, verb):
             continue
         argument = _argument(sentence, index, child, base, lexicon, verb_ids)
+        if argument is not None and argument.case is None and kin_case.get(child.id):
+            argument = replace(argument, case=kin_case[child.id], relation="obl")
         if argument is not None and child in lifted:
             argument = replace(argument, coordinated=True)  # its "and" hangs on "please"
         if argument is not None:
@@ -335,6 +344,15 @@ def clause_at(
         adverbs=tuple(adverbs),
         speaker_subject=speaker_subject,
     )
+
+
+def _names_who_follows(sentence: Sentence, word: Word) -> bool:
+    """Return True for "friend" of "my friend Ben" hung beside the name: who the
+    person named next is to the speaker."""
+    if word.text.lower() not in RELATIONS or word.id >= len(sentence.words):
+        return False
+    after = sentence.word(word.id + 1)
+    return after.upos == "PROPN" and after.head in (word.id, word.head)
 
 
 def _argument(

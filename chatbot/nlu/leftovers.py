@@ -18,6 +18,7 @@ from chatbot.nlu.repairs import NEGATIONS, PARTICLES
 from chatbot.nlu.sequence import ORDER_FILLERS
 from chatbot.nlu.slots import SlotMentions
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
+from chatbot.nlu.statement_words import RELATIONS
 from chatbot.nlu.wordtests import DETERMINERS
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 from kb.lexicon_words import (
@@ -184,6 +185,11 @@ def _read_in_a_compound(sentence: Sentence, word: Word, lexicon: Lexicon) -> boo
             return True
     if lower in PURPOSE_WORDS and _purpose_of(sentence, word):
         return True
+    if lower in RELATIONS and word.id < len(sentence.words):
+        # "my cousin Peter": who Peter is to the speaker, said of the person served
+        named = sentence.word(word.id + 1)
+        if named.upos == "PROPN" or named.text[:1].isupper():
+            return True
     if lower in _FURNITURE_PARTS and word.id < len(sentence.words):
         # "the top shelf", "the left drawer": a part of the furniture, which the robot
         # reaches by going to the furniture

@@ -32,6 +32,7 @@ from chatbot.nlu.said_where import (
 )
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, mended_slips, nearest_word
+from chatbot.nlu.statement_words import RELATIONS
 from chatbot.nlu.verbless_orders import with_verb_supplied
 from chatbot.nlu.wished_kinds import wished_kinds
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
@@ -241,8 +242,8 @@ class Understander:
         self, failed: Understanding, reading: Reading, parse: Parse, discourse: Discourse
     ) -> Understanding:
         kinds = new_kinds(reading, parse, self.lexicon)
-        if not kinds:
-            return failed
+        if not kinds or any(kind in RELATIONS for kind in kinds):
+            return failed  # "give my friend a coke": a friend is someone, not a thing
         slips = [(kind, slip_of_a_kind(kind, self.lexicon)) for kind in kinds]
         if all(meant for _, meant in slips):
             text = failed.text

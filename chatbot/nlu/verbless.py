@@ -14,6 +14,7 @@ from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Sentence, Word
 from chatbot.nlu.places import Argument
 from chatbot.nlu.repairs import NEGATIONS
+from chatbot.nlu.statement_words import RELATIONS
 from chatbot.nlu.wordtests import Determiner
 from kb.frames import Action
 from kb.lexicon import Lexicon
@@ -138,6 +139,9 @@ def _person_wishing(
         for c in sentence.children(root.id)
     )
     wish = need or lemma in _WISHES_OF_OTHERS or (would and lemma != "have")
+    if len(subjects) > 1:
+        # "my cousin Peter wants a coke" with "cousin" a second subject: who Peter is
+        subjects = [w for w in subjects if w.text.lower() not in RELATIONS]
     if len(subjects) != 1 or not wish:
         return None
     subject = subjects[0]

@@ -232,3 +232,21 @@ def test_statements_and_corrections_get_no_verb(text: str) -> None:
 
 def test_a_kind_never_heard_of_is_no_verbless_order(understander: Understander) -> None:
     assert read(understander, "sing for me").error is not None
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["bring my cousin Ben a cup", "bring a cup to my cousin Ben", "my cousin Ben wants a cup"],
+)
+def test_who_a_person_is_to_the_speaker_is_said_of_them(
+    understander: Understander, text: str
+) -> None:
+    understanding = read(understander, text)
+    assert [(f.action.value, f.object, f.goal) for f in understanding.frames] == [
+        ("bring", "cup", "ben")
+    ]
+    assert understanding.unread == ()
+
+
+def test_a_word_for_a_person_is_never_a_new_kind_of_thing(understander: Understander) -> None:
+    assert not read(understander, "give my neighbour a cup").new_kinds
