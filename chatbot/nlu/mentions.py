@@ -262,8 +262,12 @@ def _is_attribute_only(sentence: Sentence, span: tuple[int, ...]) -> bool:
     text = word.text.lower()
     if word.upos == "NUM" or text in NUMBER_WORDS:
         return True
-    # "orange" is a fruit when it heads the phrase, a colour before a noun
-    return word.upos == "ADJ" and (colour_of(text) is not None or size_of(text) is not None)
+    # "orange" is a fruit when it heads the phrase, a colour before a noun; "an orange"
+    # read as an adjective with its own article is the fruit
+    if word.upos != "ADJ" or (colour_of(text) is None and size_of(text) is None):
+        return False
+    article = any(c.deprel == "det" for c in sentence.children(word.id))
+    return not article or word.deprel.startswith("amod")
 
 
 def looks_like_name(word: Word) -> bool:

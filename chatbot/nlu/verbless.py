@@ -85,6 +85,12 @@ def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     if not speaker and wisher is None:
         return None
     clause = clause_at(sentence, index, root, {root.id}, lexicon)
+    clause = replace(clause, arguments=tuple(
+        # "I'd like an orange" with "orange" read as a colour, the complement of "like"
+        replace(a, relation="obj") if a.relation == "xcomp" and a.case is None
+        and a.mention.top == "object" else a
+        for a in clause.arguments
+    ))
     objects = [a for a in clause.arguments if a.case is None and a.relation == "obj"]
     if not objects or objects[0].mention.kind is MentionKind.SPEAKER:
         return None

@@ -250,3 +250,10 @@ def test_who_a_person_is_to_the_speaker_is_said_of_them(
 
 def test_a_word_for_a_person_is_never_a_new_kind_of_thing(understander: Understander) -> None:
     assert not read(understander, "give my neighbour a cup").new_kinds
+
+
+def test_an_orange_read_as_a_colour_with_its_own_article_is_the_fruit(
+    understander: Understander,
+) -> None:
+    text = "I'm in the study and I could go for an orange right now, bring one over"
+    assert frames_of(understander, text) == [("bring", "orange", None, "speaker")]
