@@ -32,6 +32,12 @@ _FRAME_WORDS = frozenset({
     "this", "that", "these", "those", "one", "two", "three", "ll", "d", "help", "try",
     "ok", "okay", "hey", "hi", "hello",
 })
+# Verbs whose object does the next verb ("help Mary get", "let James take", "I saw
+# Alex put"): one clause, not two commands.
+_LETTING_VERBS = frozenset({
+    "help", "helps", "let", "lets", "make", "makes", "see", "saw", "seen", "watch",
+    "watched", "have", "has", "had", "hear", "heard", "helped", "made", "notice", "noticed",
+})
 _NOUN_THEN_VERB = re.compile(
     rf"(?<![\w'\u2019])(?P<noun>[A-Za-z]+)\s+(?P<verb>(?:{_COMMAND_VERBS})){_AFTER_VERB}",
     re.IGNORECASE)
@@ -61,6 +67,8 @@ def _parted(match: re.Match[str]) -> str:
     before = match.string[:match.start()].rstrip()
     if not before or before[-1] in ",;:.!?":
         return match.group(0)  # the noun opens a clause: "James, bring me ..."
+    if before.split()[-1].lower() in _LETTING_VERBS:
+        return match.group(0)  # "help Mary get the book": what Mary is to do
     return f"{noun}, {match['verb']}"
 
 

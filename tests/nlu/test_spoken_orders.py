@@ -183,6 +183,7 @@ def test_go_wait_at_a_place_is_a_move_there(understander: Understander) -> None:
          "go to the study, grab the red book and bring it to me"),
         ("head to the kitchen find mary", "head to the kitchen, find mary"),
         ("don't take the cup", "don't take the cup"),
+        ("could you help James find the remote", "could you help James find the remote"),
         ("go to the kitchen and get me a coke", "go to the kitchen and get me a coke"),
         ("go to the study then the kitchen then come back",
          "go to the study then to the kitchen then come back"),
