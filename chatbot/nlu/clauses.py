@@ -61,7 +61,7 @@ from chatbot.nlu.repairs import (
     starts_clause,
     with_numbers,
 )
-from chatbot.nlu.statement_words import RELATIONS
+from chatbot.nlu.reported import is_report, names_who_follows
 from chatbot.nlu.verb_senses import company_action
 from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token, of_complement
 from kb.frames import Action
@@ -148,15 +148,6 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
     # "... and bring it to me" with "bring" tagged a noun and hung on the first verb:
     # an action word the lexicon does not know as a thing, where a clause starts
     return lexicon.sense(word.text) is None and starts_clause(sentence, word)
-
-
-def is_report(sentence: Sentence, verb: Word) -> bool:
-    """Return True for a verb that tells what someone did: finite, in the past, with a
-    subject of its own ("Mary *left* her book on my desk", "I *put* my keys somewhere").
-    A command has no subject and is never in the past."""
-    feats = verb.feats.split("|")
-    past = "Tense=Past" in feats and "VerbForm=Fin" in feats
-    return past and any(c.deprel.startswith("nsubj") for c in sentence.children(verb.id))
 
 
 def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]:
@@ -266,7 +257,7 @@ def clause_at(
             continue
         if text in COURTESY_WORDS and child.upos not in ("PROPN",):
             continue  # "give her a coke, thanks" with "thanks" read as a second object
-        if _names_who_follows(sentence, child):
+        if names_who_follows(sentence, child):
             # "bring my friend Ben a coke": Ben is served, not his friend; "to my
             # friend Ben": the "to" is Ben's
             kin_case[child.id + 1] = case_words(sentence, child)
@@ -344,15 +335,6 @@ def clause_at(
         adverbs=tuple(adverbs),
         speaker_subject=speaker_subject,
     )
-
-
-def _names_who_follows(sentence: Sentence, word: Word) -> bool:
-    """Return True for "friend" of "my friend Ben" hung beside the name: who the
-    person named next is to the speaker."""
-    if word.text.lower() not in RELATIONS or word.id >= len(sentence.words):
-        return False
-    after = sentence.word(word.id + 1)
-    return after.upos == "PROPN" and after.head in (word.id, word.head)
 
 
 def _argument(

@@ -16,12 +16,13 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, replace
 
-from chatbot.nlu.clauses import is_report, lemma_of
+from chatbot.nlu.clauses import lemma_of
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading
 from chatbot.nlu.mentions import Mention, MentionKind, mention_at
 from chatbot.nlu.parse import Parse, Sentence, Word
 from chatbot.nlu.places import case_words
+from chatbot.nlu.reported import is_report
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.statement_words import RELATIONS
 from kb.frames import Action, Frame
