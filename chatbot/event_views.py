@@ -137,10 +137,13 @@ class EventViews:
                 room = str(fact.args[1])
             elif fact.pred is Pred.IN_HAND:
                 holding.append(str(fact.args[0]))
-        # in the robot's words: "near Jamie (the study)", "holding the blue book"
+        # in the robot's words: "near Jamie (the study)"; just through a door, near
+        # nothing yet: "in the kitchen"
         view = KnowledgeView(snapshot)
         near_words = f"near {view.label(near)}" if near else None
-        room_words = f"({view.label(room)})" if room else None
+        room_words = None
+        if room:
+            room_words = f"({view.label(room)})" if near else f"in {view.label(room)}"
         place = " ".join(p for p in (near_words, room_words) if p)
         held = tuple(sorted(view.label(thing) for thing in holding))
         self.emit(RobotStatus(place or "somewhere", held, self.current))
