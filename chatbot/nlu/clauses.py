@@ -61,6 +61,7 @@ from chatbot.nlu.repairs import (
     starts_clause,
     with_numbers,
 )
+from chatbot.nlu.reported import is_report, names_who_follows
 from chatbot.nlu.verb_senses import company_action
 from chatbot.nlu.wordtests import is_misread_recipient, is_possessive_token, of_complement
 from kb.frames import Action
@@ -147,15 +148,6 @@ def is_action_verb(sentence: Sentence, word: Word, lexicon: Lexicon) -> bool:
     # "... and bring it to me" with "bring" tagged a noun and hung on the first verb:
     # an action word the lexicon does not know as a thing, where a clause starts
     return lexicon.sense(word.text) is None and starts_clause(sentence, word)
-
-
-def is_report(sentence: Sentence, verb: Word) -> bool:
-    """Return True for a verb that tells what someone did: finite, in the past, with a
-    subject of its own ("Mary *left* her book on my desk", "I *put* my keys somewhere").
-    A command has no subject and is never in the past."""
-    feats = verb.feats.split("|")
-    past = "Tense=Past" in feats and "VerbForm=Fin" in feats
-    return past and any(c.deprel.startswith("nsubj") for c in sentence.children(verb.id))
 
 
 def unknown_predicates(sentence: Sentence, lexicon: Lexicon) -> tuple[Word, ...]:
@@ -245,6 +237,7 @@ def clause_at(
     negated = False
     speaker_subject = False
     stray_numbers: list[Word] = []
+    kin_case: dict[int, str | None] = {}
     kids = sentence.children(verb.id) if children is None else children
     lifted = items_under_discourse(sentence, kids)
     for child in sorted((*kids, *lifted), key=lambda w: w.id):
@@ -264,6 +257,11 @@ def clause_at(
             continue
         if text in COURTESY_WORDS and child.upos not in ("PROPN",):
             continue  # "give her a coke, thanks" with "thanks" read as a second object
+        if names_who_follows(sentence, child):
+            # "bring my friend Ben a coke": Ben is served, not his friend; "to my
+            # friend Ben": the "to" is Ben's
+            kin_case[child.id + 1] = case_words(sentence, child)
+            continue
         if text in PLACEHOLDER_WORDS and base not in ("nsubj", "advmod"):
             # "bring Alex something" with "something" tagged a verb: the thing is not said
             unsaid = Mention(MentionKind.UNKNOWN, child.text, index, child.id)
@@ -319,6 +317,8 @@ def clause_at(
         if is_vocative(child, verb):
             continue
         argument = _argument(sentence, index, child, base, lexicon, verb_ids)
+        if argument is not None and argument.case is None and kin_case.get(child.id):
+            argument = replace(argument, case=kin_case[child.id], relation="obl")
         if argument is not None and child in lifted:
             argument = replace(argument, coordinated=True)  # its "and" hangs on "please"
         if argument is not None:

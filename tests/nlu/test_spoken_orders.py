@@ -183,6 +183,7 @@ def test_go_wait_at_a_place_is_a_move_there(understander: Understander) -> None:
          "go to the study, grab the red book and bring it to me"),
         ("head to the kitchen find mary", "head to the kitchen, find mary"),
         ("don't take the cup", "don't take the cup"),
+        ("could you help James find the remote", "could you help James find the remote"),
         ("go to the kitchen and get me a coke", "go to the kitchen and get me a coke"),
         ("go to the study then the kitchen then come back",
          "go to the study then to the kitchen then come back"),
@@ -220,3 +221,40 @@ def test_a_wished_thing_of_a_new_kind_is_what_one_stands_for(
 def test_a_wish_joined_to_a_statement_is_taken_up(understander: Understander) -> None:
     text = "I'm on the sofa and I want a beer, bring one over"
     assert frames_of(understander, text) == [("bring", "beer", None, "speaker")]
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["there's a cup on the sofa", "sorry, the other one on the desk", "the blue one for Mary"],
+)
+def test_statements_and_corrections_get_no_verb(text: str) -> None:
+    assert with_verb_supplied(text) is None
+
+
+def test_a_kind_never_heard_of_is_no_verbless_order(understander: Understander) -> None:
+    assert read(understander, "sing for me").error is not None
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["bring my cousin Ben a cup", "bring a cup to my cousin Ben", "my cousin Ben wants a cup"],
+)
+def test_who_a_person_is_to_the_speaker_is_said_of_them(
+    understander: Understander, text: str
+) -> None:
+    understanding = read(understander, text)
+    assert [(f.action.value, f.object, f.goal) for f in understanding.frames] == [
+        ("bring", "cup", "ben")
+    ]
+    assert understanding.unread == ()
+
+
+def test_a_word_for_a_person_is_never_a_new_kind_of_thing(understander: Understander) -> None:
+    assert not read(understander, "give my neighbour a cup").new_kinds
+
+
+def test_an_orange_read_as_a_colour_with_its_own_article_is_the_fruit(
+    understander: Understander,
+) -> None:
+    text = "I'm in the study and I could go for an orange right now, bring one over"
+    assert frames_of(understander, text) == [("bring", "orange", None, "speaker")]
