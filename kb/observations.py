@@ -74,6 +74,8 @@ class _Fold:
     gone: list[Fact] = field(default_factory=list)
     searched: list[str] = field(default_factory=list)
     removed: list[str] = field(default_factory=list)
+    misseen: set[str] = field(default_factory=set)
+    """Things matched though a quality was seen otherwise: that quality is not kept."""
 
     @cached_property
     def owners(self) -> dict[str, set[str | None]]:
@@ -245,9 +247,10 @@ def _object_facts(state: _Fold, thing: str, det: Detection) -> list[Fact]:
             facts.append(Fact(Pred.IS_HELD, (thing, det.held_by)))
         elif det.held_by is None and _known(state, det.room):
             facts.append(Fact(Pred.IN_ROOM, (thing, det.room)))
-        if det.size is not None:
+        misseen = thing in state.misseen  # a quality seen otherwise never overwrites
+        if det.size is not None and not misseen:
             facts.append(Fact(Pred.SIZE, (thing, det.size)))
-        if det.colour is not None:
+        if det.colour is not None and not misseen:
             facts.append(Fact(Pred.COLOUR, (thing, det.colour)))
         if det.owner is not None and _known(state, det.owner):
             facts.append(Fact(Pred.OWNER, (thing, det.owner)))
@@ -286,7 +289,34 @@ def _match(state: _Fold, det: Detection) -> str | None:
         believed = det.on is not None and Fact(Pred.IS_PLACED, (thing, det.on)) in believed_facts
         return (0 if thing in state.focus else 1, 0 if believed else 1, thing)
 
-    return min(at_place, key=rank) if at_place else None
+    if at_place:
+        return min(at_place, key=rank)
+    return _held_anyway(state, det)
+
+
+def _held_anyway(state: _Fold, det: Detection) -> str | None:
+    """Return the thing a person is believed to hold that a detection in their hands is,
+    though one quality was seen otherwise (a hand hides part of it, and its colour
+    shifts): the book handed to Jamie is no new book. None when no single one fits."""
+    if det.held_by is None or det.held_by == ROBOT:
+        return None
+    snapshot = state.snapshot
+    held = [
+        e.id for e in snapshot.entities.values()
+        if e.id not in state.matched and snapshot.types.is_a(det.type, e.type)
+        and Fact(Pred.IS_HELD, (e.id, det.held_by)) in snapshot.believed_facts()
+    ]
+    fitting = {
+        thing: _fits(snapshot, thing, Pred.SIZE, det.size)
+        + _fits(snapshot, thing, Pred.COLOUR, det.colour)
+        for thing in held
+    }
+    best = max(fitting.values(), default=0)
+    chosen = [thing for thing, fits in fitting.items() if fits == best]
+    if len(chosen) != 1 or best < 1:
+        return None
+    state.misseen.add(chosen[0])
+    return chosen[0]
 
 
 def _owned_assumed(state: _Fold, det: Detection) -> str | None:
