@@ -18,6 +18,8 @@ understander joins it to the task when the person says "and" or "then").
 
 from __future__ import annotations
 
+import re
+
 from asp.planner import Planner
 from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
@@ -43,13 +45,16 @@ from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot
-from chatbot.nlu.statements import note_mentions, statement_of
+from chatbot.nlu.statements import Statement, note_mentions, statement_of
 from chatbot.nlu.understand import Parser
 from kb.frames import Frame
 from kb.lexicon import Lexicon
 from kb.store import KnowledgeBase
 
 __all__ = ["Dialogue", "Reply", "ReplyKind"]
+
+_MORE_TOLD = re.compile(r"^(?:and|also|plus|oh and)\s+(?=(?:a|an|the|some|two|three|my|\d+)\b)",
+                        re.IGNORECASE)
 
 
 class Dialogue(KnowledgeActs):
@@ -74,6 +79,10 @@ class Dialogue(KnowledgeActs):
         """The task stopped or cancelled last, for "carry on"."""
         self.stop_asked = False
         """The line handled last asked to stop the running task (a caller stops it)."""
+        self.told = False
+        """The line handled last told where things are: "and a pillow on the bed" goes on."""
+        self.told_before = False
+        """``told`` of the line before the one being handled."""
 
     def reset(self) -> None:
         """Forget the conversation: the question asked, the task, the mentions."""
@@ -144,6 +153,7 @@ class Dialogue(KnowledgeActs):
             if reply is not None:
                 return reply
         statement = statement_of(cleaned, lexicon, self.discourse)
+        statement = statement or self._told_on(cleaned, lexicon)  # "and a pillow on the bed"
         if statement is not None:
             return self._learn(statement, go_on_lead(cleaned))
         pieces = pieces_of(cleaned, lexicon)
@@ -156,6 +166,13 @@ class Dialogue(KnowledgeActs):
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
         return self._command(asked, lexicon)
+
+    def _told_on(self, text: str, lexicon: Lexicon) -> Statement | None:
+        """Return "and a pillow on the guest bed" read as more of the facts told in the
+        line before ("there's a blanket on the sofa"), None after anything else."""
+        if not self.told_before or not _MORE_TOLD.match(text):
+            return None
+        return statement_of(_MORE_TOLD.sub("there's ", text, count=1), lexicon, self.discourse)
 
     def _with_task_things_named(self, text: str) -> str:
         kinds = {e.id: e.type for e in self.kb.snapshot().entities.values()}

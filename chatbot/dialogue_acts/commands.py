@@ -142,7 +142,10 @@ class CommandActs(TurnActs):
         negated = tuple(f for f in frames if is_negated(f))
         if negated and len(negated) == len(frames):
             return self._refrain(negated)
-        frames = tuple(f for f in frames if not is_negated(f))
+        # "and don't come to me after, go to Alex": the part said not to do is dropped
+        unsaid = {(f.action, f.object, f.goal) for f in negated}
+        frames = tuple(f for f in frames
+                       if not is_negated(f) and (f.action, f.object, f.goal) not in unsaid)
         frames = welcome_newcomers(
             self.kb, frames, understanding.strangers, understanding.new_kinds
         )

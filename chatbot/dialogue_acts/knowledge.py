@@ -49,6 +49,7 @@ class KnowledgeActs(AnswerActs):
         as more of the task where the line opened so (``lead``: "and the red one is
         Alex's, take it to him")."""
         lesson = learn(self.kb, statement)
+        self.told = bool(lesson.learned) and not statement.rest
         remember(self.discourse, lesson, self.kb.snapshot())
         said = lesson_text(lesson)
         lexicon = self.lexicon()

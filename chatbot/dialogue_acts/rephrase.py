@@ -106,6 +106,9 @@ _REPHRASINGS = (
      ""),
     # "on second thought(s), ...": a change of mind, as "actually" says
     (re.compile(r"^on\s+second\s+thoughts?\b,?\s*", re.IGNORECASE), "actually, "),
+    # "go to the guest room, then the bedroom, then back to me": come back
+    (re.compile(r"\b(then|and)\s+back\s+(to\s+me|here|to\s+you)\b", re.IGNORECASE),
+     r"\1 come back \2"),
     # "green ones if u can find them": the condition asks nothing more
     (re.compile(r",?\s+if\s+(?:you|u)\s+can(?:\s+(?:find|get|see|spot)\s+(?:them|it|one|some|any))?"
                 r"\s*[.!]?$", re.IGNORECASE),

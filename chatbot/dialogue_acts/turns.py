@@ -82,6 +82,9 @@ class TurnActs:
     """The task stopped or cancelled last, for "carry on"."""
     stop_asked: bool
     """The line handled last asked to stop the running task (a caller stops it)."""
+    told: bool = False
+    """The line handled last told where things are (chatbot/dialogue.py reads it on)."""
+    told_before: bool = False
     finished: tuple[Frame, ...] = ()
     """The frames of the task that reached its goal last (the session that runs tasks
     says so): dropping a part of it changes nothing (dialogue_acts/dropping.py)."""
@@ -109,6 +112,7 @@ class TurnActs:
 
     def _handle(self, text: str) -> Reply:
         self.stop_asked = False
+        self.told_before, self.told = self.told, False  # _learn tells the next line
         cleaned = in_dialogue_words(clean_text(text)) if isinstance(text, str) else ""
         if not cleaned:
             return Reply("I didn't catch that. Tell me what to do.", ReplyKind.CANNOT)

@@ -83,3 +83,15 @@ def test_a_thing_described_after_a_comma_is_that_thing(dialogue: Dialogue) -> No
     assert len(cups) == 1 and [m.value for m in cups[0].modifiers if m.attr.value == "size"] == [
         "small"
     ]
+
+
+def test_more_things_said_after_a_fact_are_facts_too(dialogue: Dialogue) -> None:
+    dialogue.handle("there's a blanket on the sofa")
+    reply = dialogue.handle("and a pillow on the guest bed")
+    assert reply.kind is ReplyKind.ACK and "pillow" in reply.text
+
+
+def test_a_part_said_not_to_do_is_dropped_for_the_one_said_instead(dialogue: Dialogue) -> None:
+    dialogue.handle("Put Mary's book on the nightstand, then come to me.")
+    reply = dialogue.handle("And don't come to me after, go to Alex.")
+    assert [f.goal for f in reply.frames] == ["nightstand", "alex"]
