@@ -125,23 +125,11 @@ class House:
             self.add_person(person)
 
     def _place_objects(self, objects: list[ObjectSpec]) -> None:
-        by_place: dict[str, list[ObjectSpec]] = {}
-        for obj in objects:
-            if obj.on is None:
-                raise layout.SimError(f"{obj.id} is neither on furniture nor held by anyone")
-            by_place.setdefault(obj.on, []).append(obj)
-        for place, group in by_place.items():
-            item = self._placement(place, group[0].id)
-            for obj, spot in zip(group, layout.object_spots(self.world, item, group), strict=True):
-                self._spawn_object(obj, item, spot)
+        for obj, item, spot in layout.object_places(self.world, objects):
+            self._spawn_object(obj, item, spot)
 
     def _placement(self, place: str, object_id: str) -> FurnitureSpec:
-        item = self.world.furniture_by_id(place)
-        if item is None:
-            raise layout.SimError(f"{object_id} is on {place!r}, which is no furniture")
-        if not item.placement:
-            raise layout.SimError(f"{object_id} is on {place}, where nothing can be put")
-        return item
+        return layout.placement(self.world, place, object_id)
 
     def _spawn_object(self, obj: ObjectSpec, item: FurnitureSpec, spot: layout.Point) -> None:
         shape = shapes.object_shape(obj.type, obj.size)

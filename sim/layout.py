@@ -245,6 +245,44 @@ def free_spot(
     return _free_spot(rng, item, sides, radius, occupied, salt)
 
 
+def check_buildable(world: WorldSpec) -> None:
+    """Raise SimError for a house the sim could not build, without building it.
+
+    What the chat checks before its screen opens: a file the person mistyped is told at
+    once, not after the simulator's process has started and failed. The furniture, the
+    doors and every object's spot; people are placed as the house is built, and checked then.
+    """
+    check_world(world)
+    object_places(world, [o for o in world.truth.objects if o.held_by is None])
+
+
+def placement(world: WorldSpec, place: str, object_id: str) -> FurnitureSpec:
+    """Return the furniture ``object_id`` is to go on; SimError if nothing can go there."""
+    item = world.furniture_by_id(place)
+    if item is None:
+        raise SimError(f"{object_id} is on {place!r}, which is no furniture")
+    if not item.placement:
+        raise SimError(f"{object_id} is on {place}, where nothing can be put")
+    return item
+
+
+def object_places(
+    world: WorldSpec, objects: list[ObjectSpec]
+) -> list[tuple[ObjectSpec, FurnitureSpec, Point]]:
+    """Return each object (none held) with its furniture and spot, furniture by furniture."""
+    by_place: dict[str, list[ObjectSpec]] = {}
+    for obj in objects:
+        if obj.on is None:
+            raise SimError(f"{obj.id} is neither on furniture nor held by anyone")
+        by_place.setdefault(obj.on, []).append(obj)
+    places: list[tuple[ObjectSpec, FurnitureSpec, Point]] = []
+    for place, group in by_place.items():
+        item = placement(world, place, group[0].id)
+        spots = object_spots(world, item, group)
+        places += [(obj, item, spot) for obj, spot in zip(group, spots, strict=True)]
+    return places
+
+
 def object_spots(world: WorldSpec, item: FurnitureSpec, objects: list[ObjectSpec]) -> list[Point]:
     """Return an (x, y) for each object on this furniture, in order, seeded by the world.
 

@@ -107,11 +107,23 @@ def check_world(path: Path) -> None:
     """
     from kb.world import load_world
     from kb.worldspec import WorldError
+    from sim.layout import SimError, check_buildable
 
     try:
-        load_world(path)
+        world = load_world(path)
     except WorldError as error:
         raise ChatOptionError(str(error)) from None
+    # The file reads, but the chat is for the simulated robot: a house it cannot build
+    # would only be said inside the screen, after the simulator had started and failed.
+    if not world.geometry:
+        raise ChatOptionError(
+            f"{path}: this world is for planning alone (its rooms, doors and furniture have "
+            "no places); the chat's simulator needs them (`semplan plan --world` takes it)"
+        )
+    try:
+        check_buildable(world)
+    except SimError as error:
+        raise ChatOptionError(f"{path}: the simulator cannot build this house: {error}") from None
 
 
 def prepare_recording(target: RerunTarget) -> None:

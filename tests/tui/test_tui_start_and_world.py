@@ -29,6 +29,16 @@ from sim.robot import SimRobot
 
 App = tuple[SemplanApp, Pilot[None]]
 BAD_YAML = "name: bad\nrooms: [\n"
+PLANNING_ALONE = """\
+name: flat
+speaker: ann
+house:
+  rooms: [{id: hall}]
+  furniture: [{id: shelf, type: shelf, room: hall}]
+knowledge:
+  robot: {room: hall, near: shelf}
+  people: [{id: ann, name: Ann, gender: female, near: shelf}]
+"""
 
 
 def bad_world(tmp_path: Path) -> Path:
@@ -175,3 +185,31 @@ async def test_three_things_loading_are_said_as_one_list() -> None:
             " the house; it will answer as soon as it can."
         ]
         backend.finish_loading.set()
+
+
+def no_chat(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A world let through would start no backend and no screen here: main returns 0."""
+    import chatbot.commands.chat as chat_command
+
+    monkeypatch.setattr(chat_command, "load_backend_factory", lambda: lambda options: None)
+    monkeypatch.setattr(chat_command, "run_app", lambda backend, rerun: 0)
+
+
+def test_a_house_the_simulator_cannot_build_at_start_exits_2_naming_the_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    no_chat(monkeypatch)
+    path = crowded_world(tmp_path)
+    assert main(["chat", "--world", str(path), "--rerun", "off"]) == 2
+    err = capsys.readouterr().err
+    assert f"{path}: the simulator cannot build this house" in err and "surface is full" in err
+
+
+def test_a_world_for_planning_alone_at_start_exits_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    no_chat(monkeypatch)
+    path = tmp_path / "plan_only.yaml"
+    path.write_text(PLANNING_ALONE)
+    assert main(["chat", "--world", str(path), "--rerun", "off"]) == 2
+    assert f"{path}: this world is for planning alone" in capsys.readouterr().err
