@@ -48,5 +48,8 @@ async def test_a_hint_given_in_the_chat_after_the_plan_runs_it_on_the_robot_to_d
         await wait_long(
             pilot, lambda: any(t.startswith("Done") for t in lines_from(app, Speaker.ROBOT))
         )
-        final = [s for s in panel.steps if s.status is not StepState.REPLACED]
-        assert final and all(s.status is StepState.DONE for s in final)
+        # Every step settled and the last one done. A look may have failed before the
+        # hint came (the robot moves while the hint is typed): that row stays, as shown.
+        unsettled = (StepState.PENDING, StepState.RUNNING)
+        assert panel.steps and not [s for s in panel.steps if s.status in unsettled]
+        assert panel.steps[-1].status is StepState.DONE
