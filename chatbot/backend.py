@@ -20,6 +20,7 @@ from chatbot.session import (
     BackendError,
     Busy,
     Emit,
+    NotReady,
     PlanShown,
     RerunMode,
     RerunTarget,
@@ -231,10 +232,10 @@ class SimBackend:
     def _require_session(self) -> RobotSession:
         if self._session is None:
             if self._boot_error is not None:
-                raise RuntimeError(
-                    f"I have no house to work in ({self._boot_error}); load one with /world FILE"
+                raise NotReady(
+                    f"I have no house to work in ({self._boot_error}); load one with /world FILE."
                 )
-            raise RuntimeError("I'm still starting up; try again in a moment")
+            raise NotReady("I'm still starting up; try again in a moment.")
         return self._session
 
     def _boot(self) -> None:

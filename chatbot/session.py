@@ -210,6 +210,10 @@ class ChatBackend(Protocol):
         ...
 
 
+class NotReady(RuntimeError):
+    """The session cannot take this yet (no house to work in): said as it is, no alarm."""
+
+
 class SessionWorker:
     """A thread that runs queued jobs in order, reporting a job's exception as BackendError.
 
@@ -245,6 +249,8 @@ class SessionWorker:
         while (job := self._jobs.get()) is not None:
             try:
                 job()
+            except NotReady as error:  # the person's next step, not a fault
+                self._emit(BackendError(describe_error(error)))
             except Exception as error:  # any failure is one message, never the session's end
                 self._emit(BackendError(f"Something went wrong: {describe_error(error)}"))
 

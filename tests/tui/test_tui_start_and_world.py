@@ -147,6 +147,10 @@ def test_a_house_that_cannot_be_built_is_said_and_another_world_then_loads(
         busy = [e for e in heard if isinstance(e, Busy)]
         assert busy and not busy[-1].is_busy  # nothing left spinning
         assert said("/world FILE")
+        backend.submit("go to the kitchen")
+        with news:
+            assert news.wait_for(lambda: said("I have no house to work in"), 60), heard
+        assert not said("Something went wrong")  # what to do next, not a fault
         backend.load_world(default_world_path())
         with news:
             assert news.wait_for(lambda: said("I start afresh in default house"), 60), heard
