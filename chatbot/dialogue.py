@@ -19,6 +19,7 @@ understander joins it to the task when the person says "and" or "then").
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from asp.planner import Planner
 from asp.view import spoken
@@ -40,13 +41,14 @@ from chatbot.dialogue_acts.turns import Pending
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import Sought, go_on_lead, place_hint
-from chatbot.nlu.coref import Discourse
+from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot
 from chatbot.nlu.statements import Statement, note_mentions, statement_of
 from chatbot.nlu.understand import Parser
+from chatbot.nlu.wording import Clarify, ClarifyKind
 from kb.frames import Frame
 from kb.lexicon import Lexicon
 from kb.store import KnowledgeBase
@@ -152,6 +154,9 @@ class Dialogue(KnowledgeActs):
             reply = self._correct(cleaned, lexicon)
             if reply is not None:
                 return reply
+        unknown = self._who_too(cleaned)
+        if unknown is not None:  # "her too" with no woman spoken of: who?
+            return unknown
         statement = statement_of(cleaned, lexicon, self.discourse)
         statement = statement or self._told_on(cleaned, lexicon)  # "and a pillow on the bed"
         if statement is not None:
@@ -166,6 +171,23 @@ class Dialogue(KnowledgeActs):
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
         return self._command(asked, lexicon)
+
+    def _who_too(self, text: str) -> Reply | None:
+        """Return "Who do you mean by 'her'?" for "her too" when the task has a thing to
+        share and no one the pronoun fits was spoken of; None for any other line."""
+        words = [w for w in answers.words_of(text) if w not in ("and", "oh", "please", "too",
+                                                                "also", "as", "well")]
+        last = self.last_frames[-1] if self.last_frames else None
+        if len(words) != 1 or words[0] not in ("her", "him", "them") or last is None:
+            return None
+        if last.object is None or self.discourse.resolve(
+            Mention(MentionKind.PRONOUN, words[0], 0, 0), Role.PERSON
+        ) is not None:
+            return None
+        frames = (*self.last_frames, replace(last, goal=None, then=False))
+        question = Clarify(f"Who do you mean by '{words[0]}'?", ClarifyKind.WHO, None, (),
+                           len(frames) - 1, "goal")
+        return self._ask(frames, question)
 
     def _told_on(self, text: str, lexicon: Lexicon) -> Statement | None:
         """Return "and a pillow on the guest bed" read as more of the facts told in the

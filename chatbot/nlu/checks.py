@@ -265,8 +265,8 @@ def _about(
         return tuple(s for s in sought if s.name in names)
     people = tuple(s for s in sought if s.person)
     things = tuple(s for s in sought if not s.person)
-    if any(w in _PERSON_PRONOUNS for w in words) and people:
-        return people[:1]
+    if any(w in _PERSON_PRONOUNS for w in words):
+        return people[:1]  # "she is on the sofa" is never where a thing is
     if any(w in _THING_PRONOUNS for w in words) and things:
         return things
     # no name and no pronoun ("in the kitchen"): it answers all the robot said it seeks

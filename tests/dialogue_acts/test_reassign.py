@@ -95,3 +95,16 @@ def test_a_part_said_not_to_do_is_dropped_for_the_one_said_instead(dialogue: Dia
     dialogue.handle("Put Mary's book on the nightstand, then come to me.")
     reply = dialogue.handle("And don't come to me after, go to Alex.")
     assert [f.goal for f in reply.frames] == ["nightstand", "alex"]
+
+
+def test_a_pronoun_for_no_one_spoken_of_is_asked_about(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me a pepsi please")
+    assert dialogue.handle("her too").kind is ReplyKind.QUESTION
+    reply = dialogue.handle("Mary I mean")
+    assert [f.goal for f in reply.frames] == ["speaker", "mary"]
+
+
+def test_a_person_pronoun_is_never_where_a_thing_is(dialogue: Dialogue) -> None:
+    dialogue.handle("give Mary a pepsi")
+    reply = dialogue.handle("she is on the sofa")
+    assert "Mary" in reply.text and "pepsi" not in reply.text
