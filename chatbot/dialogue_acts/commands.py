@@ -40,7 +40,7 @@ from chatbot.nlu.spelling import correction_text
 from chatbot.nlu.teach import welcome_newcomers
 from chatbot.nlu.understand import Parser, Understander, Understanding
 from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
-from kb.facts import FactError
+from kb.facts import Fact, FactError, Pred
 from kb.frames import Action, Attr, Frame, FrameError
 from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
@@ -106,6 +106,24 @@ class CommandActs(TurnActs):
                 return names[1], names[0]
         return None
 
+    def _to_the_recipients_room(self, new: Sequence[Frame]) -> bool:
+        """Return True for a command taking the task's thing to the room the person the
+        task brings it to is in: the same delivery, said by the room."""
+        if len(new) != 1 or new[0].object is None:
+            return False
+        snapshot = self.kb.snapshot()
+        # "take it there" is read with "there" as where to get it from, too
+        room = new[0].goal or new[0].source
+        if room is None or not snapshot.is_a(room, "room"):
+            return False
+        facts = snapshot.believed_facts() | snapshot.assumed_facts()
+        return any(
+            f.object == new[0].object and f.goal is not None
+            and snapshot.types.top(snapshot.entities[f.goal].type) == "human"
+            and Fact(Pred.IN_ROOM, (f.goal, room)) in facts
+            for f in self.last_frames if f.goal in snapshot.entities
+        )
+
     def _someone_else(self, pronoun: str, owner: str) -> str | None:
         """Return the name of the person last spoken of whom ``pronoun`` fits, other than
         ``owner``; None when no one else fits."""
@@ -123,6 +141,8 @@ class CommandActs(TurnActs):
         if understanding.error is not None or not self.last_frames:
             return None
         new = [f for f in understanding.frames if f not in self.last_frames]
+        if self._to_the_recipients_room(new):
+            return self.last_frames  # "he's in the bedroom, take it there": to him, as it was
         if said.step is not None:
             return inserted(self.last_frames, new, said.step)
         if said.first:

@@ -108,3 +108,9 @@ def test_a_person_pronoun_is_never_where_a_thing_is(dialogue: Dialogue) -> None:
     dialogue.handle("give Mary a pepsi")
     reply = dialogue.handle("she is on the sofa")
     assert "Mary" in reply.text and "pepsi" not in reply.text
+
+
+def test_taking_it_to_the_recipients_room_is_the_same_delivery(dialogue: Dialogue) -> None:
+    dialogue.handle("Alex wants the blue book.")
+    reply = dialogue.handle("He is in the bedroom, take it there.")
+    assert [(f.object, f.goal) for f in reply.frames] == [("book", "alex")]
