@@ -41,6 +41,9 @@ def _named(match: re.Match[str], lexicon: Lexicon) -> str:
         if sense is None or not sense.is_entity or sense.top != "room":
             continue
         name = _furniture_of_room(kind, room, sense.name, lexicon)
+        if name is None and " " in kind:
+            # "the coffee table in the living room": the room's piece of the head kind
+            name = _furniture_of_room(kind.split()[-1], room, sense.name, lexicon)
         if name is None:
             return said
         rest = " ".join(room_words[length:])

@@ -14,7 +14,7 @@ from types import MappingProxyType
 from chatbot.nlu.dislocation import with_topic_in_place
 from chatbot.nlu.fillers import without_fillers
 from chatbot.nlu.run_ons import with_commands_parted
-from kb.lexicon_words import NEED_WORDS, VERBS, WISHING_STATES, WISHING_VERBS
+from kb.lexicon_words import NEED_WORDS, VERBS, WISHING_MODALS, WISHING_STATES, WISHING_VERBS
 
 # Verbs of moving quickly that say "go" before a word of motion ("swing by", "pop over").
 _QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|race|zoom|wander"
@@ -23,6 +23,9 @@ _QUICK_MOVES = "swing|stop|drop|pop|nip|hop|duck|run|dash|zip|scoot|hurry|rush|r
 _NOT_CASE = r"(?!(?:on|in|to|at|for|from|by|with|into|onto|of|near|under)\b)"
 
 _NEEDS = "|".join(NEED_WORDS)
+
+# "something", as chat spells it too ("sumthing", "somethin", "smth")
+_SOMETHING = r"(?:(?:some|any|sum|ne)th(?:ing|in)|smth|sth)"
 
 # What follows a verb of wishing for a thing (lookahead): "could use *an* apple".
 _BEFORE_A_THING = r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)"
@@ -36,6 +39,12 @@ _WISHING_VERBS = "|".join(
     for verb, third_person in WISHING_VERBS.items() if verb not in ("want", "need")
     for phrase in (verb, third_person)
 )
+# "I'd kill for", "could murder", read as those verbs; not "I'll take", which also takes
+# things places, nor "'d like / love / prefer", which the models read right
+_WISHING_MODALS = "|".join(
+    r"\s+".join(modal.split()) for modal in WISHING_MODALS
+    if not any(verb in modal for verb in ("take", "like", "love", "prefer"))
+)
 _WISHING_STATES = "|".join(r"\s+".join(state.split()) for state in WISHING_STATES)
 
 # Conditions and times said around a request that change nothing about the task.
@@ -43,6 +52,7 @@ _SOFTENERS = "|".join((
     r"if\s+(?:it'?s|it\s+is|that'?s|that\s+is)\s+(?:not|n't)\s+too\s+much\s+(?:trouble|bother)",
     r"if\s+it\s+(?:isn'?t|is\s+not)\s+too\s+much\s+(?:trouble|bother)",
     r"if\s+you\s+(?:don'?t|do\s+not)\s+mind",
+    r"if\s+you\s+(?:please|would\s+be\s+so\s+kind|will)",
     r"if\s+(?:you\s+)?(?:can|could|would|may|please|possible)",
     r"if\s+you\s+(?:have|get)\s+(?:the\s+)?(?:time|a\s+(?:moment|minute|second|chance))",
     r"(?:when|whenever)\s+you\s+(?:can|get\s+(?:a|the)\s+chance|have\s+(?:a\s+)?"
@@ -68,8 +78,14 @@ _SOFTENING = (
 chatbot/dialogue_acts/rephrase.py)."""
 
 _IDIOMS = (
-    (re.compile(r"\b(?:some|any)thing\s+to\s+drink\b", re.IGNORECASE), "a drink"),
-    (re.compile(r"\b(?:some|any)thing\s+to\s+eat\b", re.IGNORECASE), "some food"),
+    (re.compile(rf"\b{_SOMETHING}\s+to\s+drink\b", re.IGNORECASE), "a drink"),
+    (re.compile(rf"\b{_SOMETHING}\s+to\s+eat\b", re.IGNORECASE), "some food"),
+    # "Sarah's in the kitchen": the "'s" of "is", not of an owner, before a place
+    (re.compile(r"\b((?-i:[A-Z][a-z]+))'s\s+(?=(?:in|on|at|by|near|next|upstairs|downstairs|"
+                r"outside|inside|sitting|standing|lying|waiting)\b)", re.IGNORECASE), r"\1 is "),
+    # the first of several steps said at length: "before anything else, find James"
+    (re.compile(r"\b(?:before\s+anything\s+else|first\s+of\s+all|first\s+things\s+first|"
+                r"to\s+(?:start|begin)\s+with)\b", re.IGNORECASE), "first"),
     # meeting a person in words the models were never shown (RoboCup@Home GPSR's "meet",
     # "join"): "meet", which they read as a verb before a name, says the same
     (re.compile(r"\bkeep\s+((?:\w+\s+)?\w+)\s+company\b", re.IGNORECASE), r"meet \1"),
@@ -106,7 +122,9 @@ _IDIOMS = (
                 re.IGNORECASE), r"drop \1"),
     # a courtesy word closing a sentence is read as the noun before it ("the remote plz"
     # with "remote" a compound of "plz"); after a comma it is read apart
-    (re.compile(r"(?<=\w)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)(?=\s*(?:[.!?]|$))",
+    # ("..., if you please" is a softener whole)
+    (re.compile(r"(?<=\w)(?<!\bif you)\s+(please|pls|plz|thanks|thx|ty|cheers|thank you)"
+                r"(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
     # "would you mind fetching Alex's cup": the verb of the request in its -ing form
@@ -216,6 +234,8 @@ _IDIOMS = (
     # could do with a coke", "Mary fancies a beer", "I'm dying for a drink"
     (re.compile(r"\b(?:could|can)\s+(?:really\s+|definitely\s+|sure\s+)?(?:use|do\s+with|go\s+for)\b"
                 rf"{_BEFORE_A_THING}", re.IGNORECASE), "would like"),
+    (re.compile(rf"(?:\s+|(?<=\w))(?:{_WISHING_MODALS})\b{_BEFORE_A_THING}", re.IGNORECASE),
+     " would like"),
     (re.compile(rf"\b({_WISHER})\s+(?:really\s+)?(?:{_WISHING_VERBS})\b{_BEFORE_A_THING}",
                 re.IGNORECASE), r"\1 would like"),
     (re.compile(rf"\b({_WISHER})(?:'m|'s|'re|\s+am|\s+is|\s+are)\s+(?:really\s+|so\s+)?"

@@ -30,7 +30,7 @@ _FRAME_WORDS = frozenset({
     "want", "need", "like", "let", "lets", "let's", "quickly", "go", "come", "not",
     "don't", "dont", "never", "up", "some", "my", "your", "his", "her", "their", "our",
     "this", "that", "these", "those", "one", "two", "three", "ll", "d", "help", "try",
-    "ok", "okay", "hey", "hi", "hello",
+    "ok", "okay", "hey", "hi", "hello", "u", "ya", "ye",
 })
 # Verbs whose object does the next verb ("help Mary get", "let James take", "I saw
 # Alex put"): one clause, not two commands.

@@ -258,3 +258,22 @@ def test_an_orange_read_as_a_colour_with_its_own_article_is_the_fruit(
 ) -> None:
     text = "I'm in the study and I could go for an orange right now, bring one over"
     assert frames_of(understander, text) == [("bring", "orange", None, "speaker")]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Lisa's in the study, bring her a cup",
+         [("find", "lisa", "study", None), ("bring", "cup", None, "lisa")]),
+        ("could u fetch me somethin to eat", [("bring", "food", None, "speaker")]),
+        ("I could murder a beer", [("bring", "beer", None, "speaker")]),
+        ("First of all, find Mary. Then bring me a cup.",
+         [("find", "mary", None, None), ("bring", "cup", None, "speaker")]),
+        ("Put the cup on the desk, if you please.", [("put", "cup", None, "desk")]),
+        ("put a cup on the round table in the kitchen", [("put", "cup", None, "kitchen_table")]),
+    ],
+)
+def test_chat_and_formal_words_around_an_order_are_read_as_it(
+    understander: Understander, text: str, expected: list[tuple[object, ...]]
+) -> None:
+    assert frames_of(understander, text) == expected
