@@ -8,6 +8,7 @@ from collections.abc import Iterable, Sequence
 
 from asp.goals import Goal, make_goal
 from asp.initial_state import Problem, build_problem
+from asp.passing import passed_at as passed_at  # (where scripts have found it)
 from asp.planner import Planner
 from asp.result import PlanResult, PlanStep
 from asp.view import KnowledgeView
@@ -68,24 +69,4 @@ def met_from(problem: Problem, steps: Sequence[PlanStep]) -> list[int | None]:
         while first > 0 and held[first - 1]:
             first -= 1
         out.append(first)
-    return out
-
-
-def passed_at(problem: Problem, steps: Sequence[PlanStep]) -> list[int | None]:
-    """Return, for each waypoint of the goal in turn, the first step at which the robot
-    is there after the waypoint before it, with the conditions said before it met
-    (None: never)."""
-    states = [problem.init, *(step.expected_state_after for step in steps)]
-    row = {r.key: r for r in problem.requirements}
-    out: list[int | None] = []
-    after = 0
-    for number, fact in enumerate(problem.goal.waypoint_facts()):
-        earlier = [row[k] for k in problem.goal.around_waypoint(number)[0] if k in row]
-        step = next(
-            (t for t in range(after, len(states))
-             if fact in states[t] and all(r.met(states[t]) for r in earlier)),
-            None,
-        )
-        out.append(step)
-        after = len(states) if step is None else step + 1
     return out

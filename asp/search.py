@@ -31,6 +31,7 @@ from asp.plan_steps import plan_steps
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.said_order import in_said_order, out_of_said_order
 from asp.serial import configure, goal_by_goal_first, one_goal_at_a_time
+from asp.shorten import shortened
 from asp.trips import door_by_door
 
 if TYPE_CHECKING:
@@ -95,6 +96,8 @@ class Search:
         """Ground each horizon's lower bound (state(t), control.lp); without the
         estimate there is none past the start, and its rules only cost grounding
         (goal by goal no horizon is queried whole)."""
+        self.floor = 0
+        """Goal by goal: the horizon below which none has a plan (see anytime)."""
         self.bounded: set[int] = set()
         """The horizons whose lower bound (bound_parts) is grounded."""
         self.optimal = True
@@ -159,6 +162,7 @@ class Search:
         # Goal by goal no horizon is queried whole: the horizons to come need no
         # lower bound (grounding it doubled their cost on 6 goals in 20 rooms).
         self.bounding = False
+        self.floor = floor
         serial = one_goal_at_a_time(self)
         if not isinstance(serial, list):
             return serial
@@ -333,6 +337,14 @@ class Search:
                 steps = in_order
             else:
                 self.cost, self.optimal = first
+        if self.room_travel or not self.optimal:
+            # not proved shortest: a step the rest does without goes (asp/shorten.py)
+            kept = plan_steps(self.problem, self.planner.actions, list(enumerate(
+                shortened(self.problem, self.planner.actions, steps), start=1)))
+            if isinstance(kept, tuple) and len(kept) < len(steps):
+                steps = kept
+                # no longer than every horizon proved plan-less: shortest after all
+                self.optimal = self.optimal or (not self.room_travel and len(steps) <= self.floor)
         found = self.result(PlanStatus.SOLVED, steps=steps)
         if self.room_travel and self.planner.prove and self.optimal:
             return self.prove(found)
