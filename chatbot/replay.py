@@ -20,7 +20,7 @@ from pathlib import Path
 from asp.run.events import Conflict
 from chatbot.engine import RobotSession, TaskRecord
 from chatbot.nlu.understand import Parser
-from chatbot.session import RobotSaid, SessionEvent, TaskEnded
+from chatbot.session import RobotSaid, SessionEvent, StepState, TaskEnded
 from chatbot.transcript import (
     Expectations,
     Outcome,
@@ -133,6 +133,8 @@ def _replay_one(
                 _wait_idle(session, result, turn.line)
             elif not session.wait_steps(turn.after_steps, TASK_TIMEOUT_S):
                 result.failures.append(f"line {turn.line}: the task never reached that step")
+            else:
+                _wait_for_a_step(session)
             start = len(lines)
             session.handle(turn.user)
             if turn.after_steps is not None:
@@ -148,6 +150,20 @@ def _replay_one(
     finally:
         session.close()
         result.said.extend(lines)
+
+
+def _wait_for_a_step(session: RobotSession) -> None:
+    """Wait until a step of the running task is under way, or the task has ended.
+
+    A line the chat saved mid-task was said while the robot was at a step: a why asked
+    as the plan showed must not reach the planner still at work ("I am not doing
+    anything"), nor a stop land before the step the person saw begin.
+    """
+    deadline = time.monotonic() + TASK_TIMEOUT_S
+    while session.busy and time.monotonic() < deadline:
+        if any(row.status is StepState.RUNNING for row in session.views.rows):
+            return
+        time.sleep(0.01)
 
 
 def _wait_idle(session: RobotSession, result: ReplayResult, line: int) -> None:

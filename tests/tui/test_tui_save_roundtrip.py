@@ -8,6 +8,7 @@ the answer it got in the chat, and the task must end the same way.
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -16,7 +17,14 @@ import yaml
 
 from chatbot.backend import GREETING, SimBackend
 from chatbot.replay import replay
-from chatbot.session import RerunMode, RerunTarget, RobotSaid, SessionEvent, TaskEnded
+from chatbot.session import (
+    RerunMode,
+    RerunTarget,
+    RobotSaid,
+    SessionEvent,
+    StepState,
+    TaskEnded,
+)
 
 WAIT_S = 120.0
 
@@ -110,3 +118,24 @@ def test_an_answered_question_and_a_change_of_mind_replay_the_same(
     saved = chat.save(tmp_path / "changed.yaml")
     assert len(saved["turns"]) == 3  # type: ignore[arg-type]
     replays_the_same(chat, tmp_path / "changed.yaml")
+
+
+def test_a_why_asked_as_the_first_step_begins_replays_to_the_same_answer(
+    chat: Chat, tmp_path: Path
+) -> None:
+    chat.say("go to the bedroom then the kitchen then come back to me")
+    session = chat.backend._session
+    assert session is not None
+    deadline = time.monotonic() + WAIT_S
+    while not any(row.status is StepState.RUNNING for row in session.views.rows):
+        assert time.monotonic() < deadline, "no step began"
+        time.sleep(0.01)
+    heard = len(chat.said)
+    chat.backend.explain()
+    chat.wait_for(lambda: len(chat.said) > heard)
+    assert chat.said[heard].startswith("I am about to")  # asked of a step, not the planner
+    chat.task_ended()
+    saved = chat.save(tmp_path / "why_at_once.yaml")
+    assert saved["turns"][1]["after_steps"] == 0  # type: ignore[index]
+    # replayed at once, the why reached the planner still at work: "not doing anything"
+    replays_the_same(chat, tmp_path / "why_at_once.yaml")
