@@ -208,53 +208,57 @@ arrive(X,D,t) :- todo(X,_,t), not carried(X,t),
 % carried from a room some candidate is in to the room it goes to, and reached
 % empty-handed from a room a trip may start from (after a handover to its person
 % too); at least the nearest, P times.
-choice_done(K,X,t) :- choice_left(K,_,_,t), chooser(K,H), choice_cand(K,X,H),
+choice_done(K,X,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,H), choice_cand(K,X,H),
     holds(isPlaced(X,H),t).
-choice_done(K,X,t) :- choice_left(K,_,_,t), chooser(K,H), choice_cand(K,X,H),
+choice_done(K,X,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,H), choice_cand(K,X,H),
     holds(assume(isPlaced(X,H)),t).
-choice_done(K,X,t) :- choice_left(K,_,_,t), chooser(K,R), choice_cand(K,X,R),
+choice_done(K,X,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,R), choice_cand(K,X,R),
     holds(assume(isPlaced(X,L)),t), goal_spot(L,R).
-choice_room(K,R,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
+choice_room(K,R,t) :- one_gripper, choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
     holds(isPlaced(X,L),t), fixed_room(L,R), not choice_done(K,X,t).
-choice_room(K,R,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
+choice_room(K,R,t) :- one_gripper, choice_left(K,_,P,t), P > 0, chooser(K,H), choice_cand(K,X,H),
     holds(assume(isPlaced(X,L)),t), fixed_room(L,R), not choice_done(K,X,t).
-choice_dest(K,R,t) :- choice_left(K,_,_,t), chooser(K,H), dom(human,H), holds(inRoom(H,R),t).
-choice_dest(K,R,t) :- choice_left(K,_,_,t), chooser(K,H), dom(human,H),
+choice_dest(K,R,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,H), dom(human,H),
+    holds(inRoom(H,R),t).
+choice_dest(K,R,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,H), dom(human,H),
     not holds(inRoom(H,_),t), holds(assume(isNear(H,L)),t), fixed_room(L,R).
-choice_dest(K,R,t) :- choice_left(K,_,_,t), chooser(K,L), fixed_room(L,R).
-choice_dest(K,R,t) :- choice_left(K,_,_,t), chooser(K,R), dom(room,R).
+choice_dest(K,R,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,L), fixed_room(L,R).
+choice_dest(K,R,t) :- one_gripper, choice_left(K,_,_,t), chooser(K,R), dom(room,R).
 from_room(R,t) :- choice_dest(_,R,t).
-from_room(R,t) :- choice_left(_,_,_,t), holds(inRoom(robot,R),t).
+from_room(R,t) :- one_gripper, choice_left(_,_,_,t), holds(inRoom(robot,R),t).
 % A choice's things only assumed somewhere are looked for before they are picked up:
-% as many looks as it has pickups left beyond the candidates seen.
-choice_seen(K,S,t) :- choice_left(K,_,P,t), P > 0, chooser(K,H),
+% as many looks as it has pickups left beyond the candidates seen. (These terms are
+% counted with one gripper only, as the alternation is: with more, the goal-by-goal
+% search weighs the bound's first variant, and on benchmarks/hard_plan_bench.py the
+% new terms made its plans longer.)
+choice_seen(K,S,t) :- one_gripper, choice_left(K,_,P,t), P > 0, chooser(K,H),
     S = #count { X : choice_cand(K,X,H), holds(isPlaced(X,_),t), not choice_done(K,X,t) }.
-choice_carry(K,P*D,t) :- choice_left(K,_,P,t), P > 0,
+choice_carry(K,P*D,t) :- one_gripper, choice_left(K,_,P,t), P > 0,
     D = #min { E,R1,R2 : choice_room(K,R1,t), choice_dest(K,R2,t), dist(R1,R2,E) }, D < #sup.
-choice_arrive(K,P*D,t) :- choice_left(K,_,P,t), P > 0,
+choice_arrive(K,P*D,t) :- one_gripper, choice_left(K,_,P,t), P > 0,
     D = #min { E,R,R1 : from_room(R,t), choice_room(K,R1,t), dist(R,R1,E) }, D < #sup.
 % Only the first of those empty-handed trips starts where the robot is now: each
 % later one starts where a thing was handed over or put down (a room a goal delivers
 % to), and with a thing in hand the first does too. Where every thing still to fetch
 % has both distances, the trips count the later distance each, and the first the
 % difference for the thing fetched first (the least over them), instead.
-later_room(R,t) :- todo(_,H,t), person_room(H,R,t).
+later_room(R,t) :- one_gripper, todo(_,H,t), person_room(H,R,t).
 later_room(R,t) :- choice_dest(_,R,t).
-later_arrive(X,D,t) :- arrive(X,_,t),
+later_arrive(X,D,t) :- one_gripper, arrive(X,_,t),
     D = #min { E,R,R1 : later_room(R,t), item_room(X,R1,t), dist(R,R1,E) }, D < #sup.
-first_arrive(X,D,t) :- arrive(X,_,t), holds(inRoom(robot,R0),t),
+first_arrive(X,D,t) :- one_gripper, arrive(X,_,t), holds(inRoom(robot,R0),t),
     D = #min { E,R1 : item_room(X,R1,t), dist(R0,R1,E) }, D < #sup.
 choice_later(K,D,t) :- choice_arrive(K,_,t),
     D = #min { E,R,R1 : later_room(R,t), choice_room(K,R1,t), dist(R,R1,E) }, D < #sup.
 choice_first(K,D,t) :- choice_arrive(K,_,t), holds(inRoom(robot,R0),t),
     D = #min { E,R1 : choice_room(K,R1,t), dist(R0,R1,E) }, D < #sup.
-unordered_fetch(t) :- todo(X,_,t), not carried(X,t), not later_arrive(X,_,t).
-unordered_fetch(t) :- todo(X,_,t), not carried(X,t), not first_arrive(X,_,t).
-unordered_fetch(t) :- choice_left(K,_,P,t), P > 0, not choice_later(K,_,t).
-unordered_fetch(t) :- choice_left(K,_,P,t), P > 0, not choice_first(K,_,t).
-in_hand(t) :- carried(_,t).
-in_hand(t) :- choice_carried(_,C,t), C > 0.
-ordered_fetch(t) :- lower(t), not unordered_fetch(t).
+unordered_fetch(t) :- one_gripper, todo(X,_,t), not carried(X,t), not later_arrive(X,_,t).
+unordered_fetch(t) :- one_gripper, todo(X,_,t), not carried(X,t), not first_arrive(X,_,t).
+unordered_fetch(t) :- one_gripper, choice_left(K,_,P,t), P > 0, not choice_later(K,_,t).
+unordered_fetch(t) :- one_gripper, choice_left(K,_,P,t), P > 0, not choice_first(K,_,t).
+in_hand(t) :- one_gripper, carried(_,t).
+in_hand(t) :- one_gripper, choice_carried(_,C,t), C > 0.
+ordered_fetch(t) :- lower(t), one_gripper, not unordered_fetch(t).
 first_fetch(M,t) :- ordered_fetch(t), not in_hand(t),
     M = #min { F-D,X : first_arrive(X,F,t), later_arrive(X,D,t);
                F-D,K : choice_first(K,F,t), choice_later(K,D,t) }, M < #sup.
@@ -306,9 +310,9 @@ found_on_the_way(H,t) :- unlocated(H,t), search_at(H,L,t), holds(isNear(robot,L)
 extra_stop(t) :- unlocated(H,t), not found_on_the_way(H,t).
 % People each assumed at one place only, none a place to pick up or put down at: a
 % stop at each of those places ("give Mary an apple and Alex one": the sofa and the bed).
-lone_search(H,L,t) :- unlocated(H,t), not found_on_the_way(H,t), search_at(H,L,t),
+lone_search(H,L,t) :- one_gripper, unlocated(H,t), not found_on_the_way(H,t), search_at(H,L,t),
     not drop_spot(L,t), 1 = #count { L2 : search_at(H,L2,t) }.
-search_stops(C,t) :- extra_stop(t), C = #count { L : lone_search(_,L,t) }, C > 1.
+search_stops(C,t) :- one_gripper, extra_stop(t), C = #count { L : lone_search(_,L,t) }, C > 1.
 % A thing still to pick up that lies (or is assumed) where something is put down may
 % be picked up right after that putdown: one stop fewer for each. (A thing set down
 % there only to be picked up again saves at most a stop for each of its two extra
