@@ -116,6 +116,9 @@ class Search:
         if unmet:
             message = explain_unreachable(self.problem, unmet, self.reached(), self.planner.actions)
             return self.result(PlanStatus.UNSOLVABLE, explanation=message)
+        cut_off = self.unreached_waypoints()
+        if cut_off:  # said at once, not after searching every horizon
+            return self.result(PlanStatus.UNSOLVABLE, explanation=cut_off)
         self.bound = self.bound_at_start()
         if self.bound > self.max_horizon:
             return self.result(PlanStatus.UNSOLVABLE, explanation=self.too_long())
@@ -313,6 +316,16 @@ class Search:
     def unmet(self) -> tuple[int, ...]:
         atoms = self.ctl.symbolic_atoms.by_signature("unmet", 1)
         return tuple(sorted(a.symbol.arguments[0].number for a in atoms if a.is_fact))
+
+    def unreached_waypoints(self) -> str:
+        """Return why the robot can never pass a place on its way ("" if it can)."""
+        facts = self.problem.goal.waypoint_facts()
+        reached = self.reached() if facts else frozenset()
+        places = [str(f.args[1]) for f in facts if f not in reached]
+        if not places:
+            return ""
+        names = " or ".join(self.problem.labels.get(p, p.replace("_", " ")) for p in places)
+        return f"I see no way to get to {names} from what I know."
 
     def reached(self) -> frozenset[Atom]:
         return frozenset(

@@ -90,3 +90,12 @@ def test_a_person_only_assumed_somewhere_is_a_place_on_the_way() -> None:
     assert _first(steps, "findPerson", "mary") < _first(steps, "moveTo", "mary")
     assert steps[-1][0] == "moveTo" and steps[-1][1][0] == "jamie"
     assert passed_at(problem, result.steps) == [_first(steps, "moveTo", "mary")]
+
+
+def test_a_place_on_the_way_the_robot_cannot_reach_is_said_at_once() -> None:
+    world = two_rooms([("attic", "room"), ("chest", "cupboard")],
+                      [fact("inRoom", "chest", "attic"), fact("placement", "chest")])
+    frames = [Frame(Action.MOVE, goal="chest"), Frame(Action.MOVE, goal=SPEAKER, then=True)]
+    _, result = plan_problem(frames, world, Planner())
+    assert result.status.value == "unsolvable" and result.stats.horizon == 0
+    assert "chest" in result.explanation
