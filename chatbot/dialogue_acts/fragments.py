@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
+from chatbot.dialogue_acts.fragment_phrases import is_furniture, named_with_one, same_place_at
 from chatbot.dialogue_acts.fragment_words import (
     ARTICLES,
     FILLERS,
@@ -34,7 +35,7 @@ from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import is_attribute_text
 from kb.frames import SPEAKER
-from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
+from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 from kb.lexicon_words import CONTAINER_WORDS
 
 __all__ = ["Fragment", "Mode", "Part", "Said", "adds_to_task", "read_fragment",
@@ -197,7 +198,7 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         reading.flush()
         reading.negate = True
         return 1
-    same_place = _same_place_at(words, index)
+    same_place = same_place_at(words, index)
     if same_place:
         return same_place  # "and two cups next to them": where the task puts its things
     if word in ARTICLES:
@@ -248,7 +249,7 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         return length
     if word in FILLERS or word in WANTING:
         return 1
-    named = _named_with_one(words, index, reading.lexicon, reading.discourse)
+    named = named_with_one(words, index, reading.lexicon, reading.discourse)
     if named is not None:  # "the guest one": the guest bed, not the one the task has
         _read_phrase(named.name, named.top, reading)
         reading.modes.add(Mode.REPLACE)
@@ -258,38 +259,7 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     return None
 
 
-def _named_with_one(
-    words: list[str], index: int, lexicon: Lexicon, discourse: Discourse
-) -> Sense | None:
-    """Return the one thing of the house whose name is the word and the noun that "one"
-    stands for, a noun said before ("put it on the bed" ... "the guest one": the guest
-    bed; "the table" ... "the dining one": the dining table)."""
-    if index + 1 >= len(words) or words[index + 1] != "one":
-        return None
-    said = {(m.name or "").replace("_", " ").split()[-1:][0] for m in discourse.mentions
-            if m.name}
-    named = {entity for phrase, entity in lexicon.entity_words.items()
-             if phrase.split()[:1] == [words[index]] and len(phrase.split()) == 2
-             and phrase.split()[1] in said}
-    if len(named) != 1:
-        return None
-    return lexicon.sense(next(iter(named)).replace("_", " "))
 
-
-_BESIDE = (("next", "to"), ("beside",), ("with",), ("by",), ("alongside",), ("near",))
-_THE_TASKS_THINGS = frozenset({"them", "it", "those", "that", "these", "this"})
-
-
-def _same_place_at(words: list[str], index: int) -> int:
-    """Return how many words say "beside the task's things" at ``index`` ("next to
-    them", "with it"), 0 if none do."""
-    for lead in _BESIDE:
-        end = index + len(lead)
-        if tuple(words[index:end]) == lead and end < len(words) and (
-            words[end] in _THE_TASKS_THINGS
-        ):
-            return len(lead) + 1
-    return 0
 
 
 _OWN_PRONOUNS = {"mine": "i", "hers": "she", "his": "he", "theirs": "they"}
@@ -355,7 +325,7 @@ def _read_phrase(name: str, top: str, reading: _Reading) -> None:
         last = reading.said[-1] if reading.said else None
         if top == "room" and reading.preposition == "in" and last is not None and (
             last.part is Part.PLACE and reading.lexicon.sense(last.name or "") is not None
-            and _is_furniture(last.name, reading.lexicon)
+            and is_furniture(last.name, reading.lexicon)
         ):
             reading.preposition = None
             return  # "the bed in the bedroom": which bed, not a second place
@@ -364,11 +334,6 @@ def _read_phrase(name: str, top: str, reading: _Reading) -> None:
     else:
         reading.add(Said(Part.THING, name, reading.number, reading.colour, reading.size,
                          reading.article, reading.negate))
-
-
-def _is_furniture(name: str | None, lexicon: Lexicon) -> bool:
-    sense = lexicon.sense((name or "").replace("_", " "))
-    return sense is not None and sense.top == "furniture"
 
 
 def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:

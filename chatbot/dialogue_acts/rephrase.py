@@ -23,6 +23,10 @@ import re
 from chatbot.nlu.gapping import with_step_verbs_said_again, with_verbs_said_again
 from chatbot.nlu.idioms import without_softening
 
+# Said before and after a thing gone missing: "ugh, my phone's gone missing again".
+_SIGH = r"^(?:(?:oh|ugh|argh|hmm|damn|so|and)[\s,]+)*"
+_AGAIN = r"(?:\s+(?:again|somewhere|today))*\s*[.!]*$"
+
 _REPHRASINGS = (
     (re.compile(r"^(?:(?:oops|sorry|no|oh|ah)[\s,]+)*i\s+said\s+(?P<said>[\w ]+?)\s*,?\s*"
                 r"(?:but\s+)?i\s+meant\s+(?P<meant>[\w ]+?)\s*[.!]?$", re.IGNORECASE),
@@ -44,14 +48,12 @@ _REPHRASINGS = (
                 r"ten|a|an|the|some|half|a\s+few)\b)", re.IGNORECASE),
      ""),
     # "my phone's gone missing (again)", "I've lost my keys": find them
-    (re.compile(r"^(?:(?:oh|ugh|argh|hmm|damn|so|and)[\s,]+)*(?P<thing>(?:my|our|the|mary's|"
-                r"[a-z]+'s)\s+[a-z]+?)(?:'s|\s+is|\s+has|'ve|\s+have|\s+are|'re)?\s+"
-                r"(?:gone\s+missing|missing|disappeared|vanished|lost)"
-                r"(?:\s+(?:again|somewhere|today))*\s*[.!]*$", re.IGNORECASE),
+    (re.compile(rf"{_SIGH}(?P<thing>(?:my|our|the|[a-z]+'s)\s+[a-z]+?)"
+                r"(?:'s|\s+is|\s+has|'ve|\s+have|\s+are|'re)?\s+"
+                rf"(?:gone\s+missing|missing|disappeared|vanished|lost){_AGAIN}", re.IGNORECASE),
      r"please find \g<thing>"),
-    (re.compile(r"^(?:(?:oh|ugh|argh|hmm|damn|so|and)[\s,]+)*i\s*(?:'ve|\s+have)?\s+"
-                r"(?:lost|misplaced)\s+(?P<thing>(?:my|our|the)\s+[a-z]+)"
-                r"(?:\s+(?:again|somewhere|today))*\s*[.!]*$", re.IGNORECASE),
+    (re.compile(rf"{_SIGH}i\s*(?:'ve|\s+have)?\s+(?:lost|misplaced)\s+"
+                rf"(?P<thing>(?:my|our|the)\s+[a-z]+){_AGAIN}", re.IGNORECASE),
      r"please find \g<thing>"),
     # "while you're at it", "since you're going anyway": more of the task, as "too"
     (re.compile(r",?\s*\b(?:while|whilst|since)\s+you(?:'re|\s+are)\s+(?:at\s+it|going(?:\s+anyway)?|"
