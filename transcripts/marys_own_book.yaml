@@ -4,7 +4,7 @@ description: >-
   not any book. The robot looks for it by that label on the desk and hands it over.
 turns:
   - user: give Mary her book
-    robot: "(?i)I will give Mary Mary's book"
+    robot: "(?i)I will give Mary her book"
 expect:
   held: [{by: mary, type: book}]
   actions: ["pickup(marys_book, desk, _)", "give(marys_book, mary, _)"]
