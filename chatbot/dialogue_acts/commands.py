@@ -17,6 +17,7 @@ from asp.request import problem_for
 from asp.run.monitor import already_done, goal_holds, meeting
 from asp.run.report import Labels, join, met_text
 from asp.view import spoken
+from chatbot.dialogue_acts.dropping import finished_part
 from chatbot.dialogue_acts.ellipsis import with_nouns_restored, with_task_verb
 from chatbot.dialogue_acts.insertion import Placement, inserted, placement_of, swapped_in
 from chatbot.dialogue_acts.reassign import reassigned
@@ -85,7 +86,8 @@ class CommandActs(TurnActs):
         if understanding.error is not None and said_in_full is not None:
             # "and my own cup too": the task's verb left out, with words no fragment reads
             understanding = understander.understand(said_in_full, self.discourse)
-        if said.extends and self.last_frames and understanding.error is None:
+        done = finished_part(self.last_frames, self.finished)  # nothing of it is left to do
+        if said.extends and self.last_frames and understanding.error is None and not done:
             understanding = after_task(understanding, self.last_frames, ordered=said.ordered)
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
@@ -140,6 +142,8 @@ class CommandActs(TurnActs):
         ("give it to James instead"); None when the command is no such part."""
         if understanding.error is not None or not self.last_frames:
             return None
+        if said.first and finished_part(self.last_frames, self.finished):
+            return None  # "but first ..." after the task is done: a task of its own
         new = [f for f in understanding.frames if f not in self.last_frames]
         if self._to_the_recipients_room(new):
             return self.last_frames  # "he's in the bedroom, take it there": to him, as it was

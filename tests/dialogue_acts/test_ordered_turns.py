@@ -80,3 +80,17 @@ def test_a_clause_of_the_tasks_own_step_is_when_not_a_new_step(dialogue: Dialogu
 def test_when_you_are_somewhere_comes_after_the_task(dialogue: Dialogue) -> None:
     steps = _steps(dialogue, "Go to the kitchen.", "when you are in the kitchen, look for James")
     assert steps == [(Action.MOVE, "kitchen", False), (Action.FIND, "james", True)]
+
+
+def test_but_first_after_the_task_is_done_is_a_task_of_its_own(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring Alex a towel.")
+    dialogue.finished = dialogue.last_frames  # the robot reached the goal
+    steps = _steps(dialogue, "but first go to the kitchen")
+    assert steps == [(Action.MOVE, "kitchen", False)]
+
+
+def test_and_then_after_the_task_is_done_does_not_do_it_again(dialogue: Dialogue) -> None:
+    dialogue.handle("Go to the kitchen.")
+    dialogue.finished = dialogue.last_frames
+    steps = _steps(dialogue, "and then bring me a coke")
+    assert steps == [(Action.BRING, "coke", False)]
