@@ -460,13 +460,24 @@ class _GoalBuilder:
     def key_for(self, frame: Frame) -> tuple[str, bool]:
         """Return (key, fresh): the key of an open get/find of the same word, or a new one."""
         word = self._word(frame)
-        if word in self.refinable:
-            return self.refinable[word], False
+        open_key = self.refinable.get(word)
+        if open_key is not None and not self._another_of_its_kind(frame, open_key):
+            return open_key, False
         key, n = word, 1
         while key in self.wanted:
             n += 1
             key = f"{word}_{n}"
         return key, True
+
+    def _another_of_its_kind(self, frame: Frame, key: str) -> bool:
+        """Return True for a get or find of a thing told apart from the open one by a
+        quality ("pick up the blue book and the red book"): a second thing, not the
+        first said better."""
+        if frame.action not in (Action.GET, Action.FIND) or key not in self.wanted:
+            return False
+        had = dict(self.wanted[key].constraints)
+        said = dict(self.constraints(frame, frame.object or ""))
+        return any(pred in had and had[pred] != value for pred, value in said.items())
 
     def make_wanted(self, frame: Frame, key: str) -> Wanted:
         word = frame.object or ""

@@ -228,3 +228,18 @@ def test_more_of_the_same_thing_to_the_same_end_adds_to_the_count() -> None:
     ]
     goal = make_goal(frames, two_rooms())
     assert [(w.type, w.count) for w in goal.wanted] == [("apple", 5)]
+
+
+def test_two_things_of_a_kind_told_apart_are_two_to_hold() -> None:
+    frames = [Frame(Action.GET, object="coke", modifiers=(Modifier(Attr.COLOUR, "coke", c),))
+              for c in ("blue", "red")]
+    with pytest.raises(GoalError, match="one hand"):
+        make_goal(frames, two_rooms())
+
+
+def test_a_get_said_again_with_the_same_quality_is_the_same_thing() -> None:
+    said = (Modifier(Attr.COLOUR, "coke", "red"),)
+    frames = [Frame(Action.GET, object="coke", modifiers=said),
+              Frame(Action.PUT, object="coke", goal="fridge", modifiers=said)]
+    goal = make_goal(frames, two_rooms())
+    assert [c.pred for c in goal.conditions] == [Pred.IS_PLACED]
