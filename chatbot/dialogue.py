@@ -26,7 +26,7 @@ from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.interruptions import is_resume
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
-from chatbot.dialogue_acts.ordinals import with_task_things_named
+from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
 from chatbot.dialogue_acts.other_one import other_one, placed_choice
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
@@ -197,7 +197,9 @@ class Dialogue(KnowledgeActs):
         return statement_of(_MORE_TOLD.sub("there's ", text, count=1), lexicon, self.discourse)
 
     def _with_task_things_named(self, text: str) -> str:
-        kinds = {e.id: e.type for e in self.kb.snapshot().entities.values()}
+        if not names_task_things(text):
+            return text
+        kinds = self.kb.snapshot().kinds()
         last = next((m.name for m in reversed(self.discourse.mentions)
                      if m.top == "object" and m.name), None)
         return with_task_things_named(text, self.last_frames, kinds, kinds.get(last or "", last))

@@ -224,6 +224,7 @@ class RobotSession:
         self.dialogue.finished = ()  # a task runs: dropping a part of it changes it
         with self._lock:
             self._steps_done = 0
+        self.executive.expect_task()
         self._task_thread = threading.Thread(
             target=self._run_task, args=(record,), name="semplan-task", daemon=True
         )

@@ -96,6 +96,10 @@ class KnowledgeSnapshot:
             e for _, e in sorted(self.entities.items()) if self.types.is_a(e.type, type_name)
         )
 
+    def kinds(self) -> dict[str, str]:
+        """Return the type of every entity, by id."""
+        return {e.id: e.type for e in self.entities.values()}
+
     def is_a(self, entity_id: str, type_name: str) -> bool:
         entity = self.entities.get(entity_id)
         return entity is not None and self.types.is_a(entity.type, type_name)

@@ -28,6 +28,8 @@ class Now:
     position: tuple[int, int] = (0, 0)
     goal: str = ""
     assumptions: tuple[str, ...] = field(default_factory=tuple)
+    working: bool = False
+    """A task is handed over (its goal may not be known yet): not idle."""
 
 
 def now_of(task: Task, snapshot: KnowledgeSnapshot) -> Now:
@@ -36,13 +38,14 @@ def now_of(task: Task, snapshot: KnowledgeSnapshot) -> Now:
     if not task.goal_words:
         task.goal_words = goal_text(task.goal, label)
     if not task.steps:
-        return Now(goal=task.goal_words)
+        return Now(goal=task.goal_words, working=True)
     step = task.steps[0]
     return Now(
         step=_step_text(step.action, step.args, label),
         position=(task.offset + 1, task.plan_length),
         goal=task.goal_words,
         assumptions=task.premises(snapshot, label),
+        working=True,
     )
 
 

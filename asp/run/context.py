@@ -51,7 +51,7 @@ class Crew:
     planning_s: list[float] = field(default_factory=list)
     """Time of every (re)planning call of the current task, for benchmarks."""
     _now: Now = field(default_factory=Now)
-    _lock: threading.Lock = field(default_factory=threading.Lock)
+    _now_changed: threading.Condition = field(default_factory=threading.Condition)
 
     def emit(self, event: ev.ExecutiveEvent) -> None:
         for listener in self.listeners:
@@ -63,13 +63,29 @@ class Crew:
     @property
     def now(self) -> Now:
         """Return what the task is doing, for ``explain`` from any thread."""
-        with self._lock:
+        with self._now_changed:
             return self._now
+
+    def next_step_known(self, timeout_s: float) -> Now:
+        """Return what the task is doing once it has a step to do (or no task runs), or
+        as it is when ``timeout_s`` passes: a "why?" asked while the first plan is being
+        made is answered with the step it brings, as a moment later."""
+        with self._now_changed:
+            self._now_changed.wait_for(
+                lambda: self._now.step is not None or not self._now.working, timeout_s
+            )
+            return self._now
+
+    def expect_task(self) -> None:
+        """Mark a task handed over to ``run`` from another thread, before it begins."""
+        with self._now_changed:
+            self._now = Now(working=True)
 
     def update_now(self, task: Task | None) -> None:
         now = Now() if task is None else now_of(task, task.snapshot)
-        with self._lock:
+        with self._now_changed:
             self._now = now
+            self._now_changed.notify_all()
 
     def stopped(self) -> ev.Outcome:
         """Return the ending of a task the person stopped, said once."""

@@ -40,6 +40,9 @@ from kb.frames import Frame
 from kb.robot import Robot
 from kb.store import KnowledgeBase, KnowledgeBaseError
 
+PLAN_WAIT_S = 3.0
+"""How long "why?" waits for the plan being made to give a step to explain."""
+
 log = logging.getLogger(__name__)
 
 OutcomeStatus = ev.OutcomeStatus
@@ -102,10 +105,20 @@ class Executive:
             crew.foresight.planner.interrupt()
         crew.robot.stop()
 
-    def explain(self) -> str:
-        """Return the current step, the goal it serves and the assumptions it rests on."""
-        now = self.crew.now
+    def explain(self, wait_s: float = PLAN_WAIT_S) -> str:
+        """Return the current step, the goal it serves and the assumptions it rests on.
+
+        While a plan is being made this waits up to ``wait_s`` for its first step.
+        """
+        now = self.crew.next_step_known(wait_s)
+        if now.working and not now.goal:
+            return "I am working out what the task asks of me."
         return explain_step(now.step, now.position, now.goal, now.assumptions)
+
+    def expect_task(self) -> None:
+        """Say a task is about to be run from another thread: until it ends, "why?"
+        waits for its plan instead of answering that the robot is idle."""
+        self.crew.expect_task()
 
     # -- the task -------------------------------------------------------------------
 
@@ -119,6 +132,7 @@ class Executive:
         try:
             return self._run_task(task)
         finally:
+            self.crew.update_now(None)  # idle, also after a goal that could not be made
             self._running.release()
 
     def _run_task(self, task: Goal | Sequence[Frame]) -> Outcome:
@@ -136,6 +150,7 @@ class Executive:
         state = Task(goal=goal, deadline=began + crew.limits.task_timeout_s, snapshot=known)
         state.remembered = blocked_doors(known)
         state.excluded = already_done(goal, known)
+        crew.update_now(state)  # "why?" from now on is about this goal
         try:
             outcome = self._loop(state)
         except End as ended:
@@ -148,7 +163,6 @@ class Executive:
             self._forget_task(state)
             if crew.foresight is not None:
                 crew.foresight.drop()
-            crew.update_now(None)
         return state.costed(outcome, crew.clock() - began)
 
     def _loop(self, task: Task) -> Outcome:

@@ -52,7 +52,7 @@ def first_chance(
     """Return the first newly seen thing that could replace one the plan fetches."""
     if not new_things or not task.steps:
         return None
-    type_of = {e.id: e.type for e in snapshot.entities.values()}
+    type_of = snapshot.kinds()
     found = chances(
         new_things,
         task.steps,

@@ -223,9 +223,12 @@ def explain_step(
 ) -> str:
     """Return the answer to "why?": the step, the goal it serves, what it rests on.
 
-    ``position`` is (step number from 1, steps in the plan); no step means idle.
+    ``position`` is (step number from 1, steps in the plan); no step and no goal means
+    idle, a goal without a step that the plan for it is being made.
     """
     if step is None:
+        if goal:
+            return f"I am working out a plan to {goal}."
         return "I am not doing anything at the moment."
     number, total = position
     text = f"I am about to {step} (step {number} of {total}) to {goal}."

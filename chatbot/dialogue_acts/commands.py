@@ -75,7 +75,7 @@ class CommandActs(TurnActs):
         text = with_recipient_after(text, self._someone_else)  # "bring her Mary's book"
         text = with_both_named(text, self._last_two_people())  # "bring them both a beer"
         said = placement_of(text, bool(self.last_frames))
-        kinds = {e.id: e.type for e in self.kb.snapshot().entities.values()}
+        kinds = self.kb.snapshot().kinds()
         text = with_nouns_restored(said.text, self.discourse, lexicon, kinds)
         understander = Understander(self.parser, lexicon)
         understanding = understander.understand(text, self.discourse)

@@ -22,6 +22,7 @@ from chatbot.nlu.checks import (
     says_then_first,
     without_lead,
 )
+from chatbot.nlu.sequence import YOU
 from kb.frames import SPEAKER, Action, Attr, Frame
 from kb.lexicon import verb_action
 
@@ -31,7 +32,6 @@ _BEFORE = re.compile(
     re.IGNORECASE,
 )
 _RETURNING = frozenset({"back", "here", "home"})
-_YOU = frozenset({"you", "you're", "you've", "you'd", "u", "ur"})
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,7 @@ def placement_of(text: str, has_task: bool) -> Placement:
     extends = extends_task(text) or adds_to_task(text)
     ordered = says_then_first(text)
     lead = go_on_lead(text)
-    if extends and any(w in _YOU for w in lead):
+    if extends and any(w in YOU for w in lead):
         # "after you bring it to me, ...", "while you're there, ...": when, no new step
         text = without_lead(text, lead)
     return Placement(text, step, bool(first), instead, extends, ordered)

@@ -20,6 +20,11 @@ _ORDINAL = re.compile(r"\bthe\s+(first|second|third|last|other)\s+one\b", re.IGN
 _PLACE_OF = {"first": 0, "second": 1, "third": 2, "last": -1}
 
 
+def names_task_things(text: str) -> bool:
+    """Return True when the text says "the first one", "all of them" or the like."""
+    return bool(_ORDINAL.search(text) or _ALL_OF_THEM.search(text))
+
+
 def with_task_things_named(
     text: str, frames: Sequence[Frame], kinds: dict[str, str], named_last: str | None
 ) -> str:

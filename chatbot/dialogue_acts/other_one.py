@@ -109,12 +109,13 @@ def _meant(frame: Frame, snapshot: KnowledgeSnapshot) -> tuple[str, set[str]] | 
 
 
 def _at(entity: str, place: str, snapshot: KnowledgeSnapshot) -> bool:
+    """Return True when the entity is on, near or in ``place`` (an id or a kind)."""
     facts = snapshot.believed_facts() | snapshot.assumed_facts()
     return any(
-        f.pred in _LOCATING and f.args[0] == entity and snapshot.is_a(str(f.args[1]), place)
+        f.pred in _LOCATING
+        and f.args[0] == entity
+        and (str(f.args[1]) == place or snapshot.is_a(str(f.args[1]), place))
         for f in facts
-    ) or any(
-        f.pred in _LOCATING and f.args[0] == entity and str(f.args[1]) == place for f in facts
     )
 
 

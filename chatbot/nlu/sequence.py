@@ -66,7 +66,7 @@ def done_lead(words: tuple[str, ...]) -> tuple[str, ...]:
     match = _DONE_LEAD.match(" ".join(words))
     if match:
         return words[: len(match.group().split())]
-    if len(words) < 4 or words[0] not in _WHEN or words[1] not in _YOU:
+    if len(words) < 4 or words[0] not in _WHEN or words[1] not in YOU:
         return ()
     verbs = [i for i in range(2, len(words)) if verb_action(words[i]) is not None
              and words[i - 1] not in ("to", "and")]
@@ -76,7 +76,8 @@ def done_lead(words: tuple[str, ...]) -> tuple[str, ...]:
 
 
 _WHEN = frozenset({"once", "when", "after", "whenever", "while", "if"})
-_YOU = frozenset({"you", "you're", "you've", "you'd", "u", "ur"})
+YOU = frozenset({"you", "you're", "you've", "you'd", "u", "ur"})
+"""The robot, as people write "you"."""
 
 
 def said_after(clause: Clause, previous: Clause | None, parse: Parse) -> bool:

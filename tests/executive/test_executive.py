@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Iterator
 
 import pytest
 from exec_fake_robot import FakeRobot
 from exec_worlds import SIDE_DOOR, kb_of, world
 
+from asp.initial_state import Problem
 from asp.planner import Planner
+from asp.result import PlanResult
 from asp.run import events as ev
 from asp.run.executive import Executive, Limits
 from kb.frames import Action, Frame
@@ -198,6 +201,39 @@ def test_explain_names_the_step_the_goal_and_the_assumptions(planner: Planner) -
 def test_explain_when_idle_says_so(planner: Planner) -> None:
     run = Run(world(), planner)
     assert run.executive.explain() == "I am not doing anything at the moment."
+
+
+class HeldPlanner:
+    """A planner that makes its first plan only when released, as a slow one would."""
+
+    def __init__(self, planner: Planner) -> None:
+        self.planner = planner
+        self.asked = threading.Event()
+        self.release = threading.Event()
+
+    def plan(self, problem: Problem) -> PlanResult:
+        self.asked.set()
+        self.release.wait(30)
+        return self.planner.plan(problem)
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(self.planner, name)
+
+
+def test_why_while_the_first_plan_is_made_is_answered_with_its_first_step(
+    planner: Planner,
+) -> None:
+    spec = world(truth="    - {id: coke1, type: coke, on: kitchen_table}")
+    held = HeldPlanner(planner)
+    run = Run(spec, held)  # type: ignore[arg-type]
+    task = threading.Thread(target=run.executive.run, args=(BRING_COKE_FROM_KITCHEN,))
+    task.start()
+    assert held.asked.wait(30)
+    assert run.executive.explain(wait_s=0.01).startswith("I am working out a plan to bring")
+    threading.Timer(0.2, held.release.set).start()
+    answer = run.executive.explain(wait_s=30)
+    task.join(60)
+    assert answer.startswith("I am about to go into the kitchen (step 1 of")
 
 
 def test_a_failure_report_names_the_false_premise(planner: Planner) -> None:

@@ -50,6 +50,11 @@ def test_the_explanation_names_step_goal_and_assumptions() -> None:
     )
 
 
+def test_a_goal_without_a_step_is_a_plan_being_made() -> None:
+    text = explain_step(None, (0, 0), "bring a coke to Jamie", [])
+    assert text == "I am working out a plan to bring a coke to Jamie."
+
+
 def test_a_failed_search_names_the_room_and_the_places() -> None:
     text = nothing_found_text("coke", "kitchen", ["kitchen_table", "cupboard"], LABELS)
     assert text == "there was no coke in the kitchen: I searched the kitchen table and the cupboard"
