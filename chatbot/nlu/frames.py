@@ -378,7 +378,23 @@ def _roles(clause: Clause) -> Draft:
         draft.goal = recipient  # the person wins over a place: "bring Mary a cup to the sofa"
     draft.adverb_goal = _adverb_goal(clause, action)
     draft.action = _final_action(draft, clause)
+    if _meets_the_speaker_at_a_place(draft, clause):
+        # "meet me in the dining room": the speaker comes there; the robot goes, it does
+        # not look for the speaker
+        draft.action, draft.goal, draft.goals = Action.MOVE, draft.source, [draft.source]
+        draft.objects, draft.source, draft.sources = [], None, []
     return draft
+
+
+def _meets_the_speaker_at_a_place(draft: Draft, clause: Clause) -> bool:
+    return (
+        clause.lemma in MEETING_VERBS
+        and draft.action is Action.FIND
+        and len(draft.objects) == 1
+        and draft.objects[0].mention.kind is MentionKind.SPEAKER
+        and draft.source is not None
+        and draft.source.mention.top in ("room", "furniture")
+    )
 
 
 def _says_where_the_person_is(argument: Argument, recipient: Argument | None) -> bool:

@@ -138,8 +138,11 @@ _IDIOMS = (
     (re.compile(r"\b(?:park|position|place|plant|station|get)\s+yourself\b(?:\s+over)?",
                 re.IGNORECASE), "go"),
     # "have a look in the dining room for an orange", "take a look around the kitchen for"
-    (re.compile(r"\b(?:have|take)\s+a\s+(?:quick\s+|good\s+)?(?:look|peek|peep|gander|"
-                r"search)(?:\s+around)?\b", re.IGNORECASE), "look"),
+    (re.compile(r"\b(?:have|take)\s+a\s+(?:quick\s+|good\s+|little\s+)?(?:look|peek|peep|"
+                r"gander|search|poke|nose|rummage|scout|hunt|dig)(?:\s+(?:around|about|round))?\b",
+                re.IGNORECASE), "look"),
+    (re.compile(r"\b(?:poke|nose|rummage|root|scout|dig)\s+(?:around|about|round|through)\b",
+                re.IGNORECASE), "look in"),
     # everywhere / all over the house: where to look is left to the robot
     (re.compile(r"\s+(?:everywhere|all\s+over(?:\s+the\s+(?:house|place|flat|home))?|"
                 r"around\s+the\s+(?:house|flat|home)|high\s+and\s+low)(?=\s*(?:[,.!?]|$))",
@@ -253,6 +256,20 @@ _IDIOMS = (
                 r"delivered|carried)(?:\s+(?:over|round|up|in))?(?:\s+(?:here|to\s+me))?\b",
                 re.IGNORECASE), r"please bring me \1"),
     (re.compile(r"\b(?:get|take|grab|catch)\s+(?:a\s+)?hold\s+of\b", re.IGNORECASE), "get"),
+    # a title before a name: "Mister James", "Mrs. Mary", "auntie Lisa" (the robot knows
+    # people by their names)
+    (re.compile(r"\b(?:mister|mr|mrs|ms|miss|missus|dr|doctor|sir|madam|master|auntie|aunty|"
+                r"aunt|uncle|grandma|grandpa|granny|nana)\.?\s+(?=(?-i:[A-Z][a-z]+)\b)",
+                re.IGNORECASE), ""),
+    # who is to get what, said of them: "Mary gets the red book", "can Alex have an
+    # orange", "James should get a beer" (handing, as "give Mary the red book" says)
+    (re.compile(r"(?:^|(?<=[,;.]\s)|(?<=\band\s))((?-i:[A-Z][a-z]+))\s+(?:gets|receives)\b"
+                rf"{_BEFORE_A_THING}"), r"give \1"),
+    (re.compile(r"\b(?:can|could|may)\s+((?-i:[A-Z][a-z]+))\s+(?:please\s+)?(?:have|get)\b"
+                rf"{_BEFORE_A_THING}", re.IGNORECASE), r"please give \1"),
+    # "could I trouble you for a glass of water", "can I bother you for the remote"
+    (re.compile(r"\b(?:(?:could|can|may|might)\s+I\s+)?(?:trouble|bother)\s+you\s+for\b",
+                re.IGNORECASE), "please bring me"),
     *_SOFTENING,
     # a hedge around where something is ("I think he's in the bedroom") still says where
     # to look first; the models read "think" as the task

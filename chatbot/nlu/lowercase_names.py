@@ -44,8 +44,47 @@ _NOT_NAMES = frozenset(
 
 def with_names_capitalised(text: str, lexicon: Lexicon) -> str:
     """Return ``text`` with each lower-case word that can only be a person's name
-    capitalised ("meet lisa" -> "meet Lisa")."""
-    return _PATTERN.sub(lambda match: _capitalised(match, lexicon), text)
+    capitalised ("meet lisa" -> "meet Lisa"), and a known person's name with an "s" and
+    no apostrophe before a thing said as whose it is ("alexs cup" -> "Alex's cup")."""
+    text = _PATTERN.sub(lambda match: _capitalised(match, lexicon), text)
+    text = _OWNER_UNMARKED.sub(lambda match: _owner_marked(match, lexicon), text)
+    return _LOWER_WORD.sub(lambda match: _known_name(match.group(0), lexicon), text)
+
+
+_LOWER_WORD = re.compile(r"\b[a-z]{3,}\b(?!')")
+
+
+def _known_name(word: str, lexicon: Lexicon) -> str:
+    """Return a person of the house's name capitalised ("mary gets the red book"), where
+    the name is no everyday word too ("will", "rose" stay)."""
+    sense = lexicon.sense(word)
+    if sense is None or not (sense.is_entity and sense.top == "human"):
+        return word
+    if word in _NAMES_THAT_ARE_WORDS:
+        return word
+    return word.capitalize()
+
+
+# names that are everyday words of a command too ("I will", "may I", "mark it")
+_NAMES_THAT_ARE_WORDS = frozenset({
+    "will", "may", "can", "rose", "grace", "hope", "joy", "faith", "pat", "bill", "mark",
+    "sue", "art", "frank", "jack", "drew", "sky", "summer", "april", "june", "august",
+    "bob", "rob", "max", "sunny", "holly", "ivy", "ray", "dawn", "eve", "star",
+})
+
+
+_OWNER_UNMARKED = re.compile(r"\b(?P<name>[A-Za-z]{3,})s(?=\s+[a-z]{2,})")
+
+
+def _owner_marked(match: re.Match[str], lexicon: Lexicon) -> str:
+    name = match.group("name")
+    sense = lexicon.sense(match.group(0))
+    if sense is not None and not (sense.is_entity and sense.top == "human"):
+        return match.group(0)  # a word of its own ("books", "glasses")
+    known = lexicon.sense(name)
+    if known is None or not (known.is_entity and known.top == "human"):
+        return match.group(0)
+    return f"{name.capitalize()}'s"
 
 
 def _capitalised(match: re.Match[str], lexicon: Lexicon) -> str:

@@ -21,6 +21,7 @@ from chatbot.nlu.wordtests import is_attribute_text
 from kb.lexicon import Lexicon
 
 _KIND_WORD = re.compile(r"[a-z]{3,24}")
+_OWNERS = frozenset({"my", "your", "his", "her", "their", "our"})
 
 
 def new_kinds(reading: Reading, parse: Parse, lexicon: Lexicon) -> tuple[str, ...]:
@@ -45,10 +46,17 @@ def _kind_of(
     mention = reading.mentions[frame].object
     if mention is None or not 0 <= mention.sentence < len(parse.sentences):
         return None
-    word = parse.sentences[mention.sentence].word(mention.head)
+    sentence = parse.sentences[mention.sentence]
+    word = sentence.word(mention.head)
     said = mention.text.lower().split()
     head = word.text.lower()
-    if head not in said or not all(is_attribute_text(w) for w in said if w != head):
+    # "my phone charger": a kind named by its head noun, with whose it is and the noun
+    # before it that says what it is for
+    compounds = {c.text.lower() for c in sentence.children(word.id)
+                 if c.deprel == "compound" and c.upos in ("NOUN", "PROPN")}
+    if head not in said or not all(
+        is_attribute_text(w) or w in compounds or w in _OWNERS for w in said if w != head
+    ):
         return None  # one unknown noun, with a number, colour or size at most ("two towels")
     lemma = _kind_word(word.text.lower(), (word.lemma or word.text).lower())
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):

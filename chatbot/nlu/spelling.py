@@ -72,6 +72,9 @@ def _slip_of(typed: str, lexicon: Lexicon) -> str | None:
     word = typed.lower()
     if len(word) < MIN_SLIP_LENGTH or not word.isalpha() or word in english_words():
         return None
+    unstretched = _unstretched(word, lexicon)
+    if unstretched is not None:
+        return unstretched
     if word in FRAME_WORDS or lexicon.sense(word) is not None or _is_verb_form(word):
         return None
     if is_bare_contraction(word):
@@ -81,6 +84,23 @@ def _slip_of(typed: str, lexicon: Lexicon) -> str | None:
         if joined is not None:
             return joined
     return _nearest(word, known_words(lexicon) | FRAME_WORDS | phrase_words(lexicon))
+
+
+_STRETCH = re.compile(r"([a-z])\1{2,}")
+
+
+def _unstretched(word: str, lexicon: Lexicon) -> str | None:
+    """Return the word a letter held down stretched ("pleeeease", "sooo", "cokeee"):
+    the run of three or more said once or twice, where that is a word."""
+    if not _STRETCH.search(word):
+        return None
+    for times in (r"\1", r"\1\1"):
+        plain = _STRETCH.sub(times, word)
+        if len(plain) < MIN_SLIP_LENGTH:
+            continue  # "cccc" is no word held down
+        if plain in english_words() or lexicon.sense(plain) is not None:
+            return plain
+    return None
 
 
 def phrase_words(lexicon: Lexicon) -> frozenset[str]:

@@ -12,6 +12,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
+from chatbot.nlu.asides import without_asides
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.frames import Reading, read_parse
@@ -124,6 +125,25 @@ class Understander:
         ``correcting``: this is the text with slips mended already; mend no more.
         """
         discourse = discourse if discourse is not None else Discourse()
+        understanding = self._understand(text, discourse, correcting)
+        if correcting or (understanding.error is None and not understanding.unread):
+            return understanding
+        rest = without_asides(text) if isinstance(text, str) else None
+        if rest is None:
+            return understanding
+        saved = list(discourse.mentions)
+        again = self._understand(rest, discourse, correcting)
+        if again.error is not None or again.unread:
+            discourse.mentions[:] = saved
+            return understanding
+        # "find the keys, I've lost them again": the reason beside it asks nothing
+        return replace(again, text=understanding.text)
+
+    def _understand(
+        self, text: str, discourse: Discourse, correcting: bool, as_typed: bool = False
+    ) -> Understanding:
+        """``as_typed``: the words a slip away from known ones stay as typed (the reading
+        with them mended was no better); unknown words may still be new kinds."""
         cleaned = clean_text(text) if isinstance(text, str) else ""
         refusal = _refusal(cleaned, text if isinstance(text, str) else "")
         if refusal is None:
@@ -133,7 +153,7 @@ class Understander:
         english, code = split_code(cleaned)
         if code and not any(ch.isalpha() for ch in english):
             return Understanding(cleaned, error=f"I didn't understand that. {CAPABILITIES}")
-        if not correcting:
+        if not correcting and not as_typed:
             mended, slips = mended_slips(cleaned, self.lexicon)
             if slips:
                 return self._with_slips_read(cleaned, mended, slips, discourse)
@@ -188,7 +208,7 @@ class Understander:
         if any(w.upos in ("VERB", "AUX") and w.lemma.lower() not in _PLACING_VERBS
                for s in parse.sentences for w in s.words):
             return None  # "Mary is in the kitchen" says something; it is no order
-        supplied = with_verb_supplied(text)
+        supplied = with_verb_supplied(with_names_capitalised(text, self.lexicon))
         if supplied is None:
             return None
         again = self.understand(supplied, discourse, correcting)
@@ -207,7 +227,7 @@ class Understander:
         again = self.understand(mended, discourse, correcting=True)
         if again.error is None:
             return replace(again, text=text, corrections=slips)
-        as_typed = self.understand(text, discourse, correcting=True)
+        as_typed = self._understand(text, discourse, correcting=False, as_typed=True)
         if as_typed.error is None:
             return as_typed
         error = f"{correction_text(slips)} {again.error}"

@@ -84,7 +84,15 @@ def _order_of(sentence: str) -> str | None:
         return f"bring {_lower_first(pieces)}"
     if _PLACEMENT.search(pieces):
         return f"put {_lower_first(pieces)}"
+    if _A_PLACE.fullmatch(pieces):
+        # "bedroom. now.", "the kitchen please": where to go (read again, a thing
+        # named so is no order: "go to the apple" is not understood)
+        return f"go to {pieces}" if pieces.lower().startswith("the ") else f"go to the {pieces}"
     return None
+
+
+# a place said alone: one to three words, no article but "the" ("guest bedroom")
+_A_PLACE = re.compile(r"(?:the\s+)?[A-Za-z]+(?:\s+[A-Za-z]+){0,2}", re.IGNORECASE)
 
 
 def _lower_first(words: str) -> str:

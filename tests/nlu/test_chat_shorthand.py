@@ -67,3 +67,40 @@ def test_a_greeting_before_a_request_names_nothing(understander: Understander) -
 
 def test_an_utterance_that_is_all_courtesy_reaches_the_parser_whole() -> None:
     assert in_plain_words("how's it going") == "how's it going"
+
+
+@pytest.mark.parametrize(
+    ("typed", "plain"),
+    [("bring one orange to Mister James", "bring one orange to James"),
+     ("could I trouble you for a glass of water?", "please bring me a glass of water?"),
+     ("Mary gets the red book", "give Mary the red book"),
+     ("can Mary have an orange", "please give Mary an orange")],
+)
+def test_titles_and_requests_said_of_people_read_plainly(typed: str, plain: str) -> None:
+    assert in_plain_words(typed) == plain
+
+
+def test_a_stretched_word_is_read_as_the_word(understander: Understander) -> None:
+    understanding = understander.understand("can you bring me an apple pleeeease")
+    assert understanding.ok and not understanding.unread
+
+
+def test_a_known_name_with_an_s_and_no_apostrophe_is_whose(understander: Understander) -> None:
+    understanding = understander.understand("put alexs cup on the desk")
+    assert understanding.ok
+    frame = understanding.frames[0]
+    assert (frame.action, frame.goal) == (Action.PUT, "desk")
+    assert any(m.attr.value == "owner" and m.value == "alex" for m in frame.modifiers)
+
+
+def test_meeting_the_speaker_in_a_room_is_going_there(understander: Understander) -> None:
+    understanding = understander.understand("meet me in the dining room")
+    assert [(f.action, f.goal) for f in understanding.frames] == [(Action.MOVE, "dining_room")]
+
+
+def test_a_poke_around_a_room_for_a_compound_kind_is_a_search(understander: Understander) -> None:
+    said = "have a poke around the living room for my phone charger"
+    understanding = understander.understand(said)
+    assert understanding.ok and understanding.new_kinds == ("charger",)
+    frames = understanding.frames
+    assert [(f.action, f.source) for f in frames] == [(Action.FIND, "living_room")]

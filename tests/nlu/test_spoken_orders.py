@@ -30,7 +30,11 @@ def test_a_verbless_order_gets_the_verb_its_pieces_imply(text: str, order: str) 
 
 
 def test_pieces_that_name_no_recipient_or_place_get_no_verb() -> None:
-    assert with_verb_supplied("the kitchen, quickly") is None
+    assert with_verb_supplied("a cup and a bowl and a plate, quickly") is None
+
+
+def test_a_place_said_alone_is_where_to_go() -> None:
+    assert with_verb_supplied("bedroom. now.") == "go to the bedroom"
 
 
 @pytest.mark.parametrize(
