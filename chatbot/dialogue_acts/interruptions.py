@@ -110,7 +110,17 @@ def small_talk_first(text: str) -> tuple[Chat, str] | None:
 
 def is_resume(text: str) -> bool:
     """Return True for "carry on", "ok continue": the stopped task goes on."""
-    return " ".join(words_of(text)) in _RESUME
+    words = words_of(text)
+    while words and (words[0] in _BEFORE_RESUMING or words[:2] in _BEFORE_RESUMING_PAIRS):
+        words = words[2:] if words[:2] in _BEFORE_RESUMING_PAIRS else words[1:]
+    return " ".join(words) in _RESUME
+
+
+# said before "carry on": "sorry, false alarm, carry on", "my bad, you can continue"
+_BEFORE_RESUMING = frozenset({"sorry", "oops", "ok", "okay", "oh", "no", "nah", "actually",
+                              "wait", "right", "fine", "alright", "never", "mind", "nevermind"})
+_BEFORE_RESUMING_PAIRS = (["false", "alarm"], ["my", "bad"], ["my", "mistake"],
+                          ["never", "mind"], ["all", "good"], ["it's", "fine"], ["its", "fine"])
 
 
 _INSTEAD = re.compile(

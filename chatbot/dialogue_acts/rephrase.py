@@ -72,9 +72,9 @@ _REPHRASINGS = (
                 r"\s*[.!]?$", re.IGNORECASE),
      r"no, \g<what>"),
     # "two is enough", "just the one": that many
-    (re.compile(r"^(?:(?:hmm|oh|ok|okay|actually|no|well)[\s,]+)*(?P<n>\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s+(?:is|are|will\s+do|"
+    (re.compile(r"^(?:(?:hmm|oh|ok|okay|actually|no|well)[\s,]+)*(?P<n>\d+|one|two|three|four|five|six|seven|eight|nine|ten)(?P<whom>\s+for\s+(?:me|him|her|them|us|[a-z]+))?\s+(?:is|are|will\s+do|"
                 r"would\s+do|should\s+do)\s+(?:enough|plenty|fine|ok)\s*[.!]?$", re.IGNORECASE),
-     r"just \g<n>"),
+     r"just \g<n>\g<whom>"),
     (re.compile(r"\bjust\s+the\s+one\b", re.IGNORECASE), "just one"),
     # "actually yeah, I do want it (after all)": the task called off goes on
     (re.compile(r"^(?:(?:actually|oh|ok|okay|yes|yeah|well|no|wait)[\s,]+)*i\s+(?:do\s+)?"

@@ -20,7 +20,7 @@ import re
 # a piece begins after the end of a sentence, a comma, a semicolon or a dash
 _PIECE_BREAK = re.compile(
     r"(?<=[.!?])\s+|\s*[,;]\s*|\s+[-\u2013\u2014]+\s+"
-    r"|\s+(?=(?:but|because|cos|coz|cause)\s)", re.IGNORECASE)
+    r"|\s+(?=(?:but|because|cos|coz|cause|since)\s)", re.IGNORECASE)
 
 _REASON_LEADS = ("because", "cause", "'cause", "cos", "coz", "since", "as", "if", "sorry",
                  "apologies")

@@ -143,6 +143,10 @@ _IDIOMS = (
                 re.IGNORECASE), "look"),
     (re.compile(r"\b(?:poke|nose|rummage|root|scout|dig)\s+(?:around|about|round|through)\b",
                 re.IGNORECASE), "look in"),
+    # "collect three cups from wherever they are": where to look is left to the robot
+    (re.compile(r",?\s*\b(?:from\s+)?wherever\s+(?:they|it|he|she|you\s+(?:find|see))"
+                r"(?:\s+(?:are|is|might\s+be|may\s+be|could\s+be|happen\s+to\s+be|them|it))?\b",
+                re.IGNORECASE), ""),
     # everywhere / all over the house: where to look is left to the robot
     (re.compile(r"\s+(?:everywhere|all\s+over(?:\s+the\s+(?:house|place|flat|home))?|"
                 r"around\s+the\s+(?:house|flat|home)|high\s+and\s+low)(?=\s*(?:[,.!?]|$))",
@@ -195,7 +199,8 @@ _IDIOMS = (
                 re.IGNORECASE), ""),
     # order in words the models read as a noun phrase ("after that give Mary a coke" made
     # "give" a noun): "then" says the same (chatbot/nlu/sequence.py)
-    (re.compile(r"\bafter\s+(?:that|this)\b", re.IGNORECASE), "then"),
+    (re.compile(r"\bafter\s+(?:that|this|both(?:\s+of\s+(?:them|those))?|all\s+that|those|"
+                r"everything)\b", re.IGNORECASE), "then"),
     # a tag question closing a request ("fetch me the remote, would you?"): the models
     # read its "you" as the thing to fetch
     (re.compile(r",?\s*\b(?:would|will|could|can|won't|wouldn't)\s+you(?:\s+please)?\s*"

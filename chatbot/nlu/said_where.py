@@ -87,17 +87,51 @@ def remember_subjects(said: tuple[SaidWhere, ...], discourse: Discourse) -> None
             discourse.remember(statement.subject)
 
 
-def remember_people_named(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> None:
+def remember_people_named(
+    parse: Parse, lexicon: Lexicon, discourse: Discourse
+) -> tuple[SlotMentions, ...]:
     """Keep each person named as the subject of a clause that is no command as an
     antecedent for the command's pronouns: "Mary has been asking all morning, so take
-    *her* three oranges" (the command's own mentions, bound later, come first)."""
+    *her* three oranges" (the command's own mentions, bound later, come first).
+    Returns them, as words read."""
+    told: list[SlotMentions] = []
     for index, sentence in enumerate(parse.sentences):
         for word in sentence.words:
-            if not word.deprel.startswith("nsubj") or word.upos != "PROPN":
+            said_of = word.deprel.startswith("nsubj") or any(
+                c.deprel == "cop" for c in sentence.children(word.id))  # "... is for Alex"
+            if not said_of or word.upos != "PROPN":
                 continue
             mention = mention_at(sentence, word, lexicon, index)
             if mention.top == "human" and mention.kind is MentionKind.ENTITY:
                 discourse.remember(mention)
+                told.append(SlotMentions(object=mention))
+    return tuple(told)
+
+
+_TOLD_ROLES = ("nsubj", "nsubj:pass", "obj", "obl")
+
+
+def remember_things_told(
+    parse: Parse, lexicon: Lexicon, discourse: Discourse
+) -> tuple[SlotMentions, ...]:
+    """Keep each thing said of in a clause that is no command as an antecedent for the
+    command's pronouns: "The red book belongs to Alex. Bring *it* to him", "Alex's been
+    asking for his cup, take *it* up to him". Returns them, as words read."""
+    told: list[SlotMentions] = []
+    for index, sentence in enumerate(parse.sentences):
+        for word in sentence.words:
+            if word.deprel not in _TOLD_ROLES or word.upos != "NOUN" or word.head == 0:
+                continue
+            predicate = sentence.word(word.head)
+            # the subject of anything but an action ("the red book is for Alex")
+            said_of = ("VERB", "AUX", "ADJ", *(("NOUN", "PROPN") if "nsubj" in word.deprel else ()))
+            if predicate.upos not in said_of or verb_action(lemma_of(predicate)):
+                continue
+            mention = mention_at(sentence, word, lexicon, index)
+            if mention.top == "object" and mention.kind is not MentionKind.PRONOUN:
+                discourse.remember(mention)
+                told.append(SlotMentions(object=mention))
+    return tuple(told)
 
 
 def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Reading:

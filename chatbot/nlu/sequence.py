@@ -39,7 +39,8 @@ LATER_LEADS: tuple[tuple[str, ...], ...] = tuple(
         "then", "and then", "after that", "after this", "afterwards", "and afterwards",
         "next", "and next", "finally", "and finally", "lastly", "and lastly", "second",
         "secondly", "third", "thirdly", "and after that", "after which", "later",
-        "subsequently",
+        "subsequently", "after both", "and after both", "after all that", "and after all that",
+        "after those", "after everything", "and after everything", "when that's done",
     )
 )
 FIRST_LEADS: tuple[tuple[str, ...], ...] = tuple(

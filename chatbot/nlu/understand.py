@@ -27,6 +27,7 @@ from chatbot.nlu.person_places import with_people_located
 from chatbot.nlu.said_where import (
     remember_people_named,
     remember_subjects,
+    remember_things_told,
     statements_of_place,
     subject_words,
     with_people_said_where,
@@ -126,14 +127,16 @@ class Understander:
         """
         discourse = discourse if discourse is not None else Discourse()
         understanding = self._understand(text, discourse, correcting)
-        if correcting or (understanding.error is None and not understanding.unread):
+        if correcting or understanding.ok and not understanding.unread:
             return understanding
         rest = without_asides(text) if isinstance(text, str) else None
         if rest is None:
             return understanding
         saved = list(discourse.mentions)
         again = self._understand(rest, discourse, correcting)
-        if again.error is not None or again.unread:
+        # a question is asked of what was said ("since you're there": where?), unless
+        # the rest asks it too
+        if not again.ok or again.unread or (again.clarify and understanding.error is None):
             discourse.mentions[:] = saved
             return understanding
         # "find the keys, I've lost them again": the reason beside it asks nothing
@@ -165,7 +168,8 @@ class Understander:
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
         said_where = statements_of_place(parse, self.lexicon)
-        remember_people_named(parse, self.lexicon, discourse)
+        told = (*remember_people_named(parse, self.lexicon, discourse),
+                *remember_things_told(parse, self.lexicon, discourse))
         remember_subjects(said_where, discourse)  # "Sarah is in the kitchen, bring *her* ..."
         reading = read_parse(parse, self.lexicon, discourse)
         reading = with_people_located(reading, parse, self.lexicon)
@@ -190,7 +194,7 @@ class Understander:
                 discourse.mentions[:] = saved
         unjudged = unjudged_qualities(parse, reading.mentions, self.lexicon)
         unread = unread_words(
-            parse, (*reading.mentions, *reading.wished), self.lexicon,
+            parse, (*reading.mentions, *reading.wished, *told), self.lexicon,
             (*unjudged, *subject_words(said_where)),
         )
         unread = (*unread, code) if code else unread

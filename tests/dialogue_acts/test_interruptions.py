@@ -77,3 +77,13 @@ def test_staying_put_after_a_stop_asks_for_nothing_more(said: str) -> None:
 @pytest.mark.parametrize("said", ["stay in the kitchen", "go to the kitchen and stay there"])
 def test_staying_somewhere_else_is_a_move(said: str) -> None:
     assert not stays_put(said)
+
+
+@pytest.mark.parametrize("text", ["sorry, false alarm, carry on", "my bad, you can continue",
+                                  "oh never mind, go on"])
+def test_carry_on_after_an_apology_resumes(text: str) -> None:
+    assert is_resume(text)
+
+
+def test_an_apology_alone_does_not_resume() -> None:
+    assert not is_resume("sorry, false alarm")

@@ -94,3 +94,10 @@ def test_and_then_after_the_task_is_done_does_not_do_it_again(dialogue: Dialogue
     dialogue.finished = dialogue.last_frames
     steps = _steps(dialogue, "and then bring me a coke")
     assert steps == [(Action.BRING, "coke", False)]
+
+
+def test_after_both_adds_the_command_after_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("first take the remote to Mary, then bring me a coke")
+    reply = dialogue.handle("and after both, go to the kitchen")
+    assert [f.action for f in reply.frames] == [Action.BRING, Action.BRING, Action.MOVE]
+    assert reply.frames[-1].then
