@@ -7,6 +7,7 @@ does (Algorithm 1, Scenario 1), and the reply says where it looks first.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import replace
 
@@ -42,7 +43,7 @@ from chatbot.nlu.teach import welcome_newcomers
 from chatbot.nlu.understand import Parser, Understander, Understanding
 from chatbot.nlu.wording import Clarify, ClarifyKind, unread_text
 from kb.facts import Fact, FactError, Pred
-from kb.frames import Action, Attr, Frame, FrameError
+from kb.frames import SPEAKER, Action, Attr, Frame, FrameError
 from kb.lexicon import Lexicon
 from kb.snapshot import KnowledgeSnapshot
 
@@ -88,6 +89,8 @@ class CommandActs(TurnActs):
             understanding = understander.understand(said_in_full, self.discourse)
         done = finished_part(self.last_frames, self.finished)  # nothing of it is left to do
         if said.extends and self.last_frames and understanding.error is None and not done:
+            understanding = replace(understanding, frames=to_the_same_person(
+                understanding.frames, self.last_frames, said.text))
             understanding = after_task(understanding, self.last_frames, ordered=said.ordered)
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
@@ -322,3 +325,26 @@ class CommandActs(TurnActs):
                     if options:
                         return self._ask_which(frames, index, slot, name, options, snapshot)
         return Reply(sentence(str(error)), ReplyKind.CANNOT, frames=frames)
+
+
+_TOO = re.compile(r"\b(?:too|as\s+well|also)\s*[.!]*$", re.IGNORECASE)
+_WHOM_SAID = re.compile(r"\b(?:me|us|to|for|here|him|her|them)\b", re.IGNORECASE)
+
+
+def to_the_same_person(
+    frames: Sequence[Frame], task: Sequence[Frame], text: str
+) -> tuple[Frame, ...]:
+    """Return the frames of "take that too" said after "take it to him": what is taken
+    as well goes where the task takes its things, to the one person it serves. Frames
+    of a line that says whom (or no "too"), or of a task for several people, stay."""
+    people = {f.goal for f in task if f.action in (Action.BRING, Action.GIVE) and f.goal}
+    if len(people) != 1 or not _TOO.search(text) or _WHOM_SAID.search(_TOO.sub("", text)):
+        return tuple(frames)
+    (person,) = people
+    return tuple(
+        replace(f, action=Action.BRING, goal=person)
+        if f.action in (Action.GET, Action.BRING) and f.goal in (None, SPEAKER) and f not in task
+        else f
+        for f in frames
+    )
+

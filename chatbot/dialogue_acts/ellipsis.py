@@ -54,7 +54,7 @@ def with_nouns_restored(
             if lower == "one" and not _determines(before):
                 named = f"{'an' if noun[0] in 'aeiou' else 'a'} {noun}"  # "bring me one"
             out.append(named)
-        elif lower in _OWN and index > 0 and verb_action(tokens[index - 1].lower()) is not None:
+        elif lower in _OWN and _after_a_verb(tokens, index, lexicon):
             out.append(f"{_OWN[lower]} {noun}")  # "take his to him": his book
         elif counted is not None and counted > 1 and after == "of" and _them_at(tokens, index + 2):
             out.append(f"{token} {_plural(noun)}")  # "two of them"
@@ -209,3 +209,15 @@ def _goal_words(name: str, lexicon: Lexicon) -> str | None:
     if top == "room":
         return f"to the {words}"
     return None
+
+
+def _after_a_verb(tokens: list[str], index: int, lexicon: Lexicon) -> bool:
+    """Return True for a word right after a verb ("take his to him"), or after a verb
+    and the person it is for ("take Alex his")."""
+    if index > 0 and verb_action(tokens[index - 1].lower()) is not None:
+        return True
+    if index < 2 or verb_action(tokens[index - 2].lower()) is None:
+        return False
+    sense = lexicon.sense(tokens[index - 1].lower())
+    return sense is not None and sense.is_entity and sense.top == "human"
+

@@ -240,6 +240,9 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         return 1
     if word in PEOPLE_PRONOUNS:
         return _read_person_pronoun(word, index, reading)
+    container = any(w in CONTAINER_WORDS for w in (word, word[:-1], word[:-2]))
+    if container and words[index + 1 : index + 2] == ["of"] and index + 2 < len(words):
+        return 2  # "a glass of water": the water, whatever holds it ("glass" is a cup)
     if word in CONTAINER_WORDS and reading.lexicon.sense(word) is None:
         return 1  # "a big bottle (of water)": what it comes in says nothing of the task
     match = longest_at(words, index, reading.lexicon)

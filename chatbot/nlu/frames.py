@@ -314,6 +314,14 @@ def _roles(clause: Clause) -> Draft:
         rest = [a for a in core if a is not recipient and a not in people]
         # with a thing for each person ("Mary a coke and James a beer") every thing counts
         draft.objects = with_loose_conjuncts(rest, every=len(draft.recipients) > 1)
+        if draft.recipients and draft.objects and not is_personal(draft.objects[0].mention):
+            # "bring her an apple, and James as well": James is someone else to get one
+            thing = draft.objects[0]
+            people_too = [m for m in thing.conjuncts if m.top == "human" and m.name]
+            if people_too:
+                draft.recipients += people_too
+                draft.objects = [replace(thing, conjuncts=tuple(
+                    m for m in thing.conjuncts if m not in people_too))]
     elif action is Action.MOVE:
         for argument in core:
             if argument.mention.top == "object" and not draft.objects:

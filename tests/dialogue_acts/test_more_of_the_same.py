@@ -1,0 +1,40 @@
+"""More of the task said briefly: someone else too, a thing too, a thing in its glass."""
+
+from __future__ import annotations
+
+from chatbot.dialogue import Dialogue
+from kb.frames import Action
+
+
+def test_a_person_said_after_the_thing_gets_one_too(dialogue: Dialogue) -> None:
+    dialogue.handle("Mary is in the kitchen")
+    reply = dialogue.handle("bring her an apple, and James as well")
+    assert [(f.action, f.object, f.goal) for f in reply.frames] == [
+        (Action.BRING, "apple", "mary"), (Action.BRING, "apple", "james")]
+
+
+def test_take_that_too_goes_to_the_person_the_task_serves(dialogue: Dialogue) -> None:
+    dialogue.handle("take the remote to James")
+    reply = dialogue.handle("take the cup too")
+    assert [(f.action, f.goal) for f in reply.frames] == [
+        (Action.BRING, "james"), (Action.BRING, "james")]
+
+
+def test_a_thing_said_too_with_its_own_recipient_keeps_it(dialogue: Dialogue) -> None:
+    dialogue.handle("take the remote to James")
+    reply = dialogue.handle("and bring me a cup too")
+    assert [f.goal for f in reply.frames][-1] == "speaker"
+
+
+def test_a_glass_of_water_added_is_the_water(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Mary a towel")
+    reply = dialogue.handle("and a glass of water for her too")
+    assert [f.object for f in reply.frames] == ["towel", "water"]
+
+
+def test_his_after_a_verb_and_a_person_is_his_thing(dialogue: Dialogue) -> None:
+    dialogue.handle("the green cup is Alex's and the red one is mine")
+    dialogue.handle("bring me my cup")
+    reply = dialogue.handle("and take Alex his")
+    assert [(f.action, f.goal) for f in reply.frames][-1] == (Action.BRING, "alex")
+    assert any(m.value == "alex" for m in reply.frames[-1].modifiers)
