@@ -30,6 +30,9 @@ def with_nouns_restored(
     the text unchanged when it has none or nothing was mentioned before. ``kinds``: the
     kind of each known thing, for a thing mentioned by its id ("book1": a book)."""
     text = _AFTERTHOUGHT.sub(r"\g<article> \g<quality> \g<noun>\g<adding>", text)
+    count = _last_count(discourse)
+    if count is not None:  # "and the same number of cups": as many as the thing before
+        text = _SAME_NUMBER.sub(f"{count} ", text)
     kind = _last_kind(discourse)
     if kind is not None and kinds is not None:
         kind = kinds.get(kind, kind)
@@ -88,6 +91,18 @@ _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "other", "another", 
 def _determines(word: str) -> bool:
     """Return True if ``word`` may come right before a noun: "the", "other", "red"."""
     return word in _DETERMINERS or colour_of(word) is not None or size_of(word) is not None
+
+
+_SAME_NUMBER = re.compile(
+    r"\b(?:the\s+same\s+(?:number|amount)\s+of|as\s+many)\s+", re.IGNORECASE)
+
+
+def _last_count(discourse: Discourse) -> int | None:
+    """Return how many of the thing mentioned last were asked for, None if not said."""
+    for mention in reversed(discourse.mentions):
+        if mention.top == "object" and mention.name is not None:
+            return mention.number
+    return None
 
 
 def _last_kind(discourse: Discourse) -> str | None:

@@ -74,7 +74,11 @@ _REPHRASINGS = (
     # "two is enough", "just the one": that many
     (re.compile(r"^(?:(?:hmm|oh|ok|okay|actually|no|well)[\s,]+)*(?P<n>\d+|one|two|three|four|five|six|seven|eight|nine|ten)(?P<whom>\s+for\s+(?:me|him|her|them|us|[a-z]+))?\s+(?:is|are|will\s+do|"
                 r"would\s+do|should\s+do)\s+(?:enough|plenty|fine|ok)\s*[.!]?$", re.IGNORECASE),
-     r"just \g<n>\g<whom>"),
+     r"no, just \g<n>\g<whom>"),
+    # "just one for me", "only two for Mary": fewer for that person, a correction
+    (re.compile(r"^(?P<how>just|only)\s+(?P<n>\d+|one|two|three|four|five|six)\s+(?P<whom>for\s+"
+                r"(?:me|him|her|them|us|[a-z]+))\s*(?:please|thanks)?\s*[.!]?$", re.IGNORECASE),
+     r"no, \g<how> \g<n> \g<whom>"),
     (re.compile(r"\bjust\s+the\s+one\b", re.IGNORECASE), "just one"),
     # "actually yeah, I do want it (after all)": the task called off goes on
     (re.compile(r"^(?:(?:actually|oh|ok|okay|yes|yeah|well|no|wait)[\s,]+)*i\s+(?:do\s+)?"

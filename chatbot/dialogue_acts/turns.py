@@ -216,7 +216,7 @@ class TurnActs:
         snapshot = self.kb.snapshot()
         gone = frames_about(dropping.what, task, self.lexicon(), snapshot)
         if not gone:
-            return None
+            return self._given_to_another(dropping.what, dropping.rest, task)
         if self.pending is None and finished_part(task, self.finished):
             said = done_already(gone, spoken(snapshot))
             if not dropping.rest:
@@ -234,6 +234,17 @@ class TurnActs:
             return Reply(said, ReplyKind.CANCELLED)
         reply = self.check_and_plan(left)
         return replace(reply, text=f"{said} {reply.text}")
+
+    def _given_to_another(self, who: str, rest: str, task: tuple[Frame, ...]) -> Reply | None:
+        """Return the reply to "forget Lisa, give it to James": the thing the task takes
+        to the one dropped goes to the one said instead (asked of Lisa or not)."""
+        name = who.strip().lower()
+        served = [f for f in task if f.goal is not None and f.goal.lower() in (
+            name, name.replace(" ", "_"))]
+        if not served or not rest or not re.search(r"\b(?:it|them|that|those|one)\b", rest):
+            return None
+        self.pending, self.last_frames = None, task
+        return self._act(f"{rest} instead")
 
     def _reordered(self, text: str) -> Reply | None:
         """Return the task replanned with one part first ("no, the pepsi first")."""

@@ -15,6 +15,7 @@ from typing import Any, Protocol
 from chatbot.nlu.asides import without_asides
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
+from chatbot.nlu.either import with_either_kind
 from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.furniture_rooms import with_furniture_named
 from chatbot.nlu.idioms import in_plain_words
@@ -161,7 +162,7 @@ class Understander:
             if slips:
                 return self._with_slips_read(cleaned, mended, slips, discourse)
         try:
-            plain = with_furniture_named(english, self.lexicon)
+            plain = with_either_kind(with_furniture_named(english, self.lexicon), self.lexicon)
             plain = with_names_capitalised(plain, self.lexicon)
             parse = self.parser.parse(in_plain_words(plain))
         except Exception as error:  # a parser bug must not end the conversation

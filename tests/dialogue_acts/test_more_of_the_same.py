@@ -38,3 +38,24 @@ def test_his_after_a_verb_and_a_person_is_his_thing(dialogue: Dialogue) -> None:
     reply = dialogue.handle("and take Alex his")
     assert [(f.action, f.goal) for f in reply.frames][-1] == (Action.BRING, "alex")
     assert any(m.value == "alex" for m in reply.frames[-1].modifiers)
+
+
+def test_the_same_number_of_another_thing_is_as_many(dialogue: Dialogue) -> None:
+    dialogue.handle("put 3 bowls on the dining table")
+    reply = dialogue.handle("and the same number of cups")
+    counts = [next(m.value for m in f.modifiers if m.attr.value == "number") for f in reply.frames]
+    assert [f.object for f in reply.frames] == ["bowl", "cup"] and counts == [3, 3]
+
+
+def test_just_one_for_me_is_fewer_for_me(dialogue: Dialogue) -> None:
+    dialogue.handle("take an orange to Alex")
+    dialogue.handle("and two for me")
+    reply = dialogue.handle("just one for me")
+    mine = [f for f in reply.frames if f.goal == "speaker"]
+    assert len(mine) == 1 and not any(m.attr.value == "number" for m in mine[0].modifiers)
+
+
+def test_forget_someone_and_give_it_to_another(dialogue: Dialogue) -> None:
+    dialogue.handle("take a coke to Lisa")
+    reply = dialogue.handle("forget Lisa, give it to James")
+    assert [(f.object, f.goal) for f in reply.frames] == [("coke", "james")]
