@@ -352,7 +352,9 @@ def _roles(clause: Clause) -> Draft:
             if is_personal(argument.mention) and action in (Action.GIVE, Action.BRING, Action.GET):
                 recipient = recipient or argument
                 draft.recipients += [argument.mention, *argument.conjuncts]
-            elif kind == "to":
+            elif kind == "to" or argument.mention.top == "furniture" and action in (
+                Action.BRING, Action.GET
+            ):  # "fetch four cups for the dining table": to be put there
                 draft.goal = draft.goal or argument
                 draft.goals.append(argument)
         elif kind == "there":
@@ -482,6 +484,8 @@ def _final_action(draft: Draft, clause: Clause) -> Action:
     has_goal = draft.goal is not None or draft.adverb_goal is not None
     if action is Action.GET and not draft.objects and has_goal and not draft.recipients:
         return Action.MOVE  # "get over to the dining table", "get back here": no thing to get
+    if action is Action.BRING and goal_top == "furniture" and not draft.recipients:
+        return Action.PUT  # "bring the cups to (for) the dining table": to be put there
     if action is Action.GET or moves_thing:
         if goal_top == "furniture":
             return Action.PUT

@@ -70,7 +70,8 @@ _SOFTENING = (
     # how to carry things one gripper carries one at a time anyway, and when to keep
     # them ("for later"): nothing to act on
     (re.compile(r",?\s*\b(?:one|two|three)\s+(?:at\s+a\s+time|by\s+one|after\s+(?:another|the"
-                r"\s+other))\b", re.IGNORECASE), ""),
+                r"\s+other))(?:\s+(?:is|'s)\s+(?:fine|ok|okay|good|alright)|\s+will\s+do)?\b",
+                re.IGNORECASE), ""),
     (re.compile(r",?\s*\bfor\s+(?:later(?:\s+on)?|now|tonight|tomorrow|the\s+moment)\b",
                 re.IGNORECASE), ""),
 )
@@ -272,6 +273,11 @@ _IDIOMS = (
                 rf"{_BEFORE_A_THING}"), r"give \1"),
     (re.compile(r"\b(?:can|could|may)\s+((?-i:[A-Z][a-z]+))\s+(?:please\s+)?(?:have|get)\b"
                 rf"{_BEFORE_A_THING}", re.IGNORECASE), r"please give \1"),
+    # things carried at once are held together, which one hand cannot ("pick up two cups at
+    # the same time", "carry them both at once"): said so, not planned one by one
+    (re.compile(r"\b(?:pick\s+up|grab|hold|carry|take)\b(?P<what>(?:\s+(?!(?:me|us|to|for|on|onto|into|in)\b)[\w']+){1,5}?)"
+                r"\s+(?:at\s+once|at\s+the\s+same\s+time|simultaneously|in\s+one\s+go|"
+                r"(?:one\s+)?in\s+each\s+hand|together)\b", re.IGNORECASE), r"hold\g<what>"),
     # "could I trouble you for a glass of water", "can I bother you for the remote"
     (re.compile(r"\b(?:(?:could|can|may|might)\s+I\s+)?(?:trouble|bother)\s+you\s+for\b",
                 re.IGNORECASE), "please bring me"),

@@ -104,3 +104,23 @@ def test_a_poke_around_a_room_for_a_compound_kind_is_a_search(understander: Unde
     assert understanding.ok and understanding.new_kinds == ("charger",)
     frames = understanding.frames
     assert [(f.action, f.source) for f in frames] == [(Action.FIND, "living_room")]
+
+
+@pytest.mark.parametrize("said", ["pick up two cups at the same time",
+                                  "Pick up the cup and the bowl and carry them both at once."])
+def test_things_held_at_once_are_refused_for_one_hand(
+    understander: Understander, said: str
+) -> None:
+    from asp.goals import GoalError, make_goal
+    from kb.store import KnowledgeBase
+    from kb.world import load_world
+
+    understanding = understander.understand(said)
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        with pytest.raises(GoalError, match="one hand"):
+            make_goal(understanding.frames, kb.snapshot())
+
+
+def test_things_fetched_for_furniture_are_put_on_it(understander: Understander) -> None:
+    understanding = understander.understand("fetch four cups for the dining table")
+    assert [(f.action, f.goal) for f in understanding.frames] == [(Action.PUT, "dining_table")]
