@@ -116,9 +116,10 @@ def test_things_held_at_once_are_refused_for_one_hand(
     from kb.world import load_world
 
     understanding = understander.understand(said)
-    with KnowledgeBase.from_world(load_world(None)) as kb:
-        with pytest.raises(GoalError, match="one hand"):
-            make_goal(understanding.frames, kb.snapshot())
+    with KnowledgeBase.from_world(load_world(None)) as kb, pytest.raises(
+        GoalError, match="one hand"
+    ):
+        make_goal(understanding.frames, kb.snapshot())
 
 
 def test_things_fetched_for_furniture_are_put_on_it(understander: Understander) -> None:
