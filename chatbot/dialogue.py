@@ -43,13 +43,15 @@ from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import Sought, go_on_lead, place_hint
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.describe import describe_frames
+from chatbot.nlu.either import or_else
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot
 from chatbot.nlu.statements import Statement, note_mentions, statement_of
 from chatbot.nlu.understand import Parser
 from chatbot.nlu.wording import Clarify, ClarifyKind
-from kb.frames import Frame
+from kb.facts import Pred
+from kb.frames import Action, Frame
 from kb.lexicon import Lexicon
 from kb.store import KnowledgeBase
 
@@ -57,6 +59,12 @@ __all__ = ["Dialogue", "Reply", "ReplyKind"]
 
 _MORE_TOLD = re.compile(r"^(?:and|also|plus|oh and)\s+(?=(?:a|an|the|some|two|three|my|\d+)\b)",
                         re.IGNORECASE)
+
+
+_WHOEVER = re.compile(
+    r"\bwhoever(?:'s|\s+is)\s+(?:in|at)\s+the\s+(?P<room>[a-z]+(?:\s+[a-z]+)?)"
+    r"(?=\s*(?:[,.!?]|$|\s+(?:now|right|and|then|a|an|the|some|two|three|my|your)\b))",
+    re.IGNORECASE)
 
 
 class Dialogue(KnowledgeActs):
@@ -98,6 +106,8 @@ class Dialogue(KnowledgeActs):
         ``remarks_off``: the line is what was left of one once its remarks were taken off.
         """
         cleaned = self._with_task_things_named(cleaned)  # "put the first one on the desk"
+        cleaned = self._with_either_said(cleaned)  # "or an orange, either is fine"
+        cleaned = self._with_whoever_named(cleaned)  # "then to whoever is in the study"
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -195,6 +205,43 @@ class Dialogue(KnowledgeActs):
         if not self.told_before or not _MORE_TOLD.match(text):
             return None
         return statement_of(_MORE_TOLD.sub("there's ", text, count=1), lexicon, self.discourse)
+
+    def _with_whoever_named(self, text: str) -> str:
+        """Return "whoever is in the study" as the one person the robot knows is there
+        (seen or told); the text itself where it knows none or several."""
+        match = _WHOEVER.search(text)
+        if match is None:
+            return text
+        room = self.lexicon().sense(match.group("room"))
+        if room is None or not room.is_entity or room.top != "room":
+            return text
+        snapshot = self.kb.snapshot()
+        facts = snapshot.believed_facts() | snapshot.assumed_facts()
+        rooms = {str(f.args[0]): str(f.args[1]) for f in facts if f.pred is Pred.IN_ROOM}
+        people = {
+            str(f.args[0]) for f in facts
+            if snapshot.is_a(str(f.args[0]), "human") and str(f.args[0]) != snapshot.speaker
+            and (f.pred is Pred.IN_ROOM and str(f.args[1]) == room.name
+                 or f.pred is Pred.IS_NEAR and rooms.get(str(f.args[1])) == room.name)
+        }
+        if len(people) != 1:
+            return text
+        (person,) = people
+        name = snapshot.entities[person].name or person
+        return text[: match.start()] + name + text[match.end():]
+
+    def _with_either_said(self, text: str) -> str:
+        """Return "or an orange" after a task for an apple as the correction it is: "no,
+        a fruit" (either will do); the text itself after anything else."""
+        things = [f.object for f in self.last_frames if f.object and f.action is not Action.MOVE]
+        if not things or self.pending is not None:
+            return text
+        kinds = self.kb.snapshot().kinds()
+        either = or_else(text, kinds.get(things[-1], things[-1]), self.lexicon())
+        if either is None:
+            return text
+        word = either.replace("_", " ")
+        return f"no, {'an' if word[0] in 'aeiou' else 'a'} {word}"
 
     def _with_task_things_named(self, text: str) -> str:
         if not names_task_things(text):

@@ -25,13 +25,37 @@ def with_either_kind(text: str, lexicon: Lexicon) -> str:
 
 
 def _common_kind(match: re.Match[str], lexicon: Lexicon) -> str:
-    kinds = [lexicon.sense(match.group(g).lower()) for g in ("first", "second")]
-    if any(k is None or k.is_entity or k.top != "object" for k in kinds):
+    shared = kind_of_either(match.group("first"), match.group("second"), lexicon)
+    if shared is None:
         return match.group(0)
+    word = shared.replace("_", " ")
+    return f"{'an' if word[0] in 'aeiou' else 'a'} {word}"
+
+
+_OR_ELSE = re.compile(
+    r"^(?:(?:oh|or|and|well)[\s,]+)*or\s+(?:a|an|some)\s+(?P<other>[a-z]+)"
+    r"(?:\s*,?\s*(?:either(?:'s|\s+is|\s+one)?|whichever|any)(?:\s+(?:is\s+)?(?:fine|ok|okay|"
+    r"will\s+do|works))?)?\s*[.!]?$", re.IGNORECASE)
+
+
+def or_else(text: str, kind: str, lexicon: Lexicon) -> str | None:
+    """Return the kind "or an orange (, either is fine)" leaves open after a task that
+    asks for ``kind`` ("apple": "fruit"), None when the line is no such choice."""
+    match = _OR_ELSE.match(text.strip())
+    if match is None:
+        return None
+    return kind_of_either(kind.replace("_", " "), match.group("other"), lexicon)
+
+
+def kind_of_either(first_word: str, second_word: str, lexicon: Lexicon) -> str | None:
+    """Return the narrowest kind two kinds of things are both of, below the top kind of
+    things; None when there is none (or a word names no kind)."""
+    kinds = [lexicon.sense(w.lower()) for w in (first_word, second_word)]
+    if any(k is None or k.is_entity or k.top != "object" for k in kinds):
+        return None
     first, second = (k.name for k in kinds if k is not None)
     shared = next((a for a in (first, *lexicon.types.ancestors(first))
                    if lexicon.types.is_a(second, a)), None)
     if shared is None or shared in ("object", lexicon.types.top(first)) or shared == first:
-        return match.group(0)
-    word = shared.replace("_", " ")
-    return f"{'an' if word[0] in 'aeiou' else 'a'} {word}"
+        return None
+    return shared

@@ -59,3 +59,21 @@ def test_forget_someone_and_give_it_to_another(dialogue: Dialogue) -> None:
     dialogue.handle("take a coke to Lisa")
     reply = dialogue.handle("forget Lisa, give it to James")
     assert [(f.object, f.goal) for f in reply.frames] == [("coke", "james")]
+
+
+def test_or_another_kind_leaves_the_choice_open(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Mary an apple")
+    reply = dialogue.handle("or an orange, either is fine")
+    assert [(f.object, f.goal) for f in reply.frames] == [("fruit", "mary")]
+
+
+def test_whoever_is_in_a_room_is_the_one_person_known_there(dialogue: Dialogue) -> None:
+    dialogue.handle("James is in the guest bedroom")
+    reply = dialogue.handle("bring whoever is in the guest bedroom a coke")
+    assert [(f.object, f.goal) for f in reply.frames] == [("coke", "james")]
+
+
+def test_whoever_is_in_a_room_of_two_people_stays_unknown(dialogue: Dialogue) -> None:
+    dialogue.handle("James and Mary are in the guest bedroom")
+    reply = dialogue.handle("bring whoever is in the guest bedroom a coke")
+    assert all(f.goal != "james" and f.goal != "mary" for f in reply.frames)
