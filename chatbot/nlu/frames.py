@@ -171,6 +171,10 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             problems.extend(slot_problems)
     if not frames and not problems:
         problems.append(Problem(ProblemKind.NO_ACTION, parse.text))
+    if any(w.speaker_subject for w in wishes):
+        # "I need the book, can you get it": got for the one who wished for it
+        frames = [replace(f, action=Action.BRING, goal=SPEAKER)
+                  if f.action is Action.GET and f.goal is None else f for f in frames]
     frames = _fetch_before_delivery(frames, defaulted)
     for conflict in (contradiction(frames), moved_twice(frames, mentions)):
         if conflict is not None:

@@ -273,6 +273,9 @@ _IDIOMS = (
                 rf"{_BEFORE_A_THING}"), r"give \1"),
     (re.compile(r"\b(?:can|could|may)\s+((?-i:[A-Z][a-z]+))\s+(?:please\s+)?(?:have|get)\b"
                 rf"{_BEFORE_A_THING}", re.IGNORECASE), r"please give \1"),
+    # "an apple in each hand": two of them, held at once
+    (re.compile(r"\b(?:a|an|one)\s+([a-z]+?)(e?s)?\s+in\s+each\s+hand\b", re.IGNORECASE),
+     r"two \1s at once"),
     # things carried at once are held together, which one hand cannot ("pick up two cups at
     # the same time", "carry them both at once"): said so, not planned one by one
     (re.compile(r"\b(?:pick\s+up|grab|hold|carry|take)\b(?P<what>(?:\s+(?!(?:me|us|to|for|on|onto|into|in)\b)[\w']+){1,5}?)"

@@ -43,6 +43,9 @@ def with_verb_supplied(text: str) -> str | None:
     a bowl to me"), or None if it says no recipient, place or "here" to tell which."""
     plain = " ".join(_ROBOT_CALLED.sub("", text).split())
     sentences = [s for s in re.split(r"(?<=[.!?])\s+", plain) if s.strip(" .!?")]
+    fetched = _fetched_here(sentences)
+    if fetched is not None:
+        return fetched
     orders = [_order_of(s.strip().rstrip(".!?").strip()) for s in sentences]
     said = [o for o in orders if o]
     if len(said) != 1:
@@ -64,6 +67,19 @@ _REFERS_BACK = re.compile(
     # "the red one on the table" ("one banana" is a number)
     r"\bones?(?=\s*$|\s*[,.!?]|\s+(?:on|in|at|by|from|to|for|into|onto|under|next|please)\b)",
     re.IGNORECASE)
+
+
+def _fetched_here(sentences: list[str]) -> str | None:
+    """Return "bring the orange here" for "Orange. Here. Now.": a thing, and "here"
+    said apart, is a thing to bring where the speaker is."""
+    bare = [_AROUND.sub("", s.strip().rstrip(".!?").strip()).strip(" ,") for s in sentences]
+    said = [b for b in bare if b]
+    if len(said) < 2 or not any(_HERE.fullmatch(b) for b in said):
+        return None
+    things = [b for b in said if not _HERE.fullmatch(b)]
+    if len(things) != 1 or _SAYING.search(things[0]) or _REFERS_BACK.search(things[0]):
+        return None
+    return f"bring {_lower_first(things[0])} here"
 
 
 def _order_of(sentence: str) -> str | None:

@@ -125,3 +125,8 @@ def test_things_held_at_once_are_refused_for_one_hand(
 def test_things_fetched_for_furniture_are_put_on_it(understander: Understander) -> None:
     understanding = understander.understand("fetch four cups for the dining table")
     assert [(f.action, f.goal) for f in understanding.frames] == [(Action.PUT, "dining_table")]
+
+
+def test_a_wish_taken_up_by_a_get_is_brought_to_the_speaker(understander: Understander) -> None:
+    understanding = understander.understand("I'd like a coke, can you get one")
+    assert [(f.action, f.goal) for f in understanding.frames] == [(Action.BRING, "speaker")]

@@ -281,3 +281,7 @@ def test_chat_and_formal_words_around_an_order_are_read_as_it(
     understander: Understander, text: str, expected: list[tuple[object, ...]]
 ) -> None:
     assert frames_of(understander, text) == expected
+
+
+def test_a_thing_and_here_said_apart_is_a_thing_to_bring_here() -> None:
+    assert with_verb_supplied("Orange. Here. Now.") == "bring Orange here"
