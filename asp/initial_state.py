@@ -241,7 +241,9 @@ class _Builder:
             known = [k for k in known if self.place_of(k) in hint]
         needed = sum(w.count for w in group)
         place = (hint or self.guesses(first.type))[:1]
-        usable = self.unowned_first([k for k in known if self.usable(k)], first, needed, place)
+        usable = self.unowned_first(
+            [k for k in known if self.usable(k)], first, needed, place, hinted=bool(hint)
+        )
         for thing in usable:
             self.add_object(thing)
         minted = [self.mint(first, place[0]) for _ in range(needed - len(usable)) if place]
@@ -266,12 +268,20 @@ class _Builder:
         return believed_there or place not in self.view.snapshot.searched
 
     def unowned_first(
-        self, usable: list[str], wanted: Wanted, needed: int, place: tuple[str, ...]
+        self,
+        usable: list[str],
+        wanted: Wanted,
+        needed: int,
+        place: tuple[str, ...],
+        hinted: bool = False,
     ) -> list[str]:
         """Leave out someone's own things for a request that names no owner ("bring me a
         book" is not Mary's book), unless nothing else is known and nowhere is left to
-        look; what the recipient owns is theirs to have."""
+        look; what the recipient owns is theirs to have. "The book on the desk" is the one
+        known there, whoever's it is."""
         if any(pred is Pred.OWNER for pred, _ in wanted.constraints):
+            return usable
+        if wanted.definite and hinted and usable:
             return usable
         free = [k for k in usable if not self.owned_by_another(k)]
         return free if place or len(free) >= needed else usable

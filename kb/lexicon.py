@@ -94,6 +94,8 @@ class Lexicon:
     """Entity id -> top type."""
     genders: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
     """Person id -> "female" / "male" where known."""
+    rooms: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+    """Furniture id -> the room it stands in, where known ("the table by the sofa")."""
     max_phrase_words: int = 4
 
     @staticmethod
@@ -101,6 +103,7 @@ class Lexicon:
         types: TypeHierarchy,
         entities: Iterable[Entity] = (),
         genders: Mapping[str, str] | None = None,
+        rooms: Mapping[str, str] | None = None,
     ) -> Lexicon:
         """Return the lexicon of a hierarchy plus the named entities (objects excluded)."""
         type_words: dict[str, str] = {}
@@ -131,18 +134,22 @@ class Lexicon:
             entity_words=MappingProxyType(entity_words),
             entity_tops=MappingProxyType(entity_tops),
             genders=MappingProxyType(people_genders),
+            rooms=MappingProxyType({k: v for k, v in (rooms or {}).items() if k in entity_tops}),
             max_phrase_words=max([len(p.split()) for p in [*type_words, *entity_words]] or [1]),
         )
 
     @staticmethod
     def from_snapshot(snapshot: KnowledgeSnapshot) -> Lexicon:
         """Return the lexicon of what a KB snapshot knows (genders from gender facts)."""
-        genders = {
-            str(fact.args[0]): str(fact.args[1])
-            for fact in (*snapshot.believed_facts(), *snapshot.assumed_facts())
-            if fact.pred is Pred.GENDER
+        facts = (*snapshot.believed_facts(), *snapshot.assumed_facts())
+        genders = {str(f.args[0]): str(f.args[1]) for f in facts if f.pred is Pred.GENDER}
+        rooms = {
+            str(f.args[0]): str(f.args[1]) for f in snapshot.believed_facts()
+            if f.pred is Pred.IN_ROOM and snapshot.types.top(
+                snapshot.entities[str(f.args[0])].type) == "furniture"
+            if str(f.args[0]) in snapshot.entities
         }
-        return Lexicon.build(snapshot.types, snapshot.entities.values(), genders)
+        return Lexicon.build(snapshot.types, snapshot.entities.values(), genders, rooms)
 
     def sense(self, phrase: str) -> Sense | None:
         """Return what a noun phrase names, entity before type; None if unknown.
@@ -215,6 +222,7 @@ class Lexicon:
             entity_words=MappingProxyType(words),
             entity_tops=MappingProxyType(tops),
             genders=MappingProxyType(genders),
+            rooms=self.rooms,
             max_phrase_words=max(self.max_phrase_words, len(phrase_of(entity.id).split())),
         )
 

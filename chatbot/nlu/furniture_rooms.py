@@ -23,10 +23,44 @@ _KIND_IN_ROOM = re.compile(
 )
 
 
+# "the table next to the sofa", "the shelf by the desk": the one of that room
+_KIND_BESIDE = re.compile(
+    r"\b(?P<det>the|a|an|that|this)\s+(?P<kind>[a-z]+(?:\s+[a-z]+)?)\s+(?:(?:that|which)\s+"
+    r"(?:is|'s)\s+|that's\s+)?(?:next\s+to|by|beside|near|in\s+front\s+of|opposite|behind|"
+    r"across\s+from|close\s+to)\s+the\s+(?P<other>[a-z]+(?:\s+[a-z]+){0,2})",
+    re.IGNORECASE,
+)
+
+
 def with_furniture_named(text: str, lexicon: Lexicon) -> str:
-    """Return ``text`` with "the <kind> in the <room>" as the house's name for the one
-    piece of furniture of that kind there, where the lexicon knows such a name."""
-    return _KIND_IN_ROOM.sub(lambda match: _named(match, lexicon), text)
+    """Return ``text`` with "the <kind> in the <room>" (or "next to the <furniture>") as
+    the house's name for the one piece of furniture of that kind there, where the
+    lexicon knows such a name."""
+    text = _KIND_IN_ROOM.sub(lambda match: _named(match, lexicon), text)
+    return _KIND_BESIDE.sub(lambda match: _named_beside(match, lexicon), text)
+
+
+def _named_beside(match: re.Match[str], lexicon: Lexicon) -> str:
+    """Return "the living room table" for "the table next to the sofa": the piece of
+    that kind in the room of the furniture said, where the house names one."""
+    said = match.group(0)
+    kind = _furniture_kind(match.group("kind"), lexicon)
+    if kind is None:
+        return said
+    other_words = match.group("other").split()
+    for length in range(len(other_words), 0, -1):
+        sense = lexicon.sense(" ".join(other_words[:length]))
+        if sense is None or not sense.is_entity or sense.top != "furniture":
+            continue
+        room_id = lexicon.rooms.get(sense.name)
+        if room_id is None:
+            return said
+        name = _furniture_of_room(kind, phrase_of(room_id), room_id, lexicon)
+        if name is None or lexicon.sense(name) == sense:
+            return said
+        rest = " ".join(other_words[length:])
+        return f"{match.group('det')} {name}" + (f" {rest}" if rest else "")
+    return said
 
 
 def _named(match: re.Match[str], lexicon: Lexicon) -> str:

@@ -55,3 +55,14 @@ def test_a_thing_may_go_to_its_own_owner() -> None:
 def test_bring_me_marys_book_is_marys_book() -> None:
     frame = Frame(Action.BRING, object="book", modifiers=(Modifier(Attr.OWNER, "book", "mary"),))
     assert candidates(frame, books(others=True)) == ("marys_book",)
+
+
+def test_the_book_on_the_desk_is_the_one_there_whoever_owns_it() -> None:
+    the_book = Frame(Action.BRING, object="book", source="desk",
+                     modifiers=(Modifier(Attr.DETERMINER, "book", "definite"),))
+    assert candidates(the_book, books(others=True)) == ("marys_book",)
+
+
+def test_a_book_from_the_desk_is_not_marys() -> None:
+    found = candidates(Frame(Action.BRING, object="book", source="desk"), books(others=True))
+    assert found == ("book_a1",)

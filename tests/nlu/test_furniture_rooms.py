@@ -33,3 +33,21 @@ def test_furniture_the_house_has_no_name_for_there_stays_as_typed() -> None:
 
 def test_a_thing_in_a_room_stays_as_typed() -> None:
     assert with_furniture_named("the cup in the kitchen", HOUSE) == "the cup in the kitchen"
+
+
+BESIDE = Lexicon.build(
+    TypeHierarchy(),
+    (Entity("living_room", "room"), Entity("kitchen", "room"), Entity("living_table", "table"),
+     Entity("kitchen_table", "table"), Entity("sofa", "sofa")),
+    rooms={"living_table": "living_room", "kitchen_table": "kitchen", "sofa": "living_room"},
+)
+
+
+def test_the_table_next_to_the_sofa_is_the_table_of_the_sofas_room() -> None:
+    assert with_furniture_named("put a cup on the table next to the sofa", BESIDE) == (
+        "put a cup on the living room table")
+
+
+def test_furniture_beside_furniture_of_no_known_room_stays_as_typed() -> None:
+    assert with_furniture_named("the table next to the sofa", HOUSE) == (
+        "the table next to the sofa")
