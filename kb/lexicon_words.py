@@ -219,6 +219,10 @@ VERBS: Mapping[str, Action] = MappingProxyType(
         "shove": Action.PUT,
         "stash": Action.PUT,
         "tuck": Action.PUT,
+        "chuck": Action.PUT,
+        "toss": Action.PUT,
+        "bung": Action.PUT,
+        "sling": Action.PUT,
     }
 )
 PHRASAL_VERBS: Mapping[tuple[str, str], Action] = MappingProxyType(

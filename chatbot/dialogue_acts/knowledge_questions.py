@@ -33,6 +33,9 @@ def knowledge_answer(text: str, snapshot: KnowledgeSnapshot, lexicon: Lexicon) -
     if {"where", "where's"} & set(words) and "you" in words:
         rooms = view.believed(Pred.IN_ROOM, "robot")
         return f"I'm in {view.label(str(rooms[0].args[1]))}." if rooms else None
+    kinds_of_place = [p for p in places if not p.sense.is_entity or p.sense.plural]
+    if kinds_of_place and (words[:1] in (["which"], ["what"]) or words[:2] == ["how", "many"]):
+        return _furniture_of_kind(kinds_of_place[0], view)  # "which beds are there?"
     if words[:2] == ["how", "many"] and things:
         return _how_many(things[0], "you" in words and bool(_HOLDING & set(words)), view)
     if words[:1] in (["what"], ["whats"]) and places and not things and _CONTENTS & set(words):
@@ -58,6 +61,31 @@ def _how_many(thing: Phrase, held: bool, view: KnowledgeView) -> str:
         return f"I don't know of any {noun}s yet; I'd look for them where they usually are."
     count = "one" if len(known) == 1 else str(len(known))
     return f"I know of {count}: {view.labels(known)}."
+
+
+def _furniture_of_kind(kind: Phrase, view: KnowledgeView) -> str:
+    """Return the rooms or furniture of a kind the house has ("the bed in the bedroom
+    and the guest bed")."""
+    name = kind.sense.name
+    entity = view.entity(name) if kind.sense.is_entity else None
+    name = entity.type if entity is not None else name  # "beds": the kind of "the bed"
+    known = [e.id for e in view.of_type(name)]
+    noun = name.replace("_", " ")
+    if not known:
+        return f"I don't know of any {noun} here."
+    if len(known) == 1:
+        return f"There is one {noun}: {view.labels(known)}."
+    said = [_with_room(k, view) for k in known]
+    return f"There are {len(known)} {noun}s: {' and '.join([', '.join(said[:-1]), said[-1]])}."
+
+
+def _with_room(place: str, view: KnowledgeView) -> str:
+    """Return "the bed in the bedroom"; "the dining table" already says its room."""
+    label, room = view.label(place), view.room_of(place)
+    if room is None:
+        return label
+    first_word = view.label(room).removeprefix("the ").split()[0]
+    return label if first_word in label.split() else f"{label} in {view.label(room)}"
 
 
 def _contents(place: Phrase, view: KnowledgeView) -> str:

@@ -77,3 +77,13 @@ def test_whoever_is_in_a_room_of_two_people_stays_unknown(dialogue: Dialogue) ->
     dialogue.handle("James and Mary are in the guest bedroom")
     reply = dialogue.handle("bring whoever is in the guest bedroom a coke")
     assert all(f.goal != "james" and f.goal != "mary" for f in reply.frames)
+
+
+def test_which_beds_are_there_names_them_with_their_rooms(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("which beds are there?")
+    assert reply.text == "There are 2 beds: the bed in the bedroom and the guest bed."
+
+
+def test_chuck_it_on_the_bed_is_a_put(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("chuck the remote on the sofa")
+    assert [(f.action, f.goal) for f in reply.frames] == [(Action.PUT, "sofa")]
