@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 
-from kb.lexicon import Lexicon, phrase_of
+from kb.lexicon import Lexicon, Sense, phrase_of
 
 _KIND_IN_ROOM = re.compile(
     r"\b(?P<det>the|a|an|that|this)\s+(?P<kind>[a-z]+(?:\s+[a-z]+)?)\s+"
@@ -43,46 +43,45 @@ def with_furniture_named(text: str, lexicon: Lexicon) -> str:
 def _named_beside(match: re.Match[str], lexicon: Lexicon) -> str:
     """Return "the living room table" for "the table next to the sofa": the piece of
     that kind in the room of the furniture said, where the house names one."""
-    said = match.group(0)
     kind = _furniture_kind(match.group("kind"), lexicon)
-    if kind is None:
-        return said
-    other_words = match.group("other").split()
-    for length in range(len(other_words), 0, -1):
-        sense = lexicon.sense(" ".join(other_words[:length]))
-        if sense is None or not sense.is_entity or sense.top != "furniture":
-            continue
-        room_id = lexicon.rooms.get(sense.name)
-        if room_id is None:
-            return said
-        name = _furniture_of_room(kind, phrase_of(room_id), room_id, lexicon)
-        if name is None or lexicon.sense(name) == sense:
-            return said
-        rest = " ".join(other_words[length:])
-        return f"{match.group('det')} {name}" + (f" {rest}" if rest else "")
-    return said
+    found = _entity_at_start(match.group("other"), "furniture", lexicon)
+    if kind is None or found is None:
+        return match.group(0)
+    sense, rest = found
+    room_id = lexicon.rooms.get(sense.name)
+    if room_id is None:
+        return match.group(0)
+    name = _furniture_of_room(kind, phrase_of(room_id), room_id, lexicon)
+    if name is None or lexicon.sense(name) == sense:
+        return match.group(0)
+    return f"{match.group('det')} {name}" + (f" {rest}" if rest else "")
 
 
 def _named(match: re.Match[str], lexicon: Lexicon) -> str:
-    said = match.group(0)
     kind = _furniture_kind(match.group("kind"), lexicon)
-    if kind is None:
-        return said
-    room_words = match.group("room").split()
-    for length in range(len(room_words), 0, -1):
-        room = " ".join(room_words[:length])
-        sense = lexicon.sense(room)
-        if sense is None or not sense.is_entity or sense.top != "room":
-            continue
-        name = _furniture_of_room(kind, room, sense.name, lexicon)
-        if name is None and " " in kind:
-            # "the coffee table in the living room": the room's piece of the head kind
-            name = _furniture_of_room(kind.split()[-1], room, sense.name, lexicon)
-        if name is None:
-            return said
-        rest = " ".join(room_words[length:])
-        return f"{match.group('det')} {name}" + (f" {rest}" if rest else "")
-    return said
+    found = _entity_at_start(match.group("room"), "room", lexicon)
+    if kind is None or found is None:
+        return match.group(0)
+    sense, rest = found
+    room = match.group("room")[: len(match.group("room")) - len(rest)].strip()
+    name = _furniture_of_room(kind, room, sense.name, lexicon)
+    if name is None and " " in kind:
+        # "the coffee table in the living room": the room's piece of the head kind
+        name = _furniture_of_room(kind.split()[-1], room, sense.name, lexicon)
+    if name is None:
+        return match.group(0)
+    return f"{match.group('det')} {name}" + (f" {rest}" if rest else "")
+
+
+def _entity_at_start(words: str, top: str, lexicon: Lexicon) -> tuple[Sense, str] | None:
+    """Return the longest run of words at the start naming an entity of ``top`` (a room,
+    a piece of furniture), and the words after it."""
+    said = words.split()
+    for length in range(len(said), 0, -1):
+        sense = lexicon.sense(" ".join(said[:length]))
+        if sense is not None and sense.is_entity and sense.top == top:
+            return sense, " ".join(said[length:])
+    return None
 
 
 def _furniture_kind(words: str, lexicon: Lexicon) -> str | None:
