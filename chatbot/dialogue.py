@@ -61,6 +61,10 @@ _MORE_TOLD = re.compile(r"^(?:and|also|plus|oh and)\s+(?=(?:a|an|the|some|two|th
                         re.IGNORECASE)
 
 
+_WANTS_WHOSE = re.compile(
+    r"\b(?P<wish>wants?|needs?|would\s+like|'d\s+like)\s+(?P<whose>hers|his|theirs|mine|yours)\b",
+    re.IGNORECASE)
+_POSSESSIVE = {"hers": "her", "his": "his", "theirs": "their", "mine": "my", "yours": "your"}
 _WHOEVER = re.compile(
     r"\bwhoever(?:'s|\s+is)\s+(?:in|at)\s+the\s+(?P<room>[a-z]+(?:\s+[a-z]+)?)"
     r"(?=\s*(?:[,.!?]|$|\s+(?:now|right|and|then|a|an|the|some|two|three|my|your)\b))",
@@ -108,6 +112,7 @@ class Dialogue(KnowledgeActs):
         cleaned = self._with_task_things_named(cleaned)  # "put the first one on the desk"
         cleaned = self._with_either_said(cleaned)  # "or an orange, either is fine"
         cleaned = self._with_whoever_named(cleaned)  # "then to whoever is in the study"
+        cleaned = self._with_whose_thing_named(cleaned)  # "Mary wants hers too"
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -205,6 +210,17 @@ class Dialogue(KnowledgeActs):
         if not self.told_before or not _MORE_TOLD.match(text):
             return None
         return statement_of(_MORE_TOLD.sub("there's ", text, count=1), lexicon, self.discourse)
+
+    def _with_whose_thing_named(self, text: str) -> str:
+        """Return "Mary wants hers too" after a task for my book as "Mary wants her book
+        too": a possessive said for a thing of the kind the task has."""
+        things = [f.object for f in self.last_frames if f.object and f.action is not Action.MOVE]
+        if not things:
+            return text
+        kind = self.kb.snapshot().kinds().get(things[-1], things[-1])
+        return _WANTS_WHOSE.sub(
+            lambda m: f"{m.group('wish')} {_POSSESSIVE[m.group('whose').lower()]} "
+                      f"{kind.replace('_', ' ')}", text)
 
     def _with_whoever_named(self, text: str) -> str:
         """Return "whoever is in the study" as the one person the robot knows is there

@@ -87,3 +87,11 @@ def test_which_beds_are_there_names_them_with_their_rooms(dialogue: Dialogue) ->
 def test_chuck_it_on_the_bed_is_a_put(dialogue: Dialogue) -> None:
     reply = dialogue.handle("chuck the remote on the sofa")
     assert [(f.action, f.goal) for f in reply.frames] == [(Action.PUT, "sofa")]
+
+
+def test_someone_wants_theirs_too_is_their_thing_of_that_kind(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me the red book")
+    reply = dialogue.handle("oh and Mary wants hers too")
+    last = reply.frames[-1]
+    assert (last.object, last.goal) == ("book", "mary")
+    assert any(m.attr.value == "owner" and m.value == "mary" for m in last.modifiers)
