@@ -392,10 +392,11 @@ def _roles(clause: Clause) -> Draft:
         draft.goal = recipient  # the person wins over a place: "bring Mary a cup to the sofa"
     draft.adverb_goal = _adverb_goal(clause, action)
     draft.action = _final_action(draft, clause)
-    if _meets_the_speaker_at_a_place(draft, clause):
+    place = draft.source
+    if place is not None and _meets_the_speaker_at_a_place(draft, clause):
         # "meet me in the dining room": the speaker comes there; the robot goes, it does
         # not look for the speaker
-        draft.action, draft.goal, draft.goals = Action.MOVE, draft.source, [draft.source]
+        draft.action, draft.goal, draft.goals = Action.MOVE, place, [place]
         draft.objects, draft.source, draft.sources = [], None, []
     return draft
 
