@@ -43,7 +43,7 @@ from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import Sought, go_on_lead, place_hint
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.describe import describe_frames
-from chatbot.nlu.either import or_else
+from chatbot.nlu.either import kind_of_either, one_of_kind, or_else
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot
@@ -211,13 +211,19 @@ class Dialogue(KnowledgeActs):
             return None
         return statement_of(_MORE_TOLD.sub("there's ", text, count=1), lexicon, self.discourse)
 
+    def _last_task_kind(self) -> str | None:
+        """Return the kind of the thing the task names last, None when it names none."""
+        things = [f.object for f in self.last_frames if f.object and f.action is not Action.MOVE]
+        if not things:
+            return None
+        return self.kb.snapshot().kinds().get(things[-1], things[-1])
+
     def _with_whose_thing_named(self, text: str) -> str:
         """Return "Mary wants hers too" after a task for my book as "Mary wants her book
         too": a possessive said for a thing of the kind the task has."""
-        things = [f.object for f in self.last_frames if f.object and f.action is not Action.MOVE]
-        if not things:
+        kind = self._last_task_kind() if _WANTS_WHOSE.search(text) else None
+        if kind is None:
             return text
-        kind = self.kb.snapshot().kinds().get(things[-1], things[-1])
         return _WANTS_WHOSE.sub(
             lambda m: f"{m.group('wish')} {_POSSESSIVE[m.group('whose').lower()]} "
                       f"{kind.replace('_', ' ')}", text)
@@ -249,15 +255,12 @@ class Dialogue(KnowledgeActs):
     def _with_either_said(self, text: str) -> str:
         """Return "or an orange" after a task for an apple as the correction it is: "no,
         a fruit" (either will do); the text itself after anything else."""
-        things = [f.object for f in self.last_frames if f.object and f.action is not Action.MOVE]
-        if not things or self.pending is not None:
+        other = or_else(text) if self.pending is None else None
+        kind = self._last_task_kind() if other is not None else None
+        if other is None or kind is None:
             return text
-        kinds = self.kb.snapshot().kinds()
-        either = or_else(text, kinds.get(things[-1], things[-1]), self.lexicon())
-        if either is None:
-            return text
-        word = either.replace("_", " ")
-        return f"no, {'an' if word[0] in 'aeiou' else 'a'} {word}"
+        either = kind_of_either(kind.replace("_", " "), other, self.lexicon())
+        return text if either is None else f"no, {one_of_kind(either)}"
 
     def _with_task_things_named(self, text: str) -> str:
         if not names_task_things(text):

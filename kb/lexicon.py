@@ -134,7 +134,8 @@ class Lexicon:
             entity_words=MappingProxyType(entity_words),
             entity_tops=MappingProxyType(entity_tops),
             genders=MappingProxyType(people_genders),
-            rooms=MappingProxyType({k: v for k, v in (rooms or {}).items() if k in entity_tops}),
+            rooms=MappingProxyType({k: v for k, v in (rooms or {}).items()
+                                    if entity_tops.get(k) == "furniture"}),
             max_phrase_words=max([len(p.split()) for p in [*type_words, *entity_words]] or [1]),
         )
 
@@ -143,12 +144,8 @@ class Lexicon:
         """Return the lexicon of what a KB snapshot knows (genders from gender facts)."""
         facts = (*snapshot.believed_facts(), *snapshot.assumed_facts())
         genders = {str(f.args[0]): str(f.args[1]) for f in facts if f.pred is Pred.GENDER}
-        rooms = {
-            str(f.args[0]): str(f.args[1]) for f in snapshot.believed_facts()
-            if f.pred is Pred.IN_ROOM and snapshot.types.top(
-                snapshot.entities[str(f.args[0])].type) == "furniture"
-            if str(f.args[0]) in snapshot.entities
-        }
+        rooms = {str(f.args[0]): str(f.args[1])
+                 for f in snapshot.believed_facts() if f.pred is Pred.IN_ROOM}
         return Lexicon.build(snapshot.types, snapshot.entities.values(), genders, rooms)
 
     def sense(self, phrase: str) -> Sense | None:

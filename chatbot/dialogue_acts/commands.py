@@ -347,4 +347,3 @@ def to_the_same_person(
         else f
         for f in frames
     )
-

@@ -15,6 +15,7 @@ from collections.abc import Mapping, Sequence
 from chatbot.nlu import answers
 from chatbot.nlu.checks import go_on_lead
 from chatbot.nlu.coref import Discourse
+from chatbot.nlu.mentions import Mention
 from kb.frames import SPEAKER, Action, Frame
 from kb.lexicon import Lexicon, colour_of, number_value, plural_of, size_of, verb_action
 
@@ -99,18 +100,20 @@ _SAME_NUMBER = re.compile(
 
 def _last_count(discourse: Discourse) -> int | None:
     """Return how many of the thing mentioned last were asked for, None if not said."""
-    for mention in reversed(discourse.mentions):
-        if mention.top == "object" and mention.name is not None:
-            return mention.number
-    return None
+    last = _last_thing(discourse)
+    return last.number if last is not None else None
 
 
 def _last_kind(discourse: Discourse) -> str | None:
     """Return the kind of the thing mentioned last ("cup"), None if no thing was."""
-    for mention in reversed(discourse.mentions):
-        if mention.top == "object" and mention.name is not None:
-            return mention.name
-    return None
+    last = _last_thing(discourse)
+    return last.name if last is not None else None
+
+
+def _last_thing(discourse: Discourse) -> Mention | None:
+    """Return the mention of the thing spoken of last, None if no thing was."""
+    return next((m for m in reversed(discourse.mentions)
+                 if m.top == "object" and m.name is not None), None)
 
 
 def _noun_follows(tokens: list[str], index: int, lexicon: Lexicon) -> bool:

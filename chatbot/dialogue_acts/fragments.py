@@ -262,9 +262,6 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     return None
 
 
-
-
-
 _OWN_PRONOUNS = {"mine": "i", "hers": "she", "his": "he", "theirs": "they"}
 
 

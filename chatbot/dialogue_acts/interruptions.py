@@ -120,7 +120,7 @@ def is_resume(text: str) -> bool:
 _BEFORE_RESUMING = frozenset({"sorry", "oops", "ok", "okay", "oh", "no", "nah", "actually",
                               "wait", "right", "fine", "alright", "never", "mind", "nevermind"})
 _BEFORE_RESUMING_PAIRS = (["false", "alarm"], ["my", "bad"], ["my", "mistake"],
-                          ["never", "mind"], ["all", "good"], ["it's", "fine"], ["its", "fine"])
+                          ["all", "good"], ["it's", "fine"], ["its", "fine"])
 
 
 _INSTEAD = re.compile(

@@ -9,6 +9,7 @@ person ("where's Mary") are no question here: the understander reads them as a f
 
 from __future__ import annotations
 
+from asp.run.report import join
 from asp.view import KnowledgeView
 from chatbot.dialogue_acts.remarks import words_of
 from chatbot.knowledge_words import fact_words
@@ -76,7 +77,7 @@ def _furniture_of_kind(kind: Phrase, view: KnowledgeView) -> str:
     if len(known) == 1:
         return f"There is one {noun}: {view.labels(known)}."
     said = [_with_room(k, view) for k in known]
-    return f"There are {len(known)} {noun}s: {' and '.join([', '.join(said[:-1]), said[-1]])}."
+    return f"There are {len(known)} {noun}s: {join(said)}."
 
 
 def _with_room(place: str, view: KnowledgeView) -> str:

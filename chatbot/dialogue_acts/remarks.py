@@ -41,7 +41,7 @@ from chatbot.dialogue_acts.remark_words import (
 )
 from chatbot.dialogue_acts.wants import announces_tasks, is_need, request_of, wants
 from chatbot.nlu.answers import longest_at
-from chatbot.nlu.checks import first_lead, go_on_lead, only_going_on
+from chatbot.nlu.checks import go_on_lead, only_going_on, only_leading_first
 from chatbot.nlu.sequence import FIRST_LEADS, LATER_LEADS, done_lead
 from kb.lexicon import Lexicon, verb_action
 
@@ -191,7 +191,7 @@ def command_text(text: str, pieces: tuple[Piece, ...]) -> str:
             # that, go to ...": the words that make it more of the task
             if only_going_on(piece.text):
                 joining = " ".join(go_on_lead(piece.text))
-            elif len(first_lead(piece.text)) == len(words_of(piece.text)):
+            elif only_leading_first(piece.text):
                 joining = piece.text.strip(" ,;:")  # "before that, bring me a coke"
             elif _JOINING.fullmatch(piece.after):
                 joining = piece.after.strip(" ,;:")

@@ -44,8 +44,14 @@ from chatbot.dialogue_acts.small_talk import (
     small_talk,
 )
 from chatbot.nlu import answers
-from chatbot.nlu.answers import Gist, words_of
-from chatbot.nlu.checks import Sought, extends_task, first_lead, only_going_on, says_then_first
+from chatbot.nlu.answers import Gist
+from chatbot.nlu.checks import (
+    Sought,
+    extends_task,
+    only_going_on,
+    only_leading_first,
+    says_then_first,
+)
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
 from chatbot.nlu.mentions import Mention, MentionKind
@@ -300,7 +306,7 @@ class TurnActs:
         first, rest = parts
         if statement_of(first, lexicon, self.discourse) is not None:
             return None  # "the red one is Alex's, take it to him": a fact, then a command
-        if only_going_on(first) or len(first_lead(first)) == len(words_of(first)):
+        if only_going_on(first) or only_leading_first(first):
             return None  # "and after both, go to the kitchen": when, not what to change
         if extends_task(rest) or adds_to_task(rest):
             # "and the book I meant is the blue one, bring it too": the fragment names

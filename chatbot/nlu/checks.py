@@ -346,6 +346,13 @@ def first_lead(text: str) -> tuple[str, ...]:
     return words[: start + len(max(said, key=len))] if said else ()
 
 
+def only_leading_first(text: str) -> bool:
+    """Return True for a clause that only says the next command comes first ("before
+    that", "but first"), said apart from the command it leads."""
+    lead = first_lead(text)
+    return bool(lead) and len(lead) == len(answers.words_of(text))
+
+
 def without_lead(text: str, lead: tuple[str, ...]) -> str:
     """Return the line without its first ``len(lead)`` words (and the comma after)."""
     tokens = text.split()

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from asp.run.report import indefinite_article
 from kb.lexicon import Lexicon
 
 _EITHER = re.compile(
@@ -26,10 +27,13 @@ def with_either_kind(text: str, lexicon: Lexicon) -> str:
 
 def _common_kind(match: re.Match[str], lexicon: Lexicon) -> str:
     shared = kind_of_either(match.group("first"), match.group("second"), lexicon)
-    if shared is None:
-        return match.group(0)
-    word = shared.replace("_", " ")
-    return f"{'an' if word[0] in 'aeiou' else 'a'} {word}"
+    return match.group(0) if shared is None else one_of_kind(shared)
+
+
+def one_of_kind(kind: str) -> str:
+    """Return the kind as one thing of it is said ("a fruit", "an apple")."""
+    word = kind.replace("_", " ")
+    return f"{indefinite_article(word)} {word}"
 
 
 _OR_ELSE = re.compile(
@@ -38,13 +42,11 @@ _OR_ELSE = re.compile(
     r"will\s+do|works))?)?\s*[.!]?$", re.IGNORECASE)
 
 
-def or_else(text: str, kind: str, lexicon: Lexicon) -> str | None:
-    """Return the kind "or an orange (, either is fine)" leaves open after a task that
-    asks for ``kind`` ("apple": "fruit"), None when the line is no such choice."""
+def or_else(text: str) -> str | None:
+    """Return the other kind a line offers as a choice ("or an orange (, either is
+    fine)": "orange"), None when the line is no such choice."""
     match = _OR_ELSE.match(text.strip())
-    if match is None:
-        return None
-    return kind_of_either(kind.replace("_", " "), match.group("other"), lexicon)
+    return match.group("other") if match is not None else None
 
 
 def kind_of_either(first_word: str, second_word: str, lexicon: Lexicon) -> str | None:

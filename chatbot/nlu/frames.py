@@ -392,8 +392,8 @@ def _roles(clause: Clause) -> Draft:
         draft.goal = recipient  # the person wins over a place: "bring Mary a cup to the sofa"
     draft.adverb_goal = _adverb_goal(clause, action)
     draft.action = _final_action(draft, clause)
-    place = draft.source
-    if place is not None and _meets_the_speaker_at_a_place(draft, clause):
+    place = _where_the_speaker_is_met(draft, clause)
+    if place is not None:
         # "meet me in the dining room": the speaker comes there; the robot goes, it does
         # not look for the speaker
         draft.action, draft.goal, draft.goals = Action.MOVE, place, [place]
@@ -401,15 +401,18 @@ def _roles(clause: Clause) -> Draft:
     return draft
 
 
-def _meets_the_speaker_at_a_place(draft: Draft, clause: Clause) -> bool:
-    return (
+def _where_the_speaker_is_met(draft: Draft, clause: Clause) -> Argument | None:
+    """Return the room or furniture of "meet me in/at ...", None for any other clause."""
+    place = draft.source
+    meets_the_speaker = (
         clause.lemma in MEETING_VERBS
         and draft.action is Action.FIND
         and len(draft.objects) == 1
         and draft.objects[0].mention.kind is MentionKind.SPEAKER
-        and draft.source is not None
-        and draft.source.mention.top in ("room", "furniture")
     )
+    if not meets_the_speaker or place is None or place.mention.top not in ("room", "furniture"):
+        return None
+    return place
 
 
 def _says_where_the_person_is(argument: Argument, recipient: Argument | None) -> bool:

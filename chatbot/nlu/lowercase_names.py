@@ -57,10 +57,7 @@ _LOWER_WORD = re.compile(r"\b[a-z]{3,}\b(?!')")
 def _known_name(word: str, lexicon: Lexicon) -> str:
     """Return a person of the house's name capitalised ("mary gets the red book"), where
     the name is no everyday word too ("will", "rose" stay)."""
-    sense = lexicon.sense(word)
-    if sense is None or not (sense.is_entity and sense.top == "human"):
-        return word
-    if word in _NAMES_THAT_ARE_WORDS:
+    if not _names_a_person(word, lexicon) or word in _NAMES_THAT_ARE_WORDS:
         return word
     return word.capitalize()
 
@@ -77,14 +74,10 @@ _OWNER_UNMARKED = re.compile(r"\b(?P<name>[A-Za-z]{3,})s(?=\s+[a-z]{2,})")
 
 
 def _owner_marked(match: re.Match[str], lexicon: Lexicon) -> str:
-    name = match.group("name")
-    sense = lexicon.sense(match.group(0))
-    if sense is not None and not (sense.is_entity and sense.top == "human"):
-        return match.group(0)  # a word of its own ("books", "glasses")
-    known = lexicon.sense(name)
-    if known is None or not (known.is_entity and known.top == "human"):
-        return match.group(0)
-    return f"{name.capitalize()}'s"
+    name, typed = match.group("name"), match.group(0)
+    if lexicon.sense(typed) is not None and not _names_a_person(typed, lexicon):
+        return typed  # a word of its own ("books", "glasses")
+    return f"{name.capitalize()}'s" if _names_a_person(name, lexicon) else typed
 
 
 def _capitalised(match: re.Match[str], lexicon: Lexicon) -> str:
@@ -100,9 +93,14 @@ def _capitalised(match: re.Match[str], lexicon: Lexicon) -> str:
 def _could_be_a_name(word: str, lexicon: Lexicon) -> bool:
     """Return True for a person the house knows ("give jamie a bowl"), or a word it
     does not know that is no plural and no slip of a known word."""
-    sense = lexicon.sense(word)
-    if sense is not None:
-        return sense.is_entity and sense.top == "human"
+    if lexicon.sense(word) is not None:
+        return _names_a_person(word, lexicon)
     if word in _NOT_NAMES or word.endswith("s"):
         return False
     return nearest_word(word, lexicon) is None
+
+
+def _names_a_person(word: str, lexicon: Lexicon) -> bool:
+    """Return True for the name of a person the house knows."""
+    sense = lexicon.sense(word)
+    return sense is not None and sense.is_entity and sense.top == "human"

@@ -13,7 +13,7 @@ A thing said where is looked for there first: the place is its frame's source.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 
 from chatbot.nlu.clauses import lemma_of
@@ -87,51 +87,57 @@ def remember_subjects(said: tuple[SaidWhere, ...], discourse: Discourse) -> None
             discourse.remember(statement.subject)
 
 
-def remember_people_named(
+def remember_told(
     parse: Parse, lexicon: Lexicon, discourse: Discourse
 ) -> tuple[SlotMentions, ...]:
-    """Keep each person named as the subject of a clause that is no command as an
-    antecedent for the command's pronouns: "Mary has been asking all morning, so take
-    *her* three oranges" (the command's own mentions, bound later, come first).
-    Returns them, as words read."""
+    """Keep each person and thing said of in a clause that is no command as an
+    antecedent for the command's pronouns (the command's own mentions, bound later,
+    come first): "Mary has been asking all morning, so take *her* three oranges", "The
+    red book is for Alex. Bring *it* to *him*". Returns them, as words read."""
+    people = _remember_each(parse, lexicon, discourse, _person_said_of,
+                            lambda m: m.top == "human" and m.kind is MentionKind.ENTITY)
+    things = _remember_each(parse, lexicon, discourse, _thing_said_of,
+                            lambda m: m.top == "object" and m.kind is not MentionKind.PRONOUN)
+    return (*people, *things)
+
+
+def _remember_each(
+    parse: Parse,
+    lexicon: Lexicon,
+    discourse: Discourse,
+    said_of: Callable[[Sentence, Word], bool],
+    kept: Callable[[Mention], bool],
+) -> list[SlotMentions]:
     told: list[SlotMentions] = []
     for index, sentence in enumerate(parse.sentences):
         for word in sentence.words:
-            said_of = word.deprel.startswith("nsubj") or any(
-                c.deprel == "cop" for c in sentence.children(word.id))  # "... is for Alex"
-            if not said_of or word.upos != "PROPN":
+            if not said_of(sentence, word):
                 continue
             mention = mention_at(sentence, word, lexicon, index)
-            if mention.top == "human" and mention.kind is MentionKind.ENTITY:
+            if kept(mention):
                 discourse.remember(mention)
                 told.append(SlotMentions(object=mention))
-    return tuple(told)
+    return told
+
+
+def _person_said_of(sentence: Sentence, word: Word) -> bool:
+    """Return True for a name as the subject, or the predicate ("... is for Alex")."""
+    return word.upos == "PROPN" and (word.deprel.startswith("nsubj") or any(
+        c.deprel == "cop" for c in sentence.children(word.id)))
 
 
 _TOLD_ROLES = ("nsubj", "nsubj:pass", "obj", "obl")
 
 
-def remember_things_told(
-    parse: Parse, lexicon: Lexicon, discourse: Discourse
-) -> tuple[SlotMentions, ...]:
-    """Keep each thing said of in a clause that is no command as an antecedent for the
-    command's pronouns: "The red book belongs to Alex. Bring *it* to him", "Alex's been
-    asking for his cup, take *it* up to him". Returns them, as words read."""
-    told: list[SlotMentions] = []
-    for index, sentence in enumerate(parse.sentences):
-        for word in sentence.words:
-            if word.deprel not in _TOLD_ROLES or word.upos != "NOUN" or word.head == 0:
-                continue
-            predicate = sentence.word(word.head)
-            # the subject of anything but an action ("the red book is for Alex")
-            said_of = ("VERB", "AUX", "ADJ", *(("NOUN", "PROPN") if "nsubj" in word.deprel else ()))
-            if predicate.upos not in said_of or verb_action(lemma_of(predicate)):
-                continue
-            mention = mention_at(sentence, word, lexicon, index)
-            if mention.top == "object" and mention.kind is not MentionKind.PRONOUN:
-                discourse.remember(mention)
-                told.append(SlotMentions(object=mention))
-    return tuple(told)
+def _thing_said_of(sentence: Sentence, word: Word) -> bool:
+    """Return True for a noun a clause that is no action is about ("the red book is for
+    Alex", "asking for his cup")."""
+    if word.deprel not in _TOLD_ROLES or word.upos != "NOUN" or word.head == 0:
+        return False
+    predicate = sentence.word(word.head)
+    # the subject of anything but an action, also of a noun or name ("... is for Alex")
+    said_of = ("VERB", "AUX", "ADJ", *(("NOUN", "PROPN") if "nsubj" in word.deprel else ()))
+    return predicate.upos in said_of and not verb_action(lemma_of(predicate))
 
 
 def with_people_said_where(reading: Reading, said: tuple[SaidWhere, ...]) -> Reading:

@@ -26,9 +26,8 @@ from chatbot.nlu.numbers import bad_count
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.person_places import with_people_located
 from chatbot.nlu.said_where import (
-    remember_people_named,
     remember_subjects,
-    remember_things_told,
+    remember_told,
     statements_of_place,
     subject_words,
     with_people_said_where,
@@ -169,8 +168,7 @@ class Understander:
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")
         saved = list(discourse.mentions)
         said_where = statements_of_place(parse, self.lexicon)
-        told = (*remember_people_named(parse, self.lexicon, discourse),
-                *remember_things_told(parse, self.lexicon, discourse))
+        told = remember_told(parse, self.lexicon, discourse)
         remember_subjects(said_where, discourse)  # "Sarah is in the kitchen, bring *her* ..."
         reading = read_parse(parse, self.lexicon, discourse)
         reading = with_people_located(reading, parse, self.lexicon)

@@ -46,7 +46,7 @@ def with_verb_supplied(text: str) -> str | None:
     fetched = _fetched_here(sentences)
     if fetched is not None:
         return fetched
-    orders = [_order_of(s.strip().rstrip(".!?").strip()) for s in sentences]
+    orders = [_order_of(_bare(s)) for s in sentences]
     said = [o for o in orders if o]
     if len(said) != 1:
         return None  # nothing to read, or two pieces of two orders: too much to guess
@@ -72,8 +72,7 @@ _REFERS_BACK = re.compile(
 def _fetched_here(sentences: list[str]) -> str | None:
     """Return "bring the orange here" for "Orange. Here. Now.": a thing, and "here"
     said apart, is a thing to bring where the speaker is."""
-    bare = [_AROUND.sub("", s.strip().rstrip(".!?").strip()).strip(" ,") for s in sentences]
-    said = [b for b in bare if b]
+    said = [b for b in map(_bare, sentences) if b]
     if len(said) < 2 or not any(_HERE.fullmatch(b) for b in said):
         return None
     things = [b for b in said if not _HERE.fullmatch(b)]
@@ -82,8 +81,12 @@ def _fetched_here(sentences: list[str]) -> str | None:
     return f"bring {_lower_first(things[0])} here"
 
 
-def _order_of(sentence: str) -> str | None:
-    bare = _AROUND.sub("", sentence).strip(" ,")
+def _bare(sentence: str) -> str:
+    """Return a sentence without its end and the words around an order ("now")."""
+    return _AROUND.sub("", sentence.strip().rstrip(".!?").strip()).strip(" ,")
+
+
+def _order_of(bare: str) -> str | None:
     if not bare or _SAYING.search(bare) or _REFERS_BACK.search(bare):
         return None
     if _HERE.fullmatch(bare):
