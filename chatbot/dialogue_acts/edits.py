@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import replace
 
+from chatbot.dialogue_acts.fragment_words import ANY_QUALITY
 from chatbot.dialogue_acts.fragments import Fragment, Mode, Part, Said
 from chatbot.nlu.rewrite import rename
 from kb.frames import SPEAKER, Action, Attr, Frame, Modifier
@@ -34,7 +35,7 @@ def edited(
     if fragment.mode in (Mode.FIRST, Mode.LAST):
         return _ordered(positive, tuple(frames), snapshot, first=fragment.mode is Mode.FIRST)
     if fragment.mode is Mode.REFINE:
-        return _refined(positive[0], tuple(frames), snapshot)
+        return _refined(positive, tuple(frames), snapshot)
     if fragment.mode is Mode.EACH:  # "just one each": every thing of the task
         each = [_rewritten(f, positive, snapshot) if _fits(f, positive[0]) else f
                 for f in frames]
@@ -78,6 +79,9 @@ def _replaced(
         return frames
     if any(s.whose for s in positive):
         return _whose_part(positive, frames, snapshot)
+    split = _split_off(positive, frames, snapshot)
+    if split is not None:
+        return split
     shares = _shares(positive)
     if len(shares) > 1:
         return _shared_out(shares, frames, snapshot)
@@ -103,6 +107,31 @@ def _whose_part(
             if rewritten is None:
                 return None
             return (*frames[:index], rewritten, *frames[index + 1 :])
+    return None
+
+
+def _split_off(
+    said: Sequence[Said], frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
+) -> tuple[Frame, ...] | None:
+    """Return the task with part of a counted thing told apart ("one of them should be
+    green" after "take two apples to Alex": a green one and one more); None unless a
+    number said of the task's things is fewer than a frame counts."""
+    part = next((s for s in said if s.partitive and s.number), None)
+    if part is None or part.number is None:
+        return None
+    for index in range(len(frames) - 1, -1, -1):
+        frame = frames[index]
+        count = _count(frame) if frame.object is not None else 0
+        if count <= part.number or frame.action is Action.MOVE:
+            continue
+        told = _rewritten(frame, said, snapshot)
+        if told is None:
+            return None
+        assert frame.object is not None
+        kind = _kind(frame.object, snapshot)
+        rest = _object_set(frame, kind, _counted(frame.modifiers_of(frame.object), kind,
+                                                 count - part.number))
+        return (*frames[:index], told, rest, *frames[index + 1 :])
     return None
 
 
@@ -155,18 +184,27 @@ def _ordered(
 
 
 def _refined(
-    said: Said, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
+    said: Sequence[Said], frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot
 ) -> tuple[Frame, ...] | None:
     """Return the task with its thing narrowed to the kind said ("an orange is fine" after
-    "bring me some food"); None when no thing asked for is a wider kind of it."""
-    if said.name is None or said.name not in snapshot.types:
+    "bring me some food"), and told better by the qualities said after it ("an apple, the
+    green kind"); None when no thing asked for is a wider kind of it, or the same kind
+    with qualities said."""
+    thing_said = said[0]
+    if thing_said.name is None or thing_said.name not in snapshot.types:
         return None
     for index in range(len(frames) - 1, -1, -1):
         thing = frames[index].object
-        if thing is None or thing in snapshot.entities or thing == said.name:
+        if thing is None or thing in snapshot.entities:
             continue
-        if thing in snapshot.types and snapshot.types.is_a(said.name, thing):
-            narrowed = _with_thing(frames[index], said, snapshot)
+        same = thing == thing_said.name and len(said) > 1
+        if same or thing in snapshot.types and thing != thing_said.name and (
+            snapshot.types.is_a(thing_said.name, thing)
+        ):
+            narrowed = _rewritten(_with_thing(frames[index], thing_said, snapshot), said[1:],
+                                  snapshot)
+            if narrowed is None:
+                return None
             return (*frames[:index], narrowed, *frames[index + 1 :])
     return None
 
@@ -302,10 +340,12 @@ def _with_place(
 def _with_thing(frame: Frame, said: Said, snapshot: KnowledgeSnapshot) -> Frame:
     assert frame.object is not None and said.name is not None
     modifiers: list[Modifier] = []
-    if said.colour:
+    if said.colour and said.colour != ANY_QUALITY:
         modifiers.append(Modifier(Attr.COLOUR, said.name, said.colour))
-    if said.size:
+    if said.size and said.size != ANY_QUALITY:
         modifiers.append(Modifier(Attr.SIZE, said.name, said.size))
+    if said.owner:
+        modifiers.append(Modifier(Attr.OWNER, said.name, said.owner))
     if said.definite is not None:
         value = "definite" if said.definite else "indefinite"
         modifiers.append(Modifier(Attr.DETERMINER, said.name, value))
@@ -326,13 +366,17 @@ def _counted(modifiers: Sequence[Modifier], kind: str, number: int) -> list[Modi
 
 
 def _qualified(modifiers: Sequence[Modifier], kind: str, said: Said) -> list[Modifier]:
+    """Return the modifiers with the qualities said put in (any colour: none)."""
     replaced = {Attr.COLOUR} if said.colour else set()
     replaced |= {Attr.SIZE} if said.size else set()
+    replaced |= {Attr.OWNER} if said.owner else set()
     kept = [m for m in modifiers if m.attr not in replaced]
-    if said.colour:
+    if said.colour and said.colour != ANY_QUALITY:
         kept.append(Modifier(Attr.COLOUR, kind, said.colour))
-    if said.size:
+    if said.size and said.size != ANY_QUALITY:
         kept.append(Modifier(Attr.SIZE, kind, said.size))
+    if said.owner:
+        kept.append(Modifier(Attr.OWNER, kind, said.owner))
     return kept
 
 

@@ -129,7 +129,14 @@ def _noun_follows(tokens: list[str], index: int, lexicon: Lexicon) -> bool:
 
 _FUNCTION_WORDS = frozenset({"to", "for", "on", "in", "into", "onto", "at", "from", "and", "or",
                              "too", "also", "as", "please", "pls", "plz", "then", "more", "with",
-                             "here", "there", "now", "each", "is", "are", "by", "near", "but"})
+                             "here", "there", "now", "each", "is", "are", "by", "near", "but",
+                             # a clause after "one" ("the red one since you're there",
+                             # "one if you can"): no noun of the one
+                             "since", "because", "cos", "if", "so", "while", "when", "before",
+                             "after", "though", "that", "which", "who", "you", "i", "we", "he",
+                             "she", "it", "they", "thanks", "thank", "will", "would", "should",
+                             "could", "can", "maybe", "perhaps", "instead", "again", "first",
+                             "later", "only", "just", "either", "not"})
 
 
 def _is_unknown_noun(word: str) -> bool:

@@ -76,6 +76,23 @@ NEGATIONS = frozenset({"not", "n't", "nope"})
 PREPOSITIONS = frozenset({"for", "to", "from", "on", "in", "into", "onto", "at", "with"})
 ARTICLES = {"the": True, "this": True, "that": True, "a": False, "an": False}
 ONE = frozenset({"one", "ones"})
+KIND_WORDS = frozenset({"kind", "sort", "type", "variety"})
+"""Words that stand for the thing after a quality, as "one" does: "the green kind"."""
+ANY_WORDS = frozenset({"any", "whatever", "whichever"})
+QUALITY_NAMES = frozenset({"colour", "color", "size"})
+ANY_QUALITY = "any"
+"""The colour or size of "any colour": the quality the task had is dropped."""
+OF_THEM = frozenset({"them", "those", "these"})
+"""What follows "one of" when the number is a part of the task's things."""
+HEDGES: tuple[tuple[str, ...], ...] = (
+    ("i", "think"), ("i", "guess"), ("i", "suppose"), ("i", "reckon"), ("i", "'d", "say"),
+    ("i", "would", "say"), ("maybe",), ("perhaps",), ("probably",), ("possibly",),
+)
+"""Words of doubt that leave what a fragment names as it is: "an orange I think"."""
+PRAISE = frozenset({"great", "perfect", "lovely", "nice", "good", "ideal", "brilliant",
+                    "awesome", "grand", "super", "wonderful", "best"})
+"""Words of how welcome a thing is ("a beer would be great"), read before the sizes
+("great" is big in "a great big bowl", never in a fragment's praise)."""
 PEOPLE_PRONOUNS = frozenset({"him", "her", "he", "she"})
 SPEAKER_WORDS = frozenset({"me", "myself", "i", "us"})
 WANTING = frozenset({"wants", "want", "wanted", "needs", "need", "would", "like", "likes",

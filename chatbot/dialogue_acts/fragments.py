@@ -14,14 +14,21 @@ from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
 from chatbot.dialogue_acts.fragment_phrases import is_furniture, named_with_one, same_place_at
+from chatbot.dialogue_acts.fragment_text import fragment_words
 from chatbot.dialogue_acts.fragment_words import (
+    ANY_QUALITY,
+    ANY_WORDS,
     ARTICLES,
     FILLERS,
+    KIND_WORDS,
     MARKERS,
     NEGATIONS,
+    OF_THEM,
     ONE,
     PEOPLE_PRONOUNS,
+    PRAISE,
     PREPOSITIONS,
+    QUALITY_NAMES,
     SPEAKER_WORDS,
     STARTS,
     USING,
@@ -32,8 +39,6 @@ from chatbot.dialogue_acts.fragment_words import (
 from chatbot.nlu.answers import longest_at, words_of
 from chatbot.nlu.coref import Discourse, Role
 from chatbot.nlu.mentions import Mention, MentionKind
-from chatbot.nlu.spelling import MIN_LENGTH, slips_between
-from chatbot.nlu.wordtests import is_attribute_text
 from kb.frames import SPEAKER
 from kb.lexicon import Lexicon, colour_of, number_value, size_of, verb_action
 from kb.lexicon_words import CONTAINER_WORDS
@@ -72,6 +77,10 @@ class Said:
     whose: bool = False
     """A person said as whose part of the task it is ("make *James's* a coke", "make
     *mine* a beer"): it picks the frame, and is no new recipient."""
+    owner: str | None = None
+    """Whose the thing is: "his own cup", "her own one"."""
+    partitive: bool = False
+    """A number said of the task's things: "one of them should be green"."""
 
 
 @dataclass(frozen=True)
@@ -104,19 +113,24 @@ class _Reading:
     colour: str | None = None
     size: str | None = None
     number: int | None = None
+    owner: str | None = None
+    partitive: bool = False
 
     def add(self, said: Said) -> None:
         self.said.append(said)
         self.negate, self.preposition, self.article = False, None, None
-        self.colour = self.size = self.number = None
+        self.colour = self.size = self.number = self.owner = None
+        self.partitive = False
 
     def flush(self) -> None:
         """Say the adjectives and the number read so far as their own part."""
-        if self.colour or self.size:
+        if self.colour or self.size or self.owner:
             self.add(Said(Part.QUALITY, None, self.number, self.colour, self.size,
-                          self.article, self.negate))
+                          self.article, self.negate, owner=self.owner,
+                          partitive=self.partitive))
         elif self.number is not None:
-            self.add(Said(Part.NUMBER, number=self.number, negated=self.negate))
+            self.add(Said(Part.NUMBER, number=self.number, negated=self.negate,
+                          partitive=self.partitive))
 
 
 def read_fragment(
@@ -126,7 +140,7 @@ def read_fragment(
 
     ``correcting``: a lead-in ("no wait", "sorry") said it corrects the task.
     """
-    words = _mended(words_of(text), lexicon)
+    words = fragment_words(text, lexicon)
     if _says_where(words):
         return None  # "Mary is in the kitchen too" is a statement, not more of the task
     reading = _Reading(lexicon, discourse)
@@ -158,31 +172,11 @@ def _says_where(words: list[str]) -> bool:
     )
 
 
-def _mended(words: list[str], lexicon: Lexicon) -> list[str]:
-    """Return the words with a slip in a word of a known phrase mended ("the dinning
-    table"): only a word no rule here knows, one slip from exactly one phrase word."""
-    vocabulary = {w for phrase in (*lexicon.type_words, *lexicon.entity_words)
-                  for w in phrase.split()}
-    known = (vocabulary | FILLERS | WANTING | NEGATIONS | PREPOSITIONS | set(ARTICLES)
-             | {w for marker in MARKERS for w in marker})
-    out = []
-    for word in words:
-        if len(word) < MIN_LENGTH or word in known or not word.isalpha() or _is_word(word):
-            out.append(word)
-            continue
-        near = [w for w in vocabulary if slips_between(word, w, 1) <= 1]
-        out.append(near[0] if len(near) == 1 else word)
-    return out
-
-
-def _is_word(word: str) -> bool:
-    """Return True for a colour, a size, a number or a verb: no slip to mend."""
-    return is_attribute_text(word) or verb_action(word) is not None
-
-
 def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     """Read the words at ``index``; return how many were used, None if they fit nothing."""
     word = words[index]
+    if word in PRAISE:
+        return 1  # "a beer would be great": how welcome it is, no size
     if index == 0 and word in STARTS:
         reading.modes.add(STARTS[word])
         return 1
@@ -210,6 +204,21 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         return 1
     if word in ONE:
         return _read_one(words, index, reading)
+    if word in KIND_WORDS and (reading.colour or reading.size or reading.owner or (
+        index > 0 and words[index - 1] in ARTICLES
+    )):
+        reading.flush()  # "the green kind": the green one
+        return 1
+    if word in ANY_WORDS and words[index + 1 : index + 2] and words[index + 1] in QUALITY_NAMES:
+        reading.colour = ANY_QUALITY if words[index + 1] in ("colour", "color") else None
+        reading.size = ANY_QUALITY if words[index + 1] == "size" else None
+        reading.flush()  # "any colour": whichever one
+        return 2
+    if reading.number is not None and word == "of" and words[index + 1 : index + 2] and (
+        words[index + 1] in OF_THEM
+    ):
+        reading.partitive = True  # "one of them": part of the things the task has
+        return 2
     if (colour_of(word) or size_of(word)) and _names_a_thing(words, index, reading):
         sense = reading.lexicon.sense(word)
         assert sense is not None
@@ -231,6 +240,9 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         reading.modes.add(Mode.REPLACE)  # "make James's a coke": his, a coke instead
         return 1
     whose = _whose(word, reading)
+    if whose is not None and words[index + 1 : index + 2] == ["own"]:
+        reading.owner = whose  # "his own cup": whose the thing is, not who it is for
+        return 2
     if whose is not None and (index + 1 == len(words) or words[index + 1] in ARTICLES):
         reading.flush()
         reading.add(Said(Part.PERSON, whose, negated=reading.negate, whose=True))
@@ -333,7 +345,7 @@ def _read_phrase(name: str, top: str, reading: _Reading) -> None:
         reading.add(Said(Part.PLACE, name, negated=reading.negate, source=source))
     else:
         reading.add(Said(Part.THING, name, reading.number, reading.colour, reading.size,
-                         reading.article, reading.negate))
+                         reading.article, reading.negate, owner=reading.owner))
 
 
 def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:
@@ -359,6 +371,8 @@ def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | Non
             return order
     if Mode.EACH in modes and all(s.part in (Part.NUMBER, Part.QUALITY) for s in said):
         return Mode.EACH
+    if any(s.partitive for s in said):
+        return Mode.REPLACE  # "and two of them": the task's things, counted again
     if Mode.REPLACE in modes or any(s.negated for s in said):
         return Mode.REPLACE
     if Mode.ADD in modes:
@@ -370,8 +384,11 @@ def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | Non
     if correcting or all(s.part in (Part.NUMBER, Part.QUALITY) for s in said):
         # "no wait, Mary", "the blue one", "three": the task, told better
         return Mode.REPLACE
-    if len(said) == 1 and said[0].part is Part.THING:
-        return Mode.REFINE
+    things = [s for s in said if s.part is Part.THING]
+    if len(things) == 1 and said[0] is things[0] and all(
+        s.part is Part.QUALITY and s.number is None for s in said[1:]
+    ):
+        return Mode.REFINE  # "an apple, the green kind": the kind asked for, told better
     return None
 
 
@@ -393,7 +410,7 @@ def with_qualities_joined(fragment: Fragment) -> Fragment:
         if (said.part is Part.QUALITY and last is not None and last.part is Part.THING
                 and not said.negated):
             out[-1] = replace(last, colour=said.colour or last.colour,
-                              size=said.size or last.size)
+                              size=said.size or last.size, owner=said.owner or last.owner)
             continue
         out.append(said)
     return Fragment(fragment.mode, tuple(out))
