@@ -463,11 +463,27 @@ class _GoalBuilder:
         open_key = self.refinable.get(word)
         if open_key is not None and not self._another_of_its_kind(frame, open_key):
             return open_key, False
+        into_room = self._taken_to_the_room_of(frame, word)
+        if into_room is not None:
+            return into_room, False
         key, n = word, 1
         while key in self.wanted:
             n += 1
             key = f"{word}_{n}"
         return key, True
+
+    def _taken_to_the_room_of(self, frame: Frame, word: str) -> str | None:
+        """Return the key of a thing just taken to a room that this frame puts on
+        furniture of that room ("take it to the guest room and put it on the bed
+        there": on the guest bed, which is in the guest room); None otherwise."""
+        key = self.delivered.get(word)
+        if frame.action is not Action.PUT or frame.goal is None or key is None:
+            return None
+        condition = self.conditions.get(key)
+        if condition is None or condition.pred is not Pred.IN_ROOM:
+            return None
+        place = self.resolve(frame.goal)
+        return key if self.view.room_of(place) == condition.target else None
 
     def _another_of_its_kind(self, frame: Frame, key: str) -> bool:
         """Return True for a get or find of a thing told apart from the open one by a

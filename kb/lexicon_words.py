@@ -155,6 +155,15 @@ CONTAINER_WORDS = frozenset(
 QUANTITY_WORDS: Mapping[str, int | None] = MappingProxyType(
     {"couple": 2, "pair": 2, "dozen": 12, "few": None, "lot": None, "bunch": None}
 )
+# Things that come as a pair and are one thing so: "a pair of socks" is one, "a pair of
+# apples" two (lemmas as the parser gives them, singular and plural).
+PAIRED_THINGS = frozenset(
+    {"sock", "socks", "shoe", "shoes", "glove", "gloves", "boot", "boots", "slipper",
+     "slippers", "glasses", "spectacles", "sunglasses", "scissors", "trousers", "jeans",
+     "pants", "shorts", "tights", "pyjamas", "headphones", "earphones", "earring", "earrings",
+     "chopsticks", "tongs", "pliers", "binoculars", "sandal", "sandals", "trainer",
+     "trainers", "sneaker", "sneakers", "mitten", "mittens"}
+)
 
 # verb lemma -> primitive; (verb, particle) pairs override the plain verb.
 VERBS: Mapping[str, Action] = MappingProxyType(

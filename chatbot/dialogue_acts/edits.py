@@ -30,6 +30,10 @@ def edited(
     if fragment.mode is Mode.SWAP:
         return _swapped(frames)
     positive = fragment.positive
+    if not positive and fragment.negated and not any(
+        _holds(f, s, snapshot) for f in frames for s in fragment.negated
+    ):
+        return tuple(frames)  # "not a coke though" of a drink: the task as it stands
     if not positive:
         return None
     if fragment.mode in (Mode.FIRST, Mode.LAST):
@@ -73,8 +77,17 @@ def _replaced(
             continue
         instead = next((s for s in positive if s.part is Part.PERSON), None)
         if instead is not None and instead.name is not None and _names(frames, taken.name):
-            frames = rename(frames, taken.name, instead.name)
-            positive.remove(instead)
+            things = [s for s in positive if s.part is Part.THING]
+            # "and the pepsi's for Alex, not Mary": only the pepsi goes to Alex
+            if things and any(not all(_holds(f, t, snapshot) for t in things) for f in frames):
+                frames = tuple(
+                    rename((f,), taken.name, instead.name)[0]
+                    if all(_holds(f, t, snapshot) for t in things) else f
+                    for f in frames)
+                positive = [s for s in positive if s is not instead and s not in things]
+            else:
+                frames = rename(frames, taken.name, instead.name)
+                positive.remove(instead)
     if not positive:
         return frames
     if any(s.whose for s in positive):
@@ -102,7 +115,7 @@ def _whose_part(
     whose = [s for s in said if s.whose]
     rest = [s for s in said if not s.whose]
     for index in range(len(frames) - 1, -1, -1):
-        if rest and all(frames[index].goal == s.name for s in whose):
+        if rest and all(_same_person(frames[index].goal, s.name, snapshot) for s in whose):
             rewritten = _rewritten(frames[index], rest, snapshot)
             if rewritten is None:
                 return None
@@ -133,6 +146,12 @@ def _split_off(
                                                  count - part.number))
         return (*frames[:index], told, rest, *frames[index + 1 :])
     return None
+
+
+def _same_person(one: str | None, other: str | None, snapshot: KnowledgeSnapshot) -> bool:
+    """Return True for the same person, "me" and the speaker's own name alike."""
+    names = {one, other}
+    return one == other or names == {SPEAKER, snapshot.speaker}
 
 
 def _shares(said: Sequence[Said]) -> list[list[Said]]:
@@ -297,6 +316,8 @@ def _with(frame: Frame, said: Said, snapshot: KnowledgeSnapshot) -> Frame | None
         modifiers = _qualified(modifiers, kind, said)
         if said.number is not None:  # "two big ones": the number said with the quality
             modifiers = _counted(modifiers, kind, said.number)
+        elif said.singular and _count(frame) > 1:  # "just the red one" of two books
+            modifiers = _counted(modifiers, kind, 1)
     return _object_set(frame, kind, modifiers)
 
 

@@ -13,6 +13,7 @@ from chatbot.dialogue_acts.fragment_words import (
     WANTING,
 )
 from chatbot.nlu.answers import words_of
+from chatbot.nlu.asides import is_aside
 from chatbot.nlu.spelling import MIN_LENGTH, slips_between
 from chatbot.nlu.wordtests import is_attribute_text
 from kb.lexicon import Lexicon, verb_action
@@ -20,7 +21,18 @@ from kb.lexicon import Lexicon, verb_action
 
 def fragment_words(text: str, lexicon: Lexicon) -> list[str]:
     """Return the lower-case words of a fragment, ready to be read one by one."""
-    return _split_contractions(_mended(_without_hedges(words_of(text)), lexicon), lexicon)
+    said = _without_reasons(text)
+    return _split_contractions(_mended(_without_hedges(words_of(said)), lexicon), lexicon)
+
+
+def _without_reasons(text: str) -> str:
+    """Return the text without the reasons said after its first piece ("not a coke
+    though, I've had three today", "not the green, that's Mary's")."""
+    first, *rest = text.split(",")
+    # "..., not Mary" takes something back: it is part of the fragment
+    kept = [piece for piece in rest
+            if not is_aside(piece) or piece.split()[:1] in (["not"], ["no"])]
+    return ",".join([first, *kept])
 
 
 def _without_hedges(words: list[str]) -> list[str]:
@@ -44,11 +56,14 @@ def _split_contractions(words: list[str], lexicon: Lexicon) -> list[str]:
     out: list[str] = []
     for word in words:
         sense = lexicon.sense(word[:-2]) if word.endswith("'s") else None
-        if sense is not None and sense.top not in ("human",):
-            out.extend((word[:-2], "is"))
+        if sense is not None and sense.top not in ("human",) or word[:-2] in _OWN_WORDS:
+            out.extend((word[:-2], "is"))  # "water's fine", "mine's a green one"
         else:
             out.append(word)
     return out
+
+
+_OWN_WORDS = frozenset({"mine", "yours", "hers", "his", "theirs", "ours"})
 
 
 def _mended(words: list[str], lexicon: Lexicon) -> list[str]:

@@ -43,6 +43,8 @@ MARKERS: dict[tuple[str, ...], Mode] = {
     ("instead",): Mode.REPLACE,
     ("rather",): Mode.REPLACE,
     ("i", "meant"): Mode.REPLACE,
+    ("i", "said"): Mode.REPLACE,
+    ("i", "told", "you"): Mode.REPLACE,
     ("i", "mean"): Mode.REPLACE,
     ("meant",): Mode.REPLACE,
     ("make", "it"): Mode.REPLACE,
@@ -103,4 +105,4 @@ FILLERS = frozenset({"please", "pls", "plz", "oh", "ok", "okay", "so", "just", "
                      "yeah", "hmm", "um", "wait", "again", "then", "of", "one", "ones",
                      "quick", "while", "you're", "at", "as", "all", "ah", "now", "way",
                      "round", "around", "same", "thing", "be", "fine", "will", "do", "for",
-                     "and", "but", "or", "some"})
+                     "and", "but", "or", "some", "though", "anyway", "listen"})

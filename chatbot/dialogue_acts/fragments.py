@@ -81,6 +81,8 @@ class Said:
     """Whose the thing is: "his own cup", "her own one"."""
     partitive: bool = False
     """A number said of the task's things: "one of them should be green"."""
+    singular: bool = False
+    """A quality said of "one", not "ones": "just the red one" of two books is one."""
 
 
 @dataclass(frozen=True)
@@ -115,19 +117,22 @@ class _Reading:
     number: int | None = None
     owner: str | None = None
     partitive: bool = False
+    singular: bool = False
+    opening: Mode | None = None
+    """What the word opening the fragment does ("and ..."), unless it says an order."""
 
     def add(self, said: Said) -> None:
         self.said.append(said)
         self.negate, self.preposition, self.article = False, None, None
         self.colour = self.size = self.number = self.owner = None
-        self.partitive = False
+        self.partitive = self.singular = False
 
     def flush(self) -> None:
         """Say the adjectives and the number read so far as their own part."""
         if self.colour or self.size or self.owner:
             self.add(Said(Part.QUALITY, None, self.number, self.colour, self.size,
                           self.article, self.negate, owner=self.owner,
-                          partitive=self.partitive))
+                          partitive=self.partitive, singular=self.singular))
         elif self.number is not None:
             self.add(Said(Part.NUMBER, number=self.number, negated=self.negate,
                           partitive=self.partitive))
@@ -156,7 +161,14 @@ def read_fragment(
         return Fragment(Mode.SWAP, tuple(said))
     if not said:
         return None
-    mode = _mode_of(reading.modes, said, correcting)
+    mode = _mode_of(reading.modes, said, correcting, reading.opening)
+    people = [s for s in said if s.part is Part.PERSON and not s.negated]
+    if mode is None and len(people) == 1 and all(
+        s.part in (Part.QUALITY, Part.NUMBER) for s in said if s is not people[0]
+    ) and len(said) > 1:
+        # "the big ones for her": her part of the task, told better
+        said = [replace(s, whose=True) if s is people[0] else s for s in said]
+        mode = Mode.REPLACE
     if mode is Mode.ADD and all(s.part is Part.QUALITY and s.number is None for s in said) and (
         not adds_to_task(text)
     ):
@@ -178,7 +190,7 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     if word in PRAISE:
         return 1  # "a beer would be great": how welcome it is, no size
     if index == 0 and word in STARTS:
-        reading.modes.add(STARTS[word])
+        reading.opening = STARTS[word]  # weighed after "first" and "last" (_mode_of)
         return 1
     if word == "then" and index == len(words) - 1 and index > 0:
         reading.modes.add(Mode.REPLACE)  # "on the guest bed then": in that case, this
@@ -243,7 +255,9 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
     if whose is not None and words[index + 1 : index + 2] == ["own"]:
         reading.owner = whose  # "his own cup": whose the thing is, not who it is for
         return 2
-    if whose is not None and (index + 1 == len(words) or words[index + 1] in ARTICLES):
+    after = words[index + 2 : index + 3] if words[index + 1 : index + 2] == ["is"] else (
+        words[index + 1 : index + 2])
+    if whose is not None and (not after or after[0] in ARTICLES):  # "mine('s) a green one"
         reading.flush()
         reading.add(Said(Part.PERSON, whose, negated=reading.negate, whose=True))
         return 1
@@ -269,9 +283,21 @@ def _read_at(words: list[str], index: int, reading: _Reading) -> int | None:
         _read_phrase(named.name, named.top, reading)
         reading.modes.add(Mode.REPLACE)
         return 2
+    if verb_action(word) is not None and index == _first_word(words) and (
+        {"first", "last"} & set(words[index + 1 :])
+    ):
+        return 1  # "and bring the water first": which part of the task comes first
     if verb_action(word) is not None:
         return None  # a verb of its own: a command, not a fragment
     return None
+
+
+def _first_word(words: list[str]) -> int:
+    """Return where the words begin after the words that open a line ("and", "oh")."""
+    index = 0
+    while index < len(words) and (words[index] in STARTS or words[index] in FILLERS):
+        index += 1
+    return index
 
 
 _OWN_PRONOUNS = {"mine": "i", "hers": "she", "his": "he", "theirs": "they"}
@@ -312,6 +338,7 @@ def _read_one(words: list[str], index: int, reading: _Reading) -> int:
     """ "the blue one" is a quality of the last thing; "one, not two" a number."""
     before = words[index - 1] if index > 0 else ""
     if reading.colour or reading.size or before in ARTICLES or before in ("other", "another"):
+        reading.singular = words[index] == "one" and bool(reading.colour or reading.size)
         reading.flush()
     elif reading.number is None:
         reading.number = 1
@@ -365,10 +392,13 @@ def _without_stray_ones(said: list[Said], words: list[str]) -> list[Said]:
 _ONE_IN_DOUBT = frozenset({"is", "'s", "are", "any", "have", "has", "got", "find", "see"})
 
 
-def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | None:
+def _mode_of(
+    modes: set[Mode], said: list[Said], correcting: bool, opening: Mode | None = None
+) -> Mode | None:
     for order in (Mode.FIRST, Mode.LAST):
         if order in modes and not modes - {order} and not any(s.negated for s in said):
-            return order
+            return order  # "and bring the water first": which part comes first
+    modes = modes | ({opening} if opening is not None else set())
     if Mode.EACH in modes and all(s.part in (Part.NUMBER, Part.QUALITY) for s in said):
         return Mode.EACH
     if any(s.partitive for s in said):
@@ -386,7 +416,7 @@ def _mode_of(modes: set[Mode], said: list[Said], correcting: bool) -> Mode | Non
         return Mode.REPLACE
     things = [s for s in said if s.part is Part.THING]
     if len(things) == 1 and said[0] is things[0] and all(
-        s.part is Part.QUALITY and s.number is None for s in said[1:]
+        s.part is Part.QUALITY and s.number in (None, 1) for s in said[1:]
     ):
         return Mode.REFINE  # "an apple, the green kind": the kind asked for, told better
     return None

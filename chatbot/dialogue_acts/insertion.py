@@ -152,9 +152,22 @@ def swapped_in(task: Sequence[Frame], new: Sequence[Frame]) -> tuple[Frame, ...]
     for frame in new:
         index = next((i for i, old in enumerate(out) if _same_thing(old, frame)), None)
         if index is None:
+            index = _only_part_for(out, frame)
+        if index is None:
             return None
         out[index] = replace(frame, then=out[index].then)
     return tuple(out)
+
+
+def _only_part_for(task: Sequence[Frame], new: Frame) -> int | None:
+    """Return the one part of the task that brings a thing to whom the new frame does
+    ("bring her an orange instead" of "... then bring Mary an apple, then ..."); None
+    where no part, or several, do."""
+    if new.object is None or new.goal is None:
+        return None
+    parts = [i for i, old in enumerate(task)
+             if old.object is not None and old.goal == new.goal and old.action == new.action]
+    return parts[0] if len(parts) == 1 else None
 
 
 def _same_thing(old: Frame, new: Frame) -> bool:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from chatbot.dialogue_acts.small_talk import Chat, small_talk
 from chatbot.nlu.answers import words_of
+from chatbot.nlu.asides import is_aside
 from kb.lexicon import verb_action
 
 _STOPPING = ("stop", "halt", "drop that", "drop it", "forget that", "scrap that",
@@ -32,6 +33,8 @@ a command, "wait, the red one" a correction)."""
 _CORRECTING = frozenset({"no", "wait", "sorry", "sry", "oops"})
 """Words of a lead-in that make what follows a correction ("no wait, only two")."""
 _SEPARATOR = r"\s*(?:[,.!;:\u2014-]+\s*|\s+)"
+_DO_IT = frozenset({"do it", "do it anyway", "do it after all", "do it then", "please do",
+                    "yes do it", "do it please", "please do it"})
 _RESUME = frozenset({"carry on", "continue", "go on", "resume", "keep going", "go ahead",
                      "you can continue", "please continue", "carry on please",
                      "continue please", "go on then", "ok carry on", "ok continue",
@@ -110,10 +113,17 @@ def small_talk_first(text: str) -> tuple[Chat, str] | None:
 
 def is_resume(text: str) -> bool:
     """Return True for "carry on", "ok continue": the stopped task goes on."""
-    words = words_of(text)
+    pieces = text.split(",")
+    while len(pieces) > 1 and is_aside(pieces[-1]):
+        pieces = pieces[:-1]  # "do take it, Mary wants to watch telly": why, not what
+    words = words_of(",".join(pieces))
     while words and (words[0] in _BEFORE_RESUMING or words[:2] in _BEFORE_RESUMING_PAIRS):
         words = words[2:] if words[:2] in _BEFORE_RESUMING_PAIRS else words[1:]
-    return " ".join(words) in _RESUME
+    if words[:1] == ["do"] and words[-1:] in (["it"], ["them"]) and len(words) <= 3 and all(
+        verb_action(w) is not None for w in words[1:-1]
+    ):
+        return True  # "do it after all", "do take it": the task called off, wanted again
+    return " ".join(words) in _RESUME or " ".join(words) in _DO_IT
 
 
 # said before "carry on": "sorry, false alarm, carry on", "my bad, you can continue"

@@ -17,14 +17,22 @@ from __future__ import annotations
 
 import re
 
+from kb.lexicon import verb_action
+
 # a piece begins after the end of a sentence, a comma, a semicolon or a dash
 _PIECE_BREAK = re.compile(
     r"(?<=[.!?])\s+|\s*[,;]\s*|\s+[-\u2013\u2014]+\s+"
-    r"|\s+(?=(?:but|because|cos|coz|cause|since)\s)", re.IGNORECASE)
+    r"|\s+(?=(?:but|because|cos|coz|cause|since|so)\s)"
+    # a wish said after a comment with no comma: "my hands are sticky i need a towel"
+    r"|\s+(?=(?:i|we)\s+(?:need|want|would\s+like|'d\s+like)\s)"
+    # where the speaker is, said inside the command: "fetch me the remote im on the sofa"
+    r"|\s+(?=(?:i'm|im|i\s+am)\s+(?:on|in|at|by|near|sitting|standing|lying|up|down)\b)",
+    re.IGNORECASE)
 
 _REASON_LEADS = ("because", "cause", "'cause", "cos", "coz", "since", "as", "if", "sorry",
                  "apologies")
 _JOINERS = ("and", "but", "so", "though", "although", "coz")
+_INTERJECTIONS = ("no", "wait", "oh", "oops", "hmm", "erm", "um", "ah", "well", "...")
 _PERSONAL_SUBJECTS = frozenset({
     "i", "i'm", "im", "i've", "ive", "i'd", "i'll", "we", "we're", "we've", "we'd",
     "he", "he's", "he'd", "she", "she's", "she'd", "it", "it's", "its", "they",
@@ -46,11 +54,55 @@ _REQUEST = re.compile(
 
 def without_asides(text: str) -> str | None:
     """Return the text without its asides, None where it has none (or is all asides)."""
+    apart = asides_apart(text)
+    return apart[0] if apart is not None else None
+
+
+def asides_apart(text: str) -> tuple[str, tuple[str, ...]] | None:
+    """Return the text without its asides and the asides; None where it has none (or is
+    all asides)."""
     pieces = [p for p in _PIECE_BREAK.split(text.strip()) if p]
     kept = [p for p in pieces if not is_aside(p)]
     if len(kept) == len(pieces) or not kept:
         return None
-    return ", ".join(p.rstrip(".!?") for p in kept)
+    asides = tuple(p for p in pieces if p not in kept)
+    return ", ".join(p.rstrip(".!?") for p in kept), asides
+
+
+# a question put to the robot before what it is asked to do: "do you know where the
+# remote is? bring it", "any cokes in the fridge? bring me one", "are you busy?"
+_QUESTION_OPENERS = frozenset({
+    "do", "does", "did", "have", "has", "had", "are", "is", "was", "were", "can", "could",
+    "would", "will", "any", "where", "what", "who", "whose", "which", "how", "when", "why",
+    "got", "know", "seen", "anything", "anyone",
+})
+_WH_QUESTION = re.compile(
+    r"^(?:where|what|who|whose|which|how|when|why)\s+(?:is|are|was|were|did|does|do|has|have|"
+    r"had|'s)\b")
+
+
+def _asks_the_robot(words: list[str], ends_with_question_mark: bool) -> bool:
+    """Return True for a question put to the robot that asks for no task ("can you
+    reach the counter?", "have you got a free hand?"; "can you bring me a coke?" is a
+    request, read as one)."""
+    if not words or words[0] not in _QUESTION_OPENERS:
+        return False
+    if not ends_with_question_mark and not _WH_QUESTION.match(" ".join(words)):
+        return False
+    if "you" in words:  # the verb said of the robot: "can you *bring* ...", "have you *got*"
+        after = [w for w in words[words.index("you") + 1 :] if w not in _ADVERBS]
+        verbs = after[:1]
+    else:
+        verbs = words[1:]
+    return not any(verb_action(w) is not None and w not in _NO_TASK_VERBS for w in verbs)
+
+
+_ADVERBS = frozenset({"please", "pls", "just", "quickly", "maybe", "possibly", "also",
+                      "still", "now", "kindly"})
+_NO_TASK_VERBS = frozenset({"have", "got", "seen", "see", "know", "is", "are", "be", "go",
+                            "went", "gone", "put", "left", "keep", "kept", "leave"})
+"""Verbs of a question that ask about the house, not for a task: "have you seen my
+glasses?", "where did the scissors go?", "where did I put my keys?"."""
 
 
 # where someone or something is, said beside the command, is a hint to keep ("find James,
@@ -68,11 +120,19 @@ _CHOICE_LEFT_OPEN = re.compile(
 def is_aside(piece: str) -> bool:
     """Return True for a piece said about someone or something, not to the robot."""
     words = piece.lower().rstrip(".!?").split()
-    while words and words[0] in _JOINERS:
+    while words and (words[0] in _JOINERS or words[0] in _INTERJECTIONS):
         words = words[1:]
     if not words:
-        return False
+        return len(piece.split()) > 0  # "no wait": words of no task at all
+    while len(words) > 1 and words[0] in _TIMES:
+        words = words[1:]  # "tonight we have guests": the time says nothing of the task
     said = " ".join(words)
+    if _asks_the_robot(words, piece.rstrip().endswith("?")):
+        return True
+    if said.startswith(_NOT_NEEDED) or words[0] == "not" and not any(
+        verb_action(w) is not None for w in words
+    ):
+        return True  # "no need to come back", "not the sofa": what not to do
     if _REQUEST.match(said) or _WHERE.search(said):
         return False
     if words[0] in _REASON_LEADS or _CHOICE_LEFT_OPEN.match(said):
@@ -81,4 +141,11 @@ def is_aside(piece: str) -> bool:
         return len(words) > 1
     if words[0] in _POSSESSIVES and len(words) > 2:
         return bool(_SAYS.match(" ".join(words[1:])))
-    return False
+    # "people are coming round", "James has a meeting": someone said with their verb
+    return len(words) > 2 and verb_action(words[0]) is None and bool(_SAYS.match(said))
+
+
+_TIMES = frozenset({"tonight", "today", "tomorrow", "later", "soon", "now", "yesterday",
+                    "earlier", "anyway", "well", "oh", "also"})
+_NOT_NEEDED = ("no need", "don't bother", "dont bother", "you don't need to",
+               "you dont need to", "don't worry about", "dont worry about")

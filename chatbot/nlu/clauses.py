@@ -79,6 +79,8 @@ CLAUSE_RELATIONS = frozenset(
 )
 # Requests with no action verb: "I need a coke", "can I have the remote".
 REQUEST_VERBS = frozenset({"want", "need", "like", "love", "wish", "have", "prefer"})
+_ORDER_ONLY = frozenset({"first", "firstly", "last", "lastly", "afterwards", "later", "next"})
+"""Words of order the models take for a noun or an adjective hung on the verb."""
 PLACE_ADVERBS = frozenset({"here", "there", "back", "home", "inside", "upstairs", "downstairs"})
 _ARGUMENT_RELATIONS = frozenset(
     {"obj", "iobj", "obl", "nmod", "dep", "appos", "xcomp", "nsubj", "ccomp", "advcl",
@@ -345,6 +347,8 @@ def _argument(
     relative = is_relative_place(sentence, word)
     if relation in ("ccomp", "advcl", "parataxis", "acl") and not relative and case is None:
         return None
+    if case is None and word.text.lower() in _ORDER_ONLY and not sentence.children(word.id):
+        return None  # "go to the guest room first and then ...": when, not what
     if word.lemma.lower() in RELATIONAL_NOUNS:
         inner = of_nominal(sentence, word)
         if inner is not None:

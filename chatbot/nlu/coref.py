@@ -63,7 +63,12 @@ class Discourse:
     def resolve(self, pronoun: Mention, role: Role) -> Mention | None:
         """Return the pronoun bound to its closest fitting antecedent, or None if none fits."""
         word = (pronoun.text or "").lower()
-        for candidate in reversed(self.mentions):
+        candidates = list(reversed(self.mentions))
+        if role is Role.PLACE and word in _THING:
+            # "get me an orange from it": a piece of furniture or a room before a thing,
+            # which is a place only where no place was said
+            candidates.sort(key=lambda m: m.top not in ("furniture", "room"))
+        for candidate in candidates:
             if _fits(word, role, candidate):
                 name = _name_for(word, candidate)
                 bound = pronoun.resolved(name, candidate.top, candidate.gender)

@@ -22,9 +22,9 @@ from dataclasses import dataclass, replace
 from chatbot.nlu.clauses import Clause, clauses_of, lemma_of, unknown_predicates
 from chatbot.nlu.conflicts import contradiction, joined_places, moved_twice, two_goals
 from chatbot.nlu.coordination import is_personal, joined_people, with_loose_conjuncts
-from chatbot.nlu.coref import Discourse, bind_slots
+from chatbot.nlu.coref import Discourse, Role, bind_slots
 from chatbot.nlu.drafts import Draft, expand, things_of
-from chatbot.nlu.mentions import MentionKind
+from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.parse import Parse
 from chatbot.nlu.places import Argument, goes_with_someone
 from chatbot.nlu.sequence import order_between, said_after
@@ -97,7 +97,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             problems.append(Problem(ProblemKind.UNSUPPORTED_VERB, lemma_of(verb), detail=verb.text))
         found = clauses_of(sentence, index, lexicon)
         verbless = verbless_clause(sentence, index, lexicon)
-        if found and verbless is not None and verbless.request:
+        if found and verbless is not None and verbless.request and all(c.negated for c in found):
+            found = (*found, verbless)  # "don't bring me an apple, I want an orange"
+        elif found and verbless is not None and verbless.request:
             wishes.append(verbless)  # "I want an apple, bring me one"
         clauses.extend(found if found or verbless is None else (verbless,))
     if any(not c.need for c in clauses):
@@ -105,7 +107,7 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
         clauses = [c for c in clauses if not c.need]
     clauses, wishes = _wishes_taken_up(clauses, wishes)
     wished = tuple(
-        SlotMentions(object=a.mention)
+        SlotMentions(object=_owner_bound(a.mention, wish, discourse))
         for wish in wishes for a in wish.arguments if a.relation == "obj" and a.case is None
     )
     for slots in wished:
@@ -220,6 +222,22 @@ def _either_place(draft: Draft, parse: Parse, index: int) -> Problem | None:
         return None
     places = " or ".join(f"to the {m.text}" for m in (goal.mention, *goal.conjuncts))
     return Problem(ProblemKind.TWO_GOALS, "", index, "route", places)
+
+
+def _owner_bound(thing: Mention, wish: Clause, discourse: Discourse) -> Mention:
+    """Return the wished-for thing with its owner pronoun bound ("Alex wants *his* cup,
+    bring it to him": the one wishing, else whom the discourse says)."""
+    owner = thing.owner
+    if owner is None or owner.kind is not MentionKind.PRONOUN:
+        return thing
+    wisher = next((a.mention for a in wish.arguments if a.relation == "iobj"), None)
+    if wisher is not None and wisher.kind is not MentionKind.PRONOUN and wisher.name:
+        scratch = Discourse([wisher])
+        bound = scratch.resolve(owner, Role.PERSON)
+        if bound is not None:
+            return replace(thing, owner=bound)
+    bound = discourse.resolve(owner, Role.PERSON)
+    return replace(thing, owner=bound) if bound is not None else thing
 
 
 def _wishes_taken_up(

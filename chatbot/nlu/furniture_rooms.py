@@ -32,12 +32,41 @@ _KIND_BESIDE = re.compile(
 )
 
 
+# "take it to the guest room and put it on the bed there": the bed of the room said
+_KIND_THERE = re.compile(
+    r"\b(?P<det>the)\s+(?P<kind>[a-z]+(?:\s+[a-z]+)?)\s+(?:in\s+)?there\b", re.IGNORECASE)
+
+
 def with_furniture_named(text: str, lexicon: Lexicon) -> str:
-    """Return ``text`` with "the <kind> in the <room>" (or "next to the <furniture>") as
-    the house's name for the one piece of furniture of that kind there, where the
-    lexicon knows such a name."""
+    """Return ``text`` with "the <kind> in the <room>" (or "next to the <furniture>", or
+    "there" after a room said before) as the house's name for the one piece of furniture
+    of that kind there, where the lexicon knows such a name."""
+    text = _KIND_THERE.sub(lambda match: _named_there(match, lexicon), text)
     text = _KIND_IN_ROOM.sub(lambda match: _named(match, lexicon), text)
     return _KIND_BESIDE.sub(lambda match: _named_beside(match, lexicon), text)
+
+
+def _named_there(match: re.Match[str], lexicon: Lexicon) -> str:
+    """Return "the guest bed" for "the bed there" after "the guest room" in the line."""
+    kind = _furniture_kind(match.group("kind"), lexicon)
+    room = _last_room_before(match.string[: match.start()], lexicon)
+    if kind is None or room is None:
+        return match.group(0)
+    said, room_id = room
+    name = _furniture_of_room(kind, said, room_id, lexicon)
+    return f"{match.group('det')} {name}" if name is not None else match.group(0)
+
+
+def _last_room_before(text: str, lexicon: Lexicon) -> tuple[str, str] | None:
+    """Return the last room named in ``text`` (as said, and its id), if any."""
+    words = re.findall(r"[a-z]+", text.lower())
+    for end in range(len(words), 0, -1):
+        for length in (3, 2, 1):
+            said = " ".join(words[max(0, end - length) : end])
+            sense = lexicon.sense(said)
+            if sense is not None and sense.is_entity and sense.top == "room":
+                return said, sense.name
+    return None
 
 
 def _named_beside(match: re.Match[str], lexicon: Lexicon) -> str:

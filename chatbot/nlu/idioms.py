@@ -28,7 +28,7 @@ _NEEDS = "|".join(NEED_WORDS)
 _SOMETHING = r"(?:(?:some|any|sum|ne)th(?:ing|in)|smth|sth)"
 
 # What follows a verb of wishing for a thing (lookahead): "could use *an* apple".
-_BEFORE_A_THING = r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+)\b)"
+_BEFORE_A_THING = r"(?=\s+(?:a|an|some|the|another|one|two|three|\d+|my|his|her|their|our)\b)"
 
 # Who wishes, and the wishes the models read as other verbs ("Mary fancies a beer", "I'm
 # dying for a coke"); "want" and "need" they read right. The table is kb's, shared with
@@ -74,11 +74,24 @@ _SOFTENING = (
                 re.IGNORECASE), ""),
     (re.compile(r",?\s*\bfor\s+(?:later(?:\s+on)?|now|tonight|tomorrow|the\s+moment)\b",
                 re.IGNORECASE), ""),
+    # where the robot will be anyway when it does this: "take him a pepsi while you're
+    # there", "grab me an apple on your way back", "since you're in there"
+    (re.compile(r",?\s*\b(?:while|since|when|as|now\s+that)\s+you(?:'re|\s+are|re)\s+"
+                r"(?:(?:in|over|up|down|out|back)\s+)?(?:there|at\s+it|passing|that\s+way|"
+                r"going\s+(?:that\s+way|there|past))\b", re.IGNORECASE), ""),
+    (re.compile(r",?\s*\b(?:on|along)\s+(?:your|the)\s+way(?:\s+(?:back|there|past|over))?\b"
+                r"(?=\s*(?:[,.!?]|$))", re.IGNORECASE), ""),
+    (re.compile(r",?\s*\bwhen\s+you\s+get\s+(?:there|back)\b", re.IGNORECASE), ""),
 )
 """Softeners and manners of carrying that ask nothing (also read off a dialogue's turns,
 chatbot/dialogue_acts/rephrase.py)."""
 
 _IDIOMS = (
+    # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
+    (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
+     r"\1, "),
+    # the robot called by name as a sentence of its own: "robot. water. now."
+    (re.compile(r"^\s*(?:(?:hey|hi|ok|okay|oi|yo)\s+)?robot\s*[.!:]+\s+", re.IGNORECASE), ""),
     (re.compile(rf"\b{_SOMETHING}\s+to\s+drink\b", re.IGNORECASE), "a drink"),
     (re.compile(rf"\b{_SOMETHING}\s+to\s+eat\b", re.IGNORECASE), "some food"),
     # "Sarah's in the kitchen": the "'s" of "is", not of an owner, before a place
@@ -148,6 +161,11 @@ _IDIOMS = (
     (re.compile(r",?\s*\b(?:from\s+)?wherever\s+(?:they|it|he|she|you\s+(?:find|see))"
                 r"(?:\s+(?:are|is|might\s+be|may\s+be|could\s+be|happen\s+to\s+be|them|it))?\b",
                 re.IGNORECASE), ""),
+    # "search the house for James", "check the whole flat for my keys": the house is
+    # where the robot looks anyway
+    (re.compile(r"\b(search|check|scour|comb|go\s+through|look\s+around|look\s+round)\s+"
+                r"the\s+(?:whole\s+|entire\s+)?(?:house|flat|home|apartment|place)\s+for\b",
+                re.IGNORECASE), "search for"),
     # everywhere / all over the house: where to look is left to the robot
     (re.compile(r"\s+(?:everywhere|all\s+over(?:\s+the\s+(?:house|place|flat|home))?|"
                 r"around\s+the\s+(?:house|flat|home)|high\s+and\s+low)(?=\s*(?:[,.!?]|$))",
@@ -249,9 +267,11 @@ _IDIOMS = (
                 re.IGNORECASE), r"\1 would like"),
     (re.compile(rf"\b({_WISHER})(?:'m|'s|'re|\s+am|\s+is|\s+are)\s+(?:really\s+|so\s+)?"
                 rf"(?:{_WISHING_STATES})\b{_BEFORE_A_THING}", re.IGNORECASE), r"\1 would like"),
-    (re.compile(r"\b(?:is|are|'s|'re|was|were|has\s+been|have\s+been)\s+(?:asking|begging|"
-                rf"looking|hoping)\s+(?:me\s+|you\s+)?for\b{_BEFORE_A_THING}", re.IGNORECASE),
-     " would like"),
+    (re.compile(r"\b(?:is|are|'s|'re|was|were|has\s+been|have\s+been|'s\s+been|'ve\s+been|"
+                r"keeps?|kept)\s+(?:asking|begging|looking|hoping)\s+(?:me\s+|you\s+)?for\b"
+                rf"{_BEFORE_A_THING}", re.IGNORECASE), " would like"),
+    (re.compile(rf"\b((?-i:[A-Z][a-z]+)|he|she|they)\s+(?:asked|begged)\s+(?:me\s+|you\s+)?for\b"
+                rf"{_BEFORE_A_THING}", re.IGNORECASE), r"\1 would like"),
     (re.compile(r"\b((?-i:[A-Z][a-z]+)|he|she|they|we|I)\s+(?:should|must|needs\s+to|has\s+to|"
                 rf"have\s+to|ought\s+to)\s+(?:get|have|receive)\b{_BEFORE_A_THING}",
                 re.IGNORECASE), r"\1 would like"),

@@ -21,7 +21,7 @@ from kb.lexicon import Lexicon
 
 _PERSON_VERBS = r"meet|join|visit|greet|approach|find|locate|look\s+for|search\s+for"
 _HANDING_VERBS = r"give|hand|pass|bring|take|get|fetch|offer"
-_PLACE_NEXT = r"in|at|on|near|by|beside|next|and|,|\.|$"
+_PLACE_NEXT = r"in|at|on|near|by|beside|next|and|too|also|as|first|then|now|please|again|,|\.|$"
 _THING_NEXT = r"a|an|the|some|my|his|her|their|your|one|two|three|four|another|this|that"
 _KIN = "|".join(sorted(RELATIONS, key=len, reverse=True))
 _SAID_OF = r"is|was|'s|wants|needs|would|has|and|who|in|at|on"

@@ -30,7 +30,7 @@ from chatbot.nlu.wordtests import (
 )
 from kb.frames import ROBOT, SPEAKER
 from kb.lexicon import Lexicon, Sense, colour_of, number_value, size_of, verb_action
-from kb.lexicon_words import CONTAINER_WORDS, NUMBER_WORDS, QUANTITY_WORDS
+from kb.lexicon_words import CONTAINER_WORDS, NUMBER_WORDS, PAIRED_THINGS, QUANTITY_WORDS
 
 
 class MentionKind(StrEnum):
@@ -110,6 +110,10 @@ def mention_at(sentence: Sentence, word: Word, lexicon: Lexicon, index: int) -> 
         number = number_of(sentence, word)
         if number is None:
             number = QUANTITY_WORDS.get(word.lemma.lower())
+            if word.lemma.lower() == "pair" and inner is not None and (
+                inner.lemma.lower() in PAIRED_THINGS
+            ):
+                number = None  # "a pair of socks" is one thing: the pair
         determiner = determiner_of(sentence, word)
         # "a big bottle of water", "my can of pepsi": what is said of the wrapper is
         # said of the thing in it

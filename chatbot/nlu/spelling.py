@@ -43,7 +43,7 @@ FRAME_WORDS = frozenset({
     "the", "you", "can", "could", "would", "will", "get", "me", "and", "her", "him",
     "them", "it", "my", "your", "his", "from", "for", "with", "some", "one", "two",
     "three", "please", "there", "here", "this", "that", "then", "back", "into", "onto",
-    "next", "what", "where", "when",
+    "next", "what", "where", "when", "want", "need", "like", "wants", "needs",
 })
 """Words of a request's frame a slip may be meant for ("teh", "cna", "yuo")."""
 _WORD = re.compile(r"[A-Za-z]+(?:'[A-Za-z]+)?")
@@ -165,7 +165,14 @@ def _nearest(word: str, known: frozenset[str]) -> str | None:
     if len(nearest) > 1:
         # two as near: letters typed in the wrong order are the likelier slip ("teh" is
         # "the", not "tea")
-        nearest = [k for k in nearest if sorted(k) == sorted(word)]
+        anagrams = [k for k in nearest if sorted(k) == sorted(word)]
+        # a word and its plural as near ("appls": apple or apples): the plural where
+        # the slip ends in "s"
+        singulars = [k for k in nearest if plural_of(k) in nearest]
+        if not anagrams and len(nearest) == 2 and len(singulars) == 1:
+            single = singulars[0]
+            anagrams = [plural_of(single) if word.endswith("s") else single]
+        nearest = anagrams
     return nearest[0] if len(nearest) == 1 else None
 
 

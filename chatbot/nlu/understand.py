@@ -12,7 +12,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
-from chatbot.nlu.asides import without_asides
+from chatbot.nlu.asides import asides_apart
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.either import with_either_kind
@@ -32,10 +32,12 @@ from chatbot.nlu.said_where import (
     subject_words,
     with_people_said_where,
 )
+from chatbot.nlu.self_corrections import corrected_apart, frames_corrected
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, mended_slips, nearest_word
 from chatbot.nlu.statement_words import RELATIONS
-from chatbot.nlu.verbless_orders import with_verb_supplied
+from chatbot.nlu.statements import note_mentions
+from chatbot.nlu.verbless_orders import fetched_now, with_verb_supplied
 from chatbot.nlu.wished_kinds import wished_kinds
 from chatbot.nlu.wording import (  # re-exported: the names callers know them by
     CAPABILITIES,
@@ -126,13 +128,21 @@ class Understander:
         ``correcting``: this is the text with slips mended already; mend no more.
         """
         discourse = discourse if discourse is not None else Discourse()
+        corrected = corrected_apart(text) if isinstance(text, str) else None
+        if corrected is not None:
+            mended = self._corrected_within(text, corrected, discourse, correcting)
+            if mended is not None:
+                return mended
         understanding = self._understand(text, discourse, correcting)
         if correcting or understanding.ok and not understanding.unread:
             return understanding
-        rest = without_asides(text) if isinstance(text, str) else None
-        if rest is None:
+        apart = asides_apart(text) if isinstance(text, str) else None
+        if apart is None:
             return understanding
+        rest, asides = apart
         saved = list(discourse.mentions)
+        for aside in asides:  # "where did the scissors go? search for them": the scissors
+            note_mentions(aside, self.lexicon, discourse)
         again = self._understand(rest, discourse, correcting)
         # a question is asked of what was said ("since you're there": where?), unless
         # the rest asks it too
@@ -141,6 +151,23 @@ class Understander:
             return understanding
         # "find the keys, I've lost them again": the reason beside it asks nothing
         return replace(again, text=understanding.text)
+
+    def _corrected_within(
+        self, text: str, apart: tuple[str, str], discourse: Discourse, correcting: bool
+    ) -> Understanding | None:
+        """Return the understanding of a command corrected within the line ("James wants
+        a bowl. Actually give him two bowls."); None where either part is not understood
+        (the line is then read whole)."""
+        saved = list(discourse.mentions)
+        before, after = apart
+        first = self.understand(before, discourse, correcting)
+        second = self.understand(after, discourse, correcting) if first.ok else first
+        if not (first.ok and second.ok) or first.unread or second.unread:
+            discourse.mentions[:] = saved
+            return None
+        return replace(second, text=text, frames=frames_corrected(first.frames, second.frames),
+                       strangers=(*first.strangers, *second.strangers),
+                       new_kinds=(*first.new_kinds, *second.new_kinds))
 
     def _understand(
         self, text: str, discourse: Discourse, correcting: bool, as_typed: bool = False
@@ -211,14 +238,18 @@ class Understander:
         if any(w.upos in ("VERB", "AUX") and w.lemma.lower() not in _PLACING_VERBS
                for s in parse.sentences for w in s.words):
             return None  # "Mary is in the kitchen" says something; it is no order
-        supplied = with_verb_supplied(with_names_capitalised(text, self.lexicon))
-        if supplied is None:
-            return None
-        again = self.understand(supplied, discourse, correcting)
-        # only a reading with nothing to ask or guess: "dance for me" is no "bring a
-        # dance", a kind never heard of
-        plain = again.ok and not (again.unread or again.new_kinds or again.strangers)
-        return replace(again, text=text) if plain else None
+        named = with_names_capitalised(text, self.lexicon)
+        for supplied in (with_verb_supplied(named), fetched_now(named)):
+            if supplied is None:
+                continue
+            saved = list(discourse.mentions)
+            again = self.understand(supplied, discourse, correcting)
+            # only a reading with nothing to ask or guess: "dance for me" is no "bring a
+            # dance", a kind never heard of
+            if again.ok and not (again.unread or again.new_kinds or again.strangers):
+                return replace(again, text=text)
+            discourse.mentions[:] = saved
+        return None
 
     def _with_slips_read(
         self, text: str, mended: str, slips: tuple[tuple[str, str], ...], discourse: Discourse

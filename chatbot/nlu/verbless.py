@@ -116,14 +116,24 @@ def _wish_verb(sentence: Sentence) -> Word | None:
     root = sentence.root()
     if root is None:
         return None
-    if lemma_of(root) in REQUEST_VERBS:
+    if lemma_of(root) in REQUEST_VERBS and not _negated(sentence, root):
         return root
-    return next(
+    # "I don't want an apple, I want an orange": the wish said after the one taken back
+    joined = next(
         (w for w in sentence.children(root.id)
-         if w.deprel.split(":")[0] == "conj" and w.upos == "VERB"
-         and lemma_of(w) in REQUEST_VERBS),
+         if w.deprel.split(":")[0] in ("conj", "parataxis") and w.upos == "VERB"
+         and lemma_of(w) in REQUEST_VERBS and not _negated(sentence, w)),
         None,
     )
+    if joined is not None or lemma_of(root) not in REQUEST_VERBS:
+        return joined
+    return root
+
+
+def _negated(sentence: Sentence, verb: Word) -> bool:
+    return any(lemma_of(c) in NEGATIONS or any(lemma_of(g) in NEGATIONS
+                                               for g in sentence.children(c.id))
+               for c in sentence.children(verb.id) if c.deprel in ("advmod", "aux", "neg"))
 
 
 # A person's wish said to the robot is a request for them: "Mary wants a coke", "James

@@ -69,6 +69,27 @@ _REFERS_BACK = re.compile(
     re.IGNORECASE)
 
 
+_URGENT = re.compile(r"(?:right\s+)?now|asap|quick(?:ly)?|immediately|pronto|at\s+once",
+                     re.IGNORECASE)
+
+
+def fetched_now(text: str) -> str | None:
+    """Return "bring the water here" for "water. now.": a thing said alone, and how soon
+    said apart, is a thing wanted where the speaker is (tried after the reading as a
+    place to go, so "bedroom. now." stays a move)."""
+    plain = " ".join(_ROBOT_CALLED.sub("", text).split())
+    sentences = [s.strip().rstrip(".!?").strip() for s in re.split(r"(?<=[.!?])\s+", plain)]
+    sentences = [s for s in sentences if s]
+    urgent = [s for s in sentences if _URGENT.fullmatch(s)]
+    things = [s for s in sentences if s not in urgent]
+    if not urgent or len(things) != 1 or "," in things[0]:
+        return None
+    thing = things[0]
+    if _SAYING.search(thing) or _REFERS_BACK.search(thing) or len(thing.split()) > 4:
+        return None
+    return f"bring {_lower_first(thing)} here"
+
+
 def _fetched_here(sentences: list[str]) -> str | None:
     """Return "bring the orange here" for "Orange. Here. Now.": a thing, and "here"
     said apart, is a thing to bring where the speaker is."""
