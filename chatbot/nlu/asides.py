@@ -100,7 +100,7 @@ def _asks_the_robot(words: list[str], ends_with_question_mark: bool) -> bool:
 _ADVERBS = frozenset({"please", "pls", "just", "quickly", "maybe", "possibly", "also",
                       "still", "now", "kindly"})
 _NO_TASK_VERBS = frozenset({"have", "got", "seen", "see", "know", "is", "are", "be", "go",
-                            "went", "gone", "put", "left", "keep", "kept", "leave"})
+                            "went", "gone", "put", "left", "keep", "kept", "leave", "reach"})
 """Verbs of a question that ask about the house, not for a task: "have you seen my
 glasses?", "where did the scissors go?", "where did I put my keys?"."""
 

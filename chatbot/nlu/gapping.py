@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from kb.lexicon import verb_action
+from kb.lexicon import plural_of, singulars_of, verb_action
 
 _HANDING = r"give|bring|hand|pass|take|get|fetch|grab"
 _WHOM = r"him|her|them|me|us|(?-i:[A-Z][a-z]+)"  # a pronoun, or a name as names are typed
@@ -27,6 +27,28 @@ _GAPPED = re.compile(
     rf"\s+and\s+(?P<second>(?:{_WHOM})\s+{_THING_START})",
     re.IGNORECASE,
 )
+
+
+# "bring me two oranges and two for Mary": a share of the same thing for someone else
+_SHARE = re.compile(
+    rf"\b(?P<verb>{_HANDING})\s+(?P<whom>{_WHOM})\s+(?P<thing>{_THING_START}[^,.;!?]*?"
+    rf"\b(?P<noun>[a-z]+))\s+and\s+(?P<n>one|two|three|four|five|\d+)\s+(?:for|to)\s+"
+    rf"(?P<other>{_WHOM})\b",
+    re.IGNORECASE,
+)
+
+
+def with_shares_said_in_full(text: str) -> str:
+    """Return "bring me two oranges and bring Mary two oranges" for "bring me two oranges
+    and two for Mary" (the models hang the second number on the first thing, and the
+    robot heard four oranges for me)."""
+    def said(match: re.Match[str]) -> str:
+        noun, count = match.group("noun"), match.group("n")
+        if count.lower() in ("one", "1"):
+            noun = next((s for s in singulars_of(noun) if plural_of(s) == noun), noun)
+        return (f"{match.group('verb')} {match.group('whom')} {match.group('thing')} and "
+                f"{match.group('verb').lower()} {match.group('other')} {count} {noun}")
+    return _SHARE.sub(said, text)
 
 
 def with_verbs_said_again(text: str) -> str:

@@ -18,6 +18,7 @@ from chatbot.nlu.coref import Discourse
 from chatbot.nlu.either import with_either_kind
 from chatbot.nlu.frames import Reading, read_parse
 from chatbot.nlu.furniture_rooms import with_furniture_named
+from chatbot.nlu.gapping import with_shares_said_in_full
 from chatbot.nlu.idioms import in_plain_words
 from chatbot.nlu.leftovers import split_code, unread_words
 from chatbot.nlu.lowercase_names import with_names_capitalised
@@ -189,7 +190,7 @@ class Understander:
                 return self._with_slips_read(cleaned, mended, slips, discourse)
         try:
             plain = with_either_kind(with_furniture_named(english, self.lexicon), self.lexicon)
-            plain = with_names_capitalised(plain, self.lexicon)
+            plain = with_shares_said_in_full(with_names_capitalised(plain, self.lexicon))
             parse = self.parser.parse(in_plain_words(plain))
         except Exception as error:  # a parser bug must not end the conversation
             return Understanding(cleaned, error=f"I could not read that sentence ({error}).")

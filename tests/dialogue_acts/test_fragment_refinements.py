@@ -60,3 +60,47 @@ def test_any_colour_drops_the_colour_of_the_thing_added(dialogue: Dialogue) -> N
     reply = dialogue.handle("and one for Mary, any colour")
     assert [(f.goal, _qualities(f)) for f in reply.frames] == [
         ("alex", {"colour": "green"}), ("mary", {})]
+
+
+def test_mine_is_a_quality_of_the_speakers_part(dialogue: Dialogue) -> None:
+    dialogue.handle("give James an apple")
+    dialogue.handle("Jamie wants one too")
+    reply = dialogue.handle("but mine's a green one")
+    assert [(f.goal, _qualities(f)) for f in reply.frames] == [
+        ("james", {}), ("jamie", {"colour": "green"})]
+
+
+def test_a_quality_for_a_person_is_said_of_their_part(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me two oranges and Mary two oranges")
+    reply = dialogue.handle("the big ones for her")
+    assert [(f.goal, _qualities(f)) for f in reply.frames][-1] == ("mary", {"size": "big"})
+
+
+def test_just_the_red_one_of_two_is_one(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring both books from the shelf to me.")
+    reply = dialogue.handle("No, just the red one.")
+    assert [(_count(f), _qualities(f)) for f in reply.frames] == [(1, {"colour": "red"})]
+
+
+def test_a_kind_not_wanted_of_a_wider_one_leaves_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("I'm so thirsty")
+    reply = dialogue.handle("not a coke though, I've had three today")
+    assert [f.object for f in reply.frames] == ["drink"]
+
+
+def test_a_thing_given_to_another_moves_only_that_part(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring Mary a water and a pepsi.")
+    reply = dialogue.handle("And the pepsi's for Alex, not Mary.")
+    assert [(f.object, f.goal) for f in reply.frames] == [("water", "mary"), ("pepsi", "alex")]
+
+
+def test_a_command_of_order_says_which_part_comes_first(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Alex a pepsi and bring Mary a water")
+    reply = dialogue.handle("and bring the water first")
+    assert [f.object for f in reply.frames] == ["water", "pepsi"]
+
+
+def test_i_said_corrects_the_place(dialogue: Dialogue) -> None:
+    dialogue.handle("go to the kitchen")
+    reply = dialogue.handle("i said dining room not kitchen, listen")
+    assert [f.goal for f in reply.frames] == ["dining_room"]
