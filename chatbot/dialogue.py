@@ -97,6 +97,9 @@ class Dialogue(KnowledgeActs):
         """The line handled last told where things are: "and a pillow on the bed" goes on."""
         self.told_before = False
         """``told`` of the line before the one being handled."""
+        self.told_things: tuple[str, ...] = ()
+        """The kinds of the things the last statement named, in the order said ("there's
+        a pen on the table, a charger on the bed" ... "get me the first one")."""
 
     def reset(self) -> None:
         """Forget the conversation: the question asked, the task, the mentions."""
@@ -268,7 +271,9 @@ class Dialogue(KnowledgeActs):
         kinds = self.kb.snapshot().kinds()
         last = next((m.name for m in reversed(self.discourse.mentions)
                      if m.top == "object" and m.name), None)
-        return with_task_things_named(text, self.last_frames, kinds, kinds.get(last or "", last))
+        told = self.told_things if self.told_before else ()
+        return with_task_things_named(text, self.last_frames, kinds, kinds.get(last or "", last),
+                                      told)
 
     def _other_one(self, text: str, lexicon: Lexicon) -> Reply | None:
         snapshot = self.kb.snapshot()

@@ -50,6 +50,9 @@ class KnowledgeActs(AnswerActs):
         Alex's, take it to him")."""
         lesson = learn(self.kb, statement)
         self.told = bool(lesson.learned) and not statement.rest
+        self.told_things = tuple(dict.fromkeys(
+            f.thing.sense.name if f.thing is not None else f.unknown or ""
+            for f in statement.facts if f.thing is not None or f.unknown))
         remember(self.discourse, lesson, self.kb.snapshot())
         said = lesson_text(lesson)
         lexicon = self.lexicon()

@@ -16,7 +16,9 @@ from collections.abc import Sequence
 from kb.frames import Action, Attr, Frame
 from kb.lexicon import plural_of
 
-_ORDINAL = re.compile(r"\bthe\s+(first|second|third|last|other)\s+one\b", re.IGNORECASE)
+_ORDINAL = re.compile(
+    r"\bthe\s+(first|second|third|last|other)(?:\s+one\b|(?=\s*(?:$|[,.;!?]|\s(?:to|for|on|in|"
+    r"into|onto|then|and|please|too|as)\b)))", re.IGNORECASE)
 _PLACE_OF = {"first": 0, "second": 1, "third": 2, "last": -1}
 
 
@@ -26,14 +28,19 @@ def names_task_things(text: str) -> bool:
 
 
 def with_task_things_named(
-    text: str, frames: Sequence[Frame], kinds: dict[str, str], named_last: str | None
+    text: str, frames: Sequence[Frame], kinds: dict[str, str], named_last: str | None,
+    told: Sequence[str] = (),
 ) -> str:
     """Return the text with "the first one" and the like said as the task's thing ("the
-    cup"); the text itself when the task has fewer than two kinds of things."""
+    cup"), or as the things just told of (``told``: "there's a pen on the table, a
+    charger on the bed" ... "get me the first one"); the text itself when neither has
+    two kinds of things."""
     things = list(dict.fromkeys(
         kinds.get(f.object, f.object) for f in frames
         if f.object is not None and f.action is not Action.MOVE
     ))
+    if len(things) < 2:
+        things = [kinds.get(t, t) for t in told]
     if len(things) < 2:
         return text
 

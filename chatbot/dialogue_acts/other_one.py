@@ -60,6 +60,9 @@ def other_one(
         options = [e.id for e in snapshot.of_type(kind) if e.id not in now or not other]
         if place is not None:
             options = [e for e in options if _at(e, place, snapshot)]
+            if not other and len(now) == 1 and now <= set(options):
+                # "the one on the shelf" of the blue book on the shelf: that one, as said
+                return OtherOne(tuple(frames), index=index)
         if len(options) == 1:
             return OtherOne(_with_thing(frames, index, options[0]), index=index)
         return OtherOne(None, tuple(options), index, kind)

@@ -201,7 +201,9 @@ def command_text(text: str, pieces: tuple[Piece, ...]) -> str:
         asked = piece.text
         if piece.request is not None:  # "and she'd like a water": "and give her a water"
             lead = " ".join(go_on_lead(piece.text))
-            asked = f"{lead} {piece.request}".strip()
+            # the sentence's end stays: "where is the remote? bring it" is two sentences
+            end = piece.text.rstrip()[-1:] if piece.text.rstrip()[-1:] in ("?", "!", ".") else ""
+            asked = f"{lead} {piece.request}".strip() + end
         kept += f"{joining} " * bool(joining) + asked + piece.after
         joining = ""
     return kept.strip(" ,;:")
@@ -353,6 +355,9 @@ def _where_asked(words: list[str]) -> str | None:
 def _left_alone(words: list[str]) -> bool:
     """ "leave the bowl where it is", "leave it alone": nothing to do with it."""
     said = " ".join(words)
+    if said.endswith(("stays where it is", "stay where they are", "stays put", "stay put",
+                      "stays there", "stays here", "can stay where it is", "stays as it is")):
+        return True  # "Mary's stays where it is": that one is not part of the task
     return words[0] in ("leave", "let") and said.endswith(
         ("where it is", "where they are", "alone", "be", "where it was")
     )

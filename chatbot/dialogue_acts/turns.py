@@ -67,6 +67,9 @@ from kb.store import KnowledgeBase
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
 
 
+_BARE_ACKS = frozenset({"OK.", "I see.", "Right."})
+
+
 @dataclass(frozen=True)
 class Pending:
     """A task waiting for an answer."""
@@ -163,7 +166,8 @@ class TurnActs:
         replies = [self._handle(s) for s in sentences]
         planned = [r for r in replies if r.kind is ReplyKind.PLAN]
         last = planned[-1] if planned else replies[-1]
-        told = [r.text for r in replies if r.kind is ReplyKind.ACK and not r.frames]
+        told = [r.text for r in replies if r.kind is ReplyKind.ACK and not r.frames
+                and r.text not in _BARE_ACKS]  # "OK." says nothing beside the plan
         return replace(last, text=" ".join([*told, last.text]))
 
     def _remark_then_command(self, text: str) -> Reply | None:

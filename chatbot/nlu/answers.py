@@ -72,6 +72,12 @@ _ALL_CALLED_OFF = re.compile(
 )
 
 
+_NOTHING_WANTED = frozenset({
+    "nothing", "no", "nope", "nah", "really", "honestly", "thanks", "thank", "you", "i'm",
+    "im", "i", "am", "fine", "ok", "okay", "all", "good", "just", "then", "actually",
+    "after", "at", "for", "now", "needed", "need", "want", "'m"})
+
+
 def gist(text: str) -> Gist:
     """Return whether a reply is a yes, a no, a cancel, an "I don't know" or anything else."""
     words = words_of(text)
@@ -90,6 +96,8 @@ def gist(text: str) -> Gist:
         return Gist.CANCEL
     if _DOING_IT_MYSELF.search(phrase) or _ALL_CALLED_OFF.search(phrase):
         return Gist.CANCEL  # "on second thoughts I'll get them myself"
+    if "nothing" in words and all(w in _NOTHING_WANTED for w in words):
+        return Gist.CANCEL  # "no. nothing. I'm fine really": nothing is wanted after all
     if any(phrase.startswith(d) for d in DONT_KNOW):
         return Gist.DONT_KNOW
     if phrase in WHY:

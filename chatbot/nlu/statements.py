@@ -62,11 +62,17 @@ def statement_of(
     facts: list[Told] = []
     rest: list[str] = []
     stated = False
-    for clause in clauses(text):
+    said = clauses(text)
+    first_clause = said[0] if said else ""
+    for clause in said:
         words = clause_words(clause)
         told = _read_clause(words, lexicon, scratch)
         if not told and stated:  # "there's a beer in the fridge and two cokes on the table"
             told = _verbless(_without_lead_in(words), lexicon, scratch, facts[-1])
+        if not told and stated and _THERE_IS.match(first_clause):
+            # "there's a pen on the table, a charger on the nightstand": a thing never
+            # heard of, said as the first was
+            told = _read_clause(clause_words(f"there's {clause}"), lexicon, scratch)
         stated = bool(told)
         if told:
             facts.extend(_linked(told, facts))

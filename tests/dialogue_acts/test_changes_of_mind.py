@@ -24,3 +24,35 @@ def test_while_you_are_there_is_no_place_to_ask_about(dialogue: Dialogue) -> Non
     dialogue.handle("bring me the blue book")
     reply = dialogue.handle("and bring Mary the red one since you're there")
     assert [(f.object, f.goal) for f in reply.frames][-1][1] == "mary"
+
+
+def test_nothing_after_a_task_calls_it_off(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me an apple")
+    reply = dialogue.handle("no. nothing. im fine really")
+    assert reply.kind.value == "cancelled"
+
+
+def test_the_one_on_the_shelf_of_the_book_there_keeps_it(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me the blue book")
+    before = dialogue.last_frames
+    reply = dialogue.handle("the one on the shelf")
+    assert reply.frames == before and reply.kind.value != "question"
+
+
+def test_a_thing_that_stays_where_it_is_is_no_part_of_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("Take the blue book to the bedroom.")
+    dialogue.handle("sorry, the other one")
+    reply = dialogue.handle("the red one. Mary's stays where it is")
+    assert [f.object for f in reply.frames] == ["book2"] and not reply.text.startswith("OK. OK")
+
+
+def test_the_first_and_the_second_of_things_just_told(dialogue: Dialogue) -> None:
+    dialogue.handle("there's a pen on the dining table, a charger on the nightstand")
+    reply = dialogue.handle("get me the first one, then take the second to Alex")
+    assert [(f.object, f.goal) for f in reply.frames] == [("pen", "speaker"), ("charger", "alex")]
+
+
+def test_a_where_question_before_a_request_names_its_thing(dialogue: Dialogue) -> None:
+    dialogue.handle("give Mary an orange")
+    reply = dialogue.handle("oh and do you know where the remote is? bring it to me after")
+    assert ("remote", "speaker") in [(f.object, f.goal) for f in reply.frames]
