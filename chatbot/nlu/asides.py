@@ -89,8 +89,10 @@ def _asks_the_robot(words: list[str], ends_with_question_mark: bool) -> bool:
         return False
     if not ends_with_question_mark and not _WH_QUESTION.match(" ".join(words)):
         return False
-    if "you" in words:  # the verb said of the robot: "can you *bring* ...", "have you *got*"
-        after = [w for w in words[words.index("you") + 1 :] if w not in _ADVERBS]
+    if words[1:2] in (["i"], ["we"]):
+        return False  # "could I trouble you for a water?", "can I have ...": a request
+    if words[1:2] == ["you"]:  # the verb said of the robot: "can you *bring* ...", "have you *got*"
+        after = [w for w in words[2:] if w not in _ADVERBS]
         verbs = after[:1]
     else:
         verbs = words[1:]

@@ -38,17 +38,38 @@ _SHARE = re.compile(
 )
 
 
+# "one coke for me and two for Mary": the same, the person said after the thing
+_SHARE_AFTER = re.compile(
+    rf"\b(?P<verb>{_HANDING})\s+(?P<thing>{_THING_START}[^,.;!?]*?\b(?P<noun>[a-z]+))\s+"
+    rf"(?P<to>for|to)\s+(?P<whom>{_WHOM})\s+and\s+(?P<n>one|two|three|four|five|\d+)\s+"
+    rf"(?:for|to)\s+(?P<other>{_WHOM})\b",
+    re.IGNORECASE,
+)
+
+
 def with_shares_said_in_full(text: str) -> str:
     """Return "bring me two oranges and bring Mary two oranges" for "bring me two oranges
     and two for Mary" (the models hang the second number on the first thing, and the
     robot heard four oranges for me)."""
     def said(match: re.Match[str]) -> str:
         noun, count = match.group("noun"), match.group("n")
-        if count.lower() in ("one", "1"):
-            noun = next((s for s in singulars_of(noun) if plural_of(s) == noun), noun)
+        noun = _counted_form(noun, count)
         return (f"{match.group('verb')} {match.group('whom')} {match.group('thing')} and "
                 f"{match.group('verb').lower()} {match.group('other')} {count} {noun}")
-    return _SHARE.sub(said, text)
+    def said_after(match: re.Match[str]) -> str:
+        noun, count = match.group("noun"), match.group("n")
+        noun = _counted_form(noun, count)
+        verb, to = match.group("verb"), match.group("to")
+        return (f"{verb} {match.group('thing')} {to} {match.group('whom')} and "
+                f"{verb.lower()} {count} {noun} {to} {match.group('other')}")
+    return _SHARE_AFTER.sub(said_after, _SHARE.sub(said, text))
+
+
+def _counted_form(noun: str, count: str) -> str:
+    """Return the noun as said of ``count`` ("oranges" of one: "orange")."""
+    if count.lower() in ("one", "1"):
+        return next((s for s in singulars_of(noun) if plural_of(s) == noun), noun)
+    return noun if noun.endswith("s") else plural_of(noun)
 
 
 def with_verbs_said_again(text: str) -> str:

@@ -97,6 +97,16 @@ _IDIOMS = (
     # "Sarah's in the kitchen": the "'s" of "is", not of an owner, before a place
     (re.compile(r"\b((?-i:[A-Z][a-z]+))'s\s+(?=(?:in|on|at|by|near|next|upstairs|downstairs|"
                 r"outside|inside|sitting|standing|lying|waiting)\b)", re.IGNORECASE), r"\1 is "),
+    # a word of afterthought closing a sentence: "the red book is Alex's actually."
+    (re.compile(r",?\s+(?:actually|though|anyway)(?=\s*[.!?]|\s*$)", re.IGNORECASE), ""),
+    # whose a thing is, said with "belongs to": "the red book belongs to Alex" is Alex's
+    (re.compile(r"\b(belongs|belong)\s+to\s+((?-i:[A-Z][a-z]+))\b", re.IGNORECASE), r"is \2's"),
+    (re.compile(r"\b(belongs|belong)\s+to\s+(me|us)\b", re.IGNORECASE), "is mine"),
+    # where a thing belongs, then "take it there": the thing taken to where it belongs
+    (re.compile(r"^(?P<thing>.+?)\s+(?:belongs|belong|goes|go)\s+(?P<at>(?:in|on|into|onto)\s+"
+                r"the\s+[a-z]+(?:\s+[a-z]+)?)\s*[,;.]\s*(?:so\s+)?(?:please\s+)?(?:take|put|bring|"
+                r"move)\s+(?:it|them)\s+(?:there|back(?:\s+there)?)(?:\s+please)?\s*[.!]?\s*$",
+                re.IGNORECASE), r"put \g<thing> \g<at>"),
     # the first of several steps said at length: "before anything else, find James"
     (re.compile(r"\b(?:before\s+anything\s+else|first\s+of\s+all|first\s+things\s+first|"
                 r"to\s+(?:start|begin)\s+with)\b", re.IGNORECASE), "first"),

@@ -71,3 +71,27 @@ def test_from_it_is_the_place_said_before(understander: Understander) -> None:
 def test_a_share_for_someone_else_is_theirs(understander: Understander) -> None:
     frames = understander.understand("bring me an apple and one for Mary").frames
     assert [(f.goal, _count(f)) for f in frames] == [(SPEAKER, 1), ("mary", 1)]
+
+
+def test_a_share_said_after_the_persons_thing(understander: Understander) -> None:
+    frames = understander.understand("one coke for me and two for mary").frames
+    assert [(f.goal, _count(f)) for f in frames] == [(SPEAKER, 1), ("mary", 2)]
+
+
+def test_belongs_to_says_whose_it_is(understander: Understander) -> None:
+    frames = understander.understand(
+        "The red book belongs to Alex actually. Bring it to him.").frames
+    assert [(f.object, f.goal) for f in frames] == [("book", "alex")]
+
+
+def test_where_a_thing_belongs_then_take_it_there(understander: Understander) -> None:
+    frames = understander.understand("the blue book belongs in the living room, take it there").frames
+    assert [(f.object, f.goal) for f in frames] == [("book", "living_room")]
+
+
+def test_a_request_after_an_apology_is_no_question_to_the_robot(
+    understander: Understander,
+) -> None:
+    frames = understander.understand(
+        "Sorry to be a pain, but could I trouble you for a glass of water?").frames
+    assert [(f.object, f.goal) for f in frames] == [("water", SPEAKER)]
