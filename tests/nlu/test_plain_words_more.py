@@ -85,7 +85,8 @@ def test_belongs_to_says_whose_it_is(understander: Understander) -> None:
 
 
 def test_where_a_thing_belongs_then_take_it_there(understander: Understander) -> None:
-    frames = understander.understand("the blue book belongs in the living room, take it there").frames
+    frames = understander.understand(
+        "the blue book belongs in the living room, take it there").frames
     assert [(f.object, f.goal) for f in frames] == [("book", "living_room")]
 
 
