@@ -55,7 +55,9 @@ def with_nouns_restored(
         if lower in ("one", "ones") and not _noun_follows(tokens, index + 1, lexicon):
             before = out[-1].lower() if out else ""
             named = noun if lower == "one" else _plural(noun)
-            if lower == "one" and not _determines(before):
+            handed_to_her = before == "her" and len(out) > 1 and out[-2].lower() in _HANDING
+            if lower == "one" and (not _determines(before) or handed_to_her):
+                # "bring me one"; "take her one as well": one for her, not hers
                 named = f"{'an' if noun[0] in 'aeiou' else 'a'} {noun}"  # "bring me one"
             out.append(named)
         elif lower in _OWN and _after_a_verb(tokens, index, lexicon):
@@ -79,6 +81,8 @@ _AFTERTHOUGHT = re.compile(
     r"(?:a|an|the)\s+(?P<quality>[a-z]+)\s+one\b",
     re.IGNORECASE,
 )
+
+_HANDING = frozenset({"give", "bring", "take", "hand", "pass", "get", "fetch", "grab"})
 
 _OWN = {"mine": "my", "yours": "your", "his": "his", "hers": "her", "theirs": "their",
         "ours": "our"}

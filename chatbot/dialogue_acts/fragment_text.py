@@ -31,7 +31,8 @@ def _without_reasons(text: str) -> str:
     first, *rest = text.split(",")
     # "..., not Mary" takes something back: it is part of the fragment
     kept = [piece for piece in rest
-            if not is_aside(piece) or piece.split()[:1] in (["not"], ["no"])]
+            if not is_aside(piece) or tuple(words_of(piece)[:1]) in MARKERS
+            or piece.split()[:1] == ["not"]]  # "..., sorry", "..., no, two": what it does
     return ",".join([first, *kept])
 
 

@@ -37,6 +37,7 @@ MARKERS: dict[tuple[str, ...], Mode] = {
     ("after", "that"): Mode.ADD,
     ("afterwards",): Mode.ADD,
     ("after",): Mode.ADD,
+    ("after", "all"): Mode.REPLACE,
     ("either",): Mode.ADD,
     ("no",): Mode.REPLACE,
     ("actually",): Mode.REPLACE,

@@ -376,6 +376,8 @@ def _verbless(
 ) -> list[Told]:
     """ "and two cokes on the dining table" after a statement: its verb left out; "and
     some oranges": its place too (the place of the fact before)."""
+    if any(verb_action(w.lower) is not None for w in words[:2]):
+        return []  # "take her one as well": a command, its verb said
     subject = subject_at(words, 0, lexicon, scratch, named=True)
     if subject is None or subject[0].thing is None or subject[0].thing.sense.top != "object":
         return []
