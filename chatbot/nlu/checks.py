@@ -14,6 +14,7 @@ from chatbot.nlu.rewrite import fill_slot
 from chatbot.nlu.sequence import FIRST_LEADS, LATER_LEADS, done_lead
 from chatbot.nlu.understand import Understanding
 from chatbot.nlu.wording import Clarify
+from chatbot.nlu.wordtests import is_attribute_text
 from kb.facts import Pred
 from kb.frames import Action, Attr, Frame, Modifier
 from kb.lexicon import Lexicon, Sense, verb_action
@@ -225,6 +226,8 @@ def place_hint(text: str, lexicon: Lexicon, sought: Sequence[Sought]) -> Hint | 
         return None  # "in his room": a kind of place, no place to look (which room?)
     if not places or any(not any(s.name == p.sense.name for s in sought) for p in named):
         return None
+    if _said_of_someone_else(words, lexicon):
+        return None  # "Lisa is in the guest room": where she is, not where to look
     pointed = [p for p in places if _pointed_at(words, p.start)]
     if not pointed and len(places) == 1 and _only_a_place(words, places[0].sense, lexicon):
         pointed = places  # "the cupboard": a place said alone, right after the plan
@@ -241,6 +244,20 @@ def place_hint(text: str, lexicon: Lexicon, sought: Sequence[Sought]) -> Hint | 
 
 
 _BARE = frozenset({"the", "a", "an", "maybe", "probably", "perhaps", "or", "hmm", "um", "well"})
+_COPULAS = frozenset({"is", "are", "'s", "was", "were", "sits", "lives", "stays"})
+_HINT_SUBJECTS = frozenset({"it", "they", "them", "that", "this", "these", "those", "one", "ones",
+                            "the", "a", "an", "some", "both", "oh", "and", "well", "i", "think",
+                            "maybe", "probably", "perhaps", "it's", "they're", "there", "hmm"})
+
+
+def _said_of_someone_else(words: Sequence[str], lexicon: Lexicon) -> bool:
+    """Return True when the words before "is" name someone or something the lexicon does
+    not know (a stranger's name): what is said is where they are, not a hint."""
+    at = next((i for i, w in enumerate(words) if w in _COPULAS), None)
+    if at is None:
+        return False
+    return any(w.isalpha() and w not in _HINT_SUBJECTS and lexicon.sense(w) is None
+               and not is_attribute_text(w) for w in words[:at])
 
 
 def _only_a_place(words: Sequence[str], place: Sense, lexicon: Lexicon) -> bool:

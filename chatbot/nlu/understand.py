@@ -33,7 +33,12 @@ from chatbot.nlu.said_where import (
     subject_words,
     with_people_said_where,
 )
-from chatbot.nlu.self_corrections import corrected_apart, frames_corrected
+from chatbot.nlu.self_corrections import (
+    corrected_apart,
+    frames_corrected,
+    has_action_verb,
+    slot_corrected,
+)
 from chatbot.nlu.slots import Problem, ProblemKind, SlotMentions
 from chatbot.nlu.spelling import corrected, correction_text, mended_slips, nearest_word
 from chatbot.nlu.statement_words import RELATIONS
@@ -162,6 +167,13 @@ class Understander:
         saved = list(discourse.mentions)
         before, after = apart
         first = self.understand(before, discourse, correcting)
+        if first.ok and not has_action_verb(after):
+            # "take an apple to James. Sorry, I mean Alex": one slot said anew
+            frames = slot_corrected(first.frames, after, self.lexicon)
+            if frames is not None:
+                return replace(first, text=text, frames=frames)
+            discourse.mentions[:] = saved
+            return None
         second = self.understand(after, discourse, correcting) if first.ok else first
         if not (first.ok and second.ok) or first.unread or second.unread:
             discourse.mentions[:] = saved

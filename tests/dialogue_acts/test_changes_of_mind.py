@@ -56,3 +56,17 @@ def test_a_where_question_before_a_request_names_its_thing(dialogue: Dialogue) -
     dialogue.handle("give Mary an orange")
     reply = dialogue.handle("oh and do you know where the remote is? bring it to me after")
     assert ("remote", "speaker") in [(f.object, f.goal) for f in reply.frames]
+
+
+def test_take_her_one_as_well_is_one_for_her(dialogue: Dialogue) -> None:
+    dialogue.handle("give James a coke")
+    dialogue.handle("Lisa is in the guest room")
+    reply = dialogue.handle("take her one as well")
+    assert [(f.object, f.goal) for f in reply.frames][-1] == ("coke", "lisa")
+
+
+def test_after_all_takes_back_a_change_of_mind(dialogue: Dialogue) -> None:
+    dialogue.handle("find alex")
+    dialogue.handle("never mind, find mary")
+    reply = dialogue.handle("no wait, alex after all, sorry")
+    assert [f.object for f in reply.frames] == ["alex"]

@@ -76,3 +76,18 @@ def test_whose_the_wished_thing_is_is_the_one_wishing(understander: Understander
     frame = understanding.frames[0]
     assert frame.goal == "alex" and any(
         m.attr is Attr.OWNER and m.value == "alex" for m in frame.modifiers)
+
+
+def test_a_person_said_anew_after_i_mean(understander: Understander) -> None:
+    frames = understander.understand("take an apple to james. sorry, I mean alex").frames
+    assert [(f.object, f.goal) for f in frames] == [("apple", "alex")]
+
+
+def test_a_count_said_anew_after_no(understander: Understander) -> None:
+    frames = understander.understand("give Mary a cup. no, two cups").frames
+    assert [(f.goal, _count(f)) for f in frames] == [("mary", 2)]
+
+
+def test_a_place_said_anew_after_i_mean(understander: Understander) -> None:
+    frames = understander.understand("put the cup on the table. I mean the dining table").frames
+    assert [f.goal for f in frames] == ["dining_table"]
