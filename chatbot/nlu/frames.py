@@ -38,7 +38,7 @@ from chatbot.nlu.slots import (
 )
 from chatbot.nlu.spelling import VERB_WORDS, nearest_word
 from chatbot.nlu.verb_senses import is_stay_verb
-from chatbot.nlu.verbless import verbless_clause
+from chatbot.nlu.verbless import more_wishes, verbless_clause
 from kb.frames import ROBOT, SPEAKER, Action, Frame
 from kb.lexicon import Lexicon
 from kb.lexicon_words import HANDING_VERBS, MEETING_VERBS, PLACEHOLDER_WORDS, UNNAMED_THINGS
@@ -101,6 +101,8 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             found = (*found, verbless)  # "don't bring me an apple, I want an orange"
         elif found and verbless is not None and verbless.request:
             wishes.append(verbless)  # "I want an apple, bring me one"
+        if not found and verbless is not None and verbless.request:
+            found = (verbless, *more_wishes(sentence, index, lexicon, verbless))
         clauses.extend(found if found or verbless is None else (verbless,))
     if any(not c.need for c in clauses):
         # "I'm thirsty. Bring me a coke": the command says what meets the need
@@ -166,7 +168,9 @@ def read_parse(parse: Parse, lexicon: Lexicon, discourse: Discourse) -> Reading:
             if then and frames:
                 # "..., then give me the apple": its first frame comes after all before
                 frame, then = replace(frame, then=True), False
-            if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER:
+            if resolved.goal is None and draft.adverb_goal is None and frame.goal == SPEAKER and (
+                not clause.request
+            ):  # "I'd like a coke" says whom it is for: no default to fetch for another
                 defaulted.add(frame_index)
             frames.append(frame)
             mentions.append(resolved)

@@ -73,10 +73,25 @@ def _need(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
     )
 
 
-def _request(sentence: Sentence, index: int, lexicon: Lexicon) -> Clause | None:
+def more_wishes(
+    sentence: Sentence, index: int, lexicon: Lexicon, first: Clause
+) -> tuple[Clause, ...]:
+    """Return the wishes joined to the first ("I'd like a coke, and James wants one
+    too": James's too), each a request of its own."""
+    joined = [w for w in sentence.children(first.verb.id)
+              if w.deprel.split(":")[0] in ("conj", "parataxis") and w.upos == "VERB"
+              and lemma_of(w) in REQUEST_VERBS and not _negated(sentence, w)]
+    found = (_request(sentence, index, lexicon, verb) for verb in joined)
+    return tuple(c for c in found if c is not None)
+
+
+def _request(
+    sentence: Sentence, index: int, lexicon: Lexicon, verb: Word | None = None
+) -> Clause | None:
     """Return "I need a coke" / "can I have the remote" as a clause with no action yet,
-    and "Mary wants a coke" / "he'd like an apple" as one for that person."""
-    root = _wish_verb(sentence)
+    and "Mary wants a coke" / "he'd like an apple" as one for that person (``verb``:
+    the verb of wishing, else the one heading the sentence)."""
+    root = verb if verb is not None else _wish_verb(sentence)
     if root is None:
         return None
     subjects = [c for c in sentence.children(root.id) if c.deprel.startswith("nsubj")]

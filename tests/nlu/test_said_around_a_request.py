@@ -91,3 +91,8 @@ def test_a_count_said_anew_after_no(understander: Understander) -> None:
 def test_a_place_said_anew_after_i_mean(understander: Understander) -> None:
     frames = understander.understand("put the cup on the table. I mean the dining table").frames
     assert [f.goal for f in frames] == ["dining_table"]
+
+
+def test_two_wishes_in_one_sentence_are_two_requests(understander: Understander) -> None:
+    frames = understander.understand("i'd like a coke, and james wants one too").frames
+    assert [(f.object, f.goal) for f in frames] == [("coke", SPEAKER), ("coke", "james")]
