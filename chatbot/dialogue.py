@@ -24,10 +24,11 @@ from dataclasses import replace
 from asp.planner import Planner
 from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
+from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
 from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
-from chatbot.dialogue_acts.other_one import other_one, placed_choice
+from chatbot.dialogue_acts.other_one import other_one, placed_choice, with_other_thing_named
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
     asks_nothing,
@@ -116,6 +117,7 @@ class Dialogue(KnowledgeActs):
         cleaned = self._with_either_said(cleaned)  # "or an orange, either is fine"
         cleaned = self._with_whoever_named(cleaned)  # "then to whoever is in the study"
         cleaned = self._with_whose_thing_named(cleaned)  # "Mary wants hers too"
+        cleaned = with_other_thing_named(cleaned, self.last_frames, self.kb.snapshot())
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -168,7 +170,8 @@ class Dialogue(KnowledgeActs):
             reply = self._edit(cleaned, lexicon, correcting) or self._edit_then(cleaned, lexicon)
             if reply is not None:
                 return reply
-        if answers.is_correction(cleaned) and self.last_frames:
+        if answers.is_correction(cleaned) and self.last_frames and not adds_to_task(cleaned):
+            # ("actually give another coke to Mary" is more of the task, read below)
             reply = self._correct(cleaned, lexicon)
             if reply is not None:
                 return reply

@@ -428,6 +428,9 @@ _ADDING_ENDS = (("too",), ("as", "well"), ("also",), ("after", "that"), ("afterw
 def adds_to_task(text: str) -> bool:
     """Return True for a command said as more of the task: "bring me the beer too"."""
     words = tuple(w for w in words_of(text) if w not in ("please", "pls", "plz", "thanks"))
+    pairs = zip(words, words[1:], strict=False)
+    if "another" in words or any(a == "one" and b == "more" for a, b in pairs):
+        return True  # "give another coke to Mary": one more than the task has
     return any(words[-len(end) :] == end for end in _ADDING_ENDS)
 
 

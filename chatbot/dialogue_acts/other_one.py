@@ -13,10 +13,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from asp.goals import GoalError, make_goal
+from asp.view import KnowledgeView
 from chatbot.nlu.answers import known_phrases
 from kb.facts import Pred
 from kb.frames import Attr, Frame
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, verb_action
 from kb.snapshot import KnowledgeSnapshot
 
 _OTHER = re.compile(
@@ -128,3 +129,59 @@ def _with_thing(frames: Sequence[Frame], index: int, entity: str) -> tuple[Frame
                  if not (m.of == frame.object and m.attr in _DESCRIBING))
     changed = replace(frame, object=entity, modifiers=kept)
     return (*frames[:index], changed, *frames[index + 1 :])
+
+
+def _qualities_of(entity: str, snapshot: KnowledgeSnapshot) -> list[str]:
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+    return [str(f.args[1]) for f in facts
+            if f.pred in (Pred.COLOUR, Pred.SIZE) and str(f.args[0]) == entity]
+
+
+_OTHER_IN_A_COMMAND = re.compile(r"\bthe\s+other\s+one\b", re.IGNORECASE)
+
+
+def with_other_thing_named(
+    text: str, frames: Sequence[Frame], snapshot: KnowledgeSnapshot
+) -> str:
+    """Return a command with "the other one" said as the thing it is ("and put the other
+    one on the desk" after "just the red one" of the two books on the shelf: the blue
+    book; "give the other one to Mary" of two cokes, one brought: another coke); the text
+    itself where the task says no such thing, or the line is "the other one" alone."""
+    match = _OTHER_IN_A_COMMAND.search(text)
+    if match is None or not any(verb_action(w) is not None
+                                for w in re.findall(r"[a-z]+", text[: match.start()].lower())):
+        return text  # "(no,) the other one": other_one() reads it
+    index = next((i for i in range(len(frames) - 1, -1, -1) if frames[i].object), None)
+    if index is None:
+        return text
+    frame = frames[index]
+    assert frame.object is not None
+    entity = snapshot.entities.get(frame.object)
+    if entity is None:
+        if frame.object not in snapshot.types or snapshot.types.top(frame.object) != "object":
+            return text
+        said = {m.value for m in frame.modifiers_of(frame.object)
+                if m.attr in (Attr.COLOUR, Attr.SIZE)}
+        if said:  # "just the red one" of the books on the shelf: the other is not red
+            known = [e for e in snapshot.of_type(frame.object)
+                     if not said & set(_qualities_of(e.id, snapshot))]
+            return _named_option(text, match, [e.id for e in known], frame, snapshot)
+        # "a coke": the other one is a second coke
+        return text[: match.start()] + f"another {frame.object.replace('_', ' ')}" + text[
+            match.end():]
+    held = {f.object for f in frames}
+    options = [e.id for e in snapshot.of_type(entity.type) if e.id not in held]
+    return _named_option(text, match, options, frame, snapshot)
+
+
+def _named_option(
+    text: str, match: re.Match[str], options: Sequence[str], frame: Frame,
+    snapshot: KnowledgeSnapshot,
+) -> str:
+    """Return the text with the one option left named, where one is left once those
+    the frame's source and qualities set apart are taken out."""
+    if frame.source is not None:  # "both books from the shelf": the other of those
+        options = [e for e in options if _at(e, frame.source, snapshot)]
+    if len(options) != 1:
+        return text
+    return text[: match.start()] + KnowledgeView(snapshot).label(options[0]) + text[match.end():]

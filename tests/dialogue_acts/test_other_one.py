@@ -99,3 +99,20 @@ def test_a_new_person_living_here_is_who_she_is(dialogue: Dialogue) -> None:
     dialogue.handle("Lisa lives here too, she's in the guest room right now.")
     reply = dialogue.handle("Give her Mary's book.")
     assert [f.goal for f in reply.frames] == ["lisa"]
+
+
+def test_the_other_one_in_a_command_is_the_other_of_those_at_the_source(
+    dialogue: Dialogue,
+) -> None:
+    dialogue.handle("Bring both books from the shelf to me.")
+    dialogue.handle("No, just the red one.")
+    reply = dialogue.handle("and put the other one on the desk")
+    put = [f for f in reply.frames if f.goal == "desk"]
+    assert [(f.object, [m.value for m in f.modifiers if m.attr.value == "colour"])
+            for f in put] in ([("book1", [])], [("book", ["blue"])])
+
+
+def test_another_in_a_command_adds_to_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("Bring James the beer and me a coke.")
+    reply = dialogue.handle("actually give another coke to Mary")
+    assert [f.goal for f in reply.frames] == ["james", "speaker", "mary"]
