@@ -25,7 +25,7 @@ from asp.planner import Planner
 from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.fragments import adds_to_task
-from chatbot.dialogue_acts.interruptions import is_resume
+from chatbot.dialogue_acts.interruptions import is_resume, resumed_but
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
 from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
 from chatbot.dialogue_acts.other_one import other_one, placed_choice, with_other_thing_named
@@ -133,6 +133,11 @@ class Dialogue(KnowledgeActs):
             frames, self.stopped = self.stopped, ()
             return self.check_and_plan(frames)
         lexicon = self.lexicon()
+        change = resumed_but(cleaned) if self.stopped and self.pending is None else None
+        if change is not None:  # "ok go on then but the guest room not the bedroom"
+            self.last_frames, self.stopped = self.stopped, ()
+            return self._edit(change, lexicon, correcting=True) or self.check_and_plan(
+                self.last_frames)
         chat = pieces_of(cleaned, lexicon) if self.pending is not None else ()
         if gist is Gist.OTHER and only_chat(chat):
             # "hmm, let me think" to "Which book?": the question stays open, asked again

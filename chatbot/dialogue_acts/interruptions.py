@@ -111,6 +111,16 @@ def small_talk_first(text: str) -> tuple[Chat, str] | None:
     return None
 
 
+def resumed_but(text: str) -> str | None:
+    """Return what is changed in a task taken up again ("ok go on then but the guest
+    room not the bedroom": "the guest room not the bedroom"); None for no such line."""
+    match = re.match(r"^(?P<resume>.+?)(?:,\s*|\s+)(?:but|only|except)\s+(?P<rest>.+)$", text,
+                     re.IGNORECASE)
+    if match is None or not is_resume(match.group("resume")):
+        return None
+    return match.group("rest")
+
+
 def is_resume(text: str) -> bool:
     """Return True for "carry on", "ok continue": the stopped task goes on."""
     pieces = text.split(",")

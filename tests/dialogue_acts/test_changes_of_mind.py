@@ -70,3 +70,10 @@ def test_after_all_takes_back_a_change_of_mind(dialogue: Dialogue) -> None:
     dialogue.handle("never mind, find mary")
     reply = dialogue.handle("no wait, alex after all, sorry")
     assert [f.object for f in reply.frames] == ["alex"]
+
+
+def test_a_task_taken_up_again_with_a_change(dialogue: Dialogue) -> None:
+    dialogue.handle("Go to the bedroom.")
+    dialogue.handle("stop")
+    reply = dialogue.handle("ok go on then but the guest room not the bedroom")
+    assert [f.goal for f in reply.frames] == ["guest_bedroom"]
