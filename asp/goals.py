@@ -211,13 +211,15 @@ class _GoalBuilder:
         self.stage_of: dict[str, int] = {}  # delivery key -> the stage it was said in
         self.said_in: dict[str, int] = {}  # condition key -> the stage it was said in
         self.waypoints: list[tuple[Condition, int]] = []  # earlier moves, and their stages
+        self.fetched_at: dict[str, Condition] = {}  # get key -> the move said to get it
 
     def goal(self) -> Goal:
         self.merge_alike()
         stages = [self.said_in.get(k, 0) for k in self.conditions]
         # a waypoint leads somewhere: to where the robot ends, or to a stage said after it
         way = [(w, s) for w, s in self.waypoints
-               if ROBOT in self.conditions or any(later > s for later in stages)]
+               if (ROBOT in self.conditions or any(later > s for later in stages))
+               and not self._only_to_fetch(w)]
         wanted = [w for k, w in self.wanted.items()
                   if k in self.conditions or (k == ROBOT and way)]
         self.check_one_end_per_thing(wanted)
@@ -231,6 +233,12 @@ class _GoalBuilder:
             waypoints=tuple(w for w, _ in way),
             stages=(*stages, *(s for _, s in way)) if way else (),
         )
+
+    def _only_to_fetch(self, way: Condition) -> bool:
+        """Return True for a move said to get a thing that is then taken elsewhere ("go
+        there and get it, then bring it to me"): where to get it, no place to pass."""
+        return any(move is way and (c := self.conditions.get(key)) is not None
+                   and c.target != ROBOT for key, move in self.fetched_at.items())
 
     def merge_alike(self) -> None:
         """Count as one the wants of the same kind of thing to the same end ("put three
@@ -329,6 +337,9 @@ class _GoalBuilder:
         key, fresh = self.key_for(frame)
         if fresh:
             self.wanted[key] = self.make_wanted(frame, key)
+        move = self.conditions.get(ROBOT)
+        if frame.action is Action.GET and frame.goal is None and move is not None:
+            self.fetched_at[key] = move  # "go there and get it"
         self.add_condition(frame, key)
         if frame.source is not None:
             self.hints[key] = self.hint(key, frame.source)

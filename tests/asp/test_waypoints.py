@@ -91,3 +91,18 @@ def test_a_find_after_a_move_looks_where_the_robot_went() -> None:
     frames = [Frame(Action.MOVE, goal="kitchen"), Frame(Action.FIND, object="cup")]
     [condition] = make_goal(frames, two_rooms([("cup1", "cup")])).conditions
     assert (condition.target, condition.within) == (None, "kitchen")
+
+
+def test_a_move_said_to_get_a_thing_taken_on_is_no_waypoint() -> None:
+    # "go to the kitchen and get a cup, then bring it to me"
+    frames = [Frame(Action.MOVE, goal="kitchen"), Frame(Action.GET, object="cup"),
+              Frame(Action.BRING, object="cup", goal=SPEAKER, then=True)]
+    goal = make_goal(frames, two_rooms([("cup1", "cup")]))
+    assert goal.waypoints == ()
+    assert [(c.pred, c.target) for c in goal.conditions] == [(Pred.IS_HELD, "jamie")]
+
+
+def test_a_move_said_to_get_a_thing_kept_is_where_the_robot_ends() -> None:
+    frames = [Frame(Action.MOVE, goal="kitchen"), Frame(Action.GET, object="cup")]
+    goal = make_goal(frames, two_rooms([("cup1", "cup")]))
+    assert (Pred.IN_ROOM, "kitchen") in [(c.pred, c.target) for c in goal.conditions]
