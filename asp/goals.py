@@ -316,6 +316,8 @@ class _GoalBuilder:
     def add(self, frame: Frame) -> None:
         if frame.then and self.conditions:
             self.stage += 1
+        for slot in (frame.goal, frame.source):
+            self.check_said_as_kind(frame, slot)
         if self.resolve(frame.actor) != ROBOT:
             raise GoalError("I can only plan what I do myself, not what others do")
         if frame.action is Action.MOVE:
@@ -348,6 +350,21 @@ class _GoalBuilder:
             self.hints[key] = self.hint(key, self.robot_room, vague_only=True)
         if fresh:
             self.check_one_meant(frame, key)
+
+    def check_said_as_kind(self, frame: Frame, name: str | None) -> None:
+        """Raise the question which one where a slot names a piece of furniture by its
+        kind, which is also that piece's name ("the bed" of the bed and the guest bed):
+        said with an article, the kind is meant (the piece itself carries none)."""
+        if name is None or name not in self.view.snapshot.entities:
+            return
+        if name not in self.view.snapshot.types or not any(
+            m.of == name and m.attr is Attr.DETERMINER for m in frame.modifiers
+        ):
+            return
+        options = [e.id for e in self.view.of_type(name)]
+        if len(options) > 1:
+            raise GoalError(
+                f"which {name.replace('_', ' ')}: {self.view.labels(options, 'or')}?", options)
 
     def end_the_way(self) -> None:
         """Take the moves before a task that ends elsewhere: "go to the kitchen and

@@ -13,6 +13,7 @@ from functools import cached_property
 
 from kb.facts import Fact, Pred
 from kb.frames import ROBOT
+from kb.lexicon import phrase_of
 from kb.snapshot import Entity, KnowledgeSnapshot
 
 
@@ -160,6 +161,10 @@ class KnowledgeView:
             return self._thing_words(entity_id, entity.type)
         if self.is_a(entity_id, "door"):
             return self._door_words(entity_id) or "the " + entity.label
+        if entity.label == phrase_of(entity.type) and len(self.of_type(entity.type)) > 1:
+            room = self.room_of(entity_id)  # "the bed in the bedroom", beside the guest bed
+            if room is not None and room != entity_id:
+                return f"the {entity.label} in {self.label(room)}"
         return "the " + entity.label
 
     def _door_words(self, door: str) -> str | None:
@@ -182,6 +187,10 @@ class KnowledgeView:
             elif self.is_a(entity_id, "door"):
                 words = (self._door_words(entity_id) or "").removeprefix("the ")
                 spoken[entity_id] = replace(entity, name=words or entity.name)
+            elif self.is_a(entity_id, "furniture"):  # "bed in the bedroom", by the guest bed
+                words = self.label(entity_id).removeprefix("the ")
+                if words != entity.label:
+                    spoken[entity_id] = replace(entity, name=words)
         return spoken
 
     def _thing_words(self, thing: str, kind: str) -> str:

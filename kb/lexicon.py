@@ -81,6 +81,33 @@ class Sense:
     plural: bool = False
 
 
+def _kind_words_to_the_kind(
+    entity_words: dict[str, str], type_words: Mapping[str, str], entities: Iterable[Entity],
+    rooms: Mapping[str, str],
+) -> frozenset[str]:
+    """Let a word that names a piece of furniture and its kind name the kind where the
+    house has several of that kind ("the bed" of the bed and the guest bed: which one?),
+    the piece then named with its room ("the bedroom bed")."""
+    furniture = [e for e in entities if e.id in entity_words.values()]
+    shared: set[str] = set()
+    by_kind: dict[str, list[Entity]] = {}
+    for entity in furniture:
+        by_kind.setdefault(entity.type, []).append(entity)
+    for kind, alike in by_kind.items():
+        if len(alike) < 2:
+            continue
+        for entity in alike:
+            word = phrase_of(entity.id)
+            if type_words.get(word) != kind or entity_words.get(word) != entity.id:
+                continue
+            del entity_words[word]
+            shared.add(kind)
+            room = rooms.get(entity.id)
+            if room is not None:
+                entity_words.setdefault(f"{phrase_of(room)} {word}", entity.id)
+    return frozenset(shared)
+
+
 @dataclass(frozen=True)
 class Lexicon:
     """Phrase tables from one type hierarchy and one set of known entities."""
@@ -97,6 +124,9 @@ class Lexicon:
     rooms: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
     """Furniture id -> the room it stands in, where known ("the table by the sofa")."""
     max_phrase_words: int = 4
+    shared_kinds: frozenset[str] = frozenset()
+    """Kinds named as one of their pieces is ("bed"), which the house has several of: the
+    word is the kind, and "the bed" asks which."""
 
     @staticmethod
     def build(
@@ -128,6 +158,7 @@ class Lexicon:
         for word, entity_id in ENTITY_SYNONYMS.items():
             if entity_id in entity_tops:
                 entity_words.setdefault(normalise(word), entity_id)
+        shared = _kind_words_to_the_kind(entity_words, type_words, entities, rooms or {})
         return Lexicon(
             types=types,
             type_words=MappingProxyType(type_words),
@@ -137,6 +168,7 @@ class Lexicon:
             rooms=MappingProxyType({k: v for k, v in (rooms or {}).items()
                                     if entity_tops.get(k) == "furniture"}),
             max_phrase_words=max([len(p.split()) for p in [*type_words, *entity_words]] or [1]),
+            shared_kinds=shared,
         )
 
     @staticmethod
@@ -165,7 +197,7 @@ class Lexicon:
                 return Sense(entity_id, self.entity_tops[entity_id], True, plural)
             if key in self.type_words:
                 name = self.type_words[key]
-                if name in self.entity_tops and not plural:
+                if name in self.entity_tops and not plural and name not in self.shared_kinds:
                     # "refrigerator" -> fridge, and the house has one thing called fridge
                     return Sense(name, self.entity_tops[name], True, plural)
                 return Sense(name, self.types.top(name), False, plural)

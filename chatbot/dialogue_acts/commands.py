@@ -320,7 +320,10 @@ class CommandActs(TurnActs):
         for index, frame in enumerate(frames):
             for slot in ("object", "source", "goal"):
                 name = getattr(frame, slot)
-                if name in snapshot.types and name not in snapshot.entities:
+                # a kind, or a piece named as its kind is and said as the kind ("the bed")
+                as_kind = name not in snapshot.entities or any(
+                    m.of == name and m.attr is Attr.DETERMINER for m in frame.modifiers)
+                if name in snapshot.types and as_kind:
                     options = tuple(c for c in error.candidates if snapshot.is_a(c, name))
                     if options:
                         return self._ask_which(frames, index, slot, name, options, snapshot)

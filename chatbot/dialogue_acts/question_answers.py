@@ -58,6 +58,8 @@ class AnswerActs(CommandActs):
         described = [_told_apart(view, c) for c in pending.choices]
         choice = pick(text, pending.choices, lexicon, self._last_choice, described)
         if choice is None:
+            choice = _another_place(text, pending.choices, lexicon)
+        if choice is None:
             return self._ask(pending.frames, reworded(pending.question), pending.choices)
         self._last_choice = (choice, pending.choices)
         index, slot = pending.question.frame or 0, pending.question.slot or "goal"
@@ -107,6 +109,17 @@ class AnswerActs(CommandActs):
         if looks_like_command(text, lexicon):
             return None
         return self._ask(pending.frames, reworded(question), pending.choices)
+
+
+def _another_place(text: str, choices: tuple[str, ...], lexicon: Lexicon) -> str | None:
+    """Return the one piece of furniture an answer to "which bed?" names instead of the
+    choices ("the nightstand is better, put it there"); None where it names none or more."""
+    tops = {lexicon.top_of(c) for c in choices}
+    if tops != {"furniture"}:
+        return None
+    named = {p.sense.name for p in answers.known_phrases(text, lexicon)
+             if p.sense.is_entity and p.sense.top == "furniture"}
+    return named.pop() if len(named) == 1 else None
 
 
 def _told_apart(view: KnowledgeView, choice: str) -> str:

@@ -37,19 +37,22 @@ _KIND_THERE = re.compile(
     r"\b(?P<det>the)\s+(?P<kind>[a-z]+(?:\s+[a-z]+)?)\s+(?:in\s+)?there\b", re.IGNORECASE)
 
 
-def with_furniture_named(text: str, lexicon: Lexicon) -> str:
+def with_furniture_named(text: str, lexicon: Lexicon, last_room: str | None = None) -> str:
     """Return ``text`` with "the <kind> in the <room>" (or "next to the <furniture>", or
-    "there" after a room said before) as the house's name for the one piece of furniture
-    of that kind there, where the lexicon knows such a name."""
-    text = _KIND_THERE.sub(lambda match: _named_there(match, lexicon), text)
+    "there" after a room said before: in the line, else ``last_room``) as the house's name
+    for the one piece of furniture of that kind there, where the lexicon knows such a name."""
+    text = _KIND_THERE.sub(lambda match: _named_there(match, lexicon, last_room), text)
     text = _KIND_IN_ROOM.sub(lambda match: _named(match, lexicon), text)
     return _KIND_BESIDE.sub(lambda match: _named_beside(match, lexicon), text)
 
 
-def _named_there(match: re.Match[str], lexicon: Lexicon) -> str:
-    """Return "the guest bed" for "the bed there" after "the guest room" in the line."""
+def _named_there(match: re.Match[str], lexicon: Lexicon, last_room: str | None) -> str:
+    """Return "the guest bed" for "the bed there" after "the guest room" in the line (or
+    spoken of last)."""
     kind = _furniture_kind(match.group("kind"), lexicon)
     room = _last_room_before(match.string[: match.start()], lexicon)
+    if room is None and last_room is not None:
+        room = (phrase_of(last_room), last_room)
     if kind is None or room is None:
         return match.group(0)
     said, room_id = room

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+from asp.view import spoken
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.rewrite import rename
@@ -101,7 +102,8 @@ def _which_place(snapshot: KnowledgeSnapshot, told: Told) -> str:
     """ "the cup is on the table": which table, of those the house has, or none."""
     assert told.place is not None
     kind = told.place.name.replace("_", " ")
-    options = [e.label for e in snapshot.of_type(told.place.name)]
+    named = spoken(snapshot)  # "bed in the bedroom", beside the guest bed
+    options = [named[e.id].name or e.label for e in snapshot.of_type(told.place.name)]
     if not options:
         return f"I don't know any {kind} here, so I can't remember '{told.words}'."
     listed = ", ".join(options[:-1]) + " or " + options[-1] if len(options) > 1 else options[0]
@@ -121,6 +123,10 @@ def _place_of(snapshot: KnowledgeSnapshot, told: Told) -> Sense | None:
     if told.room is not None:
         believed = snapshot.believed_facts()
         options = [e for e in options if Fact(Pred.IN_ROOM, (e.id, told.room.name)) in believed]
+    if len(options) > 1 and place.name in snapshot.entities and told.room is None:
+        # "Mary's gone to bed", "the cat is on the bed": what is told is where they are,
+        # so the piece the word names is taken, as it was before the word meant the kind
+        return Sense(place.name, place.top, True)
     if len(options) != 1:
         return None
     return Sense(options[0].id, place.top, True)

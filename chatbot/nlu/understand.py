@@ -201,7 +201,10 @@ class Understander:
             if slips:
                 return self._with_slips_read(cleaned, mended, slips, discourse)
         try:
-            plain = with_either_kind(with_furniture_named(english, self.lexicon), self.lexicon)
+            last_room = next((m.name for m in reversed(discourse.mentions) if m.top == "room"),
+                             None)
+            plain = with_either_kind(with_furniture_named(english, self.lexicon, last_room),
+                                     self.lexicon)
             plain = with_shares_said_in_full(with_names_capitalised(plain, self.lexicon))
             parse = self.parser.parse(in_plain_words(plain))
         except Exception as error:  # a parser bug must not end the conversation

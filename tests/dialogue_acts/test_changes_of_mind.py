@@ -77,3 +77,15 @@ def test_a_task_taken_up_again_with_a_change(dialogue: Dialogue) -> None:
     dialogue.handle("stop")
     reply = dialogue.handle("ok go on then but the guest room not the bedroom")
     assert [f.goal for f in reply.frames] == ["guest_bedroom"]
+
+
+def test_another_piece_named_in_answer_to_which_is_taken(dialogue: Dialogue) -> None:
+    dialogue.handle("take a water to the bed")
+    reply = dialogue.handle("the nightstand is better, put it there")
+    assert [f.goal for f in reply.frames] == ["nightstand"]
+
+
+def test_the_bed_there_is_the_bed_of_the_room_spoken_of(dialogue: Dialogue) -> None:
+    dialogue.handle("go to the guest room")
+    reply = dialogue.handle("put the cup on the bed there")
+    assert [f.goal for f in reply.frames] == ["guest_bed"]

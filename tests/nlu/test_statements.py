@@ -227,7 +227,7 @@ def test_there_is_a_thing_of_a_new_kind_somewhere(kb: KnowledgeBase) -> None:
 
 def test_a_question_about_it_names_the_thing_it_stands_for(dialogue: Dialogue) -> None:
     dialogue.handle("There's a towel on the guest bed.")
-    reply = dialogue.handle("Put it on the bed in the bedroom.")
+    reply = dialogue.handle("Put it on the desk in the kitchen.")  # no desk there: which?
     assert reply.kind is ReplyKind.QUESTION and reply.text.startswith("The towel ")
 
 
