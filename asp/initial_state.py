@@ -142,9 +142,9 @@ class _Builder:
         )
         init, domains = frozenset(self.init), self.domains()
         if not everything:
-            goal_atoms = [a for r in requirements for a in r.candidates]
-            goal_atoms += self.goal.waypoint_facts()  # the rooms on the way stay
-            init, domains = prune(init, domains, goal_atoms)
+            # (the rooms on the way stay)
+            goal_rows = [*(r.candidates for r in requirements), self.goal.waypoint_facts()]
+            init, domains = prune(init, domains, goal_rows)
         return Problem(
             domains=MappingProxyType(domains),
             init=init,

@@ -6,8 +6,10 @@ of the goal on or near it is never visited, unless the robot must put down what 
 holds. When no door can change (none is closed), a shortest plan also goes from room
 to room by shortest paths only, so a room on no shortest path between two rooms that
 matter is never entered; and as the encoding follows one fixed shortest way between
-two rooms (asp/routes.py), only the rooms on those ways stay. The cuts keep a shortest
-plan, and the one the encoding would find; they only save grounding.
+two rooms (asp/routes.py), only the rooms on those ways stay. With doors to open, the
+parts of the house off every way between two rooms that matter go (asp/blocks.py).
+The cuts keep a shortest plan, and the one the encoding would find; they only save
+grounding.
 """
 
 from __future__ import annotations
@@ -16,16 +18,22 @@ from collections import defaultdict, deque
 from collections.abc import Iterable, Mapping
 
 from asp.actions import ROBOT, Assumed, Atom, Kind, fact_of
+from asp.blocks import rooms_between
 from kb.facts import Fact, Pred
 
 
 def prune(
-    init: frozenset[Atom], domains: Mapping[Kind, tuple[str, ...]], goal_atoms: Iterable[Atom]
+    init: frozenset[Atom],
+    domains: Mapping[Kind, tuple[str, ...]],
+    goal_rows: Iterable[Iterable[Atom]],
 ) -> tuple[frozenset[Atom], dict[Kind, tuple[str, ...]]]:
-    """Return (init, domains) without the furniture, rooms and doors no plan needs."""
-    goal_atoms = frozenset(goal_atoms)
+    """Return (init, domains) without the furniture, rooms and doors no plan needs;
+    ``goal_rows``: the candidates of each goal row (and the places on the way)."""
+    rows = [frozenset(row) for row in goal_rows]
+    goal_atoms = frozenset().union(*rows)
     furniture = set(domains.get(Kind.FURNITURE, ()))
-    keep_f = _relevant_furniture(init, domains, goal_atoms) & furniture
+    wanted = frozenset().union(*(row for row in rows if not _met_where_it_is(init, row)))
+    keep_f = _relevant_furniture(init, domains, wanted) & furniture
     drop_f = furniture - keep_f
     rooms = set(domains.get(Kind.ROOM, ()))
     keep_r = _rooms_on_shortest_paths(init, keep_f, furniture, goal_atoms, rooms)
@@ -49,6 +57,25 @@ def prune(
 
 def _facts(atoms: Iterable[Atom], pred: Pred) -> list[Fact]:
     return [a for a in atoms if isinstance(a, Fact) and a.pred is pred]
+
+
+def _met_where_it_is(init: frozenset[Atom], row: frozenset[Atom]) -> bool:
+    """Return whether ``row`` wants one thing on any of several places, among them every
+    place it is, or is assumed, on at the start ("find the milk").
+
+    A shortest plan meets such a row where the thing is (or is found): carrying it
+    to another of the places is a pickup and a putdown that plan can do without,
+    unless another row wants it moved, and that row's places stay. So the row's
+    other places need not be visited for it.
+    """
+    facts = [fact_of(a) for a in row]
+    subjects = {f.args[0] for f in facts}
+    if len(facts) < 2 or len(subjects) != 1 or any(f.pred is not Pred.IS_PLACED for f in facts):
+        return False
+    (thing,) = subjects
+    starts = {fact_of(a) for a in init
+              if fact_of(a).pred is Pred.IS_PLACED and fact_of(a).args[0] == thing}
+    return bool(starts) and starts <= set(facts)
 
 
 def _relevant_furniture(
@@ -91,8 +118,6 @@ def _rooms_on_shortest_paths(
     rooms: set[str],
 ) -> set[str]:
     doors = _facts(init, Pred.DOOR)
-    if any(Fact(Pred.OPEN, (d.args[0],)) not in init for d in doors):
-        return rooms  # a door may be opened: distances can change, keep every room
     links: dict[str, set[str]] = defaultdict(set)
     for door in doors:
         links[str(door.args[1])].add(str(door.args[2]))
@@ -105,6 +130,11 @@ def _rooms_on_shortest_paths(
         if isinstance(atom, Assumed) and atom.fact.pred is Pred.IN_ROOM:
             marks.add(str(atom.fact.args[1]))
     marks &= rooms
+    if any(Fact(Pred.OPEN, (d.args[0],)) not in init for d in doors):
+        # A door may be opened: distances can change, so any way between two rooms
+        # that matter may be the shortest; only the parts of the house off every
+        # such way go (asp/blocks.py).
+        return rooms_between(links, marks)
     # The encoding sends the robot along one fixed shortest way between two rooms (the
     # nearer neighbour first by id, see asp/routes.py); only those ways are kept.
     to = {room: _bfs(links, room) for room in marks}

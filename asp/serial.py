@@ -230,10 +230,20 @@ def _solve_step(
         # six goals) made finding a first model take seconds.
         waits = [(_wait(t), True) for t in range(h + 1, search.horizon + 1)]
         assumptions = [(s, True) for s in fixed] + waits
-        shown, unknown = _solve_under(search, assumptions, SERIAL_CONFLICTS)
+        shown, unknown, _ = _solve_under(search, assumptions, SERIAL_CONFLICTS)
         if unknown and shown == []:
             last = h >= search.max_horizon
-            shown, _ = _solve_under(search, assumptions, None if last else FIRST_MODEL_CONFLICTS)
+            limit = None if last else FIRST_MODEL_CONFLICTS
+            shown, _, cost = _solve_under(search, assumptions, limit, first_only=True)
+            if shown:
+                # then SERIAL_CONFLICTS to better it, as where the first came at once:
+                # optimising on to FIRST_MODEL_CONFLICTS took half of a 1 s plan (40
+                # rooms, three grippers) to pass two doors fewer
+                better, _, better_cost = _solve_under(search, assumptions, SERIAL_CONFLICTS)
+                if better is None:
+                    return None
+                if better and better_cost <= cost:
+                    shown = better
         return shown
     finally:
         for atom in held:
@@ -241,15 +251,22 @@ def _solve_step(
 
 
 def _solve_under(
-    search: Horizons, assumptions: list[tuple[clingo.Symbol, bool]], conflicts: int | None
-) -> tuple[list[clingo.Symbol] | None, bool]:
+    search: Horizons,
+    assumptions: list[tuple[clingo.Symbol, bool]],
+    conflicts: int | None,
+    first_only: bool = False,
+) -> tuple[list[clingo.Symbol] | None, bool, list[int]]:
     """Return the best model's shown atoms under ``assumptions`` within ``conflicts``
-    ([] if none; None if stopped), and whether the conflicts ran out before the
-    solver knew there is none better."""
+    ([] if none; None if stopped), whether the conflicts ran out before the solver
+    knew there is none better, and the model's cost; ``first_only``: the first model
+    found, not the best."""
     found: list[clingo.Symbol] = []
+    cost: list[int] = []
 
-    def on_model(model: clingo.Model) -> None:
+    def on_model(model: clingo.Model) -> bool:
         found[:] = model.symbols(shown=True)
+        cost[:] = model.cost
+        return not first_only
 
     configure(search.ctl, solve_limit="umax" if conflicts is None else str(conflicts))
     began = search.clock()
@@ -257,5 +274,5 @@ def _solve_under(
     search.solve_s += search.clock() - began
     # (a solve that ended on its own counts, however late: see Search.solve)
     if result.interrupted or search.interrupted():
-        return None, False
-    return found, bool(result.unknown)
+        return None, False, cost
+    return found, bool(result.unknown), cost

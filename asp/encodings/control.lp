@@ -69,6 +69,13 @@ heading(T,t) :- heading(T,t-1), moved_in(t), not run_start(t).
 :- occurs(moveIn(R2,R1,_),t), heading(T,t), not hop(R1,T,R2).
 :- heading(T,t-1), acted(t), not moved_in(t), not opened(t), not holds(inRoom(robot,T),t-1).
 
+% A door is opened to be passed, and at once: whatever comes between could come first
+% (nothing else needs it open), and a door opened at the end is a step for nothing.
+:- occurs(openDoor(D,R),t-1), not occurs(moveIn(_,R,D),t).
+#program check(t).
+:- query(t), occurs(openDoor(_,_),t).
+#program step(t).
+
 % Looking for an object is only worth doing right before picking it up (unless where
 % it is makes part of the goal): it can always wait until then, nothing else needs it.
 :- occurs(findObj(O,L),t-1), acted(t), not occurs(pickup(O,L,_),t), not place_goal(O).
