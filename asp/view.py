@@ -165,10 +165,11 @@ class KnowledgeView:
     def _door_words(self, door: str) -> str | None:
         """Return "the door between the kitchen and the study" (a door by its rooms, never
         its id "door_study_kitchen"), or None if the KB says no rooms of it."""
-        for fact in self.snapshot.believed_facts():
-            if fact.pred is Pred.DOOR and str(fact.args[0]) == door:
-                rooms = [self.label(str(r)) for r in fact.args[1:]]
-                return f"the door between {rooms[0]} and {rooms[1]}"
+        # (by the index: a scan of every belief for each door took 0.3 s of a plan
+        # in a house of 5,000 things; the first fact sorted, the same on every run)
+        for fact in self.believed(Pred.DOOR, door)[:1]:
+            rooms = [self.label(str(r)) for r in fact.args[1:]]
+            return f"the door between {rooms[0]} and {rooms[1]}"
         return None
 
     def spoken_entities(self) -> dict[str, Entity]:
