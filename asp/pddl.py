@@ -99,8 +99,13 @@ def domain_pddl(models: tuple[ActionModel, ...] = tuple(ACTIONS.values())) -> st
     )
 
 
-def _goal_row(requirement: Requirement) -> str:
-    candidates = sorted(_atom(c) for c in requirement.candidates)
+def _goal_row(requirement: Requirement, names: set[str]) -> str:
+    # A candidate about a thing or place the problem leaves out (asp/prune.py: "find
+    # the milk" may be met on any place, the planner stands at few) can never hold,
+    # and PDDL has no name for it.
+    candidates = sorted(
+        _atom(c) for c in requirement.candidates if all(a in names for a in fact_of(c).args)
+    )
     n = requirement.count
     if len(candidates) < n:
         return "(or)"  # cannot hold: too few candidates
@@ -124,7 +129,7 @@ def problem_pddl(problem: Problem, name: str = "request") -> str:
     objects = sorted(names - {ROBOT})
     init = [f"(kind_{kind.value} {i})" for kind, ids in problem.domains.items() for i in ids]
     init += sorted(_atom(a) for a in problem.init)
-    goal = " ".join(_goal_row(r) for r in problem.requirements)
+    goal = " ".join(_goal_row(r, names) for r in problem.requirements)
     return (
         f"(define (problem {name})\n"
         "  (:domain semplan)\n"
