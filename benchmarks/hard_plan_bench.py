@@ -133,16 +133,6 @@ def run_fd(
     return {"status": "solved", "time_s": round(elapsed, 3), "plan_length": int(length.group(1))}
 
 
-SEARCH_UNSUPPORTED = 31
-"""Fast Downward's exit code for a search that does not take the task (LM-cut and axioms)."""
-
-
-def _unsupported(done: dict[str, Any]) -> bool:
-    return "unsupported" in str(done.get("why")) or (
-        done.get("status") == f"failed (exit {SEARCH_UNSUPPORTED})"
-    )
-
-
 def compare(record: dict[str, Any], fd: dict[str, dict[str, Any]]) -> None:
     """Add FD's figures and whether our plan is minimal to ``record``."""
     record["fd_lama"] = fd["lama"]
@@ -239,7 +229,7 @@ def main() -> int:
         if args.fd:
             fd = {name: run_fd(seed, max_objects, search, args.fd_timeout, everything)
                   for name, (search, everything) in FD_SEARCHES.items()}
-            if _unsupported(fd["optimal"]):
+            if "unsupported" in str(fd["optimal"].get("why")):
                 fd["optimal"] = run_fd(seed, max_objects, OPTIMAL_FALLBACK, args.fd_timeout, False)
                 fd["optimal"]["search"] = "blind"
             compare(record, fd)
