@@ -103,8 +103,9 @@ class Search:
         self.optimal = True
         self.cost: list[int] = []
         """The optimisation cost of the last model solve() found."""
-        # Room to room, the first plan found is one of fewest steps; the solver goes on
-        # to the one that passes the fewest doors (models=0: until proved optimal).
+        # Room to room, the first horizon with a plan has one of fewest steps; the
+        # solver goes on to the one of those (or of fewer, with waits) shortest door
+        # by door (models=0: until proved optimal).
         models = "--models=0" if self.room_travel else "--models=1"
         self.ctl = planner._factory(["--warn=none", models])
 
@@ -377,8 +378,8 @@ class Search:
     def prove(self, found: PlanResult) -> PlanResult:
         """Return ``found`` proved shortest door by door, or the shorter plan found.
 
-        Room to room, the plan has the fewest steps other than moving and, among
-        those, passes the fewest doors; a plan that does more to pass fewer doors
+        Room to room, the plan is the shortest door by door of those with the fewest
+        steps other than moving (or fewer); a plan that does more to pass fewer doors
         (setting a thing down on the way to carry another, opening a closed door
         rather than going round) is only found door by door. This check looks at the
         horizons from the lower bound up to one step short of ``found``, by the same

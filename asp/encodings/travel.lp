@@ -11,7 +11,11 @@
 % actions other than moving, and every order of the same stops has the same number of
 % steps: #minimize weighs them all by the doors they pass (a moveIn each, beyond the
 % step itself), whether they change room more often or less. That keeps the plan
-% shortest door by door among plans that do no extra work to save doors.
+% shortest door by door among plans that do no extra work to save doors. The doors
+% weigh as much as the steps (both at level 2: the count is the plan's door by door):
+% below them, a plan took the long way round to save the two steps of passing a door
+% it had opened, and goal by goal each goal's steps were the fewest room to room, not
+% door by door (benchmarks/hard_plan_bench.py dev seeds: 722 steps in all, 711 so).
 
 #program base.
 goto_end(R) :- room_travel, cand(_,inRoom(robot,R)).
@@ -44,7 +48,7 @@ del(isNear(robot,L1),t) :- tripped(t), holds(isNear(robot,L1),t-1).
 :- occurs(goTo(R),t-1), tripped(t), not waypoint_room(R).  % (unless a waypoint, visit.lp)
 :- occurs(goTo(R),t-1), occurs(moveTo(_,R),t).
 
-#minimize { D-1,t : trip_doors(D,t); 1,t,travel : occurs(travel(_,_),t) }.
+#minimize { D-1@2,t,doors : trip_doors(D,t); 1@2,t,travel : occurs(travel(_,_),t) }.
 
 % Room to room, a thing is only put down where a goal wants it (or, if the robot
 % holds it at the start, anywhere, to free a hand). A thing put down elsewhere is

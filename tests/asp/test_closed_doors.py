@@ -4,8 +4,10 @@ counts for walled parts (asp/encodings/bound.lp), and doors opened only to pass 
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
-from asp_worlds import coke_on, fact, two_rooms
+from asp_worlds import coke_on, fact, snapshot, two_rooms
 from test_lower_bound import bound_at_start, planned_at_the_bound
 from test_minimality import shortest_length, three_rooms
 
@@ -112,3 +114,33 @@ def test_a_door_is_opened_right_before_it_is_passed(room_travel_from: int) -> No
     assert opened
     assert all(steps[n + 1].action == "moveIn" and steps[n + 1].args[2] == steps[n].args[0]
                for n in opened)
+
+
+def ring_with_a_closed_shortcut() -> KnowledgeSnapshot:
+    """Return a study joined to the garden by a closed door, and the long way round
+    through three open halls; the coke on the garden bench, Jamie at the desk."""
+    rooms = ["study", "hall1", "hall2", "hall3", "garden"]
+    entities: list[tuple[str, str] | tuple[str, str, str]] = [
+        ("robot", "robot"), ("desk", "desk"), ("bench", "chair"), ("coke1", "coke"),
+        ("jamie", "male", "Jamie"), ("shortcut", "door"),
+        *((room, "room") for room in rooms), *((f"door{n}", "door") for n in range(4)),
+    ]
+    beliefs = [fact("door", "shortcut", "study", "garden")]
+    for n, (a, b) in enumerate(itertools.pairwise(rooms)):
+        beliefs += [fact("door", f"door{n}", a, b), fact("open", f"door{n}")]
+    beliefs += [
+        fact("inRoom", "desk", "study"), fact("placement", "desk"),
+        fact("inRoom", "bench", "garden"), fact("placement", "bench"),
+        fact("isPlaced", "coke1", "bench"), fact("inRoom", "coke1", "garden"),
+        fact("graspable", "coke1"), fact("inRoom", "robot", "study"),
+        fact("isNear", "robot", "desk"), fact("empty", "hand"),
+        fact("inRoom", "jamie", "study"), fact("isNear", "jamie", "desk"),
+    ]
+    return snapshot(entities, beliefs, speaker="jamie")
+
+
+def test_room_to_room_goal_by_goal_the_steps_are_the_fewest_door_by_door() -> None:
+    # round the halls: two trips of four doors (12 steps); through the shortcut, 7
+    problem = problem_for(BRING_COKE, ring_with_a_closed_shortcut())
+    steps = Planner(room_travel_from=1, exact_conflicts=0).plan(problem).steps
+    assert len(steps) == shortest_length(problem) == 7
