@@ -103,18 +103,27 @@ def fold(
 
     ``focus`` names the objects the current step is about: a similar detection at
     their place is taken to be them. A thing seen on a place in any of the
-    observations is not taken for missing when a later look at the place misses it
-    (something in front hid it). What the gripper holds is left to
+    observations is not taken for missing when another look at the place, earlier or
+    later, misses it (something in front hid it). What the gripper holds is left to
     ``reconcile_holding``. Raises KnowledgeBaseError only for a fault of the KB
     itself, and then nothing of this fold is kept.
     """
     total = Folded()
     seen_at: dict[str, set[str]] = {}
+    looked: list[tuple[str, float]] = []
     with kb.transaction():
         for observation in sorted(observations, key=lambda o: o.time):
             state = _Fold(kb, kb.snapshot(), tuple(focus), seen_at)
             _fold_one(state, observation)
+            looked.extend((place, observation.time) for place in observation.searched)
             total = total.merge(state.result())
+        # Absences last: a coke hidden behind another in one look and seen in the next
+        # is the same coke, not one gone and a new one found.
+        state = _Fold(kb, kb.snapshot(), tuple(focus), seen_at)
+        for place, time in looked:
+            if _known(state, place):
+                _fold_absence(state, place, time)
+        total = total.merge(state.result())
     return total
 
 
@@ -156,9 +165,6 @@ def _fold_one(state: _Fold, obs: Observation) -> None:
                 kb.retract(Fact(Pred.OPEN, (door,)), time)
     for detection in obs.detections:
         _fold_detection(state, detection, time)
-    for place in obs.searched:
-        if _known(state, place):
-            _fold_absence(state, place, time)
 
 
 def _known(state: _Fold, thing: str | None) -> bool:

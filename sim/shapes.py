@@ -103,12 +103,30 @@ def colour_rgba(name: str | None) -> Rgba:
     return COLOURS.get(name or "", DEFAULT_OBJECT_COLOUR)
 
 
+SHADE_RANGE = (0.45, 1.05)
+"""How much darker (or, where a face catches the light square on, lighter) a surface
+looks than its own colour. A book's spine turned from the light renders at 0.6 of its
+colour: the red book shaded is darker red, not brown."""
+SHADE_COST = 0.02
+"""What darkening costs a colour name, so that of two names one shade apart (white and
+grey, orange and brown) the one needing less shade is taken."""
+
+
 def nearest_colour(rgb: tuple[float, float, float]) -> str:
-    """Return the colour name nearest an RGB triple in 0..1 (what perception reports)."""
-    return min(
-        COLOURS,
-        key=lambda name: sum((a - b) ** 2 for a, b in zip(COLOURS[name][:3], rgb, strict=True)),
-    )
+    """Return the colour name nearest an RGB triple in 0..1 (what perception reports).
+
+    Each name is tried at the shade that fits the pixels best (within SHADE_RANGE),
+    since shading scales a colour rather than moving it toward another.
+    """
+
+    def cost(name: str) -> float:
+        own = COLOURS[name][:3]
+        shade = sum(a * b for a, b in zip(rgb, own, strict=True)) / sum(c * c for c in own)
+        shade = min(max(shade, SHADE_RANGE[0]), SHADE_RANGE[1])
+        misfit = sum((a - shade * b) ** 2 for a, b in zip(rgb, own, strict=True))
+        return misfit + SHADE_COST * (1.0 - shade) ** 2
+
+    return min(COLOURS, key=cost)
 
 
 FURNITURE_COLOURS: dict[str, Rgba] = {

@@ -48,6 +48,8 @@ class Labels:
             if not words.startswith("the ") or self._known_of_kind.get(entity.type, 0) > 1:
                 return words
             return "the " + (entity.label if entity.name else _words(entity.type))
+        if self.snapshot.types.is_a(entity.type, "door"):
+            return self._view.label(thing)  # "the door between the bedroom and ...", no id
         return "the " + entity.label
 
     @cached_property

@@ -91,6 +91,14 @@ def test_a_thing_seen_earlier_in_the_step_is_not_missing_when_a_later_look_misse
     assert kb.holds(f("isPlaced", "coke1", "cupboard"))
 
 
+def test_a_thing_hidden_in_one_look_and_seen_in_the_next_is_the_same_thing() -> None:
+    kb = kb_of(world(known=KNOWN_COKE))
+    later = Observation(6.0, "kitchen", "cupboard", (), (coke(),), ())
+    folded = fold(kb, [look(), later])
+    assert folded.new == () and folded.removed == ()
+    assert kb.holds(f("isPlaced", "coke1", "cupboard"))
+
+
 def test_the_object_a_step_is_about_is_not_forgotten_when_missing() -> None:
     kb = kb_of(world(known=KNOWN_COKE))
     fold(kb, [look()], focus=("coke1",))

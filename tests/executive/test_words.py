@@ -30,6 +30,13 @@ def test_a_move_into_a_room_names_the_room() -> None:
     assert step_text("moveIn", ("kitchen", "study", "door_sk"), LABELS) == "go into the kitchen"
 
 
+def test_a_door_to_open_is_named_by_its_rooms_not_its_id() -> None:
+    assert (
+        step_text("openDoor", ("door_sk", "study"), LABELS)
+        == "open the door between the study and the kitchen"
+    )
+
+
 def test_a_goal_to_bring_reads_with_the_person() -> None:
     goal = Goal((Wanted("coke", "coke"),), (Condition(Pred.IS_HELD, "coke", "jamie"),))
     assert goal_text(goal, LABELS) == "bring a coke to Jamie"

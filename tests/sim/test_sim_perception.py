@@ -10,6 +10,7 @@ from kb.robot import ObjectRef, Observation, SkillStatus, Step
 from kb.worldspec import ObjectSpec
 from sim.engine import Sim
 from sim.scene import SceneFrame
+from sim.shapes import COLOURS, nearest_colour
 
 TO_KITCHEN = Step("moveIn", ("kitchen", "study", "door_sk"))
 TO_CUPBOARD = Step("moveTo", ("cupboard", "kitchen"))
@@ -64,6 +65,18 @@ def test_colour_is_read_from_the_pixels(make_sim: MakeSim) -> None:
     outcome = sim.execute(Step("findObj", ("coke1", "cupboard")), 60)
     (coke,) = [d for d in outcome.observations[-1].detections if d.label == "coke"]
     assert coke.colour == "red"
+
+
+def test_a_face_in_shade_keeps_its_colour() -> None:
+    # the red book's spine seen from the door renders at 0.6 of its colour: still red
+    for name in ("red", "green", "blue", "orange", "brown", "white", "grey", "black"):
+        shaded = tuple(0.6 * c for c in COLOURS[name][:3])
+        assert nearest_colour((shaded[0], shaded[1], shaded[2])) == name
+
+
+def test_grey_in_full_light_is_not_white_in_shade() -> None:
+    grey = COLOURS["grey"]
+    assert nearest_colour((grey[0], grey[1], grey[2])) == "grey"
 
 
 def test_find_obj_reports_an_absent_object_and_the_place_as_searched(make_sim: MakeSim) -> None:
