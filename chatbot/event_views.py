@@ -98,7 +98,7 @@ class EventViews:
             self._last_conflict = event.reason
             return _sentence(event.reason)
         if isinstance(event, ev.Opportunity) and event.adopted:
-            return f"I see {event.thing.replace('_', ' ')}: a better way to get what you want."
+            return f"I see {event.words or 'one'}: a better way to get what you want."
         if isinstance(event, ev.Observed) and (event.new or event.gone):
             self.show_knowledge()
         return None

@@ -182,6 +182,8 @@ class Opportunity(_Event):
     serves: str
     instead_of: str
     adopted: bool
+    words: str = ""
+    """The thing seen as a person says it ("a beer on the cupboard"), never its id."""
 
     def fields_json(self) -> dict[str, Any]:
         return {
@@ -189,6 +191,7 @@ class Opportunity(_Event):
             "serves": self.serves,
             "instead_of": self.instead_of,
             "adopted": self.adopted,
+            "words": self.words,
         }
 
 

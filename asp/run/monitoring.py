@@ -14,7 +14,7 @@ from asp.run import events as ev
 from asp.run.briefing import conflicts_of, search_miss
 from asp.run.context import Crew, labels
 from asp.run.monitor import Violation, believed_state, goal_holds, meeting, violations
-from asp.run.opportunity import first_chance, weigh
+from asp.run.opportunity import first_chance, seen_words, weigh
 from asp.run.planning import adopt_plan, plan, solve
 from asp.run.report import join, met_text
 from asp.run.task import Task
@@ -70,7 +70,8 @@ def look_for_chances(crew: Crew, task: Task, new_things: tuple[str, ...]) -> Non
     if chance is None:
         return
     weighed = weigh(chance, task, snapshot, lambda t, k: solve(crew, t, k))
-    crew.emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, weighed.better))
+    words = seen_words(chance.thing, labels(task))
+    crew.emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, weighed.better, words))
     if weighed.better:
         adopt_plan(crew, task, weighed.problem, weighed.result)
         task.replans += 1

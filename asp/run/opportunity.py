@@ -16,6 +16,7 @@ from asp.run.bookkeeping import premise_count, without
 from asp.run.monitor import Chance, believed_state, chances
 from asp.run.report import Labels
 from asp.run.task import Task
+from kb.facts import Pred
 from kb.snapshot import KnowledgeSnapshot
 
 Solve = Callable[[Task, KnowledgeSnapshot], tuple[Problem, PlanResult, float]]
@@ -38,12 +39,42 @@ class Weighed:
         return self.result.solved and self.new < self.old
 
     def reason(self, label: Labels) -> str:
-        """Return why the new plan was taken, for the Replanned event."""
+        """Return why the new plan was taken, for the Replanned event, in plain words:
+        "a beer on the cupboard I just saw is a surer way than looking for one: 5 steps
+        on nothing I only guess, instead of 6 on one guess"."""
+        instead = self.chance.instead_of
+        entity = label.snapshot.entities.get(instead)
+        other = "looking for one" if entity is None or entity.assumed else label(instead)
+        seen = seen_words(self.chance.thing, label)
+        if self.new[0] < self.old[0]:
+            return (
+                f"{seen} I just saw is a surer way than {other}: {self.new[1]} steps on"
+                f" {_guesses(self.new[0])}, instead of {self.old[1]} on {_guesses(self.old[0])}"
+            )
         return (
-            f"opportunity: {label.kind(self.chance.thing)} I just saw makes a better plan than"
-            f" {label(self.chance.instead_of)} ({self.new[1]} steps resting on"
-            f" {self.new[0]} assumptions, instead of {self.old[1]} on {self.old[0]})"
+            f"{seen} I just saw is a shorter way than {other}:"
+            f" {self.new[1]} steps instead of {self.old[1]}"
         )
+
+
+def seen_words(thing: str, label: Labels) -> str:
+    """Return "a beer on the cupboard": a thing just seen, by its kind and its place."""
+    place = next(
+        (
+            str(f.args[1])
+            for f in label.snapshot.believed_facts()
+            if f.pred is Pred.IS_PLACED and f.args[0] == thing
+        ),
+        None,
+    )
+    words = label.kind(thing)
+    return f"{words} on {label(place)}" if place is not None else words
+
+
+def _guesses(count: int) -> str:
+    if count == 0:
+        return "nothing I only guess"
+    return "one guess" if count == 1 else f"{count} guesses"
 
 
 def first_chance(

@@ -139,6 +139,21 @@ def test_a_better_instance_seen_on_the_way_gives_a_shorter_plan(planner: Planner
     assert outcome.ok and not any("dining" in a for a in run.actions())
 
 
+def test_a_better_instance_seen_is_said_in_plain_words(planner: Planner) -> None:
+    spec = world(
+        truth="    - {id: coke1, type: coke, on: dining_table}\n"
+        "    - {id: coke2, type: coke, on: kitchen_table}",
+        known="    - {id: coke1, type: coke, on: dining_table}",
+    )
+    run = Run(spec, planner)
+    run.executive.run(BRING_COKE)
+    chance = run.of(ev.Opportunity)[0]
+    assert isinstance(chance, ev.Opportunity) and chance.words == "a coke on the kitchen table"
+    reasons = [e.reason for e in run.of(ev.Replanned) if isinstance(e, ev.Replanned)]
+    assert any(r.startswith("a coke on the kitchen table I just saw is a") for r in reasons)
+    assert not any("assumptions" in r or "_" in r for r in reasons)
+
+
 def test_a_skill_that_hangs_is_cut_off_and_reported(planner: Planner) -> None:
     spec = world(known="    - {id: coke1, type: coke, on: cupboard}")
     limits = Limits(step_timeout_s=0.2, watchdog_grace_s=0.1)
