@@ -72,7 +72,8 @@ def recover(
         why = f"{words} failed: {outcome.reason}; I will look for {label(missed.person)}"
         return Recovery(Next.SEARCH_PERSON, why, missed=missed)
     if action == "moveIn" and not outcome.ok and len(args) == 3:
-        why = f"{words} failed: {outcome.reason}; going another way"
+        # the failure itself was just said ("That didn't work: the door ... is blocked")
+        why = f"I can't get through {label(args[2])}, so I'm going another way"
         return Recovery(Next.GO_ROUND, why, door=args[2])
     if action == "pickup" and not outcome.ok and attempt < MAX_ATTEMPTS and fits:
         return Recovery(Next.RETRY)

@@ -40,7 +40,8 @@ class Labels:
         if self.snapshot.types.is_a(entity.type, "human"):
             return entity.name or _words(thing)
         if self.snapshot.types.is_a(entity.type, "object") and entity.assumed:
-            return "the " + _words(entity.type)
+            # by what the person asked for ("the red cup"): a white cup may well be there
+            return self._view.label(thing)
         if self.snapshot.types.is_a(entity.type, "object"):
             # what the person can tell it by ("Mary's book", "the red book" beside the
             # blue one), never its id ("marys_book", "book1"); the only coke is "the coke"

@@ -74,7 +74,8 @@ def do_step(crew: Crew, task: Task) -> None:
     if not outcome.ok:
         crew.emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
     if flaw is not None:
-        reason = "expected effects did not happen"
+        # a step that failed said why; one that said it worked and did not gets a line
+        reason = "" if not outcome.ok else f"I meant to {ref.text}, but it did not work out"
         crew.emit(ev.Conflict(ref, flaw.atoms, False, ev.ConflictKind.EFFECT, reason))
     after_failure(crew, task, step, outcome, attempt, snapshot)
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from exec_worlds import kb_of, world
 
 from asp.run.report import Labels
+from kb.facts import Fact
 
 TWO_CUPS = (
     "    - {id: cup1, type: cup, colour: red, on: kitchen_table}\n"
@@ -22,3 +23,10 @@ def test_two_cups_are_told_apart_by_their_colour() -> None:
 def test_the_only_coke_is_the_coke_whatever_its_colour() -> None:
     with kb_of(world(known=ONE_RED_COKE)) as kb:
         assert Labels(kb.snapshot())("coke1") == "the coke"
+
+
+def test_a_thing_only_assumed_is_named_by_what_was_asked_for() -> None:
+    with kb_of(world(known=TWO_CUPS)) as kb:
+        thing = kb.add_entity("cup", id_hint="cup", assumed=True).id
+        kb.believe(Fact.of("colour", thing, "green"), kb.now)
+        assert Labels(kb.snapshot())(thing) == "the green cup"

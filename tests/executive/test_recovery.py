@@ -46,3 +46,19 @@ def test_a_person_missed_twice_at_one_place_is_no_new_search() -> None:
 
 def test_a_door_the_robot_could_not_pass_is_gone_round() -> None:
     assert decide("moveIn", ("lounge", "study", "door_sl")) is Next.GO_ROUND
+
+
+def test_going_round_a_door_names_it_and_does_not_repeat_the_failure() -> None:
+    args = ("lounge", "study", "door_sl")
+    outcome = SkillOutcome(Step("moveIn", args), SkillStatus.FAILED, "the door is blocked")
+    recovery = recover(
+        "moveIn",
+        args,
+        outcome,
+        1,
+        fits=True,
+        looked_for={},
+        before=kb_seeing_mary_at_the_sofa().snapshot(),
+        label=lambda thing: f"the {thing}",
+    )
+    assert recovery.reason == "I can't get through the door_sl, so I'm going another way"
