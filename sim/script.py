@@ -189,6 +189,10 @@ def _read_event(
         return _read_add(item, world, trigger, objects, people)
     is_person = "person" in item
     target = _text(item, "person" if is_person else "object")
+    if not is_person and target in people and target not in objects:
+        raise ScriptError(f"{target!r} is a person of the house: write `person: {target}`")
+    if is_person and target in objects and target not in people:
+        raise ScriptError(f"{target!r} is a thing, not a person: write `object: {target}`")
     _existing(target, people if is_person else objects, "person" if is_person else "object")
     to = None
     if do is Do.MOVE:

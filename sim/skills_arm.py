@@ -60,7 +60,7 @@ def pickup(sim: Sim, step: Step) -> Result:
     status, reason = _face(sim, sim.house.position(target))
     if status is not SkillStatus.SUCCEEDED:
         return status, reason
-    return _grasp(sim, target, gripper, place)
+    return _grasp(sim, target, gripper, place, said=object_id)
 
 
 def _choose(sim: Sim, place: str, ref: ObjectRef) -> str | None:
@@ -115,7 +115,9 @@ def _face(sim: Sim, target: Vec3) -> Result:
     return drive(sim, (spot[0], spot[1], yaw), (sim.room,), stay_near=True)
 
 
-def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
+def _grasp(sim: Sim, target: str, gripper: str, place: str, said: str) -> Result:
+    """Grasp world object ``target``; a failure names it ``said``, the step's own id,
+    which the one who asked knows it by ("pepsi_1", told back as "the pepsi")."""
     house, body = sim.house, sim.body
     thing = house.things[target]
     x, y, z = house.position(target)
@@ -129,7 +131,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     at = body.solve((x, y, tool_z), finger_yaw)
     lifted = body.solve((x, y, tool_z + LIFT), finger_yaw)
     if safe is None or above is None or at is None or lifted is None:
-        return SkillStatus.FAILED, f"{thing.label} on {place} is out of the arm's reach"
+        return SkillStatus.FAILED, f"{said} on {place} is out of the arm's reach"
     opening = min(FINGER_OPEN, max(thing.half_size[:2]) + 0.025)
     _fingers(sim, opening)
     _arm_out(sim, safe)
@@ -138,7 +140,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     if not _close_on(sim, thing.body):
         _fingers(sim, opening)
         _arm_back(sim, safe)
-        return SkillStatus.FAILED, f"the gripper closed on nothing where {thing.label} was"
+        return SkillStatus.FAILED, f"the gripper closed on nothing where {said} was"
     if sim.grasp_slips.get(target, 0) > 0:
         sim.grasp_slips[target] -= 1  # the scripted fault: the fingers do not hold
     else:
@@ -151,10 +153,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
         _fingers(sim, opening)
         _arm_back(sim, safe)
         sim.tick(60)
-        return SkillStatus.FAILED, (
-            f"{thing.label} slipped out of the gripper: it rose {risen * 100:.0f} cm "
-            f"of the {LIFT * 100:.0f} cm lift"
-        )
+        return SkillStatus.FAILED, f"{said} slipped out of the gripper"
     _arm_back(sim, safe)
     sim.holding[gripper] = target
     return SkillStatus.SUCCEEDED, f"picked up {_name(sim, target)} from {place}"
@@ -231,7 +230,7 @@ def putdown(sim: Sim, step: Step) -> Result:
     _arm_back(sim, safe)
     del sim.holding[gripper]
     if sim.house.resting_on(held) != place:
-        return SkillStatus.FAILED, f"{thing.label} did not stay on {place}"
+        return SkillStatus.FAILED, f"{object_id} did not stay on {place}"
     survey(sim, place)
     return SkillStatus.SUCCEEDED, f"put {_name(sim, held)} on {place}"
 
@@ -261,7 +260,7 @@ def give(sim: Sim, step: Step) -> Result:
     """give(O, H, G): hand the object in gripper G to person H."""
     if len(step.args) != 3:
         return SkillStatus.REFUSED, "give takes an object, a person and a gripper"
-    _, person, gripper = step.args
+    object_id, person, gripper = step.args
     refused = _check_gripper(sim, gripper, want_empty=False) or _check_held(sim, step, gripper)
     if refused:
         return SkillStatus.REFUSED, refused
@@ -288,7 +287,7 @@ def give(sim: Sim, step: Step) -> Result:
     move_arm(sim, body.tuck_pose())
     del sim.holding[gripper]
     if sim.house.things[held].held_by != person:
-        return SkillStatus.FAILED, f"{person} did not take {sim.house.things[held].label}"
+        return SkillStatus.FAILED, f"{person} did not take {object_id}"
     return SkillStatus.SUCCEEDED, f"gave {_name(sim, held)} to {person}"
 
 

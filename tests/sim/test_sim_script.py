@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from sim_worlds import COKE, CUP, world
+from sim_worlds import COKE, CUP, MARY, world
 
 from sim.script import Do, ScriptError, When, load_script
 
@@ -35,6 +35,13 @@ def test_an_event_naming_no_object_is_an_error_with_its_number() -> None:
         load_script(
             [{"do": "block", "door": "door_sk"}, {"do": "remove", "object": "coke9"}],
             world(COKE),
+        )
+
+
+def test_a_person_named_as_an_object_is_an_error_that_says_how_to_write_it() -> None:
+    with pytest.raises(ScriptError, match=r"'mary' is a person of the house: write `person: mary`"):
+        load_script(
+            [{"do": "move", "object": "mary", "to": "desk"}], world(COKE, people=(MARY,))
         )
 
 
