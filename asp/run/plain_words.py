@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-from asp.view import KnowledgeView
+from asp.run.report import Labels
 from kb.frames import ROBOT
 from kb.snapshot import KnowledgeSnapshot
 
@@ -23,13 +23,13 @@ def in_plain_words(text: str, snapshot: KnowledgeSnapshot) -> str:
     """Return ``text`` with the KB ids in it as the words the person knows them by."""
     if not text:
         return text
-    view = KnowledgeView(snapshot)
+    labels = Labels(snapshot)  # as every other line names it: the only pepsi is "the pepsi"
 
     def label(match: re.Match[str]) -> str:
         entity_id = match.group("id")
         if entity_id == ROBOT or entity_id not in snapshot.entities:
             return match.group(0)
-        words = view.label(entity_id)
+        words = labels(entity_id)
         if match.group("the") and words.startswith("the "):
             return words
         return (match.group("the") or "") + words

@@ -198,8 +198,27 @@ def met_text(
         condition.pred, "at"
     )
     if target is None:
-        return f"I know where {names} {verb}"
+        known = f"I know where {names} {verb}"
+        places = [w for w in (whereabouts(t, label) for t in things) if w]
+        return f"{known} ({join(places)})" if places and len(things) == 1 else known
     return f"{names} {verb} already {preposition} {label(target)}"
+
+
+def whereabouts(thing: str, label: Label) -> str:
+    """Return where the KB believes a person or thing is ("near the counter in the
+    kitchen", "on the desk"), or "" where the label knows no KB or it says nowhere."""
+    if not isinstance(label, Labels):
+        return ""
+    believed = label.snapshot.believed_facts()
+
+    def first(pred: Pred) -> str | None:
+        return next((str(f.args[1]) for f in sorted(believed) if f.pred is pred
+                     and f.args[0] == thing), None)
+
+    near, on, room = first(Pred.IS_NEAR), first(Pred.IS_PLACED), first(Pred.IN_ROOM)
+    spot = f"near {label(near)}" if near else f"on {label(on)}" if on else ""
+    inside = f"in {label(room)}" if room else ""
+    return " ".join(w for w in (spot, inside) if w)
 
 
 def assumption_text(atom: Atom, label: Label) -> str:

@@ -11,6 +11,7 @@ from asp.run.report import (
     assumption_text,
     explain_step,
     goal_text,
+    met_text,
     nothing_found_text,
     step_text,
 )
@@ -86,3 +87,9 @@ def test_a_thing_known_by_its_label_and_owner_reads_as_the_owners() -> None:
         step_text("pickup", ("jamies_book", "desk", "hand"), labels)
         == "pick up Jamie's book from the desk"
     )
+
+
+def test_someone_already_found_is_said_with_where_they_are() -> None:
+    condition = Condition(Pred.IS_NEAR, "jamie", None)
+    said = met_text(condition, ("jamie",), LABELS)
+    assert said == "I know where Jamie is (near the desk in the study)"
