@@ -37,7 +37,7 @@ from kb.worldspec import WorldError, WorldSpec
 from sim.layout import SimError
 from sim.robot import SimRobot
 from sim.script import ScriptError, load_script
-from sim.truth import Truth
+from sim.truth import TrueThing, Truth
 
 TASK_TIMEOUT_S = 120.0
 """The robot's id in the simulated truth."""
@@ -223,16 +223,27 @@ def _check_truth(expect: Expectations, truth: Truth, types: TypeHierarchy) -> li
     def is_a(kind: str, wanted: str) -> bool:
         return kind in types and types.is_a(kind, wanted)
 
+    def fits(thing: TrueThing, kind: str, colour: str | None, size: str | None) -> bool:
+        return (
+            is_a(thing.type, kind)
+            and colour in (None, thing.colour)
+            and size in (None, thing.size)
+        )
+
     for held in expect.held:
-        count = sum(1 for t in truth.held_by(held.by) if is_a(t.type, held.type))
+        count = sum(1 for t in truth.held_by(held.by) if fits(t, held.type, held.colour, held.size))
         if count < held.count:
-            problems.append(f"{held.by} holds {count} {held.type}, expected at least {held.count}")
+            what = _looks(held.type, held.colour, held.size)
+            problems.append(f"{held.by} holds {count} {what}, expected at least {held.count}")
     for placed in expect.placed:
-        count = sum(1 for t in truth.placed_on(placed.on) if is_a(t.type, placed.type))
+        count = sum(
+            1
+            for t in truth.placed_on(placed.on)
+            if fits(t, placed.type, placed.colour, placed.size)
+        )
         if count < placed.count:
-            problems.append(
-                f"{count} {placed.type} on {placed.on}, expected at least {placed.count}"
-            )
+            what = _looks(placed.type, placed.colour, placed.size)
+            problems.append(f"{count} {what} on {placed.on}, expected at least {placed.count}")
     if expect.robot_room is not None and truth.robot_room != expect.robot_room:
         problems.append(f"the robot is in {truth.robot_room}, expected {expect.robot_room}")
     if expect.robot_near is not None and truth.robot_near != expect.robot_near:
@@ -300,3 +311,7 @@ def _check_later_conflicts(expect: Expectations, conflicts: list[Conflict]) -> l
 def _outcome_of(tasks: list[TaskRecord]) -> Outcome:
     last = next((t.outcome for t in reversed(tasks) if t.outcome is not None), None)
     return Outcome.NONE if last is None else outcome_for(last.status.value)
+
+
+def _looks(kind: str, colour: str | None, size: str | None) -> str:
+    return " ".join(w for w in (size, colour, kind) if w)

@@ -18,8 +18,8 @@ expectations checked at the end against the simulated truth and the robot's acti
       - user: stop                            # `after_steps: N` sends the line while the
         after_steps: 2                        # task runs, once N steps have finished
     expect:
-      held: [{by: jamie, type: coke}]         # also count: N
-      placed: [{type: cup, on: dining_table}]
+      held: [{by: jamie, type: coke}]         # also count: N, colour: red, size: big
+      placed: [{type: cup, on: dining_table}] # the same keys
       robot: {room: study}                    # and/or near: desk, and/or holding: [book]
                                               # (what it really holds; [] for nothing)
       actions: ["findObj(_, kitchen_table)", "findObj(_, cupboard)"]   # in this order
@@ -105,6 +105,9 @@ class Held:
     by: str
     type: str
     count: int = 1
+    colour: str | None = None
+    size: str | None = None
+    """Only things of this colour (size) count; None: any."""
 
 
 @dataclass(frozen=True)
@@ -112,6 +115,8 @@ class Placed:
     type: str
     on: str
     count: int = 1
+    colour: str | None = None
+    size: str | None = None
 
 
 @dataclass(frozen=True)
@@ -280,14 +285,30 @@ def _holding(reader: Reader, robot: Mapping_) -> tuple[str, ...] | None:
     return tuple(reader.ident(n, "a type the robot holds") for n in robot.items("holding"))
 
 
+_LOOKS = frozenset({"colour", "size"})
+
+
 def _held(reader: Reader, node: Node) -> Held:
-    held = reader.mapping(node, "a 'held' expectation", frozenset({"by", "type", "count"}))
-    return Held(held.ident("by"), held.ident("type"), _count(held))
+    held = reader.mapping(node, "a 'held' expectation", frozenset({"by", "type", "count"}) | _LOOKS)
+    return Held(
+        held.ident("by"),
+        held.ident("type"),
+        _count(held),
+        held.optional_ident("colour"),
+        held.optional_ident("size"),
+    )
 
 
 def _placed(reader: Reader, node: Node) -> Placed:
-    placed = reader.mapping(node, "a 'placed' expectation", frozenset({"type", "on", "count"}))
-    return Placed(placed.ident("type"), placed.ident("on"), _count(placed))
+    keys = frozenset({"type", "on", "count"}) | _LOOKS
+    placed = reader.mapping(node, "a 'placed' expectation", keys)
+    return Placed(
+        placed.ident("type"),
+        placed.ident("on"),
+        _count(placed),
+        placed.optional_ident("colour"),
+        placed.optional_ident("size"),
+    )
 
 
 def _count(mapping: Mapping_) -> int:

@@ -20,7 +20,7 @@ import pybullet as pb
 from pybullet_utils import bullet_client
 
 from kb.robot import Observation, SkillOutcome, SkillStatus, Step
-from kb.worldspec import WorldSpec
+from kb.worldspec import ObjectSpec, WorldSpec
 from sim import layout
 from sim.body import RobotBody, urdf_path
 from sim.house import House
@@ -349,7 +349,12 @@ class Sim:
         for thing in sorted(self.house.things.values(), key=lambda t: t.id):
             resting = thing.kind == "object" and thing.held_by is None
             on = self.house.resting_on(thing.id) if resting else None
-            things.append(TrueThing(thing.id, thing.type, thing.kind, on, thing.held_by))
+            spec = thing.spec
+            colour = spec.colour if isinstance(spec, ObjectSpec) else None
+            size = spec.size if isinstance(spec, ObjectSpec) else None
+            things.append(
+                TrueThing(thing.id, thing.type, thing.kind, on, thing.held_by, colour, size)
+            )
         return Truth(tuple(things), self.room, self.near)
 
     def close(self) -> None:

@@ -4,6 +4,7 @@ An event says what changes in the world and when::
 
     {when: {arrive: cupboard}, do: remove, object: coke1}
     {when: {step: 3}, do: move, object: coke1, to: dining_table}
+    {when: {step: 2}, do: move, person: mary, to: dining_table}   # (or object: mary)
     {when: {arrive: kitchen_table}, do: add, object: {id: beer2, type: beer, on: dining_table}}
     {do: fail_grasp, object: bowl1, times: 2}
     {do: block, door: door_study_kitchen}
@@ -189,10 +190,10 @@ def _read_event(
         return _read_add(item, world, trigger, objects, people)
     is_person = "person" in item
     target = _text(item, "person" if is_person else "object")
-    if not is_person and target in people and target not in objects:
-        raise ScriptError(f"{target!r} is a person of the house: write `person: {target}`")
     if is_person and target in objects and target not in people:
         raise ScriptError(f"{target!r} is a thing, not a person: write `object: {target}`")
+    # `object: mary` names Mary as surely as `person: mary` does: ids are unique
+    is_person = is_person or (target in people and target not in objects)
     _existing(target, people if is_person else objects, "person" if is_person else "object")
     to = None
     if do is Do.MOVE:

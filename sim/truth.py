@@ -21,6 +21,9 @@ class TrueThing:
     """The furniture an object rests on."""
     held_by: str | None = None
     """Who holds an object: a person's id or the robot's."""
+    colour: str | None = None
+    size: str | None = None
+    """An object's colour and size class as the world gives them (None: not given)."""
 
 
 @dataclass(frozen=True)

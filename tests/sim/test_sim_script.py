@@ -38,11 +38,16 @@ def test_an_event_naming_no_object_is_an_error_with_its_number() -> None:
         )
 
 
-def test_a_person_named_as_an_object_is_an_error_that_says_how_to_write_it() -> None:
-    with pytest.raises(ScriptError, match=r"'mary' is a person of the house: write `person: mary`"):
-        load_script(
-            [{"do": "move", "object": "mary", "to": "desk"}], world(COKE, people=(MARY,))
-        )
+def test_a_person_named_under_object_is_moved_as_the_person() -> None:
+    script = load_script(
+        [{"do": "move", "object": "mary", "to": "desk"}], world(COKE, people=(MARY,))
+    )
+    assert script.events[0].is_person and script.events[0].target == "mary"
+
+
+def test_a_thing_named_under_person_is_an_error_that_says_how_to_write_it() -> None:
+    with pytest.raises(ScriptError, match=r"'coke1' is a thing, not a person: write `object"):
+        load_script([{"do": "move", "person": "coke1", "to": "desk"}], world(COKE))
 
 
 def test_a_block_of_a_missing_door_is_an_error() -> None:
