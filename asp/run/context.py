@@ -103,5 +103,6 @@ class Crew:
 
 
 def labels(task: Task) -> Labels:
-    """Return the names of things as the task's snapshot knows them."""
-    return Labels(task.snapshot)
+    """Return the names of things as the task's snapshot knows them (and one it has
+    forgotten since, by what the task asks of it)."""
+    return Labels(task.snapshot, task.constraints())

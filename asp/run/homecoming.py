@@ -12,6 +12,8 @@ from collections.abc import Sequence
 from asp.actions import ROBOT
 from asp.planner import Planner
 from asp.result import PlanStep
+from asp.run.bookkeeping import without
+from asp.run.obstacles import blocked_doors
 from asp.run.report import Labels, ending_text
 from asp.run.steps import plan_to_speaker
 from kb.facts import Fact, Pred
@@ -30,7 +32,10 @@ def way_back(
     speaker = snapshot.speaker
     if speaker is None:
         return (), None
-    steps = plan_to_speaker(snapshot, planner)
+    # round the doors found blocked (in this task or before), while there is a way
+    blocked = sorted(blocked_doors(snapshot))
+    steps = plan_to_speaker(without(snapshot, *blocked), planner) if blocked else ()
+    steps = steps or plan_to_speaker(snapshot, planner)
     there = Fact(Pred.IS_NEAR, (ROBOT, speaker)) in snapshot.believed_facts()
     if not steps and not there:
         return (), f"I could not find a way back to {Labels(snapshot)(speaker)}"

@@ -18,8 +18,9 @@ from asp.run.bookkeeping import Adopted, adopt, without
 from asp.run.briefing import false_premise, next_look
 from asp.run.context import Crew, End, labels
 from asp.run.ending import end
-from asp.run.report import person_not_found_text
+from asp.run.report import goal_text, join, person_not_found_text
 from asp.run.task import Task
+from kb.facts import Pred
 from kb.snapshot import KnowledgeSnapshot
 
 
@@ -85,6 +86,9 @@ def no_plan(crew: Crew, task: Task, result: PlanResult) -> ev.Outcome:
         return crew.stopped()
     if result.status is PlanStatus.TIMEOUT:
         return end(crew, task, ev.OutcomeStatus.TIMEOUT, result.explanation)
+    shut_out = blocked_way(crew, task)
+    if shut_out is not None:
+        return end(crew, task, ev.OutcomeStatus.FAILED, shut_out)
     if task.looked_for:
         person, places = next(iter(task.looked_for.items()))
         reason = person_not_found_text(person, places, labels(task))
@@ -92,6 +96,33 @@ def no_plan(crew: Crew, task: Task, result: PlanResult) -> ev.Outcome:
     if task.missing:
         return end(crew, task, ev.OutcomeStatus.FAILED, false_premise(task, task.snapshot))
     return end(crew, task, ev.OutcomeStatus.FAILED, result.explanation)
+
+
+def blocked_way(crew: Crew, task: Task) -> str | None:
+    """Return why the goal is out of reach when only the doors the robot could not pass
+    in this task stand in its way ("I could not get into the bedroom to bring a coke to
+    Alex: every door into it is blocked"), or None when they are not the reason."""
+    if not task.avoided:
+        return None
+    hidden = task.excluded | task.remembered
+    through = crew.planner.plan(build_problem(task.goal, without(task.snapshot, *sorted(hidden))))
+    doors = [s for s in through.steps if s.action == "moveIn" and len(s.args) == 3]
+    blocked = [s for s in doors if s.args[2] in task.avoided]
+    if not through.solved or not blocked:
+        return None
+    label = labels(task)
+    room = blocked[0].args[0]
+    into = {
+        str(f.args[0])
+        for f in task.snapshot.believed_facts()
+        if f.pred is Pred.DOOR and room in (str(f.args[1]), str(f.args[2]))
+    }
+    why = (
+        "every door into it is blocked"
+        if into and into <= task.avoided
+        else f"I can't get through {join([label(d) for d in sorted(task.avoided)])}"
+    )
+    return f"I could not get into {label(room)} to {goal_text(task.goal, label)}: {why}"
 
 
 def adopt_plan(crew: Crew, task: Task, problem: Problem, result: PlanResult) -> Adopted:

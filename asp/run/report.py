@@ -9,8 +9,8 @@ Pure functions over a snapshot: nothing here touches the robot or the KB.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from functools import cached_property
 
 from asp.actions import ROBOT, Atom, fact_of
@@ -28,15 +28,19 @@ class Labels:
     """Names things for a person: "Jamie", "the kitchen table", "the coke"."""
 
     snapshot: KnowledgeSnapshot
+    asked: Mapping[str, Mapping[Pred, str]] = field(default_factory=dict)
+    """What the task asks of the things it may use (cup_1 -> colour red), to name one
+    the KB has forgotten since by what was asked for."""
 
     def __call__(self, thing: str) -> str:
         if thing == ROBOT:
             return "me"
         entity = self.snapshot.entities.get(thing)
         if entity is None:
-            # a thing forgotten since (coke_2): its kind is the best name left
+            # a thing forgotten since (cup_2, not where it was guessed): its kind, and
+            # what the person asked of it ("the red cup"), are the best name left
             base = _MINTED.sub("", thing)
-            return "the " + _words(base if base in self.snapshot.types else thing)
+            return self._asked_words(thing, base if base in self.snapshot.types else thing)
         if self.snapshot.types.is_a(entity.type, "human"):
             return entity.name or _words(thing)
         if self.snapshot.types.is_a(entity.type, "object") and entity.assumed:
@@ -46,12 +50,48 @@ class Labels:
             # what the person can tell it by ("Mary's book", "the red book" beside the
             # blue one), never its id ("marys_book", "book1"); the only coke is "the coke"
             words = self._view.label(thing)
-            if not words.startswith("the ") or self._known_of_kind.get(entity.type, 0) > 1:
-                return words
+            if not words.startswith("the "):
+                return words  # someone's: "Mary's book"
+            if self._known_of_kind.get(entity.type, 0) > 1:
+                return self._told_apart(thing, entity.type) or words
             return "the " + (entity.label if entity.name else _words(entity.type))
         if self.snapshot.types.is_a(entity.type, "door"):
             return self._view.label(thing)  # "the door between the bedroom and ...", no id
         return "the " + entity.label
+
+    def _told_apart(self, thing: str, kind: str) -> str | None:
+        """Return "the red cup", "the small apple" or "the small red apple": the fewest
+        of its qualities no other known thing of its kind shares; None if none does
+        (of two red cokes, each is still "the red coke")."""
+        own = self._looks.get(thing, {})
+        others = [
+            self._looks.get(e.id, {})
+            for e in self.snapshot.entities.values()
+            if e.id != thing and e.type == kind and not e.assumed
+        ]
+        for preds in ((Pred.COLOUR,), (Pred.SIZE,), (Pred.SIZE, Pred.COLOUR)):
+            if not all(p in own for p in preds):
+                continue
+            if not any(all(o.get(p) == own[p] for p in preds) for o in others):
+                return "the " + " ".join([*(own[p] for p in preds), _words(kind)])
+        return None
+
+    @cached_property
+    def _looks(self) -> dict[str, dict[Pred, str]]:
+        """Thing -> its believed colour and size, read once."""
+        looks: dict[str, dict[Pred, str]] = {}
+        for fact in self.snapshot.believed_facts():
+            if fact.pred in (Pred.SIZE, Pred.COLOUR):
+                looks.setdefault(str(fact.args[0]), {})[fact.pred] = str(fact.args[1])
+        return looks
+
+    def _asked_words(self, thing: str, kind: str) -> str:
+        asked = self.asked.get(thing, {})
+        owner = asked.get(Pred.OWNER)
+        if owner is not None:
+            return f"{self(owner)}'s {_words(kind)}"
+        looks = [asked[p] for p in (Pred.SIZE, Pred.COLOUR) if p in asked]
+        return "the " + " ".join([*looks, _words(kind)])
 
     @cached_property
     def _view(self) -> KnowledgeView:

@@ -56,6 +56,8 @@ def do_step(crew: Crew, task: Task) -> None:
     flaw = effect_violation(believed_state(task.snapshot), step)
     if outcome.ok and flaw is None:
         task.snapshot = passed(crew.kb, step, crew.clock(), task.snapshot)
+        if step.action == "pickup":  # in hand: no longer a thing the robot lacks
+            task.missing -= task.keys_of(step.args[0])
         # a place on the way the robot has now reached is behind it: a replan from
         # here does not go back to it ("go to the kitchen, then come back to me")
         # (and only once what was said before it is done: "give Mary the remote, then

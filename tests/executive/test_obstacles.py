@@ -65,3 +65,29 @@ def test_the_places_a_task_searched_are_free_for_the_next_request() -> None:
     outcome = Executive(kb, FakeRobot(spec), Planner()).run(BRING_COKE)
     assert not outcome.ok and outcome.searched
     assert not kb.searched()
+
+
+BRING_DINING_COKE = [Frame(Action.BRING, object="coke", source="dining_room", goal="speaker")]
+DINING_COKE = "    - {id: coke1, type: coke, on: dining_table}"
+
+
+def test_a_room_whose_every_door_is_blocked_is_said_so_back_with_the_speaker() -> None:
+    spec = world(truth=DINING_COKE, known=DINING_COKE)
+    robot = FakeRobot(spec, blocked={"door_kd"})
+    outcome = Executive(kb_of(spec), robot, Planner()).run(BRING_DINING_COKE)
+    assert outcome.reason.startswith(
+        "I could not get into the dining room to bring a coke to Jamie: every door into it"
+        " is blocked"
+    )
+    assert robot.executed[-1].action == "moveTo" and robot.executed[-1].args[0] == "jamie"
+
+
+def test_the_way_back_goes_round_a_door_found_blocked() -> None:
+    spec = world(truth=DINING_COKE, known=DINING_COKE, doors=SIDE_DOOR)
+    probe = FakeRobot(spec)
+    Executive(kb_of(spec), probe, Planner()).run(BRING_DINING_COKE)
+    taken = first_door(probe)
+    robot = FakeRobot(spec, blocked={taken, "door_kd"})
+    Executive(kb_of(spec), robot, Planner()).run(BRING_DINING_COKE)
+    through = [s.args[2] for s in robot.executed if s.action == "moveIn"]
+    assert through.count(taken) == 1 and through[-1] != taken
