@@ -177,19 +177,37 @@ def _safe_pose(
 
 def _arm_out(sim: Sim, safe: ArmPose) -> None:
     """Raise the arm over the base, then swing it over the spot: nothing is swept."""
-    up = sim.body.solve(sim.body.to_world(RAISED))
-    if up is not None:
-        move_arm(sim, up)
+    _up_over_base(sim)
     move_arm(sim, safe)
 
 
 def _arm_back(sim: Sim, safe: ArmPose) -> None:
     """Lift the tool over the spot, raise it over the base and fold the arm away."""
     move_arm(sim, safe)
+    _tuck(sim)
+
+
+def _up_over_base(sim: Sim) -> None:
+    """Fold the arm up where it points, then turn it, high over the base.
+
+    Turned while it unfolds, the arm swings out wide on its way from the carrying pose
+    (rear left) to the front: it swept the cokes off the cupboard beside the robot.
+    """
+    up = sim.body.solve(sim.body.to_world(RAISED))
+    if up is None:
+        return
+    move_arm(sim, (sim.body.arm[0], *up[1:]))
+    move_arm(sim, up)
+
+
+def _tuck(sim: Sim) -> None:
+    """Raise the arm over the base, turn it folded up, then lower it to the carrying pose."""
+    tuck = sim.body.tuck_pose()
     up = sim.body.solve(sim.body.to_world(RAISED))
     if up is not None:
         move_arm(sim, up)
-    move_arm(sim, sim.body.tuck_pose())
+        move_arm(sim, (tuck[0], *up[1:]))
+    move_arm(sim, tuck)
 
 
 def putdown(sim: Sim, step: Step) -> Result:
@@ -280,15 +298,27 @@ def give(sim: Sim, step: Step) -> Result:
     if out is None:
         return SkillStatus.FAILED, f"{person} is out of the arm's reach"
     held = sim.holding[gripper]
-    move_arm(sim, out)
+    # up over the base, then down to the hand from above it: nothing beside is swept
+    over = body.solve(_above(hand))
+    _up_over_base(sim)
+    for pose in (over, out):
+        if pose is not None:
+            move_arm(sim, pose)
     sim.house.hold(held, person, thing.body, -1)
     _fingers(sim, FINGER_OPEN)
     sim.tick(30)
-    move_arm(sim, body.tuck_pose())
+    if over is not None:
+        move_arm(sim, over)
+    _tuck(sim)
     del sim.holding[gripper]
     if sim.house.things[held].held_by != person:
         return SkillStatus.FAILED, f"{person} did not take {object_id}"
     return SkillStatus.SUCCEEDED, f"gave {_name(sim, held)} to {person}"
+
+
+def _above(point: Vec3) -> Vec3:
+    """Return the point SAFE_HEIGHT over ``point``: the arm comes down to it from there."""
+    return (point[0], point[1], point[2] + SAFE_HEIGHT)
 
 
 def move_arm(sim: Sim, pose: ArmPose) -> None:

@@ -122,6 +122,26 @@ def test_give_hands_the_object_to_the_person(make_sim: MakeSim) -> None:
     assert sim.house.things["bowl1"].held_by == "jamie"
 
 
+def test_the_arm_turns_only_folded_up_or_high_so_it_sweeps_nothing(make_sim: MakeSim) -> None:
+    sim = make_sim(world(BOWL))
+    assert sim.execute(Step("pickup", ("bowl1", "desk", "hand")), timeout_s=60).ok
+    assert sim.execute(Step("moveTo", ("jamie", "study")), timeout_s=60).ok
+    body, wide_turns = sim.body, []
+    set_arm = body.set_arm
+
+    def watched(pose: tuple[float, float, float, float, float]) -> None:
+        turning = abs(pose[0] - body.arm[0]) > 1e-6
+        set_arm(pose)
+        x, y, z = body.tool_position()
+        sx, sy, _ = body.to_world((0.12, 0.0, 0.95))
+        if turning and math.dist((x, y), (sx, sy)) > 0.3 and z < 1.2:
+            wide_turns.append((round(x, 2), round(y, 2), round(z, 2)))
+
+    body.set_arm = watched  # type: ignore[method-assign]
+    assert sim.execute(Step("give", ("bowl1", "jamie", "hand")), timeout_s=60).ok
+    assert wide_turns == []
+
+
 def test_give_to_a_person_far_away_is_refused(make_sim: MakeSim) -> None:
     sim = make_sim(world(BOWL, people=(MARY,)))
     assert sim.execute(Step("pickup", ("bowl1", "desk", "hand")), timeout_s=60).ok
