@@ -68,6 +68,8 @@ class _Fold:
     focus: tuple[str, ...]
     seen_at: dict[str, set[str]]
     """Place -> ids seen on it in any observation of this fold (not only this one)."""
+    looked_over: frozenset[str] = frozenset()
+    """Places some observation of this fold saw whole."""
     matched: set[str] = field(default_factory=set)
     seen: list[str] = field(default_factory=list)
     new: list[str] = field(default_factory=list)
@@ -111,9 +113,11 @@ def fold(
     total = Folded()
     seen_at: dict[str, set[str]] = {}
     looked: list[tuple[str, float]] = []
+    ordered = sorted(observations, key=lambda o: o.time)
+    looked_over = frozenset(p for o in ordered for p in o.searched)
     with kb.transaction():
-        for observation in sorted(observations, key=lambda o: o.time):
-            state = _Fold(kb, kb.snapshot(), tuple(focus), seen_at)
+        for observation in ordered:
+            state = _Fold(kb, kb.snapshot(), tuple(focus), seen_at, looked_over)
             _fold_one(state, observation)
             looked.extend((place, observation.time) for place in observation.searched)
             total = total.merge(state.result())
@@ -297,7 +301,36 @@ def _match(state: _Fold, det: Detection) -> str | None:
 
     if at_place:
         return min(at_place, key=rank)
-    return _held_anyway(state, det)
+    return _held_anyway(state, det) or _found_again(state, det, candidates)
+
+
+def _found_again(state: _Fold, det: Detection, candidates: list[str]) -> str | None:
+    """Return the one fitting thing the KB has lost track of (not where it was believed,
+    no place left but, at most, the room it is seen in), or is losing now (its place
+    seen whole without it): the remote taken from the sofa and seen on the table is
+    that remote, not a second one. None when no such thing, or more than one, fits."""
+    snapshot = state.snapshot
+    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+
+    def lost(thing: str) -> bool:
+        rooms = {  # the room it was seen in, if any: a guess of where it went is no place
+            str(f.args[1])
+            for f in snapshot.believed_facts()
+            if f.pred is Pred.IN_ROOM and f.args[0] == thing
+        }
+        places = {str(f.args[1]) for f in facts if f.pred is Pred.IS_PLACED and f.args[0] == thing}
+        # or about to be: its place seen whole in this fold, and it not on it
+        leaving = bool(places) and all(
+            p in state.looked_over and thing not in state.seen_at.get(p, set()) for p in places
+        )
+        # a thing once seen whose only place now is a guess (the planner's next try)
+        entity = snapshot.entities[thing]
+        guessed = not entity.assumed and not _has_place(snapshot, thing, believed_only=True)
+        placeless = not _has_place(snapshot, thing)
+        return (placeless or leaving or guessed) and rooms <= {det.room}
+
+    found = [c for c in candidates if lost(c)]
+    return found[0] if len(found) == 1 else None
 
 
 def _held_anyway(state: _Fold, det: Detection) -> str | None:
@@ -392,6 +425,7 @@ def _fold_absence(state: _Fold, place: str, time: float) -> None:
             state.removed.append(thing)
 
 
-def _has_place(snapshot: KnowledgeSnapshot, thing: str) -> bool:
-    facts = snapshot.believed_facts() | snapshot.assumed_facts()
+def _has_place(snapshot: KnowledgeSnapshot, thing: str, believed_only: bool = False) -> bool:
+    facts = snapshot.believed_facts()
+    facts = facts if believed_only else facts | snapshot.assumed_facts()
     return any(f.pred in _WHERE and f.args[0] == thing for f in facts)

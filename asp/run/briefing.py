@@ -68,7 +68,30 @@ def search_miss(task: Task, found: Sequence[Violation], label: Label) -> str | N
         isinstance(a, Assumed) and fact_of(a).pred in (Pred.IS_PLACED, Pred.IS_NEAR)
         for a in violation.atoms
     )
-    return join([not_so(a, label) for a in violation.atoms]) if looks and where else None
+    return join([miss_text(a, label) for a in violation.atoms]) if looks and where else None
+
+
+def miss_text(atom: Atom, label: Label) -> str:
+    """Return "the remote is not on the kitchen table", or, where the robot has just
+    seen it elsewhere, "the remote is on the living table, not on the kitchen table"."""
+    fact = fact_of(atom)
+    thing, place = str(fact.args[0]), str(fact.args[1])
+    seen = (
+        next(
+            (
+                str(f.args[1])
+                for f in sorted(label.snapshot.believed_facts())
+                if f.pred is fact.pred and f.args[0] == thing and f.args[1] != place
+            ),
+            None,
+        )
+        if isinstance(label, Labels)
+        else None
+    )
+    if seen is None:
+        return not_so(atom, label)
+    preposition = "on" if fact.pred is Pred.IS_PLACED else "near"
+    return f"{label(thing)} is {preposition} {label(seen)}, not {preposition} {label(place)}"
 
 
 def next_look(task: Task, label: Label) -> str:

@@ -48,6 +48,8 @@ class Recovery:
     reason: str = ""
     missed: Missed | None = None
     door: str | None = None
+    searching: bool = False
+    """A look that found nothing: a search going on, said with where it looks next."""
 
 
 def recover(
@@ -80,5 +82,8 @@ def recover(
     if not outcome.ok and attempt >= MAX_ATTEMPTS:
         why = outcome.reason or outcome.status.value
         return Recovery(Next.GIVE_UP, f"I could not {words}: {why} ({attempt} attempts)")
+    if action == "findObj" and not outcome.ok and len(args) == 2:
+        # "the remote is not on the sofa", as a look that comes to nothing reads
+        return Recovery(Next.REPLAN, f"{label(args[0])} is not on {label(args[1])}", searching=True)
     why = outcome.reason or "the step did not have its expected effect"
     return Recovery(Next.REPLAN, f"{words} failed: {why}")

@@ -121,4 +121,4 @@ def after_failure(
     if decision.missed is not None:  # a search going on: one line, and where next
         plan(crew, task, reason=outcome.reason, searching=True)
         return
-    plan(crew, task, reason=decision.reason)
+    plan(crew, task, reason=decision.reason, searching=decision.searching)

@@ -169,3 +169,33 @@ def test_a_personal_thing_seen_is_the_owners_thing_assumed_and_called_by_its_lab
     assert entity is not None and not entity.assumed
     assert perception_label(entity) == "jamies_cup"  # what the gripper will report
     assert kb.holds(f("owner", thing, "jamie")) and not kb.is_assumed(f("owner", thing, "jamie"))
+
+
+def test_a_thing_lost_from_its_place_and_seen_elsewhere_is_that_thing() -> None:
+    kb = kb_of(world(known=KNOWN_COKE))
+    kb.retract(f("isPlaced", "coke1", "cupboard"), 4.0)
+    folded = fold(kb, [look(coke(on="kitchen_table"), searched=())])
+    assert folded.new == () and kb.holds(f("isPlaced", "coke1", "kitchen_table"))
+
+
+def test_of_two_lost_look_alikes_a_sighting_is_neither() -> None:
+    two = KNOWN_COKE + "\n    - {id: coke2, type: coke, on: cupboard, size: small}"
+    kb = kb_of(world(known=two))
+    for thing in ("coke1", "coke2"):
+        kb.retract(f("isPlaced", thing, "cupboard"), 4.0)
+    assert len(fold(kb, [look(coke(on="kitchen_table"), searched=())]).new) == 1
+
+
+def test_a_thing_seen_elsewhere_in_the_look_that_finds_its_place_empty_moved() -> None:
+    kb = kb_of(world(known=KNOWN_COKE))
+    folded = fold(kb, [look(coke(on="kitchen_table"))])
+    assert folded.new == () and folded.removed == ()
+    assert kb.holds(f("isPlaced", "coke1", "kitchen_table"))
+
+
+def test_a_thing_seen_then_lost_and_guessed_elsewhere_is_the_one_seen_again() -> None:
+    kb = kb_of(world(known=KNOWN_COKE))
+    kb.retract(f("isPlaced", "coke1", "cupboard"), 4.0)
+    kb.assume(f("isPlaced", "coke1", "dining_table"), Source.GUESSED)
+    folded = fold(kb, [look(coke(on="kitchen_table"), searched=())])
+    assert folded.new == () and kb.holds(f("isPlaced", "coke1", "kitchen_table"))

@@ -62,3 +62,19 @@ def test_going_round_a_door_names_it_and_does_not_repeat_the_failure() -> None:
         label=lambda thing: f"the {thing}",
     )
     assert recovery.reason == "I can't get through the door_sl, so I'm going another way"
+
+
+def test_a_look_that_found_nothing_is_a_search_going_on() -> None:
+    args = ("remote_1", "sofa")
+    outcome = SkillOutcome(Step("findObj", args), SkillStatus.FAILED, "no remote on the sofa")
+    recovery = recover(
+        "findObj",
+        args,
+        outcome,
+        1,
+        fits=True,
+        looked_for={},
+        before=kb_seeing_mary_at_the_sofa().snapshot(),
+        label=lambda thing: f"the {thing}",
+    )
+    assert recovery.searching and recovery.reason == "the remote_1 is not on the sofa"

@@ -93,3 +93,12 @@ def test_someone_already_found_is_said_with_where_they_are() -> None:
     condition = Condition(Pred.IS_NEAR, "jamie", None)
     said = met_text(condition, ("jamie",), LABELS)
     assert said == "I know where Jamie is (near the desk in the study)"
+
+
+def test_a_thing_guessed_at_one_place_and_seen_at_another_is_said_where_it_is() -> None:
+    from asp.run.briefing import miss_text
+
+    with kb_of(world(known="    - {id: coke1, type: coke, on: cupboard}")) as kb:
+        label = Labels(kb.snapshot())
+    guess = Assumed(Fact.of("isPlaced", "coke1", "kitchen_table"))
+    assert miss_text(guess, label) == "the coke is on the cupboard, not on the kitchen table"
