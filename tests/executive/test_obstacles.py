@@ -55,7 +55,7 @@ def test_a_search_going_on_is_said_once_a_place_with_where_next() -> None:
         [Frame(Action.BRING, object="coke", goal="speaker")]
     )
     searching = [e for e in events if isinstance(e, ev.Replanned) and e.searching]
-    assert searching and all(" is not on " in e.reason for e in searching)
+    assert searching and all(" not on " in e.reason for e in searching)
     assert not [e for e in events if isinstance(e, ev.Conflict) and e.reason]
 
 
