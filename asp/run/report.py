@@ -53,7 +53,9 @@ class Labels:
             if not words.startswith("the "):
                 return words  # someone's: "Mary's book"
             if self._known_of_kind.get(entity.type, 0) > 1:
-                return self._told_apart(thing, entity.type) or words
+                words = self._told_apart(thing, entity.type) or words
+                kind = _words(entity.type)
+                return words.replace(f"{kind} {kind}", kind)  # an orange orange is an orange
             return "the " + (entity.label if entity.name else _words(entity.type))
         if self.snapshot.types.is_a(entity.type, "door"):
             return self._view.label(thing)  # "the door between the bedroom and ...", no id
@@ -70,7 +72,7 @@ class Labels:
             if e.id != thing and e.type == kind and not e.assumed
         ]
         for preds in ((Pred.COLOUR,), (Pred.SIZE,), (Pred.SIZE, Pred.COLOUR)):
-            if not all(p in own for p in preds):
+            if not all(p in own and own[p] != kind for p in preds):
                 continue
             if not any(all(o.get(p) == own[p] for p in preds) for o in others):
                 return "the " + " ".join([*(own[p] for p in preds), _words(kind)])

@@ -49,3 +49,13 @@ def test_three_apples_are_told_apart_by_what_only_each_has() -> None:
     assert [label(a) for a in ("apple1", "apple2", "apple3")] == [
         "the small red apple", "the medium apple", "the green apple"
     ]
+
+
+def test_an_orange_is_never_the_orange_orange() -> None:
+    oranges = (
+        "    - {id: orange1, type: orange, colour: orange, on: cupboard}\n"
+        "    - {id: orange2, type: orange, colour: orange, size: medium, on: cupboard}\n"
+    )
+    with kb_of(world(known=oranges)) as kb:
+        label = Labels(kb.snapshot())
+    assert (label("orange1"), label("orange2")) == ("the orange", "the medium orange")
