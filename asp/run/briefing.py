@@ -52,7 +52,10 @@ def now_of(task: Task, snapshot: KnowledgeSnapshot) -> Now:
 def not_so(atom: Atom, label: Label) -> str:
     """Return a fact or assumption denied in words ("the coke is not on the table")."""
     text = assumption_text(fact_of(atom), label)
-    return text.replace(" is ", " is not ", 1) if " is " in text else f"not {text}"
+    for verb in (" is ", " are "):
+        if verb in text:
+            return text.replace(verb, f"{verb}not ", 1)
+    return f"not {text}"
 
 
 def search_miss(task: Task, found: Sequence[Violation], label: Label) -> str | None:

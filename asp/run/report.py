@@ -275,8 +275,18 @@ def assumption_text(atom: Atom, label: Label) -> str:
             Pred.IS_HELD: "is held by",
         }.get(fact.pred)
         if verb is not None:
-            return f"{label(thing)} {verb} {label(place)}"
+            name = label(thing)
+            if plural(name):
+                verb = verb.replace("is ", "are ", 1)  # "the chips are on the counter"
+            return f"{name} {verb} {label(place)}"
     return str(fact)
+
+
+def plural(words: str) -> bool:
+    """Return True if ``words`` end in a plural noun: a kind named so ("chips"), never a
+    name ("James")."""
+    last = words.rsplit(" ", 1)[-1]
+    return last[:1].islower() and last.endswith("s") and not last.endswith(("ss", "us", "is"))
 
 
 def explain_step(
@@ -316,12 +326,13 @@ def nothing_found_text(
     With a ``room`` the premise is about it ("no coke in the kitchen"), and says so
     when the search went on outside it.
     """
+    was = "were" if plural(_words(thing)) else "was"  # "there were no chips"
     if room is None:
-        text = f"there was no {_words(thing)} where I looked"
+        text = f"there {was} no {_words(thing)} where I looked"
     elif any(room_of(place) not in (room, None) for place in searched):
-        text = f"there was no {_words(thing)} in {label(room)}, nor anywhere else I looked"
+        text = f"there {was} no {_words(thing)} in {label(room)}, nor anywhere else I looked"
     else:
-        text = f"there was no {_words(thing)} in {label(room)}"
+        text = f"there {was} no {_words(thing)} in {label(room)}"
     if searched:
         text += f": I searched {join([label(s) for s in searched])}"
     return text

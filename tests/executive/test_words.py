@@ -6,6 +6,7 @@ from exec_worlds import kb_of, world
 
 from asp.actions import Assumed
 from asp.goals import Condition, Goal, Wanted
+from asp.run.briefing import not_so
 from asp.run.report import (
     Labels,
     assumption_text,
@@ -102,3 +103,16 @@ def test_a_thing_guessed_at_one_place_and_seen_at_another_is_said_where_it_is() 
         label = Labels(kb.snapshot())
     guess = Assumed(Fact.of("isPlaced", "coke1", "kitchen_table"))
     assert miss_text(guess, label) == "the coke is on the cupboard, not on the kitchen table"
+
+
+def test_a_kind_named_in_the_plural_takes_a_plural_verb() -> None:
+    assert nothing_found_text("chips", None, (), LABELS) == "there were no chips where I looked"
+    assert not_so(Assumed(Fact.of("isPlaced", "chips_1", "cupboard")), LABELS) == (
+        "the chips are not on the cupboard"
+    )
+
+
+def test_a_name_ending_in_s_is_no_plural() -> None:
+    from asp.run.report import plural
+
+    assert not plural("James") and plural("the chips") and not plural("the glass")
