@@ -30,7 +30,7 @@ from asp.run.context import Crew, End
 from asp.run.ending import end
 from asp.run.foresight import Foresight
 from asp.run.monitor import already_done
-from asp.run.monitoring import goal_reached, met_already, plan_still_fits
+from asp.run.monitoring import done_text, goal_reached, met_already, plan_still_fits
 from asp.run.obstacles import blocked_doors
 from asp.run.planning import plan
 from asp.run.report import explain_step
@@ -180,7 +180,7 @@ class Executive:
             task.snapshot = crew.kb.snapshot()
             if not task.steps:
                 if goal_reached(task):
-                    return end(crew, task, OutcomeStatus.REACHED, f"done: {task.goal_words}")
+                    return end(crew, task, OutcomeStatus.REACHED, done_text(task))
                 plan(crew, task, reason="the plan is done but the goal does not hold yet")
                 continue
             if plan_still_fits(crew, task):  # else it replanned

@@ -16,8 +16,9 @@ from asp.run.context import Crew, labels
 from asp.run.monitor import Violation, believed_state, goal_holds, meeting, violations
 from asp.run.opportunity import first_chance, seen_words, weigh
 from asp.run.planning import adopt_plan, plan, solve
-from asp.run.report import join, met_text
+from asp.run.report import join, met_text, whereabouts
 from asp.run.task import Task
+from kb.facts import Pred
 
 
 def goal_reached(task: Task) -> bool:
@@ -35,6 +36,20 @@ def met_already(task: Task) -> str:
         for c in task.goal.conditions
     ]
     return join(said)
+
+
+def done_text(task: Task) -> str:
+    """Return the words of a goal reached, with where each thing or person to find was
+    found ("done: find Lisa (near the wardrobe in the guest bedroom)")."""
+    label = labels(task)
+    found = [
+        where
+        for c in task.goal.conditions
+        if c.target is None and c.pred in (Pred.IS_NEAR, Pred.IS_PLACED, Pred.IN_ROOM)
+        for thing in meeting(task.goal, c, task.snapshot, task.excluded)[:1]
+        if (where := whereabouts(thing, label))
+    ]
+    return f"done: {task.goal_words}" + (f" ({join(found)})" if found else "")
 
 
 def plan_still_fits(crew: Crew, task: Task) -> bool:

@@ -86,3 +86,11 @@ def test_a_failure_report_says_where_the_robot_looked_and_what_it_holds(
     )
     assert "I looked at" in outcome.reason and "cupboard" in outcome.reason
     assert outcome.reason.endswith("My hand is empty.")
+
+
+def test_a_thing_found_is_said_with_where_it_was_found() -> None:
+    spec = world(truth="    - {id: coke1, type: coke, on: cupboard}")
+    outcome = Executive(kb_of(spec), FakeRobot(spec), Planner()).run(
+        [Frame(Action.FIND, object="coke")]
+    )
+    assert outcome.ok and outcome.reason == "done: find a coke (on the cupboard in the kitchen)"
