@@ -116,7 +116,12 @@ def false_premise(task: Task, snapshot: KnowledgeSnapshot) -> str:
     label = Labels(snapshot)
     wanted = next((w for w in task.goal.wanted if w.key in task.missing), None)
     wanted = wanted or next((w for w in task.goal.wanted if w.entity != "robot"), None)
-    thing = wanted.word if wanted is not None else "thing"
+    thing = "thing"
+    if wanted is not None and wanted.entity is not None:  # "no Mary's book", not its id
+        thing = label(wanted.entity).removeprefix("the ")
+    elif wanted is not None:  # as asked: "no brown book", never "no book" beside the red one
+        looks = [v for p, v in wanted.constraints if p in (Pred.SIZE, Pred.COLOUR)]
+        thing = " ".join([*looks, wanted.word])
     hint = next((h for h in task.goal.assumptions if wanted and h.subject == wanted.key), None)
     room = hint.room if hint is not None else None
     rooms = {

@@ -14,7 +14,7 @@ from asp.planner import Planner
 from asp.result import PlanResult
 from asp.run import events as ev
 from asp.run.executive import Executive, Limits
-from kb.frames import Action, Frame
+from kb.frames import Action, Attr, Frame, Modifier
 from kb.store import KnowledgeBase, KnowledgeBaseError
 from kb.worldspec import WorldSpec
 
@@ -257,6 +257,14 @@ def test_a_failure_report_names_the_false_premise(planner: Planner) -> None:
     assert outcome.status is ev.OutcomeStatus.FAILED
     assert outcome.reason.startswith("there was no coke in the kitchen")
     assert "I searched the kitchen table, the cupboard" in outcome.reason
+
+
+def test_a_failure_report_names_the_thing_as_asked_for(planner: Planner) -> None:
+    run = Run(world(), planner)
+    red = Modifier(Attr.COLOUR, "coke", "red")
+    frame = Frame(Action.BRING, object="coke", source="kitchen", goal="speaker", modifiers=(red,))
+    outcome = run.executive.run([frame])
+    assert outcome.reason.startswith("there was no red coke in the kitchen")
 
 
 def test_a_command_that_cannot_be_a_goal_is_rejected_with_its_reason(planner: Planner) -> None:
