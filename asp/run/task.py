@@ -130,9 +130,10 @@ class Task:
         """Return, in words, the assumptions the rest of the plan rests on."""
         atoms: dict[str, Fact] = {}
         things = {a for s in self.steps for a in s.args}
+        seen = snapshot.believed_facts()  # a guess seen true since is no assumption
         for step in self.steps:
             for atom in sorted(step.preconditions, key=str):
-                if isinstance(atom, Assumed):
+                if isinstance(atom, Assumed) and atom.fact not in seen:
                     atoms[str(atom.fact)] = atom.fact
         for fact in sorted(snapshot.assumed_facts()):
             if fact.pred in (Pred.IS_PLACED, Pred.IS_NEAR) and fact.args[0] in things:

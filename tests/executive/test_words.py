@@ -116,3 +116,18 @@ def test_a_name_ending_in_s_is_no_plural() -> None:
     from asp.run.report import plural
 
     assert not plural("James") and plural("the chips") and not plural("the glass")
+
+
+def test_a_guess_seen_true_since_is_no_longer_said_as_an_assumption() -> None:
+    from asp.result import PlanStep
+    from asp.run.task import Task
+
+    with kb_of(world(known="    - {id: coke1, type: coke, on: cupboard}")) as kb:
+        snapshot = kb.snapshot()
+    seen = Assumed(Fact.of("isPlaced", "coke1", "cupboard"))
+    guess = Assumed(Fact.of("isPlaced", "coke1", "kitchen_table"))
+    look = PlanStep(1, "findObj", ("coke1", "cupboard"), frozenset({seen, guess}),
+                    frozenset(), frozenset(), frozenset(), frozenset())
+    goal = Goal((Wanted("coke", "coke"),), (Condition(Pred.IS_HELD, "coke", "jamie"),))
+    task = Task(goal, 0.0, snapshot, plan=[look])
+    assert task.premises(snapshot, Labels(snapshot)) == ("the coke is on the kitchen table",)
