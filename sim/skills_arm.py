@@ -60,7 +60,7 @@ def pickup(sim: Sim, step: Step) -> Result:
     status, reason = _face(sim, sim.house.position(target))
     if status is not SkillStatus.SUCCEEDED:
         return status, reason
-    return _grasp(sim, target, gripper, place)
+    return _grasp(sim, target, gripper, place, said=object_id)
 
 
 def _choose(sim: Sim, place: str, ref: ObjectRef) -> str | None:
@@ -115,7 +115,9 @@ def _face(sim: Sim, target: Vec3) -> Result:
     return drive(sim, (spot[0], spot[1], yaw), (sim.room,), stay_near=True)
 
 
-def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
+def _grasp(sim: Sim, target: str, gripper: str, place: str, said: str) -> Result:
+    """Grasp world object ``target``; a failure names it ``said``, the step's own id,
+    which the one who asked knows it by ("pepsi_1", told back as "the pepsi")."""
     house, body = sim.house, sim.body
     thing = house.things[target]
     x, y, z = house.position(target)
@@ -129,7 +131,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     at = body.solve((x, y, tool_z), finger_yaw)
     lifted = body.solve((x, y, tool_z + LIFT), finger_yaw)
     if safe is None or above is None or at is None or lifted is None:
-        return SkillStatus.FAILED, f"{thing.label} on {place} is out of the arm's reach"
+        return SkillStatus.FAILED, f"{said} on {place} is out of the arm's reach"
     opening = min(FINGER_OPEN, max(thing.half_size[:2]) + 0.025)
     _fingers(sim, opening)
     _arm_out(sim, safe)
@@ -138,7 +140,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
     if not _close_on(sim, thing.body):
         _fingers(sim, opening)
         _arm_back(sim, safe)
-        return SkillStatus.FAILED, f"the gripper closed on nothing where {thing.label} was"
+        return SkillStatus.FAILED, f"the gripper closed on nothing where {said} was"
     if sim.grasp_slips.get(target, 0) > 0:
         sim.grasp_slips[target] -= 1  # the scripted fault: the fingers do not hold
     else:
@@ -151,10 +153,7 @@ def _grasp(sim: Sim, target: str, gripper: str, place: str) -> Result:
         _fingers(sim, opening)
         _arm_back(sim, safe)
         sim.tick(60)
-        return SkillStatus.FAILED, (
-            f"{thing.label} slipped out of the gripper: it rose {risen * 100:.0f} cm "
-            f"of the {LIFT * 100:.0f} cm lift"
-        )
+        return SkillStatus.FAILED, f"{said} slipped out of the gripper"
     _arm_back(sim, safe)
     sim.holding[gripper] = target
     return SkillStatus.SUCCEEDED, f"picked up {_name(sim, target)} from {place}"
@@ -178,19 +177,37 @@ def _safe_pose(
 
 def _arm_out(sim: Sim, safe: ArmPose) -> None:
     """Raise the arm over the base, then swing it over the spot: nothing is swept."""
-    up = sim.body.solve(sim.body.to_world(RAISED))
-    if up is not None:
-        move_arm(sim, up)
+    _up_over_base(sim)
     move_arm(sim, safe)
 
 
 def _arm_back(sim: Sim, safe: ArmPose) -> None:
     """Lift the tool over the spot, raise it over the base and fold the arm away."""
     move_arm(sim, safe)
+    _tuck(sim)
+
+
+def _up_over_base(sim: Sim) -> None:
+    """Fold the arm up where it points, then turn it, high over the base.
+
+    Turned while it unfolds, the arm swings out wide on its way from the carrying pose
+    (rear left) to the front: it swept the cokes off the cupboard beside the robot.
+    """
+    up = sim.body.solve(sim.body.to_world(RAISED))
+    if up is None:
+        return
+    move_arm(sim, (sim.body.arm[0], *up[1:]))
+    move_arm(sim, up)
+
+
+def _tuck(sim: Sim) -> None:
+    """Raise the arm over the base, turn it folded up, then lower it to the carrying pose."""
+    tuck = sim.body.tuck_pose()
     up = sim.body.solve(sim.body.to_world(RAISED))
     if up is not None:
         move_arm(sim, up)
-    move_arm(sim, sim.body.tuck_pose())
+        move_arm(sim, (tuck[0], *up[1:]))
+    move_arm(sim, tuck)
 
 
 def putdown(sim: Sim, step: Step) -> Result:
@@ -231,7 +248,7 @@ def putdown(sim: Sim, step: Step) -> Result:
     _arm_back(sim, safe)
     del sim.holding[gripper]
     if sim.house.resting_on(held) != place:
-        return SkillStatus.FAILED, f"{thing.label} did not stay on {place}"
+        return SkillStatus.FAILED, f"{object_id} did not stay on {place}"
     survey(sim, place)
     return SkillStatus.SUCCEEDED, f"put {_name(sim, held)} on {place}"
 
@@ -261,7 +278,7 @@ def give(sim: Sim, step: Step) -> Result:
     """give(O, H, G): hand the object in gripper G to person H."""
     if len(step.args) != 3:
         return SkillStatus.REFUSED, "give takes an object, a person and a gripper"
-    _, person, gripper = step.args
+    object_id, person, gripper = step.args
     refused = _check_gripper(sim, gripper, want_empty=False) or _check_held(sim, step, gripper)
     if refused:
         return SkillStatus.REFUSED, refused
@@ -281,15 +298,27 @@ def give(sim: Sim, step: Step) -> Result:
     if out is None:
         return SkillStatus.FAILED, f"{person} is out of the arm's reach"
     held = sim.holding[gripper]
-    move_arm(sim, out)
+    # up over the base, then down to the hand from above it: nothing beside is swept
+    over = body.solve(_above(hand))
+    _up_over_base(sim)
+    for pose in (over, out):
+        if pose is not None:
+            move_arm(sim, pose)
     sim.house.hold(held, person, thing.body, -1)
     _fingers(sim, FINGER_OPEN)
     sim.tick(30)
-    move_arm(sim, body.tuck_pose())
+    if over is not None:
+        move_arm(sim, over)
+    _tuck(sim)
     del sim.holding[gripper]
     if sim.house.things[held].held_by != person:
-        return SkillStatus.FAILED, f"{person} did not take {sim.house.things[held].label}"
+        return SkillStatus.FAILED, f"{person} did not take {object_id}"
     return SkillStatus.SUCCEEDED, f"gave {_name(sim, held)} to {person}"
+
+
+def _above(point: Vec3) -> Vec3:
+    """Return the point SAFE_HEIGHT over ``point``: the arm comes down to it from there."""
+    return (point[0], point[1], point[2] + SAFE_HEIGHT)
 
 
 def move_arm(sim: Sim, pose: ArmPose) -> None:

@@ -52,7 +52,10 @@ def now_of(task: Task, snapshot: KnowledgeSnapshot) -> Now:
 def not_so(atom: Atom, label: Label) -> str:
     """Return a fact or assumption denied in words ("the coke is not on the table")."""
     text = assumption_text(fact_of(atom), label)
-    return text.replace(" is ", " is not ", 1) if " is " in text else f"not {text}"
+    for verb in (" is ", " are "):
+        if verb in text:
+            return text.replace(verb, f"{verb}not ", 1)
+    return f"not {text}"
 
 
 def search_miss(task: Task, found: Sequence[Violation], label: Label) -> str | None:
@@ -68,7 +71,30 @@ def search_miss(task: Task, found: Sequence[Violation], label: Label) -> str | N
         isinstance(a, Assumed) and fact_of(a).pred in (Pred.IS_PLACED, Pred.IS_NEAR)
         for a in violation.atoms
     )
-    return join([not_so(a, label) for a in violation.atoms]) if looks and where else None
+    return join([miss_text(a, label) for a in violation.atoms]) if looks and where else None
+
+
+def miss_text(atom: Atom, label: Label) -> str:
+    """Return "the remote is not on the kitchen table", or, where the robot has just
+    seen it elsewhere, "the remote is on the living table, not on the kitchen table"."""
+    fact = fact_of(atom)
+    thing, place = str(fact.args[0]), str(fact.args[1])
+    seen = (
+        next(
+            (
+                str(f.args[1])
+                for f in sorted(label.snapshot.believed_facts())
+                if f.pred is fact.pred and f.args[0] == thing and f.args[1] != place
+            ),
+            None,
+        )
+        if isinstance(label, Labels)
+        else None
+    )
+    if seen is None:
+        return not_so(atom, label)
+    preposition = "on" if fact.pred is Pred.IS_PLACED else "near"
+    return f"{label(thing)} is {preposition} {label(seen)}, not {preposition} {label(place)}"
 
 
 def next_look(task: Task, label: Label) -> str:
@@ -90,7 +116,12 @@ def false_premise(task: Task, snapshot: KnowledgeSnapshot) -> str:
     label = Labels(snapshot)
     wanted = next((w for w in task.goal.wanted if w.key in task.missing), None)
     wanted = wanted or next((w for w in task.goal.wanted if w.entity != "robot"), None)
-    thing = wanted.word if wanted is not None else "thing"
+    thing = "thing"
+    if wanted is not None and wanted.entity is not None:  # "no Mary's book", not its id
+        thing = label(wanted.entity).removeprefix("the ")
+    elif wanted is not None:  # as asked: "no brown book", never "no book" beside the red one
+        looks = [v for p, v in wanted.constraints if p in (Pred.SIZE, Pred.COLOUR)]
+        thing = " ".join([*looks, wanted.word])
     hint = next((h for h in task.goal.assumptions if wanted and h.subject == wanted.key), None)
     room = hint.room if hint is not None else None
     rooms = {

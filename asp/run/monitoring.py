@@ -14,10 +14,11 @@ from asp.run import events as ev
 from asp.run.briefing import conflicts_of, search_miss
 from asp.run.context import Crew, labels
 from asp.run.monitor import Violation, believed_state, goal_holds, meeting, violations
-from asp.run.opportunity import first_chance, weigh
+from asp.run.opportunity import first_chance, seen_words, weigh
 from asp.run.planning import adopt_plan, plan, solve
-from asp.run.report import join, met_text
+from asp.run.report import join, met_text, whereabouts
 from asp.run.task import Task
+from kb.facts import Pred
 
 
 def goal_reached(task: Task) -> bool:
@@ -35,6 +36,20 @@ def met_already(task: Task) -> str:
         for c in task.goal.conditions
     ]
     return join(said)
+
+
+def done_text(task: Task) -> str:
+    """Return the words of a goal reached, with where each thing or person to find was
+    found ("done: find Lisa (near the wardrobe in the guest bedroom)")."""
+    label = labels(task)
+    found = [
+        where
+        for c in task.goal.conditions
+        if c.target is None and c.pred in (Pred.IS_NEAR, Pred.IS_PLACED, Pred.IN_ROOM)
+        for thing in meeting(task.goal, c, task.snapshot, task.excluded)[:1]
+        if (where := whereabouts(thing, label))
+    ]
+    return f"done: {task.goal_words}" + (f" ({join(found)})" if found else "")
 
 
 def plan_still_fits(crew: Crew, task: Task) -> bool:
@@ -70,7 +85,8 @@ def look_for_chances(crew: Crew, task: Task, new_things: tuple[str, ...]) -> Non
     if chance is None:
         return
     weighed = weigh(chance, task, snapshot, lambda t, k: solve(crew, t, k))
-    crew.emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, weighed.better))
+    words = seen_words(chance.thing, labels(task))
+    crew.emit(ev.Opportunity(chance.thing, chance.key, chance.instead_of, weighed.better, words))
     if weighed.better:
         adopt_plan(crew, task, weighed.problem, weighed.result)
         task.replans += 1

@@ -48,6 +48,8 @@ class Recovery:
     reason: str = ""
     missed: Missed | None = None
     door: str | None = None
+    searching: bool = False
+    """A look that found nothing: a search going on, said with where it looks next."""
 
 
 def recover(
@@ -72,12 +74,16 @@ def recover(
         why = f"{words} failed: {outcome.reason}; I will look for {label(missed.person)}"
         return Recovery(Next.SEARCH_PERSON, why, missed=missed)
     if action == "moveIn" and not outcome.ok and len(args) == 3:
-        why = f"{words} failed: {outcome.reason}; going another way"
+        # the failure itself was just said ("That didn't work: the door ... is blocked")
+        why = f"I can't get through {label(args[2])}, so I'm going another way"
         return Recovery(Next.GO_ROUND, why, door=args[2])
     if action == "pickup" and not outcome.ok and attempt < MAX_ATTEMPTS and fits:
         return Recovery(Next.RETRY)
     if not outcome.ok and attempt >= MAX_ATTEMPTS:
         why = outcome.reason or outcome.status.value
         return Recovery(Next.GIVE_UP, f"I could not {words}: {why} ({attempt} attempts)")
+    if action == "findObj" and not outcome.ok and len(args) == 2:
+        # "the remote is not on the sofa", as a look that comes to nothing reads
+        return Recovery(Next.REPLAN, f"{label(args[0])} is not on {label(args[1])}", searching=True)
     why = outcome.reason or "the step did not have its expected effect"
     return Recovery(Next.REPLAN, f"{words} failed: {why}")

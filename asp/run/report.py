@@ -9,8 +9,8 @@ Pure functions over a snapshot: nothing here touches the robot or the KB.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from functools import cached_property
 
 from asp.actions import ROBOT, Atom, fact_of
@@ -28,27 +28,72 @@ class Labels:
     """Names things for a person: "Jamie", "the kitchen table", "the coke"."""
 
     snapshot: KnowledgeSnapshot
+    asked: Mapping[str, Mapping[Pred, str]] = field(default_factory=dict)
+    """What the task asks of the things it may use (cup_1 -> colour red), to name one
+    the KB has forgotten since by what was asked for."""
 
     def __call__(self, thing: str) -> str:
         if thing == ROBOT:
             return "me"
         entity = self.snapshot.entities.get(thing)
         if entity is None:
-            # a thing forgotten since (coke_2): its kind is the best name left
+            # a thing forgotten since (cup_2, not where it was guessed): its kind, and
+            # what the person asked of it ("the red cup"), are the best name left
             base = _MINTED.sub("", thing)
-            return "the " + _words(base if base in self.snapshot.types else thing)
+            return self._asked_words(thing, base if base in self.snapshot.types else thing)
         if self.snapshot.types.is_a(entity.type, "human"):
             return entity.name or _words(thing)
         if self.snapshot.types.is_a(entity.type, "object") and entity.assumed:
-            return "the " + _words(entity.type)
+            # by what the person asked for ("the red cup"): a white cup may well be there
+            return self._view.label(thing)
         if self.snapshot.types.is_a(entity.type, "object"):
             # what the person can tell it by ("Mary's book", "the red book" beside the
             # blue one), never its id ("marys_book", "book1"); the only coke is "the coke"
             words = self._view.label(thing)
-            if not words.startswith("the ") or self._known_of_kind.get(entity.type, 0) > 1:
-                return words
+            if not words.startswith("the "):
+                return words  # someone's: "Mary's book"
+            if self._known_of_kind.get(entity.type, 0) > 1:
+                words = self._told_apart(thing, entity.type) or words
+                kind = _words(entity.type)
+                return words.replace(f"{kind} {kind}", kind)  # an orange orange is an orange
             return "the " + (entity.label if entity.name else _words(entity.type))
+        if self.snapshot.types.is_a(entity.type, "door"):
+            return self._view.label(thing)  # "the door between the bedroom and ...", no id
         return "the " + entity.label
+
+    def _told_apart(self, thing: str, kind: str) -> str | None:
+        """Return "the red cup", "the small apple" or "the small red apple": the fewest
+        of its qualities no other known thing of its kind shares; None if none does
+        (of two red cokes, each is still "the red coke")."""
+        own = self._looks.get(thing, {})
+        others = [
+            self._looks.get(e.id, {})
+            for e in self.snapshot.entities.values()
+            if e.id != thing and e.type == kind and not e.assumed
+        ]
+        for preds in ((Pred.COLOUR,), (Pred.SIZE,), (Pred.SIZE, Pred.COLOUR)):
+            if not all(p in own and own[p] != kind for p in preds):
+                continue
+            if not any(all(o.get(p) == own[p] for p in preds) for o in others):
+                return "the " + " ".join([*(own[p] for p in preds), _words(kind)])
+        return None
+
+    @cached_property
+    def _looks(self) -> dict[str, dict[Pred, str]]:
+        """Thing -> its believed colour and size, read once."""
+        looks: dict[str, dict[Pred, str]] = {}
+        for fact in self.snapshot.believed_facts():
+            if fact.pred in (Pred.SIZE, Pred.COLOUR):
+                looks.setdefault(str(fact.args[0]), {})[fact.pred] = str(fact.args[1])
+        return looks
+
+    def _asked_words(self, thing: str, kind: str) -> str:
+        asked = self.asked.get(thing, {})
+        owner = asked.get(Pred.OWNER)
+        if owner is not None:
+            return f"{self(owner)}'s {_words(kind)}"
+        looks = [asked[p] for p in (Pred.SIZE, Pred.COLOUR) if p in asked]
+        return "the " + " ".join([*looks, _words(kind)])
 
     @cached_property
     def _view(self) -> KnowledgeView:
@@ -195,8 +240,27 @@ def met_text(
         condition.pred, "at"
     )
     if target is None:
-        return f"I know where {names} {verb}"
+        known = f"I know where {names} {verb}"
+        places = [w for w in (whereabouts(t, label) for t in things) if w]
+        return f"{known} ({join(places)})" if places and len(things) == 1 else known
     return f"{names} {verb} already {preposition} {label(target)}"
+
+
+def whereabouts(thing: str, label: Label) -> str:
+    """Return where the KB believes a person or thing is ("near the counter in the
+    kitchen", "on the desk"), or "" where the label knows no KB or it says nowhere."""
+    if not isinstance(label, Labels):
+        return ""
+    believed = label.snapshot.believed_facts()
+
+    def first(pred: Pred) -> str | None:
+        return next((str(f.args[1]) for f in sorted(believed) if f.pred is pred
+                     and f.args[0] == thing), None)
+
+    near, on, room = first(Pred.IS_NEAR), first(Pred.IS_PLACED), first(Pred.IN_ROOM)
+    spot = f"near {label(near)}" if near else f"on {label(on)}" if on else ""
+    inside = f"in {label(room)}" if room else ""
+    return " ".join(w for w in (spot, inside) if w)
 
 
 def assumption_text(atom: Atom, label: Label) -> str:
@@ -211,8 +275,18 @@ def assumption_text(atom: Atom, label: Label) -> str:
             Pred.IS_HELD: "is held by",
         }.get(fact.pred)
         if verb is not None:
-            return f"{label(thing)} {verb} {label(place)}"
+            name = label(thing)
+            if plural(name):
+                verb = verb.replace("is ", "are ", 1)  # "the chips are on the counter"
+            return f"{name} {verb} {label(place)}"
     return str(fact)
+
+
+def plural(words: str) -> bool:
+    """Return True if ``words`` end in a plural noun: a kind named so ("chips"), never a
+    name ("James")."""
+    last = words.rsplit(" ", 1)[-1]
+    return last[:1].islower() and last.endswith("s") and not last.endswith(("ss", "us", "is"))
 
 
 def explain_step(
@@ -252,12 +326,13 @@ def nothing_found_text(
     With a ``room`` the premise is about it ("no coke in the kitchen"), and says so
     when the search went on outside it.
     """
+    was = "were" if plural(_words(thing)) else "was"  # "there were no chips"
     if room is None:
-        text = f"there was no {_words(thing)} where I looked"
+        text = f"there {was} no {_words(thing)} where I looked"
     elif any(room_of(place) not in (room, None) for place in searched):
-        text = f"there was no {_words(thing)} in {label(room)}, nor anywhere else I looked"
+        text = f"there {was} no {_words(thing)} in {label(room)}, nor anywhere else I looked"
     else:
-        text = f"there was no {_words(thing)} in {label(room)}"
+        text = f"there {was} no {_words(thing)} in {label(room)}"
     if searched:
         text += f": I searched {join([label(s) for s in searched])}"
     return text

@@ -56,6 +56,8 @@ def do_step(crew: Crew, task: Task) -> None:
     flaw = effect_violation(believed_state(task.snapshot), step)
     if outcome.ok and flaw is None:
         task.snapshot = passed(crew.kb, step, crew.clock(), task.snapshot)
+        if step.action == "pickup":  # in hand: no longer a thing the robot lacks
+            task.missing -= task.keys_of(step.args[0])
         # a place on the way the robot has now reached is behind it: a replan from
         # here does not go back to it ("go to the kitchen, then come back to me")
         # (and only once what was said before it is done: "give Mary the remote, then
@@ -74,7 +76,8 @@ def do_step(crew: Crew, task: Task) -> None:
     if not outcome.ok:
         crew.emit(ev.StepFailed(ref, outcome.status.value, outcome.reason, attempt))
     if flaw is not None:
-        reason = "expected effects did not happen"
+        # a step that failed said why; one that said it worked and did not gets a line
+        reason = "" if not outcome.ok else f"I meant to {ref.text}, but it did not work out"
         crew.emit(ev.Conflict(ref, flaw.atoms, False, ev.ConflictKind.EFFECT, reason))
     after_failure(crew, task, step, outcome, attempt, snapshot)
 
@@ -118,4 +121,4 @@ def after_failure(
     if decision.missed is not None:  # a search going on: one line, and where next
         plan(crew, task, reason=outcome.reason, searching=True)
         return
-    plan(crew, task, reason=decision.reason)
+    plan(crew, task, reason=decision.reason, searching=decision.searching)

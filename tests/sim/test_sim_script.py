@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from sim_worlds import COKE, CUP, world
+from sim_worlds import COKE, CUP, MARY, world
 
 from sim.script import Do, ScriptError, When, load_script
 
@@ -36,6 +36,18 @@ def test_an_event_naming_no_object_is_an_error_with_its_number() -> None:
             [{"do": "block", "door": "door_sk"}, {"do": "remove", "object": "coke9"}],
             world(COKE),
         )
+
+
+def test_a_person_named_under_object_is_moved_as_the_person() -> None:
+    script = load_script(
+        [{"do": "move", "object": "mary", "to": "desk"}], world(COKE, people=(MARY,))
+    )
+    assert script.events[0].is_person and script.events[0].target == "mary"
+
+
+def test_a_thing_named_under_person_is_an_error_that_says_how_to_write_it() -> None:
+    with pytest.raises(ScriptError, match=r"'coke1' is a thing, not a person: write `object"):
+        load_script([{"do": "move", "person": "coke1", "to": "desk"}], world(COKE))
 
 
 def test_a_block_of_a_missing_door_is_an_error() -> None:
