@@ -247,7 +247,10 @@ _BARE = frozenset({"the", "a", "an", "maybe", "probably", "perhaps", "or", "hmm"
 _COPULAS = frozenset({"is", "are", "'s", "was", "were", "sits", "lives", "stays"})
 _HINT_SUBJECTS = frozenset({"it", "they", "them", "that", "this", "these", "those", "one", "ones",
                             "the", "a", "an", "some", "both", "oh", "and", "well", "i", "think",
-                            "maybe", "probably", "perhaps", "it's", "they're", "there", "hmm"})
+                            "maybe", "probably", "perhaps", "it's", "they're", "there", "hmm",
+                            "he", "she", "he's", "she's", "his", "her", "their", "my", "your",
+                            "its", "'s", "'re", "you", "we", "now", "still", "usually", "often",
+                            "sometimes", "always", "just", "right", "yes", "no", "yeah"})
 
 
 def _said_of_someone_else(words: Sequence[str], lexicon: Lexicon) -> bool:
