@@ -274,8 +274,8 @@ class Dialogue(KnowledgeActs):
         return text if either is None else f"no, {one_of_kind(either)}"
 
     def _with_task_things_named(self, text: str) -> str:
-        if not names_task_things(text):
-            return text
+        if not names_task_things(text) or self.pending is not None and self.pending.choices:
+            return text  # "the first one" to "Which bed: ...?" is the first choice
         kinds = self.kb.snapshot().kinds()
         last = next((m.name for m in reversed(self.discourse.mentions)
                      if m.top == "object" and m.name), None)
