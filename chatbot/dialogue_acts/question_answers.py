@@ -55,7 +55,8 @@ class AnswerActs(CommandActs):
         if looks_like_command(text, lexicon):
             return None
         view = KnowledgeView(self.kb.snapshot())
-        described = [_told_apart(view, c) for c in pending.choices]
+        described = [f"{_told_apart(view, c)} {_room_names(view, c, lexicon)}"
+                     for c in pending.choices]
         choice = pick(text, pending.choices, lexicon, self._last_choice, described)
         if choice is None:
             choice = _another_place(text, pending.choices, lexicon)
@@ -109,6 +110,15 @@ class AnswerActs(CommandActs):
         if looks_like_command(text, lexicon):
             return None
         return self._ask(pending.frames, reworded(question), pending.choices)
+
+
+def _room_names(view: KnowledgeView, choice: str, lexicon: Lexicon) -> str:
+    """Return every name of the room a piece of furniture stands in ("bedroom, master
+    bedroom, main bedroom"): "the main one" picks the bed in the main bedroom."""
+    room = view.room_of(choice) if view.is_a(choice, "furniture") else None
+    if room is None:
+        return ""
+    return " ".join(w for w, e in lexicon.entity_words.items() if e == room)
 
 
 def _another_place(text: str, choices: tuple[str, ...], lexicon: Lexicon) -> str | None:

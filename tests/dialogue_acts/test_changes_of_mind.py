@@ -89,3 +89,9 @@ def test_the_bed_there_is_the_bed_of_the_room_spoken_of(dialogue: Dialogue) -> N
     dialogue.handle("go to the guest room")
     reply = dialogue.handle("put the cup on the bed there")
     assert [f.goal for f in reply.frames] == ["guest_bed"]
+
+
+def test_the_main_one_picks_the_bed_in_the_main_bedroom(dialogue: Dialogue) -> None:
+    dialogue.handle("put the apple on the bed")
+    reply = dialogue.handle("the main one")
+    assert [f.goal for f in reply.frames] == ["bed"]
