@@ -435,7 +435,12 @@ def _swapped(frames: Sequence[Frame]) -> tuple[Frame, ...] | None:
     first, second = with_things[-2], with_things[-1]
     a, b = frames[first], frames[second]
     if a.object == b.object:
-        return None
+        if a.goal is None or b.goal is None or a.goal == b.goal:
+            return None
+        # "the blue book to Mary and the red one to James" ... "swap them": where each goes
+        out = list(frames)
+        out[first], out[second] = replace(a, goal=b.goal), replace(b, goal=a.goal)
+        return tuple(out)
     assert a.object is not None and b.object is not None
     out = list(frames)
     out[first] = _object_set(a, b.object, b.modifiers_of(b.object))

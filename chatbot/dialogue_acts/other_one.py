@@ -137,7 +137,9 @@ def _qualities_of(entity: str, snapshot: KnowledgeSnapshot) -> list[str]:
             if f.pred in (Pred.COLOUR, Pred.SIZE) and str(f.args[0]) == entity]
 
 
-_OTHER_IN_A_COMMAND = re.compile(r"\bthe\s+other\s+one\b", re.IGNORECASE)
+_OTHER_IN_A_COMMAND = re.compile(
+    r"\bthe\s+other(?:\s+one\b|(?=\s+(?:to|for|on|onto|in|into)\b|\s*[,.!?]|\s*$))",
+    re.IGNORECASE)
 
 
 def with_other_thing_named(
@@ -148,8 +150,8 @@ def with_other_thing_named(
     book; "give the other one to Mary" of two cokes, one brought: another coke); the text
     itself where the task says no such thing, or the line is "the other one" alone."""
     match = _OTHER_IN_A_COMMAND.search(text)
-    if match is None or not any(verb_action(w) is not None
-                                for w in re.findall(r"[a-z]+", text[: match.start()].lower())):
+    before = re.findall(r"[a-z]+", text[: match.start()].lower()) if match else []
+    if match is None or not (before[:1] == ["and"] or any(verb_action(w) for w in before)):
         return text  # "(no,) the other one": other_one() reads it
     index = next((i for i in range(len(frames) - 1, -1, -1) if frames[i].object), None)
     if index is None:
@@ -163,8 +165,10 @@ def with_other_thing_named(
         said = {m.value for m in frame.modifiers_of(frame.object)
                 if m.attr in (Attr.COLOUR, Attr.SIZE)}
         if said:  # "just the red one" of the books on the shelf: the other is not red
+            # told apart by a quality: the other is one with a quality, not this one's
             known = [e for e in snapshot.of_type(frame.object)
-                     if not said & set(_qualities_of(e.id, snapshot))]
+                     if _qualities_of(e.id, snapshot)
+                     and not said & set(_qualities_of(e.id, snapshot))]
             return _named_option(text, match, [e.id for e in known], frame, snapshot)
         # "a coke": the other one is a second coke
         return text[: match.start()] + f"another {frame.object.replace('_', ' ')}" + text[

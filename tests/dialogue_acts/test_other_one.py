@@ -116,3 +116,18 @@ def test_another_in_a_command_adds_to_the_task(dialogue: Dialogue) -> None:
     dialogue.handle("Bring James the beer and me a coke.")
     reply = dialogue.handle("actually give another coke to Mary")
     assert [f.goal for f in reply.frames] == ["james", "speaker", "mary"]
+
+
+def test_and_the_other_to_someone_is_the_other_told_of(dialogue: Dialogue) -> None:
+    dialogue.handle("there are two mugs on the counter, a red one and a blue one")
+    dialogue.handle("bring me the blue one")
+    reply = dialogue.handle("and the other to Alex")
+    assert [(f.goal, [m.value for m in f.modifiers if m.attr.value == "colour"])
+            for f in reply.frames] == [("speaker", ["blue"]), ("alex", ["red"])]
+
+
+def test_swap_them_of_two_things_of_a_kind_swaps_where_they_go(dialogue: Dialogue) -> None:
+    dialogue.handle("take the blue book to Mary")
+    dialogue.handle("and the red one to James")
+    reply = dialogue.handle("swap them")
+    assert [f.goal for f in reply.frames] == ["james", "mary"]
