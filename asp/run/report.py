@@ -125,8 +125,17 @@ def _a(words: str) -> str:
     return f"{indefinite_article(words)} {words}"
 
 
+_MASS_NOUNS = frozenset({"food", "water", "milk", "juice", "tea", "coffee", "bread", "rice",
+                         "soup", "cereal", "sugar", "salt", "ice", "toast", "soap", "paper",
+                         "money", "fruit juice", "cheese", "butter", "pasta"})
+"""Nouns said of stuff, not of one thing: "some water", never "a water"."""
+
+
 def indefinite_article(words: str) -> str:
-    """Return "a" or "an" for ``words`` by their first sound ("an apple", "a unicorn")."""
+    """Return "a" or "an" for ``words`` by their first sound ("an apple", "a unicorn"),
+    "some" for stuff ("some water", "some food")."""
+    if words.split()[-1:] and words.split()[-1] in _MASS_NOUNS:
+        return "some"
     sounds_like_you = words.startswith(("uni", "use", "usu", "eu", "one"))
     return "an" if words[:1] in "aeiou" and not sounds_like_you else "a"
 
