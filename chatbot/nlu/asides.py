@@ -17,12 +17,15 @@ from __future__ import annotations
 
 import re
 
-from kb.lexicon import verb_action
+from chatbot.nlu.coref import Discourse
+from chatbot.nlu.mentions import MentionKind
+from kb.lexicon import phrase_of, plural_of, verb_action
 
 # a piece begins after the end of a sentence, a comma, a semicolon or a dash
 _PIECE_BREAK = re.compile(
     r"(?<=[.!?])\s+|\s*[,;]\s*|\s+[-\u2013\u2014]+\s+"
-    r"|\s+(?=(?:but|because|cos|coz|cause|since|so)\s)"
+    r"|(?<!anything)(?<!something)(?<!everything)(?<!nothing)(?<!all)"  # "anything but a coke"
+    r"\s+(?=(?:but|because|cos|coz|cause|since|so)\s)"
     # a wish said after a comment with no comma: "my hands are sticky i need a towel"
     r"|\s+(?=(?:i|we)\s+(?:need|want|would\s+like|'d\s+like)\s)"
     # where the speaker is, said inside the command: "fetch me the remote im on the sofa"
@@ -114,6 +117,9 @@ _WHERE = re.compile(
     r"behind|beside|upstairs|downstairs)\b")
 
 
+_RUN_OUT = re.compile(r"\b(?:out\s+of|run\s+out|ran\s+out|no\s+more|none\s+left)\b")
+
+
 # the choice left to the robot: "any of them is fine", "either will do", "whichever"
 _CHOICE_LEFT_OPEN = re.compile(
     r"^(?:any|either|whichever|whatever|both)\b.*\b(?:fine|ok|okay|do|works?|matters?|good)$")
@@ -135,19 +141,44 @@ def is_aside(piece: str) -> bool:
         verb_action(w) is not None for w in words
     ):
         return True  # "no need to come back", "not the sofa": what not to do
-    if _REQUEST.match(said) or _WHERE.search(said):
-        return False
+    if _REQUEST.match(said) or _WHERE.search(said) and not _RUN_OUT.search(said):
+        return False  # ("we're out of cups on the table" says what is missing, not where)
     if words[0] in _REASON_LEADS or _CHOICE_LEFT_OPEN.match(said):
         return True
     if words[0] in _PERSONAL_SUBJECTS:
         return len(words) > 1
     if words[0] in _POSSESSIVES and len(words) > 2:
         return bool(_SAYS.match(" ".join(words[1:])))
-    # "people are coming round", "James has a meeting": someone said with their verb
-    return len(words) > 2 and verb_action(words[0]) is None and bool(_SAYS.match(said))
+    # "people are coming round", "James has a meeting", "the baby's crying": someone said
+    # with their verb
+    while len(words) > 2 and words[0] in _DETERMINERS:
+        words = words[1:]
+    said = " ".join(words)
+    return len(words) > 1 and verb_action(words[0]) is None and bool(_SAYS.match(said))
+
+
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "our", "your"})
 
 
 _TIMES = frozenset({"tonight", "today", "tomorrow", "later", "soon", "now", "yesterday",
                     "earlier", "anyway", "well", "oh", "also"})
 _NOT_NEEDED = ("no need", "don't bother", "dont bother", "you don't need to",
                "you dont need to", "don't worry about", "dont worry about")
+
+
+# a number said alone where a noun would follow: "put two there", "grab two"
+_BARE_COUNT = re.compile(
+    r"\b(two|three|four|five|six|seven|eight|nine|ten|\d+)\b(?=\s*(?:[,.!?]|$)|\s+(?:there|here|"
+    r"to|for|on|onto|in|into|please|pls|of\s+them)\b)", re.IGNORECASE)
+
+
+def with_count_named(text: str, discourse: Discourse) -> str:
+    """Return the rest of a line with a bare number given the noun of the thing its
+    aside named last ("we're out of cups on the dining table, put two there": two cups);
+    the text itself where no thing was named."""
+    kind = next((m.name for m in reversed(discourse.mentions)
+                 if m.top == "object" and m.name and m.kind is MentionKind.TYPE), None)
+    if kind is None:
+        return text
+    noun = plural_of(phrase_of(kind))
+    return _BARE_COUNT.sub(lambda m: f"{m.group(1)} {noun}", text)

@@ -21,8 +21,28 @@ _EITHER = re.compile(
 
 def with_either_kind(text: str, lexicon: Lexicon) -> str:
     """Return the text with "an apple or an orange" said as "a fruit", where both kinds
-    are things of one narrower kind."""
+    are things of one narrower kind; and "anything but a coke" as "a drink"."""
+    text = _ANYTHING_BUT.sub(lambda match: _wider_kind(match, lexicon), text)
     return _EITHER.sub(lambda match: _common_kind(match, lexicon), text)
+
+
+# what is not wanted, of a kind: "anything but a coke", "something other than an apple"
+_ANYTHING_BUT = re.compile(
+    r"\b(?:anything|something|any\s+drink|any\s+fruit)\s+(?:but|except|apart\s+from|other\s+than|"
+    r"besides)\s+(?:(?:a|an|the|some)\s+)?(?P<kind>[a-z]+)\b", re.IGNORECASE)
+
+
+def _wider_kind(match: re.Match[str], lexicon: Lexicon) -> str:
+    """Return "a drink" for "anything but a coke": one of the kind above the one not
+    wanted (the planner cannot leave one kind out); the words as said where that kind
+    is the top kind of things."""
+    sense = lexicon.sense(match.group("kind").lower())
+    if sense is None or sense.is_entity or sense.top != "object":
+        return match.group(0)
+    parent = lexicon.types.parent(sense.name)
+    if parent is None or parent == "object":
+        return match.group(0)
+    return one_of_kind(parent)
 
 
 def _common_kind(match: re.Match[str], lexicon: Lexicon) -> str:

@@ -55,8 +55,8 @@ _SOFTENERS = "|".join((
     r"if\s+you\s+(?:please|would\s+be\s+so\s+kind|will)",
     r"if\s+(?:you\s+)?(?:can|could|would|may|please|possible)",
     r"if\s+you\s+(?:have|get)\s+(?:the\s+)?(?:time|a\s+(?:moment|minute|second|chance))",
-    r"(?:when|whenever)\s+you\s+(?:can|get\s+(?:a|the)\s+chance|have\s+(?:a\s+)?"
-    r"(?:moment|minute|second|sec|chance|time))",
+    r"(?:when|whenever)\s+you\s+(?:can|get\s+(?:a|the)\s+(?:chance|minute|moment|second|sec)|"
+    r"have\s+(?:a\s+)?(?:moment|minute|second|sec|chance|time))",
     r"(?:when|whenever)\s+(?:it'?s|it\s+is)\s+convenient",
     r"at\s+your\s+(?:convenience|leisure|earliest\s+convenience)",
 ))
@@ -67,6 +67,16 @@ _SOFTENING = (
     # "if you could bring me a coke" is the request itself and stays
     (re.compile(rf"^\s*(?:{_SOFTENERS})\s*,\s*", re.IGNORECASE), ""),
     (re.compile(rf"(?:,\s*|\s+)(?:{_SOFTENERS})\s*(?=[,.!?]|$)", re.IGNORECASE), ""),
+    # said first, with no comma, before the request: "when you get a minute could you ..."
+    (re.compile(rf"^\s*(?:{_SOFTENERS})\s+(?=(?:could|can|would|will)\s+you\b|please\b|pls\b)",
+                re.IGNORECASE), ""),
+    # when to do it, which changes nothing of what is done: "after lunch", "tonight"
+    (re.compile(r",?\s*\b(?:after|before|at|by|around|for|in\s+time\s+for)\s+(?:lunch|dinner|"
+                r"breakfast|tea|supper|brunch|work|school|noon|midnight|bedtime|teatime)"
+                r"(?:\s+time)?\b,?", re.IGNORECASE), ""),
+    (re.compile(r",?\s*\b(?:later\s+on|tonight|this\s+(?:morning|afternoon|evening)|"
+                r"tomorrow(?:\s+morning)?|in\s+(?:a\s+(?:bit|minute|moment|while|sec|second|mo)|"
+                r"\w+\s+minutes?|an?\s+hour))\b(?=\s*(?:[,.!?]|$))", re.IGNORECASE), ""),
     # how to carry things one gripper carries one at a time anyway, and when to keep
     # them ("for later"): nothing to act on
     (re.compile(r",?\s*\b(?:one|two|three)\s+(?:at\s+a\s+time|by\s+one|after\s+(?:another|the"
@@ -76,9 +86,10 @@ _SOFTENING = (
                 re.IGNORECASE), ""),
     # where the robot will be anyway when it does this: "take him a pepsi while you're
     # there", "grab me an apple on your way back", "since you're in there"
-    (re.compile(r",?\s*\b(?:while|since|when|as|now\s+that)\s+you(?:'re|\s+are|re)\s+"
-                r"(?:(?:in|over|up|down|out|back)\s+)?(?:there|at\s+it|passing|that\s+way|"
-                r"going\s+(?:that\s+way|there|past))\b", re.IGNORECASE), ""),
+    (re.compile(r",?\s*\b(?:while|since|when|as|if|now\s+that)\s+you(?:'re|\s+are|re)\s+"
+                r"(?:(?:in|over|up|down|out|back)\s+)?(?:there|at\s+it|passing(?:\s+(?:by\s+)?the"
+                r"\s+[a-z]+(?:\s+room)?)?|that\s+way|going\s+(?:that\s+way|there|past))\b,?",
+                re.IGNORECASE), ""),
     (re.compile(r",?\s*\b(?:on|along)\s+(?:your|the)\s+way(?:\s+(?:back|there|past|over))?\b"
                 r"(?=\s*(?:[,.!?]|$))", re.IGNORECASE), ""),
     (re.compile(r",?\s*\bwhen\s+you\s+get\s+(?:there|back)\b", re.IGNORECASE), ""),
@@ -90,6 +101,21 @@ _IDIOMS = (
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),
+    # chat spellings of small words: "bring da remote 2 me", "get sth 4 mary"
+    (re.compile(r"\b2\s+(?=me\b|us\b|him\b|her\b|them\b|the\b|(?-i:[A-Z]))", re.IGNORECASE),
+     "to "),
+    (re.compile(r"\b4\s+(?=me\b|us\b|him\b|her\b|them\b|(?-i:[A-Z]))", re.IGNORECASE), "for "),
+    (re.compile(r"\bda\b(?=\s+[a-z])", re.IGNORECASE), "the"),
+    # throwing a thing to someone is handing it: "chuck me an apple", "toss Mary the remote"
+    (re.compile(r"\b(?:chuck|toss|throw|bung|sling|lob)\s+(me|us|him|her|them|(?-i:[A-Z][a-z]+))"
+                r"\s+(?=(?:a|an|the|my|his|her|some|that|this|one|two|three)\b)", re.IGNORECASE),
+     r"give \1 "),
+    # putting in order is putting: "tidy the book onto the shelf", "tidy away the cups"
+    (re.compile(r"\btidy(?:\s+up)?(?:\s+away)?\s+(?=.+?\b(?:onto|into|on|in|away)\b)",
+                re.IGNORECASE), "put "),
+    # what a thing must not be, said of a kind: "a drink that isn't beer" is a drink
+    (re.compile(r"\s+(?:that|which)\s+(?:isn't|is\s+not|isnt|aren't|are\s+not)\s+(?:a\s+|an\s+)?"
+                r"[a-z]+(?=\s*(?:[,.!?]|$|\s+(?:to|for|please)\b))", re.IGNORECASE), ""),
     # the robot called by name as a sentence of its own: "robot. water. now."
     (re.compile(r"^\s*(?:(?:hey|hi|ok|okay|oi|yo)\s+)?robot\s*[.!:]+\s+", re.IGNORECASE), ""),
     (re.compile(rf"\b{_SOMETHING}\s+to\s+drink\b", re.IGNORECASE), "a drink"),

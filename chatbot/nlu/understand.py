@@ -12,7 +12,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
-from chatbot.nlu.asides import asides_apart
+from chatbot.nlu.asides import asides_apart, with_count_named
 from chatbot.nlu.caveats import unjudged_qualities
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.either import with_either_kind
@@ -149,6 +149,7 @@ class Understander:
         saved = list(discourse.mentions)
         for aside in asides:  # "where did the scissors go? search for them": the scissors
             note_mentions(aside, self.lexicon, discourse)
+        rest = with_count_named(rest, discourse)  # "we're out of cups ..., put two there"
         again = self._understand(rest, discourse, correcting)
         # a question is asked of what was said ("since you're there": where?), unless
         # the rest asks it too
@@ -254,7 +255,7 @@ class Understander:
         if any(w.upos in ("VERB", "AUX") and w.lemma.lower() not in _PLACING_VERBS
                for s in parse.sentences for w in s.words):
             return None  # "Mary is in the kitchen" says something; it is no order
-        named = with_names_capitalised(text, self.lexicon)
+        named = with_either_kind(with_names_capitalised(text, self.lexicon), self.lexicon)
         for supplied in (with_verb_supplied(named), fetched_now(named)):
             if supplied is None:
                 continue

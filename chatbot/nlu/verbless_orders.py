@@ -73,18 +73,25 @@ _URGENT = re.compile(r"(?:right\s+)?now|asap|quick(?:ly)?|immediately|pronto|at\
                      re.IGNORECASE)
 
 
+_ASKED = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|cheers)\s*$", re.IGNORECASE)
+_COUNTED_START = re.compile(r"^(?:a|an|some|one|two|three|four|five|\d+|my|the)\s", re.IGNORECASE)
+
+
 def fetched_now(text: str) -> str | None:
-    """Return "bring the water here" for "water. now.": a thing said alone, and how soon
-    said apart, is a thing wanted where the speaker is (tried after the reading as a
-    place to go, so "bedroom. now." stays a move)."""
+    """Return "bring the water here" for "water. now." and "a drink please": a thing said
+    alone, with how soon said apart or asked for, is a thing wanted where the speaker is
+    (tried after the reading as a place to go, so "bedroom. now." stays a move)."""
     plain = " ".join(_ROBOT_CALLED.sub("", text).split())
     sentences = [s.strip().rstrip(".!?").strip() for s in re.split(r"(?<=[.!?])\s+", plain)]
     sentences = [s for s in sentences if s]
     urgent = [s for s in sentences if _URGENT.fullmatch(s)]
     things = [s for s in sentences if s not in urgent]
-    if not urgent or len(things) != 1 or "," in things[0]:
+    asked = len(things) == 1 and _ASKED.search(things[0]) is not None
+    if not (urgent or asked) or len(things) != 1:
         return None
-    thing = things[0]
+    thing = _ASKED.sub("", things[0]).strip(" ,")  # "a drink please": a drink, asked for
+    if "," in thing or not urgent and not _COUNTED_START.match(thing):
+        return None  # ("the kitchen please" is read as a place to go before this)
     if _SAYING.search(thing) or _REFERS_BACK.search(thing) or len(thing.split()) > 4:
         return None
     return f"bring {_lower_first(thing)} here"

@@ -96,3 +96,32 @@ def test_a_request_after_an_apology_is_no_question_to_the_robot(
     frames = understander.understand(
         "Sorry to be a pain, but could I trouble you for a glass of water?").frames
     assert [(f.object, f.goal) for f in frames] == [("water", SPEAKER)]
+
+
+@pytest.mark.parametrize(("text", "thing"), [
+    ("after lunch take the bowls to the kitchen", "bowl"),
+    ("if you're passing the kitchen grab me an apple", "apple"),
+    ("when you get a minute could you put the remote on the sofa", "remote"),
+    ("pls bring da remote 2 me", "remote"),
+    ("chuck me an apple", "apple"),
+    ("the baby's crying, grab me a bottle", "bottle"),
+])
+def test_words_around_the_task_leave_it_as_it_is(
+    understander: Understander, text: str, thing: str
+) -> None:
+    assert [f.object for f in understander.understand(text).frames] == [thing]
+
+
+@pytest.mark.parametrize("text", ["anything but a coke please", "bring me a drink that isn't beer"])
+def test_a_kind_not_wanted_leaves_the_kind_above(understander: Understander, text: str) -> None:
+    assert [f.object for f in understander.understand(text).frames] == ["drink"]
+
+
+def test_a_thing_asked_for_with_please_is_brought(understander: Understander) -> None:
+    frames = understander.understand("a drink please").frames
+    assert [(f.object, f.goal) for f in frames] == [("drink", SPEAKER)]
+
+
+def test_a_bare_count_after_a_comment_counts_its_thing(understander: Understander) -> None:
+    frames = understander.understand("we're out of cups on the dining table, put two there").frames
+    assert [(f.object, _count(f), f.goal) for f in frames] == [("cup", 2, "dining_table")]
