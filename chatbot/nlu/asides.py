@@ -154,7 +154,14 @@ def is_aside(piece: str) -> bool:
     while len(words) > 2 and words[0] in _DETERMINERS:
         words = words[1:]
     said = " ".join(words)
-    return len(words) > 1 and verb_action(words[0]) is None and bool(_SAYS.match(said))
+    if len(words) == 2 and words[0].endswith("'s"):
+        # "baby's crying" says what someone does; "Alex's cup" names a thing
+        return words[1].endswith(("ing", "ed")) or words[1] in _STATES
+    return len(words) > 2 and verb_action(words[0]) is None and bool(_SAYS.match(said))
+
+
+_STATES = frozenset({"gone", "out", "away", "asleep", "awake", "ill", "sick", "tired", "hungry",
+                     "thirsty", "back", "home", "late", "here", "busy", "cold", "hot", "upset"})
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "our", "your"})

@@ -28,8 +28,8 @@ def with_either_kind(text: str, lexicon: Lexicon) -> str:
 
 # what is not wanted, of a kind: "anything but a coke", "something other than an apple"
 _ANYTHING_BUT = re.compile(
-    r"\b(?:anything|something|any\s+drink|any\s+fruit)\s+(?:but|except|apart\s+from|other\s+than|"
-    r"besides)\s+(?:(?:a|an|the|some)\s+)?(?P<kind>[a-z]+)\b", re.IGNORECASE)
+    r"(?:,\s*)?\b(?:anything|something|any\s+drink|any\s+fruit)\s+(?:but|except|apart\s+from|"
+    r"other\s+than|besides)\s+(?:(?:a|an|the|some)\s+)?(?P<kind>[a-z]+)\b", re.IGNORECASE)
 
 
 def _wider_kind(match: re.Match[str], lexicon: Lexicon) -> str:
@@ -42,7 +42,10 @@ def _wider_kind(match: re.Match[str], lexicon: Lexicon) -> str:
     parent = lexicon.types.parent(sense.name)
     if parent is None or parent == "object":
         return match.group(0)
-    return one_of_kind(parent)
+    said_before = match.string[: match.start()].lower()
+    if re.search(rf"\b{re.escape(parent.replace('_', ' '))}s?\b", said_before):
+        return ""  # "bring me a drink, anything but a coke": the drink said already
+    return (", " if match.group(0).startswith(",") else "") + one_of_kind(parent)
 
 
 def _common_kind(match: re.Match[str], lexicon: Lexicon) -> str:
