@@ -316,8 +316,8 @@ class _GoalBuilder:
     def add(self, frame: Frame) -> None:
         if frame.then and self.conditions:
             self.stage += 1
-        for slot in (frame.goal, frame.source):
-            self.check_said_as_kind(frame, slot)
+        if frame.action is not Action.FIND:  # "look for Alex at the bed": at either bed
+            self.check_said_as_kind(frame, frame.goal)
         if self.resolve(frame.actor) != ROBOT:
             raise GoalError("I can only plan what I do myself, not what others do")
         if frame.action is Action.MOVE:

@@ -153,6 +153,8 @@ def with_other_thing_named(
     before = re.findall(r"[a-z]+", text[: match.start()].lower()) if match else []
     if match is None or not (before[:1] == ["and"] or any(verb_action(w) for w in before)):
         return text  # "(no,) the other one": other_one() reads it
+    if {"them", "those", "these"} & set(before):
+        return text  # "put two of them on the table and bring me the other one": of those
     index = next((i for i in range(len(frames) - 1, -1, -1) if frames[i].object), None)
     if index is None:
         return text

@@ -27,7 +27,8 @@ DONT_KNOW = ("i don't know", "i dont know", "no idea", "not sure", "don't know",
              "anywhere", "i have no idea", "no clue", "somewhere")
 WHY = frozenset({"why", "why is that", "why that", "what are you doing", "explain",
                  "explain yourself", "what is the plan", "what's the plan", "how so"})
-CORRECTION_STARTS = ("no,", "no ", "not ", "i meant ", "i mean ", "actually", "sorry,",
+CORRECTION_STARTS = ("no,", "no ", "not ", "i meant ", "i mean ", "actually", "sorry,", "wait no",
+                     "oh no,", "hmm no", "nope",
                      "sorry ", "rather ", "instead ")
 _PERSON_WORDS = {"she": "female", "her": "female", "he": "male", "him": "male",
                  "woman": "female", "girl": "female", "man": "male", "boy": "male",

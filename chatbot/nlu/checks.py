@@ -117,7 +117,8 @@ def is_name(question: Clarify) -> bool:
 
 
 _LEAD_INS = frozenset({"please", "robot", "now", "then", "and", "so", "ok", "okay", "oh", "ah",
-                       "hmm", "um", "well", "just", "whatever"})
+                       "hmm", "um", "well", "just", "whatever", "actually", "no", "nah", "wait",
+                       "sorry", "instead", "rather", "right", "fine", "alright", "never", "mind"})
 
 
 def looks_like_command(text: str, lexicon: Lexicon, *, after_first: bool = False) -> bool:

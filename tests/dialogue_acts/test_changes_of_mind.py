@@ -95,3 +95,24 @@ def test_the_main_one_picks_the_bed_in_the_main_bedroom(dialogue: Dialogue) -> N
     dialogue.handle("put the apple on the bed")
     reply = dialogue.handle("the main one")
     assert [f.goal for f in reply.frames] == ["bed"]
+
+
+def test_wait_no_the_other_one_after_a_choice_is_the_other_choice(dialogue: Dialogue) -> None:
+    dialogue.handle("Put a cup on the bed.")
+    dialogue.handle("the guest bed")
+    reply = dialogue.handle("wait no, the other one")
+    assert [f.goal for f in reply.frames] == ["bed"]
+
+
+def test_a_new_command_to_which_one_replaces_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("Take a cup to the bed.")
+    reply = dialogue.handle("Actually, just go to the kitchen.")
+    assert [(f.action, f.goal) for f in reply.frames] == [(Action.MOVE, "kitchen")]
+
+
+def test_the_other_one_of_them_is_the_rest_of_them(dialogue: Dialogue) -> None:
+    dialogue.handle("Pick up three cups.")
+    reply = dialogue.handle("Put two of them on the dining table and bring me the other one.")
+    counts = [next((int(m.value) for m in f.modifiers if m.attr.value == "number"), 1)
+              for f in reply.frames]
+    assert sum(counts) == 3

@@ -49,3 +49,10 @@ def test_the_bed_in_the_bedroom_is_that_bed(understander: Understander) -> None:
     with KnowledgeBase.from_world(load_world(None)) as kb:
         goal = make_goal(frames, kb.snapshot())
     assert [c.target for c in goal.conditions] == ["bed"]
+
+
+def test_looking_for_someone_at_the_bed_asks_nothing(understander: Understander) -> None:
+    frames = understander.understand("Look for Alex at the bed.").frames
+    with KnowledgeBase.from_world(load_world(None)) as kb:
+        goal = make_goal(frames, kb.snapshot())
+    assert [c.subject for c in goal.conditions] == ["alex"]
