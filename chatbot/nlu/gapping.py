@@ -29,22 +29,16 @@ _GAPPED = re.compile(
 )
 
 
-# "bring me two oranges and two for Mary": a share of the same thing for someone else
-_SHARE = re.compile(
-    rf"\b(?P<verb>{_HANDING})\s+(?P<whom>{_WHOM})\s+(?P<thing>{_THING_START}[^,.;!?]*?"
-    rf"\b(?P<noun>[a-z]+))\s+and\s+(?P<n>one|two|three|four|five|\d+)\s+(?:for|to)\s+"
-    rf"(?P<other>{_WHOM})\b",
-    re.IGNORECASE,
-)
-
-
-# "one coke for me and two for Mary": the same, the person said after the thing
+# a thing said with its noun, and a second share of it for someone else
+_THING = rf"(?P<thing>{_THING_START}[^,.;!?]*?\b(?P<noun>[a-z]+))"
+_OTHER_SHARE = rf"\s+and\s+(?P<n>one|two|three|four|five|\d+)\s+(?:for|to)\s+(?P<other>{_WHOM})\b"
+# "bring me two oranges and two for Mary"
+_SHARE = re.compile(rf"\b(?P<verb>{_HANDING})\s+(?P<whom>{_WHOM})\s+{_THING}{_OTHER_SHARE}",
+                    re.IGNORECASE)
+# "one coke for me and two for Mary": the person said after the thing
 _SHARE_AFTER = re.compile(
-    rf"\b(?P<verb>{_HANDING})\s+(?P<thing>{_THING_START}[^,.;!?]*?\b(?P<noun>[a-z]+))\s+"
-    rf"(?P<to>for|to)\s+(?P<whom>{_WHOM})\s+and\s+(?P<n>one|two|three|four|five|\d+)\s+"
-    rf"(?:for|to)\s+(?P<other>{_WHOM})\b",
-    re.IGNORECASE,
-)
+    rf"\b(?P<verb>{_HANDING})\s+{_THING}\s+(?P<to>for|to)\s+(?P<whom>{_WHOM}){_OTHER_SHARE}",
+    re.IGNORECASE)
 
 
 def with_shares_said_in_full(text: str) -> str:
