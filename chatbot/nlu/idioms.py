@@ -177,6 +177,11 @@ _IDIOMS = (
                 r"(?=\s*(?:[.!?]|$))",
                 re.IGNORECASE), r", \1"),
     (re.compile(r"\bgimme\b", re.IGNORECASE), "give me"),
+    # a request put as a question of whether the robot is able: "are you able to bring
+    # me a coke?", "any chance you could grab me an apple?", "do you think you could ..."
+    (re.compile(r"^\s*(?:(?:are|would|will)\s+you\s+(?:be\s+)?able\s+to|(?:is\s+there\s+)?any\s+"
+                r"chance\s+(?:you\s+(?:could|can|would)|of\s+you)|do\s+you\s+think\s+you\s+"
+                r"(?:could|can|would))\s+", re.IGNORECASE), "could you "),
     # "would you mind fetching Alex's cup": the verb of the request in its -ing form
     (re.compile(r"\b(?:would|do|could)\s+you\s+mind\s+(\w+ing)\b", re.IGNORECASE),
      lambda m: f"please {_base_form(m.group(1))}"),

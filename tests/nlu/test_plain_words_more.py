@@ -125,3 +125,11 @@ def test_a_thing_asked_for_with_please_is_brought(understander: Understander) ->
 def test_a_bare_count_after_a_comment_counts_its_thing(understander: Understander) -> None:
     frames = understander.understand("we're out of cups on the dining table, put two there").frames
     assert [(f.object, _count(f), f.goal) for f in frames] == [("cup", 2, "dining_table")]
+
+
+@pytest.mark.parametrize("text", ["are you able to bring me a coke?",
+                                  "any chance you could bring me a coke?",
+                                  "do you think you could bring me a coke?"])
+def test_a_request_asked_as_whether_the_robot_can(understander: Understander, text: str) -> None:
+    assert [(f.object, f.goal) for f in understander.understand(text).frames] == [
+        ("coke", SPEAKER)]
