@@ -106,4 +106,4 @@ FILLERS = frozenset({"please", "pls", "plz", "oh", "ok", "okay", "so", "just", "
                      "yeah", "hmm", "um", "wait", "again", "then", "of", "one", "ones",
                      "quick", "while", "you're", "at", "as", "all", "ah", "now", "way",
                      "round", "around", "same", "thing", "be", "fine", "will", "do", "for",
-                     "and", "but", "or", "some", "though", "anyway", "listen"})
+                     "and", "but", "or", "some", "though", "anyway", "listen", "enough", "plenty"})

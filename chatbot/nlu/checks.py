@@ -251,7 +251,9 @@ _HINT_SUBJECTS = frozenset({"it", "they", "them", "that", "this", "these", "thos
                             "maybe", "probably", "perhaps", "it's", "they're", "there", "hmm",
                             "he", "she", "he's", "she's", "his", "her", "their", "my", "your",
                             "its", "'s", "'re", "you", "we", "now", "still", "usually", "often",
-                            "sometimes", "always", "just", "right", "yes", "no", "yeah"})
+                            "sometimes", "always", "just", "right", "yes", "no", "yeah",
+                            "if", "when", "otherwise", "else", "or", "but", "so", "because",
+                            "in", "on", "at", "not", "none", "any", "anything", "what", "where"})
 
 
 def _said_of_someone_else(words: Sequence[str], lexicon: Lexicon) -> bool:

@@ -104,3 +104,9 @@ def test_i_said_corrects_the_place(dialogue: Dialogue) -> None:
     dialogue.handle("go to the kitchen")
     reply = dialogue.handle("i said dining room not kitchen, listen")
     assert [f.goal for f in reply.frames] == ["dining_room"]
+
+
+def test_one_is_enough_says_one(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me two cokes")
+    reply = dialogue.handle("one is enough actually")
+    assert [_count(f) for f in reply.frames] == [1]
