@@ -175,9 +175,7 @@ class Dialogue(KnowledgeActs):
             reply = self._edit(cleaned, lexicon, correcting) or self._edit_then(cleaned, lexicon)
             if reply is not None:
                 return reply
-        if (correcting or answers.is_correction(cleaned)) and self.last_frames and (
-            not adds_to_task(cleaned)
-        ):
+        if answers.is_correction(cleaned) and self.last_frames and not adds_to_task(cleaned):
             # ("actually give another coke to Mary" is more of the task, read below)
             reply = self._correct(cleaned, lexicon)
             if reply is not None:
