@@ -54,6 +54,7 @@ from chatbot.nlu.wording import Clarify, ClarifyKind
 from kb.facts import Pred
 from kb.frames import Action, Frame
 from kb.lexicon import Lexicon
+from kb.lexicon_words import NEED_WORDS
 from kb.store import KnowledgeBase
 
 __all__ = ["Dialogue", "Reply", "ReplyKind"]
@@ -70,6 +71,18 @@ _WHOEVER = re.compile(
     r"\bwhoever(?:'s|\s+is)\s+(?:in|at)\s+the\s+(?P<room>[a-z]+(?:\s+[a-z]+)?)"
     r"(?=\s*(?:[,.!?]|$|\s+(?:now|right|and|then|a|an|the|some|two|three|my|your)\b))",
     re.IGNORECASE)
+
+
+# a request said as a remark or a fact (what chatbot/nlu/idioms.py and verbless_orders.py
+# read as one)
+_IN_OTHER_WORDS = re.compile(
+    r"\b(?:is|are|'s|'re|been|keeps?|kept)\s+(?:asking|begging|looking|hoping)\s+(?:me\s+|you\s+)?"
+    r"for\b|\bit\s*(?:would|'d)\s+be\s+(?:nice|great|good|lovely|handy)\s+to\s+have\b|"
+    r"^\s*(?:someone|somebody)\s+(?:should|needs\s+to|has\s+to|must|ought\s+to|could)\b|"
+    r"\b(?:belongs|should\s+go|needs\s+to\s+go|has\s+to\s+go)\s+(?:back\s+)?(?:on|onto|in|"
+    r"into|to)\b|\b(?:says|said|told\s+me|mentioned)\s+(?:that\s+)?(?:he|she|they)\s+(?:wants|"
+    r"needs|would\s+like|'d\s+like)\b|"
+    rf"'s\s+(?:so\s+|very\s+|really\s+)?(?:{'|'.join(NEED_WORDS)})\b", re.IGNORECASE)
 
 
 class Dialogue(KnowledgeActs):
@@ -183,6 +196,9 @@ class Dialogue(KnowledgeActs):
         unknown = self._who_too(cleaned)
         if unknown is not None:  # "her too" with no woman spoken of: who?
             return unknown
+        disguised = self._request_in_other_words(cleaned, lexicon)
+        if disguised is not None:  # "James is looking for his phone"
+            return disguised
         statement = statement_of(cleaned, lexicon, self.discourse)
         statement = statement or self._told_on(cleaned, lexicon)  # "and a pillow on the bed"
         if statement is not None:
@@ -197,6 +213,16 @@ class Dialogue(KnowledgeActs):
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
         return self._command(asked, lexicon)
+
+    def _request_in_other_words(self, text: str, lexicon: Lexicon) -> Reply | None:
+        """Return the reply to a request said as a remark or a fact ("James is looking
+        for his phone", "it would be nice to have the remote here", "someone should take
+        the pepsi to James", "the remote belongs on the sofa"): read as the request it
+        is, where it plans or asks; None otherwise (it is taken as said)."""
+        if not _IN_OTHER_WORDS.search(text):
+            return None
+        reply = self._command(text, lexicon)
+        return reply if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION) else None
 
     def _who_too(self, text: str) -> Reply | None:
         """Return "Who do you mean by 'her'?" for "her too" when the task has a thing to

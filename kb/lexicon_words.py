@@ -279,7 +279,8 @@ WISHING_STATES = ("dying for", "craving", "in the mood for", "after", "gagging f
 WISHING_MODALS = ("could do with", "could use", "could really use", "could go for",
                   "would kill for", "'d kill for", "could murder", "'d love", "would love",
                   "'d like", "would like", "'d prefer", "would prefer", "'ll have",
-                  "will have", "'ll take", "will take", "wouldn't say no to",
+                  "will have", "'ll take", "will take", "wouldn't say no to", "wouldn't mind",
+                  "would not mind", "'d not mind",
                   "would not say no to")
 COPULAS = ("'m", "am", "'s", "is", "'re", "are")
 

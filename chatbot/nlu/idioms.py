@@ -123,6 +123,21 @@ _IDIOMS = (
     # "Sarah's in the kitchen": the "'s" of "is", not of an owner, before a place
     (re.compile(r"\b((?-i:[A-Z][a-z]+))'s\s+(?=(?:in|on|at|by|near|next|upstairs|downstairs|"
                 r"outside|inside|sitting|standing|lying|waiting)\b)", re.IGNORECASE), r"\1 is "),
+    # "Mary's thirsty": the "'s" of "is" before a need
+    (re.compile(rf"\b((?-i:[A-Z][a-z]+))'s\s+(?=(?:so\s+|very\s+|really\s+)?(?:{_NEEDS})\b)",
+                re.IGNORECASE), r"\1 is "),
+    # a wish someone said, told on: "Alex says he wants a coke"
+    (re.compile(r"\b((?-i:[A-Z][a-z]+))\s+(?:says|said|told\s+me|mentioned)\s+(?:that\s+)?"
+                r"(?:he|she|they)(?=\s+(?:wants|needs|would\s+like|'d\s+like)\b)", re.IGNORECASE),
+     r"\1"),
+    # where a thing should be: "my cup should go back to the cupboard" is a put
+    (re.compile(r"^\s*(?P<thing>(?:the|my|your|his|her|our|their|this|that)\s+[a-z]+(?:\s+[a-z]+)?)"
+                r"\s+(?:should|needs\s+to|has\s+to|must)\s+go\s+(?:back\s+)?(?:to|on|onto|in|into)\s+"
+                r"(?P<place>(?:the|my|your|his|her)\s+.+?)\s*[.!]?\s*$", re.IGNORECASE),
+     r"put \g<thing> on \g<place>"),
+    # a task said of nobody in particular is the robot's: "someone should take the pepsi"
+    (re.compile(r"^\s*(?:someone|somebody)\s+(?:should|needs\s+to|has\s+to|must|ought\s+to|"
+                r"could)\s+", re.IGNORECASE), ""),
     # a word of afterthought closing a sentence: "the red book is Alex's actually."
     (re.compile(r",?\s+(?:actually|though|anyway)(?=\s*[.!?]|\s*$)", re.IGNORECASE), ""),
     # whose a thing is, said with "belongs to": "the red book belongs to Alex" is Alex's

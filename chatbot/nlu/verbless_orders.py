@@ -34,7 +34,8 @@ _PLACEMENT = re.compile(
 # "the red book goes on the bed", "the cups belong in the cupboard"
 _BELONGS = re.compile(
     r"^(?P<thing>.+?)\s+(?:goes|go|belongs|belong|should\s+go|needs\s+to\s+go|has\s+to\s+go)"
-    r"\s+(?P<place>(?:on|onto|in|into|inside|under|next\s+to|beside)\s+.+)$", re.IGNORECASE)
+    r"\s+(?:back\s+)?(?P<place>(?:on|onto|in|into|inside|under|next\s+to|beside|to)\s+.+)$",
+    re.IGNORECASE)
 _HERE = re.compile(r"^(?:over\s+|right\s+|come\s+)?here|this\s+way$", re.IGNORECASE)
 
 
