@@ -28,7 +28,12 @@ from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, resumed_but
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
 from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
-from chatbot.dialogue_acts.other_one import other_one, placed_choice, with_other_thing_named
+from chatbot.dialogue_acts.other_one import (
+    names_the_other,
+    other_one,
+    placed_choice,
+    with_other_thing_named,
+)
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
     asks_nothing,
@@ -130,7 +135,7 @@ class Dialogue(KnowledgeActs):
         cleaned = self._with_either_said(cleaned)  # "or an orange, either is fine"
         cleaned = self._with_whoever_named(cleaned)  # "then to whoever is in the study"
         cleaned = self._with_whose_thing_named(cleaned)  # "Mary wants hers too"
-        cleaned = with_other_thing_named(cleaned, self.last_frames, self.kb.snapshot())
+        cleaned = self._with_other_thing_named(cleaned)  # "and put the other one on the desk"
         gist = answers.gist(cleaned)
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
@@ -221,8 +226,15 @@ class Dialogue(KnowledgeActs):
         is, where it plans or asks; None otherwise (it is taken as said)."""
         if not _IN_OTHER_WORDS.search(text):
             return None
+        kept = (self.pending, self.last_frames, self.sought, self.caveat, self._last_choice,
+                list(self.discourse.mentions))
         reply = self._command(text, lexicon)
-        return reply if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION) else None
+        if reply.kind in (ReplyKind.PLAN, ReplyKind.QUESTION):
+            return reply
+        # not read as a request after all: the turn goes on as if it had not been tried
+        (self.pending, self.last_frames, self.sought, self.caveat, self._last_choice,
+         self.discourse.mentions[:]) = kept
+        return None
 
     def _who_too(self, text: str) -> Reply | None:
         """Return "Who do you mean by 'her'?" for "her too" when the task has a thing to
@@ -298,6 +310,11 @@ class Dialogue(KnowledgeActs):
             return text
         either = kind_of_either(kind.replace("_", " "), other, self.lexicon())
         return text if either is None else f"no, {one_of_kind(either)}"
+
+    def _with_other_thing_named(self, text: str) -> str:
+        if not names_the_other(text) or not self.last_frames:
+            return text  # (the KB is read only for a line that needs it)
+        return with_other_thing_named(text, self.last_frames, self.kb.snapshot())
 
     def _with_task_things_named(self, text: str) -> str:
         if not names_task_things(text) or self.pending is not None and self.pending.choices:

@@ -88,7 +88,8 @@ def _kind_words_to_the_kind(
     """Let a word that names a piece of furniture and its kind name the kind where the
     house has several of that kind ("the bed" of the bed and the guest bed: which one?),
     the piece then named with its room ("the bedroom bed")."""
-    furniture = [e for e in entities if e.id in entity_words.values()]
+    named = set(entity_words.values())
+    furniture = [e for e in entities if e.id in named]
     shared: set[str] = set()
     by_kind: dict[str, list[Entity]] = {}
     for entity in furniture:

@@ -15,6 +15,7 @@ from collections.abc import Mapping, Sequence
 from chatbot.nlu import answers
 from chatbot.nlu.checks import go_on_lead
 from chatbot.nlu.coref import Discourse
+from chatbot.nlu.gapping import HANDING_VERBS
 from chatbot.nlu.mentions import Mention
 from kb.frames import SPEAKER, Action, Frame
 from kb.lexicon import Lexicon, colour_of, number_value, plural_of, size_of, verb_action
@@ -55,7 +56,7 @@ def with_nouns_restored(
         if lower in ("one", "ones") and not _noun_follows(tokens, index + 1, lexicon):
             before = out[-1].lower() if out else ""
             named = noun if lower == "one" else _plural(noun)
-            handed_to_her = before == "her" and len(out) > 1 and out[-2].lower() in _HANDING
+            handed_to_her = before == "her" and len(out) > 1 and out[-2].lower() in HANDING_VERBS
             if lower == "one" and (not _determines(before) or handed_to_her):
                 # "bring me one"; "take her one as well": one for her, not hers
                 named = f"{'an' if noun[0] in 'aeiou' else 'a'} {noun}"  # "bring me one"
@@ -81,8 +82,6 @@ _AFTERTHOUGHT = re.compile(
     r"(?:a|an|the)\s+(?P<quality>[a-z]+)\s+one\b",
     re.IGNORECASE,
 )
-
-_HANDING = frozenset({"give", "bring", "take", "hand", "pass", "get", "fetch", "grab"})
 
 _OWN = {"mine": "my", "yours": "your", "his": "his", "hers": "her", "theirs": "their",
         "ours": "our"}

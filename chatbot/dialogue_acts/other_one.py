@@ -131,15 +131,20 @@ def _with_thing(frames: Sequence[Frame], index: int, entity: str) -> tuple[Frame
     return (*frames[:index], changed, *frames[index + 1 :])
 
 
-def _qualities_of(entity: str, snapshot: KnowledgeSnapshot) -> list[str]:
-    facts = snapshot.believed_facts() | snapshot.assumed_facts()
-    return [str(f.args[1]) for f in facts
-            if f.pred in (Pred.COLOUR, Pred.SIZE) and str(f.args[0]) == entity]
+def _qualities_of(entity: str, view: KnowledgeView) -> set[str]:
+    """Return the colours and sizes believed or assumed of a thing."""
+    return {str(f.args[1]) for pred in (Pred.COLOUR, Pred.SIZE)
+            for f in (*view.believed(pred, entity), *view.assumed(pred, entity))}
 
 
 _OTHER_IN_A_COMMAND = re.compile(
     r"\bthe\s+other(?:\s+one\b|(?=\s+(?:to|for|on|onto|in|into)\b|\s*[,.!?]|\s*$))",
     re.IGNORECASE)
+
+
+def names_the_other(text: str) -> bool:
+    """Return True when the text says "the other one" or "the other" alone."""
+    return _OTHER_IN_A_COMMAND.search(text) is not None
 
 
 def with_other_thing_named(
@@ -168,10 +173,10 @@ def with_other_thing_named(
                 if m.attr in (Attr.COLOUR, Attr.SIZE)}
         if said:  # "just the red one" of the books on the shelf: the other is not red
             # told apart by a quality: the other is one with a quality, not this one's
-            known = [e for e in snapshot.of_type(frame.object)
-                     if _qualities_of(e.id, snapshot)
-                     and not said & set(_qualities_of(e.id, snapshot))]
-            return _named_option(text, match, [e.id for e in known], frame, snapshot)
+            view = KnowledgeView(snapshot)
+            qualities = {e.id: _qualities_of(e.id, view) for e in snapshot.of_type(frame.object)}
+            known = [e for e, had in qualities.items() if had and not said & had]
+            return _named_option(text, match, known, frame, snapshot)
         # "a coke": the other one is a second coke
         return text[: match.start()] + f"another {frame.object.replace('_', ' ')}" + text[
             match.end():]

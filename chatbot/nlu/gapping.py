@@ -19,7 +19,9 @@ from collections.abc import Callable
 
 from kb.lexicon import plural_of, singulars_of, verb_action
 
-_HANDING = r"give|bring|hand|pass|take|get|fetch|grab"
+HANDING_VERBS = ("give", "bring", "hand", "pass", "take", "get", "fetch", "grab")
+"""Verbs that hand a thing to someone said right after them ("bring *me* a cup")."""
+_HANDING = "|".join(HANDING_VERBS)
 _WHOM = r"him|her|them|me|us|(?-i:[A-Z][a-z]+)"  # a pronoun, or a name as names are typed
 _THING_START = r"(?:a|an|the|some|one|two|three|four|five|my|his|her|their|your|\d+)\b"
 _GAPPED = re.compile(

@@ -131,18 +131,14 @@ def _wish_verb(sentence: Sentence) -> Word | None:
     root = sentence.root()
     if root is None:
         return None
-    if lemma_of(root) in REQUEST_VERBS and not _negated(sentence, root):
+    if lemma_of(root) in REQUEST_VERBS:
         return root
-    # "I don't want an apple, I want an orange": the wish said after the one taken back
-    joined = next(
+    return next(
         (w for w in sentence.children(root.id)
-         if w.deprel.split(":")[0] in ("conj", "parataxis") and w.upos == "VERB"
-         and lemma_of(w) in REQUEST_VERBS and not _negated(sentence, w)),
+         if w.deprel.split(":")[0] == "conj" and w.upos == "VERB"
+         and lemma_of(w) in REQUEST_VERBS),
         None,
     )
-    if joined is not None or lemma_of(root) not in REQUEST_VERBS:
-        return joined
-    return root
 
 
 def _negated(sentence: Sentence, verb: Word) -> bool:
