@@ -263,6 +263,16 @@ NEED_WORDS: Mapping[str, str] = MappingProxyType(
     {"thirsty": "drink", "parched": "drink", "dehydrated": "drink", "hungry": "food",
      "starving": "food", "starved": "food", "famished": "food", "peckish": "snack"}
 )
+# Nouns people need or want that are no thing to carry ("I need a break", "Mary could
+# use a hand"): never a new kind to search the house for, nor a slip of one ("hug" is
+# no "mug"). Kept short and plain: words of rest, care, company and time.
+NOT_THINGS: frozenset[str] = frozenset({
+    "break", "rest", "nap", "sleep", "hug", "cuddle", "kiss", "hand", "word", "chat",
+    "talk", "minute", "moment", "second", "holiday", "vacation", "help", "favour", "favor",
+    "walk", "shower", "bath", "massage", "laugh", "lift", "ride", "breather", "lie-down",
+    "quiet", "peace", "company", "friend", "doctor", "miracle", "clue", "idea", "answer",
+    "change", "life", "job", "raise", "day", "night", "weekend", "time", "hobby", "hint",
+})
 # Wishes for a thing in words other than "want": the parser and the dialogue's reader
 # of clause shapes both take the thing after one as asked for ("James fancies an
 # orange" = give James an orange). Each wish is written once here, in every form a

@@ -7,10 +7,12 @@ drink", "my throat is dry" -> "I'm thirsty" (kb.lexicon_words.NEED_WORDS).
 
 from __future__ import annotations
 
+import re
+
 from chatbot.dialogue_acts.remark_words import NEEDS_SAID_OTHERWISE, WANTING, WELCOME
 from chatbot.nlu.answers import known_phrases
 from kb.lexicon import Lexicon, verb_action
-from kb.lexicon_words import NEED_WORDS
+from kb.lexicon_words import NEED_WORDS, NOT_THINGS
 
 NEGATIONS = frozenset({"not", "never", "don't", "dont", "doesn't", "doesnt", "didn't",
                         "didnt", "no", "won't", "wont", "can't", "cant", "'m not"})
@@ -136,10 +138,36 @@ def _wanted(words: list[str], start: int, end: int, lexicon: Lexicon) -> str | N
             return None  # "I'd like a coke" is read as it is said
         return f"I want {thing}"
     things = known_phrases(thing, lexicon)
-    if len(subject) > 4 or not any(p.sense.top == "object" for p in things):
+    if len(subject) > 4 or not (
+        any(p.sense.top == "object" for p in things) or _new_thing(words[end:], lexicon)
+    ):
         return None  # "she wants a word with you": nothing to give her
     whom = " ".join(_OBJECT_FORMS.get(w, w) for w in _spoken(subject))
     return f"give {whom} {thing}"
+
+
+_ARTICLES = frozenset({"a", "an", "some", "another", "his", "her", "their", "my", "your"})
+
+
+def _new_thing(words: list[str], lexicon: Lexicon) -> bool:
+    """Return True for "a cushion", "some pizza": one plain noun the robot has no word
+    for, after an article at most; a thing to give, its kind learnt as the speaker's
+    wants are. "a word with you", "a break", "something" name nothing to carry."""
+    said = [w for w in words if w not in ("please", "now", "too", "also")]
+    if said[:1] and said[0] in _ARTICLES:
+        said = said[1:]
+    if len(said) != 1:
+        return False
+    noun = said[0]
+    return (_NEW_NOUN.fullmatch(noun) is not None and noun not in NOT_THINGS
+            and noun not in _NOT_NOUNS and lexicon.sense(noun) is None
+            and verb_action(noun) is None)
+
+
+_NEW_NOUN = re.compile(r"[a-z]{3,24}")
+_NOT_NOUNS = frozenset({"something", "anything", "nothing", "everything", "one", "ones",
+                        "more", "some", "that", "this", "those", "these", "them", "it",
+                        "her", "him", "you", "me", "us", "lots", "plenty", "all"})
 
 
 def _spoken(words: list[str]) -> list[str]:

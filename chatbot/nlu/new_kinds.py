@@ -19,6 +19,7 @@ from chatbot.nlu.slots import ProblemKind
 from chatbot.nlu.spelling import slips_between
 from chatbot.nlu.wordtests import is_attribute_text
 from kb.lexicon import Lexicon
+from kb.lexicon_words import NOT_THINGS
 
 _KIND_WORD = re.compile(r"[a-z]{3,24}")
 _OWNERS = frozenset({"my", "your", "his", "her", "their", "our"})
@@ -61,6 +62,8 @@ def _kind_of(
     lemma = _kind_word(word.text.lower(), (word.lemma or word.text).lower())
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):
         return None
+    if lemma in NOT_THINGS:
+        return None  # "bring me a break": no thing to look for
     return lemma
 
 

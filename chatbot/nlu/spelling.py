@@ -24,7 +24,7 @@ from pathlib import Path
 
 from chatbot.nlu.idioms import is_bare_contraction
 from kb.lexicon import Lexicon, plural_of
-from kb.lexicon_words import AFTER_GO_VERBS, PHRASAL_VERBS, STAY_VERBS, VERBS
+from kb.lexicon_words import AFTER_GO_VERBS, NOT_THINGS, PHRASAL_VERBS, STAY_VERBS, VERBS
 
 VERB_WORDS = frozenset(
     {*VERBS, *(verb for verb, _ in PHRASAL_VERBS), *AFTER_GO_VERBS, *STAY_VERBS}
@@ -72,6 +72,8 @@ def _slip_of(typed: str, lexicon: Lexicon) -> str | None:
     word = typed.lower()
     if len(word) < MIN_SLIP_LENGTH or not word.isalpha() or word in english_words():
         return None
+    if word in NOT_THINGS:
+        return None  # "a hug" is said as meant, no slip of "a mug"
     unstretched = _unstretched(word, lexicon)
     if unstretched is not None:
         return unstretched
@@ -141,6 +143,8 @@ def nearest_word(typed: str, lexicon: Lexicon) -> str | None:
     two-word phrase it runs together ("livingroom"), if there is one."""
     word = typed.lower()
     if len(word) < MIN_LENGTH or not word.isalpha() or lexicon.sense(word) is not None:
+        return None
+    if word in NOT_THINGS:
         return None
     if _is_verb_form(word):
         return None  # "placed", "brings": the verb itself, not a slip from another word

@@ -17,6 +17,7 @@ from chatbot.nlu.parse import Parse
 from chatbot.nlu.spelling import nearest_word
 from chatbot.nlu.wordtests import is_attribute_text
 from kb.lexicon import Lexicon, singulars_of
+from kb.lexicon_words import NOT_THINGS
 
 _KIND_WORD = re.compile(r"[a-z]{3,24}")
 
@@ -39,6 +40,8 @@ def wished_kinds(reading: Reading, parse: Parse, lexicon: Lexicon) -> tuple[str,
             continue  # one plain noun, with a number, colour or size at most
         lemma = (word.lemma or word.text).lower()
         kind = lemma if lemma in singulars_of(typed) else typed
+        if kind in NOT_THINGS:
+            continue  # "I need a break": nothing to carry
         if _KIND_WORD.fullmatch(kind) and lexicon.sense(kind) is None and (
             nearest_word(kind, lexicon) is None
         ):

@@ -16,6 +16,7 @@ from chatbot.nlu.mentions import PRONOUNS
 from chatbot.nlu.numbers import BadCount
 from chatbot.nlu.slots import Problem, ProblemKind
 from kb.frames import SPEAKER, Action
+from kb.lexicon_words import NOT_THINGS
 
 CAPABILITIES = "I can get, give, bring and put things, find things and people, and go places."
 
@@ -62,6 +63,9 @@ def error_message(problem: Problem) -> str:
     words = _quote(problem.words)
     if problem.kind is ProblemKind.UNSUPPORTED_VERB:
         return f"Sorry, I can't {words} yet. {CAPABILITIES}"
+    if problem.kind is ProblemKind.UNKNOWN_WORD and problem.words.lower() in NOT_THINGS:
+        # "I need a break": understood, but no thing the robot could fetch
+        return f"I'm afraid a {words} is nothing I can fetch. {CAPABILITIES}"
     if problem.kind is ProblemKind.UNKNOWN_WORD:
         return f"I don't know what '{words}' is, so I can't help with that."
     if problem.kind is ProblemKind.IMPOSSIBLE:

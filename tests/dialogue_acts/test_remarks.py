@@ -85,6 +85,17 @@ def test_anothers_want_of_a_thing_is_a_thing_to_give_them(lexicon: Lexicon) -> N
     assert request_of(words_of("James needs an apple"), lexicon) == "give james an apple"
 
 
+def test_anothers_want_of_a_thing_never_heard_of_is_a_thing_to_give_them(
+    lexicon: Lexicon,
+) -> None:
+    said = request_of(words_of("Alex could really use a cushion"), lexicon)
+    assert said == "give alex a cushion"
+
+
+def test_anothers_need_of_rest_or_help_is_no_thing_to_give(lexicon: Lexicon) -> None:
+    assert asks_nothing(pieces_of("Mary could use a break", lexicon))
+
+
 def test_anothers_want_of_no_thing_asks_nothing(lexicon: Lexicon) -> None:
     assert asks_nothing(pieces_of("she wants a word with you", lexicon))
 

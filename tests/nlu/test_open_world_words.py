@@ -48,6 +48,14 @@ def test_a_noun_the_robot_never_heard_of_is_a_new_kind_to_fetch(
     assert result.error is None and result.new_kinds == ("towel",)
 
 
+def test_a_need_of_rest_or_care_is_no_kind_to_fetch_nor_a_slip(
+    understander: Understander,
+) -> None:
+    result = read(understander, "I could use a hug")
+    assert result.error is not None and "nothing I can fetch" in result.error
+    assert result.new_kinds == () and result.corrections == ()
+
+
 def test_what_is_said_of_a_bottle_is_said_of_the_water_in_it(
     understander: Understander,
 ) -> None:
