@@ -39,7 +39,10 @@ class Referents:
         world = load_world(None)
         self.type_of = {o.id: o.type for o in (*world.truth.objects, *world.knowledge.objects)}
 
-    def mentioned(self, referent: str, frames: list[dict[str, Any]]) -> bool:
+    def mentioned(self, referent: str | list[str], frames: list[dict[str, Any]]) -> bool:
+        """A pronoun for several ("both of them": a list) is right when each is."""
+        if isinstance(referent, list):
+            return bool(referent) and all(self.mentioned(one, frames) for one in referent)
         for frame in frames:
             words = [frame.get(slot) for slot in ("object", "source", "goal", "actor")]
             if referent in words:
