@@ -96,6 +96,19 @@ class KnowledgeBase:
         kb.reset(world)
         return kb
 
+    def in_memory_copy(self) -> KnowledgeBase:
+        """Return a KB in memory that holds what this one holds: a scratch copy that a
+        reader may write to without touching this file (`semplan plan --kb` reads a
+        command as the chat would, learning what it tells)."""
+        copy = KnowledgeBase(types=self.types)
+        with self._transactions.lock:
+            self._connection.backup(copy._connection)
+        copy._generation = copy._stored_generation()
+        with copy._reading():
+            learnt = kinds.parse_kinds(copy._rows.meta(kinds.META_KEY))
+        copy.types = copy.types.with_kinds(learnt)
+        return copy
+
     def close(self) -> None:
         with self._transactions.lock:
             self._connection.close()

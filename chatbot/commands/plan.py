@@ -90,8 +90,6 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
         jsonl = getattr(args, "jsonl", False)
         if jsonl and (args.text or args.frames):
             raise CommandError("--jsonl reads commands from stdin: give no TEXT or --frames")
-        command = Command(()) if jsonl else read_command(args, frames_for_text)
-        frames, snapshot = with_newcomers(command, read_snapshot(args))
         if args.time_limit <= 0 or args.max_horizon < 0:
             raise CommandError("--time-limit must be positive and --max-horizon at least 0")
         names = [name for name in ACTIONS if name not in args.without]
@@ -101,6 +99,9 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
             max_horizon=args.max_horizon,
             prove=args.prove,
         )
+        snapshot = read_snapshot(args)
+        if not jsonl:
+            frames, snapshot = frames_and_snapshot(args, snapshot, planner, frames_for_text)
         if jsonl:
             from chatbot.commands.plan_lines import run_lines
 
@@ -124,6 +125,38 @@ def print_error(message: str, status: str = "error", **extra: Any) -> int:
     data = {"status": status, "steps": [], "assumptions": [], "stats": {}, "message": message}
     print(json.dumps({**data, **extra}))
     return EXIT_BAD_INPUT
+
+
+def frames_and_snapshot(
+    args: argparse.Namespace,
+    snapshot: KnowledgeSnapshot,
+    planner: Planner,
+    frames_for_text: FramesForText | None = None,
+) -> tuple[tuple[Frame, ...], KnowledgeSnapshot]:
+    """Return the frames of --frames or TEXT and the snapshot to plan them from; TEXT
+    the command reader cannot plan is read as the chat reads it (chat_reading.py)."""
+    text_parser = None if args.frames is not None else (
+        frames_for_text or find_text_parser(args.world)
+    )
+    try:
+        return with_newcomers(read_command(args, text_parser), snapshot)
+    except CommandError as error:
+        if text_parser is None or not getattr(args, "text", None) or error.status not in (
+            "error", "clarify"
+        ):
+            raise
+        return read_as_chat(args.text, args, planner)
+
+
+def read_as_chat(
+    text: str, args: argparse.Namespace, planner: Planner
+) -> tuple[tuple[Frame, ...], KnowledgeSnapshot]:
+    """Return the frames the chat plans for ``text`` and the scratch KB's snapshot
+    after it (what the line told, who it named); its reply as a CommandError."""
+    from chatbot.commands.chat_reading import frames_read_as_chat
+
+    with scratch_kb(args) as kb:
+        return frames_read_as_chat(text, kb, planner), kb.snapshot()
 
 
 def with_newcomers(
@@ -198,6 +231,21 @@ def find_text_parser(world: str | None = None) -> FramesForText | None:
     if not callable(parser):
         return None
     return lambda text: parser(text, world)
+
+
+def scratch_kb(args: argparse.Namespace) -> Any:
+    """Return a KB in memory to read a line on: the world's, or a copy of --kb (which
+    is never written)."""
+    from kb.store import Access, KnowledgeBase, KnowledgeBaseError
+    from kb.world import WorldError, load_world
+
+    try:
+        if args.kb is None:
+            return KnowledgeBase.from_world(load_world(args.world))
+        with KnowledgeBase(args.kb, access=Access.READ) as kb:
+            return kb.in_memory_copy()
+    except (WorldError, KnowledgeBaseError, sqlite3.Error, OSError) as error:
+        raise CommandError(str(error)) from None
 
 
 def read_snapshot(args: argparse.Namespace) -> KnowledgeSnapshot:

@@ -31,11 +31,16 @@ def run_lines(
     frames_for_text: Any,
 ) -> int:
     """Plan every stdin line; return 0 (each line says its own outcome)."""
-    from chatbot.commands.plan import frames_of_text, with_newcomers
+    from chatbot.commands.plan import frames_of_text, read_as_chat, with_newcomers
 
     for text in _lines():
         try:
-            frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
+            try:
+                frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
+            except CommandError as error:
+                if frames_for_text is None or error.status not in ("error", "clarify"):
+                    raise
+                frames, known = read_as_chat(text, args, planner)  # as the chat reads it
             problem, result = plan_problem(frames, known, planner)
         except CommandError as error:
             _print(_failure(text, str(error), error.status))

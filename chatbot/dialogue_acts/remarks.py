@@ -77,7 +77,9 @@ class Piece:
 
 
 _CUT = re.compile(
-    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:]\s*|\s+(?:and|but|because|cause|coz)\s+|"
+    # a dash between clauses cuts as a comma does ("I'd like to read it \u2014 could you ...")
+    r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:\u2013\u2014]\s*|\s+--?\s+|"
+    r"\s+(?:and|but|because|cause|coz)\s+|"
     r"\s+(?=if\s))",
     re.IGNORECASE,
 )

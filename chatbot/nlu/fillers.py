@@ -26,7 +26,9 @@ _MARKERS = (
     r"so+|ok(?:ay)?|k|alright|all\s+right|yeah|yep|yo|hey(?:\s+there)?|hi|hello|oh|"
     r"(?:right|now|well|okay|ok)\s+then|good\s+(?:morning|afternoon|evening)|morning|"
     r"anyway(?:s)?|basically|now|okey\s+dokey|hey\s+(?:robot|buddy|pal|you)|(?:dear\s+)?robot|"
-    r"thanks?\s+in\s+advance|thank\s+you\s+in\s+advance"
+    r"thanks?\s+in\s+advance|thank\s+you\s+in\s+advance|"
+    # apologies for asking: "excuse me, ...", "sorry to bother you, ..."
+    r"(?:excuse|pardon)\s+me|sorry\s+to\s+(?:bother|trouble|disturb)\s+you"
 )
 # Markers that are words of a task too ("look for the keys", "like the red one", "the
 # right one"): only with a comma, a dash or dots after them.

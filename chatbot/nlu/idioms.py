@@ -98,6 +98,30 @@ _SOFTENING = (
 chatbot/dialogue_acts/rephrase.py)."""
 
 _IDIOMS = (
+    # "go meet James", "come see me": a verb straight after "go" is read as a name by
+    # the parser ("Who is meet?"); "go and meet James" it reads as two verbs
+    (re.compile(r"\b(go|come)\s+(?=(?:meet|visit|see|check on|fetch|get|grab|find|bring|take|"
+                r"put|pick up|look for|help)\b)", re.IGNORECASE), r"\1 and "),
+    # coming with a thing is bringing it: "come here with some water", "come back with a
+    # coke" ("come with me" is following, no thing: a pronoun stays as it was)
+    (re.compile(r"\bcome\s+(?:back\s+|over\s+)?(?:here\s+)?with\s+(?!(?:me|us|him|her|them)\b)",
+                re.IGNORECASE), "bring me "),
+    # what a person lost is to be found: "I lost my phone", "I've lost the remote"
+    (re.compile(r"\b(?:i|we)(?:'ve|\s+have)?\s+(?:lost|misplaced|mislaid)\s+(?=(?:my|our|the|a|an)\b)",
+                re.IGNORECASE), "find "),
+    # leaving a thing with someone is handing it over: "drop the coke off with Mary"
+    (re.compile(r"\b(?:drop|leave)\s+(it|them|(?:the|a|an|my|his|her|that|this)\s+[a-z]+)\s+off\s+"
+                r"with\b", re.IGNORECASE), r"give \1 to"),
+    (re.compile(r"\bdrop\s+off\s+((?:the|a|an|my|his|her|that|this)\s+[a-z]+)\s+with\b",
+                re.IGNORECASE), r"give \1 to"),
+    # why the person asks, a clause that asks nothing more: "go next to the sofa so I can
+    # find you", "bring the cup so that I can drink"
+    (re.compile(r",?\s+so\s+(?:that\s+)?(?:i|we|you|he|she|they)\s+(?:can|could|may|might|'ll|will)\b"
+                r"[^.!?;]*", re.IGNORECASE), ""),
+    # a thing picked out by where it is: "the book that's on the desk" is the book from
+    # the desk (read as a place to put it, it clashed with where it goes)
+    (re.compile(r"\b(?:that|which)(?:'s|\s+is|\s+are|'re|\s+was)\s+(?:sitting\s+|lying\s+)?"
+                r"(?:on|in)\s+(?=(?:the|my|his|her)\s)", re.IGNORECASE), "from "),
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),

@@ -60,6 +60,8 @@ def _kind_of(
     ):
         return None  # one unknown noun, with a number, colour or size at most ("two towels")
     lemma = _kind_word(word.text.lower(), (word.lemma or word.text).lower())
+    if lexicon.sense(lemma) is not None and lexicon.sense(head) is None and head != lemma:
+        lemma = head  # "glasses" is no plural of the "glass" the robot knows as a cup
     if word.upos != "NOUN" or not _KIND_WORD.fullmatch(lemma) or lexicon.sense(lemma):
         return None
     if lemma in NOT_THINGS:

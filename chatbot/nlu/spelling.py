@@ -151,7 +151,9 @@ def nearest_word(typed: str, lexicon: Lexicon) -> str | None:
     joined = run_together(word, lexicon)
     if joined is not None:
         return joined
-    return _nearest(word, known_words(lexicon))
+    nearest = _nearest(word, known_words(lexicon))
+    # a plural the lexicon does not read as one ("glasses", no cups): a word of its own
+    return None if nearest == word else nearest
 
 
 def _nearest(word: str, known: frozenset[str]) -> str | None:

@@ -1,0 +1,49 @@
+"""A one-shot command read as the chat reads a line, where the command reader gives up.
+
+`semplan plan "<text>"` and `semplan run "<text>"` read a command with the
+understander alone (chatbot.nlu.frames_for_text): a request with a remark beside it
+("could you grab me a coke, think there's some in the fridge"), a wish said of someone
+else ("Mary's thirsty"), a want in other words ("I'd like an apple, if it's not too
+much trouble") are read only by the dialogue's acts. A line the understander cannot
+plan is read once more by a fresh dialogue on the KB the command plans from, so the
+commands and the chat agree on what a line asks; what the line tells (where things
+are, who someone is, a kind never heard of) lands in that KB, as in the chat.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+from functools import cache
+from typing import TYPE_CHECKING
+
+from asp.planner import Planner
+from chatbot.commands.common import CommandError
+from chatbot.dialogue import Dialogue, ReplyKind
+from kb.frames import Frame
+from kb.store import KnowledgeBase
+
+if TYPE_CHECKING:
+    from chatbot.nlu.understand import Parser
+
+
+@cache
+def shipped_parser() -> Parser:
+    """Return the shipped models' parser, loaded once a process (a batch of lines
+    reads them all with it)."""
+    from chatbot.nlu.pipeline import load_parser
+
+    return load_parser()
+
+
+def frames_read_as_chat(text: str, kb: KnowledgeBase, planner: Planner) -> tuple[Frame, ...]:
+    """Return the frames the chat would plan for ``text`` said first, on ``kb``; its
+    question (status "clarify") or its other reply (status "error") as a CommandError.
+    The frames name the KB's ids: strangers it met are people of ``kb`` now."""
+    with contextlib.redirect_stdout(sys.stderr):  # the parser's prints stay off the JSON
+        reply = Dialogue(kb, shipped_parser(), planner).handle(text)
+    if reply.kind is ReplyKind.PLAN:
+        return reply.frames
+    if reply.kind is ReplyKind.QUESTION:
+        raise CommandError(reply.text, status="clarify", candidates=list(reply.choices))
+    raise CommandError(reply.text)
