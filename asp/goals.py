@@ -473,6 +473,9 @@ class _GoalBuilder:
         hint = self.hints.get(key)
         if hint is not None and (hint.places or hint.room):
             fits = [t for t in fits if self._at_any(t, hint)]
+            if len(fits) == 1:  # "the book on the desk": the one known book there
+                self.wanted[key] = replace(wanted, entity=fits[0])
+                return
         if len(fits) > 1:
             raise GoalError(f"which {wanted.word}: {self.view.labels(fits, 'or')}?", fits)
 

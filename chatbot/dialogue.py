@@ -69,9 +69,14 @@ _MORE_TOLD = re.compile(r"^(?:and|also|plus|oh and)\s+(?=(?:a|an|the|some|two|th
 
 
 _WANTS_WHOSE = re.compile(
-    r"\b(?P<wish>wants?|needs?|would\s+like|'d\s+like)\s+(?P<whose>hers|his|theirs|mine|yours)\b",
+    r"(?P<wish>\b(?:wants?|needs?|would\s+like|'d\s+like)|\b(?:bring|get|fetch|grab|hand|give|"
+    r"pass|take)(?:\s+(?:me|us|him|her|them|(?-i:[A-Z][a-z]+)))?)\s+"
+    r"(?P<whose>hers|his|theirs|mine|yours|ours)"
+    # "his" is also said before a noun ("bring him his book"): only a possessive alone
+    r"(?=\s*(?:[,.!?]|$)|\s+(?:too|as\s+well|please|now|and|then|first|instead|back)\b)",
     re.IGNORECASE)
-_POSSESSIVE = {"hers": "her", "his": "his", "theirs": "their", "mine": "my", "yours": "your"}
+_POSSESSIVE = {"hers": "her", "his": "his", "theirs": "their", "mine": "my", "yours": "your",
+               "ours": "our"}
 _WHOEVER = re.compile(
     r"\bwhoever(?:'s|\s+is)\s+(?:in|at)\s+the\s+(?P<room>[a-z]+(?:\s+[a-z]+)?)"
     r"(?=\s*(?:[,.!?]|$|\s+(?:now|right|and|then|a|an|the|some|two|three|my|your)\b))",
@@ -126,6 +131,14 @@ class Dialogue(KnowledgeActs):
         self.caveat, self.sought, self.stopped = "", (), ()
         self.discourse.forget()
 
+    def _called_off_with_a_reason(self, text: str) -> bool:
+        """Return True for a cancel said beside remarks that ask nothing more ("oh,
+        cancel the whole thing, Alex just ate"): the cancel is the whole line."""
+        pieces = pieces_of(text, self.lexicon())
+        cancels = [p for p in pieces if answers.gist(p.text) is Gist.CANCEL]
+        rest = tuple(p for p in pieces if p not in cancels)
+        return bool(cancels) and bool(rest) and asks_nothing(rest)
+
     def _act(self, cleaned: str, *, correcting: bool = False, remarks_off: bool = False) -> Reply:
         """Return the reply to a line with no lead-in and no small talk.
 
@@ -137,6 +150,8 @@ class Dialogue(KnowledgeActs):
         cleaned = self._with_whose_thing_named(cleaned)  # "Mary wants hers too"
         cleaned = self._with_other_thing_named(cleaned)  # "and put the other one on the desk"
         gist = answers.gist(cleaned)
+        if gist is Gist.OTHER and self._called_off_with_a_reason(cleaned):
+            gist = Gist.CANCEL  # "cancel the whole thing, Alex just ate"
         if gist is Gist.CANCEL:
             had_task = self.pending is not None or bool(self.last_frames)
             if not had_task and not self.stopped:
@@ -267,10 +282,21 @@ class Dialogue(KnowledgeActs):
             return None
         return self.kb.snapshot().kinds().get(things[-1], things[-1])
 
+    def _last_thing_kind(self) -> str | None:
+        """Return the kind of the thing the conversation named last, if any."""
+        kinds = self.kb.snapshot().kinds()
+        for mention in reversed(self.discourse.mentions):
+            if mention.top == "object" and mention.name:
+                return kinds.get(mention.name, mention.name)
+        return None
+
     def _with_whose_thing_named(self, text: str) -> str:
         """Return "Mary wants hers too" after a task for my book as "Mary wants her book
-        too": a possessive said for a thing of the kind the task has."""
-        kind = self._last_task_kind() if _WANTS_WHOSE.search(text) else None
+        too", "bring me mine" after "the red cup is mine" as "bring me my cup": a
+        possessive said for a thing of the kind the task has, else the kind last named."""
+        if not _WANTS_WHOSE.search(text):
+            return text
+        kind = self._last_task_kind() or self._last_thing_kind()
         if kind is None:
             return text
         return _WANTS_WHOSE.sub(

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 from asp.planner import Planner
 from chatbot.commands.common import CommandError
 from chatbot.dialogue import Dialogue, ReplyKind
+from chatbot.nlu.wording import unread_text
 from kb.frames import Frame
 from kb.store import KnowledgeBase
 
@@ -42,8 +43,11 @@ def frames_read_as_chat(text: str, kb: KnowledgeBase, planner: Planner) -> tuple
     The frames name the KB's ids: strangers it met are people of ``kb`` now."""
     with contextlib.redirect_stdout(sys.stderr):  # the parser's prints stay off the JSON
         reply = Dialogue(kb, shipped_parser(), planner).handle(text)
-    if reply.kind is ReplyKind.PLAN:
+    if reply.kind is ReplyKind.PLAN and not reply.unread:
         return reply.frames
+    if reply.kind is ReplyKind.PLAN:  # a one-shot command does all it was told or nothing
+        said = unread_text(reply.unread)
+        raise CommandError(f"{said} I did nothing: please say the command without it.")
     if reply.kind is ReplyKind.QUESTION:
         raise CommandError(reply.text, status="clarify", candidates=list(reply.choices))
     raise CommandError(reply.text)

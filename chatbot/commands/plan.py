@@ -106,7 +106,7 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
             from chatbot.commands.plan_lines import run_lines
 
             parser = frames_for_text or find_text_parser(args.world)
-            return run_lines(args, planner, snapshot, parser)
+            return run_lines(args, planner, snapshot, parser, as_chat=frames_for_text is None)
         result = plan_frames(frames, snapshot, planner)
     except CommandError as error:
         return print_error(str(error), error.status, **error.extra)
@@ -134,18 +134,25 @@ def frames_and_snapshot(
     frames_for_text: FramesForText | None = None,
 ) -> tuple[tuple[Frame, ...], KnowledgeSnapshot]:
     """Return the frames of --frames or TEXT and the snapshot to plan them from; TEXT
-    the command reader cannot plan is read as the chat reads it (chat_reading.py)."""
+    the shipped command reader cannot plan is read as the chat reads it
+    (chat_reading.py). A reader handed in (``frames_for_text``) is the only one."""
     text_parser = None if args.frames is not None else (
         frames_for_text or find_text_parser(args.world)
     )
     try:
         return with_newcomers(read_command(args, text_parser), snapshot)
     except CommandError as error:
-        if text_parser is None or not getattr(args, "text", None) or error.status not in (
-            "error", "clarify"
-        ):
+        if not as_chat_too(error, text_parser, frames_for_text) or not args.text:
             raise
         return read_as_chat(args.text, args, planner)
+
+
+def as_chat_too(
+    error: CommandError, text_parser: FramesForText | None, given: FramesForText | None
+) -> bool:
+    """Return whether a line the shipped reader could not plan is read as the chat
+    reads it: its question or error, not a missing parser or a reader handed in."""
+    return given is None and text_parser is not None and error.status in ("error", "clarify")
 
 
 def read_as_chat(

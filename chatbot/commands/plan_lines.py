@@ -29,8 +29,10 @@ def run_lines(
     planner: Planner,
     snapshot: KnowledgeSnapshot,
     frames_for_text: Any,
+    as_chat: bool = False,
 ) -> int:
-    """Plan every stdin line; return 0 (each line says its own outcome)."""
+    """Plan every stdin line; return 0 (each line says its own outcome). ``as_chat``:
+    a line the reader cannot plan is read again as the chat reads it."""
     from chatbot.commands.plan import frames_of_text, read_as_chat, with_newcomers
 
     for text in _lines():
@@ -38,7 +40,9 @@ def run_lines(
             try:
                 frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
             except CommandError as error:
-                if frames_for_text is None or error.status not in ("error", "clarify"):
+                if not as_chat or frames_for_text is None or error.status not in (
+                    "error", "clarify"
+                ):
                     raise
                 frames, known = read_as_chat(text, args, planner)  # as the chat reads it
             problem, result = plan_problem(frames, known, planner)

@@ -91,13 +91,24 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
     if args.step_timeout <= 0 or args.task_timeout <= 0:
         raise CommandError("--step-timeout and --task-timeout must be positive")
     world = _load_world(args.world)
-    command = _read_command(args, world.path)
+    try:
+        command: Command | None = _read_command(args, world.path)
+    except CommandError as error:
+        if args.frames is not None or not args.text or error.status != "clarify":
+            raise
+        command = None  # read below as the chat reads it, on the KB the task runs on
     script = load_events_file(args.events, world)
     listeners: list[Listener] = [_printer(out, text=args.plain)]
     recorder = _rerun_listener(args.rerun)
     kb = _open_kb(args.kb, world)
     try:
         _check_kb_world(kb, world, args.kb)
+        if command is None:
+            from chatbot.commands.chat_reading import frames_read_as_chat
+
+            frames = frames_read_as_chat(args.text, kb, Planner())
+        else:
+            frames = _meet_strangers(kb, command)
         robot = _start_robot(world, script, recorder)
     except CommandError:
         kb.close()
@@ -111,7 +122,6 @@ def _execute(args: argparse.Namespace, out: TextIO) -> Outcome:
         limits = Limits(step_timeout_s=args.step_timeout, task_timeout_s=args.task_timeout)
         robot_now = _wake_up(kb, world, robot)
         executive = Executive(kb, robot_now, Planner(), listeners, limits)
-        frames = _meet_strangers(kb, command)
         try:
             outcome = executive.run(frames)
         except Exception as error:  # a bug: the traceback goes to stderr, JSON to stdout

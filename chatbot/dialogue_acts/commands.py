@@ -95,7 +95,9 @@ class CommandActs(TurnActs):
         reply = self._understood(understanding)
         # what no frame used is named back with whatever the robot does about the rest
         note = unread_text(understanding.unread)
-        return replace(reply, text=f"{note} {reply.text}") if note else reply
+        if not note:
+            return reply
+        return replace(reply, text=f"{note} {reply.text}", unread=understanding.unread)
 
     def _last_two_people(self) -> tuple[str, str] | None:
         """Return the names of the two people spoken of last, None if fewer were."""

@@ -24,7 +24,8 @@ _PLACE_OF = {"first": 0, "second": 1, "third": 2, "last": -1}
 
 def names_task_things(text: str) -> bool:
     """Return True when the text says "the first one", "all of them" or the like."""
-    return bool(_ORDINAL.search(text) or _ALL_OF_THEM.search(text))
+    return bool(_ORDINAL.search(text) or _ALL_OF_THEM.search(text)
+                or _COUNT_OF_ORDINAL.search(text))
 
 
 def with_task_things_named(
@@ -44,6 +45,12 @@ def with_task_things_named(
     if len(things) < 2:
         return text
 
+    def counted(match: re.Match[str]) -> str:  # "two of the first": two apples
+        index = _PLACE_OF[match.group("which").lower()]
+        if index >= len(things):
+            return match.group(0)
+        return f"{match.group('count')} {plural_of(things[index].replace('_', ' '))}"
+
     def named(match: re.Match[str]) -> str:
         which = match.group(1).lower()
         if which == "other":
@@ -54,17 +61,27 @@ def with_task_things_named(
             return match.group(0)
         return f"the {things[index].replace('_', ' ')}"
 
-    return _ALL_OF_THEM.sub(lambda _: _all_said(frames, kinds), _ORDINAL.sub(named, text))
+    text = _ORDINAL.sub(named, _COUNT_OF_ORDINAL.sub(counted, text))
+    return _ALL_OF_THEM.sub(lambda _: _all_said(frames, kinds, told), text)
 
 
 _ALL_OF_THEM = re.compile(
-    r"\b(?:all\s+of\s+them|them\s+all|both\s+of\s+them|all\s+(?:of\s+)?those)\b",
+    r"\b(?:all\s+of\s+them|them\s+all|both\s+of\s+them|all\s+(?:of\s+)?those|"
+    # "bring me both": "both" with no noun after it
+    r"both(?=\s*(?:$|[,.;!?]|\s(?:to|for|on|in|into|onto|please|here|over|back|then)\b)))",
     re.IGNORECASE,
 )
+_COUNT_OF_ORDINAL = re.compile(
+    r"\b(?P<count>one|two|three|four|five|\d)\s+of\s+the\s+(?P<which>first|second|third|last)"
+    r"(?:\s+ones?)?\b", re.IGNORECASE)
 
 
-def _all_said(frames: Sequence[Frame], kinds: dict[str, str]) -> str:
-    """Return the task's things as one phrase ("two cups and two bowls")."""
+def _all_said(frames: Sequence[Frame], kinds: dict[str, str], told: Sequence[str] = ()) -> str:
+    """Return the task's things as one phrase ("two cups and two bowls"); the things
+    just told of where the task has one kind or none ("the pen and the notebook")."""
+    if len({kinds.get(f.object, f.object) for f in frames
+            if f.object is not None and f.action is not Action.MOVE}) < 2 and len(told) >= 2:
+        return " and ".join(f"the {kinds.get(t, t).replace('_', ' ')}" for t in told)
     said: dict[str, int] = {}
     for frame in frames:
         if frame.object is None or frame.action is Action.MOVE:

@@ -12,6 +12,7 @@ from chatbot.dialogue_acts.turns import Pending
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import is_name, looks_like_command, phrase_modifiers, pick, reworded
+from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, rename, with_quality_chosen
 from chatbot.nlu.teach import introduce_person
@@ -65,6 +66,13 @@ class AnswerActs(CommandActs):
         self._last_choice = (choice, pending.choices)
         index, slot = pending.question.frame or 0, pending.question.slot or "goal"
         frames = fill_slot(pending.frames, index, slot, choice)
+        # what was chosen is what "it" says next ("the red one. and bring it here")
+        types = view.snapshot.types
+        entity = view.snapshot.entities.get(choice)
+        if entity is not None:
+            top = types.top(entity.type) if entity.type in types else None
+            self.discourse.remember(Mention(MentionKind.ENTITY, choice, 0, 0, name=choice,
+                                            top=top, gender=lexicon.gender_of(choice)))
         return self.check_and_plan(frames)
 
     def _answer_who(

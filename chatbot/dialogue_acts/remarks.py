@@ -79,7 +79,8 @@ class Piece:
 _CUT = re.compile(
     # a dash between clauses cuts as a comma does ("I'd like to read it \u2014 could you ...")
     r"((?<=[.!?;])\s+|[.!?;]+\s*$|\s*[,:\u2013\u2014]\s*|\s+--?\s+|"
-    r"\s+(?:and|but|because|cause|coz)\s+|"
+    # "go and see her" is one act: no cut after a bare "go" or "come"
+    r"(?<!\bgo)(?<!\bcome)\s+(?:and|but|because|cause|coz)\s+|"
     r"\s+(?=if\s))",
     re.IGNORECASE,
 )

@@ -61,10 +61,15 @@ from chatbot.nlu.understand import clean_text
 from chatbot.nlu.wording import Clarify
 from kb.errors import KnowledgeBaseError
 from kb.frames import Frame
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, verb_action
 from kb.store import KnowledgeBase
 
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+_ANSWER_THEN_COMMAND = re.compile(
+    r"^(?P<answer>[^,;]+)[,;]\s*(?:(?:and|also|oh|plus|then|but)\s+)*"
+    r"(?P<command>(?:please\s+|could\s+you\s+|can\s+you\s+)?(?P<verb>[A-Za-z]+)\b.*)$",
+    re.IGNORECASE | re.DOTALL,
+)
 
 
 _BARE_ACKS = frozenset({"OK.", "I see.", "Right."})
@@ -154,10 +159,11 @@ class TurnActs:
         what came before ("bring me a beer. two actually", "Two, actually. And one to
         Alex.", "A coke. Oh and bring me an apple" to "What should I give Alex?"): each
         sentence is taken in turn, as if said one after another."""
-        sentences = [s for s in _SENTENCE_END.split(text) if s.strip()]
+        lexicon = self.lexicon()
+        sentences = [part for s in _SENTENCE_END.split(text) if s.strip()
+                     for part in self._answer_and_command(s, lexicon)]
         if len(sentences) < 2:
             return None
-        lexicon = self.lexicon()
         fragments = [read_fragment(s, lexicon, self.discourse) is not None
                      for s in sentences]
         said_of_before = bool(self.last_frames) or self.pending is not None
@@ -169,6 +175,17 @@ class TurnActs:
         told = [r.text for r in replies if r.kind is ReplyKind.ACK and not r.frames
                 and r.text not in _BARE_ACKS]  # "OK." says nothing beside the plan
         return replace(last, text=" ".join([*told, last.text]))
+
+    def _answer_and_command(self, sentence: str, lexicon: Lexicon) -> list[str]:
+        """Return a sentence cut where an answer ends and a command begins ("the red
+        one, and also bring James an apple", to "Which book?"); else the sentence."""
+        match = _ANSWER_THEN_COMMAND.match(sentence)
+        if match is None or self.pending is None or verb_action(match["verb"].lower()) is None:
+            return [sentence]
+        if read_fragment(match["answer"], lexicon, self.discourse) is None:
+            return [sentence]
+        # the command is more of the task, as "and ..." after the answer would say
+        return [match["answer"], f"and {match['command']}"]
 
     def _remark_then_command(self, text: str) -> Reply | None:
         """Return the reply to "James looks hungry, give him an apple": the remark says

@@ -122,6 +122,8 @@ _IDIOMS = (
     # the desk (read as a place to put it, it clashed with where it goes)
     (re.compile(r"\b(?:that|which)(?:'s|\s+is|\s+are|'re|\s+was)\s+(?:sitting\s+|lying\s+)?"
                 r"(?:on|in)\s+(?=(?:the|my|his|her)\s)", re.IGNORECASE), "from "),
+    # "bring me the keys first then the mug": the order said with no comma before "then"
+    (re.compile(r"(?<=\w)\s+first\s+then\s+", re.IGNORECASE), " first, then "),
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),

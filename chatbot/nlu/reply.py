@@ -40,6 +40,9 @@ class Reply:
     goal: Goal | None = None
     """The goal the plan reaches, built once: the robot runs this goal, not the frames
     again (where the frames it runs are the frames planned)."""
+    unread: tuple[str, ...] = ()
+    """Words of the line no frame used, named back in ``text`` (the chat does the rest;
+    a one-shot command does all or nothing)."""
 
     def __post_init__(self) -> None:
         if (self.kind is ReplyKind.QUESTION) != (self.question is not None):
