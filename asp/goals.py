@@ -49,6 +49,10 @@ class GoalError(ValueError):
         self.candidates = tuple(candidates)
 
 
+_FETCHING = (Action.GET, Action.BRING, Action.FIND, Action.PUT)
+"""Acts on a thing that a move just before them sends the robot to look for there."""
+
+
 @dataclass(frozen=True)
 class Wanted:
     """What an object word stands for: ``count`` instances of ``type`` that meet
@@ -345,8 +349,9 @@ class _GoalBuilder:
         self.add_condition(frame, key)
         if frame.source is not None:
             self.hints[key] = self.hint(key, frame.source)
-        elif fresh and frame.action in (Action.GET, Action.BRING) and self.robot_room:
-            # "go to the kitchen and bring me a coke": look in the kitchen first.
+        elif fresh and frame.action in _FETCHING and self.robot_room:
+            # "go to the kitchen and bring me a coke" (or "look for a bowl", "pick up a
+            # bowl, put it on the table"): look in the kitchen first.
             self.hints[key] = self.hint(key, self.robot_room, vague_only=True)
         if fresh:
             self.check_one_meant(frame, key)

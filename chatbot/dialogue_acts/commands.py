@@ -88,7 +88,12 @@ class CommandActs(TurnActs):
             # "and my own cup too": the task's verb left out, with words no fragment reads
             understanding = understander.understand(said_in_full, self.discourse)
         done = finished_part(self.last_frames, self.finished)  # nothing of it is left to do
-        if said.extends and self.last_frames and understanding.error is None and not done:
+        carried_on = None if said.extends or done else self._carried_on(text, understanding)
+        if carried_on is not None:
+            # "go to the dining room" / "look for a bowl" / "bring it back to me": what is
+            # done with the thing the task gets or looks for takes that part's place
+            understanding = replace(understanding, frames=carried_on)
+        elif said.extends and self.last_frames and understanding.error is None and not done:
             understanding = replace(understanding, frames=to_the_same_person(
                 understanding.frames, self.last_frames, said.text))
             understanding = after_task(understanding, self.last_frames, ordered=said.ordered)
@@ -98,6 +103,41 @@ class CommandActs(TurnActs):
         if not note:
             return reply
         return replace(reply, text=f"{note} {reply.text}", unread=understanding.unread)
+
+    def _counts_as_planned(self, frames: tuple[Frame, ...]) -> None:
+        """Give the things the task counts their count in the task ("two cups" then
+        "make it three": "them" is three cups now)."""
+        mentions = self.discourse.mentions
+        for frame in frames:
+            count = next((m.value for m in frame.modifiers_of(frame.object or "")
+                          if m.attr is Attr.NUMBER and isinstance(m.value, int)), None)
+            if count is None:
+                continue
+            for index in range(len(mentions) - 1, -1, -1):
+                if mentions[index].name == frame.object:
+                    if mentions[index].number not in (None, count):
+                        mentions[index] = replace(mentions[index], number=count)
+                    break
+
+    def _carried_on(self, text: str, understanding: Understanding) -> tuple[Frame, ...] | None:
+        """Return the task with a delivery or a placing of "it" in the place of the part
+        that gets or looks for that thing and does nothing with it yet; None if the
+        line is no such command."""
+        if understanding.error is not None or len(understanding.frames) != 1:
+            return None
+        frame = understanding.frames[0]
+        if frame.action not in (Action.BRING, Action.GIVE, Action.PUT) or frame.object is None:
+            return None
+        if not _SAID_AS_IT.search(text):
+            return None
+        kinds = self.kb.snapshot().kinds()
+        kind = kinds.get(frame.object, frame.object)
+        for index, part in enumerate(self.last_frames):
+            if part.action in (Action.GET, Action.FIND) and part.object is not None and (
+                kinds.get(part.object, part.object) == kind
+            ):
+                return (*self.last_frames[:index], frame, *self.last_frames[index + 1:])
+        return None
 
     def _last_two_people(self) -> tuple[str, str] | None:
         """Return the names of the two people spoken of last, None if fewer were."""
@@ -229,6 +269,7 @@ class CommandActs(TurnActs):
     def _plan(self, frames: tuple[Frame, ...], snapshot: KnowledgeSnapshot) -> Reply:
         self.pending = None
         self.last_frames, self.sought = frames, ()
+        self._counts_as_planned(frames)
         try:
             problem = problem_for(frames, snapshot)
             held = held_by_others(problem.goal, snapshot, frames)  # who has what (issue 14)
@@ -352,3 +393,5 @@ def to_the_same_person(
         else f
         for f in frames
     )
+_SAID_AS_IT = re.compile(r"\b(?:it|them|that\s+one|this\s+one)\b", re.IGNORECASE)
+"""The task's thing said again as a pronoun ("bring it back to me")."""

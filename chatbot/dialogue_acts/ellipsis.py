@@ -39,7 +39,9 @@ def with_nouns_restored(
     if kind is not None and kinds is not None:
         kind = kinds.get(kind, kind)
     if kind is None:
-        return text
+        # nothing before the line: "one" may still stand for a noun said earlier in it
+        # ("move the red book to the desk and the blue one to the nightstand")
+        return _in_line_nouns_restored(text, lexicon)
     said_before = kind.replace("_", " ")
     tokens = _TOKEN.findall(text)
     out: list[str] = []
@@ -74,6 +76,28 @@ def with_nouns_restored(
         index += 1
     restored = " ".join(out)
     return re.sub(r"\s+([,.;!?])", r"\1", restored)
+
+
+def _in_line_nouns_restored(text: str, lexicon: Lexicon) -> str:
+    """Return the text with each "the blue one" / "the other one" after a thing's noun
+    said as that noun ("the blue book"); the text itself where no noun comes before."""
+    tokens = _TOKEN.findall(text)
+    out: list[str] = []
+    noun: str | None = None
+    for index, token in enumerate(tokens):
+        lower = token.lower()
+        sense = lexicon.sense(lower) if lower not in ("one", "ones") else None
+        if sense is not None and sense.top == "object" and not sense.is_entity:
+            noun = sense.name.replace("_", " ")
+        before = out[-1].lower() if out else ""
+        if (lower in ("one", "ones") and noun is not None and before != "each"
+                and _determines(before) and not _noun_follows(tokens, index + 1, lexicon)):
+            out.append(noun if lower == "one" else _plural(noun))
+        else:
+            out.append(token)
+    if len(out) == len(tokens) and out == tokens:
+        return text
+    return re.sub(r"\s+([,.;!?])", r"\1", " ".join(out))
 
 
 # "bring her a cup as well, a small one": the one said after is that cup, described

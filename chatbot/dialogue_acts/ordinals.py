@@ -68,7 +68,7 @@ def with_task_things_named(
 _ALL_OF_THEM = re.compile(
     r"\b(?:all\s+of\s+them|them\s+all|both\s+of\s+them|all\s+(?:of\s+)?those|"
     # "bring me both": "both" with no noun after it
-    r"both(?=\s*(?:$|[,.;!?]|\s(?:to|for|on|in|into|onto|please|here|over|back|then)\b)))",
+    r"(?<!after\s)(?<!before\s)both(?=\s*(?:$|[,.;!?]|\s(?:to|for|on|in|into|onto|please|here|over|back|then)\b)))",
     re.IGNORECASE,
 )
 _COUNT_OF_ORDINAL = re.compile(

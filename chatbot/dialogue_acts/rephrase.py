@@ -150,9 +150,17 @@ def _taste_said(match: re.Match[str]) -> str:
     return f"make {_whose(match.group('who'))} the {match.group('quality')} one"
 
 
+_WHILE_THERE_FIRST = re.compile(
+    r"^\s*(?:(?:oh|ok|okay|and)[\s,]+)*(?:while|since|when)\s+you(?:'re|re|\s+are)\s+"
+    r"(?:in\s+)?(?:there|at\s+it|up)\b[\s,]*", re.IGNORECASE)
+
+
 def in_dialogue_words(text: str) -> str:
     """Return ``text`` with each phrasing above in the words the acts read."""
     text = _TASTE.sub(_taste_said, text)
+    # said first, "while you're there" makes the line more of the task, not a new one
+    # (the softener alone goes below: said after a command it changes nothing)
+    text = _WHILE_THERE_FIRST.sub("and ", text)
     for pattern, plain in _REPHRASINGS:
         text = pattern.sub(plain, text)
     # the parser's own softeners (chatbot/nlu/idioms.py); "give her X and him Y" in full

@@ -65,6 +65,7 @@ from kb.lexicon import Lexicon, verb_action
 from kb.store import KnowledgeBase
 
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+_SAID_OF_THE_ANSWER = re.compile(r"\b(?:it|them|there|that|this|one|ones)\b", re.IGNORECASE)
 _ANSWER_THEN_COMMAND = re.compile(
     r"^(?P<answer>[^,;]+)[,;]\s*(?:(?:and|also|oh|plus|then|but)\s+)*"
     r"(?P<command>(?:please\s+|could\s+you\s+|can\s+you\s+)?(?P<verb>[A-Za-z]+)\b.*)$",
@@ -159,9 +160,11 @@ class TurnActs:
         what came before ("bring me a beer. two actually", "Two, actually. And one to
         Alex.", "A coke. Oh and bring me an apple" to "What should I give Alex?"): each
         sentence is taken in turn, as if said one after another."""
+        sentences = [s for s in _SENTENCE_END.split(text) if s.strip()]
+        if len(sentences) < 2 and (self.pending is None or not _ANSWER_THEN_COMMAND.match(text)):
+            return None
         lexicon = self.lexicon()
-        sentences = [part for s in _SENTENCE_END.split(text) if s.strip()
-                     for part in self._answer_and_command(s, lexicon)]
+        sentences = [part for s in sentences for part in self._answer_and_command(s, lexicon)]
         if len(sentences) < 2:
             return None
         fragments = [read_fragment(s, lexicon, self.discourse) is not None
@@ -182,6 +185,8 @@ class TurnActs:
         match = _ANSWER_THEN_COMMAND.match(sentence)
         if match is None or self.pending is None or verb_action(match["verb"].lower()) is None:
             return [sentence]
+        if _SAID_OF_THE_ANSWER.search(match["command"]):
+            return [sentence]  # "the nightstand is better, put it there": one act
         if read_fragment(match["answer"], lexicon, self.discourse) is None:
             return [sentence]
         # the command is more of the task, as "and ..." after the answer would say

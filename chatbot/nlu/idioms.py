@@ -124,6 +124,11 @@ _IDIOMS = (
                 r"(?:on|in)\s+(?=(?:the|my|his|her)\s)", re.IGNORECASE), "from "),
     # "bring me the keys first then the mug": the order said with no comma before "then"
     (re.compile(r"(?<=\w)\s+first\s+then\s+", re.IGNORECASE), " first, then "),
+    # moving a thing somewhere is taking it there: the models read "move the red book to
+    # the desk and the blue one to the nightstand" as one book both red and blue
+    (re.compile(r"\bmove\s+(?=(?:the|a|an|my|his|her|their|our|your|that|this|both|those|"
+                r"these|one|two|three)\s+(?!way\b)\w+[^.!?]*?\b(?:to|into|onto|on|in)\s+the\b)",
+                re.IGNORECASE), "take "),
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),
