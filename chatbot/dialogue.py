@@ -36,6 +36,7 @@ from chatbot.dialogue_acts.other_one import (
 )
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
+    Shape,
     asks_nothing,
     command_text,
     only_chat,
@@ -230,6 +231,11 @@ class Dialogue(KnowledgeActs):
         if remarks_in(pieces) and asked and not remarks_off:
             for piece in telling(pieces):  # "James looks tired, get him a coke"
                 note_mentions(piece.text, lexicon, self.discourse)
+            for piece in remarks_in(pieces):  # "(she's) left her book on my desk, take it"
+                if piece.shape is Shape.CHAT and any(
+                    p.sense.top == "object" for p in answers.known_phrases(piece.text, lexicon)
+                ):
+                    note_mentions(piece.text, lexicon, self.discourse)
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
             return self._act(asked, correcting=correcting, remarks_off=True)
         return self._command(asked, lexicon)

@@ -19,7 +19,7 @@ from typing import Any
 from asp.actions import ACTIONS, ActionModelError, select_actions
 from asp.goals import GoalError
 from asp.planner import Planner
-from asp.request import plan_frames
+from asp.request import plan_frames, problem_for
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import Command, Frame, FrameError, frames_from_json
@@ -140,19 +140,26 @@ def frames_and_snapshot(
         frames_for_text or find_text_parser(args.world)
     )
     try:
-        return with_newcomers(read_command(args, text_parser), snapshot)
+        frames, known = with_newcomers(read_command(args, text_parser), snapshot)
+        if args.frames is None:
+            problem_for(frames, known)  # the goal they stand for: a question is read again
+        return frames, known
     except CommandError as error:
-        if not as_chat_too(error, text_parser, frames_for_text) or not args.text:
+        if not as_chat_too(error.status, text_parser, frames_for_text) or not args.text:
+            raise
+        return read_as_chat(args.text, args, planner)
+    except GoalError:
+        if not as_chat_too("clarify", text_parser, frames_for_text) or not args.text:
             raise
         return read_as_chat(args.text, args, planner)
 
 
 def as_chat_too(
-    error: CommandError, text_parser: FramesForText | None, given: FramesForText | None
+    status: str, text_parser: FramesForText | None, given: FramesForText | None
 ) -> bool:
     """Return whether a line the shipped reader could not plan is read as the chat
     reads it: its question or error, not a missing parser or a reader handed in."""
-    return given is None and text_parser is not None and error.status in ("error", "clarify")
+    return given is None and text_parser is not None and status in ("error", "clarify")
 
 
 def read_as_chat(

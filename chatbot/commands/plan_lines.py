@@ -17,7 +17,7 @@ from typing import Any
 from asp.goal_json import goal_to_json
 from asp.goals import GoalError
 from asp.planner import Planner
-from asp.request import met_from, passed_at, plan_problem
+from asp.request import met_from, passed_at, plan_problem, problem_for
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import FrameError
@@ -39,10 +39,10 @@ def run_lines(
         try:
             try:
                 frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
-            except CommandError as error:
-                if not as_chat or frames_for_text is None or error.status not in (
-                    "error", "clarify"
-                ):
+                problem_for(frames, known)  # the goal they stand for: a question is read again
+            except (CommandError, GoalError) as error:
+                status = error.status if isinstance(error, CommandError) else "clarify"
+                if not as_chat or frames_for_text is None or status not in ("error", "clarify"):
                     raise
                 frames, known = read_as_chat(text, args, planner)  # as the chat reads it
             problem, result = plan_problem(frames, known, planner)

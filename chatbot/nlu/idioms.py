@@ -129,6 +129,15 @@ _IDIOMS = (
     (re.compile(r"\bmove\s+(?=(?:the|a|an|my|his|her|their|our|your|that|this|both|those|"
                 r"these|one|two|three)\s+(?!way\b)\w+[^.!?]*?\b(?:to|into|onto|on|in)\s+the\b)",
                 re.IGNORECASE), "take "),
+    # "an orange for each of us - me, Mary and Alex": the list says who each is
+    (re.compile(r"\b(for|to)\s+(?:each|every\s*one|all)\s+of\s+(?:us|them|you)\s*[:,\u2013\u2014-]+\s*",
+                re.IGNORECASE), r"\1 "),
+    # "she's gone and left her book": the act itself ("she's left her book")
+    (re.compile(r"\b(has|have|'s|'ve)\s+(?:gone|been)\s+and\s+(?=\w+ed\b|left\b|lost\b|put\b|"
+                r"taken\b|eaten\b|drunk\b|broken\b|forgotten\b)", re.IGNORECASE), r"\1 "),
+    # "the apples, all three of them": the count said after the things, put before them
+    (re.compile(r"\bthe\s+([a-z]+s)\b(?P<rest>[^,.!?]*),\s*(?:all\s+)?(?P<n>two|three|four|five|six)"
+                r"\s+of\s+them\b", re.IGNORECASE), r"the \g<n> \1\g<rest>"),
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),

@@ -25,6 +25,11 @@ _ROBOT_CALLED = re.compile(r"(?:^|,)\s*(?:hey\s+)?robot\s*(?=[,.!?]|$)", re.IGNO
 # "for Mary: one banana", "to James - a cup": the recipient said first, as a heading
 _RECIPIENT_FIRST = re.compile(
     r"^\s*((?:for|to)\s+(?:me|us|[A-Za-z]+))\s*[:\-\u2013\u2014,]\s*(.+?)\s*$", re.IGNORECASE)
+# "Mary - water", "James: two apples": a name said as a heading, then the thing
+_NAME_THEN_THING = re.compile(
+    r"^\s*(?P<whom>(?-i:[A-Z][a-z]+)|me)\s*[:\-\u2013\u2014]\s*"
+    r"(?P<thing>(?:(?:a|an|some|the|one|two|three|four|\d+)\s+)?[a-z]+(?:\s+[a-z]+)?)\s*$",
+    re.IGNORECASE)
 # "to me", "for Mary", "to the guest": whom the thing is for
 _RECIPIENT = re.compile(r"\b(?:to|for)\s+(?:me|us|him|her|them|[A-Z][a-z]+|the\s+\w+)\b")
 # "on the table", "in the fridge", "into the box": where the thing is to be
@@ -123,6 +128,9 @@ def _order_of(bare: str) -> str | None:
     belongs = _BELONGS.match(bare)
     if belongs:
         return f"put {belongs['thing']} {belongs['place']}"
+    named = _NAME_THEN_THING.match(bare)
+    if named:  # "Mary - water": the person, then what is for them
+        return f"bring {named['thing']} to {named['whom']}"
     first = _RECIPIENT_FIRST.match(bare)
     if first:
         preposition, _, whom = first[1].partition(" ")
