@@ -148,8 +148,11 @@ def frames_and_snapshot(
         if not as_chat_too(error.status, text_parser, frames_for_text) or not args.text:
             raise
         return read_as_chat(args.text, args, planner)
-    except GoalError:
-        if not as_chat_too("clarify", text_parser, frames_for_text) or not args.text:
+    except GoalError as error:
+        # a question ("which table?") may be the reader's; a refusal is the goal's own
+        if not error.candidates or not as_chat_too("clarify", text_parser, frames_for_text) or (
+            not args.text
+        ):
             raise
         return read_as_chat(args.text, args, planner)
 

@@ -41,7 +41,9 @@ def run_lines(
                 frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
                 problem_for(frames, known)  # the goal they stand for: a question is read again
             except (CommandError, GoalError) as error:
-                status = error.status if isinstance(error, CommandError) else "clarify"
+                # a goal's question ("which table?") may be the reader's; its refusal is its own
+                status = error.status if isinstance(error, CommandError) else (
+                    "clarify" if error.candidates else "refused")
                 if not as_chat or frames_for_text is None or status not in ("error", "clarify"):
                     raise
                 frames, known = read_as_chat(text, args, planner)  # as the chat reads it

@@ -26,6 +26,12 @@ SOFT = frozenset({"please", "pls", "possibly", "just", "kindly", "maybe", "not",
 """Words inside a request that change nothing of it ("could you *just* bring ...")."""
 
 
+_NO_VERBS = frozenset({"together", "instead", "first", "later", "here", "there", "again",
+                       "back", "too", "also", "please", "now", "then", "both", "each",
+                       "either", "today", "tonight", "tomorrow", "anyway", "though"})
+"""Words after a thing that say how or when, never its verb ("the blue book together")."""
+
+
 def subject_and_verb(words: list[str], lexicon: Lexicon) -> bool:
     """Return True where a subject is followed by a finite verb: a statement."""
     end = subject_end(words, lexicon)
@@ -42,7 +48,7 @@ def subject_and_verb(words: list[str], lexicon: Lexicon) -> bool:
         return True
     # after a pronoun or a known noun, the next word that names nothing is its verb
     # ("they live in the cupboard", "I love you"); "one to me" has none
-    closed = DETERMINERS | PREPOSITIONS | OBJECT_STARTS | SUBJECT_PRONOUNS
+    closed = DETERMINERS | PREPOSITIONS | OBJECT_STARTS | SUBJECT_PRONOUNS | _NO_VERBS
     return (
         verb.isalpha() and len(verb) > 1 and verb not in closed
         and longest_at(words, end, lexicon) is None
