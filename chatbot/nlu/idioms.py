@@ -138,6 +138,9 @@ _IDIOMS = (
     # "the apples, all three of them": the count said after the things, put before them
     (re.compile(r"\bthe\s+([a-z]+s)\b(?P<rest>[^,.!?]*),\s*(?:all\s+)?(?P<n>two|three|four|five|six)"
                 r"\s+of\s+them\b", re.IGNORECASE), r"the \g<n> \1\g<rest>"),
+    # "the usual" names what only the person knows: asked about as "something" is
+    (re.compile(r"\b(?:the|my|his|her|their)\s+usual\b(?!\s+(?:place|spot|one|cup|mug|glass))",
+                re.IGNORECASE), "something"),
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),

@@ -33,9 +33,8 @@ def test_a_request_beside_a_remark_is_read_as_the_chat_reads_it() -> None:
 
 
 def test_a_line_that_asks_nothing_is_no_plan_and_says_what_the_chat_says() -> None:
-    with KnowledgeBase.from_world(load_world(None)) as kb:
-        with pytest.raises(CommandError) as raised:
-            frames_read_as_chat("Mary is in the kitchen", kb, Planner())
+    with KnowledgeBase.from_world(load_world(None)) as kb, pytest.raises(CommandError) as raised:
+        frames_read_as_chat("Mary is in the kitchen", kb, Planner())
     assert raised.value.status == "error" and "Mary is in the kitchen" in str(raised.value)
 
 

@@ -1,0 +1,92 @@
+"""Lines whose parts each do something, read with the real pipeline: an answer and a
+command, a cancel and its reason, a delivery of the thing being fetched, counts kept."""
+
+from __future__ import annotations
+
+from chatbot.dialogue import Dialogue
+from chatbot.nlu.reply import ReplyKind
+from kb.frames import Action, Attr
+
+
+def _objects(reply_frames: tuple) -> list[str | None]:  # type: ignore[type-arg]
+    return [f.object for f in reply_frames]
+
+
+def test_an_answer_then_a_command_in_one_sentence_does_both(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me the book")
+    reply = dialogue.handle("the red one, and also bring James an apple")
+    assert reply.kind is ReplyKind.PLAN
+    assert [(f.object, f.goal) for f in reply.frames] == [("book2", "speaker"), ("apple", "james")]
+
+
+def test_the_thing_chosen_in_an_answer_is_what_it_says_next(dialogue: Dialogue) -> None:
+    dialogue.handle("pick up the blue book")
+    dialogue.handle("the other one")
+    reply = dialogue.handle("the red. and bring it here")
+    assert {f.object for f in reply.frames} == {"book2"}
+
+
+def test_a_cancel_beside_its_reason_cancels(dialogue: Dialogue) -> None:
+    dialogue.handle("Could you bring James an apple and Alex an orange?")
+    reply = dialogue.handle("Oh, actually, cancel the whole thing, Alex just ate.")
+    assert reply.kind is ReplyKind.CANCELLED
+
+
+def test_go_and_see_a_pronoun_is_finding_that_person(dialogue: Dialogue) -> None:
+    dialogue.handle("Mary is in the kitchen")
+    reply = dialogue.handle("go and see her")
+    assert [(f.action, f.object) for f in reply.frames] == [(Action.FIND, "mary")]
+
+
+def test_mine_is_my_thing_of_the_kind_named_last(dialogue: Dialogue) -> None:
+    dialogue.handle("the red cup on the dining table is mine")
+    reply = dialogue.handle("bring me mine")
+    assert reply.kind is ReplyKind.PLAN and reply.frames[0].goal == "speaker"
+
+
+def test_both_after_two_things_told_is_each_of_them(dialogue: Dialogue) -> None:
+    dialogue.handle("there's a pen on the dining table and a notebook on the counter")
+    reply = dialogue.handle("bring me both")
+    assert sorted(str(o) for o in _objects(reply.frames)) == ["notebook", "pen"]
+
+
+def test_counts_of_the_first_and_second_things_told(dialogue: Dialogue) -> None:
+    dialogue.handle("The apples are on the counter, the oranges are on the fridge.")
+    reply = dialogue.handle("bring alex two of the first and one of the second")
+    counts = [next(m.value for m in f.modifiers if m.attr is Attr.NUMBER) for f in reply.frames]
+    assert _objects(reply.frames) == ["apple", "orange"] and counts == [2, 1]
+
+
+def test_while_you_are_there_adds_to_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("Go to the dining room.")
+    reply = dialogue.handle("While you're there, look for a bowl.")
+    assert [f.action for f in reply.frames] == [Action.MOVE, Action.FIND]
+
+
+def test_a_delivery_of_it_takes_the_place_of_looking_for_it(dialogue: Dialogue) -> None:
+    dialogue.handle("go to the kitchen and find a bowl")
+    reply = dialogue.handle("bring it to me")
+    assert [f.action for f in reply.frames] == [Action.MOVE, Action.BRING]
+
+
+def test_them_counts_as_many_as_the_task_was_changed_to(dialogue: Dialogue) -> None:
+    dialogue.handle("put two cups on the dining table")
+    dialogue.handle("no make it three")
+    reply = dialogue.handle("put them on the kitchen table")
+    numbers = [m.value for m in reply.frames[0].modifiers if m.attr is Attr.NUMBER]
+    assert reply.frames[0].goal == "kitchen_table" and numbers == [3]
+
+
+def test_the_usual_is_asked_about(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("bring me the usual")
+    assert reply.kind is ReplyKind.QUESTION
+
+
+def test_a_thing_a_remark_names_beside_a_command_is_its_it(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("Mary's been busy and left her book on my desk, take it back to her")
+    assert [(f.object, f.goal) for f in reply.frames] == [("book", "mary")]
+
+
+def test_how_said_after_a_thing_is_no_verb_of_its_own(dialogue: Dialogue) -> None:
+    reply = dialogue.handle("Hold the red book and the blue book together.")
+    assert reply.kind is ReplyKind.CANNOT and "one hand" in reply.text
