@@ -1,7 +1,9 @@
 """`semplan plan`: plan for a command given as frames (or text), print the plan JSON.
 
 By default the plan is made from a fresh in-memory KB seeded from the world file, so
-the command is pure; with --kb it reads that store (and never writes to it).
+the command is pure; with --kb it reads that store (and never writes to it). Text the
+command reader cannot plan is read as the chat reads it (chat_reading.py), on an
+in-memory copy of that KB.
 """
 
 from __future__ import annotations
@@ -36,7 +38,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     parser = subparsers.add_parser(
         "plan",
         help="plan for a command and print the plan as JSON",
-        description="Plan for a command (frames as JSON, or text) and print the plan JSON.",
+        description=(
+            "Plan for a command (frames as JSON, or text) and print the plan JSON. Text the"
+            " command reader cannot plan is read as the chat reads a line (on a copy of the"
+            " KB: nothing is written)."
+        ),
     )
     parser.add_argument("text", nargs="?", help="the command in English (needs the parser)")
     parser.add_argument(
