@@ -28,7 +28,7 @@ def edited(
     if not frames:
         return None
     if fragment.mode is Mode.SWAP:
-        return _swapped(frames)
+        return _order_swapped(frames) or _swapped(frames)
     positive = fragment.positive
     if not positive and fragment.negated and not any(
         _holds(f, s, snapshot) for f in frames for s in fragment.negated
@@ -425,6 +425,15 @@ def _is_person(name: str | None, snapshot: KnowledgeSnapshot) -> bool:
     entity = snapshot.entities.get(name)
     kind = entity.type if entity is not None else name
     return kind in snapshot.types and snapshot.types.top(kind) == "human"
+
+
+def _order_swapped(frames: Sequence[Frame]) -> tuple[Frame, ...] | None:
+    """Return a task of two parts said in order ("first ..., then ...") the other way
+    round: "swap them" of an order is the order; None for any other task."""
+    if len(frames) != 2 or not frames[1].then or frames[0].then:
+        return None
+    first, second = frames
+    return (replace(second, then=False), replace(first, then=True))
 
 
 def _swapped(frames: Sequence[Frame]) -> tuple[Frame, ...] | None:

@@ -90,3 +90,9 @@ def test_a_thing_a_remark_names_beside_a_command_is_its_it(dialogue: Dialogue) -
 def test_how_said_after_a_thing_is_no_verb_of_its_own(dialogue: Dialogue) -> None:
     reply = dialogue.handle("Hold the red book and the blue book together.")
     assert reply.kind is ReplyKind.CANNOT and "one hand" in reply.text
+
+
+def test_swapping_a_task_said_in_order_swaps_the_order(dialogue: Dialogue) -> None:
+    dialogue.handle("first bring me an apple, then take the red book to Mary")
+    reply = dialogue.handle("actually swap them, Mary's first")
+    assert [f.goal for f in reply.frames] == ["mary", "speaker"] and reply.frames[1].then
