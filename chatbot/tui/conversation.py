@@ -84,12 +84,20 @@ class Conversation(LinesView, can_focus=True):
         """What is drawn: (entry index, or -1 for the blank after an entry, text)."""
         self._first_line: list[int] = []
         self._wrapped_at = 0
+        self._following = True
+        """Whether the view keeps to the end: False once the person scrolls up, True again
+        at the end. Kept, not read off the scroll offset: a screen that got shorter leaves
+        the offset short of the new end, and the newest lines would fall out of sight."""
 
     # -- what is said --------------------------------------------------------------------
 
     def add(self, speaker: Speaker, text: str, tone: Tone | None = None) -> None:
-        """Append a line (the last one counted again if it is the same) and follow it."""
-        following = self._at_end()
+        """Append a line (the last one counted again if it is the same) and follow it.
+
+        The person's own line brings the end back into sight, as in a chat app: what
+        they sent, and the answer to it, is what they look for next.
+        """
+        following = self._following or speaker is Speaker.USER
         last = self._entries[-1] if self._entries else None
         if last is not None and (last.speaker, last.text, last.tone) == (speaker, text, tone):
             last.count += 1
@@ -131,16 +139,20 @@ class Conversation(LinesView, can_focus=True):
     # -- layout --------------------------------------------------------------------------
 
     def on_resize(self, _event: events.Resize) -> None:
+        following = self._following
         width = self._width()
         if width != self._wrapped_at:
-            at_end = self._at_end()
             self._wrapped_at = width
             self._lines, self._first_line = [], []
             for index in range(len(self._entries)):
                 self._lay_out_entry(index)
             self._sync_size()
-            if at_end:
-                self._follow()
+        if following:
+            self._follow()
+
+    def watch_scroll_y(self, old_value: float, new_value: float) -> None:
+        super().watch_scroll_y(old_value, new_value)
+        self._following = new_value >= self.max_scroll_y
 
     def _width(self) -> int:
         return max(self.scrollable_content_region.width, MIN_WRAP)
@@ -163,9 +175,6 @@ class Conversation(LinesView, can_focus=True):
     def _follow(self) -> None:
         # force: the scrollbar that would allow the scroll appears only at the next layout
         self.scroll_to(y=self.max_scroll_y, animate=False, force=True, immediate=True)
-
-    def _at_end(self) -> bool:
-        return self.scroll_offset.y >= self.max_scroll_y
 
     def line_at(self, index: int) -> tuple[str, str] | None:
         if not 0 <= index < len(self._lines):

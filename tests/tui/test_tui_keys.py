@@ -79,6 +79,19 @@ async def test_a_scrolled_up_conversation_stays_put_when_a_line_comes(started: A
     assert conversation.scroll_offset.y == where
 
 
+async def test_a_line_sent_while_scrolled_up_brings_the_end_back(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press("pageup", *"hi", "enter")
+    await pilot.pause()
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+    conversation.add(Speaker.ROBOT, "the answer")  # and what comes after it is followed
+    await pilot.pause()
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+
+
 async def test_typing_in_a_pane_goes_to_the_input(started: App) -> None:
     app, pilot = started
     await pilot.press("tab", "h", "i")

@@ -13,7 +13,7 @@ from tui_scripted_backend import ScriptedBackend
 from chatbot.app import SemplanApp, make_app
 from chatbot.session import KnowledgeShown, RobotSaid, RobotStatus
 from chatbot.tui.choices import ChoiceBar, ChoiceButton
-from chatbot.tui.conversation import Conversation
+from chatbot.tui.conversation import Conversation, Speaker
 from chatbot.tui.knowledge_panel import KnowledgePanel
 from chatbot.tui.status_line import StatusLine
 
@@ -82,3 +82,18 @@ async def test_an_80x24_question_matches_its_snapshot(small: App) -> None:
     app.apply_event(RobotSaid("Which one?", LONG_CHOICES))
     await pilot.pause(0.1)
     assert matches_snapshot(app, "question_80x24")
+
+
+async def test_the_newest_line_stays_in_sight_when_the_screen_shrinks() -> None:
+    backend = ScriptedBackend()
+    app = make_app(backend)
+    async with app.run_test(size=(160, 48)) as pilot:
+        await wait_until(pilot, backend.started.is_set)
+        conversation = app.query_one(Conversation)
+        for n in range(60):
+            conversation.add(Speaker.ROBOT, f"report number {n}, a line that wraps at 80")
+        await pilot.pause()
+        await pilot.resize_terminal(*SMALL)
+        await pilot.pause()
+        assert "report number 59" in screen_text(app)
+        assert conversation.scroll_offset.y == conversation.max_scroll_y
