@@ -188,6 +188,8 @@ class SimBackend:
             self._recording.person(text)
 
     def save_transcript(self, path: Path) -> None:
+        self._record_person(f"/save {path}")
+
         def save() -> None:
             from chatbot.transcript_writer import save_transcript
 
@@ -199,9 +201,12 @@ class SimBackend:
         self._post(save)
 
     def reset(self) -> None:
+        # the person's commands too: the robot's "I start afresh" answers them
+        self._record_person("/reset")
         self._post(lambda: self._rebuild(self.world_path, forget=True))
 
     def load_world(self, path: Path) -> None:
+        self._record_person(f"/world {path}")
         self._post(lambda: self._rebuild(path, forget=True))
 
     def shutdown(self, timeout_s: float) -> None:

@@ -78,7 +78,7 @@ def chat(recording: Path) -> Chunks:
 def test_both_sides_of_the_chat_are_in_the_recording(chat: Chunks) -> None:
     person = column(chat["/" + paths.PERSON_LINES], "TextLog:text")
     robot = [t for (t,) in column(chat["/" + paths.ROBOT_LINES], "TextLog:text")]
-    assert person == [["go to the kitchen"], ["go to the kitchen"]]
+    assert person == [["go to the kitchen"], ["/reset"], ["go to the kitchen"]]
     assert any("I'm ready" in t for t in robot) and any("afresh" in t for t in robot)
 
 
