@@ -86,14 +86,16 @@ class SemplanApp(App[None]):
         Binding("shift+tab", "focus_previous", "Previous pane", show=False, priority=True),
         Binding("pageup", "page_conversation(-1)", "Scroll", key_display="PgUp"),
         Binding("pagedown", "page_conversation(1)", "Scroll down", show=False),
-        Binding("ctrl+c", "copy", "Copy", show=False),
+        # priority: before the screen's own ctrl+c, which copies an empty selection
+        # (a click) as nothing and stops there
+        Binding("ctrl+c", "copy", "Copy", show=False, priority=True),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
     HELP_KEYS = (
         ("PgUp/PgDn", "scroll the conversation (or the pane in focus)"),
         ("Home/End", "top or end of the conversation (input empty, or pane in focus)"),
         ("Tab", "next pane: plan, knowledge, conversation, back to the input"),
-        ("ctrl+c", "copy the selected text, else the robot's last line"),
+        ("ctrl+c", "copy the text selected (drag the mouse over it), else the robot's last line"),
         ("ctrl+p", "command palette"),
         ("up/down", "earlier lines you typed"),
     )
@@ -388,9 +390,12 @@ class SemplanApp(App[None]):
             conversation.scroll_home(animate=False)
 
     def action_copy(self) -> None:
-        """Copy what is selected on the screen, else the robot's last line."""
-        text = self.screen.get_selected_text() or self.query_one(Conversation).last_from(
-            Speaker.ROBOT
+        """Copy what is selected in the input or on the screen, else the robot's last line."""
+        focused = self.focused
+        text = (
+            (focused.selected_text if isinstance(focused, Input) else "")
+            or self.screen.get_selected_text()
+            or self.query_one(Conversation).last_from(Speaker.ROBOT)
         )
         if not text:
             self.notify("Nothing to copy yet.", timeout=3)

@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import ClassVar
 
 from textual import events
-from textual.actions import SkipAction
 from textual.binding import Binding, BindingType
 from textual.widgets import Input
 
@@ -46,12 +45,6 @@ class ChatInput(Input):
             self.post_message(ScrollRequested(to_end=True))
         else:
             super().action_end(select)
-
-    def action_copy(self) -> None:
-        # with nothing selected here, ctrl+c goes on to the app: it copies the robot's line
-        if not self.selected_text:
-            raise SkipAction()
-        super().action_copy()
 
     def action_history_previous(self) -> None:
         self._show(self.history.previous(self.value))

@@ -5,11 +5,12 @@ from __future__ import annotations
 
 from textual import events
 from textual.pilot import Pilot
+from textual.widget import Widget
 from tui_helpers import lines_from, wait_until
 from tui_scripted_backend import ScriptedBackend
 
 from chatbot.app import SemplanApp, make_app
-from chatbot.session import Emit
+from chatbot.session import Emit, PlanShown, StepState, StepView
 from chatbot.tui.chat_input import ChatInput
 from chatbot.tui.conversation import Conversation, Speaker
 from chatbot.tui.knowledge_panel import KnowledgePanel
@@ -142,6 +143,69 @@ async def test_ctrl_c_copies_the_text_selected_in_the_input(started: App) -> Non
     assert app.clipboard == "bring me"
 
 
+async def select_with_the_mouse(pilot: Pilot[None], widget: Widget, row: int, x0: int, x1: int):
+    """Drag the mouse over ``widget``'s ``row`` from column ``x0`` to ``x1`` (its region's)."""
+    await pilot.mouse_down(widget, offset=(x0, row))
+    await pilot.hover(widget, offset=(x1, row))
+    await pilot.mouse_up(widget, offset=(x1, row))
+    await pilot.pause()
+
+
+async def test_ctrl_c_copies_the_words_selected_with_the_mouse_in_the_conversation(
+    started: App,
+) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    conversation.add(Speaker.ROBOT, "Anything else?")
+    await pilot.pause()
+    row = next(
+        y for y in range(conversation.size.height) if "fridge" in conversation.render_line(y).text
+    )
+    start = conversation.render_line(row).text.index("coke") + 1  # the padding's column
+    # from the c to the s, both taken
+    await select_with_the_mouse(pilot, conversation, row, start, start + len("coke is") - 1)
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "coke is"
+
+
+async def test_the_words_selected_are_drawn_selected_and_still_readable(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    await pilot.pause()
+    row = next(
+        y for y in range(conversation.size.height) if "fridge" in conversation.render_line(y).text
+    )
+    start = conversation.render_line(row).text.index("coke")
+    await select_with_the_mouse(pilot, conversation, row, start + 1, start + 4)
+    segments = [s for s in conversation.render_line(row) if s.text.strip()]
+    chosen = next(s for s in segments if s.text == "coke").style
+    plain = next(s for s in segments if "fridge" in s.text).style
+    assert chosen is not None and plain is not None
+    assert chosen.bgcolor != plain.bgcolor and chosen.color == plain.color
+
+
+async def test_ctrl_c_after_a_click_copies_the_robots_last_line(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    await pilot.pause()
+    await select_with_the_mouse(pilot, conversation, 0, 3, 3)
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "The coke is in the fridge."
+
+
+async def test_the_plan_panel_can_be_selected_and_copied(started: App) -> None:
+    app, pilot = started
+    app.apply_event(PlanShown((StepView(0, "go to the fridge", StepState.PENDING),)))
+    await pilot.pause()
+    plan = app.query_one(PlanPanel)
+    await select_with_the_mouse(pilot, plan, 1, 2, 1 + len("· 1. go"))  # border, padding
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "· 1. go"
+
+
 async def test_the_same_line_again_is_counted_not_repeated(started: App) -> None:
     app, pilot = started
     conversation = app.query_one(Conversation)
@@ -175,8 +239,9 @@ async def test_a_new_theme_restyles_the_lines_already_written(started: App) -> N
     await pilot.pause()
     light = list(conversation.render_line(0))[0].style
     assert dark is not None and light is not None and dark.bgcolor != light.bgcolor
-    assert light == conversation.rich_style + conversation.get_component_rich_style(
-        "conversation--note"
+    # (the style carries the text's offsets too, for the mouse's selection)
+    assert light.clear_meta_and_links() == conversation.rich_style + (
+        conversation.get_component_rich_style("conversation--note")
     )
 
 
