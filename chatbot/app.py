@@ -419,7 +419,9 @@ class SemplanApp(App[None]):
             and event.character
             and (early or isinstance(focused, Conversation | PlanPanel | KnowledgePanel))
         ):
-            chat_input.focus()
+            # at once, not focus()'s next turn: the keys typed after this one (the Enter
+            # of a line typed fast, or pasted) must reach the input, not the pane
+            self.screen.set_focus(chat_input)
             chat_input.insert_text_at_cursor(event.character)
             event.stop()
 

@@ -100,6 +100,18 @@ async def test_typing_in_a_pane_goes_to_the_input(started: App) -> None:
     assert app.query_one(ChatInput).value == "hi"
 
 
+async def test_a_line_typed_fast_in_a_pane_is_sent_by_its_enter(
+    started: App, backend: ScriptedBackend
+) -> None:
+    app, pilot = started
+    app.query_one(Conversation).focus()
+    await pilot.pause()
+    # the keys of a fast typist arrive together, before the app has a turn in between
+    for key, character in [("h", "h"), ("i", "i"), ("enter", "\r")]:
+        app.post_message(events.Key(key, character))
+    await wait_until(pilot, lambda: backend.calls.submitted == ["hi"])
+
+
 async def test_a_line_typed_before_the_screen_was_up_is_kept_and_its_newline_sends_it(
     started: App, backend: ScriptedBackend
 ) -> None:
