@@ -229,6 +229,7 @@ class SemplanApp(App[None]):
         event.input.clear()
         line = slash.read_line(event.value)
         conversation = self.query_one(Conversation)
+        conversation.show_end()
         match line:
             case slash.Rejected(reply=reply):
                 conversation.add(Speaker.NOTE, reply)
@@ -258,6 +259,7 @@ class SemplanApp(App[None]):
 
     @on(ChoicePicked)
     def pick_choice(self, event: ChoicePicked) -> None:
+        self.query_one(Conversation).show_end()
         self.say(event.text)
         self.query_one(ChatInput).focus()
 

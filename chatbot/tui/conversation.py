@@ -92,12 +92,9 @@ class Conversation(LinesView, can_focus=True):
     # -- what is said --------------------------------------------------------------------
 
     def add(self, speaker: Speaker, text: str, tone: Tone | None = None) -> None:
-        """Append a line (the last one counted again if it is the same) and follow it.
-
-        The person's own line brings the end back into sight, as in a chat app: what
-        they sent, and the answer to it, is what they look for next.
-        """
-        following = self._following or speaker is Speaker.USER
+        """Append a line (the last one counted again if it is the same); keep to the end
+        if the view was there."""
+        following = self._following
         last = self._entries[-1] if self._entries else None
         if last is not None and (last.speaker, last.text, last.tone) == (speaker, text, tone):
             last.count += 1
@@ -130,6 +127,11 @@ class Conversation(LinesView, can_focus=True):
         """Return the indices of the entries containing ``words`` (any case)."""
         needle = words.casefold()
         return [i for i, e in enumerate(self._entries) if needle in e.shown.casefold()]
+
+    def show_end(self) -> None:
+        """Scroll to the end and keep to it: the person sent a line, as in a chat app the
+        answer to it (or why it was refused) is what they look for next."""
+        self._follow()
 
     def scroll_to_entry(self, index: int) -> None:
         """Bring entry ``index`` into sight at the top."""

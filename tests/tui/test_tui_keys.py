@@ -93,6 +93,16 @@ async def test_a_line_sent_while_scrolled_up_brings_the_end_back(started: App) -
     assert conversation.scroll_offset.y == conversation.max_scroll_y
 
 
+async def test_a_refused_line_sent_while_scrolled_up_shows_why(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press("pageup", *"/find", "enter")  # /find wants words: refused, with a note
+    await pilot.pause()
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+
+
 async def test_typing_in_a_pane_goes_to_the_input(started: App) -> None:
     app, pilot = started
     await pilot.press("tab", "h", "i")
