@@ -96,7 +96,7 @@ class SemplanApp(App[None]):
         ("Home/End", "top or end of the conversation (input empty, or pane in focus)"),
         ("Tab", "next pane: plan, knowledge, conversation, back to the input"),
         ("ctrl+c", "copy the text selected (drag the mouse over it), else the robot's last line"),
-        ("ctrl+p", "command palette"),
+        ("ctrl+p", "command palette: save, reset, another world, the theme, and more"),
         ("up/down", "earlier lines you typed"),
     )
 
