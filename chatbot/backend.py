@@ -47,6 +47,8 @@ LOADING_MODELS = "loading the language models"
 BUILDING_HOUSE = "building the house"
 LOADING_PLANNER = "loading the planner"
 T = TypeVar("T")
+WORLD_ADVICE = "Load another world with /world FILE, or /quit."
+QUIT_ADVICE = "Type /quit, and start the chat again once that is fixed."
 
 GREETING = (
     'I\'m ready. Tell me what to do, e.g. "bring me a coke" or '
@@ -124,6 +126,8 @@ class SimBackend:
         self._world: WorldSpec | None = None
         self._boot_error: str | None = None
         """Why the start failed, until a world loads."""
+        self._world_would_do = False
+        """Whether loading another world is the way out of that failure."""
         self.sim_output = sim_output
 
     @property
@@ -236,10 +240,12 @@ class SimBackend:
 
     def _require_session(self) -> RobotSession:
         if self._session is None:
-            if self._boot_error is not None:
+            if self._boot_error is not None and self._world_would_do:
                 raise NotReady(
                     f"I have no house to work in ({self._boot_error}); load one with /world FILE."
                 )
+            if self._boot_error is not None:
+                raise NotReady(f"I could not start ({self._boot_error}). {QUIT_ADVICE}")
             raise NotReady("I'm still starting up; try again in a moment.")
         return self._session
 
@@ -271,12 +277,11 @@ class SimBackend:
             elif building is not None and building.exception() is None:
                 building.result()[1].close()
             self._boot_error = describe_error(error)
-            self._emit(
-                BackendError(
-                    f"I could not start: {self._boot_error}. "
-                    "Load another world with /world FILE, or /quit."
-                )
-            )
+            # another world helps only where this one was the trouble (not the models, or
+            # a knowledge base another process holds)
+            self._world_would_do = isinstance(error, WorldError | SimError)
+            advice = WORLD_ADVICE if self._world_would_do else QUIT_ADVICE
+            self._emit(BackendError(f"I could not start: {self._boot_error}. {advice}"))
             return
         finally:
             for what in (LOADING_PLANNER, BUILDING_HOUSE, LOADING_MODELS):

@@ -126,6 +126,27 @@ def check_world(path: Path) -> None:
         raise ChatOptionError(f"{path}: the simulator cannot build this house: {error}") from None
 
 
+def check_kb_free(path: Path | None) -> None:
+    """ChatOptionError if another process holds the KB (another chat, a `semplan run`).
+
+    The chat holds its KB from the start; told so inside the screen, a person could only
+    quit. Taken and given back at once: the session takes it for good once it opens.
+    """
+    from kb.errors import KnowledgeBaseError
+    from kb.lock import TaskLock
+    from kb.store import default_kb_path
+
+    path = default_kb_path() if path is None else path
+    if str(path) == ":memory:" or not path.parent.is_dir():
+        return  # nothing to share yet: the session makes the folder and the file
+    lock = TaskLock(path)
+    try:
+        lock.acquire()
+    except KnowledgeBaseError as error:
+        raise ChatOptionError(str(error)) from None
+    lock.release()
+
+
 def prepare_recording(target: RerunTarget) -> None:
     """Create the folder a recording goes to; ChatOptionError if it cannot be made."""
     if target.mode is RerunMode.SAVE and target.path is not None:
@@ -157,6 +178,7 @@ def load_backend_factory() -> Callable[[argparse.Namespace], ChatBackend]:
 def run_chat(args: argparse.Namespace) -> int:
     try:
         options = resolve_options(args, os.environ, datetime.now())
+        check_kb_free(options.kb)
         make_backend = load_backend_factory()
         prepare_recording(options.rerun)
     except ChatOptionError as error:

@@ -14,6 +14,7 @@ from tui_scripted_backend import ScriptedBackend
 from chatbot.cli import main
 from chatbot.commands import chat
 from chatbot.session import ChatBackend, RerunMode, RerunTarget
+from kb.lock import TaskLock
 from kb.world import default_world_path
 
 NOW = datetime(2026, 1, 2, 3, 4, 5)
@@ -66,10 +67,10 @@ def test_the_recordings_folder_is_made_when_missing(tmp_path: Path) -> None:
 
 
 def test_without_a_backend_module_chat_says_so_and_exits_2(
-    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     monkeypatch.setitem(sys.modules, "chatbot.backend", None)
-    assert main(["chat", "--rerun", "off"]) == 2
+    assert main(["chat", "--kb", str(tmp_path / "kb.sqlite"), "--rerun", "off"]) == 2
     assert "no chat backend yet" in capsys.readouterr().err
 
 
@@ -79,7 +80,9 @@ def fake_backend_module(make_backend: object) -> types.ModuleType:
     return module
 
 
-def test_the_backend_factory_gets_the_resolved_options(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_backend_factory_gets_the_resolved_options(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
     seen: list[argparse.Namespace] = []
     backend = ScriptedBackend()
 
@@ -90,7 +93,8 @@ def test_the_backend_factory_gets_the_resolved_options(monkeypatch: pytest.Monke
     ran: list[tuple[ChatBackend, RerunTarget]] = []
     monkeypatch.setitem(sys.modules, "chatbot.backend", fake_backend_module(make_backend))
     monkeypatch.setattr(chat, "run_app", lambda b, r: ran.append((b, r)) or 0)
-    assert main(["chat", "--rerun", "off", "--speaker", "Jamie"]) == 0
+    kb = str(tmp_path / "kb.sqlite")
+    assert main(["chat", "--kb", kb, "--rerun", "off", "--speaker", "Jamie"]) == 0
     assert (seen[0].world, seen[0].speaker, seen[0].rerun) == (
         default_world_path(),
         "jamie",
@@ -99,14 +103,29 @@ def test_the_backend_factory_gets_the_resolved_options(monkeypatch: pytest.Monke
     assert ran == [(backend, RerunTarget(RerunMode.OFF))]
 
 
+def test_a_knowledge_base_another_process_holds_is_said_before_the_chat_opens(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    made: list[argparse.Namespace] = []
+    monkeypatch.setitem(sys.modules, "chatbot.backend", fake_backend_module(made.append))
+    kb = tmp_path / "kb.sqlite"
+    other = TaskLock(kb)  # as another chat holds it: the lock is per open file
+    other.acquire()
+    try:
+        assert main(["chat", "--kb", str(kb), "--rerun", "off"]) == 2
+    finally:
+        other.release()
+    assert "is in use by" in capsys.readouterr().err and not made
+
+
 def test_a_backend_that_fails_to_start_is_a_message_not_a_traceback(
-    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     def make_backend(args: argparse.Namespace) -> ChatBackend:
         raise ValueError("line 3: unknown room 'attic'")
 
     monkeypatch.setitem(sys.modules, "chatbot.backend", fake_backend_module(make_backend))
-    assert main(["chat", "--rerun", "off"]) == 2
+    assert main(["chat", "--kb", str(tmp_path / "kb.sqlite"), "--rerun", "off"]) == 2
     assert "cannot start the session: line 3: unknown room 'attic'" in capsys.readouterr().err
 
 

@@ -217,3 +217,43 @@ def test_a_world_for_planning_alone_at_start_exits_2(
     path.write_text(PLANNING_ALONE)
     assert main(["chat", "--world", str(path), "--rerun", "off"]) == 2
     assert f"{path}: this world is for planning alone" in capsys.readouterr().err
+
+
+class BrokenParser(NoParser):
+    """A parser's child that could not load its models."""
+
+    def wait_loaded(self) -> None:
+        raise RuntimeError("stanza models missing in /nowhere")
+
+
+def test_a_start_another_world_cannot_mend_does_not_offer_one(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import chatbot.backend
+
+    monkeypatch.setattr(chatbot.backend, "start_parser", lambda models, output: BrokenParser())
+    backend = SimBackend(
+        world_path=None,
+        kb_path=tmp_path / "kb.sqlite",
+        rerun=RerunTarget(RerunMode.OFF),
+        sim_output=tmp_path / "sim.log",
+    )
+    heard: list[str] = []
+    news = threading.Condition()
+
+    def emit(event: SessionEvent) -> None:
+        with news:
+            heard.append(getattr(event, "text", ""))
+            news.notify_all()
+
+    def told() -> list[str]:
+        return [text for text in heard if "could not start" in text]
+
+    backend.start(emit)
+    try:
+        backend.submit("go to the kitchen")  # answered after the start failed
+        with news:
+            assert news.wait_for(lambda: len(told()) == 2, 60), heard
+    finally:
+        backend.shutdown(10.0)
+    assert all("models missing" in t and "/quit" in t and "/world" not in t for t in told())
