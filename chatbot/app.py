@@ -416,6 +416,12 @@ class SemplanApp(App[None]):
         if event.key == TYPED_AHEAD_ENTER and early and chat_input.value.strip():
             event.stop()
             await chat_input.action_submit()
+        elif early and event.key in ("up", "down"):  # the history, asked for at once
+            event.stop()
+            if event.key == "up":
+                chat_input.action_history_previous()
+            else:
+                chat_input.action_history_next()
         elif (
             event.is_printable
             and event.character

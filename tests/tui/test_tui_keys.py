@@ -284,3 +284,14 @@ async def test_find_with_no_match_says_so(started: App) -> None:
     await pilot.press(*"/find zebra", "enter")
     await pilot.pause()
     assert "Nothing said so far has 'zebra' in it." in lines_from(app, Speaker.NOTE)
+
+
+async def test_up_pressed_before_the_screen_was_up_brings_back_the_last_line(
+    started: App,
+) -> None:
+    app, pilot = started
+    app.history.add("bring me a coke")
+    # typed ahead, the key reached the screen while nothing had focus: it comes to the
+    # app, past the input's bindings, once the input has focus
+    await app.on_key(events.Key("up", None))
+    await wait_until(pilot, lambda: app.query_one(ChatInput).value == "bring me a coke")
