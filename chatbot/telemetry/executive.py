@@ -125,10 +125,28 @@ def _step_line(data: dict[str, Any]) -> str:
 
 
 def _sentence(kind: str, data: dict[str, Any]) -> str:
+    """Return one line of the event log: the kind, the step, and what the event adds."""
     step = data.get("step")
     what = _words(step) if isinstance(step, dict) else ""
-    reason = data.get("reason", "")
-    return " ".join(str(p) for p in (f"[{kind}]", what, reason) if p)
+    return " ".join(str(p) for p in (f"[{kind}]", what, *_details(kind, data)) if p)
+
+
+def _details(kind: str, data: dict[str, Any]) -> list[str]:
+    """Return what a line of the log says beyond its step ("[planned]" alone said nothing)."""
+    if kind in ("planned", "replanned") and isinstance(data.get("plan"), list):
+        count = len(data["plan"])
+        steps = f"{count} step{'' if count == 1 else 's'}" if count else "nothing left to do"
+        return [str(data.get("reason", "")), f"({steps})"]
+    if kind == "assumed":
+        return [f"{data.get('fact', '')} ({data.get('source', '')})"]
+    if kind == "observed":
+        said = [
+            f"{name}: {', '.join(map(str, data[name]))}"
+            for name in ("new", "gone", "searched")
+            if data.get(name)
+        ]
+        return ["; ".join(said)]
+    return [str(data.get("reason", ""))]
 
 
 def executive_listener(mode: str) -> ExecutiveRecorder:

@@ -217,4 +217,20 @@ def test_executive_events_are_logged_as_text(tmp_path: Path) -> None:
         if chunk.entity_path == "/plan/events"
         for t in chunk.to_record_batch().column("TextLog:text").to_pylist()
     ]
-    assert texts == [["[planned]"], ["[step_started] moveTo(desk, study)"]]
+    assert texts == [["[planned] (1 step)"], ["[step_started] moveTo(desk, study)"]]
+
+
+def test_the_event_log_says_what_an_observation_found(tmp_path: Path) -> None:
+    path = tmp_path / "events.rrd"
+    listener = executive_listener(f"save:{path}")
+    step = {"index": 0, "action": "look", "args": ["table"], "text": "look on the table"}
+    seen = {"seen": ["cup_1"], "new": ["cup_1"], "gone": ["coke_1"], "searched": ["table"]}
+    listener(FakeEvent({"event": "observed", "step": step, **seen}))
+    listener.close()
+    texts = [
+        t
+        for chunk in rrc.RrdReader(path).stream().to_chunks()
+        if chunk.entity_path == "/plan/events"
+        for t in chunk.to_record_batch().column("TextLog:text").to_pylist()
+    ]
+    assert texts == [["[observed] look on the table new: cup_1; gone: coke_1; searched: table"]]
