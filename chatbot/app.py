@@ -205,6 +205,7 @@ class SemplanApp(App[None]):
                 self.query_one(StatusLine).show_robot(event)
             case BackendError(text=text):
                 conversation.add(Speaker.ERROR, text)
+                self.query_one(StatusLine).show_failure()
             case Busy(is_busy=is_busy, what=what):
                 self._show_busy(is_busy, what)
             case TaskEnded(success=success, text=text):

@@ -7,6 +7,8 @@ from textual.widgets import Static
 
 from chatbot.session import RobotStatus
 
+NOT_STARTED = "robot: not started (the conversation says why)"
+
 
 def describe_status(status: RobotStatus | None, busy: str | None) -> str:
     """Return the status line's text; before any RobotStatus the robot's place is unknown."""
@@ -27,6 +29,7 @@ class StatusLine(Static):
         super().__init__(Content(describe_status(None, None)), id=id, classes=classes)
         self.robot: RobotStatus | None = None
         self.busy: str | None = None
+        self._failed_start = False
         self._text = describe_status(None, None)
 
     def show_robot(self, status: RobotStatus) -> None:
@@ -42,8 +45,16 @@ class StatusLine(Static):
         self.busy = what
         self._refresh_text()
 
+    def show_failure(self) -> None:
+        """Something failed: before the robot was ever there, that was its start (shown
+        once nothing is loading any more)."""
+        self._failed_start = self.robot is None
+        self._refresh_text()
+
     def _refresh_text(self) -> None:
         text = describe_status(self.robot, self.busy)
+        if self.robot is None and not self.busy and self._failed_start:
+            text = NOT_STARTED
         if text != self._text:
             self._text = text
             self.update(Content(text), layout=False)  # one row, always

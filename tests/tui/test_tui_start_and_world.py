@@ -16,6 +16,7 @@ from chatbot.cli import main
 from chatbot.session import (
     BackendError,
     Busy,
+    Emit,
     RerunMode,
     RerunTarget,
     RobotStatus,
@@ -257,3 +258,28 @@ def test_a_start_another_world_cannot_mend_does_not_offer_one(
     finally:
         backend.shutdown(10.0)
     assert all("models missing" in t and "/quit" in t and "/world" not in t for t in told())
+
+
+class SaysNothing(ScriptedBackend):
+    """A backend whose start the test plays out itself."""
+
+    def start(self, emit: Emit) -> None:
+        pass
+
+
+async def test_a_start_that_failed_is_said_on_the_status_line_not_starting_forever() -> None:
+    app = make_app(SaysNothing())
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        for event in (
+            Busy(True, "loading the language models"),
+            BackendError("I could not start: the models are missing."),
+            Busy(False, "loading the language models"),
+        ):
+            app.apply_event(event)
+        await pilot.pause()
+        status = app.query_one(StatusLine)
+        assert "not started" in str(status.render())
+        app.apply_event(RobotStatus("near the desk (the study)", ()))  # another world loaded
+        await pilot.pause()
+        assert "near the desk" in str(status.render())
