@@ -112,9 +112,12 @@ class Recorder:
     def log_frame(self, frame: SceneFrame) -> None:
         """Log one scene frame: robot pose and joints, things, doors, path, camera."""
         with self.lock:
-            if self.clock.at_frame(frame.time, frame.step):
-                self._things.new_house()
+            new_house = self.clock.at_frame(frame.time, frame.step)
+            # stamped first: the clear of the old path is at the new house's time (a new
+            # house's frames come from a new thread, whose rerun time was never set)
             self.clock.stamp(self.stream)
+            if new_house:
+                self._things.new_house()
             self._robot.log_pose(frame.robot_pose, frame.joints)
             self._things.log(frame)
             if frame.shot is not None:

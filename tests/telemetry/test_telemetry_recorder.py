@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import pyarrow as pa
@@ -179,6 +180,29 @@ def test_every_timeline_only_goes_forward_across_a_new_house(chunks: Chunks) -> 
     for timeline in TIMELINES:
         values = [times[timeline] for _, times in rows if timeline in times]
         assert values == sorted(values), timeline
+
+
+def test_a_new_house_seen_from_another_thread_clears_the_old_path_at_its_own_time(
+    tmp_path: Path,
+) -> None:
+    # as in the chat: each house's frames come from its own robot's thread
+    path = tmp_path / "threads.rrd"
+    recorder = open_recorder(f"save:{path}")
+    assert recorder is not None
+    for _ in (1, 2):
+        sim = Sim(parse_world(HOUSE), skills=SKILLS, frame_sink=recorder.log_frame)
+        try:
+            recorder.log_house(sim.scene())
+            worker = threading.Thread(target=sim.execute, args=(STEPS[0], 60))
+            worker.start()
+            worker.join()
+        finally:
+            sim.close()
+    recorder.close()
+    chunks = read_rrd(path)
+    first_path = column(chunks[f"/{paths.ROBOT_PATH}/0"], paths.TIMELINE_SIM)
+    (cleared,) = column(chunks[f"/{paths.ROBOT_PATH}"], paths.TIMELINE_SIM)
+    assert cleared > max(first_path)
 
 
 def test_the_second_house_counts_its_steps_on_from_the_first(chunks: Chunks) -> None:
