@@ -86,15 +86,17 @@ class SemplanApp(App[None]):
         Binding("shift+tab", "focus_previous", "Previous pane", show=False, priority=True),
         Binding("pageup", "page_conversation(-1)", "Scroll", key_display="PgUp"),
         Binding("pagedown", "page_conversation(1)", "Scroll down", show=False),
-        Binding("ctrl+c", "copy", "Copy", show=False),
+        # priority: before the screen's own ctrl+c, which copies an empty selection
+        # (a click) as nothing and stops there
+        Binding("ctrl+c", "copy", "Copy", show=False, priority=True),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
     HELP_KEYS = (
         ("PgUp/PgDn", "scroll the conversation (or the pane in focus)"),
         ("Home/End", "top or end of the conversation (input empty, or pane in focus)"),
         ("Tab", "next pane: plan, knowledge, conversation, back to the input"),
-        ("ctrl+c", "copy the selected text, else the robot's last line"),
-        ("ctrl+p", "command palette"),
+        ("ctrl+c", "copy the text selected (drag the mouse over it), else the robot's last line"),
+        ("ctrl+p", "command palette: save, reset, another world, the theme, and more"),
         ("up/down", "earlier lines you typed"),
     )
 
@@ -203,6 +205,7 @@ class SemplanApp(App[None]):
                 self.query_one(StatusLine).show_robot(event)
             case BackendError(text=text):
                 conversation.add(Speaker.ERROR, text)
+                self.query_one(StatusLine).show_failure()
             case Busy(is_busy=is_busy, what=what):
                 self._show_busy(is_busy, what)
             case TaskEnded(success=success, text=text):
@@ -227,6 +230,7 @@ class SemplanApp(App[None]):
         event.input.clear()
         line = slash.read_line(event.value)
         conversation = self.query_one(Conversation)
+        conversation.show_end()
         match line:
             case slash.Rejected(reply=reply):
                 conversation.add(Speaker.NOTE, reply)
@@ -256,6 +260,7 @@ class SemplanApp(App[None]):
 
     @on(ChoicePicked)
     def pick_choice(self, event: ChoicePicked) -> None:
+        self.query_one(Conversation).show_end()
         self.say(event.text)
         self.query_one(ChatInput).focus()
 
@@ -388,9 +393,12 @@ class SemplanApp(App[None]):
             conversation.scroll_home(animate=False)
 
     def action_copy(self) -> None:
-        """Copy what is selected on the screen, else the robot's last line."""
-        text = self.screen.get_selected_text() or self.query_one(Conversation).last_from(
-            Speaker.ROBOT
+        """Copy what is selected in the input or on the screen, else the robot's last line."""
+        focused = self.focused
+        text = (
+            (focused.selected_text if isinstance(focused, Input) else "")
+            or self.screen.get_selected_text()
+            or self.query_one(Conversation).last_from(Speaker.ROBOT)
         )
         if not text:
             self.notify("Nothing to copy yet.", timeout=3)
@@ -409,12 +417,20 @@ class SemplanApp(App[None]):
         if event.key == TYPED_AHEAD_ENTER and early and chat_input.value.strip():
             event.stop()
             await chat_input.action_submit()
+        elif early and event.key in ("up", "down"):  # the history, asked for at once
+            event.stop()
+            if event.key == "up":
+                chat_input.action_history_previous()
+            else:
+                chat_input.action_history_next()
         elif (
             event.is_printable
             and event.character
             and (early or isinstance(focused, Conversation | PlanPanel | KnowledgePanel))
         ):
-            chat_input.focus()
+            # at once, not focus()'s next turn: the keys typed after this one (the Enter
+            # of a line typed fast, or pasted) must reach the input, not the pane
+            self.screen.set_focus(chat_input)
             chat_input.insert_text_at_cursor(event.character)
             event.stop()
 

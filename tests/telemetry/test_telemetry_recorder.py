@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 import pyarrow as pa
@@ -181,6 +182,29 @@ def test_every_timeline_only_goes_forward_across_a_new_house(chunks: Chunks) -> 
         assert values == sorted(values), timeline
 
 
+def test_a_new_house_seen_from_another_thread_clears_the_old_path_at_its_own_time(
+    tmp_path: Path,
+) -> None:
+    # as in the chat: each house's frames come from its own robot's thread
+    path = tmp_path / "threads.rrd"
+    recorder = open_recorder(f"save:{path}")
+    assert recorder is not None
+    for _ in (1, 2):
+        sim = Sim(parse_world(HOUSE), skills=SKILLS, frame_sink=recorder.log_frame)
+        try:
+            recorder.log_house(sim.scene())
+            worker = threading.Thread(target=sim.execute, args=(STEPS[0], 60))
+            worker.start()
+            worker.join()
+        finally:
+            sim.close()
+    recorder.close()
+    chunks = read_rrd(path)
+    first_path = column(chunks[f"/{paths.ROBOT_PATH}/0"], paths.TIMELINE_SIM)
+    (cleared,) = column(chunks[f"/{paths.ROBOT_PATH}"], paths.TIMELINE_SIM)
+    assert cleared > max(first_path)
+
+
 def test_the_second_house_counts_its_steps_on_from_the_first(chunks: Chunks) -> None:
     steps = column(chunks["/" + paths.EVENT_LOG], paths.TIMELINE_STEP)
     assert steps == [1, 2, 3, 4, 5, 6]  # an outcome per step, not 1, 2, 3 twice
@@ -217,4 +241,20 @@ def test_executive_events_are_logged_as_text(tmp_path: Path) -> None:
         if chunk.entity_path == "/plan/events"
         for t in chunk.to_record_batch().column("TextLog:text").to_pylist()
     ]
-    assert texts == [["[planned]"], ["[step_started] moveTo(desk, study)"]]
+    assert texts == [["[planned] (1 step)"], ["[step_started] moveTo(desk, study)"]]
+
+
+def test_the_event_log_says_what_an_observation_found(tmp_path: Path) -> None:
+    path = tmp_path / "events.rrd"
+    listener = executive_listener(f"save:{path}")
+    step = {"index": 0, "action": "look", "args": ["table"], "text": "look on the table"}
+    seen = {"seen": ["cup_1"], "new": ["cup_1"], "gone": ["coke_1"], "searched": ["table"]}
+    listener(FakeEvent({"event": "observed", "step": step, **seen}))
+    listener.close()
+    texts = [
+        t
+        for chunk in rrc.RrdReader(path).stream().to_chunks()
+        if chunk.entity_path == "/plan/events"
+        for t in chunk.to_record_batch().column("TextLog:text").to_pylist()
+    ]
+    assert texts == [["[observed] look on the table new: cup_1; gone: coke_1; searched: table"]]

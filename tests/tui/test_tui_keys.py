@@ -5,11 +5,12 @@ from __future__ import annotations
 
 from textual import events
 from textual.pilot import Pilot
+from textual.widget import Widget
 from tui_helpers import lines_from, wait_until
 from tui_scripted_backend import ScriptedBackend
 
 from chatbot.app import SemplanApp, make_app
-from chatbot.session import Emit
+from chatbot.session import Emit, PlanShown, StepState, StepView
 from chatbot.tui.chat_input import ChatInput
 from chatbot.tui.conversation import Conversation, Speaker
 from chatbot.tui.knowledge_panel import KnowledgePanel
@@ -79,11 +80,46 @@ async def test_a_scrolled_up_conversation_stays_put_when_a_line_comes(started: A
     assert conversation.scroll_offset.y == where
 
 
+async def test_a_line_sent_while_scrolled_up_brings_the_end_back(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press("pageup", *"hi", "enter")
+    await pilot.pause()
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+    conversation.add(Speaker.ROBOT, "the answer")  # and what comes after it is followed
+    await pilot.pause()
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+
+
+async def test_a_refused_line_sent_while_scrolled_up_shows_why(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    fill(conversation)
+    await pilot.pause()
+    await pilot.press("pageup", *"/find", "enter")  # /find wants words: refused, with a note
+    await pilot.pause()
+    assert conversation.scroll_offset.y == conversation.max_scroll_y
+
+
 async def test_typing_in_a_pane_goes_to_the_input(started: App) -> None:
     app, pilot = started
     await pilot.press("tab", "h", "i")
     assert isinstance(app.focused, ChatInput)
     assert app.query_one(ChatInput).value == "hi"
+
+
+async def test_a_line_typed_fast_in_a_pane_is_sent_by_its_enter(
+    started: App, backend: ScriptedBackend
+) -> None:
+    app, pilot = started
+    app.query_one(Conversation).focus()
+    await pilot.pause()
+    # the keys of a fast typist arrive together, before the app has a turn in between
+    for key, character in [("h", "h"), ("i", "i"), ("enter", "\r")]:
+        app.post_message(events.Key(key, character))
+    await wait_until(pilot, lambda: backend.calls.submitted == ["hi"])
 
 
 async def test_a_line_typed_before_the_screen_was_up_is_kept_and_its_newline_sends_it(
@@ -129,6 +165,69 @@ async def test_ctrl_c_copies_the_text_selected_in_the_input(started: App) -> Non
     assert app.clipboard == "bring me"
 
 
+async def select_with_the_mouse(pilot: Pilot[None], widget: Widget, row: int, x0: int, x1: int):
+    """Drag the mouse over ``widget``'s ``row`` from column ``x0`` to ``x1`` (its region's)."""
+    await pilot.mouse_down(widget, offset=(x0, row))
+    await pilot.hover(widget, offset=(x1, row))
+    await pilot.mouse_up(widget, offset=(x1, row))
+    await pilot.pause()
+
+
+async def test_ctrl_c_copies_the_words_selected_with_the_mouse_in_the_conversation(
+    started: App,
+) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    conversation.add(Speaker.ROBOT, "Anything else?")
+    await pilot.pause()
+    row = next(
+        y for y in range(conversation.size.height) if "fridge" in conversation.render_line(y).text
+    )
+    start = conversation.render_line(row).text.index("coke") + 1  # the padding's column
+    # from the c to the s, both taken
+    await select_with_the_mouse(pilot, conversation, row, start, start + len("coke is") - 1)
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "coke is"
+
+
+async def test_the_words_selected_are_drawn_selected_and_still_readable(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    await pilot.pause()
+    row = next(
+        y for y in range(conversation.size.height) if "fridge" in conversation.render_line(y).text
+    )
+    start = conversation.render_line(row).text.index("coke")
+    await select_with_the_mouse(pilot, conversation, row, start + 1, start + 4)
+    segments = [s for s in conversation.render_line(row) if s.text.strip()]
+    chosen = next(s for s in segments if s.text == "coke").style
+    plain = next(s for s in segments if "fridge" in s.text).style
+    assert chosen is not None and plain is not None
+    assert chosen.bgcolor != plain.bgcolor and chosen.color == plain.color
+
+
+async def test_ctrl_c_after_a_click_copies_the_robots_last_line(started: App) -> None:
+    app, pilot = started
+    conversation = app.query_one(Conversation)
+    conversation.add(Speaker.ROBOT, "The coke is in the fridge.")
+    await pilot.pause()
+    await select_with_the_mouse(pilot, conversation, 0, 3, 3)
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "The coke is in the fridge."
+
+
+async def test_the_plan_panel_can_be_selected_and_copied(started: App) -> None:
+    app, pilot = started
+    app.apply_event(PlanShown((StepView(0, "go to the fridge", StepState.PENDING),)))
+    await pilot.pause()
+    plan = app.query_one(PlanPanel)
+    await select_with_the_mouse(pilot, plan, 1, 2, 1 + len("· 1. go"))  # border, padding
+    await pilot.press("ctrl+c")
+    assert app.clipboard == "· 1. go"
+
+
 async def test_the_same_line_again_is_counted_not_repeated(started: App) -> None:
     app, pilot = started
     conversation = app.query_one(Conversation)
@@ -162,8 +261,9 @@ async def test_a_new_theme_restyles_the_lines_already_written(started: App) -> N
     await pilot.pause()
     light = list(conversation.render_line(0))[0].style
     assert dark is not None and light is not None and dark.bgcolor != light.bgcolor
-    assert light == conversation.rich_style + conversation.get_component_rich_style(
-        "conversation--note"
+    # (the style carries the text's offsets too, for the mouse's selection)
+    assert light.clear_meta_and_links() == conversation.rich_style + (
+        conversation.get_component_rich_style("conversation--note")
     )
 
 
@@ -184,3 +284,14 @@ async def test_find_with_no_match_says_so(started: App) -> None:
     await pilot.press(*"/find zebra", "enter")
     await pilot.pause()
     assert "Nothing said so far has 'zebra' in it." in lines_from(app, Speaker.NOTE)
+
+
+async def test_up_pressed_before_the_screen_was_up_brings_back_the_last_line(
+    started: App,
+) -> None:
+    app, pilot = started
+    app.history.add("bring me a coke")
+    # typed ahead, the key reached the screen while nothing had focus: it comes to the
+    # app, past the input's bindings, once the input has focus
+    await app.on_key(events.Key("up", None))
+    await wait_until(pilot, lambda: app.query_one(ChatInput).value == "bring me a coke")

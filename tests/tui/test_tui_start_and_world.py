@@ -16,6 +16,7 @@ from chatbot.cli import main
 from chatbot.session import (
     BackendError,
     Busy,
+    Emit,
     RerunMode,
     RerunTarget,
     RobotStatus,
@@ -217,3 +218,68 @@ def test_a_world_for_planning_alone_at_start_exits_2(
     path.write_text(PLANNING_ALONE)
     assert main(["chat", "--world", str(path), "--rerun", "off"]) == 2
     assert f"{path}: this world is for planning alone" in capsys.readouterr().err
+
+
+class BrokenParser(NoParser):
+    """A parser's child that could not load its models."""
+
+    def wait_loaded(self) -> None:
+        raise RuntimeError("stanza models missing in /nowhere")
+
+
+def test_a_start_another_world_cannot_mend_does_not_offer_one(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import chatbot.backend
+
+    monkeypatch.setattr(chatbot.backend, "start_parser", lambda models, output: BrokenParser())
+    backend = SimBackend(
+        world_path=None,
+        kb_path=tmp_path / "kb.sqlite",
+        rerun=RerunTarget(RerunMode.OFF),
+        sim_output=tmp_path / "sim.log",
+    )
+    heard: list[str] = []
+    news = threading.Condition()
+
+    def emit(event: SessionEvent) -> None:
+        with news:
+            heard.append(getattr(event, "text", ""))
+            news.notify_all()
+
+    def told() -> list[str]:
+        return [text for text in heard if "could not start" in text]
+
+    backend.start(emit)
+    try:
+        backend.submit("go to the kitchen")  # answered after the start failed
+        with news:
+            assert news.wait_for(lambda: len(told()) == 2, 60), heard
+    finally:
+        backend.shutdown(10.0)
+    assert all("models missing" in t and "/quit" in t and "/world" not in t for t in told())
+
+
+class SaysNothing(ScriptedBackend):
+    """A backend whose start the test plays out itself."""
+
+    def start(self, emit: Emit) -> None:
+        pass
+
+
+async def test_a_start_that_failed_is_said_on_the_status_line_not_starting_forever() -> None:
+    app = make_app(SaysNothing())
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        for event in (
+            Busy(True, "loading the language models"),
+            BackendError("I could not start: the models are missing."),
+            Busy(False, "loading the language models"),
+        ):
+            app.apply_event(event)
+        await pilot.pause()
+        status = app.query_one(StatusLine)
+        assert "not started" in str(status.render())
+        app.apply_event(RobotStatus("near the desk (the study)", ()))  # another world loaded
+        await pilot.pause()
+        assert "near the desk" in str(status.render())
