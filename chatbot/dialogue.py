@@ -201,8 +201,8 @@ class Dialogue(KnowledgeActs):
         if gist is Gist.DONT_KNOW and self.sought:
             # "I don't know" to "I'll look on the kitchen table first": the search goes on
             return Reply("OK, I'll try the likeliest places.", ReplyKind.ACK)
-        if gist is Gist.YES:
-            return Reply("Yes? Tell me what to do.", ReplyKind.ACK)
+        if gist is Gist.YES:  # "ok" to a plan said takes it as it is
+            return Reply("OK." if self.last_frames else "Yes? Tell me what to do.", ReplyKind.ACK)
         if gist is Gist.NO:
             return Reply("OK.", ReplyKind.ACK)
         if self.last_frames:

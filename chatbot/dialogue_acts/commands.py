@@ -121,17 +121,24 @@ class CommandActs(TurnActs):
 
     def _carried_on(self, text: str, understanding: Understanding) -> tuple[Frame, ...] | None:
         """Return the task with a delivery or a placing of "it" in the place of the part
-        that gets or looks for that thing and does nothing with it yet; None if the
-        line is no such command."""
+        that gets or looks for that thing and does nothing with it yet, or with where to
+        get "it" from said ("get it from the fridge"); None if the line is neither."""
         if understanding.error is not None or len(understanding.frames) != 1:
             return None
         frame = understanding.frames[0]
-        if frame.action not in (Action.BRING, Action.GIVE, Action.PUT) or frame.object is None:
-            return None
-        if not _SAID_AS_IT.search(text):
+        if frame.object is None or not _SAID_AS_IT.search(text):
             return None
         kinds = self.kb.snapshot().kinds()
         kind = kinds.get(frame.object, frame.object)
+        if frame.action in (Action.GET, Action.FIND) and frame.source is not None:
+            # "bring me a coke" / "get it from the fridge": where to get the task's thing
+            for index, part in enumerate(self.last_frames):
+                if part.object is not None and kinds.get(part.object, part.object) == kind:
+                    sourced = replace(part, source=frame.source)
+                    return (*self.last_frames[:index], sourced, *self.last_frames[index + 1:])
+            return None
+        if frame.action not in (Action.BRING, Action.GIVE, Action.PUT):
+            return None
         for index, part in enumerate(self.last_frames):
             if part.action in (Action.GET, Action.FIND) and part.object is not None and (
                 kinds.get(part.object, part.object) == kind

@@ -62,9 +62,11 @@ from chatbot.nlu.wording import Clarify
 from kb.errors import KnowledgeBaseError
 from kb.frames import Frame
 from kb.lexicon import Lexicon, verb_action
+from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase
 
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+_PERSON_PRONOUN = re.compile(r"\b(?:she|he)\b", re.IGNORECASE)
 _SAID_OF_THE_ANSWER = re.compile(r"\b(?:it|them|there|that|this|one|ones)\b", re.IGNORECASE)
 _ANSWER_THEN_COMMAND = re.compile(
     r"^(?P<answer>[^,;]+)[,;]\s*(?:(?:and|also|oh|plus|then|but)\s+)*"
@@ -349,14 +351,26 @@ class TurnActs:
         then = self._act(rest.strip())
         return then if then.kind is ReplyKind.PLAN else edit
 
+    def _pronouns_named(self, text: str, snapshot: KnowledgeSnapshot) -> str:
+        """Return a question with "she" / "he" as the person spoken of last of that
+        gender ("is she in the bedroom?" after "bring Mary an orange")."""
+        def named(match: re.Match[str]) -> str:
+            gender = "female" if match.group(0).lower() in ("she", "her") else "male"
+            for mention in reversed(self.discourse.mentions):
+                entity = snapshot.entities.get(mention.name or "")
+                if mention.top == "human" and mention.gender == gender and entity is not None:
+                    return entity.name or match.group(0)
+            return match.group(0)
+        return _PERSON_PRONOUN.sub(named, text)
+
     def _remark(self, pieces: tuple[Piece, ...], lexicon: Lexicon) -> Reply:
         """Return the acknowledgement of a line that asks nothing ("Mary's gone to bed",
         "you're doing great", "is it raining"): its names are referents all the same."""
         for piece in telling(pieces):
             note_mentions(piece.text, lexicon, self.discourse)
         snapshot = self.kb.snapshot()
-        answered = (knowledge_answer(p.text, snapshot, lexicon) for p in pieces
-                    if p.shape is Shape.QUESTION)  # "how many apples do you have"
+        answered = (knowledge_answer(self._pronouns_named(p.text, snapshot), snapshot, lexicon)
+                    for p in pieces if p.shape is Shape.QUESTION)  # "how many apples do you have"
         said = next((a for a in answered if a is not None), None) or remark_reply(pieces)
         asked = f" {self.pending.question.question}" if self.pending is not None else ""
         return Reply(f"{said}{asked}", ReplyKind.ACK)

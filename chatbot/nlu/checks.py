@@ -201,7 +201,7 @@ def guessed_places(problem: Problem, result: PlanResult) -> tuple[tuple[Sought, 
 
 _HINT_VERBS = frozenset({"try", "check", "look", "search"})
 """Verbs that point at a place in a reply: "try the fridge", "look in the cupboard"."""
-_HINT_PREPOSITIONS = frozenset({"in", "on", "at", "inside", "near", "by", "under", "next"})
+_HINT_PREPOSITIONS = frozenset({"in", "on", "at", "inside", "near", "by", "under", "next", "from"})
 _THING_PRONOUNS = frozenset({"it", "it's", "its", "they", "they're", "them", "those", "these"})
 _PERSON_PRONOUNS = frozenset({"he", "she", "he's", "she's", "him", "her"})
 

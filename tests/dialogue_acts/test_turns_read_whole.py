@@ -96,3 +96,26 @@ def test_swapping_a_task_said_in_order_swaps_the_order(dialogue: Dialogue) -> No
     dialogue.handle("first bring me an apple, then take the red book to Mary")
     reply = dialogue.handle("actually swap them, Mary's first")
     assert [f.goal for f in reply.frames] == ["mary", "speaker"] and reply.frames[1].then
+
+
+def test_where_to_get_it_from_keeps_the_task(dialogue: Dialogue) -> None:
+    dialogue.handle("bring me a coke")
+    reply = dialogue.handle("get it from the fridge")
+    assert [(f.action, f.source) for f in reply.frames] == [(Action.BRING, "fridge")]
+
+
+def test_a_place_said_with_from_is_where_to_look(dialogue: Dialogue) -> None:
+    dialogue.handle("can you get me some water")
+    reply = dialogue.handle("from the fridge please")
+    assert reply.kind is ReplyKind.ACK and "fridge" in reply.text
+
+
+def test_a_question_about_her_is_about_the_woman_spoken_of(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Mary an orange")
+    reply = dialogue.handle("is she in the bedroom?")
+    assert reply.kind is ReplyKind.ACK and "Mary" in reply.text
+
+
+def test_ok_to_a_plan_said_is_taken_as_it_is(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Mary an orange")
+    assert dialogue.handle("ok").text == "OK."
