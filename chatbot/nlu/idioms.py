@@ -163,6 +163,7 @@ _IDIOMS = (
     (re.compile(r"^\s*(?:(?:hey|hi|ok|okay|oi|yo)\s+)?robot\s*[.!:]+\s+", re.IGNORECASE), ""),
     (re.compile(rf"\b{_SOMETHING}\s+to\s+drink\b", re.IGNORECASE), "a drink"),
     (re.compile(rf"\b{_SOMETHING}\s+to\s+eat\b", re.IGNORECASE), "some food"),
+    (re.compile(rf"\b{_SOMETHING}\s+to\s+read\b", re.IGNORECASE), "a book"),
     # "Sarah's in the kitchen": the "'s" of "is", not of an owner, before a place
     (re.compile(r"\b((?-i:[A-Z][a-z]+))'s\s+(?=(?:in|on|at|by|near|next|upstairs|downstairs|"
                 r"outside|inside|sitting|standing|lying|waiting)\b)", re.IGNORECASE), r"\1 is "),

@@ -91,6 +91,9 @@ def number_of(sentence: Sentence, head: Word) -> int | None:
             value = number_value([child.text])
         if value is not None:
             return value
+    if any(c.deprel.startswith("det") and c.text.lower() == "both"
+           for c in sentence.children(head.id)):
+        return 2  # "both books": two of them
     return None
 
 

@@ -26,3 +26,16 @@ def test_a_find_after_a_move_looks_in_that_room_first() -> None:
     goal = make_goal([Frame(Action.MOVE, goal="dining_room"), Frame(Action.FIND, object="bowl")],
                      _house())
     assert goal.assumptions and set(goal.assumptions[0].places) <= {"dining_table"}
+
+
+def test_all_the_books_are_every_book_the_robot_knows() -> None:
+    every = Modifier(Attr.DETERMINER, "book", "all")
+    goal = make_goal([Frame(Action.PUT, object="book", goal="desk", modifiers=(every,))],
+                     _house())
+    assert goal_to_json(goal)["conditions"][0]["thing"]["count"] == 3
+
+
+def test_a_count_said_with_all_is_the_count() -> None:
+    mods = (Modifier(Attr.DETERMINER, "book", "all"), Modifier(Attr.NUMBER, "book", 2))
+    goal = make_goal([Frame(Action.PUT, object="book", goal="desk", modifiers=mods)], _house())
+    assert goal_to_json(goal)["conditions"][0]["thing"]["count"] == 2

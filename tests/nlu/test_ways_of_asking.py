@@ -68,3 +68,13 @@ def test_a_name_as_a_heading_then_a_thing_is_a_delivery(understander: Understand
 def test_moving_two_things_to_two_places_is_two_placings(understander: Understander) -> None:
     got = frames_of(understander, "move the red book to the desk and the blue book to the bed")
     assert [f[3] for f in got] == ["desk", "bed"]
+
+
+def test_both_things_are_two(understander: Understander) -> None:
+    result = read(understander, "put both books on the desk")
+    mods = result.frames[0].modifiers_of("book")
+    assert [m.value for m in mods if m.attr.value == "number"] == [2]
+
+
+def test_something_to_read_is_a_book(understander: Understander) -> None:
+    assert frames_of(understander, "bring me something to read")[0][:2] == ("bring", "book")
