@@ -200,6 +200,7 @@ def guessed_places(problem: Problem, result: PlanResult) -> tuple[tuple[Sought, 
 
 
 _HINT_VERBS = frozenset({"try", "check", "look", "search"})
+_MORE_OF_IT = frozenset({"another", "more", "second"})
 """Verbs that point at a place in a reply: "try the fridge", "look in the cupboard"."""
 _HINT_PREPOSITIONS = frozenset({"in", "on", "at", "inside", "near", "by", "under", "next", "from"})
 _THING_PRONOUNS = frozenset({"it", "it's", "its", "they", "they're", "them", "those", "these"})
@@ -220,6 +221,8 @@ def place_hint(text: str, lexicon: Lexicon, sought: Sequence[Sought]) -> Hint | 
         return None
     if any(a in _HINT_VERBS and b == "for" for a, b in zip(words, words[1:], strict=False)):
         return None  # "look for a cup in the kitchen" asks for something
+    if _MORE_OF_IT & set(words):
+        return None  # "and another on the kitchen table": one more, put there
     phrases = answers.known_phrases(text, lexicon)
     places = [p for p in phrases if p.sense.top in ("room", "furniture")]
     named = [p for p in phrases if p not in places]

@@ -119,3 +119,9 @@ def test_a_question_about_her_is_about_the_woman_spoken_of(dialogue: Dialogue) -
 def test_ok_to_a_plan_said_is_taken_as_it_is(dialogue: Dialogue) -> None:
     dialogue.handle("bring Mary an orange")
     assert dialogue.handle("ok").text == "OK."
+
+
+def test_another_on_a_place_is_one_more_put_there(dialogue: Dialogue) -> None:
+    dialogue.handle("Put a cup on the dining table")
+    reply = dialogue.handle("and another on the kitchen table")
+    assert [f.goal for f in reply.frames] == ["dining_table", "kitchen_table"]
