@@ -141,6 +141,13 @@ _IDIOMS = (
     # "the usual" names what only the person knows: asked about as "something" is
     (re.compile(r"\b(?:the|my|his|her|their)\s+usual\b(?!\s+(?:place|spot|one|cup|mug|glass))",
                 re.IGNORECASE), "something"),
+    # "to whoever is in the living room": someone there, asked about unless the robot
+    # knows who (the dialogue names the one person it knows there first)
+    (re.compile(r"\b(to|for)\s+whoever(?:'s|\s+is)\s+(?=(?:in|at)\s+the\b)", re.IGNORECASE),
+     r"\1 someone "),
+    # "find out where James is": find him
+    (re.compile(r"\bfind\s+out\s+where\s+(.+?)\s+(?:is|are|went|has\s+gone)\b", re.IGNORECASE),
+     r"find \1"),
     # "no wait, ...", "oh wait": a word of correction, not the robot told to wait
     (re.compile(r"\b(no|oh|hmm|sorry|actually|erm|um)[\s,]+wait\b[\s,]*", re.IGNORECASE),
      r"\1, "),

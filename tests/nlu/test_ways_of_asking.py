@@ -78,3 +78,12 @@ def test_both_things_are_two(understander: Understander) -> None:
 
 def test_something_to_read_is_a_book(understander: Understander) -> None:
     assert frames_of(understander, "bring me something to read")[0][:2] == ("bring", "book")
+
+
+def test_whoever_is_in_a_room_is_someone_there(understander: Understander) -> None:
+    result = read(understander, "give the remote to whoever is in the living room")
+    assert result.clarify is not None  # never the speaker by default
+
+
+def test_finding_out_where_someone_is_is_finding_them(understander: Understander) -> None:
+    assert frames_of(understander, "could you find out where James is")[0][:2] == ("find", "james")
