@@ -82,7 +82,7 @@ def test_something_to_read_is_a_book(understander: Understander) -> None:
 
 def test_whoever_is_in_a_room_is_someone_there(understander: Understander) -> None:
     result = read(understander, "give the remote to whoever is in the living room")
-    assert result.clarify is not None  # never the speaker by default
+    assert result.ok and result.frames[-1].goal not in ("speaker", None)  # a person there
 
 
 def test_finding_out_where_someone_is_is_finding_them(understander: Understander) -> None:
