@@ -243,7 +243,8 @@ def place_hint(text: str, lexicon: Lexicon, sought: Sequence[Sought]) -> Hint | 
         _about(words, named, sought),
         place.sense,
         _preposition_before(words, place),
-        any(w in ("not", "otherwise", "else") for w in words),
+        # "if it's not there, try ...", "or maybe the living room": a place to look next
+        any(w in ("not", "otherwise", "else") for w in words) or words[:1] == ["or"],
     )
 
 

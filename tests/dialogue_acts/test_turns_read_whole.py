@@ -125,3 +125,9 @@ def test_another_on_a_place_is_one_more_put_there(dialogue: Dialogue) -> None:
     dialogue.handle("Put a cup on the dining table")
     reply = dialogue.handle("and another on the kitchen table")
     assert [f.goal for f in reply.frames] == ["dining_table", "kitchen_table"]
+
+
+def test_or_maybe_another_place_is_where_to_look_next(dialogue: Dialogue) -> None:
+    dialogue.handle("find my phone")
+    dialogue.handle("it's probably in the bedroom")
+    assert "also look" in dialogue.handle("or maybe the living room").text
