@@ -352,6 +352,10 @@ class CommandActs(TurnActs):
         snapshot: KnowledgeSnapshot,
     ) -> Reply:
         labels = choice_labels(options, spoken(snapshot))
+        if len(set(labels)) == 1 and snapshot.types.top(snapshot.kinds().get(
+            options[0], name)) == "object":
+            # "the key or the key": nothing tells them apart, so any of them will do
+            return self.check_and_plan(fill_slot(frames, index, slot, options[0]))
         person = name in snapshot.types and snapshot.types.top(name) == "human"
         noun = "person" if person else name.replace("_", " ")
         question = Clarify(

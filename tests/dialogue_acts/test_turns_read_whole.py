@@ -131,3 +131,9 @@ def test_or_maybe_another_place_is_where_to_look_next(dialogue: Dialogue) -> Non
     dialogue.handle("find my phone")
     dialogue.handle("it's probably in the bedroom")
     assert "also look" in dialogue.handle("or maybe the living room").text
+
+
+def test_things_nothing_tells_apart_are_not_asked_about(dialogue: Dialogue) -> None:
+    dialogue.handle("the keys are on the counter")
+    reply = dialogue.handle("bring me the key")
+    assert reply.kind is ReplyKind.PLAN
