@@ -8,6 +8,7 @@ back is KB names the lexicon minted or checked.
 
 from __future__ import annotations
 
+import re
 import unicodedata
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
@@ -240,6 +241,7 @@ class Understander:
             parse, (*reading.mentions, *reading.wished, *told), self.lexicon,
             (*unjudged, *subject_words(said_where)),
         )
+        unread = tuple(u for u in unread if not _names_a_frame_thing(u, understanding.frames))
         unread = (*unread, code) if code else unread
         return replace(understanding, unjudged=unjudged, unread=unread)
 
@@ -329,6 +331,19 @@ class Understander:
         if again.error is not None:
             return failed
         return replace(again, new_kinds=kinds)
+
+
+_RESTATED = frozenset({"my", "the", "a", "an", "his", "her", "your", "their", "our", "that",
+                       "this", "i", "mean", "meant"})
+
+
+def _names_a_frame_thing(words: str, frames: tuple[Frame, ...]) -> bool:
+    """Return True for leftover words that only name again a thing the frames act on
+    ("i need Jamie's phone. that's me. my phone"): nothing left out of the task."""
+    said = [w for w in re.findall(r"[a-z]+", words.lower()) if w not in _RESTATED]
+    things = {f.object for f in frames if f.object}
+    return len(said) == 1 and any(
+        said[0] in (thing, f"{thing}s", f"{thing}es") for thing in things)
 
 
 def _refusal(cleaned: str, raw: str) -> str | None:

@@ -87,3 +87,8 @@ def test_whoever_is_in_a_room_is_someone_there(understander: Understander) -> No
 
 def test_finding_out_where_someone_is_is_finding_them(understander: Understander) -> None:
     assert frames_of(understander, "could you find out where James is")[0][:2] == ("find", "james")
+
+
+def test_a_thing_named_again_is_no_word_left_unread(understander: Understander) -> None:
+    result = read(understander, "i need Jamies phone. thats me haha. my phone")
+    assert result.ok and result.unread == ()
