@@ -27,6 +27,7 @@ from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, resumed_but
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
+from chatbot.dialogue_acts.knowledge_questions import knows_where, meant_ids, where_answer
 from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
 from chatbot.dialogue_acts.other_one import (
     names_the_other,
@@ -69,6 +70,8 @@ _MORE_TOLD = re.compile(r"^(?:and|also|plus|oh and)\s+(?=(?:a|an|the|some|two|th
                         re.IGNORECASE)
 
 
+_WHERE_ASKED = re.compile(
+    r"^(?:(?:hold on|cheers|ok|so|and|oh|um|btw)\s+)*(?:where\s+(?:is|are|'s)|where's)\b")
 _WANTS_WHOSE = re.compile(
     r"(?P<wish>\b(?:wants?|needs?|would\s+like|'d\s+like)|\b(?:bring|get|fetch|grab|hand|give|"
     r"pass|take)(?:\s+(?:me|us|him|her|them|(?-i:[A-Z][a-z]+)))?)\s+"
@@ -132,6 +135,35 @@ class Dialogue(KnowledgeActs):
         self.caveat, self.sought, self.stopped = "", (), ()
         self.discourse.forget()
 
+    def _where_answered(self, text: str, lexicon: Lexicon) -> Reply | None:
+        """Return the answer to "where is X?" from what the robot knows, where it knows
+        (seen or told) or a task or a question is open: a question is answered, and the
+        task stays. None where the robot is idle and knows nothing of X: it goes to look."""
+        words = answers.words_of(text)
+        if not _WHERE_ASKED.match(" ".join(words)) or "you" in words:
+            return None
+        snapshot = self.kb.snapshot()
+        asked = self._pronouns_named(text, snapshot)
+        things = [p for p in answers.known_phrases(asked, lexicon)
+                  if p.sense.top in ("object", "human")]
+        if len(things) != 1:
+            return None
+        busy = bool(self.last_frames) or self.pending is not None
+        if not busy and not knows_where(things[0], snapshot):
+            return None
+        said = where_answer(things[0], snapshot)
+        if said is None:
+            return None
+        meant = meant_ids(things[0], snapshot)
+        if len(meant) == 1:  # "where is the red book?" / "bring it to James": that book
+            top = things[0].sense.top
+            self.discourse.remember(Mention(MentionKind.ENTITY, meant[0], 0, 0, name=meant[0],
+                                            top=top, gender=lexicon.gender_of(meant[0])))
+        else:
+            note_mentions(asked, lexicon, self.discourse)
+        again = f" {self.pending.question.question}" if self.pending is not None else ""
+        return Reply(f"{said}{again}", ReplyKind.ACK, frames=self.last_frames)
+
     def _called_off_with_a_reason(self, text: str) -> bool:
         """Return True for a cancel said beside remarks that ask nothing more ("oh,
         cancel the whole thing, Alex just ate"): the cancel is the whole line."""
@@ -176,6 +208,9 @@ class Dialogue(KnowledgeActs):
         if gist is Gist.OTHER and only_chat(chat):
             # "hmm, let me think" to "Which book?": the question stays open, asked again
             return self._remark(chat, lexicon)
+        where = self._where_answered(cleaned, lexicon)
+        if where is not None:  # "where is she?" while bringing Mary an orange
+            return where
         other = self._other_one(cleaned, lexicon)
         if other is not None:  # "no, the other one", "the one on the desk"
             return other

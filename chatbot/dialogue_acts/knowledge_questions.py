@@ -48,6 +48,38 @@ def knowledge_answer(text: str, snapshot: KnowledgeSnapshot, lexicon: Lexicon) -
     return None
 
 
+def where_answer(thing: Phrase, snapshot: KnowledgeSnapshot) -> str | None:
+    """Return where the robot knows ``thing`` to be, and how it knows it; None where
+    the words fit several things it knows ("the book": which one?)."""
+    view = KnowledgeView(snapshot)
+    if not thing.sense.is_entity and len(_meant(thing, view)) > 1:
+        return None
+    return _whereabouts(thing, view, _meant(thing, view))
+
+
+def knows_where(thing: Phrase, snapshot: KnowledgeSnapshot) -> bool:
+    """Return True when the robot saw or was told where ``thing`` is."""
+    view = KnowledgeView(snapshot)
+    return any(view.believed(p, i) or view.assumed(p, i)
+               for i in _meant(thing, view) for p in _WHEREABOUTS)
+
+
+def meant_ids(thing: Phrase, snapshot: KnowledgeSnapshot) -> list[str]:
+    """Return the ids of what the robot knows that the phrase may name."""
+    return _meant(thing, KnowledgeView(snapshot))
+
+
+def _meant(thing: Phrase, view: KnowledgeView) -> list[str]:
+    """Return the ids the phrase may name: the one it names, or those of its kind with
+    the colour and size said."""
+    name = thing.sense.name
+    if thing.sense.is_entity:
+        return [name]
+    said = [(Pred.COLOUR, thing.colour), (Pred.SIZE, thing.size)]
+    return [e.id for e in view.of_type(name)
+            if all(v is None or view.known(Fact(p, (e.id, v))) for p, v in said)]
+
+
 def _how_many(thing: Phrase, held: bool, view: KnowledgeView) -> str:
     kind = thing.sense.name
     noun = kind.replace("_", " ")
@@ -103,9 +135,10 @@ def _contents(place: Phrase, view: KnowledgeView) -> str:
     return f"On {where} I know of {view.labels(things)}."
 
 
-def _whereabouts(thing: Phrase, view: KnowledgeView) -> str:
+def _whereabouts(thing: Phrase, view: KnowledgeView, ids: list[str] | None = None) -> str:
     name = thing.sense.name
-    ids = [name] if thing.sense.is_entity else [e.id for e in view.of_type(name)]
+    if ids is None:
+        ids = [name] if thing.sense.is_entity else [e.id for e in view.of_type(name)]
     seen = [f for i in ids for p in _WHEREABOUTS for f in view.believed(p, i)]
     told = [f for i in ids for p in _WHEREABOUTS for f in view.assumed(p, i)]
     if seen:

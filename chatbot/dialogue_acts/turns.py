@@ -58,7 +58,7 @@ from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.statements import note_mentions, statement_of
 from chatbot.nlu.understand import clean_text
-from chatbot.nlu.wording import Clarify
+from chatbot.nlu.wording import CAPABILITIES, Clarify
 from kb.errors import KnowledgeBaseError
 from kb.frames import Frame
 from kb.lexicon import Lexicon, verb_action
@@ -66,6 +66,9 @@ from kb.snapshot import KnowledgeSnapshot
 from kb.store import KnowledgeBase
 
 _SENTENCE_END = re.compile(r"(?<=[.!?])\s+")
+_SERVICES = frozenset({"weather", "forecast", "time", "date", "news", "joke", "jokes",
+                       "temperature", "score", "scores", "traffic"})
+"""What people ask a home assistant to tell them, which this robot cannot."""
 _PERSON_PRONOUN = re.compile(r"\b(?:she|he)\b", re.IGNORECASE)
 _SAID_OF_THE_ANSWER = re.compile(r"\b(?:it|them|there|that|this|one|ones)\b", re.IGNORECASE)
 _ANSWER_THEN_COMMAND = re.compile(
@@ -371,6 +374,12 @@ class TurnActs:
         snapshot = self.kb.snapshot()
         answered = (knowledge_answer(self._pronouns_named(p.text, snapshot), snapshot, lexicon)
                     for p in pieces if p.shape is Shape.QUESTION)  # "how many apples do you have"
-        said = next((a for a in answered if a is not None), None) or remark_reply(pieces)
+        said = next((a for a in answered if a is not None), None)
         asked = f" {self.pending.question.question}" if self.pending is not None else ""
-        return Reply(f"{said}{asked}", ReplyKind.ACK)
+        services = [p for p in pieces
+                    if p.shape is Shape.QUESTION and _SERVICES & set(answers.words_of(p.text))]
+        if said is None and services:
+            # "could you tell me the weather?": a service the robot has not, refused as such
+            return Reply(f"I can't tell you that, I'm afraid. {CAPABILITIES}{asked}",
+                         ReplyKind.CANNOT)
+        return Reply(f"{said or remark_reply(pieces)}{asked}", ReplyKind.ACK)

@@ -137,3 +137,16 @@ def test_things_nothing_tells_apart_are_not_asked_about(dialogue: Dialogue) -> N
     dialogue.handle("the keys are on the counter")
     reply = dialogue.handle("bring me the key")
     assert reply.kind is ReplyKind.PLAN
+
+
+def test_where_asked_during_a_task_is_answered_and_the_task_stays(dialogue: Dialogue) -> None:
+    dialogue.handle("bring Mary an orange")
+    reply = dialogue.handle("where is she?")
+    assert reply.kind is ReplyKind.ACK and "Mary" in reply.text
+    assert [f.object for f in reply.frames] == ["orange"]
+
+
+def test_where_a_known_thing_is_is_answered_and_it_is_its_it(dialogue: Dialogue) -> None:
+    assert "red book" in dialogue.handle("where is the red book?").text
+    reply = dialogue.handle("bring it to James")
+    assert [(f.object, f.goal) for f in reply.frames] == [("book2", "james")]
