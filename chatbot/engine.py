@@ -42,6 +42,8 @@ WHY = re.compile(
     r"what('s| is) going on)\s*[?.!]*\s*$",
     re.IGNORECASE,
 )
+GAVE_UP = frozenset({OutcomeStatus.FAILED, OutcomeStatus.TIMEOUT})
+"""How a task ends when the robot gave up on it and told the person why."""
 
 
 @dataclass
@@ -117,6 +119,7 @@ class RobotSession:
         stopping = reply.kind is ReplyKind.CANCELLED or self.dialogue.stop_asked
         if stopping and self.busy:
             self.executive.request_stop()
+        reply = self._after_a_failure(reply)
         frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
         turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
@@ -180,6 +183,13 @@ class RobotSession:
             return frames
         done = len(last.frames)
         return frames[done:] if frames[:done] == last.frames and frames[done:] else frames
+
+    def _after_a_failure(self, reply: Reply) -> Reply:
+        """Return the reply planned again without the task the robot gave up on when the
+        command only extends it (``added_after_giving_up``)."""
+        last = self.tasks[-1] if self.tasks and not self.busy else None
+        rest = added_after_giving_up(last, reply.frames) if reply.kind is ReplyKind.PLAN else ()
+        return self.dialogue.check_and_plan(rest) if rest else reply
 
     def _only_what_is_left(self, reply: Reply, frames: tuple[Frame, ...]) -> str:
         """Return the reply, saying only what is left to do when a done task was extended."""
@@ -275,6 +285,20 @@ class RobotSession:
         if last is None:
             return "I'm not doing anything right now. Tell me what to do."
         return f"I'm not doing anything right now. Last time: {last.reason}"
+
+
+def added_after_giving_up(last: TaskRecord | None, frames: tuple[Frame, ...]) -> tuple[Frame, ...]:
+    """Return what ``frames`` add to ``last`` when the robot gave up on that task, else ().
+
+    "ok, then bring me a coke" said after the robot told why it could not bring a pepsi
+    is the coke alone: the person heard the failure and settles for the rest, and the
+    robot would only fail the same way again. A stopped task is not given up ("carry
+    on" resumes it), and a task the person extends while it runs stays in.
+    """
+    if last is None or last.outcome is None or last.outcome.status not in GAVE_UP:
+        return ()
+    done = len(last.frames)
+    return frames[done:] if frames[:done] == last.frames else ()
 
 
 def _outcome_line(outcome: Outcome) -> str:
