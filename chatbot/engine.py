@@ -103,6 +103,8 @@ class RobotSession:
         self._lock = threading.Condition()
         self._task_thread: threading.Thread | None = None
         self._steps_done = 0
+        self._given_up: tuple[Frame, ...] = ()
+        """What the robot said last it could not do: refused, or a task it gave up on."""
 
     # -- from the driver thread ----------------------------------------------------------
 
@@ -120,6 +122,8 @@ class RobotSession:
         if stopping and self.busy:
             self.executive.request_stop()
         reply = self._after_a_failure(reply)
+        if reply.kind is ReplyKind.CANNOT and reply.frames:
+            self._given_up = reply.frames  # "Mary has the only coke I know of, ..."
         frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
         turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
@@ -185,10 +189,11 @@ class RobotSession:
         return frames[done:] if frames[:done] == last.frames and frames[done:] else frames
 
     def _after_a_failure(self, reply: Reply) -> Reply:
-        """Return the reply planned again without the task the robot gave up on when the
-        command only extends it (``added_after_giving_up``)."""
-        last = self.tasks[-1] if self.tasks and not self.busy else None
-        rest = added_after_giving_up(last, reply.frames) if reply.kind is ReplyKind.PLAN else ()
+        """Return the reply planned again without what the robot said it could not do
+        when the command only extends that (``added_after_giving_up``)."""
+        if not reply.frames or self.busy:
+            return reply
+        rest = added_after_giving_up(self._given_up, reply.frames)
         return self.dialogue.check_and_plan(rest) if rest else reply
 
     def _only_what_is_left(self, reply: Reply, frames: tuple[Frame, ...]) -> str:
@@ -230,6 +235,7 @@ class RobotSession:
             self.executive.request_stop()
             self.wait_idle(60.0)
         record = TaskRecord(frames, goal)
+        self._given_up = ()
         self.tasks.append(record)
         self.dialogue.finished = ()  # a task runs: dropping a part of it changes it
         with self._lock:
@@ -248,6 +254,8 @@ class RobotSession:
             self._emit(BackendError(f"the task failed inside the robot: {error}"))
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
         record.outcome = outcome
+        if outcome.status in GAVE_UP:
+            self._given_up = record.frames  # the person hears why, and may settle for less
         if outcome.status is OutcomeStatus.REACHED:
             self.dialogue.finished = record.frames  # "skip the apple" now changes nothing
         if not (record.superseded and outcome.status is OutcomeStatus.STOPPED):
@@ -287,18 +295,19 @@ class RobotSession:
         return f"I'm not doing anything right now. Last time: {last.reason}"
 
 
-def added_after_giving_up(last: TaskRecord | None, frames: tuple[Frame, ...]) -> tuple[Frame, ...]:
-    """Return what ``frames`` add to ``last`` when the robot gave up on that task, else ().
+def added_after_giving_up(
+    given_up: tuple[Frame, ...], frames: tuple[Frame, ...]
+) -> tuple[Frame, ...]:
+    """Return what ``frames`` add to ``given_up``, what the robot said last it could not
+    do (a task it gave up on, or a command it refused), else ().
 
     "ok, then bring me a coke" said after the robot told why it could not bring a pepsi
     is the coke alone: the person heard the failure and settles for the rest, and the
     robot would only fail the same way again. A stopped task is not given up ("carry
-    on" resumes it), and a task the person extends while it runs stays in.
+    on" resumes it), and what is asked again whole is tried again.
     """
-    if last is None or last.outcome is None or last.outcome.status not in GAVE_UP:
-        return ()
-    done = len(last.frames)
-    return frames[done:] if frames[:done] == last.frames else ()
+    done = len(given_up)
+    return frames[done:] if given_up and frames[:done] == given_up else ()
 
 
 def _outcome_line(outcome: Outcome) -> str:
