@@ -2,17 +2,15 @@
 
 The robot cannot take a thing out of a person's hand, so when the only known things
 a command asks for are held by someone (Mary got the only coke), searching the house
-for them cannot succeed. What the person meant decides what the robot does:
+for them cannot succeed. Algorithm 1 assumes a new instance only when the KB knows too
+few, and a thing in Mary's hand is known: asked for "the coke", "it", "a coke" or "coke"
+the robot answers at once with who has it, searches nothing, and asks where to look if
+there is another.
 
-- a reference to that very thing ("the coke", "it", "give it to me instead") is
-  answered at once with who has it; nothing is searched;
-- a request for one of a kind ("a coke", "two cokes") may be another one: Algorithm 1
-  assumes one at the likeliest place as ever, and the robot says that the one it knows
-  of is with Mary, so the search and its report are not a surprise.
-
-A bare noun ("bring me coke", "bring me cokes") is indefinite, as "some coke" is: the
-parser says so with an indefinite determiner, and the robot looks for another. A
-pronoun ("it", "them") has no determiner of its own, and reads as a reference here.
+It looks for another (saying first that the one it knows of is with Mary, so the search
+and its report are no surprise) when the person thinks there is one: the command says
+where ("a coke from the kitchen", "look on the counter"), asks for a number of them
+("two cokes": more than it knows of), or the robot was told of one it has not seen yet.
 """
 
 from __future__ import annotations
@@ -21,6 +19,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from asp.goals import Condition, Goal, Wanted
+from asp.places import likely_places
 from asp.run.report import Labels, join
 from asp.view import KnowledgeView
 from kb.facts import Pred
@@ -40,6 +39,16 @@ class HeldElsewhere:
     count: int
     definite: bool
     """The command referred to the thing itself ("the coke", "it")."""
+    kind: str = "object"
+    """The thing's type."""
+    another_likely: bool = False
+    """The person thinks there is another: the command says where to look or how many,
+    or the robot was told of one it has not seen yet."""
+
+    @property
+    def searched_for(self) -> bool:
+        """Return True if the robot looks for another instead of refusing."""
+        return not self.definite and self.another_likely
 
 
 @dataclass(frozen=True)
@@ -54,16 +63,16 @@ class HeldNotice:
     @property
     def refusal(self) -> str:
         """Return why the command is not run ("" when it may run)."""
-        referred = [i for i in self.items if i.definite]
-        if not referred:
+        refused = [i for i in self.items if not i.searched_for]
+        if not refused:
             return ""
-        said = " ".join(self._has(i) for i in referred)
+        said = " ".join(self._has(i) for i in refused)
         if self.answers_only:
             return said
-        another = join([f"another {i.word}" for i in referred])
+        more = "another" if all(i.count == 1 for i in refused) else "more"
         return (
-            f"{said[:-1]}, and I can't take things out of people's hands. If you want"
-            f" {another}, ask me for one and I'll look for it."
+            f"{said[:-1]}, and I can't take things out of people's hands. If there is"
+            f" {more}, ask me again and say where to look{self._as_in(refused[0])}."
         )
 
     def covers(self, type_name: str) -> bool:
@@ -74,7 +83,7 @@ class HeldNotice:
         """Return "The coke I know of is with Mary; I'll look for another on the kitchen
         table first." for each thing searched for anew (wanted key -> first place)."""
         sentences = []
-        for item in self.items:
+        for item in (i for i in self.items if i.searched_for):
             place = first_places.get(item.key) or first_places.get(item.word.replace(" ", "_"))
             known = self._known_of(item)
             if place is None:
@@ -99,8 +108,22 @@ class HeldNotice:
         plural = len(item.holders) > 1
         speaker_only = item.holders == (self.snapshot.speaker,)
         verb = "have" if plural or speaker_only else "has"
-        things = f"the {item.word}s" if plural or item.count > 1 else f"the {item.word}"
+        things = f"{item.word}s" if plural or item.count > 1 else item.word
+        # "a coke" asked for: the one it knows of is only one of maybe many
+        things = f"the {things}" if item.definite else f"the only {things} I know of"
         return f"{holders[:1].upper()}{holders[1:]} {verb} {things}."
+
+    def _as_in(self, item: HeldElsewhere) -> str:
+        """Return words the person could say back (', as in "a coke from the kitchen"',
+        the room where such things are likeliest): a place said with the request makes
+        the robot look (``another_likely``)."""
+        view = KnowledgeView(self.snapshot)
+        rooms = (view.room_of(p) for p in likely_places(view, item.kind))
+        room = next((r for r in rooms if r is not None), None)
+        if room is None:
+            return ""
+        article = "an" if item.word[:1] in "aeiou" else "a"
+        return f', as in "{article} {item.word} from {Labels(self.snapshot)(room)}"'
 
     def _who(self, people: Iterable[str]) -> str:
         labels = Labels(self.snapshot)
@@ -135,6 +158,8 @@ def held_by_others(
                     holders,
                     wanted.count,
                     wanted.entity is not None or _definite(wanted, frames),
+                    kind=wanted.type,
+                    another_likely=_another_likely(wanted, goal, frames, view),
                 )
             )
     return HeldNotice(tuple(items), snapshot, all(_finds(c) for c in goal.conditions))
@@ -174,6 +199,23 @@ def _definite(wanted: Wanted, frames: tuple[Frame, ...]) -> bool:
             if modifier.attr is Attr.DETERMINER and modifier.value != "definite":
                 return False
     return True
+
+
+def _another_likely(
+    wanted: Wanted, goal: Goal, frames: tuple[Frame, ...], view: KnowledgeView
+) -> bool:
+    """Return True if the person thinks there is another of the thing: the command says
+    where to look ("a coke from the kitchen") or how many ("two cokes"), or the KB has an
+    instance it was told of and has not seen yet."""
+    if any(hint.subject == wanted.key for hint in goal.assumptions):
+        return True
+    counted = any(
+        m.attr is Attr.NUMBER
+        for f in frames
+        if f.object in (wanted.key, wanted.type)
+        for m in f.modifiers_of(f.object)
+    )
+    return counted or any(e.assumed and wanted.fits(e.id, view) for e in view.of_type(wanted.type))
 
 
 def _finds(condition: Condition) -> bool:

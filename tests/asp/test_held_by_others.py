@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+from types import MappingProxyType
+
 from asp_worlds import coke_on, fact, two_rooms
 
 from asp.goals import make_goal
@@ -42,16 +45,39 @@ def test_it_with_no_determiner_is_that_very_coke() -> None:
     assert notice(bring(None, action=Action.GIVE), world()).refusal.startswith("Mary has")
 
 
-def test_a_coke_may_be_another_one_and_the_robot_says_whose_it_knows() -> None:
-    held = notice(bring("indefinite"), world())
+def test_a_coke_when_mary_has_the_only_one_known_is_answered_not_searched_for() -> None:
+    assert notice(bring("indefinite"), world()).refusal == (
+        "Mary has the only coke I know of, and I can't take things out of people's hands."
+        ' If there is another, ask me again and say where to look, as in "a coke from the'
+        ' kitchen".'
+    )
+
+
+def from_the_kitchen() -> Frame:
+    return replace(bring("indefinite"), source="kitchen")
+
+
+def test_a_coke_from_a_place_said_is_looked_for_and_the_robot_says_whose_it_knows() -> None:
+    held = notice(from_the_kitchen(), world())
     assert held.refusal == ""
     assert held.looking({"coke": "kitchen_table"}) == (
         "The coke I know of is with Mary; I'll look for another on the kitchen table first."
     )
 
 
+def test_a_coke_is_looked_for_when_the_robot_was_told_of_one_it_has_not_seen() -> None:
+    snapshot = two_rooms(
+        [*MARY, ("coke1", "coke"), ("coke2", "coke")],
+        MARY_HAS_COKE1,
+        assumptions=[fact("isPlaced", "coke2", "fridge")],
+    )
+    told = replace(snapshot.entities["coke2"], assumed=True)
+    snapshot = replace(snapshot, entities=MappingProxyType({**snapshot.entities, "coke2": told}))
+    assert notice(bring("indefinite"), snapshot).refusal == ""
+
+
 def test_a_search_for_another_coke_that_ran_out_says_whose_it_knows() -> None:
-    assert notice(bring("indefinite"), world()).report() == "The coke I know of is with Mary."
+    assert notice(from_the_kitchen(), world()).report() == "The coke I know of is with Mary."
 
 
 def test_two_cokes_is_a_count_not_a_reference() -> None:

@@ -63,10 +63,13 @@ def refusal(understander: Understander, text: str, snapshot: KnowledgeSnapshot) 
     return held_by_others(make_goal(frames, snapshot), snapshot, frames).refusal
 
 
-def test_bring_me_coke_when_mary_has_every_known_one_looks_for_another(
+def test_bring_me_coke_when_mary_has_every_known_one_is_any_coke_not_hers(
     understander: Understander, mary_has_every_coke: KnowledgeSnapshot
 ) -> None:
-    assert refusal(understander, "bring me coke", mary_has_every_coke) == ""
+    # indefinite: not "Mary has the coke" (that one) but the only one known (issue 14)
+    assert refusal(understander, "bring me coke", mary_has_every_coke).startswith(
+        "Mary has the only coke I know of"
+    )
 
 
 def test_bring_me_the_coke_when_mary_has_it_is_refused_with_who_has_it(
