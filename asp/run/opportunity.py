@@ -58,7 +58,9 @@ class Weighed:
 
 
 def seen_words(thing: str, label: Labels) -> str:
-    """Return "a beer on the cupboard": a thing just seen, by its kind and its place."""
+    """Return "a beer on the cupboard": a thing just seen, by its kind and its place; by
+    what tells it apart from the others of its kind when it has some ("the big water on
+    the fridge", never "some water" beside the medium one the robot passed by)."""
     place = next(
         (
             str(f.args[1])
@@ -67,7 +69,10 @@ def seen_words(thing: str, label: Labels) -> str:
         ),
         None,
     )
-    words = label.kind(thing)
+    entity = label.snapshot.entities.get(thing)
+    named = label(thing)
+    plain = entity is None or named == f"the {entity.type.replace('_', ' ')}"
+    words = label.kind(thing) if plain else named
     return f"{words} on {label(place)}" if place is not None else words
 
 
