@@ -67,7 +67,8 @@ class TaskRecord:
     conflicts: list[Conflict] = field(default_factory=list)
     outcome: Outcome | None = None
     superseded: bool = False
-    """Stopped to be replanned with a hint: its stop is no news to the person."""
+    """Stopped for a task that replaces or extends it, or to be replanned with a hint:
+    its stop is no news to the person."""
 
 
 class RobotSession:
@@ -128,7 +129,11 @@ class RobotSession:
         turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
-            self._start_task(frames, goal=reply.goal if frames == reply.frames else None)
+            # a task running is replaced or extended: the reply said so, and its
+            # "I stopped." would read as the end of the new one
+            self._start_task(
+                frames, superseding=True, goal=reply.goal if frames == reply.frames else None
+            )
         elif reply.kind is ReplyKind.ACK and reply.frames and self._steerable(reply.frames):
             # a hint where to look ("it's in the cupboard"): the task is replanned with it
             # from where the robot is, and keeps what it holds
