@@ -40,20 +40,16 @@ class Weighed:
 
     def reason(self, label: Labels) -> str:
         """Return why the new plan was taken, for the Replanned event, in plain words:
-        "a beer on the cupboard I just saw is a surer way than looking for one: 5 steps
-        on nothing I only guess, instead of 6 on one guess"."""
+        "I'll take a beer on the cupboard I just saw rather than look for one, as I know
+        where it is: 5 steps instead of 6" (as many steps: no count)."""
         instead = self.chance.instead_of
         entity = label.snapshot.entities.get(instead)
-        other = "looking for one" if entity is None or entity.assumed else label(instead)
+        other = "look for one" if entity is None or entity.assumed else _fetch(instead, label)
         seen = seen_words(self.chance.thing, label)
-        if self.new[0] < self.old[0]:
-            return (
-                f"{seen} I just saw is a surer way than {other}: {self.new[1]} steps on"
-                f" {_guesses(self.new[0])}, instead of {self.old[1]} on {_guesses(self.old[0])}"
-            )
-        return (
-            f"{seen} I just saw is a shorter way than {other}:"
-            f" {self.new[1]} steps instead of {self.old[1]}"
+        why = ", as I know where it is" if self.new[0] < self.old[0] else ""
+        steps = f": {self.new[1]} steps instead of {self.old[1]}"
+        return f"I'll take {seen} I just saw rather than {other}{why}" + (
+            steps if self.new[1] != self.old[1] else ""
         )
 
 
@@ -61,14 +57,7 @@ def seen_words(thing: str, label: Labels) -> str:
     """Return "a beer on the cupboard": a thing just seen, by its kind and its place; by
     what tells it apart from the others of its kind when it has some ("the big water on
     the fridge", never "some water" beside the medium one the robot passed by)."""
-    place = next(
-        (
-            str(f.args[1])
-            for f in label.snapshot.believed_facts()
-            if f.pred is Pred.IS_PLACED and f.args[0] == thing
-        ),
-        None,
-    )
+    place = _place_of(thing, label)
     entity = label.snapshot.entities.get(thing)
     named = label(thing)
     plain = entity is None or named == f"the {entity.type.replace('_', ' ')}"
@@ -76,10 +65,21 @@ def seen_words(thing: str, label: Labels) -> str:
     return f"{words} on {label(place)}" if place is not None else words
 
 
-def _guesses(count: int) -> str:
-    if count == 0:
-        return "nothing I only guess"
-    return "one guess" if count == 1 else f"{count} guesses"
+def _fetch(thing: str, label: Labels) -> str:
+    """Return "fetch the one on the dining table": the thing the plan would have used."""
+    place = _place_of(thing, label)
+    return f"fetch the one on {label(place)}" if place is not None else f"fetch {label(thing)}"
+
+
+def _place_of(thing: str, label: Labels) -> str | None:
+    """Return where ``thing`` was seen, else where it is assumed to be (an old sighting)."""
+    for facts in (label.snapshot.believed_facts(), label.snapshot.assumed_facts()):
+        places = sorted(
+            str(f.args[1]) for f in facts if f.pred is Pred.IS_PLACED and f.args[0] == thing
+        )
+        if places:
+            return places[0]
+    return None
 
 
 def first_chance(

@@ -150,7 +150,8 @@ def test_a_better_instance_seen_is_said_in_plain_words(planner: Planner) -> None
     chance = run.of(ev.Opportunity)[0]
     assert isinstance(chance, ev.Opportunity) and chance.words == "a coke on the kitchen table"
     reasons = [e.reason for e in run.of(ev.Replanned) if isinstance(e, ev.Replanned)]
-    assert any(r.startswith("a coke on the kitchen table I just saw is a") for r in reasons)
+    assert any(r.startswith("I'll take a coke on the kitchen table I just saw rather than")
+               for r in reasons)
     assert not any("assumptions" in r or "_" in r for r in reasons)
 
 
