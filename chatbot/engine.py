@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 import threading
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from asp.goals import Goal
 from asp.planner import Planner
@@ -123,6 +123,8 @@ class RobotSession:
         if stopping and self.busy:
             self.executive.request_stop()
         reply = self._after_a_failure(reply)
+        if reply.kind is ReplyKind.PLAN and self.busy:
+            reply = self._planned_once_stopped(reply)
         if reply.kind is ReplyKind.CANNOT and reply.frames:
             self._given_up = reply.frames  # "Mary has the only coke I know of, ..."
         frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
@@ -200,6 +202,22 @@ class RobotSession:
             return reply
         rest = added_after_giving_up(self._given_up, reply.frames)
         return self.dialogue.check_and_plan(rest) if rest else reply
+
+    def _planned_once_stopped(self, reply: Reply) -> Reply:
+        """Return the reply to a command that replaces (or extends) the running task,
+        planned again once that task has stopped: planned while it ran, the first place
+        to look was chosen from where the robot was then and without the places the old
+        task had looked at, so the new task would not do what the reply said."""
+        leaving = self._dropped_task_said(reply, "").strip()  # said while it still runs
+        self.tasks[-1].superseded = True
+        self.executive.request_stop()
+        if not self.wait_idle(60.0):
+            return reply
+        fresh = self.dialogue.check_and_plan(reply.frames)
+        # what came before the plan ("OK, I'll stop.") is still what the person was told
+        start = reply.text.find("OK, I will ") if fresh.kind is ReplyKind.PLAN else -1
+        head = reply.text[:start] if start > 0 else ""
+        return replace(fresh, text=" ".join(filter(None, (leaving, head.strip(), fresh.text))))
 
     def _only_what_is_left(self, reply: Reply, frames: tuple[Frame, ...]) -> str:
         """Return the reply, saying only what is left to do when a done task was extended."""
