@@ -67,8 +67,7 @@ class TaskRecord:
     conflicts: list[Conflict] = field(default_factory=list)
     outcome: Outcome | None = None
     superseded: bool = False
-    """Stopped for a task that replaces or extends it, or to be replanned with a hint:
-    its stop is no news to the person."""
+    """Stopped to be replanned with a hint: its stop is no news to the person."""
 
 
 class RobotSession:
@@ -131,11 +130,7 @@ class RobotSession:
         turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
         if reply.kind is ReplyKind.PLAN:
-            # a task running is replaced or extended: the reply said so, and its
-            # "I stopped." would read as the end of the new one
-            self._start_task(
-                frames, superseding=True, goal=reply.goal if frames == reply.frames else None
-            )
+            self._start_task(frames, goal=reply.goal if frames == reply.frames else None)
         elif reply.kind is ReplyKind.ACK and reply.frames and self._steerable(reply.frames):
             # a hint where to look ("it's in the cupboard"): the task is replanned with it
             # from where the robot is, and keeps what it holds
@@ -207,9 +202,10 @@ class RobotSession:
         """Return the reply to a command that replaces (or extends) the running task,
         planned again once that task has stopped: planned while it ran, the first place
         to look was chosen from where the robot was then and without the places the old
-        task had looked at, so the new task would not do what the reply said."""
+        task had looked at, so the new task would not do what the reply said. The old
+        task's "I stopped." now comes before the reply, not after it, where it read as
+        the end of the new task."""
         leaving = self._dropped_task_said(reply, "").strip()  # said while it still runs
-        self.tasks[-1].superseded = True
         self.executive.request_stop()
         if not self.wait_idle(60.0):
             return reply
