@@ -83,7 +83,10 @@ async def test_no_robot_line_of_a_chat_session_shows_an_internal_name(tmp_path: 
         # a task stopped, then carried on to its end, whichever it is: a stop that comes
         # while the robot grasps can drop the thing it grasped (the physics), so the
         # task carried on may end either way; what it says is what is checked here
-        await say_and_wait(pilot, app, "bring me a coke", lambda t: t.startswith("OK"))
+        # (said where: the coke known is Mary's, so "a coke" alone is answered, not run)
+        await say_and_wait(
+            pilot, app, "bring me a coke from the kitchen", lambda t: t.startswith("OK")
+        )
         await say_and_wait(pilot, app, "stop", lambda t: t.startswith("I stopped"))
         await say_and_wait(pilot, app, "carry on", lambda t: "hand" in t or t.startswith("Done"))
         lines = robot(app)
