@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 import threading
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from asp.goals import Goal
 from asp.planner import Planner
@@ -42,6 +42,8 @@ WHY = re.compile(
     r"what('s| is) going on)\s*[?.!]*\s*$",
     re.IGNORECASE,
 )
+GAVE_UP = frozenset({OutcomeStatus.FAILED, OutcomeStatus.TIMEOUT})
+"""How a task ends when the robot gave up on it and told the person why."""
 
 
 @dataclass
@@ -101,6 +103,8 @@ class RobotSession:
         self._lock = threading.Condition()
         self._task_thread: threading.Thread | None = None
         self._steps_done = 0
+        self._given_up: tuple[Frame, ...] = ()
+        """What the robot said last it could not do: refused, or a task it gave up on."""
 
     # -- from the driver thread ----------------------------------------------------------
 
@@ -117,6 +121,11 @@ class RobotSession:
         stopping = reply.kind is ReplyKind.CANCELLED or self.dialogue.stop_asked
         if stopping and self.busy:
             self.executive.request_stop()
+        reply = self._after_a_failure(reply)
+        if reply.kind is ReplyKind.PLAN and self.busy:
+            reply = self._planned_once_stopped(reply)
+        if reply.kind is ReplyKind.CANNOT and reply.frames:
+            self._given_up = reply.frames  # "Mary has the only coke I know of, ..."
         frames = self._still_to_do(reply.frames) if reply.kind is ReplyKind.PLAN else ()
         turn.reply = self._dropped_task_said(reply, self._only_what_is_left(reply, frames))
         self.say(turn.reply, self._choices(reply))
@@ -181,6 +190,31 @@ class RobotSession:
         done = len(last.frames)
         return frames[done:] if frames[:done] == last.frames and frames[done:] else frames
 
+    def _after_a_failure(self, reply: Reply) -> Reply:
+        """Return the reply planned again without what the robot said it could not do
+        when the command only extends that (``added_after_giving_up``)."""
+        if not reply.frames or self.busy:
+            return reply
+        rest = added_after_giving_up(self._given_up, reply.frames)
+        return self.dialogue.check_and_plan(rest) if rest else reply
+
+    def _planned_once_stopped(self, reply: Reply) -> Reply:
+        """Return the reply to a command that replaces (or extends) the running task,
+        planned again once that task has stopped: planned while it ran, the first place
+        to look was chosen from where the robot was then and without the places the old
+        task had looked at, so the new task would not do what the reply said. The old
+        task's "I stopped." now comes before the reply, not after it, where it read as
+        the end of the new task."""
+        leaving = self._dropped_task_said(reply, "").strip()  # said while it still runs
+        self.executive.request_stop()
+        if not self.wait_idle(60.0):
+            return reply
+        fresh = self.dialogue.check_and_plan(reply.frames)
+        # what came before the plan ("OK, I'll stop.") is still what the person was told
+        start = reply.text.find("OK, I will ") if fresh.kind is ReplyKind.PLAN else -1
+        head = reply.text[:start] if start > 0 else ""
+        return replace(fresh, text=" ".join(filter(None, (leaving, head.strip(), fresh.text))))
+
     def _only_what_is_left(self, reply: Reply, frames: tuple[Frame, ...]) -> str:
         """Return the reply, saying only what is left to do when a done task was extended."""
         if not frames or frames == reply.frames:
@@ -220,6 +254,7 @@ class RobotSession:
             self.executive.request_stop()
             self.wait_idle(60.0)
         record = TaskRecord(frames, goal)
+        self._given_up = ()
         self.tasks.append(record)
         self.dialogue.finished = ()  # a task runs: dropping a part of it changes it
         with self._lock:
@@ -238,6 +273,8 @@ class RobotSession:
             self._emit(BackendError(f"the task failed inside the robot: {error}"))
             outcome = Outcome(OutcomeStatus.FAILED, f"something went wrong inside me ({error})")
         record.outcome = outcome
+        if outcome.status in GAVE_UP:
+            self._given_up = record.frames  # the person hears why, and may settle for less
         if outcome.status is OutcomeStatus.REACHED:
             self.dialogue.finished = record.frames  # "skip the apple" now changes nothing
         if not (record.superseded and outcome.status is OutcomeStatus.STOPPED):
@@ -275,6 +312,21 @@ class RobotSession:
         if last is None:
             return "I'm not doing anything right now. Tell me what to do."
         return f"I'm not doing anything right now. Last time: {last.reason}"
+
+
+def added_after_giving_up(
+    given_up: tuple[Frame, ...], frames: tuple[Frame, ...]
+) -> tuple[Frame, ...]:
+    """Return what ``frames`` add to ``given_up``, what the robot said last it could not
+    do (a task it gave up on, or a command it refused), else ().
+
+    "ok, then bring me a coke" said after the robot told why it could not bring a pepsi
+    is the coke alone: the person heard the failure and settles for the rest, and the
+    robot would only fail the same way again. A stopped task is not given up ("carry
+    on" resumes it), and what is asked again whole is tried again.
+    """
+    done = len(given_up)
+    return frames[done:] if given_up and frames[:done] == given_up else ()
 
 
 def _outcome_line(outcome: Outcome) -> str:
