@@ -15,7 +15,7 @@ from asp import symbols
 from asp.actions import Kind, is_rigid
 from asp.atoms import Assumed, Atom, fact_of
 from asp.initial_state import Problem, Requirement
-from asp.routes import distances, door_distances, shortest_hops
+from asp.routes import distances, door_distances, shortest_hops, ways
 from kb.facts import Fact, Pred
 from kb.frames import ROBOT
 
@@ -31,6 +31,17 @@ def deliveries(problem: Problem) -> int:
     things into one room ("bring five pepsis to the living room"), which the lower
     bound of control.lp counts."""
     return sum(_delivered(requirement) for requirement in problem.requirements)
+
+
+def things_moved(problem: Problem) -> int:
+    """Return at most how many things a shortest plan holds at once: those the goals
+    are about (any N of a choice counted N) and those in hand at the start."""
+    about_things = sum(
+        requirement.count for requirement in problem.requirements
+        if any(str(fact_of(c).args[0]) != ROBOT for c in requirement.candidates)
+    )
+    held = sum(1 for a in problem.init if isinstance(a, Fact) and a.pred is Pred.IN_HAND)
+    return about_things + held
 
 
 def delivery_rows(problem: Problem) -> int:
@@ -103,8 +114,11 @@ def instance_facts(
         yield symbols.predicate("hop", room, target, following)
     if room_travel:
         yield symbols.predicate("room_travel")
-        for start, room, hops in door_distances(problem, open_only=True):
-            yield symbols.predicate("route", start, room, hops)
+        for (start, room), found in ways(problem).items():
+            for number, way in enumerate(found):
+                yield symbols.predicate("route", start, room, number, len(way.passes))
+                for door in sorted(way.closed):
+                    yield symbols.predicate("route_door", start, room, number, door)
     # The bound at the start sets the first horizon worth solving, whatever the goals
     # (finds and goes count too, bound.lp); at every step only with many deliveries.
     yield symbols.predicate("start_bound")

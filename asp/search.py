@@ -26,7 +26,8 @@ from asp.actions import Atom, Kind
 from asp.budget import Exhausted, GroundBudget, resident_mb
 from asp.explain import explain_unreachable
 from asp.initial_state import Problem
-from asp.instance import deliveries, estimates, instance_facts, more_bound
+from asp.instance import deliveries, estimates, instance_facts, more_bound, things_moved
+from asp.more_stops import fewer_doors
 from asp.plan_steps import plan_steps
 from asp.result import PlanResult, PlanStats, PlanStatus, PlanStep
 from asp.said_order import in_said_order, out_of_said_order
@@ -101,6 +102,12 @@ class Search:
         self.bounded: set[int] = set()
         """The horizons whose lower bound (bound_parts) is grounded."""
         self.optimal = True
+        """Step by step: no shorter plan at this horizon (room to room: none passing
+        fewer doors); goal by goal: no longer than ``floor``."""
+        self.found_at: int | None = None
+        """The horizon the plan was found at, where the search went on past it."""
+        self.room_proved = False
+        """Room to room: no plan at any horizon is shorter door by door (more_stops.py)."""
         self.cost: list[int] = []
         """The optimisation cost of the last model solve() found."""
         # Room to room, the first horizon with a plan has one of fewest steps; the
@@ -134,6 +141,8 @@ class Search:
             query = clingo.Function("query", [clingo.Number(self.horizon)])
             self.ctl.assign_external(query, True)
             outcome = self.solve(self.exact_conflicts)
+            if isinstance(outcome, list) and self.room_travel:
+                outcome, self.room_proved = fewer_doors(self, outcome)
             if isinstance(outcome, list):
                 return self.solved(outcome, step_by_step=True)
             if outcome is None:
@@ -360,6 +369,7 @@ class Search:
                 # no longer than every horizon proved plan-less: shortest after all
                 self.optimal = self.optimal or (not self.room_travel and len(steps) <= self.floor)
         found = self.result(PlanStatus.SOLVED, steps=steps)
+        # (self.optimal: the room-to-room search ended, its plan worth proving)
         if self.room_travel and self.planner.prove and self.optimal:
             return self.prove(found)
         return found
@@ -396,9 +406,18 @@ class Search:
             solve_s=self.solve_s + check.solve_s,
         )
         if shorter.solved:
-            return replace(shorter, stats=replace(stats, proved_shortest=True))
+            return replace(shorter, stats=replace(stats, optimal=True, proved_shortest=True))
         proved = shorter.status is PlanStatus.UNSOLVABLE
-        return replace(found, stats=replace(stats, proved_shortest=proved))
+        return replace(found, stats=replace(
+            stats, optimal=stats.optimal or proved, proved_shortest=proved))
+
+    def shortest_room_to_room(self) -> bool:
+        """Return whether the room-to-room plan is shortest door by door too: no plan at
+        any horizon passes fewer doors, and the robot has a hand for every thing it
+        moves (else setting one down on the way, which room to room never does, may
+        make a shorter plan: travel.lp)."""
+        hands = len(self.problem.domains.get(Kind.GRIPPER, ()))
+        return self.room_proved and hands >= things_moved(self.problem)
 
     def stopped(self) -> PlanResult:
         interrupted = self.planner._interrupted.is_set()
@@ -440,12 +459,12 @@ class Search:
             time_s=self.planner.clock() - self.start,
             ground_s=self.ground_s,
             solve_s=self.solve_s,
-            horizon=self.horizon,
+            horizon=self.horizon if self.found_at is None else self.found_at,
             atoms=int(lp.get("atoms", 0)),
             rules=int(lp.get("rules", 0)),
             interrupted=interrupted,
             room_travel=self.room_travel,
-            optimal=self.optimal,
+            optimal=self.optimal and (not self.room_travel or self.shortest_room_to_room()),
             # door by door, the first plan is found at the first horizon that has one
             # (anytime, only if it is no longer than the horizon step by step was cut at)
             proved_shortest=status is PlanStatus.SOLVED and not self.room_travel and self.optimal,

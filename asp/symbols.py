@@ -47,7 +47,7 @@ def atom_symbol(atom: Atom) -> Symbol:
 
 INPUTS = frozenset(
     {"fact", "holds", "dom", "can", "goal", "cand", "order", "said", "twin", "hop", "dist",
-     "estimate", "start_bound", "room_travel", "route", "waypoint", "after_waypoints",
+     "estimate", "start_bound", "room_travel", "route", "route_door", "waypoint", "after_waypoints",
      "way_after", "way_before"}
 )
 """The encoding's input predicates (see asp/encoding.py)."""

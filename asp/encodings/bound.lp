@@ -67,8 +67,8 @@ lb(t,moveTo,second_choice) :- two_choice_stops(t).
 
 % Room to room, a goal room with no stop in it is one more trip at the end (a goTo,
 % or a travel to some place there), unless the robot is there with nothing to do.
-% (Not if walled_part below counts the moveIn into a part of the house that has the
-% room: that moveIn may be the way in.)
+% (Door by door, not if walled_part below counts the moveIn into a part of the house
+% that has the room: that moveIn may be the way in.)
 stand_room(R,t) :- stand(L,t), fixed_room(L,R).
 stand_room(R,t) :- stand(H,t), dom(human,H), holds(inRoom(H,R),t).
 stand_room(R,t) :- stand(R,t), dom(room,R).
@@ -83,69 +83,34 @@ goal_walled(t) :- robot_room_goal(R), joined(R,_,t).
 
 % Rooms the robot must enter that no open door leads to: each part of the house
 % that open doors join such a room to must have a door opened (openDoor) to join it
-% to the robot's part (an opening joins two parts at most, and doors stay open), and
-% room to room it is entered by a moveIn through that door (a trip only takes doors
-% open from the start). So one of each at least per part. (At the start only: at
-% every step, with doors that may be open or not, the parts cost more grounding
-% than the bound saves.)
-open_way(R,t) :- t = 0, estimate_at(t), holds(inRoom(robot,R),t).
+% to the robot's part (an opening joins two parts at most, and doors stay open).
+% So one at least per part. (Door by door only: room to room a trip opens the doors
+% on its way, and its step is counted as a stop. At the start only: at every step,
+% with doors that may be open or not, the parts cost more grounding than the bound
+% saves.)
+open_way(R,t) :- t = 0, estimate_at(t), holds(inRoom(robot,R),t), not room_travel.
 open_way(R2,t) :- open_way(R1,t), fact(door(D,R1,R2)), holds(open(D),t).
 needed_room(R,t) :- enter(R,t).
 needed_room(R,t) :- stand(L,t), fixed_room(L,R).
 needed_room(R,t) :- stand(H,t), dom(human,H), holds(inRoom(H,R),t).
-joined(R,R,t) :- t = 0, needed_room(R,t), not open_way(R,t).
+joined(R,R,t) :- t = 0, needed_room(R,t), not open_way(R,t), not room_travel.
 joined(R,R2,t) :- joined(R,R1,t), fact(door(D,R1,R2)), holds(open(D),t).
 part_of(R,C,t) :- joined(R,_,t), C = #min { R2 : joined(R,R2,t) }.
 walled_part(C,t) :- part_of(_,C,t).
 in_part(R2,C,t) :- part_of(R,C,t), joined(R,R2,t).
 lb(t,openDoor,C) :- walled_part(C,t).
-lb(t,passDoor,C) :- walled_part(C,t), room_travel.
 % A choice with fewer candidates than it still needs in the robot's part (and in the
 % parts counted already) takes one from behind closed doors: one more part to open
 % and enter, whichever candidates are taken.
 counted(R,t) :- open_way(R,t).
 counted(R,t) :- in_part(R,_,t).
-choice_outside(K,t) :- t = 0, choice_left(K,_,P,t), P > 0, chooser(K,H),
+choice_outside(K,t) :- t = 0, not room_travel, choice_left(K,_,P,t), P > 0, chooser(K,H),
     #count { X : choice_cand(K,X,H), holds(isPlaced(X,L),t), fixed_room(L,R), open_way(R,t);
              X : choice_cand(K,X,H), holds(assume(isPlaced(X,L)),t), fixed_room(L,R), open_way(R,t) } < P.
 choice_walled(t) :- choice_outside(K,t), choice_left(K,_,P,t), chooser(K,H),
     #count { X : choice_cand(K,X,H), holds(isPlaced(X,L),t), fixed_room(L,R), counted(R,t);
              X : choice_cand(K,X,H), holds(assume(isPlaced(X,L)),t), fixed_room(L,R), counted(R,t) } < P.
 lb(t,openDoor,choice) :- choice_walled(t).
-lb(t,passDoor,choice) :- choice_walled(t), room_travel.
-% Room to room, a trip never leaves the part of the house open doors join: back in
-% the robot's part after a walled one (to end in a room of it, or to bring it what a
-% walled one holds) is one more moveIn through a door opened, beside those into each
-% walled part (it goes into the robot's part, they into others).
-away(t) :- walled_part(_,t).
-away(t) :- choice_walled(t).
-back_home(t) :- away(t), robot_room_goal(R), open_way(R,t).
-item_at_home(X,t) :- item_room(X,R,t), open_way(R,t).
-person_away(H,t) :- t = 0, person_room(H,R,t), not open_way(R,t).
-back_home(t) :- t = 0, todo(X,H,t), not carried(X,t), item_room(X,_,t), not item_at_home(X,t),
-    person_room(H,_,t), not person_away(H,t).
-choice_dest_room(K,R,t) :- choice_outside(K,t), chooser(K,H), dom(human,H), holds(inRoom(H,R),t).
-choice_dest_room(K,R,t) :- choice_outside(K,t), chooser(K,H), dom(human,H),
-    not holds(inRoom(H,_),t), holds(assume(isNear(H,L)),t), fixed_room(L,R).
-choice_dest_room(K,R,t) :- choice_outside(K,t), chooser(K,L), fixed_room(L,R).
-choice_dest_room(K,R,t) :- choice_outside(K,t), chooser(K,R), dom(room,R).
-choice_dest_away(K,t) :- choice_dest_room(K,R,t), not open_way(R,t).
-back_home(t) :- choice_outside(K,t), choice_dest_room(K,_,t), not choice_dest_away(K,t).
-lb(t,passDoor,back_home) :- back_home(t), room_travel.
-% A closed door is opened from a room beside it (a gate); room to room the robot gets
-% to a gate in its own part by a trip (a goTo) that no other term counts, unless it is
-% there, or has something to do there (a stop, where it must end, a place on the way),
-% or the gate has another closed door (the robot may come in through it). Gates of
-% different walled parts are then different rooms: a trip each.
-gate(G,C,t) :- in_part(R2,C,t), fact(door(D,G,R2)), not holds(open(D),t), not in_part(G,C,t).
-free_gate(C,t) :- gate(G,C,t), not open_way(G,t).
-free_gate(C,t) :- gate(G,C,t), holds(inRoom(robot,G),t).
-free_gate(C,t) :- gate(G,C,t), stand_room(G,t).
-free_gate(C,t) :- gate(G,C,t), robot_room_goal(G).
-free_gate(C,t) :- gate(G,C,t), waypoint_room(G).
-free_gate(C,t) :- gate(G,C,t), fact(door(D,G,R2)), not holds(open(D),t), not in_part(R2,C,t).
-lb(t,gateTrip,C) :- walled_part(C,t), room_travel, not free_gate(C,t).
-
 % Stops with more than one gripper (with one, control.lp's alternation is tighter
 % door by door). A stop is a moveTo or a trip to a place. Things are picked up at
 % the places they are (or are assumed, or a choice's candidates are): with G hands a

@@ -83,27 +83,34 @@ def garden_behind_a_door(things: list[tuple[str, str, str, str]]) -> KnowledgeSn
     return two_rooms(entities, facts)  # type: ignore[arg-type]
 
 
-def test_room_to_room_the_bound_counts_the_way_back_out_of_a_walled_part() -> None:
+def test_the_bound_counts_the_way_into_a_walled_part_and_back_out() -> None:
     # the coke is behind the closed door, the study (where it goes) in front of it
     world = garden_behind_a_door([("coke1", "coke", "bench", "garden")])
     problem = problem_for(BRING_COKE, world)
-    # a trip to the kitchen (the door is opened from there), the opening, in, a stop at
-    # the bench, the pickup, out again, a trip to Jamie, the give
-    assert bound_at_start(problem, 1) == 8
+    # into the kitchen, the opening, in, a stop at the bench, the pickup, out again
+    # twice, a stop at Jamie, the give
+    assert bound_at_start(problem, 100) == 9
+    assert planned_at_the_bound(problem, 100)
+
+
+def test_room_to_room_a_trip_into_a_walled_part_opens_its_door() -> None:
+    world = garden_behind_a_door([("coke1", "coke", "bench", "garden")])
+    problem = problem_for(BRING_COKE, world)
+    # a trip to the bench (the door opened on the way), the pickup, a trip to Jamie,
+    # the give: door by door as short as breadth-first search finds
+    assert bound_at_start(problem, 1) == 4
     assert planned_at_the_bound(problem, 1)
 
 
-def test_room_to_room_the_bound_counts_a_choice_with_no_candidate_in_reach() -> None:
+def test_room_to_room_a_choice_with_no_candidate_in_reach_is_planned_shortest() -> None:
     # either cup will do; both are behind the closed door
     task = [Frame(Action.BRING, object="cup")]
     world = garden_behind_a_door(
         [("cup1", "cup", "bench", "garden"), ("cup2", "cup", "bench", "garden")]
     )
     problem = problem_for(task, world)
-    # the opening, in, out again, a stop at the bench and at Jamie, the pickup, the give
-    assert bound_at_start(problem, 1) == 7
-    assert len(Planner(room_travel_from=1).plan(problem).steps) == shortest_length(
-        problem, limit=20)
+    assert bound_at_start(problem, 100) == 9
+    assert planned_at_the_bound(problem, 1)
 
 
 @pytest.mark.parametrize("room_travel_from", [1, 100])

@@ -79,11 +79,16 @@ def test_room_to_room_the_bound_counts_the_trip_back_to_the_room_to_end_in() -> 
     assert planned_at_the_bound(problem, 1)
 
 
-@BOTH
-def test_the_bound_counts_opening_the_door_to_a_room_to_enter(room_travel_from: int) -> None:
+def test_the_bound_counts_opening_the_door_to_a_room_to_enter() -> None:
     problem = problem_for([Frame(Action.MOVE, goal="kitchen")], kitchen_things([], door_open=False))
-    assert bound_at_start(problem, room_travel_from) == 2  # openDoor, moveIn
-    assert planned_at_the_bound(problem, room_travel_from)
+    assert bound_at_start(problem, 100) == 2  # openDoor, moveIn
+    assert planned_at_the_bound(problem, 100)
+
+
+def test_room_to_room_a_trip_opens_the_door_on_its_way() -> None:
+    problem = problem_for([Frame(Action.MOVE, goal="kitchen")], kitchen_things([], door_open=False))
+    assert bound_at_start(problem, 1) == 1  # the trip, which opens the door it passes
+    assert planned_at_the_bound(problem, 1)
 
 
 @BOTH
