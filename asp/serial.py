@@ -18,6 +18,7 @@ from typing import Protocol
 import clingo
 
 from asp.actions import Atom, Kind, fact_of
+from asp.goal_order import serial_order
 from asp.initial_state import Problem
 from asp.instance import delivery_rows
 from asp.result import PlanResult, PlanStatus, PlanStep
@@ -120,7 +121,8 @@ def one_goal_at_a_time(search: Horizons) -> list[clingo.Symbol] | PlanResult:
     seeds of benchmarks/hard_plan_bench.py, and took longer.)
     """
     requirements = search.problem.requirements
-    order = sorted(range(len(requirements)), key=lambda k: robot_goal(requirements[k].candidates))
+    said = sorted(range(len(requirements)), key=lambda k: robot_goal(requirements[k].candidates))
+    order = serial_order(search.problem, said)
     configure(search.ctl, models="0", opt_mode="opt")
     serial = clingo.Function("serial")
     search.ctl.assign_external(serial, True)
