@@ -25,9 +25,17 @@ raction(wait).
 % (met shown: the planner keeps the steps up to where the goals first hold)
 #show met(K,t) : met(K,t), serial.
 
-% A give cannot be undone: one that no goal wants could hand away what a later goal
-% needs, and goal by goal nothing looks that far. (Step by step it may stay: handing
-% a thing to whoever stands there can free a hand a step sooner than a putdown.)
+% A give no goal wants, of a thing picked up on the way: the pickup and the give can
+% both go, and the plan is two steps shorter (nothing takes a thing back from a
+% person, and no goal wants it there). So only a thing in hand at the start may be
+% handed to whoever stands there, to free a hand a step sooner than a putdown; and
+% not goal by goal: a give cannot be undone, one that no goal wants could hand away
+% what a later goal needs, and goal by goal nothing looks that far. (Not grounded:
+% a third of the atoms of six goals in five rooms were gives.)
+#program base.
+wanted_give(O,H) :- cand(_,isHeld(O,H)), dom(human,H).
+skip(give(O,H,G)) :- dom(object,O), dom(human,H), dom(gripper,G), not wanted_give(O,H),
+    not held_at_start(O).  % (travel.lp)
 #program step(t).
 :- occurs(give(O,H,_),t), not cand(_,isHeld(O,H)), serial.
 
