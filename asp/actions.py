@@ -190,7 +190,12 @@ class Operator:
         """Return (added, deleted) in ``state``, conditional effects included."""
         add, delete = set(self.add_effects), set(self.del_effects)
         for cond in self.conditional:
+            pred, assumed = cond.condition.pred, cond.condition.assumed
             for atom in state:
+                # (the cheap tests first: a plan's check calls this for every step
+                # tried, over every atom of the state)
+                if isinstance(atom, Assumed) != assumed or fact_of(atom).pred is not pred:
+                    continue
                 binding = cond.condition.match(atom, {})
                 if binding is not None:
                     (delete if cond.delete else add).add(cond.effect.ground(binding))

@@ -41,9 +41,11 @@ def fewer_doors(search: Search, shown: list[clingo.Symbol]) -> tuple[list[clingo
     if not search.cost or not search.optimal:
         return shown, False  # (cut short: the best plan of its own horizon is unknown)
     length = search.cost[0]
+    if length - 1 <= search.horizon:
+        return shown, True  # every plan of fewer steps door by door was in the search
     target = min(length - 1, search.horizon + MORE_STOPS, search.max_horizon)
     if target <= search.horizon:
-        return shown, True
+        return shown, False
     cost = list(search.cost)
     search.found_at = search.horizon
     search.ctl.release_external(clingo.Function("query", [clingo.Number(search.horizon)]))

@@ -48,3 +48,11 @@ def test_room_to_room_with_fewer_hands_than_things_a_plan_is_not_called_optimal(
     result = Planner(room_travel_from=1).plan(problem_for(CORRIDOR_TASK, corridor_world(5)))
     assert len(result.steps) == 23
     assert not result.stats.optimal and not result.stats.proved_shortest
+
+
+def test_room_to_room_a_plan_is_not_called_optimal_past_the_horizons_searched() -> None:
+    # 7 steps door by door, 4 room to room: a plan of 5 or 6 room to room could be
+    # shorter door by door, and no horizon past 4 was searched
+    problem = problem_for(BRING_COKE, ring_with_a_closed_shortcut())
+    result = Planner(room_travel_from=1, max_horizon=4).plan(problem)
+    assert result.solved and not result.stats.optimal
