@@ -114,7 +114,7 @@ def instance_facts(
         yield symbols.predicate("hop", room, target, following)
     if room_travel:
         yield symbols.predicate("room_travel")
-        for (start, room), found in ways(problem).items():
+        for (start, room), found in ways(problem, trip_rooms(problem, places)).items():
             for number, way in enumerate(found):
                 yield symbols.predicate("route", start, room, number, len(way.passes))
                 for door in sorted(way.closed):
@@ -208,6 +208,29 @@ def stops(problem: Problem) -> frozenset[str]:
             places.add(str(fact.args[1]))
     places.update(_placements_in(problem, _rooms_to_fill(problem)))
     return frozenset(places)
+
+
+def trip_rooms(problem: Problem, places: Iterable[str]) -> set[str]:
+    """Return the rooms a trip may start or end in (travel.lp): the robot's, those of
+    the places worth standing at (``places``; a person's, known or where they are
+    assumed to be), and the rooms a goal or a waypoint sends the robot to. (A way
+    for every pair of rooms was 1,600 pairs in 40 rooms, most of them never taken,
+    and a fifth of the time of a plan there went into passing them to clingo.)"""
+    facts = [fact_of(a) for a in problem.init]
+    rooms_of: dict[str, set[str]] = {}
+    for fact in facts:
+        if fact.pred is Pred.IN_ROOM:
+            rooms_of.setdefault(str(fact.args[0]), set()).add(str(fact.args[1]))
+    wanted = set(places) | {ROBOT}
+    for fact in facts:  # a person only assumed near a place is found in its room
+        if fact.pred is Pred.IS_NEAR and str(fact.args[0]) in wanted:
+            rooms_of.setdefault(str(fact.args[0]), set()).update(
+                rooms_of.get(str(fact.args[1]), ()))
+    rooms = {room for thing in wanted for room in rooms_of.get(thing, ())}
+    ends = [fact_of(c) for r in problem.requirements for c in r.candidates]
+    ends += problem.goal.waypoint_facts()
+    rooms.update(str(f.args[1]) for f in ends if f.pred is Pred.IN_ROOM and f.args[0] == ROBOT)
+    return rooms
 
 
 def _rooms_to_fill(problem: Problem) -> set[str]:

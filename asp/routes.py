@@ -10,6 +10,7 @@ into the openDoors and moveIns along the one taken.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from asp.actions import Kind
@@ -83,10 +84,13 @@ MAX_WAYS = 16
 """Ways kept a room pair at most (a house of a tree and a few shortcuts has a handful)."""
 
 
-def ways(problem: Problem) -> dict[tuple[str, str], tuple[Way, ...]]:
-    """Return, for each pair of different rooms, the ways from one to the other that
-    no other way beats: none both as short and through no closed door it does not
-    also pass (the ways of fewest doors, by the closed doors they pass).
+def ways(
+    problem: Problem, between: Iterable[str] | None = None
+) -> dict[tuple[str, str], tuple[Way, ...]]:
+    """Return, for each pair of different rooms (of ``between``, where given), the ways
+    from one to the other that no other way beats: none both as short and through no
+    closed door it does not also pass (the ways of fewest doors, by the closed doors
+    they pass).
 
     Whatever doors are open when a trip starts, one of these is a shortest way for
     it door by door (a closed door costs its openDoor too); and a way beaten so
@@ -104,7 +108,8 @@ def ways(problem: Problem) -> dict[tuple[str, str], tuple[Way, ...]]:
         and Fact(Pred.OPEN, (a.args[0],)) not in problem.init
     }
     table: dict[tuple[str, str], tuple[Way, ...]] = {}
-    for start in sorted(problem.domains.get(Kind.ROOM, ())):
+    ends = set(problem.domains.get(Kind.ROOM, ()) if between is None else between)
+    for start in sorted(ends):
         # breadth first, so a way is found after every shorter one: a label (the
         # closed doors passed, the passes) at a room stays unless one found there
         # before passes no closed door it does not
@@ -123,6 +128,6 @@ def ways(problem: Problem) -> dict[tuple[str, str], tuple[Way, ...]]:
                     following.append((into, longer))
             frontier = following
         for target, found in labels.items():
-            if target != start:
+            if target != start and target in ends:
                 table[(start, target)] = tuple(found)
     return table

@@ -22,10 +22,12 @@ Occurs = list[tuple[int, tuple[str, tuple[str, ...]]]]
 def door_by_door(problem: Problem, occurs: Occurs) -> Occurs:
     """Return the steps with every room-to-room trip (goTo, travel) as the openDoors
     and moveIns (and the moveTo) it stands for, numbered again from 1."""
-    table = ways(problem)
     # a trip starts in the room the robot is in: follow it from the start
     here = next(str(f.args[1]) for f in map(fact_of, problem.init)
                 if f.pred is Pred.IN_ROOM and f.args[0] == ROBOT)
+    ends = {here} | {args[0] for _, (name, args) in occurs if name == "moveIn"}
+    table = ways(problem, ends | {args[-1] for _, (name, args) in occurs
+                                  if name in ("goTo", "travel")})
     trips: list[tuple[Way, ...]] = []
     for _, (name, args) in occurs:
         if name == "moveIn":

@@ -6,6 +6,7 @@ from __future__ import annotations
 from test_closed_doors import BRING_COKE, ring_with_a_closed_shortcut
 from test_minimality import CORRIDOR_TASK, corridor_world, shortest_length
 
+from asp.instance import stops, trip_rooms
 from asp.planner import Planner
 from asp.request import problem_for
 from asp.routes import Way, ways
@@ -56,3 +57,14 @@ def test_room_to_room_a_plan_is_not_called_optimal_past_the_horizons_searched() 
     problem = problem_for(BRING_COKE, ring_with_a_closed_shortcut())
     result = Planner(room_travel_from=1, max_horizon=4).plan(problem)
     assert result.solved and not result.stats.optimal
+
+
+def test_ways_are_given_only_between_the_rooms_asked_for() -> None:
+    problem = problem_for(BRING_COKE, ring_with_a_closed_shortcut())
+    assert set(ways(problem, {"study", "garden"})) == {("study", "garden"), ("garden", "study")}
+
+
+def test_a_trip_ends_only_in_a_room_with_a_place_to_stand_at_or_one_to_go_to() -> None:
+    problem = problem_for(BRING_COKE, ring_with_a_closed_shortcut())
+    # the robot and Jamie at the desk in the study, the coke on the garden bench
+    assert trip_rooms(problem, stops(problem)) == {"study", "garden"}
