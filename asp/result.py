@@ -51,9 +51,8 @@ class PlanStep:
 
 @dataclass(frozen=True)
 class PlanStats:
-    """Where the time went; horizon is the plan length tried last, or the one the plan
-    was found at where the search went on past it (in planning steps: room to room, a
-    trip through several doors is one)."""
+    """Where the time went; horizon is the plan length tried last (in planning steps:
+    room to room, a trip through several doors is one)."""
 
     time_s: float = 0.0
     ground_s: float = 0.0
