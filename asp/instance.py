@@ -15,7 +15,7 @@ from asp import symbols
 from asp.actions import Kind, is_rigid
 from asp.atoms import Assumed, Atom, fact_of
 from asp.initial_state import Problem, Requirement
-from asp.routes import distances, door_distances, shortest_hops
+from asp.routes import distances, door_distances, shortest_hops, ways
 from kb.facts import Fact, Pred
 from kb.frames import ROBOT
 
@@ -31,6 +31,17 @@ def deliveries(problem: Problem) -> int:
     things into one room ("bring five pepsis to the living room"), which the lower
     bound of control.lp counts."""
     return sum(_delivered(requirement) for requirement in problem.requirements)
+
+
+def things_moved(problem: Problem) -> int:
+    """Return at most how many things a shortest plan holds at once: those the goals
+    are about (any N of a choice counted N) and those in hand at the start."""
+    about_things = sum(
+        requirement.count for requirement in problem.requirements
+        if any(str(fact_of(c).args[0]) != ROBOT for c in requirement.candidates)
+    )
+    held = sum(1 for a in problem.init if isinstance(a, Fact) and a.pred is Pred.IN_HAND)
+    return about_things + held
 
 
 def delivery_rows(problem: Problem) -> int:
@@ -103,8 +114,11 @@ def instance_facts(
         yield symbols.predicate("hop", room, target, following)
     if room_travel:
         yield symbols.predicate("room_travel")
-        for start, room, hops in door_distances(problem, open_only=True):
-            yield symbols.predicate("route", start, room, hops)
+        for (start, room), found in ways(problem, trip_rooms(problem, places)).items():
+            for number, way in enumerate(found):
+                yield symbols.predicate("route", start, room, number, len(way.passes))
+                for door in sorted(way.closed):
+                    yield symbols.predicate("route_door", start, room, number, door)
     # The bound at the start sets the first horizon worth solving, whatever the goals
     # (finds and goes count too, bound.lp); at every step only with many deliveries.
     yield symbols.predicate("start_bound")
@@ -194,6 +208,29 @@ def stops(problem: Problem) -> frozenset[str]:
             places.add(str(fact.args[1]))
     places.update(_placements_in(problem, _rooms_to_fill(problem)))
     return frozenset(places)
+
+
+def trip_rooms(problem: Problem, places: Iterable[str]) -> set[str]:
+    """Return the rooms a trip may start or end in (travel.lp): the robot's, those of
+    the places worth standing at (``places``; a person's, known or where they are
+    assumed to be), and the rooms a goal or a waypoint sends the robot to. (A way
+    for every pair of rooms was 1,600 pairs in 40 rooms, most of them never taken,
+    and a fifth of the time of a plan there went into passing them to clingo.)"""
+    facts = [fact_of(a) for a in problem.init]
+    rooms_of: dict[str, set[str]] = {}
+    for fact in facts:
+        if fact.pred is Pred.IN_ROOM:
+            rooms_of.setdefault(str(fact.args[0]), set()).add(str(fact.args[1]))
+    wanted = set(places) | {ROBOT}
+    for fact in facts:  # a person only assumed near a place is found in its room
+        if fact.pred is Pred.IS_NEAR and str(fact.args[0]) in wanted:
+            rooms_of.setdefault(str(fact.args[0]), set()).update(
+                rooms_of.get(str(fact.args[1]), ()))
+    rooms = {room for thing in wanted for room in rooms_of.get(thing, ())}
+    ends = [fact_of(c) for r in problem.requirements for c in r.candidates]
+    ends += problem.goal.waypoint_facts()
+    rooms.update(str(f.args[1]) for f in ends if f.pred is Pred.IN_ROOM and f.args[0] == ROBOT)
+    return rooms
 
 
 def _rooms_to_fill(problem: Problem) -> set[str]:
