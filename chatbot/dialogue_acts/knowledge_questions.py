@@ -3,8 +3,9 @@
 "how many apples do you have", "how many cokes are there", "what's in the fridge",
 "is Mary in the kitchen", "have you seen my keys", "where are you", "what can you do".
 The answer says what the KB holds and how it knows it (seen, or told); a question
-about something it knows nothing of says so. Where-questions about a thing or a
-person ("where's Mary") are no question here: the understander reads them as a find.
+about something it knows nothing of says so. "Where's Mary" is answered here
+(``where_answer``) where the robot knows where she is or is busy with a task; idle and
+knowing nothing, the dialogue reads it as a find.
 """
 
 from __future__ import annotations
