@@ -27,7 +27,12 @@ from chatbot.dialogue_acts.confirmations import confirms
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, resumed_but
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
-from chatbot.dialogue_acts.knowledge_questions import knows_where, meant_ids, where_answer
+from chatbot.dialogue_acts.knowledge_questions import (
+    held_by_someone,
+    knows_where,
+    meant_ids,
+    where_answer,
+)
 from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
 from chatbot.dialogue_acts.other_one import (
     names_the_other,
@@ -151,6 +156,8 @@ class Dialogue(KnowledgeActs):
         busy = bool(self.last_frames) or self.pending is not None
         if not busy and not knows_where(things[0], snapshot):
             return None
+        if held_by_someone(things[0], snapshot):
+            return None  # "Mary has the coke": said by the reading of a find (held_by_others)
         said = where_answer(things[0], snapshot)
         if said is None:
             return None

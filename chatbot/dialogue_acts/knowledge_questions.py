@@ -70,6 +70,13 @@ def meant_ids(thing: Phrase, snapshot: KnowledgeSnapshot) -> list[str]:
     return _meant(thing, KnowledgeView(snapshot))
 
 
+def held_by_someone(thing: Phrase, snapshot: KnowledgeSnapshot) -> bool:
+    """Return True when what the phrase names is in a person's hand, as far as known."""
+    view = KnowledgeView(snapshot)
+    return any(str(f.args[1]) != "robot" for i in _meant(thing, view)
+               for f in (*view.believed(Pred.IS_HELD, i), *view.assumed(Pred.IS_HELD, i)))
+
+
 def _meant(thing: Phrase, view: KnowledgeView) -> list[str]:
     """Return the ids the phrase may name: the one it names, or those of its kind with
     the colour and size said."""
