@@ -10,7 +10,9 @@ turns:
   - user: bring me the coke
   - user: get me an apple
     after_steps: 1
-    robot: "(?i)I'll leave what I was doing \\(bring you the coke\\) for this\\. OK, I will bring you an apple\\. I don't know where an apple is; I'll look on the counter"
+    # (whether it says where it will look depends on whether it has seen an apple on
+    # the counter by then, in its first step into the kitchen)
+    robot: "(?i)I'll leave what I was doing \\(bring you the coke\\) for this\\. OK, I will bring you an apple\\."
 expect:
   held: [{by: jamie, type: apple}]
   robot: {room: study, near: jamie, holding: []}
