@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import traceback
 from pathlib import Path
 
 from chatbot.replay import ReplayResult, replay
@@ -68,13 +69,29 @@ def run(args: argparse.Namespace) -> int:
             failed += 1
             continue
         assert parser is not None  # loaded since this file is readable
-        result = replay(path, parser, host=args.host)
+        try:
+            result = replay(path, parser, host=args.host)
+        except Exception as error:  # a bug the transcript found: it fails, the rest go on
+            traceback.print_exc(file=sys.stderr)
+            _print_crash(path, error, as_json=args.json)
+            failed += 1
+            continue
         _print(result, as_json=args.json, verbose=args.verbose)
         passed, failed = passed + result.passed, failed + (not result.passed)
     print(f"{passed} passed, {failed} failed")
     if unreadable:
         return 2
     return 0 if failed == 0 else 1
+
+
+def _print_crash(path: Path, error: Exception, *, as_json: bool) -> None:
+    reason = f"the replay stopped with an internal error: {type(error).__name__}: {error}"
+    if as_json:
+        print(json.dumps({"transcript": str(path), "name": path.stem, "passed": False,
+                          "failures": [reason], "wall_s": 0.0, "said": []}))
+        return
+    print(f"FAIL {path.name}: {reason}")
+    sys.stdout.flush()
 
 
 def _print_unreadable(path: Path, reason: str, *, as_json: bool) -> None:

@@ -46,3 +46,25 @@ def test_an_unreadable_file_is_said_without_loading_the_models(
     missing = tmp_path / "missing.yaml"
     assert main(["replay", str(missing)]) == 2
     assert "FAIL missing.yaml: cannot be read" in capsys.readouterr().out
+
+
+def test_a_transcript_that_crashes_the_replay_fails_and_the_rest_still_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    for name in ("crashes", "after"):
+        (tmp_path / f"{name}.yaml").write_text(
+            f"name: {name}\nturns:\n  - user: hello\n", encoding="utf-8")
+    import chatbot.commands.replay as command
+
+    def replay(path: Path, parser: object, host: str = "process") -> object:
+        if path.stem == "crashes":
+            raise ValueError("choices must differ")
+        return command.ReplayResult(path.stem, path)
+
+    monkeypatch.setattr(command, "replay", replay)
+    monkeypatch.setattr("chatbot.nlu.pipeline.load_parser", lambda models=None: object())
+    status = main(["replay", str(tmp_path / "crashes.yaml"), str(tmp_path / "after.yaml")])
+    out = capsys.readouterr().out.splitlines()
+    assert status == 1 and out[0].startswith("FAIL crashes.yaml")
+    assert "choices must differ" in out[0]
+    assert out[-1] == "1 passed, 1 failed"
