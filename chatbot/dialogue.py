@@ -42,6 +42,7 @@ from chatbot.dialogue_acts.other_one import (
 )
 from chatbot.dialogue_acts.parting import part_sent_elsewhere
 from chatbot.dialogue_acts.remarks import (
+    Piece,
     Shape,
     asks_nothing,
     command_text,
@@ -171,6 +172,24 @@ class Dialogue(KnowledgeActs):
         again = f" {self.pending.question.question}" if self.pending is not None else ""
         return Reply(f"{said}{again}", ReplyKind.ACK, frames=self.last_frames)
 
+    def _with_remarked_hints(
+        self, reply: Reply, remarks: tuple[Piece, ...], lexicon: Lexicon
+    ) -> Reply:
+        """Return the plan again with where a remark beside the command says to look
+        ("could you grab me a coke, think there's some in the fridge"); the reply
+        itself where no remark says so."""
+        if reply.kind is not ReplyKind.PLAN or not self.sought:
+            return reply
+        hints = [place_hint(p.text, lexicon, self.sought) for p in remarks]
+        told = [h for h in hints if h is not None and h.sought]
+        if not told:
+            return reply
+        said = [self._take_hint(hint).text.removeprefix("OK, ") for hint in told]
+        again = self.check_and_plan(reply.frames)
+        if again.kind is not ReplyKind.PLAN:
+            return again
+        return replace(again, text=" ".join([again.text, *said]))
+
     def _called_off_with_a_reason(self, text: str) -> bool:
         """Return True for a cancel said beside remarks that ask nothing more ("oh,
         cancel the whole thing, Alex just ate"): the cancel is the whole line."""
@@ -279,7 +298,8 @@ class Dialogue(KnowledgeActs):
                 ):
                     note_mentions(piece.text, lexicon, self.discourse)
             # "I think Mary was watching TV, so try the lounge": a hint, read as one
-            return self._act(asked, correcting=correcting, remarks_off=True)
+            reply = self._act(asked, correcting=correcting, remarks_off=True)
+            return self._with_remarked_hints(reply, remarks_in(pieces), lexicon)
         return self._command(asked, lexicon)
 
     def _request_in_other_words(self, text: str, lexicon: Lexicon) -> Reply | None:

@@ -150,3 +150,10 @@ def test_where_a_known_thing_is_is_answered_and_it_is_its_it(dialogue: Dialogue)
     assert "red book" in dialogue.handle("where is the red book?").text
     reply = dialogue.handle("bring it to James")
     assert [(f.object, f.goal) for f in reply.frames] == [("book2", "james")]
+
+
+def test_where_a_remark_beside_the_command_says_to_look_is_looked_first(
+    dialogue: Dialogue,
+) -> None:
+    reply = dialogue.handle("could you grab me a coke, think there's some in the fridge")
+    assert reply.kind is ReplyKind.PLAN and "fridge" in reply.text
