@@ -20,8 +20,10 @@ from typing import Any
 
 from asp.actions import ACTIONS, ActionModelError, select_actions
 from asp.goals import GoalError
+from asp.initial_state import Problem
 from asp.planner import Planner
-from asp.request import plan_frames, problem_for
+from asp.request import plan_problem
+from asp.result import PlanResult
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import Command, Frame, FrameError, frames_from_json
@@ -106,14 +108,18 @@ def run(args: argparse.Namespace, frames_for_text: FramesForText | None = None) 
             prove=args.prove,
         )
         snapshot = read_snapshot(args)
-        if not jsonl:
-            frames, snapshot = frames_and_snapshot(args, snapshot, planner, frames_for_text)
         if jsonl:
             from chatbot.commands.plan_lines import run_lines
 
             parser = frames_for_text or find_text_parser(args.world)
             return run_lines(args, planner, snapshot, parser, as_chat=frames_for_text is None)
-        result = plan_frames(frames, snapshot, planner)
+        text_parser = None if args.frames is not None else (
+            frames_for_text or find_text_parser(args.world)
+        )
+        as_chat = frames_for_text is None and text_parser is not None
+        _, _, result = plan_read(
+            lambda: read_command(args, text_parser), args.text, args, snapshot, planner, as_chat
+        )
     except CommandError as error:
         return print_error(str(error), error.status, **error.extra)
     except GoalError as error:
@@ -133,42 +139,33 @@ def print_error(message: str, status: str = "error", **extra: Any) -> int:
     return EXIT_BAD_INPUT
 
 
-def frames_and_snapshot(
+def plan_read(
+    read: Callable[[], Command],
+    text: str | None,
     args: argparse.Namespace,
     snapshot: KnowledgeSnapshot,
     planner: Planner,
-    frames_for_text: FramesForText | None = None,
-) -> tuple[tuple[Frame, ...], KnowledgeSnapshot]:
-    """Return the frames of --frames or TEXT and the snapshot to plan them from; TEXT
-    the shipped command reader cannot plan is read as the chat reads it
-    (chat_reading.py). A reader handed in (``frames_for_text``) is the only one."""
-    text_parser = None if args.frames is not None else (
-        frames_for_text or find_text_parser(args.world)
-    )
+    as_chat: bool,
+) -> tuple[tuple[Frame, ...], Problem, PlanResult]:
+    """Return the frames ``read`` gives, the problem they stand for and its plan;
+    with ``as_chat``, ``text`` the reader could not plan (its error, its question, or a
+    goal that asks which) is read as the chat reads it (chat_reading.py) and planned."""
     try:
-        frames, known = with_newcomers(read_command(args, text_parser), snapshot)
-        if args.frames is None:
-            problem_for(frames, known)  # the goal they stand for: a question is read again
-        return frames, known
-    except CommandError as error:
-        if not as_chat_too(error.status, text_parser, frames_for_text) or not args.text:
+        frames, known = with_newcomers(read(), snapshot)
+        return (frames, *plan_problem(frames, known, planner))
+    except (CommandError, GoalError) as error:
+        if not as_chat or not text or _status_of(error) not in ("error", "clarify"):
             raise
-        return read_as_chat(args.text, args, planner)
-    except GoalError as error:
-        # a question ("which table?") may be the reader's; a refusal is the goal's own
-        if not error.candidates or not as_chat_too("clarify", text_parser, frames_for_text) or (
-            not args.text
-        ):
-            raise
-        return read_as_chat(args.text, args, planner)
+    frames, known = read_as_chat(text, args, planner)
+    return (frames, *plan_problem(frames, known, planner))
 
 
-def as_chat_too(
-    status: str, text_parser: FramesForText | None, given: FramesForText | None
-) -> bool:
-    """Return whether a line the shipped reader could not plan is read as the chat
-    reads it: its question or error, not a missing parser or a reader handed in."""
-    return given is None and text_parser is not None and status in ("error", "clarify")
+def _status_of(error: CommandError | GoalError) -> str:
+    """Return how a reading failed: a goal's question ("which table?") may be the
+    reader's; its refusal is the goal's own."""
+    if isinstance(error, CommandError):
+        return error.status
+    return "clarify" if error.candidates else "refused"
 
 
 def read_as_chat(

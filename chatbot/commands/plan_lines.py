@@ -12,12 +12,13 @@ import argparse
 import json
 import sys
 from collections.abc import Iterator
+from functools import partial
 from typing import Any
 
 from asp.goal_json import goal_to_json
 from asp.goals import GoalError
 from asp.planner import Planner
-from asp.request import met_from, passed_at, plan_problem, problem_for
+from asp.request import met_from, passed_at
 from chatbot.commands.common import CommandError
 from kb.facts import FactError
 from kb.frames import FrameError
@@ -33,21 +34,15 @@ def run_lines(
 ) -> int:
     """Plan every stdin line; return 0 (each line says its own outcome). ``as_chat``:
     a line the reader cannot plan is read again as the chat reads it."""
-    from chatbot.commands.plan import frames_of_text, read_as_chat, with_newcomers
+    from chatbot.commands.plan import frames_of_text, plan_read
 
+    as_chat = as_chat and frames_for_text is not None
     for text in _lines():
         try:
-            try:
-                frames, known = with_newcomers(frames_of_text(text, frames_for_text), snapshot)
-                problem_for(frames, known)  # the goal they stand for: a question is read again
-            except (CommandError, GoalError) as error:
-                # a goal's question ("which table?") may be the reader's; its refusal is its own
-                status = error.status if isinstance(error, CommandError) else (
-                    "clarify" if error.candidates else "refused")
-                if not as_chat or frames_for_text is None or status not in ("error", "clarify"):
-                    raise
-                frames, known = read_as_chat(text, args, planner)  # as the chat reads it
-            problem, result = plan_problem(frames, known, planner)
+            frames, problem, result = plan_read(
+                partial(frames_of_text, text, frames_for_text), text, args, snapshot, planner,
+                as_chat,
+            )
         except CommandError as error:
             _print(_failure(text, str(error), error.status))
             continue
