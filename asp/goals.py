@@ -542,8 +542,7 @@ class _GoalBuilder:
             raise GoalError(
                 f"the command asks for {' and '.join(map(str, sorted(counts, key=str)))} of {word}"
             )
-        said_count = bool(counts)
-        count = int(counts.pop()) if counts else 1
+        count = int(next(iter(counts))) if counts else 1
         if count == 0:
             raise GoalError(f"you asked for zero {word.replace('_', ' ')}: there is nothing to do")
         if count < 0:
@@ -557,14 +556,14 @@ class _GoalBuilder:
         if self.view.snapshot.types.top(name) != "object":
             raise GoalError(f"I cannot carry a {word.replace('_', ' ')}")
         definite = any(m.attr is Attr.DETERMINER and m.value == "definite" for m in mods)
-        constraints = self.constraints(frame, word)
-        if not said_count and any(m.attr is Attr.DETERMINER and m.value == "all" for m in mods):
+        wanted = Wanted(key, name, count=count, constraints=self.constraints(frame, word),
+                        definite=definite)
+        if not counts and any(m.attr is Attr.DETERMINER and m.value == "all" for m in mods):
             # "put all the books on the desk": every one the robot knows of, one by one
             known = [e.id for e in self.view.of_type(name)
-                     if Wanted(key, name, constraints=constraints).fits(e.id, self.view)
-                     and not self._someones(e.id)]
-            count = max(1, min(len(known), MAX_COUNT))
-        return Wanted(key, name, count=count, constraints=constraints, definite=definite)
+                     if wanted.fits(e.id, self.view) and not self._someones(e.id)]
+            wanted = replace(wanted, count=max(1, min(len(known), MAX_COUNT)))
+        return wanted
 
     def constraints(self, frame: Frame, word: str) -> tuple[tuple[Pred, str], ...]:
         found: dict[Pred, str] = {}

@@ -19,20 +19,17 @@ understander joins it to the task when the person says "and" or "then").
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import replace
 
 from asp.planner import Planner
 from asp.view import spoken
 from chatbot.dialogue_acts.confirmations import confirms
+from chatbot.dialogue_acts.ellipsis import last_kind
 from chatbot.dialogue_acts.fragments import adds_to_task
 from chatbot.dialogue_acts.interruptions import is_resume, resumed_but
 from chatbot.dialogue_acts.knowledge import KnowledgeActs
-from chatbot.dialogue_acts.knowledge_questions import (
-    held_by_someone,
-    knows_where,
-    meant_ids,
-    where_answer,
-)
+from chatbot.dialogue_acts.knowledge_questions import where_answer
 from chatbot.dialogue_acts.ordinals import names_task_things, with_task_things_named
 from chatbot.dialogue_acts.other_one import (
     names_the_other,
@@ -155,18 +152,13 @@ class Dialogue(KnowledgeActs):
         if len(things) != 1:
             return None
         busy = bool(self.last_frames) or self.pending is not None
-        if not busy and not knows_where(things[0], snapshot):
+        answered = where_answer(things[0], snapshot, busy)
+        if answered is None:
             return None
-        if held_by_someone(things[0], snapshot):
-            return None  # "Mary has the coke": said by the reading of a find (held_by_others)
-        said = where_answer(things[0], snapshot)
-        if said is None:
-            return None
-        meant = meant_ids(things[0], snapshot)
+        said, meant = answered
         if len(meant) == 1:  # "where is the red book?" / "bring it to James": that book
-            top = things[0].sense.top
-            self.discourse.remember(Mention(MentionKind.ENTITY, meant[0], 0, 0, name=meant[0],
-                                            top=top, gender=lexicon.gender_of(meant[0])))
+            self.discourse.remember_entity(meant[0], things[0].sense.top,
+                                           lexicon.gender_of(meant[0]))
         else:
             note_mentions(asked, lexicon, self.discourse)
         again = f" {self.pending.question.question}" if self.pending is not None else ""
@@ -350,13 +342,10 @@ class Dialogue(KnowledgeActs):
             return None
         return self.kb.snapshot().kinds().get(things[-1], things[-1])
 
-    def _last_thing_kind(self) -> str | None:
+    def _last_thing_kind(self, kinds: Mapping[str, str]) -> str | None:
         """Return the kind of the thing the conversation named last, if any."""
-        kinds = self.kb.snapshot().kinds()
-        for mention in reversed(self.discourse.mentions):
-            if mention.top == "object" and mention.name:
-                return kinds.get(mention.name, mention.name)
-        return None
+        last = last_kind(self.discourse)
+        return None if last is None else kinds.get(last, last)
 
     def _with_whose_thing_named(self, text: str) -> str:
         """Return "Mary wants hers too" after a task for my book as "Mary wants her book
@@ -364,7 +353,7 @@ class Dialogue(KnowledgeActs):
         possessive said for a thing of the kind the task has, else the kind last named."""
         if not _WANTS_WHOSE.search(text):
             return text
-        kind = self._last_task_kind() or self._last_thing_kind()
+        kind = self._last_task_kind() or self._last_thing_kind(self.kb.snapshot().kinds())
         if kind is None:
             return text
         return _WANTS_WHOSE.sub(
@@ -414,11 +403,9 @@ class Dialogue(KnowledgeActs):
         if not names_task_things(text) or self.pending is not None and self.pending.choices:
             return text  # "the first one" to "Which bed: ...?" is the first choice
         kinds = self.kb.snapshot().kinds()
-        last = next((m.name for m in reversed(self.discourse.mentions)
-                     if m.top == "object" and m.name), None)
         told = self.told_things if self.told_before else ()
-        return with_task_things_named(text, self.last_frames, kinds, kinds.get(last or "", last),
-                                      told)
+        return with_task_things_named(text, self.last_frames, kinds,
+                                      self._last_thing_kind(kinds), told)
 
     def _other_one(self, text: str, lexicon: Lexicon) -> Reply | None:
         snapshot = self.kb.snapshot()
@@ -438,8 +425,7 @@ class Dialogue(KnowledgeActs):
         if other.frames is not None:
             chosen = other.frames[other.index].object or ""
             # "and then give it to James": "it" is the one now meant
-            self.discourse.remember(Mention(MentionKind.ENTITY, chosen, 0, 0, name=chosen,
-                                            top="object"))
+            self.discourse.remember_entity(chosen, "object")
             return self.check_and_plan(other.frames)
         if other.options:
             return self._ask_which(

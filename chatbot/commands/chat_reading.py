@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import contextlib
 import sys
-from functools import cache
-from typing import TYPE_CHECKING
 
 from asp.planner import Planner
 from chatbot.commands.common import CommandError
@@ -24,23 +22,13 @@ from chatbot.nlu.wording import unread_text
 from kb.frames import Frame
 from kb.store import KnowledgeBase
 
-if TYPE_CHECKING:
-    from chatbot.nlu.understand import Parser
-
-
-@cache
-def shipped_parser() -> Parser:
-    """Return the shipped models' parser, loaded once a process (a batch of lines
-    reads them all with it)."""
-    from chatbot.nlu.pipeline import load_parser
-
-    return load_parser()
-
 
 def frames_read_as_chat(text: str, kb: KnowledgeBase, planner: Planner) -> tuple[Frame, ...]:
     """Return the frames the chat would plan for ``text`` said first, on ``kb``; its
     question (status "clarify") or its other reply (status "error") as a CommandError.
     The frames name the KB's ids: strangers it met are people of ``kb`` now."""
+    from chatbot.nlu.pipeline import shipped_parser
+
     with contextlib.redirect_stdout(sys.stderr):  # the parser's prints stay off the JSON
         reply = Dialogue(kb, shipped_parser(), planner).handle(text)
     if reply.kind is ReplyKind.PLAN and not reply.unread:

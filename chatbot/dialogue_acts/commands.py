@@ -130,21 +130,26 @@ class CommandActs(TurnActs):
             return None
         kinds = self.kb.snapshot().kinds()
         kind = kinds.get(frame.object, frame.object)
+        task = self.last_frames
+
+        def part_of_it(acts: tuple[Action, ...] | None) -> int | None:
+            return next((i for i, part in enumerate(task) if part.object is not None
+                         and (acts is None or part.action in acts)
+                         and kinds.get(part.object, part.object) == kind), None)
+
         if frame.action in (Action.GET, Action.FIND) and frame.source is not None:
             # "bring me a coke" / "get it from the fridge": where to get the task's thing
-            for index, part in enumerate(self.last_frames):
-                if part.object is not None and kinds.get(part.object, part.object) == kind:
-                    sourced = replace(part, source=frame.source)
-                    return (*self.last_frames[:index], sourced, *self.last_frames[index + 1:])
+            index = part_of_it(None)
+            if index is None:
+                return None
+            frame = replace(task[index], source=frame.source)
+        elif frame.action in (Action.BRING, Action.GIVE, Action.PUT):
+            index = part_of_it((Action.GET, Action.FIND))
+            if index is None:
+                return None
+        else:
             return None
-        if frame.action not in (Action.BRING, Action.GIVE, Action.PUT):
-            return None
-        for index, part in enumerate(self.last_frames):
-            if part.action in (Action.GET, Action.FIND) and part.object is not None and (
-                kinds.get(part.object, part.object) == kind
-            ):
-                return (*self.last_frames[:index], frame, *self.last_frames[index + 1:])
-        return None
+        return (*task[:index], frame, *task[index + 1:])
 
     def _last_two_people(self) -> tuple[str, str] | None:
         """Return the names of the two people spoken of last, None if fewer were."""

@@ -35,7 +35,7 @@ def with_nouns_restored(
     count = _last_count(discourse)
     if count is not None:  # "and the same number of cups": as many as the thing before
         text = _SAME_NUMBER.sub(f"{count} ", text)
-    kind = _last_kind(discourse)
+    kind = last_kind(discourse)
     if kind is not None and kinds is not None:
         kind = kinds.get(kind, kind)
     if kind is None:
@@ -95,7 +95,7 @@ def _in_line_nouns_restored(text: str, lexicon: Lexicon) -> str:
             out.append(noun if lower == "one" else _plural(noun))
         else:
             out.append(token)
-    if len(out) == len(tokens) and out == tokens:
+    if out == tokens:
         return text
     return re.sub(r"\s+([,.;!?])", r"\1", " ".join(out))
 
@@ -131,7 +131,7 @@ def _last_count(discourse: Discourse) -> int | None:
     return last.number if last is not None else None
 
 
-def _last_kind(discourse: Discourse) -> str | None:
+def last_kind(discourse: Discourse) -> str | None:
     """Return the kind of the thing mentioned last ("cup"), None if no thing was."""
     last = _last_thing(discourse)
     return last.name if last is not None else None

@@ -49,32 +49,24 @@ def knowledge_answer(text: str, snapshot: KnowledgeSnapshot, lexicon: Lexicon) -
     return None
 
 
-def where_answer(thing: Phrase, snapshot: KnowledgeSnapshot) -> str | None:
-    """Return where the robot knows ``thing`` to be, and how it knows it; None where
-    the words fit several things it knows ("the book": which one?)."""
+def where_answer(
+    thing: Phrase, snapshot: KnowledgeSnapshot, busy: bool
+) -> tuple[str, list[str]] | None:
+    """Return where the robot knows ``thing`` to be and how it knows it, with the ids
+    the words may name. None where the words fit several things it knows ("the book":
+    which one?), where a person holds it (the reading of a find says who), and, unless
+    ``busy`` with a task or a question, where it knows nothing of it (it goes to look)."""
     view = KnowledgeView(snapshot)
-    if not thing.sense.is_entity and len(_meant(thing, view)) > 1:
+    meant = _meant(thing, view)
+    if not thing.sense.is_entity and len(meant) > 1:
         return None
-    return _whereabouts(thing, view, _meant(thing, view))
-
-
-def knows_where(thing: Phrase, snapshot: KnowledgeSnapshot) -> bool:
-    """Return True when the robot saw or was told where ``thing`` is."""
-    view = KnowledgeView(snapshot)
-    return any(view.believed(p, i) or view.assumed(p, i)
-               for i in _meant(thing, view) for p in _WHEREABOUTS)
-
-
-def meant_ids(thing: Phrase, snapshot: KnowledgeSnapshot) -> list[str]:
-    """Return the ids of what the robot knows that the phrase may name."""
-    return _meant(thing, KnowledgeView(snapshot))
-
-
-def held_by_someone(thing: Phrase, snapshot: KnowledgeSnapshot) -> bool:
-    """Return True when what the phrase names is in a person's hand, as far as known."""
-    view = KnowledgeView(snapshot)
-    return any(str(f.args[1]) != "robot" for i in _meant(thing, view)
-               for f in (*view.believed(Pred.IS_HELD, i), *view.assumed(Pred.IS_HELD, i)))
+    facts = [f for i in meant for p in _WHEREABOUTS
+             for f in (*view.believed(p, i), *view.assumed(p, i))]
+    if not busy and not facts:
+        return None
+    if any(f.pred is Pred.IS_HELD and str(f.args[1]) != "robot" for f in facts):
+        return None  # "Mary has the coke"
+    return _whereabouts(thing, view, meant), meant
 
 
 def _meant(thing: Phrase, view: KnowledgeView) -> list[str]:

@@ -12,7 +12,6 @@ from chatbot.dialogue_acts.turns import Pending
 from chatbot.nlu import answers
 from chatbot.nlu.answers import Gist
 from chatbot.nlu.checks import is_name, looks_like_command, phrase_modifiers, pick, reworded
-from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.rewrite import fill_slot, rename, with_quality_chosen
 from chatbot.nlu.teach import introduce_person
@@ -71,8 +70,7 @@ class AnswerActs(CommandActs):
         entity = view.snapshot.entities.get(choice)
         if entity is not None:
             top = types.top(entity.type) if entity.type in types else None
-            self.discourse.remember(Mention(MentionKind.ENTITY, choice, 0, 0, name=choice,
-                                            top=top, gender=lexicon.gender_of(choice)))
+            self.discourse.remember_entity(choice, top, lexicon.gender_of(choice))
         return self.check_and_plan(frames)
 
     def _answer_who(

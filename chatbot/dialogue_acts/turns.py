@@ -54,7 +54,6 @@ from chatbot.nlu.checks import (
 )
 from chatbot.nlu.coref import Discourse
 from chatbot.nlu.describe import describe_frames
-from chatbot.nlu.mentions import Mention, MentionKind
 from chatbot.nlu.reply import Reply, ReplyKind
 from chatbot.nlu.statements import note_mentions, statement_of
 from chatbot.nlu.understand import clean_text
@@ -207,10 +206,7 @@ class TurnActs:
         person = person_remarked_on(parts[0], lexicon)
         if person is None:
             return None
-        self.discourse.remember(
-            Mention(MentionKind.ENTITY, person, 0, 0, name=person, top="human",
-                    gender=lexicon.gender_of(person))
-        )
+        self.discourse.remember_entity(person, "human", lexicon.gender_of(person))
         return self._act(parts[1].strip())
 
     def _answers_yes_or_no(self, text: str) -> bool:
@@ -358,7 +354,7 @@ class TurnActs:
         """Return a question with "she" / "he" as the person spoken of last of that
         gender ("is she in the bedroom?" after "bring Mary an orange")."""
         def named(match: re.Match[str]) -> str:
-            gender = "female" if match.group(0).lower() in ("she", "her") else "male"
+            gender = "female" if match.group(0).lower() == "she" else "male"
             for mention in reversed(self.discourse.mentions):
                 entity = snapshot.entities.get(mention.name or "")
                 if mention.top == "human" and mention.gender == gender and entity is not None:

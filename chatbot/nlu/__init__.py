@@ -40,15 +40,16 @@ def frames_for_text(text: str, world: str | None = None) -> Command:
     """Return the frames of one command (and the strangers it names); FrameError
     carries the question or the error.
 
-    Loads the shipped parser and the lexicon of ``world`` (default house) on each call.
+    Reads with the shipped parser (loaded once a process) and the lexicon of ``world``
+    (default house, read on each call).
     """
-    from chatbot.nlu.pipeline import load_parser
+    from chatbot.nlu.pipeline import shipped_parser
     from chatbot.nlu.understand import Understander
     from kb.frames import Command, FrameError
 
     try:
         lexicon = lexicon_for_world(world)
-        parser = load_parser()
+        parser = shipped_parser()
     except (LexiconError, FileNotFoundError) as error:
         raise FrameError(str(error)) from None
     understanding = Understander(parser, lexicon).understand(text)

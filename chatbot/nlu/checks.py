@@ -327,13 +327,7 @@ def qualities_of(
     return wanted.constraints if wanted is not None else ()
 
 
-_ADDING = (("and",), ("also",), ("plus",), ("and", "also"), *(
-    # "while you're there, look for a bowl": more of the task, where the task takes it
-    (lead, *you_are, *where)
-    for lead in ("while", "since", "when")
-    for you_are in (("you're",), ("youre",), ("you", "are"))
-    for where in (("there",), ("in", "there"), ("at", "it"), ("up",))
-))
+_ADDING = (("and",), ("also",), ("plus",), ("and", "also"))
 _GO_ON = (*_ADDING, *LATER_LEADS)
 _SAID_BEFORE_GOING_ON = frozenset({"oh", "ah", "ok", "okay", "well", "um", "uh", "erm", "hmm",
                                    "right", "alright", "so", "yes", "yeah"})

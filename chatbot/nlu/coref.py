@@ -50,6 +50,11 @@ class Discourse:
         self.mentions.append(mention)
         del self.mentions[:-MAX_HISTORY]
 
+    def remember_entity(self, name: str, top: str | None, gender: str | None = None) -> None:
+        """Save a known thing or person spoken of outside a parse (chosen in an answer,
+        asked about, remarked on) as the latest antecedent."""
+        self.remember(Mention(MentionKind.ENTITY, name, 0, 0, name=name, top=top, gender=gender))
+
     def forget(self) -> None:
         """Drop every mention (a new conversation)."""
         self.mentions.clear()

@@ -19,6 +19,7 @@ import sys
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -192,6 +193,13 @@ def load_parser(models_dir: Path | None = None, official: bool = False) -> Parse
         # the first call builds lazy state; pay for it here, not on the user's first turn
         pipeline("Warm up.")
     return Parser(pipeline, time.perf_counter() - started, source)
+
+
+@cache
+def shipped_parser() -> Parser:
+    """Return a Parser on the shipped models, loaded once a process: the one-shot
+    commands read each line with it (`semplan plan --jsonl` loaded them once a line)."""
+    return load_parser()
 
 
 def _pipeline(stanza: Any, models_dir: Path | None, official: bool) -> tuple[Any, str]:

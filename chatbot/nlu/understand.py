@@ -54,7 +54,7 @@ from chatbot.nlu.wording import (  # re-exported: the names callers know them by
     question_for,
 )
 from kb.frames import Action, Frame
-from kb.lexicon import Lexicon
+from kb.lexicon import Lexicon, plural_of
 
 # "the book goes on the bed": a verb that only says where a thing belongs
 _PLACING_VERBS = frozenset({"go", "belong"})
@@ -342,8 +342,7 @@ def _names_a_frame_thing(words: str, frames: tuple[Frame, ...]) -> bool:
     ("i need Jamie's phone. that's me. my phone"): nothing left out of the task."""
     said = [w for w in re.findall(r"[a-z]+", words.lower()) if w not in _RESTATED]
     things = {f.object for f in frames if f.object}
-    return len(said) == 1 and any(
-        said[0] in (thing, f"{thing}s", f"{thing}es") for thing in things)
+    return len(said) == 1 and any(said[0] in (thing, plural_of(thing)) for thing in things)
 
 
 def _refusal(cleaned: str, raw: str) -> str | None:
